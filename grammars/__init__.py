@@ -1,0 +1,1 @@
+"""Parsing grammars shipped with smtbt (LALR grammars and search grammars)."""

@@ -1,0 +1,1 @@
+"""The bundled missions of the paper (charge, patrol1, patrol2, pickup, alarm)."""

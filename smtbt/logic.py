@@ -1,0 +1,167 @@
+"""LTL formulas as immutable, hashable values, and the rewrites every engine shares.
+
+Atoms are names: an event (``GotoA_s``, ``unknown``) or a condition (a state atom). Which is
+which is decided against a mission by :mod:`smtbt.spec`. Positions of atoms are kept for error
+messages and take no part in equality.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Iterator, Union
+
+from .tree import Pos
+
+
+@dataclass(frozen=True, slots=True)
+class Const:
+    value: bool
+
+
+@dataclass(frozen=True, slots=True)
+class Atom:
+    name: str
+    pos: Pos | None = field(default=None, compare=False, hash=False, repr=False)
+
+
+@dataclass(frozen=True, slots=True)
+class Not:
+    arg: "Formula"
+
+
+@dataclass(frozen=True, slots=True)
+class Next:
+    arg: "Formula"
+
+
+@dataclass(frozen=True, slots=True)
+class Finally:
+    arg: "Formula"
+
+
+@dataclass(frozen=True, slots=True)
+class Globally:
+    arg: "Formula"
+
+
+@dataclass(frozen=True, slots=True)
+class Binary:
+    """``op`` is one of ``& | -> <-> U R W``."""
+
+    op: str
+    left: "Formula"
+    right: "Formula"
+
+    def __post_init__(self) -> None:
+        if self.op not in BINARY_OPS:
+            raise ValueError(f"unknown binary operator {self.op!r}")
+
+
+Formula = Union[Const, Atom, Not, Next, Finally, Globally, Binary]
+UNARY = (Not, Next, Finally, Globally)
+BINARY_OPS = ("&", "|", "->", "<->", "U", "R", "W")
+RIGHT_ASSOC = ("U", "R", "W", "->")
+TRUE = Const(True)
+FALSE = Const(False)
+
+# Binding strength for printing: larger binds tighter.
+_PREC = {"<->": 1, "->": 2, "|": 3, "&": 4, "U": 5, "R": 5, "W": 5}
+_UNARY_TEXT = {Not: "!", Next: "X ", Finally: "F ", Globally: "G "}
+
+
+def And(a: Formula, b: Formula) -> Binary:
+    return Binary("&", a, b)
+
+
+def Or(a: Formula, b: Formula) -> Binary:
+    return Binary("|", a, b)
+
+
+def Implies(a: Formula, b: Formula) -> Binary:
+    return Binary("->", a, b)
+
+
+def Until(a: Formula, b: Formula) -> Binary:
+    return Binary("U", a, b)
+
+
+def Release(a: Formula, b: Formula) -> Binary:
+    return Binary("R", a, b)
+
+
+def conj(items: list[Formula]) -> Formula:
+    out: Formula | None = None
+    for f in items:
+        out = f if out is None else And(out, f)
+    return TRUE if out is None else out
+
+
+def atoms(f: Formula) -> Iterator[Atom]:
+    stack = [f]
+    while stack:
+        g = stack.pop()
+        if isinstance(g, Atom):
+            yield g
+        elif isinstance(g, UNARY):
+            stack.append(g.arg)
+        elif isinstance(g, Binary):
+            stack.extend((g.right, g.left))
+
+
+def to_text(f: Formula) -> str:
+    """Fully parseable text with minimal parentheses; parse(to_text(f)) == f."""
+    return _text(f, 0)
+
+
+def _text(f: Formula, ctx: int) -> str:
+    if isinstance(f, Const):
+        return "true" if f.value else "false"
+    if isinstance(f, Atom):
+        return f.name
+    if isinstance(f, UNARY):
+        return _UNARY_TEXT[type(f)] + _text(f.arg, 9)
+    if isinstance(f, Binary):
+        p = _PREC[f.op]
+        right_assoc = f.op in RIGHT_ASSOC
+        left = _text(f.left, p + 1 if right_assoc else p)
+        right = _text(f.right, p if right_assoc else p + 1)
+        s = f"{left} {f.op} {right}"
+        return f"({s})" if p < ctx else s
+    raise TypeError(f"not a formula: {f!r}")
+
+
+def nnf(f: Formula, negate: bool = False) -> Formula:
+    """Negation normal form over ``true false atom !atom & | X U R``.
+
+    ``F a = true U a``, ``G a = false R a``, ``a W b = b R (a | b)``; implications and
+    equivalences are expanded. Negations remain only on atoms.
+    """
+    if isinstance(f, Const):
+        return Const(f.value != negate)
+    if isinstance(f, Atom):
+        return Not(f) if negate else f
+    if isinstance(f, Not):
+        return nnf(f.arg, not negate)
+    if isinstance(f, Next):
+        return Next(nnf(f.arg, negate))
+    if isinstance(f, Finally):
+        return nnf(Until(TRUE, f.arg), negate)
+    if isinstance(f, Globally):
+        return nnf(Release(FALSE, f.arg), negate)
+    if isinstance(f, Binary):
+        a, b = f.left, f.right
+        if f.op == "&":
+            return Binary("|" if negate else "&", nnf(a, negate), nnf(b, negate))
+        if f.op == "|":
+            return Binary("&" if negate else "|", nnf(a, negate), nnf(b, negate))
+        if f.op == "->":
+            return nnf(Or(Not(a), b), negate)
+        if f.op == "<->":
+            return nnf(Or(And(a, b), And(Not(a), Not(b))), negate)
+        if f.op == "U":
+            return Binary("R" if negate else "U", nnf(a, negate), nnf(b, negate))
+        if f.op == "R":
+            return Binary("U" if negate else "R", nnf(a, negate), nnf(b, negate))
+        if f.op == "W":
+            return nnf(Release(b, Or(a, b)), negate)
+    raise TypeError(f"not a formula: {f!r}")

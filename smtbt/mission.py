@@ -1,0 +1,293 @@
+"""Mission files (``missions/*.toml``): conditions, action models, the spec, the environment.
+
+A mission is the paper's "function description" (its Table 1) plus the LTL spec. Everything is
+checked when the file is read, and every error names the file, the line (where TOML gives one or
+the key can be found) and the reason.
+"""
+
+from __future__ import annotations
+
+import re
+import sys
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from . import logic as L
+from .errors import MissionError, SmtbtError
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover - exercised on Python 3.10 only
+    import tomli as tomllib
+
+Lit = tuple[str, bool]                  # (condition, value)
+EVENT_SUFFIXES = ("_s", "_f", "_r")
+UNKNOWN = "unknown"
+RESERVED = {"true", "false", "X", "F", "G", "U", "R", "W", "GF", "FG", UNKNOWN}
+NAME_RE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
+MAX_RUNNING_BOUND = 15
+_TOP_KEYS = {"name", "description", "conditions", "spec", "running_bound", "volatile", "init",
+             "actions", "grammar"}
+_ACTION_KEYS = {"requires", "results", "on_running", "on_failure"}
+
+
+@dataclass(frozen=True, slots=True)
+class Action:
+    """An action's model: guard, and the literals applied on success, running and failure."""
+
+    name: str
+    requires: tuple[Lit, ...]
+    results: tuple[Lit, ...]
+    on_running: tuple[Lit, ...]
+    on_failure: tuple[Lit, ...]
+
+
+@dataclass(frozen=True)
+class Mission:
+    name: str
+    description: str
+    conditions: tuple[str, ...]
+    actions: tuple[Action, ...]
+    init: tuple[tuple[str, bool], ...]          # conditions with a fixed initial value
+    volatile: tuple[str, ...]
+    running_bound: int
+    spec: L.Formula
+    spec_text: str
+    source: str = "<mission>"
+    grammar: str | None = None                  # search grammar file, relative to the mission
+    _by_name: dict = field(default_factory=dict, compare=False, hash=False, repr=False)
+
+    def __post_init__(self) -> None:
+        self._by_name.update({a.name: a for a in self.actions})
+
+    def action(self, name: str) -> Action | None:
+        return self._by_name.get(name)
+
+    def is_action(self, name: str) -> bool:
+        return name in self._by_name
+
+    def is_condition(self, name: str) -> bool:
+        return name in self.conditions
+
+    @property
+    def node_names(self) -> tuple[str, ...]:
+        return tuple(a.name for a in self.actions) + self.conditions
+
+    @property
+    def events(self) -> tuple[str, ...]:
+        """Every event a spec may name: ``Name_s/_f/_r`` for each node name, and ``unknown``."""
+        return tuple(n + s for n in self.node_names for s in EVENT_SUFFIXES) + (UNKNOWN,)
+
+    def initial_value(self, cond: str) -> bool | None:
+        return dict(self.init).get(cond)
+
+    def with_spec(self, spec: L.Formula, text: str | None = None) -> "Mission":
+        from dataclasses import replace
+        return replace(self, spec=spec, spec_text=text or L.to_text(spec), _by_name={})
+
+
+def bundled_names() -> list[str]:
+    root = resources.files("smtbt.missions")
+    return sorted(p.name[:-5] for p in root.iterdir() if p.name.endswith(".toml"))
+
+
+def load_mission(arg: str | Path) -> Mission:
+    """Load a mission from a path, or a bundled mission by name (``pickup``)."""
+    path = Path(arg)
+    if path.is_file():
+        try:
+            data = path.read_bytes()
+        except OSError as e:
+            raise MissionError(f"cannot read mission: {e.strerror}", source=str(path)) from None
+        return parse_mission(data, str(path))
+    name = str(arg)
+    if name in bundled_names():
+        res = resources.files("smtbt.missions").joinpath(name + ".toml")
+        return parse_mission(res.read_bytes(), f"missions/{name}.toml")
+    raise MissionError(f"no mission file {name!r} and no bundled mission of that name "
+                       f"(bundled: {', '.join(bundled_names())})")
+
+
+def parse_mission(data: bytes | str, source: str = "<mission>") -> Mission:
+    if isinstance(data, bytes):
+        try:
+            text = data.decode("utf-8")
+        except UnicodeDecodeError as e:
+            raise MissionError(f"not UTF-8 text (byte {e.start})", source=source) from None
+    else:
+        text = data
+    if len(text) > 1_000_000:
+        raise MissionError("mission file is too long", source=source)
+    try:
+        raw = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        msg = str(e)
+        m = re.search(r"\(at line (\d+), column (\d+)\)", msg)
+        reason = re.sub(r"\s*\(at line \d+, column \d+\)", "", msg).strip() or "invalid TOML"
+        if m:
+            raise MissionError(f"invalid TOML: {reason}", source=source,
+                               line=int(m.group(1)), column=int(m.group(2))) from None
+        raise MissionError(f"invalid TOML: {reason}", source=source) from None
+    except RecursionError:
+        raise MissionError("invalid TOML: nested too deeply", source=source) from None
+    return _Builder(text, source).build(raw)
+
+
+class _Builder:
+    def __init__(self, text: str, source: str) -> None:
+        self.text = text
+        self.source = source
+
+    def fail(self, message: str, key: str | None = None, section: str | None = None) -> MissionError:
+        line, col = _locate(self.text, key, section) if key else (None, None)
+        return MissionError(message, source=self.source, line=line, column=col)
+
+    def build(self, raw: dict[str, Any]) -> Mission:
+        for k in raw:
+            if k not in _TOP_KEYS:
+                raise self.fail(f"unknown key {k!r} (known: {', '.join(sorted(_TOP_KEYS))})", k)
+        for k in ("name", "conditions", "spec"):
+            if k not in raw:
+                raise self.fail(f"missing key {k!r}")
+        name = self.string(raw, "name")
+        description = self.string(raw, "description") if "description" in raw else ""
+        conditions = tuple(self.names(raw, "conditions"))
+        raw_actions = raw.get("actions", {})
+        if not isinstance(raw_actions, dict):
+            raise self.fail("'actions' must be a table of [actions.Name] sections", "actions")
+        for a in raw_actions:
+            self.check_name(a, "action", a, "actions")
+            if a in conditions:
+                raise self.fail(f"{a!r} is both an action and a condition", a, f"actions.{a}")
+        atom_names = set(conditions) | {n + s for n in list(conditions) + list(raw_actions)
+                                        for s in EVENT_SUFFIXES}
+        for c in conditions:
+            if c in atom_names - set(conditions):
+                raise self.fail(f"condition {c!r} has the name of an event", "conditions")
+        actions = tuple(self.action(a, v, conditions) for a, v in raw_actions.items())
+        bound = raw.get("running_bound", 2)
+        if not isinstance(bound, int) or isinstance(bound, bool) or not 0 <= bound <= MAX_RUNNING_BOUND:
+            raise self.fail(f"'running_bound' must be an integer from 0 to {MAX_RUNNING_BOUND}",
+                            "running_bound")
+        volatile = tuple(self.names(raw, "volatile")) if "volatile" in raw else ()
+        for v in volatile:
+            if v not in conditions:
+                raise self.fail(f"volatile {v!r} is not a condition", "volatile")
+        init_raw = raw.get("init", {})
+        if not isinstance(init_raw, dict):
+            raise self.fail("'init' must be a table of condition = true|false", "init")
+        init = []
+        for c, v in init_raw.items():
+            if c not in conditions:
+                raise self.fail(f"init: {c!r} is not a condition", c, "init")
+            if not isinstance(v, bool):
+                raise self.fail(f"init: {c!r} must be true or false", c, "init")
+            init.append((c, v))
+        grammar = self.string(raw, "grammar") if "grammar" in raw else None
+        spec_raw = raw["spec"]
+        if isinstance(spec_raw, list) and spec_raw and all(isinstance(s, str) for s in spec_raw):
+            spec_text = " & ".join(f"({s})" for s in spec_raw)
+        elif isinstance(spec_raw, str):
+            spec_text = spec_raw
+        else:
+            raise self.fail("'spec' must be an LTL formula (a string) or a list of conjuncts", "spec")
+        mission = Mission(name, description, conditions, actions, tuple(init), volatile, bound,
+                          L.TRUE, spec_text, self.source, grammar)
+        from .spec import parse_spec  # spec checking needs the mission's names
+        try:
+            spec = parse_spec(spec_text, mission)
+        except SmtbtError as e:
+            line, col = _locate(self.text, "spec", None)
+            if line is not None and e.column is not None and e.line == 1 and isinstance(spec_raw, str):
+                col = col + e.column  # column inside the quoted formula on the same line
+            raise MissionError(f"spec: {e.message}", source=self.source, line=line,
+                               column=col) from None
+        return mission.with_spec(spec, spec_text)
+
+    def string(self, raw: dict, key: str) -> str:
+        v = raw[key]
+        if not isinstance(v, str):
+            raise self.fail(f"{key!r} must be a string", key)
+        return v
+
+    def names(self, raw: dict, key: str) -> list[str]:
+        v = raw[key]
+        if not isinstance(v, list) or not all(isinstance(x, str) for x in v):
+            raise self.fail(f"{key!r} must be a list of names", key)
+        seen = set()
+        for x in v:
+            self.check_name(x, key[:-1] if key.endswith("s") else key, key)
+            if x in seen:
+                raise self.fail(f"{key}: {x!r} listed twice", key)
+            seen.add(x)
+        return v
+
+    def check_name(self, name: str, what: str, key: str, section: str | None = None) -> None:
+        if not NAME_RE.match(name):
+            raise self.fail(f"{what} name {name!r} is not an identifier [A-Za-z_][A-Za-z0-9_]*",
+                            key, section)
+        if name in RESERVED:
+            raise self.fail(f"{what} name {name!r} is reserved", key, section)
+
+    def action(self, name: str, v: Any, conditions: tuple[str, ...]) -> Action:
+        section = f"actions.{name}"
+        if not isinstance(v, dict):
+            raise self.fail(f"action {name!r} must be a table", name, "actions")
+        for k in v:
+            if k not in _ACTION_KEYS:
+                raise self.fail(f"action {name!r}: unknown key {k!r} "
+                                f"(known: {', '.join(sorted(_ACTION_KEYS))})", k, section)
+
+        def lits(key: str) -> tuple[Lit, ...]:
+            items = v.get(key, [])
+            if not isinstance(items, list) or not all(isinstance(x, str) for x in items):
+                raise self.fail(f"action {name!r}: {key!r} must be a list of literals like "
+                                f"\"C\" or \"!C\"", key, section)
+            out: dict[str, bool] = {}
+            for item in items:
+                text = item.strip()
+                neg = text.startswith("!")
+                c = text[1:].strip() if neg else text
+                if c not in conditions:
+                    raise self.fail(f"action {name!r}: {key}: {c!r} is not a condition", key,
+                                    section)
+                if c in out and out[c] == neg:
+                    raise self.fail(f"action {name!r}: {key}: {c!r} is both required true and "
+                                    f"false", key, section)
+                out[c] = not neg
+            return tuple(out.items())
+
+        results = lits("results")
+        reset = tuple((c, False) for c, val in results if val)
+        on_running = lits("on_running") if "on_running" in v else reset
+        on_failure = lits("on_failure") if "on_failure" in v else reset
+        return Action(name, lits("requires"), results, on_running, on_failure)
+
+
+def _locate(text: str, key: str | None, section: str | None) -> tuple[int | None, int | None]:
+    """Best-effort line and column of ``key = `` (inside ``[section]`` when given)."""
+    if key is None:
+        return None, None
+    lines = text.splitlines()
+    start = 0
+    if section:
+        pat = re.compile(r"\s*\[\s*" + r"\s*\.\s*".join(map(re.escape, section.split("."))) + r"\s*\]")
+        for i, ln in enumerate(lines):
+            if pat.match(ln):
+                start = i + 1
+                break
+    key_re = re.compile(r"\s*(\"?)" + re.escape(key) + r"\1\s*=")
+    for i in range(start, len(lines)):
+        m = key_re.match(lines[i])
+        if m:
+            eq = lines[i].index("=", m.end() - 1)
+            rest = lines[i][eq + 1:]
+            col = eq + 2 + (len(rest) - len(rest.lstrip()))
+            return i + 1, col
+    sec_re = re.compile(r"\s*\[\s*" + r"(actions\s*\.\s*)?" + re.escape(key) + r"\s*\]")
+    for i, ln in enumerate(lines):
+        if sec_re.match(ln):
+            return i + 1, 1
+    return None, None

@@ -1,0 +1,36 @@
+"""Specs against a mission: which atoms are events and which are conditions.
+
+An atom is an event (``Name_s``, ``Name_f``, ``Name_r`` for a node of the mission, or
+``unknown``) or a condition (a state atom). Any other atom is an error, with its position.
+"""
+
+from __future__ import annotations
+
+from . import logic as L
+from .errors import CompileError
+from .mission import Mission
+from .syntax.ltl import parse_formula
+
+
+def check_atoms(formula: L.Formula, mission: Mission, source: str | None = None) -> None:
+    known = set(mission.events) | set(mission.conditions)
+    for a in L.atoms(formula):
+        if a.name not in known:
+            hint = ""
+            if a.name in mission.node_names:
+                hint = f" (did you mean {a.name}_s?)"
+            raise CompileError(f"unknown atom {a.name!r}{hint}: atoms are events Name_s/_f/_r "
+                               f"of mission nodes, 'unknown', or condition names",
+                               source=source, line=a.pos.line if a.pos else None,
+                               column=a.pos.column if a.pos else None)
+
+
+def parse_spec(text: str, mission: Mission, source: str | None = None) -> L.Formula:
+    """Parse an LTL spec and check its atoms against the mission."""
+    f = parse_formula(text, source)
+    check_atoms(f, mission, source)
+    return f
+
+
+def is_state_atom(name: str, mission: Mission) -> bool:
+    return name in mission.conditions

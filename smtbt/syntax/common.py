@@ -1,0 +1,76 @@
+"""Loading the lark grammars once and turning lark's failures into our one-line errors."""
+
+from __future__ import annotations
+
+import functools
+from importlib import resources
+from typing import Callable, TypeVar
+
+import lark
+from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, VisitError
+
+from ..errors import SyntaxError_
+
+T = TypeVar("T")
+
+MAX_TEXT = 1_000_000        # characters; larger inputs are refused before parsing
+MAX_NESTING = 200           # parentheses; deeper inputs are refused before parsing
+
+
+def grammar_text(name: str) -> str:
+    return resources.files("smtbt.grammars").joinpath(name).read_text(encoding="utf-8")
+
+
+@functools.cache
+def parser(name: str) -> lark.Lark:
+    return lark.Lark(grammar_text(name), parser="lalr", propagate_positions=True,
+                     maybe_placeholders=False)
+
+
+def check_size(text: str, what: str, source: str | None) -> None:
+    """Refuse inputs that would exhaust memory or the recursion of the transformer."""
+    if len(text) > MAX_TEXT:
+        raise SyntaxError_(f"{what} is too long ({len(text)} characters, at most {MAX_TEXT})",
+                           source=source)
+    level = 0
+    line, col = 1, 0
+    for ch in text:
+        col += 1
+        if ch == "\n":
+            line, col = line + 1, 0
+        elif ch == "(":
+            level += 1
+            if level > MAX_NESTING:
+                raise SyntaxError_(f"{what} is nested too deeply (more than {MAX_NESTING} levels)",
+                                   source=source, line=line, column=col)
+        elif ch == ")":
+            level -= 1
+
+
+def parse_with(grammar: str, text: str, transform: Callable[[lark.Tree], T], what: str,
+               source: str | None) -> T:
+    """Parse ``text`` with the named grammar and transform it; all failures are ``SyntaxError_``."""
+    check_size(text, what, source)
+    try:
+        tree = parser(grammar).parse(text)
+    except UnexpectedInput as e:
+        raise SyntaxError_(f"{what}: {_describe(e, text)}", source=source,
+                           line=e.line if e.line > 0 else None,
+                           column=e.column if e.column > 0 else None) from None
+    try:
+        return transform(tree)
+    except VisitError as e:
+        raise e.orig_exc from None
+
+
+def _describe(e: UnexpectedInput, text: str) -> str:
+    if isinstance(e, UnexpectedEOF):
+        return "unexpected end of input"
+    if isinstance(e, UnexpectedCharacters):
+        return f"unexpected character {text[e.pos_in_stream]!r}"
+    token = getattr(e, "token", None)
+    if token is not None:
+        if token.type == "$END":
+            return "unexpected end of input"
+        return f"unexpected {str(token)!r}"
+    return "syntax error"

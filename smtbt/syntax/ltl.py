@@ -1,0 +1,55 @@
+"""The LTL language (``grammars/ltl.lark``) -> :mod:`smtbt.logic` formulas."""
+
+from __future__ import annotations
+
+from lark import Token, Transformer
+
+from .. import logic as L
+from ..tree import Pos
+from .common import parse_with
+
+
+class _ToFormula(Transformer):
+    def true(self, _):
+        return L.TRUE
+
+    def false(self, _):
+        return L.FALSE
+
+    def atom(self, children: list[Token]):
+        t = children[0]
+        return L.Atom(str(t), Pos(t.line, t.column))
+
+    def not_(self, c):
+        return L.Not(c[0])
+
+    def next_(self, c):
+        return L.Next(c[0])
+
+    def finally_(self, c):
+        return L.Finally(c[0])
+
+    def globally(self, c):
+        return L.Globally(c[0])
+
+    def always_eventually(self, c):
+        return L.Globally(L.Finally(c[0]))
+
+    def eventually_always(self, c):
+        return L.Finally(L.Globally(c[0]))
+
+    def _bin(op):  # noqa: N805 - a factory for the binary callbacks
+        return lambda self, c: L.Binary(op, c[0], c[1])
+
+    iff = _bin("<->")
+    implies = _bin("->")
+    or_ = _bin("|")
+    and_ = _bin("&")
+    until = _bin("U")
+    release = _bin("R")
+    weak_until = _bin("W")
+
+
+def parse_formula(text: str, source: str | None = None) -> L.Formula:
+    """Parse an LTL formula; raises :class:`smtbt.errors.SyntaxError_` with line and column."""
+    return parse_with("ltl.lark", text, _ToFormula().transform, "formula", source)

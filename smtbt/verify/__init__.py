@@ -1,0 +1,40 @@
+"""Verification engines: each a function ``check(system, formula, options) -> Result``.
+
+Engines are chosen by name from :data:`ENGINES`; an unknown name gets an error listing the
+valid ones. Engines are imported lazily so that using one does not load the others (Z3).
+"""
+
+from __future__ import annotations
+
+import importlib
+from typing import Callable, Protocol
+
+from .. import logic as L
+from ..errors import EngineError
+from ..system import System
+from .result import Lasso, Options, Result, Step, Verdict
+
+__all__ = ["ENGINES", "Engine", "Lasso", "Options", "Result", "Step", "Verdict", "check",
+           "get_engine"]
+
+
+class Engine(Protocol):
+    def __call__(self, system: System, formula: L.Formula,
+                 options: Options = ...) -> Result: ...
+
+
+ENGINES: dict[str, str] = {
+    "explicit": "smtbt.verify.explicit",
+    "symbolic": "smtbt.verify.symbolic",
+}
+
+
+def get_engine(name: str) -> Callable[..., Result]:
+    if name not in ENGINES:
+        raise EngineError(f"unknown engine {name!r} (valid: {', '.join(sorted(ENGINES))})")
+    return importlib.import_module(ENGINES[name]).check
+
+
+def check(system: System, formula: L.Formula, engine: str = "explicit",
+          options: Options | None = None) -> Result:
+    return get_engine(engine)(system, formula, options or Options())

@@ -1,0 +1,140 @@
+"""An independent judge of counterexamples: replay a lasso through the system, evaluate LTL on it.
+
+Nothing here shares code with the engines' automata or encodings: the replay steps the system
+with :mod:`smtbt.explore`, and the evaluator computes the truth of every subformula at every
+position of the finite lasso by plain fixpoints (least for ``U``, greatest for ``R``), the
+textbook semantics of LTL on ultimately periodic words.
+"""
+
+from __future__ import annotations
+
+from .. import logic as L
+from ..explore import State, stepper
+from ..system import System
+from .result import Lasso, Step
+
+
+class NotARun(AssertionError):
+    """The lasso is not a run of the system."""
+
+
+def replay(system: System, lasso: Lasso) -> None:
+    """Check that ``lasso`` is a run of ``system``; raise :class:`NotARun` otherwise."""
+    if not lasso.loop:
+        raise NotARun("the loop is empty")
+    st = stepper(system)
+    steps = lasso.prefix + lasso.loop
+    current: set[State] = set(st.initial())
+    at_loop_start: set[State] = set()
+    for i, step in enumerate(steps):
+        nxt = set()
+        for s in current:
+            for tr, t in st.successors(s):
+                if _matches(st, t, step) and tr.ends_tick == step.ends_tick:
+                    nxt.add(t)
+        if not nxt:
+            raise NotARun(f"step {i} ({step.event}) is not possible")
+        current = nxt
+        if i == len(lasso.prefix) - 1:
+            at_loop_start = set(current)
+    if not lasso.prefix:
+        # The loop would have to return to an initial state, which no event reaches.
+        raise NotARun("a lasso needs a non-empty prefix (the initial state is not a position)")
+    if not (current & at_loop_start):
+        raise NotARun("the loop does not return to the state where it starts")
+
+
+def _matches(st, state: State, step: Step) -> bool:
+    pc, conds, ctr, ev = state
+    return (st.system.events[ev] == step.event and pc == step.pc and ctr == step.counters
+            and st.conds(conds) == step.conditions)
+
+
+def evaluate(formula: L.Formula, lasso: Lasso, conditions: frozenset[str] | set[str] = frozenset()) -> bool:
+    """Truth of ``formula`` at the first position of the word ``prefix . loop^omega``.
+
+    An atom holds at a position if it is the event there, or a condition true there.
+    """
+    steps = lasso.prefix + lasso.loop
+    n = len(steps)
+    loop_start = len(lasso.prefix)
+    succ = [i + 1 for i in range(n - 1)] + [loop_start]
+    memo: dict[L.Formula, list[bool]] = {}
+
+    def ev(f: L.Formula) -> list[bool]:
+        if f in memo:
+            return memo[f]
+        if isinstance(f, L.Const):
+            r = [f.value] * n
+        elif isinstance(f, L.Atom):
+            r = [s.event == f.name or f.name in s.conditions for s in steps]
+        elif isinstance(f, L.Not):
+            r = [not x for x in ev(f.arg)]
+        elif isinstance(f, L.Next):
+            a = ev(f.arg)
+            r = [a[succ[i]] for i in range(n)]
+        elif isinstance(f, L.Finally):
+            r = _until([True] * n, ev(f.arg), succ)
+        elif isinstance(f, L.Globally):
+            r = _release([False] * n, ev(f.arg), succ)
+        elif isinstance(f, L.Binary):
+            a, b = ev(f.left), ev(f.right)
+            if f.op == "&":
+                r = [x and y for x, y in zip(a, b)]
+            elif f.op == "|":
+                r = [x or y for x, y in zip(a, b)]
+            elif f.op == "->":
+                r = [(not x) or y for x, y in zip(a, b)]
+            elif f.op == "<->":
+                r = [x == y for x, y in zip(a, b)]
+            elif f.op == "U":
+                r = _until(a, b, succ)
+            elif f.op == "R":
+                r = _release(a, b, succ)
+            elif f.op == "W":
+                u = _until(a, b, succ)
+                g = _release([False] * n, a, succ)
+                r = [x or y for x, y in zip(u, g)]
+            else:
+                raise TypeError(f"unknown operator {f.op!r}")
+        else:
+            raise TypeError(f"not a formula: {f!r}")
+        memo[f] = r
+        return r
+
+    return ev(formula)[0]
+
+
+def _until(a: list[bool], b: list[bool], succ: list[int]) -> list[bool]:
+    """Least fixpoint of X = b | (a & X(next))."""
+    r = [False] * len(a)
+    changed = True
+    while changed:
+        changed = False
+        for i in reversed(range(len(a))):
+            v = b[i] or (a[i] and r[succ[i]])
+            if v and not r[i]:
+                r[i] = True
+                changed = True
+    return r
+
+
+def _release(a: list[bool], b: list[bool], succ: list[int]) -> list[bool]:
+    """Greatest fixpoint of X = b & (a | X(next))."""
+    r = [True] * len(a)
+    changed = True
+    while changed:
+        changed = False
+        for i in reversed(range(len(a))):
+            v = b[i] and (a[i] or r[succ[i]])
+            if not v and r[i]:
+                r[i] = False
+                changed = True
+    return r
+
+
+def confirm(system: System, formula: L.Formula, lasso: Lasso) -> None:
+    """Raise unless ``lasso`` is a run of ``system`` that violates ``formula``."""
+    replay(system, lasso)
+    if evaluate(formula, lasso):
+        raise AssertionError("the counterexample satisfies the formula")
