@@ -19,35 +19,37 @@ class NotARun(AssertionError):
 
 
 def replay(system: System, lasso: Lasso) -> None:
-    """Check that ``lasso`` is a run of ``system``; raise :class:`NotARun` otherwise."""
+    """Check that ``lasso`` is a run of ``system``; raise :class:`NotARun` otherwise.
+
+    Each step carries the whole state after its event, so the run is valid iff some initial
+    state steps to the first state, each state steps to the next, and the last state of the
+    loop steps back to the first state of the loop.
+    """
     if not lasso.loop:
         raise NotARun("the loop is empty")
     st = stepper(system)
     steps = lasso.prefix + lasso.loop
-    current: set[State] = set(st.initial())
-    at_loop_start: set[State] = set()
-    for i, step in enumerate(steps):
-        nxt = set()
-        for s in current:
-            for tr, t in st.successors(s):
-                if _matches(st, t, step) and tr.ends_tick == step.ends_tick:
-                    nxt.add(t)
-        if not nxt:
-            raise NotARun(f"step {i} ({step.event}) is not possible")
-        current = nxt
-        if i == len(lasso.prefix) - 1:
-            at_loop_start = set(current)
-    if not lasso.prefix:
-        # The loop would have to return to an initial state, which no event reaches.
-        raise NotARun("a lasso needs a non-empty prefix (the initial state is not a position)")
-    if not (current & at_loop_start):
-        raise NotARun("the loop does not return to the state where it starts")
+    for step in steps:
+        if step.ends_tick != (step.pc == 0):
+            raise NotARun(f"step {step.event}: ends_tick disagrees with the program counter")
+    states = [_state(st, s) for s in steps]
+
+    def can_step(sources: list[State], target: State, what: str) -> None:
+        if not any(t == target for s in sources for _, t in st.successors(s)):
+            raise NotARun(f"{what} is not possible")
+
+    can_step(list(st.initial()), states[0], f"step 0 ({steps[0].event}) from an initial state")
+    for i in range(1, len(states)):
+        can_step([states[i - 1]], states[i], f"step {i} ({steps[i].event})")
+    k = len(lasso.prefix)
+    can_step([states[-1]], states[k], f"closing the loop back to step {k} ({steps[k].event})")
 
 
-def _matches(st, state: State, step: Step) -> bool:
-    pc, conds, ctr, ev = state
-    return (st.system.events[ev] == step.event and pc == step.pc and ctr == step.counters
-            and st.conds(conds) == step.conditions)
+def _state(st, step: Step) -> State:
+    events = st.system.events
+    if step.event not in events:
+        raise NotARun(f"{step.event!r} is not an event of the mission")
+    return (step.pc, st.mask(step.conditions), tuple(step.counters), events.index(step.event))
 
 
 def evaluate(formula: L.Formula, lasso: Lasso, conditions: frozenset[str] | set[str] = frozenset()) -> bool:

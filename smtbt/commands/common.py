@@ -1,0 +1,79 @@
+"""What the subcommands share: reading a mission, a tree (text or @file) and a spec."""
+
+from __future__ import annotations
+
+import argparse
+from dataclasses import dataclass
+from pathlib import Path
+
+from .. import logic as L
+from ..errors import SmtbtError
+from ..mission import Mission, load_mission
+from ..spec import parse_spec
+from ..syntax.bt import parse_tree
+from ..system import System, compile_system
+from ..tree import Tree
+
+
+@dataclass(frozen=True)
+class Inputs:
+    mission: Mission
+    tree: Tree
+    formula: L.Formula
+    spec_text: str
+    tree_source: str
+
+    def system(self) -> System:
+        return compile_system(self.mission, self.tree, self.tree_source)
+
+
+def add_mission_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument("mission", help="a mission file, or the name of a bundled mission "
+                                   "(charge, patrol1, patrol2, pickup, alarm)")
+
+
+def add_tree_args(p: argparse.ArgumentParser, required: bool = True) -> None:
+    add_mission_arg(p)
+    p.add_argument("--bt", required=required, metavar="TREE",
+                   help="the tree, as text like '(-> GotoA Pickup)', or @FILE (.bt text or "
+                        ".xml)")
+    p.add_argument("--spec", metavar="LTL", help="check this formula instead of the mission's "
+                                                 "spec (or @FILE)")
+
+
+def read_arg_text(value: str, what: str) -> tuple[str, str | None]:
+    """``@file`` -> (file text, file name); anything else -> (value, None)."""
+    if not value.startswith("@"):
+        return value, None
+    path = Path(value[1:])
+    try:
+        data = path.read_bytes()
+    except OSError as e:
+        raise SmtbtError(f"cannot read {what} file: {e.strerror}", source=str(path)) from None
+    try:
+        return data.decode("utf-8"), str(path)
+    except UnicodeDecodeError as e:
+        raise SmtbtError(f"{what} file is not UTF-8 text (byte {e.start})",
+                         source=str(path)) from None
+
+
+def load_tree(value: str, mission: Mission | None = None) -> tuple[Tree, str]:
+    """A tree from ``--bt``: BT text, or @file with BT text (XML once that front end exists)."""
+    text, source = read_arg_text(value, "tree")
+    if source and source.endswith(".xml"):
+        from ..syntax import btcpp  # issue 5: BehaviorTree.CPP front end
+        return btcpp.parse_xml(text, source), source
+    return parse_tree(text, source or "--bt"), source or "--bt"
+
+
+def load_inputs(args: argparse.Namespace) -> Inputs:
+    mission = load_mission(args.mission)
+    tree, tree_source = load_tree(args.bt, mission)
+    if getattr(args, "spec", None):
+        spec_text, spec_source = read_arg_text(args.spec, "spec")
+        formula = parse_spec(spec_text, mission, spec_source or "--spec")
+    else:
+        spec_text, formula = mission.spec_text, mission.spec
+    inputs = Inputs(mission, tree, formula, spec_text, tree_source)
+    inputs.system()  # report unknown leaf names now, with their position
+    return inputs
