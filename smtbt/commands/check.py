@@ -1,0 +1,85 @@
+"""``smtbt check``: verify a hand-written tree against a mission's spec (or another formula)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+from .. import logic as L
+from ..report import format_result
+from ..tree import to_text
+from ..verify import ENGINES, Options, Verdict, check
+from .common import add_tree_args, load_inputs
+
+EXIT = {Verdict.HOLDS: 0, Verdict.VIOLATED: 1, Verdict.UNKNOWN: 4}
+DEFAULT_ENGINE = "explicit"
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("check", help="check a tree against a mission's LTL spec",
+                       description="Check a tree against the mission's spec (or --spec). Exit "
+                                   "status: 0 holds, 1 violated, 2 bad input, 4 unknown.")
+    add_tree_args(p)
+    add_engine_args(p)
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=run)
+
+
+def add_engine_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--engine", default=DEFAULT_ENGINE, choices=sorted(ENGINES),
+                   help=f"verification engine (default: {DEFAULT_ENGINE})")
+    add_limit_args(p)
+
+
+def add_limit_args(p: argparse.ArgumentParser) -> None:
+    d = Options()
+    p.add_argument("--bound", type=_positive_int, default=d.bound, metavar="K",
+                   help=f"symbolic engine: deepest BMC unrolling (default {d.bound})")
+    p.add_argument("--solver-timeout", type=_positive_float, default=None, metavar="SEC",
+                   help="symbolic engine: seconds per solver query")
+    p.add_argument("--max-states", type=_positive_int, default=d.max_states, metavar="N",
+                   help=f"explicit engine: give up beyond N states (default {d.max_states})")
+    p.add_argument("--time-limit", type=_positive_float, default=None, metavar="SEC",
+                   help="give up (verdict unknown) after SEC seconds")
+
+
+def options_from(args: argparse.Namespace, **extra) -> Options:
+    return Options(bound=args.bound, solver_timeout=args.solver_timeout,
+                   max_states=args.max_states, time_limit=args.time_limit, **extra)
+
+
+def run(args: argparse.Namespace) -> int:
+    inputs = load_inputs(args)
+    system = inputs.system()
+    result = check(system, inputs.formula, args.engine, options_from(args))
+    if args.json:
+        out = {"mission": inputs.mission.name, "tree": to_text(inputs.tree),
+               "spec": L.to_text(inputs.formula)}
+        out.update(result.to_json())
+        print(json.dumps(out))
+    else:
+        print(f"mission: {inputs.mission.name}")
+        print(f"tree:    {to_text(inputs.tree)}")
+        print(f"spec:    {L.to_text(inputs.formula)}")
+        print(format_result(result))
+    return EXIT[result.verdict]
+
+
+def _positive_int(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    if v <= 0:
+        raise argparse.ArgumentTypeError(f"must be positive: {text!r}")
+    return v
+
+
+def _positive_float(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not v > 0:
+        raise argparse.ArgumentTypeError(f"must be positive: {text!r}")
+    return v

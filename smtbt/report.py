@@ -1,0 +1,64 @@
+"""Human-readable reports of results: verdict lines and counterexamples grouped by tick."""
+
+from __future__ import annotations
+
+from .verify.result import Lasso, Result, Step, Verdict
+
+
+def ticks(lasso: Lasso) -> list[tuple[str, list[Step]]]:
+    """The lasso's steps as (label, steps) lines: one per tick, split where the loop starts.
+
+    A ``("loop", [])`` line marks the loop's start; a tick cut by it continues as "(cont.)".
+    """
+    steps = lasso.prefix + lasso.loop
+    lines: list[tuple[str, list[Step]]] = []
+    current: list[Step] = []
+    tick, cont = 1, False
+    for i, step in enumerate(steps):
+        if i == len(lasso.prefix):
+            if current:
+                lines.append((f"tick {tick}", current))
+                current, cont = [], True
+            lines.append(("loop", []))
+        current.append(step)
+        if step.ends_tick:
+            lines.append((f"tick {tick}" + (" (cont.)" if cont else ""), current))
+            current, tick, cont = [], tick + 1, False
+    if current:
+        lines.append((f"tick {tick}" + (" (cont.)" if cont else ""), current))
+    return lines
+
+
+def format_counterexample(lasso: Lasso) -> str:
+    out = []
+    lines = ticks(lasso)
+    width = max(len(label) for label, _ in lines)
+    for label, steps in lines:
+        if label == "loop":
+            out.append("  -- loop: from here on the run repeats forever --")
+            continue
+        events = " ".join(s.event for s in steps)
+        conds = ", ".join(sorted(steps[-1].conditions)) or "-"
+        out.append(f"  {label + ':':<{width + 1}} {events}    [{conds}]")
+    return "\n".join(out)
+
+
+def format_result(result: Result) -> str:
+    word = {Verdict.HOLDS: "HOLDS", Verdict.VIOLATED: "VIOLATED", Verdict.UNKNOWN: "UNKNOWN"}
+    details = [result.engine]
+    if result.method:
+        details.append(result.method)
+    if result.bound is not None:
+        details.append(f"bound {result.bound}")
+    details.append(f"{result.seconds * 1000:.1f} ms")
+    if "states" in result.stats:
+        details.append(f"{result.stats['states']} states")
+    line = f"verdict: {word[result.verdict]} ({', '.join(details)})"
+    if result.verdict is Verdict.UNKNOWN and result.reason:
+        line += f"\nreason: {result.reason}"
+    if result.counterexample is not None:
+        n = len(result.counterexample)
+        line += (f"\ncounterexample: {n} events ({len(result.counterexample.prefix)} before the "
+                 f"loop); each line is one tick, [conditions true after it]\n"
+                 + format_counterexample(result.counterexample))
+    return line
