@@ -10,12 +10,12 @@ from __future__ import annotations
 import re
 import sys
 from dataclasses import dataclass, field
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
 from . import logic as L
 from .errors import MissionError, SmtbtError
+from .resources import folder
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -89,7 +89,7 @@ class Mission:
 
 
 def bundled_names() -> list[str]:
-    root = resources.files("smtbt.missions")
+    root = folder("missions")
     return sorted(p.name[:-5] for p in root.iterdir() if p.name.endswith(".toml"))
 
 
@@ -104,7 +104,7 @@ def load_mission(arg: str | Path) -> Mission:
         return parse_mission(data, str(path))
     name = str(arg)
     if name in bundled_names():
-        res = resources.files("smtbt.missions").joinpath(name + ".toml")
+        res = folder("missions").joinpath(name + ".toml")
         return parse_mission(res.read_bytes(), f"missions/{name}.toml")
     raise MissionError(f"no mission file {name!r} and no bundled mission of that name "
                        f"(bundled: {', '.join(bundled_names())})")
@@ -125,11 +125,14 @@ def parse_mission(data: bytes | str, source: str = "<mission>") -> Mission:
     except tomllib.TOMLDecodeError as e:
         msg = str(e)
         m = re.search(r"\(at line (\d+), column (\d+)\)", msg)
-        reason = re.sub(r"\s*\(at line \d+, column \d+\)", "", msg).strip() or "invalid TOML"
         if m:
-            raise MissionError(f"invalid TOML: {reason}", source=source,
-                               line=int(m.group(1)), column=int(m.group(2))) from None
-        raise MissionError(f"invalid TOML: {reason}", source=source) from None
+            line, column = int(m.group(1)), int(m.group(2))
+        else:  # "(at end of document)"
+            lines = text.split("\n")
+            line, column = len(lines), len(lines[-1]) + 1
+        reason = re.sub(r"\s*\(at (line \d+, column \d+|end of document)\)", "", msg).strip()
+        raise MissionError(f"invalid TOML: {reason or 'syntax error'}", source=source,
+                           line=line, column=column) from None
     except RecursionError:
         raise MissionError("invalid TOML: nested too deeply", source=source) from None
     return _Builder(text, source).build(raw)

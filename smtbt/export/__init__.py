@@ -1,0 +1,26 @@
+"""Exporters: pure functions from a compiled :class:`~smtbt.system.System` (and a spec) to text.
+
+Formats are chosen by name from :data:`EXPORTERS` (module paths, imported lazily); each module
+defines ``export(system, formula) -> str``. An unknown format gets an error listing the valid ones.
+"""
+
+from __future__ import annotations
+
+import importlib
+
+from .. import logic as L
+from ..errors import SmtbtError
+from ..system import System
+
+__all__ = ["EXPORTERS", "export"]
+
+EXPORTERS: dict[str, str] = {
+    "promela": "smtbt.export.promela",
+}
+
+
+def export(format: str, system: System, formula: L.Formula) -> str:
+    """The text of ``system`` (with ``formula`` where the format carries a spec) in ``format``."""
+    if format not in EXPORTERS:
+        raise SmtbtError(f"unknown export format {format!r} (valid: {', '.join(sorted(EXPORTERS))})")
+    return importlib.import_module(EXPORTERS[format]).export(system, formula)

@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import functools
-from importlib import resources
 from typing import Callable, TypeVar
 
 import lark
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, VisitError
 
 from ..errors import SyntaxError_
+from ..resources import folder
 
 T = TypeVar("T")
 
@@ -18,7 +18,7 @@ MAX_NESTING = 200           # parentheses; deeper inputs are refused before pars
 
 
 def grammar_text(name: str) -> str:
-    return resources.files("smtbt.grammars").joinpath(name).read_text(encoding="utf-8")
+    return folder("grammars").joinpath(name).read_text(encoding="utf-8")
 
 
 @functools.cache
@@ -54,13 +54,22 @@ def parse_with(grammar: str, text: str, transform: Callable[[lark.Tree], T], wha
     try:
         tree = parser(grammar).parse(text)
     except UnexpectedInput as e:
-        raise SyntaxError_(f"{what}: {_describe(e, text)}", source=source,
-                           line=e.line if e.line > 0 else None,
-                           column=e.column if e.column > 0 else None) from None
+        reason = _describe(e, text)
+        line, column = (e.line, e.column) if e.line > 0 else (None, None)
+        if reason == "unexpected end of input":
+            line, column = _end_position(text)
+        raise SyntaxError_(f"{what}: {reason}", source=source, line=line,
+                           column=column) from None
     try:
         return transform(tree)
     except VisitError as e:
         raise e.orig_exc from None
+
+
+def _end_position(text: str) -> tuple[int, int]:
+    """Line and column just after the last character."""
+    lines = text.split("\n")
+    return len(lines), len(lines[-1]) + 1
 
 
 def _describe(e: UnexpectedInput, text: str) -> str:

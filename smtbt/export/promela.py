@@ -1,0 +1,261 @@
+"""Export a compiled :class:`~smtbt.system.System` as a Promela model for Spin (Holzmann, *The
+SPIN Model Checker*, 2003), with LTL specs as ``ltl`` claims.
+
+The model is read from the system only (transitions, guards, sets, counters, targets,
+``ends_tick``, ``init``, ``volatile``); no BT semantics is re-derived from the tree. State: one
+``bool`` per condition, one ``byte`` per action counter, the program counter ``pc`` and the last
+event ``ev`` (an ``mtype``, ``none`` before the first event). One loop iteration of the single
+process is one ``atomic`` block = exactly one event, so the never claim sees the state right after
+each event and nothing in between (Spin does not interleave the claim inside an atomic sequence
+that does not block; ours never blocks, since every leaf has an enabled event in every state).
+Nondeterministic choices that are not positions of a run happen inside that same block, before
+the event: the initial values of conditions whose ``init`` is unknown (when ``ev == none``), and
+the volatile conditions at the start of every tick but the first (when ``pc == 0`` and
+``ev != none``; the first leaf is only ever re-entered by an event that ends a tick).
+
+Claims are moved by one position (see :func:`spin_ltl`): Spin judges a claim at the initial
+state, before any event, so our position 0 is Spin's position 1.
+"""
+
+from __future__ import annotations
+
+import re
+
+from .. import logic as L
+from ..errors import SmtbtError
+from ..system import System, Transition
+
+NONE = "none"
+# Promela keywords and predefined names, Spin's LTL operator words, and names pan.c takes for
+# itself: a mission name equal to one of these gets a trailing underscore in the model.
+_RESERVED = frozenset("""
+    active assert atomic bit bool break byte c_code c_decl c_expr c_state c_track chan d_proctype
+    d_step do else empty enabled eval false fi full goto hidden if init inline int len local
+    mtype nempty never nfull np_ od of pc_value pid print printf printm priority proctype provided
+    run select short show skip timeout trace true typedef unless unsigned xr xs hidden
+    always eventually until weakuntil stronguntil release implies equivalent next
+    U V W X R M F G
+    none pc ev main now state trail Claim
+""".split())
+_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
+_MTYPE_LIMIT = 255
+
+
+class Names:
+    """The Promela identifier of every condition, counter and event of a system (deterministic)."""
+
+    def __init__(self, system: System) -> None:
+        taken = set(_RESERVED)
+
+        def fresh(name: str) -> str:
+            out = name
+            while out in taken or out.startswith("_"):
+                out += "_"
+            taken.add(out)
+            return out
+
+        self.events = {e: fresh(e) for e in system.events}
+        self.conds = {c: fresh(c) for c in system.conditions}
+        self.counters = {a: fresh("n_" + a) for a in system.counters}
+
+    def atom(self, name: str) -> str:
+        """The Promela expression of an LTL atom (an event or a condition)."""
+        if name in self.events:
+            return f"(ev == {self.events[name]})"
+        if name in self.conds:
+            return self.conds[name]
+        raise SmtbtError(f"atom {name!r} is neither an event nor a condition of the mission")
+
+
+def to_promela(system: System, claims: dict[str, L.Formula]) -> str:
+    """The Promela model of ``system`` with one ``ltl NAME { ... }`` claim per entry of ``claims``.
+
+    Pure and deterministic. Raises :class:`SmtbtError` for a claim that uses ``X`` (Debian's
+    Spin rejects it) or a claim name that is not an identifier.
+    """
+    names = Names(system)
+    ltl = []
+    for cname, formula in claims.items():
+        if not _IDENT.match(cname) or cname in _RESERVED:
+            raise SmtbtError(f"claim name {cname!r} is not a usable Promela identifier")
+        ltl.append(f"ltl {cname} {{ {spin_ltl(formula, names)} }}")
+    if len(system.events) + 1 > _MTYPE_LIMIT:
+        raise SmtbtError(f"too many events for a Promela mtype ({len(system.events)})")
+    for t in system.transitions:
+        if t.target == 0 and not t.ends_tick:
+            raise SmtbtError("internal: an event returns to the first leaf without ending "
+                             "the tick; the tick-start test pc == 0 would be wrong")
+    pc_type = "byte" if len(system.locations) < 256 else "short"
+    out = [f"/* smtbt model of mission {system.mission.name}: {_comment(system)} */",
+           f"/* one atomic step per event; ev == {NONE} only in the initial state */", ""]
+    out.append("mtype = { " + ", ".join([NONE] + [names.events[e] for e in system.events])
+               + " };")
+    for c, init in zip(system.conditions, system.init):
+        note = "  /* chosen before the first event */" if init is None else ""
+        out.append(f"bool {names.conds[c]} = {'true' if init else 'false'};{note}")
+    for a in system.counters:
+        out.append(f"byte {names.counters[a]} = 0;   /* ticks {a} has been running, 0..{system.bound} */")
+    out.append(f"{pc_type} pc = 0;")
+    out.append(f"mtype ev = {NONE};")
+    out += ["", "active proctype bt() {", "  do", "  :: atomic {"]
+    free = [names.conds[c] for c, v in zip(system.conditions, system.init) if v is None]
+    if free:
+        out.append(f"       if :: ev == {NONE} ->")
+        out += [f"         {_choose(v)}" for v in free]
+        out.append("       :: else -> skip")
+        out.append("       fi;")
+    vol = [names.conds[c] for c in system.volatile]
+    if vol:
+        out.append(f"       if :: pc == 0 && ev != {NONE} ->   /* a tick starts */")
+        out += [f"         {_choose(v)}" for v in vol]
+        out.append("       :: else -> skip")
+        out.append("       fi;")
+    out.append("       if")
+    for t in system.transitions:
+        out.append(f"       :: {_guard(t, system, names)} ->")
+        out.append(f"          {_effect(t, names)}")
+    out.append("       :: else -> assert(false)   /* no event enabled: cannot happen */")
+    out += ["       fi", "     }", "  od", "}", ""]
+    out += ltl
+    return "\n".join(out) + "\n"
+
+
+def _comment(system: System) -> str:
+    from ..tree import to_text
+    return to_text(system.tree).replace("*/", "* /")
+
+
+def _choose(var: str) -> str:
+    return f"if :: {var} = true :: {var} = false fi;"
+
+
+def _guard(t: Transition, system: System, names: Names) -> str:
+    parts = [f"pc == {t.source}"]
+    lits = [names.conds[c] if v else f"!{names.conds[c]}" for c, v in t.guard.literals]
+    if t.guard.holds:
+        parts += lits
+    elif lits:
+        parts.append("!(" + " && ".join(lits) + ")")
+    else:
+        parts.append("false")  # the negation of an empty conjunction
+    if t.guard.below_bound:
+        assert t.counter is not None
+        parts.append(f"{names.counters[t.counter]} < {system.bound}")
+    return "(" + " && ".join(parts) + ")"
+
+
+def _effect(t: Transition, names: Names) -> str:
+    out = [f"ev = {names.events[t.event]}"]
+    out += [f"{names.conds[c]} = {'true' if v else 'false'}" for c, v in t.sets]
+    if t.counter_op == "inc":
+        assert t.counter is not None
+        out.append(f"{names.counters[t.counter]}++")
+    elif t.counter_op == "reset":
+        assert t.counter is not None
+        out.append(f"{names.counters[t.counter]} = 0")
+    elif t.counter_op is not None:
+        raise SmtbtError(f"internal: unknown counter operation {t.counter_op!r}")
+    out.append(f"pc = {t.target}")
+    end = "   /* the tick ends */" if t.ends_tick else ""
+    return "; ".join(out) + end
+
+
+# --- the LTL translation -------------------------------------------------------------------
+#
+# Our run is w = w0 w1 ...; Spin's word is w' = s0 w0 w1 ..., where s0 is the initial state, the
+# only position where `none` holds. So w'^(i+1) = w^i, and a formula psi without `none` holds at
+# w', i+1 iff it holds at w, i. T is defined on the NNF of phi (operators & | U R, negation on
+# atoms only), and we show w', 0 |= T(phi) iff w, 0 |= phi:
+#  * p propositional: T(p) = none U (!none & p). Position 0 is none and position 1 is not, so
+#    this holds iff p holds at w', 1, i.e. at w, 0.
+#  * T(a & b) = T(a) & T(b), T(a | b) = T(a) | T(b): pointwise, by induction.
+#  * T(a U b) = (none | a) U (!none & b): a witness j must have !none, so j = k+1 with b at
+#    w, k; positions m < j are 0 (none holds) or m'+1 with m' < k, where a must hold at w, m'.
+#    That is exactly w, 0 |= a U b. F a = true U a gives T(F a) = F(!none & a).
+#  * T(a R b) = (!none & a) R (none | b): for every j, none | b holds at j, or !none & a holds at
+#    some m < j. j = 0 is covered by none; for j = k+1 this reads: b at w, k, or a at w, m' for
+#    some m' < k (m = 0 is excluded by !none). That is w, 0 |= a R b. G a = false R a gives
+#    T(G a) = G(none | a).
+# a and b inside U/R are unchanged: they are only judged at positions >= 1. X cannot be moved
+# this way without X itself (X phi would be T(X phi) = X X phi), and Debian's Spin 6.5.2 is built
+# without X (no -DNXT), so a formula with X is refused.
+
+
+def spin_ltl(formula: L.Formula, names: Names) -> str:
+    """Spin's text of T(formula): the claim judged from Spin's initial state (see above)."""
+    if _has_next(formula):
+        raise SmtbtError(f"Spin cannot check X (Debian's Spin is built without it): "
+                         f"{L.to_text(formula)}")
+    return _top(L.nnf(formula), names)
+
+
+def _has_next(f: L.Formula) -> bool:
+    if isinstance(f, L.Next):
+        return True
+    if isinstance(f, L.UNARY):
+        return _has_next(f.arg)
+    if isinstance(f, L.Binary):
+        return _has_next(f.left) or _has_next(f.right)
+    return False
+
+
+def _propositional(f: L.Formula) -> bool:
+    if isinstance(f, (L.Const, L.Atom)):
+        return True
+    if isinstance(f, L.Not):
+        return _propositional(f.arg)
+    if isinstance(f, L.Binary) and f.op in ("&", "|"):
+        return _propositional(f.left) and _propositional(f.right)
+    return False
+
+
+def _top(f: L.Formula, names: Names) -> str:
+    none, live = NONE_EXPR, f"!{NONE_EXPR}"
+    if _propositional(f):
+        p = _inner(f, names)
+        if p in ("true", "false"):
+            return p  # the word always has a position 1
+        return f"({none} U ({live} && {p}))"
+    assert isinstance(f, L.Binary), f
+    if f.op == "&":
+        return f"({_top(f.left, names)} && {_top(f.right, names)})"
+    if f.op == "|":
+        return f"({_top(f.left, names)} || {_top(f.right, names)})"
+    a, b = _inner(f.left, names), _inner(f.right, names)
+    if f.op == "U":
+        if f.left == L.TRUE:
+            return f"(<> ({live} && {b}))"
+        return f"(({none} || {a}) U ({live} && {b}))"
+    if f.op == "R":
+        if f.left == L.FALSE:
+            return f"([] ({none} || {b}))"
+        return f"(({live} && {a}) V ({none} || {b}))"
+    raise SmtbtError(f"internal: unexpected NNF operator {f.op!r}")
+
+
+NONE_EXPR = f"(ev == {NONE})"
+
+
+def _inner(f: L.Formula, names: Names) -> str:
+    """Spin's spelling of an NNF formula, unchanged (``[]``/``<>`` for ``false R``/``true U``)."""
+    if isinstance(f, L.Const):
+        return "true" if f.value else "false"
+    if isinstance(f, L.Atom):
+        return names.atom(f.name)
+    if isinstance(f, L.Not):
+        return f"!{_inner(f.arg, names)}"
+    if isinstance(f, L.Binary):
+        if f.op == "U" and f.left == L.TRUE:
+            return f"(<> {_inner(f.right, names)})"
+        if f.op == "R" and f.left == L.FALSE:
+            return f"([] {_inner(f.right, names)})"
+        op = {"&": "&&", "|": "||", "U": "U", "R": "V"}.get(f.op)
+        if op is None:
+            raise SmtbtError(f"internal: unexpected NNF operator {f.op!r}")
+        return f"({_inner(f.left, names)} {op} {_inner(f.right, names)})"
+    raise SmtbtError(f"internal: not an NNF formula: {f!r}")
+
+
+def export(system: System, formula: L.Formula) -> str:
+    """The registry's entry point: the model with ``formula`` as the claim ``spec``."""
+    return to_promela(system, {"spec": formula})

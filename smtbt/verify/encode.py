@@ -1,0 +1,184 @@
+"""The symbolic transition relation of a :class:`~smtbt.system.System`, as Z3 terms.
+
+This module reads the one compiled system (its guarded transitions, sets, counters, targets,
+``ends_tick``, ``init`` and ``volatile``) and writes it as constraints between two copies of
+the state vector; it never looks at the tree. The state is the tuple of
+:mod:`smtbt.explore`: the program counter, the conditions, the action counters and the last
+event, here a small bit-vector each (conditions are Booleans), so Z3's finite-domain solver
+(``QF_FD``) bit-blasts the whole model to SAT.
+
+One step ``s -> s'`` chooses one transition ``t`` (a Boolean ``x_t`` per transition; at most one
+can hold because each fixes ``pc`` and the event of ``s'`` and no two transitions share a
+source and an event). Exactly as in :meth:`smtbt.explore.Stepper.successors`, the volatile
+conditions take fresh input values first when the step starts a tick that is not the first
+(``pc = 0`` after some event), and the guard of ``t`` reads those values.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import z3
+
+from ..system import System, Transition
+
+NO_EVENT_NAME = "<none>"
+
+
+def _width(values: int) -> int:
+    """Bits for a bit-vector holding ``0 .. values-1`` (at least one)."""
+    return max(1, (values - 1).bit_length())
+
+
+@dataclass(frozen=True)
+class StateVars:
+    """One copy of the state vector."""
+
+    pc: z3.BitVecRef
+    conds: tuple[z3.BoolRef, ...]
+    ctrs: tuple[z3.BitVecRef, ...]
+    ev: z3.BitVecRef
+
+    def all(self) -> list[z3.ExprRef]:
+        return [self.pc, *self.conds, *self.ctrs, self.ev]
+
+
+@dataclass(frozen=True)
+class StepVars:
+    """The choices one step makes: which transition, and the volatile inputs."""
+
+    choice: tuple[z3.BoolRef, ...]     # per ``System.transitions``
+    inputs: tuple[z3.BoolRef, ...]     # per ``System.volatile``
+
+
+class Encoding:
+    """Z3 terms for the state, the initial condition, one step, and the LTL atoms."""
+
+    def __init__(self, system: System, ctx: z3.Context | None = None) -> None:
+        self.system = system
+        self.ctx = ctx or z3.main_ctx()
+        self.events = system.events
+        self.event_index = {e: i for i, e in enumerate(self.events)}
+        self.no_event = len(self.events)           # the event value of the initial state
+        self.pc_bits = _width(len(system.locations))
+        self.ctr_bits = _width(system.bound + 1)
+        self.ev_bits = _width(len(self.events) + 1)
+        self.cond_index = {c: i for i, c in enumerate(system.conditions)}
+        self.ctr_index = {a: i for i, a in enumerate(system.counters)}
+        self.volatile_index = tuple(self.cond_index[c] for c in system.volatile)
+        self.transitions: tuple[Transition, ...] = system.transitions
+
+    # -- variables -------------------------------------------------------------------------
+    def state(self, tag: str) -> StateVars:
+        c = self.ctx
+        return StateVars(
+            z3.BitVec(f"pc@{tag}", self.pc_bits, c),
+            tuple(z3.Bool(f"{n}@{tag}", c) for n in self.system.conditions),
+            tuple(z3.BitVec(f"n_{a}@{tag}", self.ctr_bits, c) for a in self.system.counters),
+            z3.BitVec(f"ev@{tag}", self.ev_bits, c))
+
+    def step_vars(self, tag: str) -> StepVars:
+        c = self.ctx
+        return StepVars(tuple(z3.Bool(f"x{i}@{tag}", c) for i in range(len(self.transitions))),
+                        tuple(z3.Bool(f"in_{v}@{tag}", c) for v in self.system.volatile))
+
+    def pc_val(self, pc: int) -> z3.BitVecRef:
+        return z3.BitVecVal(pc, self.pc_bits, self.ctx)
+
+    def ev_val(self, ev: int) -> z3.BitVecRef:
+        return z3.BitVecVal(ev, self.ev_bits, self.ctx)
+
+    def ctr_val(self, n: int) -> z3.BitVecRef:
+        return z3.BitVecVal(n, self.ctr_bits, self.ctx)
+
+    # -- constraints -----------------------------------------------------------------------
+    def init(self, s: StateVars) -> list[z3.BoolRef]:
+        """The initial state: ``pc = 0``, counters 0, no event, conditions as ``init`` says."""
+        out = [s.pc == self.pc_val(0), s.ev == self.ev_val(self.no_event)]
+        out += [n == self.ctr_val(0) for n in s.ctrs]
+        for var, value in zip(s.conds, self.system.init):
+            if value is not None:
+                out.append(var if value else z3.Not(var))
+        return out
+
+    def domain(self, s: StateVars) -> list[z3.BoolRef]:
+        """Range constraints every reachable state meets (for induction, not needed in BMC)."""
+        out = [z3.ULT(s.pc, self.pc_val(len(self.system.locations))),
+               z3.ULE(s.ev, self.ev_val(self.no_event))]
+        out += [z3.ULE(n, self.ctr_val(self.system.bound)) for n in s.ctrs]
+        return out
+
+    def started(self, s: StateVars) -> z3.BoolRef:
+        """``s`` is a position: some event has happened."""
+        return s.ev != self.ev_val(self.no_event)
+
+    def step(self, s: StateVars, t: StateVars, v: StepVars,
+             first: bool | None = None) -> list[z3.BoolRef]:
+        """Constraints for one step ``s -> t`` with choices ``v``.
+
+        ``first`` is True when ``s`` is known to be the initial state (no volatile re-choice),
+        False when it is known not to be, None when the step must decide it from ``s``.
+        """
+        sysm = self.system
+        eff = list(s.conds)
+        if self.volatile_index and first is not True:
+            rechoice = s.pc == self.pc_val(0)
+            if first is None:
+                rechoice = z3.And(rechoice, self.started(s))
+            for j, i in enumerate(self.volatile_index):
+                eff[i] = z3.If(rechoice, v.inputs[j], s.conds[i])
+        out: list[z3.BoolRef] = [z3.Or(*v.choice)] if v.choice else [z3.BoolVal(False, self.ctx)]
+        setters: list[list[z3.BoolRef]] = [[] for _ in sysm.conditions]
+        touchers: list[list[z3.BoolRef]] = [[] for _ in sysm.counters]
+        for x, tr in zip(v.choice, self.transitions):
+            parts = [s.pc == self.pc_val(tr.source), t.pc == self.pc_val(tr.target),
+                     t.ev == self.ev_val(self.event_index[tr.event])]
+            lits = [eff[self.cond_index[c]] if val else z3.Not(eff[self.cond_index[c]])
+                    for c, val in tr.guard.literals]
+            g = z3.And(*lits) if lits else z3.BoolVal(True, self.ctx)
+            parts.append(g if tr.guard.holds else z3.Not(g))
+            if tr.counter is not None:
+                k = self.ctr_index[tr.counter]
+                touchers[k].append(x)
+                if tr.guard.below_bound:
+                    parts.append(z3.ULT(s.ctrs[k], self.ctr_val(sysm.bound)))
+                if tr.counter_op == "inc":
+                    parts.append(t.ctrs[k] == s.ctrs[k] + self.ctr_val(1))
+                else:
+                    parts.append(t.ctrs[k] == self.ctr_val(0))
+            elif tr.guard.below_bound:
+                raise ValueError(f"transition {tr.event} is bounded but has no counter")
+            for c, val in tr.sets:
+                i = self.cond_index[c]
+                setters[i].append(x)
+                parts.append(t.conds[i] if val else z3.Not(t.conds[i]))
+            out.append(z3.Implies(x, z3.And(*parts)))
+        for i, xs in enumerate(setters):        # frame: conditions no chosen event writes
+            out.append(z3.Or(*xs, t.conds[i] == eff[i]))
+        for k, xs in enumerate(touchers):       # frame: counters no chosen event changes
+            out.append(z3.Or(*xs, t.ctrs[k] == s.ctrs[k]))
+        return out
+
+    def equal(self, s: StateVars, t: StateVars) -> z3.BoolRef:
+        return z3.And(*[a == b for a, b in zip(s.all(), t.all())])
+
+    def atom(self, name: str, s: StateVars) -> z3.BoolRef:
+        """An LTL atom at the position whose state is ``s``: the event, or a condition after it."""
+        if name in self.cond_index:
+            return s.conds[self.cond_index[name]]
+        if name in self.event_index and name in self.system.emitted:
+            return s.ev == self.ev_val(self.event_index[name])
+        return z3.BoolVal(False, self.ctx)   # an event no transition emits
+
+    def avoid(self, s: StateVars, events: frozenset[str]) -> list[z3.BoolRef]:
+        return [s.ev != self.ev_val(self.event_index[e]) for e in sorted(events)
+                if e in self.event_index and e in self.system.emitted]
+
+
+def encoding(system: System) -> Encoding:
+    """The (cached) encoding of a system: the synthesizer checks one system many times."""
+    cached = system.__dict__.get("_z3_encoding")
+    if cached is None:
+        cached = Encoding(system)
+        object.__setattr__(system, "_z3_encoding", cached)
+    return cached
