@@ -1,0 +1,86 @@
+"""`smtbt check` end to end: text and JSON output, exit statuses, one-line errors."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from smtbt.cli import main
+
+PICKUP = "(? Place (-> GotoA (-> Pickup GotoB)))"
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_check_holds(capsys):
+    code, out, err = run(capsys, "check", "pickup", "--bt", PICKUP, "--engine", "explicit")
+    assert code == 0 and "verdict: HOLDS" in out and err == ""
+
+
+def test_check_violated_prints_ticks_and_loop(capsys):
+    code, out, _ = run(capsys, "check", "pickup", "--bt", PICKUP, "--spec", "G !Place_s",
+                       "--engine", "explicit")
+    assert code == 1 and "verdict: VIOLATED" in out
+    assert "tick 1:" in out and "-- loop" in out and "Place_s" in out
+
+
+def test_check_json(capsys, tmp_path):
+    tree = tmp_path / "t.bt"
+    tree.write_text("; pickup\n" + PICKUP + "\n")
+    code, out, _ = run(capsys, "check", "pickup", "--bt", f"@{tree}", "--spec", "G !Pickup_s",
+                       "--engine", "explicit", "--json")
+    data = json.loads(out)
+    assert code == 1
+    assert data["verdict"] == "violated" and data["engine"] == "explicit"
+    cex = data["counterexample"]
+    assert data["length"] == len(cex["prefix"]) + len(cex["loop"]) > 0
+    assert "Pickup_s" in cex["prefix"] + cex["loop"]
+    assert isinstance(data["seconds"], float)
+
+
+def test_mission_file_path(capsys, tmp_path):
+    m = tmp_path / "door.toml"
+    m.write_text('name = "door"\nconditions = ["Open"]\nspec = "F Open"\n'
+                 '[init]\nOpen = false\n[actions.Push]\nresults = ["Open"]\n')
+    code, out, _ = run(capsys, "check", str(m), "--bt", "Push", "--engine", "explicit")
+    assert code == 0
+
+
+@pytest.mark.parametrize("argv, where", [
+    (["check", "pickup", "--bt", "(-> GotoA"], "--bt:1:10: tree: unexpected end of input"),
+    (["check", "pickup", "--bt", "(-> GotoA Fly)"], "--bt:1:11: 'Fly' is neither"),
+    (["check", "pickup", "--bt", "GotoA", "--spec", "F (Goto_s"], "--spec:1:"),
+    (["check", "pickup", "--bt", "GotoA", "--spec", "F Fly_s"], "--spec:1:3: unknown atom"),
+    (["check", "nowhere", "--bt", "GotoA"], "no mission file 'nowhere'"),
+    (["check", "pickup", "--bt", "@/nonexistent.bt"], "/nonexistent.bt: cannot read tree file"),
+    (["check", "pickup", "--bt", "GotoA", "--engine", "magic"], "invalid choice"),
+])
+def exit_code(argv):
+    """main()'s status, also when argparse itself exits (usage errors)."""
+    try:
+        return main(argv)
+    except SystemExit as e:
+        return e.code
+
+
+def test_bad_input_is_one_line_and_status_2(capsys, argv, where):
+    code = exit_code(argv)
+    _, err = capsys.readouterr()
+    assert code == 2
+    assert where in err
+    assert "Traceback" not in err
+    if "magic" not in argv:  # argparse's own errors print the usage line first
+        assert err.count("\n") == 1 and err.startswith("smtbt: error: ")
+
+
+def test_console_script_runs_as_a_process():
+    p = subprocess.run([sys.executable, "-m", "smtbt.cli", "check", "patrol1", "--bt",
+                        "(-> (-> GotoC GotoB) GotoA)", "--engine", "explicit"],
+                       capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    assert "HOLDS" in p.stdout
