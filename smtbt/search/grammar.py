@@ -78,11 +78,20 @@ class Grammar:
     def _by_symbol(self) -> dict[str, tuple[Production, ...]]:
         return dict(self.rules)
 
-    @functools.cached_property
+    @property
     def min_leaves(self) -> dict[str, int]:
         """Fewest leaves of any terminal tree derived from each symbol (a fixpoint)."""
+        return self._minimal[0]
+
+    def smallest(self, symbol: str) -> Production:
+        """A production starting a smallest derivation (strict improvements only: acyclic)."""
+        return self._minimal[1][symbol]
+
+    @functools.cached_property
+    def _minimal(self) -> tuple[dict[str, int], dict[str, Production]]:
         inf = 10 ** 9
         best = {s: inf for s in self.symbols}
+        arg: dict[str, Production] = {}
         changed = True
         while changed:
             changed = False
@@ -90,8 +99,8 @@ class Grammar:
                 for p in prods:
                     n = _leaf_cost(p.rhs, best)
                     if n < best[s]:
-                        best[s], changed = n, True
-        return best
+                        best[s], arg[s], changed = n, p, True
+        return best, arg
 
 
 def _leaf_cost(t: Tree, best: dict[str, int]) -> int:

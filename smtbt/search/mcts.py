@@ -1,0 +1,341 @@
+"""Grammar-based Monte Carlo Tree Search over candidate BTs (Hong et al., section 4.2).
+
+One iteration: *selection* descends from the root candidate ``<Root>`` by UCT (Kocsis and
+Szepesvari, ECML 2006) to a candidate not yet expanded; *expansion* replaces its leftmost live
+hole (:mod:`.space`) by every production of the hole's symbol within the size bound;
+*simulation* verifies each new child (:mod:`.simulate`, in parallel: :mod:`.parallel`);
+*backpropagation* adds the children's values to the expanded candidate and its ancestors.
+An answer (+inf) ends the search; a pruned child (-inf) is never selected; a candidate left
+with no selectable child is *exhausted* and removed, so an exhausted root means the bounded
+space holds no answer.
+
+The choices the paper leaves open, each an option of :class:`SearchOptions`:
+
+* which hole: the leftmost live one (see :mod:`.space` for why);
+* UCT: ``Q/n + c * sqrt(ln N / n)`` over the mean value Q of a child's simulated
+  descendants; ``c`` is ``uct_c``; ties are broken by a seeded random number, so ``seed``
+  chooses among equally good candidates;
+* pruned children: with ``penalty`` set, each backpropagates that value (so a candidate whose
+  children keep being refuted looks worse); ``None`` backpropagates nothing (the paper);
+* the transposition table (``transposition``): a child whose canonical form was seen before is
+  dropped, counted as a cache hit; the stutter rule (``stutter``, :mod:`.prune`) drops
+  candidates that tick a condition twice in a row, for specs without ``X``.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+import time
+from dataclasses import dataclass, field
+from typing import Callable
+
+from .. import logic as L
+from ..mission import Mission
+from ..tree import FALLBACK, SEQUENCE, Hole, Leaf, Node, Tree, holes
+from .grammar import Grammar
+from .parallel import Evaluator
+from .prune import stutter_duplicate
+from .simulate import ANSWER, DETERMINED, OPEN, REFUTED, Evaluation, Settings, prior
+from .space import canonical, expand
+from .value import Weights
+
+
+@dataclass(frozen=True)
+class SearchOptions:
+    seed: int = 1
+    time_limit: float = 60.0
+    max_leaves: int = 6
+    engine: str = "explicit"
+    values: str = "default"            # "default" | "paper"
+    weights: Weights = Weights()
+    uct_c: float = 0.5
+    penalty: float | None = 0.0
+    refute: bool = True
+    static: bool = True
+    transposition: bool = True
+    stutter: bool = True
+    inline: bool = True
+    jobs: int = 1
+    width: int | None = 1              # children simulated per visit (None: all, the paper)
+    max_candidates: int | None = None  # stop after this many generated candidates
+
+
+@dataclass
+class Stats:
+    generated: int = 0                 # children produced by expansions
+    verified: int = 0                  # candidates sent to the verifier (>= 1 call)
+    calls: int = 0                     # verifier calls
+    free: int = 0                      # open candidates valued without a call
+    pruned_determined: int = 0         # determined and violating (the paper's pruning)
+    pruned_refuted: int = 0            # hole-avoiding counterexample
+    pruned_structure: int = 0          # stutter rule
+    cache_hits: int = 0                # transposition table
+    expansions: int = 0
+    verifier_seconds: float = 0.0
+    max_depth: int = 0
+
+    @property
+    def pruned(self) -> int:
+        return self.pruned_determined + self.pruned_refuted + self.pruned_structure
+
+    def as_dict(self) -> dict:
+        d = dict(self.__dict__)
+        d["pruned"] = self.pruned
+        d["verifier_seconds"] = round(self.verifier_seconds, 4)
+        return d
+
+
+@dataclass(eq=False)
+class SNode:
+    """A node of the search tree: one candidate and its statistics."""
+
+    tree: Tree
+    parent: "SNode | None"
+    live: tuple[int, ...]
+    value: float
+    v4: float = 0.0
+    depth: int = 0
+    visits: int = 1
+    total: float = 0.0
+    children: list["SNode"] | None = None   # None: not expanded yet
+    pending: list[tuple[float, float, Tree, object]] = field(default_factory=list)
+    exhausted: bool = False
+
+
+@dataclass
+class Outcome:
+    answer: Tree | None
+    best: Tree | None
+    stats: Stats
+    seconds: float
+    reason: str                        # "found" | "exhausted" | "time" | "interrupted" | "limit"
+    bound: dict = field(default_factory=dict)
+
+
+class Search:
+    """One MCTS run; :meth:`run` returns an :class:`Outcome`."""
+
+    def __init__(self, mission: Mission, formula: L.Formula, grammar: Grammar,
+                 options: SearchOptions,
+                 progress: Callable[["Search", float], None] | None = None) -> None:
+        self.mission = mission
+        self.formula = formula
+        self.grammar = grammar
+        self.options = options
+        self.progress = progress
+        self.settings = Settings(mission, formula, options.engine, options.values,
+                                 options.weights, options.refute, options.static)
+        self.rng = random.Random(options.seed)
+        self.stats = Stats()
+        self.seen: set[str] = set()
+        self.best: SNode | None = None
+        self.stutter = options.stutter and _stutter_invariant(formula) and \
+            _grammar_wraps_conditions(grammar)
+        self.conditions = frozenset(mission.conditions)
+
+    def run(self) -> Outcome:
+        o = self.options
+        t0 = time.perf_counter()
+        self.deadline = t0 + o.time_limit
+        root = SNode(Hole(self.grammar.start), None, (0,), 0.0)
+        self.seen.add(canonical(root.tree))
+        answer: Tree | None = None
+        reason = "time"
+        last_report = t0
+        try:
+            with Evaluator(self.settings, o.jobs) as ev:
+                while True:
+                    now = time.perf_counter()
+                    if now >= self.deadline:
+                        reason = "time"
+                        break
+                    if o.max_candidates is not None and self.stats.generated >= o.max_candidates:
+                        reason = "limit"
+                        break
+                    if self.progress and now - last_report > 0.2:
+                        self.progress(self, now - t0)
+                        last_report = now
+                    node = self.select(root)
+                    if node is None:
+                        reason = "exhausted"
+                        break
+                    answer = self.expand(node, ev)
+                    if answer is not None:
+                        reason = "found"
+                        break
+        except KeyboardInterrupt:
+            reason = "interrupted"
+        seconds = time.perf_counter() - t0
+        best = answer if answer is not None else (self.best.tree if self.best else None)
+        return Outcome(answer, best, self.stats, seconds, reason,
+                       {"max_leaves": o.max_leaves, "max_depth_seen": self.stats.max_depth})
+
+    # -- selection ---------------------------------------------------------------------------
+    def select(self, root: SNode) -> SNode | None:
+        """The candidate to work on: unexpanded, or expanded with children still to simulate
+        (progressive widening: the best-prior pending child competes in UCT with score
+        ``prior + c * sqrt(ln N)``, as if simulated once with its prior as value)."""
+        c = self.options.uct_c
+        while True:
+            node = root
+            while node.children is not None:
+                ln = math.log(node.visits)
+                best, best_key = None, None
+                for k in node.children:
+                    if k.exhausted:
+                        continue
+                    key = (k.total / k.visits + c * math.sqrt(ln / k.visits), self.rng.random())
+                    if best_key is None or key > best_key:
+                        best, best_key = k, key
+                if node.pending:
+                    key = (node.pending[0][0] + c * math.sqrt(ln), self.rng.random())
+                    if best_key is None or key > best_key:
+                        return node
+                if best is None:
+                    self.exhaust(node)
+                    break
+                node = best
+            else:
+                return node
+            if root.exhausted:
+                return None
+
+    def exhaust(self, node: SNode) -> None:
+        node.exhausted = True
+        p = node.parent
+        if p is not None and not p.pending and p.children is not None and \
+                all(k.exhausted for k in p.children):
+            self.exhaust(p)
+
+    # -- expansion, simulation, backpropagation -----------------------------------------------
+    def expand(self, node: SNode, ev: Evaluator) -> Tree | None:
+        """Expand ``node`` (first visit) or simulate more of its pending children."""
+        o = self.options
+        st = self.stats
+        if node.children is None:
+            node.children = []
+            st.expansions += 1
+            kids = expand(node.tree, node.live[0], self.grammar, o.max_leaves)
+            st.generated += len(kids)
+            for child, prod in kids:
+                if o.transposition:
+                    key = canonical(child)
+                    if key in self.seen:
+                        st.cache_hits += 1
+                        continue
+                    self.seen.add(key)
+                if self.stutter and stutter_duplicate(child, self.conditions):
+                    st.pruned_structure += 1
+                    continue
+                pr = prior(child, node.tree, prod, self.settings, node.v4)
+                node.pending.append((pr, self.rng.random(), child, prod))
+            node.pending.sort(key=lambda x: (-x[0], x[1]))
+        width = len(node.pending) if o.width is None else max(o.width, o.jobs)
+        batch, node.pending = node.pending[:width], node.pending[width:]
+        fresh = [(child, node.tree, prod) for _, _, child, prod in batch]
+        results: list[Evaluation] = ev.map(fresh) if fresh else []
+        gained = 0.0
+        count = 0
+        answer = None
+        for (child, _, _), e in zip(fresh, results):
+            st.calls += e.calls
+            st.verifier_seconds += e.seconds
+            if e.calls:
+                st.verified += 1
+            else:
+                st.free += 1
+            if e.kind == ANSWER:
+                answer = child if answer is None else answer
+                continue
+            if e.kind in (DETERMINED, REFUTED):
+                if e.kind == DETERMINED:
+                    st.pruned_determined += 1
+                else:
+                    st.pruned_refuted += 1
+                if o.penalty is not None:
+                    gained += o.penalty
+                    count += 1
+                continue
+            assert e.kind == OPEN
+            k = SNode(child, node, e.live, e.value, e.v4, node.depth + 1, 1, e.value)
+            node.children.append(k)
+            st.max_depth = max(st.max_depth, k.depth)
+            if self.best is None or _better(k, self.best):
+                self.best = k
+            if math.isfinite(e.value):
+                gained += e.value
+                count += 1
+        if answer is not None:
+            return answer
+        p: SNode | None = node
+        while p is not None:
+            p.visits += count
+            p.total += gained
+            p = p.parent
+        if not node.pending and not any(not k.exhausted for k in node.children):
+            self.exhaust(node)
+        return None
+
+
+def _better(a: SNode, b: SNode) -> bool:
+    return (a.value, -len(holes(a.tree))) > (b.value, -len(holes(b.tree)))
+
+
+def _stutter_invariant(f: L.Formula) -> bool:
+    """No ``X`` anywhere: LTL without next is stutter-invariant."""
+    stack = [f]
+    while stack:
+        g = stack.pop()
+        if isinstance(g, L.Next):
+            return False
+        if isinstance(g, L.UNARY):
+            stack.append(g.arg)
+        elif isinstance(g, L.Binary):
+            stack.extend((g.left, g.right))
+    return True
+
+
+def _grammar_wraps_conditions(g: Grammar) -> bool:
+    """Does the start symbol derive ``(K c <Start>)`` for both kinds and every condition used?
+
+    That is what makes the smaller tree of the stutter rule part of the search space.
+    """
+    wrapped: dict[str, set[str]] = {SEQUENCE: set(), FALLBACK: set()}
+    conds = set()
+    sub = {s: {p.rhs.name for p in ps if isinstance(p.rhs, Leaf)} for s, ps in g.rules
+           if all(isinstance(p.rhs, Leaf) for p in ps)}
+    for p in g.productions(g.start):
+        r = p.rhs
+        if isinstance(r, Node) and len(r.children) == 2 and r.children[1] == Hole(g.start):
+            first = r.children[0]
+            names = ({first.name} if isinstance(first, Leaf)
+                     else sub.get(first.symbol, set()) if isinstance(first, Hole) else set())
+            wrapped[r.kind] |= names
+            conds |= names
+    if not conds or not wrapped[SEQUENCE] == wrapped[FALLBACK] == conds:
+        return False
+    # ... and conditions occur nowhere else.
+    for s, ps in g.rules:
+        if s in sub:
+            continue
+        for p in ps:
+            r = p.rhs
+            skip = (s == g.start and isinstance(r, Node) and len(r.children) == 2
+                    and r.children[1] == Hole(g.start))
+            rest = r.children[1:] if skip else (r,)
+            for t in rest:
+                for x in _leaves(t):
+                    if isinstance(x, Leaf) and x.name in conds:
+                        return False
+                    if isinstance(x, Hole) and sub.get(x.symbol, set()) & conds:
+                        return False
+    return True
+
+
+def _leaves(t: Tree):
+    if isinstance(t, Node):
+        for c in t.children:
+            yield from _leaves(c)
+    else:
+        yield t

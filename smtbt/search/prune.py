@@ -1,0 +1,138 @@
+"""Cheap, sound structural facts about a candidate, read off its compiled system.
+
+Nothing here re-derives BT semantics from the tree: every rule reads the guarded transitions of
+:func:`smtbt.system.compile_system` (THE semantics) and over-approximates their behaviour.
+
+* :func:`live_locations` is an abstract interpretation (Cousot and Cousot, POPL 1977) of the
+  system over the three-valued domain {true, false, either} per condition, ignoring counters:
+  the least fixpoint from the initial valuations, where a transition fires only if its guard is
+  consistent with the abstract valuation, refines the valuation by the guard, and applies its
+  assignments; volatile conditions become "either" at each tick start. Every concretely
+  reachable program counter is abstractly reachable, so a location it calls dead is dead.
+  A candidate whose holes are all dead is *determined* (the paper's ``G !unknown``) without a
+  verifier call, and the search never expands a dead hole: all its completions behave alike.
+  This subsumes the paper's "redundant structure" example (end of its section 4.2): in
+  ``(? Picked (-> AtPos <A>) <Root>)`` the ``<A>`` hole is dead while nothing sets ``AtPos``, so
+  it is not expanded until some completion to its right can make it live.
+* :func:`stutter_duplicate` finds a condition leaf ticked right after another occurrence of
+  the same condition in the same tick (adjacent siblings of one control node once same-kind
+  nesting is flattened, e.g. ``(? c (? c R))``). The second occurrence always returns what the
+  first did and changes nothing, so its event repeats the previous position's label: removing
+  it gives a stutter-equivalent run. For specs without ``X`` (stutter-invariant, Peled and
+  Wilke 1997) the smaller tree satisfies exactly the same specs, and it is in the search space
+  whenever the grammar derives ``(K C Root)`` for that kind (checked by the caller).
+"""
+
+from __future__ import annotations
+
+from ..system import HOLE, System, Transition
+from ..tree import Hole, Leaf, Node, Tree
+from .space import flatten
+
+# Abstract valuation: (may_be_true mask, may_be_false mask) over System.conditions.
+Abs = tuple[int, int]
+
+
+def _admits(t: Transition, a: Abs, bit: dict[str, int]) -> Abs | None:
+    """The abstract valuation after ``t``'s guard (refined), or None if the guard is infeasible."""
+    mt, mf = a
+    lits = t.guard.literals
+    if t.guard.holds:
+        for c, v in lits:
+            b = bit[c]
+            if v:
+                if not mt & b:
+                    return None
+                mf &= ~b
+            else:
+                if not mf & b:
+                    return None
+                mt &= ~b
+        return mt, mf
+    # A negated conjunction: infeasible only if every literal is certainly true.
+    certain = all((not (mf & bit[c])) if v else (not (mt & bit[c])) for c, v in lits)
+    if certain:
+        return None
+    if len(lits) == 1:
+        c, v = lits[0]
+        b = bit[c]
+        return (mt & ~b, mf) if v else (mt, mf & ~b)
+    return mt, mf
+
+
+def analyse(system: System) -> list[Abs | None]:
+    """The abstract valuation at each program counter (None: unreachable)."""
+    bit = {c: 1 << i for i, c in enumerate(system.conditions)}
+    mt = mf = 0
+    for c, v in zip(system.conditions, system.init):
+        if v is None or v:
+            mt |= bit[c]
+        if v is None or not v:
+            mf |= bit[c]
+    vol = sum(bit[c] for c in system.volatile)
+    at: list[Abs | None] = [None] * len(system.locations)
+    at[0] = (mt, mf)
+    work = [0]
+    while work:
+        pc = work.pop()
+        a = at[pc]
+        assert a is not None
+        for t in system.outgoing(pc):
+            b = _admits(t, a, bit)
+            if b is None:
+                continue
+            if t.guard.below_bound and system.bound <= 0:
+                continue
+            bt, bf = b
+            for c, v in t.sets:
+                if v:
+                    bt, bf = bt | bit[c], bf & ~bit[c]
+                else:
+                    bt, bf = bt & ~bit[c], bf | bit[c]
+            if t.ends_tick:
+                bt, bf = bt | vol, bf | vol
+            old = at[t.target]
+            new = (bt, bf) if old is None else (old[0] | bt, old[1] | bf)
+            if new != old:
+                at[t.target] = new
+                work.append(t.target)
+    return at
+
+
+def live_locations(system: System) -> frozenset[int]:
+    """Program counters that some run may reach (an over-approximation)."""
+    return frozenset(i for i, a in enumerate(analyse(system)) if a is not None)
+
+
+def live_holes(system: System) -> list[int]:
+    """Indices (among the tree's holes, left to right) of the holes some run may reach."""
+    live = live_locations(system)
+    out = []
+    k = 0
+    for loc in system.locations:
+        if loc.kind == HOLE:
+            if loc.index in live:
+                out.append(k)
+            k += 1
+    return out
+
+
+def stutter_duplicate(tree: Tree, conditions: frozenset[str] | set[str]) -> bool:
+    """Does the tree tick some condition twice in a row, as adjacent siblings (after flattening)?"""
+    stack = [flatten(tree)]
+    while stack:
+        t = stack.pop()
+        if not isinstance(t, Node):
+            continue
+        prev: Tree | None = None
+        for c in t.children:
+            if (isinstance(c, Leaf) and isinstance(prev, Leaf) and c.name == prev.name
+                    and c.name in conditions):
+                return True
+            prev = c
+            stack.append(c)
+    return False
+
+
+def is_hole(t: Tree) -> bool:
+    return isinstance(t, Hole)

@@ -1,0 +1,142 @@
+"""Simulation by verification: what a candidate is worth, asked of a model checker.
+
+The paper (Hong et al., section 4.2, Fig. 6) classifies a candidate as *determined* (no holes,
+or ``G !unknown`` holds) or not. A determined candidate is verified against the spec: it is the
+answer (+inf) or pruned forever (-inf). A non-determined one gets the value V1+V2+V3+V4
+(:mod:`.value`), where V4 measures the counterexample the verifier returned for the spec.
+
+Beyond the paper (``refute=True``, the default), a non-determined candidate is first checked
+with ``Options(avoid={"unknown"})``: a counterexample that never emits ``unknown`` never ticks a
+hole, so it is a run of every completion and refutes them all: the candidate is pruned. If no
+such lasso exists and ``G !unknown`` holds, every run of the candidate avoids the holes and
+satisfies the spec, so it is an answer (its dead holes filled minimally). Two cheap facts save
+verifier calls, both read off the compiled system: a candidate whose holes are all dead
+(:func:`.prune.live_holes`) is determined; one whose first location is a hole starts every run
+with ``unknown``, so it has no hole-avoiding run and ``G !unknown`` fails.
+In the default value profile V4 uses the ``G !unknown`` counterexample (the longest-determined
+behaviour before a hole) instead of a separate spec check, saving one call per candidate.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+from .. import logic as L
+from ..mission import UNKNOWN, Mission
+from ..system import HOLE, compile_system
+from ..tree import Tree, holes
+from ..verify import Options, Verdict, get_engine
+from .grammar import Production
+from .prune import live_holes
+from .value import Weights, spec_names, v1, v2, v3, v4
+
+ANSWER, DETERMINED, REFUTED, OPEN = "answer", "determined", "refuted", "open"
+NEVER_UNKNOWN = L.Globally(L.Not(L.Atom(UNKNOWN)))
+AVOID = Options(avoid=frozenset({UNKNOWN}))
+
+
+@dataclass(frozen=True)
+class Settings:
+    """Everything a (possibly remote) worker needs to evaluate candidates."""
+
+    mission: Mission
+    formula: L.Formula
+    engine: str = "explicit"
+    values: str = "default"                # "default" | "paper"
+    weights: Weights = Weights()
+    refute: bool = True                    # hole-avoiding refutation
+    static: bool = True                    # dead holes from the abstract interpretation
+    names: frozenset[str] = field(default=frozenset(), compare=False)
+
+    def __post_init__(self) -> None:
+        if self.values not in ("default", "paper"):
+            raise ValueError(f"unknown value profile {self.values!r}")
+        if not self.names:
+            object.__setattr__(self, "names", spec_names(self.formula, self.mission))
+
+
+@dataclass(frozen=True, slots=True)
+class Evaluation:
+    """The outcome of simulating one candidate."""
+
+    kind: str                      # ANSWER | DETERMINED | REFUTED | OPEN
+    value: float                   # +inf, -inf, or V
+    live: tuple[int, ...]          # live holes (indices among the tree's holes)
+    calls: int                     # verifier calls made
+    seconds: float                 # verifier time
+    holds_open: bool = False       # paper mode: the spec held with reachable holes
+    v4: float = 0.0                # the V4 term alone (an estimate for the children)
+
+
+def prior(tree: Tree, parent: Tree | None, production: Production | None, s: Settings,
+          v4_estimate: float) -> float:
+    """V1+V2+V3 (no verifier needed) plus an estimate of V4: a child's value before it is
+    simulated, used to order the children of one expansion."""
+    return s.weights.total(v1(tree), v2(production, parent, s.mission), v3(tree, s.names),
+                           v4_estimate)
+
+
+def evaluate(tree: Tree, parent: Tree | None, production: Production | None,
+             s: Settings) -> Evaluation:
+    """Simulate one candidate (see the module docstring for the decision procedure)."""
+    check = get_engine(s.engine)
+    system = compile_system(s.mission, tree)
+    calls = 0
+    spent = 0.0
+
+    def ask(formula: L.Formula, options: Options = Options()):
+        nonlocal calls, spent
+        t0 = time.perf_counter()
+        r = check(system, formula, options)
+        spent += time.perf_counter() - t0
+        calls += 1
+        if r.verdict is Verdict.UNKNOWN:
+            raise RuntimeError(f"engine {s.engine} could not decide: {r.reason}")
+        return r
+
+    n_holes = len(holes(tree))
+    live = tuple(live_holes(system)) if s.static else tuple(range(n_holes))
+
+    def value(length: int | None) -> float:
+        return s.weights.total(v1(tree), v2(production, parent, s.mission), v3(tree, s.names),
+                               v4(length))
+
+    def determined() -> Evaluation:
+        r = ask(s.formula)
+        if r.verdict is Verdict.HOLDS:
+            return Evaluation(ANSWER, math.inf, live, calls, spent)
+        return Evaluation(DETERMINED, -math.inf, live, calls, spent)
+
+    def paper_open() -> Evaluation:
+        r = ask(s.formula)
+        if r.verdict is Verdict.HOLDS:
+            return Evaluation(OPEN, math.inf, live, calls, spent, holds_open=True)
+        return Evaluation(OPEN, value(r.length), live, calls, spent, v4=v4(r.length))
+
+    if n_holes == 0 or not live:
+        return determined()
+    first_is_hole = system.locations[0].kind == HOLE
+    if s.values == "paper" and not s.refute:
+        if not first_is_hole and ask(NEVER_UNKNOWN).verdict is Verdict.HOLDS:
+            return determined()
+        return paper_open()
+    if first_is_hole:
+        # Every run starts with ``unknown``: nothing to refute, nothing determined. The
+        # default profile takes N = 1 (the one-event loop on ``unknown``) without asking.
+        if s.values == "paper":
+            return paper_open()
+        return Evaluation(OPEN, value(1), live, calls, spent, v4=0.0)
+    if s.refute:
+        r = ask(s.formula, AVOID)
+        if r.verdict is Verdict.VIOLATED:
+            return Evaluation(REFUTED, -math.inf, live, calls, spent)
+    g = ask(NEVER_UNKNOWN)
+    if g.verdict is Verdict.HOLDS:
+        if s.refute:  # no hole-avoiding counterexample, and every run avoids the holes
+            return Evaluation(ANSWER, math.inf, live, calls, spent)
+        return determined()
+    if s.values == "paper":
+        return paper_open()
+    return Evaluation(OPEN, value(g.length), live, calls, spent, v4=v4(g.length))

@@ -1,0 +1,103 @@
+"""The search space: candidates (trees with holes), their expansion, size bounds, canonical forms.
+
+A candidate is a sentential form of the search grammar (:mod:`.grammar`). Expanding it
+replaces one hole by each production of the hole's symbol. Which hole is a choice the paper
+leaves open; we expand the *leftmost live* hole: leftmost because the tick visits leaves left to
+right, so everything left of that hole is fixed and the verifier's verdict on the runs that avoid
+it is final (hole-avoiding refutation); live (see :mod:`.prune`) because a hole no run reaches
+has completions that all behave alike.
+
+Size bound: a child is kept only if the fewest leaves any of its completions can have
+(:attr:`Grammar.min_leaves`) is at most ``max_leaves``; this makes the space finite.
+
+Canonical form (the transposition table's key): nested control nodes of the same kind are
+flattened, ``(? a (? b c)) == (? (? a b) c) == (? a b c)``. The flattened tree compiles to the
+same locations and the same transitions (a memoryless Sequence or Fallback is associative), so
+two candidates with the same key have the same completions up to the same rewrite.
+"""
+
+from __future__ import annotations
+
+from ..tree import Hole, Leaf, Node, Tree, to_text
+from .grammar import Grammar, Production
+
+
+def flatten(t: Tree) -> Tree:
+    """Merge each child node into its parent when both have the same kind."""
+    if not isinstance(t, Node):
+        return t
+    out: list[Tree] = []
+    for c in t.children:
+        f = flatten(c)
+        if isinstance(f, Node) and f.kind == t.kind:
+            out.extend(f.children)
+        else:
+            out.append(f)
+    return Node(t.kind, tuple(out))
+
+
+def canonical(t: Tree) -> str:
+    """The transposition key of a candidate."""
+    return to_text(flatten(t))
+
+
+def replace_hole(t: Tree, index: int, new: Tree) -> Tree:
+    """``t`` with its ``index``-th hole (left to right) replaced by ``new``."""
+    counter = [index]
+
+    def go(x: Tree) -> Tree:
+        if isinstance(x, Hole):
+            if counter[0] == 0:
+                counter[0] = -1
+                return new
+            counter[0] -= 1
+            return x
+        if isinstance(x, Node) and counter[0] >= 0:
+            return Node(x.kind, tuple(go(c) for c in x.children))
+        return x
+
+    return go(t)
+
+
+def hole_at(t: Tree, index: int) -> Hole:
+    k = 0
+    stack = [t]
+    while stack:
+        x = stack.pop()
+        if isinstance(x, Node):
+            stack.extend(reversed(x.children))
+        elif isinstance(x, Hole):
+            if k == index:
+                return x
+            k += 1
+    raise IndexError(index)
+
+
+def min_size(t: Tree, grammar: Grammar) -> int:
+    """Fewest leaves of any completion of ``t``."""
+    if isinstance(t, Hole):
+        return grammar.min_leaves[t.symbol]
+    if isinstance(t, Leaf):
+        return 1
+    return sum(min_size(c, grammar) for c in t.children)
+
+
+def expand(t: Tree, index: int, grammar: Grammar,
+           max_leaves: int) -> list[tuple[Tree, Production]]:
+    """Every child of ``t`` by a production of its ``index``-th hole, within the size bound."""
+    h = hole_at(t, index)
+    base = min_size(t, grammar) - grammar.min_leaves[h.symbol]
+    out = []
+    for p in grammar.productions(h.symbol):
+        if base + min_size(p.rhs, grammar) <= max_leaves:
+            out.append((replace_hole(t, index, p.rhs), p))
+    return out
+
+
+def complete_minimally(t: Tree, grammar: Grammar) -> Tree:
+    """Fill every hole with a smallest terminal tree (for determined candidates' dead holes)."""
+    if isinstance(t, Hole):
+        return complete_minimally(grammar.smallest(t.symbol).rhs, grammar)
+    if isinstance(t, Node):
+        return Node(t.kind, tuple(complete_minimally(c, grammar) for c in t.children))
+    return t

@@ -1,0 +1,94 @@
+"""The library entry point of synthesis: ``synthesize(mission, options) -> SynthResult``.
+
+Runs the MCTS of :mod:`.mcts` over the mission's search grammar and, when it finds an answer,
+fills the answer's dead holes minimally and re-verifies the tree with every verification engine
+that is available (``explicit`` and ``symbolic``), so a wrong answer from the search's own
+engine, or a wrong search shortcut, cannot be printed as correct.
+"""
+
+from __future__ import annotations
+
+import importlib
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+from .. import logic as L
+from ..mission import Mission
+from ..system import compile_system
+from ..tree import Tree, to_text
+from ..verify import ENGINES, Verdict, get_engine
+from .grammar import Grammar, inline, load_grammar
+from .mcts import Outcome, Search, SearchOptions, Stats
+from .space import complete_minimally
+
+
+@dataclass
+class SynthResult:
+    found: bool
+    tree: Tree | None                  # the answer (no holes), or None
+    best: Tree | None                  # the answer, or the best open candidate
+    reason: str                        # found | exhausted | time | interrupted | limit
+    seconds: float
+    stats: Stats
+    reverified: dict[str, str] = field(default_factory=dict)   # engine -> verdict
+    bound: dict = field(default_factory=dict)
+    grammar: str = ""
+
+    def to_json(self) -> dict:
+        st = self.stats.as_dict()
+        return {"found": self.found, "tree": to_text(self.tree) if self.tree else None,
+                "best": to_text(self.best) if self.best else None, "reason": self.reason,
+                "seconds": round(self.seconds, 4), "candidates": st["generated"],
+                "verified": st["verified"], "calls": st["calls"], "pruned": st["pruned"],
+                "stats": st, "reverified": self.reverified, "bound": self.bound,
+                "grammar": self.grammar}
+
+
+def available_engines() -> list[str]:
+    """Engines of the registry whose module imports (one may still be being written)."""
+    out = []
+    for name, module in ENGINES.items():
+        try:
+            importlib.import_module(module)
+        except ImportError:
+            continue
+        out.append(name)
+    return out
+
+
+def reverify(mission: Mission, tree: Tree, formula: L.Formula) -> dict[str, str]:
+    """The verdict of every available engine on a hole-free tree."""
+    system = compile_system(mission, tree)
+    return {name: get_engine(name)(system, formula).verdict.value
+            for name in available_engines()}
+
+
+def search_grammar(mission: Mission, options: SearchOptions,
+                   grammar_path: str | Path | None = None) -> Grammar:
+    g = load_grammar(mission, grammar_path)
+    return inline(g) if options.inline else g
+
+
+def synthesize(mission: Mission, options: SearchOptions = SearchOptions(),
+               formula: L.Formula | None = None, grammar_path: str | Path | None = None,
+               progress: Callable[[Search, float], None] | None = None) -> SynthResult:
+    """Search for a tree satisfying ``formula`` (default: the mission's spec)."""
+    formula = formula if formula is not None else mission.spec
+    grammar = search_grammar(mission, options, grammar_path)
+    out: Outcome = Search(mission, formula, grammar, options, progress).run()
+    t0 = time.perf_counter()
+    tree = complete_minimally(out.answer, grammar) if out.answer is not None else None
+    verdicts: dict[str, str] = {}
+    found = False
+    reason = out.reason
+    if tree is not None:
+        verdicts = reverify(mission, tree, formula)
+        found = all(v == Verdict.HOLDS.value for v in verdicts.values())
+        if not found:  # pragma: no cover - would be a bug in an engine or in the search
+            reason = "answer rejected by re-verification: " + ", ".join(
+                f"{k}={v}" for k, v in verdicts.items())
+    seconds = out.seconds + (time.perf_counter() - t0)
+    return SynthResult(found, tree if found else None, tree or out.best, reason, seconds,
+                       out.stats, verdicts, out.bound, grammar.source)
