@@ -51,14 +51,16 @@ class Stepper:
     def conds(self, mask: int) -> frozenset[str]:
         return frozenset(c for i, c in enumerate(self.system.conditions) if mask >> i & 1)
 
+    def _havoc(self, base: int) -> Iterator[int]:
+        """Every way the volatile bits may be set on top of ``base`` (lazily: may be many)."""
+        bits = self.volatile_bits
+        for sub in range(1 << len(bits)):
+            yield base | sum(b for i, b in enumerate(bits) if sub >> i & 1)
+
     def successors(self, state: State) -> Iterator[tuple[Transition, State]]:
         pc, conds, ctr, ev = state
         if pc == 0 and ev != -1 and self.volatile_mask:
-            base = conds & ~self.volatile_mask
-            options = []
-            for sub in range(1 << len(self.volatile_bits)):
-                options.append(base | sum(b for i, b in enumerate(self.volatile_bits)
-                                          if sub >> i & 1))
+            options: Iterator[int] | list[int] = self._havoc(conds & ~self.volatile_mask)
         else:
             options = [conds]
         bound = self.system.bound
