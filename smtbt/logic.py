@@ -108,6 +108,19 @@ def atoms(f: Formula) -> Iterator[Atom]:
             stack.extend((g.right, g.left))
 
 
+def depth(f: Formula) -> int:
+    """Height of the formula's syntax tree (iteratively: it may be deep)."""
+    best, stack = 0, [(f, 1)]
+    while stack:
+        g, d = stack.pop()
+        best = max(best, d)
+        if isinstance(g, UNARY):
+            stack.append((g.arg, d + 1))
+        elif isinstance(g, Binary):
+            stack.extend(((g.left, d + 1), (g.right, d + 1)))
+    return best
+
+
 def to_text(f: Formula) -> str:
     """Fully parseable text with minimal parentheses; parse(to_text(f)) == f."""
     return _text(f, 0)

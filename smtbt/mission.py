@@ -118,6 +118,7 @@ def parse_mission(data: bytes | str, source: str = "<mission>") -> Mission:
             raise MissionError(f"not UTF-8 text (byte {e.start})", source=source) from None
     else:
         text = data
+    text = text.removeprefix("\ufeff")  # a byte-order mark some editors write
     if len(text) > 1_000_000:
         raise MissionError("mission file is too long", source=source)
     try:
@@ -164,10 +165,9 @@ class _Builder:
             self.check_name(a, "action", a, "actions")
             if a in conditions:
                 raise self.fail(f"{a!r} is both an action and a condition", a, f"actions.{a}")
-        atom_names = set(conditions) | {n + s for n in list(conditions) + list(raw_actions)
-                                        for s in EVENT_SUFFIXES}
+        events = {n + s for n in list(conditions) + list(raw_actions) for s in EVENT_SUFFIXES}
         for c in conditions:
-            if c in atom_names - set(conditions):
+            if c in events:
                 raise self.fail(f"condition {c!r} has the name of an event", "conditions")
         actions = tuple(self.action(a, v, conditions) for a, v in raw_actions.items())
         bound = raw.get("running_bound", 2)

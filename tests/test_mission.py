@@ -91,3 +91,8 @@ def test_inconsistent_missions(edit, message):
     text = GOOD.replace(old, new) if old in GOOD else GOOD.replace("[init]", new.split("\n")[0] + "\n[init]")
     e = bad(text)
     assert message in e.message
+
+
+def test_byte_order_mark_is_accepted():
+    m = parse_mission(b"\xef\xbb\xbf" + GOOD.encode(), "m.toml")
+    assert m.name == "m"

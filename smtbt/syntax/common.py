@@ -63,7 +63,16 @@ def parse_with(grammar: str, text: str, transform: Callable[[lark.Tree], T], wha
     try:
         return transform(tree)
     except VisitError as e:
+        if isinstance(e.orig_exc, RecursionError):
+            raise too_deep(what, source) from None
         raise e.orig_exc from None
+    except RecursionError:
+        raise too_deep(what, source) from None
+
+
+def too_deep(what: str, source: str | None) -> SyntaxError_:
+    return SyntaxError_(f"{what} is nested too deeply (more than {MAX_NESTING} levels)",
+                        source=source)
 
 
 def _end_position(text: str) -> tuple[int, int]:

@@ -6,7 +6,7 @@ from lark import Token, Transformer
 
 from .. import logic as L
 from ..tree import Pos
-from .common import parse_with
+from .common import MAX_NESTING, parse_with, too_deep
 
 
 class _ToFormula(Transformer):
@@ -52,4 +52,7 @@ class _ToFormula(Transformer):
 
 def parse_formula(text: str, source: str | None = None) -> L.Formula:
     """Parse an LTL formula; raises :class:`smtbt.errors.SyntaxError_` with line and column."""
-    return parse_with("ltl.lark", text, _ToFormula().transform, "formula", source)
+    f = parse_with("ltl.lark", text, _ToFormula().transform, "formula", source)
+    if L.depth(f) > MAX_NESTING:
+        raise too_deep("formula", source)
+    return f
