@@ -29,33 +29,72 @@ class Buchi:
         return not self.acceptance
 
 
-class _Node:
-    __slots__ = ("incoming", "new", "old", "next")
-
-    def __init__(self, incoming: set[int], new: set, old: set, nxt: set) -> None:
-        self.incoming = incoming
-        self.new = new
-        self.old = old
-        self.next = nxt
-
-    def split(self) -> "_Node":
-        return _Node(set(self.incoming), set(self.new), set(self.old), set(self.next))
-
-
 _INIT = -1
+# Kinds of interned subformulas.
+_TRUE, _FALSE, _POS, _NEG, _AND, _OR, _NEXT, _UNTIL, _RELEASE = range(9)
 
 
-def _is_literal(f: L.Formula) -> bool:
-    return isinstance(f, (L.Atom, L.Const)) or (isinstance(f, L.Not) and isinstance(f.arg, L.Atom))
+class _Table:
+    """Subformulas of an NNF formula interned as integers, so the tableau's sets hash cheaply
+    (frozen dataclasses recompute their hash on every lookup)."""
+
+    def __init__(self) -> None:
+        self.ids: dict[L.Formula, int] = {}
+        self.kind: list[int] = []
+        self.args: list[tuple[int, ...]] = []
+        self.atom: list[str | None] = []
+        self.negation: dict[int, int] = {}       # literal id -> id of the opposite literal
+
+    def intern(self, f: L.Formula) -> int:
+        # Iterative post-order: children first.
+        stack = [(f, False)]
+        while stack:
+            g, ready = stack.pop()
+            if g in self.ids:
+                continue
+            kids = _children(g)
+            if not ready and kids:
+                stack.append((g, True))
+                stack.extend((k, False) for k in kids)
+                continue
+            self._add(g, tuple(self.ids[k] for k in kids))
+        return self.ids[f]
+
+    def _add(self, g: L.Formula, args: tuple[int, ...]) -> None:
+        if isinstance(g, L.Const):
+            kind, atom = (_TRUE if g.value else _FALSE), None
+        elif isinstance(g, L.Atom):
+            kind, atom = _POS, g.name
+        elif isinstance(g, L.Not) and isinstance(g.arg, L.Atom):
+            kind, atom, args = _NEG, g.arg.name, ()
+        elif isinstance(g, L.Next):
+            kind, atom = _NEXT, None
+        elif isinstance(g, L.Binary) and g.op in _BINARY_KIND:
+            kind, atom = _BINARY_KIND[g.op], None
+        else:
+            raise TypeError(f"not in negation normal form: {g!r}")
+        i = self.ids[g] = len(self.kind)
+        self.kind.append(kind)
+        self.args.append(args)
+        self.atom.append(atom)
+        if kind in (_POS, _NEG):
+            other = L.Not(g) if kind == _POS else g.arg
+            if other in self.ids:
+                self.negation[i] = self.ids[other]
+                self.negation[self.ids[other]] = i
 
 
-def _negate_literal(f: L.Formula) -> L.Formula:
-    if isinstance(f, L.Atom):
-        return L.Not(f)
-    if isinstance(f, L.Not):
-        return f.arg
-    assert isinstance(f, L.Const)
-    return L.Const(not f.value)
+_BINARY_KIND = {"&": _AND, "|": _OR, "U": _UNTIL, "R": _RELEASE}
+
+
+def _children(g: L.Formula) -> tuple[L.Formula, ...]:
+    if isinstance(g, L.Not) and isinstance(g.arg, L.Atom):
+        return ()
+    if isinstance(g, L.UNARY):
+        return (g.arg,)
+    if isinstance(g, L.Binary):
+        return (g.left, g.right)
+    return ()
 
 
 @functools.lru_cache(maxsize=4096)
@@ -66,74 +105,77 @@ def translate(formula: L.Formula, exclusive: frozenset[str] = frozenset()) -> Bu
     position). The tableau drops nodes that promise two of them, which keeps automata of
     specs over many events small; the language over words that respect exclusivity is unchanged.
     """
-    f = L.nnf(formula)
-    done: list[_Node] = []
-    index: dict[tuple[frozenset, frozenset], int] = {}
-    stack = [_Node({_INIT}, {f}, set(), set())]
+    t = _Table()
+    root = t.intern(L.nnf(formula))
+    kind, args, atom = t.kind, t.args, t.atom
+    untils = [i for i in range(len(kind)) if kind[i] == _UNTIL]
+    literal = {_TRUE, _FALSE, _POS, _NEG}
+    done: list[tuple[set[int], frozenset[int], frozenset[int]]] = []  # incoming, old, next
+    index: dict[tuple, int] = {}
+    # A node under construction: (incoming, new, old, next).
+    stack: list[tuple[set[int], set[int], set[int], set[int]]] = [({_INIT}, {root}, set(), set())]
     while stack:
-        node = stack.pop()
-        if not node.new:
-            key = (frozenset(node.old), frozenset(node.next))
+        incoming, new, old, nxt = stack.pop()
+        if not new:
+            # Nodes with the same literals, the same obligations for the next position and the
+            # same membership in every acceptance set are bisimilar: merge them (plain GPVW
+            # merges only nodes with equal Old sets, keeping many copies of one state).
+            lits = frozenset(i for i in old if kind[i] in literal)
+            key = (lits, frozenset(nxt),
+                   tuple(u not in old or args[u][1] in old for u in untils))
             if key in index:
-                done[index[key]].incoming |= node.incoming
+                done[index[key]][0].update(incoming)
                 continue
             index[key] = len(done)
-            done.append(node)
-            stack.append(_Node({len(done) - 1}, set(node.next), set(), set()))
+            done.append((incoming, frozenset(old), frozenset(nxt)))
+            stack.append(({len(done) - 1}, set(nxt), set(), set()))
             continue
-        eta = node.new.pop()
-        if eta in node.old:
-            stack.append(node)
+        eta = new.pop()
+        if eta in old:
+            stack.append((incoming, new, old, nxt))
             continue
-        if _is_literal(eta):
-            if eta == L.FALSE or _negate_literal(eta) in node.old:
+        k = kind[eta]
+        if k in literal:
+            if k == _FALSE or t.negation.get(eta, -1) in old:
                 continue  # contradiction: drop the node
-            if isinstance(eta, L.Atom) and eta.name in exclusive and any(
-                    isinstance(g, L.Atom) and g.name in exclusive for g in node.old):
+            if k == _POS and atom[eta] in exclusive and any(
+                    kind[g] == _POS and atom[g] in exclusive for g in old):
                 continue  # two events at one position
-            if eta != L.TRUE:
-                node.old.add(eta)
-            stack.append(node)
+            if k != _TRUE:
+                old.add(eta)
+            stack.append((incoming, new, old, nxt))
             continue
-        node.old.add(eta)
-        if isinstance(eta, L.Next):
-            node.next.add(eta.arg)
-            stack.append(node)
-        elif isinstance(eta, L.Binary) and eta.op == "&":
-            node.new |= {eta.left, eta.right} - node.old
-            stack.append(node)
-        elif isinstance(eta, L.Binary) and eta.op in ("|", "U", "R"):
-            other = node.split()
-            if eta.op == "|":
-                node.new |= {eta.left} - node.old
-                other.new |= {eta.right} - other.old
-            elif eta.op == "U":                      # a U b = b | (a & X(a U b))
-                node.new |= {eta.left} - node.old
-                node.next.add(eta)
-                other.new |= {eta.right} - other.old
-            else:                                    # a R b = b & (a | X(a R b))
-                node.new |= {eta.right} - node.old
-                node.next.add(eta)
-                other.new |= {eta.left, eta.right} - other.old
-            stack.append(node)
-            stack.append(other)
+        old.add(eta)
+        if k == _NEXT:
+            nxt.add(args[eta][0])
+            stack.append((incoming, new, old, nxt))
+        elif k == _AND:
+            new.update(a for a in args[eta] if a not in old)
+            stack.append((incoming, new, old, nxt))
         else:
-            raise TypeError(f"not in negation normal form: {eta!r}")
+            a, b = args[eta]
+            other = (set(incoming), set(new), set(old), set(nxt))
+            if k == _OR:
+                first, second = {a}, {b}
+            elif k == _UNTIL:                  # a U b = b | (a & X(a U b))
+                first, second = {a}, {b}
+                nxt.add(eta)
+            else:                              # a R b = b & (a | X(a R b))
+                first, second = {b}, {a, b}
+                nxt.add(eta)
+            new.update(first - old)
+            other[1].update(second - other[2])
+            stack.append((incoming, new, old, nxt))
+            stack.append(other)
 
     n = len(done)
     succ: list[set[int]] = [set() for _ in range(n)]
     initial = set()
-    for j, node in enumerate(done):
-        for i in node.incoming:
-            if i == _INIT:
-                initial.add(j)
-            else:
-                succ[i].add(j)
-    pos = tuple(frozenset(g.name for g in node.old if isinstance(g, L.Atom)) for node in done)
-    neg = tuple(frozenset(g.arg.name for g in node.old
-                          if isinstance(g, L.Not) and isinstance(g.arg, L.Atom)) for node in done)
-    untils = sorted({g for node in done for g in node.old
-                     if isinstance(g, L.Binary) and g.op == "U"}, key=L.to_text)
-    acceptance = tuple(frozenset(j for j, node in enumerate(done)
-                                 if u not in node.old or u.right in node.old) for u in untils)
-    return Buchi(n, frozenset(initial), tuple(frozenset(s) for s in succ), pos, neg, acceptance)
+    for j, (incoming, _, _) in enumerate(done):
+        for i in incoming:
+            (initial.add(j) if i == _INIT else succ[i].add(j))
+    pos = tuple(frozenset(atom[g] for g in old if kind[g] == _POS) for _, old, _ in done)
+    neg = tuple(frozenset(atom[g] for g in old if kind[g] == _NEG) for _, old, _ in done)
+    acceptance = tuple(frozenset(j for j, (_, old, _) in enumerate(done)
+                                 if u not in old or args[u][1] in old) for u in untils)
+    return Buchi(n, frozenset(initial), tuple(frozenset(x) for x in succ), pos, neg, acceptance)
