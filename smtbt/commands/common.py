@@ -62,7 +62,7 @@ def load_tree(value: str, mission: Mission | None = None) -> tuple[Tree, str]:
     text, source = read_arg_text(value, "tree")
     if source and source.endswith(".xml"):
         from ..syntax import btcpp  # issue 5: BehaviorTree.CPP front end
-        return btcpp.parse_xml(text, source), source
+        return btcpp.parse_xml(text, source, mission), source
     return parse_tree(text, source or "--bt"), source or "--bt"
 
 

@@ -1,0 +1,176 @@
+"""Export a tree as BehaviorTree.CPP v4 XML (the format Groot2 edits).
+
+The structure comes from the tree; which leaf is an action and which a condition, and the
+action models written in the header comment, come from the compiled
+:class:`~smtbt.system.System` (its locations and transitions), never from a second reading of
+the mission. Output: ``<root BTCPP_format="4" main_tree_to_execute="MainTree">`` with one
+``<BehaviorTree ID="MainTree">``, our memoryless Sequence/Fallback as
+``ReactiveSequence``/``ReactiveFallback``, leaves in the compact form ``<GotoA/>``, and a
+``<TreeNodesModel>`` declaring every leaf as ``<Action ID=.../>`` or ``<Condition ID=.../>``.
+
+How the verified semantics maps onto BT.CPP (also in ``docs/ecosystem.md``): a reactive node
+re-ticks its children from the first one at every tick, like ours, and halts a running child
+when an earlier child's outcome changes. Two things are not the same for real asynchronous
+actions: BT.CPP allows at most one asynchronous child per reactive node (4.x throws when
+``ReactiveSequence::EnableException(true)`` is set and a second child returns RUNNING), and an
+action halted there restarts from ``onStart()``, while our model keeps its running count
+``n_a`` until it next succeeds or fails. :func:`async_warnings` names the nodes where a tree's
+running actions make the mapping inexact.
+"""
+
+from __future__ import annotations
+
+from xml.sax.saxutils import quoteattr
+
+from .. import logic as L
+from ..errors import SmtbtError
+from ..mission import NAME_RE
+from ..system import ACTION, HOLE, RUNNING, System, Transition
+from ..tree import FALLBACK, SEQUENCE, Node, Tree, leaves, to_text
+
+__all__ = ["CONTROL", "to_xml", "export", "async_warnings", "leaf_kinds"]
+
+CONTROL = {SEQUENCE: "ReactiveSequence", FALLBACK: "ReactiveFallback"}
+MAIN = "MainTree"
+
+
+def leaf_kinds(system: System) -> dict[str, str]:
+    """Each leaf name of the tree -> ACTION or CONDITION, as the system compiled it."""
+    kinds: dict[str, str] = {}
+    for loc in system.locations:
+        if loc.kind == HOLE:
+            raise SmtbtError(f"a tree with holes (<{loc.name}>) cannot be exported: fill them "
+                             f"first")
+        if not NAME_RE.match(loc.name):
+            raise SmtbtError(f"node name {loc.name!r} is not a BT.CPP ID "
+                             f"[A-Za-z_][A-Za-z0-9_]*")
+        kinds[loc.name] = loc.kind
+    return kinds
+
+
+def _can_run(system: System) -> frozenset[str]:
+    """Actions that have a running transition (running_bound > 0): the asynchronous ones."""
+    return frozenset(system.locations[t.source].name for t in system.transitions
+                     if t.status == RUNNING and system.locations[t.source].kind == ACTION)
+
+
+def async_warnings(system: System) -> list[str]:
+    """Where the tree's running actions make the BT.CPP mapping inexact, one line each.
+
+    A reactive node with two or more children that contain an action able to return RUNNING
+    breaks BT.CPP's one-asynchronous-child rule, and one of those actions can be halted (and
+    restarted, in BT.CPP) when another child's outcome changes.
+    """
+    running = _can_run(system)
+    out: list[str] = []
+    stack: list[tuple[Tree, str]] = [(system.tree, "root")]
+    while stack:
+        t, where = stack.pop()
+        if not isinstance(t, Node):
+            continue
+        asyncs = []
+        for i, child in enumerate(t.children):
+            names = sorted({lf.name for lf in leaves(child) if lf.name in running})
+            if names:
+                asyncs.append(f"child {i + 1} ({', '.join(names)})")
+        if len(asyncs) > 1:
+            out.append(f"{CONTROL[t.kind]} at {where} {to_text(t)}: {len(asyncs)} children "
+                       f"can return RUNNING: {'; '.join(asyncs)}")
+        for i in reversed(range(len(t.children))):
+            stack.append((t.children[i], f"{where}.{i + 1}"))
+    return out
+
+
+def _lits(lits: tuple[tuple[str, bool], ...]) -> str:
+    return " ".join(c if v else "!" + c for c, v in lits) or "nothing"
+
+
+def _model_lines(system: System) -> list[str]:
+    """The action models as the system compiled them (first occurrence of each action)."""
+    seen: set[str] = set()
+    out = []
+    for loc in system.locations:
+        if loc.kind != ACTION or loc.name in seen:
+            continue
+        seen.add(loc.name)
+        by: dict[str, Transition] = {t.status: t for t in system.outgoing(loc.index)}
+        ok = by["success"]
+        parts = [f"requires {_lits(ok.guard.literals)}",
+                 f"success sets {_lits(ok.sets)}"]
+        parts.append(f"running sets {_lits(by['running'].sets)}" if "running" in by
+                     else "never running")
+        parts.append(f"failure sets {_lits(by['failure'].sets)}" if "failure" in by
+                     else "never fails")
+        out.append(f"  {loc.name}: " + "; ".join(parts))
+    return out
+
+
+def _comment(text: str) -> str:
+    """An XML comment body: no ``--`` inside, none at the end."""
+    while "--" in text:
+        text = text.replace("--", "- -")
+    return text.rstrip("-")
+
+
+def to_xml(system: System, formula: L.Formula | None = None) -> str:
+    """BT.CPP v4 XML of ``system.tree``; pure and deterministic."""
+    kinds = leaf_kinds(system)
+    header = [f"Generated by smtbt for mission {system.mission.name!r}.",
+              f"Tree: {to_text(system.tree)}"]
+    if formula is not None:
+        header.append(f"Spec: {L.to_text(formula)}")
+    header += [
+        "How the verified semantics maps onto BehaviorTree.CPP:",
+        "  smtbt's Sequence (->) and Fallback (?) have no memory: every tick starts at the",
+        "  root and re-ticks the children from the left. ReactiveSequence and ReactiveFallback",
+        "  do the same, and halt a running child when an earlier child changes the outcome.",
+        "  Conditions are ConditionNodes (SUCCESS or FAILURE); actions are asynchronous",
+        "  (StatefulActionNode: RUNNING, SUCCESS or FAILURE) and must follow these models,",
+        f"  running at most {system.bound} ticks in a row before they succeed or fail:",
+        *_model_lines(system),
+        "  BT.CPP allows at most one asynchronous child per reactive node, and an action that",
+        "  a reactive node halts restarts, while the verified model keeps its running count.",
+    ]
+    warnings = async_warnings(system)
+    if warnings:
+        header.append("WARNING: the mapping is inexact at these reactive nodes (children are")
+        header.append("numbered from 1; paths from the root):")
+        header += [f"  {w}" for w in warnings]
+    else:
+        header.append("No reactive node here has two children that can return RUNNING.")
+    out = ['<?xml version="1.0" encoding="UTF-8"?>',
+           "<!--", *(_comment("  " + h) for h in header), "-->",
+           f'<root BTCPP_format="4" main_tree_to_execute="{MAIN}">',
+           f'  <BehaviorTree ID="{MAIN}">']
+    _tree(system.tree, 2, out)
+    out += ["  </BehaviorTree>", "  <TreeNodesModel>"]
+    order = [a.name for a in system.mission.actions] + list(system.mission.conditions)
+    for name in sorted(kinds, key=order.index):
+        tag = "Action" if kinds[name] == ACTION else "Condition"
+        out.append(f"    <{tag} ID={quoteattr(name)}/>")
+    out += ["  </TreeNodesModel>", "</root>"]
+    return "\n".join(out) + "\n"
+
+
+def _tree(tree: Tree, indent: int, out: list[str]) -> None:
+    """Append the elements of ``tree``; iterative so that deep trees cannot overflow."""
+    stack: list[tuple[Tree, int, bool]] = [(tree, indent, False)]
+    while stack:
+        t, ind, closing = stack.pop()
+        pad = "  " * ind
+        if isinstance(t, Node):
+            if closing:
+                out.append(f"{pad}</{CONTROL[t.kind]}>")
+                continue
+            out.append(f"{pad}<{CONTROL[t.kind]}>")
+            stack.append((t, ind, True))
+            for child in reversed(t.children):
+                stack.append((child, ind + 1, False))
+        else:
+            out.append(f"{pad}<{t.name}/>")  # type: ignore[union-attr]  # holes refused above
+
+
+def export(system: System, formula: L.Formula) -> str:
+    """The registry's entry point: the XML, with the spec recorded in the header comment."""
+    return to_xml(system, formula)
+
