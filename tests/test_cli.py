@@ -51,6 +51,14 @@ def test_mission_file_path(capsys, tmp_path):
     assert code == 0
 
 
+def exit_code(argv):
+    """main()'s status, also when argparse itself exits (usage errors)."""
+    try:
+        return main(argv)
+    except SystemExit as e:
+        return e.code
+
+
 @pytest.mark.parametrize("argv, where", [
     (["check", "pickup", "--bt", "(-> GotoA"], "--bt:1:10: tree: unexpected end of input"),
     (["check", "pickup", "--bt", "(-> GotoA Fly)"], "--bt:1:11: 'Fly' is neither"),
@@ -60,14 +68,6 @@ def test_mission_file_path(capsys, tmp_path):
     (["check", "pickup", "--bt", "@/nonexistent.bt"], "/nonexistent.bt: cannot read tree file"),
     (["check", "pickup", "--bt", "GotoA", "--engine", "magic"], "invalid choice"),
 ])
-def exit_code(argv):
-    """main()'s status, also when argparse itself exits (usage errors)."""
-    try:
-        return main(argv)
-    except SystemExit as e:
-        return e.code
-
-
 def test_bad_input_is_one_line_and_status_2(capsys, argv, where):
     code = exit_code(argv)
     _, err = capsys.readouterr()
