@@ -1,0 +1,301 @@
+"""BehaviorTree.CPP XML: round trips, located import errors, and conformance with the real BT.CPP.
+
+Conformance: every exported tree is loaded into BT.CPP 4.8 (PyPI ``behaviortreepy``) with stub
+leaves that follow the mission's action model (read from the Mission, independently of
+``smtbt.system``), ticked under a seeded environment, and the event sequence it produces must be
+a run prefix of our compiled system (``smtbt.simulate.first_mismatch``), tick ends included.
+"""
+
+from __future__ import annotations
+
+import random
+import re
+
+import pytest
+
+from catalog import PAPER_TREES
+from randgen import random_tree
+from smtbt.errors import CompileError, SyntaxError_
+from smtbt.export import btcpp as ex
+from smtbt.mission import Mission, load_mission
+from smtbt.simulate import first_mismatch
+from smtbt.syntax.bt import parse_tree
+from smtbt.syntax.btcpp import parse_xml
+from smtbt.system import compile_system
+from smtbt.tree import to_text
+
+bt = pytest.importorskip("behaviortreepy")
+
+PAPER = [(m, t) for m, trees in PAPER_TREES.items() for t in trees]
+RUNS, TICKS = 100, 8
+
+
+class StubWorld:
+    """The environment of the stub leaves: conditions, running counters, and a seeded RNG.
+
+    Written from the mission's action model (docs/semantics.md), not from ``smtbt.system``:
+    a requirement that does not hold fails (applying ``on_failure``, resetting the counter);
+    one that holds runs (``on_running``, counter + 1) while the counter is below the bound and
+    the RNG says so, else succeeds (``results``, counter reset). Volatile conditions take random
+    values between ticks; conditions without an initial value start random.
+    """
+
+    def __init__(self, mission: Mission, rng: random.Random, p_running: float = 0.5) -> None:
+        self.mission = mission
+        self.rng = rng
+        self.p_running = p_running
+        init = dict(mission.init)
+        self.conds = {c: init[c] if c in init else rng.random() < 0.5 for c in mission.conditions}
+        self.counters = {a.name: 0 for a in mission.actions}
+        self.events: list[str] = []
+        self.ends: list[bool] = []
+
+    def _emit(self, event: str) -> None:
+        self.events.append(event)
+        self.ends.append(False)
+
+    def _apply(self, lits) -> None:
+        for c, v in lits:
+            self.conds[c] = v
+
+    def condition(self, name: str) -> str:
+        ok = self.conds[name]
+        self._emit(name + ("_s" if ok else "_f"))
+        return "success" if ok else "failure"
+
+    def action(self, name: str) -> str:
+        a = self.mission.action(name)
+        assert a is not None
+        if not all(self.conds[c] == v for c, v in a.requires):
+            self._apply(a.on_failure)
+            self.counters[name] = 0
+            self._emit(name + "_f")
+            return "failure"
+        if self.counters[name] < self.mission.running_bound and self.rng.random() < self.p_running:
+            self._apply(a.on_running)
+            self.counters[name] += 1
+            self._emit(name + "_r")
+            return "running"
+        self._apply(a.results)
+        self.counters[name] = 0
+        self._emit(name + "_s")
+        return "success"
+
+    def end_tick(self) -> None:
+        assert self.events, "a tick emitted no event"
+        self.ends[-1] = True
+        for c in self.mission.volatile:
+            self.conds[c] = self.rng.random() < 0.5
+
+
+STATUS = {"success": bt.NodeStatus.SUCCESS, "failure": bt.NodeStatus.FAILURE,
+          "running": bt.NodeStatus.RUNNING}
+
+
+def run_btcpp(xml: str, mission: Mission, seed: int, ticks: int = TICKS) -> StubWorld:
+    """Tick the XML in BT.CPP with stub leaves; the world records the events."""
+    world = StubWorld(mission, random.Random(seed))
+    factory = bt.BehaviorTreeFactory()
+    for c in mission.conditions:
+        factory.register_simple_condition(c, lambda node, c=c: STATUS[world.condition(c)])
+    for a in mission.actions:
+        step = (lambda node, a=a.name: STATUS[world.action(a)])
+        factory.register_simple_stateful_action(a.name, step, step, lambda node: None)
+    tree = factory.create_tree_from_text(xml)
+    for _ in range(ticks):
+        status = tree.tick_exactly_once()
+        last = world.events[-1]
+        assert status == STATUS[{"_s": "success", "_f": "failure", "_r": "running"}[last[-2:]]]
+        world.end_tick()
+    return world
+
+
+def _system(mission: str, text: str):
+    m = load_mission(mission)
+    return m, compile_system(m, parse_tree(text))
+
+
+@pytest.mark.parametrize("mission,text", PAPER)
+def test_round_trip_paper_trees(mission, text):
+    m, system = _system(mission, text)
+    xml = ex.to_xml(system, m.spec)
+    assert parse_xml(xml, "t.xml", m) == system.tree
+    assert to_text(parse_xml(xml)) == text
+
+
+def test_round_trip_random_trees():
+    rng = random.Random(5)
+    for name in ("pickup", "alarm", "charge"):
+        m = load_mission(name)
+        for _ in range(40):
+            tree = random_tree(rng, m, max_leaves=12, holes=False)
+            assert parse_xml(ex.to_xml(compile_system(m, tree)), "t.xml", m) == tree
+
+
+def test_xml_shape():
+    m, system = _system("pickup", "(? Place (-> GotoA (-> Pickup GotoB)))")
+    xml = ex.export(system, m.spec)
+    assert '<root BTCPP_format="4" main_tree_to_execute="MainTree">' in xml
+    assert xml.count("<BehaviorTree ") == 1
+    model = xml[xml.index("<TreeNodesModel>"):]
+    assert re.findall(r'<(Action|Condition) ID="(\w+)"/>', model) == [
+        ("Action", "GotoA"), ("Action", "GotoB"), ("Action", "Pickup"), ("Action", "Place")]
+    assert "<Sequence>" not in xml and "<ReactiveSequence>" in xml
+    assert ex.to_xml(system, m.spec) == xml  # deterministic
+    comment = xml[xml.index("<!--"):xml.index("-->")]
+    assert "--" not in comment[4:]
+    assert "Pickup: requires AtA !Picked; success sets Picked" in comment
+
+
+def test_condition_declared_in_model():
+    m, system = _system("charge", "(? (-> LowBattery GotoRechargingPos) GotoDestination)")
+    xml = ex.to_xml(system)
+    assert '<Condition ID="LowBattery"/>' in xml and '<Action ID="GotoDestination"/>' in xml
+
+
+def test_async_warnings():
+    _, system = _system("pickup", "(? Place (-> GotoA (-> Pickup GotoB)))")
+    warnings = ex.async_warnings(system)
+    assert len(warnings) == 3 and warnings[0].startswith("ReactiveFallback at root ")
+    assert "WARNING" in ex.to_xml(system)
+    _, calm = _system("charge", "(? (-> LowBattery GotoRechargingPos) AtDestinationPos)")
+    assert ex.async_warnings(calm) == []  # only one child of each node can run
+    assert "WARNING" not in ex.to_xml(calm)
+    m = load_mission("pickup")
+    from dataclasses import replace
+    static = replace(m, running_bound=0, _by_name={})
+    assert ex.async_warnings(compile_system(static, parse_tree("(-> GotoA GotoB)"))) == []
+
+
+def test_holes_refused():
+    m = load_mission("pickup")
+    with pytest.raises(Exception, match="holes"):
+        ex.to_xml(compile_system(m, parse_tree("(-> GotoA <Root>)")))
+
+
+def test_explicit_forms_and_plain_controls():
+    m = load_mission("pickup")
+    xml = """<root BTCPP_format="4">
+      <BehaviorTree ID="T">
+        <Fallback name="top">
+          <Condition ID="Placed"/>
+          <Sequence><Action ID="GotoA" name="go"/><Pickup/></Sequence>
+        </Fallback>
+      </BehaviorTree>
+    </root>"""
+    assert to_text(parse_xml(xml, "t.xml", m)) == "(? Placed (-> GotoA Pickup))"
+
+
+def test_main_tree_selection():
+    xml = """<root main_tree_to_execute="B">
+      <BehaviorTree ID="A"><GotoA/></BehaviorTree>
+      <BehaviorTree ID="B"><GotoB/></BehaviorTree></root>"""
+    assert to_text(parse_xml(xml)) == "GotoB"
+    with pytest.raises(SyntaxError_, match="no main_tree_to_execute"):
+        parse_xml(xml.replace(' main_tree_to_execute="B"', ""))
+
+
+BAD = [
+    ("<root>\n<BehaviorTree>\n  <Inverter><GotoA/></Inverter></BehaviorTree></root>",
+     3, "unsupported element <Inverter>"),
+    ("<root><BehaviorTree>\n<Parallel success_count=\"1\"><GotoA/></Parallel>"
+     "</BehaviorTree></root>", 2, "<Parallel>"),
+    ("<root><BehaviorTree>\n\n<SubTree ID=\"x\"/></BehaviorTree></root>", 3,
+     "unsupported element <SubTree>"),
+    ("<root><BehaviorTree><Sequence>\n<GotoA goal=\"{pose}\"/></Sequence></BehaviorTree></root>",
+     2, "<GotoA>: unsupported attribute 'goal'"),
+    ("<root><BehaviorTree>\n<Sequence _skipIf=\"x\"><GotoA/></Sequence></BehaviorTree></root>",
+     2, "unsupported attribute '_skipIf'"),
+    ("<root><BehaviorTree><Sequence>\n <Action ID=\"AtA\"/></Sequence></BehaviorTree></root>",
+     2, "'AtA' is a condition of mission 'pickup', not an action"),
+    ("<root><BehaviorTree>\n<Sequence/></BehaviorTree></root>", 2, "has no children"),
+    ("<root><BehaviorTree>\n<GotoA><GotoB/></GotoA></BehaviorTree></root>", 2,
+     "leaf <GotoA> has child elements"),
+    ("<root><BehaviorTree/>\n<Include path=\"x.xml\"/></root>", 2, "unsupported element <Include>"),
+    ("<BehaviorTree><GotoA/></BehaviorTree>", 1, "document element is <BehaviorTree>"),
+    ("<root BTCPP_format=\"5\"><BehaviorTree><GotoA/></BehaviorTree></root>", 1, "BTCPP_format"),
+    ("<root><BehaviorTree>\n<GotoA/><GotoB/></BehaviorTree></root>", 1, "exactly one child"),
+    ("<root><BehaviorTree>\n<Sequence>\n<GotoA/>", 3, "XML: no element found"),
+    ("<!DOCTYPE r [\n<!ENTITY boom \"aaaaaaaaaa\">]>\n<root>&boom;</root>", 2,
+     "entity declaration 'boom' refused"),
+    ("<?xml version=\"1.0\"?>\n<!DOCTYPE r SYSTEM \"file:///etc/passwd\"><root/>", 2,
+     "ExternalReferenceForbidden"),
+]
+
+
+@pytest.mark.parametrize("text,line,message", BAD)
+def test_import_errors(text, line, message):
+    with pytest.raises(SyntaxError_) as e:
+        parse_xml(text, "bad.xml", load_mission("pickup"))
+    assert e.value.line == line, str(e.value)
+    assert message in str(e.value)
+    assert str(e.value).startswith(f"bad.xml:{line}:") and "\n" not in str(e.value)
+
+
+def test_unknown_leaf_located_by_compile():
+    m = load_mission("pickup")
+    tree = parse_xml("<root><BehaviorTree>\n <Sequence>\n  <GotoZ/></Sequence>"
+                     "</BehaviorTree></root>", "u.xml", m)
+    with pytest.raises(CompileError) as e:
+        compile_system(m, tree, "u.xml")
+    assert (e.value.line, e.value.column) == (3, 3) and "'GotoZ'" in str(e.value)
+
+
+def test_deep_nesting_refused():
+    text = "<root><BehaviorTree>" + "<Sequence>" * 300 + "<GotoA/>" + "</Sequence>" * 300
+    with pytest.raises(SyntaxError_, match="nested too deeply"):
+        parse_xml(text + "</BehaviorTree></root>")
+
+
+@pytest.mark.parametrize("mission,text", PAPER)
+def test_btcpp_runs_are_runs_of_the_system(mission, text):
+    m, system = _system(mission, text)
+    xml = ex.to_xml(system, m.spec)
+    seen: set[str] = set()
+    for seed in range(RUNS):
+        world = run_btcpp(xml, m, seed)
+        bad = first_mismatch(system, world.events, world.ends)
+        assert bad is None, (seed, world.events[:bad + 1])
+        seen.update(world.events)
+    # the runs are not vacuous: every event the system can emit showed up... or nearly
+    assert any(e.endswith("_r") for e in seen) and any(e.endswith("_s") for e in seen)
+
+
+def test_btcpp_random_trees_with_volatile_conditions():
+    """Random trees (repeated actions, deep nesting) on a mission with a volatile condition."""
+    from dataclasses import replace
+    m = load_mission("alarm")
+    m = replace(m, volatile=("Alarm",), _by_name={})
+    rng = random.Random(11)
+    for i in range(25):
+        tree = random_tree(rng, m, max_leaves=10, holes=False)
+        system = compile_system(m, tree)
+        xml = ex.to_xml(system)
+        for seed in range(8):
+            world = run_btcpp(xml, m, 1000 * i + seed)
+            assert first_mismatch(system, world.events, world.ends) is None, to_text(tree)
+
+
+def test_plain_sequence_is_not_our_semantics():
+    """The judge can fail: BT.CPP's plain Sequence resumes a running child without re-ticking
+    the condition before it, which our memoryless semantics never does."""
+    m, system = _system("charge", "(? (-> LowBattery GotoRechargingPos) GotoDestination)")
+    xml = ex.to_xml(system).replace("ReactiveSequence", "Sequence")
+    mismatches = 0
+    for seed in range(30):
+        world = run_btcpp(xml, m, seed)
+        mismatches += first_mismatch(system, world.events, world.ends) is not None
+    assert mismatches > 0
+
+
+def test_wrong_stub_model_is_caught():
+    """A stub whose GotoA does not set AtA is told apart from the system."""
+    from dataclasses import replace
+    m, system = _system("pickup", "(-> (? Picked (-> (? AtA GotoA) Pickup)) "
+                                  "(? Placed (-> (? AtB GotoB) Place)))")
+    broken = replace(m, actions=tuple(replace(a, results=(("AtB", False),))
+                                      if a.name == "GotoA" else a for a in m.actions),
+                     _by_name={})
+    xml = ex.to_xml(system)
+    assert any(first_mismatch(system, w.events, w.ends) is not None
+               for w in (run_btcpp(xml, broken, s) for s in range(20)))
