@@ -22,6 +22,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_tree_args(p)
     add_engine_args(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--render", metavar="FILE",
+                   help="draw the counterexample, if any, to FILE (.svg, .png or .dot): the "
+                        "tree once per tick, ticked nodes coloured by status, the loop marked")
     p.set_defaults(run=run)
 
 
@@ -52,6 +55,9 @@ def run(args: argparse.Namespace) -> int:
     inputs = load_inputs(args)
     system = inputs.system()
     result = check(system, inputs.formula, args.engine, options_from(args))
+    if getattr(args, "render", None) and result.counterexample is not None:
+        from ..export.files import write_counterexample
+        write_counterexample(args.render, system, result.counterexample, inputs.formula)
     if args.json:
         out = {"mission": inputs.mission.name, "tree": to_text(inputs.tree),
                "spec": L.to_text(inputs.formula)}

@@ -1,0 +1,30 @@
+"""``smtbt render``: draw a tree in the paper's style (Graphviz: .dot, .svg or .png)."""
+
+from __future__ import annotations
+
+import argparse
+
+from ..export.files import PICTURE_FORMATS, format_of, write_tree
+from ..mission import load_mission
+from .common import add_mission_arg, load_tree
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("render", help="draw a tree as .svg, .png or .dot",
+                       description="Draw a tree as the paper does: Sequence (\u2192) and Fallback "
+                                   "(?) boxes, actions as grey rectangles, conditions as "
+                                   "ellipses. .svg and .png need Graphviz's dot program.")
+    add_mission_arg(p)
+    p.add_argument("--bt", required=True, metavar="TREE",
+                   help="the tree, as text like '(-> GotoA Pickup)', or @FILE (.bt text or .xml)")
+    p.add_argument("-o", "--output", required=True, metavar="FILE",
+                   help=f"the picture to write ({', '.join(PICTURE_FORMATS)})")
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    mission = load_mission(args.mission)
+    format_of(args.output, PICTURE_FORMATS)   # refuse .xml etc. before any work
+    tree, source = load_tree(args.bt, mission)
+    write_tree(args.output, mission, tree, source=source)
+    return 0
