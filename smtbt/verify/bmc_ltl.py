@@ -26,10 +26,13 @@ shortest lasso (prefix plus loop) satisfying the formula.
 
 from __future__ import annotations
 
+import functools
+from dataclasses import dataclass
+
 import z3
 
 from .. import logic as L
-from .encode import Encoding
+from .encode import Encoding, Template
 from .result import Lasso
 from .unroll import Unrolling
 
@@ -39,33 +42,135 @@ def _is_literal(f: L.Formula) -> bool:
 
 
 def _subformulas(f: L.Formula) -> list[L.Formula]:
-    """Non-literal subformulas, every formula before its arguments (no duplicates)."""
-    seen: dict[L.Formula, None] = {}
+    """Non-literal subformulas (no duplicates), every formula before its arguments."""
     order: list[L.Formula] = []
-
-    def visit(g: L.Formula) -> None:
-        if _is_literal(g) or g in seen:
-            return
-        seen[g] = None
-        order.append(g)
+    depth: dict[L.Formula, int] = {}
+    stack = [(f, 0)]
+    while stack:
+        g, d = stack.pop()
+        if _is_literal(g):
+            continue
         if isinstance(g, L.Next):
-            visit(g.arg)
+            kids = [g.arg]
         elif isinstance(g, L.Binary) and g.op in ("&", "|", "U", "R"):
-            visit(g.left)
-            visit(g.right)
+            kids = [g.left, g.right]
         else:
             raise TypeError(f"not in negation normal form: {g!r}")
-
-    visit(f)
-    # Parents first: a breadth-like order where each formula precedes its arguments.
-    depth: dict[L.Formula, int] = {}
-    for g in order:
-        depth.setdefault(g, 0)
-        kids = [g.arg] if isinstance(g, L.Next) else [g.left, g.right]
-        for h in kids:
-            if not _is_literal(h):
-                depth[h] = max(depth.get(h, 0), depth[g] + 1)
+        if g not in depth:
+            order.append(g)
+        elif depth[g] >= d:
+            continue
+        depth[g] = d
+        stack.extend((h, d + 1) for h in kids)
     return sorted(order, key=lambda g: depth[g])
+
+
+@dataclass(frozen=True)
+class _Place:
+    """Placeholders for the variables of one position, as the LTL constraints see them."""
+
+    ev: z3.BitVecRef
+    conds: tuple[z3.BoolRef, ...]
+    val: tuple[z3.BoolRef, ...]      # per subformula
+    ff: tuple[z3.BoolRef, ...]       # per until
+    sel: z3.BoolRef
+    inloop: z3.BoolRef
+
+
+@dataclass(frozen=True)
+class LtlTemplate:
+    """The position and bound constraints of the encoding, over placeholders.
+
+    It depends on the formula and on the mission's names only (events, conditions), so one
+    template serves every tree of a mission: the synthesizer checks thousands of them.
+    """
+
+    formula: L.Formula
+    subs: tuple[L.Formula, ...]
+    nextrefs: tuple[int, ...]        # indices of subformulas read at the next position
+    untils: tuple[int, ...]
+    cur: _Place
+    nxt: _Place
+    prev_inloop: z3.BoolRef
+    prev_ff: tuple[z3.BoolRef, ...]
+    loopval: tuple[z3.BoolRef, ...]  # per nextref
+    act: z3.BoolRef
+    position: Template               # constraints of position i (links i, i+1, i-1)
+    bound: Template                  # act -> the loop closes after position i
+
+
+def _atom(name: str, ev: z3.BitVecRef, conds: tuple[z3.BoolRef, ...],
+          events: tuple[str, ...], conditions: tuple[str, ...]) -> z3.BoolRef:
+    if name in conditions:
+        return conds[conditions.index(name)]
+    if name in events:
+        return ev == z3.BitVecVal(events.index(name), ev.size(), ev.ctx)
+    return z3.BoolVal(False, ev.ctx)
+
+
+@functools.lru_cache(maxsize=256)
+def ltl_template(formula: L.Formula, avoid: frozenset[str], events: tuple[str, ...],
+                 conditions: tuple[str, ...], ev_bits: int) -> LtlTemplate:
+    """Build the constraints once per (formula, avoided events, mission names)."""
+    subs = tuple(_subformulas(formula))
+    ids = {g: i for i, g in enumerate(subs)}
+    untils = tuple(i for i, g in enumerate(subs) if isinstance(g, L.Binary) and g.op == "U")
+    refs = [i for i, g in enumerate(subs) if isinstance(g, L.Binary) and g.op in ("U", "R")]
+    refs += [ids[g.arg] for g in subs if isinstance(g, L.Next) and not _is_literal(g.arg)
+             and ids[g.arg] not in refs]
+    nextrefs = tuple(refs)
+
+    def place(tag: str) -> _Place:
+        return _Place(z3.BitVec(f"?ev{tag}", ev_bits),
+                      tuple(z3.Bool(f"?{c}{tag}") for c in conditions),
+                      tuple(z3.Bool(f"?f{i}{tag}") for i in range(len(subs))),
+                      tuple(z3.Bool(f"?ff{i}{tag}") for i in untils),
+                      z3.Bool(f"?sel{tag}"), z3.Bool(f"?inloop{tag}"))
+
+    cur, nxt = place("@i"), place("@n")
+    prev_inloop = z3.Bool("?inloop@p")
+    prev_ff = tuple(z3.Bool(f"?ff{i}@p") for i in untils)
+    loopval = tuple(z3.Bool(f"?L{i}") for i in nextrefs)
+    act = z3.Bool("?act")
+
+    def val(g: L.Formula, p: _Place) -> z3.BoolRef:
+        if isinstance(g, L.Const):
+            return z3.BoolVal(g.value)
+        if isinstance(g, L.Atom):
+            return _atom(g.name, p.ev, p.conds, events, conditions)
+        if isinstance(g, L.Not) and isinstance(g.arg, L.Atom):
+            return z3.Not(_atom(g.arg.name, p.ev, p.conds, events, conditions))
+        return p.val[ids[g]]
+
+    out = [cur.inloop == z3.Or(prev_inloop, cur.sel), z3.Implies(prev_inloop, z3.Not(cur.sel))]
+    for j, i in enumerate(nextrefs):
+        out.append(z3.Implies(z3.And(cur.sel, loopval[j]), cur.val[i]))
+    for j, i in enumerate(untils):
+        b = subs[i].right
+        out.append(z3.Implies(cur.ff[j], z3.Or(prev_ff[j], z3.And(cur.inloop, val(b, cur)))))
+    for i, g in enumerate(subs):
+        if isinstance(g, L.Next):
+            d = val(g.arg, nxt)
+        elif g.op == "&":
+            d = z3.And(val(g.left, cur), val(g.right, cur))
+        elif g.op == "|":
+            d = z3.Or(val(g.left, cur), val(g.right, cur))
+        elif g.op == "U":
+            d = z3.Or(val(g.right, cur), z3.And(val(g.left, cur), nxt.val[i]))
+        else:
+            d = z3.And(val(g.right, cur), z3.Or(val(g.left, cur), nxt.val[i]))
+        out.append(z3.Implies(cur.val[i], d))
+    for e in sorted(avoid):
+        if e in events:
+            out.append(z3.Not(_atom(e, cur.ev, cur.conds, events, conditions)))
+    closing = [cur.inloop]
+    closing += [z3.Implies(nxt.val[i], loopval[j]) for j, i in enumerate(nextrefs)]
+    closing += [z3.Implies(nxt.val[i], cur.ff[j]) for j, i in enumerate(untils)]
+    params = [cur.ev, *cur.conds, *cur.val, *cur.ff, cur.sel, cur.inloop, nxt.ev, *nxt.conds,
+              *nxt.val, prev_inloop, *prev_ff, *loopval, act]
+    return LtlTemplate(formula, subs, nextrefs, untils, cur, nxt, prev_inloop, prev_ff,
+                       loopval, act, Template(params, z3.And(*out)),
+                       Template(params, z3.Implies(act, z3.And(*closing))))
 
 
 class LassoBMC:
@@ -73,91 +178,64 @@ class LassoBMC:
 
     def __init__(self, enc: Encoding, formula: L.Formula, avoid: frozenset[str],
                  solver: z3.Solver) -> None:
+        if enc.ctx != z3.main_ctx():
+            raise ValueError("the LTL templates live in Z3's main context")
         self.enc = enc
         self.solver = solver
-        self.formula = formula
-        self.avoid = avoid
+        self.tpl = ltl_template(formula, frozenset(avoid), enc.events, enc.system.conditions,
+                                enc.ev_bits)
         self.path = Unrolling(enc, solver, "s")
         self.end = enc.state("E")
-        self.subs = _subformulas(formula)
-        self.nextrefs = [g for g in self.subs if isinstance(g, L.Binary) and g.op in ("U", "R")]
-        self.nextrefs += [g.arg for g in self.subs
-                          if isinstance(g, L.Next) and not _is_literal(g.arg)
-                          and g.arg not in self.nextrefs]
-        self.untils = [g for g in self.subs if isinstance(g, L.Binary) and g.op == "U"]
-        ctx = enc.ctx
-        self.val: dict[tuple[L.Formula, int], z3.BoolRef] = {}
-        self.loopval = {g: z3.Bool(f"L[{i}]", ctx) for i, g in enumerate(self.nextrefs)}
-        self.sel: list[z3.BoolRef] = [z3.BoolVal(False, ctx)]        # index 0: never a target
-        self.inloop: list[z3.BoolRef] = [z3.BoolVal(False, ctx)]
-        self.ff: dict[tuple[L.Formula, int], z3.BoolRef] = {
-            (u, 0): z3.BoolVal(False, ctx) for u in self.untils}
-        self.ids = {g: i for i, g in enumerate(self.subs)}
+        self.loopval = [z3.Bool(f"L{i}") for i in self.tpl.nextrefs]
+        self.places: list[tuple[tuple[z3.BoolRef, ...], tuple[z3.BoolRef, ...],
+                                z3.BoolRef, z3.BoolRef]] = []
         self.k = 0
         self.path.extend_to(1)
-        solver.add(self.value(formula, 1))
+        self._new_place(1)
+        if _is_literal(formula):
+            s = self.path.states[1]
+            top = z3.substitute(self._literal(formula),
+                                *zip([self.tpl.cur.ev, *self.tpl.cur.conds], [s.ev, *s.conds]))
+        else:
+            top = self.places[1][0][self.tpl.subs.index(formula)]
+        solver.add(top)
 
-    def value(self, g: L.Formula, i: int) -> z3.BoolRef:
-        """``<<g>>_i``: a literal is read off ``s_i``, anything else is a variable."""
-        enc = self.enc
-        if isinstance(g, L.Const):
-            return z3.BoolVal(g.value, enc.ctx)
-        if isinstance(g, L.Atom):
-            return enc.atom(g.name, self.path.states[i])
-        if isinstance(g, L.Not) and isinstance(g.arg, L.Atom):
-            return z3.Not(enc.atom(g.arg.name, self.path.states[i]))
-        v = self.val.get((g, i))
-        if v is None:
-            v = self.val[(g, i)] = z3.Bool(f"f{self.ids[g]}@{i}", enc.ctx)
-        return v
+    def _literal(self, f: L.Formula) -> z3.BoolRef:
+        t = self.tpl
+        if isinstance(f, L.Const):
+            return z3.BoolVal(f.value)
+        neg = isinstance(f, L.Not)
+        name = f.arg.name if neg else f.name
+        a = _atom(name, t.cur.ev, t.cur.conds, self.enc.events, self.enc.system.conditions)
+        return z3.Not(a) if neg else a
 
-    def _define(self, g: L.Formula, i: int) -> z3.BoolRef:
-        v = self.value
-        if isinstance(g, L.Next):
-            return v(g.arg, i + 1)
-        assert isinstance(g, L.Binary)
-        if g.op == "&":
-            return z3.And(v(g.left, i), v(g.right, i))
-        if g.op == "|":
-            return z3.Or(v(g.left, i), v(g.right, i))
-        if g.op == "U":
-            return z3.Or(v(g.right, i), z3.And(v(g.left, i), v(g, i + 1)))
-        if g.op == "R":
-            return z3.And(v(g.right, i), z3.Or(v(g.left, i), v(g, i + 1)))
-        raise TypeError(f"not in negation normal form: {g!r}")
+    def _new_place(self, i: int) -> None:
+        while len(self.places) <= i:
+            j = len(self.places)
+            t = self.tpl
+            self.places.append((tuple(z3.Bool(f"f{n}@{j}") for n in range(len(t.subs))),
+                                tuple(z3.Bool(f"ff{n}@{j}") for n in t.untils),
+                                z3.Bool(f"l@{j}"), z3.Bool(f"inloop@{j}")))
 
     def grow(self) -> z3.BoolRef:
         """Add position ``k + 1`` and return the activation literal of bound ``k + 1``."""
         self.k += 1
-        k, enc, add, ctx = self.k, self.enc, self.solver.add, self.enc.ctx
+        k, enc, t = self.k, self.enc, self.tpl
         self.path.extend_to(k + 1)
-        s = self.path.states[k]
-        add(*enc.avoid(s, self.avoid))
-        sel = z3.Bool(f"l@{k}", ctx)
-        inloop = z3.Bool(f"inloop@{k}", ctx)
-        self.sel.append(sel)
-        self.inloop.append(inloop)
-        add(z3.Implies(sel, enc.equal(s, self.end)))
-        add(inloop == z3.Or(self.inloop[k - 1], sel), z3.Implies(self.inloop[k - 1], z3.Not(sel)))
-        for g in self.nextrefs:
-            add(z3.Implies(z3.And(sel, self.loopval[g]), self.value(g, k)))
-        for u in self.untils:
-            f = self.ff[(u, k)] = z3.Bool(f"ff{self.ids[u]}@{k}", ctx)
-            add(z3.Implies(f, z3.Or(self.ff[(u, k - 1)], z3.And(inloop, self.value(u.right, k)))))
-        for g in self.subs:                       # parents first: children get defined too
-            var = self.val.get((g, k))
-            if var is not None:
-                add(z3.Implies(var, self._define(g, k)))
-        act = z3.Bool(f"bound@{k}", ctx)
-        last = self.path.states[k + 1]
-        guarded = [enc.equal(last, self.end), inloop]
-        for g in self.nextrefs:
-            if (g, k + 1) in self.val:
-                guarded.append(z3.Implies(self.val[(g, k + 1)], self.loopval[g]))
-        for u in self.untils:
-            if (u, k + 1) in self.val:
-                guarded.append(z3.Implies(self.val[(u, k + 1)], self.ff[(u, k)]))
-        add(z3.Implies(act, z3.And(*guarded)))
+        self._new_place(k + 1)
+        s, n = self.path.states[k], self.path.states[k + 1]
+        val, ff, sel, inloop = self.places[k]
+        nval = self.places[k + 1][0]
+        if k == 1:
+            prev_inloop, prev_ff = z3.BoolVal(False), tuple(z3.BoolVal(False) for _ in ff)
+        else:
+            prev_inloop, prev_ff = self.places[k - 1][3], self.places[k - 1][1]
+        act = z3.Bool(f"bound@{k}")
+        args = [s.ev, *s.conds, *val, *ff, sel, inloop, n.ev, *n.conds, *nval,
+                prev_inloop, *prev_ff, *self.loopval, act]
+        self.solver.add(t.position(args), z3.Implies(sel, enc.equal_at(s, self.end)),
+                        t.bound(args),
+                        z3.Implies(act, enc.equal_at(n, self.end)))
         return act
 
     def lasso(self, model: z3.ModelRef) -> Lasso:
@@ -165,7 +243,7 @@ class LassoBMC:
         k = self.k
         steps = [self.path.read(model, i) for i in range(1, k + 1)]
         targets = [i for i in range(1, k + 1)
-                   if z3.is_true(model.eval(self.sel[i], model_completion=True))]
+                   if z3.is_true(model.eval(self.places[i][2], model_completion=True))]
         if len(targets) != 1:
             raise AssertionError(f"the model selects {len(targets)} loop targets")
         l = targets[0]

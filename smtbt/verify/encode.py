@@ -25,6 +25,30 @@ from ..system import System, Transition
 NO_EVENT_NAME = "<none>"
 
 
+class Template:
+    """A term over placeholder constants, instantiated by one ``Z3_substitute`` call.
+
+    ``z3.substitute`` checks the sort of every pair in Python; the placeholders and their
+    replacements are built to match, so this calls the C API directly.
+    """
+
+    __slots__ = ("body", "params", "_from", "ctx")
+
+    def __init__(self, params: list[z3.ExprRef], body: z3.ExprRef) -> None:
+        self.body = body
+        self.params = params
+        self.ctx = body.ctx
+        self._from = (z3.Ast * len(params))(*[p.as_ast() for p in params])
+
+    def __call__(self, args: list[z3.ExprRef]) -> z3.BoolRef:
+        n = len(self.params)
+        if len(args) != n:
+            raise ValueError(f"template of {n} parameters applied to {len(args)}")
+        to = (z3.Ast * n)(*[a.as_ast() for a in args])
+        ast = z3.Z3_substitute(self.ctx.ref(), self.body.as_ast(), n, self._from, to)
+        return z3.BoolRef(ast, self.ctx)
+
+
 def _width(values: int) -> int:
     """Bits for a bit-vector holding ``0 .. values-1`` (at least one)."""
     return max(1, (values - 1).bit_length())
@@ -54,8 +78,10 @@ class StepVars:
 class Encoding:
     """Z3 terms for the state, the initial condition, one step, and the LTL atoms."""
 
-    def __init__(self, system: System, ctx: z3.Context | None = None) -> None:
+    def __init__(self, system: System, ctx: z3.Context | None = None,
+                 arith: bool = False) -> None:
         self.system = system
+        self.arith = arith                  # integers instead of bit-vectors (for Spacer)
         self.ctx = ctx or z3.main_ctx()
         self.events = system.events
         self.event_index = {e: i for i, e in enumerate(self.events)}
@@ -67,10 +93,20 @@ class Encoding:
         self.ctr_index = {a: i for i, a in enumerate(system.counters)}
         self.volatile_index = tuple(self.cond_index[c] for c in system.volatile)
         self.transitions: tuple[Transition, ...] = system.transitions
+        self.by_source_event = {(t.source, t.event): t for t in self.transitions}
+        if len(self.by_source_event) != len(self.transitions):
+            raise ValueError("two transitions share a source and an event")
+        self._templates: dict[object, Template] = {}
 
     # -- variables -------------------------------------------------------------------------
     def state(self, tag: str) -> StateVars:
         c = self.ctx
+        if self.arith:
+            return StateVars(
+                z3.Int(f"pc@{tag}", c),
+                tuple(z3.Bool(f"{n}@{tag}", c) for n in self.system.conditions),
+                tuple(z3.Int(f"n_{a}@{tag}", c) for a in self.system.counters),
+                z3.Int(f"ev@{tag}", c))
         return StateVars(
             z3.BitVec(f"pc@{tag}", self.pc_bits, c),
             tuple(z3.Bool(f"{n}@{tag}", c) for n in self.system.conditions),
@@ -82,14 +118,26 @@ class Encoding:
         return StepVars(tuple(z3.Bool(f"x{i}@{tag}", c) for i in range(len(self.transitions))),
                         tuple(z3.Bool(f"in_{v}@{tag}", c) for v in self.system.volatile))
 
-    def pc_val(self, pc: int) -> z3.BitVecRef:
+    def pc_val(self, pc: int) -> z3.ExprRef:
+        if self.arith:
+            return z3.IntVal(pc, self.ctx)
         return z3.BitVecVal(pc, self.pc_bits, self.ctx)
 
-    def ev_val(self, ev: int) -> z3.BitVecRef:
+    def ev_val(self, ev: int) -> z3.ExprRef:
+        if self.arith:
+            return z3.IntVal(ev, self.ctx)
         return z3.BitVecVal(ev, self.ev_bits, self.ctx)
 
-    def ctr_val(self, n: int) -> z3.BitVecRef:
+    def ctr_val(self, n: int) -> z3.ExprRef:
+        if self.arith:
+            return z3.IntVal(n, self.ctx)
         return z3.BitVecVal(n, self.ctr_bits, self.ctx)
+
+    def lt(self, a: z3.ExprRef, b: z3.ExprRef) -> z3.BoolRef:
+        return a < b if self.arith else z3.ULT(a, b)
+
+    def le(self, a: z3.ExprRef, b: z3.ExprRef) -> z3.BoolRef:
+        return a <= b if self.arith else z3.ULE(a, b)
 
     # -- constraints -----------------------------------------------------------------------
     def init(self, s: StateVars) -> list[z3.BoolRef]:
@@ -103,9 +151,11 @@ class Encoding:
 
     def domain(self, s: StateVars) -> list[z3.BoolRef]:
         """Range constraints every reachable state meets (for induction, not needed in BMC)."""
-        out = [z3.ULT(s.pc, self.pc_val(len(self.system.locations))),
-               z3.ULE(s.ev, self.ev_val(self.no_event))]
-        out += [z3.ULE(n, self.ctr_val(self.system.bound)) for n in s.ctrs]
+        out = [self.le(s.pc, self.pc_val(len(self.system.locations) - 1)),
+               self.le(s.ev, self.ev_val(self.no_event))]
+        out += [self.le(n, self.ctr_val(self.system.bound)) for n in s.ctrs]
+        if self.arith:
+            out += [s.pc >= 0, s.ev >= 0, *[n >= 0 for n in s.ctrs]]
         return out
 
     def started(self, s: StateVars) -> z3.BoolRef:
@@ -141,7 +191,7 @@ class Encoding:
                 k = self.ctr_index[tr.counter]
                 touchers[k].append(x)
                 if tr.guard.below_bound:
-                    parts.append(z3.ULT(s.ctrs[k], self.ctr_val(sysm.bound)))
+                    parts.append(self.lt(s.ctrs[k], self.ctr_val(sysm.bound)))
                 if tr.counter_op == "inc":
                     parts.append(t.ctrs[k] == s.ctrs[k] + self.ctr_val(1))
                 else:
@@ -159,8 +209,32 @@ class Encoding:
             out.append(z3.Or(*xs, t.ctrs[k] == s.ctrs[k]))
         return out
 
+    # -- templates: build a constraint once, instantiate it per step by substitution --------
+    def step_at(self, s: StateVars, t: StateVars, v: StepVars,
+                first: bool | None = None) -> z3.BoolRef:
+        """:meth:`step` as one term, instantiated from a cached template.
+
+        Building terms through Z3's Python API costs tens of microseconds per operator; one
+        ``substitute`` call per step is an order of magnitude cheaper than rebuilding the step.
+        """
+        tpl = self._templates.get(first)
+        if tpl is None:
+            a, b, x = self.state("?a"), self.state("?b"), self.step_vars("?x")
+            body = z3.And(*self.step(a, b, x, first))
+            tpl = self._templates[first] = Template(
+                a.all() + b.all() + list(x.choice) + list(x.inputs), body)
+        return tpl(s.all() + t.all() + list(v.choice) + list(v.inputs))
+
     def equal(self, s: StateVars, t: StateVars) -> z3.BoolRef:
         return z3.And(*[a == b for a, b in zip(s.all(), t.all())])
+
+    def equal_at(self, s: StateVars, t: StateVars) -> z3.BoolRef:
+        """:meth:`equal`, instantiated from a cached template."""
+        tpl = self._templates.get("eq")
+        if tpl is None:
+            a, b = self.state("?a"), self.state("?b")
+            tpl = self._templates["eq"] = Template(a.all() + b.all(), self.equal(a, b))
+        return tpl(s.all() + t.all())
 
     def atom(self, name: str, s: StateVars) -> z3.BoolRef:
         """An LTL atom at the position whose state is ``s``: the event, or a condition after it."""
@@ -175,10 +249,11 @@ class Encoding:
                 if e in self.event_index and e in self.system.emitted]
 
 
-def encoding(system: System) -> Encoding:
+def encoding(system: System, arith: bool = False) -> Encoding:
     """The (cached) encoding of a system: the synthesizer checks one system many times."""
-    cached = system.__dict__.get("_z3_encoding")
+    key = "_z3_encoding_int" if arith else "_z3_encoding"
+    cached = system.__dict__.get(key)
     if cached is None:
-        cached = Encoding(system)
-        object.__setattr__(system, "_z3_encoding", cached)
+        cached = Encoding(system, arith=arith)
+        object.__setattr__(system, key, cached)
     return cached

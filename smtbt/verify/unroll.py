@@ -43,7 +43,7 @@ class Unrolling:
             s, t = self.states[i], self.enc.state(f"{self.tag}{i + 1}")
             v = self.enc.step_vars(f"{self.tag}{i}")
             first = (i == 0) if self.from_init else None
-            self.solver.add(*self.enc.step(s, t, v, first))
+            self.solver.add(self.enc.step_at(s, t, v, first))
             if not self.from_init:
                 self.solver.add(*self.enc.domain(t))
             self.states.append(t)
@@ -58,10 +58,10 @@ class Unrolling:
 
         conds = frozenset(c for c, var in zip(enc.system.conditions, s.conds)
                           if z3.is_true(model.eval(var, model_completion=True)))
-        chosen = [tr for tr, x in zip(enc.transitions, self.steps[i - 1].choice)
-                  if z3.is_true(model.eval(x, model_completion=True))]
         ev = num(s.ev)
-        if len(chosen) != 1 or enc.event_index[chosen[0].event] != ev:
-            raise AssertionError(f"step {i}: the model chose {len(chosen)} transitions")
+        # (source, event) names the transition taken: no two transitions share both.
+        tr = enc.by_source_event.get((num(self.states[i - 1].pc), enc.events[ev]))
+        if tr is None:
+            raise AssertionError(f"step {i}: the model takes no transition")
         return Step(enc.events[ev], conds, tuple(num(n) for n in s.ctrs), num(s.pc),
-                    chosen[0].ends_tick)
+                    tr.ends_tick)

@@ -1,0 +1,305 @@
+"""Complete methods: the symbolic engine may say HOLDS only when one of these proves it.
+
+* :func:`k_induction` — k-induction with simple-path constraints (Sheeran, Singh and Stålmarck,
+  "Checking Safety Properties Using Induction and a SAT-Solver", FMCAD 2000) for invariants
+  ``G p``, ``p`` without temporal operators. Complete on a finite system: the simple-path
+  constraint makes the step case unsatisfiable once ``k`` exceeds the longest simple path.
+* :func:`k_liveness` — k-liveness (Claessen and Sörensson, "A Liveness Checking Algorithm that
+  Counts", FMCAD 2012) on the product of the system with the generalized Büchi automaton of the
+  negated spec (:func:`smtbt.verify.buchi.translate`, GPVW). A counter of completed acceptance
+  rounds (every acceptance set visited since the last round) is added to the state; if ``count
+  < K`` is an invariant for some ``K``, no run is accepted, so the spec holds. Each invariant is
+  discharged by Z3's Spacer (Komuravelli, Gurfinkel and Chaki, "SMT-Based Model Checking for
+  Recursive Programs", CAV 2014) on constrained Horn clauses. On a finite system it is complete:
+  without an accepting lasso a run completes at most as many rounds as there are product states.
+
+Both honour ``avoid`` (runs never emit those events): then HOLDS means "no run that avoids them
+violates the spec". Neither returns a counterexample: the lasso BMC finds those, shortest first.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import z3
+
+from .. import logic as L
+from .buchi import Buchi, translate
+from .encode import Encoding, StateVars
+from .unroll import Unrolling
+
+
+@dataclass(frozen=True)
+class Proof:
+    """The outcome of a proof attempt: ``proved`` None means undecided within the limits."""
+
+    proved: bool | None
+    method: str
+    depth: int                 # k of k-induction, K of k-liveness
+    reason: str = ""
+
+
+def is_invariant(formula: L.Formula) -> L.Formula | None:
+    """``p`` when ``formula`` is ``G p`` with ``p`` propositional, else None."""
+    if isinstance(formula, L.Globally) and _propositional(formula.arg):
+        return formula.arg
+    return None
+
+
+def _propositional(f: L.Formula) -> bool:
+    if isinstance(f, (L.Const, L.Atom)):
+        return True
+    if isinstance(f, L.Not):
+        return _propositional(f.arg)
+    if isinstance(f, L.Binary) and f.op in ("&", "|", "->", "<->"):
+        return _propositional(f.left) and _propositional(f.right)
+    return False
+
+
+def _prop(enc: Encoding, f: L.Formula, s: StateVars) -> z3.BoolRef:
+    """A propositional formula at the position with state ``s``."""
+    if isinstance(f, L.Const):
+        return z3.BoolVal(f.value, enc.ctx)
+    if isinstance(f, L.Atom):
+        return enc.atom(f.name, s)
+    if isinstance(f, L.Not):
+        return z3.Not(_prop(enc, f.arg, s))
+    assert isinstance(f, L.Binary)
+    a, b = _prop(enc, f.left, s), _prop(enc, f.right, s)
+    return {"&": lambda: z3.And(a, b), "|": lambda: z3.Or(a, b),
+            "->": lambda: z3.Implies(a, b), "<->": lambda: a == b}[f.op]()
+
+
+def _qvar(enc: Encoding, name: str, bits: int) -> z3.ExprRef:
+    return z3.Int(name, enc.ctx) if enc.arith else z3.BitVec(name, bits, enc.ctx)
+
+
+def _solver(enc: Encoding, timeout: float | None) -> z3.Solver:
+    s = z3.SolverFor("QF_FD", ctx=enc.ctx)
+    if timeout:
+        s.set(timeout=max(1, int(timeout * 1000)))
+    return s
+
+
+def k_induction(enc: Encoding, p: L.Formula, avoid: frozenset[str], max_k: int,
+                timeout: float | None = None, deadline: float | None = None) -> Proof:
+    """Prove ``G p``: no path from the initial state (avoiding ``avoid``) reaches ``!p``.
+
+    The base case grows a path from the initial state; the step case a simple path of
+    positions (states after some event) where ``p`` holds at all but the last.
+    """
+    base, step = _solver(enc, timeout), _solver(enc, timeout)
+    bpath, spath = Unrolling(enc, base, "b"), Unrolling(enc, step, "i", from_init=False)
+    for k in range(1, max_k + 1):
+        if deadline is not None and time.perf_counter() > deadline:
+            return Proof(None, "kinduction", k, "time limit reached")
+        # base: positions 1..k satisfy p
+        bpath.extend_to(k)
+        s = bpath.states[k]
+        base.add(*enc.avoid(s, avoid))
+        r = base.check(z3.Not(_prop(enc, p, s)))
+        if r == z3.unknown:
+            return Proof(None, "kinduction", k, f"solver: {base.reason_unknown()}")
+        if r == z3.sat:
+            return Proof(None, "kinduction", k, "a path reaches a state violating the invariant")
+        base.add(_prop(enc, p, s))
+        # step: states i0..ik are positions, p at i0..i(k-1), distinct; !p at ik
+        spath.extend_to(k)
+        if k == 1:
+            first = spath.states[0]
+            step.add(enc.started(first), *enc.avoid(first, avoid))
+        prev = spath.states[k - 1]
+        step.add(_prop(enc, p, prev))
+        last = spath.states[k]
+        step.add(enc.started(last), *enc.avoid(last, avoid))
+        step.add(*[z3.Not(enc.equal(last, t)) for t in spath.states[:k]])
+        r = step.check(z3.Not(_prop(enc, p, last)))
+        if r == z3.unknown:
+            return Proof(None, "kinduction", k, f"solver: {step.reason_unknown()}")
+        if r == z3.unsat:
+            return Proof(True, "kinduction", k)
+    return Proof(None, "kinduction", max_k, f"not inductive up to k = {max_k}")
+
+
+def _product(enc: Encoding, aut: Buchi, avoid: frozenset[str]):
+    """Horn clauses of the system x automaton x round counter (see the module docstring)."""
+    ctx = enc.ctx
+    qbits = max(1, aut.size.bit_length())
+    m = len(aut.acceptance)
+
+    def vec(tag: str):
+        s = enc.state(tag)
+        q = _qvar(enc, f"q@{tag}", qbits)
+        seen = tuple(z3.Bool(f"seen{j}@{tag}", ctx) for j in range(m))
+        cnt = z3.Int(f"cnt@{tag}", ctx)
+        return s, q, seen, cnt, s.all() + [q, *seen, cnt]
+
+    a, qa, seen_a, cnt_a, xa = vec("a")
+    b, qb, seen_b, cnt_b, xb = vec("b")
+    v = enc.step_vars("x")
+    sorts = [e.sort() for e in xa] + [z3.BoolSort(ctx)]
+    inv = z3.Function("Inv", *sorts)
+    qv = lambda n: z3.IntVal(n, ctx) if enc.arith else z3.BitVecVal(n, qbits, ctx)  # noqa: E731
+    init_q = qv(aut.size)
+    init = z3.And(*enc.init(a), qa == init_q, *[z3.Not(x) for x in seen_a], cnt_a == 0)
+    pred: list[list[int]] = [[] for _ in range(aut.size)]
+    for q, succ in enumerate(aut.succ):
+        for r in succ:
+            pred[r].append(q)
+    moves = []
+    for r in range(aut.size):
+        froms = [qa == qv(q) for q in pred[r]] + ([qa == init_q] if r in aut.initial else [])
+        if not froms:
+            continue
+        label = [enc.atom(x, b) for x in sorted(aut.pos[r])]
+        label += [z3.Not(enc.atom(x, b)) for x in sorted(aut.neg[r])]
+        moves.append(z3.And(qb == qv(r), z3.Or(*froms), *label))
+    trans = [*enc.step(a, b, v, None), z3.Or(*moves) if moves else z3.BoolVal(False, ctx),
+             *enc.avoid(b, avoid)]
+    hit = [z3.Or(*[qb == qv(q) for q in sorted(acc)]) if acc else z3.BoolVal(False, ctx)
+           for acc in aut.acceptance]
+    full = z3.And(*[z3.Or(s, h) for s, h in zip(seen_a, hit)]) if m else z3.BoolVal(True, ctx)
+    trans += [sb == z3.And(z3.Not(full), z3.Or(sa, h)) for sa, sb, h in zip(seen_a, seen_b, hit)]
+    trans.append(cnt_b == z3.If(full, cnt_a + 1, cnt_a))
+    extra = [*b.all(), qb, *seen_b, cnt_b, *v.choice, *v.inputs]
+    return inv, xa, xb, init, z3.And(*trans), cnt_a, extra
+
+
+def k_liveness(enc: Encoding, formula: L.Formula, avoid: frozenset[str], max_k: int = 8,
+               timeout: float | None = None, deadline: float | None = None) -> Proof:
+    """Prove that no run (avoiding ``avoid``) satisfies ``!formula``: k-liveness + Spacer."""
+    aut = translate(L.Not(formula), frozenset(enc.events))
+    if not aut.initial:
+        return Proof(True, "kliveness", 0)
+    inv, xa, xb, init, trans, cnt, extra = _product(enc, aut, avoid)
+    fp = z3.Fixedpoint(ctx=enc.ctx)
+    fp.set(engine="spacer")
+    fp.set("xform.inline_linear", False)
+    fp.set("xform.inline_eager", False)
+    if timeout:
+        fp.set(timeout=max(1, int(timeout * 1000)))
+    fp.register_relation(inv)
+    fp.declare_var(*xa, *extra)
+    fp.rule(inv(*xa), init)
+    fp.rule(inv(*xb), [inv(*xa), trans])
+    for k in range(1, max_k + 1):
+        if deadline is not None and time.perf_counter() > deadline:
+            return Proof(None, "kliveness", k, "time limit reached")
+        try:
+            r = fp.query(z3.And(inv(*xa), cnt >= k))
+        except z3.Z3Exception as e:   # Spacer reports its time-out as an exception
+            return Proof(None, "kliveness", k, f"spacer: {e}")
+        if r == z3.unsat:
+            return Proof(True, "kliveness", k)
+        if r == z3.unknown:
+            return Proof(None, "kliveness", k, f"spacer: {fp.reason_unknown()}")
+    return Proof(None, "kliveness", max_k, f"no invariant count < K for K <= {max_k}")
+
+
+def _sccs(aut: Buchi) -> list[frozenset[int]]:
+    """Strongly connected components of the automaton graph (Tarjan, recursive: automata are
+    small)."""
+    index: dict[int, int] = {}
+    low: dict[int, int] = {}
+    stack: list[int] = []
+    out: list[frozenset[int]] = []
+
+    def visit(v: int) -> None:
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        for w in aut.succ[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = set()
+            while True:
+                w = stack.pop()
+                comp.add(w)
+                if w == v:
+                    break
+            out.append(frozenset(comp))
+
+    for v in range(aut.size):
+        if v not in index:
+            visit(v)
+    return out
+
+
+def fair_sccs(aut: Buchi) -> list[frozenset[int]]:
+    """The automaton SCCs an accepting run can end in: a cycle that meets every acceptance set."""
+    out = []
+    for comp in _sccs(aut):
+        if not any(w in comp for v in comp for w in aut.succ[v]):
+            continue
+        if all(comp & acc for acc in aut.acceptance):
+            out.append(comp)
+    return out
+
+
+def scc_induction(enc: Encoding, formula: L.Formula, avoid: frozenset[str], max_depth: int,
+                  timeout: float | None = None, deadline: float | None = None) -> Proof:
+    """Prove the spec by showing that no run can stay in a fair SCC of the automaton.
+
+    An accepting run of the product ends inside one fair SCC ``C`` of the automaton of the
+    negated spec (:func:`fair_sccs`) and stays there forever. If, from *any* position state
+    (reachable or not), no path of ``D`` steps keeps the automaton inside ``C``, no run stays
+    there: ``C`` is dead. When every fair SCC is dead, no run is accepted and the spec holds.
+    This is the step case of k-induction applied to the bounded-liveness property "fewer than
+    ``D`` consecutive steps in ``C``", whose base case is trivial; it is sound, and complete
+    for every SCC in which staying forever is accepting (safety-like SCCs such as ``G !a``),
+    provided the unreachable states do not loop there either. Otherwise it gives up.
+    """
+    aut = translate(L.Not(formula), frozenset(enc.events))
+    depth = 0
+    for comp in fair_sccs(aut):
+        d = _kill(enc, aut, comp, avoid, max_depth, timeout, deadline)
+        if isinstance(d, str):
+            return Proof(None, "scc-induction", max_depth, d)
+        depth = max(depth, d)
+    return Proof(True, "scc-induction", depth)
+
+
+def _kill(enc: Encoding, aut: Buchi, comp: frozenset[int], avoid: frozenset[str],
+          max_depth: int, timeout: float | None, deadline: float | None) -> int | str:
+    """The least ``D`` such that no path of ``D`` steps stays in ``comp``, or why not found."""
+    ctx = enc.ctx
+    members = sorted(comp)
+    qbits = max(1, len(members).bit_length())
+    qv = lambda n: z3.BitVecVal(n, qbits, ctx)   # noqa: E731
+    solver = _solver(enc, timeout)
+    path = Unrolling(enc, solver, f"c{members[0]}_", from_init=False)
+    qs: list[z3.BitVecRef] = []
+
+    def position(i: int) -> None:
+        s = path.states[i]
+        q = z3.BitVec(f"q{members[0]}@{i}", qbits, ctx)
+        qs.append(q)
+        cases = []
+        for j, r in enumerate(members):
+            label = [enc.atom(x, s) for x in sorted(aut.pos[r])]
+            label += [z3.Not(enc.atom(x, s)) for x in sorted(aut.neg[r])]
+            cases.append(z3.And(q == qv(j), *label))
+        solver.add(z3.Or(*cases), enc.started(s), *enc.avoid(s, avoid))
+        if i > 0:
+            prev = qs[i - 1]
+            solver.add(z3.Or(*[z3.And(prev == qv(j), z3.Or(*[q == qv(members.index(w))
+                                                               for w in aut.succ[r]
+                                                               if w in comp]))
+                               for j, r in enumerate(members)]))
+
+    position(0)
+    for d in range(1, max_depth + 1):
+        if deadline is not None and time.perf_counter() > deadline:
+            return "time limit reached"
+        path.extend_to(d)
+        position(d)
+        r = solver.check()
+        if r == z3.unsat:
+            return d
+        if r == z3.unknown:
+            return f"solver: {solver.reason_unknown()}"
+    return f"a fair automaton SCC admits paths of {max_depth} steps"

@@ -1,0 +1,133 @@
+"""The symbolic engine: lasso-shaped bounded model checking in Z3, and proofs for HOLDS.
+
+It reads the one :class:`~smtbt.system.System` through :mod:`.encode` (conditions as Booleans,
+pc, counters and the last event as small bit-vectors, ``SolverFor('QF_FD')``) and works in two
+halves that never mix:
+
+* refutation — :mod:`.bmc_ltl`, the linear encoding of Latvala, Biere, Heljanko and Junttila
+  (FMCAD 2004 / LMCS 2006), incremental in the bound on one solver with an activation literal
+  per bound. The first satisfiable bound is the length of a shortest violating lasso, which is
+  returned as a :class:`~.result.Lasso` of full states (``lasso.replay`` accepts it);
+* proof — :mod:`.prove`: k-induction with simple paths for invariants ``G p``, then the
+  product with the Büchi automaton of the negated spec, by "SCC induction" and k-liveness
+  (Claessen and Sörensson, FMCAD 2012) discharged by Spacer. ``docs/engines.md`` says why this
+  order, with measurements.
+
+A bound without a proof is UNKNOWN, never HOLDS; so is a solver ``unknown`` (time-out). With
+``options.avoid`` the engine looks for a violating lasso that never emits those events, and
+HOLDS means that no such lasso exists.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import replace
+
+import z3
+
+from .. import logic as L
+from ..system import System
+from .bmc_ltl import LassoBMC
+from .encode import encoding
+from .prove import Proof, is_invariant, k_induction, k_liveness, scc_induction
+from .result import Options, Result, Verdict
+
+ENGINE = "symbolic"
+PROBE = 12            # BMC depth explored before the first proof attempt
+LIVENESS_K = 6        # largest K tried by k-liveness
+LIVENESS_BUDGET = 2.0  # seconds for k-liveness when no time limit is given
+
+
+def check(system: System, formula: L.Formula, options: Options = Options()) -> Result:
+    """Decide ``system |= formula``: VIOLATED with a shortest lasso, HOLDS with a proof, or
+    UNKNOWN with the reason."""
+    t0 = time.perf_counter()
+    key = (formula, options.avoid, options.bound, options.solver_timeout)
+    cache = system.__dict__.setdefault("_symbolic_cache", {})
+    if key in cache:
+        return replace(cache[key], seconds=time.perf_counter() - t0)
+    result = _check(system, formula, options, t0)
+    result.seconds = time.perf_counter() - t0
+    if result.verdict != Verdict.UNKNOWN or not result.reason.startswith("time limit"):
+        cache[key] = result
+    return result
+
+
+def _check(system: System, formula: L.Formula, options: Options, t0: float) -> Result:
+    deadline = t0 + options.time_limit if options.time_limit else None
+    enc = encoding(system)
+    solver = z3.SolverFor("QF_FD", ctx=enc.ctx)
+    if options.solver_timeout:
+        solver.set(timeout=max(1, int(options.solver_timeout * 1000)))
+    bmc = LassoBMC(enc, L.nnf(formula, negate=True), options.avoid, solver)
+    attempts: list[Proof] = []
+
+    def unknown(reason: str) -> Result:
+        return Result(Verdict.UNKNOWN, ENGINE, method="bmc", bound=bmc.k,
+                      stats=_stats(solver, bmc.k), reason=reason)
+
+    def search(upto: int) -> Result | None:
+        while bmc.k < upto:
+            if deadline is not None and time.perf_counter() > deadline:
+                return unknown(f"time limit reached at bound {bmc.k}")
+            act = bmc.grow()
+            r = solver.check(act)
+            if r == z3.sat:
+                return Result(Verdict.VIOLATED, ENGINE, bmc.lasso(solver.model()),
+                              method="bmc", bound=bmc.k, stats=_stats(solver, bmc.k))
+            if r == z3.unknown:
+                return unknown(f"solver returned unknown at bound {bmc.k}: "
+                               f"{solver.reason_unknown()}")
+        return None
+
+    def proved(p: Proof) -> Result | None:
+        attempts.append(p)
+        if p.proved:
+            return Result(Verdict.HOLDS, ENGINE, method=p.method, bound=bmc.k,
+                          stats={**_stats(solver, bmc.k), "proof_depth": p.depth})
+        return None
+
+    found = search(min(options.bound, PROBE))
+    if found is not None:
+        return found
+    inv = is_invariant(formula)
+    if inv is not None:
+        done = proved(k_induction(enc, inv, options.avoid, max(options.bound, PROBE),
+                                  options.solver_timeout, deadline))
+        if done is not None:
+            return done
+    done = proved(scc_induction(enc, formula, options.avoid, max(options.bound, PROBE),
+                                options.solver_timeout, deadline))
+    if done is not None:
+        return done
+    found = search(options.bound)
+    if found is not None:
+        return found
+    budget = LIVENESS_BUDGET if deadline is None else max(0.0, deadline - time.perf_counter())
+    if budget > 0:
+        done = proved(k_liveness(enc, formula, options.avoid, LIVENESS_K,
+                                 min(budget, options.solver_timeout or budget),
+                                 time.perf_counter() + budget))
+        if done is not None:
+            return done
+    why = "; ".join(f"{p.method}: {p.reason}" for p in attempts)
+    return unknown(f"no counterexample up to bound {bmc.k} and no proof ({why})")
+
+
+def _stats(solver: z3.Solver, bound: int) -> dict[str, int]:
+    """Size of the SAT problem Z3 built (after its preprocessing), and the bound."""
+    out = {"bound": bound}
+    try:
+        st = solver.statistics()
+        keys = set(st.keys())
+        if "sat mk var" in keys:
+            out["variables"] = int(st.get_key_value("sat mk var"))
+        clauses = sum(int(st.get_key_value(k)) for k in ("sat mk clause 2ary",
+                                                          "sat mk clause nary") if k in keys)
+        if clauses:
+            out["clauses"] = clauses
+    except z3.Z3Exception:  # pragma: no cover - statistics are best effort
+        pass
+    out.setdefault("variables", 0)
+    out.setdefault("clauses", len(solver.assertions()))
+    return out
