@@ -16,6 +16,10 @@ __all__ = ["EXPORTERS", "export"]
 
 EXPORTERS: dict[str, str] = {
     "promela": "smtbt.export.promela",
+    "btcpp": "smtbt.export.btcpp",
+    "pytrees": "smtbt.export.pytrees",
+    "dot": "smtbt.export.dot",
+    "csp": "smtbt.export.csp",
 }
 
 

@@ -1,0 +1,198 @@
+"""Export a compiled :class:`~smtbt.system.System` as a CSP# model for PAT, in the style of the
+paper's Fig. 4 (Hong et al., section 4.1), with the spec as ``#assert P |= ...;``.
+
+As in the figure, every ticked leaf is one guarded event with a program,
+``[guard] Event{assignments} -> next``, alternatives are joined by external choice ``[]``, a
+condition is a variable (1: holds), each action has a running counter ``n_A`` bounded by the
+constant ``N``, and the process ``BT`` is one tick from the root, recursing at the tick's end.
+The events, guards, assignments and targets are the system's transitions, nothing else: the
+continuation after an event that does not end the tick is written inline, as in the figure,
+unless several events lead to the same leaf, which then gets its own process ``L<pc>``.
+
+What the figure leaves out: conditions with no fixed initial value are chosen by ``tau`` events
+before the first tick (process ``P``), and volatile conditions by ``tau`` events before every
+later tick (process ``Tick``), so that neither is a position of the run. LTL atoms that are
+conditions become ``#define`` propositions. ``W`` is written with ``R`` (``a W b = b R (a | b)``).
+PAT was not available to test this output; the tests interpret it with a small CSP# reader and
+compare its traces with the system's.
+"""
+
+from __future__ import annotations
+
+import re
+
+from .. import logic as L
+from ..errors import SmtbtError
+from ..system import System, Transition
+from ..tree import to_text
+
+__all__ = ["to_csp", "export", "Names"]
+
+_RESERVED = frozenset("""
+    var if else while case default Skip Stop tau true false channel define assert atomic
+    include import alphabet enum call new ifa ifb X U R V G F BT P Tick Init
+    deadlockfree nonterminating divergencefree deterministic reaches refines with
+""".split())
+_INLINE_LIMIT = 300     # more locations than this: one process per location, no inlining
+
+
+class Names:
+    """PAT identifiers of conditions, counters, events and condition propositions."""
+
+    def __init__(self, system: System) -> None:
+        taken = set(_RESERVED)
+
+        def fresh(name: str) -> str:
+            out = name
+            while out in taken or re.fullmatch(r"L\d+|Init\d+|Tick\d+", out):
+                out += "_"
+            taken.add(out)
+            return out
+
+        self.conds = {c: fresh(c) for c in system.conditions}
+        self.counters = {a: fresh("n_" + a) for a in system.counters}
+        self.events = {e: fresh(e) for e in system.events}
+        self.props = {c: fresh(c + "_holds") for c in system.conditions}
+        self.bound = fresh("N")
+
+
+def _guard(t: Transition, system: System, names: Names) -> str:
+    lits = [f"{names.conds[c]} == {1 if v else 0}" for c, v in t.guard.literals]
+    parts = []
+    if t.guard.holds:
+        parts += lits
+    elif lits:
+        parts.append("!(" + " && ".join(lits) + ")")
+    else:
+        parts.append("false")
+    if t.guard.below_bound:
+        assert t.counter is not None
+        parts.insert(0, f"{names.counters[t.counter]} < {names.bound}")
+    return " && ".join(parts) or "true"
+
+
+def _program(t: Transition, names: Names) -> str:
+    out = [f"{names.conds[c]} = {1 if v else 0};" for c, v in t.sets]
+    if t.counter_op == "inc":
+        n = names.counters[t.counter]  # type: ignore[index]
+        out.append(f"{n} = {n} + 1;")
+    elif t.counter_op == "reset":
+        out.append(f"{names.counters[t.counter]} = 0;")  # type: ignore[index]
+    elif t.counter_op is not None:
+        raise SmtbtError(f"internal: unknown counter operation {t.counter_op!r}")
+    return "{" + " ".join(out) + "}" if out else ""
+
+
+def to_csp(system: System, formula: L.Formula | None = None) -> str:
+    """The CSP# text of ``system`` (with ``#assert P |= formula;``); pure, deterministic."""
+    names = Names(system)
+    incoming = [0] * len(system.locations)
+    for t in system.transitions:
+        if not t.ends_tick:
+            incoming[t.target] += 1
+    share_all = len(system.locations) > _INLINE_LIMIT
+    shared = {pc for pc in range(1, len(system.locations)) if share_all or incoming[pc] > 1}
+    after_tick = "Tick" if system.volatile else "BT"
+
+    def body(pc: int, indent: int) -> str:
+        pad = " " * indent
+        alts = []
+        for t in system.outgoing(pc):
+            if t.ends_tick:
+                nxt = after_tick
+            elif t.target in shared:
+                nxt = f"L{t.target}"
+            else:
+                inner = indent + 4
+                nxt = "\n" + " " * inner + "(" + body(t.target, inner + 1) + ")"
+            arrow = "->" if nxt.startswith("\n") else "-> "
+            alts.append(f"([{_guard(t, system, names)}] {names.events[t.event]}"
+                        f"{_program(t, names)} {arrow}{nxt})")
+        return f"\n{pad}[] ".join(alts)
+
+    m = system.mission
+    out = [f"// CSP# model for PAT, generated by smtbt for mission {m.name!r}",
+           f"// in the style of Hong et al., Fig. 4. Tree: {to_text(system.tree)}",
+           "// A condition variable is 1 when the condition holds; n_A counts the ticks the",
+           "// action A has been running. BT is one tick from the root.", ""]
+    for c, init in zip(system.conditions, system.init):
+        note = "any initial value, chosen in P" if init is None else "condition"
+        if c in system.volatile:
+            note += "; volatile: may change before every tick"
+        out.append(f"var {names.conds[c]} = {1 if init else 0}; // {note}")
+    for a in system.counters:
+        out.append(f"var {names.counters[a]} = 0; // ticks {a} has been running")
+    out.append(f"#define {names.bound} {system.bound}; // an action runs at most "
+               f"{names.bound} ticks in a row")
+    out.append("")
+    for pc in [0] + sorted(shared):
+        name = "BT" if pc == 0 else f"L{pc}"
+        out.append(f"{name} = " + body(pc, len(name) + 1) + ";")
+        out.append("")
+    free = [names.conds[c] for c, v in zip(system.conditions, system.init) if v is None]
+    out += _choices("Init", free, "BT")
+    if system.volatile:
+        out += _choices("Tick", [names.conds[c] for c in system.volatile], "BT")
+    out.append(f"P = {'Init0' if free else 'BT'};")
+    if formula is not None:
+        used = sorted({a.name for a in L.atoms(formula) if a.name in names.conds})
+        out.append("")
+        for c in used:
+            out.append(f"#define {names.props[c]} ({names.conds[c]} == 1);")
+        out.append(f"#assert P |= {pat_ltl(formula, names)};")
+    return "\n".join(out) + "\n"
+
+
+def _choices(prefix: str, variables: list[str], then: str) -> list[str]:
+    """A chain of processes choosing each variable's value by tau events, then ``then``."""
+    if not variables:
+        return [] if prefix == "Init" else [f"{prefix} = {then};", ""]
+    out = []
+    if prefix == "Tick":
+        out.append("Tick = Tick0; // a tick starts: volatile conditions take any value")
+    for i, v in enumerate(variables):
+        nxt = f"{prefix}{i + 1}" if i + 1 < len(variables) else then
+        out.append(f"{prefix}{i} = (tau{{{v} = 0;}} -> {nxt}) [] (tau{{{v} = 1;}} -> {nxt});")
+    out.append("")
+    return out
+
+
+_BIN = {"&": "&&", "|": "||", "->": "->", "<->": "<->", "U": "U", "R": "R"}
+
+
+def _p(text: str) -> str:
+    """Parenthesise a subformula unless it is an atom or a negated atom."""
+    return text if re.fullmatch(r"!?\w+", text) else f"({text})"
+
+
+def pat_ltl(f: L.Formula, names: Names) -> str:
+    """PAT's spelling of an LTL formula (``[]``, ``<>``, ``X``, ``U``, ``R``)."""
+    if isinstance(f, L.Const):
+        return "true" if f.value else "false"
+    if isinstance(f, L.Atom):
+        if f.name in names.events:
+            return names.events[f.name]
+        if f.name in names.props:
+            return names.props[f.name]
+        raise SmtbtError(f"atom {f.name!r} is neither an event nor a condition of the mission")
+    if isinstance(f, L.Not):
+        return f"!{_p(pat_ltl(f.arg, names))}"
+    if isinstance(f, L.Next):
+        return f"X {_p(pat_ltl(f.arg, names))}"
+    if isinstance(f, L.Finally):
+        return f"<> {_p(pat_ltl(f.arg, names))}"
+    if isinstance(f, L.Globally):
+        return f"[] {_p(pat_ltl(f.arg, names))}"
+    if isinstance(f, L.Binary):
+        a, b = _p(pat_ltl(f.left, names)), _p(pat_ltl(f.right, names))
+        if f.op == "W":
+            return f"{b} R ({a} || {b})"
+        if f.op not in _BIN:
+            raise SmtbtError(f"internal: unknown LTL operator {f.op!r}")
+        return f"{a} {_BIN[f.op]} {b}"
+    raise SmtbtError(f"internal: not a formula: {f!r}")
+
+
+def export(system: System, formula: L.Formula) -> str:
+    """The registry's entry point: the model with ``#assert P |= formula;``."""
+    return to_csp(system, formula)

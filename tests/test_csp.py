@@ -1,0 +1,247 @@
+"""CSP# export (PAT, the paper's Fig. 4 style): the model read back by a small CSP# interpreter
+written here has the same event traces as the compiled system (PAT itself is not installed)."""
+
+from __future__ import annotations
+
+import random
+import re
+from dataclasses import dataclass, replace
+
+import pytest
+
+from catalog import PAPER_TREES
+from randgen import random_tree
+from smtbt.explore import stepper
+from smtbt.export import csp as ex
+from smtbt.mission import load_mission
+from smtbt.spec import parse_spec
+from smtbt.syntax.bt import parse_tree
+from smtbt.system import compile_system
+
+PAPER = [(m, t) for m, trees in PAPER_TREES.items() for t in trees]
+DEPTH = 7
+
+# --- a CSP# reader for the subset the exporter writes -------------------------------------
+
+_TOKEN = re.compile(r"\s*(#define|#assert|\[\]|->|==|&&|\|\||\|=|<>|[A-Za-z_]\w*|\d+|[()\[\]{};=<!+])")
+
+
+@dataclass(frozen=True)
+class Alt:
+    guard: str          # a Python expression
+    event: str          # "tau" for internal events
+    program: tuple[tuple[str, str], ...]
+    target: object      # a process name (str) or a tuple of Alt
+
+
+class Reader:
+    def __init__(self, text: str) -> None:
+        text = re.sub(r"//[^\n]*", "", text)
+        self.tokens: list[str] = []
+        pos = 0
+        while pos < len(text):
+            m = _TOKEN.match(text, pos)
+            if not m:
+                assert not text[pos:].strip(), f"cannot read {text[pos:pos + 30]!r}"
+                break
+            self.tokens.append(m.group(1))
+            pos = m.end()
+        self.i = 0
+        self.vars: dict[str, int] = {}
+        self.consts: dict[str, int] = {}
+        self.procs: dict[str, tuple[Alt, ...] | str] = {}
+        self.asserts: list[str] = []
+        self.program()
+
+    def peek(self, k: int = 0) -> str:
+        return self.tokens[self.i + k]
+
+    def take(self, want: str | None = None) -> str:
+        tok = self.tokens[self.i]
+        assert want is None or tok == want, (want, tok, self.tokens[self.i - 5:self.i + 5])
+        self.i += 1
+        return tok
+
+    def program(self) -> None:
+        while self.i < len(self.tokens):
+            tok = self.peek()
+            if tok == "var":
+                self.take()
+                name = self.take()
+                self.take("=")
+                self.vars[name] = int(self.take())
+                self.take(";")
+            elif tok == "#define":
+                self.take()
+                name = self.take()
+                if self.peek() == "(":
+                    while self.take() != ";":
+                        pass
+                else:
+                    self.consts[name] = int(self.take())
+                    self.take(";")
+            elif tok == "#assert":
+                start = self.i
+                while self.take() != ";":
+                    pass
+                self.asserts.append(" ".join(self.tokens[start:self.i]))
+            else:
+                name = self.take()
+                self.take("=")
+                if self.peek(1) == ";":
+                    self.procs[name] = self.take()
+                else:
+                    self.procs[name] = self.choice()
+                self.take(";")
+
+    def choice(self) -> tuple[Alt, ...]:
+        alts = list(self.prefix())
+        while self.peek() == "[]":
+            self.take()
+            alts += self.prefix()
+        return tuple(alts)
+
+    def prefix(self) -> tuple[Alt, ...]:
+        self.take("(")
+        if self.peek() == "[":
+            self.take()
+            guard = []
+            while self.peek() != "]":
+                guard.append(self.take())
+            self.take("]")
+            out = (self.event(" ".join(guard)),)
+        elif self.peek() == "tau" or self.peek(1) in ("{", "->"):
+            out = (self.event("true"),)
+        else:
+            out = self.choice()
+        self.take(")")
+        return out
+
+    def event(self, guard: str) -> Alt:
+        name = self.take()
+        program = []
+        if self.peek() == "{":
+            self.take()
+            while self.peek() != "}":
+                var = self.take()
+                self.take("=")
+                rhs = []
+                while self.peek() != ";":
+                    rhs.append(self.take())
+                self.take(";")
+                program.append((var, " ".join(rhs)))
+            self.take("}")
+        self.take("->")
+        target = self.take() if self.peek() != "(" else self.prefix_choice()
+        py = guard.replace("&&", "and").replace("||", "or").replace("!", " not ")
+        py = re.sub(r"\bnot\s+=", "!=", py).replace("true", "True").replace("false", "False")
+        return Alt(py, name, tuple(program), target)
+
+    def prefix_choice(self) -> tuple[Alt, ...]:
+        self.take("(")
+        out = self.choice()
+        self.take(")")
+        return out
+
+    # --- semantics: traces of visible events, tau steps closed eagerly ---
+    def steps(self, term, env: dict[str, int]):
+        while isinstance(term, str):
+            term = self.procs[term]
+        for alt in term:
+            scope = {**self.consts, **env}
+            if eval(alt.guard, {}, scope):
+                new = dict(env)
+                for var, rhs in alt.program:
+                    new[var] = eval(rhs, {}, {**self.consts, **new})
+                yield alt.event, alt.target, new
+
+    def traces(self, depth: int) -> set[tuple[str, ...]]:
+        out: set[tuple[str, ...]] = set()
+
+        def walk(term, env, trace):
+            out.add(trace)
+            if len(trace) == depth:
+                return
+            for event, target, new in self.steps(term, env):
+                walk(target, new, trace if event == "tau" else trace + (event,))
+
+        walk("P", dict(self.vars), ())
+        return out
+
+
+def system_traces(system, depth: int) -> set[tuple[str, ...]]:
+    st = stepper(system)
+    out: set[tuple[str, ...]] = set()
+
+    def walk(state, trace):
+        out.add(trace)
+        if len(trace) == depth:
+            return
+        for _, succ in st.successors(state):
+            walk(succ, trace + (system.events[succ[3]],))
+
+    for s0 in st.initial():
+        walk(s0, ())
+    return out
+
+
+@pytest.mark.parametrize("mission,text", PAPER)
+def test_traces_equal_the_system(mission, text):
+    m = load_mission(mission)
+    system = compile_system(m, parse_tree(text))
+    model = ex.export(system, m.spec)
+    reader = Reader(model)
+    assert reader.traces(DEPTH) == system_traces(system, DEPTH)
+    assert len(reader.asserts) == 1
+
+
+def test_random_trees_volatile_and_holes():
+    m = replace(load_mission("alarm"), volatile=("Alarm", "AtB"), _by_name={})
+    rng = random.Random(7)
+    for _ in range(25):
+        tree = random_tree(rng, m, max_leaves=8, holes=True)
+        system = compile_system(m, tree)
+        assert Reader(ex.to_csp(system)).traces(5) == system_traces(system, 5)
+
+
+def test_reader_notices_a_wrong_model():
+    """The comparison can fail: drop one assignment and the traces differ."""
+    m = load_mission("pickup")
+    system = compile_system(m, parse_tree("(-> (? AtA GotoA) Pickup)"))
+    model = ex.to_csp(system)
+    broken = model.replace("GotoA_s{AtA = 1;", "GotoA_s{AtA = 0;", 1)
+    assert broken != model
+    assert Reader(broken).traces(DEPTH) != system_traces(system, DEPTH)
+
+
+def test_fig4_shape_and_spec():
+    m = load_mission("pickup")
+    system = compile_system(m, parse_tree("(? Place (-> GotoA (-> Pickup GotoB)))"))
+    model = ex.to_csp(system, m.spec)
+    assert "#define N 2;" in model and "var n_Pickup = 0;" in model
+    assert "[AtA == 1 && Picked == 0] Pickup_s{Picked = 1; n_Pickup = 0;} ->" in model
+    assert "[n_Pickup < N && AtA == 1 && Picked == 0] Pickup_r{" in model
+    assert model.rstrip().endswith("#assert P |= (<> Pickup_s) && (<> Place_s);")
+    assert ex.to_csp(system, m.spec) == model
+    assert not re.search(r"[ \t]$", model, re.M)
+
+
+def test_ltl_spelling_and_condition_atoms():
+    m = load_mission("charge")
+    system = compile_system(m, parse_tree("(? (-> LowBattery GotoRechargingPos) GotoDestination)"))
+    f = parse_spec("G (AtRechargingPos -> X !LowBattery_s) & (GotoDestination_f W LowBattery_s)", m)
+    model = ex.to_csp(system, f)
+    assert "#define AtRechargingPos_holds (AtRechargingPos == 1);" in model
+    assert ("#assert P |= ([] (AtRechargingPos_holds -> (X !LowBattery_s))) && "
+            "(LowBattery_s R (GotoDestination_f || LowBattery_s));") in model
+    assert "Init0 = (tau{LowBattery = 0;} -> BT) [] (tau{LowBattery = 1;} -> BT);" in model
+
+
+def test_reserved_names_renamed():
+    from smtbt.mission import parse_mission
+    m = parse_mission('name = "r"\nconditions = ["N", "var"]\nspec = "F a_s"\n'
+                      '[actions.a]\nrequires = ["N"]\nresults = ["var"]\n')
+    system = compile_system(m, parse_tree("(-> N a)"))
+    model = ex.to_csp(system, m.spec)
+    assert "var N = 0;" in model and "var var_ = 0;" in model and "#define N_ 2;" in model
+    assert Reader(model).traces(5) == system_traces(system, 5)
