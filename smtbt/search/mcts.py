@@ -45,11 +45,11 @@ from .value import Weights
 class SearchOptions:
     seed: int = 1
     time_limit: float = 60.0
-    max_leaves: int = 6
+    max_leaves: int = 5
     engine: str = "explicit"
     values: str = "default"            # "default" | "paper"
     weights: Weights = Weights()
-    uct_c: float = 0.5
+    uct_c: float = 0.2
     penalty: float | None = 0.0
     refute: bool = True
     static: bool = True
@@ -57,6 +57,7 @@ class SearchOptions:
     stutter: bool = True
     inline: bool = True
     jobs: int = 1
+    progress: float = 1.0              # weight of simulate.fits in the children's prior
     width: int | None = 1              # children simulated per visit (None: all, the paper)
     max_candidates: int | None = None  # stop after this many generated candidates
 
@@ -95,6 +96,7 @@ class SNode:
     live: tuple[int, ...]
     value: float
     v4: float = 0.0
+    at_hole: tuple | None = None
     depth: int = 0
     visits: int = 1
     total: float = 0.0
@@ -138,7 +140,8 @@ class Search:
         o = self.options
         t0 = time.perf_counter()
         self.deadline = t0 + o.time_limit
-        root = SNode(Hole(self.grammar.start), None, (0,), 0.0)
+        init = tuple((c, v) for c, v in self.mission.init)
+        root = SNode(Hole(self.grammar.start), None, (0,), 0.0, 0.0, init)
         self.seen.add(canonical(root.tree))
         answer: Tree | None = None
         reason = "time"
@@ -228,7 +231,8 @@ class Search:
                 if self.stutter and stutter_duplicate(child, self.conditions):
                     st.pruned_structure += 1
                     continue
-                pr = prior(child, node.tree, prod, self.settings, node.v4)
+                pr = prior(child, node.tree, prod, self.settings, node.v4, node.at_hole,
+                           o.progress)
                 node.pending.append((pr, self.rng.random(), child, prod))
             node.pending.sort(key=lambda x: (-x[0], x[1]))
         width = len(node.pending) if o.width is None else max(o.width, o.jobs)
@@ -258,7 +262,7 @@ class Search:
                     count += 1
                 continue
             assert e.kind == OPEN
-            k = SNode(child, node, e.live, e.value, e.v4, node.depth + 1, 1, e.value)
+            k = SNode(child, node, e.live, e.value, e.v4, e.at_hole, node.depth + 1, 1, e.value)
             node.children.append(k)
             st.max_depth = max(st.max_depth, k.depth)
             if self.best is None or _better(k, self.best):

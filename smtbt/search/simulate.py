@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 from .. import logic as L
 from ..mission import UNKNOWN, Mission
 from ..system import HOLE, compile_system
-from ..tree import Tree, holes
+from ..tree import Leaf, Tree, holes
 from ..verify import Options, Verdict, get_engine
 from .grammar import Production
 from .prune import live_holes
@@ -68,14 +68,48 @@ class Evaluation:
     seconds: float                 # verifier time
     holds_open: bool = False       # paper mode: the spec held with reachable holes
     v4: float = 0.0                # the V4 term alone (an estimate for the children)
+    at_hole: tuple[tuple[str, bool], ...] | None = None   # conditions when a hole is ticked
 
 
 def prior(tree: Tree, parent: Tree | None, production: Production | None, s: Settings,
-          v4_estimate: float) -> float:
-    """V1+V2+V3 (no verifier needed) plus an estimate of V4: a child's value before it is
-    simulated, used to order the children of one expansion."""
-    return s.weights.total(v1(tree), v2(production, parent, s.mission), v3(tree, s.names),
+          v4_estimate: float, at_hole: tuple[tuple[str, bool], ...] | None = None,
+          progress: float = 0.0) -> float:
+    """A child's value before it is simulated, used to order the children of one expansion:
+    V1+V2+V3 (no verifier needed), the parent's V4 as an estimate of the child's, and, with
+    weight ``progress``, :func:`fits` of the production to the state where the parent's
+    counterexample ticks the hole."""
+    base = s.weights.total(v1(tree), v2(production, parent, s.mission), v3(tree, s.names),
                            v4_estimate)
+    if progress and production is not None:
+        base += progress * fits(production, s.mission, dict(at_hole or ()))
+    return base
+
+
+def fits(production: Production, mission: Mission, state: dict[str, bool]) -> float:
+    """How well a production suits the state at the hole (the counterexample's, the paper's
+    future work (1)): an action that can run there and changes something scores 1, one whose
+    requirement is false there or that changes nothing scores 0; anything else 0.5. Conditions
+    missing from ``state`` may have either value (optimistic)."""
+    r = production.rhs
+    if isinstance(r, Leaf) and mission.is_action(r.name):
+        a = mission.action(r.name)
+        assert a is not None
+        if any(state.get(c, v) != v for c, v in a.requires):
+            return 0.0
+        if all(state.get(c) == v for c, v in a.results):
+            return 0.0
+        return 1.0
+    return 0.5
+
+
+def _hole_state(system, lasso) -> tuple[tuple[str, bool], ...] | None:
+    """The conditions when the counterexample first ticks a hole."""
+    if lasso is None:
+        return None
+    for step in lasso.prefix + lasso.loop:
+        if step.event == UNKNOWN:
+            return tuple((c, c in step.conditions) for c in system.conditions)
+    return None
 
 
 def evaluate(tree: Tree, parent: Tree | None, production: Production | None,
@@ -127,7 +161,8 @@ def evaluate(tree: Tree, parent: Tree | None, production: Production | None,
         # default profile takes N = 1 (the one-event loop on ``unknown``) without asking.
         if s.values == "paper":
             return paper_open()
-        return Evaluation(OPEN, value(1), live, calls, spent, v4=0.0)
+        init = tuple((c, v) for c, v in zip(system.conditions, system.init) if v is not None)
+        return Evaluation(OPEN, value(1), live, calls, spent, v4=0.0, at_hole=init)
     if s.refute:
         r = ask(s.formula, AVOID)
         if r.verdict is Verdict.VIOLATED:
@@ -139,4 +174,5 @@ def evaluate(tree: Tree, parent: Tree | None, production: Production | None,
         return determined()
     if s.values == "paper":
         return paper_open()
-    return Evaluation(OPEN, value(g.length), live, calls, spent, v4=v4(g.length))
+    return Evaluation(OPEN, value(g.length), live, calls, spent, v4=v4(g.length),
+                      at_hole=_hole_state(system, g.counterexample))

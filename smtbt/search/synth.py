@@ -18,7 +18,7 @@ from .. import logic as L
 from ..mission import Mission
 from ..system import compile_system
 from ..tree import Tree, to_text
-from ..verify import ENGINES, Verdict, get_engine
+from ..verify import ENGINES, Options, Verdict, get_engine
 from .grammar import Grammar, inline, load_grammar
 from .mcts import Outcome, Search, SearchOptions, Stats
 from .space import complete_minimally
@@ -35,12 +35,16 @@ class SynthResult:
     reverified: dict[str, str] = field(default_factory=dict)   # engine -> verdict
     bound: dict = field(default_factory=dict)
     grammar: str = ""
+    search_seconds: float = 0.0
+    reverify_seconds: float = 0.0
 
     def to_json(self) -> dict:
         st = self.stats.as_dict()
         return {"found": self.found, "tree": to_text(self.tree) if self.tree else None,
                 "best": to_text(self.best) if self.best else None, "reason": self.reason,
-                "seconds": round(self.seconds, 4), "candidates": st["generated"],
+                "seconds": round(self.seconds, 4),
+                "search_seconds": round(self.search_seconds, 4),
+                "reverify_seconds": round(self.reverify_seconds, 4), "candidates": st["generated"],
                 "verified": st["verified"], "calls": st["calls"], "pruned": st["pruned"],
                 "stats": st, "reverified": self.reverified, "bound": self.bound,
                 "grammar": self.grammar}
@@ -58,11 +62,23 @@ def available_engines() -> list[str]:
     return out
 
 
-def reverify(mission: Mission, tree: Tree, formula: L.Formula) -> dict[str, str]:
+REVERIFY_LIMIT = 30.0     # seconds per engine
+
+
+def reverify(mission: Mission, tree: Tree, formula: L.Formula,
+             time_limit: float = REVERIFY_LIMIT) -> dict[str, str]:
     """The verdict of every available engine on a hole-free tree."""
     system = compile_system(mission, tree)
-    return {name: get_engine(name)(system, formula).verdict.value
+    return {name: get_engine(name)(system, formula, Options(time_limit=time_limit)).verdict.value
             for name in available_engines()}
+
+
+def accepted(verdicts: dict[str, str]) -> bool:
+    """Some engine proves the spec and none refutes it. An engine that can only say
+    ``unknown`` (the symbolic engine without a proof within its bounds) is reported, not
+    counted against the answer: it found no counterexample either."""
+    values = set(verdicts.values())
+    return Verdict.HOLDS.value in values and Verdict.VIOLATED.value not in values
 
 
 def search_grammar(mission: Mission, options: SearchOptions,
@@ -73,8 +89,12 @@ def search_grammar(mission: Mission, options: SearchOptions,
 
 def synthesize(mission: Mission, options: SearchOptions = SearchOptions(),
                formula: L.Formula | None = None, grammar_path: str | Path | None = None,
-               progress: Callable[[Search, float], None] | None = None) -> SynthResult:
-    """Search for a tree satisfying ``formula`` (default: the mission's spec)."""
+               progress: Callable[[Search, float], None] | None = None,
+               check_answer: bool = True) -> SynthResult:
+    """Search for a tree satisfying ``formula`` (default: the mission's spec).
+
+    ``check_answer=False`` skips the re-verification by every engine (benchmarks measure the
+    search alone; the answer is still the search engine's verified one)."""
     formula = formula if formula is not None else mission.spec
     grammar = search_grammar(mission, options, grammar_path)
     out: Outcome = Search(mission, formula, grammar, options, progress).run()
@@ -83,12 +103,15 @@ def synthesize(mission: Mission, options: SearchOptions = SearchOptions(),
     verdicts: dict[str, str] = {}
     found = False
     reason = out.reason
-    if tree is not None:
+    if tree is not None and not check_answer:
+        found = True
+    elif tree is not None:
         verdicts = reverify(mission, tree, formula)
-        found = all(v == Verdict.HOLDS.value for v in verdicts.values())
+        found = accepted(verdicts)
         if not found:  # pragma: no cover - would be a bug in an engine or in the search
             reason = "answer rejected by re-verification: " + ", ".join(
                 f"{k}={v}" for k, v in verdicts.items())
-    seconds = out.seconds + (time.perf_counter() - t0)
-    return SynthResult(found, tree if found else None, tree or out.best, reason, seconds,
-                       out.stats, verdicts, out.bound, grammar.source)
+    reverify_seconds = time.perf_counter() - t0
+    return SynthResult(found, tree if found else None, tree or out.best, reason,
+                       out.seconds + reverify_seconds, out.stats, verdicts, out.bound,
+                       grammar.source, out.seconds, reverify_seconds)

@@ -1,0 +1,148 @@
+"""``smtbt synth``: search for a BT that provably satisfies the mission's spec (issue 4).
+
+A thin layer over :func:`smtbt.search.synth.synthesize`: options in, the tree and the
+statistics out (text or one JSON object). Exit status 0 with an answer, 1 without one (time
+limit, space exhausted, Ctrl-C), 2 on bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from ..mission import load_mission
+from ..search.mcts import Search, SearchOptions
+from ..search.synth import SynthResult, synthesize
+from ..search.value import Weights
+from ..tree import to_text
+from .common import add_mission_arg, read_arg_text
+
+DEFAULTS = SearchOptions()
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("synth", help="synthesize a tree that satisfies the mission's spec",
+                       description="Grammar-based MCTS with verifier feedback (Hong et al., "
+                                   "section 4.2). Exit status: 0 found, 1 not found, "
+                                   "2 bad input.")
+    add_mission_arg(p)
+    p.add_argument("--seed", type=int, default=DEFAULTS.seed, help="random seed (ties)")
+    p.add_argument("--time-limit", type=_pos_float, default=DEFAULTS.time_limit, metavar="SEC",
+                   help=f"stop after SEC seconds (default {DEFAULTS.time_limit:g})")
+    p.add_argument("--jobs", type=int, default=DEFAULTS.jobs, metavar="J",
+                   help="worker processes simulating children in parallel; 0 = all cores "
+                        f"(default {DEFAULTS.jobs}: see docs/synthesis.md)")
+    p.add_argument("--engine", default=DEFAULTS.engine, choices=("explicit", "symbolic"),
+                   help=f"verifier used by the search (default {DEFAULTS.engine}: the faster "
+                        "per call on these systems); the answer is re-verified by both")
+    p.add_argument("--max-leaves", type=_pos_int, default=DEFAULTS.max_leaves, metavar="K",
+                   help=f"size bound of the search space (default {DEFAULTS.max_leaves})")
+    p.add_argument("--values", default=DEFAULTS.values, choices=("default", "paper"),
+                   help="value profile: 'paper' = the paper's V1..V4 exactly, every child of "
+                        "an expansion simulated")
+    p.add_argument("--uct-c", type=float, default=DEFAULTS.uct_c, metavar="C",
+                   help=f"UCT exploration constant (default {DEFAULTS.uct_c:g})")
+    p.add_argument("--disable", action="append", default=[], metavar="V",
+                   choices=("v1", "v2", "v3", "v4"), help="disable one value (ablation)")
+    p.add_argument("--grammar", metavar="FILE", help="search grammar file (default: the "
+                                                     "mission's, else grammars/paper.grammar)")
+    p.add_argument("--spec", metavar="LTL", help="synthesize for this formula instead of the "
+                                                 "mission's spec (or @FILE)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--out", metavar="FILE", help="write the tree to FILE (.bt, .xml, .py, "
+                                                 ".dot, .svg, .png)")
+    p.set_defaults(run=run)
+
+
+def options_from(args: argparse.Namespace) -> SearchOptions:
+    import os
+    jobs = args.jobs if args.jobs > 0 else (os.cpu_count() or 1)
+    w = Weights(**{v: 0.0 for v in args.disable})
+    values = args.values
+    if values == "paper":
+        return SearchOptions(seed=args.seed, time_limit=args.time_limit, jobs=jobs,
+                             engine=args.engine, max_leaves=args.max_leaves, values="paper",
+                             weights=w, uct_c=args.uct_c, width=None, progress=0.0,
+                             penalty=None, inline=False)
+    return SearchOptions(seed=args.seed, time_limit=args.time_limit, jobs=jobs,
+                         engine=args.engine, max_leaves=args.max_leaves, weights=w,
+                         uct_c=args.uct_c)
+
+
+def run(args: argparse.Namespace) -> int:
+    mission = load_mission(args.mission)
+    formula = None
+    if args.spec:
+        from ..spec import parse_spec
+        text, source = read_arg_text(args.spec, "spec")
+        formula = parse_spec(text, mission, source or "--spec")
+    options = options_from(args)
+    tty = sys.stderr.isatty()
+    result = synthesize(mission, options, formula, args.grammar,
+                        progress=_progress if tty else None)
+    if tty:
+        sys.stderr.write("\r\033[K")
+    if args.out and result.tree is not None:
+        from ..export.files import write_tree
+        for w in write_tree(args.out, mission, result.tree, formula):
+            print(f"smtbt: warning: {w}", file=sys.stderr)
+    if args.json:
+        out = {"mission": mission.name}
+        out.update(result.to_json())
+        print(json.dumps(out))
+    else:
+        print(_text(mission.name, result))
+    return 0 if result.found else 1
+
+
+def _progress(search: Search, seconds: float) -> None:
+    st = search.stats
+    best = search.best
+    value = f"{best.value:.2f}" if best is not None else "-"
+    sys.stderr.write(f"\r\033[Ksynth: {seconds:6.1f} s  candidates {st.generated}  verified "
+                     f"{st.verified}  pruned {st.pruned}  best value {value}")
+    sys.stderr.flush()
+
+
+def _text(name: str, r: SynthResult) -> str:
+    st = r.stats
+    lines = []
+    if r.found and r.tree is not None:
+        lines.append(to_text(r.tree))
+        lines.append(f"# found for {name} in {r.seconds:.2f} s; re-verified: "
+                     + ", ".join(f"{k} {v}" for k, v in r.reverified.items()))
+    else:
+        why = {"time": "time limit reached", "exhausted": "search space exhausted",
+               "interrupted": "interrupted", "limit": "candidate limit reached"}.get(
+            r.reason, r.reason)
+        lines.append(f"# no tree found for {name}: {why} after {r.seconds:.2f} s")
+        if r.best is not None:
+            lines.append(f"# best candidate: {to_text(r.best)}")
+    lines.append(f"# candidates {st.generated}, verified {st.verified} ({st.calls} verifier "
+                 f"calls, {st.verifier_seconds:.2f} s), pruned by verification "
+                 f"{st.pruned_determined} determined + {st.pruned_refuted} hole-avoiding, "
+                 f"pruned by structure {st.pruned_structure}, cache hits {st.cache_hits}")
+    lines.append(f"# space: at most {r.bound.get('max_leaves')} leaves, deepest candidate "
+                 f"{r.bound.get('max_depth_seen')} expansions; grammar {r.grammar}")
+    return "\n".join(lines)
+
+
+def _pos_float(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not v > 0:
+        raise argparse.ArgumentTypeError(f"must be positive: {text!r}")
+    return v
+
+
+def _pos_int(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    if v <= 0:
+        raise argparse.ArgumentTypeError(f"must be positive: {text!r}")
+    return v
