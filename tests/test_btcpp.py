@@ -299,3 +299,21 @@ def test_wrong_stub_model_is_caught():
     xml = ex.to_xml(system)
     assert any(first_mismatch(system, w.events, w.ends) is not None
                for w in (run_btcpp(xml, broken, s) for s in range(20)))
+
+
+def test_cli_reads_xml_trees(tmp_path, capsys):
+    from smtbt.cli import main
+    m, system = _system("pickup", "(? Place (-> GotoA (-> Pickup GotoB)))")
+    path = tmp_path / "tree.xml"
+    path.write_text(ex.to_xml(system, m.spec))
+    assert main(["check", "pickup", "--bt", f"@{path}"]) == 0
+    assert "tree:    (? Place (-> GotoA (-> Pickup GotoB)))" in capsys.readouterr().out
+    path.write_text("<root><BehaviorTree>\n  <Sequence>\n    <Action ID=\"Picked\"/>"
+                    "</Sequence></BehaviorTree></root>")
+    assert main(["check", "pickup", "--bt", f"@{path}"]) == 2
+    err = capsys.readouterr().err
+    assert f"{path}:3:5: <Action ID='Picked'>: 'Picked' is a condition" in err
+    path.write_text("<root><BehaviorTree>\n <Sequence>\n  <GotoQ/></Sequence>"
+                    "</BehaviorTree></root>")
+    assert main(["check", "pickup", "--bt", f"@{path}"]) == 2
+    assert f"{path}:3:3: 'GotoQ' is neither" in capsys.readouterr().err
