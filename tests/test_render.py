@@ -144,6 +144,9 @@ def test_check_render(tmp_path, capsys):
     held = tmp_path / "none.dot"
     assert main(["check", "pickup", "--bt", PICKUP, "--render", str(held)]) == 0
     assert not held.exists()   # no counterexample, nothing to draw
+    assert "no counterexample to draw" in capsys.readouterr().err
+    assert main(["check", "pickup", "--bt", PICKUP, "--render", str(tmp_path / "c.pdf")]) == 2
+    assert "valid: .dot, .svg, .png" in capsys.readouterr().err
 
 
 def test_write_tree_formats(tmp_path):

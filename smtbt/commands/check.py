@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 
 from .. import logic as L
 from ..report import format_result
@@ -54,10 +55,17 @@ def options_from(args: argparse.Namespace, **extra) -> Options:
 def run(args: argparse.Namespace) -> int:
     inputs = load_inputs(args)
     system = inputs.system()
+    if getattr(args, "render", None):
+        from ..export.files import PICTURE_FORMATS, format_of
+        format_of(args.render, PICTURE_FORMATS)   # a bad extension fails before the check
     result = check(system, inputs.formula, args.engine, options_from(args))
-    if getattr(args, "render", None) and result.counterexample is not None:
-        from ..export.files import write_counterexample
-        write_counterexample(args.render, system, result.counterexample, inputs.formula)
+    if getattr(args, "render", None):
+        if result.counterexample is not None:
+            from ..export.files import write_counterexample
+            write_counterexample(args.render, system, result.counterexample, inputs.formula)
+        else:
+            print(f"smtbt: no counterexample to draw; {args.render} not written",
+                  file=sys.stderr)
     if args.json:
         out = {"mission": inputs.mission.name, "tree": to_text(inputs.tree),
                "spec": L.to_text(inputs.formula)}
