@@ -27,6 +27,7 @@ import z3
 from .. import logic as L
 from .buchi import Buchi, translate
 from .encode import Encoding, StateVars
+from .invariants import holds_at, invariant
 from .unroll import Unrolling
 
 
@@ -89,6 +90,7 @@ def k_induction(enc: Encoding, p: L.Formula, avoid: frozenset[str], max_k: int,
     The base case grows a path from the initial state; the step case a simple path of
     positions (states after some event) where ``p`` holds at all but the last.
     """
+    inv = invariant(enc, timeout=timeout)
     base, step = _solver(enc, timeout), _solver(enc, timeout)
     bpath, spath = Unrolling(enc, base, "b"), Unrolling(enc, step, "i", from_init=False)
     for k in range(1, max_k + 1):
@@ -102,17 +104,21 @@ def k_induction(enc: Encoding, p: L.Formula, avoid: frozenset[str], max_k: int,
         if r == z3.unknown:
             return Proof(None, "kinduction", k, f"solver: {base.reason_unknown()}")
         if r == z3.sat:
-            return Proof(None, "kinduction", k, "a path reaches a state violating the invariant")
+            # Every finite path extends to a run (some leaf event is always enabled), so
+            # without ``avoid`` this is a violation; with it, the path may not extend.
+            return Proof(False if not avoid else None, "kinduction", k,
+                         "a path reaches a state violating the invariant")
         base.add(_prop(enc, p, s))
         # step: states i0..ik are positions, p at i0..i(k-1), distinct; !p at ik
         spath.extend_to(k)
         if k == 1:
             first = spath.states[0]
-            step.add(enc.started(first), *enc.avoid(first, avoid))
+            step.add(enc.started(first), *enc.avoid(first, avoid),
+                     *holds_at(enc, inv, first))
         prev = spath.states[k - 1]
         step.add(_prop(enc, p, prev))
         last = spath.states[k]
-        step.add(enc.started(last), *enc.avoid(last, avoid))
+        step.add(enc.started(last), *enc.avoid(last, avoid), *holds_at(enc, inv, last))
         step.add(*[z3.Not(enc.equal(last, t)) for t in spath.states[:k]])
         r = step.check(z3.Not(_prop(enc, p, last)))
         if r == z3.unknown:
@@ -255,8 +261,9 @@ def scc_induction(enc: Encoding, formula: L.Formula, avoid: frozenset[str], max_
     """
     aut = translate(L.Not(formula), frozenset(enc.events))
     depth = 0
+    inv = invariant(enc, timeout=timeout) if fair_sccs(aut) else []
     for comp in fair_sccs(aut):
-        d = _kill(enc, aut, comp, avoid, max_depth, timeout, deadline)
+        d = _kill(enc, aut, comp, avoid, inv, max_depth, timeout, deadline)
         if isinstance(d, str):
             return Proof(None, "scc-induction", max_depth, d)
         depth = max(depth, d)
@@ -264,7 +271,7 @@ def scc_induction(enc: Encoding, formula: L.Formula, avoid: frozenset[str], max_
 
 
 def _kill(enc: Encoding, aut: Buchi, comp: frozenset[int], avoid: frozenset[str],
-          max_depth: int, timeout: float | None, deadline: float | None) -> int | str:
+          inv: list[z3.BoolRef], max_depth: int, timeout: float | None, deadline: float | None) -> int | str:
     """The least ``D`` such that no path of ``D`` steps stays in ``comp``, or why not found."""
     ctx = enc.ctx
     members = sorted(comp)
@@ -283,7 +290,7 @@ def _kill(enc: Encoding, aut: Buchi, comp: frozenset[int], avoid: frozenset[str]
             label = [enc.atom(x, s) for x in sorted(aut.pos[r])]
             label += [z3.Not(enc.atom(x, s)) for x in sorted(aut.neg[r])]
             cases.append(z3.And(q == qv(j), *label))
-        solver.add(z3.Or(*cases), enc.started(s), *enc.avoid(s, avoid))
+        solver.add(z3.Or(*cases), enc.started(s), *enc.avoid(s, avoid), *holds_at(enc, inv, s))
         if i > 0:
             prev = qs[i - 1]
             solver.add(z3.Or(*[z3.And(prev == qv(j), z3.Or(*[q == qv(members.index(w))

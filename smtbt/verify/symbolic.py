@@ -35,7 +35,7 @@ from .result import Options, Result, Verdict
 ENGINE = "symbolic"
 PROBE = 12            # BMC depth explored before the first proof attempt
 LIVENESS_K = 6        # largest K tried by k-liveness
-LIVENESS_BUDGET = 2.0  # seconds for k-liveness when no time limit is given
+LIVENESS_BUDGET = 1.0  # seconds for k-liveness when no time limit is given
 
 
 def check(system: System, formula: L.Formula, options: Options = Options()) -> Result:
@@ -96,6 +96,9 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
                                   options.solver_timeout, deadline))
         if done is not None:
             return done
+        if attempts[-1].proved is False:     # refuted: only the lasso is missing
+            return search(options.bound) or unknown(
+                f"the invariant is violated by a path, but no lasso up to bound {bmc.k}")
     done = proved(scc_induction(enc, formula, options.avoid, max(options.bound, PROBE),
                                 options.solver_timeout, deadline))
     if done is not None:

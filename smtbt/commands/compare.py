@@ -1,0 +1,98 @@
+"""``smtbt compare``: run the explicit and the symbolic engine on one check, side by side.
+
+Agreement between the engines is itself a test of both (they share only the compiled
+system), so a disagreement is reported loudly with its own exit status.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from .. import logic as L
+from ..tree import to_text
+from ..verify import Result, Verdict, check
+from .check import add_limit_args, options_from
+from .common import add_tree_args, load_inputs
+
+ENGINES = ("explicit", "symbolic")
+BOTH_HOLD, BOTH_VIOLATED, DISAGREE, UNDECIDED = 0, 1, 3, 4
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "compare", help="run both engines on one check and print them side by side",
+        description="Run the explicit and the symbolic engine on the same check. Exit status: "
+                    "0 both hold, 1 both violated, 2 bad input, 3 the engines disagree (a bug "
+                    "in one of them), 4 undecided (an engine returned unknown).")
+    add_tree_args(p)
+    add_limit_args(p)
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=run)
+
+
+def status(results: dict[str, Result]) -> int:
+    """The exit status of a comparison (see the command's description)."""
+    verdicts = {r.verdict for r in results.values()}
+    if Verdict.HOLDS in verdicts and Verdict.VIOLATED in verdicts:
+        return DISAGREE
+    if Verdict.UNKNOWN in verdicts:
+        return UNDECIDED
+    return BOTH_HOLD if verdicts == {Verdict.HOLDS} else BOTH_VIOLATED
+
+
+def size(result: Result) -> str:
+    """The engine's problem size: reachable/automaton states, or variables/clauses/bound."""
+    s = result.stats
+    if result.engine == "explicit":
+        parts = [f"{s[k]} {label}" for k, label in (("states", "states"),
+                                                    ("automaton_states", "automaton states"),
+                                                    ("product_states", "product states"))
+                 if k in s]
+    else:
+        parts = [f"{s[k]} {k}" for k in ("variables", "clauses") if k in s]
+        if result.bound is not None:
+            parts.append(f"bound {result.bound}")
+    return ", ".join(parts) or "-"
+
+
+def run(args: argparse.Namespace) -> int:
+    inputs = load_inputs(args)
+    system = inputs.system()
+    options = options_from(args)
+    results = {name: check(system, inputs.formula, name, options) for name in ENGINES}
+    code = status(results)
+    if args.json:
+        out = {"mission": inputs.mission.name, "tree": to_text(inputs.tree),
+               "spec": L.to_text(inputs.formula),
+               "engines": {n: r.to_json() for n, r in results.items()},
+               "agree": code != DISAGREE, "status": code}
+        print(json.dumps(out))
+    else:
+        print(f"mission: {inputs.mission.name}")
+        print(f"tree:    {to_text(inputs.tree)}")
+        print(f"spec:    {L.to_text(inputs.formula)}")
+        print(table(results))
+        for n, r in results.items():
+            if r.verdict is Verdict.UNKNOWN and r.reason:
+                print(f"{n} unknown: {r.reason}")
+    if code == DISAGREE:
+        print("smtbt: ENGINES DISAGREE: "
+              + ", ".join(f"{n} says {r.verdict.value}" for n, r in results.items())
+              + " -- this is a bug in one of them; please report it with the command line",
+              file=sys.stderr)
+    return code
+
+
+def table(results: dict[str, Result]) -> str:
+    rows = [("", *results)]
+    rows.append(("verdict", *[r.verdict.value for r in results.values()]))
+    rows.append(("method", *[r.method or "-" for r in results.values()]))
+    rows.append(("cex length", *[str(r.length) if r.length is not None else "-"
+                                 for r in results.values()]))
+    rows.append(("time", *[f"{r.seconds * 1000:.1f} ms" for r in results.values()]))
+    rows.append(("size", *[size(r) for r in results.values()]))
+    widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
+    return "\n".join("  ".join(c.ljust(w) for c, w in zip(row, widths)).rstrip()
+                     for row in rows)
