@@ -12,7 +12,6 @@ from smtbt.errors import SmtbtError
 from smtbt.export import dot as D
 from smtbt.export import files
 from smtbt.mission import load_mission
-from smtbt.report import ticks
 from smtbt.spec import parse_spec
 from smtbt.syntax.bt import parse_tree
 from smtbt.system import compile_system
@@ -62,33 +61,54 @@ def _cex(mission: str, tree: str, spec: str):
     return system, result.counterexample, formula
 
 
-def test_counterexample_panels_and_colours():
-    system, lasso, formula = _cex("pickup", PICKUP, "G !Place_s")
+def _whole_ticks(lasso):
+    out, cur = [], []
+    for step in lasso.prefix + lasso.loop:
+        cur.append(step)
+        if step.ends_tick:
+            out.append(cur)
+            cur = []
+    return out + ([cur] if cur else [])
+
+
+CEXES = [("pickup", PICKUP, "G !Place_s"),
+         ("pickup", "(-> (? Picked (-> (? AtA GotoA) Pickup)) (? Placed (-> (? AtB GotoB) Place)))",
+          "G F GotoA_r"),
+         ("alarm", "(? (-> (-> GotoB (-> Alarm GotoA)) DoTaskA) DoTaskB)", "G !DoTaskB_s")]
+
+
+@pytest.mark.parametrize("mission,tree,spec", CEXES)
+def test_counterexample_panels_and_colours(mission, tree, spec):
+    system, lasso, formula = _cex(mission, tree, spec)
     text = D.counterexample_dot(system, lasso, formula)
     assert text == D.counterexample_dot(system, lasso, formula)
-    lines = [t for t in ticks(lasso) if t[0] != "loop"]
-    assert text.count("subgraph cluster_") == len(lines)
-    assert text.count("loop starts here") == 1 and "repeats forever" in text
+    panels = _whole_ticks(lasso)
+    assert text.count("subgraph cluster_") == len(panels)
+    loop_at = len(lasso.prefix) + 1
+    assert text.count(f"the loop starts at position {loop_at}") == 1
+    assert f"repeats from position {loop_at}" in text
     ns = nodes(text)
     colour = {"_s": D.STATUS_COLOURS["success"], "_f": D.STATUS_COLOURS["failure"],
               "_r": D.STATUS_COLOURS["running"]}
     position = 0
-    for p, (_, steps) in enumerate(lines):
+    names = set(load_mission(mission).node_names)
+    for p, steps in enumerate(panels):
         panel = {k: a for k, a in ns.items() if k.startswith(f"p{p}_")}
-        ticked = {a["label"]: a for a in panel.values() if re.match(r"[\d,]+: ", a["label"])}
+        ticked = [a for a in panel.values() if re.match(r"[\d,]+: ", a["label"])]
         for step in steps:
             position += 1
-            name = step.event[:-2]
-            hit = [a for label, a in ticked.items()
-                   if label.endswith(": " + name) and str(position) in label.split(":")[0].split(",")]
-            assert len(hit) == 1, (p, step.event, sorted(ticked))
+            hit = [a for a in ticked if a["label"].split(": ")[1] == step.event[:-2]
+                   and str(position) in a["label"].split(": ")[0].split(",")]
+            assert len(hit) == 1, (p, step.event, [a["label"] for a in ticked])
             assert hit[0]["fillcolor"] == colour[step.event[-2:]]
-        # the root returns the status of the tick's last event
+            assert (hit[0].get("peripheries") == "2") == (position == loop_at)
         root = panel[f"p{p}_n0"]
-        assert root["fillcolor"] == colour[steps[-1].event[-2:]]
-        # leaves not ticked are greyed out, never coloured by a status
-        for a in panel.values():
-            if a["label"] in {"GotoA", "Pickup", "GotoB", "Place"}:
+        if steps[-1].ends_tick:   # the root returns the status of the tick's last event
+            assert root["fillcolor"] == colour[steps[-1].event[-2:]]
+        else:                     # an unfinished tick: the root is still pending
+            assert "fillcolor" not in root and root["style"] == "bold"
+        for a in panel.values():  # leaves not ticked are greyed out, never coloured
+            if a["label"] in names:
                 assert a.get("fillcolor") not in colour.values()
     assert position == len(lasso)
 
@@ -98,7 +118,7 @@ def test_counterexample_without_prefix():
                                   "F G LowBattery_f")
     assert not lasso.prefix
     text = D.counterexample_dot(system, lasso, formula)
-    assert "cluster_0" in text and "loop starts here" in text
+    assert "cluster_0" in text and "the loop starts at position 1" in text
 
 
 def test_counterexample_must_fit_the_system():

@@ -4,12 +4,12 @@
 boxes labelled ``→`` and ``?``, actions as grey rectangles, conditions as ellipses (holes as
 dashed diamonds). Which leaf is an action comes from the compiled system's locations.
 
-:func:`counterexample_dot` draws a lasso: the tree once per tick (as grouped by
-:func:`smtbt.report.ticks`, so a tick cut by the loop's start appears in two panels), visited
-leaves numbered in the order they were ticked and coloured by the status their event returned
-(read from the system's transitions), control nodes coloured by the status they returned (the
-status of the last leaf ticked below them, which is what a Sequence/Fallback propagates), nodes
-not ticked greyed out, and the loop marked by a back edge "repeats forever". Both are pure
+:func:`counterexample_dot` draws a lasso: the tree once per tick (cut where ``ends_tick``
+says), visited leaves numbered by their positions in the run and coloured by the status their
+event returned (read from the system's transitions), control nodes coloured by the status they
+returned (the status of the last leaf ticked below them, which is what a Sequence/Fallback
+propagates), nodes not ticked greyed out, and the loop marked: its first event gets a double
+border and a dashed back edge "repeats from position k" leads to its tick. Both are pure
 functions returning DOT text; :mod:`smtbt.export.files` runs ``dot`` for SVG and PNG.
 """
 
@@ -18,7 +18,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .. import logic as L
-from ..report import ticks
 from ..system import ACTION, CONDITION, FAILURE, HOLE, RUNNING, SUCCESS, System
 from ..tree import FALLBACK, Node, Tree, to_text
 from ..verify.result import Lasso, Step
@@ -109,6 +108,18 @@ def tree_dot(system: System, title: str | None = None) -> str:
     return "\n".join(out) + "\n"
 
 
+def _spans(shapes: list[_Shape]) -> dict[int, tuple[int, int]]:
+    """Each node's first and last leaf location (leaves of a subtree are contiguous)."""
+    span: dict[int, tuple[int, int]] = {}
+    for s in reversed(shapes):           # children come after their parent in preorder
+        lo_hi = (s.leaf, s.leaf) if s.leaf is not None else span[s.id]
+        span[s.id] = lo_hi
+        if s.parent is not None:
+            lo, hi = span.get(s.parent, lo_hi)
+            span[s.parent] = (min(lo, lo_hi[0]), max(hi, lo_hi[1]))
+    return span
+
+
 def _sources(lasso: Lasso) -> list[int]:
     """The program counter each step was taken from: the previous step's ``pc`` (0 first)."""
     steps = lasso.prefix + lasso.loop
@@ -122,65 +133,105 @@ def _status(system: System, pc: int, step: Step) -> str:
     raise ValueError(f"the lasso's event {step.event!r} is not a transition of leaf {pc}")
 
 
+def _panels(lasso: Lasso) -> list[tuple[int, list[Step]]]:
+    """The run cut into whole ticks: (position of the first step, steps); the last tick may be
+    incomplete (when the loop starts inside a tick, it ends inside one too)."""
+    steps = lasso.prefix + lasso.loop
+    out: list[tuple[int, list[Step]]] = []
+    current: list[Step] = []
+    first = 0
+    for i, step in enumerate(steps):
+        if not current:
+            first = i
+        current.append(step)
+        if step.ends_tick:
+            out.append((first, current))
+            current = []
+    if current:
+        out.append((first, current))
+    return out
+
+
 def counterexample_dot(system: System, lasso: Lasso, formula: L.Formula | None = None) -> str:
-    """DOT text of a counterexample: one panel per tick, the loop marked; pure."""
+    """DOT text of a counterexample: one panel per tick, the loop marked; pure.
+
+    Positions are numbered from 1. A control node is coloured once it has returned in the
+    panel: when the tick ends, or when the leaf ticked next (the step's ``pc``, the target of
+    the system's transition) lies outside it. In an incomplete last tick the nodes whose subtree
+    holds that next leaf are still pending (white, bold).
+    """
     shapes = _shapes(system)
     by_leaf = {s.leaf: s for s in shapes if s.leaf is not None}
     parent = {s.id: s.parent for s in shapes}
     sources = _sources(lasso)
+    loop_at = len(lasso.prefix)          # 0-based index of the loop's first step
     title = f"{system.mission.name}: {to_text(system.tree)}"
     if formula is not None:
         title += f"\nviolates {L.to_text(formula)}"
     out = _header(title)
     out[1] = out[1].replace("ordering=out,", "ordering=out, compound=true, newrank=true,")
-    index = 0
-    panels: list[tuple[int, str]] = []      # (panel number, label) of tick panels
-    loop_panel: int | None = None
-    for label, steps in ticks(lasso):
-        if label == "loop":
-            loop_panel = len(panels)
-            continue
-        p = len(panels)
+    panels = _panels(lasso)
+    loop_panel = next(p for p, (first, steps) in enumerate(panels)
+                      if first <= loop_at < first + len(steps))
+    span = _spans(shapes)
+    for p, (first, steps) in enumerate(panels):
         status: dict[int, str] = {}
         order: dict[int, list[int]] = {}
         for k, step in enumerate(steps):
-            pc = sources[index + k]
+            pc = sources[first + k]
             st = _status(system, pc, step)
             leaf = by_leaf[pc]
-            order.setdefault(leaf.id, []).append(index + k + 1)
+            order.setdefault(leaf.id, []).append(first + k + 1)
             node: int | None = leaf.id
             while node is not None:       # a control node returns its last ticked leaf's status
                 status[node] = st
                 node = parent[node]
-        index += len(steps)
+        pending: set[int] = set()
+        if not steps[-1].ends_tick:       # nodes whose subtree holds the next leaf go on
+            nxt = steps[-1].pc
+            node = parent[by_leaf[sources[first + len(steps) - 1]].id]
+            while node is not None:
+                if span[node][0] <= nxt <= span[node][1]:
+                    pending.add(node)
+                node = parent[node]
+        tick_no = sum(1 for _, st in panels[:p] if st[-1].ends_tick) + 1
         events = " ".join(s.event for s in steps)
         conds = ", ".join(sorted(steps[-1].conditions)) or "-"
-        caption = f"{label}: {events}\n[{conds}]"
-        if loop_panel == p:
-            caption = "\u27f2 loop starts here\n" + caption
+        caption = f"tick {tick_no}: {events}\n[{conds}]"
+        if not steps[-1].ends_tick:
+            caption = f"tick {tick_no}: {events} (continues at position {loop_at + 1})\n[{conds}]"
+        if p == loop_panel:
+            caption = f"\u27f2 the loop starts at position {loop_at + 1}\n" + caption
+        in_loop = p >= loop_panel
         out.append(f"  subgraph cluster_{p} {{")
         out.append(f"    graph [label={_q(caption)}, labeljust=l, fontsize=11, style=rounded, "
-                   f"color={_q('#3465a4' if loop_panel is not None and p >= loop_panel else '#888888')}];")
+                   f"color={_q('#3465a4' if in_loop else '#888888')}];")
         for s in shapes:
-            attrs = _attrs(s, STATUS_COLOURS.get(status.get(s.id, "")), dim=s.id not in status)
+            if s.id in pending:
+                attrs = _attrs(s)
+                attrs["style"] = "bold"
+            else:
+                attrs = _attrs(s, STATUS_COLOURS.get(status.get(s.id, "")),
+                               dim=s.id not in status)
             if s.id in order:   # the paper's Fig. 1 numbers the ticked nodes in order
                 attrs["label"] = f"{','.join(map(str, order[s.id]))}: {attrs['label']}"
+                if p == loop_panel and loop_at + 1 in order[s.id]:
+                    attrs["peripheries"] = "2"
             out.append("    " + _node(f"p{p}_n{s.id}", attrs))
         for s in shapes:
             if s.parent is not None:
                 style = "" if s.id in status else " [color=\"#bbbbbb\"]"
                 out.append(f"    p{p}_n{s.parent} -> p{p}_n{s.id}{style};")
         out.append("  }")
-        panels.append((p, caption))
     if len(panels) > 1:
-        out.append("  { rank=same; " + " ".join(f"p{p}_n0;" for p, _ in panels) + " }")
-    if loop_panel is not None and panels:
-        last = panels[-1][0]
-        clip = f", ltail=cluster_{last}, lhead=cluster_{loop_panel}" if last != loop_panel else ""
-        out.append(f"  p{last}_n0 -> p{loop_panel}_n0 [arrowhead=normal, style=dashed, "
-                   f"color=\"#3465a4\", constraint=false, label=\"repeats forever\", "
-                   f"fontcolor=\"#3465a4\"{clip}];")
+        out.append("  { rank=same; " + " ".join(f"p{p}_n0;" for p in range(len(panels))) + " }")
+    last = len(panels) - 1
+    clip = f", ltail=cluster_{last}, lhead=cluster_{loop_panel}" if last != loop_panel else ""
+    out.append(f"  p{last}_n0 -> p{loop_panel}_n0 [arrowhead=normal, style=dashed, "
+               f"color=\"#3465a4\", constraint=false, "
+               f"label=\"repeats from position {loop_at + 1}\", fontcolor=\"#3465a4\"{clip}];")
     out.append("  // fill: green success, red failure, orange running; grey dashed: not ticked;")
+    out.append("  // white bold: still running its children; double border: the loop's first event;")
     out.append("  // numbers: positions of the leaf's events in the run (from 1)")
     out.append("}")
     return "\n".join(out) + "\n"
