@@ -155,9 +155,7 @@ class _Reader:
         if fmt not in ("3", "4"):
             raise self.fail(f"<root>: BTCPP_format={fmt!r} is not 3 or 4",
                             root)
-        for a in root.attrs:
-            if a not in ("BTCPP_format", "main_tree_to_execute"):
-                raise self.fail(f"<root>: unsupported attribute {a!r}", root)
+        # other <root> attributes (Groot2's "project", ...) do not change the behaviour
         self.no_text(root)
         trees: dict[str, _Element] = {}
         for el in root.children:
