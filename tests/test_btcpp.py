@@ -317,3 +317,30 @@ def test_cli_reads_xml_trees(tmp_path, capsys):
                     "</BehaviorTree></root>")
     assert main(["check", "pickup", "--bt", f"@{path}"]) == 2
     assert f"{path}:3:3: 'GotoQ' is neither" in capsys.readouterr().err
+
+
+def test_groot2_style_file():
+    m = load_mission("charge")
+    xml = """<?xml version="1.0" encoding="UTF-8"?>
+<root BTCPP_format="4" project="demo">
+  <BehaviorTree ID="Untitled" _description="made in Groot2">
+    <ReactiveFallback name="top">
+      <ReactiveSequence>
+        <Condition ID="LowBattery" name="battery low?"/>
+        <GotoRechargingPos/>
+      </ReactiveSequence>
+      <Action ID="GotoDestination"/>
+    </ReactiveFallback>
+  </BehaviorTree>
+
+  <!-- Description of Node Models (used by Groot) -->
+  <TreeNodesModel>
+    <Action ID="GotoDestination" editable="true"/>
+    <Action ID="GotoRechargingPos" editable="true"/>
+    <Condition ID="LowBattery" editable="true"/>
+  </TreeNodesModel>
+</root>"""
+    assert to_text(parse_xml(xml, "g.xml", m)) == PAPER_TREES["charge"][0]
+    bad = xml.replace('<Condition ID="LowBattery" editable', '<Action ID="LowBattery" editable')
+    with pytest.raises(SyntaxError_, match="'LowBattery' is a condition"):
+        parse_xml(bad, "g.xml", m)
