@@ -344,3 +344,20 @@ def test_groot2_style_file():
     bad = xml.replace('<Condition ID="LowBattery" editable', '<Action ID="LowBattery" editable')
     with pytest.raises(SyntaxError_, match="'LowBattery' is a condition"):
         parse_xml(bad, "g.xml", m)
+
+
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+_PICKUP = load_mission("pickup")
+_VALID = ex.to_xml(compile_system(_PICKUP, parse_tree("(? Place (-> GotoA (-> Pickup GotoB)))")))
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.integers(0, len(_VALID)), st.integers(0, 40), st.text(max_size=12))
+def test_import_fuzz_only_located_errors(start, length, insert):
+    """Any damage to a valid file gives a tree or a one-line SyntaxError_, nothing else."""
+    text = _VALID[:start] + insert + _VALID[start + length:]
+    try:
+        parse_xml(text, "f.xml", _PICKUP)
+    except SyntaxError_ as e:
+        assert "\n" not in str(e) and str(e).startswith("f.xml")
