@@ -40,11 +40,13 @@ class StubWorld:
     values between ticks; conditions without an initial value start random.
     """
 
-    def __init__(self, mission: Mission, rng: random.Random, p_running: float = 0.5) -> None:
+    def __init__(self, mission: Mission, rng: random.Random, p_running: float = 0.5,
+                 script: list[str] | None = None, start: dict[str, bool] | None = None) -> None:
         self.mission = mission
         self.rng = rng
         self.p_running = p_running
-        init = dict(mission.init)
+        self.script = script      # replay: run exactly when the scripted event is a run
+        init = dict(mission.init) | (start or {})
         self.conds = {c: init[c] if c in init else rng.random() < 0.5 for c in mission.conditions}
         self.counters = {a.name: 0 for a in mission.actions}
         self.events: list[str] = []
@@ -71,7 +73,11 @@ class StubWorld:
             self.counters[name] = 0
             self._emit(name + "_f")
             return "failure"
-        if self.counters[name] < self.mission.running_bound and self.rng.random() < self.p_running:
+        if self.script is not None:
+            want = len(self.events) < len(self.script) and self.script[len(self.events)] == name + "_r"
+        else:
+            want = self.rng.random() < self.p_running
+        if self.counters[name] < self.mission.running_bound and want:
             self._apply(a.on_running)
             self.counters[name] += 1
             self._emit(name + "_r")
@@ -92,9 +98,10 @@ STATUS = {"success": bt.NodeStatus.SUCCESS, "failure": bt.NodeStatus.FAILURE,
           "running": bt.NodeStatus.RUNNING}
 
 
-def run_btcpp(xml: str, mission: Mission, seed: int, ticks: int = TICKS) -> StubWorld:
+def run_btcpp(xml: str, mission: Mission, seed: int, ticks: int = TICKS,
+              world: StubWorld | None = None) -> StubWorld:
     """Tick the XML in BT.CPP with stub leaves; the world records the events."""
-    world = StubWorld(mission, random.Random(seed))
+    world = world if world is not None else StubWorld(mission, random.Random(seed))
     factory = bt.BehaviorTreeFactory()
     for c in mission.conditions:
         factory.register_simple_condition(c, lambda node, c=c: STATUS[world.condition(c)])
@@ -361,3 +368,32 @@ def test_import_fuzz_only_located_errors(start, length, insert):
         parse_xml(text, "f.xml", _PICKUP)
     except SyntaxError_ as e:
         assert "\n" not in str(e) and str(e).startswith("f.xml")
+
+
+@pytest.mark.parametrize("mission,text,spec", [
+    ("pickup", "(? Place (-> GotoA (-> Pickup GotoB)))", "G !Place_s"),
+    ("charge", "(? (-> LowBattery GotoRechargingPos) GotoDestination)", "G !GotoDestination_s"),
+    ("alarm", "(? (-> Alarm (? TaskFinishedA (-> (? AtA GotoA) DoTaskA))) "
+              "(? TaskFinishedB (-> (? AtB GotoB) DoTaskB)))", "F G !Alarm_s")])
+def test_counterexample_replays_in_btcpp(mission, text, spec):
+    """A counterexample of our engine, replayed by BT.CPP: stubs run where the lasso runs, and
+    BT.CPP emits exactly the lasso's events (prefix, then the loop twice)."""
+    from itertools import product
+    from smtbt.spec import parse_spec
+    from smtbt.verify import Verdict, check
+    m, system = _system(mission, text)
+    result = check(system, parse_spec(spec, m))
+    assert result.verdict is Verdict.VIOLATED
+    prefix, loop = result.counterexample.events()
+    script = prefix + loop * 2
+    ends = [s.ends_tick for s in result.counterexample.prefix] + \
+        [s.ends_tick for s in result.counterexample.loop] * 2
+    ticks = sum(ends) + (not ends[-1])   # finish a tick the loop leaves unfinished
+    free = [c for c in m.conditions if m.initial_value(c) is None]
+    xml = ex.to_xml(system)
+    replays = []
+    for bits in product([False, True], repeat=len(free)):
+        world = StubWorld(m, random.Random(0), script=script, start=dict(zip(free, bits)))
+        world = run_btcpp(xml, m, 0, ticks=ticks, world=world)
+        replays.append(world.events)
+    assert any(events[:len(script)] == script for events in replays), replays
