@@ -181,12 +181,21 @@ def _effect(t: Transition, names: Names) -> str:
 # without X (no -DNXT), so a formula with X is refused.
 
 
+NONE_ATOM = L.Atom("<none>")   # not a mission name: the atom "no event yet" of Spin's position 0
+_LIVE = L.Not(NONE_ATOM)
+
+
 def spin_ltl(formula: L.Formula, names: Names) -> str:
     """Spin's text of T(formula): the claim judged from Spin's initial state (see above)."""
+    return spin_text(shift(formula), names)
+
+
+def shift(formula: L.Formula) -> L.Formula:
+    """T(formula) over our atoms and :data:`NONE_ATOM`; raises for a formula with ``X``."""
     if _has_next(formula):
         raise SmtbtError(f"Spin cannot check X (Debian's Spin is built without it): "
                          f"{L.to_text(formula)}")
-    return _top(L.nnf(formula), names)
+    return _top(L.nnf(formula))
 
 
 def _has_next(f: L.Formula) -> bool:
@@ -209,50 +218,41 @@ def _propositional(f: L.Formula) -> bool:
     return False
 
 
-def _top(f: L.Formula, names: Names) -> str:
-    none, live = NONE_EXPR, f"!{NONE_EXPR}"
+def _top(f: L.Formula) -> L.Formula:
     if _propositional(f):
-        p = _inner(f, names)
-        if p in ("true", "false"):
-            return p  # the word always has a position 1
-        return f"({none} U ({live} && {p}))"
+        if isinstance(f, L.Const):
+            return f  # the word always has a position 1
+        return L.Until(NONE_ATOM, L.And(_LIVE, f))
     assert isinstance(f, L.Binary), f
-    if f.op == "&":
-        return f"({_top(f.left, names)} && {_top(f.right, names)})"
-    if f.op == "|":
-        return f"({_top(f.left, names)} || {_top(f.right, names)})"
-    a, b = _inner(f.left, names), _inner(f.right, names)
+    if f.op in ("&", "|"):
+        return L.Binary(f.op, _top(f.left), _top(f.right))
     if f.op == "U":
-        if f.left == L.TRUE:
-            return f"(<> ({live} && {b}))"
-        return f"(({none} || {a}) U ({live} && {b}))"
+        left = L.TRUE if f.left == L.TRUE else L.Or(NONE_ATOM, f.left)
+        return L.Until(left, L.And(_LIVE, f.right))
     if f.op == "R":
-        if f.left == L.FALSE:
-            return f"([] ({none} || {b}))"
-        return f"(({live} && {a}) V ({none} || {b}))"
+        left = L.FALSE if f.left == L.FALSE else L.And(_LIVE, f.left)
+        return L.Release(left, L.Or(NONE_ATOM, f.right))
     raise SmtbtError(f"internal: unexpected NNF operator {f.op!r}")
 
 
-NONE_EXPR = f"(ev == {NONE})"
-
-
-def _inner(f: L.Formula, names: Names) -> str:
-    """Spin's spelling of an NNF formula, unchanged (``[]``/``<>`` for ``false R``/``true U``)."""
+def spin_text(f: L.Formula, names: Names) -> str:
+    """Spin's spelling of a formula over our atoms and :data:`NONE_ATOM` (``[]`` for
+    ``false R``, ``<>`` for ``true U``, ``V`` for ``R``)."""
     if isinstance(f, L.Const):
         return "true" if f.value else "false"
     if isinstance(f, L.Atom):
-        return names.atom(f.name)
+        return f"(ev == {NONE})" if f == NONE_ATOM else names.atom(f.name)
     if isinstance(f, L.Not):
-        return f"!{_inner(f.arg, names)}"
+        return f"!{spin_text(f.arg, names)}"
     if isinstance(f, L.Binary):
         if f.op == "U" and f.left == L.TRUE:
-            return f"(<> {_inner(f.right, names)})"
+            return f"(<> {spin_text(f.right, names)})"
         if f.op == "R" and f.left == L.FALSE:
-            return f"([] {_inner(f.right, names)})"
+            return f"([] {spin_text(f.right, names)})"
         op = {"&": "&&", "|": "||", "U": "U", "R": "V"}.get(f.op)
         if op is None:
             raise SmtbtError(f"internal: unexpected NNF operator {f.op!r}")
-        return f"({_inner(f.left, names)} {op} {_inner(f.right, names)})"
+        return f"({spin_text(f.left, names)} {op} {spin_text(f.right, names)})"
     raise SmtbtError(f"internal: not an NNF formula: {f!r}")
 
 
