@@ -174,10 +174,15 @@ def test_async_warnings():
     assert ex.async_warnings(compile_system(static, parse_tree("(-> GotoA GotoB)"))) == []
 
 
-def test_holes_refused():
+def test_holes_refused(tmp_path):
+    from smtbt.errors import SmtbtError
+    from smtbt.export.files import write_tree
     m = load_mission("pickup")
-    with pytest.raises(Exception, match="holes"):
+    with pytest.raises(SmtbtError, match="holes"):
         ex.to_xml(compile_system(m, parse_tree("(-> GotoA <Root>)")))
+    assert ex.async_warnings(compile_system(m, parse_tree("(-> GotoA <Root> GotoB)"))) != []
+    with pytest.raises(SmtbtError, match="holes"):
+        write_tree(tmp_path / "t.xml", m, parse_tree("(-> GotoA <Root>)"))
 
 
 def test_explicit_forms_and_plain_controls():

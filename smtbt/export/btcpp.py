@@ -26,7 +26,7 @@ from .. import logic as L
 from ..errors import SmtbtError
 from ..mission import NAME_RE
 from ..system import ACTION, HOLE, RUNNING, System, Transition
-from ..tree import FALLBACK, SEQUENCE, Node, Tree, leaves, to_text
+from ..tree import FALLBACK, SEQUENCE, Leaf, Node, Tree, leaves, to_text
 
 __all__ = ["CONTROL", "to_xml", "export", "async_warnings", "leaf_kinds"]
 
@@ -70,7 +70,8 @@ def async_warnings(system: System) -> list[str]:
             continue
         asyncs = []
         for i, child in enumerate(t.children):
-            names = sorted({lf.name for lf in leaves(child) if lf.name in running})
+            names = sorted({lf.name for lf in leaves(child)
+                            if isinstance(lf, Leaf) and lf.name in running})
             if names:
                 asyncs.append(f"child {i + 1} ({', '.join(names)})")
         if len(asyncs) > 1:
