@@ -2,9 +2,10 @@
 
 The classical automata-theoretic check (Vardi and Wolper, LICS 1986): the spec holds iff the
 product of the system's runs with a Büchi automaton for its negation (:mod:`.buchi`, GPVW) has
-no accepting lasso. The product is explored breadth first, so the counterexample's prefix is a
-shortest path to an accepting strongly connected component (Tarjan's algorithm), and its loop is
-a chain of shortest paths inside that component through every acceptance set.
+no accepting lasso. The product is explored on the fly by Couvreur's SCC-based algorithm, which
+stops at the first strongly connected part that meets every acceptance set; the counterexample is
+then a shortest path to that part in the explored product, and a loop made of shortest paths
+inside it through every acceptance set.
 """
 
 from __future__ import annotations
@@ -106,90 +107,151 @@ def _reachable(system: System, avoid: frozenset[str], max_states: int,
     return result
 
 
-def _labels(system: System, states: list[State], aut: Buchi) -> list[list[bool]]:
-    """``ok[q][i]``: state i satisfies the literals of automaton state q."""
-    events = {e: i for i, e in enumerate(system.events)}
-    bit = {c: 1 << i for i, c in enumerate(system.conditions)}
-    out = []
-    for q in range(aut.size):
-        pos_ev = {events.get(a, -2) for a in aut.pos[q] if a not in bit}
-        neg_ev = {events.get(a, -2) for a in aut.neg[q] if a not in bit}
-        pos_mask = sum(bit[a] for a in aut.pos[q] if a in bit)
-        neg_mask = sum(bit[a] for a in aut.neg[q] if a in bit)
-        if len(pos_ev) > 1 or pos_mask & neg_mask or pos_ev & neg_ev:
-            out.append([False] * len(states))
-            continue
-        want = next(iter(pos_ev)) if pos_ev else None
-        out.append([(want is None or s[3] == want) and s[3] not in neg_ev
-                    and s[1] & pos_mask == pos_mask and not s[1] & neg_mask for s in states])
-    return out
+class _Labels:
+    """Whether system state i satisfies the literals of automaton state q, computed lazily."""
+
+    def __init__(self, system: System, states: list[State], aut: Buchi) -> None:
+        events = {e: i for i, e in enumerate(system.events)}
+        bit = {c: 1 << i for i, c in enumerate(system.conditions)}
+        self.states = states
+        self.tests: list[tuple[int | None, frozenset[int], int, int] | None] = []
+        for q in range(aut.size):
+            pos_ev = {events.get(a, -2) for a in aut.pos[q] if a not in bit}
+            neg_ev = frozenset(events.get(a, -2) for a in aut.neg[q] if a not in bit)
+            pos_mask = sum(bit[a] for a in aut.pos[q] if a in bit)
+            neg_mask = sum(bit[a] for a in aut.neg[q] if a in bit)
+            if len(pos_ev) > 1 or pos_mask & neg_mask or pos_ev & neg_ev:
+                self.tests.append(None)          # unsatisfiable label
+            else:
+                self.tests.append((next(iter(pos_ev)) if pos_ev else None, neg_ev, pos_mask,
+                                   neg_mask))
+        self.memo: dict[int, bool] = {}
+        self.nq = aut.size
+
+    def ok(self, q: int, i: int) -> bool:
+        key = i * self.nq + q
+        r = self.memo.get(key)
+        if r is None:
+            test = self.tests[q]
+            if test is None:
+                r = False
+            else:
+                want, neg_ev, pos_mask, neg_mask = test
+                _, conds, _, ev = self.states[i]
+                r = ((want is None or ev == want) and ev not in neg_ev
+                     and conds & pos_mask == pos_mask and not conds & neg_mask)
+            self.memo[key] = r
+        return r
 
 
 def _search(system: System, states: list[State], succ: list[list[int]], first: list[int],
             aut: Buchi, options: Options, deadline: float | None):
-    ok = _labels(system, states, aut)
+    """On-the-fly emptiness check of the product (Couvreur, FM 1999: one DFS that keeps a stack
+    of SCC roots with the union of their acceptance sets, and stops as soon as a strongly
+    connected part of the product meets every acceptance set).
+
+    Returns ((prefix, loop) as system state indices, or None) and the product states seen.
+    The lasso is then made short by breadth-first searches in the explored product.
+    """
+    labels = _Labels(system, states, aut)
     nq = aut.size
-    # Product nodes are encoded as i * nq + q.
-    parent: dict[int, int] = {}
-    order: list[int] = []
+    acc_of = [sum(1 << j for j, acc in enumerate(aut.acceptance) if q in acc)
+              for q in range(nq)]
+    everything = (1 << len(aut.acceptance)) - 1
+    dead = -1
+    index: dict[int, int] = {}          # product node -> DFS number, or dead
     adj: dict[int, list[int]] = {}
-    queue: deque[int] = deque()
-    for i in first:
-        for q in sorted(aut.initial):
-            if ok[q][i]:
-                v = i * nq + q
-                if v not in parent:
-                    parent[v] = -1
-                    queue.append(v)
+    roots: list[list[int]] = []         # [DFS number, acceptance mask]
+    live: list[int] = []
     limit = options.max_states
-    while queue:
-        v = queue.popleft()
-        order.append(v)
-        if len(parent) > limit:
-            raise _Limit(f"more than {limit} product states (--max-states)")
-        if deadline is not None and len(order) % 1024 == 0 and time.perf_counter() > deadline:
-            raise _Limit("time limit reached while exploring the product")
+
+    def successors(v: int) -> list[int]:
         i, q = divmod(v, nq)
-        out = []
-        for j in succ[i]:
-            for r in aut.succ[q]:
-                if ok[r][j]:
-                    w = j * nq + r
-                    out.append(w)
-                    if w not in parent:
-                        parent[w] = v
-                        queue.append(w)
-        adj[v] = out
-    depth = {v: k for k, v in enumerate(order)}  # BFS order: earlier is no deeper
-    best = None
-    for comp in _sccs(order, adj):
-        members = set(comp)
-        if len(comp) == 1 and comp[0] not in adj[comp[0]]:
+        return [j * nq + r for j in succ[i] for r in aut.succ[q] if labels.ok(r, j)]
+
+    starts = [i * nq + q for i in first for q in sorted(aut.initial) if labels.ok(q, i)]
+    found: list[int] | None = None
+    for v0 in starts:
+        if v0 in index:
             continue
-        if not all(any(v % nq in acc for v in comp) for acc in aut.acceptance):
-            continue
-        entry = min(comp, key=depth.__getitem__)
-        if best is None or depth[entry] < depth[best[0]]:
-            best = (entry, members)
-    if best is None:
-        return None, len(parent)
-    entry, members = best
-    path = []
-    v = entry
-    while v != -1:
-        path.append(v)
-        v = parent[v]
-    path.reverse()                       # initial ... entry
+        work: list[tuple[int, int]] = []
+
+        def push(v: int) -> None:
+            index[v] = len(index)
+            if len(index) > limit:
+                raise _Limit(f"more than {limit} product states (--max-states)")
+            if deadline is not None and len(index) % 1024 == 0 and time.perf_counter() > deadline:
+                raise _Limit("time limit reached while exploring the product")
+            adj[v] = successors(v)
+            roots.append([index[v], acc_of[v % nq]])
+            live.append(v)
+            work.append((v, 0))
+
+        push(v0)
+        while work and found is None:
+            v, k = work[-1]
+            out = adj[v]
+            if k < len(out):
+                work[-1] = (v, k + 1)
+                w = out[k]
+                if w not in index:
+                    push(w)
+                elif index[w] != dead:
+                    mask = 0
+                    while roots[-1][0] > index[w]:
+                        mask |= roots.pop()[1]
+                    roots[-1][1] |= mask
+                    if roots[-1][1] == everything:
+                        start = roots[-1][0]
+                        found = [u for u in live if index[u] >= start]
+                continue
+            work.pop()
+            if roots[-1][0] == index[v]:
+                roots.pop()
+                while True:
+                    u = live.pop()
+                    index[u] = dead
+                    if u == v:
+                        break
+        if found is not None:
+            break
+    if found is None:
+        return None, len(index)
+    members = set(found)
+    path = _bfs_from(starts, members, adj)            # an initial node ... first member
+    entry = path[-1]
     cycle = [entry]
     for acc in aut.acceptance:
-        if cycle[-1] % nq in acc and len(cycle) > 1:
+        if len(cycle) > 1 and any(v % nq in acc for v in cycle):
             continue
         cycle += _bfs(cycle[-1], lambda w: w % nq in acc, members, adj)[1:]
     cycle += _bfs(cycle[-1], lambda w: w == entry, members, adj)[1:]
     # path[-1] == cycle[0] == cycle[-1] == entry
     prefix = [v // nq for v in path[:-1]]
     loop = [v // nq for v in cycle[:-1]]
-    return (prefix, loop), len(parent)
+    return (prefix, loop), len(index)
+
+
+def _bfs_from(starts: list[int], goal: set[int], adj: dict[int, list[int]]) -> list[int]:
+    """A shortest path (possibly of no edge) from a start node to a goal node."""
+    parent: dict[int, int] = {}
+    queue: deque[int] = deque()
+    for v in starts:
+        if v not in parent:
+            parent[v] = -1
+            queue.append(v)
+    while queue:
+        v = queue.popleft()
+        if v in goal:
+            path = [v]
+            while parent[path[-1]] != -1:
+                path.append(parent[path[-1]])
+            return path[::-1]
+        for w in adj.get(v, ()):
+            if w not in parent:
+                parent[w] = v
+                queue.append(w)
+    raise AssertionError("the accepting component is not reachable")
 
 
 def _bfs(start: int, goal, members: set[int], adj: dict[int, list[int]]) -> list[int]:
@@ -212,50 +274,3 @@ def _bfs(start: int, goal, members: set[int], adj: dict[int, list[int]]) -> list
                 parent[w] = v
                 queue.append(w)
     raise AssertionError("no path inside a strongly connected component")
-
-
-def _sccs(nodes: list[int], adj: dict[int, list[int]]) -> list[list[int]]:
-    """Tarjan's strongly connected components, iteratively (no recursion limit)."""
-    index: dict[int, int] = {}
-    low: dict[int, int] = {}
-    on_stack: set[int] = set()
-    stack: list[int] = []
-    out: list[list[int]] = []
-    counter = 0
-    for root in nodes:
-        if root in index:
-            continue
-        work = [(root, 0)]
-        index[root] = low[root] = counter
-        counter += 1
-        stack.append(root)
-        on_stack.add(root)
-        while work:
-            v, k = work[-1]
-            edges = adj[v]
-            if k < len(edges):
-                work[-1] = (v, k + 1)
-                w = edges[k]
-                if w not in index:
-                    index[w] = low[w] = counter
-                    counter += 1
-                    stack.append(w)
-                    on_stack.add(w)
-                    work.append((w, 0))
-                elif w in on_stack:
-                    low[v] = min(low[v], index[w])
-                continue
-            work.pop()
-            if work:
-                u = work[-1][0]
-                low[u] = min(low[u], low[v])
-            if low[v] == index[v]:
-                comp = []
-                while True:
-                    w = stack.pop()
-                    on_stack.discard(w)
-                    comp.append(w)
-                    if w == v:
-                        break
-                out.append(comp)
-    return out
