@@ -96,7 +96,7 @@ def spot_never_claim(system: System, name: str, formula: L.Formula) -> str:
     """A named never claim for ``formula`` (moved to Spin's positions by the exporter's T),
     translated by Spot instead of Spin: for claims where Spin's own LTL translation is
     exponential (e.g. the negated alarm spec). pan still does the model checking."""
-    import spot
+    from spot_oracle import spot  # imported with its SWIG warnings silenced
 
     names = Names(system)
 

@@ -9,8 +9,16 @@ shared with :mod:`smtbt.verify.buchi` or :mod:`smtbt.verify.explicit`.
 
 from __future__ import annotations
 
-import spot  # first: it puts its BDD library ``buddy`` on the path
-import buddy  # noqa: E402
+import warnings
+
+# Spot's SWIG modules warn (DeprecationWarning, "builtin type SwigPyPacked has no __module__")
+# while they initialise; pytest's filterwarnings=error turns that into a crash inside the C
+# extension's init (a segmentation fault), so silence exactly that while importing.
+with warnings.catch_warnings():
+    warnings.filterwarnings("ignore", message="builtin type .* has no __module__",
+                            category=DeprecationWarning)
+    import spot  # first: it puts its BDD library ``buddy`` on the path
+    import buddy
 
 from smtbt import logic as L
 from smtbt.explore import stepper

@@ -1,0 +1,236 @@
+"""The Promela exporter: the catalog through Spin, the claim translation T, the CLI, and the
+structure of the model (deterministic, X refused, names that clash with Promela renamed)."""
+
+from __future__ import annotations
+
+import random
+import subprocess
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+import pytest
+
+from catalog import cases
+from randgen import random_spec, random_tree
+from spin_oracle import compile_model, require_spin, run_claim, spin_verdicts
+from spot_oracle import spot_holds
+from smtbt import logic as L
+from smtbt.cli import main
+from smtbt.errors import SmtbtError
+from smtbt.export import export
+from smtbt.export.promela import NONE_ATOM, shift, to_promela
+from smtbt.mission import load_mission, parse_mission
+from smtbt.spec import parse_spec
+from smtbt.syntax.bt import parse_tree
+from smtbt.system import compile_system
+from smtbt.verify.lasso import evaluate
+from smtbt.verify.result import Lasso, Step
+
+MISSIONS = ("charge", "patrol1", "patrol2", "pickup", "alarm")
+
+
+def _system(mission: str, tree: str):
+    m = load_mission(mission)
+    return m, compile_system(m, parse_tree(tree))
+
+
+def _groups():
+    """Catalog cases grouped by (mission, tree): one Spin model each."""
+    out = defaultdict(list)
+    for c in cases():
+        out[(c.mission, c.tree)].append(c)
+    return sorted(out.items())
+
+
+GROUPS = _groups()
+
+
+@pytest.mark.spin
+@pytest.mark.slow
+@pytest.mark.parametrize("key,group", GROUPS, ids=[f"{k[0]}:{k[1]}" for k, _ in GROUPS])
+def test_catalog_through_spin(key, group):
+    """Every X-free catalog case gets its expected verdict from pan on the exported model.
+
+    Spin's own LTL translation is exponential on the negated mission specs (the automaton of
+    the spec itself: ``G F a & G F b & G F c`` with nested untils takes Spin minutes and
+    gigabytes), so those claims are translated by Spot into a never claim; the model and
+    pan's search are the same. Every other claim goes through Spin's ``ltl`` translation.
+    """
+    require_spin()
+    m, system = _system(*key)
+    negated = "!(" + m.spec_text + ")"
+    claims = {"spin": {}, "spot": {}}
+    expected = {}
+    for i, c in enumerate(group):
+        if c.spec is not None and "X" in c.spec.split():
+            continue
+        f = parse_spec(c.spec, m) if c.spec else m.spec
+        claims["spot" if c.spec == negated else "spin"][f"c{i}"] = f
+        expected[f"c{i}"] = c.holds
+    got = {}
+    for translator, cl in claims.items():
+        if cl:
+            got.update(spin_verdicts(system, cl, translator=translator))
+    assert got == expected
+
+
+def test_every_catalog_case_is_checked_somewhere():
+    """The X cases the Spin test skips are few, and the grouping loses no case."""
+    n = sum(len(g) for _, g in GROUPS)
+    assert n == len(cases())
+    with_x = [c for c in cases() if c.spec and "X" in c.spec.split()]
+    assert 0 < len(with_x) <= 3
+
+
+# --- T, judged on words by the independent lasso evaluator ---------------------------------
+
+def _random_word(rng: random.Random, atoms: list[str], conds: list[str]) -> Lasso:
+    def step() -> Step:
+        return Step(rng.choice(atoms), frozenset(c for c in conds if rng.random() < 0.5),
+                    (), 0, False)
+    prefix = tuple(step() for _ in range(rng.randint(1, 4)))
+    loop = tuple(step() for _ in range(rng.randint(1, 4)))
+    return Lasso(prefix, loop)
+
+
+def test_shift_is_exact_on_random_words():
+    """w, 0 |= f  iff  (none . w), 0 |= T(f), for random X-free specs and words, where the
+    position of ``none`` has arbitrary condition values (Spin's initial state)."""
+    rng = random.Random(7)
+    checked = 0
+    for mission in MISSIONS:
+        m = load_mission(mission)
+        for _ in range(80):
+            tree = random_tree(rng, m)
+            f = random_spec(rng, m, tree)
+            events = sorted({a.name for a in L.atoms(f)} - set(m.conditions)) or ["unknown"]
+            events.append("other_event")
+            for _ in range(6):
+                w = _random_word(rng, events, list(m.conditions))
+                s0 = Step(NONE_ATOM.name, frozenset(c for c in m.conditions
+                                                    if rng.random() < 0.5), (), 0, False)
+                shifted = Lasso((s0,) + w.prefix, w.loop)
+                assert evaluate(shift(f), shifted) == evaluate(f, w), L.to_text(f)
+                checked += 1
+    assert checked == 5 * 80 * 6
+
+
+def test_shift_of_the_basic_operators():
+    none, live = NONE_ATOM, L.Not(NONE_ATOM)
+    p, q = L.Atom("p"), L.Atom("q")
+    assert shift(L.Globally(p)) == L.Release(L.FALSE, L.Or(none, p))
+    assert shift(L.Finally(p)) == L.Until(L.TRUE, L.And(live, p))
+    assert shift(L.Until(p, q)) == L.Until(L.Or(none, p), L.And(live, q))
+    assert shift(L.Release(p, q)) == L.Release(L.And(live, p), L.Or(none, q))
+    assert shift(p) == L.Until(none, L.And(live, p))
+    # inner formulas are unchanged, and & distributes
+    assert shift(L.And(p, L.Globally(L.Finally(q)))) == L.And(
+        L.Until(none, L.And(live, p)), L.Release(L.FALSE, L.Or(none, L.Until(L.TRUE, q))))
+
+
+# --- structure of the model ------------------------------------------------------------------
+
+def test_output_is_deterministic_and_has_one_claim_per_name():
+    m = load_mission("alarm")
+    tree = "(? (-> Alarm (? TaskFinishedA (-> (? AtA GotoA) DoTaskA))) DoTaskB)"
+    a = to_promela(compile_system(m, parse_tree(tree)), {"spec": m.spec, "g": L.TRUE})
+    b = to_promela(compile_system(load_mission("alarm"), parse_tree(tree)),
+                   {"spec": m.spec, "g": L.TRUE})
+    assert a == b
+    lines = a.splitlines()
+    assert [ln.split()[1] for ln in lines if ln.startswith("ltl ")] == ["spec", "g"]
+    assert "mtype ev = none;" in lines
+    assert a.count("atomic {") == 1
+    # Alarm starts with either value: chosen inside the step, only before the first event
+    assert "if :: ev == none ->" in a and "Alarm = true :: Alarm = false" in a
+
+
+def test_model_reads_every_transition_of_the_system():
+    m, system = _system("pickup", "(-> (? Picked (-> GotoA Pickup)) Place)")
+    text = to_promela(system, {})
+    body = [ln.strip() for ln in text.splitlines()]
+    guards = [ln for ln in body if ln.startswith(":: (pc == ")]
+    assert len(guards) == len(system.transitions)
+    for t in system.transitions:
+        assert any(ln.startswith(f"ev = {t.event};") and ln.split("pc = ")[-1].split()[0]
+                   == str(t.target) for ln in body), t
+
+
+def test_x_is_refused():
+    m, system = _system("pickup", "GotoA")
+    with pytest.raises(SmtbtError, match="Spin cannot check X"):
+        to_promela(system, {"spec": parse_spec("G (GotoA_r -> X GotoA_s)", m)})
+    with pytest.raises(SmtbtError, match="not a usable Promela identifier"):
+        to_promela(system, {"do": L.TRUE})
+    with pytest.raises(SmtbtError, match="valid: .*promela"):
+        export("nope", system, L.TRUE)
+
+
+CLASH = """
+name = "clash"
+conditions = ["do", "none", "pc", "n_run"]
+volatile = ["pc"]
+spec = "F run_s & G (run_s -> do)"
+[init]
+do = false
+none = false
+[actions.run]
+requires = ["none"]
+results = ["do"]
+[actions.skip]
+results = ["none", "!do"]
+"""
+
+
+@pytest.mark.spin
+def test_names_that_clash_with_promela_are_renamed():
+    """Conditions named like Promela keywords or our own variables still give a model Spin
+    accepts, with Spot's verdicts."""
+    require_spin()
+    m = parse_mission(CLASH, "clash.toml")
+    system = compile_system(m, parse_tree("(? (-> pc run) skip)"))
+    claims = {"c0": m.spec, "c1": parse_spec("G F skip_s | G F run_s", m),
+              "c2": parse_spec("F G none", m), "c3": parse_spec("G (none -> F do)", m)}
+    text = to_promela(system, claims)
+    assert "bool do_ = false;" in text and "bool none_ = false;" in text
+    got = spin_verdicts(system, claims)
+    assert got == {k: spot_holds(system, f) for k, f in claims.items()}
+    assert set(got.values()) == {True, False}
+
+
+# --- the CLI ---------------------------------------------------------------------------------
+
+@pytest.mark.spin
+def test_cli_export_then_spin(tmp_path: Path, capsys):
+    """``smtbt export`` (in-process and as a subprocess) writes a model that pan checks with
+    the expected verdict."""
+    require_spin()
+    tree = "(-> (? Picked (-> (? AtA GotoA) Pickup)) (? Placed (-> (? AtB GotoB) Place)))"
+    out = tmp_path / "holds.pml"
+    assert main(["export", "pickup", "--bt", tree, "--format", "promela", "-o", str(out)]) == 0
+    assert capsys.readouterr().out == ""
+    assert main(["export", "pickup", "--bt", tree, "--format", "promela"]) == 0
+    assert capsys.readouterr().out == out.read_text()
+    work = tmp_path / "holds"
+    work.mkdir()
+    compile_model(out.read_text(), work)
+    assert run_claim(work, "spec") is True
+
+    p = subprocess.run([sys.executable, "-m", "smtbt.cli", "export", "pickup", "--bt", tree,
+                        "--format", "promela", "--spec", "G !Place_s"],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    work = tmp_path / "violated"
+    work.mkdir()
+    compile_model(p.stdout, work)
+    assert run_claim(work, "spec") is False
+
+
+def test_cli_export_errors(capsys):
+    assert main(["export", "pickup", "--bt", "GotoA", "--format", "promela",
+                 "--spec", "X GotoA_s"]) == 2
+    assert "Spin cannot check X" in capsys.readouterr().err
+    assert main(["export", "pickup", "--bt", "GotoA", "--format", "promela", "-o",
+                 "/nonexistent-dir/x.pml"]) == 2
+    assert "cannot write" in capsys.readouterr().err
