@@ -35,7 +35,7 @@ from .result import Options, Result, Verdict
 ENGINE = "symbolic"
 PROBE = 12            # BMC depth explored before the first proof attempt
 LIVENESS_K = 6        # largest K tried by k-liveness
-LIVENESS_BUDGET = 1.0  # seconds for k-liveness when no time limit is given
+LIVENESS_BUDGET = 3.0  # seconds for k-liveness when the caller gives no time limit
 
 
 def check(system: System, formula: L.Formula, options: Options = Options()) -> Result:
@@ -106,11 +106,11 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
     found = search(options.bound)
     if found is not None:
         return found
-    budget = LIVENESS_BUDGET if deadline is None else max(0.0, deadline - time.perf_counter())
-    if budget > 0:
+    end = deadline if deadline is not None else time.perf_counter() + LIVENESS_BUDGET
+    if time.perf_counter() < end:
         done = proved(k_liveness(enc, formula, options.avoid, LIVENESS_K,
-                                 min(budget, options.solver_timeout or budget),
-                                 time.perf_counter() + budget))
+                                 min(options.solver_timeout or LIVENESS_BUDGET,
+                                     max(0.001, end - time.perf_counter())), end))
         if done is not None:
             return done
     why = "; ".join(f"{p.method}: {p.reason}" for p in attempts)

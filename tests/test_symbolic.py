@@ -1,0 +1,154 @@
+"""The symbolic engine on its own: shortest lassos, no HOLDS from a bound, limits, avoid."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+import z3
+
+from randgen import random_spec, random_tree
+from smtbt.explore import stepper
+from smtbt.mission import load_mission
+from smtbt.spec import parse_spec
+from smtbt.syntax.bt import parse_tree
+from smtbt.system import compile_system
+from smtbt.verify import Lasso, Options, Step, Verdict, symbolic
+from smtbt.verify.lasso import confirm, evaluate
+
+
+def _system(mission: str, tree: str):
+    m = load_mission(mission)
+    return m, compile_system(m, parse_tree(tree))
+
+
+def _violating_lasso_up_to(system, formula, n: int) -> Lasso | None:
+    """Exhaustively, a lasso of at most ``n`` positions that violates ``formula``."""
+    st = stepper(system)
+
+    def step(tr, s) -> Step:
+        pc, conds, ctr, ev = s
+        return Step(system.events[ev], st.conds(conds), ctr, pc, tr.ends_tick)
+
+    stack = [([], [], s) for s in st.initial()]       # (states, steps, last state)
+    while stack:
+        states, steps, last = stack.pop()
+        if states:
+            succ = {t for _, t in st.successors(last)}
+            for l, target in enumerate(states):
+                if target in succ:
+                    lasso = Lasso(tuple(steps[:l]), tuple(steps[l:]))
+                    if not evaluate(formula, lasso):
+                        return lasso
+        if len(states) < n:
+            for tr, t in st.successors(last):
+                stack.append((states + [t], steps + [step(tr, t)], t))
+    return None
+
+
+def _small_violations(count: int):
+    names = ["pickup", "patrol1", "charge", "alarm"]
+    found, seed = 0, 0
+    while found < count:
+        rng = random.Random(5000 + seed)
+        seed += 1
+        m = load_mission(names[seed % len(names)])
+        tree = random_tree(rng, m, 4, True)
+        formula = random_spec(rng, m, tree, allow_next=True)
+        system = compile_system(m, tree)
+        result = symbolic.check(system, formula, Options(bound=6))
+        if result.verdict is Verdict.VIOLATED:
+            found += 1
+            yield system, formula, result
+
+
+def test_counterexamples_are_shortest():
+    """No lasso of the system with fewer positions violates the spec (exhaustive search)."""
+    for system, formula, result in _small_violations(40):
+        confirm(system, formula, result.counterexample)
+        n = len(result.counterexample)
+        assert result.bound == n
+        assert _violating_lasso_up_to(system, formula, n - 1) is None, (system.tree, formula)
+        assert _violating_lasso_up_to(system, formula, n) is not None
+
+
+def test_lasso_carries_full_states():
+    m, system = _system("pickup", "(? Place (-> GotoA (-> Pickup GotoB)))")
+    result = symbolic.check(system, parse_spec("G !Place_s", m))
+    cex = result.counterexample
+    assert result.verdict is Verdict.VIOLATED and result.method == "bmc"
+    assert [s.event for s in cex.prefix + cex.loop].count("Place_s") >= 1
+    assert all(len(s.counters) == len(system.counters) for s in cex.prefix + cex.loop)
+    assert {"variables", "clauses", "bound"} <= result.stats.keys()
+    assert result.stats["variables"] > 0 and result.stats["clauses"] > 0
+
+
+def test_a_bound_alone_never_proves():
+    """The shortest violation of this spec has 6 positions: bound 3 finds none -> UNKNOWN."""
+    m, system = _system("pickup", "(? Place (-> GotoA (-> Pickup GotoB)))")
+    formula = parse_spec("G !Place_s", m)
+    result = symbolic.check(system, formula, Options(bound=3))
+    assert result.verdict is Verdict.UNKNOWN
+    assert result.bound == 3 and "bound 3" in result.reason
+    assert symbolic.check(system, formula, Options(bound=6)).verdict is Verdict.VIOLATED
+
+
+def test_proofs_name_their_method():
+    for tree, spec, method in [("Pickup", "G Pickup_f", "kinduction"),
+                               ("GotoA", "G F GotoA_s", "scc-induction"),
+                               ("(-> GotoA GotoB)", "G (GotoA_s -> X GotoB_r | X GotoB_s)",
+                                "kliveness")]:
+        m, system = _system("pickup", tree)
+        result = symbolic.check(system, parse_spec(spec, m))
+        assert (result.verdict, result.method) == (Verdict.HOLDS, method), result.reason
+
+
+def test_solver_unknown_is_unknown(monkeypatch):
+    """A solver that gives up (time-out) gives UNKNOWN, never a verdict."""
+    real = z3.SolverFor
+
+    class GivingUp:
+        def __init__(self, solver):
+            self.solver = solver
+
+        def __getattr__(self, name):
+            return getattr(self.solver, name)
+
+        def check(self, *args):
+            return z3.unknown
+
+        def reason_unknown(self):
+            return "timeout"
+
+    monkeypatch.setattr(symbolic.z3, "SolverFor", lambda *a, **k: GivingUp(real(*a, **k)))
+    m, system = _system("pickup", "(-> GotoA Pickup)")
+    result = symbolic.check(system, parse_spec("G !Pickup_s", m), Options(solver_timeout=0.5))
+    assert result.verdict is Verdict.UNKNOWN and "timeout" in result.reason
+
+
+def test_avoid_finds_a_lasso_without_those_events():
+    m, system = _system("pickup", "GotoA")
+    formula = parse_spec("G !GotoA_s", m)
+    plain = symbolic.check(system, formula)
+    assert plain.verdict is Verdict.VIOLATED and len(plain.counterexample) == 1
+    avoid = symbolic.check(system, parse_spec("G !GotoA_s | F GotoA_r", m),
+                           Options(avoid=frozenset({"GotoA_r"})))
+    cex = avoid.counterexample
+    assert avoid.verdict is Verdict.VIOLATED
+    assert all(s.event == "GotoA_s" for s in cex.prefix + cex.loop)
+
+
+@pytest.mark.parametrize("volatile", [(), ("LowBattery",)])
+def test_volatile_rechoice(volatile):
+    """A volatile condition may change before every tick but the first."""
+    from dataclasses import replace
+    m = replace(load_mission("charge"), volatile=volatile, _by_name={})
+    system = compile_system(m, parse_tree("LowBattery"))
+    formula = parse_spec("G LowBattery_s | G LowBattery_f", m)
+    result = symbolic.check(system, formula)
+    if volatile:
+        assert result.verdict is Verdict.VIOLATED
+        confirm(system, formula, result.counterexample)
+        assert len(result.counterexample) == 2
+    else:
+        assert result.verdict is Verdict.HOLDS
