@@ -19,7 +19,8 @@ The choices the paper leaves open, each an option of :class:`SearchOptions`:
   children keep being refuted looks worse); ``None`` backpropagates nothing (the paper);
 * the transposition table (``transposition``): a child whose canonical form was seen before is
   dropped, counted as a cache hit; the stutter rule (``stutter``, :mod:`.prune`) drops
-  candidates that tick a condition twice in a row, for specs without ``X``.
+  candidates that tick a condition twice in a row, for specs without ``X``; the cover rule
+  (``cover``) drops candidates with no room left for the nodes the spec needs.
 """
 
 from __future__ import annotations
@@ -35,7 +36,7 @@ from ..mission import Mission
 from ..tree import FALLBACK, SEQUENCE, Hole, Leaf, Node, Tree, holes
 from .grammar import Grammar
 from .parallel import Evaluator
-from .prune import stutter_duplicate
+from .prune import cannot_cover, required_nodes, stutter_duplicate
 from .simulate import ANSWER, DETERMINED, OPEN, REFUTED, Evaluation, Settings, prior
 from .space import canonical, expand
 from .value import Weights
@@ -47,7 +48,7 @@ class SearchOptions:
     time_limit: float = 60.0
     max_leaves: int = 5
     engine: str = "explicit"
-    values: str = "default"            # "default" | "paper"
+    values: str = "default"            # "default" | "paper" | "simulator" (a baseline)
     weights: Weights = Weights()
     uct_c: float = 0.2
     penalty: float | None = 0.0
@@ -55,6 +56,8 @@ class SearchOptions:
     static: bool = True
     transposition: bool = True
     stutter: bool = True
+    lookahead: bool = True             # expand a child valued without a verifier call at once
+    cover: bool = True                 # prune candidates that cannot hold the spec's nodes
     inline: bool = True
     jobs: int = 1
     progress: float = 1.0              # weight of simulate.fits in the children's prior
@@ -70,7 +73,9 @@ class Stats:
     free: int = 0                      # open candidates valued without a call
     pruned_determined: int = 0         # determined and violating (the paper's pruning)
     pruned_refuted: int = 0            # hole-avoiding counterexample
-    pruned_structure: int = 0          # stutter rule
+    pruned_structure: int = 0          # structural rules: the two below
+    pruned_stutter: int = 0            # a condition ticked twice in a row
+    pruned_cover: int = 0              # cannot hold the nodes the spec needs
     cache_hits: int = 0                # transposition table
     expansions: int = 0
     verifier_seconds: float = 0.0
@@ -103,6 +108,7 @@ class SNode:
     children: list["SNode"] | None = None   # None: not expanded yet
     pending: list[tuple[float, float, Tree, object]] = field(default_factory=list)
     exhausted: bool = False
+    uncovered: int = 0                      # children pruned by the cover rule, not yet counted
 
 
 @dataclass
@@ -127,7 +133,8 @@ class Search:
         self.options = options
         self.progress = progress
         self.settings = Settings(mission, formula, options.engine, options.values,
-                                 options.weights, options.refute, options.static)
+                                 options.weights, options.refute, options.static,
+                                 options.seed)
         self.rng = random.Random(options.seed)
         self.stats = Stats()
         self.seen: set[str] = set()
@@ -135,6 +142,7 @@ class Search:
         self.stutter = options.stutter and _stutter_invariant(formula) and \
             _grammar_wraps_conditions(grammar)
         self.conditions = frozenset(mission.conditions)
+        self.required = required_nodes(formula, mission) if options.cover else ()
 
     def run(self) -> Outcome:
         o = self.options
@@ -183,12 +191,13 @@ class Search:
         while True:
             node = root
             while node.children is not None:
-                ln = math.log(node.visits)
+                ln = math.log(max(node.visits, 1))
                 best, best_key = None, None
                 for k in node.children:
                     if k.exhausted:
                         continue
-                    key = (k.total / k.visits + c * math.sqrt(ln / k.visits), self.rng.random())
+                    n = max(k.visits, 1)
+                    key = (k.total / n + c * math.sqrt(ln / n), self.rng.random())
                     if best_key is None or key > best_key:
                         best, best_key = k, key
                 if node.pending:
@@ -216,6 +225,10 @@ class Search:
         """Expand ``node`` (first visit) or simulate more of its pending children."""
         o = self.options
         st = self.stats
+        if node.children is None and not node.live:
+            node.children = []                 # a complete tree (simulator baseline)
+            self.exhaust(node)
+            return None
         if node.children is None:
             node.children = []
             st.expansions += 1
@@ -230,6 +243,12 @@ class Search:
                     self.seen.add(key)
                 if self.stutter and stutter_duplicate(child, self.conditions):
                     st.pruned_structure += 1
+                    st.pruned_stutter += 1
+                    continue
+                if self.required and cannot_cover(child, self.required, o.max_leaves):
+                    st.pruned_structure += 1
+                    st.pruned_cover += 1
+                    node.uncovered += 1          # a failure, backpropagated as one
                     continue
                 pr = prior(child, node.tree, prod, self.settings, node.v4, node.at_hole,
                            o.progress)
@@ -241,6 +260,9 @@ class Search:
         results: list[Evaluation] = ev.map(fresh) if fresh else []
         gained = 0.0
         count = 0
+        eager: list[SNode] = []
+        if node.uncovered and o.penalty is not None:
+            gained, count, node.uncovered = o.penalty * node.uncovered, node.uncovered, 0
         answer = None
         for (child, _, _), e in zip(fresh, results):
             st.calls += e.calls
@@ -267,6 +289,10 @@ class Search:
             st.max_depth = max(st.max_depth, k.depth)
             if self.best is None or _better(k, self.best):
                 self.best = k
+            if o.lookahead and e.calls == 0 and self.settings.values == "default":
+                eager.append(k)        # valued without information: expand it at once
+                k.visits, k.total = 0, 0.0
+                continue
             if math.isfinite(e.value):
                 gained += e.value
                 count += 1
@@ -277,6 +303,10 @@ class Search:
             p.visits += count
             p.total += gained
             p = p.parent
+        for k in eager:
+            found = self.expand(k, ev)
+            if found is not None:
+                return found
         if not node.pending and not any(not k.exhausted for k in node.children):
             self.exhaust(node)
         return None

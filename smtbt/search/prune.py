@@ -21,12 +21,20 @@ Nothing here re-derives BT semantics from the tree: every rule reads the guarded
   it gives a stutter-equivalent run. For specs without ``X`` (stutter-invariant, Peled and
   Wilke 1997) the smaller tree satisfies exactly the same specs, and it is in the search space
   whenever the grammar derives ``(K C Root)`` for that kind (checked by the caller).
+* :func:`cannot_cover` reads the spec, not the tree's behaviour: a spec such as
+  ``G F GotoA_s`` can only hold on a tree with a ``GotoA`` leaf (:func:`required_nodes`); a
+  candidate that lacks such nodes and has too few leaves left under the size bound to add
+  them is pruned without a verifier call (a complete tree lacking one is simply violated).
 """
 
 from __future__ import annotations
 
+import itertools
+
+from .. import logic as L
+from ..mission import EVENT_SUFFIXES, Mission
 from ..system import HOLE, System, Transition
-from ..tree import Hole, Leaf, Node, Tree
+from ..tree import Hole, Leaf, Node, Tree, holes, leaves
 from .space import flatten
 
 # Abstract valuation: (may_be_true mask, may_be_false mask) over System.conditions.
@@ -136,3 +144,66 @@ def stutter_duplicate(tree: Tree, conditions: frozenset[str] | set[str]) -> bool
 
 def is_hole(t: Tree) -> bool:
     return isinstance(t, Hole)
+
+
+def required_nodes(formula: L.Formula, mission: Mission) -> tuple[frozenset[str], ...]:
+    """Sets of node names, at least one of each must occur in every tree satisfying the spec.
+
+    An event ``X_s``/``X_f``/``X_r`` can only be emitted by a leaf ``X``. Over the negation
+    normal form, ``nec(f)`` is what must hold for ``f`` to be true somewhere: an event atom
+    needs its node; ``&`` needs both sides; ``|`` needs a node of either side; ``X a``,
+    ``b U a`` and ``a R b`` need what ``a`` resp. ``b`` needs; conditions, negated atoms and
+    constants need nothing.
+    """
+    def nec(f: L.Formula) -> list[frozenset[str]]:
+        if isinstance(f, L.Atom):
+            for suf in EVENT_SUFFIXES:
+                if f.name.endswith(suf) and f.name[:-len(suf)] in mission.node_names:
+                    return [frozenset({f.name[:-len(suf)]})]
+            return []
+        if isinstance(f, L.Next):
+            return nec(f.arg)
+        if isinstance(f, L.Binary):
+            if f.op == "&":
+                return nec(f.left) + nec(f.right)
+            if f.op == "|":
+                a, b = nec(f.left), nec(f.right)
+                if a and b:
+                    return [frozenset().union(*a, *b)]
+                return []
+            if f.op == "U":
+                return nec(f.right)
+            if f.op == "R":
+                return nec(f.right)
+        return []
+
+    out: list[frozenset[str]] = []
+    for s in nec(L.nnf(formula)):
+        if s not in out:
+            out.append(s)
+    return tuple(out)
+
+
+def missing_nodes(tree: Tree, required: tuple[frozenset[str], ...]) -> int:
+    """The fewest leaves a completion must add to meet every required set (a hitting set)."""
+    present = {x.name for x in leaves(tree) if isinstance(x, Leaf)}
+    open_sets = [s for s in required if not s & present]
+    if not open_sets:
+        return 0
+    universe = sorted(frozenset().union(*open_sets))
+    for k in range(1, len(open_sets) + 1):
+        for pick in itertools.combinations(universe, k):
+            chosen = set(pick)
+            if all(s & chosen for s in open_sets):
+                return k
+    return len(open_sets)
+
+
+def cannot_cover(tree: Tree, required: tuple[frozenset[str], ...], max_leaves: int) -> bool:
+    """Too few leaves left (within the size bound) to add the nodes the spec needs.
+
+    Every completion keeps the candidate's terminal leaves, so it adds at most ``max_leaves``
+    minus their number; a complete tree adds none."""
+    terminals = sum(1 for x in leaves(tree) if isinstance(x, Leaf))
+    budget = max_leaves - terminals if holes(tree) else 0
+    return missing_nodes(tree, required) > budget

@@ -44,14 +44,15 @@ class Settings:
     mission: Mission
     formula: L.Formula
     engine: str = "explicit"
-    values: str = "default"                # "default" | "paper"
+    values: str = "default"                # "default" | "paper" | "simulator" (baseline)
     weights: Weights = Weights()
     refute: bool = True                    # hole-avoiding refutation
     static: bool = True                    # dead holes from the abstract interpretation
+    seed: int = 1                          # simulator baseline: rollouts
     names: frozenset[str] = field(default=frozenset(), compare=False)
 
     def __post_init__(self) -> None:
-        if self.values not in ("default", "paper"):
+        if self.values not in ("default", "paper", "simulator"):
             raise ValueError(f"unknown value profile {self.values!r}")
         if not self.names:
             object.__setattr__(self, "names", spec_names(self.formula, self.mission))
@@ -149,6 +150,8 @@ def evaluate(tree: Tree, parent: Tree | None, production: Production | None,
             return Evaluation(OPEN, math.inf, live, calls, spent, holds_open=True)
         return Evaluation(OPEN, value(r.length), live, calls, spent, v4=v4(r.length))
 
+    if s.values == "simulator":
+        return _simulator(tree, system, s, n_holes, ask)
     if n_holes == 0 or not live:
         return determined()
     first_is_hole = system.locations[0].kind == HOLE
@@ -176,3 +179,42 @@ def evaluate(tree: Tree, parent: Tree | None, production: Production | None,
         return paper_open()
     return Evaluation(OPEN, value(g.length), live, calls, spent, v4=v4(g.length),
                       at_hole=_hole_state(system, g.counterexample))
+
+
+ROLLOUTS, ROLLOUT_STEPS = 3, 60
+
+
+def _simulator(tree: Tree, system, s: Settings, n_holes: int, ask) -> Evaluation:
+    """The "MCTS with simulator" baseline (the paper's section 5.2 comparison): a candidate's
+    value is the fraction of the spec's event atoms seen in random rollouts of the system (a
+    rollout stalls at a hole: ``unknown`` forever); no verifier pruning. Only a complete tree
+    is shown to the verifier, to know whether it is the answer."""
+    import random
+
+    from ..explore import stepper
+    st = stepper(system)
+    rng = random.Random(f"{s.seed}:{tree}")
+    wanted = {a.name for a in L.atoms(s.formula)} & set(system.events)
+    seen_total = 0.0
+    for _ in range(ROLLOUTS):
+        state = rng.choice(list(st.initial()))
+        seen: set[str] = set()
+        for _ in range(ROLLOUT_STEPS):
+            succ = list(st.successors(state))
+            if not succ:
+                break
+            tr, state = rng.choice(succ)
+            seen.add(tr.event)
+            if tr.event == UNKNOWN:
+                break
+        seen_total += len(seen & wanted) / max(1, len(wanted))
+    value = seen_total / ROLLOUTS
+    live = tuple(range(n_holes))
+    if n_holes == 0:
+        t0 = time.perf_counter()
+        r = ask(s.formula)
+        spent = time.perf_counter() - t0
+        if r.verdict is Verdict.HOLDS:
+            return Evaluation(ANSWER, math.inf, (), 1, spent)
+        return Evaluation(OPEN, value, (), 1, spent)
+    return Evaluation(OPEN, value, live, 0, 0.0)

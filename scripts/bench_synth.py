@@ -1,0 +1,268 @@
+#!/usr/bin/env python3
+"""Benchmark of ``smtbt synth``: the paper's Table 3 beside ours, the Fig. 9 ablation, baselines.
+
+Every run has the same time limit (``--time-limit``); figures are medians over ``--seeds`` seeds.
+Sections (``--only`` picks some):
+
+* ``table3``   ours (default profile) per mission: search wall time, candidates generated,
+               verified (sent to the verifier), verifier calls, pruned; the paper's figures
+               (``shared/reference/missions.md``) and the ratio paper / ours;
+* ``paper``    our implementation of the paper's values (``--values paper``: V1..V4 as
+               printed, every child of an expansion simulated, no inlining);
+* ``ablation`` the default with each of V1..V4 disabled: speed-up = median time of ALL /
+               median time without it (the paper's Fig. 9: < 1 means the value helps);
+* ``baselines`` "MCTS with simulator" (values from random rollouts, no verifier pruning; the
+               verifier only recognises a complete answer) and size-ordered enumeration of the
+               paper's grammar with the same verifier (first satisfying tree);
+* ``jobs``     leaf parallelisation, ``--jobs 2`` against 1;
+* ``engines``  the verifier's cost per call, explicit against symbolic, in the default search;
+* ``reverify`` the cost of re-verifying each answer with every engine.
+
+Run: ``python scripts/bench_synth.py`` (about 5 minutes on 2 cores).
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import statistics
+import sys
+import time
+from dataclasses import replace
+
+from smtbt.mission import load_mission
+from smtbt.search.grammar import load_grammar
+from smtbt.search.mcts import SearchOptions
+from smtbt.search.synth import reverify, synthesize
+from smtbt.search.value import Weights
+from smtbt.system import compile_system
+from smtbt.tree import Hole, Leaf, Node, Tree, to_text
+from smtbt.verify import Verdict, get_engine
+
+MISSIONS = ["charge", "patrol1", "patrol2", "pickup", "alarm"]
+# shared/reference/missions.md: time (s), candidates, sent to the verifier, pruned by verification
+PAPER = {"charge": (173.7, 1116, 516, 79), "patrol1": (123.8, 777, 384, 57),
+         "patrol2": (182.2, 1140, 557, 78), "pickup": (1101.5, 7269, 3427, 313),
+         "alarm": (2534.8, 15181, 7178, 353)}
+ENUM_ANCHOR = {"charge": 84, "patrol1": 504, "patrol2": 504, "pickup": 13097, "alarm": 490102}
+TARGET_S = {"charge": 2, "patrol1": 2, "patrol2": 2, "pickup": 5, "alarm": 10}
+
+PAPER_PROFILE = dict(values="paper", width=None, progress=0.0, penalty=None, inline=False)
+SIMULATOR = dict(values="simulator", refute=False, static=False, stutter=False, penalty=None)
+
+
+def runs(name: str, seeds: list[int], limit: float, **kw) -> list[dict]:
+    m = load_mission(name)
+    out = []
+    for s in seeds:
+        r = synthesize(m, SearchOptions(seed=s, time_limit=limit, **kw), check_answer=False)
+        d = r.to_json()
+        d["search_seconds"] = r.search_seconds
+        out.append(d)
+    return out
+
+
+def med(rows: list[dict], key: str) -> float:
+    return statistics.median(r[key] if key in r else r["stats"][key] for r in rows)
+
+
+def table(header: list[str], rows: list[list[object]]) -> str:
+    cells = [header] + [[str(c) for c in r] for r in rows]
+    w = [max(len(r[i]) for r in cells) for i in range(len(header))]
+    line = lambda r: "| " + " | ".join(c.rjust(w[i]) for i, c in enumerate(r)) + " |"
+    return "\n".join([line(cells[0]), "|" + "|".join("-" * (x + 2) for x in w) + "|"]
+                     + [line(r) for r in cells[1:]])
+
+
+def solved(rows: list[dict]) -> str:
+    return f"{sum(r['found'] for r in rows)}/{len(rows)}"
+
+
+def time_cell(rows: list[dict], limit: float) -> str:
+    t = med(rows, "search_seconds")
+    return f"{t:.2f}" if sum(r["found"] for r in rows) * 2 > len(rows) else f">{limit:g}"
+
+
+def section_table3(args) -> dict:
+    print("\n## Table 3: the paper (PAT, 8 cores) beside ours (explicit engine, 2 cores)\n")
+    res, rows = {}, []
+    for name in MISSIONS:
+        rs = runs(name, args.seeds, args.time_limit)
+        res[name] = rs
+        pt, pc, pv, pp = PAPER[name]
+        v = med(rs, "verified")
+        rows.append([name, solved(rs), time_cell(rs, args.time_limit), TARGET_S[name],
+                     int(med(rs, "candidates")), int(v), int(med(rs, "calls")),
+                     int(med(rs, "pruned_determined")), int(med(rs, "pruned_refuted")),
+                     int(med(rs, "pruned_structure")), int(med(rs, "cache_hits")),
+                     f"{pt:g}", pc, pv, pp, f"{pv / max(v, 1):.0f}x",
+                     f"{ENUM_ANCHOR[name] / max(med(rs, 'calls'), 1):.0f}x"])
+        print(f"  {name}: {[to_text_or(r) for r in rs][:1]}", file=sys.stderr)
+    print(table(["mission", "solved", "s", "target s", "cand.", "verified", "calls",
+                 "pr.det", "pr.hole", "pr.struct", "cache", "paper s", "paper cand.",
+                 "paper verified", "paper pruned", "paper/ours verified",
+                 "enum anchor/ours calls"], rows))
+    return res
+
+
+def to_text_or(r: dict) -> str:
+    return r["tree"] or "-"
+
+
+def section_paper(args) -> None:
+    print("\n## The paper's values (--values paper), same search otherwise\n")
+    rows = []
+    for name in MISSIONS:
+        rs = runs(name, args.seeds, args.time_limit, **PAPER_PROFILE)
+        rows.append([name, solved(rs), time_cell(rs, args.time_limit),
+                     int(med(rs, "candidates")), int(med(rs, "verified")),
+                     int(med(rs, "calls")), int(med(rs, "pruned"))])
+    print(table(["mission", "solved", "s", "cand.", "verified", "calls", "pruned"], rows))
+
+
+def section_ablation(args, base: dict | None) -> None:
+    print("\n## Fig. 9 ablation: speed-up w.r.t. ALL (time ALL / time without Vi; "
+          "timeouts count as the limit)\n")
+    rows = []
+    for name in MISSIONS:
+        allr = base[name] if base else runs(name, args.seeds, args.time_limit)
+        t_all = statistics.median(r["search_seconds"] for r in allr)
+        row: list[object] = [name, f"{t_all:.2f}"]
+        for v in ("v1", "v2", "v3", "v4"):
+            rs = runs(name, args.seeds, args.time_limit, weights=Weights(**{v: 0.0}))
+            t = statistics.median(r["search_seconds"] for r in rs)
+            row.append(f"{t_all / t:.2f} ({solved(rs)}, {int(med(rs, 'verified'))} ver.)")
+        rows.append(row)
+    print(table(["mission", "ALL s", "no V1", "no V2", "no V3", "no V4"], rows))
+
+
+def enumerate_trees(m, n: int, memo: dict) -> list[Tree] | itertools.chain:
+    """Complete trees of the paper's grammar with exactly n leaves (smallest subtrees first)."""
+    if n in memo:
+        return memo[n]
+    acts = [Leaf(a.name) for a in m.actions]
+    conds = [Leaf(c) for c in m.conditions]
+
+    def gen():
+        if n == 1:
+            yield from acts
+            return
+        for kind in ("?", "->"):
+            for r in enumerate_trees(m, n - 1, memo):
+                for c in conds:
+                    yield Node(kind, (c, r))
+            for i in range(1, n):
+                for left in enumerate_trees(m, i, memo):
+                    for right in enumerate_trees(m, n - i, memo):
+                        yield Node(kind, (left, right))
+    if n <= 3:
+        memo[n] = list(gen())
+        return memo[n]
+    return gen()
+
+
+def enumeration(name: str, limit: float) -> tuple[int, float, str | None]:
+    m = load_mission(name)
+    check = get_engine("explicit")
+    t0 = time.perf_counter()
+    n_checks, memo = 0, {}
+    for n in itertools.count(1):
+        for t in enumerate_trees(m, n, memo):
+            if time.perf_counter() - t0 > limit:
+                return n_checks, time.perf_counter() - t0, None
+            n_checks += 1
+            if check(compile_system(m, t), m.spec).verdict is Verdict.HOLDS:
+                return n_checks, time.perf_counter() - t0, to_text(t)
+
+
+def section_baselines(args, base: dict | None) -> None:
+    print(f"\n## Baselines under the same limit ({args.time_limit:g} s per run)\n")
+    rows = []
+    for name in MISSIONS:
+        ours = base[name] if base else runs(name, args.seeds, args.time_limit)
+        sim = runs(name, args.baseline_seeds, args.time_limit, **SIMULATOR)
+        n, secs, tree = enumeration(name, args.time_limit)
+        rows.append([name, f"{solved(ours)} {time_cell(ours, args.time_limit)} s "
+                           f"{int(med(ours, 'calls'))} calls",
+                     f"{solved(sim)} {time_cell(sim, args.time_limit)} s "
+                     f"{int(med(sim, 'candidates'))} cand.",
+                     f"{'found' if tree else 'none'} {secs:.2f} s {n} checks",
+                     ENUM_ANCHOR[name]])
+    print(table(["mission", "ours (default)", "MCTS with simulator",
+                 "size-ordered enumeration", "enum. anchor (missions.md)"], rows))
+
+
+def section_jobs(args) -> None:
+    print("\n## Leaf parallelisation: --jobs 2 against --jobs 1 (median search s)\n")
+    rows = []
+    for name in ("pickup", "alarm"):
+        one = runs(name, args.seeds, args.time_limit)
+        for width in (None,):
+            pass
+        two = runs(name, args.seeds, args.time_limit, jobs=2)
+        rows.append([name, f"{med(one, 'search_seconds'):.2f}", f"{med(two, 'search_seconds'):.2f}",
+                     int(med(one, "verified")), int(med(two, "verified"))])
+    print(table(["mission", "jobs 1 s", "jobs 2 s", "verified (1)", "verified (2)"], rows))
+
+
+def section_engines(args) -> None:
+    print("\n## Verifier cost per call inside the search (default profile, seed 1)\n")
+    rows = []
+    for name in ("charge", "pickup"):
+        for engine in ("explicit", "symbolic"):
+            rs = runs(name, [1], max(args.time_limit, 30), engine=engine)
+            r = rs[0]
+            st = r["stats"]
+            rows.append([name, engine, solved(rs), f"{r['search_seconds']:.2f}", st["calls"],
+                         f"{1000 * st['verifier_seconds'] / max(st['calls'], 1):.2f}"])
+    print(table(["mission", "engine", "solved", "search s", "calls", "ms per call"], rows))
+
+
+def section_reverify(args, base: dict | None) -> None:
+    print("\n## Re-verification of each answer (seed 1) by every engine\n")
+    rows = []
+    for name in MISSIONS:
+        rs = base[name] if base else runs(name, [1], args.time_limit)
+        text = rs[0]["tree"]
+        if not text:
+            continue
+        from smtbt.syntax.bt import parse_tree
+        m = load_mission(name)
+        t0 = time.perf_counter()
+        v = reverify(m, parse_tree(text), m.spec)
+        rows.append([name, text, ", ".join(f"{k} {x}" for k, x in v.items()),
+                     f"{time.perf_counter() - t0:.2f}"])
+    print(table(["mission", "answer (seed 1)", "verdicts", "s"], rows))
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--seeds", type=int, default=5)
+    p.add_argument("--baseline-seeds", type=int, default=3)
+    p.add_argument("--time-limit", type=float, default=10.0)
+    p.add_argument("--only", nargs="*", default=["table3", "paper", "ablation", "baselines",
+                                                 "jobs", "engines", "reverify"])
+    args = p.parse_args()
+    args.seeds = list(range(1, args.seeds + 1))
+    args.baseline_seeds = list(range(1, args.baseline_seeds + 1))
+    t0 = time.perf_counter()
+    print(f"# bench_synth: seeds {args.seeds}, {args.time_limit:g} s per run, "
+          f"defaults {SearchOptions()}")
+    base = section_table3(args) if "table3" in args.only else None
+    if "paper" in args.only:
+        section_paper(args)
+    if "ablation" in args.only:
+        section_ablation(args, base)
+    if "baselines" in args.only:
+        section_baselines(args, base)
+    if "jobs" in args.only:
+        section_jobs(args)
+    if "engines" in args.only:
+        section_engines(args)
+    if "reverify" in args.only:
+        section_reverify(args, base)
+    print(f"\n(total bench time {time.perf_counter() - t0:.0f} s)")
+
+
+if __name__ == "__main__":
+    main()
