@@ -49,6 +49,21 @@ class Template:
         return z3.BoolRef(ast, self.ctx)
 
 
+def _and(ctx: z3.Context, args: list[z3.BoolRef]) -> z3.BoolRef:
+    """``z3.And`` without the Python-side coercion of every argument (all are Booleans)."""
+    if not args:
+        return z3.BoolVal(True, ctx)
+    arr = (z3.Ast * len(args))(*[a.as_ast() for a in args])
+    return z3.BoolRef(z3.Z3_mk_and(ctx.ref(), len(args), arr), ctx)
+
+
+def _or(ctx: z3.Context, args: list[z3.BoolRef]) -> z3.BoolRef:
+    if not args:
+        return z3.BoolVal(False, ctx)
+    arr = (z3.Ast * len(args))(*[a.as_ast() for a in args])
+    return z3.BoolRef(z3.Z3_mk_or(ctx.ref(), len(args), arr), ctx)
+
+
 def _width(values: int) -> int:
     """Bits for a bit-vector holding ``0 .. values-1`` (at least one)."""
     return max(1, (values - 1).bit_length())
@@ -185,7 +200,7 @@ class Encoding:
                      t.ev == self.ev_val(self.event_index[tr.event])]
             lits = [eff[self.cond_index[c]] if val else z3.Not(eff[self.cond_index[c]])
                     for c, val in tr.guard.literals]
-            g = z3.And(*lits) if lits else z3.BoolVal(True, self.ctx)
+            g = _and(self.ctx, lits)
             parts.append(g if tr.guard.holds else z3.Not(g))
             if tr.counter is not None:
                 k = self.ctr_index[tr.counter]
@@ -202,11 +217,11 @@ class Encoding:
                 i = self.cond_index[c]
                 setters[i].append(x)
                 parts.append(t.conds[i] if val else z3.Not(t.conds[i]))
-            out.append(z3.Implies(x, z3.And(*parts)))
+            out.append(_or(self.ctx, [z3.Not(x), _and(self.ctx, parts)]))
         for i, xs in enumerate(setters):        # frame: conditions no chosen event writes
-            out.append(z3.Or(*xs, t.conds[i] == eff[i]))
+            out.append(_or(self.ctx, [*xs, t.conds[i] == eff[i]]))
         for k, xs in enumerate(touchers):       # frame: counters no chosen event changes
-            out.append(z3.Or(*xs, t.ctrs[k] == s.ctrs[k]))
+            out.append(_or(self.ctx, [*xs, t.ctrs[k] == s.ctrs[k]]))
         return out
 
     # -- templates: build a constraint once, instantiate it per step by substitution --------
@@ -217,11 +232,12 @@ class Encoding:
         Building terms through Z3's Python API costs tens of microseconds per operator; one
         ``substitute`` call per step is an order of magnitude cheaper than rebuilding the step.
         """
-        tpl = self._templates.get(first)
+        key = first if self.volatile_index else "any"   # without volatiles all steps agree
+        tpl = self._templates.get(key)
         if tpl is None:
             a, b, x = self.state("?a"), self.state("?b"), self.step_vars("?x")
-            body = z3.And(*self.step(a, b, x, first))
-            tpl = self._templates[first] = Template(
+            body = _and(self.ctx, self.step(a, b, x, first))
+            tpl = self._templates[key] = Template(
                 a.all() + b.all() + list(x.choice) + list(x.inputs), body)
         return tpl(s.all() + t.all() + list(v.choice) + list(v.inputs))
 
