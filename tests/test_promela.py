@@ -234,3 +234,17 @@ def test_cli_export_errors(capsys):
     assert main(["export", "pickup", "--bt", "GotoA", "--format", "promela", "-o",
                  "/nonexistent-dir/x.pml"]) == 2
     assert "cannot write" in capsys.readouterr().err
+
+
+@pytest.mark.spin
+def test_an_unfinished_search_is_an_error_not_holds(tmp_path: Path, monkeypatch):
+    """A claim that holds, searched with a depth limit too small: the oracle must raise."""
+    require_spin()
+    import spin_oracle
+
+    m, system = _system("patrol1", "(-> (? AtA GotoA) (? AtB GotoB) (? AtC GotoC))")
+    compile_model(to_promela(system, {"spec": m.spec}), tmp_path)
+    assert run_claim(tmp_path, "spec") is True
+    monkeypatch.setattr(spin_oracle, "DEPTH", 5)
+    with pytest.raises(spin_oracle.SpinFailed, match="did not finish"):
+        run_claim(tmp_path, "spec")

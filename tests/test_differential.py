@@ -1,0 +1,87 @@
+"""Differential tests: the explicit engine against Spot and Spin on seeded random (tree, spec)
+pairs over the bundled missions and the test missions in ``tests/missions/`` (volatile
+conditions; explicit ``on_running``/``on_failure`` with N = 3; unknown initial values with
+N = 1). Every explicit counterexample must pass the independent lasso judge.
+"""
+
+from __future__ import annotations
+
+import random
+from pathlib import Path
+
+import pytest
+
+from randgen import random_spec, random_tree
+from spin_oracle import require_spin, spin_verdicts
+from spot_oracle import spot_holds
+from smtbt import logic as L
+from smtbt.mission import load_mission
+from smtbt.system import compile_system
+from smtbt.tree import to_text
+from smtbt.verify import Verdict, check
+from smtbt.verify.lasso import confirm
+
+HERE = Path(__file__).parent
+MISSIONS = ("charge", "patrol1", "patrol2", "pickup", "alarm",
+            *(str(p) for p in sorted((HERE / "missions").glob("*.toml"))))
+
+
+def _explicit(system, formula) -> bool:
+    r = check(system, formula, "explicit")
+    assert r.verdict is not Verdict.UNKNOWN, r.reason
+    if r.verdict is Verdict.VIOLATED:
+        confirm(system, formula, r.counterexample)
+    return r.verdict is Verdict.HOLDS
+
+
+def _pairs(seed: int, n_trees: int, specs_per_tree: int, allow_next: bool):
+    """Seeded (mission, system, [formulas]) triples, missions in turn."""
+    rng = random.Random(seed)
+    missions = [load_mission(m) for m in MISSIONS]
+    for i in range(n_trees):
+        m = missions[i % len(missions)]
+        tree = random_tree(rng, m, max_leaves=9, holes=True)
+        yield m, compile_system(m, tree), [random_spec(rng, m, tree, allow_next)
+                                          for _ in range(specs_per_tree)]
+
+
+def test_test_missions_cover_the_features():
+    ms = {load_mission(p).name: load_mission(p) for p in MISSIONS[5:]}
+    assert any(m.volatile for m in ms.values())
+    assert any(a.on_running or a.on_failure for m in ms.values() for a in m.actions)
+    assert any(m.running_bound in (1, 3) and any(m.initial_value(c) is None
+                                                 for c in m.conditions) for m in ms.values())
+
+
+def test_explicit_agrees_with_spot():
+    """~300 pairs, X allowed: explicit engine vs Spot's emptiness check."""
+    n = 0
+    verdicts = set()
+    for m, system, formulas in _pairs(seed=2024, n_trees=100, specs_per_tree=3,
+                                      allow_next=True):
+        for f in formulas:
+            e, s = _explicit(system, f), spot_holds(system, f)
+            assert e == s, (m.name, to_text(system.tree), L.to_text(f), e, s)
+            verdicts.add(e)
+            n += 1
+    assert n == 300 and verdicts == {True, False}
+
+
+@pytest.mark.spin
+@pytest.mark.slow
+def test_explicit_agrees_with_spin_and_spot():
+    """300 X-free pairs, 5 claims per Spin model: explicit vs Spin (pan on the exported model,
+    Spin's own LTL translation) vs Spot; all three must agree."""
+    require_spin()
+    n = 0
+    held = 0
+    for m, system, formulas in _pairs(seed=77, n_trees=60, specs_per_tree=5, allow_next=False):
+        claims = {f"p{i}": f for i, f in enumerate(formulas)}
+        spin = spin_verdicts(system, claims)
+        for name, f in claims.items():
+            e, s = _explicit(system, f), spot_holds(system, f)
+            assert e == s == spin[name], (m.name, to_text(system.tree), L.to_text(f),
+                                          {"explicit": e, "spot": s, "spin": spin[name]})
+            held += e
+            n += 1
+    assert n == 300 and 0 < held < n
