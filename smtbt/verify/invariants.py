@@ -81,7 +81,10 @@ def invariant(enc: Encoding, runs: int = 60, length: int = 60, seed: int = 0,
             cands.add(((i, True),))
         if false_in[i]:
             cands.add(((i, False),))
-    for i, j in itertools.combinations(range(n), 2):
+    # Pairs over the conditions, pc and counters only: clauses that name the last event are
+    # many, cost the most to refute, and are rarely what the induction is missing.
+    paired = n - len(enc.system.emitted)
+    for i, j in itertools.combinations(range(paired), 2):
         for pi in (True, False):
             if (true_in[i] and pi) or (false_in[i] and not pi):
                 continue

@@ -85,12 +85,23 @@ def _solver(enc: Encoding, timeout: float | None) -> z3.Solver:
 
 def k_induction(enc: Encoding, p: L.Formula, avoid: frozenset[str], max_k: int,
                 timeout: float | None = None, deadline: float | None = None) -> Proof:
+    """:func:`_k_induction` first without, then with the mined invariant (mining costs more
+    than a plain attempt, which often decides: inductive at once, or refuted by the base)."""
+    plain = _k_induction(enc, p, avoid, min(max_k, 16), [], timeout, deadline)
+    if plain.proved is not None or "time limit" in plain.reason:
+        return plain
+    return _k_induction(enc, p, avoid, max_k, invariant(enc, timeout=timeout), timeout,
+                        deadline)
+
+
+def _k_induction(enc: Encoding, p: L.Formula, avoid: frozenset[str], max_k: int,
+                 inv: list[z3.BoolRef], timeout: float | None = None,
+                 deadline: float | None = None) -> Proof:
     """Prove ``G p``: no path from the initial state (avoiding ``avoid``) reaches ``!p``.
 
     The base case grows a path from the initial state; the step case a simple path of
     positions (states after some event) where ``p`` holds at all but the last.
     """
-    inv = invariant(enc, timeout=timeout)
     base, step = _solver(enc, timeout), _solver(enc, timeout)
     bpath, spath = Unrolling(enc, base, "b"), Unrolling(enc, step, "i", from_init=False)
     for k in range(1, max_k + 1):
@@ -299,6 +310,7 @@ def _kill(enc: Encoding, aut: Buchi, comp: frozenset[int], avoid: frozenset[str]
                                for j, r in enumerate(members)]))
 
     position(0)
+    # One incremental query per depth: measured faster than checking doubling depths only.
     for d in range(1, max_depth + 1):
         if deadline is not None and time.perf_counter() > deadline:
             return "time limit reached"
