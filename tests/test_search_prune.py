@@ -17,9 +17,10 @@ from smtbt.explore import stepper
 from smtbt.mission import load_mission
 from smtbt.search.grammar import inline, load_grammar
 from smtbt.search.mcts import Search, SearchOptions, _stutter_invariant
-from smtbt.search.prune import live_holes, live_locations, stutter_duplicate
-from smtbt.search.simulate import DETERMINED, REFUTED, Settings, evaluate
-from smtbt.search.space import canonical, flatten, replace_hole
+from smtbt.search.prune import (cannot_cover, live_holes, live_locations, missing_nodes,
+                                required_nodes, stutter_duplicate)
+from smtbt.search.simulate import DETERMINED, REFUTED, UNCOVERED, Settings, evaluate
+from smtbt.search.space import canonical, drop_unreachable, flatten, replace_hole
 from smtbt.syntax.bt import parse_tree
 from smtbt.system import compile_system
 from smtbt.tree import Hole, Leaf, Node, holes, to_text
@@ -176,3 +177,56 @@ def test_every_rule_on_finds_an_answer_iff_enumeration_does(name):
         assert (out.reason == "found") == (expected is not None), L.to_text(f)
         outcomes.add(out.reason)
     assert outcomes == {"found", "exhausted"}
+
+
+@pytest.mark.parametrize("name", MISSIONS)
+def test_required_nodes_are_needed_by_every_satisfying_tree(name):
+    m = load_mission(name)
+    rng = random.Random(5)
+    pruned = 0
+    for _ in range(120):
+        f = random_spec(rng, m, None, allow_next=True)
+        t = random_tree(rng, m, 4, holes=False)
+        req = required_nodes(f, m)
+        if missing_nodes(t, req) > 0:
+            pruned += 1
+            assert check(compile_system(m, t), f).verdict is Verdict.VIOLATED, L.to_text(f)
+    assert pruned > 10
+    assert [sorted(s) for s in required_nodes(m.spec, m)]   # every paper spec needs some node
+
+
+def test_cover_rule_counts_only_live_holes():
+    m = load_mission("pickup")
+    req = required_nodes(m.spec, m)
+    assert req == (frozenset({"Pickup"}), frozenset({"Place"}))
+    assert missing_nodes(parse_tree("(-> GotoA <Root>)"), req) == 2
+    assert missing_nodes(parse_tree("(? Place (-> GotoA <Root>))"), req) == 1
+    assert cannot_cover(parse_tree("(-> GotoA GotoB)"), req, 5)
+    assert not cannot_cover(parse_tree("(-> GotoA <Root>)"), req, 3)
+    assert cannot_cover(parse_tree("(-> (-> GotoA GotoB) <Root>)"), req, 3)
+    # (-> Placed <Root>): Placed stays false, so the hole is dead: nothing can add Pickup
+    s = Settings(m, m.spec, required=req, max_leaves=5)
+    assert evaluate(parse_tree("(-> Placed <Root>)"), None, None, s).kind == UNCOVERED
+    assert evaluate(parse_tree("(-> Placed <Root>)"), None, None, s).calls == 0
+
+
+@pytest.mark.parametrize("name", MISSIONS)
+def test_dropping_children_after_a_never_failing_one_keeps_every_verdict(name):
+    m = load_mission(name)
+    rng = random.Random(9)
+    changed = 0
+    for _ in range(80):
+        t = random_tree(rng, m, 6, holes=False)
+        d = drop_unreachable(t, m)
+        if d == t:
+            continue
+        changed += 1
+        for _ in range(3):
+            f = random_spec(rng, m, t, allow_next=True)
+            assert (check(compile_system(m, t), f).verdict
+                    == check(compile_system(m, d), f).verdict), (to_text(t), L.to_text(f))
+    if any(not a.requires for a in m.actions):
+        assert changed > 5
+    p = load_mission("patrol1")
+    assert canonical(parse_tree("(-> (? GotoA <Root>) <Root>)"), p) == "(-> GotoA <Root>)"
+    assert canonical(parse_tree("(? AtA <Root>)"), p) == "(? AtA <Root>)"

@@ -36,8 +36,9 @@ from ..mission import Mission
 from ..tree import FALLBACK, SEQUENCE, Hole, Leaf, Node, Tree, holes
 from .grammar import Grammar
 from .parallel import Evaluator
-from .prune import cannot_cover, required_nodes, stutter_duplicate
-from .simulate import ANSWER, DETERMINED, OPEN, REFUTED, Evaluation, Settings, prior
+from .prune import required_nodes, stutter_duplicate
+from .simulate import (ANSWER, DETERMINED, OPEN, REFUTED, UNCOVERED, Evaluation, Settings,
+                       prior)
 from .space import canonical, expand
 from .value import Weights
 
@@ -50,7 +51,7 @@ class SearchOptions:
     engine: str = "explicit"
     values: str = "default"            # "default" | "paper" | "simulator" (a baseline)
     weights: Weights = Weights()
-    uct_c: float = 0.2
+    uct_c: float = 0.1
     penalty: float | None = 0.0
     refute: bool = True
     static: bool = True
@@ -108,7 +109,6 @@ class SNode:
     children: list["SNode"] | None = None   # None: not expanded yet
     pending: list[tuple[float, float, Tree, object]] = field(default_factory=list)
     exhausted: bool = False
-    uncovered: int = 0                      # children pruned by the cover rule, not yet counted
 
 
 @dataclass
@@ -132,9 +132,10 @@ class Search:
         self.grammar = grammar
         self.options = options
         self.progress = progress
+        required = required_nodes(formula, mission) if options.cover else ()
         self.settings = Settings(mission, formula, options.engine, options.values,
                                  options.weights, options.refute, options.static,
-                                 options.seed)
+                                 options.seed, required, options.max_leaves)
         self.rng = random.Random(options.seed)
         self.stats = Stats()
         self.seen: set[str] = set()
@@ -142,7 +143,6 @@ class Search:
         self.stutter = options.stutter and _stutter_invariant(formula) and \
             _grammar_wraps_conditions(grammar)
         self.conditions = frozenset(mission.conditions)
-        self.required = required_nodes(formula, mission) if options.cover else ()
 
     def run(self) -> Outcome:
         o = self.options
@@ -150,7 +150,7 @@ class Search:
         self.deadline = t0 + o.time_limit
         init = tuple((c, v) for c, v in self.mission.init)
         root = SNode(Hole(self.grammar.start), None, (0,), 0.0, 0.0, init)
-        self.seen.add(canonical(root.tree))
+        self.seen.add(canonical(root.tree, self.mission))
         answer: Tree | None = None
         reason = "time"
         last_report = t0
@@ -236,7 +236,7 @@ class Search:
             st.generated += len(kids)
             for child, prod in kids:
                 if o.transposition:
-                    key = canonical(child)
+                    key = canonical(child, self.mission)
                     if key in self.seen:
                         st.cache_hits += 1
                         continue
@@ -244,11 +244,6 @@ class Search:
                 if self.stutter and stutter_duplicate(child, self.conditions):
                     st.pruned_structure += 1
                     st.pruned_stutter += 1
-                    continue
-                if self.required and cannot_cover(child, self.required, o.max_leaves):
-                    st.pruned_structure += 1
-                    st.pruned_cover += 1
-                    node.uncovered += 1          # a failure, backpropagated as one
                     continue
                 pr = prior(child, node.tree, prod, self.settings, node.v4, node.at_hole,
                            o.progress)
@@ -261,24 +256,25 @@ class Search:
         gained = 0.0
         count = 0
         eager: list[SNode] = []
-        if node.uncovered and o.penalty is not None:
-            gained, count, node.uncovered = o.penalty * node.uncovered, node.uncovered, 0
         answer = None
         for (child, _, _), e in zip(fresh, results):
             st.calls += e.calls
             st.verifier_seconds += e.seconds
             if e.calls:
                 st.verified += 1
-            else:
+            elif e.kind == OPEN:
                 st.free += 1
             if e.kind == ANSWER:
                 answer = child if answer is None else answer
                 continue
-            if e.kind in (DETERMINED, REFUTED):
+            if e.kind in (DETERMINED, REFUTED, UNCOVERED):
                 if e.kind == DETERMINED:
                     st.pruned_determined += 1
-                else:
+                elif e.kind == REFUTED:
                     st.pruned_refuted += 1
+                else:
+                    st.pruned_structure += 1
+                    st.pruned_cover += 1
                 if o.penalty is not None:
                     gained += o.penalty
                     count += 1

@@ -9,8 +9,9 @@ Beyond the paper (``refute=True``, the default), a non-determined candidate is f
 with ``Options(avoid={"unknown"})``: a counterexample that never emits ``unknown`` never ticks a
 hole, so it is a run of every completion and refutes them all: the candidate is pruned. If no
 such lasso exists and ``G !unknown`` holds, every run of the candidate avoids the holes and
-satisfies the spec, so it is an answer (its dead holes filled minimally). Two cheap facts save
-verifier calls, both read off the compiled system: a candidate whose holes are all dead
+satisfies the spec, so it is an answer (its dead holes filled minimally). Three cheap facts
+save verifier calls: the cover rule (:func:`.prune.cannot_cover`, counting only live holes as
+room for new leaves); and two read off the compiled system: a candidate whose holes are all dead
 (:func:`.prune.live_holes`) is determined; one whose first location is a hole starts every run
 with ``unknown``, so it has no hole-avoiding run and ``G !unknown`` fails.
 In the default value profile V4 uses the ``G !unknown`` counterexample (the longest-determined
@@ -26,13 +27,14 @@ from dataclasses import dataclass, field
 from .. import logic as L
 from ..mission import UNKNOWN, Mission
 from ..system import HOLE, compile_system
-from ..tree import Leaf, Tree, holes
+from ..tree import Leaf, Tree, holes, leaves
 from ..verify import Options, Verdict, get_engine
 from .grammar import Production
-from .prune import live_holes
+from .prune import live_holes, missing_nodes
 from .value import Weights, spec_names, v1, v2, v3, v4
 
 ANSWER, DETERMINED, REFUTED, OPEN = "answer", "determined", "refuted", "open"
+UNCOVERED = "uncovered"        # pruned by the cover rule, without a verifier call
 NEVER_UNKNOWN = L.Globally(L.Not(L.Atom(UNKNOWN)))
 AVOID = Options(avoid=frozenset({UNKNOWN}))
 
@@ -49,6 +51,8 @@ class Settings:
     refute: bool = True                    # hole-avoiding refutation
     static: bool = True                    # dead holes from the abstract interpretation
     seed: int = 1                          # simulator baseline: rollouts
+    required: tuple[frozenset[str], ...] = ()   # the cover rule's node sets (none: off)
+    max_leaves: int = 10 ** 6
     names: frozenset[str] = field(default=frozenset(), compare=False)
 
     def __post_init__(self) -> None:
@@ -152,6 +156,11 @@ def evaluate(tree: Tree, parent: Tree | None, production: Production | None,
 
     if s.values == "simulator":
         return _simulator(tree, system, s, n_holes, ask)
+    if s.required:
+        # Only live holes can still receive leaves; a determined candidate receives none.
+        budget = s.max_leaves - (len(list(leaves(tree))) - n_holes) if live else 0
+        if missing_nodes(tree, s.required) > budget:
+            return Evaluation(UNCOVERED, -math.inf, live, 0, 0.0)
     if n_holes == 0 or not live:
         return determined()
     first_is_hole = system.locations[0].kind == HOLE

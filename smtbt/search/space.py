@@ -13,12 +13,16 @@ Size bound: a child is kept only if the fewest leaves any of its completions can
 Canonical form (the transposition table's key): nested control nodes of the same kind are
 flattened, ``(? a (? b c)) == (? (? a b) c) == (? a b c)``. The flattened tree compiles to the
 same locations and the same transitions (a memoryless Sequence or Fallback is associative), so
-two candidates with the same key have the same completions up to the same rewrite.
+two candidates with the same key have the same completions up to the same rewrite. Before
+flattening, the children of a Fallback after a child that never fails are dropped
+(:func:`drop_unreachable`): ``(? GotoA <Root>)`` and ``GotoA`` behave alike in every completion
+when ``GotoA`` has no requirement.
 """
 
 from __future__ import annotations
 
-from ..tree import Hole, Leaf, Node, Tree, to_text
+from ..mission import Mission
+from ..tree import FALLBACK, Hole, Leaf, Node, Tree, to_text
 from .grammar import Grammar, Production
 
 
@@ -36,8 +40,38 @@ def flatten(t: Tree) -> Tree:
     return Node(t.kind, tuple(out))
 
 
-def canonical(t: Tree) -> str:
-    """The transposition key of a candidate."""
+def never_fails(t: Tree, mission: Mission) -> bool:
+    """An action without requirement never fails (the system gives it no failure event); a
+    Fallback with such a child never fails, nor does a Sequence of such children. Holes and
+    conditions may fail."""
+    if isinstance(t, Leaf):
+        a = mission.action(t.name)
+        return a is not None and not a.requires
+    if isinstance(t, Node):
+        if t.kind == FALLBACK:
+            return any(never_fails(c, mission) for c in t.children)
+        return all(never_fails(c, mission) for c in t.children)
+    return False
+
+
+def drop_unreachable(t: Tree, mission: Mission) -> Tree:
+    """Remove the children of a Fallback after one that never fails: no completion ticks them.
+    A node left with one child is replaced by it."""
+    if not isinstance(t, Node):
+        return t
+    kids: list[Tree] = []
+    for c in t.children:
+        kids.append(drop_unreachable(c, mission))
+        if t.kind == FALLBACK and never_fails(c, mission):
+            break
+    return kids[0] if len(kids) == 1 else Node(t.kind, tuple(kids))
+
+
+def canonical(t: Tree, mission: Mission | None = None) -> str:
+    """The transposition key of a candidate: unreachable Fallback children dropped (with a
+    mission), then same-kind nesting flattened."""
+    if mission is not None:
+        t = drop_unreachable(t, mission)
     return to_text(flatten(t))
 
 

@@ -1,7 +1,8 @@
 """The library entry point of synthesis: ``synthesize(mission, options) -> SynthResult``.
 
 Runs the MCTS of :mod:`.mcts` over the mission's search grammar and, when it finds an answer,
-fills the answer's dead holes minimally and re-verifies the tree with every verification engine
+fills the answer's dead holes minimally, drops the Fallback children no run can tick
+(:func:`.space.drop_unreachable`), and re-verifies the tree with every verification engine
 that is available (``explicit`` and ``symbolic``), so a wrong answer from the search's own
 engine, or a wrong search shortcut, cannot be printed as correct.
 """
@@ -21,7 +22,7 @@ from ..tree import Tree, to_text
 from ..verify import ENGINES, Options, Verdict, get_engine
 from .grammar import Grammar, inline, load_grammar
 from .mcts import Outcome, Search, SearchOptions, Stats
-from .space import complete_minimally
+from .space import complete_minimally, drop_unreachable
 
 
 @dataclass
@@ -99,7 +100,9 @@ def synthesize(mission: Mission, options: SearchOptions = SearchOptions(),
     grammar = search_grammar(mission, options, grammar_path)
     out: Outcome = Search(mission, formula, grammar, options, progress).run()
     t0 = time.perf_counter()
-    tree = complete_minimally(out.answer, grammar) if out.answer is not None else None
+    tree = None
+    if out.answer is not None:  # dead holes filled, then unreachable Fallback children dropped
+        tree = drop_unreachable(complete_minimally(out.answer, grammar), mission)
     verdicts: dict[str, str] = {}
     found = False
     reason = out.reason
