@@ -20,8 +20,8 @@ from smtbt.export.promela import NONE_ATOM, Names, shift, to_promela
 from smtbt.system import System
 
 # -O0: the models are small, so gcc -O2 (3-4 s per model here) costs more than pan ever
-# saves. -DNOREDUCE: the model is one process, so partial-order reduction buys nothing; turning it off
-# removes one moving part. -DMEMLIM (MB): pan stops and says so rather than swap.
+# saves. -DNOREDUCE: the model is one process, so partial-order reduction buys nothing;
+# turning it off removes one moving part. -DMEMLIM (MB): pan stops and says so rather than swap.
 CFLAGS = ["-O0", "-w", "-DNOREDUCE", "-DMEMLIM=2048", "-DVECTORSZ=4096"]
 DEPTH = 200_000        # pan -m: deeper searches fail loudly ("max search depth too small")
 HASH = 20              # pan -w: 2^20 slots; a collision costs time, never correctness
@@ -67,8 +67,8 @@ def compile_model(model: str, workdir: Path, timeout: float = 300) -> Path:
 def run_claim(workdir: Path, name: str, timeout: float = 300) -> bool:
     """True iff pan finds no acceptance cycle for claim ``name`` (the claim holds)."""
     try:
-        p = subprocess.run(["./pan", "-a", "-n", f"-m{DEPTH}", f"-w{HASH}", "-N", name], cwd=workdir,
-                           capture_output=True, text=True, timeout=timeout)
+        p = subprocess.run(["./pan", "-a", "-n", f"-m{DEPTH}", f"-w{HASH}", "-N", name],
+                           cwd=workdir, capture_output=True, text=True, timeout=timeout)
     except subprocess.TimeoutExpired:
         raise SpinFailed(f"pan -N {name}: timed out after {timeout} s") from None
     out = p.stdout + p.stderr

@@ -169,7 +169,7 @@ def test_x_is_refused():
 
 CLASH = """
 name = "clash"
-conditions = ["do", "none", "pc", "n_run"]
+conditions = ["do", "none", "pc", "n_run", "for", "_pid", "AtA"]
 volatile = ["pc"]
 spec = "F run_s & G (run_s -> do)"
 [init]
@@ -191,9 +191,11 @@ def test_names_that_clash_with_promela_are_renamed():
     m = parse_mission(CLASH, "clash.toml")
     system = compile_system(m, parse_tree("(? (-> pc run) skip)"))
     claims = {"c0": m.spec, "c1": parse_spec("G F skip_s | G F run_s", m),
-              "c2": parse_spec("F G none", m), "c3": parse_spec("G (none -> F do)", m)}
+              "c2": parse_spec("F G none", m), "c3": parse_spec("G (none -> F do)", m),
+              "c4": parse_spec("G F (for | _pid) -> G (AtA | pc)", m)}
     text = to_promela(system, claims)
     assert "bool do_ = false;" in text and "bool none_ = false;" in text
+    assert "bool for_ " in text and "bool u_pid " in text and "bool AtA " in text
     got = spin_verdicts(system, claims)
     assert got == {k: spot_holds(system, f) for k, f in claims.items()}
     assert set(got.values()) == {True, False}

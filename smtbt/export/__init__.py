@@ -26,5 +26,6 @@ EXPORTERS: dict[str, str] = {
 def export(format: str, system: System, formula: L.Formula) -> str:
     """The text of ``system`` (with ``formula`` where the format carries a spec) in ``format``."""
     if format not in EXPORTERS:
-        raise SmtbtError(f"unknown export format {format!r} (valid: {', '.join(sorted(EXPORTERS))})")
+        raise SmtbtError(f"unknown export format {format!r} "
+                         f"(valid: {', '.join(sorted(EXPORTERS))})")
     return importlib.import_module(EXPORTERS[format]).export(system, formula)

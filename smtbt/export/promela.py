@@ -26,8 +26,10 @@ from ..errors import SmtbtError
 from ..system import System, Transition
 
 NONE = "none"
-# Promela keywords and predefined names, Spin's LTL operator words, and names pan.c takes for
-# itself: a mission name equal to one of these gets a trailing underscore in the model.
+# Promela keywords and predefined names, Spin's LTL operator words, names pan.c takes for
+# itself, and C keywords (variables become C struct fields in pan.c): a mission name equal to
+# one of these gets a trailing underscore in the model; a leading underscore (Spin's own
+# names) gets a "u" in front.
 _RESERVED = frozenset("""
     active assert atomic bit bool break byte c_code c_decl c_expr c_state c_track chan d_proctype
     d_step do else empty enabled eval false fi full goto hidden if init inline int len local
@@ -36,6 +38,8 @@ _RESERVED = frozenset("""
     always eventually until weakuntil stronguntil release implies equivalent next
     U V W X R M F G
     none pc ev main now state trail Claim
+    auto case char const continue default double enum extern float for long register return
+    signed sizeof static struct switch union void volatile while
 """.split())
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 _MTYPE_LIMIT = 255
@@ -48,8 +52,8 @@ class Names:
         taken = set(_RESERVED)
 
         def fresh(name: str) -> str:
-            out = name
-            while out in taken or out.startswith("_"):
+            out = "u" + name if name.startswith("_") else name
+            while out in taken:
                 out += "_"
             taken.add(out)
             return out
@@ -94,7 +98,8 @@ def to_promela(system: System, claims: dict[str, L.Formula]) -> str:
         note = "  /* chosen before the first event */" if init is None else ""
         out.append(f"bool {names.conds[c]} = {'true' if init else 'false'};{note}")
     for a in system.counters:
-        out.append(f"byte {names.counters[a]} = 0;   /* ticks {a} has been running, 0..{system.bound} */")
+        out.append(f"byte {names.counters[a]} = 0;   "
+                   f"/* ticks {a} has been running, 0..{system.bound} */")
     out.append(f"{pc_type} pc = 0;")
     out.append(f"mtype ev = {NONE};")
     out += ["", "active proctype bt() {", "  do", "  :: atomic {"]
