@@ -11,11 +11,14 @@ from pathlib import Path
 
 import pytest
 
+from catalog import cases
 from randgen import random_spec, random_tree
 from spin_oracle import require_spin, spin_verdicts
 from spot_oracle import spot_holds
 from smtbt import logic as L
 from smtbt.mission import load_mission
+from smtbt.spec import parse_spec
+from smtbt.syntax.bt import parse_tree
 from smtbt.system import compile_system
 from smtbt.tree import to_text
 from smtbt.verify import Verdict, check
@@ -43,6 +46,14 @@ def _pairs(seed: int, n_trees: int, specs_per_tree: int, allow_next: bool):
         tree = random_tree(rng, m, max_leaves=9, holes=True)
         yield m, compile_system(m, tree), [random_spec(rng, m, tree, allow_next)
                                           for _ in range(specs_per_tree)]
+
+
+def test_spot_oracle_on_the_catalog():
+    """The oracle itself gets the catalog's expected verdicts (X cases included)."""
+    for c in cases():
+        m = load_mission(c.mission)
+        f = parse_spec(c.spec, m) if c.spec else m.spec
+        assert spot_holds(compile_system(m, parse_tree(c.tree)), f) == c.holds, c.id
 
 
 def test_test_missions_cover_the_features():

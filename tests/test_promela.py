@@ -75,6 +75,22 @@ def test_catalog_through_spin(key, group):
     assert got == expected
 
 
+@pytest.mark.spin
+@pytest.mark.slow
+def test_spin_translates_the_negated_charge_spec():
+    """Where Spin's own translation of a negated spec finishes (charge: a few seconds), it gives
+    the same verdict as the Spot-made never claim: that path hides nothing."""
+    require_spin()
+    negations = [c for c in cases() if c.mission == "charge" and c.spec
+                 and c.spec.startswith("!(")]
+    assert len(negations) == 2
+    for c in negations:
+        m, system = _system("charge", c.tree)
+        f = parse_spec(c.spec, m)
+        assert spin_verdicts(system, {"n": f}) == {"n": False}
+        assert spin_verdicts(system, {"n": f}, translator="spot") == {"n": False}
+
+
 def test_every_catalog_case_is_checked_somewhere():
     """The X cases the Spin test skips are few, and the grouping loses no case."""
     n = sum(len(g) for _, g in GROUPS)
