@@ -194,15 +194,19 @@ def section_baselines(args, base: dict | None) -> None:
 
 def section_jobs(args) -> None:
     print("\n## Leaf parallelisation: --jobs 2 against --jobs 1 (median search s)\n")
+    print("`all children`: every child of an expansion simulated in one batch (the paper's "
+          "scheme, width=None), so the two runs do the same search; `default`: one child per "
+          "visit, and --jobs J simulates J at a time, which changes the search.\n")
     rows = []
     for name in ("pickup", "alarm"):
-        one = runs(name, args.seeds, args.time_limit)
-        for width in (None,):
-            pass
-        two = runs(name, args.seeds, args.time_limit, jobs=2)
-        rows.append([name, f"{med(one, 'search_seconds'):.2f}", f"{med(two, 'search_seconds'):.2f}",
-                     int(med(one, "verified")), int(med(two, "verified"))])
-    print(table(["mission", "jobs 1 s", "jobs 2 s", "verified (1)", "verified (2)"], rows))
+        for label, kw in (("all children", dict(width=None)), ("default", {})):
+            one = runs(name, args.seeds, args.time_limit, **kw)
+            two = runs(name, args.seeds, args.time_limit, jobs=2, **kw)
+            rows.append([name, label, f"{solved(one)} {time_cell(one, args.time_limit)}",
+                         f"{solved(two)} {time_cell(two, args.time_limit)}",
+                         int(med(one, "verified")), int(med(two, "verified"))])
+    print(table(["mission", "scheme", "jobs 1: solved, s", "jobs 2: solved, s",
+                 "verified (1)", "verified (2)"], rows))
 
 
 def section_engines(args) -> None:

@@ -110,7 +110,8 @@ def _text(name: str, r: SynthResult) -> str:
     lines = []
     if r.found and r.tree is not None:
         lines.append(to_text(r.tree))
-        lines.append(f"# found for {name} in {r.seconds:.2f} s; re-verified: "
+        lines.append(f"# found for {name} in {r.seconds:.2f} s (search {r.search_seconds:.2f} s, "
+                     f"re-verification {r.reverify_seconds:.2f} s); re-verified: "
                      + ", ".join(f"{k} {v}" for k, v in r.reverified.items()))
     else:
         why = {"time": "time limit reached", "exhausted": "search space exhausted",

@@ -37,8 +37,8 @@ from ..tree import FALLBACK, SEQUENCE, Hole, Leaf, Node, Tree, holes
 from .grammar import Grammar
 from .parallel import Evaluator
 from .prune import required_nodes, stutter_duplicate
-from .simulate import (ANSWER, DETERMINED, OPEN, REFUTED, UNCOVERED, Evaluation, Settings,
-                       prior)
+from .simulate import (ANSWER, DETERMINED, OPEN, REFUTED, UNCOVERED, UNDECIDED, Evaluation,
+                       Settings, prior)
 from .space import canonical, expand
 from .value import Weights
 
@@ -78,6 +78,7 @@ class Stats:
     pruned_stutter: int = 0            # a condition ticked twice in a row
     pruned_cover: int = 0              # cannot hold the nodes the spec needs
     cache_hits: int = 0                # transposition table
+    undecided: int = 0                 # determined, the engine said unknown (bounded engine)
     expansions: int = 0
     verifier_seconds: float = 0.0
     max_depth: int = 0
@@ -266,6 +267,9 @@ class Search:
                 st.free += 1
             if e.kind == ANSWER:
                 answer = child if answer is None else answer
+                continue
+            if e.kind == UNDECIDED:
+                st.undecided += 1
                 continue
             if e.kind in (DETERMINED, REFUTED, UNCOVERED):
                 if e.kind == DETERMINED:

@@ -35,6 +35,7 @@ from .value import Weights, spec_names, v1, v2, v3, v4
 
 ANSWER, DETERMINED, REFUTED, OPEN = "answer", "determined", "refuted", "open"
 UNCOVERED = "uncovered"        # pruned by the cover rule, without a verifier call
+UNDECIDED = "undecided"        # determined, but the engine said UNKNOWN (not expanded further)
 NEVER_UNKNOWN = L.Globally(L.Not(L.Atom(UNKNOWN)))
 AVOID = Options(avoid=frozenset({UNKNOWN}))
 
@@ -131,8 +132,6 @@ def evaluate(tree: Tree, parent: Tree | None, production: Production | None,
         r = check(system, formula, options)
         spent += time.perf_counter() - t0
         calls += 1
-        if r.verdict is Verdict.UNKNOWN:
-            raise RuntimeError(f"engine {s.engine} could not decide: {r.reason}")
         return r
 
     n_holes = len(holes(tree))
@@ -146,13 +145,16 @@ def evaluate(tree: Tree, parent: Tree | None, production: Production | None,
         r = ask(s.formula)
         if r.verdict is Verdict.HOLDS:
             return Evaluation(ANSWER, math.inf, live, calls, spent)
+        if r.verdict is Verdict.UNKNOWN:   # a bounded engine: neither answer nor refuted
+            return Evaluation(UNDECIDED, -math.inf, live, calls, spent)
         return Evaluation(DETERMINED, -math.inf, live, calls, spent)
 
     def paper_open() -> Evaluation:
         r = ask(s.formula)
         if r.verdict is Verdict.HOLDS:
             return Evaluation(OPEN, math.inf, live, calls, spent, holds_open=True)
-        return Evaluation(OPEN, value(r.length), live, calls, spent, v4=v4(r.length))
+        n = r.length if r.verdict is Verdict.VIOLATED else None
+        return Evaluation(OPEN, value(n), live, calls, spent, v4=v4(n))
 
     if s.values == "simulator":
         return _simulator(tree, system, s, n_holes, ask)
@@ -175,18 +177,20 @@ def evaluate(tree: Tree, parent: Tree | None, production: Production | None,
             return paper_open()
         init = tuple((c, v) for c, v in zip(system.conditions, system.init) if v is not None)
         return Evaluation(OPEN, value(1), live, calls, spent, v4=0.0, at_hole=init)
+    avoided = None
     if s.refute:
-        r = ask(s.formula, AVOID)
-        if r.verdict is Verdict.VIOLATED:
+        avoided = ask(s.formula, AVOID).verdict
+        if avoided is Verdict.VIOLATED:
             return Evaluation(REFUTED, -math.inf, live, calls, spent)
     g = ask(NEVER_UNKNOWN)
     if g.verdict is Verdict.HOLDS:
-        if s.refute:  # no hole-avoiding counterexample, and every run avoids the holes
+        if avoided is Verdict.HOLDS:  # no hole-avoiding counterexample; every run avoids holes
             return Evaluation(ANSWER, math.inf, live, calls, spent)
         return determined()
     if s.values == "paper":
         return paper_open()
-    return Evaluation(OPEN, value(g.length), live, calls, spent, v4=v4(g.length),
+    n = g.length if g.verdict is Verdict.VIOLATED else None
+    return Evaluation(OPEN, value(n), live, calls, spent, v4=v4(n),
                       at_hole=_hole_state(system, g.counterexample))
 
 
