@@ -266,3 +266,17 @@ def test_an_unfinished_search_is_an_error_not_holds(tmp_path: Path, monkeypatch)
     monkeypatch.setattr(spin_oracle, "DEPTH", 5)
     with pytest.raises(spin_oracle.SpinFailed, match="did not finish"):
         run_claim(tmp_path, "spec")
+
+
+@pytest.mark.spin
+def test_constants_and_propositional_claims_through_spin():
+    """Top-level constants and state formulas (judged at the first event only) via Spin."""
+    require_spin()
+    m, system = _system("charge", "(? LowBattery GotoDestination)")
+    claims = {"t": L.TRUE, "f": L.FALSE, "p": parse_spec("LowBattery_s", m),
+              "q": parse_spec("LowBattery_s | LowBattery_f", m),
+              "r": parse_spec("!AtDestinationPos & (LowBattery_f | LowBattery)", m),
+              "w": parse_spec("LowBattery_f W AtDestinationPos", m)}
+    got = spin_verdicts(system, claims)
+    assert got == {k: spot_holds(system, f) for k, f in claims.items()}
+    assert got["t"] and not got["f"] and not got["p"] and got["q"] and got["r"]
