@@ -238,9 +238,9 @@ class LassoBMC:
                         z3.Implies(act, enc.equal_at(n, self.end)))
         return act
 
-    def lasso(self, model: z3.ModelRef) -> Lasso:
-        """The k-lasso of a model of bound ``k``."""
-        k = self.k
+    def lasso(self, model: z3.ModelRef, k: int | None = None) -> Lasso:
+        """The k-lasso of a model of bound ``k`` (default: the last bound added)."""
+        k = self.k if k is None else k
         steps = [self.path.read(model, i) for i in range(1, k + 1)]
         targets = [i for i in range(1, k + 1)
                    if z3.is_true(model.eval(self.places[i][2], model_completion=True))]

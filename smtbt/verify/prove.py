@@ -11,10 +11,13 @@
   < K`` is an invariant for some ``K``, no run is accepted, so the spec holds. Each invariant is
   discharged by Z3's Spacer (Komuravelli, Gurfinkel and Chaki, "SMT-Based Model Checking for
   Recursive Programs", CAV 2014) on constrained Horn clauses. On a finite system it is complete:
-  without an accepting lasso a run completes at most as many rounds as there are product states.
+  without an accepting lasso a run completes at most as many rounds as there are product states
+  (the engine caps ``K`` for time, so in practice it is a sound but incomplete attempt).
+* :func:`scc_induction` — every fair SCC of that automaton is shown dead: from any state that
+  satisfies the mined invariant (:mod:`.invariants`), no path of ``D`` steps stays in it.
 
-Both honour ``avoid`` (runs never emit those events): then HOLDS means "no run that avoids them
-violates the spec". Neither returns a counterexample: the lasso BMC finds those, shortest first.
+All honour ``avoid`` (runs never emit those events): then HOLDS means "no run that avoids them
+violates the spec". None returns a counterexample: the lasso BMC finds those, shortest first.
 """
 
 from __future__ import annotations
