@@ -48,7 +48,7 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
         return replace(cache[key], seconds=time.perf_counter() - t0)
     result = _check(system, formula, options, t0)
     result.seconds = time.perf_counter() - t0
-    if result.verdict != Verdict.UNKNOWN or not result.reason.startswith("time limit"):
+    if result.verdict is not Verdict.UNKNOWN:    # an UNKNOWN may depend on the time limit
         cache[key] = result
     return result
 
