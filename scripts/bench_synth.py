@@ -28,15 +28,13 @@ import itertools
 import statistics
 import sys
 import time
-from dataclasses import replace
 
 from smtbt.mission import load_mission
-from smtbt.search.grammar import load_grammar
 from smtbt.search.mcts import SearchOptions
 from smtbt.search.synth import reverify, synthesize
 from smtbt.search.value import Weights
 from smtbt.system import compile_system
-from smtbt.tree import Hole, Leaf, Node, Tree, to_text
+from smtbt.tree import Leaf, Node, Tree, to_text
 from smtbt.verify import Verdict, get_engine
 
 MISSIONS = ["charge", "patrol1", "patrol2", "pickup", "alarm"]
@@ -48,7 +46,9 @@ ENUM_ANCHOR = {"charge": 84, "patrol1": 504, "patrol2": 504, "pickup": 13097, "a
 TARGET_S = {"charge": 2, "patrol1": 2, "patrol2": 2, "pickup": 5, "alarm": 10}
 
 PAPER_PROFILE = dict(values="paper", width=None, progress=0.0, penalty=None, inline=False)
-SIMULATOR = dict(values="simulator", refute=False, static=False, stutter=False, penalty=None)
+SIMULATOR = dict(values="simulator", refute=False, static=False, stutter=False, cover=False,
+                 progress=0.0,
+                 penalty=None)
 
 
 def runs(name: str, seeds: list[int], limit: float, **kw) -> list[dict]:

@@ -85,3 +85,18 @@ def test_size_bound_counts_minimal_completions():
     sizes = [len(complete_trees(g, n)) for n in (1, 2, 3)]
     assert sizes[0] == 2 and sizes[0] < sizes[1] < sizes[2]
     assert max(size(parse_tree(t)) for t in complete_trees(g, 3)) == 3
+
+
+def test_a_mission_names_its_own_grammar(tmp_path):
+    from importlib import resources
+    text = resources.files("smtbt.missions").joinpath("patrol1.toml").read_text("utf-8")
+    (tmp_path / "only_seq.grammar").write_text("Root ::= (-> A Root) | A\nA ::= @actions\n")
+    (tmp_path / "m.toml").write_text('grammar = "only_seq.grammar"\n' + text)
+    m = load_mission(str(tmp_path / "m.toml"))
+    g = load_grammar(m)
+    assert g.source.endswith("only_seq.grammar")
+    assert [to_text(p.rhs) for p in g.productions("Root")] == ["(-> <A> <Root>)", "<A>"]
+    from smtbt.search.mcts import SearchOptions
+    from smtbt.search.synth import synthesize
+    r = synthesize(m, SearchOptions(time_limit=30), check_answer=False)
+    assert r.found and "?" not in to_text(r.tree)      # only Sequences in this grammar
