@@ -87,14 +87,12 @@ def _solver(enc: Encoding, timeout: float | None) -> z3.Solver:
 
 
 def k_induction(enc: Encoding, p: L.Formula, avoid: frozenset[str], max_k: int,
-                timeout: float | None = None, deadline: float | None = None) -> Proof:
-    """:func:`_k_induction` first without, then with the mined invariant (mining costs more
+                timeout: float | None = None, deadline: float | None = None,
+                strengthen: bool = True) -> Proof:
+    """:func:`_k_induction`, with the mined invariant when ``strengthen`` (mining costs more
     than a plain attempt, which often decides: inductive at once, or refuted by the base)."""
-    plain = _k_induction(enc, p, avoid, min(max_k, 16), [], timeout, deadline)
-    if plain.proved is not None or "time limit" in plain.reason:
-        return plain
-    return _k_induction(enc, p, avoid, max_k, invariant(enc, timeout=timeout), timeout,
-                        deadline)
+    inv = invariant(enc, timeout=timeout) if strengthen else []
+    return _k_induction(enc, p, avoid, max_k, inv, timeout, deadline)
 
 
 def _k_induction(enc: Encoding, p: L.Formula, avoid: frozenset[str], max_k: int,
@@ -261,7 +259,8 @@ def fair_sccs(aut: Buchi) -> list[frozenset[int]]:
 
 
 def scc_induction(enc: Encoding, formula: L.Formula, avoid: frozenset[str], max_depth: int,
-                  timeout: float | None = None, deadline: float | None = None) -> Proof:
+                  timeout: float | None = None, deadline: float | None = None,
+                  strengthen: bool = True) -> Proof:
     """Prove the spec by showing that no run can stay in a fair SCC of the automaton.
 
     An accepting run of the product ends inside one fair SCC ``C`` of the automaton of the
@@ -275,7 +274,7 @@ def scc_induction(enc: Encoding, formula: L.Formula, avoid: frozenset[str], max_
     """
     aut = translate(L.Not(formula), frozenset(enc.events))
     depth = 0
-    inv = invariant(enc, timeout=timeout) if fair_sccs(aut) else []
+    inv = invariant(enc, timeout=timeout) if strengthen and fair_sccs(aut) else []
     for comp in fair_sccs(aut):
         d = _kill(enc, aut, comp, avoid, inv, max_depth, timeout, deadline)
         if isinstance(d, str):

@@ -87,25 +87,30 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
                           stats={**_stats(solver, bmc.k), "proof_depth": p.depth})
         return None
 
+    # Cheap attempts first (no mined invariant), then the whole BMC, then the costly ones:
+    # a violated spec with a long shortest lasso should not pay for the expensive proofs.
     found = search(min(options.bound, PROBE))
     if found is not None:
         return found
     inv = is_invariant(formula)
-    if inv is not None:
-        done = proved(k_induction(enc, inv, options.avoid, max(options.bound, PROBE),
-                                  options.solver_timeout, deadline))
+    depth = max(options.bound, PROBE)
+    for strengthen in (False, True):
+        if inv is not None:
+            done = proved(k_induction(enc, inv, options.avoid, depth if strengthen else PROBE + 4,
+                                      options.solver_timeout, deadline, strengthen))
+            if done is not None:
+                return done
+            if attempts[-1].proved is False:     # refuted: only the lasso is missing
+                return search(options.bound) or unknown(
+                    f"the invariant is violated by a path, but no lasso up to bound {bmc.k}")
+        done = proved(scc_induction(enc, formula, options.avoid,
+                                    depth if strengthen else 2 * PROBE,
+                                    options.solver_timeout, deadline, strengthen))
         if done is not None:
             return done
-        if attempts[-1].proved is False:     # refuted: only the lasso is missing
-            return search(options.bound) or unknown(
-                f"the invariant is violated by a path, but no lasso up to bound {bmc.k}")
-    done = proved(scc_induction(enc, formula, options.avoid, max(options.bound, PROBE),
-                                options.solver_timeout, deadline))
-    if done is not None:
-        return done
-    found = search(options.bound)
-    if found is not None:
-        return found
+        found = search(options.bound)
+        if found is not None:
+            return found
     end = deadline if deadline is not None else time.perf_counter() + LIVENESS_BUDGET
     if time.perf_counter() < end:
         done = proved(k_liveness(enc, formula, options.avoid, LIVENESS_K,
