@@ -12,6 +12,12 @@ space holds no answer.
 The choices the paper leaves open, each an option of :class:`SearchOptions`:
 
 * which hole: the leftmost live one (see :mod:`.space` for why);
+* how many children are simulated: all of an expansion at once (``width=None``, the paper's
+  leaf parallelisation) or, by default, ``width=1`` per visit in the order of a verifier-free
+  prior (progressive widening, :func:`.simulate.prior`); the best pending child competes in
+  UCT with score ``prior + c * sqrt(ln N)``;
+* ``lookahead``: a child valued without a verifier call (its first location is a hole, so V
+  says nothing about it) is expanded at once, so its value comes from its children;
 * UCT: ``Q/n + c * sqrt(ln N / n)`` over the mean value Q of a child's simulated
   descendants; ``c`` is ``uct_c``; ties are broken by a seeded random number, so ``seed``
   chooses among equally good candidates;
@@ -45,6 +51,9 @@ from .value import Weights
 
 @dataclass(frozen=True)
 class SearchOptions:
+    """Every constant of the search; the defaults are measured by ``scripts/bench_synth.py``
+    (``docs/synthesis.md``)."""
+
     seed: int = 1
     time_limit: float = 60.0
     max_leaves: int = 5
