@@ -56,16 +56,12 @@ def _run(engine: str, system, formula):
 @pytest.mark.parametrize("engine", ENGINES)
 @pytest.mark.parametrize("case", cases(), ids=lambda c: c.id)
 def test_catalog(engine, case):
-    """The catalog's verdicts. The symbolic engine may leave a true paper spec undecided
-    (UNKNOWN, with the reason; docs/engines.md lists which), never say the wrong verdict."""
+    """The catalog's verdicts, identical in every engine (the paper trees' specs hold)."""
     m = load_mission(case.mission)
     system = compile_system(m, parse_tree(case.tree))
     formula = parse_spec(case.spec, m) if case.spec else m.spec
     result = _run(engine, system, formula)
     expected = Verdict.HOLDS if case.holds else Verdict.VIOLATED
-    if engine == "symbolic" and case.holds and result.verdict is Verdict.UNKNOWN:
-        assert "no proof" in result.reason
-        return
     assert result.verdict is expected, result.reason
 
 

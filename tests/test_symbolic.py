@@ -96,8 +96,7 @@ def test_a_bound_alone_never_proves():
 def test_proofs_name_their_method():
     for tree, spec, method in [("Pickup", "G Pickup_f", "kinduction"),
                                ("GotoA", "G F GotoA_s", "scc-induction"),
-                               ("(-> GotoA GotoB)", "G (GotoA_s -> X GotoB_r | X GotoB_s)",
-                                "kliveness")]:
+                               ("(? AtA GotoA)", "F G AtA_s", "kliveness")]:
         m, system = _system("pickup", tree)
         result = symbolic.check(system, parse_spec(spec, m))
         assert (result.verdict, result.method) == (Verdict.HOLDS, method), result.reason

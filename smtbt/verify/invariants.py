@@ -18,6 +18,7 @@ import z3
 
 from ..explore import stepper
 from ..system import System
+from .buchi import Buchi
 from .encode import Encoding, StateVars
 
 Literal = tuple[int, bool]          # (atom index, polarity)
@@ -61,17 +62,8 @@ def _samples(system: System, runs: int, length: int, seed: int) -> list[tuple]:
     return out
 
 
-def invariant(enc: Encoding, runs: int = 60, length: int = 60, seed: int = 0,
-              timeout: float | None = None) -> list[z3.BoolRef]:
-    """Clauses over a fresh state ``?inv`` that hold in every position of every run.
-
-    Returns them as terms over :meth:`Encoding.state` ``("?inv")``; instantiate with
-    :func:`holds_at`. The result is cached on the encoding.
-    """
-    cached = enc.__dict__.get("_invariant")
-    if cached is not None:
-        return cached
-    vals = [_valuation(enc, s) for s in _samples(enc.system, runs, length, seed)]
+def _candidates(vals: list[list[bool]], paired: int) -> list[tuple[Literal, ...]]:
+    """1- and 2-literal clauses true in every sample (pairs among the first ``paired``)."""
     n = len(vals[0]) if vals else 0
     true_in = [all(v[i] for v in vals) for i in range(n)]
     false_in = [all(not v[i] for v in vals) for i in range(n)]
@@ -81,9 +73,6 @@ def invariant(enc: Encoding, runs: int = 60, length: int = 60, seed: int = 0,
             cands.add(((i, True),))
         if false_in[i]:
             cands.add(((i, False),))
-    # Pairs over the conditions, pc and counters only: clauses that name the last event are
-    # many, cost the most to refute, and are rarely what the induction is missing.
-    paired = n - len(enc.system.emitted)
     for i, j in itertools.combinations(range(paired), 2):
         for pi in (True, False):
             if (true_in[i] and pi) or (false_in[i] and not pi):
@@ -93,39 +82,53 @@ def invariant(enc: Encoding, runs: int = 60, length: int = 60, seed: int = 0,
                     continue
                 if all(v[i] == pi or v[j] == pj for v in vals):
                     cands.add(((i, pi), (j, pj)))
-    clauses = _houdini(enc, sorted(cands), timeout)
+    return sorted(cands)
+
+
+def invariant(enc: Encoding, runs: int = 60, length: int = 60, seed: int = 0,
+              timeout: float | None = None) -> list[z3.BoolRef]:
+    """Clauses over the state ``?h1`` that hold in every position of every run.
+
+    Instantiate them with :func:`holds_at`. The result is cached on the encoding.
+    """
+    cached = enc.__dict__.get("_invariant")
+    if cached is not None:
+        return cached
+    vals = [_valuation(enc, s) for s in _samples(enc.system, runs, length, seed)]
+    # Pairs over the conditions, pc and counters only: clauses that name the last event are
+    # many, cost the most to refute, and are rarely what the induction is missing.
+    cands = _candidates(vals, len(vals[0]) - len(enc.system.emitted) if vals else 0)
+    s0, s1, s2 = enc.state("?h0"), enc.state("?h1"), enc.state("?h2")
+    init = [*enc.init(s0), *enc.step(s0, s1, enc.step_vars("?hx0"), True)]
+    step = [*enc.domain(s1), enc.started(s1), *enc.step(s1, s2, enc.step_vars("?hx1"), None)]
+    clauses = _houdini(enc.ctx, cands, _atoms(enc, s1), _atoms(enc, s2), init, step, timeout)
     enc.__dict__["_invariant"] = clauses
     return clauses
 
 
-def _houdini(enc: Encoding, cands: list[tuple[Literal, ...]],
+def _houdini(ctx: z3.Context, cands: list[tuple[Literal, ...]], a1: list[z3.BoolRef],
+             a2: list[z3.BoolRef], init: list[z3.BoolRef], step: list[z3.BoolRef],
              timeout: float | None) -> list[z3.BoolRef]:
-    ctx = enc.ctx
-    s0, s1, s2 = enc.state("?h0"), enc.state("?h1"), enc.state("?h2")
-    a1, a2 = _atoms(enc, s1), _atoms(enc, s2)
+    """The candidates (over atoms ``a1``) that survive initiation (``init`` constrains the
+    state of ``a1``) and consecution (``step`` leads from ``a1``'s state to ``a2``'s)."""
 
     def clause(atoms: list[z3.BoolRef], c: tuple[Literal, ...]) -> z3.BoolRef:
         return z3.Or(*[atoms[i] if p else z3.Not(atoms[i]) for i, p in c])
 
     def drop(solver: z3.Solver, atoms: list[z3.BoolRef], live: list) -> bool:
-        """Drop the candidates false in a model of ``solver``; False when there is none."""
+        """Drop the candidates false in models of ``solver``; False if the solver gave up."""
         lits = [z3.Bool(f"?cand{k}", ctx) for k in range(len(live))]
         for lit, c in zip(lits, live):
             solver.add(lit == clause(atoms, c))
-        changed = True
-        while changed and live:
-            changed = False
-            r = solver.check(z3.Not(z3.And(*[lits[k] for k in range(len(live))])))
+        while live:
+            r = solver.check(z3.Not(z3.And(*lits)))
             if r != z3.sat:
                 return r == z3.unsat
             m = solver.model()
             keep = [k for k in range(len(live))
                     if z3.is_true(m.eval(lits[k], model_completion=True))]
-            if len(keep) == len(live):
-                return True
             live[:] = [live[k] for k in keep]
             lits = [lits[k] for k in keep]
-            changed = True
         return True
 
     def fresh_solver() -> z3.Solver:
@@ -135,26 +138,100 @@ def _houdini(enc: Encoding, cands: list[tuple[Literal, ...]],
         return s
 
     live = list(cands)
-    init = fresh_solver()                        # initiation: every first position
-    init.add(*enc.init(s0), *enc.step(s0, s1, enc.step_vars("?hx0"), True))
-    if not drop(init, a1, live):
+    first = fresh_solver()                       # initiation: every first position
+    first.add(*init)
+    if not drop(first, a1, live):
         return []
     while live:                                  # consecution, until a fixpoint
-        step = fresh_solver()
-        step.add(*enc.domain(s1), enc.started(s1),
-                 *enc.step(s1, s2, enc.step_vars("?hx1"), None))
-        step.add(*[clause(a1, c) for c in live])
+        solver = fresh_solver()
+        solver.add(*step, *[clause(a1, c) for c in live])
         before = len(live)
-        if not drop(step, a2, live):
+        if not drop(solver, a2, live):
             return []
         if len(live) == before:
             break
-    return [clause(a1, c) for c in live] if live else []
+    return [clause(a1, c) for c in live]
 
 
-def holds_at(enc: Encoding, clauses: list[z3.BoolRef], s: StateVars) -> list[z3.BoolRef]:
-    """The invariant's clauses instantiated at state ``s``."""
+def holds_at(enc: Encoding, clauses: list[z3.BoolRef], s: StateVars,
+             q: z3.ExprRef | None = None) -> list[z3.BoolRef]:
+    """Invariant clauses instantiated at state ``s`` (and automaton state ``q``)."""
     if not clauses:
         return []
     tpl = enc.state("?h1")
-    return [z3.substitute(z3.And(*clauses), *zip(tpl.all(), s.all()))]
+    pairs = list(zip(tpl.all(), s.all()))
+    if q is not None:
+        pairs.append((z3.BitVec("?hq1", q.size(), enc.ctx), q))
+    return [z3.substitute(z3.And(*clauses), *pairs)]
+
+
+def product_invariant(enc: Encoding, aut: Buchi, avoid: frozenset[str], qbits: int,
+                      runs: int = 60, length: int = 60, seed: int = 0,
+                      timeout: float | None = None) -> list[z3.BoolRef]:
+    """Inductive clauses over (state ``?h1``, automaton state ``?hq1``) of the product of the
+    system (runs avoiding ``avoid``) with ``aut``: e.g. "while the automaton is still in its
+    ``G !a`` state, the effect of ``a`` has not happened"."""
+    key = ("_product_invariant", aut, avoid, qbits)
+    cached = enc.__dict__.get(key)
+    if cached is not None:
+        return cached
+    sysm = enc.system
+    names = {e: i for i, e in enumerate(sysm.events)}
+
+    def label(q: int, state: tuple) -> bool:
+        ev, conds = state[3], state[1]
+        def atom(x: str) -> bool:
+            if x in enc.cond_index:
+                return bool(conds >> enc.cond_index[x] & 1)
+            return names.get(x) == ev
+        return all(atom(x) for x in aut.pos[q]) and not any(atom(x) for x in aut.neg[q])
+
+    vals = []
+    st = stepper(sysm)
+    rng = random.Random(seed)
+    banned = {names[e] for e in avoid if e in names}
+    for _ in range(runs):
+        s = rng.choice(list(st.initial()))
+        qs: set[int] | None = None
+        for _ in range(length):
+            nxt = [t for _, t in st.successors(s) if t[3] not in banned]
+            if not nxt:
+                break
+            s = rng.choice(nxt)
+            reach = aut.initial if qs is None else {r for q in qs for r in aut.succ[q]}
+            qs = {r for r in reach if label(r, s)}
+            base = _valuation(enc, s)
+            vals += [base + [q == v for v in range(aut.size)] for q in qs]
+    n_sys = len(_valuation(enc, next(iter(st.initial()))))
+    cands = _candidates(vals, n_sys - len(sysm.emitted)) if vals else []
+    # pairs of a state atom and an automaton atom, too
+    if vals:
+        extra = set()
+        for i in range(n_sys - len(sysm.emitted)):
+            for j in range(n_sys, n_sys + aut.size):
+                for pi in (True, False):
+                    for pj in (True, False):
+                        if all(v[i] == pi or v[j] == pj for v in vals):
+                            extra.add(((i, pi), (j, pj)))
+        cands = sorted(set(cands) | extra)
+    s0, s1, s2 = enc.state("?h0"), enc.state("?h1"), enc.state("?h2")
+    q1, q2 = z3.BitVec("?hq1", qbits, enc.ctx), z3.BitVec("?hq2", qbits, enc.ctx)
+    qv = lambda n: z3.BitVecVal(n, qbits, enc.ctx)   # noqa: E731
+
+    def lab(q: int, s: StateVars) -> z3.BoolRef:
+        return z3.And(*[enc.atom(x, s) for x in sorted(aut.pos[q])],
+                      *[z3.Not(enc.atom(x, s)) for x in sorted(aut.neg[q])])
+
+    a1 = _atoms(enc, s1) + [q1 == qv(v) for v in range(aut.size)]
+    a2 = _atoms(enc, s2) + [q2 == qv(v) for v in range(aut.size)]
+    init = [*enc.init(s0), *enc.step(s0, s1, enc.step_vars("?hx0"), True),
+            *enc.avoid(s1, avoid),
+            z3.Or(*[z3.And(q1 == qv(r), lab(r, s1)) for r in sorted(aut.initial)])]
+    moves = [z3.And(q1 == qv(q), z3.Or(*[z3.And(q2 == qv(r), lab(r, s2))
+                                          for r in sorted(aut.succ[q])]))
+             for q in range(aut.size) if aut.succ[q]]
+    step = [*enc.domain(s1), enc.started(s1), *enc.step(s1, s2, enc.step_vars("?hx1"), None),
+            *enc.avoid(s2, avoid), z3.Or(*moves) if moves else z3.BoolVal(False, enc.ctx)]
+    clauses = _houdini(enc.ctx, cands, a1, a2, init, step, timeout)
+    enc.__dict__[key] = clauses
+    return clauses

@@ -30,7 +30,7 @@ import z3
 from .. import logic as L
 from .buchi import Buchi, translate
 from .encode import Encoding, StateVars
-from .invariants import holds_at, invariant
+from .invariants import holds_at, invariant, product_invariant
 from .unroll import Unrolling
 
 
@@ -264,8 +264,10 @@ def scc_induction(enc: Encoding, formula: L.Formula, avoid: frozenset[str], max_
     """Prove the spec by showing that no run can stay in a fair SCC of the automaton.
 
     An accepting run of the product ends inside one fair SCC ``C`` of the automaton of the
-    negated spec (:func:`fair_sccs`) and stays there forever. If, from *any* position state
-    (reachable or not), no path of ``D`` steps keeps the automaton inside ``C``, no run stays
+    negated spec (:func:`fair_sccs`) and stays there forever. If, from *any* product state
+    that satisfies an inductive invariant of the product (:func:`.invariants.product_invariant`
+    when ``strengthen``; reachable or not), no path of ``D`` steps keeps the automaton inside
+    ``C``, no run stays
     there: ``C`` is dead. When every fair SCC is dead, no run is accepted and the spec holds.
     This is the step case of k-induction applied to the bounded-liveness property "fewer than
     ``D`` consecutive steps in ``C``", whose base case is trivial; it is sound, and complete
@@ -274,7 +276,9 @@ def scc_induction(enc: Encoding, formula: L.Formula, avoid: frozenset[str], max_
     """
     aut = translate(L.Not(formula), frozenset(enc.events))
     depth = 0
-    inv = invariant(enc, timeout=timeout) if strengthen and fair_sccs(aut) else []
+    qbits = max(1, aut.size.bit_length())
+    inv = (product_invariant(enc, aut, avoid, qbits, timeout=timeout)
+           if strengthen and fair_sccs(aut) else [])
     for comp in fair_sccs(aut):
         d = _kill(enc, aut, comp, avoid, inv, max_depth, timeout, deadline)
         if isinstance(d, str):
@@ -288,7 +292,7 @@ def _kill(enc: Encoding, aut: Buchi, comp: frozenset[int], avoid: frozenset[str]
     """The least ``D`` such that no path of ``D`` steps stays in ``comp``, or why not found."""
     ctx = enc.ctx
     members = sorted(comp)
-    qbits = max(1, len(members).bit_length())
+    qbits = max(1, aut.size.bit_length())
     qv = lambda n: z3.BitVecVal(n, qbits, ctx)   # noqa: E731
     solver = _solver(enc, timeout)
     path = Unrolling(enc, solver, f"c{members[0]}_", from_init=False)
@@ -299,17 +303,17 @@ def _kill(enc: Encoding, aut: Buchi, comp: frozenset[int], avoid: frozenset[str]
         q = z3.BitVec(f"q{members[0]}@{i}", qbits, ctx)
         qs.append(q)
         cases = []
-        for j, r in enumerate(members):
+        for r in members:
             label = [enc.atom(x, s) for x in sorted(aut.pos[r])]
             label += [z3.Not(enc.atom(x, s)) for x in sorted(aut.neg[r])]
-            cases.append(z3.And(q == qv(j), *label))
-        solver.add(z3.Or(*cases), enc.started(s), *enc.avoid(s, avoid), *holds_at(enc, inv, s))
+            cases.append(z3.And(q == qv(r), *label))
+        solver.add(z3.Or(*cases), enc.started(s), *enc.avoid(s, avoid),
+                   *holds_at(enc, inv, s, q))
         if i > 0:
             prev = qs[i - 1]
-            solver.add(z3.Or(*[z3.And(prev == qv(j), z3.Or(*[q == qv(members.index(w))
-                                                               for w in aut.succ[r]
+            solver.add(z3.Or(*[z3.And(prev == qv(r), z3.Or(*[q == qv(w) for w in aut.succ[r]
                                                                if w in comp]))
-                               for j, r in enumerate(members)]))
+                               for r in members]))
 
     position(0)
     # One incremental query per depth: measured faster than checking doubling depths only.

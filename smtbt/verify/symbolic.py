@@ -34,7 +34,8 @@ from .result import Options, Result, Verdict
 
 ENGINE = "symbolic"
 PROBE = 12            # BMC depth explored before the first proof attempt
-LIVENESS_K = 6        # largest K tried by k-liveness
+SCC_DEPTH = 3         # strengthened SCC induction goes to this many times the BMC bound
+LIVENESS_K = 12       # largest K tried by k-liveness (within LIVENESS_BUDGET)
 LIVENESS_BUDGET = 3.0  # seconds for k-liveness when the caller gives no time limit
 
 
@@ -104,7 +105,7 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
                 return search(options.bound) or unknown(
                     f"the invariant is violated by a path, but no lasso up to bound {bmc.k}")
         done = proved(scc_induction(enc, formula, options.avoid,
-                                    depth if strengthen else 2 * PROBE,
+                                    SCC_DEPTH * depth if strengthen else 2 * PROBE,
                                     options.solver_timeout, deadline, strengthen))
         if done is not None:
             return done
