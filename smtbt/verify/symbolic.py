@@ -88,14 +88,15 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
                           stats={**_stats(solver, bmc.k), "proof_depth": p.depth})
         return None
 
-    # Cheap attempts first (no mined invariant), then the whole BMC, then the costly ones:
-    # a violated spec with a long shortest lasso should not pay for the expensive proofs.
+    # Cheap attempts first (no mined invariant), deeper BMC, the invariant-strengthened
+    # attempts, the whole BMC, then k-liveness: a violated spec with a long shortest lasso
+    # pays little for proofs, and a true spec does not wait for the full BMC.
     found = search(min(options.bound, PROBE))
     if found is not None:
         return found
     inv = is_invariant(formula)
     depth = max(options.bound, PROBE)
-    for strengthen in (False, True):
+    for strengthen, upto in ((False, 2 * PROBE), (True, options.bound)):
         if inv is not None:
             done = proved(k_induction(enc, inv, options.avoid, depth if strengthen else PROBE + 4,
                                       options.solver_timeout, deadline, strengthen))
@@ -109,7 +110,7 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
                                     options.solver_timeout, deadline, strengthen))
         if done is not None:
             return done
-        found = search(options.bound)
+        found = search(min(options.bound, upto))
         if found is not None:
             return found
     end = deadline if deadline is not None else time.perf_counter() + LIVENESS_BUDGET
