@@ -46,6 +46,9 @@ ENUM_ANCHOR = {"charge": 84, "patrol1": 504, "patrol2": 504, "pickup": 13097, "a
 TARGET_S = {"charge": 2, "patrol1": 2, "patrol2": 2, "pickup": 5, "alarm": 10}
 
 PAPER_PROFILE = dict(values="paper", width=None, progress=0.0, penalty=None, inline=False)
+# The paper as printed: its values, UCT c = 1, no pruning of ours, no table, no inlining.
+PAPER_LITERAL = dict(PAPER_PROFILE, uct_c=1.0, refute=False, static=False, transposition=False,
+                     stutter=False, cover=False, lookahead=False)
 SIMULATOR = dict(values="simulator", refute=False, static=False, stutter=False, cover=False,
                  progress=0.0,
                  penalty=None)
@@ -110,14 +113,20 @@ def to_text_or(r: dict) -> str:
 
 
 def section_paper(args) -> None:
-    print("\n## The paper's values (--values paper), same search otherwise\n")
+    print("\n## The paper's values (--values paper)\n")
+    print("`paper values`: V1..V4 as printed and every child of an expansion simulated, with our "
+          "pruning rules; `paper literal`: also UCT c = 1 and none of our rules "
+          f"({len(args.baseline_seeds)} seeds).\n")
     rows = []
     for name in MISSIONS:
-        rs = runs(name, args.seeds, args.time_limit, **PAPER_PROFILE)
-        rows.append([name, solved(rs), time_cell(rs, args.time_limit),
-                     int(med(rs, "candidates")), int(med(rs, "verified")),
-                     int(med(rs, "calls")), int(med(rs, "pruned"))])
-    print(table(["mission", "solved", "s", "cand.", "verified", "calls", "pruned"], rows))
+        for label, kw, seeds in (("paper values", PAPER_PROFILE, args.seeds),
+                                 ("paper literal", PAPER_LITERAL, args.baseline_seeds)):
+            rs = runs(name, seeds, args.time_limit, **kw)
+            rows.append([name, label, solved(rs), time_cell(rs, args.time_limit),
+                         int(med(rs, "candidates")), int(med(rs, "verified")),
+                         int(med(rs, "calls")), int(med(rs, "pruned"))])
+    print(table(["mission", "profile", "solved", "s", "cand.", "verified", "calls", "pruned"],
+                rows))
 
 
 def section_ablation(args, base: dict | None) -> None:
