@@ -63,7 +63,7 @@ def available_engines() -> list[str]:
     return out
 
 
-REVERIFY_LIMIT = 30.0     # seconds per engine
+REVERIFY_LIMIT = 10.0     # seconds per engine (the symbolic engine may try to prove for long)
 
 
 def reverify(mission: Mission, tree: Tree, formula: L.Formula,
