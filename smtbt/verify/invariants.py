@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import itertools
 import random
+import time
 
 import z3
 
@@ -63,30 +64,34 @@ def _samples(system: System, runs: int, length: int, seed: int) -> list[tuple]:
 
 
 def _candidates(vals: list[list[bool]], paired: int) -> list[tuple[Literal, ...]]:
-    """1- and 2-literal clauses true in every sample (pairs among the first ``paired``)."""
-    n = len(vals[0]) if vals else 0
-    true_in = [all(v[i] for v in vals) for i in range(n)]
-    false_in = [all(not v[i] for v in vals) for i in range(n)]
-    cands: set[tuple[Literal, ...]] = set()
-    for i in range(n):
-        if true_in[i]:
-            cands.add(((i, True),))
-        if false_in[i]:
-            cands.add(((i, False),))
+    """1- and 2-literal clauses true in every sample (pairs among the first ``paired``).
+
+    Each literal's truth over the samples is one integer bit mask, so a clause holds in every
+    sample iff the OR of its literals' masks is all ones.
+    """
+    if not vals:
+        return []
+    n = len(vals[0])
+    full = (1 << len(vals)) - 1
+    pos = [sum(1 << k for k, v in enumerate(vals) if v[i]) for i in range(n)]
+    mask = {(i, True): pos[i] for i in range(n)}
+    mask.update({(i, False): full & ~pos[i] for i in range(n)})
+    units = {lit for lit, m in mask.items() if m == full}
+    cands: list[tuple[Literal, ...]] = sorted((lit,) for lit in units)
     for i, j in itertools.combinations(range(paired), 2):
         for pi in (True, False):
-            if (true_in[i] and pi) or (false_in[i] and not pi):
-                continue
+            if (i, pi) in units or (i, not pi) in units:
+                continue                   # implied by, or reduces to, a unit clause
             for pj in (True, False):
-                if (true_in[j] and pj) or (false_in[j] and not pj):
+                if (j, pj) in units or (j, not pj) in units:
                     continue
-                if all(v[i] == pi or v[j] == pj for v in vals):
-                    cands.add(((i, pi), (j, pj)))
-    return sorted(cands)
+                if mask[(i, pi)] | mask[(j, pj)] == full:
+                    cands.append(((i, pi), (j, pj)))
+    return cands
 
 
 def invariant(enc: Encoding, runs: int = 60, length: int = 60, seed: int = 0,
-              timeout: float | None = None) -> list[z3.BoolRef]:
+              timeout: float | None = None, deadline: float | None = None) -> list[z3.BoolRef]:
     """Clauses over the state ``?h1`` that hold in every position of every run.
 
     Instantiate them with :func:`holds_at`. The result is cached on the encoding.
@@ -101,16 +106,23 @@ def invariant(enc: Encoding, runs: int = 60, length: int = 60, seed: int = 0,
     s0, s1, s2 = enc.state("?h0"), enc.state("?h1"), enc.state("?h2")
     init = [*enc.init(s0), *enc.step(s0, s1, enc.step_vars("?hx0"), True)]
     step = [*enc.domain(s1), enc.started(s1), *enc.step(s1, s2, enc.step_vars("?hx1"), None)]
-    clauses = _houdini(enc.ctx, cands, _atoms(enc, s1), _atoms(enc, s2), init, step, timeout)
+    clauses = _houdini(enc.ctx, cands, _atoms(enc, s1), _atoms(enc, s2), init, step, timeout,
+                       deadline)
+    if clauses is None:
+        return []                                # out of time: nothing proved, not cached
     enc.__dict__["_invariant"] = clauses
     return clauses
 
 
 def _houdini(ctx: z3.Context, cands: list[tuple[Literal, ...]], a1: list[z3.BoolRef],
              a2: list[z3.BoolRef], init: list[z3.BoolRef], step: list[z3.BoolRef],
-             timeout: float | None) -> list[z3.BoolRef]:
+             timeout: float | None, deadline: float | None = None) -> list[z3.BoolRef] | None:
     """The candidates (over atoms ``a1``) that survive initiation (``init`` constrains the
-    state of ``a1``) and consecution (``step`` leads from ``a1``'s state to ``a2``'s)."""
+    state of ``a1``) and consecution (``step`` leads from ``a1``'s state to ``a2``'s).
+
+    A solver that gives up leaves no invariant (``[]``); running past ``deadline`` gives None.
+    """
+    late = False
 
     def clause(atoms: list[z3.BoolRef], c: tuple[Literal, ...]) -> z3.BoolRef:
         return z3.Or(*[atoms[i] if p else z3.Not(atoms[i]) for i, p in c])
@@ -120,7 +132,11 @@ def _houdini(ctx: z3.Context, cands: list[tuple[Literal, ...]], a1: list[z3.Bool
         lits = [z3.Bool(f"?cand{k}", ctx) for k in range(len(live))]
         for lit, c in zip(lits, live):
             solver.add(lit == clause(atoms, c))
+        nonlocal late
         while live:
+            if deadline is not None and time.perf_counter() > deadline:
+                late = True
+                return False
             r = solver.check(z3.Not(z3.And(*lits)))
             if r != z3.sat:
                 return r == z3.unsat
@@ -141,13 +157,13 @@ def _houdini(ctx: z3.Context, cands: list[tuple[Literal, ...]], a1: list[z3.Bool
     first = fresh_solver()                       # initiation: every first position
     first.add(*init)
     if not drop(first, a1, live):
-        return []
+        return None if late else []
     while live:                                  # consecution, until a fixpoint
         solver = fresh_solver()
         solver.add(*step, *[clause(a1, c) for c in live])
         before = len(live)
         if not drop(solver, a2, live):
-            return []
+            return None if late else []
         if len(live) == before:
             break
     return [clause(a1, c) for c in live]
@@ -167,7 +183,8 @@ def holds_at(enc: Encoding, clauses: list[z3.BoolRef], s: StateVars,
 
 def product_invariant(enc: Encoding, aut: Buchi, avoid: frozenset[str], qbits: int,
                       runs: int = 60, length: int = 60, seed: int = 0,
-                      timeout: float | None = None) -> list[z3.BoolRef]:
+                      timeout: float | None = None,
+                      deadline: float | None = None) -> list[z3.BoolRef]:
     """Inductive clauses over (state ``?h1``, automaton state ``?hq1``) of the product of the
     system (runs avoiding ``avoid``) with ``aut``: e.g. "while the automaton is still in its
     ``G !a`` state, the effect of ``a`` has not happened"."""
@@ -203,17 +220,13 @@ def product_invariant(enc: Encoding, aut: Buchi, avoid: frozenset[str], qbits: i
             base = _valuation(enc, s)
             vals += [base + [q == v for v in range(aut.size)] for q in qs]
     n_sys = len(_valuation(enc, next(iter(st.initial()))))
-    cands = _candidates(vals, n_sys - len(sysm.emitted)) if vals else []
-    # pairs of a state atom and an automaton atom, too
-    if vals:
-        extra = set()
-        for i in range(n_sys - len(sysm.emitted)):
-            for j in range(n_sys, n_sys + aut.size):
-                for pi in (True, False):
-                    for pj in (True, False):
-                        if all(v[i] == pi or v[j] == pj for v in vals):
-                            extra.add(((i, pi), (j, pj)))
-        cands = sorted(set(cands) | extra)
+    # Pairs among the state atoms, and of a state atom with an automaton atom: reorder the
+    # automaton atoms to come right after the paired state atoms.
+    paired = n_sys - len(sysm.emitted)
+    order = list(range(paired)) + list(range(n_sys, n_sys + aut.size)) + \
+        list(range(paired, n_sys))
+    cands = [tuple((order[i], p) for i, p in c)
+             for c in _candidates([[v[i] for i in order] for v in vals], paired + aut.size)]
     s0, s1, s2 = enc.state("?h0"), enc.state("?h1"), enc.state("?h2")
     q1, q2 = z3.BitVec("?hq1", qbits, enc.ctx), z3.BitVec("?hq2", qbits, enc.ctx)
     qv = lambda n: z3.BitVecVal(n, qbits, enc.ctx)   # noqa: E731
@@ -232,6 +245,8 @@ def product_invariant(enc: Encoding, aut: Buchi, avoid: frozenset[str], qbits: i
              for q in range(aut.size) if aut.succ[q]]
     step = [*enc.domain(s1), enc.started(s1), *enc.step(s1, s2, enc.step_vars("?hx1"), None),
             *enc.avoid(s2, avoid), z3.Or(*moves) if moves else z3.BoolVal(False, enc.ctx)]
-    clauses = _houdini(enc.ctx, cands, a1, a2, init, step, timeout)
+    clauses = _houdini(enc.ctx, cands, a1, a2, init, step, timeout, deadline)
+    if clauses is None:
+        return []
     enc.__dict__[key] = clauses
     return clauses

@@ -91,7 +91,7 @@ def k_induction(enc: Encoding, p: L.Formula, avoid: frozenset[str], max_k: int,
                 strengthen: bool = True) -> Proof:
     """:func:`_k_induction`, with the mined invariant when ``strengthen`` (mining costs more
     than a plain attempt, which often decides: inductive at once, or refuted by the base)."""
-    inv = invariant(enc, timeout=timeout) if strengthen else []
+    inv = invariant(enc, timeout=timeout, deadline=deadline) if strengthen else []
     return _k_induction(enc, p, avoid, max_k, inv, timeout, deadline)
 
 
@@ -277,7 +277,7 @@ def scc_induction(enc: Encoding, formula: L.Formula, avoid: frozenset[str], max_
     aut = translate(L.Not(formula), frozenset(enc.events))
     depth = 0
     qbits = max(1, aut.size.bit_length())
-    inv = (product_invariant(enc, aut, avoid, qbits, timeout=timeout)
+    inv = (product_invariant(enc, aut, avoid, qbits, timeout=timeout, deadline=deadline)
            if strengthen and fair_sccs(aut) else [])
     for comp in fair_sccs(aut):
         d = _kill(enc, aut, comp, avoid, inv, max_depth, timeout, deadline)
