@@ -121,7 +121,7 @@ class SNode:
     exhausted: bool = False
 
 
-@dataclass
+@dataclass(frozen=True)
 class Outcome:
     answer: Tree | None
     best: Tree | None

@@ -25,7 +25,7 @@ from .mcts import Outcome, Search, SearchOptions, Stats
 from .space import complete_minimally, drop_unreachable
 
 
-@dataclass
+@dataclass(frozen=True)
 class SynthResult:
     found: bool
     tree: Tree | None                  # the answer (no holes), or None
