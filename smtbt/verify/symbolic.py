@@ -98,7 +98,7 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
     depth = max(options.bound, PROBE)
     for strengthen, upto in ((False, 2 * PROBE), (True, options.bound)):
         if inv is not None:
-            done = proved(k_induction(enc, inv, options.avoid, depth if strengthen else PROBE + 4,
+            done = proved(k_induction(enc, inv, options.avoid, depth,
                                       options.solver_timeout, deadline, strengthen))
             if done is not None:
                 return done
