@@ -20,7 +20,7 @@ import z3
 from ..explore import stepper
 from ..system import System
 from .buchi import Buchi
-from .encode import Encoding, StateVars
+from .encode import Encoding, StateVars, Template
 
 Literal = tuple[int, bool]          # (atom index, polarity)
 
@@ -171,14 +171,23 @@ def _houdini(ctx: z3.Context, cands: list[tuple[Literal, ...]], a1: list[z3.Bool
 
 def holds_at(enc: Encoding, clauses: list[z3.BoolRef], s: StateVars,
              q: z3.ExprRef | None = None) -> list[z3.BoolRef]:
-    """Invariant clauses instantiated at state ``s`` (and automaton state ``q``)."""
+    """Invariant clauses instantiated at state ``s`` (and automaton state ``q``).
+
+    The conjunction is built once per clause list and instantiated by one C-level
+    substitution (:class:`.encode.Template`): SCC induction does this at every depth.
+    """
     if not clauses:
         return []
-    tpl = enc.state("?h1")
-    pairs = list(zip(tpl.all(), s.all()))
-    if q is not None:
-        pairs.append((z3.BitVec("?hq1", q.size(), enc.ctx), q))
-    return [z3.substitute(z3.And(*clauses), *pairs)]
+    cache = enc.__dict__.setdefault("_holds_at", {})
+    hit = cache.get((id(clauses), q is not None))
+    if hit is None or hit[0] is not clauses:
+        params: list[z3.ExprRef] = enc.state("?h1").all()
+        if q is not None:
+            params.append(z3.BitVec("?hq1", q.size(), enc.ctx))
+        hit = cache[(id(clauses), q is not None)] = (clauses,
+                                                     Template(params, z3.And(*clauses)))
+    args = s.all() + ([q] if q is not None else [])
+    return [hit[1](args)]
 
 
 def product_invariant(enc: Encoding, aut: Buchi, avoid: frozenset[str], qbits: int,
