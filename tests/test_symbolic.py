@@ -151,3 +151,67 @@ def test_volatile_rechoice(volatile):
         assert len(result.counterexample) == 2
     else:
         assert result.verdict is Verdict.HOLDS
+
+
+def _reachable_positions(system):
+    st = stepper(system)
+    seen, todo = set(), [t for s in st.initial() for _, t in st.successors(s)]
+    while todo:
+        s = todo.pop()
+        if s not in seen:
+            seen.add(s)
+            todo.extend(t for _, t in st.successors(s))
+    return seen
+
+
+def _concrete(enc, state) -> list:
+    """Values for ``enc.state(...).all()`` of a concrete explore state."""
+    pc, conds, ctr, ev = state
+    return ([enc.pc_val(pc)] + [z3.BoolVal(bool(conds >> i & 1))
+                                for i in range(len(enc.system.conditions))]
+            + [enc.ctr_val(n) for n in ctr] + [enc.ev_val(ev)])
+
+
+@pytest.mark.parametrize("mission,tree", [
+    ("pickup", "(? Place (-> GotoA (-> Pickup GotoB)))"),
+    ("alarm", "(? (-> Alarm (? TaskFinishedA (-> (? AtA GotoA) DoTaskA))) "
+              "(? TaskFinishedB (-> (? AtB GotoB) DoTaskB)))")])
+def test_mined_invariants_hold_on_every_reachable_state(mission, tree):
+    """Houdini keeps only inductive clauses: each holds on every reachable (product) state."""
+    from smtbt import logic as L
+    from smtbt.verify.buchi import translate
+    from smtbt.verify.encode import encoding
+    from smtbt.verify.invariants import holds_at, invariant, product_invariant
+    m, system = _system(mission, tree)
+    enc = encoding(system)
+    clauses = invariant(enc)
+    assert clauses
+    tpl = enc.state("?h1")
+    states = _reachable_positions(system)
+    for s in states:
+        inst = z3.substitute(z3.And(*clauses), *zip(tpl.all(), _concrete(enc, s)))
+        assert z3.is_true(z3.simplify(inst)), s
+    aut = translate(L.Not(m.spec), frozenset(system.events))
+    qbits = max(1, aut.size.bit_length())
+    pclauses = product_invariant(enc, aut, frozenset(), qbits)
+    assert pclauses
+    st = stepper(system)
+
+    def label(q, s):
+        def atom(x):
+            return x in st.conds(s[1]) or system.events[s[3]] == x
+        return all(atom(x) for x in aut.pos[q]) and not any(atom(x) for x in aut.neg[q])
+
+    todo = [(t, q) for s in st.initial() for _, t in st.successors(s)
+            for q in aut.initial if label(q, t)]
+    seen = set()
+    while todo:
+        s, q = todo.pop()
+        if (s, q) in seen:
+            continue
+        seen.add((s, q))
+        args = dict(zip(tpl.all(), _concrete(enc, s)))
+        inst = holds_at(enc, pclauses, enc.state("?h1"), z3.BitVecVal(q, qbits))[0]
+        inst = z3.substitute(inst, *args.items())
+        assert z3.is_true(z3.simplify(inst)), (s, q)
+        todo.extend((t, r) for _, t in st.successors(s) for r in aut.succ[q] if label(r, t))
