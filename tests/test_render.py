@@ -157,7 +157,8 @@ def test_render_command_dot_and_errors(tmp_path, capsys, monkeypatch):
 
 def test_check_render(tmp_path, capsys):
     out = tmp_path / "cex.dot"
-    code = main(["check", "pickup", "--bt", PICKUP, "--spec", "G !Place_s", "--render", str(out)])
+    code = main(["check", "pickup", "--bt", PICKUP, "--spec", "G !Place_s", "--engine", "explicit",
+                 "--render", str(out)])
     assert code == 1
     system, lasso, formula = _cex("pickup", PICKUP, "G !Place_s")
     assert out.read_text() == D.counterexample_dot(system, lasso, formula)

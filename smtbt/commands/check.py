@@ -13,7 +13,7 @@ from ..verify import ENGINES, Options, Verdict, check
 from .common import add_tree_args, load_inputs
 
 EXIT = {Verdict.HOLDS: 0, Verdict.VIOLATED: 1, Verdict.UNKNOWN: 4}
-DEFAULT_ENGINE = "explicit"
+DEFAULT_ENGINE = "symbolic"  # issue 3: proofs, and the shortest counterexamples
 
 
 def register(sub: argparse._SubParsersAction) -> None:
