@@ -8,8 +8,12 @@ limit, space exhausted, Ctrl-C), 2 on bad input.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
+import signal
 import sys
+import threading
+from typing import Iterator
 
 from ..mission import load_mission
 from ..search.mcts import Search, SearchOptions
@@ -49,6 +53,32 @@ def register(sub: argparse._SubParsersAction) -> None:
                                                      "mission's, else grammars/paper.grammar)")
     p.add_argument("--spec", metavar="LTL", help="synthesize for this formula instead of the "
                                                  "mission's spec (or @FILE)")
+    p.add_argument("--width", type=_width, default=DEFAULTS.width, metavar="N|all",
+                   help="children simulated per visit (default 1: progressive widening; "
+                        "'all': every child of an expansion, the paper's scheme). The batch is "
+                        "what --jobs workers share; the search does not depend on --jobs")
+    p.add_argument("--max-candidates", type=_pos_int, default=None, metavar="N",
+                   help="stop after N generated candidates (deterministic, unlike time)")
+    p.add_argument("--solver-timeout", type=_pos_float, default=None, metavar="SEC",
+                   help="seconds per Z3 query of the symbolic engine")
+    p.add_argument("--max-states", type=_pos_int, default=DEFAULTS.max_states, metavar="N",
+                   help="explicit engine: states per check before it says unknown "
+                        f"(default {DEFAULTS.max_states})")
+    p.add_argument("--checkpoint", metavar="FILE",
+                   help="save the search state to FILE (atomically) every few seconds and "
+                        "on SIGINT/SIGTERM; see docs/robustness.md")
+    p.add_argument("--checkpoint-every", type=_pos_float, default=5.0, metavar="SEC",
+                   help="seconds between checkpoints (default 5)")
+    p.add_argument("--resume", metavar="FILE",
+                   help="continue the search saved in FILE (same mission and options) and keep "
+                        "saving to it (unless --checkpoint); --time-limit is then the time "
+                        "of this session")
+    p.add_argument("--backend", choices=("local", "dask"), default=DEFAULTS.backend,
+                   help="where --jobs workers run: local processes (loky, default) or a dask "
+                        "scheduler (--scheduler; needs smtbt[dask])")
+    p.add_argument("--scheduler", metavar="ADDRESS",
+                   help="dask scheduler address, tcp://HOST:PORT or tls://HOST:PORT (TLS from "
+                        "Dask's own configuration, docs/robustness.md)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--out", metavar="FILE", help="write the tree to FILE (.bt, .xml, .py, "
                                                  ".dot, .svg, .png)")
@@ -57,17 +87,21 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def options_from(args: argparse.Namespace) -> SearchOptions:
     import os
+    from ..errors import SmtbtError
     jobs = args.jobs if args.jobs > 0 else (os.cpu_count() or 1)
+    if args.backend == "dask" and not args.scheduler:
+        raise SmtbtError("--backend dask needs --scheduler tcp://HOST:PORT (or tls://...)")
+    if args.scheduler and args.backend != "dask":
+        raise SmtbtError("--scheduler is for --backend dask")
     w = Weights(**{v: 0.0 for v in args.disable})
-    values = args.values
-    if values == "paper":
-        return SearchOptions(seed=args.seed, time_limit=args.time_limit, jobs=jobs,
-                             engine=args.engine, max_leaves=args.max_leaves, values="paper",
-                             weights=w, uct_c=args.uct_c, width=None, progress=0.0,
-                             penalty=None, inline=False)
-    return SearchOptions(seed=args.seed, time_limit=args.time_limit, jobs=jobs,
-                         engine=args.engine, max_leaves=args.max_leaves, weights=w,
-                         uct_c=args.uct_c)
+    common = dict(seed=args.seed, time_limit=args.time_limit, jobs=jobs, engine=args.engine,
+                  max_leaves=args.max_leaves, weights=w, uct_c=args.uct_c,
+                  max_candidates=args.max_candidates, solver_timeout=args.solver_timeout,
+                  max_states=args.max_states, backend=args.backend, scheduler=args.scheduler)
+    if args.values == "paper":
+        return SearchOptions(values="paper", width=None, progress=0.0, penalty=None,
+                             inline=False, **common)
+    return SearchOptions(width=args.width, **common)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -79,8 +113,12 @@ def run(args: argparse.Namespace) -> int:
         formula = parse_spec(text, mission, source or "--spec")
     options = options_from(args)
     tty = sys.stderr.isatty()
-    result = synthesize(mission, options, formula, args.grammar,
-                        progress=_progress if tty else None)
+    stop = threading.Event()
+    with _stop_on_signals(stop):
+        result = synthesize(mission, options, formula, args.grammar,
+                            progress=_progress if tty else None, checkpoint=args.checkpoint or args.resume,
+                            checkpoint_every=args.checkpoint_every, resume=args.resume,
+                            stop=stop)
     if tty:
         sys.stderr.write("\r\033[K")
     if args.out and result.tree is not None:
@@ -94,6 +132,27 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(_text(mission.name, result))
     return 0 if result.found else 1
+
+
+@contextlib.contextmanager
+def _stop_on_signals(stop: threading.Event) -> Iterator[None]:
+    """SIGINT/SIGTERM set ``stop``: the search ends at the next iteration boundary, saves its
+    checkpoint and reports the best candidate. A second signal interrupts at once."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum: int, frame: object) -> None:
+        if stop.is_set():
+            raise KeyboardInterrupt
+        stop.set()
+
+    old = {s: signal.signal(s, handler) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for s, h in old.items():
+            signal.signal(s, h)
 
 
 def _progress(search: Search, seconds: float) -> None:
@@ -115,7 +174,8 @@ def _text(name: str, r: SynthResult) -> str:
                      + ", ".join(f"{k} {v}" for k, v in r.reverified.items()))
     else:
         why = {"time": "time limit reached", "exhausted": "search space exhausted",
-               "interrupted": "interrupted", "limit": "candidate limit reached"}.get(
+               "interrupted": "interrupted (checkpoint saved if --checkpoint)",
+               "limit": "candidate limit reached (--max-candidates)"}.get(
             r.reason, r.reason)
         lines.append(f"# no tree found for {name}: {why} after {r.seconds:.2f} s")
         if r.best is not None:
@@ -137,6 +197,10 @@ def _pos_float(text: str) -> float:
     if not v > 0:
         raise argparse.ArgumentTypeError(f"must be positive: {text!r}")
     return v
+
+
+def _width(text: str) -> int | None:
+    return None if text == "all" else _pos_int(text)
 
 
 def _pos_int(text: str) -> int:

@@ -33,9 +33,10 @@ from __future__ import annotations
 
 import math
 import random
+import threading
 import time
 from dataclasses import dataclass, field
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 from .. import logic as L
 from ..mission import Mission
@@ -43,10 +44,13 @@ from ..tree import FALLBACK, SEQUENCE, Hole, Leaf, Node, Tree, holes
 from .grammar import Grammar
 from .parallel import Evaluator
 from .prune import required_nodes, stutter_duplicate
-from .simulate import (ANSWER, DETERMINED, OPEN, REFUTED, UNCOVERED, UNDECIDED, Evaluation,
-                       Settings, prior)
+from .simulate import (ANSWER, DETERMINED, LIMITED, OPEN, REFUTED, UNCOVERED, UNDECIDED,
+                       Evaluation, Settings, prior)
 from .space import canonical, expand
 from .value import Weights
+
+if TYPE_CHECKING:
+    from .checkpoint import Checkpointer
 
 
 @dataclass(frozen=True)
@@ -73,6 +77,10 @@ class SearchOptions:
     progress: float = 1.0              # weight of simulate.fits in the children's prior
     width: int | None = 1              # children simulated per visit (None: all, the paper)
     max_candidates: int | None = None  # stop after this many generated candidates
+    solver_timeout: float | None = None  # seconds per Z3 query (symbolic engine)
+    max_states: int = 2_000_000        # explicit engine: states before it says unknown
+    backend: str = "local"             # where jobs > 1 run: "local" (loky) | "dask"
+    scheduler: str | None = None       # dask: the scheduler's address (tcp://, tls://)
 
 
 @dataclass
@@ -136,7 +144,8 @@ class Search:
 
     def __init__(self, mission: Mission, formula: L.Formula, grammar: Grammar,
                  options: SearchOptions,
-                 progress: Callable[["Search", float], None] | None = None) -> None:
+                 progress: Callable[["Search", float], None] | None = None,
+                 stop: "threading.Event | None" = None) -> None:
         self.mission = mission
         self.formula = formula
         self.grammar = grammar
@@ -145,7 +154,9 @@ class Search:
         required = required_nodes(formula, mission) if options.cover else ()
         self.settings = Settings(mission, formula, options.engine, options.values,
                                  options.weights, options.refute, options.static,
-                                 options.seed, required, options.max_leaves)
+                                 options.seed, required, options.max_leaves,
+                                 solver_timeout=options.solver_timeout,
+                                 max_states=options.max_states)
         self.rng = random.Random(options.seed)
         self.stats = Stats()
         self.seen: set[str] = set()
@@ -153,21 +164,43 @@ class Search:
         self.stutter = options.stutter and _stutter_invariant(formula) and \
             _grammar_wraps_conditions(grammar)
         self.conditions = frozenset(mission.conditions)
+        self.root: SNode | None = None
+        self.todo: list[SNode] = []    # expanded next, before any selection (last first)
+        self.elapsed = 0.0             # seconds searched, over every resumed session
+        self.stop_requested = False
+        self.stop = stop               # set by another thread or a signal handler: stop
 
-    def run(self) -> Outcome:
+    def run(self, checkpoint: "Checkpointer | None" = None) -> Outcome:
+        """Search until an answer, exhaustion or a limit; ``checkpoint`` (see
+        :mod:`.checkpoint`) is saved at iteration boundaries and when the search stops.
+
+        The search is a function of the seed and the options alone: the clock only decides
+        *when* it stops. An iteration cut short by the time limit (a verifier call that ran out
+        of time) is not applied: its node goes back on the work stack, so a resumed search
+        repeats it whole."""
         o = self.options
         t0 = time.perf_counter()
         self.deadline = t0 + o.time_limit
-        init = tuple((c, v) for c, v in self.mission.init)
-        root = SNode(Hole(self.grammar.start), None, (0,), 0.0, 0.0, init)
-        self.seen.add(canonical(root.tree, self.mission))
+        if self.root is None:
+            init = tuple((c, v) for c, v in self.mission.init)
+            self.root = SNode(Hole(self.grammar.start), None, (0,), 0.0, 0.0, init)
+            self.seen.add(canonical(self.root.tree, self.mission))
+        root = self.root
         answer: Tree | None = None
         reason = "time"
         last_report = t0
+        boundary = True                # the state is between two iterations
         try:
-            with Evaluator(self.settings, o.jobs) as ev:
+            with Evaluator(self.settings, o.jobs, backend=o.backend,
+                           scheduler=o.scheduler) as ev:
+                self.evaluator = ev
                 while True:
+                    if checkpoint is not None and checkpoint.due():
+                        checkpoint.save(self, self.elapsed + time.perf_counter() - t0)
                     now = time.perf_counter()
+                    if self.stop_requested or (self.stop is not None and self.stop.is_set()):
+                        reason = "interrupted"
+                        break
                     if now >= self.deadline:
                         reason = "time"
                         break
@@ -175,22 +208,39 @@ class Search:
                         reason = "limit"
                         break
                     if self.progress and now - last_report > 0.2:
-                        self.progress(self, now - t0)
+                        self.progress(self, self.elapsed + now - t0)
                         last_report = now
-                    node = self.select(root)
+                    if self.todo:
+                        node = self.todo.pop()
+                    else:
+                        node = self.select(root)
                     if node is None:
                         reason = "exhausted"
                         break
-                    answer = self.expand(node, ev)
+                    boundary = False
+                    try:
+                        answer = self.expand(node, ev)
+                    except _OutOfTime:
+                        reason = "time"
+                        boundary = True
+                        break
+                    boundary = True
                     if answer is not None:
                         reason = "found"
                         break
         except KeyboardInterrupt:
             reason = "interrupted"
         seconds = time.perf_counter() - t0
+        self.elapsed += seconds
+        if checkpoint is not None and boundary and reason != "found":
+            checkpoint.save(self, self.elapsed)
         best = answer if answer is not None else (self.best.tree if self.best else None)
-        return Outcome(answer, best, self.stats, seconds, reason,
+        return Outcome(answer, best, self.stats, self.elapsed, reason,
                        {"max_leaves": o.max_leaves, "max_depth_seen": self.stats.max_depth})
+
+    def request_stop(self) -> None:
+        """Stop at the next iteration boundary (a signal handler may call this)."""
+        self.stop_requested = True
 
     # -- selection ---------------------------------------------------------------------------
     def select(self, root: SNode) -> SNode | None:
@@ -259,10 +309,18 @@ class Search:
                            o.progress)
                 node.pending.append((pr, self.rng.random(), child, prod))
             node.pending.sort(key=lambda x: (-x[0], x[1]))
-        width = len(node.pending) if o.width is None else max(o.width, o.jobs)
-        batch, node.pending = node.pending[:width], node.pending[width:]
+        width = len(node.pending) if o.width is None else o.width
+        batch = node.pending[:width]
         fresh = [(child, node.tree, prod) for _, _, child, prod in batch]
-        results: list[Evaluation] = ev.map(fresh) if fresh else []
+        remaining = self.deadline - time.perf_counter()
+        if fresh and remaining <= 0:
+            self.todo.append(node)
+            raise _OutOfTime
+        results: list[Evaluation] = ev.map(fresh, remaining) if fresh else []
+        if any(e.kind == LIMITED for e in results):
+            self.todo.append(node)     # not applied: a resumed search repeats this batch
+            raise _OutOfTime
+        node.pending = node.pending[width:]
         gained = 0.0
         count = 0
         eager: list[SNode] = []
@@ -312,13 +370,17 @@ class Search:
             p.visits += count
             p.total += gained
             p = p.parent
-        for k in eager:
-            found = self.expand(k, ev)
-            if found is not None:
-                return found
-        if not node.pending and not any(not k.exhausted for k in node.children):
+        # Valued without information: expanded next, before any selection, depth first in
+        # the order made (a work stack, so that an iteration is one expansion and the state
+        # between two iterations is all a checkpoint needs).
+        self.todo.extend(reversed(eager))
+        if not node.pending and not eager and not any(not k.exhausted for k in node.children):
             self.exhaust(node)
         return None
+
+
+class _OutOfTime(Exception):
+    """A verifier call ran out of the search's time: the iteration is not applied."""
 
 
 def _better(a: SNode, b: SNode) -> bool:

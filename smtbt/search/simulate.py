@@ -36,6 +36,7 @@ from .value import Weights, spec_names, v1, v2, v3, v4
 ANSWER, DETERMINED, REFUTED, OPEN = "answer", "determined", "refuted", "open"
 UNCOVERED = "uncovered"        # pruned by the cover rule, without a verifier call
 UNDECIDED = "undecided"        # determined, but the engine said UNKNOWN (not expanded further)
+LIMITED = "limited"            # the search's time ran out during a call: not a value at all
 NEVER_UNKNOWN = L.Globally(L.Not(L.Atom(UNKNOWN)))
 AVOID = Options(avoid=frozenset({UNKNOWN}))
 
@@ -54,6 +55,8 @@ class Settings:
     seed: int = 1                          # simulator baseline: rollouts
     required: tuple[frozenset[str], ...] = ()   # the cover rule's node sets (none: off)
     max_leaves: int = 10 ** 6
+    solver_timeout: float | None = None    # per Z3 query (symbolic engine)
+    max_states: int = Options().max_states  # explicit engine
     names: frozenset[str] = field(default=frozenset(), compare=False)
 
     def __post_init__(self) -> None:
@@ -118,20 +121,45 @@ def _hole_state(system, lasso) -> tuple[tuple[str, bool], ...] | None:
     return None
 
 
+class _OutOfTime(Exception):
+    pass
+
+
 def evaluate(tree: Tree, parent: Tree | None, production: Production | None,
-             s: Settings) -> Evaluation:
-    """Simulate one candidate (see the module docstring for the decision procedure)."""
+             s: Settings, time_limit: float | None = None) -> Evaluation:
+    """Simulate one candidate (see the module docstring for the decision procedure).
+
+    ``time_limit`` is what is left of the search's time (seconds, measured from this call, so
+    a remote worker needs no common clock). Every verifier call gets at most what remains;
+    a call that comes back UNKNOWN after the time is up makes the whole evaluation
+    ``LIMITED``: the engine's answer depended on the clock, so the search must not use it."""
+    deadline = None if time_limit is None else time.perf_counter() + time_limit
+    try:
+        return _evaluate(tree, parent, production, s, deadline)
+    except _OutOfTime:
+        return Evaluation(LIMITED, -math.inf, (), 0, 0.0)
+
+
+def _evaluate(tree: Tree, parent: Tree | None, production: Production | None,
+              s: Settings, deadline: float | None) -> Evaluation:
     check = get_engine(s.engine)
     system = compile_system(s.mission, tree)
     calls = 0
     spent = 0.0
 
-    def ask(formula: L.Formula, options: Options = Options()):
+    def ask(formula: L.Formula, avoid: frozenset[str] = frozenset()):
         nonlocal calls, spent
         t0 = time.perf_counter()
-        r = check(system, formula, options)
-        spent += time.perf_counter() - t0
+        left = None if deadline is None else deadline - t0
+        if left is not None and left <= 0:
+            raise _OutOfTime
+        r = check(system, formula, Options(avoid=avoid, solver_timeout=s.solver_timeout,
+                                           max_states=s.max_states, time_limit=left))
+        t1 = time.perf_counter()
+        spent += t1 - t0
         calls += 1
+        if r.verdict is Verdict.UNKNOWN and deadline is not None and t1 >= deadline:
+            raise _OutOfTime
         return r
 
     n_holes = len(holes(tree))
@@ -179,7 +207,7 @@ def evaluate(tree: Tree, parent: Tree | None, production: Production | None,
         return Evaluation(OPEN, value(1), live, calls, spent, v4=0.0, at_hole=init)
     avoided = None
     if s.refute:
-        avoided = ask(s.formula, AVOID).verdict
+        avoided = ask(s.formula, AVOID.avoid).verdict
         if avoided is Verdict.VIOLATED:
             return Evaluation(REFUTED, -math.inf, live, calls, spent)
     g = ask(NEVER_UNKNOWN)

@@ -10,6 +10,7 @@ engine, or a wrong search shortcut, cannot be printed as correct.
 from __future__ import annotations
 
 import importlib
+import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -64,6 +65,7 @@ def available_engines() -> list[str]:
 
 
 REVERIFY_LIMIT = 10.0     # seconds per engine (the symbolic engine may try to prove for long)
+MIN_REVERIFY = 0.5        # ... but at least this, even when the search used all its time
 
 
 def reverify(mission: Mission, tree: Tree, formula: L.Formula,
@@ -91,14 +93,32 @@ def search_grammar(mission: Mission, options: SearchOptions,
 def synthesize(mission: Mission, options: SearchOptions = SearchOptions(),
                formula: L.Formula | None = None, grammar_path: str | Path | None = None,
                progress: Callable[[Search, float], None] | None = None,
-               check_answer: bool = True) -> SynthResult:
+               check_answer: bool = True, checkpoint: str | Path | None = None,
+               checkpoint_every: float = 5.0, resume: str | Path | None = None,
+               stop: threading.Event | None = None) -> SynthResult:
     """Search for a tree satisfying ``formula`` (default: the mission's spec).
 
     ``check_answer=False`` skips the re-verification by every engine (benchmarks measure the
-    search alone; the answer is still the search engine's verified one)."""
+    search alone; the answer is still the search engine's verified one). ``checkpoint``: save
+    the search state there every ``checkpoint_every`` seconds and when it stops without an
+    answer; ``resume``: continue the search saved in that file (same mission, spec, grammar
+    and options, else :class:`.checkpoint.CheckpointError`). ``stop``: when set, the search
+    stops at the next iteration (reason ``interrupted``).
+
+    ``options.time_limit`` bounds this session: the search and the re-verification (each
+    engine gets what is left, at least ``MIN_REVERIFY`` seconds)."""
+    t_start = time.perf_counter()
     formula = formula if formula is not None else mission.spec
     grammar = search_grammar(mission, options, grammar_path)
-    out: Outcome = Search(mission, formula, grammar, options, progress).run()
+    search = Search(mission, formula, grammar, options, progress, stop)
+    saver = None
+    if resume is not None or checkpoint is not None:
+        from . import checkpoint as ck
+        if resume is not None:
+            ck.restore(search, ck.load(resume), str(resume))
+        if checkpoint is not None:
+            saver = ck.Checkpointer(checkpoint, checkpoint_every)
+    out: Outcome = search.run(saver)
     t0 = time.perf_counter()
     tree = None
     if out.answer is not None:  # dead holes filled, then unreachable Fallback children dropped
@@ -109,9 +129,13 @@ def synthesize(mission: Mission, options: SearchOptions = SearchOptions(),
     if tree is not None and not check_answer:
         found = True
     elif tree is not None:
-        verdicts = reverify(mission, tree, formula)
+        left = options.time_limit - (t0 - t_start)
+        verdicts = reverify(mission, tree, formula,
+                            min(REVERIFY_LIMIT, max(left, MIN_REVERIFY)))
         found = accepted(verdicts)
-        if not found:  # pragma: no cover - would be a bug in an engine or in the search
+        if not found and Verdict.VIOLATED.value not in verdicts.values():
+            reason = "time"        # no engine finished within the time left: not an answer
+        elif not found:  # pragma: no cover - would be a bug in an engine or in the search
             reason = "answer rejected by re-verification: " + ", ".join(
                 f"{k}={v}" for k, v in verdicts.items())
     reverify_seconds = time.perf_counter() - t0
