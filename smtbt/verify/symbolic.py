@@ -96,8 +96,11 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
         return found
     inv = is_invariant(formula)
     depth = max(options.bound, PROBE)
-    for strengthen, upto in ((False, 2 * PROBE), (True, options.bound)):
-        if inv is not None:
+    # (strengthened?, SCC induction depth, BMC depth afterwards)
+    phases = ((False, 2 * PROBE, PROBE), (True, 64, 2 * PROBE),
+              (True, SCC_DEPTH * depth, options.bound))
+    for n, (strengthen, scc_depth, upto) in enumerate(phases):
+        if inv is not None and n < 2:
             done = proved(k_induction(enc, inv, options.avoid, depth,
                                       options.solver_timeout, deadline, strengthen))
             if done is not None:
@@ -105,8 +108,7 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
             if attempts[-1].proved is False:     # refuted: only the lasso is missing
                 return search(options.bound) or unknown(
                     f"the invariant is violated by a path, but no lasso up to bound {bmc.k}")
-        done = proved(scc_induction(enc, formula, options.avoid,
-                                    SCC_DEPTH * depth if strengthen else 2 * PROBE,
+        done = proved(scc_induction(enc, formula, options.avoid, scc_depth,
                                     options.solver_timeout, deadline, strengthen))
         if done is not None:
             return done
