@@ -88,19 +88,32 @@ def _reachable(system: System, avoid: frozenset[str], max_states: int,
         return i
 
     queue: deque[int] = deque()
-    first = sorted({intern(t) for s in st.initial() for _, t in st.successors(s)
-                    if t[3] not in banned})
     n = 0
+
+    def tick() -> None:
+        # A state may have 2^volatile successors: the clock is read every 4096 of them.
+        nonlocal n
+        n += 1
+        if deadline is not None and n & 4095 == 0 and time.perf_counter() > deadline:
+            raise _Limit("time limit reached while building the state space")
+
+    firsts = set()
+    for s in st.initial():
+        for _, t in st.successors(s):
+            tick()
+            if t[3] not in banned:
+                firsts.add(intern(t))
+    first = sorted(firsts)
     while queue:
         i = queue.popleft()
-        n += 1
-        if deadline is not None and n % 1024 == 0 and time.perf_counter() > deadline:
-            raise _Limit("time limit reached while building the state space")
         out = succ[i]
+        known = set()
         for _, t in st.successors(states[i]):
+            tick()
             if t[3] not in banned:
                 j = intern(t)
-                if j not in out:
+                if j not in known:
+                    known.add(j)
                     out.append(j)
     result = (states, succ, first)
     cache[key] = result

@@ -47,15 +47,32 @@ def _valuation(enc: Encoding, state: tuple) -> list[bool]:
     return out
 
 
-def _samples(system: System, runs: int, length: int, seed: int) -> list[tuple]:
+class _Late(Exception):
+    """The deadline passed while sampling runs (a state may have 2^volatile successors)."""
+
+
+def _listed(states, deadline: float | None, banned: frozenset[int] | set[int] = frozenset()
+            ) -> list[tuple]:
+    """``states`` as a list, checking the deadline every 4096 (they may be very many)."""
+    out = []
+    for n, t in enumerate(states):
+        if deadline is not None and n & 4095 == 4095 and time.perf_counter() > deadline:
+            raise _Late
+        if t[3] not in banned:
+            out.append(t)
+    return out
+
+
+def _samples(system: System, runs: int, length: int, seed: int,
+             deadline: float | None = None) -> list[tuple]:
     st = stepper(system)
     rng = random.Random(seed)
-    starts = list(st.initial())
+    starts = _listed(st.initial(), deadline)
     out = []
     for _ in range(runs):
         s = rng.choice(starts)
         for _ in range(length):
-            nxt = [t for _, t in st.successors(s)]
+            nxt = _listed((t for _, t in st.successors(s)), deadline)
             if not nxt:
                 break
             s = rng.choice(nxt)
@@ -99,7 +116,11 @@ def invariant(enc: Encoding, runs: int = 60, length: int = 60, seed: int = 0,
     cached = enc.__dict__.get("_invariant")
     if cached is not None:
         return cached
-    vals = [_valuation(enc, s) for s in _samples(enc.system, runs, length, seed)]
+    try:
+        samples = _samples(enc.system, runs, length, seed, deadline)
+    except _Late:
+        return []                                # out of time: nothing proved, not cached
+    vals = [_valuation(enc, s) for s in samples]
     # Pairs over the conditions, pc and counters only: clauses that name the last event are
     # many, cost the most to refute, and are rarely what the induction is missing.
     cands = _candidates(vals, len(vals[0]) - len(enc.system.emitted) if vals else 0)
@@ -216,11 +237,18 @@ def product_invariant(enc: Encoding, aut: Buchi, avoid: frozenset[str], qbits: i
     st = stepper(sysm)
     rng = random.Random(seed)
     banned = {names[e] for e in avoid if e in names}
+    try:
+        starts = _listed(st.initial(), deadline)
+    except _Late:
+        return []                                # out of time: nothing proved, not cached
     for _ in range(runs):
-        s = rng.choice(list(st.initial()))
+        s = rng.choice(starts)
         qs: set[int] | None = None
         for _ in range(length):
-            nxt = [t for _, t in st.successors(s) if t[3] not in banned]
+            try:
+                nxt = _listed((t for _, t in st.successors(s)), deadline, banned)
+            except _Late:
+                return []
             if not nxt:
                 break
             s = rng.choice(nxt)

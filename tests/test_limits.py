@@ -1,0 +1,176 @@
+"""Limits are honoured within about a second and reported as such, never as "holds" (issue 6).
+
+The hard case is a generated mission with many volatile conditions: every tick may set each
+of them either way, so a state has 2^n successors and neither engine can finish."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import time
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+
+from smtbt.mission import load_mission, parse_mission
+from smtbt.search import mcts
+from smtbt.search.mcts import SearchOptions
+from smtbt.search.simulate import LIMITED, Evaluation, Settings, evaluate
+from smtbt.search.synth import synthesize
+from smtbt.syntax.bt import parse_tree
+from smtbt.tree import to_text
+from smtbt.verify import Options, Verdict, get_engine
+from smtbt.system import compile_system
+
+SLACK = 1.0            # "within a second"
+STARTUP = 1.0          # a fresh interpreter importing smtbt (and z3), on a loaded machine
+
+
+def wide(n: int) -> tuple[str, str]:
+    conds = [f"C{i}" for i in range(n)]
+    names = ", ".join(f'"{c}"' for c in conds)
+    lines = [f'name = "wide{n}"', f"conditions = [{names}]", f"volatile = [{names}]",
+             'spec = "G F A0_s & G F A1_s & G F A2_s"', "running_bound = 2"]
+    for i in range(n):
+        lines += [f"[actions.A{i}]", f'on_running = ["!C{(i + 1) % n}"]']
+    tree = "(-> " + " ".join(f"(? C{i} A{i})" for i in range(n)) + ")"
+    return "\n".join(lines) + "\n", tree
+
+
+@pytest.fixture(scope="module")
+def hard(tmp_path_factory) -> tuple[Path, str]:
+    d = tmp_path_factory.mktemp("wide")
+    text, tree = wide(18)
+    (d / "wide18.toml").write_text(text)
+    return d / "wide18.toml", tree
+
+
+def smtbt(*args: str, timeout: float = 60) -> tuple[subprocess.CompletedProcess, float]:
+    t0 = time.monotonic()
+    p = subprocess.run([sys.executable, "-m", "smtbt.cli", *args], capture_output=True,
+                       text=True, timeout=timeout)
+    return p, time.monotonic() - t0
+
+
+@pytest.mark.parametrize("engine", ["explicit", "symbolic"])
+def test_check_time_limit(hard, engine: str) -> None:
+    mission, tree = hard
+    p, wall = smtbt("check", str(mission), "--bt", tree, "--engine", engine,
+                    "--time-limit", "1", "--json")
+    assert p.returncode == 4, p.stderr
+    out = json.loads(p.stdout)
+    assert out["verdict"] == "unknown" and "time limit" in out["reason"]
+    assert out["seconds"] < 1 + SLACK
+    assert wall < 1 + SLACK + STARTUP
+
+
+def test_check_max_states(hard) -> None:
+    mission, tree = hard
+    p, wall = smtbt("check", str(mission), "--bt", tree, "--engine", "explicit",
+                    "--max-states", "5000", "--json")
+    assert p.returncode == 4, p.stderr
+    out = json.loads(p.stdout)
+    assert out["verdict"] == "unknown" and "--max-states" in out["reason"]
+    assert wall < SLACK + STARTUP
+
+
+def test_check_solver_timeout_is_unknown_not_a_verdict(hard) -> None:
+    mission, tree = hard
+    p, wall = smtbt("check", str(mission), "--bt", tree, "--engine", "symbolic",
+                    "--solver-timeout", "0.001", "--time-limit", "5", "--json")
+    assert p.returncode == 4, p.stderr
+    out = json.loads(p.stdout)
+    assert out["verdict"] == "unknown" and "solver returned unknown" in out["reason"]
+
+
+def test_engines_stop_at_the_deadline_in_process(hard) -> None:
+    mission, tree = hard
+    m = parse_mission(mission.read_text(), str(mission))
+    system = compile_system(m, parse_tree(tree))
+    for engine in ("explicit", "symbolic"):
+        t0 = time.perf_counter()
+        r = get_engine(engine)(system, m.spec, Options(time_limit=0.5))
+        assert r.verdict is Verdict.UNKNOWN, engine
+        assert time.perf_counter() - t0 < 0.5 + SLACK, engine
+
+
+def test_synth_time_limit_with_expensive_calls(hard) -> None:
+    """Every verifier call of this search would take minutes: the search still stops."""
+    mission, _ = hard
+    p, wall = smtbt("synth", str(mission), "--time-limit", "1", "--json")
+    assert p.returncode == 1, p.stderr
+    out = json.loads(p.stdout)
+    assert out["reason"] == "time" and not out["found"] and out["tree"] is None
+    assert out["seconds"] < 1 + SLACK
+    assert wall < 1 + SLACK + STARTUP
+
+
+def test_synth_time_limit_on_a_long_search() -> None:
+    p, wall = smtbt("synth", "alarm", "--values", "paper", "--time-limit", "1", "--json")
+    assert p.returncode == 1, p.stderr
+    out = json.loads(p.stdout)
+    assert out["reason"] == "time" and not out["found"]
+    assert 1 <= out["search_seconds"] < 1 + SLACK
+    assert wall < 1 + SLACK + STARTUP
+
+
+def test_synth_max_candidates() -> None:
+    p, _ = smtbt("synth", "alarm", "--max-candidates", "30", "--json")
+    assert p.returncode == 1, p.stderr
+    out = json.loads(p.stdout)
+    assert out["reason"] == "limit" and not out["found"]
+    # Stops at the first iteration boundary at or past the limit.
+    assert 30 <= out["candidates"] < 30 + 40
+    p2, _ = smtbt("synth", "alarm", "--max-candidates", "30")
+    assert p2.returncode == 1 and "candidate limit reached" in p2.stdout
+
+
+def test_synth_max_states_reaches_the_engine(hard) -> None:
+    """With a small --max-states the explicit engine says unknown at once: nothing is pruned
+    or answered on an unknown, and the run ends at the candidate limit, not by time."""
+    mission, _ = hard
+    p, wall = smtbt("synth", str(mission), "--max-states", "1000", "--max-candidates", "200",
+                    "--time-limit", "30", "--json")
+    assert p.returncode == 1, p.stderr
+    out = json.loads(p.stdout)
+    assert out["reason"] in ("limit", "exhausted") and not out["found"]
+    assert out["calls"] > 0 and out["stats"]["pruned_determined"] == 0
+    assert wall < 20
+
+
+def test_evaluate_out_of_time_is_limited_not_a_value() -> None:
+    m = load_mission("pickup")
+    s = Settings(m, m.spec)
+    t = parse_tree("(-> GotoA <Root>)")
+    assert evaluate(t, None, None, s, 0.0).kind == LIMITED
+    assert evaluate(t, None, None, s, 30.0).kind != LIMITED
+
+
+def test_an_iteration_cut_by_time_is_not_applied(monkeypatch, tmp_path: Path) -> None:
+    """The 5th batch comes back out of time: that run stops ("time") and its checkpoint,
+    resumed, ends exactly where an uninterrupted run ends."""
+    o = SearchOptions(seed=2)
+    whole = synthesize(load_mission("alarm"), o, check_answer=False)
+    real = mcts.Evaluator
+
+    class Flaky(real):
+        calls = 0
+
+        def map(self, items, time_limit=None):
+            Flaky.calls += 1
+            if Flaky.calls == 5:
+                return [Evaluation(LIMITED, float("-inf"), (), 0, 0.0) for _ in items]
+            return super().map(items, time_limit)
+
+    f = tmp_path / "cut.ck"
+    monkeypatch.setattr(mcts, "Evaluator", Flaky)
+    cut = synthesize(load_mission("alarm"), o, check_answer=False, checkpoint=f)
+    monkeypatch.setattr(mcts, "Evaluator", real)
+    assert cut.reason == "time" and not cut.found
+    done = synthesize(load_mission("alarm"), replace(o, time_limit=30), check_answer=False,
+                      resume=f)
+    a, b = done.stats.as_dict(), whole.stats.as_dict()
+    a.pop("verifier_seconds"), b.pop("verifier_seconds")
+    assert (to_text(done.tree), a) == (to_text(whole.tree), b)
