@@ -18,3 +18,13 @@ def test_every_subpackage_is_listed_in_pyproject():
     assert found <= listed, f"add to pyproject packages: {sorted(found - listed)}"
     for data_pkg, folder in config["tool"]["setuptools"]["package-dir"].items():
         assert data_pkg in listed and (ROOT / folder / "__init__.py").exists()
+
+
+def test_data_folders_are_reached_through_smtbt_resources():
+    """From a source checkout the data packages do not exist: only resources.folder works."""
+    for path in (ROOT / "smtbt").rglob("*.py"):
+        if path.name == "resources.py":
+            continue
+        text = path.read_text()
+        for pkg in ("smtbt.grammars", "smtbt.missions"):
+            assert f'"{pkg}"' not in text, f"{path}: use smtbt.resources.folder()"

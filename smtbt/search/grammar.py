@@ -18,7 +18,6 @@ from __future__ import annotations
 import functools
 import itertools
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 
 import lark
@@ -26,6 +25,7 @@ from lark.exceptions import UnexpectedInput
 
 from ..errors import MissionError, SyntaxError_
 from ..mission import Mission
+from ..resources import folder
 from ..tree import FALLBACK, SEQUENCE, Hole, Leaf, Node, Tree, holes
 
 DEFAULT_GRAMMAR = "paper.grammar"
@@ -202,7 +202,7 @@ def load_grammar(mission: Mission, path: str | Path | None = None) -> Grammar:
         base = Path(mission.source).parent
         path = base / mission.grammar
     if path is None:
-        text = resources.files("smtbt.grammars").joinpath(DEFAULT_GRAMMAR).read_text("utf-8")
+        text = folder("grammars").joinpath(DEFAULT_GRAMMAR).read_text("utf-8")
         return parse_grammar(text, mission, f"grammars/{DEFAULT_GRAMMAR}")
     try:
         text = Path(path).read_text(encoding="utf-8")
