@@ -93,10 +93,8 @@ class StepVars:
 class Encoding:
     """Z3 terms for the state, the initial condition, one step, and the LTL atoms."""
 
-    def __init__(self, system: System, ctx: z3.Context | None = None,
-                 arith: bool = False) -> None:
+    def __init__(self, system: System, ctx: z3.Context | None = None) -> None:
         self.system = system
-        self.arith = arith                  # integers instead of bit-vectors (for Spacer)
         self.ctx = ctx or z3.main_ctx()
         self.events = system.events
         self.event_index = {e: i for i, e in enumerate(self.events)}
@@ -116,12 +114,6 @@ class Encoding:
     # -- variables -------------------------------------------------------------------------
     def state(self, tag: str) -> StateVars:
         c = self.ctx
-        if self.arith:
-            return StateVars(
-                z3.Int(f"pc@{tag}", c),
-                tuple(z3.Bool(f"{n}@{tag}", c) for n in self.system.conditions),
-                tuple(z3.Int(f"n_{a}@{tag}", c) for a in self.system.counters),
-                z3.Int(f"ev@{tag}", c))
         return StateVars(
             z3.BitVec(f"pc@{tag}", self.pc_bits, c),
             tuple(z3.Bool(f"{n}@{tag}", c) for n in self.system.conditions),
@@ -134,25 +126,19 @@ class Encoding:
                         tuple(z3.Bool(f"in_{v}@{tag}", c) for v in self.system.volatile))
 
     def pc_val(self, pc: int) -> z3.ExprRef:
-        if self.arith:
-            return z3.IntVal(pc, self.ctx)
         return z3.BitVecVal(pc, self.pc_bits, self.ctx)
 
     def ev_val(self, ev: int) -> z3.ExprRef:
-        if self.arith:
-            return z3.IntVal(ev, self.ctx)
         return z3.BitVecVal(ev, self.ev_bits, self.ctx)
 
     def ctr_val(self, n: int) -> z3.ExprRef:
-        if self.arith:
-            return z3.IntVal(n, self.ctx)
         return z3.BitVecVal(n, self.ctr_bits, self.ctx)
 
     def lt(self, a: z3.ExprRef, b: z3.ExprRef) -> z3.BoolRef:
-        return a < b if self.arith else z3.ULT(a, b)
+        return z3.ULT(a, b)
 
     def le(self, a: z3.ExprRef, b: z3.ExprRef) -> z3.BoolRef:
-        return a <= b if self.arith else z3.ULE(a, b)
+        return z3.ULE(a, b)
 
     # -- constraints -----------------------------------------------------------------------
     def init(self, s: StateVars) -> list[z3.BoolRef]:
@@ -169,8 +155,6 @@ class Encoding:
         out = [self.le(s.pc, self.pc_val(len(self.system.locations) - 1)),
                self.le(s.ev, self.ev_val(self.no_event))]
         out += [self.le(n, self.ctr_val(self.system.bound)) for n in s.ctrs]
-        if self.arith:
-            out += [s.pc >= 0, s.ev >= 0, *[n >= 0 for n in s.ctrs]]
         return out
 
     def started(self, s: StateVars) -> z3.BoolRef:
@@ -265,11 +249,10 @@ class Encoding:
                 if e in self.event_index and e in self.system.emitted]
 
 
-def encoding(system: System, arith: bool = False) -> Encoding:
+def encoding(system: System) -> Encoding:
     """The (cached) encoding of a system: the synthesizer checks one system many times."""
-    key = "_z3_encoding_int" if arith else "_z3_encoding"
-    cached = system.__dict__.get(key)
+    cached = system.__dict__.get("_z3_encoding")
     if cached is None:
-        cached = Encoding(system, arith=arith)
-        object.__setattr__(system, key, cached)
+        cached = Encoding(system)
+        object.__setattr__(system, "_z3_encoding", cached)
     return cached

@@ -76,7 +76,7 @@ def _prop(enc: Encoding, f: L.Formula, s: StateVars) -> z3.BoolRef:
 
 
 def _qvar(enc: Encoding, name: str, bits: int) -> z3.ExprRef:
-    return z3.Int(name, enc.ctx) if enc.arith else z3.BitVec(name, bits, enc.ctx)
+    return z3.BitVec(name, bits, enc.ctx)
 
 
 def _solver(enc: Encoding, timeout: float | None) -> z3.Solver:
@@ -158,7 +158,7 @@ def _product(enc: Encoding, aut: Buchi, avoid: frozenset[str]):
     v = enc.step_vars("x")
     sorts = [e.sort() for e in xa] + [z3.BoolSort(ctx)]
     inv = z3.Function("Inv", *sorts)
-    qv = lambda n: z3.IntVal(n, ctx) if enc.arith else z3.BitVecVal(n, qbits, ctx)  # noqa: E731
+    qv = lambda n: z3.BitVecVal(n, qbits, ctx)  # noqa: E731
     init_q = qv(aut.size)
     init = z3.And(*enc.init(a), qa == init_q, *[z3.Not(x) for x in seen_a], cnt_a == 0)
     pred: list[list[int]] = [[] for _ in range(aut.size)]
