@@ -44,6 +44,8 @@ class Evaluator:
     """Evaluates batches of candidates, in this process (``jobs=1``) or in ``jobs`` workers
     of ``backend`` (``"local"`` or ``"dask"`` with the ``scheduler`` address)."""
 
+    connect_timeout = "10s"            # dask: how long to wait for the scheduler
+
     def __init__(self, settings: Settings, jobs: int = 1, min_parallel: int = 4,
                  backend: str = "local", scheduler: str | None = None) -> None:
         if backend not in BACKENDS:
@@ -78,7 +80,7 @@ class Evaluator:
             raise SmtbtError("the dask backend needs the optional extra: pip install "
                              "'smtbt[dask]'") from None
         try:
-            self._client = distributed.Client(self.scheduler, timeout="10s",
+            self._client = distributed.Client(self.scheduler, timeout=self.connect_timeout,
                                               set_as_default=False)
         except (OSError, TimeoutError, ValueError) as e:
             raise SmtbtError(f"cannot connect to the dask scheduler {self.scheduler}: "
