@@ -205,12 +205,14 @@ def section_jobs(args) -> None:
     print("\n## Leaf parallelisation: --jobs 2 against --jobs 1 (median search s)\n")
     print("`all children`: every child of an expansion simulated in one batch (the paper's "
           "scheme, width=None), so the two runs do the same search; `default`: one child per "
-          "visit, and --jobs J simulates J at a time, which changes the search.\n")
+          "visit with 1 job, J children per visit (--width J) with J jobs, which changes the "
+          "search (the search never depends on --jobs alone).\n")
     rows = []
     for name in ("pickup", "alarm"):
         for label, kw in (("all children", dict(width=None)), ("default", {})):
             one = runs(name, args.seeds, args.time_limit, **kw)
-            two = runs(name, args.seeds, args.time_limit, jobs=2, **kw)
+            two = runs(name, args.seeds, args.time_limit, jobs=2,
+                       **(kw or dict(width=2)))
             rows.append([name, label, f"{solved(one)} {time_cell(one, args.time_limit)}",
                          f"{solved(two)} {time_cell(two, args.time_limit)}",
                          int(med(one, "verified")), int(med(two, "verified"))])
