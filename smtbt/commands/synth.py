@@ -2,7 +2,8 @@
 
 A thin layer over :func:`smtbt.search.synth.synthesize`: options in, the tree and the
 statistics out (text or one JSON object). Exit status 0 with an answer, 1 without one (time
-limit, space exhausted, Ctrl-C), 2 on bad input.
+or candidate limit, space exhausted, SIGINT/SIGTERM), 2 on bad input (including an unusable
+checkpoint). Checkpoints, limits and the dask backend: ``docs/robustness.md`` (issue 6).
 """
 
 from __future__ import annotations
@@ -116,7 +117,8 @@ def run(args: argparse.Namespace) -> int:
     stop = threading.Event()
     with _stop_on_signals(stop):
         result = synthesize(mission, options, formula, args.grammar,
-                            progress=_progress if tty else None, checkpoint=args.checkpoint or args.resume,
+                            progress=_progress if tty else None,
+                            checkpoint=args.checkpoint or args.resume,
                             checkpoint_every=args.checkpoint_every, resume=args.resume,
                             stop=stop)
     if tty:
