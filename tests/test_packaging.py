@@ -22,8 +22,9 @@ def test_every_subpackage_is_listed_in_pyproject():
 
 def test_data_folders_are_reached_through_smtbt_resources():
     """From a source checkout the data packages do not exist: only resources.folder works."""
-    for path in (ROOT / "smtbt").rglob("*.py"):
-        if path.name == "resources.py":
+    for path in [*(ROOT / "smtbt").rglob("*.py"), *(ROOT / "tests").glob("*.py"),
+                 *(ROOT / "scripts").glob("*.py")]:
+        if path.name in ("resources.py", "test_packaging.py"):
             continue
         text = path.read_text()
         for pkg in ("smtbt.grammars", "smtbt.missions"):

@@ -88,8 +88,8 @@ def test_size_bound_counts_minimal_completions():
 
 
 def test_a_mission_names_its_own_grammar(tmp_path):
-    from importlib import resources
-    text = resources.files("smtbt.missions").joinpath("patrol1.toml").read_text("utf-8")
+    from smtbt.resources import folder
+    text = folder("missions").joinpath("patrol1.toml").read_text("utf-8")
     (tmp_path / "only_seq.grammar").write_text("Root ::= (-> A Root) | A\nA ::= @actions\n")
     (tmp_path / "m.toml").write_text('grammar = "only_seq.grammar"\n' + text)
     m = load_mission(str(tmp_path / "m.toml"))
