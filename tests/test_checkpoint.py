@@ -216,3 +216,26 @@ def test_sigterm_saves_and_resume_matches_an_uninterrupted_run(tmp_path: Path) -
     assert a["reason"] == b["reason"] == "limit"
     assert (a["best"], a["stats"]) == (b["best"], b["stats"])
     assert not [p for p in os.listdir(tmp_path) if p.endswith(".tmp")]
+
+
+def test_periodic_saves_are_whole_checkpoints(tmp_path: Path, monkeypatch) -> None:
+    """With a save at every iteration, each file written is loadable and resumes to the
+    uninterrupted result (here: the one from the middle of the run)."""
+    o = SearchOptions(seed=4)
+    whole = run("alarm", o)
+    f = tmp_path / "every.ck"
+    copies: list[bytes] = []
+    real_save = ck.save
+
+    def keep(path, data):
+        real_save(path, data)
+        copies.append(Path(path).read_bytes())
+
+    monkeypatch.setattr(ck, "save", keep)
+    again = run("alarm", o, checkpoint=f, checkpoint_every=0.0)
+    monkeypatch.setattr(ck, "save", real_save)
+    assert outcome(again) == outcome(whole)
+    assert len(copies) > 10
+    middle = tmp_path / "middle.ck"
+    middle.write_bytes(copies[len(copies) // 2])
+    assert outcome(run("alarm", o, resume=middle)) == outcome(whole)
