@@ -122,7 +122,7 @@ def main(argv: list[str] | None = None) -> int:
             if b == "dask":
                 import distributed
                 with distributed.LocalCluster(n_workers=w, threads_per_worker=1,
-                                              processes=True, dashboard_address=None,
+                                              processes=True, dashboard_address=":0",
                                               silence_logs=40) as c:
                     cells.append(per_task(b, w, args.tasks, s, c.scheduler_address))
                     if w == 2:

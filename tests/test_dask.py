@@ -3,6 +3,7 @@ and counters as the local backends for the same seed."""
 
 from __future__ import annotations
 
+import gc
 import json
 import subprocess
 import sys
@@ -34,7 +35,7 @@ def outcome(r) -> tuple:
 @pytest.fixture(scope="module")
 def cluster():
     c = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                 dashboard_address=None, silence_logs=40)
+                                 dashboard_address=":0", silence_logs=40)
     try:
         yield c
     finally:
@@ -103,6 +104,10 @@ def test_bad_scheduler_is_a_one_line_error(monkeypatch) -> None:
         with Evaluator(Settings(m, m.spec), 2, backend="dask",
                        scheduler="tcp://127.0.0.1:9"):
             pass
+    # distributed leaves the failed attempt's socket to the garbage collector: collect it
+    # here, so its ResourceWarning is not charged to a later test.
+    monkeypatch.setattr(sys, "unraisablehook", lambda u: None)
+    gc.collect()
 
 
 def test_missing_extra_is_a_one_line_error(monkeypatch) -> None:
@@ -111,3 +116,29 @@ def test_missing_extra_is_a_one_line_error(monkeypatch) -> None:
     with pytest.raises(SmtbtError, match=r"smtbt\[dask\]"):
         with Evaluator(Settings(m, m.spec), 2, backend="dask", scheduler="tcp://x:1"):
             pass
+
+
+def test_tls_scheduler_with_dask_security_config() -> None:
+    """A tls:// scheduler: the client's certificates come from Dask's own configuration
+    (``distributed.comm.tls.*``, the same keys as the ``DASK_DISTRIBUTED__COMM__TLS__*``
+    variables); without them the connection is refused with a one-line error."""
+    import dask
+    sec = distributed.Security.temporary()
+    o = SearchOptions(seed=2, width=4)
+    m = load_mission("alarm")
+    serial = synthesize(m, o, check_answer=False)
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=2, processes=False,
+                                  protocol="tls", security=sec, dashboard_address=":0",
+                                  silence_logs=40) as c:
+        assert c.scheduler_address.startswith("tls://")
+        remote = replace(o, backend="dask", scheduler=c.scheduler_address)
+        cfg = {"distributed.comm.tls.ca-file": sec.tls_ca_file,
+               "distributed.comm.tls.client.cert": sec.tls_client_cert,
+               "distributed.comm.tls.client.key": sec.tls_client_key,
+               "distributed.comm.require-encryption": True}
+        with dask.config.set(cfg):
+            r = synthesize(m, remote, check_answer=False)
+        assert outcome(r) == outcome(serial)
+        with pytest.raises(SmtbtError, match="needs Dask's TLS settings") as e:
+            synthesize(m, remote, check_answer=False)
+        assert "\n" not in str(e.value)

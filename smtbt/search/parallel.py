@@ -79,10 +79,15 @@ class Evaluator:
         except ImportError:
             raise SmtbtError("the dask backend needs the optional extra: pip install "
                              "'smtbt[dask]'") from None
+        if self.scheduler.startswith("tls://") and \
+                distributed.Security().get_connection_args("client").get("ssl_context") is None:
+            raise SmtbtError(f"{self.scheduler}: a tls:// scheduler needs Dask's TLS settings "
+                             "(distributed.comm.tls.ca-file, .client.cert, .client.key or "
+                             "DASK_DISTRIBUTED__COMM__TLS__*; docs/robustness.md)")
         try:
             self._client = distributed.Client(self.scheduler, timeout=self.connect_timeout,
                                               set_as_default=False)
-        except (OSError, TimeoutError, ValueError) as e:
+        except (OSError, TimeoutError, ValueError, TypeError) as e:
             raise SmtbtError(f"cannot connect to the dask scheduler {self.scheduler}: "
                              f"{str(e).splitlines()[0] if str(e) else type(e).__name__}"
                              ) from None
