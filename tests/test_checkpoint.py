@@ -179,8 +179,9 @@ def _cli(*args: str) -> list[str]:
     return [sys.executable, "-m", "smtbt.cli", "synth", *args]
 
 
-def test_sigterm_saves_and_resume_matches_an_uninterrupted_run(tmp_path: Path) -> None:
-    """A real process, stopped by SIGTERM mid-search (alarm with the paper's values does not
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT])
+def test_signal_saves_and_resume_matches_an_uninterrupted_run(tmp_path: Path, sig) -> None:
+    """A real process, stopped by SIGTERM (or SIGINT) mid-search (alarm with the paper's values does not
     finish in 10 s), resumed to a candidate limit: the same counters as one run to it."""
     f = tmp_path / "alarm.ck"
     common = ["alarm", "--values", "paper", "--seed", "1", "--json"]
@@ -193,7 +194,7 @@ def test_sigterm_saves_and_resume_matches_an_uninterrupted_run(tmp_path: Path) -
             time.sleep(0.05)
         assert f.exists(), "no checkpoint written"
         time.sleep(0.3)
-        proc.send_signal(signal.SIGTERM)
+        proc.send_signal(sig)
         out, err = proc.communicate(timeout=30)
     finally:
         if proc.poll() is None:
