@@ -6,11 +6,10 @@ import argparse
 import json
 import sys
 
-from .. import logic as L
 from ..report import format_result
-from ..tree import to_text
 from ..verify import ENGINES, Options, Verdict, check
-from .common import add_tree_args, load_inputs
+from .common import (add_tree_args, describe, load_inputs, positive_float, positive_int,
+                     print_header)
 
 EXIT = {Verdict.HOLDS: 0, Verdict.VIOLATED: 1, Verdict.UNKNOWN: 4}
 DEFAULT_ENGINE = "symbolic"  # issue 3: proofs, and the shortest counterexamples
@@ -37,13 +36,13 @@ def add_engine_args(p: argparse.ArgumentParser) -> None:
 
 def add_limit_args(p: argparse.ArgumentParser) -> None:
     d = Options()
-    p.add_argument("--bound", type=_positive_int, default=d.bound, metavar="K",
+    p.add_argument("--bound", type=positive_int, default=d.bound, metavar="K",
                    help=f"symbolic engine: deepest BMC unrolling (default {d.bound})")
-    p.add_argument("--solver-timeout", type=_positive_float, default=None, metavar="SEC",
+    p.add_argument("--solver-timeout", type=positive_float, default=None, metavar="SEC",
                    help="symbolic engine: seconds per solver query")
-    p.add_argument("--max-states", type=_positive_int, default=d.max_states, metavar="N",
+    p.add_argument("--max-states", type=positive_int, default=d.max_states, metavar="N",
                    help=f"explicit engine: give up beyond N states (default {d.max_states})")
-    p.add_argument("--time-limit", type=_positive_float, default=None, metavar="SEC",
+    p.add_argument("--time-limit", type=positive_float, default=None, metavar="SEC",
                    help="give up (verdict unknown) after SEC seconds")
 
 
@@ -67,33 +66,8 @@ def run(args: argparse.Namespace) -> int:
             print(f"smtbt: no counterexample to draw; {args.render} not written",
                   file=sys.stderr)
     if args.json:
-        out = {"mission": inputs.mission.name, "tree": to_text(inputs.tree),
-               "spec": L.to_text(inputs.formula)}
-        out.update(result.to_json())
-        print(json.dumps(out))
+        print(json.dumps({**describe(inputs), **result.to_json()}))
     else:
-        print(f"mission: {inputs.mission.name}")
-        print(f"tree:    {to_text(inputs.tree)}")
-        print(f"spec:    {L.to_text(inputs.formula)}")
+        print_header(inputs)
         print(format_result(result))
     return EXIT[result.verdict]
-
-
-def _positive_int(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
-    if v <= 0:
-        raise argparse.ArgumentTypeError(f"must be positive: {text!r}")
-    return v
-
-
-def _positive_float(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not v > 0:
-        raise argparse.ArgumentTypeError(f"must be positive: {text!r}")
-    return v

@@ -12,7 +12,7 @@ from ..mission import Mission, load_mission
 from ..spec import parse_spec
 from ..syntax.bt import parse_tree
 from ..system import System, compile_system
-from ..tree import Tree
+from ..tree import Tree, to_text
 
 
 @dataclass(frozen=True)
@@ -25,6 +25,28 @@ class Inputs:
 
     def system(self) -> System:
         return compile_system(self.mission, self.tree, self.tree_source)
+
+
+def positive_int(text: str) -> int:
+    """argparse type: an integer > 0."""
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    if v <= 0:
+        raise argparse.ArgumentTypeError(f"must be positive: {text!r}")
+    return v
+
+
+def positive_float(text: str) -> float:
+    """argparse type: a number > 0."""
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not v > 0:
+        raise argparse.ArgumentTypeError(f"must be positive: {text!r}")
+    return v
 
 
 def add_mission_arg(p: argparse.ArgumentParser) -> None:
@@ -64,6 +86,17 @@ def load_tree(value: str, mission: Mission | None = None) -> tuple[Tree, str]:
         from ..syntax import btcpp  # issue 5: BehaviorTree.CPP front end
         return btcpp.parse_xml(text, source, mission), source
     return parse_tree(text, source or "--bt"), source or "--bt"
+
+
+def describe(inputs: Inputs) -> dict[str, str]:
+    """What was checked, for the first lines of a report and of its JSON."""
+    return {"mission": inputs.mission.name, "tree": to_text(inputs.tree),
+            "spec": L.to_text(inputs.formula)}
+
+
+def print_header(inputs: Inputs) -> None:
+    for key, value in describe(inputs).items():
+        print(f"{key + ':':<8} {value}")
 
 
 def load_inputs(args: argparse.Namespace) -> Inputs:

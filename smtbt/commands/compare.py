@@ -10,11 +10,9 @@ import argparse
 import json
 import sys
 
-from .. import logic as L
-from ..tree import to_text
 from ..verify import Result, Verdict, check
 from .check import add_limit_args, options_from
-from .common import add_tree_args, load_inputs
+from .common import add_tree_args, describe, load_inputs, print_header
 
 ENGINES = ("explicit", "symbolic")
 BOTH_HOLD, BOTH_VIOLATED, DISAGREE, UNDECIDED = 0, 1, 3, 4
@@ -64,15 +62,11 @@ def run(args: argparse.Namespace) -> int:
     results = {name: check(system, inputs.formula, name, options) for name in ENGINES}
     code = status(results)
     if args.json:
-        out = {"mission": inputs.mission.name, "tree": to_text(inputs.tree),
-               "spec": L.to_text(inputs.formula),
-               "engines": {n: r.to_json() for n, r in results.items()},
+        out = {**describe(inputs), "engines": {n: r.to_json() for n, r in results.items()},
                "agree": code != DISAGREE, "status": code}
         print(json.dumps(out))
     else:
-        print(f"mission: {inputs.mission.name}")
-        print(f"tree:    {to_text(inputs.tree)}")
-        print(f"spec:    {L.to_text(inputs.formula)}")
+        print_header(inputs)
         print(table(results))
         for n, r in results.items():
             if r.verdict is Verdict.UNKNOWN and r.reason:

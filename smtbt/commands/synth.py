@@ -21,7 +21,7 @@ from ..search.mcts import Search, SearchOptions
 from ..search.synth import SynthResult, synthesize
 from ..search.value import Weights
 from ..tree import to_text
-from .common import add_mission_arg, read_arg_text
+from .common import add_mission_arg, positive_float, positive_int, read_arg_text
 
 DEFAULTS = SearchOptions()
 
@@ -33,7 +33,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                                    "2 bad input.")
     add_mission_arg(p)
     p.add_argument("--seed", type=int, default=DEFAULTS.seed, help="random seed (ties)")
-    p.add_argument("--time-limit", type=_pos_float, default=DEFAULTS.time_limit, metavar="SEC",
+    p.add_argument("--time-limit", type=positive_float, default=DEFAULTS.time_limit, metavar="SEC",
                    help=f"stop after SEC seconds (default {DEFAULTS.time_limit:g})")
     p.add_argument("--jobs", type=int, default=DEFAULTS.jobs, metavar="J",
                    help="worker processes simulating children in parallel; 0 = all cores "
@@ -41,7 +41,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--engine", default=DEFAULTS.engine, choices=("explicit", "symbolic"),
                    help=f"verifier used by the search (default {DEFAULTS.engine}: the faster "
                         "per call on these systems); the answer is re-verified by both")
-    p.add_argument("--max-leaves", type=_pos_int, default=DEFAULTS.max_leaves, metavar="K",
+    p.add_argument("--max-leaves", type=positive_int, default=DEFAULTS.max_leaves, metavar="K",
                    help=f"size bound of the search space (default {DEFAULTS.max_leaves})")
     p.add_argument("--values", default=DEFAULTS.values, choices=("default", "paper"),
                    help="value profile: 'paper' = the paper's V1..V4 exactly, every child of "
@@ -58,17 +58,17 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="children simulated per visit (default 1: progressive widening; "
                         "'all': every child of an expansion, the paper's scheme). The batch is "
                         "what --jobs workers share; the search does not depend on --jobs")
-    p.add_argument("--max-candidates", type=_pos_int, default=None, metavar="N",
+    p.add_argument("--max-candidates", type=positive_int, default=None, metavar="N",
                    help="stop after N generated candidates (deterministic, unlike time)")
-    p.add_argument("--solver-timeout", type=_pos_float, default=None, metavar="SEC",
+    p.add_argument("--solver-timeout", type=positive_float, default=None, metavar="SEC",
                    help="seconds per Z3 query of the symbolic engine")
-    p.add_argument("--max-states", type=_pos_int, default=DEFAULTS.max_states, metavar="N",
+    p.add_argument("--max-states", type=positive_int, default=DEFAULTS.max_states, metavar="N",
                    help="explicit engine: states per check before it says unknown "
                         f"(default {DEFAULTS.max_states})")
     p.add_argument("--checkpoint", metavar="FILE",
                    help="save the search state to FILE (atomically) every few seconds and "
                         "on SIGINT/SIGTERM; see docs/robustness.md")
-    p.add_argument("--checkpoint-every", type=_pos_float, default=5.0, metavar="SEC",
+    p.add_argument("--checkpoint-every", type=positive_float, default=5.0, metavar="SEC",
                    help="seconds between checkpoints (default 5)")
     p.add_argument("--resume", metavar="FILE",
                    help="continue the search saved in FILE (same mission and options) and keep "
@@ -191,25 +191,5 @@ def _text(name: str, r: SynthResult) -> str:
     return "\n".join(lines)
 
 
-def _pos_float(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not v > 0:
-        raise argparse.ArgumentTypeError(f"must be positive: {text!r}")
-    return v
-
-
 def _width(text: str) -> int | None:
-    return None if text == "all" else _pos_int(text)
-
-
-def _pos_int(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
-    if v <= 0:
-        raise argparse.ArgumentTypeError(f"must be positive: {text!r}")
-    return v
+    return None if text == "all" else positive_int(text)
