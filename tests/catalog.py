@@ -38,7 +38,6 @@ def cases() -> list[Case]:
     from smtbt.mission import load_mission
     from smtbt.syntax.bt import parse_tree
     from smtbt.tree import leaf_names
-    from smtbt import logic as L
 
     out: list[Case] = []
     for mission, trees in PAPER_TREES.items():

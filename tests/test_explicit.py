@@ -3,7 +3,6 @@
 import pytest
 
 from catalog import cases
-from smtbt import logic as L
 from smtbt.mission import load_mission
 from smtbt.spec import parse_spec
 from smtbt.syntax.bt import parse_tree
