@@ -10,9 +10,9 @@ import importlib
 
 from .. import logic as L
 from ..errors import SmtbtError
-from ..system import System
+from ..system import HOLE, Location, System
 
-__all__ = ["EXPORTERS", "export"]
+__all__ = ["EXPORTERS", "export", "leaf_locations"]
 
 EXPORTERS: dict[str, str] = {
     "promela": "smtbt.export.promela",
@@ -29,3 +29,13 @@ def export(format: str, system: System, formula: L.Formula) -> str:
         raise SmtbtError(f"unknown export format {format!r} "
                          f"(valid: {', '.join(sorted(EXPORTERS))})")
     return importlib.import_module(EXPORTERS[format]).export(system, formula)
+
+
+def leaf_locations(system: System) -> tuple[Location, ...]:
+    """The leaf occurrences of a tree that is complete: formats meant to run a tree (BT.CPP,
+    py_trees) have nothing to put where a hole is."""
+    for loc in system.locations:
+        if loc.kind == HOLE:
+            raise SmtbtError(f"a tree with holes (<{loc.name}>) cannot be exported: fill them "
+                             f"first")
+    return system.locations

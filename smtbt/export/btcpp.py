@@ -25,7 +25,8 @@ from xml.sax.saxutils import quoteattr
 from .. import logic as L
 from ..errors import SmtbtError
 from ..mission import NAME_RE
-from ..system import ACTION, HOLE, RUNNING, System, Transition
+from ..system import ACTION, RUNNING, System, Transition
+from . import leaf_locations
 from ..tree import FALLBACK, SEQUENCE, Leaf, Node, Tree, leaves, to_text
 
 __all__ = ["CONTROL", "to_xml", "export", "async_warnings", "leaf_kinds"]
@@ -37,10 +38,7 @@ MAIN = "MainTree"
 def leaf_kinds(system: System) -> dict[str, str]:
     """Each leaf name of the tree -> ACTION or CONDITION, as the system compiled it."""
     kinds: dict[str, str] = {}
-    for loc in system.locations:
-        if loc.kind == HOLE:
-            raise SmtbtError(f"a tree with holes (<{loc.name}>) cannot be exported: fill them "
-                             f"first")
+    for loc in leaf_locations(system):
         if not NAME_RE.match(loc.name):
             raise SmtbtError(f"node name {loc.name!r} is not a BT.CPP ID "
                              f"[A-Za-z_][A-Za-z0-9_]*")

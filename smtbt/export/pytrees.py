@@ -18,7 +18,8 @@ from dataclasses import dataclass
 
 from .. import logic as L
 from ..errors import SmtbtError
-from ..system import ACTION, CONDITION, FAILURE, HOLE, RUNNING, SUCCESS, System
+from ..system import ACTION, CONDITION, FAILURE, RUNNING, SUCCESS, System
+from . import leaf_locations
 from ..tree import FALLBACK, Node, Tree, to_text
 
 __all__ = ["LeafModel", "leaf_models", "to_module", "export"]
@@ -41,10 +42,7 @@ class LeafModel:
 def leaf_models(system: System) -> dict[str, LeafModel]:
     """The model of every leaf name, from its first occurrence's transitions."""
     out: dict[str, LeafModel] = {}
-    for loc in system.locations:
-        if loc.kind == HOLE:
-            raise SmtbtError(f"a tree with holes (<{loc.name}>) cannot be exported: fill them "
-                             f"first")
+    for loc in leaf_locations(system):
         if loc.name in out:
             continue
         by = {t.status: t for t in system.outgoing(loc.index)}
