@@ -70,4 +70,7 @@ def run(args: argparse.Namespace) -> int:
     else:
         print_header(inputs)
         print(format_result(result))
+        if result.verdict is Verdict.UNKNOWN and args.engine == "symbolic":
+            print("hint: the explicit engine decides systems of this size completely "
+                  "(--engine explicit)")
     return EXIT[result.verdict]
