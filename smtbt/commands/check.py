@@ -71,6 +71,6 @@ def run(args: argparse.Namespace) -> int:
         print_header(inputs)
         print(format_result(result))
         if result.verdict is Verdict.UNKNOWN and args.engine == "symbolic":
-            print("hint: the explicit engine decides systems of this size completely "
-                  "(--engine explicit)")
+            print("hint: --engine explicit decides every spec whose state space fits in "
+                  "--max-states")
     return EXIT[result.verdict]
