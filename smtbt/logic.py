@@ -96,16 +96,37 @@ def conj(items: list[Formula]) -> Formula:
     return TRUE if out is None else out
 
 
-def atoms(f: Formula) -> Iterator[Atom]:
+def subformulas(f: Formula) -> Iterator[Formula]:
+    """Every subformula occurrence, ``f`` first, left before right (iteratively)."""
     stack = [f]
     while stack:
         g = stack.pop()
-        if isinstance(g, Atom):
-            yield g
-        elif isinstance(g, UNARY):
+        yield g
+        if isinstance(g, UNARY):
             stack.append(g.arg)
         elif isinstance(g, Binary):
             stack.extend((g.right, g.left))
+
+
+def atoms(f: Formula) -> Iterator[Atom]:
+    return (g for g in subformulas(f) if isinstance(g, Atom))
+
+
+def has_next(f: Formula) -> bool:
+    """Whether ``X`` occurs: LTL without it is stutter-invariant (and Spin-checkable)."""
+    return any(isinstance(g, Next) for g in subformulas(f))
+
+
+def is_literal(f: Formula) -> bool:
+    """A constant, an atom or a negated atom."""
+    return isinstance(f, (Const, Atom)) or (isinstance(f, Not) and isinstance(f.arg, Atom))
+
+
+def is_propositional(f: Formula) -> bool:
+    """No temporal operator: the formula speaks of one position only."""
+    return not any(isinstance(g, (Next, Finally, Globally))
+                   or (isinstance(g, Binary) and g.op in ("U", "R", "W"))
+                   for g in subformulas(f))
 
 
 def depth(f: Formula) -> int:

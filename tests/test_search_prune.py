@@ -16,7 +16,7 @@ from smtbt import logic as L
 from smtbt.explore import stepper
 from smtbt.mission import load_mission
 from smtbt.search.grammar import inline, load_grammar
-from smtbt.search.mcts import Search, SearchOptions, _stutter_invariant
+from smtbt.search.mcts import Search, SearchOptions
 from smtbt.search.prune import (cannot_cover, live_holes, live_locations, missing_nodes,
                                 required_nodes, stutter_duplicate)
 from smtbt.search.simulate import DETERMINED, REFUTED, UNCOVERED, Settings, evaluate
@@ -115,7 +115,7 @@ def test_stutter_rule_keeps_the_verdict_of_specs_without_next(name):
         assert smaller is not None
         for _ in range(4):
             f = random_spec(rng, m, t)
-            if not _stutter_invariant(f) or "unknown" in {a.name for a in L.atoms(f)}:
+            if L.has_next(f) or "unknown" in {a.name for a in L.atoms(f)}:
                 continue
             a = check(compile_system(m, t), f).verdict
             b = check(compile_system(m, smaller), f).verdict
@@ -123,7 +123,7 @@ def test_stutter_rule_keeps_the_verdict_of_specs_without_next(name):
         tested += 1
     assert not stutter_duplicate(parse_tree("(? AtA (-> AtA GotoA))"), conds | {"AtA"})
     assert stutter_duplicate(parse_tree("(-> AtA (-> AtA GotoA))"), conds | {"AtA"})
-    assert not _stutter_invariant(L.Next(L.Atom("AtA")))
+    assert L.has_next(L.Next(L.Atom("AtA")))
 
 
 @pytest.mark.parametrize("name", ["charge", "patrol2", "alarm"])

@@ -96,3 +96,18 @@ def _subformulas(f):
     elif isinstance(f, L.Binary):
         yield from _subformulas(f.left)
         yield from _subformulas(f.right)
+
+
+@pytest.mark.parametrize("text, propositional, has_next", [
+    ("a & !b | (c -> d) <-> e", True, False),
+    ("a & F b", False, False),
+    ("!(a U b)", False, False),
+    ("a W b", False, False),
+    ("X a", False, True),
+    ("G (a -> X b)", False, True),
+    ("true", True, False),
+])
+def test_formula_classifiers(text, propositional, has_next):
+    f = parse_formula(text)
+    assert L.is_propositional(f) is propositional
+    assert L.has_next(f) is has_next

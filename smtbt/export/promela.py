@@ -197,34 +197,14 @@ def spin_ltl(formula: L.Formula, names: Names) -> str:
 
 def shift(formula: L.Formula) -> L.Formula:
     """T(formula) over our atoms and :data:`NONE_ATOM`; raises for a formula with ``X``."""
-    if _has_next(formula):
+    if L.has_next(formula):
         raise SmtbtError(f"Spin cannot check X (Debian's Spin is built without it): "
                          f"{L.to_text(formula)}")
     return _top(L.nnf(formula))
 
 
-def _has_next(f: L.Formula) -> bool:
-    if isinstance(f, L.Next):
-        return True
-    if isinstance(f, L.UNARY):
-        return _has_next(f.arg)
-    if isinstance(f, L.Binary):
-        return _has_next(f.left) or _has_next(f.right)
-    return False
-
-
-def _propositional(f: L.Formula) -> bool:
-    if isinstance(f, (L.Const, L.Atom)):
-        return True
-    if isinstance(f, L.Not):
-        return _propositional(f.arg)
-    if isinstance(f, L.Binary) and f.op in ("&", "|"):
-        return _propositional(f.left) and _propositional(f.right)
-    return False
-
-
 def _top(f: L.Formula) -> L.Formula:
-    if _propositional(f):
+    if L.is_propositional(f):
         if isinstance(f, L.Const):
             return f  # the word always has a position 1
         return L.Until(NONE_ATOM, L.And(_LIVE, f))

@@ -161,7 +161,7 @@ class Search:
         self.stats = Stats()
         self.seen: set[str] = set()
         self.best: SNode | None = None
-        self.stutter = options.stutter and _stutter_invariant(formula) and \
+        self.stutter = options.stutter and not L.has_next(formula) and \
             _grammar_wraps_conditions(grammar)
         self.conditions = frozenset(mission.conditions)
         self.root: SNode | None = None
@@ -385,20 +385,6 @@ class _OutOfTime(Exception):
 
 def _better(a: SNode, b: SNode) -> bool:
     return (a.value, -len(holes(a.tree))) > (b.value, -len(holes(b.tree)))
-
-
-def _stutter_invariant(f: L.Formula) -> bool:
-    """No ``X`` anywhere: LTL without next is stutter-invariant."""
-    stack = [f]
-    while stack:
-        g = stack.pop()
-        if isinstance(g, L.Next):
-            return False
-        if isinstance(g, L.UNARY):
-            stack.append(g.arg)
-        elif isinstance(g, L.Binary):
-            stack.extend((g.left, g.right))
-    return True
 
 
 def _grammar_wraps_conditions(g: Grammar) -> bool:

@@ -37,10 +37,6 @@ from .result import Lasso
 from .unroll import Unrolling
 
 
-def _is_literal(f: L.Formula) -> bool:
-    return isinstance(f, (L.Const, L.Atom)) or (isinstance(f, L.Not) and isinstance(f.arg, L.Atom))
-
-
 def _subformulas(f: L.Formula) -> list[L.Formula]:
     """Non-literal subformulas (no duplicates), every formula before its arguments."""
     order: list[L.Formula] = []
@@ -48,7 +44,7 @@ def _subformulas(f: L.Formula) -> list[L.Formula]:
     stack = [(f, 0)]
     while stack:
         g, d = stack.pop()
-        if _is_literal(g):
+        if L.is_literal(g):
             continue
         if isinstance(g, L.Next):
             kids = [g.arg]
@@ -116,7 +112,7 @@ def ltl_template(formula: L.Formula, avoid: frozenset[str], events: tuple[str, .
     ids = {g: i for i, g in enumerate(subs)}
     untils = tuple(i for i, g in enumerate(subs) if isinstance(g, L.Binary) and g.op == "U")
     refs = [i for i, g in enumerate(subs) if isinstance(g, L.Binary) and g.op in ("U", "R")]
-    refs += [ids[g.arg] for g in subs if isinstance(g, L.Next) and not _is_literal(g.arg)
+    refs += [ids[g.arg] for g in subs if isinstance(g, L.Next) and not L.is_literal(g.arg)
              and ids[g.arg] not in refs]
     nextrefs = tuple(refs)
 
@@ -192,7 +188,7 @@ class LassoBMC:
         self.k = 0
         self.path.extend_to(1)
         self._new_place(1)
-        if _is_literal(formula):
+        if L.is_literal(formula):
             s = self.path.states[1]
             top = z3.substitute(self._literal(formula),
                                 *zip([self.tpl.cur.ev, *self.tpl.cur.conds], [s.ev, *s.conds]))

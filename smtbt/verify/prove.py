@@ -46,19 +46,9 @@ class Proof:
 
 def is_invariant(formula: L.Formula) -> L.Formula | None:
     """``p`` when ``formula`` is ``G p`` with ``p`` propositional, else None."""
-    if isinstance(formula, L.Globally) and _propositional(formula.arg):
+    if isinstance(formula, L.Globally) and L.is_propositional(formula.arg):
         return formula.arg
     return None
-
-
-def _propositional(f: L.Formula) -> bool:
-    if isinstance(f, (L.Const, L.Atom)):
-        return True
-    if isinstance(f, L.Not):
-        return _propositional(f.arg)
-    if isinstance(f, L.Binary) and f.op in ("&", "|", "->", "<->"):
-        return _propositional(f.left) and _propositional(f.right)
-    return False
 
 
 def _prop(enc: Encoding, f: L.Formula, s: StateVars) -> z3.BoolRef:
