@@ -54,11 +54,16 @@ def add_mission_arg(p: argparse.ArgumentParser) -> None:
                                    "(charge, patrol1, patrol2, pickup, alarm)")
 
 
-def add_tree_args(p: argparse.ArgumentParser, required: bool = True) -> None:
-    add_mission_arg(p)
-    p.add_argument("--bt", required=required, metavar="TREE",
+def add_bt_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--bt", required=True, metavar="TREE",
                    help="the tree, as text like '(-> GotoA Pickup)', or @FILE (.bt text or "
                         ".xml)")
+
+
+def add_tree_args(p: argparse.ArgumentParser) -> None:
+    """The mission, the tree and an optional spec: what check, compare and export read."""
+    add_mission_arg(p)
+    add_bt_arg(p)
     p.add_argument("--spec", metavar="LTL", help="check this formula instead of the mission's "
                                                  "spec (or @FILE)")
 

@@ -6,7 +6,7 @@ import argparse
 
 from ..export.files import PICTURE_FORMATS, format_of, write_tree
 from ..mission import load_mission
-from .common import add_mission_arg, load_tree
+from .common import add_bt_arg, add_mission_arg, load_tree
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -15,8 +15,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                                    "(?) boxes, actions as grey rectangles, conditions as "
                                    "ellipses. .svg and .png need Graphviz's dot program.")
     add_mission_arg(p)
-    p.add_argument("--bt", required=True, metavar="TREE",
-                   help="the tree, as text like '(-> GotoA Pickup)', or @FILE (.bt text or .xml)")
+    add_bt_arg(p)
     p.add_argument("-o", "--output", required=True, metavar="FILE",
                    help=f"the picture to write ({', '.join(PICTURE_FORMATS)})")
     p.set_defaults(run=run)
