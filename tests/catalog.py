@@ -33,6 +33,21 @@ class Case:
     def id(self) -> str:
         return f"{self.mission}:{self.tree}:{self.spec or 'spec'}"
 
+    def load(self):
+        """(system, formula) of the case."""
+        from smtbt.spec import parse_spec
+        m, system = compiled(self.mission, self.tree)
+        return system, parse_spec(self.spec, m) if self.spec else m.spec
+
+
+def compiled(mission: str, tree: str):
+    """(mission, system) for a mission name or path and a tree text."""
+    from smtbt.mission import load_mission
+    from smtbt.syntax.bt import parse_tree
+    from smtbt.system import compile_system
+    m = load_mission(mission)
+    return m, compile_system(m, parse_tree(tree))
+
 
 def cases() -> list[Case]:
     from smtbt.mission import load_mission

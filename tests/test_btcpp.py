@@ -13,7 +13,7 @@ import re
 
 import pytest
 
-from catalog import PAPER_TREES
+from catalog import PAPER_TREES, compiled
 from randgen import random_tree
 from smtbt.errors import CompileError, SyntaxError_
 from smtbt.export import btcpp as ex
@@ -117,14 +117,10 @@ def run_btcpp(xml: str, mission: Mission, seed: int, ticks: int = TICKS,
     return world
 
 
-def _system(mission: str, text: str):
-    m = load_mission(mission)
-    return m, compile_system(m, parse_tree(text))
-
 
 @pytest.mark.parametrize("mission,text", PAPER)
 def test_round_trip_paper_trees(mission, text):
-    m, system = _system(mission, text)
+    m, system = compiled(mission, text)
     xml = ex.to_xml(system, m.spec)
     assert parse_xml(xml, "t.xml", m) == system.tree
     assert to_text(parse_xml(xml)) == text
@@ -140,7 +136,7 @@ def test_round_trip_random_trees():
 
 
 def test_xml_shape():
-    m, system = _system("pickup", "(? Place (-> GotoA (-> Pickup GotoB)))")
+    m, system = compiled("pickup", "(? Place (-> GotoA (-> Pickup GotoB)))")
     xml = ex.export(system, m.spec)
     assert '<root BTCPP_format="4" main_tree_to_execute="MainTree">' in xml
     assert xml.count("<BehaviorTree ") == 1
@@ -155,17 +151,17 @@ def test_xml_shape():
 
 
 def test_condition_declared_in_model():
-    m, system = _system("charge", "(? (-> LowBattery GotoRechargingPos) GotoDestination)")
+    m, system = compiled("charge", "(? (-> LowBattery GotoRechargingPos) GotoDestination)")
     xml = ex.to_xml(system)
     assert '<Condition ID="LowBattery"/>' in xml and '<Action ID="GotoDestination"/>' in xml
 
 
 def test_async_warnings():
-    _, system = _system("pickup", "(? Place (-> GotoA (-> Pickup GotoB)))")
+    _, system = compiled("pickup", "(? Place (-> GotoA (-> Pickup GotoB)))")
     warnings = ex.async_warnings(system)
     assert len(warnings) == 3 and warnings[0].startswith("ReactiveFallback at root ")
     assert "WARNING" in ex.to_xml(system)
-    _, calm = _system("charge", "(? (-> LowBattery GotoRechargingPos) AtDestinationPos)")
+    _, calm = compiled("charge", "(? (-> LowBattery GotoRechargingPos) AtDestinationPos)")
     assert ex.async_warnings(calm) == []  # only one child of each node can run
     assert "WARNING" not in ex.to_xml(calm)
     m = load_mission("pickup")
@@ -260,8 +256,8 @@ def test_deep_nesting_refused():
 
 
 @pytest.mark.parametrize("mission,text", PAPER)
-def test_btcpp_runs_are_runs_of_the_system(mission, text):
-    m, system = _system(mission, text)
+def test_btcpp_runs_are_runs_of_thecompiled(mission, text):
+    m, system = compiled(mission, text)
     xml = ex.to_xml(system, m.spec)
     seen: set[str] = set()
     for seed in range(RUNS):
@@ -291,7 +287,7 @@ def test_btcpp_random_trees_with_volatile_conditions():
 def test_plain_sequence_is_not_our_semantics():
     """The judge can fail: BT.CPP's plain Sequence resumes a running child without re-ticking
     the condition before it, which our memoryless semantics never does."""
-    m, system = _system("charge", "(? (-> LowBattery GotoRechargingPos) GotoDestination)")
+    m, system = compiled("charge", "(? (-> LowBattery GotoRechargingPos) GotoDestination)")
     xml = ex.to_xml(system).replace("ReactiveSequence", "Sequence")
     mismatches = 0
     for seed in range(30):
@@ -303,7 +299,7 @@ def test_plain_sequence_is_not_our_semantics():
 def test_wrong_stub_model_is_caught():
     """A stub whose GotoA does not set AtA is told apart from the system."""
     from dataclasses import replace
-    m, system = _system("pickup", "(-> (? Picked (-> (? AtA GotoA) Pickup)) "
+    m, system = compiled("pickup", "(-> (? Picked (-> (? AtA GotoA) Pickup)) "
                                   "(? Placed (-> (? AtB GotoB) Place)))")
     broken = replace(m, actions=tuple(replace(a, results=(("AtB", False),))
                                       if a.name == "GotoA" else a for a in m.actions),
@@ -315,7 +311,7 @@ def test_wrong_stub_model_is_caught():
 
 def test_cli_reads_xml_trees(tmp_path, capsys):
     from smtbt.cli import main
-    m, system = _system("pickup", "(? Place (-> GotoA (-> Pickup GotoB)))")
+    m, system = compiled("pickup", "(? Place (-> GotoA (-> Pickup GotoB)))")
     path = tmp_path / "tree.xml"
     path.write_text(ex.to_xml(system, m.spec))
     assert main(["check", "pickup", "--bt", f"@{path}"]) == 0
@@ -386,7 +382,7 @@ def test_counterexample_replays_in_btcpp(mission, text, spec):
     from itertools import product
     from smtbt.spec import parse_spec
     from smtbt.verify import Verdict, check
-    m, system = _system(mission, text)
+    m, system = compiled(mission, text)
     result = check(system, parse_spec(spec, m))
     assert result.verdict is Verdict.VIOLATED
     prefix, loop = result.counterexample.events()

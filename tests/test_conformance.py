@@ -57,9 +57,7 @@ def _run(engine: str, system, formula):
 @pytest.mark.parametrize("case", cases(), ids=lambda c: c.id)
 def test_catalog(engine, case):
     """The catalog's verdicts, identical in every engine (the paper trees' specs hold)."""
-    m = load_mission(case.mission)
-    system = compile_system(m, parse_tree(case.tree))
-    formula = parse_spec(case.spec, m) if case.spec else m.spec
+    system, formula = case.load()
     result = _run(engine, system, formula)
     expected = Verdict.HOLDS if case.holds else Verdict.VIOLATED
     assert result.verdict is expected, result.reason

@@ -4,7 +4,6 @@ import pytest
 
 from catalog import cases
 from smtbt.mission import load_mission
-from smtbt.spec import parse_spec
 from smtbt.syntax.bt import parse_tree
 from smtbt.system import compile_system
 from smtbt.verify import Options, Verdict, check
@@ -15,16 +14,9 @@ from smtbt.verify.result import Lasso, Step
 CASES = cases()
 
 
-def load(case):
-    m = load_mission(case.mission)
-    system = compile_system(m, parse_tree(case.tree))
-    formula = parse_spec(case.spec, m) if case.spec else m.spec
-    return system, formula
-
-
 @pytest.mark.parametrize("case", CASES, ids=[c.id for c in CASES])
 def test_catalog(case):
-    system, formula = load(case)
+    system, formula = case.load()
     r = check(system, formula, "explicit")
     assert r.verdict is (Verdict.HOLDS if case.holds else Verdict.VIOLATED)
     if not case.holds:

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from catalog import cases
+from catalog import cases, compiled
 from randgen import random_spec, random_tree
 from spin_oracle import compile_model, require_spin, run_claim, spin_verdicts
 from spot_oracle import spot_holds
@@ -29,10 +29,6 @@ from smtbt.verify.result import Lasso, Step
 
 MISSIONS = ("charge", "patrol1", "patrol2", "pickup", "alarm")
 
-
-def _system(mission: str, tree: str):
-    m = load_mission(mission)
-    return m, compile_system(m, parse_tree(tree))
 
 
 def _groups():
@@ -58,7 +54,7 @@ def test_catalog_through_spin(key, group):
     pan's search are the same. Every other claim goes through Spin's ``ltl`` translation.
     """
     require_spin()
-    m, system = _system(*key)
+    m, system = compiled(*key)
     negated = "!(" + m.spec_text + ")"
     claims = {"spin": {}, "spot": {}}
     expected = {}
@@ -85,7 +81,7 @@ def test_spin_translates_the_negated_charge_spec():
                  and c.spec.startswith("!(")]
     assert len(negations) == 2
     for c in negations:
-        m, system = _system("charge", c.tree)
+        m, system = compiled("charge", c.tree)
         f = parse_spec(c.spec, m)
         assert spin_verdicts(system, {"n": f}) == {"n": False}
         assert spin_verdicts(system, {"n": f}, translator="spot") == {"n": False}
@@ -162,8 +158,8 @@ def test_output_is_deterministic_and_has_one_claim_per_name():
     assert "if :: ev == none ->" in a and "Alarm = true :: Alarm = false" in a
 
 
-def test_model_reads_every_transition_of_the_system():
-    m, system = _system("pickup", "(-> (? Picked (-> GotoA Pickup)) Place)")
+def test_model_reads_every_transition_of_thecompiled():
+    m, system = compiled("pickup", "(-> (? Picked (-> GotoA Pickup)) Place)")
     text = to_promela(system, {})
     body = [ln.strip() for ln in text.splitlines()]
     guards = [ln for ln in body if ln.startswith(":: (pc == ")]
@@ -174,7 +170,7 @@ def test_model_reads_every_transition_of_the_system():
 
 
 def test_x_is_refused():
-    m, system = _system("pickup", "GotoA")
+    m, system = compiled("pickup", "GotoA")
     with pytest.raises(SmtbtError, match="Spin cannot check X"):
         to_promela(system, {"spec": parse_spec("G (GotoA_r -> X GotoA_s)", m)})
     with pytest.raises(SmtbtError, match="not a usable Promela identifier"):
@@ -260,7 +256,7 @@ def test_an_unfinished_search_is_an_error_not_holds(tmp_path: Path, monkeypatch)
     require_spin()
     import spin_oracle
 
-    m, system = _system("patrol1", "(-> (? AtA GotoA) (? AtB GotoB) (? AtC GotoC))")
+    m, system = compiled("patrol1", "(-> (? AtA GotoA) (? AtB GotoB) (? AtC GotoC))")
     compile_model(to_promela(system, {"spec": m.spec}), tmp_path)
     assert run_claim(tmp_path, "spec") is True
     monkeypatch.setattr(spin_oracle, "DEPTH", 5)
@@ -272,7 +268,7 @@ def test_an_unfinished_search_is_an_error_not_holds(tmp_path: Path, monkeypatch)
 def test_constants_and_propositional_claims_through_spin():
     """Top-level constants and state formulas (judged at the first event only) via Spin."""
     require_spin()
-    m, system = _system("charge", "(? LowBattery GotoDestination)")
+    m, system = compiled("charge", "(? LowBattery GotoDestination)")
     claims = {"t": L.TRUE, "f": L.FALSE, "p": parse_spec("LowBattery_s", m),
               "q": parse_spec("LowBattery_s | LowBattery_f", m),
               "r": parse_spec("!AtDestinationPos & (LowBattery_f | LowBattery)", m),

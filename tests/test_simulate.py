@@ -7,25 +7,20 @@ from dataclasses import replace
 
 import pytest
 
-from catalog import PAPER_TREES
+from catalog import PAPER_TREES, compiled
 from randgen import random_tree
 from reference_interpreter import run_prefixes
 from smtbt.mission import load_mission
 from smtbt.simulate import first_mismatch, is_run_prefix, simulate
-from smtbt.syntax.bt import parse_tree
 from smtbt.system import compile_system
 
 PAPER = [(m, t) for m, trees in PAPER_TREES.items() for t in trees]
 
 
-def _system(mission: str, text: str):
-    m = load_mission(mission)
-    return m, compile_system(m, parse_tree(text))
-
 
 @pytest.mark.parametrize("mission,text", PAPER)
 def test_simulated_runs_are_reference_runs(mission, text):
-    m, system = _system(mission, text)
+    m, system = compiled(mission, text)
     length = 6
     reference = run_prefixes(system.tree, m, length)
     seen = set()
@@ -39,7 +34,7 @@ def test_simulated_runs_are_reference_runs(mission, text):
 
 
 def test_seeded_and_reproducible():
-    _, system = _system("pickup", "(? Place (-> GotoA (-> Pickup GotoB)))")
+    _, system = compiled("pickup", "(? Place (-> GotoA (-> Pickup GotoB)))")
     assert simulate(system, 30, 4) == simulate(system, 30, 4)
     assert simulate(system, 30, random.Random(4)) == simulate(system, 30, 4)
     runs = {tuple(s.event for s in simulate(system, 30, seed)) for seed in range(10)}
@@ -50,7 +45,7 @@ def test_seeded_and_reproducible():
 
 
 def test_steps_carry_the_state():
-    m, system = _system("pickup", "(-> (? AtA GotoA) Pickup)")
+    m, system = compiled("pickup", "(-> (? AtA GotoA) Pickup)")
     for seed in range(20):
         steps = simulate(system, 12, seed)
         for s in steps:
@@ -64,7 +59,7 @@ def test_steps_carry_the_state():
 
 def test_every_reference_run_is_a_prefix():
     """first_mismatch accepts exactly the runs the reference interpreter produces."""
-    m, system = _system("charge", "(? (-> LowBattery (? AtRechargingPos GotoRechargingPos)) "
+    m, system = compiled("charge", "(? (-> LowBattery (? AtRechargingPos GotoRechargingPos)) "
                                   "(? AtDestinationPos GotoDestination))")
     reference = run_prefixes(system.tree, m, 5)
     for run in reference:
@@ -83,7 +78,7 @@ def _has_prefix(word, words) -> bool:
 
 
 def test_mismatch_index_and_tick_ends():
-    _, system = _system("pickup", "(-> GotoA Pickup)")
+    _, system = compiled("pickup", "(-> GotoA Pickup)")
     assert first_mismatch(system, []) is None
     assert first_mismatch(system, ["GotoA_s", "Pickup_s", "GotoA_s"]) is None
     assert first_mismatch(system, ["GotoA_s", "GotoB_s"]) == 1
