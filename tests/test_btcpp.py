@@ -117,7 +117,6 @@ def run_btcpp(xml: str, mission: Mission, seed: int, ticks: int = TICKS,
     return world
 
 
-
 @pytest.mark.parametrize("mission,text", PAPER)
 def test_round_trip_paper_trees(mission, text):
     m, system = compiled(mission, text)

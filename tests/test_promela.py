@@ -30,7 +30,6 @@ from smtbt.verify.result import Lasso, Step
 MISSIONS = ("charge", "patrol1", "patrol2", "pickup", "alarm")
 
 
-
 def _groups():
     """Catalog cases grouped by (mission, tree): one Spin model each."""
     out = defaultdict(list)

@@ -17,7 +17,6 @@ from smtbt.system import compile_system
 PAPER = [(m, t) for m, trees in PAPER_TREES.items() for t in trees]
 
 
-
 @pytest.mark.parametrize("mission,text", PAPER)
 def test_simulated_runs_are_reference_runs(mission, text):
     m, system = compiled(mission, text)
