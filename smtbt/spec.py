@@ -30,7 +30,3 @@ def parse_spec(text: str, mission: Mission, source: str | None = None) -> L.Form
     f = parse_formula(text, source)
     check_atoms(f, mission, source)
     return f
-
-
-def is_state_atom(name: str, mission: Mission) -> bool:
-    return name in mission.conditions

@@ -39,16 +39,6 @@ class Guard:
     holds: bool = True
     below_bound: bool = False
 
-    def admits(self, conds: dict[str, bool] | frozenset, counter: int = 0, bound: int = 0) -> bool:
-        """Evaluate on a condition valuation (a dict, or the set of true conditions)."""
-        if isinstance(conds, (set, frozenset)):
-            ok = all((c in conds) == v for c, v in self.literals)
-        else:
-            ok = all(conds[c] == v for c, v in self.literals)
-        if ok != self.holds:
-            return False
-        return not self.below_bound or counter < bound
-
 
 @dataclass(frozen=True, slots=True)
 class Location:
@@ -111,10 +101,6 @@ class System:
         fixed = frozenset(c for c, v in zip(self.conditions, self.init) if v)
         for bits in range(1 << len(free)):
             yield fixed | {c for i, c in enumerate(free) if bits >> i & 1}
-
-    @property
-    def has_holes(self) -> bool:
-        return any(loc.kind == HOLE for loc in self.locations)
 
 
 def compile_system(mission: Mission, tree: Tree, source: str | None = None) -> System:
