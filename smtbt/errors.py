@@ -45,7 +45,3 @@ class CompileError(SmtbtError):
 
 class EngineError(SmtbtError):
     """An engine was misused (unknown engine name, unsupported formula, ...)."""
-
-
-class LimitReached(SmtbtError):
-    """A resource limit (states, time) was hit: the answer is unknown, never 'holds'."""

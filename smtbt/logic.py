@@ -89,13 +89,6 @@ def Release(a: Formula, b: Formula) -> Binary:
     return Binary("R", a, b)
 
 
-def conj(items: list[Formula]) -> Formula:
-    out: Formula | None = None
-    for f in items:
-        out = f if out is None else And(out, f)
-    return TRUE if out is None else out
-
-
 def subformulas(f: Formula) -> Iterator[Formula]:
     """Every subformula occurrence, ``f`` first, left before right (iteratively)."""
     stack = [f]

@@ -167,7 +167,6 @@ class Search:
         self.root: SNode | None = None
         self.todo: list[SNode] = []    # expanded next, before any selection (last first)
         self.elapsed = 0.0             # seconds searched, over every resumed session
-        self.stop_requested = False
         self.stop = stop               # set by another thread or a signal handler: stop
 
     def run(self, checkpoint: "Checkpointer | None" = None) -> Outcome:
@@ -198,7 +197,7 @@ class Search:
                     if checkpoint is not None and checkpoint.due():
                         checkpoint.save(self, self.elapsed + time.perf_counter() - t0)
                     now = time.perf_counter()
-                    if self.stop_requested or (self.stop is not None and self.stop.is_set()):
+                    if self.stop is not None and self.stop.is_set():
                         reason = "interrupted"
                         break
                     if now >= self.deadline:
@@ -237,10 +236,6 @@ class Search:
         best = answer if answer is not None else (self.best.tree if self.best else None)
         return Outcome(answer, best, self.stats, self.elapsed, reason,
                        {"max_leaves": o.max_leaves, "max_depth_seen": self.stats.max_depth})
-
-    def request_stop(self) -> None:
-        """Stop at the next iteration boundary (a signal handler may call this)."""
-        self.stop_requested = True
 
     # -- selection ---------------------------------------------------------------------------
     def select(self, root: SNode) -> SNode | None:

@@ -34,7 +34,7 @@ import itertools
 from .. import logic as L
 from ..mission import EVENT_SUFFIXES, Mission
 from ..system import HOLE, System, Transition
-from ..tree import Hole, Leaf, Node, Tree, holes, leaves
+from ..tree import Leaf, Node, Tree, holes, leaves
 from .space import flatten
 
 # Abstract valuation: (may_be_true mask, may_be_false mask) over System.conditions.
@@ -142,10 +142,6 @@ def stutter_duplicate(tree: Tree, conditions: frozenset[str] | set[str]) -> bool
     return False
 
 
-def is_hole(t: Tree) -> bool:
-    return isinstance(t, Hole)
-
-
 def required_nodes(formula: L.Formula, mission: Mission) -> tuple[frozenset[str], ...]:
     """Sets of node names, at least one of each must occur in every tree satisfying the spec.
 
@@ -199,11 +195,16 @@ def missing_nodes(tree: Tree, required: tuple[frozenset[str], ...]) -> int:
     return len(open_sets)
 
 
-def cannot_cover(tree: Tree, required: tuple[frozenset[str], ...], max_leaves: int) -> bool:
+def cannot_cover(tree: Tree, required: tuple[frozenset[str], ...], max_leaves: int,
+                 room: bool | None = None) -> bool:
     """Too few leaves left (within the size bound) to add the nodes the spec needs.
 
     Every completion keeps the candidate's terminal leaves, so it adds at most ``max_leaves``
-    minus their number; a complete tree adds none."""
+    minus their number; a complete tree adds none. ``room``: whether the candidate can still
+    receive leaves at all (default: it has holes; the search passes whether a hole is live,
+    since a dead hole is filled minimally and adds nothing the spec can use)."""
     terminals = sum(1 for x in leaves(tree) if isinstance(x, Leaf))
-    budget = max_leaves - terminals if holes(tree) else 0
+    if room is None:
+        room = bool(holes(tree))
+    budget = max_leaves - terminals if room else 0
     return missing_nodes(tree, required) > budget

@@ -27,10 +27,10 @@ from dataclasses import dataclass, field
 from .. import logic as L
 from ..mission import UNKNOWN, Mission
 from ..system import HOLE, compile_system
-from ..tree import Leaf, Tree, holes, leaves
+from ..tree import Leaf, Tree, holes
 from ..verify import Options, Verdict, get_engine
 from .grammar import Production
-from .prune import live_holes, missing_nodes
+from .prune import cannot_cover, live_holes
 from .value import Weights, spec_names, v1, v2, v3, v4
 
 ANSWER, DETERMINED, REFUTED, OPEN = "answer", "determined", "refuted", "open"
@@ -186,11 +186,8 @@ def _evaluate(tree: Tree, parent: Tree | None, production: Production | None,
 
     if s.values == "simulator":
         return _simulator(tree, system, s, n_holes, ask)
-    if s.required:
-        # Only live holes can still receive leaves; a determined candidate receives none.
-        budget = s.max_leaves - (len(list(leaves(tree))) - n_holes) if live else 0
-        if missing_nodes(tree, s.required) > budget:
-            return Evaluation(UNCOVERED, -math.inf, live, 0, 0.0)
+    if s.required and cannot_cover(tree, s.required, s.max_leaves, room=bool(live)):
+        return Evaluation(UNCOVERED, -math.inf, live, 0, 0.0)
     if n_holes == 0 or not live:
         return determined()
     first_is_hole = system.locations[0].kind == HOLE
