@@ -16,8 +16,23 @@ from .errors import SmtbtError
 EXIT_BAD_INPUT = 2
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse that keeps ``--opt=--`` as the text ``--``.
+
+    Python 3.11's argparse strips ``--`` from option values too, so ``--bt=--`` became an
+    empty list that later code either crashed on or took for "option absent".
+    """
+
+    def _get_values(self, action, arg_strings):  # type: ignore[override]
+        if action.option_strings and action.nargs is None and arg_strings == ["--"]:
+            value = self._get_value(action, "--")
+            self._check_value(action, value)
+            return value
+        return super()._get_values(action, arg_strings)
+
+
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(
+    p = _Parser(
         prog="smtbt",
         description="Synthesize and verify Behavior Trees against LTL specifications.")
     p.add_argument("--version", action="version", version=f"smtbt {__version__}")

@@ -67,6 +67,11 @@ def exit_code(argv):
     (["check", "nowhere", "--bt", "GotoA"], "no mission file 'nowhere'"),
     (["check", "pickup", "--bt", "@/nonexistent.bt"], "/nonexistent.bt: cannot read tree file"),
     (["check", "pickup", "--bt", "GotoA", "--engine", "magic"], "invalid choice"),
+    # Python 3.11's argparse turned ``--opt=--`` into [] (a crash, or the option ignored)
+    (["check", "pickup", "--bt=--"], "--bt:1:1: tree: unexpected character '-'"),
+    (["check", "pickup", "--bt", "GotoA", "--spec=--"], "--spec:1:1: formula"),
+    (["check", "pickup", "--bt", "GotoA", "--render=--"], "cannot tell the format of '--'"),
+    (["synth", "pickup", "--out=--"], "cannot tell the format of '--'"),
 ])
 def test_bad_input_is_one_line_and_status_2(capsys, argv, where):
     code = exit_code(argv)

@@ -5,7 +5,7 @@ Issue 6 asks for 10,000 inputs in CI; each example is ~1 ms, so these run in sec
 
 import string
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from smtbt.cli import main
@@ -60,6 +60,8 @@ def test_mission_loader_on_bytes(data):
 
 
 @given(st.text(BT_ALPHABET, max_size=40), st.text(LTL_ALPHABET, max_size=30))
+@example(tree="--", spec="")  # Python 3.11's argparse made ``--bt=--`` an empty list
+@example(tree="(-> GotoA)", spec="--")
 @settings(max_examples=300, deadline=None,
           suppress_health_check=[HealthCheck.function_scoped_fixture])
 def test_cli_check(capsys, tree, spec):
