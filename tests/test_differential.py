@@ -1,7 +1,7 @@
-"""Differential tests: the explicit engine against Spot and Spin on seeded random (tree, spec)
+"""Differential tests: the engines against Spot and Spin on seeded random (tree, spec)
 pairs over the bundled missions and the test missions in ``tests/missions/`` (volatile
 conditions; explicit ``on_running``/``on_failure`` with N = 3; unknown initial values with
-N = 1). Every explicit counterexample must pass the independent lasso judge.
+N = 1). Every counterexample must pass the independent lasso judge.
 """
 
 from __future__ import annotations
@@ -29,8 +29,9 @@ MISSIONS = ("charge", "patrol1", "patrol2", "pickup", "alarm",
             *(str(p) for p in sorted((HERE / "missions").glob("*.toml"))))
 
 
-def _explicit(system, formula) -> bool:
-    r = check(system, formula, "explicit")
+def _holds(system, formula, engine: str = "explicit") -> bool:
+    """The engine's verdict, which must be decided; a counterexample must pass the judge."""
+    r = check(system, formula, engine)
     assert r.verdict is not Verdict.UNKNOWN, r.reason
     if r.verdict is Verdict.VIOLATED:
         confirm(system, formula, r.counterexample)
@@ -71,7 +72,7 @@ def test_explicit_agrees_with_spot():
     for m, system, formulas in _pairs(seed=2024, n_trees=100, specs_per_tree=3,
                                       allow_next=True):
         for f in formulas:
-            e, s = _explicit(system, f), spot_holds(system, f)
+            e, s = _holds(system, f), spot_holds(system, f)
             assert e == s, (m.name, to_text(system.tree), L.to_text(f), e, s)
             verdicts.add(e)
             n += 1
@@ -80,9 +81,9 @@ def test_explicit_agrees_with_spot():
 
 @pytest.mark.spin
 @pytest.mark.slow
-def test_explicit_agrees_with_spin_and_spot():
-    """300 X-free pairs, 5 claims per Spin model: explicit vs Spin (pan on the exported model,
-    Spin's own LTL translation) vs Spot; all three must agree."""
+def test_engines_agree_with_spin_and_spot():
+    """300 X-free pairs, 5 claims per Spin model: explicit and symbolic vs Spin (pan on the
+    exported model, Spin's own LTL translation) vs Spot; all four must agree."""
     require_spin()
     n = 0
     held = 0
@@ -90,9 +91,11 @@ def test_explicit_agrees_with_spin_and_spot():
         claims = {f"p{i}": f for i, f in enumerate(formulas)}
         spin = spin_verdicts(system, claims)
         for name, f in claims.items():
-            e, s = _explicit(system, f), spot_holds(system, f)
-            assert e == s == spin[name], (m.name, to_text(system.tree), L.to_text(f),
-                                          {"explicit": e, "spot": s, "spin": spin[name]})
+            e, s = _holds(system, f), spot_holds(system, f)
+            sym = _holds(system, f, "symbolic")
+            assert e == sym == s == spin[name], (
+                m.name, to_text(system.tree), L.to_text(f),
+                {"explicit": e, "symbolic": sym, "spot": s, "spin": spin[name]})
             held += e
             n += 1
     assert n == 300 and 0 < held < n
