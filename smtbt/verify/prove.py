@@ -13,8 +13,7 @@
   Recursive Programs", CAV 2014) on constrained Horn clauses. On a finite system it is complete:
   without an accepting lasso a run completes at most as many rounds as there are product states
   (the engine caps ``K`` for time, so in practice it is a sound but incomplete attempt).
-* :func:`scc_induction` — every fair SCC of that automaton is shown dead: from any state that
-  satisfies the mined invariant (:mod:`.invariants`), no path of ``D`` steps stays in it.
+* SCC induction, in :mod:`.scc_induction`, shares :class:`Proof` with these.
 
 All honour ``avoid`` (runs never emit those events): then HOLDS means "no run that avoids them
 violates the spec". None returns a counterexample: the lasso BMC finds those, shortest first.
@@ -30,7 +29,7 @@ import z3
 from .. import logic as L
 from .buchi import Buchi, translate
 from .encode import Encoding, StateVars
-from .invariants import holds_at, invariant, product_invariant
+from .invariants import holds_at, invariant
 from .unroll import Unrolling
 
 
@@ -203,118 +202,3 @@ def k_liveness(enc: Encoding, formula: L.Formula, avoid: frozenset[str], max_k: 
         if r == z3.unknown:
             return Proof(None, "kliveness", k, f"spacer: {fp.reason_unknown()}")
     return Proof(None, "kliveness", max_k, f"no invariant count < K for K <= {max_k}")
-
-
-def _sccs(aut: Buchi) -> list[frozenset[int]]:
-    """Strongly connected components of the automaton graph (Tarjan, recursive: automata are
-    small)."""
-    index: dict[int, int] = {}
-    low: dict[int, int] = {}
-    stack: list[int] = []
-    out: list[frozenset[int]] = []
-
-    def visit(v: int) -> None:
-        index[v] = low[v] = len(index)
-        stack.append(v)
-        for w in aut.succ[v]:
-            if w not in index:
-                visit(w)
-                low[v] = min(low[v], low[w])
-            elif w in stack:
-                low[v] = min(low[v], index[w])
-        if low[v] == index[v]:
-            comp = set()
-            while True:
-                w = stack.pop()
-                comp.add(w)
-                if w == v:
-                    break
-            out.append(frozenset(comp))
-
-    for v in range(aut.size):
-        if v not in index:
-            visit(v)
-    return out
-
-
-def fair_sccs(aut: Buchi) -> list[frozenset[int]]:
-    """The automaton SCCs an accepting run can end in: a cycle that meets every acceptance set."""
-    out = []
-    for comp in _sccs(aut):
-        if not any(w in comp for v in comp for w in aut.succ[v]):
-            continue
-        if all(comp & acc for acc in aut.acceptance):
-            out.append(comp)
-    return out
-
-
-def scc_induction(enc: Encoding, formula: L.Formula, avoid: frozenset[str], max_depth: int,
-                  timeout: float | None = None, deadline: float | None = None,
-                  strengthen: bool = True) -> Proof:
-    """Prove the spec by showing that no run can stay in a fair SCC of the automaton.
-
-    An accepting run of the product ends inside one fair SCC ``C`` of the automaton of the
-    negated spec (:func:`fair_sccs`) and stays there forever. If, from *any* product state
-    that satisfies an inductive invariant of the product (:func:`.invariants.product_invariant`
-    when ``strengthen``; reachable or not), no path of ``D`` steps keeps the automaton inside
-    ``C``, no run stays
-    there: ``C`` is dead. When every fair SCC is dead, no run is accepted and the spec holds.
-    This is the step case of k-induction applied to the bounded-liveness property "fewer than
-    ``D`` consecutive steps in ``C``", whose base case is trivial; it is sound, and complete
-    for every SCC in which staying forever is accepting (safety-like SCCs such as ``G !a``),
-    provided the unreachable states do not loop there either. Otherwise it gives up.
-    """
-    aut = translate(L.Not(formula), frozenset(enc.events))
-    depth = 0
-    qbits = max(1, aut.size.bit_length())
-    inv = (product_invariant(enc, aut, avoid, qbits, timeout=timeout, deadline=deadline)
-           if strengthen and fair_sccs(aut) else [])
-    for comp in fair_sccs(aut):
-        d = _kill(enc, aut, comp, avoid, inv, max_depth, timeout, deadline)
-        if isinstance(d, str):
-            return Proof(None, "scc-induction", max_depth, d)
-        depth = max(depth, d)
-    return Proof(True, "scc-induction", depth)
-
-
-def _kill(enc: Encoding, aut: Buchi, comp: frozenset[int], avoid: frozenset[str],
-          inv: list[z3.BoolRef], max_depth: int, timeout: float | None, deadline: float | None) -> int | str:
-    """The least ``D`` such that no path of ``D`` steps stays in ``comp``, or why not found."""
-    ctx = enc.ctx
-    members = sorted(comp)
-    qbits = max(1, aut.size.bit_length())
-    qv = lambda n: z3.BitVecVal(n, qbits, ctx)   # noqa: E731
-    solver = _solver(enc, timeout)
-    path = Unrolling(enc, solver, f"c{members[0]}_", from_init=False)
-    qs: list[z3.BitVecRef] = []
-
-    def position(i: int) -> None:
-        s = path.states[i]
-        q = z3.BitVec(f"q{members[0]}@{i}", qbits, ctx)
-        qs.append(q)
-        cases = []
-        for r in members:
-            label = [enc.atom(x, s) for x in sorted(aut.pos[r])]
-            label += [z3.Not(enc.atom(x, s)) for x in sorted(aut.neg[r])]
-            cases.append(z3.And(q == qv(r), *label))
-        solver.add(z3.Or(*cases), enc.started(s), *enc.avoid(s, avoid),
-                   *holds_at(enc, inv, s, q))
-        if i > 0:
-            prev = qs[i - 1]
-            solver.add(z3.Or(*[z3.And(prev == qv(r), z3.Or(*[q == qv(w) for w in aut.succ[r]
-                                                               if w in comp]))
-                               for r in members]))
-
-    position(0)
-    # One incremental query per depth: measured faster than checking doubling depths only.
-    for d in range(1, max_depth + 1):
-        if deadline is not None and time.perf_counter() > deadline:
-            return "time limit reached"
-        path.extend_to(d)
-        position(d)
-        r = solver.check()
-        if r == z3.unsat:
-            return d
-        if r == z3.unknown:
-            return f"solver: {solver.reason_unknown()}"
-    return f"a fair automaton SCC admits paths of {max_depth} steps"

@@ -29,12 +29,14 @@ from .. import logic as L
 from ..system import System
 from .bmc_ltl import LassoBMC
 from .encode import encoding
-from .prove import Proof, is_invariant, k_induction, k_liveness, scc_induction
+from .prove import Proof, is_invariant, k_induction, k_liveness
+from .scc_induction import SccInduction
 from .result import Options, Result, Verdict
 
 ENGINE = "symbolic"
 PROBE = 12            # BMC depth explored before the first proof attempt
-SCC_DEPTH = 3         # strengthened SCC induction goes to this many times the BMC bound
+DEEP_SCC = 1024       # the last strengthened SCC induction goes this deep, within ...
+SCC_BUDGET = 5.0      # ... these seconds (half the time left when the caller sets a limit)
 LIVENESS_K = 12       # largest K tried by k-liveness (within LIVENESS_BUDGET)
 LIVENESS_BUDGET = 3.0  # seconds for k-liveness when the caller gives no time limit
 
@@ -89,18 +91,30 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
         return None
 
     # Cheap attempts first (no mined invariant), deeper BMC, the invariant-strengthened
-    # attempts, the whole BMC, then k-liveness: a violated spec with a long shortest lasso
-    # pays little for proofs, and a true spec does not wait for the full BMC.
+    # attempts, a deep one, the whole BMC, then k-liveness: a violated spec with a long
+    # shortest lasso pays little for proofs, and a true spec does not wait for the full BMC.
     found = search(min(options.bound, PROBE))
     if found is not None:
         return found
     inv = is_invariant(formula)
     depth = max(options.bound, PROBE)
+    strong: SccInduction | None = None   # the strengthened attempt, resumed phase to phase
+
+    def scc(strengthen: bool, max_depth: int, until: float | None) -> Result | None:
+        nonlocal strong
+        if not strengthen:
+            attempt = SccInduction(enc, formula, options.avoid, False, options.solver_timeout,
+                                   deadline)
+        else:
+            if strong is None:
+                strong = SccInduction(enc, formula, options.avoid, True,
+                                      options.solver_timeout, deadline)
+            attempt = strong
+        return proved(attempt.attempt(max_depth, until))
+
     # (strengthened?, SCC induction depth, BMC depth afterwards)
-    phases = ((False, 2 * PROBE, PROBE), (True, 64, 2 * PROBE),
-              (True, SCC_DEPTH * depth, options.bound))
-    for n, (strengthen, scc_depth, upto) in enumerate(phases):
-        if inv is not None and n < 2:
+    for strengthen, scc_depth, upto in ((False, 2 * PROBE, PROBE), (True, 64, 2 * PROBE)):
+        if inv is not None:
             done = proved(k_induction(enc, inv, options.avoid, depth,
                                       options.solver_timeout, deadline, strengthen))
             if done is not None:
@@ -108,13 +122,25 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
             if attempts[-1].proved is False:     # refuted: only the lasso is missing
                 return search(options.bound) or unknown(
                     f"the invariant is violated by a path, but no lasso up to bound {bmc.k}")
-        done = proved(scc_induction(enc, formula, options.avoid, scc_depth,
-                                    options.solver_timeout, deadline, strengthen))
+        done = scc(strengthen, scc_depth, deadline)
         if done is not None:
             return done
         found = search(min(options.bound, upto))
         if found is not None:
             return found
+    # Paths inside a fair SCC can be long (150 events and more on the bundled missions): the
+    # last attempt goes deep, before the rest of the BMC, whose unsatisfiable bounds cost more
+    # (10 s of 15 on patrol over 4 positions). It stops by itself on a pumpable cycle, which
+    # every violated spec has, and it has a budget, so the BMC below still runs.
+    if attempts[-1].reason.startswith("a fair automaton SCC admits paths"):
+        now = time.perf_counter()
+        end = now + (SCC_BUDGET if deadline is None else max(0.0, deadline - now) / 2)
+        done = scc(True, DEEP_SCC, end)
+        if done is not None:
+            return done
+    found = search(options.bound)
+    if found is not None:
+        return found
     end = deadline if deadline is not None else time.perf_counter() + LIVENESS_BUDGET
     if time.perf_counter() < end:
         done = proved(k_liveness(enc, formula, options.avoid, LIVENESS_K,
@@ -122,7 +148,7 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
                                      max(0.001, end - time.perf_counter())), end))
         if done is not None:
             return done
-    why = "; ".join(f"{p.method}: {p.reason}" for p in attempts)
+    why = "; ".join(dict.fromkeys(f"{p.method}: {p.reason}" for p in attempts))
     return unknown(f"no counterexample up to bound {bmc.k} and no proof ({why})")
 
 
