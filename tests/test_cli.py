@@ -72,6 +72,10 @@ def exit_code(argv):
     (["check", "pickup", "--bt", "GotoA", "--spec=--"], "--spec:1:1: formula"),
     (["check", "pickup", "--bt", "GotoA", "--render=--"], "cannot tell the format of '--'"),
     (["synth", "pickup", "--out=--"], "cannot tell the format of '--'"),
+    # 1e999 is inf: it reached Z3 as a timeout and overflowed; nan made UCT meaningless
+    (["check", "pickup", "--bt", "GotoA", "--solver-timeout=1e999"], "must be a finite number"),
+    (["check", "pickup", "--bt", "GotoA", "--time-limit", "inf"], "must be a finite number"),
+    (["synth", "pickup", "--uct-c", "nan"], "must be a finite number"),
 ])
 def test_bad_input_is_one_line_and_status_2(capsys, argv, where):
     code = exit_code(argv)
@@ -79,7 +83,7 @@ def test_bad_input_is_one_line_and_status_2(capsys, argv, where):
     assert code == 2
     assert where in err
     assert "Traceback" not in err
-    if "magic" not in argv:  # argparse's own errors print the usage line first
+    if not err.startswith("usage:"):  # argparse's own errors print the usage line first
         assert err.count("\n") == 1 and err.startswith("smtbt: error: ")
 
 

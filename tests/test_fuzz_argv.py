@@ -43,6 +43,10 @@ GOOD = {"--bt": ["(-> GotoA Pickup GotoB Place)", "@tree.bt", "@tree.xml", "(? A
         "--render": ["cex.dot"], "--out": ["out.bt", "out.xml", "out.dot"],
         "--values": ["paper", "default"], "--disable": ["V1", "V4", "cache"],
         "--width": ["all", "2"], "--checkpoint": ["new.json"], "--resume": ["ckpt.json"]}
+NUMERIC = {"--bound", "--solver-timeout", "--max-states", "--time-limit", "--seed", "--jobs",
+           "--max-leaves", "--uct-c", "--width", "--max-candidates", "--checkpoint-every"}
+NUMBERS = ["0", "-1", "1", "7", "0.001", "1e-300", "1e999", "-inf", "inf", "nan",
+           "99999999999999999999", "0x10", "1_000", " 2 ", "2.0"]
 REQUIRED = {"check": ["--bt"], "compare": ["--bt"], "export": ["--bt", "--format"],
             "render": ["--bt", "-o"], "synth": []}
 
@@ -55,7 +59,7 @@ def command_lines(draw):
         if draw(st.integers(0, 9)) != 9:
             argv += [option, draw(st.sampled_from(GOOD[option]))]
     for option in draw(st.lists(st.sampled_from(OPTIONS[command]), max_size=4)):
-        pool = GOOD.get(option, []) + VALUES
+        pool = GOOD.get(option, []) + (NUMBERS if option in NUMERIC else []) + VALUES
         if option in FLAGS:
             argv.append(option)
         elif draw(st.booleans()):

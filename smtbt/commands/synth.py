@@ -21,7 +21,7 @@ from ..search.mcts import Search, SearchOptions
 from ..search.synth import SynthResult, synthesize
 from ..search.value import Weights
 from ..tree import to_text
-from .common import add_mission_arg, positive_float, positive_int, read_arg_text
+from .common import add_mission_arg, finite_float, positive_float, positive_int, read_arg_text
 
 DEFAULTS = SearchOptions()
 
@@ -46,7 +46,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--values", default=DEFAULTS.values, choices=("default", "paper"),
                    help="value profile: 'paper' = the paper's V1..V4 exactly, every child of "
                         "an expansion simulated")
-    p.add_argument("--uct-c", type=float, default=DEFAULTS.uct_c, metavar="C",
+    p.add_argument("--uct-c", type=finite_float, default=DEFAULTS.uct_c, metavar="C",
                    help=f"UCT exploration constant (default {DEFAULTS.uct_c:g})")
     p.add_argument("--disable", action="append", default=[], metavar="V",
                    choices=("v1", "v2", "v3", "v4"), help="disable one value (ablation)")
