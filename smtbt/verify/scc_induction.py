@@ -90,8 +90,7 @@ class _Kill:
         self.comp = comp
         self.qbits = max(1, aut.size.bit_length())
         self.solver = z3.SolverFor("QF_FD", ctx=enc.ctx)
-        if timeout:
-            self.solver.set(timeout=max(1, int(timeout * 1000)))
+        self.timeout = timeout
         self.path = Unrolling(enc, self.solver, f"c{self.members[0]}_", from_init=False)
         self.qs: list[z3.BitVecRef] = []
         self.dead_at: int | None = None
@@ -140,10 +139,18 @@ class _Kill:
             self._position(d)
             if d > DENSE and d % STRIDE and d != max_depth:
                 continue
+            # One query can take seconds this deep: it gets the time left, not more.
+            limits = [] if self.timeout is None else [self.timeout]
+            if deadline is not None:
+                limits.append(deadline - time.perf_counter())
+            if limits:
+                self.solver.set(timeout=max(1, int(min(limits) * 1000)))
             r = self.solver.check()
             if r == z3.unsat:
                 self.dead_at = d
             elif r == z3.unknown:
+                if deadline is not None and time.perf_counter() >= deadline:
+                    return                    # out of time, not stuck: may be resumed
                 self.failed = f"solver: {self.solver.reason_unknown()}"
             elif d >= self.next_cycle_check:
                 self.next_cycle_check = 2 * d
