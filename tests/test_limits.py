@@ -6,6 +6,8 @@ of them either way, so a state has 2^n successors and neither engine can finish.
 from __future__ import annotations
 
 import json
+import re
+import signal
 import subprocess
 import sys
 import time
@@ -64,6 +66,35 @@ def test_check_time_limit(hard, engine: str) -> None:
     assert out["verdict"] == "unknown" and "time limit" in out["reason"]
     assert out["seconds"] < 1 + SLACK
     assert wall < 1 + SLACK + STARTUP
+
+
+@pytest.mark.parametrize("engine", ["explicit", "symbolic"])
+def test_ctrl_c_stops_a_check_and_says_where_it_was(hard, engine: str) -> None:
+    mission, tree = hard
+    p = subprocess.Popen([sys.executable, "-m", "smtbt.cli", "check", str(mission), "--bt", tree,
+                          "--engine", engine], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         text=True,  # a shell may start us with SIGINT ignored: undo that
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    time.sleep(STARTUP + 1.0)
+    p.send_signal(signal.SIGINT)
+    t0 = time.monotonic()
+    _, err = p.communicate(timeout=30)
+    assert p.returncode == 130, err
+    assert time.monotonic() - t0 < SLACK
+    assert err.count("\n") == 1 and "Traceback" not in err
+    said = r"explicit: \d+ (reachable|product) states" if engine == "explicit" else \
+        r"(bmc|scc-induction|kinduction|kliveness): "
+    assert re.match(rf"smtbt: interrupted after [\d.]+ s \(check \({engine}\), {said}", err), err
+
+
+def test_engines_report_progress(hard) -> None:
+    mission, tree = hard
+    m = parse_mission(mission.read_text(), str(mission))
+    system = compile_system(m, parse_tree(tree))
+    for engine, expected in (("explicit", "reachable states"), ("symbolic", "bmc: no lasso")):
+        said: list[str] = []
+        r = get_engine(engine)(system, m.spec, Options(time_limit=1, progress=said.append))
+        assert r.verdict is Verdict.UNKNOWN and any(expected in x for x in said), (engine, said)
 
 
 def test_check_max_states(hard) -> None:

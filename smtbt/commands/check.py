@@ -8,8 +8,8 @@ import sys
 
 from ..report import format_result
 from ..verify import ENGINES, Options, Verdict, check
-from .common import (add_tree_args, describe, load_inputs, positive_float, positive_int,
-                     print_header)
+from .common import (StatusLine, add_tree_args, describe, load_inputs, positive_float,
+                     positive_int, print_header)
 
 EXIT = {Verdict.HOLDS: 0, Verdict.VIOLATED: 1, Verdict.UNKNOWN: 4}
 DEFAULT_ENGINE = "symbolic"  # issue 3: proofs, and the shortest counterexamples
@@ -57,7 +57,12 @@ def run(args: argparse.Namespace) -> int:
     if getattr(args, "render", None):
         from ..export.files import PICTURE_FORMATS, format_of
         format_of(args.render, PICTURE_FORMATS)   # a bad extension fails before the check
-    result = check(system, inputs.formula, args.engine, options_from(args))
+    status = StatusLine(f"check ({args.engine})")
+    try:
+        result = check(system, inputs.formula, args.engine, options_from(args, progress=status))
+    except KeyboardInterrupt:
+        return status.interrupted()
+    status.clear()
     if getattr(args, "render", None):
         if result.counterexample is not None:
             from ..export.files import write_counterexample

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -124,3 +126,39 @@ def load_inputs(args: argparse.Namespace) -> Inputs:
     inputs = Inputs(mission, tree, formula, spec_text, tree_source)
     inputs.system()  # report unknown leaf names now, with their position
     return inputs
+
+
+class StatusLine:
+    """What a long check is doing, as one line rewritten on a terminal's stderr.
+
+    Called with the engine's progress texts (``Options.progress``); writes at most ten times a
+    second, only when stderr is a terminal, and always remembers the last text, which an
+    interrupted command reports.
+    """
+
+    def __init__(self, label: str) -> None:
+        self.label = label
+        self.text = "starting"
+        self.t0 = time.perf_counter()
+        self.shown = 0.0
+        self.tty = sys.stderr.isatty()
+
+    def __call__(self, text: str) -> None:
+        self.text = text
+        now = time.perf_counter()
+        if self.tty and now - self.shown >= 0.1:
+            self.shown = now
+            sys.stderr.write(f"\r\033[K{self.label}: {now - self.t0:6.1f} s  {text}")
+            sys.stderr.flush()
+
+    def clear(self) -> None:
+        if self.tty and self.shown:
+            sys.stderr.write("\r\033[K")
+            sys.stderr.flush()
+
+    def interrupted(self) -> int:
+        """Report an interruption with the last thing the engine said; exit status 130."""
+        self.clear()
+        print(f"smtbt: interrupted after {time.perf_counter() - self.t0:.1f} s "
+              f"({self.label}, {self.text})", file=sys.stderr)
+        return 130

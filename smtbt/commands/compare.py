@@ -12,7 +12,7 @@ import sys
 
 from ..verify import Result, Verdict, check
 from .check import add_limit_args, options_from
-from .common import add_tree_args, describe, load_inputs, print_header
+from .common import StatusLine, add_tree_args, describe, load_inputs, print_header
 
 ENGINES = ("explicit", "symbolic")
 BOTH_HOLD, BOTH_VIOLATED, DISAGREE, UNDECIDED = 0, 1, 3, 4
@@ -58,8 +58,15 @@ def size(result: Result) -> str:
 def run(args: argparse.Namespace) -> int:
     inputs = load_inputs(args)
     system = inputs.system()
-    options = options_from(args)
-    results = {name: check(system, inputs.formula, name, options) for name in ENGINES}
+    results = {}
+    for name in ENGINES:
+        status = StatusLine(f"compare ({name})")
+        try:
+            results[name] = check(system, inputs.formula, name,
+                                  options_from(args, progress=status))
+        except KeyboardInterrupt:
+            return status.interrupted()
+        status.clear()
     code = status(results)
     if args.json:
         out = {**describe(inputs), "engines": {n: r.to_json() for n, r in results.items()},

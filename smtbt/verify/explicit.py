@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import time
 from collections import deque
+from typing import Callable
 
 from .. import logic as L
 from ..explore import State, stepper
@@ -31,7 +32,8 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
     t0 = time.perf_counter()
     deadline = t0 + options.time_limit if options.time_limit else None
     try:
-        graph = _reachable(system, options.avoid, options.max_states, deadline)
+        graph = _reachable(system, options.avoid, options.max_states, deadline,
+                           options.progress)
     except _Limit as e:
         return Result(Verdict.UNKNOWN, ENGINE, seconds=time.perf_counter() - t0,
                       method="product", reason=str(e))
@@ -60,8 +62,9 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
                   stats=stats)
 
 
-def _reachable(system: System, avoid: frozenset[str], max_states: int,
-               deadline: float | None) -> tuple[list[State], list[list[int]], list[int]]:
+def _reachable(system: System, avoid: frozenset[str], max_states: int, deadline: float | None,
+               progress: Callable[[str], None] | None = None
+               ) -> tuple[list[State], list[list[int]], list[int]]:
     """Reachable states after at least one event, their successors, and the first positions.
 
     States whose event is in ``avoid`` are left out, so every run of the graph avoids them.
@@ -94,8 +97,11 @@ def _reachable(system: System, avoid: frozenset[str], max_states: int,
         # A state may have 2^volatile successors: the clock is read every 4096 of them.
         nonlocal n
         n += 1
-        if deadline is not None and n & 4095 == 0 and time.perf_counter() > deadline:
-            raise _Limit("time limit reached while building the state space")
+        if n & 4095 == 0:
+            if deadline is not None and time.perf_counter() > deadline:
+                raise _Limit("time limit reached while building the state space")
+            if progress is not None:
+                progress(f"explicit: {len(states)} reachable states")
 
     firsts = set()
     for s in st.initial():
@@ -193,8 +199,11 @@ def _search(system: System, states: list[State], succ: list[list[int]], first: l
             index[v] = len(index)
             if len(index) > limit:
                 raise _Limit(f"more than {limit} product states (--max-states)")
-            if deadline is not None and len(index) % 1024 == 0 and time.perf_counter() > deadline:
-                raise _Limit("time limit reached while exploring the product")
+            if len(index) % 1024 == 0:
+                if deadline is not None and time.perf_counter() > deadline:
+                    raise _Limit("time limit reached while exploring the product")
+                if options.progress is not None:
+                    options.progress(f"explicit: {len(index)} product states")
             adj[v] = successors(v)
             roots.append([index[v], acc_of[v % nq]])
             live.append(v)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Callable
 
 
 class Verdict(enum.Enum):
@@ -85,3 +85,6 @@ class Options:
     solver_timeout: float | None = None   # seconds per solver query
     max_states: int = 2_000_000           # explicit: product states before giving up
     time_limit: float | None = None       # seconds for the whole check
+    # Called now and then with what the engine is doing ("bmc: no lasso up to bound 12"), for
+    # a status line; not part of the question, so not compared or hashed.
+    progress: Callable[[str], None] | None = field(default=None, compare=False, repr=False)

@@ -22,6 +22,7 @@ so no depth would ever do.
 from __future__ import annotations
 
 import time
+from typing import Callable
 
 import z3
 
@@ -129,7 +130,8 @@ class _Kill:
             seen.add(key)
         return False
 
-    def advance(self, max_depth: int, deadline: float | None) -> None:
+    def advance(self, max_depth: int, deadline: float | None,
+                progress: Callable[[str], None] | None = None) -> None:
         """Unroll towards ``max_depth``; sets ``dead_at`` or ``failed``, or stops at the cap."""
         while self.dead_at is None and self.failed is None and self.path.length < max_depth:
             if deadline is not None and time.perf_counter() > deadline:
@@ -146,6 +148,8 @@ class _Kill:
             if limits:
                 self.solver.set(timeout=max(1, int(min(limits) * 1000)))
             r = self.solver.check()
+            if progress is not None:
+                progress(f"scc-induction: paths of {d} steps checked")
             if r == z3.unsat:
                 self.dead_at = d
             elif r == z3.unknown:
@@ -172,10 +176,11 @@ class SccInduction:
                if strengthen and fair else [])
         self.kills = [_Kill(enc, aut, comp, avoid, inv, timeout) for comp in fair]
 
-    def attempt(self, max_depth: int, deadline: float | None = None) -> Proof:
+    def attempt(self, max_depth: int, deadline: float | None = None,
+                progress: Callable[[str], None] | None = None) -> Proof:
         """Proved when every fair SCC dies within ``max_depth`` steps; else why not (yet)."""
         for k in self.kills:
-            k.advance(max_depth, deadline)
+            k.advance(max_depth, deadline, progress)
             if k.failed is not None:
                 return Proof(None, "scc-induction", k.path.length, k.failed)
             if k.dead_at is None:

@@ -64,6 +64,7 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
         solver.set(timeout=max(1, int(options.solver_timeout * 1000)))
     bmc = LassoBMC(enc, L.nnf(formula, negate=True), options.avoid, solver)
     attempts: list[Proof] = []
+    say = options.progress or (lambda text: None)
 
     def unknown(reason: str) -> Result:
         return Result(Verdict.UNKNOWN, ENGINE, method="bmc", bound=bmc.k,
@@ -81,10 +82,12 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
             if r == z3.unknown:
                 return unknown(f"solver returned unknown at bound {bmc.k}: "
                                f"{solver.reason_unknown()}")
+            say(f"bmc: no lasso up to bound {bmc.k}")
         return None
 
     def proved(p: Proof) -> Result | None:
         attempts.append(p)
+        say(f"{p.method}: {'proved' if p.proved else p.reason or 'undecided'}")
         if p.proved:
             return Result(Verdict.HOLDS, ENGINE, method=p.method, bound=bmc.k,
                           stats={**_stats(solver, bmc.k), "proof_depth": p.depth})
@@ -110,7 +113,7 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
                 strong = SccInduction(enc, formula, options.avoid, True,
                                       options.solver_timeout, deadline)
             attempt = strong
-        return proved(attempt.attempt(max_depth, until))
+        return proved(attempt.attempt(max_depth, until, say))
 
     # (strengthened?, SCC induction depth, BMC depth afterwards)
     for strengthen, scc_depth, upto in ((False, 2 * PROBE, PROBE), (True, 64, 2 * PROBE)):
@@ -143,6 +146,7 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
         return found
     end = deadline if deadline is not None else time.perf_counter() + LIVENESS_BUDGET
     if time.perf_counter() < end:
+        say(f"kliveness: K up to {LIVENESS_K}")
         done = proved(k_liveness(enc, formula, options.avoid, LIVENESS_K,
                                  min(options.solver_timeout or LIVENESS_BUDGET,
                                      max(0.001, end - time.perf_counter())), end))
