@@ -60,13 +60,13 @@ def run(args: argparse.Namespace) -> int:
     system = inputs.system()
     results = {}
     for name in ENGINES:
-        status = StatusLine(f"compare ({name})")
+        line = StatusLine(f"compare ({name})")
         try:
             results[name] = check(system, inputs.formula, name,
-                                  options_from(args, progress=status))
+                                  options_from(args, progress=line))
         except KeyboardInterrupt:
-            return status.interrupted()
-        status.clear()
+            return line.interrupted()
+        line.clear()
     code = status(results)
     if args.json:
         out = {**describe(inputs), "engines": {n: r.to_json() for n, r in results.items()},
