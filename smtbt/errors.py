@@ -5,6 +5,9 @@ The CLI turns any ``SmtbtError`` into a one-line message and exit status 2.
 
 from __future__ import annotations
 
+import difflib
+from typing import Iterable
+
 
 class SmtbtError(Exception):
     """Base of all user-facing errors: ``str(err)`` is the one-line message."""
@@ -45,3 +48,14 @@ class CompileError(SmtbtError):
 
 class EngineError(SmtbtError):
     """An engine was misused (unknown engine name, unsupported formula, ...)."""
+
+
+def did_you_mean(name: str, choices: Iterable[str]) -> str:
+    """`` (did you mean X?)`` for the choice closest to a misspelt ``name``, or ``""``.
+
+    A match that differs only in case wins; otherwise difflib's closest match, if close.
+    """
+    choices = sorted(set(choices))
+    folded = [c for c in choices if c.lower() == name.lower()]
+    close = folded or difflib.get_close_matches(name, choices, n=1, cutoff=0.75)
+    return f" (did you mean {close[0]}?)" if close else ""

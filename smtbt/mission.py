@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from . import logic as L
-from .errors import MissionError, SmtbtError
+from .errors import MissionError, SmtbtError, did_you_mean
 from .resources import folder
 
 if sys.version_info >= (3, 11):
@@ -106,8 +106,9 @@ def load_mission(arg: str | Path) -> Mission:
     if name in bundled_names():
         res = folder("missions").joinpath(name + ".toml")
         return parse_mission(res.read_bytes(), f"missions/{name}.toml")
-    raise MissionError(f"no mission file {name!r} and no bundled mission of that name "
-                       f"(bundled: {', '.join(bundled_names())})")
+    raise MissionError(f"no mission file {name!r} and no bundled mission of that name"
+                       f"{did_you_mean(name, bundled_names())}; bundled: "
+                       f"{', '.join(bundled_names())}")
 
 
 def parse_mission(data: bytes | str, source: str = "<mission>") -> Mission:
@@ -151,7 +152,8 @@ class _Builder:
     def build(self, raw: dict[str, Any]) -> Mission:
         for k in raw:
             if k not in _TOP_KEYS:
-                raise self.fail(f"unknown key {k!r} (known: {', '.join(sorted(_TOP_KEYS))})", k)
+                raise self.fail(f"unknown key {k!r}{did_you_mean(k, _TOP_KEYS)} "
+                                f"(known: {', '.join(sorted(_TOP_KEYS))})", k)
         for k in ("name", "conditions", "spec"):
             if k not in raw:
                 raise self.fail(f"missing key {k!r}")
@@ -177,14 +179,16 @@ class _Builder:
         volatile = tuple(self.names(raw, "volatile")) if "volatile" in raw else ()
         for v in volatile:
             if v not in conditions:
-                raise self.fail(f"volatile {v!r} is not a condition", "volatile")
+                raise self.fail(f"volatile {v!r} is not a condition"
+                                f"{did_you_mean(v, conditions)}", "volatile")
         init_raw = raw.get("init", {})
         if not isinstance(init_raw, dict):
             raise self.fail("'init' must be a table of condition = true|false", "init")
         init = []
         for c, v in init_raw.items():
             if c not in conditions:
-                raise self.fail(f"init: {c!r} is not a condition", c, "init")
+                raise self.fail(f"init: {c!r} is not a condition{did_you_mean(c, conditions)}",
+                                c, "init")
             if not isinstance(v, bool):
                 raise self.fail(f"init: {c!r} must be true or false", c, "init")
             init.append((c, v))
@@ -240,7 +244,8 @@ class _Builder:
             raise self.fail(f"action {name!r} must be a table", name, "actions")
         for k in v:
             if k not in _ACTION_KEYS:
-                raise self.fail(f"action {name!r}: unknown key {k!r} "
+                raise self.fail(f"action {name!r}: unknown key {k!r}"
+                                f"{did_you_mean(k, _ACTION_KEYS)} "
                                 f"(known: {', '.join(sorted(_ACTION_KEYS))})", k, section)
 
         def lits(key: str) -> tuple[Lit, ...]:
@@ -254,8 +259,8 @@ class _Builder:
                 neg = text.startswith("!")
                 c = text[1:].strip() if neg else text
                 if c not in conditions:
-                    raise self.fail(f"action {name!r}: {key}: {c!r} is not a condition", key,
-                                    section)
+                    raise self.fail(f"action {name!r}: {key}: {c!r} is not a condition"
+                                    f"{did_you_mean(c, conditions)}", key, section)
                 if c in out and out[c] == neg:
                     raise self.fail(f"action {name!r}: {key}: {c!r} is both required true and "
                                     f"false", key, section)

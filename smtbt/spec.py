@@ -7,7 +7,7 @@ An atom is an event (``Name_s``, ``Name_f``, ``Name_r`` for a node of the missio
 from __future__ import annotations
 
 from . import logic as L
-from .errors import CompileError
+from .errors import CompileError, did_you_mean
 from .mission import Mission
 from .syntax.ltl import parse_formula
 
@@ -16,9 +16,10 @@ def check_atoms(formula: L.Formula, mission: Mission, source: str | None = None)
     known = set(mission.events) | set(mission.conditions)
     for a in L.atoms(formula):
         if a.name not in known:
-            hint = ""
             if a.name in mission.node_names:
                 hint = f" (did you mean {a.name}_s?)"
+            else:
+                hint = did_you_mean(a.name, known)
             raise CompileError(f"unknown atom {a.name!r}{hint}: atoms are events Name_s/_f/_r "
                                f"of mission nodes, 'unknown', or condition names",
                                source=source, line=a.pos.line if a.pos else None,

@@ -18,7 +18,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Iterator
 
-from .errors import CompileError
+from .errors import CompileError, did_you_mean
 from .mission import UNKNOWN, Lit, Mission
 from .tree import FALLBACK, SEQUENCE, Hole, Leaf, Node, Tree
 
@@ -124,9 +124,11 @@ def compile_system(mission: Mission, tree: Tree, source: str | None = None) -> S
             elif mission.is_condition(t.name):
                 kind = CONDITION
             else:
+                # an event name where a node belongs (Pickup_s) suggests the node
+                stem = t.name[:-2] if t.name[-2:] in ("_s", "_f", "_r") else t.name
                 raise CompileError(
                     f"{t.name!r} is neither an action nor a condition of mission "
-                    f"{mission.name!r}", source=source,
+                    f"{mission.name!r}{did_you_mean(stem, mission.node_names)}", source=source,
                     line=t.pos.line if t.pos else None, column=t.pos.column if t.pos else None)
             locations.append(Location(len(locations), t.name, kind))
         else:

@@ -65,6 +65,11 @@ def exit_code(argv):
     (["check", "pickup", "--bt", "GotoA", "--spec", "F (Goto_s"], "--spec:1:"),
     (["check", "pickup", "--bt", "GotoA", "--spec", "F Fly_s"], "--spec:1:3: unknown atom"),
     (["check", "nowhere", "--bt", "GotoA"], "no mission file 'nowhere'"),
+    # misspellings get the closest name (case first, then difflib), events get their node
+    (["check", "pikup", "--bt", "GotoA"], "(did you mean pickup?)"),
+    (["check", "pickup", "--bt", "(-> GotoA pickup)"], "(did you mean Pickup?)"),
+    (["check", "pickup", "--bt", "(-> GotoA Pickup_s)"], "(did you mean Pickup?)"),
+    (["check", "pickup", "--bt", "GotoA", "--spec", "F Pikup_s"], "(did you mean Pickup_s?)"),
     (["check", "pickup", "--bt", "@/nonexistent.bt"], "/nonexistent.bt: cannot read tree file"),
     (["check", "pickup", "--bt", "GotoA", "--engine", "magic"], "invalid choice"),
     # Python 3.11's argparse turned ``--opt=--`` into [] (a crash, or the option ignored)

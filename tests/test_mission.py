@@ -45,18 +45,21 @@ def bad(text):
 
 def test_unknown_top_key_has_its_line():
     e = bad(GOOD.replace('spec = "F Pick_s"', 'spec = "F Pick_s"\nspecs = 1'))
-    assert e.line == 4 and "unknown key 'specs'" in e.message
+    assert e.line == 4 and "unknown key 'specs' (did you mean spec?)" in e.message
     assert str(e).startswith("m.toml:4:")
 
 
 def test_unknown_action_key():
     e = bad(GOOD + 'requirez = ["AtA"]\n')
-    assert e.line == 9 and "unknown key 'requirez'" in e.message
+    assert e.line == 9 and "unknown key 'requirez' (did you mean requires?)" in e.message
 
 
 def test_unknown_condition_in_literal():
     e = bad(GOOD.replace('results = ["Picked"]', 'results = ["Holding"]'))
     assert e.line == 8 and "'Holding' is not a condition" in e.message
+    assert "did you mean" not in e.message      # nothing close: no guess
+    e = bad(GOOD.replace('results = ["Picked"]', 'results = ["picked"]'))
+    assert "'picked' is not a condition (did you mean Picked?)" in e.message
 
 
 def test_action_named_like_a_condition():
