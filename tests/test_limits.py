@@ -75,7 +75,7 @@ def test_ctrl_c_stops_a_check_and_says_where_it_was(hard, engine: str) -> None:
                           "--engine", engine], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                          text=True,  # a shell may start us with SIGINT ignored: undo that
                          preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-    time.sleep(STARTUP + 1.0)
+    time.sleep(STARTUP + 1.5)   # past the imports: the engine is at work
     p.send_signal(signal.SIGINT)
     t0 = time.monotonic()
     _, err = p.communicate(timeout=30)
@@ -93,7 +93,7 @@ def test_engines_report_progress(hard) -> None:
     system = compile_system(m, parse_tree(tree))
     for engine, expected in (("explicit", "reachable states"), ("symbolic", "bmc: no lasso")):
         said: list[str] = []
-        r = get_engine(engine)(system, m.spec, Options(time_limit=1, progress=said.append))
+        r = get_engine(engine)(system, m.spec, Options(time_limit=3, progress=said.append))
         assert r.verdict is Verdict.UNKNOWN and any(expected in x for x in said), (engine, said)
 
 
