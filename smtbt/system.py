@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from typing import Iterator
 
 from .errors import CompileError, did_you_mean
-from .mission import UNKNOWN, Lit, Mission
+from .mission import EVENT_SUFFIXES, UNKNOWN, Lit, Mission
 from .tree import FALLBACK, SEQUENCE, Hole, Leaf, Node, Tree
 
 SUCCESS, FAILURE, RUNNING = "success", "failure", "running"
@@ -125,7 +125,7 @@ def compile_system(mission: Mission, tree: Tree, source: str | None = None) -> S
                 kind = CONDITION
             else:
                 # an event name where a node belongs (Pickup_s) suggests the node
-                stem = t.name[:-2] if t.name[-2:] in ("_s", "_f", "_r") else t.name
+                stem = t.name[:-2] if t.name[-2:] in EVENT_SUFFIXES else t.name
                 raise CompileError(
                     f"{t.name!r} is neither an action nor a condition of mission "
                     f"{mission.name!r}{did_you_mean(stem, mission.node_names)}", source=source,
