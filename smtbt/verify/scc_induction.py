@@ -176,6 +176,12 @@ class SccInduction:
                if strengthen and fair else [])
         self.kills = [_Kill(enc, aut, comp, avoid, inv, timeout) for comp in fair]
 
+    @property
+    def can_go_deeper(self) -> bool:
+        """No SCC has failed for good (a pumpable cycle, a solver unknown): more depth or more
+        time may still prove the spec."""
+        return not any(k.failed for k in self.kills)
+
     def attempt(self, max_depth: int, deadline: float | None = None,
                 progress: Callable[[str], None] | None = None) -> Proof:
         """Proved when every fair SCC dies within ``max_depth`` steps; else why not (yet)."""

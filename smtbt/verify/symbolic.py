@@ -101,19 +101,7 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
         return found
     inv = is_invariant(formula)
     depth = max(options.bound, PROBE)
-    strong: SccInduction | None = None   # the strengthened attempt, resumed phase to phase
-
-    def scc(strengthen: bool, max_depth: int, until: float | None) -> Result | None:
-        nonlocal strong
-        if not strengthen:
-            attempt = SccInduction(enc, formula, options.avoid, False, options.solver_timeout,
-                                   deadline)
-        else:
-            if strong is None:
-                strong = SccInduction(enc, formula, options.avoid, True,
-                                      options.solver_timeout, deadline)
-            attempt = strong
-        return proved(attempt.attempt(max_depth, until, say))
+    strong: SccInduction | None = None   # the strengthened attempt, resumed below
 
     # (strengthened?, SCC induction depth, BMC depth afterwards)
     for strengthen, scc_depth, upto in ((False, 2 * PROBE, PROBE), (True, 64, 2 * PROBE)):
@@ -125,7 +113,11 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
             if attempts[-1].proved is False:     # refuted: only the lasso is missing
                 return search(options.bound) or unknown(
                     f"the invariant is violated by a path, but no lasso up to bound {bmc.k}")
-        done = scc(strengthen, scc_depth, deadline)
+        attempt = SccInduction(enc, formula, options.avoid, strengthen, options.solver_timeout,
+                               deadline)
+        if strengthen:
+            strong = attempt
+        done = proved(attempt.attempt(scc_depth, deadline, say))
         if done is not None:
             return done
         found = search(min(options.bound, upto))
@@ -133,12 +125,12 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
             return found
     # Paths inside a fair SCC can be long (150 events and more on the bundled missions): the
     # last attempt goes deep, before the rest of the BMC, whose unsatisfiable bounds cost more
-    # (10 s of 15 on patrol over 4 positions). It stops by itself on a pumpable cycle, which
-    # every violated spec has, and it has a budget, so the BMC below still runs.
-    if attempts[-1].reason.startswith("a fair automaton SCC admits paths"):
+    # (10 s of 15 on patrol over 4 positions). It gives up by itself on a pumpable cycle (a
+    # violated spec has a reachable one), and it has a budget, so the BMC below still runs.
+    if strong is not None and strong.can_go_deeper:
         now = time.perf_counter()
         end = now + (SCC_BUDGET if deadline is None else max(0.0, deadline - now) / 2)
-        done = scc(True, DEEP_SCC, end)
+        done = proved(strong.attempt(DEEP_SCC, end, say))
         if done is not None:
             return done
     found = search(options.bound)
