@@ -2,9 +2,10 @@
 
 The explicit engine, the simulator and the counterexample replay all step the system through
 this module, so the meaning of a transition is written once. A state is the tuple
-``(pc, conds, counters, event)``: ``conds`` a bit mask over ``System.conditions``, ``counters``
-a tuple over ``System.counters``, ``event`` an index into ``System.events`` (-1 before the first
-event).
+``(pc, conds, values, event)``: ``conds`` a bit mask over ``System.conditions``, ``values`` a
+tuple over ``System.variables``, ``event`` an index into ``System.events`` (-1 before the first
+event). Volatile conditions take any value before the event of a location that starts a tick,
+except before the very first event.
 """
 
 from __future__ import annotations
@@ -12,22 +13,21 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Iterator
 
-from .system import System, Transition
+from .system import TEST_OPS, System, Transition
 
 State = tuple[int, int, tuple[int, ...], int]
 
 
 @dataclass(frozen=True, slots=True)
 class _Fast:
-    """A transition with bit masks precomputed."""
+    """A transition with bit masks and variable tests precomputed."""
 
     tr: Transition
     mask: int
     want: int
     holds: bool
-    below: bool
-    counter: int            # index into counters, or -1
-    op: int                 # 0 none, 1 inc, 2 reset
+    tests: tuple          # (index, function, value)
+    updates: tuple        # (index, is_add, value)
     clear: int
     set_: int
     event: int
@@ -39,11 +39,12 @@ class Stepper:
     table: tuple[tuple[_Fast, ...], ...]
     volatile_mask: int
     volatile_bits: tuple[int, ...]
+    starts: tuple[bool, ...]             # per location: volatiles change before its event
 
     def initial(self) -> Iterator[State]:
-        zero = tuple(0 for _ in self.system.counters)
         for conds in self.system.initial_conditions():
-            yield (0, self.mask(conds), zero, -1)
+            for pc, values in self.system.initial:
+                yield (pc, self.mask(conds), values, -1)
 
     def mask(self, conds: frozenset[str] | set[str]) -> int:
         return sum(1 << i for i, c in enumerate(self.system.conditions) if c in conds)
@@ -58,25 +59,25 @@ class Stepper:
             yield base | sum(b for i, b in enumerate(bits) if sub >> i & 1)
 
     def successors(self, state: State) -> Iterator[tuple[Transition, State]]:
-        pc, conds, ctr, ev = state
-        if pc == 0 and ev != -1 and self.volatile_mask:
+        pc, conds, vals, ev = state
+        if self.starts[pc] and ev != -1 and self.volatile_mask:
             options: Iterator[int] | list[int] = self._havoc(conds & ~self.volatile_mask)
         else:
             options = [conds]
-        bound = self.system.bound
         for c in options:
             for f in self.table[pc]:
                 if ((c & f.mask) == f.want) != f.holds:
                     continue
-                if f.below and ctr[f.counter] >= bound:
+                if f.tests and not all(fn(vals[i], k) for i, fn, k in f.tests):
                     continue
-                if f.op == 0:
-                    ctr2 = ctr
+                if f.updates:
+                    lst = list(vals)
+                    for i, add, k in f.updates:
+                        lst[i] = lst[i] + k if add else k
+                    vals2 = tuple(lst)
                 else:
-                    lst = list(ctr)
-                    lst[f.counter] = lst[f.counter] + 1 if f.op == 1 else 0
-                    ctr2 = tuple(lst)
-                yield f.tr, (f.tr.target, (c & ~f.clear) | f.set_, ctr2, f.event)
+                    vals2 = vals
+                yield f.tr, (f.tr.target, (c & ~f.clear) | f.set_, vals2, f.event)
 
 
 def stepper(system: System) -> Stepper:
@@ -85,7 +86,6 @@ def stepper(system: System) -> Stepper:
     if cached is not None:
         return cached
     idx = {c: i for i, c in enumerate(system.conditions)}
-    cidx = {a: i for i, a in enumerate(system.counters)}
     eidx = {e: i for i, e in enumerate(system.events)}
     table = []
     for pc in range(len(system.locations)):
@@ -95,12 +95,13 @@ def stepper(system: System) -> Stepper:
             want = sum(1 << idx[c] for c, v in t.guard.literals if v)
             clear = sum(1 << idx[c] for c, _ in t.sets)
             set_ = sum(1 << idx[c] for c, v in t.sets if v)
-            op = {None: 0, "inc": 1, "reset": 2}[t.counter_op]
-            row.append(_Fast(t, mask, want, t.guard.holds, t.guard.below_bound,
-                             cidx[t.counter] if t.counter else -1, op, clear, set_,
+            tests = tuple((i, TEST_OPS[op], k) for i, op, k in t.guard.tests)
+            updates = tuple((i, op == "+", k) for i, op, k in t.updates)
+            row.append(_Fast(t, mask, want, t.guard.holds, tests, updates, clear, set_,
                              eidx[t.event]))
         table.append(tuple(row))
     vbits = tuple(1 << idx[c] for c in system.volatile)
-    st = Stepper(system, tuple(table), sum(vbits), vbits)
+    starts = tuple(loc.tick_start for loc in system.locations)
+    st = Stepper(system, tuple(table), sum(vbits), vbits, starts)
     object.__setattr__(system, "_stepper", st)
     return st

@@ -23,14 +23,16 @@ else:  # pragma: no cover - exercised on Python 3.10 only
     import tomli as tomllib
 
 Lit = tuple[str, bool]                  # (condition, value)
-EVENT_SUFFIXES = ("_s", "_f", "_r")
+EVENT_SUFFIXES = ("_s", "_f", "_r", "_h")
 UNKNOWN = "unknown"
-RESERVED = {"true", "false", "X", "F", "G", "U", "R", "W", "GF", "FG", UNKNOWN}
+IDLE = "idle"                  # btcpp: a tick in which no leaf was ticked or halted
+RESERVED = {"true", "false", "X", "F", "G", "U", "R", "W", "GF", "FG", UNKNOWN, IDLE}
+SEMANTICS = ("btcpp", "paper")
 NAME_RE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 MAX_RUNNING_BOUND = 15
 _TOP_KEYS = {"name", "description", "conditions", "spec", "running_bound", "volatile", "init",
-             "actions", "grammar"}
-_ACTION_KEYS = {"requires", "results", "on_running", "on_failure"}
+             "actions", "grammar", "semantics", "instances"}
+_ACTION_KEYS = {"requires", "results", "on_running", "on_failure", "running_bound", "may_fail"}
 
 
 @dataclass(frozen=True, slots=True)
@@ -42,6 +44,8 @@ class Action:
     results: tuple[Lit, ...]
     on_running: tuple[Lit, ...]
     on_failure: tuple[Lit, ...]
+    running_bound: int | None = None     # None: the mission's running_bound
+    may_fail: bool = False               # may fail even when its requirement holds
 
 
 @dataclass(frozen=True)
@@ -57,6 +61,9 @@ class Mission:
     spec_text: str
     source: str = "<mission>"
     grammar: str | None = None                  # search grammar file, relative to the mission
+    semantics: str = "btcpp"                    # "btcpp" | "paper" (docs/semantics.md)
+    # models of single node instances, by their XML ``name``: (instance, action model)
+    instances: tuple[tuple[str, Action], ...] = ()
     _by_name: dict = field(default_factory=dict, compare=False, hash=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -64,6 +71,24 @@ class Mission:
 
     def action(self, name: str) -> Action | None:
         return self._by_name.get(name)
+
+    def instance_action(self, name: str, instance: str | None) -> Action | None:
+        """The model of one node instance: its own ``[instances.NAME]`` table, else its action's."""
+        if instance is not None:
+            for iname, model in self.instances:
+                if iname == instance and model.name == name:
+                    return model
+        return self.action(name)
+
+    def bound_of(self, action: Action) -> int:
+        """How many ticks in a row ``action`` may return RUNNING."""
+        return self.running_bound if action.running_bound is None else action.running_bound
+
+    def with_semantics(self, semantics: str) -> "Mission":
+        from dataclasses import replace
+        if semantics not in SEMANTICS:
+            raise MissionError(f"unknown semantics {semantics!r} (valid: {', '.join(SEMANTICS)})")
+        return replace(self, semantics=semantics, _by_name={})
 
     def is_action(self, name: str) -> bool:
         return name in self._by_name
@@ -77,8 +102,8 @@ class Mission:
 
     @property
     def events(self) -> tuple[str, ...]:
-        """Every event a spec may name: ``Name_s/_f/_r`` for each node name, and ``unknown``."""
-        return tuple(n + s for n in self.node_names for s in EVENT_SUFFIXES) + (UNKNOWN,)
+        """Every event a spec may name: ``Name_s/_f/_r/_h`` per node name, ``unknown``, ``idle``."""
+        return tuple(n + s for n in self.node_names for s in EVENT_SUFFIXES) + (UNKNOWN, IDLE)
 
     def initial_value(self, cond: str) -> bool | None:
         return dict(self.init).get(cond)
@@ -144,6 +169,7 @@ class _Builder:
     def __init__(self, text: str, source: str) -> None:
         self.text = text
         self.source = source
+        self.semantics = "btcpp"
 
     def fail(self, message: str, key: str | None = None, section: str | None = None) -> MissionError:
         line, col = _locate(self.text, key, section) if key else (None, None)
@@ -171,6 +197,11 @@ class _Builder:
         for c in conditions:
             if c in events:
                 raise self.fail(f"condition {c!r} has the name of an event", "conditions")
+        semantics = self.string(raw, "semantics") if "semantics" in raw else "btcpp"
+        if semantics not in SEMANTICS:
+            raise self.fail(f"'semantics' must be one of {', '.join(repr(x) for x in SEMANTICS)}"
+                            f"{did_you_mean(semantics, SEMANTICS)}", "semantics")
+        self.semantics = semantics
         actions = tuple(self.action(a, v, conditions) for a, v in raw_actions.items())
         bound = raw.get("running_bound", 2)
         if not isinstance(bound, int) or isinstance(bound, bool) or not 0 <= bound <= MAX_RUNNING_BOUND:
@@ -193,6 +224,23 @@ class _Builder:
                 raise self.fail(f"init: {c!r} must be true or false", c, "init")
             init.append((c, v))
         grammar = self.string(raw, "grammar") if "grammar" in raw else None
+        by_action = {a.name: a for a in actions}
+        instances = []
+        raw_inst = raw.get("instances", {})
+        if not isinstance(raw_inst, dict):
+            raise self.fail("'instances' must be a table of [instances.NAME] sections", "instances")
+        for iname, v in raw_inst.items():
+            section = f"instances.{iname}"
+            if not isinstance(v, dict) or not isinstance(v.get("action"), str):
+                raise self.fail(f"instance {iname!r} must be a table with action = \"ID\" and "
+                                f"the keys of an action", iname, "instances")
+            base = by_action.get(v["action"])
+            if base is None:
+                raise self.fail(f"instance {iname!r}: {v['action']!r} is not an action"
+                                f"{did_you_mean(v['action'], list(by_action))}", "action", section)
+            merged = {k: x for k, x in raw_actions[base.name].items()}
+            merged.update({k: x for k, x in v.items() if k != "action"})
+            instances.append((iname, self.action(base.name, merged, conditions, section)))
         spec_raw = raw["spec"]
         if isinstance(spec_raw, list) and spec_raw and all(isinstance(s, str) for s in spec_raw):
             spec_text = " & ".join(f"({s})" for s in spec_raw)
@@ -201,7 +249,7 @@ class _Builder:
         else:
             raise self.fail("'spec' must be an LTL formula (a string) or a list of conjuncts", "spec")
         mission = Mission(name, description, conditions, actions, tuple(init), volatile, bound,
-                          L.TRUE, spec_text, self.source, grammar)
+                          L.TRUE, spec_text, self.source, grammar, semantics, tuple(instances))
         from .spec import parse_spec  # spec checking needs the mission's names
         try:
             spec = parse_spec(spec_text, mission)
@@ -238,8 +286,9 @@ class _Builder:
         if name in RESERVED:
             raise self.fail(f"{what} name {name!r} is reserved", key, section)
 
-    def action(self, name: str, v: Any, conditions: tuple[str, ...]) -> Action:
-        section = f"actions.{name}"
+    def action(self, name: str, v: Any, conditions: tuple[str, ...],
+               section: str | None = None) -> Action:
+        section = section or f"actions.{name}"
         if not isinstance(v, dict):
             raise self.fail(f"action {name!r} must be a table", name, "actions")
         for k in v:
@@ -268,10 +317,21 @@ class _Builder:
             return tuple(out.items())
 
         results = lits("results")
-        reset = tuple((c, False) for c, val in results if val)
+        # the paper's rule (section 4.1) clears the positive results; BT.CPP's leaves: no change
+        reset = (tuple((c, False) for c, val in results if val)
+                 if self.semantics == "paper" else ())
         on_running = lits("on_running") if "on_running" in v else reset
         on_failure = lits("on_failure") if "on_failure" in v else reset
-        return Action(name, lits("requires"), results, on_running, on_failure)
+        bound = v.get("running_bound")
+        if bound is not None and (not isinstance(bound, int) or isinstance(bound, bool)
+                                  or not 0 <= bound <= MAX_RUNNING_BOUND):
+            raise self.fail(f"action {name!r}: 'running_bound' must be an integer from 0 to "
+                            f"{MAX_RUNNING_BOUND}", "running_bound", section)
+        may_fail = v.get("may_fail", False)
+        if not isinstance(may_fail, bool):
+            raise self.fail(f"action {name!r}: 'may_fail' must be true or false", "may_fail",
+                            section)
+        return Action(name, lits("requires"), results, on_running, on_failure, bound, may_fail)
 
 
 def _locate(text: str, key: str | None, section: str | None) -> tuple[int | None, int | None]:

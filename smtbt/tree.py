@@ -1,12 +1,19 @@
-"""Behavior-tree values: Sequence/Fallback nodes, leaves and search-grammar holes.
+"""Behavior-tree values: control and decorator nodes, leaves and search-grammar holes.
 
 Trees are immutable and hashable (frozen dataclasses over tuples), so they serve as keys of
 visited sets and transposition tables. Source positions are kept for error messages but take no
 part in equality.
+
+A node's ``kind`` is the paper's memoryless ``->``/``?`` or a BehaviorTree.CPP node name
+(``Sequence``, ``RetryUntilSuccessful``, ...); which kinds exist and what they mean is the node
+library's business (:mod:`smtbt.nodes`), not this module's. ``attrs`` keeps every XML attribute
+or BT-language ``key=value`` (ports, ``name``, remappings) in source order, so that a tree read
+from XML is written back with them.
 """
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from typing import Iterator, Union
 
@@ -22,12 +29,19 @@ class Pos:
     column: int
 
 
+Attrs = tuple[tuple[str, str], ...]
+
+
 @dataclass(frozen=True, slots=True)
 class Leaf:
-    """An action or condition node, by name (which one is decided by the mission)."""
+    """A leaf node by name: an action or condition of the mission, or a library leaf."""
 
     name: str
+    attrs: Attrs = ()
     pos: Pos | None = field(default=None, compare=False, hash=False, repr=False)
+
+    def attr(self, key: str, default: str | None = None) -> str | None:
+        return dict(self.attrs).get(key, default)
 
 
 @dataclass(frozen=True, slots=True)
@@ -40,17 +54,21 @@ class Hole:
 
 @dataclass(frozen=True, slots=True)
 class Node:
-    """A memoryless Sequence (``->``) or Fallback (``?``) with one or more children."""
+    """An inner node: ``kind`` (``->``, ``?`` or a library name), children and attributes."""
 
     kind: str
     children: tuple["Tree", ...]
+    attrs: Attrs = ()
     pos: Pos | None = field(default=None, compare=False, hash=False, repr=False)
 
     def __post_init__(self) -> None:
-        if self.kind not in (SEQUENCE, FALLBACK):
-            raise ValueError(f"unknown control node kind {self.kind!r}")
+        if not self.kind:
+            raise ValueError("a node needs a kind")
         if not self.children:
-            raise ValueError("a control node needs at least one child")
+            raise ValueError("an inner node needs at least one child")
+
+    def attr(self, key: str, default: str | None = None) -> str | None:
+        return dict(self.attrs).get(key, default)
 
 
 Tree = Union[Leaf, Hole, Node]
@@ -94,16 +112,37 @@ def depth(tree: Tree) -> int:
     return 0
 
 
+def _quote(value: str) -> str:
+    if _BARE.match(value):
+        return value
+    return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+_BARE = re.compile(r"-?[A-Za-z0-9_.{}]+\Z")
+
+
+def _attrs_text(attrs: Attrs) -> str:
+    return "".join(f" {k}={_quote(v)}" for k, v in attrs)
+
+
+def _head(node: Node) -> str:
+    return f"({node.kind}{_attrs_text(node.attrs)}"
+
+
+def _leaf_text(leaf: Leaf) -> str:
+    return f"({leaf.name}{_attrs_text(leaf.attrs)})" if leaf.attrs else leaf.name
+
+
 def to_text(tree: Tree) -> str:
     """The canonical text of a tree: ``(-> a (? b c))``; parse(to_text(t)) == t."""
     if isinstance(tree, Leaf):
-        return tree.name
+        return _leaf_text(tree)
     if isinstance(tree, Hole):
         return f"<{tree.symbol}>"
     parts: list[str] = []
     # Iterative to survive deep trees: a stack of (node, next child index).
     stack: list[tuple[Node, int]] = [(tree, 0)]
-    parts.append(f"({tree.kind}")
+    parts.append(_head(tree))
     while stack:
         node, i = stack.pop()
         if i == len(node.children):
@@ -112,7 +151,7 @@ def to_text(tree: Tree) -> str:
         stack.append((node, i + 1))
         child = node.children[i]
         if isinstance(child, Node):
-            parts.append(f" ({child.kind}")
+            parts.append(" " + _head(child))
             stack.append((child, 0))
         else:
             parts.append(" " + to_text(child))

@@ -11,7 +11,7 @@ from pathlib import Path
 
 from .. import logic as L
 from ..errors import SmtbtError
-from ..mission import Mission, load_mission
+from ..mission import SEMANTICS, Mission, load_mission
 from ..spec import parse_spec
 from ..syntax.bt import parse_tree
 from ..system import System, compile_system
@@ -63,12 +63,26 @@ def positive_float(text: str) -> float:
 def add_mission_arg(p: argparse.ArgumentParser) -> None:
     p.add_argument("mission", help="a mission file, or the name of a bundled mission "
                                    "(charge, patrol1, patrol2, pickup, alarm)")
+    p.add_argument("--semantics", choices=SEMANTICS, default=None,
+                   help="btcpp (BehaviorTree.CPP 4.8.2's nodes, halts, memory) or paper (the "
+                        "paper's memoryless trees); default: what the mission says (btcpp if "
+                        "it says nothing)")
+
+
+def mission_of(args: argparse.Namespace) -> Mission:
+    """The mission named on the command line, under ``--semantics`` when it is given."""
+    mission = load_mission(args.mission)
+    if getattr(args, "semantics", None):
+        mission = mission.with_semantics(args.semantics)
+    return mission
 
 
 def add_bt_arg(p: argparse.ArgumentParser) -> None:
     p.add_argument("--bt", required=True, metavar="TREE",
                    help="the tree, as text like '(-> GotoA Pickup)', or @FILE (.bt text or "
                         ".xml)")
+    p.add_argument("--tree", metavar="ID", default=None,
+                   help="XML: the <BehaviorTree ID> to verify (default: main_tree_to_execute)")
 
 
 def add_tree_args(p: argparse.ArgumentParser) -> None:
@@ -95,12 +109,15 @@ def read_arg_text(value: str, what: str) -> tuple[str, str | None]:
                          source=str(path)) from None
 
 
-def load_tree(value: str, mission: Mission | None = None) -> tuple[Tree, str]:
-    """A tree from ``--bt``: BT text, or @file with BT text (XML once that front end exists)."""
+def load_tree(value: str, mission: Mission | None = None,
+              tree_id: str | None = None) -> tuple[Tree, str]:
+    """A tree from ``--bt``: BT text, or @file with BT text or BehaviorTree.CPP XML."""
     text, source = read_arg_text(value, "tree")
     if source and source.endswith(".xml"):
-        from ..syntax import btcpp  # issue 5: BehaviorTree.CPP front end
-        return btcpp.parse_xml(text, source, mission), source
+        from ..syntax import btcpp
+        return btcpp.parse_xml(text, source, mission, tree_id), source
+    if tree_id is not None:
+        raise SmtbtError("--tree picks a <BehaviorTree> of an XML file; --bt is not one")
     return parse_tree(text, source or "--bt"), source or "--bt"
 
 
@@ -116,8 +133,8 @@ def print_header(inputs: Inputs) -> None:
 
 
 def load_inputs(args: argparse.Namespace) -> Inputs:
-    mission = load_mission(args.mission)
-    tree, tree_source = load_tree(args.bt, mission)
+    mission = mission_of(args)
+    tree, tree_source = load_tree(args.bt, mission, getattr(args, "tree", None))
     if getattr(args, "spec", None):
         spec_text, spec_source = read_arg_text(args.spec, "spec")
         formula = parse_spec(spec_text, mission, spec_source or "--spec")

@@ -5,8 +5,7 @@ from __future__ import annotations
 import argparse
 
 from ..export.files import PICTURE_FORMATS, format_of, write_tree
-from ..mission import load_mission
-from .common import add_bt_arg, add_mission_arg, load_tree
+from .common import add_bt_arg, add_mission_arg, load_tree, mission_of
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -22,8 +21,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    mission = load_mission(args.mission)
+    mission = mission_of(args)
     format_of(args.output, PICTURE_FORMATS)   # refuse .xml etc. before any work
-    tree, source = load_tree(args.bt, mission)
+    tree, source = load_tree(args.bt, mission, args.tree)
     write_tree(args.output, mission, tree, source=source)
     return 0

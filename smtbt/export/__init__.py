@@ -10,7 +10,7 @@ import importlib
 
 from .. import logic as L
 from ..errors import SmtbtError
-from ..system import HOLE, Location, System
+from ..system import ACTION, CONDITION, HOLE, Location, System
 
 __all__ = ["EXPORTERS", "export", "leaf_locations"]
 
@@ -38,4 +38,10 @@ def leaf_locations(system: System) -> tuple[Location, ...]:
         if loc.kind == HOLE:
             raise SmtbtError(f"a tree with holes (<{loc.name}>) cannot be exported: fill them "
                              f"first")
-    return system.locations
+    seen: set[int] = set()
+    out = []
+    for loc in system.locations:      # one per leaf occurrence (btcpp has several per leaf)
+        if loc.kind in (ACTION, CONDITION) and loc.leaf not in seen:
+            seen.add(loc.leaf)
+            out.append(loc)
+    return tuple(sorted(out, key=lambda x: x.leaf))

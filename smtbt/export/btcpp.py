@@ -111,6 +111,12 @@ def _comment(text: str) -> str:
     return text.rstrip("-")
 
 
+def _btcpp_header(system: System) -> list[str]:
+    return ["Verified with BehaviorTree.CPP 4.8.2's own semantics (smtbt --semantics btcpp):",
+            "  memory Sequence/Fallback, reactive nodes that halt, an action instance that",
+            "  loses its progress when halted. The actions must follow the mission's models."]
+
+
 def to_xml(system: System, formula: L.Formula | None = None) -> str:
     """BT.CPP v4 XML of ``system.tree``; pure and deterministic."""
     kinds = leaf_kinds(system)
@@ -118,6 +124,8 @@ def to_xml(system: System, formula: L.Formula | None = None) -> str:
               f"Tree: {to_text(system.tree)}"]
     if formula is not None:
         header.append(f"Spec: {L.to_text(formula)}")
+    if system.semantics == "btcpp":
+        return _document(system, header + _btcpp_header(system), kinds)
     header += [
         "How the verified semantics maps onto BehaviorTree.CPP:",
         "  smtbt's Sequence (->) and Fallback (?) have no memory: every tick starts at the",
@@ -125,7 +133,8 @@ def to_xml(system: System, formula: L.Formula | None = None) -> str:
         "  do the same, and halt a running child when an earlier child changes the outcome.",
         "  Conditions are ConditionNodes (SUCCESS or FAILURE); actions are asynchronous",
         "  (StatefulActionNode: RUNNING, SUCCESS or FAILURE) and must follow these models,",
-        f"  running at most {system.bound} ticks in a row before they succeed or fail:",
+        f"  running at most {system.mission.running_bound} ticks in a row before they succeed "
+        f"or fail:",
         *_model_lines(system),
         "  BT.CPP allows at most one asynchronous child per reactive node, and an action that",
         "  a reactive node halts restarts, while the verified model keeps its running count.",
@@ -137,6 +146,10 @@ def to_xml(system: System, formula: L.Formula | None = None) -> str:
         header += [f"  {w}" for w in warnings]
     else:
         header.append("No reactive node here has two children that can return RUNNING.")
+    return _document(system, header, kinds)
+
+
+def _document(system: System, header: list[str], kinds: dict[str, str]) -> str:
     out = ['<?xml version="1.0" encoding="UTF-8"?>',
            "<!--", *(_comment("  " + h) for h in header), "-->",
            f'<root BTCPP_format="4" main_tree_to_execute="{MAIN}">',
@@ -158,15 +171,20 @@ def _tree(tree: Tree, indent: int, out: list[str]) -> None:
         t, ind, closing = stack.pop()
         pad = "  " * ind
         if isinstance(t, Node):
+            tag = CONTROL.get(t.kind, t.kind)
             if closing:
-                out.append(f"{pad}</{CONTROL[t.kind]}>")
+                out.append(f"{pad}</{tag}>")
                 continue
-            out.append(f"{pad}<{CONTROL[t.kind]}>")
+            out.append(f"{pad}<{tag}{_attrs(t.attrs)}>")
             stack.append((t, ind, True))
             for child in reversed(t.children):
                 stack.append((child, ind + 1, False))
         else:
-            out.append(f"{pad}<{t.name}/>")  # type: ignore[union-attr]  # holes refused above
+            out.append(f"{pad}<{t.name}{_attrs(t.attrs)}/>")  # type: ignore[union-attr]
+
+
+def _attrs(attrs: tuple[tuple[str, str], ...]) -> str:
+    return "".join(f" {k}={quoteattr(v)}" for k, v in attrs)
 
 
 def export(system: System, formula: L.Formula) -> str:

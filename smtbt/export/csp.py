@@ -50,10 +50,15 @@ class Names:
             return out
 
         self.conds = {c: fresh(c) for c in system.conditions}
-        self.counters = {a: fresh("n_" + a) for a in system.counters}
+        self.counters = [fresh(v.name) for v in system.variables]
         self.events = {e: fresh(e) for e in system.events}
         self.props = {c: fresh(c + "_holds") for c in system.conditions}
         self.bound = fresh("N")
+
+
+def _bound(system: System) -> int:
+    """The paper's N: every counter ranges over 0..N."""
+    return system.mission.running_bound
 
 
 def _guard(t: Transition, system: System, names: Names) -> str:
@@ -65,26 +70,26 @@ def _guard(t: Transition, system: System, names: Names) -> str:
         parts.append("!(" + " && ".join(lits) + ")")
     else:
         parts.append("false")
-    if t.guard.below_bound:
-        assert t.counter is not None
-        parts.insert(0, f"{names.counters[t.counter]} < {names.bound}")
+    for k, op, v in t.guard.tests:
+        parts.insert(0, f"{names.counters[k]} < {names.bound}" if op == "<" and
+                     v == _bound(system) else f"{names.counters[k]} {op} {v}")
     return " && ".join(parts) or "true"
 
 
 def _program(t: Transition, names: Names) -> str:
     out = [f"{names.conds[c]} = {1 if v else 0};" for c, v in t.sets]
-    if t.counter_op == "inc":
-        n = names.counters[t.counter]  # type: ignore[index]
-        out.append(f"{n} = {n} + 1;")
-    elif t.counter_op == "reset":
-        out.append(f"{names.counters[t.counter]} = 0;")  # type: ignore[index]
-    elif t.counter_op is not None:
-        raise SmtbtError(f"internal: unknown counter operation {t.counter_op!r}")
+    for k, op, v in t.updates:
+        n = names.counters[k]
+        out.append(f"{n} = {n} + {v};" if op == "+" else f"{n} = {v};")
     return "{" + " ".join(out) + "}" if out else ""
 
 
 def to_csp(system: System, formula: L.Formula | None = None) -> str:
     """The CSP# text of ``system`` (with ``#assert P |= formula;``); pure, deterministic."""
+    if system.semantics != "paper":
+        raise SmtbtError("the CSP# export writes the paper semantics only (the Fig. 4 model "
+                         "has no node-local state or halts); use --semantics paper, or the "
+                         "promela export")
     names = Names(system)
     incoming = [0] * len(system.locations)
     for t in system.transitions:
@@ -120,9 +125,9 @@ def to_csp(system: System, formula: L.Formula | None = None) -> str:
         if c in system.volatile:
             note += "; volatile: may change before every tick"
         out.append(f"var {names.conds[c]} = {1 if init else 0}; // {note}")
-    for a in system.counters:
-        out.append(f"var {names.counters[a]} = 0; // ticks {a} has been running")
-    out.append(f"#define {names.bound} {system.bound}; // an action runs at most "
+    for k, v in enumerate(system.variables):
+        out.append(f"var {names.counters[k]} = 0; // ticks {v.name[2:]} has been running")
+    out.append(f"#define {names.bound} {_bound(system)}; // an action runs at most "
                f"{names.bound} ticks in a row")
     out.append("")
     for pc in [0] + sorted(shared):

@@ -42,6 +42,12 @@ _RESERVED = frozenset("""
     signed sizeof static struct switch union void volatile while
 """.split())
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
+
+
+def _ident(name: str) -> str:
+    """A variable's name as a C identifier (``Sequence@3.idx`` -> ``Sequence_3_idx``)."""
+    out = re.sub(r"[^A-Za-z0-9_]", "_", name)
+    return out if out[:1].isalpha() else "v" + out
 _MTYPE_LIMIT = 255
 
 
@@ -60,7 +66,7 @@ class Names:
 
         self.events = {e: fresh(e) for e in system.events}
         self.conds = {c: fresh(c) for c in system.conditions}
-        self.counters = {a: fresh("n_" + a) for a in system.counters}
+        self.vars = [fresh(_ident(v.name)) for v in system.variables]
 
     def atom(self, name: str) -> str:
         """The Promela expression of an LTL atom (an event or a condition)."""
@@ -86,9 +92,8 @@ def to_promela(system: System, claims: dict[str, L.Formula]) -> str:
     if len(system.events) + 1 > _MTYPE_LIMIT:
         raise SmtbtError(f"too many events for a Promela mtype ({len(system.events)})")
     for t in system.transitions:
-        if t.target == 0 and not t.ends_tick:
-            raise SmtbtError("internal: an event returns to the first leaf without ending "
-                             "the tick; the tick-start test pc == 0 would be wrong")
+        if system.locations[t.target].tick_start != t.ends_tick:
+            raise SmtbtError("internal: a transition's ends_tick disagrees with its target")
     pc_type = "byte" if len(system.locations) < 256 else "short"
     out = [f"/* smtbt model of mission {system.mission.name}: {_comment(system)} */",
            f"/* one atomic step per event; ev == {NONE} only in the initial state */", ""]
@@ -97,10 +102,10 @@ def to_promela(system: System, claims: dict[str, L.Formula]) -> str:
     for c, init in zip(system.conditions, system.init):
         note = "  /* chosen before the first event */" if init is None else ""
         out.append(f"bool {names.conds[c]} = {'true' if init else 'false'};{note}")
-    for a in system.counters:
-        out.append(f"byte {names.counters[a]} = 0;   "
-                   f"/* ticks {a} has been running, 0..{system.bound} */")
-    out.append(f"{pc_type} pc = 0;")
+    first_pc, first_vals = system.initial[0]
+    for k, v in enumerate(system.variables):
+        out.append(f"byte {names.vars[k]} = {first_vals[k]};   /* {v.name}: 0..{v.size - 1} */")
+    out.append(f"{pc_type} pc = {first_pc};")
     out.append(f"mtype ev = {NONE};")
     out += ["", "active proctype bt() {", "  do", "  :: atomic {"]
     free = [names.conds[c] for c, v in zip(system.conditions, system.init) if v is None]
@@ -109,9 +114,20 @@ def to_promela(system: System, claims: dict[str, L.Formula]) -> str:
         out += [f"         {_choose(v)}" for v in free]
         out.append("       :: else -> skip")
         out.append("       fi;")
+    if len(system.initial) > 1:    # several ways to start: chosen before the first event
+        out.append(f"       if :: ev == {NONE} ->")
+        out.append("         if")
+        for pc, vals in system.initial:
+            sets = [f"{names.vars[k]} = {x}" for k, x in enumerate(vals)] + [f"pc = {pc}"]
+            out.append(f"         :: {'; '.join(sets)}")
+        out.append("         fi")
+        out.append("       :: else -> skip")
+        out.append("       fi;")
     vol = [names.conds[c] for c in system.volatile]
+    starts = [loc.index for loc in system.locations if loc.tick_start]
     if vol:
-        out.append(f"       if :: pc == 0 && ev != {NONE} ->   /* a tick starts */")
+        at = " || ".join(f"pc == {pc}" for pc in starts)
+        out.append(f"       if :: ({at}) && ev != {NONE} ->   /* a tick starts */")
         out += [f"         {_choose(v)}" for v in vol]
         out.append("       :: else -> skip")
         out.append("       fi;")
@@ -143,23 +159,17 @@ def _guard(t: Transition, system: System, names: Names) -> str:
         parts.append("!(" + " && ".join(lits) + ")")
     else:
         parts.append("false")  # the negation of an empty conjunction
-    if t.guard.below_bound:
-        assert t.counter is not None
-        parts.append(f"{names.counters[t.counter]} < {system.bound}")
+    for k, op, v in t.guard.tests:
+        parts.append(f"{names.vars[k]} {op} {v}")
     return "(" + " && ".join(parts) + ")"
 
 
 def _effect(t: Transition, names: Names) -> str:
     out = [f"ev = {names.events[t.event]}"]
     out += [f"{names.conds[c]} = {'true' if v else 'false'}" for c, v in t.sets]
-    if t.counter_op == "inc":
-        assert t.counter is not None
-        out.append(f"{names.counters[t.counter]}++")
-    elif t.counter_op == "reset":
-        assert t.counter is not None
-        out.append(f"{names.counters[t.counter]} = 0")
-    elif t.counter_op is not None:
-        raise SmtbtError(f"internal: unknown counter operation {t.counter_op!r}")
+    for k, op, v in t.updates:
+        out.append(f"{names.vars[k]} = {names.vars[k]} + {v}" if op == "+" else
+                   f"{names.vars[k]} = {v}")
     out.append(f"pc = {t.target}")
     end = "   /* the tick ends */" if t.ends_tick else ""
     return "; ".join(out) + end

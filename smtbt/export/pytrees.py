@@ -51,8 +51,8 @@ def leaf_models(system: System) -> dict[str, LeafModel]:
                                       ())
             continue
         for t in by.values():
-            want = {SUCCESS: "reset", FAILURE: "reset", RUNNING: "inc"}[t.status]
-            if t.counter != loc.name or t.counter_op != want:
+            want = "+" if t.status == RUNNING else "="
+            if len(t.updates) != 1 or t.updates[0][1] != want:
                 raise SmtbtError(f"internal: unexpected counter operation on {t.event}")
         out[loc.name] = LeafModel(loc.name, ACTION, by[SUCCESS].guard.literals, by[SUCCESS].sets,
                                   by[RUNNING].sets if RUNNING in by else None,
@@ -179,7 +179,8 @@ def to_module(system: System, formula: L.Formula | None = None) -> str:
             "the semantics smtbt verified. Draw it with `py-trees-render <module>.create_root`;",
             "tick it with `create_tree(Environment(seed)).tick()`.", '"""']
     out = doc + ["", "import random", "", "import py_trees", "",
-                 f"BOUND = {system.bound}  # an action runs at most BOUND ticks in a row",
+                 f"BOUND = {system.mission.running_bound}  # an action runs at most BOUND ticks "
+                 f"in a row",
                  f"INIT = {{{', '.join(f'{c!r}: {v!r}' for c, v in zip(system.conditions, system.init))}}}"
                  "  # None: any value",
                  f"VOLATILE = {tuple(system.volatile)!r}  # may change before every tick",

@@ -89,8 +89,6 @@ def analyse(system: System) -> list[Abs | None]:
             b = _admits(t, a, bit)
             if b is None:
                 continue
-            if t.guard.below_bound and system.bound <= 0:
-                continue
             bt, bf = b
             for c, v in t.sets:
                 if v:

@@ -1,22 +1,26 @@
-"""BehaviorTree.CPP XML -> :class:`smtbt.tree.Tree`, for ``--bt tree.xml``.
+"""BehaviorTree.CPP XML (v3 and v4) -> :class:`smtbt.tree.Tree`, for ``--bt tree.xml``.
 
-The subset read is what smtbt can verify: ``Sequence``, ``Fallback``, ``ReactiveSequence`` and
-``ReactiveFallback`` control nodes, and leaves naming mission nodes in the compact form
-(``<GotoA/>``) or the explicit one (``<Action ID="GotoA"/>``, ``<Condition ID="AtA"/>``).
-Decorators, ``Parallel``, ``SubTree``, scripts, ports and every other element or attribute are
-refused with a one-line error that names the element and its line.
+What BT.CPP reads is read: every ``<BehaviorTree>`` of the file and of its ``<include>`` files
+(relative to the including file), the tree ``main_tree_to_execute`` names (or ``--tree ID``),
+``SubTree`` nodes inlined under a ``SubTree`` node that keeps their attributes (port remappings
+are kept, not modelled), the compact form (``<Sequence>``, ``<GotoA/>``) and the explicit one
+(``<Action ID="GotoA"/>``, ``<Control ID="Sequence">``). Every attribute is kept on its node,
+so a tree read from XML is written back with its ports. Which node names exist, and which
+attributes change what a node does, is the compiler's business (it knows the node library and
+the mission); this module only builds the tree and keeps positions.
 
-All four control nodes are read as smtbt's memoryless Sequence/Fallback, which is what BT.CPP's
-*reactive* nodes do. BT.CPP's plain ``Sequence``/``Fallback`` resume a RUNNING child without
-re-ticking the earlier ones; the verdict is about the reactive reading (``docs/ecosystem.md``),
-and the exporter writes the reactive nodes.
+Under the ``paper`` semantics, ReactiveSequence and ReactiveFallback are the paper's memoryless
+``->`` and ``?``, and the other control nodes are refused (never read as something else).
 
-The XML is parsed with ``defusedxml`` (SAX, so every element keeps its line and column): entity
-declarations and external references are refused, so no entity is ever expanded.
+tinyxml2, which BT.CPP uses, accepts a bare ``&`` in an attribute (``code="a && b"``); expat does
+not, so a bare ``&`` is escaped before parsing. The XML is parsed with ``defusedxml`` (SAX, so
+every element keeps its line and column): entity declarations and external references are
+refused, so no entity is ever expanded.
 """
 
 from __future__ import annotations
 
+import re
 import xml.sax
 from dataclasses import dataclass, field
 
@@ -25,24 +29,17 @@ import defusedxml.sax
 
 from ..errors import SyntaxError_
 from ..mission import Mission
+from pathlib import Path
+
 from ..tree import FALLBACK, SEQUENCE, Leaf, Node, Pos, Tree
 from .common import MAX_NESTING, MAX_TEXT
 
-__all__ = ["parse_xml", "CONTROLS"]
+__all__ = ["parse_xml", "PAPER_CONTROLS"]
 
-CONTROLS = {"Sequence": SEQUENCE, "ReactiveSequence": SEQUENCE,
-            "Fallback": FALLBACK, "ReactiveFallback": FALLBACK}
-EXPLICIT = {"Action": "action", "Condition": "condition"}
-_NODE_ATTRS = {"name", "_description"}   # labels only: no effect on the behaviour
-# BT.CPP 4 built-ins that are outside the subset; named so that the error says why.
-_BUILTINS = frozenset("""
-    Inverter ForceSuccess ForceFailure Repeat RetryUntilSuccessful KeepRunningUntilFailure
-    Timeout Delay RunOnce Precondition LoopInt LoopDouble LoopString LoopBool Decorator
-    Parallel ParallelAll IfThenElse WhileDoElse Switch2 Switch3 Switch4 Switch5 Switch6
-    SequenceWithMemory SubTree SubTreePlus AlwaysSuccess AlwaysFailure Script ScriptCondition
-    SetBlackboard UnsetBlackboard Sleep WasEntryUpdated SkipUnlessUpdated WaitValueUpdate
-    Control SubTreeWrapper
-""".split())
+PAPER_CONTROLS = {"ReactiveSequence": SEQUENCE, "ReactiveFallback": FALLBACK}
+EXPLICIT = {"Action": "action", "Condition": "condition", "Control": "control",
+            "Decorator": "decorator", "SubTree": "subtree"}
+_BARE_AMP = re.compile(r"&(?!(?:[A-Za-z_][A-Za-z0-9_.-]*|#[0-9]+|#x[0-9A-Fa-f]+);)")
 
 
 @dataclass
@@ -96,21 +93,35 @@ class _Builder(xml.sax.ContentHandler):
             self.stack[-1].text += content
 
 
-def parse_xml(text: str, source: str | None = None, mission: Mission | None = None) -> Tree:
-    """The tree of a BT.CPP v3/v4 XML text; every failure is a located ``SyntaxError_``.
+def parse_xml(text: str, source: str | None = None, mission: Mission | None = None,
+              tree_id: str | None = None) -> Tree:
+    """The tree of a BT.CPP XML text; every failure is a located ``SyntaxError_``.
 
-    With ``mission``, a leaf declared as ``Action`` that is a condition (or the reverse) is an
-    error here; unknown leaf names are left to :func:`smtbt.system.compile_system`, which
-    reports them with the position this parser keeps.
+    ``tree_id`` picks the ``<BehaviorTree>`` to verify when the file has several and no
+    ``main_tree_to_execute`` (or to override it).
     """
-    if len(text) > MAX_TEXT:
-        raise SyntaxError_(f"XML is too long ({len(text)} characters, at most {MAX_TEXT})",
-                           source=source)
-    root = _read(text, source)
-    return _Reader(source, mission).document(root)
+    trees: dict[str, tuple[_Element, str | None]] = {}
+    root = _document(text, source, trees, set())
+    main = tree_id or root.attrs.get("main_tree_to_execute")
+    if main is None:
+        own = [k for k, (_, src) in trees.items() if src == source]
+        if len(own) > 1:
+            raise SyntaxError_(f"<root> has {len(own)} <BehaviorTree> elements ("
+                               f"{', '.join(own)}) and no main_tree_to_execute: choose one "
+                               f"with --tree ID", source=source, **root.at())
+        main = own[0] if own else next(iter(trees))
+    if main not in trees:
+        raise SyntaxError_(f"no <BehaviorTree ID={main!r}> (trees: {', '.join(trees)})",
+                           source=source, **root.at())
+    semantics = mission.semantics if mission is not None else "btcpp"
+    return _Reader(trees, semantics).tree(main, ())
 
 
 def _read(text: str, source: str | None) -> _Element:
+    if len(text) > MAX_TEXT:
+        raise SyntaxError_(f"XML is too long ({len(text)} characters, at most {MAX_TEXT})",
+                           source=source)
+    text = _BARE_AMP.sub("&amp;", text)     # what tinyxml2 accepts: a bare & in a script
     builder = _Builder(source)
     try:
         defusedxml.sax.parseString(text.encode("utf-8"), builder, forbid_dtd=False,
@@ -135,126 +146,115 @@ def _where(builder: _Builder) -> dict[str, int]:
     return {"line": line, "column": col}
 
 
+def _fail(message: str, el: _Element, source: str | None) -> SyntaxError_:
+    return SyntaxError_(message, source=source, **el.at())
+
+
+def _document(text: str, source: str | None, trees: dict, seen: set) -> _Element:
+    """Read one file's trees (and its includes') into ``trees``; return its <root>."""
+    root = _read(text, source)
+    if root.tag != "root":
+        raise _fail(f"the document element is <{root.tag}>; BT.CPP XML starts with "
+                    f"<root BTCPP_format=\"4\">", root, source)
+    fmt = root.attrs.get("BTCPP_format", "4")
+    if fmt not in ("3", "4"):
+        raise _fail(f"<root>: BTCPP_format={fmt!r} is not 3 or 4", root, source)
+    for el in root.children:
+        if el.tag == "BehaviorTree":
+            tid = el.attrs.get("ID", "MainTree" if fmt == "3" else "")
+            if not tid:
+                raise _fail("<BehaviorTree> has no ID", el, source)
+            if tid in trees:
+                raise _fail(f"<BehaviorTree ID={tid!r}> is defined twice", el, source)
+            trees[tid] = (el, source)
+        elif el.tag == "include":
+            _include(el, source, trees, seen)
+        elif el.tag != "TreeNodesModel":
+            raise _fail(f"unsupported element <{el.tag}> in <root>: BT.CPP reads "
+                        f"<BehaviorTree>, <include> and <TreeNodesModel>", el, source)
+    if not trees:
+        raise _fail("<root> has no <BehaviorTree>", root, source)
+    return root
+
+
+def _include(el: _Element, source: str | None, trees: dict, seen: set) -> None:
+    rel = el.attrs.get("path")
+    if rel is None:
+        raise _fail("<include> has no path attribute", el, source)
+    base = Path(source).parent if source and source not in ("--bt", "<xml>") else Path(".")
+    path = (base / rel).resolve()
+    if path in seen:
+        raise _fail(f"<include path={rel!r}>: included twice (or in a cycle)", el, source)
+    seen.add(path)
+    try:
+        data = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as e:
+        raise _fail(f"<include path={rel!r}>: cannot read {path}: "
+                    f"{getattr(e, 'strerror', None) or e}", el, source) from None
+    _document(data, str(path), trees, seen)
+
+
 class _Reader:
-    def __init__(self, source: str | None, mission: Mission | None) -> None:
-        self.source = source
-        self.mission = mission
+    def __init__(self, trees: dict[str, tuple[_Element, str | None]], semantics: str) -> None:
+        self.trees = trees
+        self.semantics = semantics
 
-    def fail(self, message: str, el: _Element) -> SyntaxError_:
-        return SyntaxError_(message, source=self.source, **el.at())
+    def tree(self, tid: str, active: tuple[str, ...]) -> Tree:
+        el, source = self.trees[tid]
+        kids = el.children
+        if len(kids) != 1:
+            raise _fail(f"<BehaviorTree ID={tid!r}> must have exactly one child, not "
+                        f"{len(kids)}", el, source)
+        return self.node(kids[0], source, active + (tid,))
 
-    def no_text(self, el: _Element) -> None:
-        if el.text.strip():
-            raise self.fail(f"unexpected text {el.text.strip()[:30]!r} inside <{el.tag}>", el)
-
-    def document(self, root: _Element) -> Tree:
-        if root.tag != "root":
-            raise self.fail(f"the document element is <{root.tag}>; "
-                            f"BT.CPP XML starts with <root BTCPP_format=\"4\">", root)
-        fmt = root.attrs.get("BTCPP_format", "4")
-        if fmt not in ("3", "4"):
-            raise self.fail(f"<root>: BTCPP_format={fmt!r} is not 3 or 4",
-                            root)
-        # other <root> attributes (Groot2's "project", ...) do not change the behaviour
-        self.no_text(root)
-        trees: dict[str, _Element] = {}
-        for el in root.children:
-            if el.tag == "BehaviorTree":
-                tid = el.attrs.get("ID", "")
-                if tid in trees:
-                    raise self.fail(f"<BehaviorTree ID={tid!r}> is defined "
-                                    f"twice", el)
-                trees[tid] = el
-            elif el.tag == "TreeNodesModel":
-                self.model(el)
-            else:
-                raise self.fail(f"unsupported element <{el.tag}> in <root>: "
-                                f"only <BehaviorTree> and <TreeNodesModel> are read", el)
-        if not trees:
-            raise self.fail("<root> has no <BehaviorTree>", root)
-        main = root.attrs.get("main_tree_to_execute")
-        if main is None:
-            if len(trees) > 1:
-                raise self.fail(f"<root> has {len(trees)} <BehaviorTree> "
-                                f"elements and no main_tree_to_execute", root)
-            bt = next(iter(trees.values()))
-        elif main in trees:
-            bt = trees[main]
-        else:
-            raise self.fail(f"main_tree_to_execute={main!r}: no <BehaviorTree> has that ID",
-                            root)
-        self.no_text(bt)
-        if len(bt.children) != 1:
-            raise self.fail(f"<BehaviorTree> must have exactly one child, not "
-                            f"{len(bt.children)}", bt)
-        return self.tree(bt.children[0])
-
-    def model(self, el: _Element) -> None:
-        """Check ``<TreeNodesModel>`` declarations against the mission (when there is one)."""
-        for decl in el.children:
-            kind = EXPLICIT.get(decl.tag)
-            name = decl.attrs.get("ID")
-            if kind is None or name is None or self.mission is None:
-                continue  # other declarations (ports, decorators) matter only if used
-            self.check_kind(name, kind, decl)
-
-    def check_kind(self, name: str, kind: str, el: _Element) -> None:
-        m = self.mission
-        if m is None:
-            return
-        if kind == "action" and m.is_condition(name):
-            raise self.fail(f"<{el.tag} ID={name!r}>: {name!r} is a condition "
-                            f"of mission {m.name!r}, not an action", el)
-        if kind == "condition" and m.is_action(name):
-            raise self.fail(f"<{el.tag} ID={name!r}>: {name!r} is an action "
-                            f"of mission {m.name!r}, not a condition", el)
-
-    def attrs(self, el: _Element, allowed: set[str]) -> None:
-        for a in el.attrs:
-            if a not in allowed:
-                raise self.fail(f"<{el.tag}>: unsupported attribute {a!r} "
-                                f"(ports and scripts are outside the subset smtbt verifies)", el)
-
-    def tree(self, top: _Element) -> Tree:
-        """Build bottom-up with an explicit stack (no recursion on deep input)."""
-        done: dict[int, Tree] = {}
-        stack: list[tuple[_Element, bool]] = [(top, False)]
-        while stack:
-            el, expanded = stack.pop()
-            self.no_text(el)
-            if el.tag in CONTROLS and not self.is_mission_node(el.tag):
-                if not expanded:
-                    self.attrs(el, _NODE_ATTRS)
-                    if not el.children:
-                        raise self.fail(f"<{el.tag}> has no children", el)
-                    stack.append((el, True))
-                    stack.extend((c, False) for c in reversed(el.children))
-                    continue
-                kids = tuple(done.pop(id(c)) for c in el.children)
-                done[id(el)] = Node(CONTROLS[el.tag], kids, Pos(el.line, el.column))
-            else:
-                done[id(el)] = self.leaf(el)
-        return done[id(top)]
-
-    def is_mission_node(self, tag: str) -> bool:
-        return self.mission is not None and tag in self.mission.node_names
-
-    def leaf(self, el: _Element) -> Leaf:
-        if el.tag in EXPLICIT:
-            name = el.attrs.get("ID")
-            if name is None:
-                raise self.fail(f"<{el.tag}> has no ID attribute", el)
-            self.attrs(el, _NODE_ATTRS | {"ID"})
-            self.check_kind(name, EXPLICIT[el.tag], el)
-        else:
-            name = el.tag
-            if el.tag in _BUILTINS and not self.is_mission_node(el.tag):
-                raise self.fail(f"unsupported element <{el.tag}>: decorators, "
-                                f"Parallel, SubTree and scripts are outside the subset smtbt "
-                                f"verifies (Sequence, Fallback, ReactiveSequence, "
-                                f"ReactiveFallback and mission leaves)", el)
-            self.attrs(el, _NODE_ATTRS)
+    def node(self, el: _Element, source: str | None, active: tuple[str, ...]) -> Tree:
+        pos = Pos(el.line, el.column)
+        attrs = tuple(el.attrs.items())
+        tag = el.tag
+        explicit = EXPLICIT.get(tag)
+        if explicit in ("action", "condition", "control", "decorator"):
+            if "ID" not in el.attrs:
+                raise _fail(f"<{tag}> has no ID attribute", el, source)
+            tag = el.attrs["ID"]
+            attrs = tuple((k, v) for k, v in attrs if k != "ID")
+        if explicit == "subtree":
+            return self.subtree(el, source, active)
+        if self.semantics == "paper":
+            if attrs and not all(k in ("name", "_description") for k, _ in attrs):
+                raise _fail(f"<{el.tag}>: attributes (ports) are outside the paper semantics; "
+                            f"use --semantics btcpp", el, source)
+            if el.children:
+                kind = PAPER_CONTROLS.get(tag)
+                if kind is None:
+                    raise _fail(f"<{tag}>: the paper semantics reads only ReactiveSequence "
+                                f"(->) and ReactiveFallback (?); use --semantics btcpp for "
+                                f"BehaviorTree.CPP's {tag}", el, source)
+                kids = tuple(self.node(c, source, active) for c in el.children)
+                return Node(kind, kids, pos=pos)
+            if explicit is None and tag in PAPER_CONTROLS:
+                raise _fail(f"<{tag}> has no children", el, source)
+            return Leaf(tag, pos=pos)
         if el.children:
-            raise self.fail(f"leaf <{el.tag}> has child elements; only "
-                            f"Sequence, Fallback, ReactiveSequence and ReactiveFallback may", el)
-        return Leaf(name, Pos(el.line, el.column))
+            kids = tuple(self.node(c, source, active) for c in el.children)
+            return Node(tag, kids, attrs, pos)
+        if explicit in ("control", "decorator"):
+            raise _fail(f"<{el.tag} ID={tag!r}> has no children", el, source)
+        return Leaf(tag, attrs, pos)
+
+    def subtree(self, el: _Element, source: str | None, active: tuple[str, ...]) -> Tree:
+        tid = el.attrs.get("ID")
+        if tid is None:
+            raise _fail("<SubTree> has no ID attribute", el, source)
+        if tid not in self.trees:
+            raise _fail(f"<SubTree ID={tid!r}>: no <BehaviorTree> has that ID (trees: "
+                        f"{', '.join(self.trees)})", el, source)
+        if tid in active:
+            raise _fail(f"<SubTree ID={tid!r}>: recursive (through "
+                        f"{' -> '.join(active + (tid,))}); BT.CPP cannot instantiate it",
+                        el, source)
+        if el.children:
+            raise _fail(f"<SubTree ID={tid!r}> has child elements", el, source)
+        inner = self.tree(tid, active)
+        if self.semantics == "paper":
+            return inner     # the paper's trees have no SubTree node: inlined as it is
+        return Node("SubTree", (inner,), tuple(el.attrs.items()), Pos(el.line, el.column))

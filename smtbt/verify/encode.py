@@ -3,15 +3,14 @@
 This module reads the one compiled system (its guarded transitions, sets, counters, targets,
 ``ends_tick``, ``init`` and ``volatile``) and writes it as constraints between two copies of
 the state vector; it never looks at the tree. The state is the tuple of
-:mod:`smtbt.explore`: the program counter, the conditions, the action counters and the last
-event, here a small bit-vector each (conditions are Booleans), so Z3's finite-domain solver
-(``QF_FD``) bit-blasts the whole model to SAT.
+:mod:`smtbt.explore`: the program counter, the conditions, the finite-domain variables and the
+last event, here a small bit-vector each (conditions are Booleans), so Z3's finite-domain
+solver (``QF_FD``) bit-blasts the whole model to SAT.
 
-One step ``s -> s'`` chooses one transition ``t`` (a Boolean ``x_t`` per transition; at most one
-can hold because each fixes ``pc`` and the event of ``s'`` and no two transitions share a
-source and an event). Exactly as in :meth:`smtbt.explore.Stepper.successors`, the volatile
-conditions take fresh input values first when the step starts a tick that is not the first
-(``pc = 0`` after some event), and the guard of ``t`` reads those values.
+One step ``s -> s'`` chooses one transition ``t`` (a Boolean ``x_t`` per transition, exactly one
+true). Exactly as in :meth:`smtbt.explore.Stepper.successors`, the volatile conditions take
+fresh input values first when the step starts a tick that is not the first (the location
+starts a tick and some event has happened), and the guard of ``t`` reads those values.
 """
 
 from __future__ import annotations
@@ -64,6 +63,13 @@ def _or(ctx: z3.Context, args: list[z3.BoolRef]) -> z3.BoolRef:
     return z3.BoolRef(z3.Z3_mk_or(ctx.ref(), len(args), arr), ctx)
 
 
+def _at_most_one(ctx: z3.Context, xs: list[z3.BoolRef]) -> z3.BoolRef:
+    """At most one choice holds (transitions may share a source and an event)."""
+    if len(xs) <= 1:
+        return z3.BoolVal(True, ctx)
+    return z3.PbLe([(x, 1) for x in xs], 1)
+
+
 def _width(values: int) -> int:
     """Bits for a bit-vector holding ``0 .. values-1`` (at least one)."""
     return max(1, (values - 1).bit_length())
@@ -100,15 +106,12 @@ class Encoding:
         self.event_index = {e: i for i, e in enumerate(self.events)}
         self.no_event = len(self.events)           # the event value of the initial state
         self.pc_bits = _width(len(system.locations))
-        self.ctr_bits = _width(system.bound + 1)
+        self.var_bits = tuple(_width(v.size) for v in system.variables)
         self.ev_bits = _width(len(self.events) + 1)
         self.cond_index = {c: i for i, c in enumerate(system.conditions)}
-        self.ctr_index = {a: i for i, a in enumerate(system.counters)}
         self.volatile_index = tuple(self.cond_index[c] for c in system.volatile)
         self.transitions: tuple[Transition, ...] = system.transitions
-        self.by_source_event = {(t.source, t.event): t for t in self.transitions}
-        if len(self.by_source_event) != len(self.transitions):
-            raise ValueError("two transitions share a source and an event")
+        self.starts = tuple(loc.index for loc in system.locations if loc.tick_start)
         self._templates: dict[object, Template] = {}
 
     # -- variables -------------------------------------------------------------------------
@@ -117,7 +120,8 @@ class Encoding:
         return StateVars(
             z3.BitVec(f"pc@{tag}", self.pc_bits, c),
             tuple(z3.Bool(f"{n}@{tag}", c) for n in self.system.conditions),
-            tuple(z3.BitVec(f"n_{a}@{tag}", self.ctr_bits, c) for a in self.system.counters),
+            tuple(z3.BitVec(f"{v.name}@{tag}", w, c)
+                  for v, w in zip(self.system.variables, self.var_bits)),
             z3.BitVec(f"ev@{tag}", self.ev_bits, c))
 
     def step_vars(self, tag: str) -> StepVars:
@@ -131,20 +135,28 @@ class Encoding:
     def ev_val(self, ev: int) -> z3.ExprRef:
         return z3.BitVecVal(ev, self.ev_bits, self.ctx)
 
-    def ctr_val(self, n: int) -> z3.ExprRef:
-        return z3.BitVecVal(n, self.ctr_bits, self.ctx)
+    def var_val(self, k: int, n: int) -> z3.ExprRef:
+        return z3.BitVecVal(n, self.var_bits[k], self.ctx)
 
     def lt(self, a: z3.ExprRef, b: z3.ExprRef) -> z3.BoolRef:
         return z3.ULT(a, b)
+
+    def compare(self, a: z3.ExprRef, op: str, b: z3.ExprRef) -> z3.BoolRef:
+        return {"==": lambda: a == b, "!=": lambda: a != b, "<": lambda: z3.ULT(a, b),
+                "<=": lambda: z3.ULE(a, b), ">": lambda: z3.UGT(a, b),
+                ">=": lambda: z3.UGE(a, b)}[op]()
 
     def le(self, a: z3.ExprRef, b: z3.ExprRef) -> z3.BoolRef:
         return z3.ULE(a, b)
 
     # -- constraints -----------------------------------------------------------------------
     def init(self, s: StateVars) -> list[z3.BoolRef]:
-        """The initial state: ``pc = 0``, counters 0, no event, conditions as ``init`` says."""
-        out = [s.pc == self.pc_val(0), s.ev == self.ev_val(self.no_event)]
-        out += [n == self.ctr_val(0) for n in s.ctrs]
+        """The initial states: a start location and values, no event, conditions as ``init``."""
+        out = [s.ev == self.ev_val(self.no_event)]
+        options = [_and(self.ctx, [s.pc == self.pc_val(pc)]
+                        + [x == self.var_val(k, v) for k, (x, v) in enumerate(zip(s.ctrs, vals))])
+                   for pc, vals in self.system.initial]
+        out.append(_or(self.ctx, options))
         for var, value in zip(s.conds, self.system.init):
             if value is not None:
                 out.append(var if value else z3.Not(var))
@@ -154,7 +166,8 @@ class Encoding:
         """Range constraints every reachable state meets (for induction, not needed in BMC)."""
         out = [self.le(s.pc, self.pc_val(len(self.system.locations) - 1)),
                self.le(s.ev, self.ev_val(self.no_event))]
-        out += [self.le(n, self.ctr_val(self.system.bound)) for n in s.ctrs]
+        out += [self.le(n, self.var_val(k, v.size - 1))
+                for k, (n, v) in enumerate(zip(s.ctrs, self.system.variables))]
         return out
 
     def started(self, s: StateVars) -> z3.BoolRef:
@@ -171,14 +184,14 @@ class Encoding:
         sysm = self.system
         eff = list(s.conds)
         if self.volatile_index and first is not True:
-            rechoice = s.pc == self.pc_val(0)
+            rechoice = _or(self.ctx, [s.pc == self.pc_val(pc) for pc in self.starts])
             if first is None:
                 rechoice = z3.And(rechoice, self.started(s))
             for j, i in enumerate(self.volatile_index):
                 eff[i] = z3.If(rechoice, v.inputs[j], s.conds[i])
         out: list[z3.BoolRef] = [z3.Or(*v.choice)] if v.choice else [z3.BoolVal(False, self.ctx)]
         setters: list[list[z3.BoolRef]] = [[] for _ in sysm.conditions]
-        touchers: list[list[z3.BoolRef]] = [[] for _ in sysm.counters]
+        touchers: list[list[z3.BoolRef]] = [[] for _ in sysm.variables]
         for x, tr in zip(v.choice, self.transitions):
             parts = [s.pc == self.pc_val(tr.source), t.pc == self.pc_val(tr.target),
                      t.ev == self.ev_val(self.event_index[tr.event])]
@@ -186,17 +199,14 @@ class Encoding:
                     for c, val in tr.guard.literals]
             g = _and(self.ctx, lits)
             parts.append(g if tr.guard.holds else z3.Not(g))
-            if tr.counter is not None:
-                k = self.ctr_index[tr.counter]
+            for k, op, val in tr.guard.tests:
+                parts.append(self.compare(s.ctrs[k], op, self.var_val(k, val)))
+            for k, op, val in tr.updates:
                 touchers[k].append(x)
-                if tr.guard.below_bound:
-                    parts.append(self.lt(s.ctrs[k], self.ctr_val(sysm.bound)))
-                if tr.counter_op == "inc":
-                    parts.append(t.ctrs[k] == s.ctrs[k] + self.ctr_val(1))
+                if op == "+":
+                    parts.append(t.ctrs[k] == s.ctrs[k] + self.var_val(k, val))
                 else:
-                    parts.append(t.ctrs[k] == self.ctr_val(0))
-            elif tr.guard.below_bound:
-                raise ValueError(f"transition {tr.event} is bounded but has no counter")
+                    parts.append(t.ctrs[k] == self.var_val(k, val))
             for c, val in tr.sets:
                 i = self.cond_index[c]
                 setters[i].append(x)
@@ -204,7 +214,8 @@ class Encoding:
             out.append(_or(self.ctx, [z3.Not(x), _and(self.ctx, parts)]))
         for i, xs in enumerate(setters):        # frame: conditions no chosen event writes
             out.append(_or(self.ctx, [*xs, t.conds[i] == eff[i]]))
-        for k, xs in enumerate(touchers):       # frame: counters no chosen event changes
+        out.append(_at_most_one(self.ctx, list(v.choice)))
+        for k, xs in enumerate(touchers):       # frame: variables no chosen event changes
             out.append(_or(self.ctx, [*xs, t.ctrs[k] == s.ctrs[k]]))
         return out
 

@@ -55,7 +55,7 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
 
     def step(i: int) -> Step:
         pc, conds, ctr, ev = states[i]
-        return Step(system.events[ev], st.conds(conds), ctr, pc, pc == 0)
+        return Step(system.events[ev], st.conds(conds), ctr, pc, system.locations[pc].tick_start)
 
     lasso = Lasso(tuple(step(i) for i in prefix), tuple(step(i) for i in loop))
     return Result(Verdict.VIOLATED, ENGINE, lasso, time.perf_counter() - t0, "product",

@@ -29,8 +29,8 @@ def _atoms(enc: Encoding, s: StateVars) -> list[z3.BoolRef]:
     sysm = enc.system
     out: list[z3.BoolRef] = list(s.conds)
     out += [s.pc == enc.pc_val(v) for v in range(len(sysm.locations))]
-    for k in range(len(sysm.counters)):
-        out += [s.ctrs[k] == enc.ctr_val(v) for v in range(sysm.bound + 1)]
+    for k, var in enumerate(sysm.variables):
+        out += [s.ctrs[k] == enc.var_val(k, v) for v in range(var.size)]
     out += [s.ev == enc.ev_val(enc.event_index[e]) for e in sorted(sysm.emitted)]
     return out
 
@@ -41,8 +41,8 @@ def _valuation(enc: Encoding, state: tuple) -> list[bool]:
     pc, conds, ctr, ev = state
     out = [bool(conds >> i & 1) for i in range(len(sysm.conditions))]
     out += [pc == v for v in range(len(sysm.locations))]
-    for k in range(len(sysm.counters)):
-        out += [ctr[k] == v for v in range(sysm.bound + 1)]
+    for k, var in enumerate(sysm.variables):
+        out += [ctr[k] == v for v in range(var.size)]
     out += [ev == enc.event_index[e] for e in sorted(sysm.emitted)]
     return out
 

@@ -30,7 +30,7 @@ def replay(system: System, lasso: Lasso) -> None:
     st = stepper(system)
     steps = lasso.prefix + lasso.loop
     for step in steps:
-        if step.ends_tick != (step.pc == 0):
+        if step.ends_tick != system.locations[step.pc].tick_start:
             raise NotARun(f"step {step.event}: ends_tick disagrees with the program counter")
     states = [_state(st, s) for s in steps]
 

@@ -23,7 +23,7 @@ class Step:
 
     event: str
     conditions: frozenset[str]     # the conditions true after the event
-    counters: tuple[int, ...]      # per ``System.counters``, after the event
+    counters: tuple[int, ...]      # per ``System.variables``, after the event
     pc: int                        # the leaf ticked next
     ends_tick: bool                # the root returned with this event
 

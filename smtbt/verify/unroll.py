@@ -59,9 +59,6 @@ class Unrolling:
         conds = frozenset(c for c, var in zip(enc.system.conditions, s.conds)
                           if z3.is_true(model.eval(var, model_completion=True)))
         ev = num(s.ev)
-        # (source, event) names the transition taken: no two transitions share both.
-        tr = enc.by_source_event.get((num(self.states[i - 1].pc), enc.events[ev]))
-        if tr is None:
-            raise AssertionError(f"step {i}: the model takes no transition")
-        return Step(enc.events[ev], conds, tuple(num(n) for n in s.ctrs), num(s.pc),
-                    tr.ends_tick)
+        pc = num(s.pc)
+        return Step(enc.events[ev], conds, tuple(num(n) for n in s.ctrs), pc,
+                    enc.system.locations[pc].tick_start)

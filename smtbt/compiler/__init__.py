@@ -1,0 +1,1 @@
+"""The two compilers of (mission, tree) pairs into a :class:`smtbt.system.System`."""

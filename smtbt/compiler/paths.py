@@ -1,0 +1,163 @@
+"""Paths through straight-line control code over finite-domain variables.
+
+The BT.CPP compiler runs a node's rule (Python code written in the primitives of
+:class:`smtbt.nodes.base.Ctx`) on every path its tests allow, by re-execution: each test that
+the values known so far do not decide is a choice point, and the runs enumerate the choices
+depth first (as stateless model checkers do). A path keeps, per variable, the set of values
+the start state may have had (what the path's tests allowed) and the variable's value now, a
+constant or the start value plus an offset. Its guard and its updates are read off at the end.
+"""
+
+from __future__ import annotations
+
+from typing import Callable, Iterator, TypeVar
+
+from ..system import TEST_OPS, Test, Update
+
+T = TypeVar("T")
+
+Value = tuple[str, int]       # ("=", c): the constant c; ("+", d): the start value plus d
+
+
+class Infeasible(Exception):
+    """The path's tests contradict each other (never raised to callers)."""
+
+
+class Path:
+    """One run of the code: the choices made, and what the path knows of the variables."""
+
+    def __init__(self, sizes: list[int], choices: list[int]) -> None:
+        self.sizes = sizes
+        self.choices = choices
+        self.arity: list[int] = []
+        self.pos = 0
+        self.possible: dict[int, frozenset[int]] = {}
+        self.now: dict[int, Value] = {}
+
+    # -- choices --------------------------------------------------------------------------
+    def fork(self, n: int) -> int:
+        """A choice among ``n`` branches (the i-th run takes the next combination)."""
+        if self.pos < len(self.choices):
+            c = self.choices[self.pos]
+        else:
+            c = 0
+            self.choices.append(0)
+        self.arity.append(n)
+        self.pos += 1
+        return c
+
+    # -- variables ------------------------------------------------------------------------
+    def start_values(self, var: int) -> frozenset[int]:
+        got = self.possible.get(var)
+        return got if got is not None else frozenset(range(self.sizes[var]))
+
+    def value_of(self, var: int, start: int, now: Value | None = None) -> int:
+        kind, k = now if now is not None else self.now.get(var, ("+", 0))
+        return k if kind == "=" else start + k
+
+    def test(self, var: int, op: str, value: int, now: Value | None = None) -> bool:
+        fn = TEST_OPS[op]
+        yes, no = [], []
+        for v in self.start_values(var):
+            (yes if fn(self.value_of(var, v, now), value) else no).append(v)
+        if not no:
+            return True
+        if not yes:
+            return False
+        taken = self.fork(2) == 0
+        self.possible[var] = frozenset(yes if taken else no)
+        return taken
+
+    def get(self, var: int) -> int:
+        by: dict[int, list[int]] = {}
+        for v in sorted(self.start_values(var)):
+            by.setdefault(self.value_of(var, v), []).append(v)
+        values = sorted(by)
+        if len(values) == 1:
+            return values[0]
+        x = values[self.fork(len(values))]
+        self.possible[var] = frozenset(by[x])
+        return x
+
+    def set(self, var: int, value: int) -> None:
+        self.now[var] = ("=", value)
+
+    def add(self, var: int, delta: int) -> None:
+        """Add ``delta``; start values that would leave the domain are dropped from the path.
+
+        They are unreachable (a counter never exceeds what the node's rule allows); were one
+        reachable, its state would have no successor, which the tests' deadlock check finds.
+        """
+        kind, k = self.now.get(var, ("+", 0))
+        self.now[var] = (kind, k + delta)
+        if kind == "+":
+            keep = frozenset(v for v in self.start_values(var)
+                             if 0 <= v + k + delta < self.sizes[var])
+            if not keep:
+                raise Infeasible
+            self.possible[var] = keep
+
+    # -- results --------------------------------------------------------------------------
+    def guard(self) -> tuple[Test, ...]:
+        """The tests on the start state this path needs, as few and as plain as possible."""
+        out: list[Test] = []
+        for var in sorted(self.possible):
+            allowed = self.possible[var]
+            size = self.sizes[var]
+            if len(allowed) == size:
+                continue
+            lo, hi = min(allowed), max(allowed)
+            if len(allowed) == hi - lo + 1:              # an interval
+                if lo == hi:
+                    out.append((var, "==", lo))
+                    continue
+                if lo > 0:
+                    out.append((var, ">=", lo))
+                if hi < size - 1:
+                    out.append((var, "<=", hi))
+            elif size - len(allowed) == 1:
+                out.append((var, "!=", next(iter(set(range(size)) - allowed))))
+            else:   # rare: a union of intervals; spell it as exclusions
+                out += [(var, "!=", v) for v in sorted(set(range(size)) - allowed)]
+        return tuple(out)
+
+    def updates(self, now: dict[int, Value] | None = None) -> tuple[Update, ...]:
+        out: list[Update] = []
+        for var, (kind, k) in sorted((now if now is not None else self.now).items()):
+            if kind == "+" and k == 0:
+                continue
+            if kind == "=" and self.start_values(var) == frozenset((k,)):
+                continue
+            for v in self.start_values(var):
+                after = k if kind == "=" else v + k
+                if not 0 <= after < self.sizes[var]:
+                    raise ValueError(f"internal: variable {var} leaves its range "
+                                     f"({v} -> {after}, size {self.sizes[var]})")
+            out.append((var, "=" if kind == "=" else "+", k))
+        return tuple(out)
+
+
+def all_paths(sizes: list[int], run: Callable[[Path], T], limit: int = 100_000) -> Iterator[T]:
+    """``run`` on every path, depth first; each yields what ``run`` returned for it."""
+    choices: list[int] = []
+    count = 0
+    while True:
+        path = Path(sizes, list(choices))
+        try:
+            result = run(path)
+        except Infeasible:
+            result = None
+        else:
+            count += 1
+            if count > limit:
+                raise ValueError(f"more than {limit} control paths in one step")
+            yield result
+        # next combination: the last choice point with a branch left
+        arity = path.arity
+        taken = path.choices[:len(arity)]
+        i = len(arity) - 1
+        while i >= 0 and taken[i] + 1 >= arity[i]:
+            i -= 1
+        if i < 0:
+            return
+        choices = taken[:i] + [taken[i] + 1]

@@ -1,0 +1,60 @@
+"""The node library: every BehaviorTree.CPP node smtbt verifies, one entry each.
+
+``LIBRARY`` maps a node's BT.CPP name to its :class:`~smtbt.nodes.base.NodeType`. The paper's
+memoryless ``->`` and ``?`` are BT.CPP's ReactiveSequence and ReactiveFallback. Adding a node
+is one entry in one of the family modules; the compiler, the engines and the exporters all
+see it through the compiled system.
+"""
+
+from __future__ import annotations
+
+from ..tree import FALLBACK, SEQUENCE
+from .base import NodeType, Port
+from .controls import CONTROLS
+from .decorators import DECORATORS
+from .leaves import LEAVES
+
+__all__ = ["LIBRARY", "PAPER_KINDS", "lookup", "parse_port", "NodeType"]
+
+LIBRARY: dict[str, NodeType] = {t.name: t for t in CONTROLS + DECORATORS + LEAVES}
+PAPER_KINDS = {SEQUENCE: "ReactiveSequence", FALLBACK: "ReactiveFallback"}
+
+
+def lookup(kind: str) -> NodeType | None:
+    """The library entry of a node kind (``->`` and ``?`` included), or None."""
+    return LIBRARY.get(PAPER_KINDS.get(kind, kind))
+
+
+def inner_names() -> list[str]:
+    return sorted(n for n, t in LIBRARY.items() if t.category != "leaf")
+
+
+def leaf_names() -> list[str]:
+    return sorted(n for n, t in LIBRARY.items() if t.category == "leaf")
+
+
+_TRUE, _FALSE = {"true", "1"}, {"false", "0"}
+
+
+def parse_port(port: Port, text: str) -> object:
+    """A port's value from its attribute text; ``ValueError`` names what is wrong."""
+    t = text.strip()
+    if t.startswith("{") and t.endswith("}"):
+        raise ValueError(f"{port.name}={text!r}: a blackboard entry; smtbt needs the value "
+                         f"written in the tree")
+    if port.type == "int":
+        try:
+            v = int(t)
+        except ValueError:
+            raise ValueError(f"{port.name}={text!r} is not an integer") from None
+        if port.minimum is not None and v < port.minimum:
+            raise ValueError(f"{port.name}={v} is below {port.minimum}")
+        return v
+    if port.type == "bool":
+        low = t.lower()
+        if low in _TRUE:
+            return True
+        if low in _FALSE:
+            return False
+        raise ValueError(f"{port.name}={text!r} is not true or false")
+    return text

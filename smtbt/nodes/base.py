@@ -1,0 +1,101 @@
+"""What a node of the library is: its ports, its local state, and its tick rule.
+
+A node type is written once here and read by the one compiler (:mod:`smtbt.compiler.btcpp`),
+which every engine and exporter then sees through the compiled system (BT.CPP keeps one class
+per node under ``src/controls`` and ``src/decorators``; py_trees keeps ``composites.py`` and
+``decorators.py``: the same idea).
+
+A tick rule is split where BT.CPP's ``tick()`` hands control to a child: ``enter`` runs when the
+node is ticked, ``resume`` when child ``i`` has returned. Each returns ``Tick(i)`` (tick child
+``i`` next) or ``Return(status)``. Everything a rule keeps across a child's tick is a declared
+variable (BT.CPP's members, and the few locals that live across a child's tick), read and
+written through the :class:`Ctx` primitives; the compiler turns the rule into guarded
+transitions by running it on every path its tests allow.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable, Protocol, Union
+
+SUCCESS, FAILURE, RUNNING, SKIPPED = "success", "failure", "running", "skipped"
+COMPLETED = (SUCCESS, FAILURE)
+
+
+@dataclass(frozen=True, slots=True)
+class Tick:
+    child: int
+
+
+@dataclass(frozen=True, slots=True)
+class Return:
+    status: str
+
+
+Action = Union[Tick, Return]
+
+
+@dataclass(frozen=True, slots=True)
+class Var:
+    """A local variable of a node instance: values ``0 .. size-1``."""
+
+    name: str
+    size: int
+    init: int = 0
+    kept_on_halt: bool = False     # BT.CPP's halt() does not reset it (SequenceWithMemory)
+    status: bool = False           # part of the node's status: resetStatus() clears it too
+
+
+@dataclass(frozen=True, slots=True)
+class Port:
+    """An attribute a node reads: its type (``int``/``bool``/``str``) and default."""
+
+    name: str
+    type: str
+    default: object = None         # None: required
+    minimum: int | None = None
+
+
+class Ctx(Protocol):
+    """The primitives a rule is written in (provided by the compiler, per node instance)."""
+
+    children: int                                    # number of children
+    child_can_skip_any: bool                         # some child may return SKIPPED
+
+    def param(self, name: str) -> object: ...        # a port's value
+    def test(self, var: str, op: str, value: int) -> bool: ...  # op: == != < <= > >=
+    def get(self, var: str) -> int: ...
+    def set(self, var: str, value: int) -> None: ...
+    def add(self, var: str, delta: int) -> None: ...
+    def choose(self, what: str) -> bool: ...         # the environment decides (time, a script)
+    def halt_child(self, i: int) -> None: ...        # BT.CPP's haltChild(i)
+    def reset_children(self) -> None: ...            # BT.CPP's resetChildren()
+    def child_was_idle(self, i: int) -> bool: ...    # child i's status was IDLE before its tick
+    def child_can_skip(self, i: int) -> bool: ...    # child i may return SKIPPED
+
+
+@dataclass(frozen=True)
+class NodeType:
+    """One entry of the library."""
+
+    name: str
+    category: str                                    # "control" | "decorator" | "leaf"
+    source: str                                      # the BT.CPP (or nav2) file it follows
+    ports: tuple[Port, ...] = ()
+    min_children: int = 0
+    max_children: int | None = 0
+    variables: Callable[[int, dict, list[bool]], list[Var]] = lambda n, p, skip: []
+    enter: Callable[[Ctx], Action] | None = None
+    resume: Callable[[Ctx, int, str], Action] | None = None
+    # whether the rule reads child_was_idle (the child then gets a status variable)
+    uses_prev_status: bool = False
+    # child i keeps its SUCCESS/FAILURE status and may be ticked again before a reset
+    keeps_child_status: Callable[[int, int], bool] = lambda n, i: False
+    # may this node return SKIPPED, given which children may
+    can_skip: Callable[[dict, list[bool]], bool] = lambda p, kids: False
+    # static checks of the instance (children count, thresholds): an error message or None
+    check: Callable[[int, dict, list[bool]], str | None] = lambda n, p, kids: None
+    # a library leaf: the status it returns (may call ctx.choose); it emits no event
+    leaf: Callable[[Ctx], str] | None = None
+    description: str = ""
+    aliases: tuple[str, ...] = field(default=())

@@ -1,0 +1,222 @@
+"""BehaviorTree.CPP 4.8.2's decorators (``src/decorators``, ``include/.../decorators``).
+
+Every decorator has one child. ``DecoratorNode::executeTick`` resets a child that completed;
+the rules reset it where the sources do. Time is abstracted soundly: a ``Timeout`` whose child
+is running may fire at any later tick (its timer runs between ticks), and a ``Delay`` may end at
+any tick; the environment chooses (``Ctx.choose``).
+"""
+
+from __future__ import annotations
+
+from .base import (COMPLETED, FAILURE, RUNNING, SKIPPED, SUCCESS, Action, Ctx, NodeType, Port,
+                   Return, Tick, Var)
+
+
+def _child(p: dict, kids: list[bool]) -> bool:
+    return kids[0]
+
+
+def _tick0(c: Ctx) -> Action:
+    return Tick(0)
+
+
+def _decorator(name: str, source: str, resume, description: str, **kw) -> NodeType:
+    kw.setdefault("enter", _tick0)
+    kw.setdefault("can_skip", _child)
+    return NodeType(name, "decorator", source, min_children=1, max_children=1, resume=resume,
+                    description=description, **kw)
+
+
+def _inverter(c: Ctx, i: int, status: str) -> Action:
+    if status in COMPLETED:
+        c.reset_children()
+        return Return(FAILURE if status == SUCCESS else SUCCESS)
+    return Return(status)
+
+
+def _force(to: str):
+    def resume(c: Ctx, i: int, status: str) -> Action:
+        if status in COMPLETED:
+            c.reset_children()
+            return Return(to)
+        return Return(status)
+    return resume
+
+
+def _keep_running(c: Ctx, i: int, status: str) -> Action:
+    if status == FAILURE:
+        c.reset_children()
+        return Return(FAILURE)
+    if status == SUCCESS:
+        c.reset_children()
+    return Return(RUNNING)          # RUNNING, and SKIPPED's "return status()" (RUNNING)
+
+
+def _subtree(c: Ctx, i: int, status: str) -> Action:
+    if status in COMPLETED:
+        c.reset_children()
+    return Return(status)
+
+
+# -- RetryUntilSuccessful (retry_node.cpp) and Repeat (repeat_node.cpp) --------------------
+
+def _counted_vars(port: str):
+    def variables(n: int, p: dict, kids: list[bool]) -> list[Var]:
+        m = p[port]
+        return [Var("count", m + 1)] if m > 0 else []
+    return variables
+
+
+def _counted(port: str, again: str):
+    """Retry (``again`` = FAILURE: try again after a failure) and Repeat (after a success)."""
+    stop = SUCCESS if again == FAILURE else FAILURE
+    final = FAILURE if again == FAILURE else SUCCESS
+
+    def enter(c: Ctx) -> Action:
+        if c.param(port) == 0:
+            return Return(final)            # do_loop is false from the start
+        return Tick(0)
+
+    def resume(c: Ctx, i: int, status: str) -> Action:
+        m = c.param(port)
+        if status == stop:
+            if m > 0:
+                c.set("count", 0)
+            c.reset_children()
+            return Return(stop)
+        if status == RUNNING:
+            return Return(RUNNING)
+        if status == SKIPPED:
+            c.reset_children()
+            return Return(SKIPPED)
+        # status == again: count it, and loop while attempts remain
+        more = m == -1 or c.test("count", "<", m - 1)
+        if m > 0:
+            c.add("count", 1) if more else c.set("count", 0)
+        was_idle = c.child_was_idle(0)
+        c.reset_children()
+        if not more:
+            return Return(final)
+        if was_idle:
+            return Return(RUNNING)          # emitWakeUpSignal(): the root is ticked again
+        return Tick(0)
+
+    return enter, resume
+
+
+def _counted_type(name: str, source: str, port: str, again: str, description: str) -> NodeType:
+    enter, resume = _counted(port, again)
+    return _decorator(name, source, resume, description, enter=enter,
+                      ports=(Port(port, "int", None, minimum=-1),),
+                      variables=_counted_vars(port), uses_prev_status=True)
+
+
+RETRY = _counted_type("RetryUntilSuccessful", "src/decorators/retry_node.cpp", "num_attempts",
+                      FAILURE, "ticks its child again after each failure, up to num_attempts "
+                      "times (-1: forever)")
+REPEAT = _counted_type("Repeat", "src/decorators/repeat_node.cpp", "num_cycles", SUCCESS,
+                       "ticks its child again after each success, num_cycles times "
+                       "(-1: forever)")
+
+
+# -- RunOnce (run_once_node.h) -------------------------------------------------------------
+
+def _run_once_enter(c: Ctx) -> Action:
+    if c.test("done", "==", 1):
+        if c.param("then_skip"):
+            return Return(SKIPPED)
+        return Return(SUCCESS if c.test("result", "==", 1) else FAILURE)
+    return Tick(0)
+
+
+def _run_once_resume(c: Ctx, i: int, status: str) -> Action:
+    if status in COMPLETED:
+        c.set("done", 1)
+        c.set("result", 1 if status == SUCCESS else 0)
+        c.reset_children()
+    return Return(status)
+
+
+RUN_ONCE = _decorator(
+    "RunOnce", "include/behaviortree_cpp/decorators/run_once_node.h", _run_once_resume,
+    "ticks its child until it completes once; afterwards SKIPPED (then_skip=true) or the same "
+    "status", enter=_run_once_enter, ports=(Port("then_skip", "bool", True),),
+    variables=lambda n, p, kids: [Var("done", 2, kept_on_halt=True),
+                                  Var("result", 2, kept_on_halt=True)],
+    can_skip=lambda p, kids: bool(p["then_skip"]) or kids[0])
+
+
+# -- Timeout (timeout_node.cpp) and Delay (delay_node.cpp) ---------------------------------
+
+def _timeout_enter(c: Ctx) -> Action:
+    if c.test("started", "==", 0):
+        c.set("started", 1)
+        return Tick(0)
+    # the timer was started at an earlier tick and the child is still running: it may fire
+    if c.param("msec") > 0 and c.choose("timeout fires"):
+        c.halt_child(0)
+        c.set("started", 0)
+        return Return(FAILURE)
+    return Tick(0)
+
+
+def _timeout_resume(c: Ctx, i: int, status: str) -> Action:
+    if status in COMPLETED:
+        c.set("started", 0)
+        c.reset_children()
+    return Return(status)
+
+
+TIMEOUT = _decorator(
+    "Timeout", "src/decorators/timeout_node.cpp", _timeout_resume,
+    "fails and halts its child when msec run out (here: at any tick while the child runs)",
+    enter=_timeout_enter, ports=(Port("msec", "int", None, minimum=0),),
+    variables=lambda n, p, kids: [Var("started", 2)])
+
+
+def _delay_enter(c: Ctx) -> Action:
+    if c.test("started", "==", 0):
+        c.set("started", 1)
+        c.set("complete", 0)
+    if c.test("complete", "==", 1):
+        return Tick(0)
+    if c.choose("delay over"):
+        c.set("complete", 1)
+        return Tick(0)
+    return Return(RUNNING)
+
+
+def _delay_resume(c: Ctx, i: int, status: str) -> Action:
+    if status in COMPLETED:
+        c.set("started", 0)
+        c.set("complete", 0)
+        c.reset_children()
+    return Return(status)
+
+
+DELAY = _decorator(
+    "Delay", "src/decorators/delay_node.cpp", _delay_resume,
+    "returns RUNNING until delay_msec have passed (here: any number of ticks), then ticks "
+    "its child", enter=_delay_enter, ports=(Port("delay_msec", "int", None, minimum=0),),
+    variables=lambda n, p, kids: [Var("started", 2), Var("complete", 2)])
+
+
+INVERTER = _decorator("Inverter", "src/decorators/inverter_node.cpp", _inverter,
+                      "swaps its child's success and failure")
+FORCE_SUCCESS = _decorator("ForceSuccess",
+                           "include/behaviortree_cpp/decorators/force_success_node.h",
+                           _force(SUCCESS), "succeeds whenever its child completes")
+FORCE_FAILURE = _decorator("ForceFailure",
+                           "include/behaviortree_cpp/decorators/force_failure_node.h",
+                           _force(FAILURE), "fails whenever its child completes")
+KEEP_RUNNING = _decorator(
+    "KeepRunningUntilFailure",
+    "include/behaviortree_cpp/decorators/keep_running_until_failure_node.h", _keep_running,
+    "returns RUNNING after each success of its child, FAILURE when it fails",
+    can_skip=lambda p, kids: False)
+SUBTREE = _decorator("SubTree", "src/decorators/subtree_node.cpp", _subtree,
+                     "the root of another <BehaviorTree>, inlined; passes its status through",
+                     ports=(Port("ID", "str", None),))
+
+DECORATORS = (INVERTER, FORCE_SUCCESS, FORCE_FAILURE, RETRY, REPEAT, KEEP_RUNNING, RUN_ONCE,
+              TIMEOUT, DELAY, SUBTREE)

@@ -1,0 +1,60 @@
+"""BehaviorTree.CPP 4.8.2's built-in leaves, used where the mission does not model them.
+
+They have no effect on the mission's conditions and emit no event: what they do shows only in
+the control flow. ``ScriptCondition``'s script is not read: its result is the environment's
+choice. ``Sleep`` with ``msec > 0`` is RUNNING at its first tick and then ends at any tick
+(time is abstracted as for ``Delay``).
+"""
+
+from __future__ import annotations
+
+from .base import FAILURE, RUNNING, SUCCESS, Ctx, NodeType, Port, Var
+
+
+def _const(status: str):
+    return lambda c: status
+
+
+def _script_condition(c: Ctx) -> str:
+    return SUCCESS if c.choose("script condition holds") else FAILURE
+
+
+def _sleep(c: Ctx) -> str:
+    if c.param("msec") <= 0:
+        return SUCCESS
+    if c.test("running", "==", 0):
+        c.set("running", 1)
+        return RUNNING
+    if c.choose("sleep over"):
+        c.set("running", 0)
+        return SUCCESS
+    return RUNNING
+
+
+def _leaf(name: str, source: str, rule, description: str, **kw) -> NodeType:
+    return NodeType(name, "leaf", source, leaf=rule, description=description, **kw)
+
+
+_ACTIONS = "include/behaviortree_cpp/actions/"
+ALWAYS_SUCCESS = _leaf("AlwaysSuccess", _ACTIONS + "always_success_node.h", _const(SUCCESS),
+                       "succeeds")
+ALWAYS_FAILURE = _leaf("AlwaysFailure", _ACTIONS + "always_failure_node.h", _const(FAILURE),
+                       "fails")
+SCRIPT = _leaf("Script", _ACTIONS + "script_node.h", _const(SUCCESS),
+               "runs a script (not modelled: it succeeds)", ports=(Port("code", "str", ""),))
+SET_BLACKBOARD = _leaf("SetBlackboard", _ACTIONS + "set_blackboard_node.h", _const(SUCCESS),
+                       "writes the blackboard (not modelled: it succeeds)",
+                       ports=(Port("value", "str", ""), Port("output_key", "str", "")))
+UNSET_BLACKBOARD = _leaf("UnsetBlackboard", _ACTIONS + "unset_blackboard_node.h",
+                         _const(SUCCESS), "erases a blackboard entry (not modelled: it succeeds)",
+                         ports=(Port("key", "str", ""),))
+SCRIPT_CONDITION = _leaf("ScriptCondition", _ACTIONS + "script_condition.h", _script_condition,
+                         "evaluates a script (not modelled: either result)",
+                         ports=(Port("code", "str", ""),))
+SLEEP = _leaf("Sleep", "src/actions/sleep_node.cpp", _sleep,
+              "RUNNING for msec milliseconds (here: any number of ticks), then succeeds",
+              ports=(Port("msec", "int", None, minimum=0),),
+              variables=lambda n, p, kids: [Var("running", 2)])
+
+LEAVES = (ALWAYS_SUCCESS, ALWAYS_FAILURE, SCRIPT, SET_BLACKBOARD, UNSET_BLACKBOARD,
+          SCRIPT_CONDITION, SLEEP)
