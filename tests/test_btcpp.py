@@ -122,7 +122,9 @@ def test_round_trip_paper_trees(mission, text):
     m, system = compiled(mission, text)
     xml = ex.to_xml(system, m.spec)
     assert parse_xml(xml, "t.xml", m) == system.tree
-    assert to_text(parse_xml(xml)) == text
+    assert to_text(parse_xml(xml, mission=m)) == text
+    # without a mission the XML is BT.CPP's own: the reactive nodes keep their names
+    assert to_text(parse_xml(xml)).startswith("(Reactive")
 
 
 def test_round_trip_random_trees():

@@ -218,6 +218,7 @@ class _Halt:
     inst: int
     value: Value                  # its progress value at the halt
     count: int                    # how many times the root returned before the halt
+    keep_done: bool = False       # a completed status survives (its parent was not running)
 
 
 @dataclass(frozen=True)
@@ -300,18 +301,33 @@ class _Run:
             stack.extend(reversed(inst.children))
             if inst.kind == ACTION:
                 var = inst.vars["progress"]
+                keep = inst.keeps_status and self._parent_idle(inst)
                 if inst.id not in self.halted:
                     self.halted.add(inst.id)
                     value = self.path.now.get(var, ("+", 0))
                     self.held[var] = value
-                    self.halts.append(_Halt(inst.id, value, self.count))
-                self.path.set(var, 0)
+                    self.halts.append(_Halt(inst.id, value, self.count, keep))
+                if not keep:
+                    self.path.set(var, 0)
                 continue
             for name, var in inst.vars.items():
                 if not self.c.kept[var]:
                     self.path.set(var, self.c.vars[var].init)
 
     # -- driving the rules ----------------------------------------------------------------
+    def _parent_idle(self, leaf: Inst) -> bool:
+        """Is the parent that keeps ``leaf``'s status not RUNNING (so not halted, only reset)?
+
+        IfThenElse returns FAILURE after its condition failed without resetting it; a later
+        resetChildren() of its parent resets only the IfThenElse's own status.
+        """
+        parent = self.c.insts[leaf.parent]
+        if "branch" in parent.vars:
+            return self.path.test(parent.vars["branch"], "==", 0) and not (
+                self.path.test(leaf.vars["progress"], ">=", 1)
+                and self.path.test(leaf.vars["progress"], "<=", leaf.bound))
+        return False
+
     def _enter(self, inst: Inst):
         self.node = inst
         return inst.type.enter(self)
@@ -329,6 +345,8 @@ class _Run:
 
     def _returned(self, inst: Inst, status: str) -> None:
         """Bookkeeping of a node's own status after it returned (TreeNode::executeTick)."""
+        if status == SKIPPED and not inst.can_skip:
+            raise Infeasible     # only from a start state no run reaches
         if "running" in inst.vars and status != SKIPPED:
             self.path.set(inst.vars["running"], 1 if status == RUNNING else 0)
 
@@ -494,8 +512,7 @@ class _Compiler:
         init_vals = [v.init for v in self.vars]
         pinned = tuple((k, "==", v) for k, v in enumerate(init_vals))
         for end, path, run in self.paths(None, None, pinned):
-            if run.halts:
-                raise AssertionError("internal: halts before the first event")
+            # halts before the first event find nothing running (every action starts idle)
             vals = list(init_vals)
             for var, op, k in path.updates():
                 vals[var] = k if op == "=" else vals[var] + k
@@ -552,7 +569,7 @@ class _Compiler:
     def emit(self, src: int, event: str, status: str, guard: Guard, sets: tuple[Lit, ...],
              path: Path, run: _Run, end: _End) -> None:
         """Transitions for one control path: straight to the next event, or into halts."""
-        halts = tuple((h.inst, h.count) for h in run.halts)
+        halts = tuple((h.inst, h.count, h.keep_done) for h in run.halts)
         base_tests = path.guard()
         now = dict(path.now)
         for var, value in run.held.items():   # a halted action's progress: the halt resets it
@@ -565,8 +582,9 @@ class _Compiler:
             tests = []
             for earlier in run.halts[:j]:
                 e = self.insts[earlier.inst]
-                tests.append(("idle", e.vars["progress"], earlier.value, e.bound))
-            tests.append(("running", var, h.value, inst.bound))
+                tests.append(("idle", e.vars["progress"], earlier.value, e.bound,
+                              earlier.keep_done))
+            tests.append(("running", var, h.value, inst.bound, False))
             extra = _chain_tests(path, tests)
             if extra is None:
                 continue
@@ -577,7 +595,7 @@ class _Compiler:
         tests = []
         for h in run.halts:
             e = self.insts[h.inst]
-            tests.append(("idle", e.vars["progress"], h.value, e.bound))
+            tests.append(("idle", e.vars["progress"], h.value, e.bound, h.keep_done))
         extra = _chain_tests(path, tests)
         if extra is not None:
             target = self._target(end, 0)
@@ -595,9 +613,8 @@ class _Compiler:
             resets: list = []
             for m in range(j + 1, min(k, len(halts))):
                 e = self.insts[halts[m][0]]
-                tests.append((e.vars["progress"], "==", 0) if not e.keeps_status else
-                             (e.vars["progress"], ">", e.bound))
-                if e.keeps_status:
+                tests += _not_running(e)
+                if e.keeps_status and not halts[m][2]:
                     resets.append((e.vars["progress"], "=", 0))
             if k < len(halts):
                 e = self.insts[halts[k][0]]
@@ -608,9 +625,8 @@ class _Compiler:
                 # none after j is running: on to the next leaf (or idle)
                 for m in range(j + 1, len(halts)):
                     e = self.insts[halts[m][0]]
-                    tests.append((e.vars["progress"], "==", 0) if not e.keeps_status else
-                                 (e.vars["progress"], ">", e.bound))
-                    if e.keeps_status:
+                    tests += _not_running(e)
+                    if e.keeps_status and not halts[m][2]:
                         resets.append((e.vars["progress"], "=", 0))
                 target = self._target(_End(leaf, end_count), halts[j][1])
             tests = _simplify(tests, self.sizes)
@@ -627,6 +643,13 @@ class _Compiler:
         g = Guard(guard.literals, guard.holds, tuple(tests))
         self.transitions.append(Transition(src, event, status, g, sets, tuple(updates), target,
                                            ends))
+
+
+def _not_running(e: Inst) -> list:
+    var = e.vars["progress"]
+    if not e.keeps_status:
+        return [(var, "==", 0)]
+    return [(var, "!=", v) for v in range(1, e.bound + 1)]
 
 
 def _holds(test: tuple, vals: list[int]) -> bool:
@@ -651,7 +674,7 @@ def _chain_tests(path: Path, wanted: list) -> tuple[tuple, tuple] | None:
     """
     tests: list = []
     resets: list = []
-    for kind, var, value, bound in wanted:
+    for kind, var, value, bound, keep in wanted:
         starts = path.start_values(var)
         vals = {s: path.value_of(var, s, value) for s in starts}
         want = [s for s, v in vals.items() if (1 <= v <= bound) == (kind == "running")]
@@ -663,7 +686,7 @@ def _chain_tests(path: Path, wanted: list) -> tuple[tuple, tuple] | None:
                 tests += [(var, ">=", lo), (var, "<=", hi)]
             else:
                 tests += [(var, "!=", s) for s in starts if s not in want]
-        if kind == "idle" and any(v > bound for s, v in vals.items() if s in want):
+        if kind == "idle" and not keep and any(v > bound for s, v in vals.items() if s in want):
             resets.append((var, "=", 0))
     return tuple(tests), tuple(resets)
 

@@ -1,0 +1,151 @@
+"""Lockstep with the real BehaviorTree.CPP: every run BT.CPP makes is a run of our system.
+
+Seeded random trees over the whole node library (depth up to 4, volatile conditions, actions
+that may fail, per-action running bounds) are exported to XML by smtbt, loaded into BT.CPP 4.8.2
+(PyPI ``behaviortreepy``) and ticked there with leaves that follow the mission's leaf model per
+node instance (:mod:`btcpp_harness`, which knows nothing of smtbt's semantics). The event
+sequence BT.CPP produces, halts and tick ends included (a tick with no leaf event is our
+``idle``), must be a run prefix of the compiled system. Timeout and Delay are not drawn: their
+timers run in real time, which a lockstep test cannot choose.
+"""
+
+from __future__ import annotations
+
+import os
+import random
+
+import pytest
+
+from btcpp_harness import RandomChooser, models_from_mission, run_tree
+from smtbt.export.btcpp import to_xml
+from smtbt.mission import parse_mission
+from smtbt.simulate import first_mismatch
+from smtbt.system import compile_system
+from smtbt.tree import Leaf, Node, Tree, to_text
+
+pytest.importorskip("behaviortreepy")
+
+MISSION = parse_mission('''
+name = "lockstep"
+semantics = "btcpp"
+conditions = ["C1", "C2"]
+volatile = ["C1"]
+spec = "G F A_s"
+[init]
+C2 = true
+[actions.A]
+running_bound = 1
+may_fail = true
+[actions.B]
+running_bound = 2
+requires = ["C2"]
+results = ["!C2"]
+[actions.D]
+running_bound = 0
+results = ["C2"]
+[actions.E]
+running_bound = 2
+may_fail = true
+results = ["C2"]
+''', "lockstep.toml")
+
+LEAVES = ["A", "B", "D", "E", "C1", "C2", "AlwaysSuccess", "AlwaysFailure", "ScriptCondition"]
+MANY = ["Sequence", "Fallback", "ReactiveSequence", "ReactiveFallback", "SequenceWithMemory",
+        "Parallel", "ParallelAll"]
+ONE = ["Inverter", "ForceSuccess", "ForceFailure", "RetryUntilSuccessful", "Repeat",
+       "KeepRunningUntilFailure", "RunOnce"]
+BRANCH = ["IfThenElse", "WhileDoElse"]
+COUNT = int(os.environ.get("SMTBT_LOCKSTEP", "1000"))
+TICKS = 12
+
+
+def random_tree(rng: random.Random, depth: int) -> Tree:
+    if depth == 0 or rng.random() < 0.3:
+        name = rng.choice(LEAVES)
+        return Leaf(name, (("code", "true"),)) if name == "ScriptCondition" else Leaf(name)
+    r = rng.random()
+    if r < 0.55:
+        kind = rng.choice(MANY)
+        kids = tuple(random_tree(rng, depth - 1) for _ in range(rng.randint(1, 3)))
+        attrs: tuple = ()
+        n = len(kids)
+        if kind == "Parallel":
+            s = rng.choice([v for v in range(-n - 1, n + 1) if v != 0 or True])
+            f = rng.choice(list(range(-n - 1, n + 1)))
+            if (s if s >= 0 else max(n + s + 1, 0)) > n or (f if f >= 0 else max(n + f + 1, 0)) > n:
+                s, f = -1, 1
+            attrs = (("success_count", str(s)), ("failure_count", str(f)))
+        elif kind == "ParallelAll":
+            attrs = (("max_failures", str(rng.randint(0, n))),)
+        return Node(kind, kids, attrs)
+    if r < 0.85:
+        kind = rng.choice(ONE)
+        attrs = ()
+        if kind == "RetryUntilSuccessful":
+            attrs = (("num_attempts", str(rng.choice([-1, 1, 2, 3]))),)
+        elif kind == "Repeat":
+            attrs = (("num_cycles", str(rng.choice([-1, 1, 2, 3]))),)
+        elif kind == "RunOnce":
+            attrs = (("then_skip", rng.choice(["true", "false"])),)
+        return Node(kind, (random_tree(rng, depth - 1),), attrs)
+    kind = rng.choice(BRANCH)
+    # the first child of IfThenElse/WhileDoElse must not return SKIPPED (BT.CPP throws)
+    first = Leaf(rng.choice(["C1", "C2", "A", "E"]))
+    kids = (first,) + tuple(random_tree(rng, depth - 1) for _ in range(rng.randint(1, 2)))
+    return Node(kind, kids)
+
+
+def bt_events(xml: str, seed: int) -> tuple[list[str], list[bool]]:
+    rng = random.Random(seed)
+    init = {"C1": rng.random() < 0.5, "C2": True}
+    run = run_tree(xml, models_from_mission(MISSION), list(MISSION.conditions), init,
+                   list(MISSION.volatile), RandomChooser(rng), TICKS)
+    events, ends = [], []
+    for tick in run.ticks:
+        names = [e for _, e in tick.events] or ["idle"]
+        events += names
+        ends += [False] * (len(names) - 1) + [True]
+    return events, ends
+
+
+def _case(seed: int):
+    rng = random.Random(seed)
+    tree = random_tree(rng, rng.randint(1, 4))
+    try:
+        system = compile_system(MISSION, tree)
+    except Exception as e:   # noqa: BLE001 - only static errors BT.CPP also refuses
+        from smtbt.errors import CompileError
+        assert isinstance(e, CompileError), e
+        return None
+    return tree, system
+
+
+@pytest.mark.slow
+def test_btcpp_runs_are_runs_of_the_system():
+    checked = 0
+    for seed in range(COUNT):
+        case = _case(seed)
+        if case is None:
+            continue
+        tree, system = case
+        xml = to_xml(system)
+        events, ends = bt_events(xml, seed)
+        bad = first_mismatch(system, events, ends)
+        assert bad is None, (f"seed {seed}: {to_text(tree)}: BT.CPP's run leaves our system at "
+                             f"event {bad}: {events[:bad + 1]}")
+        checked += 1
+    assert checked >= COUNT * 0.9
+
+
+@pytest.mark.parametrize("text,script", [
+    ("(Sequence A E)", None),
+    ("(ReactiveSequence C1 (Sequence A B))", None),
+    ("(Parallel success_count=1 failure_count=1 E B)", None),
+    ("(RetryUntilSuccessful num_attempts=3 A)", None),
+])
+def test_small_trees_lockstep(text, script):
+    from smtbt.syntax.bt import parse_tree
+    system = compile_system(MISSION, parse_tree(text))
+    for seed in range(30):
+        events, ends = bt_events(to_xml(system), seed)
+        assert first_mismatch(system, events, ends) is None, (seed, events)
