@@ -192,7 +192,14 @@ def test_explicit_forms_and_plain_controls():
         </Fallback>
       </BehaviorTree>
     </root>"""
-    assert to_text(parse_xml(xml, "t.xml", m)) == "(? Placed (-> GotoA Pickup))"
+    # the plain (memory) nodes are BT.CPP's own, never read as the paper's memoryless ones
+    assert to_text(parse_xml(xml, "t.xml", m.with_semantics("btcpp"))) == (
+        '(Fallback name=top Placed (Sequence (GotoA name=go) Pickup))')
+    with pytest.raises(SyntaxError_, match="paper semantics reads only ReactiveSequence"):
+        parse_xml(xml, "t.xml", m)
+    reactive = xml.replace("Fallback", "ReactiveFallback").replace("Sequence>",
+                                                                   "ReactiveSequence>")
+    assert to_text(parse_xml(reactive, "t.xml", m)) == "(? Placed (-> GotoA Pickup))"
 
 
 def test_main_tree_selection():

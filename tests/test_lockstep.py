@@ -149,3 +149,41 @@ def test_small_trees_lockstep(text, script):
     for seed in range(30):
         events, ends = bt_events(to_xml(system), seed)
         assert first_mismatch(system, events, ends) is None, (seed, events)
+
+
+def test_patrol1_livelock_is_found_and_replays_in_btcpp():
+    """The synthesized patrol1 tree livelocks under BT.CPP: the halts show it (issue 9)."""
+    import subprocess
+    import sys
+
+    from btcpp_harness import ScriptedChooser
+    from smtbt.mission import load_mission
+    from smtbt.spec import parse_spec
+    from smtbt.syntax.bt import parse_tree
+    from smtbt.verify import Verdict, check
+
+    tree = "(-> GotoC (-> GotoB GotoA))"
+    out = subprocess.run([sys.executable, "-m", "smtbt.cli", "check", "patrol1", "--semantics",
+                          "btcpp", "--bt", tree, "--engine", "explicit"],
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 1 and "VIOLATED" in out.stdout and "GotoB_h" in out.stdout
+    m = load_mission("patrol1").with_semantics("btcpp")
+    system = compile_system(m, parse_tree(tree))
+    for engine in ("explicit", "symbolic"):
+        r = check(system, m.spec, engine)
+        assert r.verdict is Verdict.VIOLATED, engine
+    # the lasso, replayed in BT.CPP with leaves scripted to make the same choices
+    lasso = check(system, m.spec, "explicit").counterexample
+    ticks, cur = [], []
+    for step in list(lasso.prefix) + list(lasso.loop) * 5:
+        cur.append(step.event)
+        if step.ends_tick:
+            ticks.append(" ".join(cur))
+            cur = []
+    chooser = ScriptedChooser(ticks)
+    init = {c: bool(m.initial_value(c)) for c in m.conditions}
+    run = run_tree(to_xml(system), models_from_mission(m), list(m.conditions), init,
+                   list(m.volatile), chooser, len(ticks))
+    assert chooser.mismatch is None, chooser.mismatch
+    assert [" ".join(e for _, e in t.events) for t in run.ticks] == ticks
+    assert parse_spec("G F GotoA_s", m)
