@@ -224,6 +224,16 @@ class _Builder:
                 raise self.fail(f"init: {c!r} must be true or false", c, "init")
             init.append((c, v))
         grammar = self.string(raw, "grammar") if "grammar" in raw else None
+        if semantics == "paper":
+            for a in actions:
+                if a.running_bound is not None or a.may_fail:
+                    key = "running_bound" if a.running_bound is not None else "may_fail"
+                    raise self.fail(f"action {a.name!r}: {key!r} is a btcpp mission key; the "
+                                    f"paper semantics has one running_bound for all actions",
+                                    key, f"actions.{a.name}")
+            if "instances" in raw:
+                raise self.fail("'instances' is a btcpp mission key (the paper semantics has "
+                                "no node instances)", "instances")
         by_action = {a.name: a for a in actions}
         instances = []
         raw_inst = raw.get("instances", {})

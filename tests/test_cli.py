@@ -45,7 +45,7 @@ def test_check_json(capsys, tmp_path):
 
 def test_mission_file_path(capsys, tmp_path):
     m = tmp_path / "door.toml"
-    m.write_text('name = "door"\nconditions = ["Open"]\nspec = "F Open"\n'
+    m.write_text('semantics = "paper"\nname = "door"\nconditions = ["Open"]\nspec = "F Open"\n'
                  '[init]\nOpen = false\n[actions.Push]\nresults = ["Open"]\n')
     code, out, _ = run(capsys, "check", str(m), "--bt", "Push", "--engine", "explicit")
     assert code == 0
@@ -73,7 +73,7 @@ def exit_code(argv):
     (["check", "pickup", "--bt", "@/nonexistent.bt"], "/nonexistent.bt: cannot read tree file"),
     (["check", "pickup", "--bt", "GotoA", "--engine", "magic"], "invalid choice"),
     # Python 3.11's argparse turned ``--opt=--`` into [] (a crash, or the option ignored)
-    (["check", "pickup", "--bt=--"], "--bt:1:1: tree: unexpected character '-'"),
+    (["check", "pickup", "--bt=--"], "--bt:1:1: tree: unexpected '--'"),
     (["check", "pickup", "--bt", "GotoA", "--spec=--"], "--spec:1:1: formula"),
     (["check", "pickup", "--bt", "GotoA", "--render=--"], "cannot tell the format of '--'"),
     (["synth", "pickup", "--out=--"], "cannot tell the format of '--'"),

@@ -239,7 +239,7 @@ def test_ltl_spelling_and_condition_atoms():
 
 def test_reserved_names_renamed():
     from smtbt.mission import parse_mission
-    m = parse_mission('name = "r"\nconditions = ["N", "var"]\nspec = "F a_s"\n'
+    m = parse_mission('semantics = "paper"\nname = "r"\nconditions = ["N", "var"]\nspec = "F a_s"\n'
                       '[actions.a]\nrequires = ["N"]\nresults = ["var"]\n')
     system = compile_system(m, parse_tree("(-> N a)"))
     model = ex.to_csp(system, m.spec)

@@ -80,7 +80,7 @@ def workdir(tmp_path_factory):
     (d / "tree.xml").write_text('<root BTCPP_format="4"><BehaviorTree ID="MainTree">'
                                 "<Sequence><GotoA/><Pickup/></Sequence></BehaviorTree></root>")
     (d / "spec.ltl").write_text("F Pickup_s\n")
-    (d / "mission.toml").write_text('name = "m"\nconditions = ["A"]\nspec = "F A"\n'
+    (d / "mission.toml").write_text('semantics = "paper"\nname = "m"\nconditions = ["A"]\nspec = "F A"\n'
                                     '[actions.Go]\nresults = ["A"]\n')
     (d / "ckpt.json").write_text('{"format": "smtbt-checkpoint"}')
     return d

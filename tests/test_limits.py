@@ -33,7 +33,7 @@ STARTUP = 1.0          # a fresh interpreter importing smtbt (and z3), on a load
 def wide(n: int) -> tuple[str, str]:
     conds = [f"C{i}" for i in range(n)]
     names = ", ".join(f'"{c}"' for c in conds)
-    lines = [f'name = "wide{n}"', f"conditions = [{names}]", f"volatile = [{names}]",
+    lines = ['semantics = "paper"', f'name = "wide{n}"', f"conditions = [{names}]", f"volatile = [{names}]",
              'spec = "G F A0_s & G F A1_s & G F A2_s"', "running_bound = 2"]
     for i in range(n):
         lines += [f"[actions.A{i}]", f'on_running = ["!C{(i + 1) % n}"]']

@@ -34,7 +34,24 @@ def test_load_by_path(tmp_path):
     p.write_text(GOOD)
     m = load_mission(str(p))
     assert m.name == "m" and m.initial_value("Picked") is None
-    assert m.action("Pick").on_failure == (("Picked", False),)
+    # btcpp (the default): on_running/on_failure change nothing unless the mission says
+    assert m.semantics == "btcpp" and m.action("Pick").on_failure == ()
+    # paper: they clear the positive results (the paper's section 4.1)
+    paper = parse_mission('semantics = "paper"\n' + GOOD, "m.toml")
+    assert paper.action("Pick").on_failure == (("Picked", False),)
+
+
+def test_btcpp_action_keys_and_instances():
+    m = parse_mission(GOOD + 'running_bound = 0\nmay_fail = true\n'
+                      '[instances.left]\naction = "Pick"\nrunning_bound = 3\n', "m.toml")
+    pick = m.action("Pick")
+    assert pick.may_fail and m.bound_of(pick) == 0
+    left = m.instance_action("Pick", "left")
+    assert left.may_fail and m.bound_of(left) == 3
+    assert m.instance_action("Pick", "right") is pick
+    for text, what in [('may_fail = 1\n', "may_fail"), ('running_bound = 99\n', "running_bound")]:
+        assert what in str(bad(GOOD + text))
+    assert "semantics" in str(bad('semantics = "bt"\n' + GOOD))
 
 
 def bad(text):

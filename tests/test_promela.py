@@ -179,6 +179,7 @@ def test_x_is_refused():
 
 
 CLASH = """
+semantics = "paper"
 name = "clash"
 conditions = ["do", "none", "pc", "n_run", "for", "_pid", "AtA"]
 volatile = ["pc"]

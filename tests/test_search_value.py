@@ -18,6 +18,7 @@ from smtbt.syntax.bt import parse_tree
 from smtbt.tree import Hole, Leaf
 
 PAPER = parse_mission('''
+semantics = "paper"
 name = "paper"
 conditions = ["Picked", "AtPos"]
 spec = "F Picked_s"

@@ -48,11 +48,11 @@ def test_steps_carry_the_state():
     for seed in range(20):
         steps = simulate(system, 12, seed)
         for s in steps:
-            assert all(0 <= c <= system.bound for c in s.counters)
+            assert all(0 <= c < v.size for c, v in zip(s.counters, system.variables))
             if s.event == "GotoA_s":
                 assert "AtA" in s.conditions and "AtB" not in s.conditions
             if s.event.endswith("_r"):
-                assert s.counters[system.counters.index(s.event[:-2])] >= 1
+                assert s.counters[system.var_names.index("n_" + s.event[:-2])] >= 1
             assert s.ends_tick == (s.pc == 0)
 
 

@@ -78,7 +78,7 @@ def test_lasso_carries_full_states():
     cex = result.counterexample
     assert result.verdict is Verdict.VIOLATED and result.method == "bmc"
     assert [s.event for s in cex.prefix + cex.loop].count("Place_s") >= 1
-    assert all(len(s.counters) == len(system.counters) for s in cex.prefix + cex.loop)
+    assert all(len(s.counters) == len(system.variables) for s in cex.prefix + cex.loop)
     assert {"variables", "clauses", "bound"} <= result.stats.keys()
     assert result.stats["variables"] > 0 and result.stats["clauses"] > 0
 
@@ -169,7 +169,7 @@ def _concrete(enc, state) -> list:
     pc, conds, ctr, ev = state
     return ([enc.pc_val(pc)] + [z3.BoolVal(bool(conds >> i & 1))
                                 for i in range(len(enc.system.conditions))]
-            + [enc.ctr_val(n) for n in ctr] + [enc.ev_val(ev)])
+            + [enc.var_val(k, n) for k, n in enumerate(ctr)] + [enc.ev_val(ev)])
 
 
 @pytest.mark.parametrize("mission,tree", [

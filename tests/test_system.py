@@ -15,6 +15,7 @@ from smtbt.syntax.bt import parse_tree
 from smtbt.system import compile_system
 
 VOLATILE = b'''
+semantics = "paper"
 name = "vol"
 conditions = ["Door", "Light", "Busy"]
 spec = "G F Open_s"
@@ -80,7 +81,7 @@ def test_program_counter_targets():
     assert nxt["GotoA_r"] == (0, True)
     assert nxt["Pickup_f"] == (0, True)       # failure of the fallback's last child ends it
     assert nxt["Place_s"] == (0, True)
-    assert s.counters == ("GotoA", "Pickup", "Place")
+    assert s.var_names == ("n_GotoA", "n_Pickup", "n_Place")
 
 
 def test_unknown_leaf_is_a_compile_error_with_position():

@@ -73,9 +73,9 @@ class _ToTree(Transformer):
                 kids.append(c)
         pos = Pos(meta.line, meta.column) if not meta.empty else None
         if not kids:
-            if head.type == "OP":
-                raise SyntaxError_(f"({head} ...) needs at least one child", source=self.source,
-                                   line=head.line, column=head.column)
+            if head.type == "OP":   # located at the closing parenthesis
+                raise SyntaxError_(f"tree: ({head} ...) needs at least one child", source=self.source,
+                                   line=meta.end_line, column=meta.end_column - 1)
             return Leaf(str(head), tuple(attrs), pos)
         return Node(str(head), tuple(kids), tuple(attrs), pos)
 
