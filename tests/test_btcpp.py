@@ -212,25 +212,23 @@ def test_main_tree_selection():
 
 
 BAD = [
-    ("<root>\n<BehaviorTree>\n  <Inverter><GotoA/></Inverter></BehaviorTree></root>",
-     3, "unsupported element <Inverter>"),
-    ("<root><BehaviorTree>\n<Parallel success_count=\"1\"><GotoA/></Parallel>"
-     "</BehaviorTree></root>", 2, "<Parallel>"),
     ("<root><BehaviorTree>\n\n<SubTree ID=\"x\"/></BehaviorTree></root>", 3,
-     "unsupported element <SubTree>"),
-    ("<root><BehaviorTree><Sequence>\n<GotoA goal=\"{pose}\"/></Sequence></BehaviorTree></root>",
-     2, "<GotoA>: unsupported attribute 'goal'"),
-    ("<root><BehaviorTree>\n<Sequence _skipIf=\"x\"><GotoA/></Sequence></BehaviorTree></root>",
-     2, "unsupported attribute '_skipIf'"),
+     "<SubTree ID='x'>: no <BehaviorTree> has that ID"),
+    ("<root main_tree_to_execute=\"A\"><BehaviorTree ID=\"A\"><SubTree ID=\"B\"/>"
+     "</BehaviorTree>\n<BehaviorTree ID=\"B\">\n<SubTree ID=\"A\"/></BehaviorTree></root>", 3,
+     "recursive (through A -> B -> A)"),
     ("<root><BehaviorTree><Sequence>\n <Action ID=\"AtA\"/></Sequence></BehaviorTree></root>",
      2, "'AtA' is a condition of mission 'pickup', not an action"),
-    ("<root><BehaviorTree>\n<Sequence/></BehaviorTree></root>", 2, "has no children"),
+    ("<root><BehaviorTree>\n<Sequence/></BehaviorTree></root>", 2, "<Sequence> has no children"),
     ("<root><BehaviorTree>\n<GotoA><GotoB/></GotoA></BehaviorTree></root>", 2,
      "leaf <GotoA> has child elements"),
     ("<root><BehaviorTree/>\n<Include path=\"x.xml\"/></root>", 2, "unsupported element <Include>"),
+    ("<root><BehaviorTree ID=\"T\"><GotoA/></BehaviorTree>\n<include path=\"nowhere.xml\"/>"
+     "</root>", 2, "<include path='nowhere.xml'>: cannot read"),
     ("<BehaviorTree><GotoA/></BehaviorTree>", 1, "document element is <BehaviorTree>"),
     ("<root BTCPP_format=\"5\"><BehaviorTree><GotoA/></BehaviorTree></root>", 1, "BTCPP_format"),
-    ("<root><BehaviorTree>\n<GotoA/><GotoB/></BehaviorTree></root>", 1, "exactly one child"),
+    ("<root><BehaviorTree ID=\"T\">\n<GotoA/><GotoB/></BehaviorTree></root>", 1,
+     "exactly one child"),
     ("<root><BehaviorTree>\n<Sequence>\n<GotoA/>", 3, "XML: no element found"),
     ("<!DOCTYPE r [\n<!ENTITY boom \"aaaaaaaaaa\">]>\n<root>&boom;</root>", 2,
      "entity declaration 'boom' refused"),
@@ -242,15 +240,43 @@ BAD = [
 @pytest.mark.parametrize("text,line,message", BAD)
 def test_import_errors(text, line, message):
     with pytest.raises(SyntaxError_) as e:
-        parse_xml(text, "bad.xml", load_mission("pickup"))
+        parse_xml(text, "bad.xml", load_mission("pickup").with_semantics("btcpp"))
     assert e.value.line == line, str(e.value)
     assert message in str(e.value)
     assert str(e.value).startswith(f"bad.xml:{line}:") and "\n" not in str(e.value)
 
 
+COMPILE_BAD = [
+    ("<Inverter><GotoA/><GotoB/></Inverter>", "Inverter needs exactly 1 child(ren), not 2"),
+    ("<RetryUntilSuccessful num_attempts=\"x\"><GotoA/></RetryUntilSuccessful>",
+     "num_attempts='x' is not an integer"),
+    ("<RetryUntilSuccessful><GotoA/></RetryUntilSuccessful>", "needs the attribute 'num_attempts'"),
+    ("<Parallel success_count=\"3\"><GotoA/><GotoB/></Parallel>",
+     "success_count=3 needs 3 successes but the node has 2 children"),
+    ("<Parallel failure_count=\"-4\"><GotoA/></Parallel>", None),
+    ("<Sequence _skipIf=\"x\"><GotoA/></Sequence>", "attribute _skipIf='x'"),
+    ("<Sequence foo=\"1\"><GotoA/></Sequence>", "Sequence: unknown attribute 'foo'"),
+    ("<Frobnicate><GotoA/></Frobnicate>", "unknown node 'Frobnicate' (supported: ->, ?,"),
+    ("<IfThenElse><GotoA/></IfThenElse>", "IfThenElse needs at least 2 child(ren), not 1"),
+    ("<IfThenElse><RunOnce><AtA/></RunOnce><GotoA/></IfThenElse>", "may return SKIPPED"),
+]
+
+
+@pytest.mark.parametrize("body,message", COMPILE_BAD)
+def test_compile_errors_are_located(body, message):
+    m = load_mission("pickup").with_semantics("btcpp")
+    tree = parse_xml(f"<root><BehaviorTree ID=\"T\">\n  {body}</BehaviorTree></root>", "c.xml", m)
+    if message is None:           # within the rules: compiles
+        compile_system(m, tree, "c.xml")
+        return
+    with pytest.raises(CompileError) as e:
+        compile_system(m, tree, "c.xml")
+    assert str(e.value).startswith("c.xml:2:") and message in str(e.value), str(e.value)
+
+
 def test_unknown_leaf_located_by_compile():
     m = load_mission("pickup")
-    tree = parse_xml("<root><BehaviorTree>\n <Sequence>\n  <GotoZ/></Sequence>"
+    tree = parse_xml("<root><BehaviorTree>\n <ReactiveSequence>\n  <GotoZ/></ReactiveSequence>"
                      "</BehaviorTree></root>", "u.xml", m)
     with pytest.raises(CompileError) as e:
         compile_system(m, tree, "u.xml")
@@ -324,12 +350,12 @@ def test_cli_reads_xml_trees(tmp_path, capsys):
     path.write_text(ex.to_xml(system, m.spec))
     assert main(["check", "pickup", "--bt", f"@{path}"]) == 0
     assert "tree:    (? Place (-> GotoA (-> Pickup GotoB)))" in capsys.readouterr().out
-    path.write_text("<root><BehaviorTree>\n  <Sequence>\n    <Action ID=\"Picked\"/>"
-                    "</Sequence></BehaviorTree></root>")
+    path.write_text("<root><BehaviorTree>\n  <ReactiveSequence>\n    <Action ID=\"Picked\"/>"
+                    "</ReactiveSequence></BehaviorTree></root>")
     assert main(["check", "pickup", "--bt", f"@{path}"]) == 2
     err = capsys.readouterr().err
     assert f"{path}:3:5: <Action ID='Picked'>: 'Picked' is a condition" in err
-    path.write_text("<root><BehaviorTree>\n <Sequence>\n  <GotoQ/></Sequence>"
+    path.write_text("<root><BehaviorTree>\n <ReactiveSequence>\n  <GotoQ/></ReactiveSequence>"
                     "</BehaviorTree></root>")
     assert main(["check", "pickup", "--bt", f"@{path}"]) == 2
     assert f"{path}:3:3: 'GotoQ' is neither" in capsys.readouterr().err

@@ -101,7 +101,8 @@ def parse_xml(text: str, source: str | None = None, mission: Mission | None = No
     ``main_tree_to_execute`` (or to override it).
     """
     trees: dict[str, tuple[_Element, str | None]] = {}
-    root = _document(text, source, trees, set())
+    models: list[tuple[_Element, str | None]] = []
+    root = _document(text, source, trees, set(), models)
     main = tree_id or root.attrs.get("main_tree_to_execute")
     if main is None:
         own = [k for k, (_, src) in trees.items() if src == source]
@@ -114,7 +115,12 @@ def parse_xml(text: str, source: str | None = None, mission: Mission | None = No
         raise SyntaxError_(f"no <BehaviorTree ID={main!r}> (trees: {', '.join(trees)})",
                            source=source, **root.at())
     semantics = mission.semantics if mission is not None else "btcpp"
-    return _Reader(trees, semantics).tree(main, ())
+    reader = _Reader(trees, semantics, mission)
+    for model, src in models:         # declarations must agree with the mission
+        for decl in model.children:
+            if "ID" in decl.attrs:
+                reader.check_kind(decl.attrs["ID"], EXPLICIT.get(decl.tag), decl, src)
+    return reader.tree(main, ())
 
 
 def _read(text: str, source: str | None) -> _Element:
@@ -150,7 +156,8 @@ def _fail(message: str, el: _Element, source: str | None) -> SyntaxError_:
     return SyntaxError_(message, source=source, **el.at())
 
 
-def _document(text: str, source: str | None, trees: dict, seen: set) -> _Element:
+def _document(text: str, source: str | None, trees: dict, seen: set,
+              models: list) -> _Element:
     """Read one file's trees (and its includes') into ``trees``; return its <root>."""
     root = _read(text, source)
     if root.tag != "root":
@@ -161,15 +168,17 @@ def _document(text: str, source: str | None, trees: dict, seen: set) -> _Element
         raise _fail(f"<root>: BTCPP_format={fmt!r} is not 3 or 4", root, source)
     for el in root.children:
         if el.tag == "BehaviorTree":
-            tid = el.attrs.get("ID", "MainTree" if fmt == "3" else "")
-            if not tid:
-                raise _fail("<BehaviorTree> has no ID", el, source)
+            tid = el.attrs.get("ID", "")      # BT.CPP loads one tree without an ID
+            if tid in trees and not tid:
+                raise _fail("a second <BehaviorTree> without an ID", el, source)
             if tid in trees:
                 raise _fail(f"<BehaviorTree ID={tid!r}> is defined twice", el, source)
             trees[tid] = (el, source)
         elif el.tag == "include":
-            _include(el, source, trees, seen)
-        elif el.tag != "TreeNodesModel":
+            _include(el, source, trees, seen, models)
+        elif el.tag == "TreeNodesModel":
+            models.append((el, source))
+        else:
             raise _fail(f"unsupported element <{el.tag}> in <root>: BT.CPP reads "
                         f"<BehaviorTree>, <include> and <TreeNodesModel>", el, source)
     if not trees:
@@ -177,7 +186,7 @@ def _document(text: str, source: str | None, trees: dict, seen: set) -> _Element
     return root
 
 
-def _include(el: _Element, source: str | None, trees: dict, seen: set) -> None:
+def _include(el: _Element, source: str | None, trees: dict, seen: set, models: list) -> None:
     rel = el.attrs.get("path")
     if rel is None:
         raise _fail("<include> has no path attribute", el, source)
@@ -191,13 +200,33 @@ def _include(el: _Element, source: str | None, trees: dict, seen: set) -> None:
     except (OSError, UnicodeDecodeError) as e:
         raise _fail(f"<include path={rel!r}>: cannot read {path}: "
                     f"{getattr(e, 'strerror', None) or e}", el, source) from None
-    _document(data, str(path), trees, seen)
+    _document(data, str(path), trees, seen, models)
+
+
+def _is_inner(tag: str) -> bool:
+    from ..nodes import lookup
+    t = lookup(tag)
+    return t is not None and t.category != "leaf"
 
 
 class _Reader:
-    def __init__(self, trees: dict[str, tuple[_Element, str | None]], semantics: str) -> None:
+    def __init__(self, trees: dict[str, tuple[_Element, str | None]], semantics: str,
+                 mission: Mission | None = None) -> None:
         self.trees = trees
         self.semantics = semantics
+        self.mission = mission
+
+    def check_kind(self, name: str, kind: str | None, el: _Element, source: str | None) -> None:
+        """An explicit <Action>/<Condition> must agree with the mission."""
+        m = self.mission
+        if m is None or kind not in ("action", "condition"):
+            return
+        if kind == "action" and m.is_condition(name):
+            raise _fail(f"<{el.tag} ID={name!r}>: {name!r} is a condition of mission "
+                        f"{m.name!r}, not an action", el, source)
+        if kind == "condition" and m.is_action(name):
+            raise _fail(f"<{el.tag} ID={name!r}>: {name!r} is an action of mission "
+                        f"{m.name!r}, not a condition", el, source)
 
     def tree(self, tid: str, active: tuple[str, ...]) -> Tree:
         el, source = self.trees[tid]
@@ -217,6 +246,11 @@ class _Reader:
                 raise _fail(f"<{tag}> has no ID attribute", el, source)
             tag = el.attrs["ID"]
             attrs = tuple((k, v) for k, v in attrs if k != "ID")
+            self.check_kind(tag, explicit, el, source)
+        if (el.children and self.mission is not None and tag in self.mission.node_names
+                and explicit not in ("control", "decorator")):
+            raise _fail(f"leaf <{tag}> has child elements (it is a node of mission "
+                        f"{self.mission.name!r})", el, source)
         if explicit == "subtree":
             return self.subtree(el, source, active)
         if self.semantics == "paper":
@@ -237,8 +271,8 @@ class _Reader:
         if el.children:
             kids = tuple(self.node(c, source, active) for c in el.children)
             return Node(tag, kids, attrs, pos)
-        if explicit in ("control", "decorator"):
-            raise _fail(f"<{el.tag} ID={tag!r}> has no children", el, source)
+        if explicit in ("control", "decorator") or _is_inner(tag):
+            raise _fail(f"<{tag}> has no children", el, source)
         return Leaf(tag, attrs, pos)
 
     def subtree(self, el: _Element, source: str | None, active: tuple[str, ...]) -> Tree:
