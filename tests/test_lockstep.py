@@ -16,84 +16,17 @@ import random
 
 import pytest
 
+from btcpp_gen import MISSION, random_tree
 from btcpp_harness import RandomChooser, models_from_mission, run_tree
 from smtbt.export.btcpp import to_xml
-from smtbt.mission import parse_mission
 from smtbt.simulate import first_mismatch
 from smtbt.system import compile_system
-from smtbt.tree import Leaf, Node, Tree, to_text
+from smtbt.tree import to_text
 
 pytest.importorskip("behaviortreepy")
 
-MISSION = parse_mission('''
-name = "lockstep"
-semantics = "btcpp"
-conditions = ["C1", "C2"]
-volatile = ["C1"]
-spec = "G F A_s"
-[init]
-C2 = true
-[actions.A]
-running_bound = 1
-may_fail = true
-[actions.B]
-running_bound = 2
-requires = ["C2"]
-results = ["!C2"]
-[actions.D]
-running_bound = 0
-results = ["C2"]
-[actions.E]
-running_bound = 2
-may_fail = true
-results = ["C2"]
-''', "lockstep.toml")
-
-LEAVES = ["A", "B", "D", "E", "C1", "C2", "AlwaysSuccess", "AlwaysFailure", "ScriptCondition"]
-MANY = ["Sequence", "Fallback", "ReactiveSequence", "ReactiveFallback", "SequenceWithMemory",
-        "Parallel", "ParallelAll"]
-ONE = ["Inverter", "ForceSuccess", "ForceFailure", "RetryUntilSuccessful", "Repeat",
-       "KeepRunningUntilFailure", "RunOnce"]
-BRANCH = ["IfThenElse", "WhileDoElse"]
-COUNT = int(os.environ.get("SMTBT_LOCKSTEP", "1000"))
 TICKS = 12
-
-
-def random_tree(rng: random.Random, depth: int) -> Tree:
-    if depth == 0 or rng.random() < 0.3:
-        name = rng.choice(LEAVES)
-        return Leaf(name, (("code", "true"),)) if name == "ScriptCondition" else Leaf(name)
-    r = rng.random()
-    if r < 0.55:
-        kind = rng.choice(MANY)
-        kids = tuple(random_tree(rng, depth - 1) for _ in range(rng.randint(1, 3)))
-        attrs: tuple = ()
-        n = len(kids)
-        if kind == "Parallel":
-            s = rng.choice([v for v in range(-n - 1, n + 1) if v != 0 or True])
-            f = rng.choice(list(range(-n - 1, n + 1)))
-            if (s if s >= 0 else max(n + s + 1, 0)) > n or (f if f >= 0 else max(n + f + 1, 0)) > n:
-                s, f = -1, 1
-            attrs = (("success_count", str(s)), ("failure_count", str(f)))
-        elif kind == "ParallelAll":
-            attrs = (("max_failures", str(rng.randint(0, n))),)
-        return Node(kind, kids, attrs)
-    if r < 0.85:
-        kind = rng.choice(ONE)
-        attrs = ()
-        if kind == "RetryUntilSuccessful":
-            attrs = (("num_attempts", str(rng.choice([-1, 1, 2, 3]))),)
-        elif kind == "Repeat":
-            attrs = (("num_cycles", str(rng.choice([-1, 1, 2, 3]))),)
-        elif kind == "RunOnce":
-            attrs = (("then_skip", rng.choice(["true", "false"])),)
-        return Node(kind, (random_tree(rng, depth - 1),), attrs)
-    kind = rng.choice(BRANCH)
-    # the first child of IfThenElse/WhileDoElse must not return SKIPPED (BT.CPP throws)
-    first = Leaf(rng.choice(["C1", "C2", "A", "E"]))
-    kids = (first,) + tuple(random_tree(rng, depth - 1) for _ in range(rng.randint(1, 2)))
-    return Node(kind, kids)
-
+COUNT = int(os.environ.get("SMTBT_LOCKSTEP", "1000"))
 
 def bt_events(xml: str, seed: int) -> tuple[list[str], list[bool]]:
     rng = random.Random(seed)
