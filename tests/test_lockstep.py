@@ -120,3 +120,91 @@ def test_patrol1_livelock_is_found_and_replays_in_btcpp():
     assert chooser.mismatch is None, chooser.mismatch
     assert [" ".join(e for _, e in t.events) for t in run.ticks] == ticks
     assert parse_spec("G F GotoA_s", m)
+
+
+# -- the other direction: our runs, replayed in BT.CPP with leaves scripted to match -------
+
+REPLAY_LEAVES = ["A", "B", "D", "E", "C1", "C2", "AlwaysSuccess", "AlwaysFailure"]
+
+
+def _script(system, states):
+    """BT.CPP's script for a run of states (initial first): per tick, the volatile values
+    before it and the (instance, event) pairs. Only whole ticks are kept."""
+    from btcpp_harness import ScriptTick
+    from smtbt.explore import stepper
+    st = stepper(system)
+    ticks, cur, volatile = [], [], {}
+    for i in range(1, len(states)):
+        before, after = states[i - 1], states[i]
+        pc, conds, vals, ev = before
+        if st.starts[pc] and ev != -1 and system.volatile:
+            # which values the volatile conditions took before this tick
+            for c in st._havoc(conds & ~st.volatile_mask):
+                if any(t == after for _, t in st.successors((pc, c, vals, -1))):
+                    volatile = {v: bool(c >> system.conditions.index(v) & 1)
+                                for v in system.volatile}
+                    break
+        loc = system.locations[after[0]]
+        event = system.events[after[3]]
+        src = system.locations[pc]
+        if event != "idle":
+            cur.append(((src.instance or src.name), event))
+        if loc.tick_start:
+            ticks.append(ScriptTick(cur, None, volatile))
+            cur, volatile = [], {}
+    return ticks
+
+
+def _replay(system, states) -> None:
+    from btcpp_harness import ScriptedChooser
+    ticks = _script(system, states)
+    if not ticks:
+        return
+    st0 = states[0]
+    init = {c: bool(st0[1] >> i & 1) for i, c in enumerate(system.conditions)}
+    chooser = ScriptedChooser(ticks)
+    run = run_tree(to_xml(system), models_from_mission(MISSION), list(MISSION.conditions), init,
+                   list(MISSION.volatile), chooser, len(ticks))
+    assert chooser.mismatch is None, (to_text(system.tree), chooser.mismatch)
+    assert [t.events for t in run.ticks] == [t.events for t in ticks], to_text(system.tree)
+
+
+def _random_run(system, rng: random.Random, n: int):
+    from smtbt.explore import stepper
+    st = stepper(system)
+    state = rng.choice(list(st.initial()))
+    states = [state]
+    for _ in range(n):
+        _, state = rng.choice(list(st.successors(state)))
+        states.append(state)
+    return states
+
+
+@pytest.mark.slow
+def test_system_runs_replay_in_btcpp():
+    """Random runs of the system, and counterexamples to random specs, replayed in BT.CPP
+    with scripted leaves: BT.CPP makes exactly the same events, tick by tick."""
+    from btcpp_gen import random_spec
+    from smtbt.explore import stepper
+    from smtbt.verify import Verdict, check
+    n = cex = 0
+    for seed in range(COUNT // 4):
+        rng = random.Random(seed)
+        tree = random_tree(rng, rng.randint(1, 4), REPLAY_LEAVES)
+        try:
+            system = compile_system(MISSION, tree)
+        except Exception:  # noqa: BLE001 - static errors, as in _case
+            continue
+        _replay(system, _random_run(system, rng, 40))
+        n += 1
+        r = check(system, random_spec(rng, tree), "explicit")
+        if r.verdict is Verdict.VIOLATED:
+            st = stepper(system)
+            steps = list(r.counterexample.prefix) + list(r.counterexample.loop) * 3
+            states = [(s.pc, st.mask(s.conditions), tuple(s.counters),
+                       system.events.index(s.event)) for s in steps]
+            first = next(i for i in st.initial() if any(t == states[0]
+                                                       for _, t in st.successors(i)))
+            _replay(system, [first] + states)
+            cex += 1
+    assert n >= COUNT // 5 and cex > n // 4, (n, cex)
