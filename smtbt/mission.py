@@ -31,7 +31,7 @@ SEMANTICS = ("btcpp", "paper")
 NAME_RE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 MAX_RUNNING_BOUND = 15
 _TOP_KEYS = {"name", "description", "conditions", "spec", "running_bound", "volatile", "init",
-             "actions", "grammar", "semantics", "instances"}
+             "actions", "grammar", "semantics", "instances", "specs"}
 _ACTION_KEYS = {"requires", "results", "on_running", "on_failure", "running_bound", "may_fail"}
 
 
@@ -64,6 +64,8 @@ class Mission:
     semantics: str = "btcpp"                    # "btcpp" | "paper" (docs/semantics.md)
     # models of single node instances, by their XML ``name``: (instance, action model)
     instances: tuple[tuple[str, Action], ...] = ()
+    # named specs (``[specs]``): (name, LTL text), checked like the spec when the file is read
+    specs: tuple[tuple[str, str], ...] = ()
     _by_name: dict = field(default_factory=dict, compare=False, hash=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -259,7 +261,8 @@ class _Builder:
         else:
             raise self.fail("'spec' must be an LTL formula (a string) or a list of conjuncts", "spec")
         mission = Mission(name, description, conditions, actions, tuple(init), volatile, bound,
-                          L.TRUE, spec_text, self.source, grammar, semantics, tuple(instances))
+                          L.TRUE, spec_text, self.source, grammar, semantics, tuple(instances),
+                          self.named_specs(raw))
         from .spec import parse_spec  # spec checking needs the mission's names
         try:
             spec = parse_spec(spec_text, mission)
@@ -269,7 +272,24 @@ class _Builder:
                 col = col + e.column  # column inside the quoted formula on the same line
             raise MissionError(f"spec: {e.message}", source=self.source, line=line,
                                column=col) from None
+        for sname, text in mission.specs:
+            try:
+                parse_spec(text, mission)
+            except SmtbtError as e:
+                line, col = _locate(self.text, sname, "specs")
+                raise MissionError(f"specs.{sname}: {e.message}", source=self.source,
+                                   line=line, column=col) from None
         return mission.with_spec(spec, spec_text)
+
+    def named_specs(self, raw: dict[str, Any]) -> tuple[tuple[str, str], ...]:
+        table = raw.get("specs", {})
+        if not isinstance(table, dict) or not all(isinstance(v, str) for v in table.values()):
+            raise self.fail("'specs' must be a table of name = \"LTL\"", "specs")
+        for sname in table:
+            if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_.-]*", sname):
+                raise self.fail(f"spec name {sname!r} is not a name [A-Za-z_][A-Za-z0-9_.-]*",
+                                sname, "specs")
+        return tuple(table.items())
 
     def string(self, raw: dict, key: str) -> str:
         v = raw[key]

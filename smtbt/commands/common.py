@@ -90,7 +90,8 @@ def add_tree_args(p: argparse.ArgumentParser) -> None:
     add_mission_arg(p)
     add_bt_arg(p)
     p.add_argument("--spec", metavar="LTL", help="check this formula instead of the mission's "
-                                                 "spec (or @FILE)")
+                                                 "spec; @NAME: the mission's spec NAME (its "
+                                                 "[specs] table); @FILE: a file")
 
 
 def read_arg_text(value: str, what: str) -> tuple[str, str | None]:
@@ -107,6 +108,17 @@ def read_arg_text(value: str, what: str) -> tuple[str, str | None]:
     except UnicodeDecodeError as e:
         raise SmtbtError(f"{what} file is not UTF-8 text (byte {e.start})",
                          source=str(path)) from None
+
+
+def spec_arg(value: str, mission: Mission) -> tuple[str, str | None]:
+    """``--spec``: an LTL formula, ``@NAME`` of a spec in the mission's ``[specs]``, or @FILE."""
+    named = dict(mission.specs)
+    if value.startswith("@") and value[1:] in named:
+        if Path(value[1:]).exists():
+            raise SmtbtError(f"--spec {value}: both a spec of mission {mission.name!r} and a "
+                             f"file; write ./{value[1:]} for the file")
+        return named[value[1:]], f"specs.{value[1:]}"
+    return read_arg_text(value, "spec")
 
 
 def load_tree(value: str, mission: Mission | None = None,
@@ -136,7 +148,7 @@ def load_inputs(args: argparse.Namespace) -> Inputs:
     mission = mission_of(args)
     tree, tree_source = load_tree(args.bt, mission, getattr(args, "tree", None))
     if getattr(args, "spec", None):
-        spec_text, spec_source = read_arg_text(args.spec, "spec")
+        spec_text, spec_source = spec_arg(args.spec, mission)
         formula = parse_spec(spec_text, mission, spec_source or "--spec")
     else:
         spec_text, formula = mission.spec_text, mission.spec

@@ -148,7 +148,7 @@ class _Builder:
         label = t.kind if isinstance(t, Node) else t.name
         for key, value in t.attrs:
             if key not in known and key not in LABELS:
-                if ntype.category == "leaf" or isinstance(t, Leaf):
+                if ntype.category == "leaf" or isinstance(t, Leaf) or ntype.open_ports:
                     self.unmodelled.append(f"{label}.{key}={value}")
                 else:
                     raise self.fail(f"{ntype.name}: unknown attribute {key!r} (its ports: "

@@ -98,4 +98,6 @@ class NodeType:
     # a library leaf: the status it returns (may call ctx.choose); it emits no event
     leaf: Callable[[Ctx], str] | None = None
     description: str = ""
+    # attributes beyond the ports are kept, not modelled (SubTree's port remappings)
+    open_ports: bool = False
     aliases: tuple[str, ...] = field(default=())

@@ -216,7 +216,7 @@ KEEP_RUNNING = _decorator(
     can_skip=lambda p, kids: False)
 SUBTREE = _decorator("SubTree", "src/decorators/subtree_node.cpp", _subtree,
                      "the root of another <BehaviorTree>, inlined; passes its status through",
-                     ports=(Port("ID", "str", None),))
+                     ports=(Port("ID", "str", None),), open_ports=True)
 
 DECORATORS = (INVERTER, FORCE_SUCCESS, FORCE_FAILURE, RETRY, REPEAT, KEEP_RUNNING, RUN_ONCE,
               TIMEOUT, DELAY, SUBTREE)

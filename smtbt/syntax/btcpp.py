@@ -94,7 +94,7 @@ class _Builder(xml.sax.ContentHandler):
 
 
 def parse_xml(text: str, source: str | None = None, mission: Mission | None = None,
-              tree_id: str | None = None) -> Tree:
+              tree_id: str | None = None, also: tuple[tuple[str, str], ...] = ()) -> Tree:
     """The tree of a BT.CPP XML text; every failure is a located ``SyntaxError_``.
 
     ``tree_id`` picks the ``<BehaviorTree>`` to verify when the file has several and no
@@ -102,6 +102,8 @@ def parse_xml(text: str, source: str | None = None, mission: Mission | None = No
     """
     trees: dict[str, tuple[_Element, str | None]] = {}
     models: list[tuple[_Element, str | None]] = []
+    for other_text, other_source in also:   # files registered before this one, as in C++
+        _document(other_text, other_source, trees, set(), models)
     root = _document(text, source, trees, set(), models)
     main = tree_id or root.attrs.get("main_tree_to_execute")
     if main is None:
@@ -128,6 +130,7 @@ def _read(text: str, source: str | None) -> _Element:
         raise SyntaxError_(f"XML is too long ({len(text)} characters, at most {MAX_TEXT})",
                            source=source)
     text = _BARE_AMP.sub("&amp;", text)     # what tinyxml2 accepts: a bare & in a script
+    text = _blank_outside_root(text)
     builder = _Builder(source)
     try:
         defusedxml.sax.parseString(text.encode("utf-8"), builder, forbid_dtd=False,
@@ -145,6 +148,18 @@ def _read(text: str, source: str | None) -> _Element:
         raise SyntaxError_(f"XML: refused: {e}", source=source, **_where(builder)) from None
     assert builder.root is not None  # expat rejects a document without an element
     return builder.root
+
+
+def _blank_outside_root(text: str) -> str:
+    """Text before the first element or after the last one (tinyxml2 keeps it as a text node
+    that BT.CPP never reads; expat refuses it), blanked with positions kept."""
+    first, last = text.find("<"), text.rfind(">")
+    if first < 0 or last < first:
+        return text
+
+    def blank(part: str) -> str:
+        return "".join(c if c in "\r\n" else " " for c in part)
+    return blank(text[:first]) + text[first:last + 1] + blank(text[last + 1:])
 
 
 def _where(builder: _Builder) -> dict[str, int]:
@@ -168,9 +183,8 @@ def _document(text: str, source: str | None, trees: dict, seen: set,
         raise _fail(f"<root>: BTCPP_format={fmt!r} is not 3 or 4", root, source)
     for el in root.children:
         if el.tag == "BehaviorTree":
-            tid = el.attrs.get("ID", "")      # BT.CPP loads one tree without an ID
-            if tid in trees and not tid:
-                raise _fail("a second <BehaviorTree> without an ID", el, source)
+            # BT.CPP names a tree without an ID BehaviorTree_0, _1, ... (xml_parsing.cpp)
+            tid = el.attrs.get("ID") or f"BehaviorTree_{sum(1 for k in trees if k.startswith('BehaviorTree_'))}"
             if tid in trees:
                 raise _fail(f"<BehaviorTree ID={tid!r}> is defined twice", el, source)
             trees[tid] = (el, source)
