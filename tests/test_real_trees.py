@@ -55,6 +55,9 @@ def test_real_tree(entry):
         assert e.value.line is not None, text
         return
     m, system = _load(entry)
+    # XML -> smtbt -> XML keeps the tree, its ports, names and SubTree remappings
+    from smtbt.export.btcpp import to_xml
+    assert parse_xml(to_xml(system), "back.xml", m) == system.tree
     named = dict(m.specs)
     assert entry.get("expect"), "every imported tree has expectations"
     for name, want in entry["expect"].items():

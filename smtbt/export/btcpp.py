@@ -154,8 +154,17 @@ def _document(system: System, header: list[str], kinds: dict[str, str]) -> str:
            "<!--", *(_comment("  " + h) for h in header), "-->",
            f'<root BTCPP_format="4" main_tree_to_execute="{MAIN}">',
            f'  <BehaviorTree ID="{MAIN}">']
-    _tree(system.tree, 2, out)
-    out += ["  </BehaviorTree>", "  <TreeNodesModel>"]
+    subtrees: dict[str, Tree] = {}
+    _tree(system.tree, 2, out, subtrees)
+    out.append("  </BehaviorTree>")
+    done: set[str] = set()
+    while len(done) < len(subtrees):        # SubTree nodes refer to trees of their own
+        sid = next(k for k in subtrees if k not in done)
+        done.add(sid)
+        out.append(f"  <BehaviorTree ID={quoteattr(sid)}>")
+        _tree(subtrees[sid], 2, out, subtrees)
+        out.append("  </BehaviorTree>")
+    out.append("  <TreeNodesModel>")
     order = [a.name for a in system.mission.actions] + list(system.mission.conditions)
     for name in sorted(kinds, key=order.index):
         tag = "Action" if kinds[name] == ACTION else "Condition"
@@ -164,12 +173,22 @@ def _document(system: System, header: list[str], kinds: dict[str, str]) -> str:
     return "\n".join(out) + "\n"
 
 
-def _tree(tree: Tree, indent: int, out: list[str]) -> None:
-    """Append the elements of ``tree``; iterative so that deep trees cannot overflow."""
+def _tree(tree: Tree, indent: int, out: list[str], subtrees: dict[str, Tree]) -> None:
+    """Append the elements of ``tree``; iterative so that deep trees cannot overflow.
+
+    A ``SubTree`` node is written as the reference BT.CPP reads, ``<SubTree ID=.../>`` with
+    its remappings; its tree goes to ``subtrees``, to be written as a ``<BehaviorTree>``.
+    """
     stack: list[tuple[Tree, int, bool]] = [(tree, indent, False)]
     while stack:
         t, ind, closing = stack.pop()
         pad = "  " * ind
+        if isinstance(t, Node) and t.kind == "SubTree" and t.attr("ID") is not None:
+            sid = t.attr("ID")
+            if subtrees.setdefault(sid, t.children[0]) != t.children[0]:
+                raise SmtbtError(f"two different trees named {sid!r} under SubTree nodes")
+            out.append(f"{pad}<SubTree{_attrs(t.attrs)}/>")
+            continue
         if isinstance(t, Node):
             tag = CONTROL.get(t.kind, t.kind)
             if closing:

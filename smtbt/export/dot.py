@@ -18,13 +18,16 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .. import logic as L
-from ..system import ACTION, CONDITION, FAILURE, HOLE, RUNNING, SUCCESS, System
-from ..tree import FALLBACK, Node, Tree, to_text
+from ..nodes import lookup
+from ..system import ACTION, CONDITION, FAILURE, HALTED, HOLE, RUNNING, SUCCESS, System
+from ..tree import FALLBACK, Leaf, Node, Tree, to_text
 from ..verify.result import Lasso, Step
 
 __all__ = ["tree_dot", "counterexample_dot", "export", "STATUS_COLOURS"]
 
-STATUS_COLOURS = {SUCCESS: "#9be29b", FAILURE: "#f4a3a3", RUNNING: "#f9d27c"}
+STATUS_COLOURS = {SUCCESS: "#9be29b", FAILURE: "#f4a3a3", RUNNING: "#f9d27c",
+                  HALTED: "#a9c4eb"}
+LIBRARY_LEAF = "library"
 _SYMBOL = {FALLBACK: "?", "->": "\u2192"}
 _FONT = "Helvetica"
 
@@ -36,12 +39,14 @@ class _Shape:
     id: int
     parent: int | None
     label: str
-    kind: str            # "control" | ACTION | CONDITION | HOLE
-    leaf: int | None     # location index (program counter) of a leaf
+    kind: str            # "control" | "decorator" | ACTION | CONDITION | HOLE | LIBRARY_LEAF
+    leaf: int | None     # leaf occurrence (left to right) of a leaf
 
 
 def _shapes(system: System) -> list[_Shape]:
-    """The tree's nodes in preorder; leaves carry their location (left-to-right order)."""
+    """The tree's nodes in preorder; leaves carry their occurrence number (left to right)."""
+    kinds = {loc.leaf: loc.kind for loc in system.locations
+             if loc.leaf >= 0 and loc.kind in (ACTION, CONDITION, HOLE)}
     out: list[_Shape] = []
     stack: list[tuple[Tree, int | None]] = [(system.tree, None)]
     leaf = 0
@@ -49,14 +54,29 @@ def _shapes(system: System) -> list[_Shape]:
         t, parent = stack.pop()
         i = len(out)
         if isinstance(t, Node):
-            out.append(_Shape(i, parent, _SYMBOL[t.kind], "control", None))
+            ntype = lookup(t.kind)
+            kind = "decorator" if ntype is not None and ntype.category == "decorator" \
+                else "control"
+            label = _SYMBOL.get(t.kind, t.kind)
+            params = [f"{k}={v}" for k, v in t.attrs if k != "name"]
+            if t.kind not in _SYMBOL and (params or t.attr("name")):
+                label += "\n" + " ".join(([t.attr("name")] if t.attr("name") else []) + params)
+            out.append(_Shape(i, parent, label, kind, None))
             stack.extend((c, i) for c in reversed(t.children))
         else:
-            loc = system.locations[leaf]
-            label = f"<{loc.name}>" if loc.kind == HOLE else loc.name
-            out.append(_Shape(i, parent, label, loc.kind, leaf))
+            kind = kinds.get(leaf, LIBRARY_LEAF)
+            label = f"<{t.symbol}>" if kind == HOLE else t.name  # type: ignore[union-attr]
+            if isinstance(t, Leaf) and t.attr("name"):
+                label += f"\n{t.attr('name')}"
+            out.append(_Shape(i, parent, label, kind, leaf))
             leaf += 1
     return out
+
+
+def _leaf_of(system: System, pc: int) -> int | None:
+    """The leaf occurrence a location belongs to (None: an idle tick)."""
+    leaf = system.locations[pc].leaf
+    return leaf if leaf >= 0 else None
 
 
 def _q(text: str) -> str:
@@ -65,7 +85,12 @@ def _q(text: str) -> str:
 
 def _attrs(shape: _Shape, fill: str | None = None, dim: bool = False) -> dict[str, str]:
     if shape.kind == "control":
-        a = {"shape": "box", "width": "0.45", "height": "0.4", "fontsize": "18"}
+        big = len(shape.label) <= 2
+        a = {"shape": "box", "width": "0.45", "height": "0.4", "fontsize": "18" if big else "11"}
+    elif shape.kind == "decorator":
+        a = {"shape": "hexagon", "fontsize": "11"}
+    elif shape.kind == LIBRARY_LEAF:
+        a = {"shape": "box", "style": "rounded", "fontsize": "11"}
     elif shape.kind == ACTION:
         a = {"shape": "box", "style": "filled", "fillcolor": "#c8c8c8"}
     elif shape.kind == CONDITION:
@@ -120,10 +145,14 @@ def _spans(shapes: list[_Shape]) -> dict[int, tuple[int, int]]:
     return span
 
 
-def _sources(lasso: Lasso) -> list[int]:
-    """The program counter each step was taken from: the previous step's ``pc`` (0 first)."""
+def _sources(system: System, lasso: Lasso) -> list[int]:
+    """The location each step was taken from: the previous step's ``pc`` (first: the initial
+    location that emits the first event)."""
     steps = lasso.prefix + lasso.loop
-    return [0] + [s.pc for s in steps[:-1]]
+    first = next((pc for pc, _ in system.initial
+                  if any(t.event == steps[0].event for t in system.outgoing(pc))),
+                 system.initial[0][0])
+    return [first] + [s.pc for s in steps[:-1]]
 
 
 def _status(system: System, pc: int, step: Step) -> str:
@@ -163,7 +192,7 @@ def counterexample_dot(system: System, lasso: Lasso, formula: L.Formula | None =
     shapes = _shapes(system)
     by_leaf = {s.leaf: s for s in shapes if s.leaf is not None}
     parent = {s.id: s.parent for s in shapes}
-    sources = _sources(lasso)
+    sources = _sources(system, lasso)
     loop_at = len(lasso.prefix)          # 0-based index of the loop's first step
     title = f"{system.mission.name}: {to_text(system.tree)}"
     if formula is not None:
@@ -180,16 +209,24 @@ def counterexample_dot(system: System, lasso: Lasso, formula: L.Formula | None =
         for k, step in enumerate(steps):
             pc = sources[first + k]
             st = _status(system, pc, step)
-            leaf = by_leaf[pc]
+            at = _leaf_of(system, pc)
+            if at is None:                # an idle tick: no leaf to colour
+                continue
+            leaf = by_leaf[at]
             order.setdefault(leaf.id, []).append(first + k + 1)
+            if st == HALTED:              # a halt colours the halted action only
+                status[leaf.id] = st
+                continue
             node: int | None = leaf.id
             while node is not None:       # a control node returns its last ticked leaf's status
                 status[node] = st
                 node = parent[node]
         pending: set[int] = set()
-        if not steps[-1].ends_tick:       # nodes whose subtree holds the next leaf go on
-            nxt = steps[-1].pc
-            node = parent[by_leaf[sources[first + len(steps) - 1]].id]
+        last_leaf = _leaf_of(system, sources[first + len(steps) - 1])
+        nxt = _leaf_of(system, steps[-1].pc)
+        if not steps[-1].ends_tick and last_leaf is not None and nxt is not None:
+            # nodes whose subtree holds the next leaf go on
+            node = parent[by_leaf[last_leaf].id]
             while node is not None:
                 if span[node][0] <= nxt <= span[node][1]:
                     pending.add(node)
@@ -230,7 +267,8 @@ def counterexample_dot(system: System, lasso: Lasso, formula: L.Formula | None =
     out.append(f"  p{last}_n0 -> p{loop_panel}_n0 [arrowhead=normal, style=dashed, "
                f"color=\"#3465a4\", constraint=false, "
                f"label=\"repeats from position {loop_at + 1}\", fontcolor=\"#3465a4\"{clip}];")
-    out.append("  // fill: green success, red failure, orange running; grey dashed: not ticked;")
+    out.append("  // fill: green success, red failure, orange running, blue halted; grey dashed:")
+    out.append("  // not ticked;")
     out.append("  // white bold: still running its children; double border: the loop's first event;")
     out.append("  // numbers: positions of the leaf's events in the run (from 1)")
     out.append("}")

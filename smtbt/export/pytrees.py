@@ -168,6 +168,11 @@ def _lits(lits: Lits | None) -> str:
 
 def to_module(system: System, formula: L.Formula | None = None) -> str:
     """The Python source of the module; pure and deterministic."""
+    if system.semantics != "paper":
+        raise SmtbtError("the py_trees export writes the paper semantics only: py_trees' "
+                         "composites and decorators halt and count differently from "
+                         "BehaviorTree.CPP's, and no py_trees tree is yet tested to run as the "
+                         "verified btcpp semantics; use --semantics paper, or --format btcpp")
     models = leaf_models(system)
     m = system.mission
     order = [a.name for a in m.actions]
