@@ -11,7 +11,12 @@ prints the median over ``--runs`` runs of
 and the number of reachable states (the explicit engine's count). The mission's negated spec is
 not timed with Spin: Spin's own LTL translation of it runs for minutes on alarm and patrol2.
 
-Usage: ``python scripts/bench_check.py [--runs N] [--no-spin]``
+A second table puts the two semantics side by side in the same run: each paper tree checked
+under ``paper`` and under ``btcpp`` (ReactiveSequence/ReactiveFallback, halts, per-instance
+progress), and the largest real BT.CPP example trees (``tests/corpus/real``) under ``btcpp``:
+states, explicit and symbolic time (median), and the verdict of the mission's spec.
+
+Usage: ``python scripts/bench_check.py [--runs N] [--no-spin] [--semantics-only]``
 """
 
 from __future__ import annotations
@@ -73,11 +78,71 @@ def spin_time(mission, tree: Tree, formula: L.Formula, runs: int) -> tuple[float
     return statistics.median(times), holds
 
 
+REAL = ["btcpp/t05_crossdoor", "btcpp/t04_reactive_sequence_a", "btcpp/t06_subtree_port_remapping",
+        "btcpp/t17_blackboard_backup", "btcpp/t15_nodes_mocking"]
+
+
+def timed(mission, tree: Tree, formula: L.Formula, engine: str, runs: int):
+    times = []
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        r = check(compile_system(mission, tree), formula, engine)
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times), r
+
+
+def semantics_rows(runs: int) -> list[list[str]]:
+    import tomllib
+    from smtbt.syntax.btcpp import parse_xml
+    cases = []
+    for name, trees in PAPER_TREES.items():
+        m = load_mission(name)
+        tree = parse_tree(trees[0])
+        for sem in ("paper", "btcpp"):
+            cases.append((f"{name} {trees[0]}", sem, m.with_semantics(sem), tree))
+    real = ROOT / "tests" / "corpus" / "real"
+    index = {e["xml"][:-4]: e for e in tomllib.loads((real / "INDEX.toml").read_text())["tree"]}
+    for stem in REAL:
+        e = index[stem]
+        m = load_mission(real / e["mission"])
+        tree = parse_xml((real / e["xml"]).read_text(), e["xml"], m, e.get("main"))
+        cases.append((stem.split("/")[-1], "btcpp", m, tree))
+    rows = []
+    for label, sem, m, tree in cases:
+        secs_e, r_e = timed(m, tree, m.spec, "explicit", runs)
+        secs_s, r_s = timed(m, tree, m.spec, "symbolic", runs)
+        system = compile_system(m, tree)
+        rows.append([label[:60], sem, str(len(system.locations)), str(len(system.variables)),
+                     str(r_e.stats.get("states", 0)), f"{secs_e * 1000:.2f}",
+                     f"{secs_s * 1000:.0f}", r_e.verdict.value, r_s.verdict.value])
+    return rows
+
+
+def table(head: list[str], rows: list[list[str]]) -> None:
+    widths = [max(len(r[i]) for r in [head] + rows) for i in range(len(head))]
+    print("| " + " | ".join(h.ljust(w) for h, w in zip(head, widths)) + " |")
+    print("|" + "|".join("-" * (w + 2) for w in widths) + "|")
+    for r in rows:
+        print("| " + " | ".join(c.ljust(w) for c, w in zip(r, widths)) + " |")
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=5, help="runs per measurement (median)")
     ap.add_argument("--no-spin", action="store_true", help="skip the Spin columns")
+    ap.add_argument("--semantics-only", action="store_true",
+                    help="only the paper-vs-btcpp table")
     args = ap.parse_args(argv)
+    if not args.semantics_only:
+        paper_table(args)
+        print()
+    print(f"the two semantics, median of {args.runs} runs (the mission's spec)")
+    table(["tree", "semantics", "locations", "variables", "states", "explicit ms",
+           "symbolic ms", "explicit", "symbolic"], semantics_rows(args.runs))
+    return 0
+
+
+def paper_table(args: argparse.Namespace) -> None:
     use_spin = not args.no_spin
     if use_spin:
         from spin_oracle import spin_available
@@ -105,13 +170,8 @@ def main(argv: list[str] | None = None) -> int:
             else:
                 row.append("-")
         rows.append(row)
-    widths = [max(len(r[i]) for r in [head] + rows) for i in range(len(head))]
     print(f"median of {args.runs} runs; Spin = export + spin -a + gcc + pan, wall clock")
-    print("| " + " | ".join(h.ljust(w) for h, w in zip(head, widths)) + " |")
-    print("|" + "|".join("-" * (w + 2) for w in widths) + "|")
-    for r in rows:
-        print("| " + " | ".join(c.ljust(w) for c, w in zip(r, widths)) + " |")
-    return 0
+    table(head, rows)
 
 
 if __name__ == "__main__":

@@ -27,7 +27,12 @@ class Inputs:
     tree_source: str
 
     def system(self) -> System:
-        return compile_system(self.mission, self.tree, self.tree_source)
+        """The compiled system (compiled once: every caller reads the same object)."""
+        cached = self.__dict__.get("_system")
+        if cached is None:
+            cached = compile_system(self.mission, self.tree, self.tree_source)
+            object.__setattr__(self, "_system", cached)
+        return cached
 
 
 def positive_int(text: str) -> int:
@@ -133,15 +138,28 @@ def load_tree(value: str, mission: Mission | None = None,
     return parse_tree(text, source or "--bt"), source or "--bt"
 
 
-def describe(inputs: Inputs) -> dict[str, str]:
-    """What was checked, for the first lines of a report and of its JSON."""
-    return {"mission": inputs.mission.name, "tree": to_text(inputs.tree),
-            "spec": L.to_text(inputs.formula)}
+def describe(inputs: Inputs) -> dict[str, object]:
+    """What was checked, for the first lines of a report and of its JSON.
+
+    ``unmodelled``: the ports and attributes the tree keeps but the semantics does not read
+    (blackboard remappings, leaf ports), so that a reader knows the verdict ignores them.
+    """
+    out: dict[str, object] = {"mission": inputs.mission.name,
+                              "semantics": inputs.mission.semantics,
+                              "tree": to_text(inputs.tree), "spec": L.to_text(inputs.formula)}
+    unmodelled = list(inputs.system().unmodelled)
+    if unmodelled:
+        out["unmodelled"] = unmodelled
+    return out
 
 
 def print_header(inputs: Inputs) -> None:
-    for key, value in describe(inputs).items():
-        print(f"{key + ':':<8} {value}")
+    d = describe(inputs)
+    print(f"mission: {d['mission']} ({d['semantics']} semantics)")
+    for key in ("tree", "spec"):
+        print(f"{key + ':':<8} {d[key]}")
+    if "unmodelled" in d:
+        print(f"kept, not modelled: {', '.join(d['unmodelled'])}")  # type: ignore[arg-type]
 
 
 def load_inputs(args: argparse.Namespace) -> Inputs:

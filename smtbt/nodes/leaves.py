@@ -1,7 +1,8 @@
 """BehaviorTree.CPP 4.8.2's built-in leaves, used where the mission does not model them.
 
 They have no effect on the mission's conditions and emit no event: what they do shows only in
-the control flow. ``ScriptCondition``'s script is not read: its result is the environment's
+the control flow. Their scripts and blackboard ports are kept on the tree and reported as not
+modelled. ``ScriptCondition``'s script is not read: its result is the environment's
 choice. ``Sleep`` with ``msec > 0`` is RUNNING at its first tick and then ends at any tick
 (time is abstracted as for ``Delay``).
 """
@@ -41,16 +42,13 @@ ALWAYS_SUCCESS = _leaf("AlwaysSuccess", _ACTIONS + "always_success_node.h", _con
 ALWAYS_FAILURE = _leaf("AlwaysFailure", _ACTIONS + "always_failure_node.h", _const(FAILURE),
                        "fails")
 SCRIPT = _leaf("Script", _ACTIONS + "script_node.h", _const(SUCCESS),
-               "runs a script (not modelled: it succeeds)", ports=(Port("code", "str", ""),))
+               "runs a script (not modelled: it succeeds)")
 SET_BLACKBOARD = _leaf("SetBlackboard", _ACTIONS + "set_blackboard_node.h", _const(SUCCESS),
-                       "writes the blackboard (not modelled: it succeeds)",
-                       ports=(Port("value", "str", ""), Port("output_key", "str", "")))
+                       "writes the blackboard (not modelled: it succeeds)")
 UNSET_BLACKBOARD = _leaf("UnsetBlackboard", _ACTIONS + "unset_blackboard_node.h",
-                         _const(SUCCESS), "erases a blackboard entry (not modelled: it succeeds)",
-                         ports=(Port("key", "str", ""),))
+                         _const(SUCCESS), "erases a blackboard entry (not modelled: it succeeds)")
 SCRIPT_CONDITION = _leaf("ScriptCondition", _ACTIONS + "script_condition.h", _script_condition,
-                         "evaluates a script (not modelled: either result)",
-                         ports=(Port("code", "str", ""),))
+                         "evaluates a script (not modelled: either result)")
 SLEEP = _leaf("Sleep", "src/actions/sleep_node.cpp", _sleep,
               "RUNNING for msec milliseconds (here: any number of ticks), then succeeds",
               ports=(Port("msec", "int", None, minimum=0),),
