@@ -20,7 +20,6 @@ from ..search.mcts import Search, SearchOptions
 from ..search.synth import SynthResult, synthesize
 from ..search.value import Weights
 from ..tree import to_text
-from ..errors import SmtbtError
 from .common import add_mission_arg, finite_float, mission_of, positive_float, positive_int, read_arg_text
 
 DEFAULTS = SearchOptions()
@@ -107,10 +106,6 @@ def options_from(args: argparse.Namespace) -> SearchOptions:
 
 def run(args: argparse.Namespace) -> int:
     mission = mission_of(args)
-    if mission.semantics != "paper":
-        raise SmtbtError("synth searches the paper's grammar under the paper semantics; "
-                         "synthesis over the BT.CPP library is not built yet: use "
-                         "--semantics paper")
     formula = None
     if args.spec:
         from ..spec import parse_spec

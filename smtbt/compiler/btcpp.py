@@ -19,11 +19,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from ..errors import CompileError
-from ..mission import IDLE, Action, Lit, Mission
+from ..mission import IDLE, UNKNOWN, Action, Lit, Mission
 from ..nodes import LIBRARY, lookup, parse_port
 from ..nodes.base import COMPLETED, FAILURE, RUNNING, SKIPPED, SUCCESS, NodeType, Return, Tick
-from ..system import (ACTION, CONDITION, HALT, HALTED, IDLE_TICK, Guard, Location, StateVar,
-                      System, Transition)
+from ..system import (ACTION, CONDITION, HALT, HALTED, HOLE, IDLE_TICK, Guard, Location,
+                      StateVar, System, Transition)
 from ..tree import Hole, Leaf, Node, Tree
 from .paper import unknown_leaf
 from .paths import Infeasible, Path, Value, all_paths
@@ -93,9 +93,11 @@ class _Builder:
             self.insts.append(inst)
             if parent is not None:
                 self.insts[parent].children.append(inst.id)
-            if isinstance(t, Hole):
-                raise self.fail(f"hole <{t.symbol}>: the btcpp semantics verifies complete trees",
-                                t)
+            if isinstance(t, Hole):     # a search-grammar hole: emits unknown, runs forever
+                inst.leaf_no = leaf_no
+                leaf_no += 1
+                inst.kind = HOLE
+                continue
             attrs = t.attrs
             inst.name = dict(attrs).get("name")
             for key, value in attrs:
@@ -357,7 +359,7 @@ class _Run:
                 and child.type.category != "leaf":
             idle = self.path.test(child.vars["running"], "==", 0)
             self.path.set(parent.vars["was_idle"], 1 if idle else 0)
-        if child.kind == CONDITION:
+        if child.kind in (CONDITION, HOLE):
             return "emit", k
         if child.kind == ACTION:
             if child.keeps_status:
@@ -461,7 +463,8 @@ class _Compiler:
         kind, tick_start = key[0], key[-1]
         if kind == "leaf":
             inst = self.insts[key[1]]
-            loc = Location(n, inst.tree.name, inst.kind, inst.leaf_no, tick_start, inst.name)
+            name = inst.tree.symbol if isinstance(inst.tree, Hole) else inst.tree.name
+            loc = Location(n, name, inst.kind, inst.leaf_no, tick_start, inst.name)
         elif kind == "halt":
             halts, j = key[1], key[2]
             inst = self.insts[halts[j][0]]
@@ -477,6 +480,8 @@ class _Compiler:
     def leaf_outcomes(self, inst: Inst) -> list[tuple[str, str, Guard, tuple[Lit, ...],
                                                       Value | None, bool | None, tuple]]:
         """(event, status, condition guard, sets, progress value after, was idle, tests)."""
+        if inst.kind == HOLE:
+            return [(UNKNOWN, RUNNING, Guard(), (), None, False, ())]
         if inst.kind == CONDITION:
             lit = ((inst.tree.name, True),)
             return [(inst.tree.name + "_s", SUCCESS, Guard(lit), (), None, True, ()),

@@ -79,8 +79,10 @@ def analyse(system: System) -> list[Abs | None]:
             mf |= bit[c]
     vol = sum(bit[c] for c in system.volatile)
     at: list[Abs | None] = [None] * len(system.locations)
-    at[0] = (mt, mf)
-    work = [0]
+    work = []
+    for pc, _ in system.initial:      # every location a run may start at
+        at[pc] = (mt, mf)
+        work.append(pc)
     while work:
         pc = work.pop()
         a = at[pc]
@@ -112,15 +114,11 @@ def live_locations(system: System) -> frozenset[int]:
 
 def live_holes(system: System) -> list[int]:
     """Indices (among the tree's holes, left to right) of the holes some run may reach."""
+    from ..tree import Hole, leaves
     live = live_locations(system)
-    out = []
-    k = 0
-    for loc in system.locations:
-        if loc.kind == HOLE:
-            if loc.index in live:
-                out.append(k)
-            k += 1
-    return out
+    reached = {loc.leaf for loc in system.locations if loc.kind == HOLE and loc.index in live}
+    hole_leaves = [i for i, t in enumerate(leaves(system.tree)) if isinstance(t, Hole)]
+    return [k for k, leaf in enumerate(hole_leaves) if leaf in reached]
 
 
 def stutter_duplicate(tree: Tree, conditions: frozenset[str] | set[str]) -> bool:

@@ -190,7 +190,7 @@ def _evaluate(tree: Tree, parent: Tree | None, production: Production | None,
         return Evaluation(UNCOVERED, -math.inf, live, 0, 0.0)
     if n_holes == 0 or not live:
         return determined()
-    first_is_hole = system.locations[0].kind == HOLE
+    first_is_hole = all(system.locations[pc].kind == HOLE for pc, _ in system.initial)
     if s.values == "paper" and not s.refute:
         if not first_is_hole and ask(NEVER_UNKNOWN).verdict is Verdict.HOLDS:
             return determined()

@@ -41,12 +41,13 @@ def flatten(t: Tree) -> Tree:
 
 
 def never_fails(t: Tree, mission: Mission) -> bool:
-    """An action without requirement never fails (the system gives it no failure event); a
+    """An action without requirement (that may not fail) never fails (the system gives it no
+    failure event); a
     Fallback with such a child never fails, nor does a Sequence of such children. Holes and
     conditions may fail."""
     if isinstance(t, Leaf):
         a = mission.action(t.name)
-        return a is not None and not a.requires
+        return a is not None and not a.requires and not a.may_fail
     if isinstance(t, Node):
         if t.kind == FALLBACK:
             return any(never_fails(c, mission) for c in t.children)
