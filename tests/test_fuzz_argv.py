@@ -25,24 +25,27 @@ VALUES = ["", "--", "-", "-1", "0", "1", "3", "2.5", "1e999", "nan", "inf", "x",
 
 OPTIONS = {
     "check": ["--bt", "--spec", "--engine", "--bound", "--solver-timeout", "--max-states",
-              "--time-limit", "--json", "--render"],
+              "--time-limit", "--json", "--render", "--semantics", "--tree"],
     "compare": ["--bt", "--spec", "--bound", "--solver-timeout", "--max-states",
-                "--time-limit", "--json"],
-    "export": ["--bt", "--spec", "--format", "-o"],
-    "render": ["--bt", "-o"],
-    "synth": ["--seed", "--time-limit", "--jobs", "--engine", "--max-leaves", "--values",
+                "--time-limit", "--json", "--semantics", "--tree"],
+    "export": ["--bt", "--spec", "--format", "-o", "--semantics", "--tree"],
+    "render": ["--bt", "-o", "--semantics", "--tree"],
+    "synth": ["--semantics", "--seed", "--time-limit", "--jobs", "--engine", "--max-leaves", "--values",
               "--uct-c", "--disable", "--grammar", "--spec", "--width", "--max-candidates",
               "--solver-timeout", "--max-states", "--checkpoint", "--checkpoint-every",
               "--resume", "--json", "--out"],
 }
 FLAGS = {"--json"}
 MISSIONS = ["pickup", "pickup", "alarm", "charge", "mission.toml", "nowhere", ".", ""]
-GOOD = {"--bt": ["(-> GotoA Pickup GotoB Place)", "@tree.bt", "@tree.xml", "(? AtA GotoA)"],
+GOOD = {"--bt": ["(-> GotoA Pickup GotoB Place)", "@tree.bt", "@tree.xml", "(? AtA GotoA)",
+                "(Sequence (RetryUntilSuccessful num_attempts=2 GotoA) Pickup)",
+                "(Parallel success_count=1 GotoA GotoB)"],
         "--spec": ["F Pickup_s", "@spec.ltl", "G !unknown"], "--engine": ["explicit", "symbolic"],
         "--format": ["btcpp", "csp", "dot", "promela", "pytrees"], "-o": ["out.dot", "o.py"],
         "--render": ["cex.dot"], "--out": ["out.bt", "out.xml", "out.dot"],
         "--values": ["paper", "default"], "--disable": ["V1", "V4", "cache"],
-        "--width": ["all", "2"], "--checkpoint": ["new.json"], "--resume": ["ckpt.json"]}
+        "--width": ["all", "2"], "--checkpoint": ["new.json"], "--resume": ["ckpt.json"],
+        "--semantics": ["btcpp", "paper"], "--tree": ["MainTree", "Other"]}
 NUMERIC = {"--bound", "--solver-timeout", "--max-states", "--time-limit", "--seed", "--jobs",
            "--max-leaves", "--uct-c", "--width", "--max-candidates", "--checkpoint-every"}
 NUMBERS = ["0", "-1", "1", "7", "0.001", "1e-300", "1e999", "-inf", "inf", "nan",

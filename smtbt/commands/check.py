@@ -8,7 +8,7 @@ import sys
 
 from ..report import format_result
 from ..verify import ENGINES, Options, Verdict, check
-from .common import (StatusLine, add_tree_args, describe, load_inputs, positive_float,
+from .common import (StatusLine, add_tree_args, describe, file_name, load_inputs, positive_float,
                      positive_int, print_header)
 
 EXIT = {Verdict.HOLDS: 0, Verdict.VIOLATED: 1, Verdict.UNKNOWN: 4}
@@ -22,7 +22,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_tree_args(p)
     add_engine_args(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.add_argument("--render", metavar="FILE",
+    p.add_argument("--render", metavar="FILE", type=file_name,
                    help="draw the counterexample, if any, to FILE (.svg, .png or .dot): the "
                         "tree once per tick, ticked nodes coloured by status, the loop marked")
     p.set_defaults(run=run)

@@ -35,6 +35,13 @@ class Inputs:
         return cached
 
 
+def file_name(text: str) -> str:
+    """argparse type: a file name the system can open (no NUL byte)."""
+    if "\x00" in text:
+        raise argparse.ArgumentTypeError("a file name cannot contain a NUL byte")
+    return text
+
+
 def positive_int(text: str) -> int:
     """argparse type: an integer > 0."""
     try:
@@ -103,6 +110,8 @@ def read_arg_text(value: str, what: str) -> tuple[str, str | None]:
     """``@file`` -> (file text, file name); anything else -> (value, None)."""
     if not value.startswith("@"):
         return value, None
+    if "\x00" in value:
+        raise SmtbtError(f"{what} file name contains a NUL byte")
     path = Path(value[1:])
     try:
         data = path.read_bytes()

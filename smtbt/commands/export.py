@@ -12,7 +12,7 @@ from pathlib import Path
 
 from ..errors import SmtbtError
 from ..export import EXPORTERS, export
-from .common import add_tree_args, load_inputs
+from .common import add_tree_args, file_name, load_inputs
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -24,7 +24,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_tree_args(p)
     p.add_argument("--format", required=True, choices=sorted(EXPORTERS),
                    help="output format")
-    p.add_argument("-o", "--output", metavar="FILE", help="write to FILE instead of stdout")
+    p.add_argument("-o", "--output", metavar="FILE", type=file_name, help="write to FILE instead of stdout")
     p.set_defaults(run=run)
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from ..export.files import PICTURE_FORMATS, format_of, write_tree
-from .common import add_bt_arg, add_mission_arg, load_tree, mission_of
+from .common import add_bt_arg, add_mission_arg, file_name, load_tree, mission_of
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -15,7 +15,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                                    "ellipses. .svg and .png need Graphviz's dot program.")
     add_mission_arg(p)
     add_bt_arg(p)
-    p.add_argument("-o", "--output", required=True, metavar="FILE",
+    p.add_argument("-o", "--output", required=True, metavar="FILE", type=file_name,
                    help=f"the picture to write ({', '.join(PICTURE_FORMATS)})")
     p.set_defaults(run=run)
 

@@ -20,7 +20,8 @@ from ..search.mcts import Search, SearchOptions
 from ..search.synth import SynthResult, synthesize
 from ..search.value import Weights
 from ..tree import to_text
-from .common import add_mission_arg, finite_float, mission_of, positive_float, positive_int, read_arg_text
+from .common import (add_mission_arg, file_name, finite_float, mission_of, positive_float,
+                     positive_int, read_arg_text)
 
 DEFAULTS = SearchOptions()
 
@@ -64,12 +65,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--max-states", type=positive_int, default=DEFAULTS.max_states, metavar="N",
                    help="explicit engine: states per check before it says unknown "
                         f"(default {DEFAULTS.max_states})")
-    p.add_argument("--checkpoint", metavar="FILE",
+    p.add_argument("--checkpoint", metavar="FILE", type=file_name,
                    help="save the search state to FILE (atomically) every few seconds and "
                         "on SIGINT/SIGTERM; see docs/robustness.md")
     p.add_argument("--checkpoint-every", type=positive_float, default=5.0, metavar="SEC",
                    help="seconds between checkpoints (default 5)")
-    p.add_argument("--resume", metavar="FILE",
+    p.add_argument("--resume", metavar="FILE", type=file_name,
                    help="continue the search saved in FILE (same mission and options) and keep "
                         "saving to it (unless --checkpoint); --time-limit is then the time "
                         "of this session")
@@ -80,7 +81,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="dask scheduler address, tcp://HOST:PORT or tls://HOST:PORT (TLS from "
                         "Dask's own configuration, docs/robustness.md)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.add_argument("--out", metavar="FILE", help="write the tree to FILE (.bt, .xml, .py, "
+    p.add_argument("--out", metavar="FILE", type=file_name, help="write the tree to FILE (.bt, .xml, .py, "
                                                  ".dot, .svg, .png)")
     p.set_defaults(run=run)
 
