@@ -61,9 +61,18 @@ def bad(text):
 
 
 def test_unknown_top_key_has_its_line():
-    e = bad(GOOD.replace('spec = "F Pick_s"', 'spec = "F Pick_s"\nspecs = 1'))
-    assert e.line == 4 and "unknown key 'specs' (did you mean spec?)" in e.message
+    e = bad(GOOD.replace('spec = "F Pick_s"', 'spec = "F Pick_s"\nspek = 1'))
+    assert e.line == 4 and "unknown key 'spek' (did you mean spec?)" in e.message
     assert str(e).startswith("m.toml:4:")
+
+
+def test_named_specs():
+    m = parse_mission(GOOD.replace('[init]', '[specs]\npicks = "G F Pick_s"\n[init]'), "m.toml")
+    assert m.specs == (("picks", "G F Pick_s"),)
+    e = bad(GOOD.replace('spec = "F Pick_s"', 'spec = "F Pick_s"\nspecs = 1'))
+    assert "'specs' must be a table" in e.message
+    e = bad(GOOD.replace('[init]', '[specs]\npicks = "G F Nope_s"\n[init]'))
+    assert e.line == 5 and "specs.picks" in e.message
 
 
 def test_unknown_action_key():
