@@ -208,3 +208,21 @@ def test_system_runs_replay_in_btcpp():
             _replay(system, [first] + states)
             cex += 1
     assert n >= COUNT // 5 and cex > n // 4, (n, cex)
+
+
+def test_halted_if_then_else_resets_its_condition():
+    """Found by the py_trees lockstep: halting a running IfThenElse resets its condition child
+    too (BT.CPP: C1_s A_s E_r | C1_f E_h | C1_s A_s E_r); only a failed, not running,
+    IfThenElse leaves it completed."""
+    from btcpp_harness import ScriptedChooser
+    from smtbt.syntax.bt import parse_tree
+    system = compile_system(MISSION, parse_tree("(ReactiveSequence C1 (IfThenElse A E))"))
+    script = ["C1_s A_s E_r", "C1=0 C1_f E_h", "C1=1 C1_s A_s E_r"]
+    chooser = ScriptedChooser(script)
+    run = run_tree(to_xml(system), models_from_mission(MISSION), list(MISSION.conditions),
+                   {"C1": True, "C2": True}, list(MISSION.volatile), chooser, 3)
+    assert chooser.mismatch is None, chooser.mismatch
+    events = [e for t in run.ticks for _, e in t.events]
+    assert events == ["C1_s", "A_s", "E_r", "C1_f", "E_h", "C1_s", "A_s", "E_r"]
+    ends = [False, False, True, False, True, False, False, True]
+    assert first_mismatch(system, events, ends) is None

@@ -1,5 +1,6 @@
-"""py_trees export: the module imports under py_trees 2.x, ticks, and every run it produces is a
-run prefix of our compiled system (100 seeded runs per tree of missions.md)."""
+"""py_trees export, paper semantics (btcpp: test_pytrees_btcpp.py): the module imports under
+py_trees 2.x, ticks, and every run it produces is a run prefix of our compiled system (100
+seeded runs per tree of missions.md)."""
 
 from __future__ import annotations
 

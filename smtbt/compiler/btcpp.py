@@ -26,7 +26,9 @@ from ..system import (ACTION, CONDITION, HALT, HALTED, HOLE, IDLE_TICK, Guard, L
                       StateVar, System, Transition)
 from ..tree import Hole, Leaf, Node, Tree
 from .paper import unknown_leaf
-from .paths import Infeasible, Path, Value, all_paths
+from .paths import Infeasible, Path, TooManyPaths, Value, all_paths
+
+MAX_TRANSITIONS = 200_000     # beyond this the tree is refused (docs/semantics.md)
 
 _SUFFIX = {SUCCESS: "_s", FAILURE: "_f", RUNNING: "_r"}
 # attributes that change what a node does and are not modelled: refused, never ignored
@@ -296,27 +298,34 @@ class _Run:
 
     # -- halting --------------------------------------------------------------------------
     def _halt(self, k: int) -> None:
-        """BT.CPP's haltChild: running actions below get onHalted; members are reset."""
+        """BT.CPP's haltChild: running actions below get onHalted; members are reset.
+
+        What a halted action keeps is decided on the state before the halt (its parent's
+        members are reset by the same halt), then everything is reset in one pass.
+        """
+        order: list[Inst] = []
         stack = [k]
         while stack:
             inst = self.c.insts[stack.pop()]
             stack.extend(reversed(inst.children))
+            order.append(inst)
+        keep = {inst.id: inst.keeps_status and self._parent_idle(inst)
+                for inst in order if inst.kind == ACTION}
+        for inst in order:
             if inst.kind == ACTION:
                 var = inst.vars["progress"]
-                keep = inst.keeps_status and self._parent_idle(inst)
                 if inst.id not in self.halted:
                     self.halted.add(inst.id)
                     value = self.path.now.get(var, ("+", 0))
                     self.held[var] = value
-                    self.halts.append(_Halt(inst.id, value, self.count, keep))
-                if not keep:
+                    self.halts.append(_Halt(inst.id, value, self.count, keep[inst.id]))
+                if not keep[inst.id]:
                     self.path.set(var, 0)
                 continue
             for name, var in inst.vars.items():
                 if not self.c.kept[var]:
                     self.path.set(var, self.c.vars[var].init)
 
-    # -- driving the rules ----------------------------------------------------------------
     def _parent_idle(self, leaf: Inst) -> bool:
         """Is the parent that keeps ``leaf``'s status not RUNNING (so not halted, only reset)?
 
@@ -646,6 +655,8 @@ class _Compiler:
         if tests is None:
             return
         g = Guard(guard.literals, guard.holds, tuple(tests))
+        if len(self.transitions) >= MAX_TRANSITIONS:
+            raise TooManyPaths(f"more than {MAX_TRANSITIONS} transitions")
         self.transitions.append(Transition(src, event, status, g, sets, tuple(updates), target,
                                            ends))
 
@@ -725,7 +736,12 @@ def _simplify(tests: list, sizes: list[int]) -> list | None:
 
 def compile_btcpp(mission: Mission, tree: Tree, source: str | None = None) -> System:
     c = _Compiler(mission, tree, source)
-    initial = c.build()
+    try:
+        initial = c.build()
+    except TooManyPaths as e:
+        # nested Parallel nodes multiply the control paths of one step: not yet scalable
+        raise CompileError(f"the tree is too large for the btcpp compiler ({e}; nested "
+                           f"Parallel nodes multiply them)", **_where(tree, source)) from None
     init = tuple(mission.initial_value(x) for x in mission.conditions)
     return System(mission, tree, mission.conditions, init, mission.volatile, tuple(c.vars),
                   tuple(c.locations), tuple(c.transitions), tuple(initial), "btcpp",

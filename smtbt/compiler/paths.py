@@ -23,6 +23,10 @@ class Infeasible(Exception):
     """The path's tests contradict each other (never raised to callers)."""
 
 
+class TooManyPaths(Exception):
+    """More control paths between two events than the limit."""
+
+
 class Path:
     """One run of the code: the choices made, and what the path knows of the variables."""
 
@@ -137,7 +141,7 @@ class Path:
         return tuple(out)
 
 
-def all_paths(sizes: list[int], run: Callable[[Path], T], limit: int = 100_000) -> Iterator[T]:
+def all_paths(sizes: list[int], run: Callable[[Path], T], limit: int = 20_000) -> Iterator[T]:
     """``run`` on every path, depth first; each yields what ``run`` returned for it."""
     choices: list[int] = []
     count = 0
@@ -150,7 +154,7 @@ def all_paths(sizes: list[int], run: Callable[[Path], T], limit: int = 100_000) 
         else:
             count += 1
             if count > limit:
-                raise ValueError(f"more than {limit} control paths in one step")
+                raise TooManyPaths(f"more than {limit} control paths between two events")
             yield result
         # next combination: the last choice point with a branch left
         arity = path.arity

@@ -1,0 +1,414 @@
+"""py_trees export under the btcpp semantics: the module, ticked in py_trees 2.x, runs as the
+verified system (BehaviorTree.CPP 4.8.2 through smtbt's node rules).
+
+* lockstep: seeded random trees over the node library (``btcpp_gen``), exported, imported and
+  ticked 12 times with a seeded random environment; the events (halts included, a tick with no
+  leaf event is ``idle``) with their tick ends must be a run prefix of the compiled system;
+* hand-written runs with the exact events BehaviorTree.CPP produces (written from BT.CPP's
+  behaviour, ``reference/btcpp-facts.md`` and its sources, with one root tick per
+  ``tick_exactly_once``; replayed in the real BT.CPP when ``behaviortreepy`` is installed);
+* what the export refuses (RunOnce's SKIPPED) is one clear line.
+"""
+
+from __future__ import annotations
+
+import os
+import random
+import subprocess
+import sys
+import time
+import types
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+
+from btcpp_gen import MISSION, random_tree
+from catalog import PAPER_TREES
+from smtbt.errors import CompileError, SmtbtError
+from smtbt.export import pytrees as ex
+from smtbt.mission import load_mission, parse_mission
+from smtbt.simulate import first_mismatch
+from smtbt.syntax.bt import parse_tree
+from smtbt.system import compile_system
+from smtbt.tree import Leaf, Node, to_text
+
+py_trees = pytest.importorskip("py_trees")
+
+TICKS = 12
+_loaded = 0
+
+
+def load(source: str):
+    """The generated module, imported from its text."""
+    global _loaded
+    _loaded += 1
+    module = types.ModuleType(f"smtbt_btcpp_generated_{_loaded}")
+    exec(compile(source, f"<{module.__name__}>", "exec"), module.__dict__)
+    return module
+
+
+def run(module, env, ticks: int = TICKS):
+    py_trees.blackboard.Blackboard.clear()
+    tree = module.create_tree(env)
+    for _ in range(ticks):
+        tree.tick()
+    return env
+
+
+def per_tick(env) -> list[str]:
+    ticks, cur = [], []
+    for event, end in zip(env.events, env.ends):
+        cur.append(event)
+        if end:
+            ticks.append(" ".join(cur))
+            cur = []
+    assert not cur, "every tick ends"
+    return ticks
+
+
+# -- lockstep: random trees -----------------------------------------------------------------
+
+def _lockstep(mission, trees, runs: int) -> tuple[int, int, int]:
+    """Trees exported and checked, refused, ticks; asserts every run is a run of the system."""
+    checked = refused = ticks = 0
+    for seed, tree in trees:
+        try:
+            system = compile_system(mission, tree)
+        except CompileError:
+            continue
+        try:
+            source = ex.to_module(system)
+        except SmtbtError as e:
+            assert "RunOnce with then_skip=true" in str(e), e
+            refused += 1
+            continue
+        module = load(source)
+        for r in range(runs):
+            env = run(module, module.Environment(rng=random.Random(seed * 100 + r)))
+            ticks += TICKS
+            bad = first_mismatch(system, env.events, env.ends)
+            assert bad is None, (f"seed {seed}.{r}: {to_text(tree)}: the py_trees run leaves the "
+                                 f"system at event {bad}: {env.events[:bad + 1]}")
+        checked += 1
+    return checked, refused, ticks
+
+
+def test_lockstep_random_trees():
+    def trees():
+        for seed in range(400):
+            rng = random.Random(seed)
+            yield seed, random_tree(rng, rng.randint(1, 4))
+    start = time.perf_counter()
+    checked, refused, ticks = _lockstep(MISSION, trees(), runs=2)
+    assert checked >= 350 and refused > 0, (checked, refused)
+    print(f"lockstep: {checked} trees, {ticks} ticks, {refused} refused, "
+          f"{time.perf_counter() - start:.1f} s")
+
+
+INSTANCES = parse_mission('''
+name = "lockstep-timed"
+semantics = "btcpp"
+conditions = ["C1", "C2"]
+volatile = ["C1"]
+spec = "G F A_s"
+[init]
+C2 = true
+[actions.A]
+running_bound = 1
+may_fail = true
+[actions.B]
+running_bound = 2
+requires = ["C2"]
+results = ["!C2"]
+[actions.D]
+running_bound = 0
+results = ["C2"]
+[actions.E]
+running_bound = 2
+may_fail = true
+results = ["C2"]
+[instances.slow]
+action = "A"
+running_bound = 3
+requires = ["C2"]
+on_failure = ["!C2"]
+''', "timed.toml")
+
+
+def _timed(rng: random.Random, t):
+    """The tree with timers, Sleep, SubTree, RunOnce then_skip=false and instance names."""
+    if isinstance(t, Node):
+        kids = tuple(_timed(rng, c) for c in t.children)
+        attrs = (("then_skip", "false"),) if t.kind == "RunOnce" else t.attrs
+        t = Node(t.kind, kids, attrs)
+    elif t.name in ("AlwaysSuccess", "AlwaysFailure") and rng.random() < 0.6:
+        t = Leaf("Sleep", (("msec", rng.choice(["0", "20"])),))
+    elif t.name == "A" and rng.random() < 0.5:
+        t = Leaf("A", (("name", "slow"),))
+    r = rng.random()
+    if r < 0.12:
+        return Node("Timeout", (t,), (("msec", rng.choice(["0", "100"])),))
+    if r < 0.2:
+        return Node("Delay", (t,), (("delay_msec", "50"),))
+    if r < 0.24:
+        return Node("SubTree", (t,), (("ID", "Sub"),))
+    return t
+
+
+def test_lockstep_timers_sleep_subtrees_and_instances():
+    def trees():
+        for seed in range(150):
+            rng = random.Random(10_000 + seed)
+            yield seed, _timed(rng, random_tree(rng, rng.randint(1, 3)))
+    checked, refused, ticks = _lockstep(INSTANCES, trees(), runs=2)
+    assert checked >= 140 and refused == 0, (checked, refused)
+
+
+@pytest.mark.parametrize("mission,text", [(m, t) for m, ts in PAPER_TREES.items() for t in ts])
+def test_paper_trees_under_btcpp(mission, text):
+    m = load_mission(mission).with_semantics("btcpp")
+    system = compile_system(m, parse_tree(text))
+    module = load(ex.export(system, m.spec))
+    kinds = set()
+    for seed in range(20):
+        env = run(module, module.Environment(seed))
+        bad = first_mismatch(system, env.events, env.ends)
+        assert bad is None, (seed, env.events[:bad + 1])
+        kinds.update(e[-2:] for e in env.events)
+    assert {"_s", "_r"} <= kinds
+
+
+# -- hand-written runs: BehaviorTree.CPP's events ------------------------------------------
+
+# (tree, C1 before each tick (the last value repeats), the outcomes each action picks in
+#  order, the events of each tick). Mission: btcpp_gen.MISSION (A: bound 1, may fail;
+#  B: bound 2, requires C2, results !C2; D: synchronous, results C2; E: bound 2, may fail).
+HAND = [
+    # a reactive sequence halts its running child when an earlier one fails
+    ("(ReactiveSequence C1 A)", "1 0", {"A": "r"}, ["C1_s A_r", "C1_f A_h"]),
+    # Sequence resumes at the running child; a failure starts it again from the first
+    ("(Sequence A E)", "1", {"A": "ss", "E": "frrs"}, ["A_s E_f", "A_s E_r", "E_r", "E_s"]),
+    ("(Fallback A E)", "1", {"A": "f", "E": "rrs"}, ["A_f E_r", "E_r", "E_s"]),
+    # ReactiveSequence re-ticks A every tick; A running halts E
+    ("(ReactiveSequence A E)", "1", {"A": "rsrs", "E": "rr"},
+     ["A_r", "A_s E_r", "A_r E_h", "A_s E_r"]),
+    # ReactiveFallback: the condition succeeding halts the running sequence below it
+    ("(ReactiveFallback C1 (Sequence A E))", "0 0 1", {"A": "s", "E": "rr"},
+     ["C1_f A_s E_r", "C1_f E_r", "C1_s E_h"]),
+    # SequenceWithMemory yields after a synchronous child, resumes at the child that failed
+    ("(SequenceWithMemory A E)", "1", {"A": "s", "E": "fs"}, ["A_s", "E_f", "E_s"]),
+    # Parallel: completed children are not ticked again; an early failure stops it
+    ("(Parallel success_count=2 failure_count=1 A E)", "1", {"A": "rs", "E": "rrs"},
+     ["A_r E_r", "A_s E_r", "E_s"]),
+    ("(Parallel success_count=1 failure_count=1 A E)", "1", {"A": "f"}, ["A_f"]),
+    # halts go depth first, left to right
+    ("(ReactiveSequence C1 (Parallel success_count=-1 failure_count=1 A E))", "1 0",
+     {"A": "r", "E": "r"}, ["C1_s A_r E_r", "C1_f A_h E_h"]),
+    # Retry/Repeat: after an idle child's attempt they yield; after a running one they loop
+    ("(RetryUntilSuccessful num_attempts=3 A)", "1", {"A": "ffs"}, ["A_f", "A_f", "A_s"]),
+    ("(RetryUntilSuccessful num_attempts=3 A)", "1", {"A": "rfs"}, ["A_r", "A_f A_s"]),
+    ("(Repeat num_cycles=2 A)", "1", {"A": "rss"}, ["A_r", "A_s A_s"]),
+    ("(KeepRunningUntilFailure A)", "1", {"A": "ssf"}, ["A_s", "A_s", "A_f"]),
+    # IfThenElse without else returns FAILURE and keeps its condition's status: a stateful
+    # action that completed is not ticked again (BT.CPP returns its status), so nothing runs
+    ("(IfThenElse A B)", "1", {"A": "f"}, ["A_f", "idle", "idle"]),
+    # WhileDoElse keeps the first child's SUCCESS while the second runs
+    ("(WhileDoElse A E)", "1", {"A": "ss", "E": "rrss"}, ["A_s E_r", "E_r", "E_s", "A_s E_s"]),
+    # a running IfThenElse that is halted resets its condition child: A is ticked again
+    ("(ReactiveSequence C1 (IfThenElse A E))", "1 0 1", {"A": "ss", "E": "rr"},
+     ["C1_s A_s E_r", "C1_f E_h", "C1_s A_s E_r"]),
+    ("(RunOnce then_skip=false A)", "1", {"A": "rf"}, ["A_r", "A_f", "idle", "idle"]),
+    # the mission's model: B's result makes its requirement false
+    ("(Sequence B B D)", "1", {"B": "ss", "D": "s"}, ["B_s B_f", "B_f"]),
+]
+
+# Time and scripts are the environment's (time: Timeout fires / Delay, Sleep end, in order).
+TIMED = [
+    ("(Timeout msec=100 E)", {"E": "rr"}, "y", ["E_r", "E_h"]),
+    ("(Timeout msec=100 E)", {"E": "rrs"}, "nn", ["E_r", "E_r", "E_s"]),
+    ("(Timeout msec=0 E)", {"E": "rrs"}, "", ["E_r", "E_r", "E_s"]),
+    ("(Delay delay_msec=50 A)", {"A": "s"}, "ny", ["idle", "A_s"]),
+    ("(Sequence (Sleep msec=20) A)", {"A": "s"}, "ny", ["idle", "idle", "A_s"]),
+    ("(RetryUntilSuccessful num_attempts=2 (Timeout msec=10 E))", {"E": "rr"}, "y",
+     ["E_r", "E_h E_r"]),
+]
+
+
+def scripted(module, c1: str, outcomes: dict[str, str], times: str = "", scripts: str = ""):
+    class Scripted(module.Environment):
+        def __init__(self):
+            super().__init__(0)
+            self.queue = {a: list(v) for a, v in outcomes.items()}
+            self.c1 = [v == "1" for v in c1.split()]
+            self.times = list(times)
+            self.scripts = list(scripts)
+
+        def outcome(self, action, allowed):
+            pick = self.queue[action.leaf].pop(0)
+            assert pick in allowed, (action.leaf, pick, allowed)
+            return pick
+
+        def choose(self, condition):
+            return self.c1.pop(0) if len(self.c1) > 1 else self.c1[0]
+
+        def time_passed(self, node, what):
+            return self.times.pop(0) == "y"
+
+        def script_holds(self, node):
+            return self.scripts.pop(0) == "1"
+    return Scripted()
+
+
+def _hand_run(text, c1, outcomes, ticks, times=""):
+    system = compile_system(MISSION, parse_tree(text))
+    module = load(ex.to_module(system))
+    env = run(module, scripted(module, c1, outcomes, times), ticks)
+    return system, env
+
+
+@pytest.mark.parametrize("text,c1,outcomes,want", HAND)
+def test_hand_written_runs(text, c1, outcomes, want):
+    _, env = _hand_run(text, c1, outcomes, len(want))
+    assert per_tick(env) == want
+
+
+@pytest.mark.parametrize("text,c1,outcomes,want", HAND)
+def test_hand_written_runs_are_runs_of_the_system(text, c1, outcomes, want):
+    system, env = _hand_run(text, c1, outcomes, len(want))
+    assert first_mismatch(system, env.events, env.ends) is None
+
+
+@pytest.mark.parametrize("text,outcomes,times,want", TIMED)
+def test_hand_written_timers(text, outcomes, times, want):
+    system, env = _hand_run(text, "1", outcomes, len(want), times)
+    assert per_tick(env) == want
+    assert first_mismatch(system, env.events, env.ends) is None
+
+
+def test_hand_written_runs_replay_in_btcpp():
+    """The hand-written runs are BT.CPP's own: replayed in BehaviorTree.CPP 4.8.2."""
+    pytest.importorskip("behaviortreepy")
+    from btcpp_harness import ScriptedChooser, ScriptTick, models_from_mission, run_tree
+    from smtbt.export.btcpp import to_xml
+    for text, c1, _outcomes, want in HAND:
+        values = [v == "1" for v in c1.split()]
+        script = [ScriptTick([(e.rpartition("_")[0], e) for e in tick.split() if e != "idle"],
+                             None, {"C1": values[min(i, len(values) - 1)]} if i else {})
+                  for i, tick in enumerate(want)]
+        chooser = ScriptedChooser(script)
+        system = compile_system(MISSION, parse_tree(text))
+        run_tree(to_xml(system), models_from_mission(MISSION), list(MISSION.conditions),
+                 {"C1": values[0], "C2": True}, list(MISSION.volatile), chooser, len(want))
+        assert chooser.mismatch is None, (text, chooser.mismatch)
+
+
+def test_instances_keep_their_own_model_and_progress():
+    text = "(Parallel success_count=-1 failure_count=1 A (A name=slow))"
+    system = compile_system(INSTANCES, parse_tree(text))
+    module = load(ex.to_module(system))
+    env = module.Environment(0)
+    env.outcome = lambda action, allowed: "r" if "r" in allowed else "s"
+    run(module, env, 4)
+    # A may run 1 tick, the instance slow 3 (its own model; may_fail as A): each counts its own
+    assert per_tick(env) == ["A_r A_r", "A_s A_r", "A_r", "A_s"]
+    assert first_mismatch(system, env.events, env.ends) is None
+    assert "'A[slow]': ((('C2', True),), (), (), (('C2', False),), 3, True)" in ex.to_module(system)
+
+
+# -- structure ------------------------------------------------------------------------------
+
+def test_nodes_map_to_py_trees_classes():
+    text = ("(ReactiveSequence (Sequence C1 A) (Fallback B D) (? C2 E) (Inverter A) "
+            "(ForceSuccess A) (ForceFailure A) (KeepRunningUntilFailure A) "
+            "(RunOnce then_skip=false A) (SubTree ID=Sub A) AlwaysSuccess AlwaysFailure "
+            "(Script code=x) (SequenceWithMemory A B) (Parallel success_count=1 A B) "
+            "(ParallelAll A B) (IfThenElse C1 A B) (WhileDoElse C1 A) "
+            "(RetryUntilSuccessful num_attempts=2 A) (Repeat num_cycles=2 A) "
+            "(Timeout msec=5 A) (Delay delay_msec=5 A) (Sleep msec=5) ScriptCondition)")
+    system = compile_system(MISSION, parse_tree(text))
+    module = load(ex.to_module(system))
+    root = module.create_root()
+    c, d, b = py_trees.composites, py_trees.decorators, py_trees.behaviours
+    assert type(root) is c.Sequence and root.memory is False
+    assert root.name == "lockstep ReactiveSequence"
+    kids = root.children
+    assert type(kids[0]) is c.Sequence and kids[0].memory is True
+    assert type(kids[1]) is c.Selector and kids[1].memory is True
+    assert type(kids[2]) is c.Selector and kids[2].memory is False
+    assert [type(k) for k in kids[3:9]] == [d.Inverter, d.FailureIsSuccess, d.SuccessIsFailure,
+                                            d.SuccessIsRunning, d.OneShot, d.PassThrough]
+    assert kids[7].policy is py_trees.common.OneShotPolicy.ON_COMPLETION
+    assert [type(k) for k in kids[9:12]] == [b.Success, b.Failure, b.Success]
+    assert [type(k) for k in kids[12:]] == [
+        module.SequenceWithMemory, module.Parallel, module.ParallelAll, module.IfThenElse,
+        module.WhileDoElse, module.RetryUntilSuccessful, module.Repeat, module.Timeout,
+        module.Delay, module.Sleep, module.ScriptCondition]
+    assert type(kids[0].children[0]) is module.Condition
+    assert type(kids[0].children[1]) is module.Action
+    assert kids[15].children[1].keeps_status is False              # IfThenElse with 3 children
+    ite2 = compile_system(MISSION, parse_tree("(IfThenElse A B)"))
+    assert load(ex.to_module(ite2)).create_root().children[0].keeps_status is True
+    assert "Parallel" in module.__doc__ and "OneShot" in module.__doc__   # the mapping
+
+
+def test_deterministic_and_deep():
+    tree = parse_tree("A")
+    for i in range(300):   # deeper than Python's parser nests parentheses
+        tree = Node("Inverter", (tree,)) if i % 2 else Node("Sequence", (tree, parse_tree("C2")))
+    system = compile_system(MISSION, tree)
+    text = ex.to_module(system)
+    assert text == ex.to_module(system)
+    module = load(text)
+    env = run(module, module.Environment(0), 4)
+    assert first_mismatch(system, env.events, env.ends) is None
+
+
+def test_py_trees_render_btcpp(tmp_path):
+    system = compile_system(MISSION, parse_tree("(Sequence (RetryUntilSuccessful "
+                                                "num_attempts=2 A) (IfThenElse C1 B E))"))
+    (tmp_path / "lock_bt.py").write_text(ex.to_module(system))
+    exe = Path(sys.executable).with_name("py-trees-render")
+    if not exe.exists():
+        pytest.skip("py-trees-render not installed")
+    proc = subprocess.run([str(exe), "lock_bt.create_root"], cwd=tmp_path,
+                          env=dict(os.environ, PYTHONPATH=str(tmp_path)),
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert "RetryUntilSuccessful" in "".join(p.read_text() for p in tmp_path.glob("*.dot"))
+
+
+# -- refused --------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("text", ["(RunOnce A)", "(Sequence C1 (RunOnce then_skip=true A))"])
+def test_refuses_run_once_skipped(text):
+    system = compile_system(MISSION, parse_tree(text))
+    with pytest.raises(SmtbtError) as info:
+        ex.to_module(system)
+    message = str(info.value)
+    assert "\n" not in message
+    assert "RunOnce with then_skip=true" in message and "SKIPPED" in message
+    assert "then_skip=false" in message and "--format btcpp" in message
+
+
+def test_cli_refuses_with_one_line(tmp_path, capsys):
+    from smtbt.cli import main
+    mission = tmp_path / "lockstep.toml"
+    mission.write_text('''name = "lockstep"\nsemantics = "btcpp"\nconditions = ["C1"]\n'''
+                       '''spec = "G F A_s"\n[actions.A]\nrunning_bound = 1\n''')
+    out = tmp_path / "bt.py"
+    assert main(["export", str(mission), "--bt", "(RunOnce A)", "--format", "pytrees",
+                 "-o", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "RunOnce" in err and not out.exists()
+    assert main(["export", str(mission), "--bt", "(RunOnce then_skip=false A)", "--format",
+                 "pytrees", "-o", str(out)]) == 0
+    module = load(out.read_text())
+    assert per_tick(run(module, module.Environment(1), 3))[-1] == "idle"
+
+
+def test_holes_are_refused():
+    m = replace(MISSION, _by_name={})
+    system = compile_system(m, parse_tree("(Sequence A <X>)"))
+    with pytest.raises(SmtbtError, match="holes"):
+        ex.to_module(system)
