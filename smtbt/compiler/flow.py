@@ -1,0 +1,252 @@
+"""The dynamic half of the BT.CPP compiler: one path of control flow between two events.
+
+:class:`Run` implements the primitives the node rules are written in (:class:`smtbt.nodes.base.Ctx`)
+on a :class:`~.paths.Path`: it ticks children, resumes parents, halts subtrees (recording the
+running actions to halt, in BT.CPP's order) and crosses tick boundaries, until the next event:
+a mission leaf's tick, or an idle tick.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from ..nodes.base import COMPLETED, RUNNING, SKIPPED, SUCCESS, FAILURE, Return, Tick
+from ..system import ACTION, CONDITION, HOLE
+from .instances import Inst
+from .paths import Infeasible, Path, Value
+
+if TYPE_CHECKING:
+    from .btcpp import Compiler
+
+@dataclass(frozen=True)
+class Halt:
+    """An action instance halted by the control flow, if it is running then."""
+
+    inst: int
+    value: Value                  # its progress value at the halt
+    count: int                    # how many times the root returned before the halt
+    keep_done: bool = False       # a completed status survives (its parent was not running)
+
+
+@dataclass(frozen=True)
+class End:
+    """Where a path ends: the next leaf tick, or an idle tick."""
+
+    leaf: int | None              # instance id; None: an idle tick
+    count: int                    # how many times the root returned before it
+
+
+class Run:
+    """One path of control flow between two events; implements the node rules' ``Ctx``."""
+
+    def __init__(self, c: "Compiler", path: Path) -> None:
+        self.c = c
+        self.path = path
+        self.halts: list[Halt] = []
+        self.halted: set[int] = set()
+        self.held: dict[int, Value] = {}          # halted progress vars: value at the halt
+        self.count = 0                            # times the root returned on this path
+        self.emitted_in_tick = True               # the starting event belongs to this tick
+        self.leaf_was_idle: dict[int, bool] = {}
+        self.node: Inst | None = None
+
+    # -- Ctx: the primitives rules are written in -----------------------------------------
+    @property
+    def children(self) -> int:
+        return len(self.node.children)
+
+    @property
+    def child_can_skip_any(self) -> bool:
+        return any(self.c.insts[k].can_skip for k in self.node.children)
+
+    def param(self, name: str) -> object:
+        return self.node.params[name]
+
+    def _v(self, name: str) -> int:
+        return self.node.vars[name]
+
+    def test(self, var: str, op: str, value: int) -> bool:
+        return self.path.test(self._v(var), op, value)
+
+    def get(self, var: str) -> int:
+        return self.path.get(self._v(var))
+
+    def set(self, var: str, value: int) -> None:
+        self.path.set(self._v(var), value)
+
+    def add(self, var: str, delta: int) -> None:
+        self.path.add(self._v(var), delta)
+
+    def choose(self, what: str) -> bool:
+        return self.path.fork(2) == 0
+
+    def halt_child(self, i: int) -> None:
+        self._halt(self.node.children[i])
+
+    def reset_children(self) -> None:
+        for k in self.node.children:
+            self._halt(k)
+
+    def child_was_idle(self, i: int) -> bool:
+        k = self.node.children[i]
+        if k in self.leaf_was_idle:
+            return self.leaf_was_idle[k]
+        child = self.c.insts[k]
+        if child.kind:             # a mission leaf: conditions are IDLE before each tick
+            return True
+        return self.path.test(self.node.vars["was_idle"], "==", 1)
+
+    def child_can_skip(self, i: int) -> bool:
+        return self.c.insts[self.node.children[i]].can_skip
+
+    # -- halting --------------------------------------------------------------------------
+    def _halt(self, k: int) -> None:
+        """BT.CPP's haltChild: running actions below get onHalted; members are reset.
+
+        What a halted action keeps is decided on the state before the halt (its parent's
+        members are reset by the same halt), then everything is reset in one pass.
+        """
+        order: list[Inst] = []
+        stack = [k]
+        while stack:
+            inst = self.c.insts[stack.pop()]
+            stack.extend(reversed(inst.children))
+            order.append(inst)
+        keep = {inst.id: inst.keeps_status and self._parent_idle(inst)
+                for inst in order if inst.kind == ACTION}
+        for inst in order:
+            if inst.kind == ACTION:
+                var = inst.vars["progress"]
+                if inst.id not in self.halted:
+                    self.halted.add(inst.id)
+                    value = self.path.now.get(var, ("+", 0))
+                    self.held[var] = value
+                    self.halts.append(Halt(inst.id, value, self.count, keep[inst.id]))
+                if not keep[inst.id]:
+                    self.path.set(var, 0)
+                continue
+            for name, var in inst.vars.items():
+                if not self.c.kept[var]:
+                    self.path.set(var, self.c.vars[var].init)
+
+    def _parent_idle(self, leaf: Inst) -> bool:
+        """Is the parent that keeps ``leaf``'s status not RUNNING (so not halted, only reset)?
+
+        IfThenElse returns FAILURE after its condition failed without resetting it; a later
+        resetChildren() of its parent resets only the IfThenElse's own status.
+        """
+        parent = self.c.insts[leaf.parent]
+        if "branch" in parent.vars:
+            return self.path.test(parent.vars["branch"], "==", 0) and not (
+                self.path.test(leaf.vars["progress"], ">=", 1)
+                and self.path.test(leaf.vars["progress"], "<=", leaf.bound))
+        return False
+
+    def _enter(self, inst: Inst):
+        self.node = inst
+        return inst.type.enter(self)
+
+    def _running(self, h: Halt) -> bool:
+        """Is the halted action ``h`` running at its halt (a test on the start state)?"""
+        inst = self.c.insts[h.inst]
+        var = inst.vars["progress"]
+        return (self.path.test(var, ">=", 1, h.value)
+                and self.path.test(var, "<=", inst.bound, h.value))
+
+    def _resume(self, inst: Inst, i: int, status: str):
+        self.node = inst
+        return inst.type.resume(self, i, status)
+
+    def _returned(self, inst: Inst, status: str) -> None:
+        """Bookkeeping of a node's own status after it returned (TreeNode::executeTick)."""
+        if status == SKIPPED and not inst.can_skip:
+            raise Infeasible     # only from a start state no run reaches
+        if "running" in inst.vars and status != SKIPPED:
+            self.path.set(inst.vars["running"], 1 if status == RUNNING else 0)
+
+    def _tick(self, parent: Inst, k: int):
+        """Tick child instance ``k`` of ``parent``: ("emit", k) or ("status", s) or ("enter", act)."""
+        child = self.c.insts[k]
+        if parent.type.uses_prev_status and "was_idle" in parent.vars and child.kind == "" \
+                and child.type.category != "leaf":
+            idle = self.path.test(child.vars["running"], "==", 0)
+            self.path.set(parent.vars["was_idle"], 1 if idle else 0)
+        if child.kind in (CONDITION, HOLE):
+            return "emit", k
+        if child.kind == ACTION:
+            if child.keeps_status:
+                var = child.vars["progress"]
+                if self.path.test(var, ">", child.bound):
+                    done = self.path.test(var, "==", child.bound + 1)
+                    self.leaf_was_idle[k] = False
+                    return "status", SUCCESS if done else FAILURE
+            return "emit", k
+        if child.type.category == "leaf":
+            self.node = child
+            was_idle = "running" not in child.vars or self.path.test(child.vars["running"],
+                                                                     "==", 0)
+            self.leaf_was_idle[k] = was_idle
+            return "status", child.type.leaf(self)
+        return "enter", self._enter(child)
+
+    def run(self, start: Inst | None, status: str | None) -> End:
+        """Control flow from an event (leaf ``start`` returned ``status``) to the next one.
+
+        ``start`` None: a tick begins (the first tick, or the tick after an idle one).
+        """
+        insts = self.c.insts
+        root = insts[0]
+        node: Inst | None = start
+        act = None
+        if start is None:
+            self.emitted_in_tick = False
+        while True:
+            if act is None and node is None:      # a tick begins at the root
+                if root.kind:
+                    return End(root.id, self.count)
+                if root.type.category == "leaf":
+                    self.node = root
+                    node, act = root, Return(root.type.leaf(self))
+                    continue
+                node, act = root, self._enter(root)
+                continue
+            if act is None:                        # node returned `status` to its parent
+                if node.parent is None:
+                    return_end = self._root_returned(node, status)
+                    if return_end is not None:
+                        return return_end
+                    node, act = None, None
+                    continue
+                parent = insts[node.parent]
+                act = self._resume(parent, node.index, status)
+                node = parent
+                continue
+            if isinstance(act, Return):
+                self._returned(node, act.status)
+                status, act = act.status, None
+                continue
+            assert isinstance(act, Tick)
+            k = node.children[act.child]
+            what, x = self._tick(node, k)
+            if what == "emit":
+                return End(k, self.count)
+            if what == "status":
+                node, status, act = insts[k], x, None
+                self._returned(node, x)
+                continue
+            node, act = insts[k], x
+
+    def _root_returned(self, root: Inst, status: str) -> End | None:
+        """The tick ends (Tree::tickRoot resets a root that completed); an idle tick ends the path."""
+        if status in COMPLETED or status == SKIPPED:
+            for var in root.vars.values():
+                if self.c.status[var]:
+                    self.path.set(var, 0)
+        if not self.emitted_in_tick:
+            # the tick ticked no leaf: it is idle unless one of its halts finds a running action
+            if not any(self._running(h) for h in self.halts if h.count == self.count):
+                return End(None, self.count + 1)
+        self.count += 1
+        self.emitted_in_tick = False
+        return None

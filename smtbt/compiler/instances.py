@@ -1,0 +1,203 @@
+"""The static half of the BT.CPP compiler: a tree's node instances and their variables.
+
+Each node of the tree becomes an :class:`Inst`: its node type from the library, its parsed
+ports, its children, and the finite-domain variables its rule keeps (an action instance's
+progress, a Sequence's index, ...). Checks that need only the tree (unknown nodes, children
+counts, port values, pre/post-condition attributes, what the library's ``check`` refuses)
+fail here, located at the node.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..errors import CompileError
+from ..mission import Action, Mission
+from ..nodes import LIBRARY, lookup, parse_port
+from ..nodes.base import NodeType
+from ..system import ACTION, CONDITION, HOLE, StateVar
+from ..tree import Hole, Leaf, Node, Tree
+from .paper import unknown_leaf
+
+# attributes that change what a node does and are not modelled: refused, never ignored
+PRE_POST = ("_skipIf", "_successIf", "_failureIf", "_while", "_onSuccess", "_onFailure",
+            "_onHalted", "_post")
+LABELS = ("name", "_description", "_uid", "_fullpath", "_autoremap")
+
+
+@dataclass
+class Inst:
+    """One node instance of the tree."""
+
+    id: int
+    tree: Tree
+    parent: int | None
+    index: int                               # among the parent's children
+    leaf_no: int = -1                        # leaf occurrence, left to right
+    children: list[int] = field(default_factory=list)
+    type: NodeType | None = None             # library node (None: a mission leaf)
+    kind: str = ""                           # ACTION | CONDITION for mission leaves
+    action: Action | None = None
+    bound: int = 0
+    keeps_status: bool = False               # an action whose parent re-ticks it when done
+    params: dict = field(default_factory=dict)
+    vars: dict[str, int] = field(default_factory=dict)   # local name -> variable index
+    can_skip: bool = False
+    name: str | None = None                  # the XML instance name
+
+    @property
+    def label(self) -> str:
+        head = self.tree.kind if isinstance(self.tree, Node) else self.tree.name
+        return f"{head}@{self.id}" if self.name is None else f"{head}[{self.name}]@{self.id}"
+
+
+def where(t: Tree, source: str | None) -> dict:
+    pos = getattr(t, "pos", None)
+    return {"source": source, "line": pos.line if pos else None,
+            "column": pos.column if pos else None}
+
+
+class Builder:
+    """Instances and variables of a tree (the static part of the compilation)."""
+
+    def __init__(self, mission: Mission, tree: Tree, source: str | None) -> None:
+        self.mission = mission
+        self.source = source
+        self.insts: list[Inst] = []
+        self.vars: list[StateVar] = []
+        self.kept: list[bool] = []          # per variable: kept by halt()
+        self.status: list[bool] = []        # per variable: cleared by resetStatus()
+        self.unmodelled: list[str] = []
+        self._walk(tree)
+        self._declare()
+
+    def fail(self, message: str, t: Tree) -> CompileError:
+        return CompileError(message, **where(t, self.source))
+
+    def _walk(self, tree: Tree) -> None:
+        stack: list[tuple[Tree, int | None, int]] = [(tree, None, 0)]
+        leaf_no = 0
+        while stack:
+            t, parent, index = stack.pop()
+            inst = Inst(len(self.insts), t, parent, index)
+            self.insts.append(inst)
+            if parent is not None:
+                self.insts[parent].children.append(inst.id)
+            if isinstance(t, Hole):     # a search-grammar hole: emits unknown, runs forever
+                inst.leaf_no = leaf_no
+                leaf_no += 1
+                inst.kind = HOLE
+                continue
+            attrs = t.attrs
+            inst.name = dict(attrs).get("name")
+            for key, value in attrs:
+                if key in PRE_POST:
+                    raise self.fail(f"attribute {key}={value!r}: pre- and post-condition scripts "
+                                    f"are not modelled (remove it, or model its effect in the "
+                                    f"tree)", t)
+            if isinstance(t, Leaf):
+                inst.leaf_no = leaf_no
+                leaf_no += 1
+                self._leaf(inst, t)
+            else:
+                ntype = lookup(t.kind)
+                if ntype is None or ntype.category == "leaf":
+                    raise self.fail(self._unknown(t.kind), t)
+                inst.type = ntype
+                inst.params = self._params(ntype, t)
+                n = len(t.children)
+                if n < ntype.min_children or (ntype.max_children is not None
+                                              and n > ntype.max_children):
+                    want = (f"exactly {ntype.min_children}" if ntype.min_children ==
+                            ntype.max_children else f"at least {ntype.min_children}")
+                    raise self.fail(f"{t.kind} needs {want} child(ren), not {n}", t)
+                for i in reversed(range(n)):
+                    stack.append((t.children[i], inst.id, i))
+        # children were appended in reverse order of the stack pops: restore the order
+        for inst in self.insts:
+            inst.children.sort(key=lambda c: self.insts[c].index)
+
+    def _unknown(self, kind: str) -> str:
+        inner = sorted(n for n, t in LIBRARY.items() if t.category != "leaf")
+        return (f"unknown node {kind!r} (supported: ->, ?, {', '.join(inner)}; leaves: the "
+                f"mission's actions and conditions and "
+                f"{', '.join(sorted(n for n, t in LIBRARY.items() if t.category == 'leaf'))})")
+
+    def _params(self, ntype: NodeType, t: Tree) -> dict:
+        given = dict(t.attrs)
+        out: dict = {}
+        known = {p.name for p in ntype.ports}
+        for port in ntype.ports:
+            if port.name in given:
+                try:
+                    out[port.name] = parse_port(port, given[port.name])
+                except ValueError as e:
+                    raise self.fail(f"{ntype.name}: {e}", t) from None
+            elif port.default is None:
+                raise self.fail(f"{ntype.name} needs the attribute {port.name!r}", t)
+            else:
+                out[port.name] = port.default
+        label = t.kind if isinstance(t, Node) else t.name
+        for key, value in t.attrs:
+            if key not in known and key not in LABELS:
+                if ntype.category == "leaf" or isinstance(t, Leaf) or ntype.open_ports:
+                    self.unmodelled.append(f"{label}.{key}={value}")
+                else:
+                    raise self.fail(f"{ntype.name}: unknown attribute {key!r} (its ports: "
+                                    f"{', '.join(sorted(known)) or 'none'})", t)
+        return out
+
+    def _leaf(self, inst: Inst, t: Leaf) -> None:
+        m = self.mission
+        if m.is_condition(t.name):
+            inst.kind = CONDITION
+        elif m.is_action(t.name):
+            inst.kind = ACTION
+            inst.action = m.instance_action(t.name, inst.name)
+            assert inst.action is not None
+            inst.bound = m.bound_of(inst.action)
+        elif t.name in LIBRARY and LIBRARY[t.name].category == "leaf":
+            inst.type = LIBRARY[t.name]
+            inst.params = self._params(inst.type, t)
+            return
+        else:
+            raise unknown_leaf(m, t, self.source)
+        for key, value in t.attrs:
+            if key not in LABELS:
+                self.unmodelled.append(f"{t.name}.{key}={value}")
+
+    def _declare(self) -> None:
+        """Variables, bottom-up (``can_skip`` needs the children's)."""
+        for inst in reversed(self.insts):
+            kids = [self.insts[c].can_skip for c in inst.children]
+            if inst.type is not None:
+                problem = inst.type.check(len(inst.children), inst.params, kids)
+                if problem:
+                    raise self.fail(problem, inst.tree)
+                inst.can_skip = inst.type.can_skip(inst.params, kids)
+        for inst in self.insts:
+            parent = self.insts[inst.parent] if inst.parent is not None else None
+            ptype = parent.type if parent else None
+            if inst.kind == ACTION:
+                inst.keeps_status = bool(ptype and ptype.keeps_child_status(
+                    len(parent.children), inst.index))
+                extra = 2 if inst.keeps_status else 0
+                inst.vars["progress"] = self._var(f"{inst.label}", inst.bound + 1 + extra)
+            elif inst.type is not None:
+                kids = [self.insts[c].can_skip for c in inst.children]
+                for v in inst.type.variables(len(inst.children), inst.params, kids):
+                    inst.vars[v.name] = self._var(f"{inst.label}.{v.name}", v.size, v.init,
+                                                  v.kept_on_halt, v.status)
+                if ptype is not None and ptype.uses_prev_status and inst.type.category != "leaf":
+                    inst.vars["running"] = self._var(f"{inst.label}.running", 2, status=True)
+                if inst.type.uses_prev_status and any(
+                        self.insts[c].type is not None and self.insts[c].type.category != "leaf"
+                        for c in inst.children):
+                    inst.vars["was_idle"] = self._var(f"{inst.label}.was_idle", 2)
+
+    def _var(self, name: str, size: int, init: int = 0, kept: bool = False,
+             status: bool = False) -> int:
+        self.vars.append(StateVar(name, size, init))
+        self.kept.append(kept)
+        self.status.append(status)
+        return len(self.vars) - 1
