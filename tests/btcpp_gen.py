@@ -12,7 +12,7 @@ from smtbt import logic as L
 from smtbt.mission import parse_mission
 from smtbt.tree import Leaf, Node, Tree, leaf_names
 
-MISSION = parse_mission('''
+MISSION_TEXT = '''
 name = "lockstep"
 semantics = "btcpp"
 conditions = ["C1", "C2"]
@@ -34,7 +34,8 @@ results = ["C2"]
 running_bound = 2
 may_fail = true
 results = ["C2"]
-''', "lockstep.toml")
+'''
+MISSION = parse_mission(MISSION_TEXT, "lockstep.toml")
 
 LEAVES = ["A", "B", "D", "E", "C1", "C2", "AlwaysSuccess", "AlwaysFailure", "ScriptCondition"]
 MANY = ["Sequence", "Fallback", "ReactiveSequence", "ReactiveFallback", "SequenceWithMemory",
@@ -108,3 +109,14 @@ def random_spec(rng: random.Random, tree: Tree) -> L.Formula:
     elif r < 0.3:
         f = L.Not(f)
     return f
+
+
+def tick_events(ticks) -> tuple[list[str], list[bool]]:
+    """A run's events per tick (lists of (instance, event)) as one sequence with tick ends,
+    the way the system labels it: a tick with no event is ``idle``."""
+    events, ends = [], []
+    for tick in ticks:
+        names = [e for _, e in tick] or ["idle"]
+        events += names
+        ends += [False] * (len(names) - 1) + [True]
+    return events, ends

@@ -14,6 +14,7 @@ import random
 
 import pytest
 
+from btcpp_gen import tick_events
 from btcpp_harness import RandomChooser, models_from_mission, run_tree
 from smtbt import logic as L
 from smtbt.export.btcpp import to_xml
@@ -71,11 +72,7 @@ def test_btcpp_answers_run_in_btcpp_without_livelock(name):
                 for c in m.conditions}
         run = run_tree(to_xml(system), models_from_mission(m), list(m.conditions), init,
                        list(m.volatile), RandomChooser(rng), TICKS)
-        events, ends = [], []
-        for tick in run.ticks:
-            names = [e for _, e in tick.events] or ["idle"]
-            events += names
-            ends += [False] * (len(names) - 1) + [True]
+        events, ends = tick_events(t.events for t in run.ticks)
         assert first_mismatch(system, events, ends) is None, to_text(result.tree)
         late = events[len(events) // 2:]            # still recurring in the second half
         for atom in recurring:

@@ -16,7 +16,7 @@ import random
 
 import pytest
 
-from btcpp_gen import MISSION, random_tree
+from btcpp_gen import MISSION, random_tree, tick_events
 from btcpp_harness import RandomChooser, models_from_mission, run_tree
 from smtbt.export.btcpp import to_xml
 from smtbt.simulate import first_mismatch
@@ -33,12 +33,7 @@ def bt_events(xml: str, seed: int) -> tuple[list[str], list[bool]]:
     init = {"C1": rng.random() < 0.5, "C2": True}
     run = run_tree(xml, models_from_mission(MISSION), list(MISSION.conditions), init,
                    list(MISSION.volatile), RandomChooser(rng), TICKS)
-    events, ends = [], []
-    for tick in run.ticks:
-        names = [e for _, e in tick.events] or ["idle"]
-        events += names
-        ends += [False] * (len(names) - 1) + [True]
-    return events, ends
+    return tick_events(t.events for t in run.ticks)
 
 
 def _case(seed: int):

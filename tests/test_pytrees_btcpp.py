@@ -23,7 +23,7 @@ from pathlib import Path
 
 import pytest
 
-from btcpp_gen import MISSION, random_tree
+from btcpp_gen import MISSION, MISSION_TEXT, random_tree
 from catalog import PAPER_TREES
 from smtbt.errors import CompileError, SmtbtError
 from smtbt.export import pytrees as ex
@@ -106,34 +106,9 @@ def test_lockstep_random_trees():
           f"{time.perf_counter() - start:.1f} s")
 
 
-INSTANCES = parse_mission('''
-name = "lockstep-timed"
-semantics = "btcpp"
-conditions = ["C1", "C2"]
-volatile = ["C1"]
-spec = "G F A_s"
-[init]
-C2 = true
-[actions.A]
-running_bound = 1
-may_fail = true
-[actions.B]
-running_bound = 2
-requires = ["C2"]
-results = ["!C2"]
-[actions.D]
-running_bound = 0
-results = ["C2"]
-[actions.E]
-running_bound = 2
-may_fail = true
-results = ["C2"]
-[instances.slow]
-action = "A"
-running_bound = 3
-requires = ["C2"]
-on_failure = ["!C2"]
-''', "timed.toml")
+INSTANCES = parse_mission(MISSION_TEXT.replace('name = "lockstep"', 'name = "lockstep-timed"')
+                          + '[instances.slow]\naction = "A"\nrunning_bound = 3\n'
+                            'requires = ["C2"]\non_failure = ["!C2"]\n', "timed.toml")
 
 
 def _timed(rng: random.Random, t):
