@@ -169,6 +169,9 @@ def test_async_warnings():
     from dataclasses import replace
     static = replace(m, running_bound=0, _by_name={})
     assert ex.async_warnings(compile_system(static, parse_tree("(-> GotoA GotoB)"))) == []
+    # under btcpp the verified semantics is BT.CPP's own: nothing is inexact, nothing warned
+    btcpp = compile_system(m.with_semantics("btcpp"), system.tree)
+    assert ex.async_warnings(btcpp) == [] and "WARNING" not in ex.to_xml(btcpp)
 
 
 def test_holes_refused(tmp_path):

@@ -65,6 +65,46 @@ def test_btcpp_runs_are_runs_of_the_system():
     assert checked >= COUNT * 0.9
 
 
+def symbolic_admits(system, events: list[str], ends: list[bool]) -> bool:
+    """Does the symbolic encoding (Z3) have a path with exactly these events and tick ends?"""
+    import z3
+
+    from smtbt.verify.encode import encoding
+    from smtbt.verify.unroll import Unrolling
+    enc = encoding(system)
+    solver = z3.SolverFor("QF_FD", ctx=enc.ctx)
+    path = Unrolling(enc, solver)
+    path.extend_to(len(events))
+    starts = [loc.index for loc in system.locations if loc.tick_start]
+    for i, (event, end) in enumerate(zip(events, ends), start=1):
+        s = path.states[i]
+        solver.add(s.ev == enc.ev_val(enc.event_index[event]))
+        at_start = z3.Or(*[s.pc == enc.pc_val(pc) for pc in starts]) if starts else \
+            z3.BoolVal(False, enc.ctx)
+        solver.add(at_start if end else z3.Not(at_start))
+    return solver.check() == z3.sat
+
+
+@pytest.mark.slow
+def test_btcpp_runs_are_runs_of_the_symbolic_encoding():
+    """A sample of the lockstep runs, asked of the Z3 encoding the symbolic engine reads."""
+    checked = 0
+    for seed in range(0, COUNT, 20):
+        case = _case(seed)
+        if case is None:
+            continue
+        tree, system = case
+        events, ends = bt_events(to_xml(system), seed)
+        assert symbolic_admits(system, events, ends), (seed, to_text(tree), events)
+        # and the check can fail: a run with one event changed is not admitted (where the
+        # explicit stepper agrees it is not a run)
+        bad = events[:-1] + ["D_h" if events[-1] != "D_h" else "A_h"]
+        if first_mismatch(system, bad, ends) is not None:
+            assert not symbolic_admits(system, bad, ends)
+        checked += 1
+    assert checked >= COUNT // 25
+
+
 @pytest.mark.parametrize("text,script", [
     ("(Sequence A E)", None),
     ("(ReactiveSequence C1 (Sequence A B))", None),

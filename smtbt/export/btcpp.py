@@ -57,8 +57,11 @@ def async_warnings(system: System) -> list[str]:
 
     A reactive node with two or more children that contain an action able to return RUNNING
     breaks BT.CPP's one-asynchronous-child rule, and one of those actions can be halted (and
-    restarted, in BT.CPP) when another child's outcome changes.
+    restarted, in BT.CPP) when another child's outcome changes. Under the ``btcpp`` semantics
+    there is nothing to map: the verified semantics is BT.CPP's own, halts included.
     """
+    if system.semantics == "btcpp":
+        return []
     running = _can_run(system)
     out: list[str] = []
     stack: list[tuple[Tree, str]] = [(system.tree, "root")]
