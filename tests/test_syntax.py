@@ -8,6 +8,7 @@ from smtbt import tree as T
 from smtbt.errors import SyntaxError_
 from smtbt.syntax.bt import parse_tree
 from smtbt.syntax.ltl import parse_formula
+from smtbt.tree import to_text
 from strategies import formulas, trees
 
 
@@ -111,3 +112,25 @@ def test_formula_classifiers(text, propositional, has_next):
     f = parse_formula(text)
     assert L.is_propositional(f) is propositional
     assert L.has_next(f) is has_next
+
+
+def test_library_nodes_and_attributes():
+    t = parse_tree('(Parallel success_count=-1 failure_count=1 (GotoA name=left goal="{a b}") '
+                   '(RetryUntilSuccessful num_attempts=3 b))')
+    assert t.kind == "Parallel" and t.attrs == (("success_count", "-1"), ("failure_count", "1"))
+    leaf = t.children[0]
+    assert leaf.name == "GotoA" and leaf.attrs == (("name", "left"), ("goal", "{a b}"))
+    assert parse_tree(to_text(t)) == t
+    script = parse_tree('(Script code="say \\"hi\\" (now)")')
+    assert script.attrs == (("code", 'say "hi" (now)'),) and parse_tree(to_text(script)) == script
+
+
+@pytest.mark.parametrize("text,message", [
+    ("(Sequence a k=1)", "attribute 'k' after a child"),
+    ("(Sequence k=1 k=2 a)", "attribute 'k' given twice"),
+    ("(-> )", "needs at least one child"),
+])
+def test_attribute_errors(text, message):
+    with pytest.raises(SyntaxError_) as e:
+        parse_tree(text, "t.bt")
+    assert message in str(e.value) and str(e.value).startswith("t.bt:1:")
