@@ -9,7 +9,7 @@ from smtbt.errors import SyntaxError_
 from smtbt.syntax.bt import parse_tree
 from smtbt.syntax.ltl import parse_formula
 from smtbt.tree import to_text
-from strategies import formulas, trees
+from strategies import formulas, library_trees, trees
 
 
 @given(trees)
@@ -134,3 +134,9 @@ def test_attribute_errors(text, message):
     with pytest.raises(SyntaxError_) as e:
         parse_tree(text, "t.bt")
     assert message in str(e.value) and str(e.value).startswith("t.bt:1:")
+
+
+@settings(max_examples=300, deadline=None)
+@given(library_trees)
+def test_library_trees_round_trip(t):
+    assert parse_tree(T.to_text(t)) == t
