@@ -12,7 +12,7 @@ from .common import (StatusLine, add_tree_args, describe, file_name, load_inputs
                      positive_int, print_header)
 
 EXIT = {Verdict.HOLDS: 0, Verdict.VIOLATED: 1, Verdict.UNKNOWN: 4}
-DEFAULT_ENGINE = "symbolic"  # issue 3: proofs, and the shortest counterexamples
+DEFAULT_ENGINE = "auto"  # explicit within a state budget, symbolic beyond it
 
 
 def register(sub: argparse._SubParsersAction) -> None:

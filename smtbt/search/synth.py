@@ -20,7 +20,7 @@ from .. import logic as L
 from ..mission import Mission
 from ..system import compile_system
 from ..tree import Tree, to_text
-from ..verify import ENGINES, Options, Verdict, get_engine
+from ..verify import BASE_ENGINES, ENGINES, Options, Verdict, get_engine
 from .grammar import Grammar, inline, load_grammar
 from .mcts import Outcome, Search, SearchOptions, Stats
 from .space import complete_minimally, drop_unreachable
@@ -56,6 +56,8 @@ def available_engines() -> list[str]:
     """Engines of the registry whose module imports (one may still be being written)."""
     out = []
     for name, module in ENGINES.items():
+        if name not in BASE_ENGINES:
+            continue
         try:
             importlib.import_module(module)
         except ImportError:

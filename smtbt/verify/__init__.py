@@ -14,7 +14,7 @@ from ..errors import EngineError
 from ..system import System
 from .result import Lasso, Options, Result, Step, Verdict
 
-__all__ = ["ENGINES", "Engine", "Lasso", "Options", "Result", "Step", "Verdict", "check",
+__all__ = ["BASE_ENGINES", "ENGINES", "Engine", "Lasso", "Options", "Result", "Step", "Verdict", "check",
            "get_engine"]
 
 
@@ -24,9 +24,12 @@ class Engine(Protocol):
 
 
 ENGINES: dict[str, str] = {
+    "auto": "smtbt.verify.auto",           # explicit within a state budget, symbolic beyond
     "explicit": "smtbt.verify.explicit",
     "symbolic": "smtbt.verify.symbolic",
 }
+# the engines with a method of their own (auto combines them): re-verification, compare
+BASE_ENGINES = ("explicit", "symbolic")
 
 
 def get_engine(name: str) -> Callable[..., Result]:

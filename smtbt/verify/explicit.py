@@ -24,7 +24,11 @@ ENGINE = "explicit"
 
 
 class _Limit(Exception):
-    pass
+    """A limit stopped the search: ``kind`` is "states" or "time" (also in the stats)."""
+
+    def __init__(self, message: str, kind: str) -> None:
+        super().__init__(message)
+        self.kind = kind
 
 
 def check(system: System, formula: L.Formula, options: Options = Options()) -> Result:
@@ -36,7 +40,7 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
                            options.progress)
     except _Limit as e:
         return Result(Verdict.UNKNOWN, ENGINE, seconds=time.perf_counter() - t0,
-                      method="product", reason=str(e))
+                      method="product", reason=str(e), stats={"limit": e.kind})
     states, succ, first = graph
     aut = translate(L.Not(formula), frozenset(system.events))
     try:
@@ -44,7 +48,8 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
     except _Limit as e:
         return Result(Verdict.UNKNOWN, ENGINE, seconds=time.perf_counter() - t0,
                       method="product", reason=str(e),
-                      stats={"states": len(states), "automaton_states": aut.size})
+                      stats={"states": len(states), "automaton_states": aut.size,
+                             "limit": e.kind})
     stats = {"states": len(states), "automaton_states": aut.size,
              "product_states": product_size}
     if found is None:
@@ -83,7 +88,7 @@ def _reachable(system: System, avoid: frozenset[str], max_states: int, deadline:
         i = ids.get(s)
         if i is None:
             if len(states) >= max_states:
-                raise _Limit(f"more than {max_states} states (--max-states)")
+                raise _Limit(f"more than {max_states} states (--max-states)", "states")
             i = ids[s] = len(states)
             states.append(s)
             succ.append([])
@@ -99,7 +104,7 @@ def _reachable(system: System, avoid: frozenset[str], max_states: int, deadline:
         n += 1
         if n & 4095 == 0:
             if deadline is not None and time.perf_counter() > deadline:
-                raise _Limit("time limit reached while building the state space")
+                raise _Limit("time limit reached while building the state space", "time")
             if progress is not None:
                 progress(f"explicit: {len(states)} reachable states")
 
@@ -198,10 +203,10 @@ def _search(system: System, states: list[State], succ: list[list[int]], first: l
         def push(v: int) -> None:
             index[v] = len(index)
             if len(index) > limit:
-                raise _Limit(f"more than {limit} product states (--max-states)")
+                raise _Limit(f"more than {limit} product states (--max-states)", "states")
             if len(index) % 1024 == 0:
                 if deadline is not None and time.perf_counter() > deadline:
-                    raise _Limit("time limit reached while exploring the product")
+                    raise _Limit("time limit reached while exploring the product", "time")
                 if options.progress is not None:
                     options.progress(f"explicit: {len(index)} product states")
             adj[v] = successors(v)
