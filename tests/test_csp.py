@@ -23,7 +23,8 @@ DEPTH = 7
 
 # --- a CSP# reader for the subset the exporter writes -------------------------------------
 
-_TOKEN = re.compile(r"\s*(#define|#assert|\[\]|->|==|&&|\|\||\|=|<>|[A-Za-z_]\w*|\d+|[()\[\]{};=<!+])")
+_TOKEN = re.compile(r"\s*(#define|#assert|\[\]|->|==|!=|<=|>=|&&|\|\||\|=|<>|[A-Za-z_]\w*|\d+"
+                    r"|[()\[\]{};=<>!+])")
 
 
 @dataclass(frozen=True)
@@ -133,8 +134,8 @@ class Reader:
             self.take("}")
         self.take("->")
         target = self.take() if self.peek() != "(" else self.prefix_choice()
-        py = guard.replace("&&", "and").replace("||", "or").replace("!", " not ")
-        py = re.sub(r"\bnot\s+=", "!=", py).replace("true", "True").replace("false", "False")
+        py = guard.replace("&&", "and").replace("||", "or")
+        py = re.sub(r"!(?!=)", " not ", py).replace("true", "True").replace("false", "False")
         return Alt(py, name, tuple(program), target)
 
     def prefix_choice(self) -> tuple[Alt, ...]:

@@ -70,11 +70,20 @@ def run(args: argparse.Namespace) -> int:
         else:
             print(f"smtbt: no counterexample to draw; {args.render} not written",
                   file=sys.stderr)
+    explanation = None
+    if result.counterexample is not None:
+        from ..verify.why import why
+        explanation = why(inputs.formula, result.counterexample)
     if args.json:
-        print(json.dumps({**describe(inputs), **result.to_json()}))
+        out = {**describe(inputs), **result.to_json()}
+        if explanation is not None:
+            out["reason"] = explanation.to_json()
+        print(json.dumps(out))
     else:
         print_header(inputs)
         print(format_result(result))
+        if explanation is not None:
+            print(f"why: {explanation.text}")
         if result.verdict is Verdict.UNKNOWN and args.engine == "symbolic":
             print("hint: --engine explicit decides every spec whose state space fits in "
                   "--max-states")

@@ -13,6 +13,17 @@ What the figure leaves out: conditions with no fixed initial value are chosen by
 before the first tick (process ``P``), and volatile conditions by ``tau`` events before every
 later tick (process ``Tick``), so that neither is a position of the run. LTL atoms that are
 conditions become ``#define`` propositions. ``W`` is written with ``R`` (``a W b = b R (a | b)``).
+
+The ``btcpp`` semantics maps the same way, location by location: every state variable
+(``Sequence@3.idx``, an action's progress, ...) is a ``var`` named as an identifier
+(``Sequence_3_idx``, its range in a comment), a guard's variable tests join its condition
+literals, a transition's updates join its program, and ``BT``/``L<pc>`` is location 0/``pc``.
+Every tick-start location has its own process, entered after an event through ``Tick<pc>_0 ...``
+(the volatile conditions' choice, as ``Tick`` above; ``Tick`` itself when the tick starts at a
+single location). The run starts, after the free conditions' choice, in one of
+``System.initial`` (process ``Start``, when there are several; the ``var`` values are the first's).
+Halts (``A_h``) and ``idle`` are events like any other; nothing of the system is left out.
+
 PAT was not available to test this output; the tests interpret it with a small CSP# reader and
 compare its traces with the system's.
 """
@@ -30,21 +41,23 @@ __all__ = ["to_csp", "export", "Names"]
 
 _RESERVED = frozenset("""
     var if else while case default Skip Stop tau true false channel define assert atomic
-    include import alphabet enum call new ifa ifb X U R V G F BT P Tick Init
+    include import alphabet enum call new ifa ifb X U R V G F BT P Tick Init Start
     deadlockfree nonterminating divergencefree deterministic reaches refines with
 """.split())
 _INLINE_LIMIT = 300     # more locations than this: one process per location, no inlining
 
 
 class Names:
-    """PAT identifiers of conditions, counters, events and condition propositions."""
+    """PAT identifiers of conditions, variables (``counters``), events and condition
+    propositions: a name that is not an identifier has its other characters replaced by ``_``."""
 
     def __init__(self, system: System) -> None:
         taken = set(_RESERVED)
 
         def fresh(name: str) -> str:
-            out = name
-            while out in taken or re.fullmatch(r"L\d+|Init\d+|Tick\d+", out):
+            out = re.sub(r"[^A-Za-z0-9_]", "_", name)
+            out = out if re.match(r"[A-Za-z_]", out) else "v" + out
+            while out in taken or re.fullmatch(r"L\d+|Init\d+|Tick\d+(_\d+)?", out):
                 out += "_"
             taken.add(out)
             return out
@@ -70,10 +83,11 @@ def _guard(t: Transition, system: System, names: Names) -> str:
         parts.append("!(" + " && ".join(lits) + ")")
     else:
         parts.append("false")
-    for k, op, v in t.guard.tests:
-        parts.insert(0, f"{names.counters[k]} < {names.bound}" if op == "<" and
-                     v == _bound(system) else f"{names.counters[k]} {op} {v}")
-    return " && ".join(parts) or "true"
+    paper = system.semantics == "paper"
+    tests = [f"{names.counters[k]} < {names.bound}" if paper and op == "<" and
+             v == _bound(system) else f"{names.counters[k]} {op} {v}"
+             for k, op, v in t.guard.tests]
+    return " && ".join(tests + parts) or "true"
 
 
 def _program(t: Transition, names: Names) -> str:
@@ -86,27 +100,35 @@ def _program(t: Transition, names: Names) -> str:
 
 def to_csp(system: System, formula: L.Formula | None = None) -> str:
     """The CSP# text of ``system`` (with ``#assert P |= formula;``); pure, deterministic."""
-    if system.semantics != "paper":
-        raise SmtbtError("the CSP# export writes the paper semantics only (the Fig. 4 model "
-                         "has no node-local state or halts); use --semantics paper, or the "
-                         "promela export")
     names = Names(system)
+    paper = system.semantics == "paper"
+    starts = [loc.index for loc in system.locations if loc.tick_start]
     incoming = [0] * len(system.locations)
     for t in system.transitions:
-        if not t.ends_tick:
+        if not system.locations[t.target].tick_start:
             incoming[t.target] += 1
     share_all = len(system.locations) > _INLINE_LIMIT
-    shared = {pc for pc in range(1, len(system.locations)) if share_all or incoming[pc] > 1}
-    after_tick = "Tick" if system.volatile else "BT"
+    firsts = {pc for pc, _ in system.initial}
+    shared = {pc for pc in range(1, len(system.locations))
+              if share_all or incoming[pc] > 1 or pc in firsts or pc in starts}
+
+    def proc(pc: int) -> str:
+        return "BT" if pc == 0 else f"L{pc}"
+
+    def enter(pc: int) -> str:
+        """The process a transition into tick-start location ``pc`` continues with."""
+        if not system.volatile:
+            return proc(pc)
+        return "Tick" if len(starts) == 1 else f"Tick{pc}_0"
 
     def body(pc: int, indent: int) -> str:
         pad = " " * indent
         alts = []
         for t in system.outgoing(pc):
-            if t.ends_tick:
-                nxt = after_tick
+            if system.locations[t.target].tick_start:
+                nxt = enter(t.target)
             elif t.target in shared:
-                nxt = f"L{t.target}"
+                nxt = proc(t.target)
             else:
                 inner = indent + 4
                 nxt = "\n" + " " * inner + "(" + body(t.target, inner + 1) + ")"
@@ -116,29 +138,58 @@ def to_csp(system: System, formula: L.Formula | None = None) -> str:
         return f"\n{pad}[] ".join(alts)
 
     m = system.mission
-    out = [f"// CSP# model for PAT, generated by smtbt for mission {m.name!r}",
-           f"// in the style of Hong et al., Fig. 4. Tree: {to_text(system.tree)}",
-           "// A condition variable is 1 when the condition holds; n_A counts the ticks the",
-           "// action A has been running. BT is one tick from the root.", ""]
+    if paper:
+        out = [f"// CSP# model for PAT, generated by smtbt for mission {m.name!r}",
+               f"// in the style of Hong et al., Fig. 4. Tree: {to_text(system.tree)}",
+               "// A condition variable is 1 when the condition holds; n_A counts the ticks the",
+               "// action A has been running. BT is one tick from the root.", ""]
+    else:
+        out = [f"// CSP# model for PAT, generated by smtbt for mission {m.name!r}",
+               f"// under the {system.semantics} semantics, in the style of Hong et al., Fig. 4. "
+               f"Tree: {to_text(system.tree)}",
+               "// A condition variable is 1 when the condition holds; the other variables are",
+               "// the nodes' state. L<n> (BT: n = 0) offers the events of location n."]
+        if system.unmodelled:
+            out.append("// Not modelled: " + ", ".join(system.unmodelled))
+        out.append("")
     for c, init in zip(system.conditions, system.init):
         note = "any initial value, chosen in P" if init is None else "condition"
         if c in system.volatile:
             note += "; volatile: may change before every tick"
         out.append(f"var {names.conds[c]} = {1 if init else 0}; // {note}")
+    first = system.initial[0][1]
     for k, v in enumerate(system.variables):
-        out.append(f"var {names.counters[k]} = 0; // ticks {v.name[2:]} has been running")
-    out.append(f"#define {names.bound} {_bound(system)}; // an action runs at most "
-               f"{names.bound} ticks in a row")
+        note = f"ticks {v.name[2:]} has been running" if paper else f"{v.name}: 0..{v.size - 1}"
+        out.append(f"var {names.counters[k]} = {first[k]}; // {note}")
+    if paper:
+        out.append(f"#define {names.bound} {_bound(system)}; // an action runs at most "
+                   f"{names.bound} ticks in a row")
     out.append("")
     for pc in [0] + sorted(shared):
-        name = "BT" if pc == 0 else f"L{pc}"
-        out.append(f"{name} = " + body(pc, len(name) + 1) + ";")
+        out.append(f"{proc(pc)} = " + body(pc, len(proc(pc)) + 1) + ";")
         out.append("")
+    start = proc(system.initial[0][0]) if len(system.initial) == 1 else "Start"
     free = [names.conds[c] for c, v in zip(system.conditions, system.init) if v is None]
-    out += _choices("Init", free, "BT")
-    if system.volatile:
-        out += _choices("Tick", [names.conds[c] for c in system.volatile], "BT")
-    out.append(f"P = {'Init0' if free else 'BT'};")
+    if free:
+        out += _choices("Init", free, start) + [""]
+    if start == "Start":
+        alts = []
+        for pc, values in system.initial:
+            sets = " ".join(f"{names.counters[k]} = {x};"
+                            for k, x in enumerate(values) if x != first[k])
+            alts.append(f"(tau{{{sets}}} -> {proc(pc)})" if sets else f"(tau -> {proc(pc)})")
+        out += ["// the run starts in one of the system's initial states",
+                "Start = " + "\n      [] ".join(alts) + ";", ""]
+    vol = [names.conds[c] for c in system.volatile]
+    if vol and len(starts) == 1:
+        out.append("Tick = Tick0; // a tick starts: volatile conditions take any value")
+        out += _choices("Tick", vol, proc(starts[0])) + [""]
+    elif vol:
+        out.append("// Tick<n>_0: a tick starts at L<n>: volatile conditions take any value")
+        for pc in starts:
+            out += _choices(f"Tick{pc}_", vol, proc(pc))
+        out.append("")
+    out.append(f"P = {'Init0' if free else start};")
     if formula is not None:
         used = sorted({a.name for a in L.atoms(formula) if a.name in names.conds})
         out.append("")
@@ -149,16 +200,12 @@ def to_csp(system: System, formula: L.Formula | None = None) -> str:
 
 
 def _choices(prefix: str, variables: list[str], then: str) -> list[str]:
-    """A chain of processes choosing each variable's value by tau events, then ``then``."""
-    if not variables:
-        return [] if prefix == "Init" else [f"{prefix} = {then};", ""]
+    """Processes ``prefix0, prefix1, ...`` choosing each variable's value by tau events, then
+    ``then``."""
     out = []
-    if prefix == "Tick":
-        out.append("Tick = Tick0; // a tick starts: volatile conditions take any value")
     for i, v in enumerate(variables):
         nxt = f"{prefix}{i + 1}" if i + 1 < len(variables) else then
         out.append(f"{prefix}{i} = (tau{{{v} = 0;}} -> {nxt}) [] (tau{{{v} = 1;}} -> {nxt});")
-    out.append("")
     return out
 
 

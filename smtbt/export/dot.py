@@ -195,8 +195,14 @@ def counterexample_dot(system: System, lasso: Lasso, formula: L.Formula | None =
     sources = _sources(system, lasso)
     loop_at = len(lasso.prefix)          # 0-based index of the loop's first step
     title = f"{system.mission.name}: {to_text(system.tree)}"
+    witness: set[int] = set()
     if formula is not None:
         title += f"\nviolates {L.to_text(formula)}"
+        from ..verify.why import why
+        reason = why(formula, lasso)
+        if reason is not None:
+            title += f"\nwhy: {reason.text}"
+            witness = set(reason.positions)
     out = _header(title)
     out[1] = out[1].replace("ordering=out,", "ordering=out, compound=true, newrank=true,")
     panels = _panels(lasso)
@@ -252,6 +258,9 @@ def counterexample_dot(system: System, lasso: Lasso, formula: L.Formula | None =
                                dim=s.id not in status)
             if s.id in order:   # the paper's Fig. 1 numbers the ticked nodes in order
                 attrs["label"] = f"{','.join(map(str, order[s.id]))}: {attrs['label']}"
+                if witness & set(order[s.id]):    # a witness of why the spec fails
+                    attrs["color"] = "#cc0000"
+                    attrs["penwidth"] = "3"
                 if p == loop_panel and loop_at + 1 in order[s.id]:
                     attrs["peripheries"] = "2"
             out.append("    " + _node(f"p{p}_n{s.id}", attrs))
@@ -271,6 +280,7 @@ def counterexample_dot(system: System, lasso: Lasso, formula: L.Formula | None =
     out.append("  // not ticked;")
     out.append("  // white bold: still running its children; double border: the loop's first event;")
     out.append("  // numbers: positions of the leaf's events in the run (from 1)")
+    out.append("  // thick red border: a position that witnesses why the spec fails")
     out.append("}")
     return "\n".join(out) + "\n"
 

@@ -8,6 +8,8 @@ textbook semantics of LTL on ultimately periodic words.
 
 from __future__ import annotations
 
+from typing import Callable
+
 from .. import logic as L
 from ..explore import State, stepper
 from ..system import System
@@ -57,6 +59,17 @@ def evaluate(formula: L.Formula, lasso: Lasso, conditions: frozenset[str] | set[
 
     An atom holds at a position if it is the event there, or a condition true there.
     """
+    return truth(lasso)(formula)[0]
+
+
+def successors(lasso: Lasso) -> list[int]:
+    """The position after each position of the lasso (the last goes back to the loop)."""
+    n = len(lasso.prefix) + len(lasso.loop)
+    return [i + 1 for i in range(n - 1)] + [len(lasso.prefix)]
+
+
+def truth(lasso: Lasso) -> Callable[[L.Formula], list[bool]]:
+    """The truth of any formula at every position of the lasso (memoised per subformula)."""
     steps = lasso.prefix + lasso.loop
     n = len(steps)
     loop_start = len(lasso.prefix)
@@ -104,7 +117,7 @@ def evaluate(formula: L.Formula, lasso: Lasso, conditions: frozenset[str] | set[
         memo[f] = r
         return r
 
-    return ev(formula)[0]
+    return ev
 
 
 def _until(a: list[bool], b: list[bool], succ: list[int]) -> list[bool]:
