@@ -108,9 +108,8 @@ def _explain(f: L.Formula, i: int, table, nxt: list[int], loop: int
         j = next(k for k in _reach(i, nxt) if table(f.arg.arg)[k])
         return f, [j], f"{_t(f.arg.arg)} holds at position {j + 1}"
     if isinstance(f, L.Binary):
-        a, b = table(f.left)[i], table(f.right)[i]
         if f.op == "&":
-            side = f.left if not a else f.right
+            side = f.left if not table(f.left)[i] else f.right
             return _explain(side, i, table, nxt, loop)
         if f.op == "->":
             lead = (f"{_t(f.left)} holds at position {i + 1}" if L.is_propositional(f.left)
