@@ -1,7 +1,7 @@
 """Specs against a mission: which atoms are events and which are conditions.
 
-An atom is an event (``Name_s``, ``Name_f``, ``Name_r`` for a node of the mission, or
-``unknown``) or a condition (a state atom). Any other atom is an error, with its position.
+An atom is an event (``Name_s``, ``Name_f``, ``Name_r``, ``Name_h`` for a node of the mission,
+``unknown`` or ``idle``) or a condition (a state atom). Any other atom is an error, with its position.
 """
 
 from __future__ import annotations
@@ -9,6 +9,7 @@ from __future__ import annotations
 from . import logic as L
 from .errors import CompileError, did_you_mean
 from .mission import Mission
+from .syntax.hints import formula_hint
 from .syntax.ltl import parse_formula
 
 
@@ -20,8 +21,10 @@ def check_atoms(formula: L.Formula, mission: Mission, source: str | None = None)
                 hint = f" (did you mean {a.name}_s?)"
             else:
                 hint = did_you_mean(a.name, known)
-            raise CompileError(f"unknown atom {a.name!r}{hint}: atoms are events Name_s/_f/_r "
-                               f"of mission nodes, 'unknown', or condition names",
+            words = formula_hint(a.name)
+            raise CompileError(f"unknown atom {a.name!r}{hint}: atoms are events "
+                               f"Name_s/_f/_r/_h of mission nodes, 'unknown', 'idle', or "
+                               f"condition names{words}",
                                source=source, line=a.pos.line if a.pos else None,
                                column=a.pos.column if a.pos else None)
 

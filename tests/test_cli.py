@@ -98,3 +98,27 @@ def test_console_script_runs_as_a_process():
                        capture_output=True, text=True, timeout=60)
     assert p.returncode == 0, p.stderr
     assert "HOLDS" in p.stdout
+
+
+@pytest.mark.parametrize("argv,hint", [
+    (["check", "pickup", "--bt", "tree.bt"], "hint: to read the file, write @tree.bt"),
+    (["check", "pickup", "--bt", "GotoA -> Pickup"], "hint: trees are prefix s-expressions"),
+    (["check", "pickup", "--bt", "(-> GotoA Pickup)", "--spec", "[] <> Pickup_s"],
+     "hint: Spin's [] is G and <> is F"),
+    (["check", "pickup", "--bt", "(-> GotoA Pickup)", "--spec", "eventually Pickup_s"],
+     "F for eventually"),
+    (["check", "pickup", "--bt", "(-> GotoA Pickup)", "--spec", "G always"],
+     "G for always"),
+    (["check", "pickup", "--bt", "(Sequence GotoA Pickup)"], "use --semantics btcpp"),
+])
+def test_common_slips_get_a_hint(argv, hint, capsys):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert hint in err and err.count("\n") == 1, err
+
+
+def test_py_trees_module_gets_a_hint(tmp_path, capsys):
+    path = tmp_path / "tree.py"
+    path.write_text("import py_trees\nroot = py_trees.composites.Sequence('s', memory=False)\n")
+    assert main(["check", "pickup", "--bt", f"@{path}"]) == 2
+    assert "a .py file is not read" in capsys.readouterr().err

@@ -13,6 +13,7 @@ from lark import Token, Transformer, v_args
 from ..errors import SyntaxError_
 from ..tree import Hole, Leaf, Node, Pos, Tree
 from .common import parse_with
+from .hints import tree_hint
 
 
 def _unquote(value: str) -> str:
@@ -82,4 +83,11 @@ class _ToTree(Transformer):
 
 def parse_tree(text: str, source: str | None = None) -> Tree:
     """Parse a tree; raises :class:`smtbt.errors.SyntaxError_` with line and column."""
-    return parse_with("bt.lark", text, _ToTree(source).transform, "tree", source)
+    try:
+        return parse_with("bt.lark", text, _ToTree(source).transform, "tree", source)
+    except SyntaxError_ as e:
+        hint = tree_hint(text, source)
+        if not hint:
+            raise
+        raise SyntaxError_(e.message + hint, source=e.source, line=e.line,
+                           column=e.column) from None

@@ -5,8 +5,10 @@ from __future__ import annotations
 from lark import Token, Transformer
 
 from .. import logic as L
+from ..errors import SyntaxError_
 from ..tree import Pos
 from .common import MAX_NESTING, parse_with, too_deep
+from .hints import formula_hint
 
 
 class _ToFormula(Transformer):
@@ -52,7 +54,14 @@ class _ToFormula(Transformer):
 
 def parse_formula(text: str, source: str | None = None) -> L.Formula:
     """Parse an LTL formula; raises :class:`smtbt.errors.SyntaxError_` with line and column."""
-    f = parse_with("ltl.lark", text, _ToFormula().transform, "formula", source)
+    try:
+        f = parse_with("ltl.lark", text, _ToFormula().transform, "formula", source)
+    except SyntaxError_ as e:
+        hint = formula_hint(text)
+        if not hint:
+            raise
+        raise SyntaxError_(e.message + hint, source=e.source, line=e.line,
+                           column=e.column) from None
     if L.depth(f) > MAX_NESTING:
         raise too_deep("formula", source)
     return f
