@@ -105,3 +105,15 @@ def test_counterexample_of_a_refuted_candidate_is_a_real_run():
     assert r.verdict is Verdict.VIOLATED
     assert "unknown" not in sum(r.counterexample.events(), [])
     confirm(s, m.spec, r.counterexample)     # raises unless it is a violating run
+
+
+@pytest.mark.parametrize("which,engines", [("explicit", ["explicit"]), ("symbolic", ["symbolic"]),
+                                           ("none", []), ("both", ["explicit", "symbolic"])])
+def test_reverify_choice(which, engines, capsys):
+    import json
+
+    from smtbt.cli import main
+    assert main(["synth", "charge", "--reverify", which, "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert sorted(out["reverified"]) == engines
+    assert out["proved_by"] == [e for e in engines if out["reverified"][e] == "holds"]

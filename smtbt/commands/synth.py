@@ -80,9 +80,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--scheduler", metavar="ADDRESS",
                    help="dask scheduler address, tcp://HOST:PORT or tls://HOST:PORT (TLS from "
                         "Dask's own configuration, docs/robustness.md)")
+    p.add_argument("--reverify", choices=("both", "explicit", "symbolic", "none"),
+                   default="both", help="engines that re-verify the answer within what is "
+                                        "left of --time-limit (default both; none: trust the "
+                                        "search's own verdict)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.add_argument("--out", metavar="FILE", type=file_name, help="write the tree to FILE (.bt, .xml, .py, "
-                                                 ".dot, .svg, .png)")
+    p.add_argument("--out", metavar="FILE", type=file_name,
+                   help="write the tree to FILE (.bt, .xml, .py, .dot, .svg, .png)")
     p.set_defaults(run=run)
 
 
@@ -120,7 +124,7 @@ def run(args: argparse.Namespace) -> int:
                             progress=_progress if tty else None,
                             checkpoint=args.checkpoint or args.resume,
                             checkpoint_every=args.checkpoint_every, resume=args.resume,
-                            stop=stop)
+                            stop=stop, reverify_with=args.reverify)
     if tty:
         sys.stderr.write("\r\033[K")
     if args.out and result.tree is not None:
@@ -172,8 +176,9 @@ def _text(name: str, r: SynthResult) -> str:
     if r.found and r.tree is not None:
         lines.append(to_text(r.tree))
         lines.append(f"# found for {name} in {r.seconds:.2f} s (search {r.search_seconds:.2f} s, "
-                     f"re-verification {r.reverify_seconds:.2f} s); re-verified: "
-                     + ", ".join(f"{k} {v}" for k, v in r.reverified.items()))
+                     f"re-verification {r.reverify_seconds:.2f} s); "
+                     + ("re-verified: " + ", ".join(f"{k} {v}" for k, v in r.reverified.items())
+                        if r.reverified else "not re-verified (--reverify none)"))
     else:
         why = {"time": "time limit reached", "exhausted": "search space exhausted",
                "interrupted": "interrupted (checkpoint saved if --checkpoint)",

@@ -48,7 +48,9 @@ class SynthResult:
                 "search_seconds": round(self.search_seconds, 4),
                 "reverify_seconds": round(self.reverify_seconds, 4), "candidates": st["generated"],
                 "verified": st["verified"], "calls": st["calls"], "pruned": st["pruned"],
-                "stats": st, "reverified": self.reverified, "bound": self.bound,
+                "stats": st, "reverified": self.reverified,
+                "proved_by": [k for k, v in self.reverified.items() if v == "holds"],
+                "bound": self.bound,
                 "grammar": self.grammar}
 
 
@@ -70,12 +72,24 @@ REVERIFY_LIMIT = 10.0     # seconds per engine (the symbolic engine may try to p
 MIN_REVERIFY = 0.5        # ... but at least this, even when the search used all its time
 
 
+REVERIFY = {"both": ("explicit", "symbolic"), "explicit": ("explicit",),
+            "symbolic": ("symbolic",), "none": ()}
+
+
 def reverify(mission: Mission, tree: Tree, formula: L.Formula,
-             time_limit: float = REVERIFY_LIMIT) -> dict[str, str]:
-    """The verdict of every available engine on a hole-free tree."""
+             time_limit: float = REVERIFY_LIMIT,
+             engines: tuple[str, ...] | None = None) -> dict[str, str]:
+    """The verdict of each engine (default: every available one) on a hole-free tree.
+
+    ``time_limit`` is the budget of the whole re-verification: each engine gets what the
+    earlier ones left (at least ``MIN_REVERIFY`` seconds)."""
     system = compile_system(mission, tree)
-    return {name: get_engine(name)(system, formula, Options(time_limit=time_limit)).verdict.value
-            for name in available_engines()}
+    deadline = time.perf_counter() + time_limit
+    out = {}
+    for name in engines if engines is not None else available_engines():
+        left = max(deadline - time.perf_counter(), MIN_REVERIFY)
+        out[name] = get_engine(name)(system, formula, Options(time_limit=left)).verdict.value
+    return out
 
 
 def accepted(verdicts: dict[str, str]) -> bool:
@@ -97,11 +111,13 @@ def synthesize(mission: Mission, options: SearchOptions = SearchOptions(),
                progress: Callable[[Search, float], None] | None = None,
                check_answer: bool = True, checkpoint: str | Path | None = None,
                checkpoint_every: float = 5.0, resume: str | Path | None = None,
-               stop: threading.Event | None = None) -> SynthResult:
+               stop: threading.Event | None = None,
+               reverify_with: str = "both") -> SynthResult:
     """Search for a tree satisfying ``formula`` (default: the mission's spec).
 
-    ``check_answer=False`` skips the re-verification by every engine (benchmarks measure the
-    search alone; the answer is still the search engine's verified one). ``checkpoint``: save
+    ``check_answer=False`` (or ``reverify_with="none"``) skips the re-verification (benchmarks
+    measure the search alone; the answer is still the search engine's verified one);
+    ``reverify_with`` names the engines that re-verify: ``both``, ``explicit``, ``symbolic``. ``checkpoint``: save
     the search state there every ``checkpoint_every`` seconds and when it stops without an
     answer; ``resume``: continue the search saved in that file (same mission, spec, grammar
     and options, else :class:`.checkpoint.CheckpointError`). ``stop``: when set, the search
@@ -128,12 +144,15 @@ def synthesize(mission: Mission, options: SearchOptions = SearchOptions(),
     verdicts: dict[str, str] = {}
     found = False
     reason = out.reason
-    if tree is not None and not check_answer:
+    if reverify_with not in REVERIFY:
+        raise ValueError(f"reverify_with must be one of {', '.join(REVERIFY)}")
+    if tree is not None and (not check_answer or reverify_with == "none"):
         found = True
     elif tree is not None:
         left = options.time_limit - (t0 - t_start)
         verdicts = reverify(mission, tree, formula,
-                            min(REVERIFY_LIMIT, max(left, MIN_REVERIFY)))
+                            min(REVERIFY_LIMIT, max(left, MIN_REVERIFY)),
+                            REVERIFY[reverify_with])
         found = accepted(verdicts)
         if not found and Verdict.VIOLATED.value not in verdicts.values():
             reason = "time"        # no engine finished within the time left: not an answer
