@@ -187,12 +187,16 @@ def _text(name: str, r: SynthResult) -> str:
         lines.append(f"# no tree found for {name}: {why} after {r.seconds:.2f} s")
         if r.best is not None:
             lines.append(f"# best candidate: {to_text(r.best)}")
-    lines.append(f"# candidates {st.generated}, verified {st.verified} ({st.calls} verifier "
-                 f"calls, {st.verifier_seconds:.2f} s), pruned by verification "
-                 f"{st.pruned_determined} determined + {st.pruned_refuted} hole-avoiding, "
-                 f"pruned by structure {st.pruned_structure}, cache hits {st.cache_hits}")
-    lines.append(f"# space: at most {r.bound.get('max_leaves')} leaves, deepest candidate "
-                 f"{r.bound.get('max_depth_seen')} expansions; grammar {r.grammar}")
+    lines.append(f"# tried {st.generated} candidates (trees, some still with open places); "
+                 f"{st.verified} went to the model checker ({st.calls} checks, "
+                 f"{st.verifier_seconds:.2f} s)")
+    lines.append(f"# ruled out: {st.pruned_determined} complete trees that break the spec, "
+                 f"{st.pruned_refuted} partial trees whose counterexample no completion can "
+                 f"avoid, {st.pruned_structure} by their shape alone; {st.cache_hits} seen "
+                 f"before")
+    lines.append(f"# looked at trees of at most {r.bound.get('max_leaves')} leaves (--max-leaves), "
+                 f"grown in up to {r.bound.get('max_depth_seen')} steps from "
+                 f"{r.grammar.replace(' (inlined)', '')}")
     return "\n".join(lines)
 
 
