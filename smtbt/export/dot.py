@@ -276,6 +276,9 @@ def counterexample_dot(system: System, lasso: Lasso, formula: L.Formula | None =
     out.append(f"  p{last}_n0 -> p{loop_panel}_n0 [arrowhead=normal, style=dashed, "
                f"color=\"#3465a4\", constraint=false, "
                f"label=\"repeats from position {loop_at + 1}\", fontcolor=\"#3465a4\"{clip}];")
+    out += _legend(bool(witness))
+    deepest = max(shapes, key=lambda sh: _depth(sh, parent)).id
+    out.append(f"  p0_n{deepest} -> key0 [style=invis];   // the key goes under the panels")
     out.append("  // fill: green success, red failure, orange running, blue halted; grey dashed:")
     out.append("  // not ticked;")
     out.append("  // white bold: still running its children; double border: the loop's first event;")
@@ -283,6 +286,39 @@ def counterexample_dot(system: System, lasso: Lasso, formula: L.Formula | None =
     out.append("  // thick red border: a position that witnesses why the spec fails")
     out.append("}")
     return "\n".join(out) + "\n"
+
+
+def _depth(shape: _Shape, parent: dict[int, int | None]) -> int:
+    d, node = 0, shape.parent
+    while node is not None:
+        d, node = d + 1, parent[node]
+    return d
+
+
+def _legend(witness: bool) -> list[str]:
+    """A visible key to the colours, as one row of small boxes under the panels."""
+    items = [("success", STATUS_COLOURS[SUCCESS], ""), ("failure", STATUS_COLOURS[FAILURE], ""),
+             ("running", STATUS_COLOURS[RUNNING], ""), ("halted", STATUS_COLOURS[HALTED], ""),
+             ("not ticked", "#eeeeee", "dashed"), ("N: position in the run", "white", ""),
+             ("double border: the loop starts", "white", "double")]
+    if witness:
+        items.append(("red frame: why the spec fails", "white", "witness"))
+    out = ["  subgraph cluster_legend {",
+           "    graph [label=\"key\", labeljust=l, fontsize=10, style=rounded, "
+           "color=\"#bbbbbb\"];"]
+    for k, (label, fill, kind) in enumerate(items):
+        attrs = {"shape": "box", "style": "filled" + (",dashed" if kind == "dashed" else ""),
+                 "fillcolor": fill, "label": label, "fontsize": "9", "height": "0.25"}
+        if kind == "double":
+            attrs["peripheries"] = "2"
+        if kind == "witness":
+            attrs.update(color="#cc0000", penwidth="3")
+        out.append("    " + _node(f"key{k}", attrs))
+    out.append("    " + " -> ".join(f"key{k}" for k in range(len(items)))
+               + " [style=invis];")
+    out.append("    { rank=same; " + " ".join(f"key{k};" for k in range(len(items))) + " }")
+    out.append("  }")
+    return out
 
 
 def export(system: System, formula: L.Formula) -> str:
