@@ -83,7 +83,8 @@ def test_counterexample_panels_and_colours(mission, tree, spec):
     text = D.counterexample_dot(system, lasso, formula)
     assert text == D.counterexample_dot(system, lasso, formula)
     panels = _whole_ticks(lasso)
-    assert text.count("subgraph cluster_") == len(panels)
+    assert len(re.findall(r"subgraph cluster_\d+ ", text)) == len(panels)
+    assert "subgraph cluster_legend" in text   # the key to the colours
     loop_at = len(lasso.prefix) + 1
     assert text.count(f"the loop starts at position {loop_at}") == 1
     assert f"repeats from position {loop_at}" in text
