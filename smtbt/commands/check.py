@@ -7,6 +7,7 @@ import json
 import sys
 
 from ..report import format_result
+from ..errors import SmtbtError
 from ..verify import ENGINES, Options, Verdict, check
 from .common import (StatusLine, add_tree_args, describe, file_name, load_inputs, positive_float,
                      positive_int, print_header)
@@ -22,6 +23,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_tree_args(p)
     add_engine_args(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--replay-test", metavar="FILE", type=file_name,
+                   help="btcpp: write a standalone pytest FILE that replays the counterexample "
+                        "in BehaviorTree.CPP and fails while the tree can still make it (a "
+                        "regression test for your repository)")
     p.add_argument("--render", metavar="FILE", type=file_name,
                    help="draw the counterexample, if any, to FILE (.svg, .png or .dot): the "
                         "tree once per tick, ticked nodes coloured by status, the loop marked")
@@ -51,6 +56,29 @@ def options_from(args: argparse.Namespace, **extra) -> Options:
                    max_states=args.max_states, time_limit=args.time_limit, **extra)
 
 
+def write_replay_test(path: str, inputs, system, lasso) -> None:
+    """The replay test, beside the user's XML (or with the tree written as XML beside it)."""
+    import os
+    from pathlib import Path
+
+    from ..export.btcpp import to_xml
+    from ..export.replay import replay_test
+    out = Path(path)
+    if inputs.tree_source.endswith(".xml"):
+        xml = os.path.relpath(Path(inputs.tree_source).resolve(), out.resolve().parent)
+    else:
+        xml_path = out.with_suffix(".xml")
+        xml_path.write_text(to_xml(system, inputs.formula), encoding="utf-8")
+        xml = xml_path.name
+    text = replay_test(system, inputs.formula, lasso, xml)
+    try:
+        out.write_text(text, encoding="utf-8")
+    except OSError as e:
+        raise SmtbtError(f"cannot write {path}: {e.strerror}") from None
+    print(f"replay test written to {path}: it fails while BehaviorTree.CPP can still make "
+          f"this counterexample", file=sys.stderr)
+
+
 def run(args: argparse.Namespace) -> int:
     inputs = load_inputs(args)
     system = inputs.system()
@@ -70,6 +98,8 @@ def run(args: argparse.Namespace) -> int:
         else:
             print(f"smtbt: no counterexample to draw; {args.render} not written",
                   file=sys.stderr)
+    if getattr(args, "replay_test", None) and result.counterexample is not None:
+        write_replay_test(args.replay_test, inputs, system, result.counterexample)
     explanation = None
     if result.counterexample is not None:
         from ..verify.why import why
