@@ -60,6 +60,7 @@ def test_no_answer_in_a_tiny_space_is_exit_status_1(capsys):
     assert main(["synth", "alarm", "--max-leaves", "2", "--seed", "1"]) == 1
     out = capsys.readouterr().out
     assert "no tree found for alarm: search space exhausted" in out
+    assert "satisfies the spec: try --max-leaves" in out
     assert "best candidate" in out
 
 

@@ -185,6 +185,13 @@ def _text(name: str, r: SynthResult) -> str:
                "limit": "candidate limit reached (--max-candidates)"}.get(
             r.reason, r.reason)
         lines.append(f"# no tree found for {name}: {why} after {r.seconds:.2f} s")
+        k = r.bound.get("max_leaves")
+        if r.reason == "exhausted" and k is not None:
+            lines.append(f"# no tree of at most {k} leaves satisfies the spec: try "
+                         f"--max-leaves {k + 1}")
+        elif r.reason == "time" and k is not None:
+            lines.append(f"# the space of trees up to {k} leaves was not searched to the end: "
+                         f"more --time-limit, or a smaller --max-leaves to search it through")
         if r.best is not None:
             lines.append(f"# best candidate: {to_text(r.best)}")
     lines.append(f"# tried {st.generated} candidates (trees, some still with open places); "
