@@ -144,46 +144,65 @@ class Reader:
         self.take(")")
         return out
 
-    # --- semantics: traces of visible events, tau steps closed eagerly ---
-    def steps(self, term, env: dict[str, int]):
+    # --- semantics: traces of visible events (tau steps are not positions of the run) ---
+    def _eval(self, text: str, env: dict[str, int]) -> int:
+        code = self._code.get(text)
+        if code is None:
+            code = self._code[text] = compile(text.strip(), "<csp>", "eval")
+        return eval(code, {}, env)
+
+    def _term(self, term):
+        """A term as a hashable key (its id; the term is kept in ``self._terms``)."""
         while isinstance(term, str):
             term = self.procs[term]
-        for alt in term:
-            scope = {**self.consts, **env}
-            if eval(alt.guard, {}, scope):
+        self._terms[id(term)] = term
+        return id(term)
+
+    def steps(self, state):
+        term, values = state
+        env = {**self.consts, **dict(zip(self.vars, values))}
+        for alt in self._terms[term]:
+            if self._eval(alt.guard, env):
                 new = dict(env)
                 for var, rhs in alt.program:
-                    new[var] = eval(rhs, {}, {**self.consts, **new})
-                yield alt.event, alt.target, new
+                    new[var] = self._eval(rhs, new)
+                yield (None if alt.event == "tau" else alt.event,
+                       (self._term(alt.target), tuple(new[v] for v in self.vars)))
 
     def traces(self, depth: int) -> set[tuple[str, ...]]:
-        out: set[tuple[str, ...]] = set()
+        self._code, self._terms = {}, {}
+        return bfs_traces([(self._term("P"), tuple(self.vars.values()))], self.steps, depth)
 
-        def walk(term, env, trace):
-            out.add(trace)
-            if len(trace) == depth:
-                return
-            for event, target, new in self.steps(term, env):
-                walk(target, new, trace if event == "tau" else trace + (event,))
 
-        walk("P", dict(self.vars), ())
-        return out
+def bfs_traces(initial, successors, depth: int) -> set[tuple[str, ...]]:
+    """Every trace of at most ``depth`` visible events; ``successors(state)`` yields
+    ``(event, state)``, event None for tau. The states after each trace are kept as a set, so
+    runs that meet again are not walked twice."""
+    out: set[tuple[str, ...]] = set()
+    level = {(): set(initial)}
+    for n in range(depth + 1):
+        out |= level.keys()
+        if n == depth:
+            break
+        nxt: dict[tuple[str, ...], set] = {}
+        for trace, states in level.items():
+            todo = list(states)
+            while todo:
+                for event, succ in successors(todo.pop()):
+                    if event is None:
+                        if succ not in states:
+                            states.add(succ)
+                            todo.append(succ)
+                    else:
+                        nxt.setdefault(trace + (event,), set()).add(succ)
+        level = nxt
+    return out
 
 
 def system_traces(system, depth: int) -> set[tuple[str, ...]]:
     st = stepper(system)
-    out: set[tuple[str, ...]] = set()
-
-    def walk(state, trace):
-        out.add(trace)
-        if len(trace) == depth:
-            return
-        for _, succ in st.successors(state):
-            walk(succ, trace + (system.events[succ[3]],))
-
-    for s0 in st.initial():
-        walk(s0, ())
-    return out
+    return bfs_traces(st.initial(), lambda s: ((system.events[succ[3]], succ)
+                                               for _, succ in st.successors(s)), depth)
 
 
 @pytest.mark.parametrize("mission,text", PAPER)
