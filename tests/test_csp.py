@@ -1,5 +1,6 @@
 """CSP# export (PAT, the paper's Fig. 4 style): the model read back by a small CSP# interpreter
-written here has the same event traces as the compiled system (PAT itself is not installed)."""
+written here has the same event traces as the compiled system (PAT itself is not installed),
+under the paper semantics and under btcpp (seeded random BT.CPP trees, the paper's trees)."""
 
 from __future__ import annotations
 
@@ -9,8 +10,12 @@ from dataclasses import dataclass, replace
 
 import pytest
 
+from btcpp_gen import MISSION as BTCPP_MISSION
+from btcpp_gen import random_spec as random_btcpp_spec
+from btcpp_gen import random_tree as random_btcpp_tree
 from catalog import PAPER_TREES
 from randgen import random_tree
+from smtbt.errors import CompileError
 from smtbt.explore import stepper
 from smtbt.export import csp as ex
 from smtbt.mission import load_mission
@@ -265,3 +270,75 @@ def test_reserved_names_renamed():
     model = ex.to_csp(system, m.spec)
     assert "var N = 0;" in model and "var var_ = 0;" in model and "#define N_ 2;" in model
     assert Reader(model).traces(5) == system_traces(system, 5)
+
+
+# --- the btcpp semantics ------------------------------------------------------------------
+
+BTCPP_TREES, BTCPP_DEPTH = 120, 3    # trees that compile; the random trees' depth
+
+
+def _btcpp_systems(seed: int, count: int, depth: int):
+    rng = random.Random(seed)
+    while count:
+        tree = random_btcpp_tree(rng, depth)
+        try:
+            system = compile_system(BTCPP_MISSION, tree)
+        except CompileError:        # too many control paths, or a tree BT.CPP refuses
+            continue
+        count -= 1
+        yield tree, system
+
+
+def test_btcpp_random_trees_traces_equal_the_system():
+    specs = random.Random(5)
+    seen = {"several initial states": 0, "initial location not 0": 0,
+            "several tick starts": 0, "one process per location": 0}
+    for tree, system in _btcpp_systems(4, BTCPP_TREES, BTCPP_DEPTH):
+        reader = Reader(ex.export(system, random_btcpp_spec(specs, tree)))
+        assert reader.traces(DEPTH) == system_traces(system, DEPTH), tree
+        assert len(reader.asserts) == 1
+        seen["several initial states"] += len(system.initial) > 1
+        seen["initial location not 0"] += any(pc for pc, _ in system.initial)
+        seen["several tick starts"] += sum(loc.tick_start for loc in system.locations) > 1
+        seen["one process per location"] += len(system.locations) > ex._INLINE_LIMIT
+    assert all(seen.values()), seen        # the sample covers each way of writing the model
+
+
+@pytest.mark.parametrize("mission,text", PAPER)
+def test_btcpp_paper_trees_traces_equal_the_system(mission, text):
+    m = load_mission(mission).with_semantics("btcpp")
+    system = compile_system(m, parse_tree(text))
+    reader = Reader(ex.export(system, m.spec))
+    assert reader.traces(DEPTH) == system_traces(system, DEPTH)
+    assert len(reader.asserts) == 1
+
+
+def test_btcpp_shape():
+    system = compile_system(BTCPP_MISSION, parse_tree("(Sequence (ScriptCondition code=true) E)"))
+    model = ex.to_csp(system, BTCPP_MISSION.spec)
+    assert "var Sequence_0_idx = 1; // Sequence@0.idx: 0..1" in model
+    assert "var E_2 = 0; // E@2: 0..2" in model
+    assert ("BT = ([Sequence_0_idx == 0 && E_2 <= 1] E_r{Sequence_0_idx = 1; E_2 = E_2 + 1;} "
+            "-> Tick0_0)") in model
+    assert "L2 = ([true] E_h{E_2 = 0;} -> Tick0_0);" in model
+    assert "Init0 = (tau{C1 = 0;} -> Start) [] (tau{C1 = 1;} -> Start);" in model
+    assert "Start = (tau -> BT)\n      [] (tau{Sequence_0_idx = 0;} -> L1);" in model
+    assert "Tick1_0 = (tau{C1 = 0;} -> L1) [] (tau{C1 = 1;} -> L1);" in model
+    assert "// Not modelled: ScriptCondition.code=true" in model and "#define N" not in model
+    assert model.rstrip().endswith("P = Init0;\n\n#assert P |= [] (<> A_s);")
+    assert ex.to_csp(system, BTCPP_MISSION.spec) == model
+    assert not re.search(r"[ \t]$", model, re.M)
+
+
+@pytest.mark.parametrize("tree,old,new", [
+    ("(Sequence (ScriptCondition code=true) E)", "E_2 <= 1]", "E_2 <= 0]"),      # tests
+    ("(Sequence (ScriptCondition code=true) E)", "\n      [] (tau{Sequence_0_idx = 0;} -> L1)",
+     ""),                                                                     # an initial state
+    ("(ReactiveSequence C1 B)", "Tick = Tick0;", "Tick = BT;"),             # the volatile choice
+])
+def test_reader_notices_a_wrong_btcpp_model(tree, old, new):
+    system = compile_system(BTCPP_MISSION, parse_tree(tree))
+    model = ex.to_csp(system)
+    broken = model.replace(old, new)
+    assert broken != model
+    assert Reader(broken).traces(DEPTH) != system_traces(system, DEPTH)

@@ -108,9 +108,9 @@ def to_csp(system: System, formula: L.Formula | None = None) -> str:
         if not system.locations[t.target].tick_start:
             incoming[t.target] += 1
     share_all = len(system.locations) > _INLINE_LIMIT
-    firsts = {pc for pc, _ in system.initial}
+    own = {pc for pc, _ in system.initial} | set(starts)   # processes of their own
     shared = {pc for pc in range(1, len(system.locations))
-              if share_all or incoming[pc] > 1 or pc in firsts or pc in starts}
+              if share_all or incoming[pc] > 1 or pc in own}
 
     def proc(pc: int) -> str:
         return "BT" if pc == 0 else f"L{pc}"
@@ -184,7 +184,7 @@ def to_csp(system: System, formula: L.Formula | None = None) -> str:
     if vol and len(starts) == 1:
         out.append("Tick = Tick0; // a tick starts: volatile conditions take any value")
         out += _choices("Tick", vol, proc(starts[0])) + [""]
-    elif vol:
+    elif vol and starts:
         out.append("// Tick<n>_0: a tick starts at L<n>: volatile conditions take any value")
         for pc in starts:
             out += _choices(f"Tick{pc}_", vol, proc(pc))
