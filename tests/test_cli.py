@@ -121,4 +121,16 @@ def test_py_trees_module_gets_a_hint(tmp_path, capsys):
     path = tmp_path / "tree.py"
     path.write_text("import py_trees\nroot = py_trees.composites.Sequence('s', memory=False)\n")
     assert main(["check", "pickup", "--bt", f"@{path}"]) == 2
-    assert "a .py file is not read" in capsys.readouterr().err
+    assert "a .py file is read only if smtbt exported it" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("semantics,tree", [
+    ("paper", "(-> GotoA (? AtA Pickup))"),
+    ("btcpp", '(Sequence (GotoA name=g) (RetryUntilSuccessful num_attempts=2 Pickup))')])
+def test_a_py_trees_module_smtbt_wrote_is_read_back(tmp_path, capsys, semantics, tree):
+    path = tmp_path / "tree.py"
+    assert main(["export", "pickup", "--semantics", semantics, "--bt", tree, "--format",
+                 "pytrees", "-o", str(path)]) == 0
+    assert main(["check", "pickup", "--semantics", semantics, "--bt", f"@{path}", "--spec",
+                 "G !unknown", "--engine", "explicit"]) == 0
+    assert f"tree:    {tree}" in capsys.readouterr().out

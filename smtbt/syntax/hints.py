@@ -17,8 +17,9 @@ _WORDS = {"eventually": "F", "finally": "F", "always": "G", "globally": "G", "ne
 
 def tree_hint(text: str, source: str | None) -> str:
     if source and source.endswith(".py"):
-        return ("; hint: a .py file is not read (a py_trees module is code): smtbt reads "
-                "trees as .bt text or BehaviorTree.CPP .xml")
+        return ("; hint: a .py file is read only if smtbt exported it (a py_trees module is "
+                "code): smtbt reads trees as .bt text, BehaviorTree.CPP .xml, or the py_trees "
+                "modules it writes")
     if source in (None, "--bt") and _FILE.match(text):
         return f"; hint: to read the file, write @{text.strip()}"
     if _INFIX.search(text) and not text.lstrip().startswith("("):
