@@ -20,8 +20,8 @@ from __future__ import annotations
 from ..errors import CompileError
 from ..mission import IDLE, UNKNOWN, Lit, Mission
 from ..nodes.base import FAILURE, RUNNING, SUCCESS
-from ..system import (CONDITION, HALT, HALTED, HOLE, IDLE_TICK, TEST_OPS, Guard, Location,
-                      System, Transition)
+from ..system import (ACTION, CONDITION, HALT, HALTED, HOLE, IDLE_TICK, TEST_OPS, Guard,
+                      Location, System, Transition)
 from ..tree import Hole, Tree
 from .flow import End, Run
 from .instances import Builder, Inst, where
@@ -42,10 +42,31 @@ class Compiler:
         self.status = b.status
         self.unmodelled = b.unmodelled
         self.sizes = [v.size for v in self.vars]
+        self._plans: dict[int, tuple[list[Inst], list[tuple[int, int]]]] = {}
         self.locations: list[Location] = []
         self.loc_index: dict[tuple, int] = {}
         self.transitions: list[Transition] = []
         self.todo: list[tuple] = []
+
+    def halt_plan(self, k: int) -> tuple[list[Inst], list[tuple[int, int]]]:
+        """What halting instance ``k`` touches, worked out once: the action instances below it
+        (depth first, left to right: BT.CPP's halting order) and the (variable, initial value)
+        pairs its halt() resets (all but the members BT.CPP keeps)."""
+        plan = self._plans.get(k)
+        if plan is None:
+            actions: list[Inst] = []
+            resets: list[tuple[int, int]] = []
+            stack = [k]
+            while stack:
+                inst = self.insts[stack.pop()]
+                stack.extend(reversed(inst.children))
+                if inst.kind == ACTION:
+                    actions.append(inst)
+                    continue
+                resets += [(var, self.vars[var].init) for var in inst.vars.values()
+                           if not self.kept[var]]
+            plan = self._plans[k] = (actions, resets)
+        return plan
 
     # -- locations ------------------------------------------------------------------------
     def location(self, key: tuple) -> int:

@@ -107,28 +107,20 @@ class Run:
         What a halted action keeps is decided on the state before the halt (its parent's
         members are reset by the same halt), then everything is reset in one pass.
         """
-        order: list[Inst] = []
-        stack = [k]
-        while stack:
-            inst = self.c.insts[stack.pop()]
-            stack.extend(reversed(inst.children))
-            order.append(inst)
-        keep = {inst.id: inst.keeps_status and self._parent_idle(inst)
-                for inst in order if inst.kind == ACTION}
-        for inst in order:
-            if inst.kind == ACTION:
-                var = inst.vars["progress"]
-                if inst.id not in self.halted:
-                    self.halted.add(inst.id)
-                    value = self.path.now.get(var, ("+", 0))
-                    self.held[var] = value
-                    self.halts.append(Halt(inst.id, value, self.count, keep[inst.id]))
-                if not keep[inst.id]:
-                    self.path.set(var, 0)
-                continue
-            for name, var in inst.vars.items():
-                if not self.c.kept[var]:
-                    self.path.set(var, self.c.vars[var].init)
+        actions, resets = self.c.halt_plan(k)
+        keep = {inst.id: inst.keeps_status and self._parent_idle(inst) for inst in actions}
+        now, path = self.path.now, self.path
+        for inst in actions:
+            var = inst.vars["progress"]
+            if inst.id not in self.halted:
+                self.halted.add(inst.id)
+                value = now.get(var, ("+", 0))
+                self.held[var] = value
+                self.halts.append(Halt(inst.id, value, self.count, keep[inst.id]))
+            if not keep[inst.id]:
+                path.set(var, 0)
+        for var, init in resets:
+            path.set(var, init)
 
     def _parent_idle(self, leaf: Inst) -> bool:
         """Is the parent that keeps ``leaf``'s status not RUNNING (so not halted, only reset)?
