@@ -13,10 +13,11 @@ from .base import NodeType, Port
 from .controls import CONTROLS
 from .decorators import DECORATORS
 from .leaves import LEAVES
+from .nav2 import NAV2
 
 __all__ = ["LIBRARY", "PAPER_KINDS", "lookup", "parse_port", "NodeType"]
 
-LIBRARY: dict[str, NodeType] = {t.name: t for t in CONTROLS + DECORATORS + LEAVES}
+LIBRARY: dict[str, NodeType] = {t.name: t for t in CONTROLS + DECORATORS + LEAVES + NAV2}
 PAPER_KINDS = {SEQUENCE: "ReactiveSequence", FALLBACK: "ReactiveFallback"}
 
 
