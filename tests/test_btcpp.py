@@ -391,7 +391,7 @@ def test_groot2_style_file():
         parse_xml(bad, "g.xml", m)
 
 
-from hypothesis import given, settings, strategies as st  # noqa: E402
+from hypothesis import example, given, settings, strategies as st  # noqa: E402
 
 _PICKUP = load_mission("pickup")
 _VALID = ex.to_xml(compile_system(_PICKUP, parse_tree("(? Place (-> GotoA (-> Pickup GotoB)))")))
@@ -399,6 +399,7 @@ _VALID = ex.to_xml(compile_system(_PICKUP, parse_tree("(? Place (-> GotoA (-> Pi
 
 @settings(max_examples=300, deadline=None)
 @given(st.integers(0, len(_VALID)), st.integers(0, 40), st.text(max_size=12))
+@example(start=31, length=0, insert="0")      # encoding="U0TF-8": a LookupError escaped
 def test_import_fuzz_only_located_errors(start, length, insert):
     """Any damage to a valid file gives a tree or a one-line SyntaxError_, nothing else."""
     text = _VALID[:start] + insert + _VALID[start + length:]

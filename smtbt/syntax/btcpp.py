@@ -138,6 +138,8 @@ def _read(text: str, source: str | None) -> _Element:
     except xml.sax.SAXParseException as e:
         raise SyntaxError_(f"XML: {e.getMessage()}", source=source, line=e.getLineNumber(),
                            column=e.getColumnNumber() + 1) from None
+    except LookupError as e:      # the XML declaration names an encoding Python lacks
+        raise SyntaxError_(f"XML: {e}", source=source, line=1, column=1) from None
     except defusedxml.DTDForbidden:
         raise SyntaxError_("XML: a DTD is refused (no entity is ever expanded)",
                            source=source, **_where(builder)) from None
