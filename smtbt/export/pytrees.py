@@ -64,6 +64,16 @@ def leaf_models(system: System) -> dict[str, LeafModel]:
     return out
 
 
+# the blackboard helpers every generated module defines (paper and btcpp)
+BLACKBOARD_HELPERS = '''def _holds(blackboard, literals):
+    return all(blackboard.get("/" + c) == v for c, v in literals)
+
+
+def _apply(blackboard, literals):
+    for c, v in literals:
+        blackboard.set("/" + c, v)
+'''
+
 _RUNTIME = '''
 class Environment:
     """What the leaf models leave open, decided by a seeded RNG; records every event.
@@ -94,14 +104,7 @@ class Environment:
             blackboard.set("/" + c, self.choose(c))
 
 
-def _holds(blackboard, literals):
-    return all(blackboard.get("/" + c) == v for c, v in literals)
-
-
-def _apply(blackboard, literals):
-    for c, v in literals:
-        blackboard.set("/" + c, v)
-
+''' + BLACKBOARD_HELPERS + '''
 
 class Leaf(py_trees.behaviour.Behaviour):
     """A mission leaf: reads and writes the conditions on the blackboard."""

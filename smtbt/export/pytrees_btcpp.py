@@ -50,7 +50,7 @@ from ..errors import SmtbtError
 from ..nodes import LIBRARY, NodeType, lookup, parse_port
 from ..system import System
 from . import leaf_locations
-from .pytrees import _lits
+from .pytrees import BLACKBOARD_HELPERS, _lits
 from ..tree import Leaf, Node, Tree, to_text
 
 
@@ -130,14 +130,7 @@ class Environment:
             blackboard.set("/" + c, self.choose(c))
 
 
-def _holds(blackboard, literals):
-    return all(blackboard.get("/" + c) == v for c, v in literals)
-
-
-def _apply(blackboard, literals):
-    for c, v in literals:
-        blackboard.set("/" + c, v)
-
+''' + BLACKBOARD_HELPERS + '''
 
 class Leaf(py_trees.behaviour.Behaviour):
     """A mission leaf: reads and writes the conditions on the blackboard."""
