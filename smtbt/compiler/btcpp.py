@@ -25,12 +25,9 @@ from ..system import (ACTION, CONDITION, HALT, HALTED, HOLE, IDLE_TICK, TEST_OPS
 from ..tree import Hole, Tree
 from .flow import End, Run
 from .instances import Builder, Inst, where
-from .paths import Infeasible, Path, TooManyPaths, Value, all_paths
+from .paths import Infeasible, Path, TooManyPaths, Value, all_paths, value_tests
 
 MAX_TRANSITIONS = 100_000     # beyond this the tree is refused (docs/semantics.md)
-
-_SUFFIX = {SUCCESS: "_s", FAILURE: "_f", RUNNING: "_r"}
-
 
 class Compiler:
     def __init__(self, mission: Mission, tree: Tree, source: str | None) -> None:
@@ -288,7 +285,8 @@ def _merge(updates: tuple, extra: tuple) -> tuple:
 def _chain_tests(path: Path, wanted: list) -> tuple[tuple, tuple] | None:
     """Tests on the start state for "these halted actions are idle, the last one running".
 
-    Each item: (kind, var, value at the halt, bound). A halted action's value at the halt is
+    Each item: (kind, var, value at the halt, bound, keeps its done status). A halted
+    action's value at the halt is
     its start value or what the event made it; non-running ones that keep a done status are
     reset by the transition. None: contradicts what the path knows.
     """
@@ -301,11 +299,7 @@ def _chain_tests(path: Path, wanted: list) -> tuple[tuple, tuple] | None:
         if not want:
             return None
         if len(want) < len(starts):
-            lo, hi = min(want), max(want)
-            if len(want) == hi - lo + 1:
-                tests += [(var, ">=", lo), (var, "<=", hi)]
-            else:
-                tests += [(var, "!=", s) for s in starts if s not in want]
+            tests += value_tests(var, set(want), path.sizes[var])
         if kind == "idle" and not keep and any(v > bound for s, v in vals.items() if s in want):
             resets.append((var, "=", 0))
     return tuple(tests), tuple(resets)
@@ -319,21 +313,9 @@ def _simplify(tests: list, sizes: list[int]) -> list | None:
         cur &= {v for v in range(sizes[var]) if TEST_OPS[op](v, k)}
     out = []
     for var in sorted(allowed):
-        vals = allowed[var]
-        if not vals:
+        if not allowed[var]:
             return None
-        if len(vals) == sizes[var]:
-            continue
-        lo, hi = min(vals), max(vals)
-        if lo == hi:
-            out.append((var, "==", lo))
-        elif len(vals) == hi - lo + 1:
-            if lo > 0:
-                out.append((var, ">=", lo))
-            if hi < sizes[var] - 1:
-                out.append((var, "<=", hi))
-        else:
-            out += [(var, "!=", v) for v in range(sizes[var]) if v not in vals]
+        out += value_tests(var, allowed[var], sizes[var])
     return out
 
 

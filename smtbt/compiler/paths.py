@@ -106,23 +106,7 @@ class Path:
         """The tests on the start state this path needs, as few and as plain as possible."""
         out: list[Test] = []
         for var in sorted(self.possible):
-            allowed = self.possible[var]
-            size = self.sizes[var]
-            if len(allowed) == size:
-                continue
-            lo, hi = min(allowed), max(allowed)
-            if len(allowed) == hi - lo + 1:              # an interval
-                if lo == hi:
-                    out.append((var, "==", lo))
-                    continue
-                if lo > 0:
-                    out.append((var, ">=", lo))
-                if hi < size - 1:
-                    out.append((var, "<=", hi))
-            elif size - len(allowed) == 1:
-                out.append((var, "!=", next(iter(set(range(size)) - allowed))))
-            else:   # rare: a union of intervals; spell it as exclusions
-                out += [(var, "!=", v) for v in sorted(set(range(size)) - allowed)]
+            out += value_tests(var, self.possible[var], self.sizes[var])
         return tuple(out)
 
     def updates(self, now: dict[int, Value] | None = None) -> tuple[Update, ...]:
@@ -139,6 +123,20 @@ class Path:
                                      f"({v} -> {after}, size {self.sizes[var]})")
             out.append((var, "=" if kind == "=" else "+", k))
         return tuple(out)
+
+
+def value_tests(var: int, allowed: frozenset[int] | set[int], size: int) -> list[Test]:
+    """Tests that hold exactly for the values ``allowed`` of a variable of ``size`` values:
+    none for all of them, ``==``/``>=``/``<=`` for an interval, else the exclusions."""
+    if len(allowed) == size:
+        return []
+    lo, hi = min(allowed), max(allowed)
+    if lo == hi:
+        return [(var, "==", lo)]
+    if len(allowed) == hi - lo + 1:
+        return ([(var, ">=", lo)] if lo > 0 else []) + \
+            ([(var, "<=", hi)] if hi < size - 1 else [])
+    return [(var, "!=", v) for v in range(size) if v not in allowed]
 
 
 def all_paths(sizes: list[int], run: Callable[[Path], T], limit: int = 20_000) -> Iterator[T]:

@@ -15,7 +15,7 @@ transitions by running it on every path its tests allow.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable, Protocol, Union
 
 SUCCESS, FAILURE, RUNNING, SKIPPED = "success", "failure", "running", "skipped"
@@ -100,4 +100,3 @@ class NodeType:
     description: str = ""
     # attributes beyond the ports are kept, not modelled (SubTree's port remappings)
     open_ports: bool = False
-    aliases: tuple[str, ...] = field(default=())
