@@ -8,7 +8,9 @@ last event, here a small bit-vector each (conditions are Booleans), so Z3's fini
 solver (``QF_FD``) bit-blasts the whole model to SAT.
 
 One step ``s -> s'`` chooses one transition ``t`` (a Boolean ``x_t`` per transition, exactly one
-true). Exactly as in :meth:`smtbt.explore.Stepper.successors`, the volatile conditions take
+true: transitions of different sources or events exclude each other by the values they fix,
+those sharing both by an explicit at-most-one). Exactly as in
+:meth:`smtbt.explore.Stepper.successors`, the volatile conditions take
 fresh input values first when the step starts a tick that is not the first (the location
 starts a tick and some event has happened), and the guard of ``t`` reads those values.
 """
@@ -112,6 +114,13 @@ class Encoding:
         self.volatile_index = tuple(self.cond_index[c] for c in system.volatile)
         self.transitions: tuple[Transition, ...] = system.transitions
         self.starts = tuple(loc.index for loc in system.locations if loc.tick_start)
+        # Two transitions that differ in source or event exclude each other through pc and the
+        # event of the next state; those that share both (btcpp: guards on node variables,
+        # environment choices) need an explicit at-most-one, or their updates would combine.
+        groups: dict[tuple[int, str], list[int]] = {}
+        for i, t in enumerate(self.transitions):
+            groups.setdefault((t.source, t.event), []).append(i)
+        self.shared = tuple(tuple(g) for g in groups.values() if len(g) > 1)
         self._templates: dict[object, Template] = {}
 
     # -- variables -------------------------------------------------------------------------
@@ -214,7 +223,8 @@ class Encoding:
             out.append(_or(self.ctx, [z3.Not(x), _and(self.ctx, parts)]))
         for i, xs in enumerate(setters):        # frame: conditions no chosen event writes
             out.append(_or(self.ctx, [*xs, t.conds[i] == eff[i]]))
-        out.append(_at_most_one(self.ctx, list(v.choice)))
+        for group in self.shared:     # transitions alike in source and event: one at a time
+            out.append(_at_most_one(self.ctx, [v.choice[i] for i in group]))
         for k, xs in enumerate(touchers):       # frame: variables no chosen event changes
             out.append(_or(self.ctx, [*xs, t.ctrs[k] == s.ctrs[k]]))
         return out
