@@ -110,6 +110,15 @@ def test_bad_scheduler_is_a_one_line_error(monkeypatch) -> None:
     gc.collect()
 
 
+@pytest.mark.parametrize("address", ["\x00", "tcp://no port", "tcp://:8786", "a b:12"])
+def test_malformed_scheduler_address_fails_before_connecting(address) -> None:
+    """A malformed address is refused by its form; no Client is built, so no thread leaks."""
+    m = load_mission("pickup")
+    with pytest.raises(SmtbtError, match="cannot connect to the dask scheduler"):
+        with Evaluator(Settings(m, m.spec), 2, backend="dask", scheduler=address):
+            pass
+
+
 def test_missing_extra_is_a_one_line_error(monkeypatch) -> None:
     monkeypatch.setitem(sys.modules, "distributed", None)     # import fails
     m = load_mission("pickup")

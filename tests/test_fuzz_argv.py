@@ -9,7 +9,7 @@ unknown extensions. The fuzzer of test_fuzz.py varies the texts; this one varies
 import os
 
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from smtbt.cli import main
@@ -92,6 +92,8 @@ def workdir(tmp_path_factory):
 
 
 @given(command_lines())
+@example(argv=['synth', 'pickup', '--grammar', '\x00', '--time-limit', '2',
+               '--max-candidates', '40', '--backend', 'local'])  # CI, stop 14
 @settings(max_examples=FUZZ_EXAMPLES, deadline=None,
           suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
 def test_any_command_line(workdir, monkeypatch, capsys, argv):

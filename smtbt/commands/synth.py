@@ -50,7 +50,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help=f"UCT exploration constant (default {DEFAULTS.uct_c:g})")
     p.add_argument("--disable", action="append", default=[], metavar="V",
                    choices=("v1", "v2", "v3", "v4"), help="disable one value (ablation)")
-    p.add_argument("--grammar", metavar="FILE", help="search grammar file (default: the "
+    p.add_argument("--grammar", metavar="FILE", type=file_name, help="search grammar file (default: the "
                                                      "mission's, else grammars/paper.grammar)")
     p.add_argument("--spec", metavar="LTL", help="synthesize for this formula instead of the "
                                                  "mission's spec (or @FILE)")

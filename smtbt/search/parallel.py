@@ -84,6 +84,16 @@ class Evaluator:
             raise SmtbtError(f"{self.scheduler}: a tls:// scheduler needs Dask's TLS settings "
                              "(distributed.comm.tls.ca-file, .client.cert, .client.key or "
                              "DASK_DISTRIBUTED__COMM__TLS__*; docs/robustness.md)")
+        try:  # a malformed address fails here, before a Client exists to leak a thread
+            from distributed.comm.addressing import parse_address, parse_host_port
+            scheme, location = parse_address(self.scheduler)
+            if scheme in ("tcp", "tls"):
+                host, _ = parse_host_port(location)
+                if not host or not host.isprintable() or " " in host:
+                    raise ValueError(f"bad host name {host!r}")
+        except ValueError as e:
+            raise SmtbtError(f"cannot connect to the dask scheduler {self.scheduler!r}: "
+                             f"{str(e).splitlines()[0]}") from None
         try:
             self._client = distributed.Client(self.scheduler, timeout=self.connect_timeout,
                                               set_as_default=False)
