@@ -60,7 +60,8 @@ class SearchOptions:
 
     seed: int = 1
     time_limit: float = 60.0
-    max_leaves: int = 5
+    max_leaves: int = 12
+    deepen: bool = True                # iterative deepening on the leaves (synth.py)
     engine: str = "explicit"
     values: str = "default"            # "default" | "paper" | "simulator" (a baseline)
     weights: Weights = Weights()
@@ -137,6 +138,7 @@ class Outcome:
     seconds: float
     reason: str                        # "found" | "exhausted" | "time" | "interrupted" | "limit"
     bound: dict = field(default_factory=dict)
+    history: tuple[tuple[float, float], ...] = ()   # (seconds, best value) when the best improved
 
 
 class Search:
@@ -145,8 +147,11 @@ class Search:
     def __init__(self, mission: Mission, formula: L.Formula, grammar: Grammar,
                  options: SearchOptions,
                  progress: Callable[["Search", float], None] | None = None,
-                 stop: "threading.Event | None" = None) -> None:
+                 stop: "threading.Event | None" = None, level: int | None = None) -> None:
         self.mission = mission
+        # The leaf bound of this search: ``options.max_leaves``, or one level of iterative
+        # deepening (``synth.py`` runs one search per level, smallest first).
+        self.level = options.max_leaves if level is None else level
         self.formula = formula
         self.grammar = grammar
         self.options = options
@@ -154,7 +159,7 @@ class Search:
         required = required_nodes(formula, mission) if options.cover else ()
         self.settings = Settings(mission, formula, options.engine, options.values,
                                  options.weights, options.refute, options.static,
-                                 options.seed, required, options.max_leaves,
+                                 options.seed, required, self.level,
                                  solver_timeout=options.solver_timeout,
                                  max_states=options.max_states)
         self.rng = random.Random(options.seed)
@@ -168,18 +173,22 @@ class Search:
         self.todo: list[SNode] = []    # expanded next, before any selection (last first)
         self.elapsed = 0.0             # seconds searched, over every resumed session
         self.stop = stop               # set by another thread or a signal handler: stop
+        self.history: list[tuple[float, float]] = []   # (seconds searched, value) per new best
+        self.origin = time.perf_counter()              # the clock of ``history``
 
-    def run(self, checkpoint: "Checkpointer | None" = None) -> Outcome:
+    def run(self, checkpoint: "Checkpointer | None" = None,
+            time_limit: float | None = None) -> Outcome:
         """Search until an answer, exhaustion or a limit; ``checkpoint`` (see
         :mod:`.checkpoint`) is saved at iteration boundaries and when the search stops.
 
         The search is a function of the seed and the options alone: the clock only decides
         *when* it stops. An iteration cut short by the time limit (a verifier call that ran out
         of time) is not applied: its node goes back on the work stack, so a resumed search
-        repeats it whole."""
+        repeats it whole. ``time_limit`` (default ``options.time_limit``): this run's time."""
         o = self.options
         t0 = time.perf_counter()
-        self.deadline = t0 + o.time_limit
+        self.deadline = t0 + (o.time_limit if time_limit is None else time_limit)
+        self.origin = t0 - self.elapsed
         if self.root is None:
             init = tuple((c, v) for c, v in self.mission.init)
             self.root = SNode(Hole(self.grammar.start), None, (0,), 0.0, 0.0, init)
@@ -235,7 +244,8 @@ class Search:
             checkpoint.save(self, self.elapsed)
         best = answer if answer is not None else (self.best.tree if self.best else None)
         return Outcome(answer, best, self.stats, self.elapsed, reason,
-                       {"max_leaves": o.max_leaves, "max_depth_seen": self.stats.max_depth})
+                       {"max_leaves": o.max_leaves, "max_depth_seen": self.stats.max_depth},
+                       tuple(self.history))
 
     # -- selection ---------------------------------------------------------------------------
     def select(self, root: SNode) -> SNode | None:
@@ -287,7 +297,7 @@ class Search:
         if node.children is None:
             node.children = []
             st.expansions += 1
-            kids = expand(node.tree, node.live[0], self.grammar, o.max_leaves)
+            kids = expand(node.tree, node.live[0], self.grammar, self.level)
             st.generated += len(kids)
             for child, prod in kids:
                 if o.transposition:
@@ -351,6 +361,8 @@ class Search:
             st.max_depth = max(st.max_depth, k.depth)
             if self.best is None or _better(k, self.best):
                 self.best = k
+                if math.isfinite(k.value):
+                    self.history.append((time.perf_counter() - self.origin, k.value))
             if o.lookahead and e.calls == 0 and self.settings.values == "default":
                 eager.append(k)        # valued without information: expand it at once
                 k.visits, k.total = 0, 0.0

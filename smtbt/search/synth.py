@@ -39,6 +39,7 @@ class SynthResult:
     grammar: str = ""
     search_seconds: float = 0.0
     reverify_seconds: float = 0.0
+    history: tuple[tuple[float, float], ...] = ()   # (seconds, best value) per new best
 
     def to_json(self) -> dict:
         st = self.stats.as_dict()
@@ -51,7 +52,8 @@ class SynthResult:
                 "stats": st, "reverified": self.reverified,
                 "proved_by": [k for k, v in self.reverified.items() if v == "holds"],
                 "bound": self.bound,
-                "grammar": self.grammar}
+                "grammar": self.grammar,
+                "best_history": [[round(t, 4), v] for t, v in self.history]}
 
 
 def available_engines() -> list[str]:
@@ -162,4 +164,4 @@ def synthesize(mission: Mission, options: SearchOptions = SearchOptions(),
     reverify_seconds = time.perf_counter() - t0
     return SynthResult(found, tree if found else None, tree or out.best, reason,
                        out.seconds + reverify_seconds, out.stats, verdicts, out.bound,
-                       grammar.source, out.seconds, reverify_seconds)
+                       grammar.source, out.seconds, reverify_seconds, out.history)
