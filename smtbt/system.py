@@ -18,7 +18,7 @@ trees) and :mod:`smtbt.compiler.btcpp` (BehaviorTree.CPP 4.8.2 through the node 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Iterator
 
 from .mission import Lit, Mission
@@ -26,6 +26,7 @@ from .tree import Tree
 
 SUCCESS, FAILURE, RUNNING = "success", "failure", "running"
 HALTED = "halted"
+RESET = "reset"    # in a Transition's ``flow``: the subtree was halted or reset (haltChild)
 ACTION, CONDITION, HOLE, HALT, IDLE_TICK = "action", "condition", "hole", "halt", "idle"
 
 Test = tuple[int, str, int]        # (variable index, "==" "!=" "<" "<=" ">" ">=", value)
@@ -79,6 +80,11 @@ class Transition:
     updates: tuple[Update, ...]    # variables changed by the event and the control flow after it
     target: int                    # location of the next event
     ends_tick: bool                # the root returned between this event and the next
+    # What the control flow after the event did, in order, for readers such as ``smtbt lint``
+    # (engines do not read it; it takes no part in equality): (node, status) where node is the
+    # node's preorder number in ``System.tree`` (root 0) and status the one it returned
+    # (SUCCESS, FAILURE, RUNNING, "skipped"), or RESET when its subtree was halted or reset.
+    flow: tuple[tuple[int, str], ...] = field(default=(), compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -96,6 +102,10 @@ class System:
     initial: tuple[tuple[int, tuple[int, ...]], ...]   # (location, variable values) to start in
     semantics: str = "paper"
     unmodelled: tuple[str, ...] = ()       # ports and attributes kept but not modelled
+    # the ``flow`` (see Transition) before the first event, per path into an initial state:
+    # (index into ``initial``, flow); not read by engines, no part in equality
+    initial_flows: tuple[tuple[int, tuple[tuple[int, str], ...]], ...] = field(
+        default=(), compare=False, repr=False)
 
     @property
     def events(self) -> tuple[str, ...]:

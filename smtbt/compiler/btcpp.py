@@ -44,6 +44,7 @@ class Compiler:
         self.loc_index: dict[tuple, int] = {}
         self.transitions: list[Transition] = []
         self.todo: list[tuple] = []
+        self.initial_flows: list[tuple[int, tuple]] = []   # System.initial_flows
 
     def halt_plan(self, k: int) -> tuple[list[Inst], list[tuple[int, int]]]:
         """What halting instance ``k`` touches, worked out once: the action instances below it
@@ -139,6 +140,7 @@ class Compiler:
             entry = (self.location(key), tuple(vals))
             if entry not in initial:
                 initial.append(entry)
+            self.initial_flows.append((initial.index(entry), tuple(run.flow)))
         while self.todo:
             key = self.todo.pop()
             self.events_of(key)
@@ -207,7 +209,7 @@ class Compiler:
             ts = h.count > 0
             target = self.location(("halt", halts, j, end.leaf, end.count, ts))
             self._add(src, event, status, guard, sets, base_tests + extra[0],
-                      _merge(updates, extra[1]), target, ts)
+                      _merge(updates, extra[1]), target, ts, tuple(run.flow))
         tests = []
         for h in run.halts:
             e = self.insts[h.inst]
@@ -216,7 +218,8 @@ class Compiler:
         if extra is not None:
             target = self._target(end, 0)
             self._add(src, event, status, guard, sets, base_tests + extra[0],
-                      _merge(updates, extra[1]), target, self.locations[target].tick_start)
+                      _merge(updates, extra[1]), target, self.locations[target].tick_start,
+                      tuple(run.flow))
 
     def halt_events(self, src: int, key: tuple) -> None:
         _, halts, j, leaf, end_count, _ts = key
@@ -252,7 +255,7 @@ class Compiler:
                       (), base + tuple(resets), target, self.locations[target].tick_start)
 
     def _add(self, src: int, event: str, status: str, guard: Guard, sets: tuple[Lit, ...],
-             tests: tuple, updates: tuple, target: int, ends: bool) -> None:
+             tests: tuple, updates: tuple, target: int, ends: bool, flow: tuple = ()) -> None:
         tests = _simplify(list(guard.tests) + list(tests), self.sizes)
         if tests is None:
             return
@@ -260,7 +263,7 @@ class Compiler:
         if len(self.transitions) >= MAX_TRANSITIONS:
             raise TooManyPaths(f"more than {MAX_TRANSITIONS} transitions")
         self.transitions.append(Transition(src, event, status, g, sets, tuple(updates), target,
-                                           ends))
+                                           ends, flow))
 
 
 def _not_running(e: Inst) -> list:
@@ -330,4 +333,4 @@ def compile_btcpp(mission: Mission, tree: Tree, source: str | None = None) -> Sy
     init = tuple(mission.initial_value(x) for x in mission.conditions)
     return System(mission, tree, mission.conditions, init, mission.volatile, tuple(c.vars),
                   tuple(c.locations), tuple(c.transitions), tuple(initial), "btcpp",
-                  tuple(c.unmodelled))
+                  tuple(c.unmodelled), tuple(c.initial_flows))

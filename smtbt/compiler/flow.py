@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from ..nodes.base import COMPLETED, RUNNING, SKIPPED, SUCCESS, FAILURE, Return, Tick
-from ..system import ACTION, CONDITION, HOLE
+from ..system import ACTION, CONDITION, HOLE, RESET
 from .instances import Inst
 from .paths import Infeasible, Path, Value
 
@@ -50,6 +50,7 @@ class Run:
         self.emitted_in_tick = True               # the starting event belongs to this tick
         self.leaf_was_idle: dict[int, bool] = {}
         self.node: Inst | None = None
+        self.flow: list[tuple[int, str]] = []     # (instance, status | RESET): Transition.flow
 
     # -- Ctx: the primitives rules are written in -----------------------------------------
     @property
@@ -107,6 +108,7 @@ class Run:
         What a halted action keeps is decided on the state before the halt (its parent's
         members are reset by the same halt), then everything is reset in one pass.
         """
+        self.flow.append((k, RESET))
         actions, resets = self.c.halt_plan(k)
         keep = {inst.id: inst.keeps_status and self._parent_idle(inst) for inst in actions}
         now, path = self.path.now, self.path
@@ -154,6 +156,7 @@ class Run:
         """Bookkeeping of a node's own status after it returned (TreeNode::executeTick)."""
         if status == SKIPPED and not inst.can_skip:
             raise Infeasible     # only from a start state no run reaches
+        self.flow.append((inst.id, status))
         if "running" in inst.vars and status != SKIPPED:
             self.path.set(inst.vars["running"], 1 if status == RUNNING else 0)
 

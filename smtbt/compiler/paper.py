@@ -32,10 +32,12 @@ def compile_paper(mission: Mission, tree: Tree, source: str | None = None) -> Sy
     locations: list[Location] = []
     paths: list[tuple[tuple[Node, int], ...]] = []
     first: dict[tuple[int, ...], int] = {}   # child-index path of a subtree -> its leftmost pc
+    preorder: dict[tuple[int, ...], int] = {}    # child-index path -> the node's preorder number
     stack: list[tuple[Tree, tuple[tuple[Node, int], ...]]] = [(tree, ())]
     while stack:
         t, path = stack.pop()
         first.setdefault(tuple(i for _, i in path), len(locations))
+        preorder[tuple(i for _, i in path)] = len(preorder)
         if isinstance(t, Node):
             if t.kind not in (SEQUENCE, FALLBACK) or t.attrs:
                 raise CompileError(
@@ -65,16 +67,19 @@ def compile_paper(mission: Mission, tree: Tree, source: str | None = None) -> Sy
             raise TypeError(f"not a tree: {t!r}")
         paths.append(path)
 
-    def after(pc: int, status: str) -> tuple[int, bool]:
-        """Where the tick goes when leaf ``pc`` returns ``status``: (next pc, root returned)."""
+    def after(pc: int, status: str) -> tuple[int, bool, tuple[tuple[int, str], ...]]:
+        """Where the tick goes when leaf ``pc`` returns ``status``: (next pc, root returned,
+        the inner nodes that returned on the way: ``Transition.flow``)."""
         path = paths[pc]
+        flow = []
         for depth in reversed(range(len(path))):
             node, i = path[depth]
             if i + 1 < len(node.children) and (
                     (node.kind == SEQUENCE and status == SUCCESS)
                     or (node.kind == FALLBACK and status == FAILURE)):
-                return first[tuple(j for _, j in path[:depth]) + (i + 1,)], False
-        return 0, True
+                return first[tuple(j for _, j in path[:depth]) + (i + 1,)], False, tuple(flow)
+            flow.append((preorder[tuple(j for _, j in path[:depth])], status))
+        return 0, True, tuple(flow)
 
     bound = mission.running_bound
     counters = tuple(sorted({loc.name for loc in locations if loc.kind == ACTION},
@@ -84,14 +89,14 @@ def compile_paper(mission: Mission, tree: Tree, source: str | None = None) -> Sy
     for loc in locations:
         def emit(status: str, guard: Guard, sets: tuple[Lit, ...] = (),
                  op: str | None = None) -> None:
-            target, ends = after(loc.index, status)
+            target, ends, flow = after(loc.index, status)
             event = UNKNOWN if loc.kind == HOLE else loc.name + _SUFFIX[status]
             updates = ()
             if op is not None:
                 updates = ((index[loc.name], "+", 1),) if op == "inc" else \
                     ((index[loc.name], "=", 0),)
             transitions.append(Transition(loc.index, event, status, guard, sets, updates,
-                                          target, ends))
+                                          target, ends, flow))
 
         if loc.kind == HOLE:
             emit(RUNNING, Guard())
