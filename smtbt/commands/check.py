@@ -30,6 +30,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--render", metavar="FILE", type=file_name,
                    help="draw the counterexample, if any, to FILE (.svg, .png or .dot): the "
                         "tree once per tick, ticked nodes coloured by status, the loop marked")
+    p.add_argument("--report", metavar="FILE", type=file_name,
+                   help="write a self-contained HTML report to FILE (no network needed): the "
+                        "verdict, the tree, and the counterexample as a timeline to step through")
     p.set_defaults(run=run)
 
 
@@ -104,6 +107,9 @@ def run(args: argparse.Namespace) -> int:
     if result.counterexample is not None:
         from ..verify.why import why
         explanation = why(inputs.formula, result.counterexample)
+    if getattr(args, "report", None):
+        from ..export.html_report import check_report, write_report
+        write_report(args.report, check_report(describe(inputs), system, inputs.formula, result))
     if args.json:
         out = {**describe(inputs), **result.to_json()}
         if explanation is not None:

@@ -12,7 +12,7 @@ import sys
 
 from ..verify import Result, Verdict, check
 from .check import add_limit_args, options_from
-from .common import StatusLine, add_tree_args, describe, load_inputs, print_header
+from .common import StatusLine, add_tree_args, describe, file_name, load_inputs, print_header
 
 ENGINES = ("explicit", "symbolic")
 BOTH_HOLD, BOTH_VIOLATED, DISAGREE, UNDECIDED = 0, 1, 3, 4
@@ -27,6 +27,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_tree_args(p)
     add_limit_args(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--report", metavar="FILE", type=file_name,
+                   help="write a self-contained HTML report to FILE (no network needed): both "
+                        "verdicts side by side and the counterexamples to step through")
     p.set_defaults(run=run)
 
 
@@ -68,6 +71,10 @@ def run(args: argparse.Namespace) -> int:
             return line.interrupted()
         line.clear()
     code = status(results)
+    if getattr(args, "report", None):
+        from ..export.html_report import compare_report, write_report
+        write_report(args.report, compare_report(describe(inputs), system, inputs.formula,
+                                                 results))
     if args.json:
         out = {**describe(inputs), "engines": {n: r.to_json() for n, r in results.items()},
                "agree": code != DISAGREE, "status": code}

@@ -87,6 +87,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--out", metavar="FILE", type=file_name,
                    help="write the tree to FILE (.bt, .xml, .py, .dot, .svg, .png)")
+    p.add_argument("--report", metavar="FILE", type=file_name,
+                   help="write a self-contained HTML report to FILE (no network needed): the "
+                        "answer, the search statistics and a plot of the best value over time")
     p.set_defaults(run=run)
 
 
@@ -131,6 +134,8 @@ def run(args: argparse.Namespace) -> int:
         from ..export.files import write_tree
         for w in write_tree(args.out, mission, result.tree, formula):
             print(f"smtbt: warning: {w}", file=sys.stderr)
+    if args.report:
+        _write_report(args.report, mission, formula, result)
     if args.json:
         out = {"mission": mission.name}
         out.update(result.to_json())
@@ -138,6 +143,15 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(_text(mission.name, result))
     return 0 if result.found else 1
+
+
+def _write_report(path: str, mission, formula, result: SynthResult) -> None:
+    from ..export.html_report import synth_report, write_report
+    from ..system import compile_system
+    system = compile_system(mission, result.tree) if result.tree is not None else None
+    write_report(path, synth_report(mission.name, mission.semantics,
+                                    formula if formula is not None else mission.spec, result,
+                                    system))
 
 
 @contextlib.contextmanager

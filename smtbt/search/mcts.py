@@ -173,7 +173,7 @@ class Search:
         self.todo: list[SNode] = []    # expanded next, before any selection (last first)
         self.elapsed = 0.0             # seconds searched, over every resumed session
         self.stop = stop               # set by another thread or a signal handler: stop
-        self.history: list[tuple[float, float]] = []   # (seconds searched, value) per new best
+        self.history: list[tuple[float, float]] = []   # (seconds into run(), value) per new best
         self.origin = time.perf_counter()              # the clock of ``history``
 
     def run(self, checkpoint: "Checkpointer | None" = None,
@@ -188,7 +188,7 @@ class Search:
         o = self.options
         t0 = time.perf_counter()
         self.deadline = t0 + (o.time_limit if time_limit is None else time_limit)
-        self.origin = t0 - self.elapsed
+        self.origin = t0
         if self.root is None:
             init = tuple((c, v) for c, v in self.mission.init)
             self.root = SNode(Hole(self.grammar.start), None, (0,), 0.0, 0.0, init)

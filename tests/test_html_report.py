@@ -1,0 +1,254 @@
+"""``--report out.html``: the page is self-contained and has its parts; in a real headless
+Chromium (Selenium) stepping through the timeline highlights the ticked node with the status
+of its event and shows the conditions after it, as the Result's steps say.
+
+The browser test needs ``chromium`` and ``chromedriver`` (Debian: ``apt-get install chromium
+chromium-driver``) and ``selenium`` (the ``test`` extra). Without them it fails, saying so;
+``SMTBT_NO_BROWSER=1`` skips it on purpose.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from smtbt.cli import main
+from smtbt.commands.common import Inputs, describe, load_tree
+from smtbt.export.html_report import check_report, compare_report, synth_report
+from smtbt.mission import load_mission
+from smtbt.search.mcts import SearchOptions
+from smtbt.search.synth import synthesize
+from smtbt.spec import parse_spec
+from smtbt.system import compile_system
+from smtbt.verify import check
+from smtbt.verify.why import why
+
+ROOT = Path(__file__).resolve().parent.parent
+REAL = ROOT / "tests" / "corpus" / "real" / "btcpp"
+HAVE_DOT = shutil.which("dot") is not None
+# the status an event's suffix names (docs/semantics.md): independent of the report's code
+SUFFIX = {"s": "success", "f": "failure", "r": "running", "h": "halted"}
+
+
+def inputs_of(mission: str, tree: str, spec: str | None = None) -> Inputs:
+    m = load_mission(mission)
+    t, source = load_tree(tree, m)
+    f = parse_spec(spec, m, "--spec") if spec else m.spec
+    return Inputs(m, t, f, spec or m.spec_text, source)
+
+
+def t04b() -> Inputs:
+    """A btcpp run with a halt: ReactiveSequence halts MoveBase when the battery fails."""
+    return inputs_of(str(REAL / "t04_reactive_sequence_b.toml"),
+                     f"@{REAL / 't04_reactive_sequence_b.xml'}", "G !MoveBase_h")
+
+
+def page_of(inputs: Inputs, use_dot: bool | None = None):
+    system = inputs.system()
+    result = check(system, inputs.formula, "explicit")
+    return result, check_report(describe(inputs), system, inputs.formula, result, use_dot)
+
+
+def data_of(page: str) -> dict:
+    m = re.search(r'<script type="application/json" id="report-data">(.*?)</script>', page,
+                  re.S)
+    assert m, "no embedded data"
+    return json.loads(m.group(1))
+
+
+def loaded_from_network(page: str) -> list[str]:
+    """URLs the page could load: every http(s) reference other than an XML namespace name."""
+    urls = re.findall(r"""(?<!xmlns=")(?<!xmlns:xlink=")https?://[^\s"'<>)]*""", page)
+    return urls + re.findall(r"""\b(?:src|href)\s*=|@import|url\(""", page)
+
+
+# -- the page, without a browser ---------------------------------------------------------------
+@pytest.mark.parametrize("use_dot", [True, False], ids=["svg", "list"])
+def test_check_report_is_self_contained_and_has_its_parts(use_dot):
+    if use_dot and not HAVE_DOT:
+        pytest.fail("Graphviz's dot is not installed (apt-get install graphviz)")
+    inputs = t04b()
+    result, page = page_of(inputs, use_dot)
+    lasso = result.counterexample
+    assert lasso is not None
+    assert loaded_from_network(page) == []
+    assert "<link" not in page and "<iframe" not in page
+    assert ("<svg" in page) == use_dot and ('class="bt bt-list"' in page) == (not use_dot)
+    reason = why(inputs.formula, lasso)
+    for part in ("t04_b", "btcpp", "G !MoveBase_h", "VIOLATED", "explicit", reason.text,
+                 "loop: from here on"):
+        assert part in page, part
+    # one timeline entry per event, in the run's order; the witness position framed
+    events = re.findall(r'<button type="button" class="ev [^"]*" data-i="(\d+)"[^>]*>'
+                        r'\d+: ([^<]*)</button>', page)
+    assert [e for _, e in events] == [s.event for s in lasso.prefix + lasso.loop]
+    framed = re.findall(r'class="ev [^"]*witness[^"]*" data-i="(\d+)"', page)
+    assert [int(i) + 1 for i in framed] == list(reason.positions) != []
+    data = data_of(page)
+    cex = data["cexs"][0]
+    for n in cex["nodes"]:                            # every tree node is an element
+        assert f'id="c0_n{n}"' in page
+    steps = lasso.prefix + lasso.loop
+    assert cex["loop_start"] == len(lasso.prefix)
+    for s, d in zip(steps, cex["steps"], strict=True):
+        assert d["event"] == s.event and d["conditions"] == sorted(s.conditions)
+        assert d["status"] == SUFFIX[s.event.rsplit("_", 1)[1]]
+        assert cex["labels"][str(d["node"])].split()[0] == s.event.rsplit("_", 1)[0]
+
+
+def test_tree_only_when_the_spec_holds():
+    inputs = inputs_of("pickup", "(-> GotoA Pickup GotoB Place)")
+    result, page = page_of(inputs)
+    assert result.counterexample is None
+    assert "HOLDS" in page and 'section class="cex"' not in page and 'id="t_n0"' in page
+    assert loaded_from_network(page) == []
+
+
+def test_compare_report_side_by_side():
+    inputs = inputs_of("pickup", "(-> GotoA Pickup Place)")
+    system = inputs.system()
+    results = {n: check(system, inputs.formula, n) for n in ("explicit", "symbolic")}
+    page = compare_report(describe(inputs), system, inputs.formula, results)
+    assert loaded_from_network(page) == []
+    assert re.search(r"<th>explicit</th><th>symbolic</th>", page)
+    lassos = {r.counterexample for r in results.values()}
+    assert len(data_of(page)["cexs"]) == len(lassos) == page.count('<section class="cex"')
+
+
+def test_synth_report_has_statistics_and_a_plot():
+    m = load_mission("pickup")
+    r = synthesize(m, SearchOptions(seed=1, time_limit=30))
+    assert r.found and r.history, "the search records its best value as it improves"
+    times = [t for t, _ in r.history]
+    assert times == sorted(times) and times[-1] <= r.search_seconds + 1e-6
+    page = synth_report(m.name, m.semantics, m.spec, r, compile_system(m, r.tree))
+    assert loaded_from_network(page) == []
+    plot = re.search(r'<svg id="best-plot".*?</svg>', page, re.S).group(0)
+    assert plot.count('<circle class="pt"') == len(r.history)
+    for part in ("candidates", "verifier calls", str(r.stats.generated), str(r.stats.calls),
+                 "re-verified", 'id="t_n0"'):
+        assert part in page, part
+
+
+def test_check_report_end_to_end(tmp_path, capsys):
+    out = tmp_path / "r.html"
+    code = main(["check", "pickup", "--bt", "(-> GotoA Pickup Place)", "--report", str(out)])
+    assert code == 1 and out.stat().st_size > 0
+    page = out.read_text()
+    assert "VIOLATED" in page and data_of(page)["cexs"] and loaded_from_network(page) == []
+    assert "Place_s never holds" in page
+
+
+def test_compare_and_synth_reports_end_to_end(tmp_path, capsys):
+    code = main(["compare", "pickup", "--bt", "(-> GotoA Pickup Place)", "--report",
+                 str(tmp_path / "c.html")])
+    assert code == 1 and "symbolic" in (tmp_path / "c.html").read_text()
+    code = main(["synth", "pickup", "--report", str(tmp_path / "s.html")])
+    assert code == 0 and 'id="best-plot"' in (tmp_path / "s.html").read_text()
+
+
+def test_unwritable_report_is_one_line_error(tmp_path):
+    bad = tmp_path / "no" / "such" / "dir" / "r.html"
+    p = subprocess.run([sys.executable, "-m", "smtbt.cli", "check", "pickup", "--bt",
+                        "(-> GotoA Pickup Place)", "--report", str(bad)], cwd=ROOT,
+                       capture_output=True, text=True)
+    assert p.returncode == 2
+    assert p.stderr.startswith("smtbt: error: cannot write") and p.stderr.count("\n") == 1
+    assert "Traceback" not in p.stderr
+
+
+# -- in a real browser -------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def browser():
+    if os.environ.get("SMTBT_NO_BROWSER") == "1":
+        pytest.skip("SMTBT_NO_BROWSER=1")
+    try:
+        from selenium import webdriver
+        from selenium.webdriver.chrome.options import Options
+        from selenium.webdriver.chrome.service import Service
+    except ImportError:
+        pytest.fail("selenium is not installed: pip install '.[test]' (or set "
+                    "SMTBT_NO_BROWSER=1 to skip the browser test)")
+    binary = next((shutil.which(b) for b in ("chromium", "chromium-browser", "google-chrome")
+                   if shutil.which(b)), None)
+    driver_exe = shutil.which("chromedriver")
+    if binary is None or driver_exe is None:
+        pytest.fail("headless Chromium is needed: apt-get install chromium chromium-driver "
+                    "(or set SMTBT_NO_BROWSER=1 to skip the browser test)")
+    opts = Options()
+    opts.binary_location = binary
+    for a in ("--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--disable-gpu",
+              "--window-size=1200,1000"):
+        opts.add_argument(a)
+    driver = webdriver.Chrome(options=opts, service=Service(driver_exe))
+    try:
+        yield driver
+    finally:
+        driver.quit()
+
+
+def _shown(driver) -> dict:
+    """What the page shows now: the detail panel and the highlighted tree node."""
+    from selenium.webdriver.common.by import By
+    detail = driver.find_element(By.CSS_SELECTOR, "section.cex .detail")
+    current = driver.find_elements(By.CSS_SELECTOR, "section.cex .bt .current")
+    active = driver.find_elements(By.CSS_SELECTOR, "section.cex .ev.active")
+    return {"position": int(detail.get_attribute("data-position")),
+            "event": detail.get_attribute("data-event"),
+            "status": detail.get_attribute("data-status"),
+            "node_id": detail.get_attribute("data-node"),
+            "current": [(c.get_attribute("id"), c.get_attribute("data-status"),
+                         c.get_attribute("textContent")) for c in current],
+            "conditions": [li.get_attribute("data-cond") for li in
+                           detail.find_elements(By.CSS_SELECTOR, ".d-conds li[data-cond]")],
+            "active": [a.get_attribute("textContent") for a in active]}
+
+
+@pytest.mark.parametrize("use_dot", [True, False], ids=["svg", "list"])
+def test_browser_steps_through_the_counterexample(browser, tmp_path, use_dot):
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
+    if use_dot and not HAVE_DOT:
+        pytest.fail("Graphviz's dot is not installed (apt-get install graphviz)")
+    inputs = t04b()
+    result, page = page_of(inputs, use_dot)
+    lasso = result.counterexample
+    steps = lasso.prefix + lasso.loop
+    path = tmp_path / "report.html"
+    path.write_text(page, encoding="utf-8")
+    browser.get(path.as_uri())
+    assert browser.find_element(By.TAG_NAME, "body").get_attribute("data-ready") == "1"
+    assert browser.get_log("browser") == []          # no script error
+    body = browser.find_element(By.TAG_NAME, "body")
+    nxt = browser.find_element(By.CSS_SELECTOR, "section.cex .next")
+    # every step, then one more: after the last event the run goes back to the loop
+    order = list(range(len(steps))) + [len(lasso.prefix)]
+    for k, i in enumerate(order):
+        if k:
+            (body.send_keys(Keys.ARROW_RIGHT) if k % 2 else nxt.click())
+        shown = _shown(browser)
+        step = steps[i]
+        name, suffix = step.event.rsplit("_", 1)
+        assert shown["position"] == i + 1 and shown["event"] == step.event
+        assert shown["status"] == SUFFIX[suffix]
+        assert shown["conditions"] == sorted(step.conditions)
+        assert len(shown["current"]) == 1, shown
+        node_id, node_status, label = shown["current"][0]
+        assert node_id == shown["node_id"] and node_status == SUFFIX[suffix]
+        assert name in label
+        assert shown["active"] == [f"{i + 1}: {step.event}"]
+    body.send_keys(Keys.ARROW_LEFT)
+    assert _shown(browser)["position"] == len(lasso.prefix)
+    browser.find_element(By.CSS_SELECTOR, "section.cex .first").click()
+    assert _shown(browser)["position"] == 1
+    shot = tmp_path / "report.png"
+    assert browser.save_screenshot(str(shot))
+    data = shot.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 5000
