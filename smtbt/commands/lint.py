@@ -1,0 +1,52 @@
+"""``smtbt lint``: defects of a tree, from the reachable states of its compiled system."""
+
+from __future__ import annotations
+
+import argparse
+import json
+
+from ..lint import DEFAULT_MAX_STATES, lint
+from .common import StatusLine, add_bt_arg, add_mission_arg, describe, load_inputs, positive_int
+
+EXIT_CLEAN, EXIT_FINDINGS, EXIT_UNDECIDED = 0, 1, 4
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("lint", help="find defects of a tree (unreachable nodes, nodes that "
+                                    "never succeed, livelocks, ...) from its reachable states",
+                       description="Report defects of a tree, each with its location and a "
+                                   "one-line reason, judged on every reachable state of the "
+                                   "compiled system (docs/lint.md). Exit status: 0 clean, 1 "
+                                   "findings, 2 bad input, 4 no finding but the state budget "
+                                   "ran out (or Ctrl-C) before every rule was decided.")
+    add_mission_arg(p)
+    add_bt_arg(p)
+    p.add_argument("--max-states", type=positive_int, default=DEFAULT_MAX_STATES, metavar="N",
+                   help=f"explore at most N states (default {DEFAULT_MAX_STATES}); beyond it "
+                        f"only witnessed findings are reported")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    inputs = load_inputs(args)
+    system = inputs.system()
+    status = StatusLine("lint")
+    report = lint(system, inputs.tree_source, args.max_states, progress=status)
+    status.clear()
+    if args.json:
+        d = describe(inputs)
+        d.pop("spec", None)
+        print(json.dumps({**d, **report.to_json()}))
+    else:
+        for f in report.findings:
+            print(f.text())
+        for note in report.notes:
+            print(f"note: {note}")
+        print(f"{len(report.findings)} finding(s); {report.states} states explored"
+              f"{'' if report.complete else ' (incomplete)'}")
+    if report.findings:
+        return EXIT_FINDINGS
+    if report.interrupted:
+        return 130
+    return EXIT_CLEAN if report.complete else EXIT_UNDECIDED

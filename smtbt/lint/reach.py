@@ -1,0 +1,131 @@
+"""The reachable states of a compiled system, and what the tree's nodes did in them.
+
+Lint's facts come from here, never from the XML: a breadth-first walk of the states the
+system can reach (through :func:`smtbt.explore.stepper`, the one meaning of a transition),
+reading each transition's event (a leaf ticked, with its status; a running action halted) and
+its ``flow`` (the inner nodes that returned, in order, and the subtrees halted or reset).
+Alongside the system's state the walk carries one bit per node, *RUNNING now*: set when the
+node returns RUNNING, cleared when it returns anything else or its subtree is halted or reset
+(BT.CPP's ``haltChild``/``resetChildren``). It is what "two children RUNNING together" is
+judged on: a child of a reactive node returns RUNNING while a sibling's bit is set.
+
+The walk stops at ``max_states`` (states of the product of the system and the running bits)
+or at Ctrl-C; the facts are then a lower bound (``complete`` False): what was seen did happen,
+what was not seen may still happen.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass, field
+from typing import Callable
+
+from ..explore import stepper
+from ..system import ACTION, CONDITION, HALT, HOLE, RESET, RUNNING, System
+from .findings import NodeInfo
+
+Witness = tuple[tuple[str, ...], ...]
+
+
+@dataclass
+class Facts:
+    """What the reachable runs did, per node (preorder numbers, as in ``node_table``)."""
+
+    statuses: list[set[str]]               # statuses each node returned
+    events: list[set[str]]                 # statuses of each leaf's own events (it was ticked)
+    changed: int = 0                       # bits of the conditions some step changes
+    # reactive node -> (child that returned RUNNING, child that was RUNNING then, a run)
+    together: dict[int, tuple[int, int, Witness]] = field(default_factory=dict)
+    states: int = 0
+    complete: bool = True
+    interrupted: bool = False
+
+
+def explore(system: System, nodes: list[NodeInfo], reactive: frozenset[int],
+            max_states: int, progress: Callable[[str], None] | None = None) -> Facts:
+    """Walk the reachable states (at most ``max_states``) and collect the :class:`Facts`."""
+    st = stepper(system)
+    n = len(nodes)
+    facts = Facts([set() for _ in range(n)], [set() for _ in range(n)])
+    leaf_node = {x.leaf_no: x.id for x in nodes if x.leaf_no >= 0}
+    parent = [x.parent for x in nodes]
+    sub = [x.subtree for x in nodes]
+    sibs = [0] * n
+    for x in nodes:
+        if x.parent is not None:
+            sibs[x.id] = sum(1 << c for c in nodes[x.parent].children if c != x.id)
+    seen: dict[tuple, tuple | None] = {}     # state -> (previous state, event) for witnesses
+    todo: deque = deque()
+
+    def witness(key: tuple | None, last: tuple[str, bool] | None) -> Witness:
+        steps: list[tuple[str, bool]] = [] if last is None else [last]
+        while key is not None:
+            back = seen[key]
+            if back is None:
+                break
+            key, step = back
+            steps.append(step)
+        ticks: list[list[str]] = [[]]
+        for event, ends in reversed(steps):
+            ticks[-1].append(event)
+            if ends:
+                ticks.append([])
+        return tuple(tuple(t) for t in ticks if t)
+
+    def apply(mask: int, items, at: tuple | None, step: tuple[str, bool] | None) -> int:
+        for k, s in items:
+            if s == RESET:
+                mask &= ~sub[k]
+                continue
+            facts.statuses[k].add(s)
+            if s == RUNNING:
+                p = parent[k]
+                if p in reactive and mask & sibs[k] and p not in facts.together:
+                    other = (mask & sibs[k] & -(mask & sibs[k])).bit_length() - 1
+                    facts.together[p] = (k, other, witness(at, step))
+                mask |= 1 << k
+            else:
+                mask &= ~(1 << k)
+        return mask
+
+    def add(key: tuple, back: tuple | None) -> None:
+        if key not in seen:
+            seen[key] = back
+            todo.append(key)
+
+    flows: dict[int, list] = {}
+    for index, flow in system.initial_flows:
+        flows.setdefault(index, []).append(flow)
+    for conds in system.initial_conditions():
+        cmask = st.mask(conds)
+        for index, (pc, values) in enumerate(system.initial):
+            for flow in flows.get(index, [()]):
+                add(((pc, cmask, values, -1), apply(0, flow, None, None)), None)
+    locations = system.locations
+    try:
+        while todo:
+            key = todo.popleft()
+            facts.states += 1
+            if facts.states > max_states:
+                facts.complete = False
+                break
+            if progress is not None and facts.states % 5000 == 0:
+                progress(f"{facts.states} states explored")
+            state, mask = key
+            for tr, nxt in st.successors(state):
+                loc = locations[tr.source]
+                step = (tr.event, tr.ends_tick)
+                facts.changed |= state[1] ^ nxt[1]
+                if loc.kind in (ACTION, CONDITION, HOLE):
+                    k = leaf_node[loc.leaf]
+                    facts.events[k].add(tr.status)
+                    items = ((k, tr.status),) + tr.flow
+                elif loc.kind == HALT:
+                    items = ((leaf_node[loc.leaf], RESET),) + tr.flow
+                else:
+                    items = tr.flow
+                add((nxt, apply(mask, items, key, step)), (key, step))
+    except KeyboardInterrupt:
+        facts.complete = False
+        facts.interrupted = True
+    return facts
