@@ -45,8 +45,14 @@ ONE = ["Inverter", "ForceSuccess", "ForceFailure", "RetryUntilSuccessful", "Repe
 BRANCH = ["IfThenElse", "WhileDoElse"]
 
 
-def random_tree(rng: random.Random, depth: int, leaves: list[str] | None = None) -> Tree:
-    """A tree of at most ``depth`` levels; ``leaves``: the leaf names to draw from."""
+def random_tree(rng: random.Random, depth: int, leaves: list[str] | None = None,
+                nav2: bool = False) -> Tree:
+    """A tree of at most ``depth`` levels; ``leaves``: the leaf names to draw from.
+
+    ``nav2=True``: nav2's nodes mixed with the BT.CPP nodes ``tests/nav2_reference.py`` also
+    implements (:func:`random_nav2_tree`); the default output is unchanged."""
+    if nav2:
+        return random_nav2_tree(rng, depth, leaves)
     pool = leaves or LEAVES
     if depth == 0 or rng.random() < 0.3:
         name = rng.choice(pool)
@@ -83,6 +89,51 @@ def random_tree(rng: random.Random, depth: int, leaves: list[str] | None = None)
     return Node(kind, kids)
 
 
+
+
+# nav2's nodes (smtbt/nodes/nav2.py) and the BT.CPP nodes the nav2 reference implements
+NAV2_MANY = ["PipelineSequence", "RoundRobin", "RecoveryNode", "NonblockingSequence"]
+NAV2_ONE = ["RateController", "DistanceController", "SpeedController", "GoalUpdatedController",
+            "SingleTrigger", "GoalUpdater", "PathLongerOnApproach"]
+NAV2_BTCPP_MANY = ["Sequence", "Fallback", "ReactiveSequence", "ReactiveFallback"]
+NAV2_BTCPP_ONE = ["Inverter", "ForceSuccess", "ForceFailure", "RunOnce",
+                  "KeepRunningUntilFailure"]
+NAV2_LEAVES = ["A", "B", "D", "E", "C1", "C2", "AlwaysSuccess", "AlwaysFailure"]
+
+
+def nav2_kinds() -> tuple[list[str], list[str]]:
+    """The nav2 controls and decorators the node library has (some are added later)."""
+    from smtbt.nodes import LIBRARY
+    return ([k for k in NAV2_MANY if k in LIBRARY], [k for k in NAV2_ONE if k in LIBRARY])
+
+
+def random_nav2_tree(rng: random.Random, depth: int, leaves: list[str] | None = None,
+                     kinds: tuple[list[str], list[str]] | None = None) -> Tree:
+    """A tree of at most ``depth`` levels where about half the inner nodes are nav2's."""
+    pool = leaves or NAV2_LEAVES
+    many, one = kinds or nav2_kinds()
+    if depth == 0 or rng.random() < 0.25:
+        return Leaf(rng.choice(pool))
+    sub = lambda: random_nav2_tree(rng, depth - 1, pool, (many, one))  # noqa: E731
+    r = rng.random()
+    if r < 0.55:
+        kind = rng.choice(many if rng.random() < 0.6 else NAV2_BTCPP_MANY)
+        attrs: tuple = ()
+        if kind == "RecoveryNode":
+            kids: tuple = (sub(), sub())
+            attrs = (("number_of_retries", str(rng.choice([0, 1, 1, 2]))),)
+        else:
+            kids = tuple(sub() for _ in range(rng.randint(1, 3)))
+        if kind == "RoundRobin":
+            attrs = (("wrap_around", rng.choice(["true", "false"])),)
+        return Node(kind, kids, attrs)
+    kind = rng.choice(one if rng.random() < 0.6 else NAV2_BTCPP_ONE)
+    attrs = ()
+    if kind == "RunOnce":
+        attrs = (("then_skip", rng.choice(["true", "false"])),)
+    elif kind == "RateController":
+        attrs = (("hz", rng.choice(["1.0", "10"])),)
+    return Node(kind, (sub(),), attrs)
 
 
 def random_atom(rng: random.Random, tree: Tree) -> L.Formula:

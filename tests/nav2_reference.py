@@ -1,0 +1,1026 @@
+"""An executable reference for nav2's control and decorator nodes, independent of smtbt.
+
+What it is for: the scenario, lockstep and Spin tests of nav2's nodes compare smtbt's compiled
+system with this interpreter. It must stay the independent side: it never imports ``smtbt``
+and knows nothing of smtbt's tick rules. It reads the same BT.CPP v4 XML that BT.CPP would
+(``smtbt export``'s output) and runs it.
+
+Why not the real BT.CPP: PyPI ``behaviortreepy`` 0.1.4 (BT.CPP 4.8.2) cannot register a Python
+control node (``ControlNode`` has no constructor bound) and its ``register_simple_decorator``
+always ticks the child before calling back (``SimpleDecoratorNode::tick``), so nav2's
+decorators, which decide whether to tick the child, cannot run inside it. So the BT.CPP node
+contract and the few BT.CPP nodes the random trees mix in are transcribed here too, from
+BehaviorTree.CPP 4.8.2 (tag ``4.8.2``); the lockstep test checks this BT.CPP part against the
+real BT.CPP on random trees.
+
+Every class names the source file it follows (facts, not code: nav2 is Apache-2.0, BT.CPP MIT):
+
+* BT.CPP 4.8.2: ``src/tree_node.cpp`` (``TreeNode::executeTick``: a SKIPPED result leaves the
+  status as it was, so a node that did ``setStatus(RUNNING)`` before returning SKIPPED stays
+  RUNNING; ``haltNode`` calls ``halt()``), ``src/control_node.cpp`` (``halt()`` =
+  ``resetChildren()`` + ``resetStatus()``; ``haltChild(i)``/``resetChildren()`` call the
+  child's ``halt()`` only when it is RUNNING and always reset it to IDLE),
+  ``src/decorator_node.cpp`` (``executeTick`` resets a child that completed; ``resetChild``),
+  ``src/action_node.cpp`` (``StatefulActionNode``: ``onStart`` when IDLE, ``onRunning`` when
+  RUNNING, otherwise its completed status again without a call; ``halt()`` calls
+  ``onHalted`` only when RUNNING), ``src/bt_factory.cpp`` (``Tree::tickExactlyOnce``: one root
+  ``executeTick``, the root's status reset when it completed), ``include/.../basic_types.h``
+  (``isStatusActive``: not IDLE, not SKIPPED).
+* nav2 (ros-navigation/navigation2 a3a97043, ``nav2_behavior_tree/``): ``plugins/control/*.cpp``
+  and ``plugins/decorator/*.cpp``, named per class.
+
+The leaves follow a mission's leaf model per node instance, as ``btcpp_harness`` does (an
+action is a StatefulActionNode with a progress counter ``k``; a condition reads the world), and
+the same chooser protocol: ``action(instance, allowed)`` and ``volatile(tick, conds,
+volatile)``, plus ``env(instance, node_id, what)`` for what nav2 reads from time, odometry,
+the goal or the path (``what`` says which decision). Events are ``(instance, "ID_x")``.
+"""
+
+from __future__ import annotations
+
+import copy
+import itertools
+import random
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+IDLE, RUNNING, SUCCESS, FAILURE, SKIPPED = "IDLE", "RUNNING", "SUCCESS", "FAILURE", "SKIPPED"
+OUTCOMES = ("s", "r", "f")
+
+
+def is_active(s: str) -> bool:            # BT::isStatusActive (basic_types.h)
+    return s not in (IDLE, SKIPPED)
+
+
+def is_completed(s: str) -> bool:         # BT::isStatusCompleted (basic_types.h)
+    return s in (SUCCESS, FAILURE)
+
+
+class TreeError(Exception):
+    """The XML names a node this reference does not know, or breaks a node's contract (BT.CPP
+    or nav2 would throw: wrong children count, a child returning IDLE)."""
+
+
+# ---------------------------------------------------------------------------------------------
+# The BT.CPP node contract
+
+
+class Node:
+    """``BT::TreeNode`` (src/tree_node.cpp), without pre/post-condition scripts."""
+
+    members: tuple[str, ...] = ()     # the state a test compares (besides the status)
+
+    def __init__(self, rt: "Runtime", name: str, node_id: str, ports: dict[str, str]):
+        self.rt, self.name, self.id, self.ports = rt, name, node_id, ports
+        self.status = IDLE
+
+    def execute_tick(self) -> str:
+        new = self.tick()
+        if new == IDLE:
+            raise TreeError(f"{self.id} returned IDLE")
+        if new != SKIPPED:            # "preserve the IDLE state if skipped"
+            self.status = new
+        return new
+
+    def tick(self) -> str:
+        raise NotImplementedError
+
+    def halt(self) -> None:
+        self.status = IDLE
+
+    def halt_node(self) -> None:      # TreeNode::haltNode: halt() (+ _onHalted, not used)
+        self.halt()
+
+    def reset_status(self) -> None:
+        self.status = IDLE
+
+    def set_status(self, s: str) -> None:
+        self.status = s
+
+    def walk(self):
+        yield self
+
+    def key(self) -> tuple:
+        return (self.status,) + tuple(getattr(self, m) for m in self.members)
+
+    # ports (TreeNode::getInput)
+    def port(self, name: str, default: Any, kind: Callable[[str], Any]) -> Any:
+        raw = self.ports.get(name)
+        return default if raw is None else kind(raw)
+
+
+def _bool(raw: str) -> bool:
+    low = raw.strip().lower()
+    if low in ("true", "1"):
+        return True
+    if low in ("false", "0"):
+        return False
+    raise TreeError(f"bad bool {raw!r}")
+
+
+class ControlNode(Node):
+    """``BT::ControlNode`` (src/control_node.cpp)."""
+
+    def __init__(self, *a, children: list[Node]):
+        super().__init__(*a)
+        self.children = children
+
+    def halt(self) -> None:
+        self.reset_children()
+        self.reset_status()
+
+    def reset_children(self) -> None:
+        for c in self.children:
+            if c.status == RUNNING:
+                c.halt_node()
+            c.reset_status()
+
+    def halt_child(self, i: int) -> None:
+        c = self.children[i]
+        if c.status == RUNNING:
+            c.halt_node()
+        c.reset_status()
+
+    def halt_children(self) -> None:
+        for i in range(len(self.children)):
+            self.halt_child(i)
+
+    def walk(self):
+        yield self
+        for c in self.children:
+            yield from c.walk()
+
+
+class DecoratorNode(Node):
+    """``BT::DecoratorNode`` (src/decorator_node.cpp)."""
+
+    def __init__(self, *a, children: list[Node]):
+        super().__init__(*a)
+        if len(children) != 1:
+            raise TreeError(f"{self.id} must have exactly one child")
+        self.child = children[0]
+
+    def halt(self) -> None:
+        self.reset_child()
+        self.reset_status()
+
+    def reset_child(self) -> None:
+        if self.child.status == RUNNING:
+            self.child.halt_node()
+        self.child.reset_status()
+
+    def execute_tick(self) -> str:
+        s = Node.execute_tick(self)
+        if self.child.status in (SUCCESS, FAILURE):
+            self.child.reset_status()
+        return s
+
+    def walk(self):
+        yield self
+        yield from self.child.walk()
+
+
+# ---------------------------------------------------------------------------------------------
+# Leaves
+
+
+class Action(Node):
+    """A mission action as ``btcpp_harness`` registers it (``register_simple_stateful_action``):
+    ``BT::StatefulActionNode`` (src/action_node.cpp) whose onStart sets ``k = 0`` and whose
+    onStart/onRunning then fail if the requirement is false, else let the chooser pick among
+    s, r (while ``k < running_bound``), f (when ``may_fail``); onHalted emits ``_h``."""
+
+    members = ("k",)
+
+    def __init__(self, *a, model: Any):
+        super().__init__(*a)
+        self.model, self.k = model, 0
+
+    def tick(self) -> str:
+        if self.status == IDLE:
+            self.k = 0                      # onStart
+            return self._step()
+        if self.status == RUNNING:
+            return self._step()             # onRunning
+        if self.rt.restart_completed:       # a diagnostic reading, not BT.CPP's (see Runtime)
+            self.k = 0
+            return self._step()
+        return self.status                  # completed and not reset: no call
+
+    def halt(self) -> None:
+        if self.status == RUNNING:
+            self.rt.emit(self.name, self.id + "_h")     # onHalted
+        self.reset_status()
+
+    def _step(self) -> str:
+        m, world = self.model, self.rt.world
+        if not all(world[c] == v for c, v in m.requires):
+            x = "f"
+        else:
+            allowed = [x for x in OUTCOMES if x == "s" or (x == "r" and self.k < m.running_bound)
+                       or (x == "f" and m.may_fail)]
+            x = self.rt.chooser.action(self.name, allowed)
+            if x not in allowed:
+                raise ValueError(f"chooser answered {x!r} for {self.name}, allowed {allowed}")
+        if x == "r":
+            self.k += 1
+        for c, v in {"s": m.results, "r": m.on_running, "f": m.on_failure}[x]:
+            world[c] = v
+        self.rt.emit(self.name, f"{self.id}_{x}")
+        return {"s": SUCCESS, "r": RUNNING, "f": FAILURE}[x]
+
+
+class Condition(Node):
+    """``BT::SimpleConditionNode`` (src/condition_node.cpp): the callback at every tick."""
+
+    def tick(self) -> str:
+        ok = self.rt.world[self.id]
+        self.rt.emit(self.name, self.id + ("_s" if ok else "_f"))
+        return SUCCESS if ok else FAILURE
+
+
+class AlwaysSuccess(Node):        # include/behaviortree_cpp/actions/always_success_node.h
+    def tick(self) -> str:
+        return SUCCESS
+
+
+class AlwaysFailure(Node):        # include/behaviortree_cpp/actions/always_failure_node.h
+    def tick(self) -> str:
+        return FAILURE
+
+
+# ---------------------------------------------------------------------------------------------
+# BT.CPP 4.8.2 controls and decorators the random trees mix in
+
+
+class Sequence(ControlNode):
+    """src/controls/sequence_node.cpp (not async)."""
+
+    members = ("idx", "skipped")
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.idx = self.skipped = 0
+
+    def halt(self) -> None:
+        self.idx = self.skipped = 0
+        ControlNode.halt(self)
+
+    def tick(self) -> str:
+        n = len(self.children)
+        if not is_active(self.status):
+            self.skipped = 0
+        self.set_status(RUNNING)
+        while self.idx < n:
+            s = self.children[self.idx].execute_tick()
+            if s == RUNNING:
+                return RUNNING
+            if s == FAILURE:
+                self.reset_children()
+                self.idx = 0
+                return s
+            if s == SUCCESS:
+                self.idx += 1
+            elif s == SKIPPED:
+                self.idx += 1
+                self.skipped += 1
+        all_skipped = self.skipped == n
+        if self.idx == n:
+            self.reset_children()
+            self.idx = self.skipped = 0
+        return SKIPPED if all_skipped else SUCCESS
+
+
+class Fallback(ControlNode):
+    """src/controls/fallback_node.cpp (not async)."""
+
+    members = ("idx", "skipped")
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.idx = self.skipped = 0
+
+    def halt(self) -> None:
+        self.idx = self.skipped = 0
+        ControlNode.halt(self)
+
+    def tick(self) -> str:
+        n = len(self.children)
+        if not is_active(self.status):
+            self.skipped = 0
+        self.set_status(RUNNING)
+        while self.idx < n:
+            s = self.children[self.idx].execute_tick()
+            if s == RUNNING:
+                return s
+            if s == SUCCESS:
+                self.reset_children()
+                self.idx = 0
+                return s
+            if s == FAILURE:
+                self.idx += 1
+            elif s == SKIPPED:
+                self.idx += 1
+                self.skipped += 1
+        all_skipped = self.skipped == n
+        if self.idx == n:
+            self.reset_children()
+            self.idx = self.skipped = 0
+        return SKIPPED if all_skipped else FAILURE
+
+
+class _Reactive(ControlNode):
+    """src/controls/reactive_sequence.cpp, reactive_fallback.cpp (no exception for two
+    running children: ``throw_if_multiple_running`` is false by default)."""
+
+    members = ("running_child",)
+    stop_on = FAILURE                # the status that ends the loop and is returned
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.running_child = -1
+
+    def halt(self) -> None:
+        self.running_child = -1
+        ControlNode.halt(self)
+
+    def tick(self) -> str:
+        all_skipped = True
+        if self.status == IDLE:
+            self.running_child = -1
+        self.set_status(RUNNING)
+        for index, c in enumerate(self.children):
+            s = c.execute_tick()
+            all_skipped &= s == SKIPPED
+            if s == RUNNING:
+                for i in range(len(self.children)):
+                    if i != index:
+                        self.halt_child(i)
+                if self.running_child == -1:
+                    self.running_child = index
+                return RUNNING
+            if s == self.stop_on:
+                self.reset_children()
+                return s
+            if s == SKIPPED:
+                self.halt_child(index)
+        self.reset_children()
+        return SKIPPED if all_skipped else (SUCCESS if self.stop_on == FAILURE else FAILURE)
+
+
+class ReactiveSequence(_Reactive):
+    stop_on = FAILURE
+
+
+class ReactiveFallback(_Reactive):
+    stop_on = SUCCESS
+
+
+class Inverter(DecoratorNode):
+    """src/decorators/inverter_node.cpp."""
+
+    def tick(self) -> str:
+        self.set_status(RUNNING)
+        s = self.child.execute_tick()
+        if s == SUCCESS:
+            self.reset_child()
+            return FAILURE
+        if s == FAILURE:
+            self.reset_child()
+            return SUCCESS
+        return s
+
+
+class _Force(DecoratorNode):
+    """include/behaviortree_cpp/decorators/force_success_node.h, force_failure_node.h."""
+
+    result = SUCCESS
+
+    def tick(self) -> str:
+        self.set_status(RUNNING)
+        s = self.child.execute_tick()
+        if is_completed(s):
+            self.reset_child()
+            return self.result
+        return s
+
+
+class ForceSuccess(_Force):
+    result = SUCCESS
+
+
+class ForceFailure(_Force):
+    result = FAILURE
+
+
+class KeepRunningUntilFailure(DecoratorNode):
+    """include/behaviortree_cpp/decorators/keep_running_until_failure_node.h."""
+
+    def tick(self) -> str:
+        self.set_status(RUNNING)
+        s = self.child.execute_tick()
+        if s == FAILURE:
+            self.reset_child()
+            return FAILURE
+        if s == SUCCESS:
+            self.reset_child()
+            return RUNNING
+        if s == RUNNING:
+            return RUNNING
+        return self.status               # SKIPPED: "return status()", RUNNING here
+
+
+class RunOnce(DecoratorNode):
+    """include/behaviortree_cpp/decorators/run_once_node.h (no halt() override: what it
+    remembers survives every reset)."""
+
+    members = ("already_ticked", "returned")
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.already_ticked, self.returned = False, IDLE
+
+    def tick(self) -> str:
+        skip = self.port("then_skip", True, _bool)
+        if self.already_ticked:
+            return SKIPPED if skip else self.returned
+        self.set_status(RUNNING)
+        s = self.child.execute_tick()
+        if is_completed(s):
+            self.already_ticked, self.returned = True, s
+            self.reset_child()
+        return s
+
+
+# ---------------------------------------------------------------------------------------------
+# nav2's control nodes
+
+
+class PipelineSequence(ControlNode):
+    """nav2_behavior_tree/plugins/control/pipeline_sequence.cpp: every child from the first
+    at every tick; a RUNNING child at or past ``last_child_ticked_`` returns RUNNING, an
+    earlier one is passed; FAILURE halts all; the end halts all; all SKIPPED: SKIPPED. It does
+    not ``setStatus(RUNNING)`` itself."""
+
+    members = ("last",)
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.last = 0
+
+    def tick(self) -> str:
+        skipped = 0
+        for i, c in enumerate(self.children):
+            s = c.execute_tick()
+            if s == FAILURE:
+                self.halt_children()
+                self.last = 0
+                return s
+            if s == SKIPPED:
+                skipped += 1
+            elif s == RUNNING:
+                if i >= self.last:
+                    self.last = i
+                    return s
+        self.halt_children()
+        self.last = 0
+        return SKIPPED if skipped == len(self.children) else SUCCESS
+
+    def halt(self) -> None:
+        ControlNode.halt(self)
+        self.last = 0
+
+
+class RecoveryNode(ControlNode):
+    """nav2_behavior_tree/plugins/control/recovery_node.cpp (``number_of_retries`` read at
+    every tick, default 1; exactly two children, else it throws at its tick)."""
+
+    members = ("idx", "retry_count")
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.idx = self.retry_count = 0
+
+    def tick(self) -> str:
+        n_retries = self.port("number_of_retries", 1, int)
+        if len(self.children) != 2:
+            raise TreeError(f"Recovery Node '{self.name}' must only have 2 children.")
+        self.set_status(RUNNING)
+        while self.idx < 2 and self.retry_count <= n_retries:
+            s = self.children[self.idx].execute_tick()
+            if self.idx == 0:
+                if s == SKIPPED:
+                    self.halt()
+                    return SKIPPED
+                if s == SUCCESS:
+                    self.halt_child(1)
+                    self.halt()
+                    return SUCCESS
+                if s == RUNNING:
+                    return RUNNING
+                if s == FAILURE:
+                    if self.retry_count < n_retries:
+                        self.halt_child(0)
+                        self.idx += 1
+                    else:
+                        self.halt()
+                        return FAILURE
+            else:
+                if s == SKIPPED:
+                    self.idx = 0
+                    self.halt_child(1)
+                    return FAILURE
+                if s == RUNNING:
+                    return s
+                if s == SUCCESS:
+                    self.halt_child(1)
+                    self.retry_count += 1
+                    self.idx = 0
+                elif s == FAILURE:
+                    self.halt()
+                    return FAILURE
+        self.halt()
+        return FAILURE
+
+    def halt(self) -> None:
+        ControlNode.halt(self)
+        self.retry_count = 0
+        self.idx = 0
+
+
+class RoundRobin(ControlNode):
+    """nav2_behavior_tree/plugins/control/round_robin_node.cpp (``wrap_around`` read in the
+    constructor, default false)."""
+
+    members = ("idx", "failed")
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.idx = self.failed = 0
+        self.wrap_around = self.port("wrap_around", False, _bool)
+
+    def tick(self) -> str:
+        n = len(self.children)
+        self.set_status(RUNNING)
+        skipped = 0
+        while self.failed + skipped < n:
+            s = self.children[self.idx].execute_tick()
+            if s != RUNNING:
+                self.idx += 1
+                if self.idx == n:
+                    if self.wrap_around:
+                        self.idx = 0
+                    else:
+                        if s == SKIPPED:
+                            skipped += 1
+                        elif s == FAILURE:
+                            self.failed += 1
+                        break
+            if s == SUCCESS:
+                self.failed = 0
+                self.halt_children()
+                return SUCCESS
+            if s == FAILURE:
+                self.failed += 1
+            elif s == SKIPPED:
+                skipped += 1
+            elif s == RUNNING:
+                return RUNNING
+        all_skipped = skipped == n
+        self.halt()
+        return SKIPPED if all_skipped else FAILURE
+
+    def halt(self) -> None:
+        ControlNode.halt(self)
+        self.idx = 0
+        self.failed = 0
+
+
+class NonblockingSequence(ControlNode):
+    """nav2_behavior_tree/plugins/control/nonblocking_sequence.cpp: every child at every tick;
+    FAILURE halts all; all SUCCESS halts all and succeeds; otherwise RUNNING. A SKIPPED child
+    throws ("Invalid node status")."""
+
+    def tick(self) -> str:
+        all_success = True
+        for c in self.children:
+            s = c.execute_tick()
+            if s == FAILURE:
+                self.halt_children()
+                return s
+            if s == RUNNING:
+                all_success = False
+            elif s != SUCCESS:
+                raise TreeError(f"Invalid node status. Received status {s} from child {c.name}")
+        if all_success:
+            self.halt_children()
+            return SUCCESS
+        return RUNNING
+
+
+class PersistentSequence(ControlNode):
+    """nav2_behavior_tree/plugins/control/persistent_sequence.cpp: a Sequence whose index is
+    the ``current_child_idx`` port, read at every tick and written back (a blackboard entry
+    ``{key}``; missing: it throws)."""
+
+    def _key(self) -> str:
+        raw = self.ports.get("current_child_idx", "").strip()
+        if not (raw.startswith("{") and raw.endswith("}")):
+            raise TreeError("PersistentSequence: current_child_idx must be a {blackboard} entry")
+        return raw[1:-1]
+
+    def tick(self) -> str:
+        n = len(self.children)
+        key = self._key()
+        if key not in self.rt.blackboard:
+            raise TreeError("Missing required input [current_child_idx] in "
+                            "PersistentSequenceNode")
+        idx = int(self.rt.blackboard[key])
+        self.set_status(RUNNING)
+        while idx < n:
+            s = self.children[idx].execute_tick()
+            if s == RUNNING:
+                return s
+            if s == FAILURE:
+                self.reset_children()
+                self.rt.blackboard[key] = 0
+                return s
+            if s in (SUCCESS, SKIPPED):
+                idx += 1
+                self.rt.blackboard[key] = idx
+        if idx >= n:
+            self.reset_children()
+            self.rt.blackboard[key] = 0
+        return SUCCESS
+
+
+# ---------------------------------------------------------------------------------------------
+# nav2's decorators
+
+
+class _Gated(DecoratorNode):
+    """The common shape of RateController, DistanceController, SpeedController and
+    GoalUpdatedController: when not active, restart (timer / start pose / goal) and tick the
+    child (``first_time_``); ``setStatus(RUNNING)``; tick the child if it is the first time,
+    if the child is RUNNING, or if the environment says so (``what``); else ``status()``
+    (RUNNING, just set)."""
+
+    members = ("first_time",)
+    what = ""
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.first_time = False
+
+    def tick(self) -> str:
+        if not is_active(self.status):
+            self.first_time = True
+        self.set_status(RUNNING)
+        if self.first_time or self.child.status == RUNNING or \
+                self.rt.chooser.env(self.name, self.id, self.what):
+            self.first_time = False
+            return self.result(self.child.execute_tick())
+        return self.status
+
+    def result(self, s: str) -> str:
+        return s
+
+
+class RateController(_Gated):
+    """nav2_behavior_tree/plugins/decorator/rate_controller.cpp: ``seconds >= period_``
+    (1/hz since the start or the last SUCCESS) is the environment's."""
+
+    what = "period elapsed"
+
+
+class DistanceController(_Gated):
+    """nav2_behavior_tree/plugins/decorator/distance_controller.cpp: ``travelled >=
+    distance_`` is the environment's. The robot pose is taken as available (when the TF
+    lookup fails nav2 returns FAILURE without ticking the child: not modelled here either)."""
+
+    what = "distance travelled"
+
+
+class SpeedController(_Gated):
+    """nav2_behavior_tree/plugins/decorator/speed_controller.cpp: a goal change (which sets
+    ``first_tick_``) or ``elapsed >= period_`` is the environment's; the child's status is
+    returned as it is."""
+
+    what = "period elapsed or goal changed"
+
+
+class GoalUpdatedController(_Gated):
+    """nav2_behavior_tree/plugins/decorator/goal_updated_controller.cpp: ``goal_was_updated_``
+    is true when not active (the first tick); later the goal change is the environment's."""
+
+    what = "goal updated"
+
+
+class SingleTrigger(DecoratorNode):
+    """nav2_behavior_tree/plugins/decorator/single_trigger_node.cpp."""
+
+    members = ("first_time",)
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.first_time = True
+
+    def tick(self) -> str:
+        if not is_active(self.status):
+            self.first_time = True
+        self.set_status(RUNNING)
+        if self.first_time:
+            s = self.child.execute_tick()
+            if s in (SUCCESS, FAILURE):
+                self.first_time = False
+            return s
+        return FAILURE
+
+
+class GoalUpdater(DecoratorNode):
+    """nav2_behavior_tree/plugins/decorator/goal_updater_node.cpp: writes the newest goal
+    (not modelled), then returns ``child_node_->executeTick()``."""
+
+    def tick(self) -> str:
+        return self.child.execute_tick()
+
+
+class PathLongerOnApproach(DecoratorNode):
+    """nav2_behavior_tree/plugins/decorator/path_longer_on_approach.cpp: the child is ticked
+    only when the path was updated, the robot is near the goal, the new path is longer and it
+    is not ``first_time_`` (initially true; set again when the goal pose changes): the path
+    tests are the environment's (``what``), the goal change too. Otherwise SUCCESS, without
+    halting a RUNNING child. A completed child is reset (``resetChild``)."""
+
+    members = ("first_time",)
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.first_time = True
+
+    def tick(self) -> str:
+        # first_time_ is set again when the goal pose changed, which makes the test below
+        # false: one decision of the environment covers both
+        self.set_status(RUNNING)
+        if not self.first_time and self.rt.chooser.env(
+                self.name, self.id, "path updated, near the goal, longer, goal unchanged"):
+            s = self.child.execute_tick()
+            if s in (SUCCESS, FAILURE):
+                self.reset_child()
+            return s
+        self.first_time = False
+        return SUCCESS
+
+
+CLASSES: dict[str, type[Node]] = {c.__name__: c for c in (
+    AlwaysSuccess, AlwaysFailure, Sequence, Fallback, ReactiveSequence, ReactiveFallback,
+    Inverter, ForceSuccess, ForceFailure, KeepRunningUntilFailure, RunOnce,
+    PipelineSequence, RecoveryNode, RoundRobin, NonblockingSequence, PersistentSequence,
+    RateController, DistanceController, SpeedController, GoalUpdatedController, SingleTrigger,
+    GoalUpdater, PathLongerOnApproach)}
+NAV2 = ("PipelineSequence", "RecoveryNode", "RoundRobin", "NonblockingSequence",
+        "PersistentSequence", "RateController", "DistanceController", "SpeedController",
+        "GoalUpdatedController", "SingleTrigger", "GoalUpdater", "PathLongerOnApproach")
+LABELS = ("name", "_description", "_uid", "_fullpath", "_autoremap")
+
+
+# ---------------------------------------------------------------------------------------------
+# Models, choosers, runs
+
+
+@dataclass
+class LeafModel:
+    requires: list = field(default_factory=list)
+    results: list = field(default_factory=list)
+    on_running: list = field(default_factory=list)
+    on_failure: list = field(default_factory=list)
+    running_bound: int = 0
+    may_fail: bool = False
+
+
+def models_from_mission(mission: Any) -> dict[str, LeafModel]:
+    """Leaf models from a mission object (duck-typed: ``actions`` with ``name``, ``requires``,
+    ``results``, ``on_running``, ``on_failure``, optional ``running_bound``, ``may_fail``;
+    ``running_bound`` the default)."""
+    out = {}
+    for a in mission.actions:
+        own = getattr(a, "running_bound", None)
+        out[a.name] = LeafModel([(c, bool(v)) for c, v in a.requires],
+                                [(c, bool(v)) for c, v in a.results],
+                                [(c, bool(v)) for c, v in a.on_running],
+                                [(c, bool(v)) for c, v in a.on_failure],
+                                int(mission.running_bound if own is None else own),
+                                bool(getattr(a, "may_fail", False)))
+    return out
+
+
+class RandomChooser:
+    """Seeded random choices, as ``btcpp_harness.RandomChooser`` makes them, and the
+    environment's decisions true with ``p_env``."""
+
+    def __init__(self, rng: random.Random, p_running=0.5, p_fail=0.3, p_true=0.5, p_env=0.5):
+        self.rng, self.p_running, self.p_fail = rng, p_running, p_fail
+        self.p_true, self.p_env = p_true, p_env
+
+    def action(self, instance: str, allowed: list[str]) -> str:
+        if "r" in allowed and self.rng.random() < self.p_running:
+            return "r"
+        if "f" in allowed and self.rng.random() < self.p_fail:
+            return "f"
+        return "s"
+
+    def volatile(self, tick: int, conds: dict, volatile: list[str]) -> dict[str, bool]:
+        return {c: self.rng.random() < self.p_true for c in volatile}
+
+    def env(self, instance: str, node_id: str, what: str) -> bool:
+        return self.rng.random() < self.p_env
+
+
+class Runtime:
+    """A built tree, its world (condition values, blackboard) and the events of the tick."""
+
+    # Diagnostic only: an action ticked again while SUCCESS/FAILURE starts afresh, as if it
+    # had been reset (not what StatefulActionNode does). Lets a test look past that one
+    # known disagreement to the next.
+    restart_completed = False
+
+    def __init__(self, xml: str, models: dict[str, Any], conditions: list[str],
+                 init: dict[str, bool], chooser: Any, blackboard: dict | None = None):
+        self.models, self.conditions = models, list(conditions)
+        self.world = {c: bool(init[c]) for c in conditions}
+        self.blackboard = dict(blackboard or {})
+        self.chooser = chooser
+        self.events: list[tuple[str, str]] = []
+        self.root = self._build(_main_tree(xml))
+        self.nodes = list(self.root.walk())
+
+    def _build(self, el: ET.Element) -> Node:
+        tag = el.tag
+        ports = {k: v for k, v in el.attrib.items() if k not in LABELS}
+        name = el.attrib.get("name", tag)
+        kids = [self._build(c) for c in el]
+        if tag in self.models:
+            if kids:
+                raise TreeError(f"action {tag} with children")
+            return Action(self, name, tag, ports, model=self.models[tag])
+        if tag in self.conditions:
+            if kids:
+                raise TreeError(f"condition {tag} with children")
+            return Condition(self, name, tag, ports)
+        cls = CLASSES.get(tag)
+        if cls is None:
+            raise TreeError(f"unknown node {tag!r}")
+        if issubclass(cls, (ControlNode, DecoratorNode)):
+            if issubclass(cls, ControlNode) and not kids:
+                raise TreeError(f"{tag} without children")
+            return cls(self, name, tag, ports, children=kids)
+        return cls(self, name, tag, ports)
+
+    def emit(self, instance: str, event: str) -> None:
+        self.events.append((instance, event))
+        hook = getattr(self.chooser, "on_event", None)
+        if hook is not None:
+            hook(instance, event)
+
+    def tick(self) -> tuple[list[tuple[str, str]], str]:
+        """``Tree::tickExactlyOnce()``: one root executeTick; a completed root is reset."""
+        self.events = []
+        s = self.root.execute_tick()
+        if is_completed(s):
+            self.root.reset_status()
+        return self.events, s
+
+    def key(self) -> tuple:
+        return (tuple(n.key() for n in self.nodes), tuple(sorted(self.world.items())),
+                tuple(sorted(self.blackboard.items())))
+
+
+def _main_tree(xml: str) -> ET.Element:
+    root = ET.fromstring(xml)
+    main = root.attrib.get("main_tree_to_execute")
+    trees = root.findall("BehaviorTree")
+    for t in trees:
+        if main is None or t.attrib.get("ID") == main:
+            kids = list(t)
+            if len(kids) != 1:
+                raise TreeError("a BehaviorTree must have exactly one root node")
+            return kids[0]
+    raise TreeError(f"no BehaviorTree {main!r}")
+
+
+@dataclass
+class RefTick:
+    events: list[tuple[str, str]]
+    status: str
+
+
+def run(xml: str, models: dict[str, Any], conditions: list[str], init: dict[str, bool],
+        volatile: list[str], chooser: Any, ticks: int, blackboard: dict | None = None
+        ) -> list[RefTick]:
+    """Tick the tree ``ticks`` times; before every tick but the first the chooser gives the
+    volatile conditions new values (as ``btcpp_harness.run_tree`` does)."""
+    rt = Runtime(xml, models, conditions, init, chooser, blackboard)
+    out = []
+    for t in range(ticks):
+        if t > 0:
+            rt.world.update(chooser.volatile(t, dict(rt.world), list(volatile)))
+        events, status = rt.tick()
+        out.append(RefTick(list(events), status))
+    return out
+
+
+# ---------------------------------------------------------------------------------------------
+# Does the reference admit a given run?
+
+
+class _Mismatch(Exception):
+    pass
+
+
+class _NeedChoice(Exception):
+    pass
+
+
+class _Replay:
+    """Within one tick: the action outcomes come from the expected events, the environment's
+    decisions from ``choices`` (a prefix; past it, ``_NeedChoice``)."""
+
+    def __init__(self, expected: list[str], choices: list[bool]):
+        self.expected, self.choices, self.pos, self.used = expected, choices, 0, 0
+
+    def action(self, instance: str, allowed: list[str]) -> str:
+        if self.pos >= len(self.expected):
+            raise _Mismatch
+        x = self.expected[self.pos].rpartition("_")[2]
+        if x not in allowed:
+            raise _Mismatch
+        return x
+
+    def on_event(self, instance: str, event: str) -> None:
+        if self.pos >= len(self.expected) or self.expected[self.pos] != event:
+            raise _Mismatch
+        self.pos += 1
+
+    def env(self, instance: str, node_id: str, what: str) -> bool:
+        if self.used >= len(self.choices):
+            raise _NeedChoice
+        self.used += 1
+        return self.choices[self.used - 1]
+
+    def volatile(self, *a) -> dict:
+        return {}
+
+
+def admits(xml: str, models: dict[str, Any], conditions: list[str], init: dict[str, bool | None],
+           volatile: list[str], ticks: list[list[str]], statuses: list[str | None] | None = None,
+           blackboard: dict | None = None, limit: int = 5000) -> int | None:
+    """Is there a choice of the environment's decisions (and of the volatile values before
+    each tick, and of the initial values ``init`` leaves as None) under which the reference
+    makes exactly these ticks (lists of event names; ``[]`` or ``["idle"]``: no event), and
+    returns these root statuses where ``statuses`` gives one? Returns None if so, else the
+    index of the first tick no configuration could make. The configurations are the
+    reference's whole states, merged at tick boundaries."""
+    free = [c for c in conditions if init.get(c) is None]
+    frontier = {}
+    for values in itertools.product([False, True], repeat=len(free)):
+        start = {c: (dict(zip(free, values)).get(c) if c in free else bool(init[c]))
+                 for c in conditions}
+        rt = Runtime(xml, models, conditions, start, None, blackboard)
+        frontier[rt.key()] = rt
+    for t, want in enumerate(ticks):
+        want = [e for e in want if e != "idle"]
+        nxt: dict = {}
+        for rt in frontier.values():
+            vol_choices = [{}] if t == 0 or not volatile else [
+                dict(zip(volatile, vs)) for vs in itertools.product([False, True],
+                                                                    repeat=len(volatile))]
+            for vol in vol_choices:
+                base = copy.deepcopy(rt)
+                base.world.update(vol)
+                stack: list[list[bool]] = [[]]
+                while stack:
+                    choices = stack.pop()
+                    trial = copy.deepcopy(base)
+                    replay = _Replay(want, choices)
+                    trial.chooser = replay
+                    try:
+                        _, status = trial.tick()
+                    except _Mismatch:
+                        continue
+                    except _NeedChoice:
+                        stack += [choices + [False], choices + [True]]
+                        continue
+                    if replay.pos != len(want):
+                        continue
+                    if statuses is not None and statuses[t] is not None and \
+                            statuses[t] != status:
+                        continue
+                    trial.chooser = None
+                    nxt.setdefault(trial.key(), trial)
+                    if len(nxt) > limit:
+                        raise RuntimeError("admits: too many configurations")
+        if not nxt:
+            return t
+        frontier = nxt
+    return None
