@@ -22,6 +22,7 @@ import pytest
 from smtbt.cli import main
 from smtbt.commands.common import Inputs, describe, load_tree
 from smtbt.export.html_report import check_report, compare_report, synth_report
+from smtbt.export.report_plot import nice_ticks
 from smtbt.mission import load_mission
 from smtbt.search.mcts import SearchOptions
 from smtbt.search.synth import synthesize
@@ -132,9 +133,21 @@ def test_synth_report_has_statistics_and_a_plot():
     assert loaded_from_network(page) == []
     plot = re.search(r'<svg id="best-plot".*?</svg>', page, re.S).group(0)
     assert plot.count('<circle class="pt"') == len(r.history)
+    frame = re.search(r'<rect x="(\d+)" y="(\d+)" width="(\d+)" height="(\d+)"', plot)
+    x, y, w, h = map(int, frame.groups())
+    for cx, cy in re.findall(r'<circle class="pt" cx="([\d.]+)" cy="([\d.]+)"', plot):
+        assert x <= float(cx) <= x + w and y <= float(cy) <= y + h, "a point off the axes"
     for part in ("candidates", "verifier calls", str(r.stats.generated), str(r.stats.calls),
                  "re-verified", 'id="t_n0"'):
         assert part in page, part
+
+
+@pytest.mark.parametrize("lo,hi", [(0, 0.555), (0.6, 3.23), (0, 1e-3), (5, 5), (-2.5, 7),
+                                   (1.2093, 3.0809)])
+def test_plot_ticks_cover_the_range(lo, hi):
+    ticks = nice_ticks(lo, hi)
+    assert ticks[0] <= lo and ticks[-1] >= hi and len(ticks) >= 2
+    assert ticks == sorted(set(ticks)) and len(ticks) <= 12
 
 
 def test_check_report_end_to_end(tmp_path, capsys):

@@ -175,11 +175,12 @@ def _cex_section(k: int, title: str, system: System, lasso: Lasso, formula: L.Fo
     reason = data["why"]
     why_html = ""
     if reason:
-        pos = ", ".join(map(str, reason["positions"])) or "none (nothing happens that should)"
+        pos = (f"witness positions {', '.join(map(str, reason['positions']))} (framed red "
+               f"in the timeline)" if reason["positions"] else
+               "no witness position: what should happen never does")
         why_html = (f'<p class="why">why: {_e(reason["text"])}</p>'
                     f'<p>failing conjunct <code>{_e(reason["conjunct"])}</code>, failing part '
-                    f'<code>{_e(reason["subformula"])}</code>; witness positions: {_e(pos)} '
-                    f'(framed red in the timeline)</p>')
+                    f'<code>{_e(reason["subformula"])}</code>; {_e(pos)}</p>')
     n, pre = len(lasso), len(lasso.prefix)
     body = f"""
 <section class="cex" data-cex="{k}" id="cex{k}" tabindex="-1">
@@ -255,11 +256,18 @@ def _result_rows(r: Result) -> list[tuple[str, str]]:
     return rows
 
 
+_KEY = ('<p class="key">colours: ' + "".join(f'<span class="st-{s}">{s}</span>' for s in
+                                            ("success", "failure", "running", "halted"))
+        + " faded: not ticked yet in this tick; dark frame: the node ticked at this step; red "
+          "frame in the timeline: a position that witnesses why the spec fails.</p>")
+
+
 def _page(title: str, body: str, data: dict[str, Any]) -> str:
     template = resources.files(__package__).joinpath("report_template.html").read_text("utf-8")
     blob = json.dumps(data, sort_keys=True).replace("</", "<\\/").replace("<!--", "<\\!--")
     colours = "".join(f".st-{k}{{--st:{v}}}" for k, v in STATUS_COLOURS.items())
-    values = {"TITLE": _e(title), "BODY": body, "DATA": blob, "COLOURS": colours}
+    values = {"TITLE": _e(title), "BODY": body, "DATA": blob, "COLOURS": colours,
+              "KEY": _KEY if data["cexs"] else ""}
     return re.sub(r"\{\{([A-Z]+)\}\}", lambda m: values[m.group(1)], template)
 
 

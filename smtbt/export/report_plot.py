@@ -23,12 +23,9 @@ def nice_ticks(lo: float, hi: float, n: int = 5) -> list[float]:
     raw = (hi - lo) / n
     mag = 10 ** math.floor(math.log10(raw))
     step = next(m * mag for m in (1, 2, 2.5, 5, 10) if m * mag >= raw)
-    first = math.floor(lo / step) * step
-    out, k = [], 0
-    while first + k * step <= hi + step * 1e-9:
-        out.append(round(first + k * step, 12))
-        k += 1
-    return out
+    first = math.floor(lo / step + 1e-9)
+    last = math.ceil(hi / step - 1e-9)
+    return [round(k * step, 12) for k in range(first, max(last, first + 1) + 1)]
 
 
 def _fmt(v: float) -> str:
@@ -82,4 +79,8 @@ def best_value_plot(history: Sequence[tuple[float, float]], until: float = 0.0) 
         out.append(f'<circle class="pt" cx="{X(t):.1f}" cy="{Y(v):.1f}" r="3.5" '
                    f'fill="#3465a4"><title>{t:.4f} s: {v:.4g}</title></circle>')
     out.append("</svg>")
-    return "\n".join(out)
+    note = "One point each time the best candidate's value improved."
+    if any(b < a for (_, a), (_, b) in zip(points, points[1:])):
+        note += (" Where the line drops, a new search began (the next leaf bound of "
+                 "iterative deepening), with a tree of its own.")
+    return "\n".join(out) + f'\n<p class="plot-note">{note}</p>'
