@@ -167,14 +167,16 @@ def test_compare_and_synth_reports_end_to_end(tmp_path, capsys):
     assert code == 0 and 'id="best-plot"' in (tmp_path / "s.html").read_text()
 
 
-def test_unwritable_report_is_one_line_error(tmp_path):
-    bad = tmp_path / "no" / "such" / "dir" / "r.html"
-    p = subprocess.run([sys.executable, "-m", "smtbt.cli", "check", "pickup", "--bt",
-                        "(-> GotoA Pickup Place)", "--report", str(bad)], cwd=ROOT,
-                       capture_output=True, text=True)
-    assert p.returncode == 2
-    assert p.stderr.startswith("smtbt: error: cannot write") and p.stderr.count("\n") == 1
-    assert "Traceback" not in p.stderr
+@pytest.mark.parametrize("command", [["check", "pickup", "--bt", "(-> GotoA Pickup Place)"],
+                                     ["compare", "pickup", "--bt", "(-> GotoA Pickup Place)"],
+                                     ["synth", "pickup"]], ids=lambda c: c[0])
+def test_unwritable_report_is_one_line_error_before_the_run(tmp_path, command):
+    for bad in (tmp_path / "no" / "such" / "dir" / "r.html", tmp_path, ""):
+        p = subprocess.run([sys.executable, "-m", "smtbt.cli", *command, "--report", str(bad)],
+                           cwd=ROOT, capture_output=True, text=True)
+        assert p.returncode == 2, p.stderr
+        assert p.stderr.startswith("smtbt: error: cannot write") and p.stderr.count("\n") == 1
+        assert p.stdout == "", "the path is refused before the check or search runs"
 
 
 # -- in a real browser -------------------------------------------------------------------------

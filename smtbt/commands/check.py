@@ -88,6 +88,9 @@ def run(args: argparse.Namespace) -> int:
     if getattr(args, "render", None):
         from ..export.files import PICTURE_FORMATS, format_of
         format_of(args.render, PICTURE_FORMATS)   # a bad extension fails before the check
+    if getattr(args, "report", None) is not None:
+        from ..export.html_report import check_target
+        check_target(args.report)                 # so does a report path that cannot be written
     status = StatusLine(f"check ({args.engine})")
     try:
         result = check(system, inputs.formula, args.engine, options_from(args, progress=status))
@@ -107,7 +110,7 @@ def run(args: argparse.Namespace) -> int:
     if result.counterexample is not None:
         from ..verify.why import why
         explanation = why(inputs.formula, result.counterexample)
-    if getattr(args, "report", None):
+    if getattr(args, "report", None) is not None:
         from ..export.html_report import check_report, write_report
         write_report(args.report, check_report(describe(inputs), system, inputs.formula, result))
     if args.json:

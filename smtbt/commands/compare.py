@@ -61,6 +61,9 @@ def size(result: Result) -> str:
 def run(args: argparse.Namespace) -> int:
     inputs = load_inputs(args)
     system = inputs.system()
+    if getattr(args, "report", None) is not None:
+        from ..export.html_report import check_target
+        check_target(args.report)       # before the engines run
     results = {}
     for name in ENGINES:
         line = StatusLine(f"compare ({name})")
@@ -71,7 +74,7 @@ def run(args: argparse.Namespace) -> int:
             return line.interrupted()
         line.clear()
     code = status(results)
-    if getattr(args, "report", None):
+    if getattr(args, "report", None) is not None:
         from ..export.html_report import compare_report, write_report
         write_report(args.report, compare_report(describe(inputs), system, inputs.formula,
                                                  results))

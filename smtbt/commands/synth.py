@@ -120,6 +120,9 @@ def run(args: argparse.Namespace) -> int:
         text, source = read_arg_text(args.spec, "spec")
         formula = parse_spec(text, mission, source or "--spec")
     options = options_from(args)
+    if args.report is not None:
+        from ..export.html_report import check_target
+        check_target(args.report)       # before the search, not after it
     tty = sys.stderr.isatty()
     stop = threading.Event()
     with _stop_on_signals(stop):
@@ -134,7 +137,7 @@ def run(args: argparse.Namespace) -> int:
         from ..export.files import write_tree
         for w in write_tree(args.out, mission, result.tree, formula):
             print(f"smtbt: warning: {w}", file=sys.stderr)
-    if args.report:
+    if getattr(args, "report", None) is not None:
         _write_report(args.report, mission, formula, result)
     if args.json:
         out = {"mission": mission.name}

@@ -39,7 +39,7 @@ from ..verify.result import Lasso, Result
 from ..verify.why import why
 from .dot import STATUS_COLOURS, _attrs, _header, _leaf_of, _node, _shapes, _sources, _status
 
-__all__ = ["check_report", "compare_report", "synth_report", "write_report",
+__all__ = ["check_report", "compare_report", "synth_report", "write_report", "check_target",
            "counterexample_data", "tree_markup"]
 
 _e = html.escape
@@ -361,6 +361,16 @@ def synth_report(mission_name: str, semantics: str, spec: L.Formula, result: Any
     return _page(f"smtbt synth {mission_name}", "\n".join(parts),
                  {"kind": "synth", "cexs": [], "found": result.found,
                   "history": [[t, v] for t, v in result.history]})
+
+
+def check_target(path: str | Path) -> None:
+    """Refuse, before a long run, a report path that cannot be written (a directory, or in a
+    directory that does not exist)."""
+    p = Path(path)
+    if p.is_dir():
+        raise SmtbtError(f"cannot write {str(path)!r}: it is a directory")
+    if not p.parent.is_dir():
+        raise SmtbtError(f"cannot write {str(path)!r}: no directory {str(p.parent)!r}")
 
 
 def write_report(path: str | Path, text: str) -> None:
