@@ -267,3 +267,33 @@ def test_browser_steps_through_the_counterexample(browser, tmp_path, use_dot):
     assert browser.save_screenshot(str(shot))
     data = shot.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 5000
+
+
+def test_browser_two_counterexamples_step_separately(browser, tmp_path):
+    """compare: each section has its own position; the keys move the section last used."""
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
+    inputs = inputs_of("pickup", "(-> GotoA Pickup Place)")
+    system = inputs.system()
+    results = {n: check(system, inputs.formula, n) for n in ("explicit", "symbolic")}
+    lassos = [r.counterexample for r in results.values()]
+    assert lassos[0] != lassos[1], "the engines' runs differ here (else: one section)"
+    path = tmp_path / "compare.html"
+    path.write_text(compare_report(describe(inputs), system, inputs.formula, results))
+    browser.get(path.as_uri())
+    assert browser.get_log("browser") == []
+    first, second = browser.find_elements(By.CSS_SELECTOR, "section.cex")
+
+    def position(sec) -> int:
+        return int(sec.find_element(By.CSS_SELECTOR, ".detail").get_attribute("data-position"))
+
+    second.find_element(By.CSS_SELECTOR, ".next").click()
+    browser.find_element(By.TAG_NAME, "body").send_keys(Keys.ARROW_RIGHT)
+    assert (position(first), position(second)) == (1, 3)
+    steps = lassos[1].prefix + lassos[1].loop
+    shown = second.find_element(By.CSS_SELECTOR, ".detail")
+    assert shown.get_attribute("data-event") == steps[2].event
+    first.find_element(By.CSS_SELECTOR, ".last").click()
+    browser.find_element(By.TAG_NAME, "body").send_keys(Keys.ARROW_LEFT)
+    n = len(lassos[0])
+    assert (position(first), position(second)) == (n - 1, 3)

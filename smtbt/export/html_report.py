@@ -48,9 +48,15 @@ _e = html.escape
 # -- the tree ----------------------------------------------------------------------------------
 def tree_markup(system: System, prefix: str, use_dot: bool | None = None) -> str:
     """The tree as inline SVG (Graphviz) or, without ``dot``, as a nested list; node ``k`` is
-    the element with id ``{prefix}n{k}``. ``use_dot=None``: SVG when ``dot`` is on PATH."""
+    the element with id ``{prefix}n{k}``. ``use_dot=None``: SVG when ``dot`` is on PATH and
+    works (a failing ``dot`` then gives the list, not an error)."""
     if use_dot is None:
-        use_dot = shutil.which("dot") is not None
+        if shutil.which("dot") is None:
+            return _tree_list(system, prefix)
+        try:
+            return _tree_svg(system, prefix)
+        except SmtbtError:
+            return _tree_list(system, prefix)
     return _tree_svg(system, prefix) if use_dot else _tree_list(system, prefix)
 
 
