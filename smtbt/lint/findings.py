@@ -54,7 +54,7 @@ class NodeInfo:
         t = self.tree
         head = t.kind if isinstance(t, Node) else t.name if isinstance(t, Leaf) else \
             f"<{t.symbol}>"
-        name = t.attr("name") if isinstance(t, (Node, Leaf)) else None
+        name = (t.attr("name") or t.attr("ID")) if isinstance(t, (Node, Leaf)) else None
         return head if name is None else f"{head}[{name}]"
 
 

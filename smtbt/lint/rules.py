@@ -159,8 +159,8 @@ class Judge:
                 if s in did or s not in can:
                     continue
                 reason = self._cause(n, s, lacking)
-                if reason is None:            # explained by a child's report
-                    lacking[n.id].add(s)
+                if reason is None and not self._special(n, s):
+                    lacking[n.id].add(s)      # explained by a child's report
                     continue
                 if s == FAILURE and self.kind.get(n.id) == ACTION:
                     continue                  # its requirement always holds when ticked
@@ -169,6 +169,16 @@ class Judge:
                 lacking[n.id].add(s)
                 out.append(self._outcome_finding(n, s, reason))
         return out
+
+    def _special(self, n: NodeInfo, s: str) -> bool:
+        """A Parallel threshold never met, a Retry that never ends: reported where they are,
+        even when a child's finding explains them (the consequence is the defect to see)."""
+        name = library_name(n)
+        if name in THRESHOLDS and s in THRESHOLDS[name]:
+            return True
+        return (name == "RetryUntilSuccessful" and s == SUCCESS
+                and (n.tree.attr("num_attempts") or "").strip() == "-1"
+                and SUCCESS not in self.did(self.nodes[n.children[0]]))
 
     def _cause(self, n: NodeInfo, s: str, lacking: dict[int, set[str]]) -> str | None:
         """"leaf", "interplay", "structure", or None when a child explains it."""
@@ -196,10 +206,9 @@ class Judge:
                 f"{port}={value if value is not None else 'default'} is never met: "
                 f"{len(able)} of its {len(kids)} children ever "
                 f"{'succeed' if s == SUCCESS else 'fail'}"
-                f"{'' if reason == 'structure' else ', never enough in one activation'}"
+                f"{', never enough in one activation' if reason == 'interplay' else ''}"
                 f" (it returns only {did})")
-        if name == "RetryUntilSuccessful" and n.tree.attr("num_attempts", "").strip() == "-1" \
-                and SUCCESS not in self.did(kids[0]):
+        if name == "RetryUntilSuccessful" and self._special(n, s):
             return self._finding(
                 "retry-livelock", n,
                 f"num_attempts=-1 around {kids[0].label}, which never succeeds (it returns "

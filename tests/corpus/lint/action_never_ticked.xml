@@ -1,0 +1,11 @@
+<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence>
+      <Work/>
+      <Inverter>
+        <AlwaysSuccess/>
+      </Inverter>
+      <Recover/>
+    </Sequence>
+  </BehaviorTree>
+</root>

@@ -1,0 +1,11 @@
+<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <ReactiveSequence>
+      <Fallback>
+        <Door/>
+        <Unlock/>
+      </Fallback>
+      <Work/>
+    </ReactiveSequence>
+  </BehaviorTree>
+</root>

@@ -1,0 +1,9 @@
+<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence>
+      <Unlock/>
+      <Door/>
+      <Work/>
+    </Sequence>
+  </BehaviorTree>
+</root>
