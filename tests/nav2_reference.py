@@ -81,6 +81,7 @@ class Node:
             raise TreeError(f"{self.id} returned IDLE")
         if new != SKIPPED:            # "preserve the IDLE state if skipped"
             self.status = new
+        self.rt.returned[self.name] = new
         return new
 
     def tick(self) -> str:
@@ -119,12 +120,24 @@ def _bool(raw: str) -> bool:
     raise TreeError(f"bad bool {raw!r}")
 
 
+def _no_idle(s: str, who: Node) -> str:
+    """Every control here throws when a child returns IDLE (BT.CPP: LogicError "A children
+    should not return IDLE"; nav2: "Invalid node status" / "A child node must never return
+    IDLE")."""
+    if s == IDLE:
+        raise TreeError(f"{who.id} '{who.name}': a child returned IDLE")
+    return s
+
+
 class ControlNode(Node):
     """``BT::ControlNode`` (src/control_node.cpp)."""
 
     def __init__(self, *a, children: list[Node]):
         super().__init__(*a)
         self.children = children
+
+    def tick_child(self, i: int) -> str:
+        return _no_idle(self.children[i].execute_tick(), self)
 
     def halt(self) -> None:
         self.reset_children()
@@ -273,7 +286,7 @@ class Sequence(ControlNode):
             self.skipped = 0
         self.set_status(RUNNING)
         while self.idx < n:
-            s = self.children[self.idx].execute_tick()
+            s = self.tick_child(self.idx)
             if s == RUNNING:
                 return RUNNING
             if s == FAILURE:
@@ -311,7 +324,7 @@ class Fallback(ControlNode):
             self.skipped = 0
         self.set_status(RUNNING)
         while self.idx < n:
-            s = self.children[self.idx].execute_tick()
+            s = self.tick_child(self.idx)
             if s == RUNNING:
                 return s
             if s == SUCCESS:
@@ -350,8 +363,8 @@ class _Reactive(ControlNode):
         if self.status == IDLE:
             self.running_child = -1
         self.set_status(RUNNING)
-        for index, c in enumerate(self.children):
-            s = c.execute_tick()
+        for index in range(len(self.children)):
+            s = self.tick_child(index)
             all_skipped &= s == SKIPPED
             if s == RUNNING:
                 for i in range(len(self.children)):
@@ -471,8 +484,8 @@ class PipelineSequence(ControlNode):
 
     def tick(self) -> str:
         skipped = 0
-        for i, c in enumerate(self.children):
-            s = c.execute_tick()
+        for i in range(len(self.children)):
+            s = self.tick_child(i)
             if s == FAILURE:
                 self.halt_children()
                 self.last = 0
@@ -508,7 +521,7 @@ class RecoveryNode(ControlNode):
             raise TreeError(f"Recovery Node '{self.name}' must only have 2 children.")
         self.set_status(RUNNING)
         while self.idx < 2 and self.retry_count <= n_retries:
-            s = self.children[self.idx].execute_tick()
+            s = self.tick_child(self.idx)
             if self.idx == 0:
                 if s == SKIPPED:
                     self.halt()
@@ -565,7 +578,7 @@ class RoundRobin(ControlNode):
         self.set_status(RUNNING)
         skipped = 0
         while self.failed + skipped < n:
-            s = self.children[self.idx].execute_tick()
+            s = self.tick_child(self.idx)
             if s != RUNNING:
                 self.idx += 1
                 if self.idx == n:
@@ -611,7 +624,7 @@ class NonblockingSequence(ControlNode):
                 return s
             if s == RUNNING:
                 all_success = False
-            elif s != SUCCESS:
+            elif s != SUCCESS:            # SKIPPED or IDLE: "default: throw"
                 raise TreeError(f"Invalid node status. Received status {s} from child {c.name}")
         if all_success:
             self.halt_children()
@@ -639,7 +652,7 @@ class PersistentSequence(ControlNode):
         idx = int(self.rt.blackboard[key])
         self.set_status(RUNNING)
         while idx < n:
-            s = self.children[idx].execute_tick()
+            s = self.tick_child(idx)
             if s == RUNNING:
                 return s
             if s == FAILURE:
@@ -684,7 +697,7 @@ class _Gated(DecoratorNode):
         return self.status
 
     def result(self, s: str) -> str:
-        return s
+        return FAILURE if s == IDLE else s     # "default: return FAILURE"
 
 
 class RateController(_Gated):
@@ -709,6 +722,11 @@ class SpeedController(_Gated):
 
     what = "period elapsed or goal changed"
 
+    def result(self, s: str) -> str:
+        if s == IDLE:                          # returned as it is: setStatus(IDLE) throws
+            raise TreeError("SpeedController: the child returned IDLE")
+        return s
+
 
 class GoalUpdatedController(_Gated):
     """nav2_behavior_tree/plugins/decorator/goal_updated_controller.cpp: ``goal_was_updated_``
@@ -732,9 +750,10 @@ class SingleTrigger(DecoratorNode):
         self.set_status(RUNNING)
         if self.first_time:
             s = self.child.execute_tick()
-            if s in (SUCCESS, FAILURE):
-                self.first_time = False
-            return s
+            if s in (SKIPPED, RUNNING):
+                return s
+            self.first_time = False
+            return s if s in (SUCCESS, FAILURE) else FAILURE   # "default: FAILURE"
         return FAILURE
 
 
@@ -771,6 +790,60 @@ class PathLongerOnApproach(DecoratorNode):
             return s
         self.first_time = False
         return SUCCESS
+
+
+class DummyNode(Node):
+    """nav2_behavior_tree/test/utils/test_dummy_tree_node.hpp: returns the status the test
+    requested (``changeStatus``), setting it itself (its ``executeTick`` is its ``tick``);
+    IDLE resets the status; ``halt()`` resets it."""
+
+    members = ("requested",)
+
+    def __init__(self, *a):
+        super().__init__(*a)
+        self.requested = IDLE
+
+    def change_status(self, s: str) -> None:
+        self.requested = s
+        self.status = s                   # IDLE: resetStatus(), else setStatus()
+
+    def execute_tick(self) -> str:
+        s = self.tick()
+        self.rt.returned[self.name] = s
+        return s
+
+    def tick(self) -> str:
+        self.status = self.requested
+        return self.status
+
+    def halt(self) -> None:
+        self.reset_status()
+
+
+class RecoveryDummy(DummyNode):
+    """The ``RecoveryDummy`` of nav2_behavior_tree/test/plugins/control/test_recovery_node.cpp:
+    SUCCESS at its ``num_success_``-th tick, FAILURE at its ``num_failure_``-th (counted from
+    ``returnSuccessOn``/``returnFailureOn``), else its status as it is."""
+
+    members = ("requested", "ticks", "num_success", "num_failure")
+
+    def __init__(self, *a):
+        super().__init__(*a)
+        self.ticks, self.num_success, self.num_failure = 0, -1, -1
+
+    def return_success_on(self, tick: int) -> None:
+        self.num_success, self.ticks = tick, 0
+
+    def return_failure_on(self, tick: int) -> None:
+        self.num_failure, self.ticks = tick, 0
+
+    def tick(self) -> str:
+        if self.ticks == self.num_success:
+            self.status = SUCCESS
+        elif self.ticks == self.num_failure:
+            self.status = FAILURE
+        self.ticks += 1
+        return self.status
 
 
 CLASSES: dict[str, type[Node]] = {c.__name__: c for c in (
@@ -846,7 +919,10 @@ class Runtime:
     restart_completed = False
 
     def __init__(self, xml: str, models: dict[str, Any], conditions: list[str],
-                 init: dict[str, bool], chooser: Any, blackboard: dict | None = None):
+                 init: dict[str, bool], chooser: Any, blackboard: dict | None = None,
+                 classes: dict[str, type[Node]] | None = None):
+        self.classes = dict(CLASSES, **(classes or {}))
+        self.returned: dict[str, str] = {}   # node name -> what it returned in this tick
         self.models, self.conditions = models, list(conditions)
         self.world = {c: bool(init[c]) for c in conditions}
         self.blackboard = dict(blackboard or {})
@@ -868,7 +944,7 @@ class Runtime:
             if kids:
                 raise TreeError(f"condition {tag} with children")
             return Condition(self, name, tag, ports)
-        cls = CLASSES.get(tag)
+        cls = self.classes.get(tag)
         if cls is None:
             raise TreeError(f"unknown node {tag!r}")
         if issubclass(cls, (ControlNode, DecoratorNode)):
@@ -876,6 +952,12 @@ class Runtime:
                 raise TreeError(f"{tag} without children")
             return cls(self, name, tag, ports, children=kids)
         return cls(self, name, tag, ports)
+
+    def node(self, name: str) -> Node:
+        found = [n for n in self.nodes if n.name == name]
+        if len(found) != 1:
+            raise KeyError(f"{len(found)} nodes named {name!r}")
+        return found[0]
 
     def emit(self, instance: str, event: str) -> None:
         self.events.append((instance, event))
@@ -885,7 +967,7 @@ class Runtime:
 
     def tick(self) -> tuple[list[tuple[str, str]], str]:
         """``Tree::tickExactlyOnce()``: one root executeTick; a completed root is reset."""
-        self.events = []
+        self.events, self.returned = [], {}
         s = self.root.execute_tick()
         if is_completed(s):
             self.root.reset_status()
@@ -974,11 +1056,14 @@ class _Replay:
 
 def admits(xml: str, models: dict[str, Any], conditions: list[str], init: dict[str, bool | None],
            volatile: list[str], ticks: list[list[str]], statuses: list[str | None] | None = None,
-           blackboard: dict | None = None, limit: int = 5000) -> int | None:
+           blackboard: dict | None = None, limit: int = 5000,
+           expect: list[dict | None] | None = None) -> int | None:
     """Is there a choice of the environment's decisions (and of the volatile values before
     each tick, and of the initial values ``init`` leaves as None) under which the reference
     makes exactly these ticks (lists of event names; ``[]`` or ``["idle"]``: no event), and
-    returns these root statuses where ``statuses`` gives one? Returns None if so, else the
+    returns these root statuses where ``statuses`` gives one, and meets ``expect`` (per
+    tick: node name -> the status it returned in the tick, None: not ticked; ``"name:after"``
+    -> its status after the tick)? Returns None if so, else the
     index of the first tick no configuration could make. The configurations are the
     reference's whole states, merged at tick boundaries."""
     free = [c for c in conditions if init.get(c) is None]
@@ -1016,6 +1101,8 @@ def admits(xml: str, models: dict[str, Any], conditions: list[str], init: dict[s
                     if statuses is not None and statuses[t] is not None and \
                             statuses[t] != status:
                         continue
+                    if expect is not None and expect[t] and not _meets(trial, expect[t]):
+                        continue
                     trial.chooser = None
                     nxt.setdefault(trial.key(), trial)
                     if len(nxt) > limit:
@@ -1024,3 +1111,12 @@ def admits(xml: str, models: dict[str, Any], conditions: list[str], init: dict[s
             return t
         frontier = nxt
     return None
+
+
+def _meets(rt: Runtime, want: dict) -> bool:
+    for k, v in want.items():
+        name, _, what = k.partition(":")
+        got = rt.node(name).status if what == "after" else rt.returned.get(name)
+        if got != v:
+            return False
+    return True
