@@ -65,6 +65,11 @@ class Judge:
         self.kind = {}          # leaf node id -> ACTION | CONDITION | HOLE | "" (library leaf)
         self.leaf_can: dict[int, frozenset[str]] = {}
         by_leaf = {n.leaf_no: n.id for n in nodes if n.leaf_no >= 0}
+        mission = system.mission
+        for n in nodes:             # a leaf never reached has no location: ask the mission
+            if isinstance(n.tree, Leaf):
+                self.kind[n.id] = ACTION if mission.is_action(n.tree.name) else \
+                    CONDITION if mission.is_condition(n.tree.name) else ""
         for loc in system.locations:
             if loc.leaf >= 0 and loc.kind != HALT:
                 k = by_leaf[loc.leaf]
@@ -124,17 +129,22 @@ class Judge:
             p = self.nodes[n.parent] if n.parent is not None else None
             if is_action or (p is not None and not self.ticked(p)):
                 continue
+            if p is not None and n.index > 0 and \
+                    not self.ticked(self.nodes[p.children[n.index - 1]]):
+                continue          # dead for the same reason as the sibling before it
             out.append(self._finding("unreachable", n, self._why_dead(n, p)))
         return out
 
     def _why_dead(self, n: NodeInfo, p: NodeInfo | None) -> str:
         if p is None:
             return "never ticked"
-        if n.index > 0:
-            prev = self.nodes[p.children[n.index - 1]]
-            return (f"never ticked: its parent {p.label} never gets past child {prev.index} "
-                    f"({prev.label}), which returns only {_set(self.did(prev))}")
-        return f"never ticked: its parent {p.label} (returns {_set(self.did(p))}) never ticks it"
+        before = [self.nodes[c] for c in p.children[:n.index]]
+        if not before:
+            return f"never ticked: its parent {p.label} (returns {_set(self.did(p))}) never " \
+                   f"ticks it"
+        return (f"never ticked: its parent {p.label} never gets to it (the children before "
+                f"it return " + ", ".join(f"{k.label} {_set(self.did(k))}" for k in before)
+                + ")")
 
     def _outcome_rules(self) -> list[Finding]:
         """never-succeeds / never-fails, and their Parallel and Retry forms.
