@@ -8,13 +8,16 @@ tick is the list of events it emits (``Name_h``: a running action halted), and t
 status is observed through the events that follow it (a parent Sequence goes on to ``D`` only
 after a SUCCESS; ``RunOnce`` stands for a child that returns SKIPPED). A scenario must be a run
 prefix of the compiled system, tick boundaries included; what nav2's test (or source) rules out
-must not be.
+must not be. Every verdict is also asked of the independent reference (tests/nav2_reference.py),
+which must leave the run at the same tick; tests/test_nav2_scenarios.py has the rest of nav2's
+tests and the disagreements.
 """
 
 from __future__ import annotations
 
 import pytest
 
+from smtbt.export.btcpp import to_xml
 from smtbt.mission import parse_mission
 from smtbt.simulate import first_mismatch
 from smtbt.spec import parse_spec
@@ -54,32 +57,48 @@ def _flat(ticks: list[list[str]]) -> tuple[list[str], list[bool]]:
     return events, ends
 
 
-def fits(tree: str, ticks: list[list[str]]) -> bool:
-    events, ends = _flat(ticks)
-    return first_mismatch(_system(tree), events, ends) is None
+def _reference_tick(tree: str, ticks: list[list[str]]) -> int | None:
+    """Where the independent reference (tests/nav2_reference.py) leaves the run: a tick."""
+    import nav2_reference as R
+    return R.admits(to_xml(_system(tree)), R.models_from_mission(MISSION), [], {}, [], ticks)
 
 
 def mismatch_at(tree: str, ticks: list[list[str]]) -> int | None:
+    """The event where our system leaves the run; the reference must leave it at the same
+    tick (or admit it when we do)."""
     events, ends = _flat(ticks)
-    return first_mismatch(_system(tree), events, ends)
+    bad = first_mismatch(_system(tree), events, ends)
+    tick = None if bad is None else sum(ends[:bad])
+    ref = _reference_tick(tree, ticks)
+    assert ref == tick, f"{tree}: our system leaves at tick {tick}, the nav2 reference at {ref}"
+    return bad
+
+
+def fits(tree: str, ticks: list[list[str]]) -> bool:
+    return mismatch_at(tree, ticks) is None
 
 
 # -- test_pipeline_sequence.cpp ---------------------------------------------------------------
 
 PIPE = "(PipelineSequence A B C)"
+# nav2's DummyNode children are set from SUCCESS to RUNNING or FAILURE without a reset; a bare
+# action left SUCCESS by the pipeline returns SUCCESS again without an event (BT.CPP's
+# StatefulActionNode; tests/test_nav2_scenarios.py has the strict xfail where we differ), an
+# action under a pass-through GoalUpdater starts afresh (DecoratorNode::executeTick resets it)
+PIPE_G = "(PipelineSequence (GoalUpdater A) (GoalUpdater B) C)"
 
 
 def test_pipeline_failure():
     # test_failure: a failing child fails the node and halts every child
-    assert fits(PIPE, [["A_f"], ["A_s", "B_f"], ["A_s", "B_s", "C_f"],
-                       ["A_s", "B_s", "C_r"],          # RUNNING
-                       ["A_f", "C_h"],                 # FAILURE; C (running) is halted
-                       ["A_s", "B_s", "C_s"]])         # all IDLE: C starts afresh
+    assert fits(PIPE_G, [["A_f"], ["A_s", "B_f"], ["A_s", "B_s", "C_f"],
+                         ["A_s", "B_s", "C_r"],          # RUNNING
+                         ["A_f", "C_h"],                 # FAILURE; C (running) is halted
+                         ["A_s", "B_s", "C_s"]])         # all IDLE: C starts afresh
 
 
 def test_pipeline_failure_must_halt_running_child():
     # after the FAILURE, C is IDLE: it cannot go on running past its bound without a halt
-    assert not fits(PIPE, [["A_s", "B_s", "C_r"], ["A_f"], ["A_s", "B_s", "C_s"]])
+    assert not fits(PIPE_G, [["A_s", "B_s", "C_r"], ["A_f"], ["A_s", "B_s", "C_s"]])
 
 
 def test_pipeline_behavior():
@@ -89,8 +108,8 @@ def test_pipeline_behavior():
              ["A_s", "B_r"],                # A SUCCESS, B RUNNING
              ["A_r", "B_s", "C_r"],         # A RUNNING again, B SUCCESS, C ticked
              ["A_r", "B_s", "C_s", "A_h"]]  # SUCCESS; A halted, all IDLE
-    assert fits(PIPE, ticks)
-    assert fits(PIPE, ticks + [["A_r"]])
+    assert fits(PIPE_G, ticks)
+    assert fits(PIPE_G, ticks + [["A_r"]])
 
 
 def test_pipeline_behavior_negative():
@@ -99,8 +118,8 @@ def test_pipeline_behavior_negative():
     # second tick: B is the furthest running child; C is not ticked
     assert mismatch_at(PIPE, [["A_r"], ["A_s", "B_r", "C_s"]]) == 2
     # the SUCCESS must halt the running A before the next tick
-    assert mismatch_at(PIPE, [["A_r"], ["A_s", "B_r"], ["A_r", "B_s", "C_r"],
-                              ["A_r", "B_s", "C_s"]]) == 8
+    assert mismatch_at(PIPE_G, [["A_r"], ["A_s", "B_r"], ["A_r", "B_s", "C_r"],
+                                ["A_r", "B_s", "C_s"]]) == 8
     # a plain Sequence resumes at B instead
     assert not fits("(Sequence A B C)", [["A_r"], ["A_s", "B_r"], ["A_r", "B_s", "C_r"]])
 
