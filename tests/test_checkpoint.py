@@ -221,9 +221,11 @@ def test_signal_saves_and_resume_matches_an_uninterrupted_run(tmp_path: Path, si
 
 def test_periodic_saves_are_whole_checkpoints(tmp_path: Path, monkeypatch) -> None:
     """With a save at every iteration, each file written is loadable and resumes to the
-    uninterrupted result (here: the one from the middle of the run)."""
+    uninterrupted result (here: the one from the middle of the run, and the first one of
+    the last deepening level). Pickup: its deepening levels 1..4 take a few hundred
+    iterations (alarm's take thousands, each saved here)."""
     o = SearchOptions(seed=4)
-    whole = run("alarm", o)
+    whole = run("pickup", o)
     f = tmp_path / "every.ck"
     copies: list[bytes] = []
     real_save = ck.save
@@ -233,10 +235,13 @@ def test_periodic_saves_are_whole_checkpoints(tmp_path: Path, monkeypatch) -> No
         copies.append(Path(path).read_bytes())
 
     monkeypatch.setattr(ck, "save", keep)
-    again = run("alarm", o, checkpoint=f, checkpoint_every=0.0)
+    again = run("pickup", o, checkpoint=f, checkpoint_every=0.0)
     monkeypatch.setattr(ck, "save", real_save)
     assert outcome(again) == outcome(whole)
     assert len(copies) > 10
+    levels = [json.loads(c)["level"] for c in copies]
+    assert levels == sorted(levels) and levels[-1] == whole.bound["level"] > levels[0]
     middle = tmp_path / "middle.ck"
-    middle.write_bytes(copies[len(copies) // 2])
-    assert outcome(run("alarm", o, resume=middle)) == outcome(whole)
+    for copy in (copies[len(copies) // 2], copies[levels.index(levels[-1])]):
+        middle.write_bytes(copy)
+        assert outcome(run("pickup", o, resume=middle)) == outcome(whole)

@@ -14,6 +14,7 @@ import pytest
 from smtbt.errors import SmtbtError
 from smtbt.mission import load_mission
 from smtbt.search import mcts
+from smtbt.search import synth as synth_module
 from smtbt.search.mcts import SearchOptions
 from smtbt.search.parallel import Evaluator
 from smtbt.search.simulate import Settings
@@ -53,6 +54,7 @@ def counting(monkeypatch):
             made.append(self)
 
     monkeypatch.setattr(mcts, "Evaluator", Counting)
+    monkeypatch.setattr(synth_module, "Evaluator", Counting)   # the deepening levels share one
     return made
 
 
@@ -65,15 +67,18 @@ def test_dask_gives_the_local_result(cluster, counting) -> None:
                                  scheduler=cluster.scheduler_address), check_answer=False)
     assert serial.found
     assert outcome(dask) == outcome(local) == outcome(serial)
-    assert counting[1].backend == "local" and counting[1].tasks > 0
-    assert counting[2].backend == "dask" and counting[2].tasks > 0
+    # one evaluator per search (the deepening levels share it)
+    assert [e.backend for e in counting] == ["local", "local", "dask"]
+    assert counting[1].tasks > 0 and counting[2].tasks > 0
 
 
 def test_dask_default_profile_and_worker_count(cluster) -> None:
     """The default profile (one child per visit) and jobs=1 (the workers' thread count) on
     dask: the serial answer."""
     m = load_mission("alarm")
-    o = SearchOptions(seed=2, width=4)
+    # One level of 5 leaves: deepening first searches alarm's 4-leaf space through
+    # (thousands of batches, each a round trip to the cluster), which is not the point here.
+    o = SearchOptions(seed=2, width=4, deepen=False, max_leaves=5)
     serial = synthesize(m, o, check_answer=False)
     dask = synthesize(m, replace(o, backend="dask", scheduler=cluster.scheduler_address),
                       check_answer=False)
@@ -85,8 +90,8 @@ def test_dask_cli(cluster) -> None:
     run = lambda *extra: subprocess.run(  # noqa: E731
         [sys.executable, "-m", "smtbt.cli", "synth", *args, *extra], capture_output=True,
         text=True, timeout=120)
-    a = run("--backend", "dask", "--scheduler", cluster.scheduler_address, "--jobs", "2")
-    b = run("--jobs", "2")
+    a = run("--backend", "dask", "--scheduler", cluster.scheduler_address, "--workers", "2")
+    b = run("--workers", "2")
     assert a.returncode == b.returncode == 0, (a.stderr, b.stderr)
     ja, jb = json.loads(a.stdout), json.loads(b.stdout)
     for j in (ja, jb):
@@ -133,7 +138,7 @@ def test_tls_scheduler_with_dask_security_config() -> None:
     variables); without them the connection is refused with a one-line error."""
     import dask
     sec = distributed.Security.temporary()
-    o = SearchOptions(seed=2, width=4)
+    o = SearchOptions(seed=2, width=4, deepen=False, max_leaves=5)   # one level, as above
     m = load_mission("alarm")
     serial = synthesize(m, o, check_answer=False)
     with distributed.LocalCluster(n_workers=1, threads_per_worker=2, processes=False,

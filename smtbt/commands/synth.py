@@ -35,14 +35,24 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, default=DEFAULTS.seed, help="random seed (ties)")
     p.add_argument("--time-limit", type=positive_float, default=DEFAULTS.time_limit, metavar="SEC",
                    help=f"stop after SEC seconds (default {DEFAULTS.time_limit:g})")
-    p.add_argument("--jobs", type=int, default=DEFAULTS.jobs, metavar="J",
-                   help="worker processes simulating children in parallel; 0 = all cores "
-                        f"(default {DEFAULTS.jobs}: see docs/synthesis.md)")
+    p.add_argument("--jobs", type=_jobs, default=1, metavar="N",
+                   help="a portfolio of N searches seeded --seed, --seed+1, ... in parallel "
+                        "processes; the first proven answer wins and its seed is printed "
+                        "(0 = one per core; default 1: see docs/synthesis.md)")
+    p.add_argument("--workers", type=_jobs, default=DEFAULTS.jobs, metavar="W",
+                   help="leaf parallelism inside one search: W worker processes (or the "
+                        "dask workers, --backend dask) simulate the children of a visit; "
+                        f"0 = all cores (default {DEFAULTS.jobs})")
     p.add_argument("--engine", default=DEFAULTS.engine, choices=("explicit", "symbolic"),
                    help=f"verifier used by the search (default {DEFAULTS.engine}: the faster "
                         "per call on these systems); the answer is re-verified by both")
     p.add_argument("--max-leaves", type=positive_int, default=DEFAULTS.max_leaves, metavar="K",
-                   help=f"size bound of the search space (default {DEFAULTS.max_leaves})")
+                   help="size bound of the search space: trees of 1, 2, ... K leaves are "
+                        "searched in turn (iterative deepening), so an answer is a smallest "
+                        f"one (default {DEFAULTS.max_leaves})")
+    p.add_argument("--no-deepen", dest="deepen", action="store_false",
+                   help="search the trees of up to --max-leaves leaves at once (no "
+                        "deepening: answers need not be the smallest)")
     p.add_argument("--values", default=DEFAULTS.values, choices=("default", "paper"),
                    help="value profile: 'paper' = the paper's V1..V4 exactly, every child of "
                         "an expansion simulated")
@@ -96,7 +106,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 def options_from(args: argparse.Namespace) -> SearchOptions:
     import os
     from ..errors import SmtbtError
-    jobs = args.jobs if args.jobs > 0 else (os.cpu_count() or 1)
+    jobs = args.workers if args.workers > 0 else (os.cpu_count() or 1)
     if args.backend == "dask" and not args.scheduler:
         raise SmtbtError("--backend dask needs --scheduler tcp://HOST:PORT (or tls://...)")
     if args.scheduler and args.backend != "dask":
@@ -105,7 +115,8 @@ def options_from(args: argparse.Namespace) -> SearchOptions:
     common = dict(seed=args.seed, time_limit=args.time_limit, jobs=jobs, engine=args.engine,
                   max_leaves=args.max_leaves, weights=w, uct_c=args.uct_c,
                   max_candidates=args.max_candidates, solver_timeout=args.solver_timeout,
-                  max_states=args.max_states, backend=args.backend, scheduler=args.scheduler)
+                  max_states=args.max_states, backend=args.backend, scheduler=args.scheduler,
+                  deepen=args.deepen)
     if args.values == "paper":
         return SearchOptions(values="paper", width=None, progress=0.0, penalty=None,
                              inline=False, **common)
@@ -130,7 +141,8 @@ def run(args: argparse.Namespace) -> int:
                             progress=_progress if tty else None,
                             checkpoint=args.checkpoint or args.resume,
                             checkpoint_every=args.checkpoint_every, resume=args.resume,
-                            stop=stop, reverify_with=args.reverify)
+                            stop=stop, reverify_with=args.reverify,
+                            jobs=_portfolio_jobs(args))
     if tty:
         sys.stderr.write("\r\033[K")
     if args.out and result.tree is not None:
@@ -196,6 +208,10 @@ def _text(name: str, r: SynthResult) -> str:
                      f"re-verification {r.reverify_seconds:.2f} s); "
                      + ("re-verified: " + ", ".join(f"{k} {v}" for k, v in r.reverified.items())
                         if r.reverified else "not re-verified (--reverify none)"))
+        proved = r.bound.get("proved_up_to")
+        if r.bound.get("deepen") and proved is not None and proved >= 1:
+            lines.append(f"# smallest: no tree of at most {proved} leaves satisfies the spec "
+                         "(searched through)")
     else:
         why = {"time": "time limit reached", "exhausted": "search space exhausted",
                "interrupted": "interrupted (checkpoint saved if --checkpoint)",
@@ -203,12 +219,24 @@ def _text(name: str, r: SynthResult) -> str:
             r.reason, r.reason)
         lines.append(f"# no tree found for {name}: {why} after {r.seconds:.2f} s")
         k = r.bound.get("max_leaves")
-        if r.reason == "exhausted" and k is not None:
+        proved = r.bound.get("proved_up_to")
+        level = r.bound.get("level", k)
+        if r.reason == "exhausted" and k is not None and (proved == k or
+                                                          not r.bound.get("deepen")):
             lines.append(f"# no tree of at most {k} leaves satisfies the spec: try "
                          f"--max-leaves {k + 1}")
+        elif r.reason == "exhausted" and k is not None:
+            lines.append(f"# every tree of at most {k} leaves was looked at, but the engine "
+                         f"could not decide some (undecided: {st.undecided}); no tree of at "
+                         f"most {proved} leaves satisfies the spec")
+        elif k is not None and proved is not None and proved >= 1:
+            lines.append(f"# no tree of at most {proved} leaves satisfies the spec (searched "
+                         f"through); the trees of {level} leaves were not all looked at: more "
+                         "--time-limit, or --jobs N to race N seeds")
         elif r.reason == "time" and k is not None:
-            lines.append(f"# the space of trees up to {k} leaves was not searched to the end: "
-                         f"more --time-limit, or a smaller --max-leaves to search it through")
+            lines.append(f"# the space of trees up to {level} leaves was not searched to the "
+                         f"end: more --time-limit, or a smaller --max-leaves to search it "
+                         "through")
         if r.best is not None:
             lines.append(f"# best candidate: {to_text(r.best)}")
     lines.append(f"# tried {st.generated} candidates (trees, some still with open places); "
@@ -218,10 +246,44 @@ def _text(name: str, r: SynthResult) -> str:
                  f"{st.pruned_refuted} partial trees whose counterexample no completion can "
                  f"avoid, {st.pruned_structure} by their shape alone; {st.cache_hits} seen "
                  f"before")
-    lines.append(f"# looked at trees of at most {r.bound.get('max_leaves')} leaves (--max-leaves), "
-                 f"grown in up to {r.bound.get('max_depth_seen')} steps from "
+    lines.append(f"# looked at trees of at most {r.bound.get('level', r.bound.get('max_leaves'))} "
+                 f"leaves (--max-leaves {r.bound.get('max_leaves')}), grown in up to "
+                 f"{r.bound.get('max_depth_seen')} steps from "
                  f"{r.grammar.replace(' (inlined)', '')}")
+    if r.portfolio:
+        won = (f"seed {r.seed} won (alone: --seed {r.seed} --jobs 1 gives this tree)"
+               if r.seed is not None else "no seed found an answer")
+        lines.append(f"# portfolio of {len(r.portfolio)} searches (seeds "
+                     f"{min(x['seed'] for x in r.portfolio)}..."
+                     f"{max(x['seed'] for x in r.portfolio)}): {won}; the counters are the "
+                     "winner's" if r.seed is not None else
+                     f"# portfolio of {len(r.portfolio)} searches: {won}")
     return "\n".join(lines)
+
+
+def _jobs(text: str) -> int:
+    """0 (one per core) to MAX_JOBS."""
+    from ..search.portfolio import MAX_JOBS
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
+    if not 0 <= n <= MAX_JOBS:
+        raise argparse.ArgumentTypeError(f"must be 0 (all cores) to {MAX_JOBS}, not {n}")
+    return n
+
+
+def _portfolio_jobs(args: argparse.Namespace) -> int:
+    import os
+    from ..errors import SmtbtError
+    n = args.jobs if args.jobs > 0 else (os.cpu_count() or 1)
+    if n > 1 and (args.checkpoint or args.resume):
+        raise SmtbtError("--checkpoint/--resume need --jobs 1: a portfolio runs several "
+                         "searches (checkpoint one of them with --seed S)")
+    if n > 1 and (args.workers != 1 or args.backend != "local"):
+        raise SmtbtError("--jobs N (a portfolio) runs each search in one process: "
+                         "--workers and --backend dask need --jobs 1")
+    return n
 
 
 def _width(text: str) -> int | None:

@@ -10,7 +10,9 @@ run code)::
      "seen": the transposition table (canonical forms), "nodes": the MCTS tree in preorder
      (candidate as BT text, live holes, value, V4, state at the hole, visits, total value,
      children by index, pending children with their prior, tie-break number, BT text and
-     production), "root": 0, "best": index, "todo": the work stack (indices)}
+     production), "root": 0, "best": index, "todo": the work stack (indices),
+     "level": the leaf bound of the current deepening level, "proved": the largest size
+     proved to have no answer (or null)}
 
 Trees are stored as BT text and re-parsed; productions as (symbol, index) in the grammar.
 Non-finite floats are written as the strings ``"inf"``/``"-inf"`` so the file is strict JSON.
@@ -108,7 +110,22 @@ def snapshot(search: Any, elapsed: float) -> dict[str, Any]:
             "stats": _encode(dataclasses.asdict(search.stats)),
             "seen": sorted(search.seen), "nodes": nodes, "root": 0 if nodes else None,
             "best": None if search.best is None else index[id(search.best)],
-            "todo": [index[id(n)] for n in search.todo]}
+            "todo": [index[id(n)] for n in search.todo],
+            "level": search.level, "proved": getattr(search, "proved", None)}
+
+
+def level_of(data: dict[str, Any], first: int, top: int,
+             source: str = "<checkpoint>") -> tuple[int, int | None]:
+    """The deepening level a checkpoint was taken at and the largest size it had proved
+    unsatisfiable (:func:`.synth.deepen`); a value outside ``first..top`` is refused."""
+    level, proved = data.get("level", top), data.get("proved")
+    if not isinstance(level, int) or isinstance(level, bool) or not first <= level <= top:
+        raise CheckpointError(f"corrupt checkpoint (level {level!r} is not within "
+                              f"{first}..{top})", source=source)
+    if proved is not None and (not isinstance(proved, int) or isinstance(proved, bool)
+                               or not first - 1 <= proved < level):
+        raise CheckpointError(f"corrupt checkpoint (proved {proved!r})", source=source)
+    return level, proved
 
 
 def restore(search: Any, data: dict[str, Any], source: str = "<checkpoint>") -> None:

@@ -31,12 +31,13 @@ The choices the paper leaves open, each an option of :class:`SearchOptions`:
 
 from __future__ import annotations
 
+import contextlib
 import math
 import random
 import threading
 import time
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Callable
+from typing import TYPE_CHECKING, Callable, Iterator
 
 from .. import logic as L
 from ..mission import Mission
@@ -177,14 +178,16 @@ class Search:
         self.origin = time.perf_counter()              # the clock of ``history``
 
     def run(self, checkpoint: "Checkpointer | None" = None,
-            time_limit: float | None = None) -> Outcome:
+            time_limit: float | None = None, evaluator: Evaluator | None = None) -> Outcome:
         """Search until an answer, exhaustion or a limit; ``checkpoint`` (see
         :mod:`.checkpoint`) is saved at iteration boundaries and when the search stops.
 
         The search is a function of the seed and the options alone: the clock only decides
         *when* it stops. An iteration cut short by the time limit (a verifier call that ran out
         of time) is not applied: its node goes back on the work stack, so a resumed search
-        repeats it whole. ``time_limit`` (default ``options.time_limit``): this run's time."""
+        repeats it whole. ``time_limit`` (default ``options.time_limit``): this run's time;
+        ``evaluator``: an open :class:`.parallel.Evaluator` to use (the deepening levels share
+        one, so its worker processes start once), else one is opened for this run."""
         o = self.options
         t0 = time.perf_counter()
         self.deadline = t0 + (o.time_limit if time_limit is None else time_limit)
@@ -199,8 +202,7 @@ class Search:
         last_report = t0
         boundary = True                # the state is between two iterations
         try:
-            with Evaluator(self.settings, o.jobs, backend=o.backend,
-                           scheduler=o.scheduler) as ev:
+            with _evaluator(self, evaluator) as ev:
                 self.evaluator = ev
                 while True:
                     if checkpoint is not None and checkpoint.due():
@@ -244,7 +246,7 @@ class Search:
             checkpoint.save(self, self.elapsed)
         best = answer if answer is not None else (self.best.tree if self.best else None)
         return Outcome(answer, best, self.stats, self.elapsed, reason,
-                       {"max_leaves": o.max_leaves, "max_depth_seen": self.stats.max_depth},
+                       {"max_leaves": self.level, "max_depth_seen": self.stats.max_depth},
                        tuple(self.history))
 
     # -- selection ---------------------------------------------------------------------------
@@ -384,6 +386,17 @@ class Search:
         if not node.pending and not eager and not any(not k.exhausted for k in node.children):
             self.exhaust(node)
         return None
+
+
+@contextlib.contextmanager
+def _evaluator(search: "Search", given: Evaluator | None) -> Iterator[Evaluator]:
+    if given is not None:
+        given.settings = search.settings       # this level's bound (the cover rule)
+        yield given
+        return
+    o = search.options
+    with Evaluator(search.settings, o.jobs, backend=o.backend, scheduler=o.scheduler) as ev:
+        yield ev
 
 
 class _OutOfTime(Exception):

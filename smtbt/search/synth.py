@@ -9,6 +9,8 @@ engine, or a wrong search shortcut, cannot be printed as correct.
 
 from __future__ import annotations
 
+import contextlib
+import dataclasses
 import importlib
 import threading
 import time
@@ -19,10 +21,12 @@ from typing import Callable
 from .. import logic as L
 from ..mission import Mission
 from ..system import compile_system
-from ..tree import Tree, to_text
+from ..tree import Hole, Tree, to_text
 from ..verify import BASE_ENGINES, ENGINES, Options, Verdict, get_engine
 from .grammar import Grammar, inline, load_grammar
 from .mcts import Outcome, Search, SearchOptions, Stats
+from .parallel import Evaluator
+from .prune import missing_nodes, required_nodes
 from .space import complete_minimally, drop_unreachable
 
 
@@ -40,6 +44,8 @@ class SynthResult:
     search_seconds: float = 0.0
     reverify_seconds: float = 0.0
     history: tuple[tuple[float, float], ...] = ()   # (seconds, best value) per new best
+    seed: int | None = None            # the seed of the search that gave this result
+    portfolio: tuple[dict, ...] = ()   # --jobs N: each search's seed, reason, seconds
 
     def to_json(self) -> dict:
         st = self.stats.as_dict()
@@ -53,7 +59,8 @@ class SynthResult:
                 "proved_by": [k for k, v in self.reverified.items() if v == "holds"],
                 "bound": self.bound,
                 "grammar": self.grammar,
-                "best_history": [[round(t, 4), v] for t, v in self.history]}
+                "best_history": [[round(t, 4), v] for t, v in self.history],
+                "seed": self.seed, "portfolio": list(self.portfolio)}
 
 
 def available_engines() -> list[str]:
@@ -108,13 +115,95 @@ def search_grammar(mission: Mission, options: SearchOptions,
     return inline(g) if options.inline else g
 
 
+def first_level(mission: Mission, formula: L.Formula, grammar: Grammar,
+                options: SearchOptions) -> int:
+    """The fewest leaves an answer can have, known without search: the grammar's smallest
+    tree, and (cover rule) the fewest nodes that meet every set the spec requires."""
+    lo = grammar.min_leaves[grammar.start]
+    if options.cover:
+        lo = max(lo, missing_nodes(Hole(grammar.start), required_nodes(formula, mission)))
+    return lo
+
+
+def deepen(mission: Mission, formula: L.Formula, grammar: Grammar, options: SearchOptions,
+           progress: Callable[[Search, float], None] | None = None,
+           stop: threading.Event | None = None, checkpoint: str | Path | None = None,
+           checkpoint_every: float = 5.0, resume: str | Path | None = None) -> Outcome:
+    """The search, by iterative deepening on the number of leaves (``options.deepen``).
+
+    Level ``k`` is one MCTS run whose space is the trees of at most ``k`` leaves; the levels
+    go from :func:`first_level` up to ``options.max_leaves`` and a level is left only when its
+    space is exhausted. Every pruning rule is sound, so an exhausted level is a proof that
+    no tree of at most ``k`` leaves satisfies the spec, and an answer found at level ``k``
+    is minimal: it has ``k`` leaves (its smallest completion is within the bound, and the
+    level below was exhausted). A level whose engine said ``unknown`` for some complete
+    candidate (``Stats.undecided``) is searched through but proves nothing; the bound reports
+    the largest proved size as ``proved_up_to``.
+
+    The levels share the counters, the time limit, the candidate limit and the checkpoint
+    (which records the level); each level has a fresh search tree and transposition table,
+    since the bound decides which children a candidate has. Without ``options.deepen``
+    there is one level, ``options.max_leaves`` (the search before issue 12)."""
+    ck = None
+    if resume is not None or checkpoint is not None:
+        from . import checkpoint as ck
+    top = options.max_leaves
+    level = min(first_level(mission, formula, grammar, options), top) if options.deepen else top
+    proved = level - 1 if options.deepen else None
+    data = None
+    if resume is not None:
+        assert ck is not None
+        data = ck.load(resume)
+        level, proved = ck.level_of(data, level, top, str(resume))
+    session = time.perf_counter()       # options.time_limit bounds this session
+    saver = ck.Checkpointer(checkpoint, checkpoint_every) if checkpoint is not None else None
+    with contextlib.ExitStack() as stack:
+        return _levels(mission, formula, grammar, options, progress, stop, stack, level, top,
+                       proved, data, resume, saver, session)
+
+
+def _levels(mission, formula, grammar, options, progress, stop, stack, level, top, proved,
+            data, resume, saver, session) -> Outcome:
+    stats = Stats()
+    elapsed = 0.0                       # seconds searched, over every level and session
+    history: list[tuple[float, float]] = []
+    ev = None
+    while True:
+        search = Search(mission, formula, grammar, options, progress, stop, level=level)
+        if ev is None:
+            ev = stack.enter_context(Evaluator(search.settings, options.jobs,
+                                               backend=options.backend,
+                                               scheduler=options.scheduler))
+        search.proved = proved
+        if data is not None:
+            from . import checkpoint as ck
+            ck.restore(search, data, str(resume))
+            stats, elapsed, data = search.stats, search.elapsed, None
+        search.stats, search.elapsed = stats, elapsed
+        undecided = stats.undecided
+        left = max(options.time_limit - (time.perf_counter() - session), 0.0)
+        out: Outcome = search.run(saver, left, ev)
+        history.extend((t + elapsed, v) for t, v in out.history)
+        elapsed = out.seconds
+        if out.reason == "exhausted" and stats.undecided == undecided and \
+                proved == level - 1:
+            proved = level
+        if out.reason != "exhausted" or level >= top:
+            break
+        level += 1
+    bound = dict(out.bound, max_leaves=top, level=level, deepen=options.deepen)
+    if options.deepen:
+        bound["proved_up_to"] = proved
+    return Outcome(out.answer, out.best, stats, elapsed, out.reason, bound, tuple(history))
+
+
 def synthesize(mission: Mission, options: SearchOptions = SearchOptions(),
                formula: L.Formula | None = None, grammar_path: str | Path | None = None,
                progress: Callable[[Search, float], None] | None = None,
                check_answer: bool = True, checkpoint: str | Path | None = None,
                checkpoint_every: float = 5.0, resume: str | Path | None = None,
                stop: threading.Event | None = None,
-               reverify_with: str = "both") -> SynthResult:
+               reverify_with: str = "both", jobs: int = 1) -> SynthResult:
     """Search for a tree satisfying ``formula`` (default: the mission's spec).
 
     ``check_answer=False`` (or ``reverify_with="none"``) skips the re-verification (benchmarks
@@ -123,22 +212,32 @@ def synthesize(mission: Mission, options: SearchOptions = SearchOptions(),
     the search state there every ``checkpoint_every`` seconds and when it stops without an
     answer; ``resume``: continue the search saved in that file (same mission, spec, grammar
     and options, else :class:`.checkpoint.CheckpointError`). ``stop``: when set, the search
-    stops at the next iteration (reason ``interrupted``).
+    stops at the next iteration (reason ``interrupted``). ``jobs`` > 1: a portfolio of that
+    many searches seeded ``options.seed`` upward (:mod:`.portfolio`); the result is the
+    winner's, with its ``seed``; checkpoints are refused there.
 
     ``options.time_limit`` bounds this session: the search and the re-verification (each
     engine gets what is left, at least ``MIN_REVERIFY`` seconds)."""
     t_start = time.perf_counter()
     formula = formula if formula is not None else mission.spec
     grammar = search_grammar(mission, options, grammar_path)
-    search = Search(mission, formula, grammar, options, progress, stop)
-    saver = None
-    if resume is not None or checkpoint is not None:
-        from . import checkpoint as ck
-        if resume is not None:
-            ck.restore(search, ck.load(resume), str(resume))
-        if checkpoint is not None:
-            saver = ck.Checkpointer(checkpoint, checkpoint_every)
-    out: Outcome = search.run(saver)
+    seed: int | None = options.seed
+    runs: tuple[dict, ...] = ()
+    if jobs > 1:
+        from ..errors import SmtbtError
+        from .portfolio import combined, race
+        if checkpoint is not None or resume is not None:
+            raise SmtbtError("checkpoints need one search (--jobs 1): a portfolio runs "
+                             f"{jobs} searches; checkpoint one of them with --seed S")
+        winner, ran = race(mission, formula, options, jobs, grammar_path, stop)
+        out = combined(winner, ran)      # its seconds: the portfolio's wall time
+        out = dataclasses.replace(out, seconds=time.perf_counter() - t_start)
+        seed = winner.seed if winner is not None else None
+        runs = tuple({"seed": r.seed, "reason": r.outcome.reason,
+                      "seconds": round(r.finished, 4)} for r in ran)
+    else:
+        out = deepen(mission, formula, grammar, options, progress, stop, checkpoint,
+                     checkpoint_every, resume)
     t0 = time.perf_counter()
     tree = None
     if out.answer is not None:  # dead holes filled, then unreachable Fallback children dropped
@@ -164,4 +263,5 @@ def synthesize(mission: Mission, options: SearchOptions = SearchOptions(),
     reverify_seconds = time.perf_counter() - t0
     return SynthResult(found, tree if found else None, tree or out.best, reason,
                        out.seconds + reverify_seconds, out.stats, verdicts, out.bound,
-                       grammar.source, out.seconds, reverify_seconds, out.history)
+                       grammar.source, out.seconds, reverify_seconds, out.history, seed,
+                       runs)
