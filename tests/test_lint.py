@@ -289,8 +289,9 @@ def test_paper_patrol_finding_shows_two_children_running_in_btcpp():
 @pytest.mark.slow
 def test_never_findings_are_not_contradicted_by_btcpp_runs():
     """On random library trees, no BT.CPP run ticks a leaf lint says is never ticked, or
-    makes a leaf succeed (fail) that lint says never succeeds (fails). Only leaves whose name
-    occurs once are checked (BT.CPP's events name the node, not the instance)."""
+    makes a leaf succeed (fail) that lint says never succeeds (fails), and the root returns
+    only statuses the flow record gave it. Only leaves whose name occurs once are checked
+    (BT.CPP's events name the node, not the instance)."""
     pytest.importorskip("behaviortreepy")
     from btcpp_gen import MISSION as GEN, random_tree
     from btcpp_harness import RandomChooser, models_from_mission, run_tree
@@ -323,8 +324,9 @@ def test_never_findings_are_not_contradicted_by_btcpp_runs():
                 banned.add(n.tree.name + "_s")
             elif f.rule == "never-fails" and n.leaf_no >= 0 and below:
                 banned.add(n.tree.name + "_f")
-        if not banned:
-            continue
+        from smtbt.lint.reach import explore
+        root = explore(system, nodes, frozenset(), 200_000)
+        root_did = {s.upper() for s in root.statuses[0] | root.events[0]}
         checked += 1
         xml = to_xml(system)
         for run_seed in range(8):
@@ -334,4 +336,62 @@ def test_never_findings_are_not_contradicted_by_btcpp_runs():
                            list(GEN.volatile), RandomChooser(r2), 10)
             seen = {e for t in run.ticks for _, e in t.events}
             assert not seen & banned, (seed, tree, sorted(seen & banned))
-    assert checked >= 20
+            assert {t.status for t in run.ticks} <= root_did, (seed, tree)
+    assert checked >= 100
+
+
+# -- inner nodes' statuses: the compiler's flow record against independent readings ---------
+
+def _reference_statuses(tree, mission, monkeypatch) -> dict[int, set[str]]:
+    """Per node (by object identity), every status it returns in some reachable tick, by the
+    recursive reference interpreter of the paper semantics (no program counter, no flow)."""
+    from itertools import product
+
+    import reference_interpreter as ri
+    seen: dict[int, set[str]] = {}
+    orig = ri.tick
+
+    def tick(t, m, env):
+        out = orig(t, m, env)
+        seen.setdefault(id(t), set()).update(s for s, _, _ in out)
+        return out
+
+    monkeypatch.setattr(ri, "tick", tick)
+    free = [c for c in mission.conditions if mission.initial_value(c) is None]
+    fixed = frozenset(c for c in mission.conditions if mission.initial_value(c))
+    todo = [(fixed | {c for c, b in zip(free, bits) if b}, ())
+            for bits in product([False, True], repeat=len(free))]
+    done = set(todo)
+    while todo:
+        env = todo.pop()
+        for _, _, (conds, counters) in tick(tree, mission, env):
+            for bits in product([False, True], repeat=len(mission.volatile)):
+                c = (conds - set(mission.volatile)) | {
+                    v for v, b in zip(mission.volatile, bits) if b}
+                if (c, counters) not in done:
+                    done.add((c, counters))
+                    todo.append((c, counters))
+    return seen
+
+
+PAPER_MISSIONS = ["alarm", "charge", "patrol1", "patrol2", "pickup"] + [
+    str(p) for p in sorted((Path(__file__).parent / "missions").glob("*.toml"))]
+
+
+@pytest.mark.parametrize("mission_name", PAPER_MISSIONS)
+def test_paper_node_statuses_match_the_reference_interpreter(mission_name, monkeypatch):
+    from randgen import random_tree as paper_tree
+    from smtbt.lint.reach import explore
+    from smtbt.lint.rules import reactive_nodes
+    mission = load_mission(mission_name)
+    rng = random.Random(5)
+    for _ in range(25):
+        tree = paper_tree(rng, mission, max_leaves=7)
+        system = compile_system(mission, tree)
+        nodes = node_table(tree, None)
+        facts = explore(system, nodes, reactive_nodes(nodes), 200_000)
+        assert facts.complete
+        ref = _reference_statuses(tree, mission, monkeypatch)
+        for n in nodes:
+            got = facts.statuses[n.id] | facts.events[n.id]
+            assert got == ref.get(id(n.tree), set()), (tree, n.path)
