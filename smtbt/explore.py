@@ -6,6 +6,16 @@ this module, so the meaning of a transition is written once. A state is the tupl
 tuple over ``System.variables``, ``event`` an index into ``System.events`` (-1 before the first
 event). Volatile conditions take any value before the event of a location that starts a tick,
 except before the very first event.
+
+A checker that observes only some conditions may ask for a *lazy* stepper
+(``stepper(system, observe)``). At a tick start it leaves the volatile conditions it does not
+observe unchosen (a flag per condition, kept in the bits above the conditions' own), and
+chooses each one at the first event of the tick that reads it. Choosing a value when it is
+first read, instead of when the tick starts, gives the same runs up to the values nobody reads,
+so every verdict on formulas over ``observe`` and events is the same; :meth:`Stepper.settle`
+turns a lazy run back into a run of the system by giving each condition, from the tick start
+on, the value it was first read with. A condition that an event both reads and sets is always
+chosen at the tick start (the read value would be lost).
 """
 
 from __future__ import annotations
@@ -40,6 +50,8 @@ class Stepper:
     volatile_mask: int
     volatile_bits: tuple[int, ...]
     starts: tuple[bool, ...]             # per location: volatiles change before its event
+    eager: tuple[int, ...] = ()          # lazy steppers: the volatile bits chosen at tick start
+    lazy: int = 0                        # lazy steppers: the volatile bits chosen when read
 
     def initial(self) -> Iterator[State]:
         for conds in self.system.initial_conditions():
@@ -52,36 +64,99 @@ class Stepper:
     def conds(self, mask: int) -> frozenset[str]:
         return frozenset(c for i, c in enumerate(self.system.conditions) if mask >> i & 1)
 
-    def _havoc(self, base: int) -> Iterator[int]:
-        """Every way the volatile bits may be set on top of ``base`` (lazily: may be many)."""
-        bits = self.volatile_bits
+    def _havoc(self, base: int, bits: tuple[int, ...] | None = None) -> Iterator[int]:
+        """Every way the ``bits`` (default: the volatile ones) may be set on top of ``base``
+        (lazily: may be many)."""
+        bits = self.volatile_bits if bits is None else bits
         for sub in range(1 << len(bits)):
             yield base | sum(b for i, b in enumerate(bits) if sub >> i & 1)
 
     def successors(self, state: State) -> Iterator[tuple[Transition, State]]:
+        if self.lazy:
+            yield from self._lazy_successors(state)
+            return
         pc, conds, vals, ev = state
         if self.starts[pc] and ev != -1 and self.volatile_mask:
-            options: Iterator[int] | list[int] = self._havoc(conds & ~self.volatile_mask)
+            options: Iterator[int] | list[int] = self._havoc(conds & ~self.volatile_mask,
+                                                             self.volatile_bits)
         else:
             options = [conds]
         for c in options:
             for f in self.table[pc]:
-                if ((c & f.mask) == f.want) != f.holds:
+                t = self._fire(f, c, vals)
+                if t is not None:
+                    yield f.tr, t
+
+    @staticmethod
+    def _fire(f: _Fast, c: int, vals: tuple[int, ...]) -> State | None:
+        if ((c & f.mask) == f.want) != f.holds:
+            return None
+        if f.tests and not all(fn(vals[i], k) for i, fn, k in f.tests):
+            return None
+        if f.updates:
+            lst = list(vals)
+            for i, add, k in f.updates:
+                lst[i] = lst[i] + k if add else k
+            vals = tuple(lst)
+        return (f.tr.target, (c & ~f.clear) | f.set_, vals, f.event)
+
+    def _lazy_successors(self, state: State) -> Iterator[tuple[Transition, State]]:
+        pc, conds, vals, ev = state
+        sh = len(self.system.conditions)
+        if self.starts[pc] and ev != -1:
+            base = (conds & ((1 << sh) - 1) & ~self.volatile_mask) | (self.lazy << sh)
+            options: Iterator[int] | list[int] = self._havoc(base, self.eager)
+        else:
+            options = [conds]
+        for c in options:
+            unknown = c >> sh
+            for f in self.table[pc]:
+                need = f.mask & unknown
+                if not need:
+                    t = self._fire(f, c, vals)
+                    if t is not None:
+                        yield f.tr, (t[0], t[1] & ~(f.clear << sh), t[2], t[3])
                     continue
-                if f.tests and not all(fn(vals[i], k) for i, fn, k in f.tests):
+                bits = tuple(b for b in self.volatile_bits if b & need)
+                for c2 in self._havoc(c & ~(need << sh), bits):
+                    t = self._fire(f, c2, vals)
+                    if t is not None:
+                        yield f.tr, (t[0], t[1] & ~(f.clear << sh), t[2], t[3])
+
+    def settle(self, states: list[State], loop: int) -> list[int]:
+        """The conditions of each state of a lasso (loop from index ``loop``), lazy choices
+        moved back to the start of their tick: the conditions of a run of the system."""
+        sh = len(self.system.conditions)
+        low = (1 << sh) - 1
+        n = len(states)
+        word = states + states[loop:]         # a tick may run past the end of the loop
+        out = [s[1] & low for s in word]
+        if not self.lazy:
+            return out[:n]
+        begin = 0
+        for i in range(1, len(word) + 1):
+            if i < len(word) and not self.starts[word[i - 1][0]]:
+                continue
+            for b in self.volatile_bits:       # settle the tick word[begin:i]
+                if not b & self.lazy:
                     continue
-                if f.updates:
-                    lst = list(vals)
-                    for i, add, k in f.updates:
-                        lst[i] = lst[i] + k if add else k
-                    vals2 = tuple(lst)
-                else:
-                    vals2 = vals
-                yield f.tr, (f.tr.target, (c & ~f.clear) | f.set_, vals2, f.event)
+                pending = []
+                for j in range(begin, i):
+                    if word[j][1] >> sh & b:
+                        pending.append(j)
+                    else:
+                        if word[j][1] & b:
+                            for k in pending:
+                                out[k] |= b
+                        break
+            begin = i
+        return out[:n]
 
 
-def stepper(system: System) -> Stepper:
-    """The (cached) stepper of a system."""
+def stepper(system: System, observe: frozenset[str] | None = None) -> Stepper:
+    """The (cached) stepper of a system; reduced for a checker that observes only ``observe``."""
+    if observe is not None:
+        return _lazy(system, observe & frozenset(system.volatile))
     cached = system.__dict__.get("_stepper")
     if cached is not None:
         return cached
@@ -104,4 +179,23 @@ def stepper(system: System) -> Stepper:
     starts = tuple(loc.tick_start for loc in system.locations)
     st = Stepper(system, tuple(table), sum(vbits), vbits, starts)
     object.__setattr__(system, "_stepper", st)
+    return st
+
+
+def _lazy(system: System, observe: frozenset[str]) -> Stepper:
+    cache = system.__dict__.setdefault("_lazy_steppers", {})
+    st = cache.get(observe)
+    if st is None:
+        full = stepper(system)
+        idx = {c: i for i, c in enumerate(system.conditions)}
+        eager = sum(1 << idx[c] for c in observe)
+        for row in full.table:
+            for f in row:
+                eager |= f.mask & f.clear & full.volatile_mask
+        lazy = full.volatile_mask & ~eager
+        st = cache[observe] = Stepper(system, full.table, full.volatile_mask,
+                                      full.volatile_bits, full.starts,
+                                      tuple(b for b in full.volatile_bits if b & eager), lazy)
+        if not lazy:
+            st = cache[observe] = full
     return st

@@ -37,7 +37,7 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
     deadline = t0 + options.time_limit if options.time_limit else None
     try:
         graph = _reachable(system, options.avoid, options.max_states, deadline,
-                           options.progress)
+                           options.progress, _observed(system, formula))
     except _Limit as e:
         return Result(Verdict.UNKNOWN, ENGINE, seconds=time.perf_counter() - t0,
                       method="product", reason=str(e), stats={"limit": e.kind})
@@ -56,29 +56,42 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
         return Result(Verdict.HOLDS, ENGINE, seconds=time.perf_counter() - t0, method="product",
                       stats=stats)
     prefix, loop = found
-    st = stepper(system)
+    st = stepper(system, _observed(system, formula))
+    run = [states[i] for i in prefix + loop]
+    conds = st.settle(run, len(prefix))
 
-    def step(i: int) -> Step:
-        pc, conds, ctr, ev = states[i]
-        return Step(system.events[ev], st.conds(conds), ctr, pc, system.locations[pc].tick_start)
+    def step(k: int) -> Step:
+        pc, _, ctr, ev = run[k]
+        return Step(system.events[ev], st.conds(conds[k]), ctr, pc,
+                    system.locations[pc].tick_start)
 
-    lasso = Lasso(tuple(step(i) for i in prefix), tuple(step(i) for i in loop))
+    lasso = Lasso(tuple(step(k) for k in range(len(prefix))),
+                  tuple(step(k) for k in range(len(prefix), len(run))))
     return Result(Verdict.VIOLATED, ENGINE, lasso, time.perf_counter() - t0, "product",
                   stats=stats)
 
 
+def _observed(system: System, formula: L.Formula) -> frozenset[str]:
+    """The conditions the formula reads: the others need not be remembered across ticks."""
+    conds = set(system.conditions)
+    return frozenset(a.name for a in L.atoms(formula) if a.name in conds)
+
+
 def _reachable(system: System, avoid: frozenset[str], max_states: int, deadline: float | None,
-               progress: Callable[[str], None] | None = None
+               progress: Callable[[str], None] | None = None,
+               observe: frozenset[str] | None = None
                ) -> tuple[list[State], list[list[int]], list[int]]:
     """Reachable states after at least one event, their successors, and the first positions.
 
     States whose event is in ``avoid`` are left out, so every run of the graph avoids them.
+    With ``observe``, volatile conditions outside it are chosen only where they are read
+    (:func:`smtbt.explore.stepper`): the graph is then exact for formulas over ``observe``.
     """
-    key = ("_graph", avoid)
+    key = ("_graph", avoid, observe)
     cache = system.__dict__.setdefault("_explicit_cache", {})
     if key in cache:
         return cache[key]
-    st = stepper(system)
+    st = stepper(system, observe)
     banned = {i for i, e in enumerate(system.events) if e in avoid}
     ids: dict[State, int] = {}
     states: list[State] = []

@@ -1,0 +1,100 @@
+"""The explicit engine chooses unobserved volatile conditions when they are read, not at the
+tick start (smtbt.explore, lazy steppers). Same verdicts as choosing every volatile condition
+at every tick start, counterexamples that are runs of the system, and fewer states."""
+
+from __future__ import annotations
+
+import random
+
+import smtbt.verify.explicit as explicit
+from btcpp_gen import random_tree
+from smtbt.logic import Atom, Finally, Globally, Implies, And, Not, Until
+from smtbt.mission import parse_mission
+from smtbt.system import compile_system
+from smtbt.verify import Options, Verdict
+from smtbt.verify.lasso import confirm
+
+MISSION = parse_mission('''
+name = "lazy"
+semantics = "btcpp"
+conditions = ["C1", "V2", "V3", "C2"]
+volatile = ["C1", "V2", "V3"]
+spec = "G F A_s"
+[actions.A]
+running_bound = 1
+may_fail = true
+[actions.B]
+running_bound = 1
+requires = ["V2"]
+results = ["C2"]
+[actions.D]
+running_bound = 0
+results = ["V3", "!C2"]
+[actions.E]
+running_bound = 0
+requires = ["C1"]
+results = ["!C1"]
+''', "lazy.toml")
+
+LEAVES = ["A", "B", "D", "E", "C1", "V2", "V3", "C2", "AlwaysFailure"]
+ATOMS = ["A_s", "A_f", "A_h", "B_s", "B_r", "D_s", "E_s", "E_f", "C1_s", "V2_f", "V3_s",
+         "idle", "C1", "V3", "C2"]
+
+
+def _spec(rng: random.Random):
+    a, b = Atom(rng.choice(ATOMS)), Atom(rng.choice(ATOMS))
+    f = rng.choice([Finally(a), Globally(a), Until(a, b), Globally(Finally(a)),
+                    Globally(Implies(a, Finally(b))), Finally(Globally(a))])
+    return Not(f) if rng.random() < 0.2 else And(f, Globally(Finally(Atom("idle")))) \
+        if rng.random() < 0.1 else f
+
+
+def _eager(monkeypatch, system, formula):
+    """The verdict with every volatile condition chosen at every tick start."""
+    with monkeypatch.context() as m:
+        m.setattr(explicit, "_observed", lambda s, f: frozenset(s.conditions))
+        return explicit.check(system, formula, Options(max_states=200_000))
+
+
+def test_lazy_choices_agree_with_choosing_at_tick_start(monkeypatch) -> None:
+    rng = random.Random(7)
+    fewer = violated = total_lazy = total_eager = 0
+    for _ in range(150):
+        tree = random_tree(rng, 3, LEAVES)
+        system = compile_system(MISSION, tree)
+        formula = _spec(rng)
+        lazy = explicit.check(system, formula, Options(max_states=200_000))
+        eager = _eager(monkeypatch, system, formula)
+        assert lazy.verdict == eager.verdict, (tree, formula)
+        assert lazy.verdict is not Verdict.UNKNOWN
+        # the first tick keeps the initial values, known: a tiny system may gain a few states
+        fewer += lazy.stats["states"] < eager.stats["states"]
+        total_lazy += lazy.stats["states"]
+        total_eager += eager.stats["states"]
+        if lazy.verdict is Verdict.VIOLATED:
+            violated += 1
+            confirm(system, formula, lazy.counterexample)   # a run of the system, violating
+    assert fewer > 30 and violated > 30    # the cases are not all alike
+    assert total_lazy < total_eager, (total_lazy, total_eager)
+
+
+def test_paper_mission_with_volatile_conditions(monkeypatch) -> None:
+    """door: two volatile conditions; Open reads and sets DoorOpen (so it is chosen eagerly)."""
+    from pathlib import Path
+    from smtbt.mission import load_mission
+    from smtbt.syntax.bt import parse_tree
+    m = load_mission(Path(__file__).parent / "missions" / "door.toml")
+    assert m.volatile
+    rng = random.Random(3)
+    actions = [a.name for a in m.actions]
+    names = actions + list(m.conditions)
+    for _ in range(40):
+        text = "(-> " + " ".join(f"(? {rng.choice(names)} {rng.choice(names)})"
+                                 for _ in range(rng.randint(1, 3))) + ")"
+        system = compile_system(m, parse_tree(text, m))
+        for formula in (m.spec, Globally(Finally(Atom(rng.choice(actions) + "_s")))):
+            lazy = explicit.check(system, formula)
+            eager = _eager(monkeypatch, system, formula)
+            assert lazy.verdict == eager.verdict, (text, formula)
+            if lazy.verdict is Verdict.VIOLATED:
+                confirm(system, formula, lazy.counterexample)
