@@ -616,7 +616,8 @@ def test_scn_path_longer_on_approach_tick():
 
 # -- disagreements: what nav2/BT.CPP do and our system does not -------------------------------
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="smtbt re-ticks an action that a PipelineSequence left "
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="smtbt re-ticks an action that a PipelineSequence left "
                    "SUCCESS as if it had been reset; BT.CPP's StatefulActionNode returns "
                    "SUCCESS again without a call (reported to the nav2.py owner)")
 def test_disagree_pipeline_completed_action_keeps_its_status():
@@ -632,7 +633,8 @@ def test_disagree_pipeline_completed_action_keeps_its_status():
                         ["A_r", "C_s", "A_h"]]) is None
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="smtbt re-ticks an action a wrapping RoundRobin left "
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="smtbt re-ticks an action a wrapping RoundRobin left "
                    "FAILURE as if reset; BT.CPP returns FAILURE again without a call")
 def test_disagree_round_robin_completed_action_keeps_its_status():
     # round_robin_node.cpp does not reset a failed child until it ends; with a SKIPPED child
@@ -641,14 +643,17 @@ def test_disagree_round_robin_completed_action_keeps_its_status():
     assert agree(tree, [["A_f", "B_s"], ["C_f", "A_f"], ["A_f", "C_r"], ["C_f"]]) is None
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="smtbt treats a rate-like decorator that returned "
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="smtbt treats a rate-like decorator that returned "
                    "SKIPPED as inactive; nav2's tick() set RUNNING first and executeTick keeps "
                    "it, so the next tick is gated by the environment")
-def test_disagree_gated_decorator_after_skipped_is_active():
+@pytest.mark.parametrize("node", GATED)
+def test_disagree_gated_decorator_after_skipped_is_active(node):
     # rate_controller.cpp: setStatus(RUNNING) before ticking the child; the child's SKIPPED
     # is returned and TreeNode::executeTick (src/tree_node.cpp) leaves the status RUNNING.
     # Ticked again without a reset, isStatusActive(RUNNING): no first_time_, the child is not
     # RUNNING, and the period may not have elapsed: RUNNING without ticking the child. Here
     # the RoundRobin wraps to it while running: tick 5 returns RUNNING, tick 6 too (no event)
-    tree = "(RoundRobin wrap_around=true (RateController (RunOnce A)) C)"
+    # (distance_controller.cpp, speed_controller.cpp, goal_updated_controller.cpp: the same)
+    tree = f"(RoundRobin wrap_around=true ({node} (RunOnce A)) C)"
     assert agree(tree, [["A_s"], ["C_r"], ["C_f"], ["C_r"], ["C_f"], []]) is None
