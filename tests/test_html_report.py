@@ -51,6 +51,43 @@ def t04b() -> Inputs:
                      f"@{REAL / 't04_reactive_sequence_b.xml'}", "G !MoveBase_h")
 
 
+# A btcpp tree of nav2's and BT.CPP's nodes over the lockstep mission of tests/btcpp_gen.py
+# (copied: volatile C1, actions that run and may fail); its run has idle ticks and halts.
+LOCKSTEP = """
+name = "lockstep"
+semantics = "btcpp"
+conditions = ["C1", "C2"]
+volatile = ["C1"]
+spec = "G F A_s"
+[init]
+C2 = true
+[actions.A]
+running_bound = 1
+may_fail = true
+[actions.B]
+running_bound = 2
+requires = ["C2"]
+results = ["!C2"]
+[actions.D]
+running_bound = 0
+results = ["C2"]
+[actions.E]
+running_bound = 2
+may_fail = true
+results = ["C2"]
+"""
+NAV2_TREE = ("(ReactiveFallback (SingleTrigger (RoundRobin wrap_around=true AlwaysSuccess "
+             "(PipelineSequence (ReactiveSequence AlwaysSuccess C1 C1) E A))) (RoundRobin "
+             "wrap_around=true (PipelineSequence (GoalUpdater C2) (ForceSuccess "
+             "(PipelineSequence AlwaysFailure))) C2))")
+
+
+def nav2_mix(tmp_path: Path) -> Inputs:
+    mission = tmp_path / "lockstep.toml"
+    mission.write_text(LOCKSTEP)
+    return inputs_of(str(mission), NAV2_TREE, "F G idle")
+
+
 def page_of(inputs: Inputs, use_dot: bool | None = None):
     system = inputs.system()
     result = check(system, inputs.formula, "explicit")
@@ -102,6 +139,24 @@ def test_check_report_is_self_contained_and_has_its_parts(use_dot):
         assert d["event"] == s.event and d["conditions"] == sorted(s.conditions)
         assert d["status"] == SUFFIX[s.event.rsplit("_", 1)[1]]
         assert cex["labels"][str(d["node"])].split()[0] == s.event.rsplit("_", 1)[0]
+
+
+def test_statuses_and_nodes_follow_the_events_on_a_nav2_mix(tmp_path):
+    """Each step's status is the one its event names, its node is the event's leaf; an idle
+    tick highlights nothing; a halt colours only the halted action."""
+    inputs = nav2_mix(tmp_path)
+    result, page = page_of(inputs)
+    lasso = result.counterexample
+    cex = data_of(page)["cexs"][0]
+    assert loaded_from_network(page) == []
+    for s, d in zip(lasso.prefix + lasso.loop, cex["steps"], strict=True):
+        assert d["event"] == s.event and d["conditions"] == sorted(s.conditions)
+        if s.event == "idle":
+            assert d["node"] is None
+            continue
+        name, suffix = s.event.rsplit("_", 1)
+        assert d["status"] == SUFFIX[suffix] and d["statuses"][str(d["node"])] == d["status"]
+        assert cex["labels"][str(d["node"])].split()[0] == name
 
 
 def test_tree_only_when_the_spec_holds():
@@ -170,13 +225,21 @@ def test_compare_and_synth_reports_end_to_end(tmp_path, capsys):
 @pytest.mark.parametrize("command", [["check", "pickup", "--bt", "(-> GotoA Pickup Place)"],
                                      ["compare", "pickup", "--bt", "(-> GotoA Pickup Place)"],
                                      ["synth", "pickup"]], ids=lambda c: c[0])
-def test_unwritable_report_is_one_line_error_before_the_run(tmp_path, command):
+def test_unwritable_report_is_one_line_error_before_the_run(tmp_path, capsys, command):
     for bad in (tmp_path / "no" / "such" / "dir" / "r.html", tmp_path, ""):
-        p = subprocess.run([sys.executable, "-m", "smtbt.cli", *command, "--report", str(bad)],
-                           cwd=ROOT, capture_output=True, text=True)
-        assert p.returncode == 2, p.stderr
-        assert p.stderr.startswith("smtbt: error: cannot write") and p.stderr.count("\n") == 1
-        assert p.stdout == "", "the path is refused before the check or search runs"
+        code = main([*command, "--report", str(bad)])
+        out, err = capsys.readouterr()
+        assert code == 2, err
+        assert err.startswith("smtbt: error: cannot write") and err.count("\n") == 1
+        assert out == "", "the path is refused before the check or search runs"
+
+
+def test_unwritable_report_in_a_process_has_no_traceback(tmp_path):
+    p = subprocess.run([sys.executable, "-m", "smtbt.cli", "check", "pickup", "--bt",
+                        "(-> GotoA Pickup Place)", "--report", str(tmp_path / "x" / "r.html")],
+                       cwd=ROOT, capture_output=True, text=True)
+    assert p.returncode == 2 and p.stdout == ""
+    assert p.stderr.startswith("smtbt: error: cannot write") and p.stderr.count("\n") == 1
 
 
 # -- in a real browser -------------------------------------------------------------------------
@@ -209,32 +272,38 @@ def browser():
         driver.quit()
 
 
+_READ = """
+const sec = document.querySelector("section.cex"), d = sec.querySelector(".detail");
+return {position: Number(d.getAttribute("data-position")),
+        event: d.getAttribute("data-event"), status: d.getAttribute("data-status"),
+        node_id: d.getAttribute("data-node"),
+        current: Array.from(sec.querySelectorAll(".bt .current")).map(
+            c => [c.id, c.getAttribute("data-status"), c.textContent]),
+        conditions: Array.from(d.querySelectorAll(".d-conds li[data-cond]")).map(
+            li => li.getAttribute("data-cond")),
+        active: Array.from(sec.querySelectorAll(".ev.active")).map(a => a.textContent)};
+"""
+
+
 def _shown(driver) -> dict:
-    """What the page shows now: the detail panel and the highlighted tree node."""
-    from selenium.webdriver.common.by import By
-    detail = driver.find_element(By.CSS_SELECTOR, "section.cex .detail")
-    current = driver.find_elements(By.CSS_SELECTOR, "section.cex .bt .current")
-    active = driver.find_elements(By.CSS_SELECTOR, "section.cex .ev.active")
-    return {"position": int(detail.get_attribute("data-position")),
-            "event": detail.get_attribute("data-event"),
-            "status": detail.get_attribute("data-status"),
-            "node_id": detail.get_attribute("data-node"),
-            "current": [(c.get_attribute("id"), c.get_attribute("data-status"),
-                         c.get_attribute("textContent")) for c in current],
-            "conditions": [li.get_attribute("data-cond") for li in
-                           detail.find_elements(By.CSS_SELECTOR, ".d-conds li[data-cond]")],
-            "active": [a.get_attribute("textContent") for a in active]}
+    """What the page shows now: the detail panel, the highlighted tree node, the active event
+    (read from the DOM in one round trip)."""
+    return driver.execute_script(_READ)
 
 
-@pytest.mark.parametrize("use_dot", [True, False], ids=["svg", "list"])
-def test_browser_steps_through_the_counterexample(browser, tmp_path, use_dot):
+@pytest.mark.parametrize("case,use_dot", [("t04b", True), ("t04b", False), ("nav2", True)],
+                         ids=["t04b-svg", "t04b-list", "nav2-mix-svg"])
+def test_browser_steps_through_the_counterexample(browser, tmp_path, case, use_dot):
     from selenium.webdriver.common.by import By
     from selenium.webdriver.common.keys import Keys
     if use_dot and not HAVE_DOT:
         pytest.fail("Graphviz's dot is not installed (apt-get install graphviz)")
-    inputs = t04b()
+    inputs = t04b() if case == "t04b" else nav2_mix(tmp_path)
     result, page = page_of(inputs, use_dot)
     lasso = result.counterexample
+    events = [s.event for s in lasso.prefix + lasso.loop]
+    if case == "nav2":
+        assert "idle" in events and any(e.endswith("_h") for e in events)
     steps = lasso.prefix + lasso.loop
     path = tmp_path / "report.html"
     path.write_text(page, encoding="utf-8")
@@ -250,15 +319,18 @@ def test_browser_steps_through_the_counterexample(browser, tmp_path, use_dot):
             (body.send_keys(Keys.ARROW_RIGHT) if k % 2 else nxt.click())
         shown = _shown(browser)
         step = steps[i]
-        name, suffix = step.event.rsplit("_", 1)
         assert shown["position"] == i + 1 and shown["event"] == step.event
-        assert shown["status"] == SUFFIX[suffix]
         assert shown["conditions"] == sorted(step.conditions)
+        assert shown["active"] == [f"{i + 1}: {step.event}"]
+        if step.event == "idle":                    # nothing was ticked: nothing highlighted
+            assert shown["current"] == [] and shown["node_id"] == ""
+            continue
+        name, suffix = step.event.rsplit("_", 1)
+        assert shown["status"] == SUFFIX[suffix]
         assert len(shown["current"]) == 1, shown
         node_id, node_status, label = shown["current"][0]
         assert node_id == shown["node_id"] and node_status == SUFFIX[suffix]
         assert name in label
-        assert shown["active"] == [f"{i + 1}: {step.event}"]
     body.send_keys(Keys.ARROW_LEFT)
     assert _shown(browser)["position"] == len(lasso.prefix)
     browser.find_element(By.CSS_SELECTOR, "section.cex .first").click()
