@@ -198,11 +198,14 @@ def test_required_nodes_are_needed_by_every_satisfying_tree(name):
 def test_cover_rule_counts_only_live_holes():
     m = load_mission("pickup")
     req = required_nodes(m.spec, m)
-    assert req == (frozenset({"Pickup"}), frozenset({"Place"}))
-    assert missing_nodes(parse_tree("(-> GotoA <Root>)"), req) == 2
-    assert missing_nodes(parse_tree("(? Place (-> GotoA <Root>))"), req) == 1
+    # Pickup and Place from the spec; GotoA and GotoB by backchaining (AtA and AtB start
+    # false and only they set them)
+    assert req == tuple(frozenset({n}) for n in ("Pickup", "Place", "GotoA", "GotoB"))
+    assert missing_nodes(parse_tree("(-> GotoA <Root>)"), req) == 3
+    assert missing_nodes(parse_tree("(? Place (-> GotoA <Root>))"), req) == 2
     assert cannot_cover(parse_tree("(-> GotoA GotoB)"), req, 5)
-    assert not cannot_cover(parse_tree("(-> GotoA <Root>)"), req, 3)
+    assert not cannot_cover(parse_tree("(-> GotoA <Root>)"), req, 4)
+    assert cannot_cover(parse_tree("(-> GotoA <Root>)"), req, 3)
     assert cannot_cover(parse_tree("(-> (-> GotoA GotoB) <Root>)"), req, 3)
     # (-> Placed <Root>): Placed stays false, so the hole is dead: nothing can add Pickup
     s = Settings(m, m.spec, required=req, max_leaves=5)

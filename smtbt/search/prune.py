@@ -146,13 +146,32 @@ def required_nodes(formula: L.Formula, mission: Mission) -> tuple[frozenset[str]
     needs its node; ``&`` needs both sides; ``|`` needs a node of either side; ``X a``,
     ``b U a`` and ``a R b`` need what ``a`` resp. ``b`` needs; conditions, negated atoms and
     constants need nothing.
+
+    Two refinements (issue 12, the planning prior made a sound pruning rule):
+
+    * *an environment assumption*: in ``a | b``, when ``a`` reads only volatile conditions
+      that no action writes and ``a`` is false on some constant word, every tree has a run on
+      which ``a`` is false (the environment picks that valuation at every tick), so ``b``'s
+      needs are the disjunction's (``F G !LowBattery -> G F GotoA_s`` needs ``GotoA``);
+    * *backchaining* (as PA-BT does, Colledanchise et al. 2019): ``X_s`` and ``X_r`` need
+      ``X``'s requirement; a required literal ``c = v`` of a non-volatile condition whose
+      initial value is ``!v`` needs an action that can make it true (one that applies it on
+      success, running or failure), recursively when that action is the only one (paper
+      semantics only, where conditions change only by the actions' literals).
     """
+    writes = {c for a in mission.actions for c, _ in a.results + a.on_running + a.on_failure}
+    free = frozenset(mission.volatile) - writes
+
+    def node_of(name: str) -> tuple[str, str] | None:
+        for suf in EVENT_SUFFIXES:
+            if name.endswith(suf) and name[:-len(suf)] in mission.node_names:
+                return name[:-len(suf)], suf
+        return None
+
     def nec(f: L.Formula) -> list[frozenset[str]]:
         if isinstance(f, L.Atom):
-            for suf in EVENT_SUFFIXES:
-                if f.name.endswith(suf) and f.name[:-len(suf)] in mission.node_names:
-                    return [frozenset({f.name[:-len(suf)]})]
-            return []
+            hit = node_of(f.name)
+            return [frozenset({f.name})] if hit else []
         if isinstance(f, L.Next):
             return nec(f.arg)
         if isinstance(f, L.Binary):
@@ -162,6 +181,10 @@ def required_nodes(formula: L.Formula, mission: Mission) -> tuple[frozenset[str]
                 a, b = nec(f.left), nec(f.right)
                 if a and b:
                     return [frozenset().union(*a, *b)]
+                if _assumption(f.left, free):
+                    return b
+                if _assumption(f.right, free):
+                    return a
                 return []
             if f.op == "U":
                 return nec(f.right)
@@ -170,10 +193,70 @@ def required_nodes(formula: L.Formula, mission: Mission) -> tuple[frozenset[str]
         return []
 
     out: list[frozenset[str]] = []
-    for s in nec(L.nnf(formula)):
-        if s not in out:
-            out.append(s)
+
+    def add(nodes: frozenset[str]) -> None:
+        if nodes not in out:
+            out.append(nodes)
+
+    events = nec(L.nnf(formula))
+    for s in events:
+        add(frozenset(n for n, _ in filter(None, map(node_of, s))))
+    if mission.semantics == "paper" and not mission.instances:
+        seen: set[str] = set()
+        for s in events:
+            if len(s) == 1:
+                hit = node_of(next(iter(s)))
+                if hit and hit[1] in ("_s", "_r"):
+                    _backchain(hit[0], mission, add, seen)
     return tuple(out)
+
+
+def _backchain(name: str, mission: Mission, add, seen: set[str]) -> None:
+    """Add the achievers of each requirement of action ``name`` the initial state lacks."""
+    action = mission.action(name)
+    if action is None or name in seen:
+        return
+    seen.add(name)
+    for c, v in action.requires:
+        if c in mission.volatile or mission.initial_value(c) in (None, v):
+            continue
+        by_success = [a for a in mission.actions if (c, v) in a.results + a.on_running]
+        by_failure = [a for a in mission.actions if (c, v) in a.on_failure]
+        achievers = frozenset(a.name for a in by_success + by_failure)
+        add(achievers)           # empty: the requirement never holds, nothing satisfies
+        if len(achievers) == 1 and by_success:
+            _backchain(by_success[0].name, mission, add, seen)
+
+
+def _assumption(f: L.Formula, free: frozenset[str]) -> bool:
+    """``f`` (NNF) reads only the conditions ``free`` (volatile, written by no action) and is
+    false on some constant word, so the environment can falsify it under any tree."""
+    names = {a.name for a in L.atoms(f)}
+    if not names or not names <= free:
+        return False
+    ordered = sorted(names)
+    for bits in itertools.product((False, True), repeat=len(ordered)):
+        if not _on_constant(f, dict(zip(ordered, bits))):
+            return True
+    return False
+
+
+def _on_constant(f: L.Formula, val: dict[str, bool]) -> bool:
+    """The truth of ``f`` on the word that repeats one valuation forever: every suffix is
+    the word itself, so ``X a = a``, ``a U b = b``, ``a R b = b``."""
+    if isinstance(f, L.Const):
+        return f.value
+    if isinstance(f, L.Atom):
+        return val[f.name]
+    if isinstance(f, L.Not):
+        return not _on_constant(f.arg, val)
+    if isinstance(f, (L.Next, L.Finally, L.Globally)):
+        return _on_constant(f.arg, val)
+    if isinstance(f, L.Binary):
+        a, b = _on_constant(f.left, val), _on_constant(f.right, val)
+        return {"&": a and b, "|": a or b, "->": (not a) or b, "<->": a == b,
+                "U": b, "R": b, "W": a or b}[f.op]
+    raise TypeError(f"not a formula: {f!r}")
 
 
 def missing_nodes(tree: Tree, required: tuple[frozenset[str], ...]) -> int:
