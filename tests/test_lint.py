@@ -395,3 +395,89 @@ def test_paper_node_statuses_match_the_reference_interpreter(mission_name, monke
         for n in nodes:
             got = facts.statuses[n.id] | facts.events[n.id]
             assert got == ref.get(id(n.tree), set()), (tree, n.path)
+
+
+def _script(system, states):
+    """BT.CPP's script (per tick: volatile values before it, (instance, event) pairs) for a
+    run of system states, initial first; the run must end at a tick start."""
+    from btcpp_harness import ScriptTick
+    from smtbt.explore import stepper
+    st = stepper(system)
+    ticks, cur, volatile = [], [], {}
+    for before, after in zip(states, states[1:]):
+        pc, conds, vals, ev = before
+        if st.starts[pc] and ev != -1 and system.volatile:
+            for c in st._havoc(conds & ~st.volatile_mask):
+                if any(t == after for _, t in st.successors((pc, c, vals, -1))):
+                    volatile = {v: bool(c >> system.conditions.index(v) & 1)
+                                for v in system.volatile}
+                    break
+        src, event = system.locations[pc], system.events[after[3]]
+        if event != "idle":
+            cur.append((src.instance or src.name, event))
+        if system.locations[after[0]].tick_start:
+            ticks.append(ScriptTick(cur, None, volatile))
+            cur, volatile = [], {}
+    return ticks
+
+
+@pytest.mark.slow
+def test_reactive_witnesses_replay_in_btcpp_and_btcpp_halts_the_other_child():
+    """Random reactive nodes over library subtrees: every two-children-RUNNING witness is a
+    run BT.CPP makes, and when the other child has a running action, BT.CPP halts it right
+    after the child returned RUNNING (onHalted: it was RUNNING). Otherwise the other child is
+    RUNNING through a control node (a wake-up yield, KeepRunningUntilFailure), not an action."""
+    pytest.importorskip("behaviortreepy")
+    from btcpp_gen import MISSION as GEN, random_tree
+    from btcpp_harness import ScriptedChooser, models_from_mission, run_tree
+    from smtbt.errors import CompileError
+    from smtbt.explore import stepper
+    from smtbt.export.btcpp import to_xml
+    from smtbt.lint.reach import explore
+    from smtbt.lint.rules import reactive_nodes
+    from smtbt.tree import Node, to_text
+    confirmed = through_control = 0
+    for seed in range(200):
+        rng = random.Random(seed)
+        tree = Node(rng.choice(["ReactiveSequence", "ReactiveFallback"]),
+                    tuple(random_tree(rng, 2) for _ in range(rng.randint(2, 3))))
+        if "ScriptCondition" in to_text(tree):      # BT.CPP evaluates its script: no choice
+            continue
+        try:
+            system = compile_system(GEN, tree)
+        except CompileError:
+            continue
+        nodes = node_table(tree, None)
+        insts = Builder(GEN, tree, None).insts
+        facts = explore(system, nodes, reactive_nodes(nodes), 200_000)
+        st = stepper(system)
+        for r, (i, j, run) in facts.together.items():
+            states = list(facts.together_states[r])
+            at = states[-1]
+            while not system.locations[states[-1][0]].tick_start:    # finish the tick
+                states.append(next(iter(st.successors(states[-1])))[1])
+            ticks = _script(system, states)
+            init = {c: bool(states[0][1] >> k & 1) for k, c in enumerate(system.conditions)}
+            chooser = ScriptedChooser(ticks)
+            out = run_tree(to_xml(system), models_from_mission(GEN), list(GEN.conditions),
+                           init, list(GEN.volatile), chooser, len(ticks))
+            assert chooser.mismatch is None, (to_text(tree), chooser.mismatch)
+
+            def names(k):
+                return {x.tree.name for x in nodes if nodes[k].subtree >> x.id & 1
+                        and x.leaf_no >= 0}
+            others = set().union(*[names(c) for c in nodes[r].children if c not in (i, j)])
+            halts = []
+            for _, e in out.ticks[-1].events[len(run[-1]):]:
+                if not e.endswith("_h"):
+                    break
+                halts.append(e[:-2])
+            running_j = [x for x in insts if nodes[j].subtree >> x.id & 1 and x.kind == "action"
+                         and 1 <= at[2][x.vars["progress"]] <= x.bound]
+            if running_j and {x.tree.name for x in running_j} - others:
+                assert set(halts) & ({x.tree.name for x in running_j} - others), \
+                    (to_text(tree), run, out.ticks[-1].events)
+                confirmed += 1
+            elif not running_j:
+                through_control += 1
+    assert confirmed >= 15 and through_control >= 1

@@ -36,6 +36,8 @@ class Facts:
     changed: int = 0                       # bits of the conditions some step changes
     # reactive node -> (child that returned RUNNING, child that was RUNNING then, a run)
     together: dict[int, tuple[int, int, Witness]] = field(default_factory=dict)
+    # reactive node -> that run as system states (initial first, the state after it last)
+    together_states: dict[int, list] = field(default_factory=dict)
     states: int = 0
     complete: bool = True
     interrupted: bool = False
@@ -57,9 +59,11 @@ def explore(system: System, nodes: list[NodeInfo], reactive: frozenset[int],
     seen: dict[tuple, tuple | None] = {}     # state -> (previous state, event) for witnesses
     todo: deque = deque()
 
-    def witness(key: tuple | None, last: tuple[str, bool] | None) -> Witness:
+    def witness(key: tuple | None, last: tuple[str, bool] | None) -> tuple[Witness, list]:
         steps: list[tuple[str, bool]] = [] if last is None else [last]
+        states = []
         while key is not None:
+            states.append(key[0])
             back = seen[key]
             if back is None:
                 break
@@ -70,9 +74,10 @@ def explore(system: System, nodes: list[NodeInfo], reactive: frozenset[int],
             ticks[-1].append(event)
             if ends:
                 ticks.append([])
-        return tuple(tuple(t) for t in ticks if t)
+        return tuple(tuple(t) for t in ticks if t), states[::-1]
 
-    def apply(mask: int, items, at: tuple | None, step: tuple[str, bool] | None) -> int:
+    def apply(mask: int, items, at: tuple | None, step: tuple[str, bool] | None,
+              after: tuple | None = None) -> int:
         for k, s in items:
             if s == RESET:
                 mask &= ~sub[k]
@@ -82,7 +87,9 @@ def explore(system: System, nodes: list[NodeInfo], reactive: frozenset[int],
                 p = parent[k]
                 if p in reactive and mask & sibs[k] and p not in facts.together:
                     other = (mask & sibs[k] & -(mask & sibs[k])).bit_length() - 1
-                    facts.together[p] = (k, other, witness(at, step))
+                    run, states = witness(at, step)
+                    facts.together[p] = (k, other, run)
+                    facts.together_states[p] = states + ([after] if after else [])
                 mask |= 1 << k
             else:
                 mask &= ~(1 << k)
@@ -124,7 +131,7 @@ def explore(system: System, nodes: list[NodeInfo], reactive: frozenset[int],
                     items = ((leaf_node[loc.leaf], RESET),) + tr.flow
                 else:
                     items = tr.flow
-                add((nxt, apply(mask, items, key, step)), (key, step))
+                add((nxt, apply(mask, items, key, step, nxt)), (key, step))
     except KeyboardInterrupt:
         facts.complete = False
         facts.interrupted = True
