@@ -7,13 +7,16 @@ preorder number, as in :mod:`.dot`), which the script highlights.
 
 A counterexample is a timeline of events grouped by tick, the loop's start marked, stepped
 through with buttons or the Left/Right keys. Each step shows the ticked node and the status
-its event returned, the statuses the tick has produced so far (a control node returns the
-status of its last ticked leaf, as :func:`.dot.counterexample_dot` colours them), the
-conditions and counters after the event (the Result's :class:`~smtbt.verify.result.Step`),
+its event returned, the status of every leaf the tick has ticked (or halted) so far and the
+inner nodes on their paths, the conditions and counters after the event (the Result's
+:class:`~smtbt.verify.result.Step`),
 and the failing part of the spec (:func:`smtbt.verify.why.why`) with its truth at that
 position (:func:`smtbt.verify.lasso.truth`) and its witness positions marked in the timeline.
 Nothing here re-derives the semantics: statuses come from the compiled system's transitions,
-states from the lasso.
+states from the lasso. An inner node's own return status is not part of a run (under
+``btcpp`` a RetryUntilSuccessful returns RUNNING when its child fails, a Sequence has not
+returned while it moves to its next child), so the page does not guess it: inner nodes are
+only marked as ticked.
 
 The builders (:func:`check_report`, :func:`compare_report`, :func:`synth_report`) return the
 page's text and only read their arguments (no clock); :func:`write_report` writes the file.
@@ -105,32 +108,32 @@ def counterexample_data(system: System, lasso: Lasso, formula: L.Formula) -> dic
     table = truth(lasso)
     witness = set(reason.positions) if reason else set()
     out: list[dict[str, Any]] = []
-    tick, done = 1, {}               # statuses the current tick has produced so far
+    tick, done = 1, {}               # leaf statuses the current tick has produced so far
+    path: set[int] = set()           # the inner nodes above the leaves ticked so far
     for i, step in enumerate(steps):
         pc = sources[i]
         status = _status(system, pc, step)
         leaf = _leaf_of(system, pc)
         node = node_of_leaf.get(leaf) if leaf is not None else None
         if node is not None:
-            if status == HALTED:     # a halt colours the halted action only
-                done[node] = status
-            else:                    # a control node returns its last ticked leaf's status
-                k: int | None = node
-                while k is not None:
-                    done[k] = status
-                    k = parent[k]
+            done[node] = status
+            k = parent[node] if status != HALTED else None   # a halt ticks no ancestor
+            while k is not None:
+                path.add(k)
+                k = parent[k]
         entry: dict[str, Any] = {
             "pos": i + 1, "tick": tick, "event": step.event, "status": status, "node": node,
             "leaf": system.locations[pc].name, "conditions": sorted(step.conditions),
             "counters": dict(zip(system.var_names, step.counters)),
             "ends_tick": step.ends_tick, "loop": i >= len(lasso.prefix),
-            "witness": i + 1 in witness, "statuses": {str(n): s for n, s in done.items()}}
+            "witness": i + 1 in witness, "statuses": {str(n): s for n, s in done.items()},
+            "path": sorted(path)}
         if reason is not None:
             entry["conjunct_holds"] = table(reason.conjunct)[i]
             entry["sub_holds"] = table(reason.subformula)[i]
         out.append(entry)
         if step.ends_tick:
-            tick, done = tick + 1, {}
+            tick, done, path = tick + 1, {}, set()
     return {"steps": out, "loop_start": len(lasso.prefix),
             "nodes": [s.id for s in shapes],
             "labels": {str(s.id): s.label.replace("\n", " ") for s in shapes},
@@ -264,8 +267,10 @@ def _result_rows(r: Result) -> list[tuple[str, str]]:
 
 _KEY = ('<p class="key">colours: ' + "".join(f'<span class="st-{s}">{s}</span>' for s in
                                             ("success", "failure", "running", "halted"))
-        + " faded: not ticked yet in this tick; dark frame: the node ticked at this step; red "
-          "frame in the timeline: a position that witnesses why the spec fails.</p>")
+        + " (the leaves' statuses in this tick); bold frame: an inner node ticked in this tick "
+          "(its own return status is not part of the run); faded: not ticked yet in this tick; "
+          "dark frame: the node ticked at this step; red frame in the timeline: a position "
+          "that witnesses why the spec fails.</p>")
 
 
 def _page(title: str, body: str, data: dict[str, Any]) -> str:
