@@ -1120,3 +1120,61 @@ def _meets(rt: Runtime, want: dict) -> bool:
         if got != v:
             return False
     return True
+
+
+# ---------------------------------------------------------------------------------------------
+# Every way one tick can go, from a configuration
+
+
+class _Enumerate:
+    """A chooser that plays the choices of ``prefix`` and asks for more (``_NeedChoice`` with
+    the options) past it."""
+
+    def __init__(self, prefix: list):
+        self.prefix, self.used, self.options = prefix, 0, None
+
+    def _next(self, options: list):
+        if self.used < len(self.prefix):
+            self.used += 1
+            return self.prefix[self.used - 1]
+        self.options = options
+        raise _NeedChoice
+
+    def action(self, instance: str, allowed: list[str]) -> str:
+        return self._next(list(allowed))
+
+    def env(self, instance: str, node_id: str, what: str) -> bool:
+        return self._next([False, True])
+
+
+def tick_outcomes(rt: Runtime, volatile: list[str], first: bool):
+    """Every (events, status, configuration after) of one tick from ``rt``: all volatile
+    values (not before the first tick), action outcomes and environment decisions."""
+    vols = [{}] if first or not volatile else [
+        dict(zip(volatile, vs)) for vs in itertools.product([False, True], repeat=len(volatile))]
+    for vol in vols:
+        base = copy.deepcopy(rt)
+        base.world.update(vol)
+        stack: list[list] = [[]]
+        while stack:
+            prefix = stack.pop()
+            trial = copy.deepcopy(base)
+            chooser = trial.chooser = _Enumerate(prefix)
+            try:
+                events, status = trial.tick()
+            except _NeedChoice:
+                stack += [prefix + [o] for o in chooser.options]
+                continue
+            trial.chooser = None
+            yield tuple(e for _, e in events), status, trial
+
+
+def initial_configurations(xml: str, models, conditions, init: dict, blackboard=None,
+                           classes=None) -> list[Runtime]:
+    free = [c for c in conditions if init.get(c) is None]
+    out = []
+    for values in itertools.product([False, True], repeat=len(free)):
+        start = {c: (dict(zip(free, values))[c] if c in free else bool(init[c]))
+                 for c in conditions}
+        out.append(Runtime(xml, models, conditions, start, None, blackboard, classes))
+    return out

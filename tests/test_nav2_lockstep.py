@@ -201,3 +201,90 @@ def test_admits_can_refuse():
             assert reference_admits(to_xml(system), bad, True) is not None, (seed, bad)
             refused += 1
     assert refused >= 20
+
+
+# -- trace equivalence on small trees ------------------------------------------------------------
+
+def _system_ticks(st, system, state):
+    """Every (events of one tick, state after) of the system from a tick-start state."""
+    out, stack = [], [(state, ())]
+    while stack:
+        s, evs = stack.pop()
+        for tr, nxt in st.successors(s):
+            ev = evs + (system.events[nxt[3]],)
+            if tr.ends_tick:
+                out.append((ev, nxt))
+            else:
+                stack.append((nxt, ev))
+    return out
+
+
+def first_difference(system, ticks: int, restart_completed: bool = True):
+    """Do the reference and the system make the same sequences of ticks (events per tick),
+    up to ``ticks`` ticks? Both sides are nondeterministic: the sets of states each can be
+    in after the same ticks are followed together (subset construction). None, or (the
+    ticks so far, tick contents only the system makes, only the reference makes)."""
+    st = stepper(system)
+    xml = to_xml(system)
+    R.Runtime.restart_completed = restart_completed
+    try:
+        refs = R.initial_configurations(xml, MODELS, CONDS, {"C1": None, "C2": True})
+        layer = [(frozenset(st.initial()), {r.key(): r for r in refs}, ())]
+        seen = set()
+        for k in range(ticks):
+            nxt = []
+            for sset, rmap, trace in layer:
+                if (sset, frozenset(rmap)) in seen:
+                    continue
+                seen.add((sset, frozenset(rmap)))
+                s_out: dict = {}
+                for s in sset:
+                    for ev, n in _system_ticks(st, system, s):
+                        s_out.setdefault(ev, set()).add(n)
+                r_out: dict = {}
+                for r in rmap.values():
+                    for ev, _, n in R.tick_outcomes(r, VOLATILE, first=k == 0):
+                        r_out.setdefault(ev or ("idle",), {})[n.key()] = n
+                if set(s_out) != set(r_out):
+                    return trace, sorted(set(s_out) - set(r_out)), sorted(set(r_out) - set(s_out))
+                nxt += [(frozenset(s_out[ev]), r_out[ev], trace + (ev,)) for ev in s_out]
+            layer = nxt
+        return None
+    finally:
+        R.Runtime.restart_completed = False
+
+
+@pytest.mark.slow
+def test_small_trees_trace_equivalent():
+    """60 small random trees with nav2 nodes: every run of 5 ticks of either is one of the
+    other (the completed-action reading set aside)."""
+    n, seed = 0, 0
+    while n < 60:
+        rng = random.Random(10_000 + seed)
+        seed += 1
+        tree = random_tree(rng, rng.randint(1, 3), nav2=True)
+        if not any(isinstance(x, Node) and x.kind in R.NAV2 for x in _nodes(tree)):
+            continue
+        try:
+            system = compile_system(MISSION, tree)
+        except CompileError:
+            continue
+        if len(system.locations) > 40:
+            continue
+        diff = first_difference(system, 5)
+        assert diff is None, (to_text(tree), diff)
+        n += 1
+
+
+def test_trace_equivalence_finds_the_known_differences():
+    """The check can fail: it finds the disagreements of test_nav2_scenarios by itself."""
+    from smtbt.syntax.bt import parse_tree
+    system = compile_system(MISSION, parse_tree("(PipelineSequence D B)"))
+    assert first_difference(system, 3) is None
+    trace, only_system, only_reference = first_difference(system, 3, restart_completed=False)
+    assert trace == (("D_s", "B_r"),) and ("D_s", "B_s") in only_system and \
+        ("B_s",) in only_reference
+    system = compile_system(MISSION, parse_tree(
+        "(RoundRobin wrap_around=true (RateController (RunOnce A)) E)"))
+    trace, only_system, only_reference = first_difference(system, 6)
+    assert only_reference == [("idle",)] and not only_system
