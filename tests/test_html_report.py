@@ -156,6 +156,8 @@ def test_statuses_and_nodes_follow_the_events_on_a_nav2_mix(tmp_path):
             continue
         name, suffix = s.event.rsplit("_", 1)
         assert d["status"] == SUFFIX[suffix] and d["statuses"][str(d["node"])] == d["status"]
+        # an inner node is marked as ticked, never given a status the run does not contain
+        assert not {str(k) for k in d["path"]} & set(d["statuses"]) and d["node"] not in d["path"]
         assert cex["labels"][str(d["node"])].split()[0] == name
 
 
