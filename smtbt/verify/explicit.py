@@ -17,7 +17,7 @@ from typing import Callable
 from .. import logic as L
 from ..explore import State, stepper
 from ..system import System
-from .buchi import Buchi, translate
+from .buchi import Buchi, automaton
 from .result import Lasso, Options, Result, Step, Verdict
 
 ENGINE = "explicit"
@@ -42,7 +42,7 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
         return Result(Verdict.UNKNOWN, ENGINE, seconds=time.perf_counter() - t0,
                       method="product", reason=str(e), stats={"limit": e.kind})
     states, succ, first = graph
-    aut = translate(L.Not(formula), frozenset(system.events))
+    aut = automaton(L.Not(formula), frozenset(system.events))
     try:
         found, product_size = _search(system, states, succ, first, aut, options, deadline)
     except _Limit as e:
@@ -145,12 +145,22 @@ def _reachable(system: System, avoid: frozenset[str], max_states: int, deadline:
 
 
 class _Labels:
-    """Whether system state i satisfies the literals of automaton state q, computed lazily."""
+    """Which automaton states may read each system state, through the system state's *letter*:
+    its event and conditions cut down to the atoms the automaton reads. Few letters occur, so
+    ``step(q, j)`` (the successors of automaton state ``q`` that may read system state ``j``) is
+    computed once per (q, letter) and then looked up."""
 
     def __init__(self, system: System, states: list[State], aut: Buchi) -> None:
         events = {e: i for i, e in enumerate(system.events)}
         bit = {c: 1 << i for i, c in enumerate(system.conditions)}
-        self.states = states
+        read = set().union(*aut.pos, *aut.neg) if aut.size else set()
+        cmask = sum(bit[a] for a in read if a in bit)
+        seen_ev = {events[a] for a in read if a in events}
+        ids: dict[tuple[int, int], int] = {}
+        self.letter = [ids.setdefault((ev if ev in seen_ev else -1, conds & cmask), len(ids))
+                       for _, conds, _, ev in states]
+        self.reps = list(ids)                  # letter -> (event or -1, conditions)
+        self.nl = len(ids)
         self.tests: list[tuple[int | None, frozenset[int], int, int] | None] = []
         for q in range(aut.size):
             pos_ev = {events.get(a, -2) for a in aut.pos[q] if a not in bit}
@@ -162,22 +172,25 @@ class _Labels:
             else:
                 self.tests.append((next(iter(pos_ev)) if pos_ev else None, neg_ev, pos_mask,
                                    neg_mask))
-        self.memo: dict[int, bool] = {}
-        self.nq = aut.size
+        self.aut = aut
+        self.table: dict[int, tuple[int, ...]] = {}
 
-    def ok(self, q: int, i: int) -> bool:
-        key = i * self.nq + q
-        r = self.memo.get(key)
+    def reads(self, q: int, letter: int) -> bool:
+        test = self.tests[q]
+        if test is None:
+            return False
+        want, neg_ev, pos_mask, neg_mask = test
+        ev, conds = self.reps[letter]
+        return ((want is None or ev == want) and ev not in neg_ev
+                and conds & pos_mask == pos_mask and not conds & neg_mask)
+
+    def step(self, q: int, letter: int) -> tuple[int, ...]:
+        """The successors of ``q`` (``q = -1``: the initial states) that read ``letter``."""
+        key = q * self.nl + letter
+        r = self.table.get(key)
         if r is None:
-            test = self.tests[q]
-            if test is None:
-                r = False
-            else:
-                want, neg_ev, pos_mask, neg_mask = test
-                _, conds, _, ev = self.states[i]
-                r = ((want is None or ev == want) and ev not in neg_ev
-                     and conds & pos_mask == pos_mask and not conds & neg_mask)
-            self.memo[key] = r
+            targets = self.aut.initial if q < 0 else self.aut.succ[q]
+            r = self.table[key] = tuple(sorted(t for t in targets if self.reads(t, letter)))
         return r
 
 
@@ -202,11 +215,25 @@ def _search(system: System, states: list[State], succ: list[list[int]], first: l
     live: list[int] = []
     limit = options.max_states
 
+    letter = labels.letter
+    table = labels.table
+    nl = labels.nl
+    step = labels.step
+
     def successors(v: int) -> list[int]:
         i, q = divmod(v, nq)
-        return [j * nq + r for j in succ[i] for r in aut.succ[q] if labels.ok(r, j)]
+        out = []
+        base = q * nl
+        for j in succ[i]:
+            rs = table.get(base + letter[j])
+            if rs is None:
+                rs = step(q, letter[j])
+            if rs:
+                jn = j * nq
+                out.extend([jn + r for r in rs])
+        return out
 
-    starts = [i * nq + q for i in first for q in sorted(aut.initial) if labels.ok(q, i)]
+    starts = [i * nq + q for i in first for q in labels.step(-1, letter[i])]
     found: list[int] | None = None
     for v0 in starts:
         if v0 in index:
