@@ -237,13 +237,17 @@ def smtbt_runs(m: Mission, seeds: list[int], limit: float, max_leaves: int) -> l
                     "tree": to_text(r.tree) if r.tree is not None else None,
                     "verifier": r.stats.verifier_seconds, "verified": r.stats.verified,
                     "reason": r.reason})
+        if sum(not x["found"] for x in out) > len(seeds) // 2:
+            break            # the median run has failed: the other seeds cannot change that
     return out
 
 
-def median_time(rows: list[dict], limit: float) -> float | None:
+def median_time(rows: list[dict], limit: float, n_seeds: int) -> float | None:
     """The median of the seeds' times, a failed run counting as above the limit; None when
     the median run failed."""
     ts = sorted(r["s"] if r["found"] else float("inf") for r in rows)
+    if len(ts) < n_seeds:                      # stopped early: the rest count as failures
+        ts += [float("inf")] * (n_seeds - len(ts))
     m = statistics.median(ts) if len(ts) % 2 else ts[len(ts) // 2 - 1]   # the lower median
     return None if m == float("inf") or m > limit else m
 
@@ -271,14 +275,14 @@ def run_family(f: Family, args: argparse.Namespace) -> tuple[list[list[object]],
         cell_ours = cell_enum = "-"
         if ours_on:
             rs = smtbt_runs(m, seeds, args.limit, bound(f.name, k))
-            med = median_time(rs, args.limit)
+            med = median_time(rs, args.limit, len(seeds))
             found = [r for r in rs if r["found"]]
             sizes = sorted({r["leaves"] for r in found})
             spread = (f" [{min(r['s'] for r in found):.2f}-{max(r['s'] for r in found):.2f}]"
                       if len(found) > 1 else "")
             verif = sum(r["verifier"] for r in rs) / max(sum(r["wall"] for r in rs), 1e-9)
-            cell_ours = (f"{len(found)}/{len(rs)} {med:.2f} s{spread}" if med is not None
-                         else f"{len(found)}/{len(rs)} >{args.limit:g} s") + \
+            cell_ours = (f"{len(found)}/{len(seeds)} {med:.2f} s{spread}" if med is not None
+                         else f"{len(found)}/{len(seeds)} >{args.limit:g} s") + \
                 f", {'/'.join(map(str, sizes)) or '-'} leaves, verifier {100 * verif:.0f}%"
             print(f"  {f.name} K={k}: smtbt {cell_ours}", file=sys.stderr, flush=True)
             if med is None:
