@@ -118,11 +118,22 @@ def _seeds(count: int):
         seed += 1
 
 
+def _known(seed: int) -> str | None:
+    """The faithful lockstep; where it differs, whether the diagnostic reading of a completed
+    action (the one known disagreement) accounts for it: None if so."""
+    problem = _lockstep(seed, restart_completed=False)
+    if problem is None:
+        return None
+    other = _lockstep(seed, restart_completed=True)
+    return None if other is None else problem
+
+
+@pytest.mark.slow
 def test_lockstep_reference_and_system():
-    """A few hundred trees with nav2 nodes, both directions (the completed-action reading
-    set aside)."""
+    """A few hundred trees with nav2 nodes, both directions; a difference must be the known
+    one (test_faithful_lockstep)."""
     for seed in _seeds(COUNT):
-        problem = _lockstep(seed, restart_completed=True)
+        problem = _known(seed)
         assert problem is None, problem
 
 
@@ -219,13 +230,14 @@ def _system_ticks(st, system, state):
     return out
 
 
-def first_difference(system, ticks: int, restart_completed: bool = True):
+def first_difference(system, ticks: int, restart_completed: bool = False,
+                     xml: str | None = None):
     """Do the reference and the system make the same sequences of ticks (events per tick),
     up to ``ticks`` ticks? Both sides are nondeterministic: the sets of states each can be
     in after the same ticks are followed together (subset construction). None, or (the
     ticks so far, tick contents only the system makes, only the reference makes)."""
     st = stepper(system)
-    xml = to_xml(system)
+    xml = xml or to_xml(system)
     R.Runtime.restart_completed = restart_completed
     try:
         refs = R.initial_configurations(xml, MODELS, CONDS, {"C1": None, "C2": True})
@@ -257,7 +269,7 @@ def first_difference(system, ticks: int, restart_completed: bool = True):
 @pytest.mark.slow
 def test_small_trees_trace_equivalent():
     """60 small random trees with nav2 nodes: every run of 5 ticks of either is one of the
-    other (the completed-action reading set aside)."""
+    other (where not, the known completed-action disagreement must account for it)."""
     n, seed = 0, 0
     while n < 60:
         rng = random.Random(10_000 + seed)
@@ -272,19 +284,27 @@ def test_small_trees_trace_equivalent():
         if len(system.locations) > 40:
             continue
         diff = first_difference(system, 5)
-        assert diff is None, (to_text(tree), diff)
+        if diff is not None:     # the known disagreement only (test_faithful_lockstep)
+            assert first_difference(system, 5, restart_completed=True) is None, \
+                (to_text(tree), diff)
         n += 1
 
 
-def test_trace_equivalence_finds_the_known_differences():
-    """The check can fail: it finds the disagreements of test_nav2_scenarios by itself."""
+def test_trace_equivalence_can_fail():
+    """The check can fail: a PipelineSequence's reference against a Sequence's system, and
+    a RateController's against a GoalUpdater's (which never gates its child)."""
     from smtbt.syntax.bt import parse_tree
-    system = compile_system(MISSION, parse_tree("(PipelineSequence D B)"))
-    assert first_difference(system, 3) is None
-    trace, only_system, only_reference = first_difference(system, 3, restart_completed=False)
-    assert trace == (("D_s", "B_r"),) and ("D_s", "B_s") in only_system and \
-        ("B_s",) in only_reference
-    system = compile_system(MISSION, parse_tree(
-        "(RoundRobin wrap_around=true (RateController (RunOnce A)) E)"))
-    trace, only_system, only_reference = first_difference(system, 6)
-    assert only_reference == [("idle",)] and not only_system
+
+    def system(text):
+        return compile_system(MISSION, parse_tree(text))
+
+    pipe = system("(PipelineSequence (GoalUpdater A) E)")
+    assert first_difference(pipe, 4) is None
+    trace, only_system, only_reference = first_difference(
+        system("(Sequence (GoalUpdater A) E)"), 4, xml=to_xml(pipe))
+    assert trace and any(ev[0] == "A_r" for ev in only_reference + only_system)
+    rate = system("(PipelineSequence (RateController A) E)")
+    assert first_difference(rate, 4) is None
+    trace, only_system, only_reference = first_difference(
+        system("(PipelineSequence (GoalUpdater A) E)"), 4, xml=to_xml(rate))
+    assert only_reference and not only_system     # the reference may skip A: we may not
