@@ -337,6 +337,84 @@ def test_ref_path_longer_on_approach_tick():
     assert not env.answers
 
 
+NB_XML = '<NonblockingSequence name="T"><Dummy name="a"/><Dummy name="b"/>' \
+         '<Dummy name="c"/></NonblockingSequence>'
+
+
+def test_ref_nonblocking_failure_on_idle_child():
+    # test_nonblocking_sequence.cpp, test_failure_on_idle_child
+    rt = fixture(NB_XML)
+    rt.node("a").change_status(I)
+    with pytest.raises(R.TreeError):
+        rt.root.execute_tick()
+
+
+def test_ref_nonblocking_failure():
+    # test_nonblocking_sequence.cpp, test_failure
+    rt = fixture(NB_XML)
+    a, b, c = dummies(rt, "a", "b", "c")
+    for statuses, want in [((F, None, None), F), ((S, F, None), F), ((S, S, F), F)]:
+        for d, s in zip((a, b, c), statuses):
+            if s:
+                d.change_status(s)
+        assert rt.root.execute_tick() == want
+        assert [a.status, b.status, c.status] == [I, I, I]
+    a.change_status(S), b.change_status(S), c.change_status(RN)
+    assert rt.root.execute_tick() == RN
+    a.change_status(F)
+    assert rt.root.execute_tick() == F
+    assert [a.status, b.status, c.status] == [I, I, I]
+
+
+def test_ref_nonblocking_behavior():
+    # test_nonblocking_sequence.cpp, test_behavior: every child at every tick
+    rt = fixture(NB_XML)
+    a, b, c = dummies(rt, "a", "b", "c")
+    for statuses, want in [((RN, S, RN), RN), ((S, S, RN), RN), ((RN, S, S), RN),
+                           ((S, S, S), S), ((RN, RN, F), F)]:
+        for d, s in zip((a, b, c), statuses):
+            d.change_status(s)
+        assert rt.root.execute_tick() == want
+    assert [a.status, b.status, c.status] == [I, I, I]
+
+
+def test_ref_persistent_sequence_empty_fails():
+    # test_persistent_sequence.cpp, test_empty_fails: no current_child_idx port: it throws
+    rt = fixture('<PersistentSequence name="T"><AlwaysSuccess/></PersistentSequence>')
+    with pytest.raises(R.TreeError):
+        rt.root.execute_tick()
+
+
+def test_ref_persistent_sequence_tick():
+    # test_persistent_sequence.cpp, test_tick
+    rt = fixture('<PersistentSequence name="T" current_child_idx="{seq_child_idx}">'
+                 '<AlwaysSuccess/></PersistentSequence>')
+    rt.blackboard["seq_child_idx"] = 0
+    assert rt.root.execute_tick() == S
+
+
+def test_ref_persistent_sequence_behavior():
+    # test_persistent_sequence.cpp, test_behavior: the index lives on the blackboard
+    rt = fixture('<PersistentSequence name="T" current_child_idx="{seq_child_idx}">'
+                 '<Dummy name="a"/><Dummy name="b"/><Dummy name="c"/></PersistentSequence>')
+    a, b, c = dummies(rt, "a", "b", "c")
+    for d in (a, b, c):
+        d.change_status(RN)
+    bb = rt.blackboard
+    bb["seq_child_idx"] = 0
+    a.change_status(RN)
+    assert rt.root.execute_tick() == RN and bb["seq_child_idx"] == 0
+    a.change_status(S)
+    assert rt.root.execute_tick() == RN and bb["seq_child_idx"] == 1
+    b.change_status(F)
+    assert rt.root.execute_tick() == F and bb["seq_child_idx"] == 0
+    bb["seq_child_idx"] = 1
+    a.change_status(F), b.change_status(SK), c.change_status(RN)
+    assert rt.root.execute_tick() == RN and bb["seq_child_idx"] == 2
+    c.change_status(S)
+    assert rt.root.execute_tick() == S and bb["seq_child_idx"] == 0
+
+
 # -- layer 2: the scenarios, in the compiled system and the reference --------------------------
 
 MISSION = parse_mission('''semantics = "btcpp"
