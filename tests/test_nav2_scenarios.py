@@ -692,6 +692,46 @@ def test_scn_path_longer_on_approach_tick():
     assert agree(tree, [["A_s", "D_s"]]) == 0
 
 
+needs_nb = pytest.mark.skipif("NonblockingSequence" not in LIBRARY,
+                              reason="NonblockingSequence is not in the node library yet")
+NB_G = "(NonblockingSequence name=T (GoalUpdater A) (GoalUpdater B) (GoalUpdater C))"
+
+
+@needs_nb
+def test_scn_nonblocking_failure():
+    # test_nonblocking_sequence.cpp, test_failure (the first child succeeds, then fails
+    # without a reset: under GoalUpdater, as in test_scn_pipeline_behavior)
+    after = {"A:after": I, "B:after": I, "C:after": I}
+    assert agree(NB_G, [["A_f"], ["A_s", "B_f"], ["A_s", "B_s", "C_f"], ["A_s", "B_s", "C_r"],
+                        ["A_f", "C_h"]],
+                 [dict(after, T=F)] * 3 + [{"T": RN}, dict(after, T=F)]) is None
+    assert agree(NB_G, [["A_s", "B_s", "C_r"], ["A_f"]]) == 1        # C must be halted
+
+
+@needs_nb
+def test_scn_nonblocking_behavior():
+    # test_nonblocking_sequence.cpp, test_behavior: every child at every tick, even past
+    # running ones
+    assert agree(NB_G, [["A_r", "B_s", "C_r"], ["A_s", "B_s", "C_r"], ["A_r", "B_s", "C_s"],
+                        ["A_s", "B_s", "C_s"], ["A_r", "B_r", "C_f", "A_h", "B_h"]],
+                 [{"T": RN}, {"T": RN}, {"T": RN}, {"T": S},
+                  {"T": F, "A:after": I, "B:after": I, "C:after": I}]) is None
+    assert agree(NB_G, [["A_r"]]) == 0                                # B is ticked too
+
+
+@needs_nb
+def test_scn_nonblocking_skipped_child_throws():
+    # nonblocking_sequence.cpp: a SKIPPED child is an "Invalid node status" (it throws); the
+    # reference throws at the tick, smtbt refuses a child that can skip
+    from smtbt.errors import CompileError
+    with pytest.raises(CompileError):
+        compile_system(MISSION, parse_tree("(NonblockingSequence (RunOnce A) B)"))
+    rt = fixture('<NonblockingSequence name="T"><Dummy name="a"/></NonblockingSequence>')
+    rt.node("a").change_status(SK)
+    with pytest.raises(R.TreeError):
+        rt.root.execute_tick()
+
+
 # -- disagreements: what nav2/BT.CPP do and our system does not -------------------------------
 
 @pytest.mark.xfail(strict=True, raises=AssertionError,
@@ -709,6 +749,16 @@ def test_disagree_pipeline_completed_action_keeps_its_status():
     tree = "(PipelineSequence (GoalUpdater A) B C)"
     assert agree(tree, [["A_r"], ["A_s", "B_r"], ["A_r", "B_s", "C_r"],
                         ["A_r", "C_s", "A_h"]]) is None
+
+
+@needs_nb
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="smtbt re-ticks an action that a NonblockingSequence left SUCCESS "
+                   "as if reset; BT.CPP returns SUCCESS again without a call")
+def test_disagree_nonblocking_completed_action_keeps_its_status():
+    # nonblocking_sequence.cpp ticks every child at every tick and resets them only at the
+    # end or on FAILURE: A, SUCCESS at tick 1, returns SUCCESS again at tick 2 (no event)
+    assert agree("(NonblockingSequence A B)", [["A_s", "B_r"], ["B_s"]]) is None
 
 
 @pytest.mark.xfail(strict=True, raises=AssertionError,
