@@ -54,9 +54,22 @@ class Stepper:
     lazy: int = 0                        # lazy steppers: the volatile bits chosen when read
 
     def initial(self) -> Iterator[State]:
+        if self.lazy:               # a lazy condition free at the start is chosen when read
+            yield from self._lazy_initial()
+            return
         for conds in self.system.initial_conditions():
             for pc, values in self.system.initial:
                 yield (pc, self.mask(conds), values, -1)
+
+    def _lazy_initial(self) -> Iterator[State]:
+        sys_, sh = self.system, len(self.system.conditions)
+        free = [1 << i for i, v in enumerate(sys_.init) if v is None]
+        unknown = sum(b for b in free if b & self.lazy)
+        chosen = tuple(b for b in free if not b & self.lazy)
+        fixed = sum(1 << i for i, v in enumerate(sys_.init) if v)
+        for conds in self._havoc(fixed | unknown << sh, chosen):
+            for pc, values in sys_.initial:
+                yield (pc, conds, values, -1)
 
     def mask(self, conds: frozenset[str] | set[str]) -> int:
         return sum(1 << i for i, c in enumerate(self.system.conditions) if c in conds)

@@ -109,7 +109,13 @@ class Run:
         members are reset by the same halt), then everything is reset in one pass.
         """
         self.flow.append((k, RESET))
-        actions, resets = self.c.halt_plan(k)
+        plan, resets = self.c.halt_plan(k)
+        # a node that detaches passes the halt on only while it is RUNNING
+        open_ = {g: self.path.test(g, "==", 1) for _, _, gate in resets for g in gate}
+        open_.update((g, self.path.test(g, "==", 1)) for _, gate in plan for g in gate
+                     if g not in open_)
+        actions = [inst for inst, gate in plan if all(open_[g] for g in gate)]
+        resets = [(var, init) for var, init, gate in resets if all(open_[g] for g in gate)]
         keep = {inst.id: inst.keeps_status and self._parent_idle(inst) for inst in actions}
         now, path = self.path.now, self.path
         for inst in actions:

@@ -100,3 +100,8 @@ class NodeType:
     description: str = ""
     # attributes beyond the ports are kept, not modelled (SubTree's port remappings)
     open_ports: bool = False
+    # may complete while its child is still RUNNING, without halting it (nav2's
+    # PathLongerOnApproach). Its own status then is not RUNNING, and BT.CPP's haltChild /
+    # resetChildren halt only RUNNING nodes: a halt reaches the child only while the node is
+    # RUNNING. Such a node declares a ``running`` status variable.
+    detaches: bool = False

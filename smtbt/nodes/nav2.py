@@ -376,5 +376,36 @@ GOAL_UPDATER = NodeType(
                 "child's status")
 
 
+# -- PathLongerOnApproach (decorator/path_longer_on_approach.cpp) -----------------------------
+
+def _longer_enter(c: Ctx) -> Action:
+    if c.test("first", "==", 1):                  # first_time_: no old path to compare with
+        c.set("first", 0)
+        return Return(SUCCESS)
+    if c.choose("the path was updated, the robot is near the goal and the new path is "
+                "longer, for the same goal"):
+        return Tick(0)
+    return Return(SUCCESS)                        # the child is neither ticked nor halted
+
+
+def _longer_resume(c: Ctx, i: int, status: str) -> Action:
+    if status in COMPLETED:
+        c.reset_children()                        # resetChild()
+    return Return(status)
+
+
+PATH_LONGER_ON_APPROACH = NodeType(
+    "PathLongerOnApproach", "decorator", _SRC + "decorator/path_longer_on_approach.cpp",
+    min_children=1, max_children=1,
+    variables=lambda n, p, kids: [Var("first", 2, init=1, kept_on_halt=True),
+                                  Var("running", 2, status=True)],
+    enter=_longer_enter, resume=_longer_resume, can_skip=_child, open_ports=True,
+    detaches=True,
+    description="ticks its child when a new path for the same goal is longer than the old "
+                "one near the goal (here: at any tick but its first); otherwise SUCCESS, "
+                "leaving a RUNNING child as it is")
+
+
 NAV2 = (PIPELINE_SEQUENCE, RECOVERY_NODE, ROUND_ROBIN, RATE_CONTROLLER, DISTANCE_CONTROLLER,
-        SPEED_CONTROLLER, GOAL_UPDATED_CONTROLLER, SINGLE_TRIGGER, GOAL_UPDATER)
+        SPEED_CONTROLLER, GOAL_UPDATED_CONTROLLER, SINGLE_TRIGGER, GOAL_UPDATER,
+        PATH_LONGER_ON_APPROACH)
