@@ -1,7 +1,8 @@
 """The explicit engine's small automata against Spot and the lasso evaluator.
 
 ``smtbt.verify.rewrite.simplify`` must give an equivalent formula, and
-``smtbt.verify.buchi.automaton`` (rewritten, translated, normalized, reduced) must accept
+``smtbt.verify.buchi.automaton`` (rewritten, translated, normalized, reduced) and the TGBA
+made from it (``smtbt.verify.tgba.automaton``, what the explicit engine reads) must accept
 exactly the words that the plain GPVW ``translate`` accepts, among words where at most one
 exclusive atom (event) holds per position. Both are checked on seeded random formulas with
 Spot's ``are_equivalent`` (our automata exported edge by edge) and, independently of Spot, on
@@ -22,6 +23,8 @@ from smtbt.verify.lasso import evaluate
 from smtbt.verify.reduce import prune, simulation
 from smtbt.verify.result import Lasso, Step
 from smtbt.verify.rewrite import eventual, simplify, universal
+from smtbt.verify.tgba import Tgba
+from smtbt.verify.tgba import automaton as tgba_automaton
 from smtbt.syntax.ltl import parse_formula
 
 ATOMS = ("a", "b", "c")
@@ -86,6 +89,26 @@ def to_spot(aut: Buchi, bdict) -> spot.twa_graph:
     return t
 
 
+def tgba_to_spot(aut: Tgba, bdict) -> spot.twa_graph:
+    t = spot.make_twa_graph(bdict)
+    var = {a: t.register_ap(a) for a in ATOMS}
+    if aut.sets:
+        t.set_generalized_buchi(aut.sets)
+    else:
+        t.set_acceptance(0, spot.acc_code.t())
+    t.new_states(aut.size)
+    t.set_init_state(aut.initial)
+    for q in range(aut.size):
+        for r, pos, neg, m in aut.edges[q]:
+            b = buddy.bddtrue
+            for a in pos:
+                b &= buddy.bdd_ithvar(var[a])
+            for a in neg:
+                b &= buddy.bdd_nithvar(var[a])
+            t.new_edge(q, r, b, [j for j in range(aut.sets) if m >> j & 1])
+    return t
+
+
 def _exclusive(bdict) -> spot.twa_graph:
     return spot.translate(spot.formula('G !("a" & "b")'), dict=bdict)
 
@@ -132,6 +155,9 @@ def test_reduced_automata_accept_the_same_words_by_spot(exclusive):
         assert spot.are_equivalent(b, spot.product(ref, excl) if exclusive else ref), \
             L.to_text(f)
         smaller += small.size < big.size
+        tg = tgba_to_spot(tgba_automaton(f, exclusive), bdict)
+        assert spot.are_equivalent(spot.product(tg, excl) if exclusive else tg, a), \
+            L.to_text(f)
     assert smaller > 100
 
 
@@ -165,6 +191,41 @@ def accepts(aut: Buchi, word: list[frozenset[str]], k: int) -> bool:
     return False
 
 
+def tgba_accepts(aut: Tgba, word: list[frozenset[str]], k: int) -> bool:
+    """Does the TGBA accept ``word[:k] word[k:]^omega``? Nodes (state, position), an edge per
+    automaton edge that reads the letter at that position; a nontrivial SCC whose inner edges
+    carry every mark."""
+    n = len(word)
+    nxt = lambda i: i + 1 if i + 1 < n else k                                # noqa: E731
+    edges = {}
+    nodes = {(aut.initial, -1)}
+    stack = list(nodes)
+    while stack:
+        q, i = stack.pop()
+        j = 0 if i < 0 else nxt(i)
+        out = edges[(q, i)] = [((r, j), m) for r, pos, neg, m in aut.edges[q]
+                               if pos <= word[j] and not neg & word[j]]
+        for w, _ in out:
+            if w not in nodes:
+                nodes.add(w)
+                stack.append(w)
+    from smtbt.verify.reduce import _sccs
+    order = sorted(nodes)
+    num = {v: x for x, v in enumerate(order)}
+    for comp in _sccs(len(order), [[num[w] for w, _ in edges[v]] for v in order]):
+        inner = {order[x] for x in comp}
+        marks = 0
+        loop = False
+        for v in inner:
+            for w, m in edges[v]:
+                if w in inner:
+                    loop = True
+                    marks |= m
+        if loop and marks == (1 << aut.sets) - 1:
+            return True
+    return False
+
+
 def test_reduced_automata_agree_with_the_lasso_evaluator():
     rng = random.Random(11)
     letters = [frozenset(s) for r in range(len(ATOMS) + 1)
@@ -177,7 +238,10 @@ def test_reduced_automata_agree_with_the_lasso_evaluator():
             k = rng.randrange(n)
             lasso = Lasso(tuple(Step("e", w, (), 1, False) for w in word[:k]),
                           tuple(Step("e", w, (), 1, False) for w in word[k:]))
-            assert accepts(aut, word, k) == evaluate(f, lasso), (L.to_text(f), word, k)
+            truth = evaluate(f, lasso)
+            assert accepts(aut, word, k) == truth, (L.to_text(f), word, k)
+            assert tgba_accepts(tgba_automaton(f, EXCLUSIVE), word, k) == truth, \
+                (L.to_text(f), word, k)
 
 
 def test_simulation_is_a_preorder_and_pruning_keeps_only_useful_states():
@@ -203,3 +267,4 @@ def test_patrol_in_order_automaton_is_small():
     f = L.Not(parse_formula(" & ".join(f"({t})" for t in text)))
     assert translate(f, frozenset(ps)).size == 156
     assert automaton(f, frozenset(ps)).size <= 24
+    assert tgba_automaton(f, frozenset(ps)).size <= 16      # Spot 2.13: 16 states

@@ -17,7 +17,7 @@ from typing import Callable
 from .. import logic as L
 from ..explore import State, stepper
 from ..system import System
-from .buchi import Buchi, automaton
+from .tgba import Tgba, automaton
 from .result import Lasso, Options, Result, Step, Verdict
 
 ENGINE = "explicit"
@@ -145,15 +145,15 @@ def _reachable(system: System, avoid: frozenset[str], max_states: int, deadline:
 
 
 class _Labels:
-    """Which automaton states may read each system state, through the system state's *letter*:
+    """Which automaton edges may read each system state, through the system state's *letter*:
     its event and conditions cut down to the atoms the automaton reads. Few letters occur, so
-    ``step(q, j)`` (the successors of automaton state ``q`` that may read system state ``j``) is
-    computed once per (q, letter) and then looked up."""
+    ``step(q, letter)`` (the edges of automaton state ``q`` that read it) is computed once per
+    (q, letter) and then looked up. An edge is coded ``target << sets | marks``."""
 
-    def __init__(self, system: System, states: list[State], aut: Buchi) -> None:
+    def __init__(self, system: System, states: list[State], aut: Tgba) -> None:
         events = {e: i for i, e in enumerate(system.events)}
         bit = {c: 1 << i for i, c in enumerate(system.conditions)}
-        read = set().union(*aut.pos, *aut.neg) if aut.size else set()
+        read = {a for out in aut.edges for e in out for a in e[1] | e[2]}
         cmask = sum(bit[a] for a in read if a in bit)
         seen_ev = {events[a] for a in read if a in events}
         ids: dict[tuple[int, int], int] = {}
@@ -161,145 +161,199 @@ class _Labels:
                        for _, conds, _, ev in states]
         self.reps = list(ids)                  # letter -> (event or -1, conditions)
         self.nl = len(ids)
-        self.tests: list[tuple[int | None, frozenset[int], int, int] | None] = []
-        for q in range(aut.size):
-            pos_ev = {events.get(a, -2) for a in aut.pos[q] if a not in bit}
-            neg_ev = frozenset(events.get(a, -2) for a in aut.neg[q] if a not in bit)
-            pos_mask = sum(bit[a] for a in aut.pos[q] if a in bit)
-            neg_mask = sum(bit[a] for a in aut.neg[q] if a in bit)
-            if len(pos_ev) > 1 or pos_mask & neg_mask or pos_ev & neg_ev:
-                self.tests.append(None)          # unsatisfiable label
-            else:
-                self.tests.append((next(iter(pos_ev)) if pos_ev else None, neg_ev, pos_mask,
-                                   neg_mask))
+        self.events, self.bit = events, bit
         self.aut = aut
         self.table: dict[int, tuple[int, ...]] = {}
 
-    def reads(self, q: int, letter: int) -> bool:
-        test = self.tests[q]
-        if test is None:
-            return False
-        want, neg_ev, pos_mask, neg_mask = test
+    def reads(self, pos: frozenset[str], neg: frozenset[str], letter: int) -> bool:
         ev, conds = self.reps[letter]
-        return ((want is None or ev == want) and ev not in neg_ev
-                and conds & pos_mask == pos_mask and not conds & neg_mask)
+        for a in pos:
+            b = self.bit.get(a)
+            if not (conds & b if b is not None else self.events.get(a, -2) == ev):
+                return False
+        for a in neg:
+            b = self.bit.get(a)
+            if conds & b if b is not None else self.events.get(a, -2) == ev:
+                return False
+        return True
 
     def step(self, q: int, letter: int) -> tuple[int, ...]:
-        """The successors of ``q`` (``q = -1``: the initial states) that read ``letter``."""
+        """The coded edges of ``q`` that read ``letter``."""
         key = q * self.nl + letter
         r = self.table.get(key)
         if r is None:
-            targets = self.aut.initial if q < 0 else self.aut.succ[q]
-            r = self.table[key] = tuple(sorted(t for t in targets if self.reads(t, letter)))
+            sh = self.aut.sets
+            r = self.table[key] = tuple(t << sh | m for t, pos, neg, m in self.aut.edges[q]
+                                        if self.reads(pos, neg, letter))
         return r
 
 
-def _search(system: System, states: list[State], succ: list[list[int]], first: list[int],
-            aut: Buchi, options: Options, deadline: float | None):
-    """On-the-fly emptiness check of the product (Couvreur, FM 1999: one DFS that keeps a stack
-    of SCC roots with the union of their acceptance sets, and stops as soon as a strongly
-    connected part of the product meets every acceptance set).
+_ARRAY_INDEX = 1 << 22                  # product index ranges up to this use a flat list
 
+
+class _Unseen(dict):
+    """A dict of DFS numbers that answers -2 (not seen) for a missing node."""
+
+    def __missing__(self, key: int) -> int:
+        return -2
+
+
+class _Adjacency(dict):
+    """Successors in the explored product, computed when first asked for."""
+
+    def __init__(self, successors: Callable[[int], list[int]]) -> None:
+        super().__init__()
+        self.successors = successors
+
+    def __missing__(self, v: int) -> list[int]:
+        out = self[v] = self.successors(v)
+        return out
+
+
+def _search(system: System, states: list[State], succ: list[list[int]], first: list[int],
+            aut: Tgba, options: Options, deadline: float | None):
+    """On-the-fly emptiness check of the product (Couvreur, FM 1999: one DFS that keeps a stack
+    of SCC roots with the union of the acceptance marks inside each, and stops as soon as a
+    strongly connected part of the product meets every acceptance set; marks are on the
+    automaton's edges, so each root also keeps the marks of the edge that entered it).
+
+    A product node ``j * nq + Y`` is "system state ``j`` read, automaton in state ``Y``".
     Returns ((prefix, loop) as system state indices, or None) and the product states seen.
     The lasso is then made short by breadth-first searches in the explored product.
     """
     labels = _Labels(system, states, aut)
     nq = aut.size
-    acc_of = [sum(1 << j for j, acc in enumerate(aut.acceptance) if q in acc)
-              for q in range(nq)]
-    everything = (1 << len(aut.acceptance)) - 1
-    dead = -1
-    index: dict[int, int] = {}          # product node -> DFS number, or dead
-    adj: dict[int, list[int]] = {}
-    roots: list[list[int]] = []         # [DFS number, acceptance mask]
+    sh = aut.sets
+    low = (1 << sh) - 1                 # the marks in a coded edge; all of them: accepting
+    everything = low
+    # product node -> DFS number, -1 once dead, -2 not seen: a flat list while the product's
+    # index range is small (faster), else a dict
+    size = len(states) * nq
+    index: list[int] | _Unseen = [-2] * size if size <= _ARRAY_INDEX else _Unseen()
+    roots: list[int] = []               # DFS numbers of the SCC roots on the stack
+    root_acc: list[int] = []            # the marks met inside each root's part
+    arc_acc: list[int] = []             # the marks of the edge that entered each root
     live: list[int] = []
     limit = options.max_states
-
     letter = labels.letter
     table = labels.table
     nl = labels.nl
     step = labels.step
+    # a system state's successors, coded (j * nq) << sh, with their letters
+    out_letters = [[((j * nq) << sh, letter[j]) for j in out] for out in succ]
 
     def successors(v: int) -> list[int]:
+        """Coded product edges ``w << sh | marks``."""
         i, q = divmod(v, nq)
-        out = []
+        out: list[int] = []
         base = q * nl
-        for j in succ[i]:
-            rs = table.get(base + letter[j])
-            if rs is None:
-                rs = step(q, letter[j])
-            if rs:
-                jn = j * nq
-                out.extend([jn + r for r in rs])
+        for jn, lt in out_letters[i]:
+            es = table.get(base + lt)
+            if es is None:
+                es = step(q, lt)
+            for e in es:
+                out.append(jn + e)
         return out
 
-    starts = [i * nq + q for i in first for q in labels.step(-1, letter[i])]
+    starts = [(i * nq << sh) + e for i in first for e in step(aut.initial, letter[i])]
     found: list[int] | None = None
-    for v0 in starts:
-        if v0 in index:
+    num = 0
+    for c0 in starts:
+        v0 = c0 >> sh
+        if index[v0] != -2:
             continue
-        work: list[tuple[int, int]] = []
-
-        def push(v: int) -> None:
-            index[v] = len(index)
-            if len(index) > limit:
-                raise _Limit(f"more than {limit} product states (--max-states)", "states")
-            if len(index) % 1024 == 0:
-                if deadline is not None and time.perf_counter() > deadline:
-                    raise _Limit("time limit reached while exploring the product", "time")
-                if options.progress is not None:
-                    options.progress(f"explicit: {len(index)} product states")
-            adj[v] = successors(v)
-            roots.append([index[v], acc_of[v % nq]])
-            live.append(v)
-            work.append((v, 0))
-
-        push(v0)
-        while work and found is None:
-            v, k = work[-1]
-            out = adj[v]
-            if k < len(out):
-                work[-1] = (v, k + 1)
-                w = out[k]
-                if w not in index:
-                    push(w)
-                elif index[w] != dead:
-                    mask = 0
-                    while roots[-1][0] > index[w]:
-                        mask |= roots.pop()[1]
-                    roots[-1][1] |= mask
-                    if roots[-1][1] == everything:
-                        start = roots[-1][0]
+        index[v0] = num
+        roots.append(num)
+        root_acc.append(0)
+        arc_acc.append(0)
+        live.append(v0)
+        num += 1
+        stack = [(v0, iter(successors(v0)))]
+        while stack:
+            v, it = stack[-1]
+            for c in it:
+                w = c >> sh
+                iw = index[w]
+                if iw == -2:                         # a new node: descend
+                    index[w] = num
+                    roots.append(num)
+                    root_acc.append(0)
+                    arc_acc.append(c & low)
+                    live.append(w)
+                    num += 1
+                    if num & 1023 == 0:
+                        if num > limit:
+                            raise _Limit(f"more than {limit} product states (--max-states)",
+                                         "states")
+                        if deadline is not None and time.perf_counter() > deadline:
+                            raise _Limit("time limit reached while exploring the product",
+                                         "time")
+                        if options.progress is not None:
+                            options.progress(f"explicit: {num} product states")
+                    stack.append((w, iter(successors(w))))
+                    break
+                if iw >= 0:                          # live: merge the roots above it
+                    mask = c & low
+                    while roots[-1] > iw:
+                        roots.pop()
+                        mask |= root_acc.pop() | arc_acc.pop()
+                    mask |= root_acc[-1]
+                    root_acc[-1] = mask
+                    if mask == everything:
+                        start = roots[-1]
                         found = [u for u in live if index[u] >= start]
-                continue
-            work.pop()
-            if roots[-1][0] == index[v]:
-                roots.pop()
-                while True:
-                    u = live.pop()
-                    index[u] = dead
-                    if u == v:
                         break
+            else:
+                stack.pop()
+                if roots[-1] == index[v]:            # v's SCC is complete and not accepting
+                    roots.pop()
+                    root_acc.pop()
+                    arc_acc.pop()
+                    while True:
+                        u = live.pop()
+                        index[u] = -1
+                        if u == v:
+                            break
+                continue
+            if found is not None:
+                break
         if found is not None:
             break
+    if num > limit:
+        raise _Limit(f"more than {limit} product states (--max-states)", "states")
     if found is None:
-        return None, len(index)
+        return None, num
     members = set(found)
-    path = _bfs_from(starts, members, adj)            # an initial node ... first member
+    adj = _Adjacency(lambda v: [(c >> sh, c & low) for c in successors(v)
+                                if index[c >> sh] != -2])
+    path = _bfs_from([c >> sh for c in starts], members, adj)   # a start ... first member
     entry = path[-1]
     cycle = [entry]
-    for acc in aut.acceptance:
-        if len(cycle) > 1 and any(v % nq in acc for v in cycle):
+    got = 0                              # marks on the loop so far
+    for j in range(sh):
+        if got >> j & 1:
             continue
-        cycle += _bfs(cycle[-1], lambda w: w % nq in acc, members, adj)[1:]
-    cycle += _bfs(cycle[-1], lambda w: w == entry, members, adj)[1:]
+        seg = _bfs(cycle[-1], lambda m, j=j: m >> j & 1, members, adj)
+        for a, b in zip(seg, seg[1:]):
+            got |= _marks(adj, a, b)
+        cycle += seg[1:]
+    cycle += _bfs(cycle[-1], lambda m, w: w == entry, members, adj, on_node=True)[1:]
     # path[-1] == cycle[0] == cycle[-1] == entry
     prefix = [v // nq for v in path[:-1]]
     loop = [v // nq for v in cycle[:-1]]
-    return (prefix, loop), len(index)
+    return (prefix, loop), num
 
 
-def _bfs_from(starts: list[int], goal: set[int], adj: dict[int, list[int]]) -> list[int]:
+def _marks(adj, a: int, b: int) -> int:
+    """The marks of the product edges from ``a`` to ``b`` (a run may take any of them)."""
+    out = 0
+    for w, m in adj[a]:
+        if w == b:
+            out |= m
+    return out
+
+
+def _bfs_from(starts: list[int], goal: set[int], adj) -> list[int]:
     """A shortest path (possibly of no edge) from a start node to a goal node."""
     parent: dict[int, int] = {}
     queue: deque[int] = deque()
@@ -314,30 +368,29 @@ def _bfs_from(starts: list[int], goal: set[int], adj: dict[int, list[int]]) -> l
             while parent[path[-1]] != -1:
                 path.append(parent[path[-1]])
             return path[::-1]
-        for w in adj.get(v, ()):
+        for w, _ in adj[v]:
             if w not in parent:
                 parent[w] = v
                 queue.append(w)
     raise AssertionError("the accepting component is not reachable")
 
 
-def _bfs(start: int, goal, members: set[int], adj: dict[int, list[int]]) -> list[int]:
-    """Shortest path of at least one edge from ``start`` to a goal node, inside ``members``."""
-    parent = {}
-    queue = deque()
-    for w in adj[start]:
-        if w in members and w not in parent:
-            parent[w] = start
-            queue.append(w)
+def _bfs(start: int, goal, members: set[int], adj, on_node: bool = False) -> list[int]:
+    """Shortest path of at least one edge from ``start``, inside ``members``, whose last edge
+    carries the wanted mark (``goal(marks)``), or (``on_node``) ends where ``goal(_, w)``."""
+    parent: dict[int, int] = {}
+    queue: deque[int] = deque([start])
     while queue:
         v = queue.popleft()
-        if goal(v):
-            path = [v]
-            while path[-1] != start or len(path) == 1:
-                path.append(parent[path[-1]])
-            return path[::-1]
-        for w in adj[v]:
-            if w in members and w not in parent:
+        for w, m in adj[v]:
+            if w not in members:
+                continue
+            if goal(m, w) if on_node else goal(m):
+                path = [w, v]
+                while path[-1] != start:
+                    path.append(parent[path[-1]])
+                return path[::-1]
+            if w not in parent and w != start:
                 parent[w] = v
                 queue.append(w)
     raise AssertionError("no path inside a strongly connected component")

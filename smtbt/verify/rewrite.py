@@ -16,7 +16,8 @@ A formula in both classes (``q``, e.g. ``G F a``) depends on no finite prefix. R
 prefix: e.g. ``G F (GotoA_s & F GotoB_s) = G F GotoA_s & G F GotoB_s``), and the merges
 ``F a | F b = F (a | b)``, ``G a & G b = G (a & b)``, ``F u & F v = F (u & v)``,
 ``G e | G f = G (e | f)``, ``X a & X b = X (a & b)``, ``X a | X b = X (a | b)``, with the
-constant and idempotence rules. The merges matter for the
+constant and idempotence rules; under ``|``, ``F a & q`` counts as ``F (a & q)`` for the
+``F`` merge. The merges matter for the
 tableau: a disjunction of ``F G`` formulas becomes one waiting state instead of one per
 disjunct, which divides the product by about the number of disjuncts.
 
@@ -144,6 +145,7 @@ def _junction(op: str, xs: list[L.Formula], depth: int = 0) -> L.Formula:
     merged: list[L.Formula] = []         # arguments of the G (F) terms
     nexts: list[L.Formula] = []
     dual: list[L.Formula] = []           # F u under &, G e under |: arguments
+    soft: list[tuple[L.Formula, L.Formula]] = []   # under |: (x, c) with x == F c
     for x in _flat(op, xs):
         if x == zero:
             return zero
@@ -153,8 +155,11 @@ def _junction(op: str, xs: list[L.Formula], depth: int = 0) -> L.Formula:
         if c is not None and c in seen:
             return zero
         seen.add(x)
+        core = _finally_core(x) if op == "|" else None
         if merge(x):
             merged.append(x.right)
+        elif core is not None:
+            soft.append((x, core))
         elif (is_finally(x) and universal(x.right)) if op == "&" else \
                 (is_globally(x) and eventual(x.right)):
             dual.append(x.right)
@@ -163,6 +168,10 @@ def _junction(op: str, xs: list[L.Formula], depth: int = 0) -> L.Formula:
         else:
             items.append(x)
     fresh: list[L.Formula] = []          # terms made by a merge: they may flatten or merge again
+    if len(merged) + len(soft) > 1:
+        merged += [c for _, c in soft]
+    else:
+        items += [x for x, _ in soft]
     if len(merged) > 1:
         inner = _junction(op, merged)
         fresh.append(_release(_FALSE, inner) if op == "&" else _until(_TRUE, inner))
@@ -187,6 +196,19 @@ def _junction(op: str, xs: list[L.Formula], depth: int = 0) -> L.Formula:
     if not items:
         return unit
     return _build(op, items)
+
+
+def _finally_core(x: L.Formula) -> L.Formula | None:
+    """``c`` with ``x == F c`` when ``x`` is ``F a & q1 & ... & qn``, the ``q`` prefix-
+    independent (``F (a & q) = F a & q``); so that ``(F a & G F b) | F c`` can become one
+    ``F`` (one waiting state in the tableau)."""
+    if not (isinstance(x, L.Binary) and x.op == "&"):
+        return None
+    parts = _flat("&", [x])
+    for i, f in enumerate(parts):
+        if is_finally(f) and all(_both(p) for j, p in enumerate(parts) if j != i):
+            return _and([f.right] + parts[:i] + parts[i + 1:])
+    return None
 
 
 def _next(a: L.Formula) -> L.Formula:
