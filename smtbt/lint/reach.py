@@ -116,7 +116,7 @@ def explore(system: System, nodes: list[NodeInfo], reactive: frozenset[int],
             if facts.states > max_states:
                 facts.complete = False
                 break
-            if progress is not None and facts.states % 5000 == 0:
+            if progress is not None and facts.states % 500 == 0:
                 progress(f"{facts.states} states explored")
             state, mask = key
             for tr, nxt in st.successors(state):

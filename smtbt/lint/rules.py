@@ -62,7 +62,8 @@ class Judge:
 
     def __init__(self, system: System, nodes: list[NodeInfo], facts: Facts) -> None:
         self.system, self.nodes, self.facts = system, nodes, facts
-        self.kind = {}          # leaf node id -> ACTION | CONDITION | HOLE | "" (library leaf)
+        self.kind: dict[int, str] = {}   # leaf id -> ACTION | CONDITION | HOLE | "" (library)
+        self.order = {n.path: n.id for n in nodes}
         self.leaf_can: dict[int, frozenset[str]] = {}
         by_leaf = {n.leaf_no: n.id for n in nodes if n.leaf_no >= 0}
         mission = system.mission
@@ -95,12 +96,8 @@ class Judge:
         out = self._together()
         if complete:
             out += self._dead() + self._outcome_rules() + self._constant()
-        out.sort(key=lambda f: (self._order[f.path], RULES.index(f.rule)))
+        out.sort(key=lambda f: (self.order[f.path], RULES.index(f.rule)))
         return out
-
-    @property
-    def _order(self) -> dict[str, int]:
-        return {n.path: n.id for n in self.nodes}
 
     def _finding(self, rule: str, n: NodeInfo, message: str, witness=()) -> Finding:
         return Finding(rule, n.location, n.path, message, witness)
