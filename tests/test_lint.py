@@ -481,3 +481,30 @@ def test_reactive_witnesses_replay_in_btcpp_and_btcpp_halts_the_other_child():
             elif not running_j:
                 through_control += 1
     assert confirmed >= 15 and through_control >= 1
+
+
+def test_ctrl_c_keeps_what_was_witnessed(monkeypatch):
+    """Ctrl-C during the walk: the run found so far is reported, the "never" rules are not."""
+    import smtbt.lint.reach as reach
+    real = reach.stepper
+    calls = [0]
+
+    class Interrupting:
+        def __init__(self, st):
+            self.st = st
+
+        def mask(self, conds):
+            return self.st.mask(conds)
+
+        def successors(self, state):
+            calls[0] += 1
+            if calls[0] > 12:
+                raise KeyboardInterrupt
+            return self.st.successors(state)
+
+    monkeypatch.setattr(reach, "stepper", lambda system: Interrupting(real(system)))
+    report = _lint_xml("reactive_573.xml")
+    assert report.interrupted and not report.complete
+    assert [f.rule for f in report.findings] == ["reactive-multiple-running"]
+    assert "unreachable" in report.undecided
+    assert any("interrupted" in n for n in report.notes)
