@@ -86,7 +86,12 @@ def test_cli_json_is_one_object_with_findings(capsys):
     [f] = data["findings"]
     assert f["rule"] == "reactive-multiple-running" and _at(f["location"]) == "3:5"
     assert f["witness"] == [["Ok_s", "Work_r"], ["Ok_f", "Recover_r"]]
-    assert "port-written-never-read" in data["undecided"]
+    assert data["undecided"] == []          # no ports: nothing left undecided
+    rc = main(["lint", str(MISSION), "--bt", "@" + str(CORPUS / "ports.xml"), "--json"])
+    data = json.loads(capsys.readouterr().out)
+    assert rc == 0 and data["findings"] == [] and data["complete"] is True
+    assert data["undecided"] == ["port-written-never-read"]
+    assert "Work.goal={target}" in data["notes"][0]
 
 
 def test_cli_bad_input_is_one_located_line_and_status_2(tmp_path, capsys):

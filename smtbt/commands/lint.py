@@ -18,7 +18,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                                    "one-line reason, judged on every reachable state of the "
                                    "compiled system (docs/lint.md). Exit status: 0 clean, 1 "
                                    "findings, 2 bad input, 4 no finding but the state budget "
-                                   "ran out (or Ctrl-C) before every rule was decided.")
+                                   "ran out before every rule was decided, 130 interrupted "
+                                   "(Ctrl-C) with no finding.")
     add_mission_arg(p)
     add_bt_arg(p)
     p.add_argument("--max-states", type=positive_int, default=DEFAULT_MAX_STATES, metavar="N",

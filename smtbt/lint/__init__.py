@@ -8,8 +8,8 @@ library (:mod:`.outcomes`). Nothing is matched against the XML.
 
 If the budget runs out (or Ctrl-C), only what was witnessed is reported (two children
 RUNNING together); the rules that need every state ("never ...") are listed as undecided.
-Ports are kept but not modelled by the compiler, so "a port written and never read" is not
-decided either (``LintReport.undecided``).
+Ports are kept but not modelled by the compiler, so on a tree with ports "a port written and
+never read" is not decided either (``LintReport.undecided``).
 """
 
 from __future__ import annotations
@@ -39,9 +39,9 @@ def lint(system: System, source: str | None = None, max_states: int = DEFAULT_MA
         why = "interrupted" if facts.interrupted else f"more than {max_states} states"
         notes.append(f"exploration stopped ({why}): only witnessed findings are reported; "
                      f"undecided: {', '.join(undecided)}")
-    undecided.append(PORTS_RULE)
-    notes.append("ports are kept but not modelled"
-                 + (f" ({len(system.unmodelled)} here)" if system.unmodelled else "")
-                 + f": {PORTS_RULE} is not decided")
+    if system.unmodelled:       # a tree without ports has no port written and never read
+        undecided.append(PORTS_RULE)
+        notes.append(f"ports are kept but not modelled ({', '.join(system.unmodelled)}): "
+                     f"{PORTS_RULE} is not decided")
     return LintReport(tuple(findings), facts.states, facts.complete, tuple(undecided),
                       tuple(notes), facts.interrupted)
