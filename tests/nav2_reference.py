@@ -1054,8 +1054,9 @@ class _Replay:
         return {}
 
 
-def admits(xml: str, models: dict[str, Any], conditions: list[str], init: dict[str, bool | None],
-           volatile: list[str], ticks: list[list[str]], statuses: list[str | None] | None = None,
+def admits(xml: str, models: dict[str, Any], conditions: list[str],
+           init: dict[str, bool | None], volatile: list[str], ticks: list[list[str]],
+           statuses: list[str | None] | None = None,
            blackboard: dict | None = None, limit: int = 5000,
            expect: list[dict | None] | None = None) -> int | None:
     """Is there a choice of the environment's decisions (and of the volatile values before
@@ -1066,13 +1067,8 @@ def admits(xml: str, models: dict[str, Any], conditions: list[str], init: dict[s
     -> its status after the tick)? Returns None if so, else the
     index of the first tick no configuration could make. The configurations are the
     reference's whole states, merged at tick boundaries."""
-    free = [c for c in conditions if init.get(c) is None]
-    frontier = {}
-    for values in itertools.product([False, True], repeat=len(free)):
-        start = {c: (dict(zip(free, values)).get(c) if c in free else bool(init[c]))
-                 for c in conditions}
-        rt = Runtime(xml, models, conditions, start, None, blackboard)
-        frontier[rt.key()] = rt
+    frontier = {rt.key(): rt for rt in initial_configurations(xml, models, conditions, init,
+                                                              blackboard)}
     for t, want in enumerate(ticks):
         want = [e for e in want if e != "idle"]
         nxt: dict = {}
