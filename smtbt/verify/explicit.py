@@ -1,11 +1,13 @@
-"""The explicit-state engine: reachable states x Büchi automaton of the negated spec.
+"""The explicit-state engine: reachable states x automaton of the negated spec.
 
 The classical automata-theoretic check (Vardi and Wolper, LICS 1986): the spec holds iff the
-product of the system's runs with a Büchi automaton for its negation (:mod:`.buchi`, GPVW) has
-no accepting lasso. The product is explored on the fly by Couvreur's SCC-based algorithm, which
-stops at the first strongly connected part that meets every acceptance set; the counterexample is
-then a shortest path to that part in the explored product, and a loop made of shortest paths
-inside it through every acceptance set.
+product of the system's runs with an automaton for its negation has no accepting lasso. The
+automaton (:func:`smtbt.verify.tgba.automaton`, cached by spec) is GPVW's tableau of the
+rewritten formula (:mod:`.rewrite`), reduced by direct simulation (:mod:`.reduce`) and read as
+a transition-based generalised Büchi automaton (:mod:`.tgba`). The product is explored on the
+fly by Couvreur's SCC-based algorithm, which stops at the first strongly connected part that
+meets every acceptance set; the counterexample is then a shortest path to that part in the
+explored product, and a loop made of shortest paths inside it through every acceptance set.
 """
 
 from __future__ import annotations

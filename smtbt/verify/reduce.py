@@ -132,13 +132,13 @@ def simulation(aut: Buchi) -> list[set[int]]:
     sim = [{r for r in range(n)
             if aut.pos[r] <= aut.pos[q] and aut.neg[r] <= aut.neg[q] and acc[q] <= acc[r]}
            for q in range(n)]
-    succ = [sorted(s) for s in aut.succ]
+    succ = aut.succ
     changed = True
     while changed:
         changed = False
         for q in range(n):
             bad = [r for r in sim[q] if r != q
-                   and not all(any(r2 in sim[q2] for r2 in succ[r]) for q2 in succ[q])]
+                   and not all(not sim[q2].isdisjoint(succ[r]) for q2 in succ[q])]
             if bad:
                 sim[q].difference_update(bad)
                 changed = True
