@@ -222,10 +222,10 @@ def test_signal_saves_and_resume_matches_an_uninterrupted_run(tmp_path: Path, si
 def test_periodic_saves_are_whole_checkpoints(tmp_path: Path, monkeypatch) -> None:
     """With a save at every iteration, each file written is loadable and resumes to the
     uninterrupted result (here: the one from the middle of the run, and the first one of
-    the last deepening level). Pickup: its deepening levels 1..4 take a few hundred
-    iterations (alarm's take thousands, each saved here)."""
+    the last deepening level). Charge: its deepening goes from 2 leaves to 3 in a few dozen
+    iterations (alarm's levels take thousands, each saved here)."""
     o = SearchOptions(seed=4)
-    whole = run("pickup", o)
+    whole = run("charge", o)
     f = tmp_path / "every.ck"
     copies: list[bytes] = []
     real_save = ck.save
@@ -235,7 +235,7 @@ def test_periodic_saves_are_whole_checkpoints(tmp_path: Path, monkeypatch) -> No
         copies.append(Path(path).read_bytes())
 
     monkeypatch.setattr(ck, "save", keep)
-    again = run("pickup", o, checkpoint=f, checkpoint_every=0.0)
+    again = run("charge", o, checkpoint=f, checkpoint_every=0.0)
     monkeypatch.setattr(ck, "save", real_save)
     assert outcome(again) == outcome(whole)
     assert len(copies) > 10
@@ -244,4 +244,4 @@ def test_periodic_saves_are_whole_checkpoints(tmp_path: Path, monkeypatch) -> No
     middle = tmp_path / "middle.ck"
     for copy in (copies[len(copies) // 2], copies[levels.index(levels[-1])]):
         middle.write_bytes(copy)
-        assert outcome(run("pickup", o, resume=middle)) == outcome(whole)
+        assert outcome(run("charge", o, resume=middle)) == outcome(whole)

@@ -14,12 +14,15 @@ import json
 import signal
 import sys
 import threading
-from typing import Iterator
+from typing import TYPE_CHECKING, Iterator
 
-from ..search.mcts import Search, SearchOptions
-from ..search.synth import SynthResult, synthesize
+from ..search.options import SearchOptions
 from ..search.value import Weights
 from ..tree import to_text
+
+if TYPE_CHECKING:   # the search is imported when synth runs, not when the parser is built
+    from ..search.mcts import Search
+    from ..search.synth import SynthResult
 from .common import (add_mission_arg, file_name, finite_float, mission_of, positive_float,
                      positive_int, read_arg_text)
 
@@ -90,9 +93,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--scheduler", metavar="ADDRESS",
                    help="dask scheduler address, tcp://HOST:PORT or tls://HOST:PORT (TLS from "
                         "Dask's own configuration, docs/robustness.md)")
-    p.add_argument("--reverify", choices=("both", "explicit", "symbolic", "none"),
-                   default="both", help="engines that re-verify the answer within what is "
-                                        "left of --time-limit (default both; none: trust the "
+    p.add_argument("--reverify", choices=("auto", "both", "explicit", "symbolic", "none"),
+                   default="auto", help="engines that re-verify the answer within what is "
+                                        "left of --time-limit (default auto: as 'smtbt check', "
+                                        "explicit within its state budget, else symbolic; "
+                                        "both: explicit and a symbolic proof; none: trust the "
                                         "search's own verdict)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--out", metavar="FILE", type=file_name,
@@ -131,6 +136,7 @@ def run(args: argparse.Namespace) -> int:
         text, source = read_arg_text(args.spec, "spec")
         formula = parse_spec(text, mission, source or "--spec")
     options = options_from(args)
+    from ..search.synth import synthesize
     if args.report is not None:
         from ..export.html_report import check_target
         check_target(args.report)       # before the search, not after it

@@ -44,45 +44,14 @@ from ..mission import Mission
 from ..tree import FALLBACK, SEQUENCE, Hole, Leaf, Node, Tree, holes
 from .grammar import Grammar
 from .parallel import Evaluator
-from .prune import required_nodes, stutter_duplicate
+from .prune import cannot_cover, required_nodes, stutter_duplicate
 from .simulate import (ANSWER, DETERMINED, LIMITED, OPEN, REFUTED, UNCOVERED, UNDECIDED,
                        Evaluation, Settings, prior)
 from .space import canonical, expand
-from .value import Weights
+from .options import SearchOptions
 
 if TYPE_CHECKING:
     from .checkpoint import Checkpointer
-
-
-@dataclass(frozen=True)
-class SearchOptions:
-    """Every constant of the search; the defaults are measured by ``scripts/bench_synth.py``
-    (``docs/synthesis.md``)."""
-
-    seed: int = 1
-    time_limit: float = 60.0
-    max_leaves: int = 12
-    deepen: bool = True                # iterative deepening on the leaves (synth.py)
-    engine: str = "explicit"
-    values: str = "default"            # "default" | "paper" | "simulator" (a baseline)
-    weights: Weights = Weights()
-    uct_c: float = 0.1
-    penalty: float | None = 0.0
-    refute: bool = True
-    static: bool = True
-    transposition: bool = True
-    stutter: bool = True
-    lookahead: bool = True             # expand a child valued without a verifier call at once
-    cover: bool = True                 # prune candidates that cannot hold the spec's nodes
-    inline: bool = True
-    jobs: int = 1
-    progress: float = 1.0              # weight of simulate.fits in the children's prior
-    width: int | None = 1              # children simulated per visit (None: all, the paper)
-    max_candidates: int | None = None  # stop after this many generated candidates
-    solver_timeout: float | None = None  # seconds per Z3 query (symbolic engine)
-    max_states: int = 2_000_000        # explicit engine: states before it says unknown
-    backend: str = "local"             # where jobs > 1 run: "local" (loky) | "dask"
-    scheduler: str | None = None       # dask: the scheduler's address (tcp://, tls://)
 
 
 @dataclass
@@ -311,6 +280,11 @@ class Search:
                 if self.stutter and stutter_duplicate(child, self.conditions):
                     st.pruned_structure += 1
                     st.pruned_stutter += 1
+                    continue
+                if self.settings.required and self.settings.values == "default" and \
+                        cannot_cover(child, self.settings.required, self.level):
+                    st.pruned_structure += 1       # even with every hole live: no call,
+                    st.pruned_cover += 1           # no compile, no visit spent on it
                     continue
                 pr = prior(child, node.tree, prod, self.settings, node.v4, node.at_hole,
                            o.progress)

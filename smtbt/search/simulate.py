@@ -143,6 +143,9 @@ def evaluate(tree: Tree, parent: Tree | None, production: Production | None,
 def _evaluate(tree: Tree, parent: Tree | None, production: Production | None,
               s: Settings, deadline: float | None) -> Evaluation:
     check = get_engine(s.engine)
+    if s.required and s.values != "simulator" and cannot_cover(tree, s.required, s.max_leaves):
+        # too few leaves left even if every hole is live: no need to compile the candidate
+        return Evaluation(UNCOVERED, -math.inf, (), 0, 0.0)
     system = compile_system(s.mission, tree)
     calls = 0
     spent = 0.0

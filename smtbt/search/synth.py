@@ -82,7 +82,7 @@ MIN_REVERIFY = 0.5        # ... but at least this, even when the search used all
 
 
 REVERIFY = {"both": ("explicit", "symbolic"), "explicit": ("explicit",),
-            "symbolic": ("symbolic",), "none": ()}
+            "symbolic": ("symbolic",), "auto": ("auto",), "none": ()}
 
 
 def reverify(mission: Mission, tree: Tree, formula: L.Formula,
@@ -97,7 +97,8 @@ def reverify(mission: Mission, tree: Tree, formula: L.Formula,
     out = {}
     for name in engines if engines is not None else available_engines():
         left = max(deadline - time.perf_counter(), MIN_REVERIFY)
-        out[name] = get_engine(name)(system, formula, Options(time_limit=left)).verdict.value
+        r = get_engine(name)(system, formula, Options(time_limit=left))
+        out[r.engine if name == "auto" else name] = r.verdict.value   # auto: who decided
     return out
 
 
@@ -208,7 +209,9 @@ def synthesize(mission: Mission, options: SearchOptions = SearchOptions(),
 
     ``check_answer=False`` (or ``reverify_with="none"``) skips the re-verification (benchmarks
     measure the search alone; the answer is still the search engine's verified one);
-    ``reverify_with`` names the engines that re-verify: ``both``, ``explicit``, ``symbolic``. ``checkpoint``: save
+    ``reverify_with`` names the engines that re-verify: ``both``, ``explicit``, ``symbolic``,
+    ``auto`` (the ``check`` default: explicit within its state budget, else symbolic; the CLI's
+    default, since a symbolic proof costs ~0.5 s even on the paper's missions). ``checkpoint``: save
     the search state there every ``checkpoint_every`` seconds and when it stops without an
     answer; ``resume``: continue the search saved in that file (same mission, spec, grammar
     and options, else :class:`.checkpoint.CheckpointError`). ``stop``: when set, the search
