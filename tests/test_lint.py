@@ -50,18 +50,19 @@ def _at(location: str) -> str:
 # -- the corpus of seeded defects -------------------------------------------------------------
 
 def test_every_corpus_tree_is_indexed():
-    assert sorted(c["xml"] for c in CASES) == sorted(p.name for p in CORPUS.glob("*.xml"))
+    trees = [p.name for p in CORPUS.iterdir() if p.suffix in (".xml", ".bt")]
+    assert sorted(c["file"] for c in CASES) == sorted(trees)
 
 
-@pytest.mark.parametrize("case", CASES, ids=[c["xml"] for c in CASES])
+@pytest.mark.parametrize("case", CASES, ids=[c["file"] for c in CASES])
 def test_seeded_defect_is_found_at_its_node(case):
-    report = _lint_xml(case["xml"])
+    report = _lint_xml(case["file"])
     assert report.complete
     got = {(f.rule, _at(f.location), f.path) for f in report.findings}
     want = {(f["rule"], f["at"], f["path"]) for f in case["findings"]}
     assert got == want, (case["why"], [f.text() for f in report.findings])
     for f in report.findings:
-        assert f.location.startswith(str(CORPUS / case["xml"]) + ":")
+        assert f.location.startswith(str(CORPUS / case["file"]) + ":")
         assert "\n" not in f.message
 
 
