@@ -223,8 +223,10 @@ class Judge:
         if reason == "leaf":
             what = {ACTION: "action", CONDITION: "condition"}.get(self.kind.get(n.id, ""),
                                                                   "node")
-            extra = (": its requirement never holds when it is ticked"
-                     if what == "action" and s == SUCCESS else "")
+            extra = {("action", SUCCESS): ": its requirement never holds when it is ticked",
+                     ("condition", SUCCESS): ": it is false whenever it is ticked",
+                     ("condition", FAILURE): ": it is true whenever it is ticked"}.get(
+                         (what, s), "")
             return self._finding(_rule(s), n, f"{what} {n.label} never {WORD[s]} (returns "
                                               f"only {did}){extra}")
         if reason == "interplay":
