@@ -144,10 +144,6 @@ def _nodes(t):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="our system re-ticks a completed action that a PipelineSequence or a "
-                          "wrapping RoundRobin did not reset; BT.CPP's StatefulActionNode "
-                          "returns its SUCCESS/FAILURE again without a call")
 def test_faithful_lockstep():
     """The same seeds with the reference's faithful reading of a completed action."""
     for seed in _seeds(COUNT):

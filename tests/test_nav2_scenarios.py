@@ -732,13 +732,9 @@ def test_scn_nonblocking_skipped_child_throws():
         rt.root.execute_tick()
 
 
-# -- disagreements: what nav2/BT.CPP do and our system does not -------------------------------
+# -- former disagreements, fixed in smtbt/nodes/nav2.py (they were strict xfails) -----------
 
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="smtbt re-ticks an action that a PipelineSequence left "
-                   "SUCCESS as if it had been reset; BT.CPP's StatefulActionNode returns "
-                   "SUCCESS again without a call (reported to the nav2.py owner)")
-def test_disagree_pipeline_completed_action_keeps_its_status():
+def test_pipeline_completed_action_keeps_its_status():
     # pipeline_sequence.cpp resets its children only on FAILURE and at the end; a child that
     # succeeded keeps SUCCESS while a later one runs. Ticked again, StatefulActionNode::tick
     # (src/action_node.cpp) returns that SUCCESS without onStart: no event.
@@ -752,31 +748,21 @@ def test_disagree_pipeline_completed_action_keeps_its_status():
 
 
 @needs_nb
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="smtbt re-ticks an action that a NonblockingSequence left SUCCESS "
-                   "as if reset; BT.CPP returns SUCCESS again without a call")
-def test_disagree_nonblocking_completed_action_keeps_its_status():
+def test_nonblocking_completed_action_keeps_its_status():
     # nonblocking_sequence.cpp ticks every child at every tick and resets them only at the
     # end or on FAILURE: A, SUCCESS at tick 1, returns SUCCESS again at tick 2 (no event)
     assert agree("(NonblockingSequence A B)", [["A_s", "B_r"], ["B_s"]]) is None
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="smtbt re-ticks an action a wrapping RoundRobin left "
-                   "FAILURE as if reset; BT.CPP returns FAILURE again without a call")
-def test_disagree_round_robin_completed_action_keeps_its_status():
+def test_round_robin_completed_action_keeps_its_status():
     # round_robin_node.cpp does not reset a failed child until it ends; with a SKIPPED child
     # the count stays below the children and the wrap comes back to the failed A
     tree = "(RoundRobin wrap_around=true A (RunOnce B) C)"
     assert agree(tree, [["A_f", "B_s"], ["C_f", "A_f"], ["A_f", "C_r"], ["C_f"]]) is None
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="smtbt treats a rate-like decorator that returned "
-                   "SKIPPED as inactive; nav2's tick() set RUNNING first and executeTick keeps "
-                   "it, so the next tick is gated by the environment")
 @pytest.mark.parametrize("node", GATED)
-def test_disagree_gated_decorator_after_skipped_is_active(node):
+def test_gated_decorator_after_skipped_is_active(node):
     # rate_controller.cpp: setStatus(RUNNING) before ticking the child; the child's SKIPPED
     # is returned and TreeNode::executeTick (src/tree_node.cpp) leaves the status RUNNING.
     # Ticked again without a reset, isStatusActive(RUNNING): no first_time_, the child is not

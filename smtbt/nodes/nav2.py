@@ -101,6 +101,9 @@ PIPELINE_SEQUENCE = NodeType(
     "PipelineSequence", "control", _SRC + "control/pipeline_sequence.cpp", min_children=1,
     max_children=None, variables=_pipe_vars, enter=_pipe_enter, resume=_pipe_resume,
     can_skip=_all,
+    # an action that succeeded keeps SUCCESS until the node halts its children: ticked again
+    # on a later tick it returns SUCCESS without running (BtActionNode / StatefulActionNode)
+    keeps_child_status=lambda n, i: True,
     description="ticks its children from the first at every tick, going on past a child "
                 "that runs again if a later one ran; a failure halts all")
 
@@ -266,6 +269,9 @@ ROUND_ROBIN = NodeType(
     "RoundRobin", "control", _SRC + "control/round_robin_node.cpp",
     ports=(Port("wrap_around", "bool", False),), min_children=1, max_children=None,
     variables=_rr_vars, enter=_rr_enter, resume=_rr_resume, can_skip=_all,
+    # a child that failed keeps FAILURE until the node halts its children: with wrap_around
+    # it may be ticked again first, and then returns FAILURE without running
+    keeps_child_status=lambda n, i: True,
     description="ticks its children in turn, starting after the one that last succeeded; "
                 "fails when they all failed (wrap_around: cycling past the last)")
 
@@ -295,9 +301,9 @@ def _gated(what: str):
         return Return(RUNNING)
 
     def resume(c: Ctx, i: int, status: str) -> Action:
+        # SKIPPED: tick() had set RUNNING and executeTick keeps a status on SKIPPED
+        # (tree_node.cpp), so the node stays active
         c.set("child_running", 1 if status == RUNNING else 0)
-        if status == SKIPPED:
-            c.set("active", 0)
         if status in COMPLETED:
             c.reset_children()                    # DecoratorNode::executeTick
         return Return(status)
@@ -344,8 +350,7 @@ def _single_enter(c: Ctx) -> Action:
 
 
 def _single_resume(c: Ctx, i: int, status: str) -> Action:
-    if status == SKIPPED:
-        c.set("active", 0)
+    # SKIPPED: the status set RUNNING in tick() is kept, so the node stays active
     if status in COMPLETED:
         c.set("fired", 1)                         # first_time_ = false
         c.reset_children()                        # DecoratorNode::executeTick
@@ -384,6 +389,7 @@ def _longer_enter(c: Ctx) -> Action:
         return Return(SUCCESS)
     if c.choose("the path was updated, the robot is near the goal and the new path is "
                 "longer, for the same goal"):
+        c.set("running", 1)                       # setStatus(RUNNING), kept if it SKIPs
         return Tick(0)
     return Return(SUCCESS)                        # the child is neither ticked nor halted
 
@@ -406,6 +412,79 @@ PATH_LONGER_ON_APPROACH = NodeType(
                 "leaving a RUNNING child as it is")
 
 
+# -- NonblockingSequence (control/nonblocking_sequence.cpp) -----------------------------------
+
+def _nb_enter(c: Ctx) -> Action:
+    c.set("pending", 0)                           # all_success = true
+    return Tick(0)
+
+
+def _nb_resume(c: Ctx, i: int, status: str) -> Action:
+    if status == FAILURE:
+        c.reset_children()                        # haltChildren()
+        c.set("pending", 0)
+        return Return(FAILURE)
+    if status == RUNNING:
+        c.set("pending", 1)                       # all_success = false
+    if i + 1 < c.children:
+        return Tick(i + 1)
+    if c.test("pending", "==", 0):
+        c.reset_children()                        # haltChildren()
+        return Return(SUCCESS)
+    c.set("pending", 0)                           # a local: cleared to keep states canonical
+    return Return(RUNNING)
+
+
+NONBLOCKING_SEQUENCE = NodeType(
+    "NonblockingSequence", "control", _SRC + "control/nonblocking_sequence.cpp",
+    min_children=1, max_children=None,
+    variables=lambda n, p, kids: [Var("pending", 2)],
+    enter=_nb_enter, resume=_nb_resume,
+    # a child that completed keeps its status until the node halts its children: an action
+    # ticked again then returns it without running (StatefulActionNode::tick)
+    keeps_child_status=lambda n, i: True,
+    check=lambda n, p, kids: ("NonblockingSequence throws on a child that returns SKIPPED"
+                              if any(kids) else None),
+    description="ticks every child at every tick, even past a running one; FAILURE at the "
+                "first failure (halting all), SUCCESS when all succeeded, else RUNNING")
+
+
+# -- PersistentSequence (control/persistent_sequence.cpp) -------------------------------------
+
+def _ps_check(n: int, p: dict, kids: list[bool]) -> str | None:
+    key = str(p.get("current_child_idx", ""))
+    if not (key.startswith("{") and key.endswith("}") and len(key) > 2):
+        return ("PersistentSequence needs current_child_idx=\"{key}\", a blackboard entry "
+                "(nav2 throws without it)")
+    return None
+
+
+def _ps_resume(c: Ctx, i: int, status: str) -> Action:
+    if status == RUNNING:
+        return Return(RUNNING)
+    if status == FAILURE:
+        c.reset_children()                        # resetChildren()
+        c.set("idx", 0)
+        return Return(FAILURE)
+    if i + 1 < c.children:                        # SUCCESS or SKIPPED: the next child
+        c.set("idx", i + 1)
+        return Tick(i + 1)
+    c.reset_children()
+    c.set("idx", 0)
+    return Return(SUCCESS)
+
+
+PERSISTENT_SEQUENCE = NodeType(
+    "PersistentSequence", "control", _SRC + "control/persistent_sequence.cpp",
+    ports=(Port("current_child_idx", "str"),), min_children=1, max_children=None,
+    # the index lives on the blackboard: a halt does not reset it (assumed written by this
+    # node only; the usual Script that sets it to 0 at the start agrees with the initial value)
+    variables=lambda n, p, kids: [Var("idx", n, kept_on_halt=True)],
+    enter=lambda c: Tick(c.get("idx")), resume=_ps_resume, check=_ps_check,
+    description="a Sequence whose place is a blackboard entry: it resumes at the child that "
+                "ran, also after a halt; a failure starts it over")
+
+
 NAV2 = (PIPELINE_SEQUENCE, RECOVERY_NODE, ROUND_ROBIN, RATE_CONTROLLER, DISTANCE_CONTROLLER,
         SPEED_CONTROLLER, GOAL_UPDATED_CONTROLLER, SINGLE_TRIGGER, GOAL_UPDATER,
-        PATH_LONGER_ON_APPROACH)
+        PATH_LONGER_ON_APPROACH, NONBLOCKING_SEQUENCE, PERSISTENT_SEQUENCE)
