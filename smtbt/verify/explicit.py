@@ -44,9 +44,17 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
         return Result(Verdict.UNKNOWN, ENGINE, seconds=time.perf_counter() - t0,
                       method="product", reason=str(e), stats={"limit": e.kind})
     states, succ, first = graph
-    aut = automaton(L.Not(formula), frozenset(system.events))
+    observe = _observed(system, formula)
+    st = stepper(system, observe)
+    # event index -> name, from the transitions (every state's event is one); asking
+    # system.events costs a walk over the whole mission on every access
+    events = {f.event: f.tr.event for row in st.table for f in row}
+    conditions = system.conditions
+    spec_events = frozenset(a.name for a in L.atoms(formula)) - frozenset(conditions)
+    aut = automaton(L.Not(formula), spec_events)
     try:
-        found, product_size = _search(system, states, succ, first, aut, options, deadline)
+        found, product_size = _search(events, conditions, states, succ, first, aut,
+                                      options, deadline)
     except _Limit as e:
         return Result(Verdict.UNKNOWN, ENGINE, seconds=time.perf_counter() - t0,
                       method="product", reason=str(e),
@@ -58,13 +66,12 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
         return Result(Verdict.HOLDS, ENGINE, seconds=time.perf_counter() - t0, method="product",
                       stats=stats)
     prefix, loop = found
-    st = stepper(system, _observed(system, formula))
     run = [states[i] for i in prefix + loop]
     conds = st.settle(run, len(prefix))
 
     def step(k: int) -> Step:
         pc, _, ctr, ev = run[k]
-        return Step(system.events[ev], st.conds(conds[k]), ctr, pc,
+        return Step(events[ev], st.conds(conds[k]), ctr, pc,
                     system.locations[pc].tick_start)
 
     lasso = Lasso(tuple(step(k) for k in range(len(prefix))),
@@ -94,7 +101,7 @@ def _reachable(system: System, avoid: frozenset[str], max_states: int, deadline:
     if key in cache:
         return cache[key]
     st = stepper(system, observe)
-    banned = {i for i, e in enumerate(system.events) if e in avoid}
+    banned = {i for i, e in enumerate(system.events) if e in avoid} if avoid else set()
     ids: dict[State, int] = {}
     states: list[State] = []
     succ: list[list[int]] = []
@@ -152,9 +159,10 @@ class _Labels:
     ``step(q, letter)`` (the edges of automaton state ``q`` that read it) is computed once per
     (q, letter) and then looked up. An edge is coded ``target << sets | marks``."""
 
-    def __init__(self, system: System, states: list[State], aut: Tgba) -> None:
-        events = {e: i for i, e in enumerate(system.events)}
-        bit = {c: 1 << i for i, c in enumerate(system.conditions)}
+    def __init__(self, names: dict[int, str], conditions: tuple[str, ...],
+                 states: list[State], aut: Tgba) -> None:
+        events = {e: i for i, e in names.items()}
+        bit = {c: 1 << i for i, c in enumerate(conditions)}
         read = {a for out in aut.edges for e in out for a in e[1] | e[2]}
         cmask = sum(bit[a] for a in read if a in bit)
         seen_ev = {events[a] for a in read if a in events}
@@ -212,8 +220,9 @@ class _Adjacency(dict):
         return out
 
 
-def _search(system: System, states: list[State], succ: list[list[int]], first: list[int],
-            aut: Tgba, options: Options, deadline: float | None):
+def _search(events: dict[int, str], conditions: tuple[str, ...], states: list[State],
+            succ: list[list[int]], first: list[int], aut: Tgba, options: Options,
+            deadline: float | None):
     """On-the-fly emptiness check of the product (Couvreur, FM 1999: one DFS that keeps a stack
     of SCC roots with the union of the acceptance marks inside each, and stops as soon as a
     strongly connected part of the product meets every acceptance set; marks are on the
@@ -223,7 +232,7 @@ def _search(system: System, states: list[State], succ: list[list[int]], first: l
     Returns ((prefix, loop) as system state indices, or None) and the product states seen.
     The lasso is then made short by breadth-first searches in the explored product.
     """
-    labels = _Labels(system, states, aut)
+    labels = _Labels(events, conditions, states, aut)
     nq = aut.size
     sh = aut.sets
     low = (1 << sh) - 1                 # the marks in a coded edge; all of them: accepting
