@@ -18,6 +18,7 @@ import pytest
 
 from smtbt.mission import load_mission, parse_mission
 from smtbt.search import mcts
+from smtbt.search import synth as synth_module
 from smtbt.search.mcts import SearchOptions
 from smtbt.search.simulate import LIMITED, Evaluation, Settings, evaluate
 from smtbt.search.synth import synthesize
@@ -128,9 +129,13 @@ def test_engines_stop_at_the_deadline_in_process(hard) -> None:
 
 
 def test_synth_time_limit_with_expensive_calls(hard) -> None:
-    """Every verifier call of this search would take minutes: the search still stops."""
+    """Every candidate of this search is expensive: the spec needs ten of the 18 actions
+    (the cover rule starts deepening at 10 leaves), over 18 volatile conditions. The search
+    still stops on time. (The mission's own spec now has a 3-leaf answer that deepening finds
+    at once, in cheap calls.)"""
     mission, _ = hard
-    p, wall = smtbt("synth", str(mission), "--time-limit", "1", "--json")
+    spec = " & ".join(f"G F A{i}_s" for i in range(10))
+    p, wall = smtbt("synth", str(mission), "--spec", spec, "--time-limit", "1", "--json")
     assert p.returncode == 1, p.stderr
     out = json.loads(p.stdout)
     assert out["reason"] == "time" and not out["found"] and out["tree"] is None
@@ -197,8 +202,10 @@ def test_an_iteration_cut_by_time_is_not_applied(monkeypatch, tmp_path: Path) ->
 
     f = tmp_path / "cut.ck"
     monkeypatch.setattr(mcts, "Evaluator", Flaky)
+    monkeypatch.setattr(synth_module, "Evaluator", Flaky)   # the deepening levels share one
     cut = synthesize(load_mission("alarm"), o, check_answer=False, checkpoint=f)
     monkeypatch.setattr(mcts, "Evaluator", real)
+    monkeypatch.setattr(synth_module, "Evaluator", real)
     assert cut.reason == "time" and not cut.found
     done = synthesize(load_mission("alarm"), replace(o, time_limit=30), check_answer=False,
                       resume=f)

@@ -168,6 +168,7 @@ def _levels(mission, formula, grammar, options, progress, stop, stack, level, to
     stats = Stats()
     elapsed = 0.0                       # seconds searched, over every level and session
     history: list[tuple[float, float]] = []
+    base = 0.0                          # seconds searched in earlier sessions
     ev = None
     while True:
         search = Search(mission, formula, grammar, options, progress, stop, level=level)
@@ -180,12 +181,13 @@ def _levels(mission, formula, grammar, options, progress, stop, stack, level, to
             from . import checkpoint as ck
             ck.restore(search, data, str(resume))
             stats, elapsed, data = search.stats, search.elapsed, None
+            base = elapsed
         search.stats, search.elapsed = stats, elapsed
         undecided = stats.undecided
         left = max(options.time_limit - (time.perf_counter() - session), 0.0)
         out: Outcome = search.run(saver, left, ev)
         history.extend((t + elapsed, v) for t, v in out.history)
-        elapsed = out.seconds
+        elapsed = base + time.perf_counter() - session   # the levels' set-up included
         if out.reason == "exhausted" and stats.undecided == undecided and \
                 proved == level - 1:
             proved = level
