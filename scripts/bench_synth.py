@@ -14,7 +14,7 @@ Sections (``--only`` picks some):
 * ``baselines`` "MCTS with simulator" (values from random rollouts, no verifier pruning; the
                verifier only recognises a complete answer) and size-ordered enumeration of the
                paper's grammar with the same verifier (first satisfying tree);
-* ``jobs``     leaf parallelisation, ``--jobs 2`` against 1;
+* ``jobs``     leaf parallelisation, ``--workers 2`` against 1 (``SearchOptions.jobs``; ``--jobs`` is the portfolio since issue 12);
 * ``engines``  the verifier's cost per call, explicit against symbolic, in the default search;
 * ``reverify`` the cost of re-verifying each answer with every engine.
 
@@ -202,11 +202,11 @@ def section_baselines(args, base: dict | None) -> None:
 
 
 def section_jobs(args) -> None:
-    print("\n## Leaf parallelisation: --jobs 2 against --jobs 1 (median search s)\n")
+    print("\n## Leaf parallelisation: --workers 2 against --workers 1 (median search s)\n")
     print("`all children`: every child of an expansion simulated in one batch (the paper's "
           "scheme, width=None), so the two runs do the same search; `default`: one child per "
           "visit with 1 job, J children per visit (--width J) with J jobs, which changes the "
-          "search (the search never depends on --jobs alone).\n")
+          "search (the search never depends on --workers alone).\n")
     rows = []
     for name in ("pickup", "alarm"):
         for label, kw in (("all children", dict(width=None)), ("default", {})):
