@@ -499,8 +499,11 @@ def test_ctrl_c_keeps_what_was_witnessed(monkeypatch):
         def __init__(self, st):
             self.st = st
 
-        def mask(self, conds):
-            return self.st.mask(conds)
+        def initial(self):
+            return self.st.initial()
+
+        def settle(self, states, loop):
+            return self.st.settle(states, loop)
 
         def successors(self, state):
             calls[0] += 1
@@ -508,9 +511,19 @@ def test_ctrl_c_keeps_what_was_witnessed(monkeypatch):
                 raise KeyboardInterrupt
             return self.st.successors(state)
 
-    monkeypatch.setattr(reach, "stepper", lambda system: Interrupting(real(system)))
+    monkeypatch.setattr(reach, "stepper", lambda *args: Interrupting(real(*args)))
     report = _lint_xml("reactive_573.xml")
     assert report.interrupted and not report.complete
     assert [f.rule for f in report.findings] == ["reactive-multiple-running"]
     assert "unreachable" in report.undecided
     assert any("interrupted" in n for n in report.notes)
+
+
+def test_nav2_follow_point_runs_on_by_design():
+    """nav2's follow_point.xml never succeeds (KeepRunningUntilFailure around FollowPath): the
+    idiom, not a defect; lint explores all its states and reports nothing."""
+    path = Path(__file__).parent / "corpus" / "nav2" / "follow_point.xml"
+    mission = load_mission("nav2")
+    tree, source = load_tree("@" + str(path), mission)
+    report = lint(compile_system(mission, tree, source), source)
+    assert report.complete and report.findings == ()

@@ -46,7 +46,9 @@ class Facts:
 def explore(system: System, nodes: list[NodeInfo], reactive: frozenset[int],
             max_states: int, progress: Callable[[str], None] | None = None) -> Facts:
     """Walk the reachable states (at most ``max_states``) and collect the :class:`Facts`."""
-    st = stepper(system)
+    # lazy: a volatile condition is chosen when first read in a tick, not at its start; the
+    # runs are the same up to values nobody reads, so every event and flow is the same
+    st = stepper(system, frozenset())
     n = len(nodes)
     facts = Facts([set() for _ in range(n)], [set() for _ in range(n)])
     leaf_node = {x.leaf_no: x.id for x in nodes if x.leaf_no >= 0}
@@ -89,7 +91,13 @@ def explore(system: System, nodes: list[NodeInfo], reactive: frozenset[int],
                     other = (mask & sibs[k] & -(mask & sibs[k])).bit_length() - 1
                     run, states = witness(at, step)
                     facts.together[p] = (k, other, run)
-                    facts.together_states[p] = states + ([after] if after else [])
+                    states += [after] if after else []
+                    conds = st.settle(states, len(states))   # a run of the system
+                    unknown = states[0][1] >> len(system.conditions)
+                    if unknown and len(conds) > 1:   # a free initial value, chosen when read
+                        conds[0] = (conds[0] & ~unknown) | (conds[1] & unknown)
+                    facts.together_states[p] = [(x[0], c, x[2], x[3])
+                                                for x, c in zip(states, conds)]
                 mask |= 1 << k
             else:
                 mask &= ~(1 << k)
@@ -103,19 +111,17 @@ def explore(system: System, nodes: list[NodeInfo], reactive: frozenset[int],
     flows: dict[int, list] = {}
     for index, flow in system.initial_flows:
         flows.setdefault(index, []).append(flow)
-    for conds in system.initial_conditions():
-        cmask = st.mask(conds)
-        for index, (pc, values) in enumerate(system.initial):
-            for flow in flows.get(index, [()]):
-                add(((pc, cmask, values, -1), apply(0, flow, None, None)), None)
+    for count, state in enumerate(st.initial()):   # initial conditions x System.initial
+        for flow in flows.get(count % len(system.initial), [()]):
+            add((state, apply(0, flow, None, None)), None)
     locations = system.locations
     try:
         while todo:
             key = todo.popleft()
-            facts.states += 1
-            if facts.states > max_states:
+            if facts.states >= max_states:
                 facts.complete = False
                 break
+            facts.states += 1
             if progress is not None and facts.states % 500 == 0:
                 progress(f"{facts.states} states explored")
             state, mask = key

@@ -153,19 +153,27 @@ class Judge:
         *explained* by its children when giving them back the statuses they could return but
         never do (the reported or explained ones) would let it return S: then the report is
         lower. A mission action that never fails is not reported: the tree established its
-        requirement, which is what a tree is for.
+        requirement, which is what a tree is for; nor is a node that never succeeds because a
+        child runs on by design (KeepRunningUntilFailure, ``Repeat num_cycles=-1``): the tree
+        is meant to run until something fails.
         """
         out = []
         lacking: dict[int, set[str]] = {}     # node -> the missing statuses that explain
+        self.forever: set[int] = set()        # nodes that run on instead of succeeding
         for n in reversed(self.nodes):        # children before parents
             if not self.ticked(n):
                 continue
             did, can = self.did(n), self.can(n)
             lacking[n.id] = set()
+            if SUCCESS not in can and RUNNING in can:
+                self.forever.add(n.id)        # KeepRunningUntilFailure, Repeat -1, a hole
             for s in (SUCCESS, FAILURE):
                 if s in did or s not in can:
                     continue
                 reason = self._cause(n, s, lacking)
+                if reason == "forever" and not self._special(n, s):
+                    self.forever.add(n.id)    # runs on by design: not a defect
+                    continue
                 if reason is None and not self._special(n, s):
                     lacking[n.id].add(s)      # explained by a child's report
                     continue
@@ -188,7 +196,8 @@ class Judge:
                 and SUCCESS not in self.did(self.nodes[n.children[0]]))
 
     def _cause(self, n: NodeInfo, s: str, lacking: dict[int, set[str]]) -> str | None:
-        """"leaf", "interplay", "structure", or None when a child explains it."""
+        """"leaf", "interplay", "structure", "forever" (a child that runs on instead of
+        succeeding, by its type, is why), or None when a child's finding explains it."""
         if not isinstance(n.tree, Node):
             return "leaf"
         kids = [self.nodes[c] for c in n.children]
@@ -198,6 +207,8 @@ class Judge:
         more = [frozenset(self.did(k)) | lacking.get(k.id, set()) for k in kids]
         if more != now and s in returns_over(n.tree, more):
             return None
+        if s == SUCCESS and any(k.id in self.forever for k in kids):
+            return "forever"      # a child runs on by design (the idiom "run until failure")
         return "structure"
 
     def _outcome_finding(self, n: NodeInfo, s: str, reason: str) -> Finding:
