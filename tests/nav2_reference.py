@@ -244,6 +244,18 @@ class Action(Node):
         return {"s": SUCCESS, "r": RUNNING, "f": FAILURE}[x]
 
 
+class SyncAction(Action):
+    """A mission action as a ``BT::SyncActionNode`` (src/action_node.cpp): its tick runs at
+    every tick, whatever its status (nav2's selectors and path utilities are such nodes);
+    it never returns RUNNING (its model's running bound must be 0)."""
+
+    def tick(self) -> str:
+        if self.model.running_bound:
+            raise TreeError(f"{self.id}: a SyncActionNode cannot run")
+        self.k = 0
+        return self._step()
+
+
 class Condition(Node):
     """``BT::SimpleConditionNode`` (src/condition_node.cpp): the callback at every tick."""
 
@@ -871,6 +883,9 @@ class LeafModel:
     running_bound: int = 0
     may_fail: bool = False
 
+    def __deepcopy__(self, memo):          # read only: shared by every copy of a runtime
+        return self
+
 
 def models_from_mission(mission: Any) -> dict[str, LeafModel]:
     """Leaf models from a mission object (duck-typed: ``actions`` with ``name``, ``requires``,
@@ -920,8 +935,10 @@ class Runtime:
 
     def __init__(self, xml: str, models: dict[str, Any], conditions: list[str],
                  init: dict[str, bool], chooser: Any, blackboard: dict | None = None,
-                 classes: dict[str, type[Node]] | None = None):
+                 classes: dict[str, type[Node]] | None = None,
+                 sync: frozenset[str] = frozenset()):
         self.classes = dict(CLASSES, **(classes or {}))
+        self.sync = sync                     # action IDs that are SyncActionNodes
         self.returned: dict[str, str] = {}   # node name -> what it returned in this tick
         self.models, self.conditions = models, list(conditions)
         self.world = {c: bool(init[c]) for c in conditions}
@@ -939,7 +956,8 @@ class Runtime:
         if tag in self.models:
             if kids:
                 raise TreeError(f"action {tag} with children")
-            return Action(self, name, tag, ports, model=self.models[tag])
+            cls = SyncAction if tag in self.sync else Action
+            return cls(self, name, tag, ports, model=self.models[tag])
         if tag in self.conditions:
             if kids:
                 raise TreeError(f"condition {tag} with children")
@@ -998,11 +1016,11 @@ class RefTick:
 
 
 def run(xml: str, models: dict[str, Any], conditions: list[str], init: dict[str, bool],
-        volatile: list[str], chooser: Any, ticks: int, blackboard: dict | None = None
-        ) -> list[RefTick]:
+        volatile: list[str], chooser: Any, ticks: int, blackboard: dict | None = None,
+        sync: frozenset[str] = frozenset()) -> list[RefTick]:
     """Tick the tree ``ticks`` times; before every tick but the first the chooser gives the
     volatile conditions new values (as ``btcpp_harness.run_tree`` does)."""
-    rt = Runtime(xml, models, conditions, init, chooser, blackboard)
+    rt = Runtime(xml, models, conditions, init, chooser, blackboard, sync=sync)
     out = []
     for t in range(ticks):
         if t > 0:
@@ -1058,7 +1076,8 @@ def admits(xml: str, models: dict[str, Any], conditions: list[str],
            init: dict[str, bool | None], volatile: list[str], ticks: list[list[str]],
            statuses: list[str | None] | None = None,
            blackboard: dict | None = None, limit: int = 5000,
-           expect: list[dict | None] | None = None) -> int | None:
+           expect: list[dict | None] | None = None,
+           sync: frozenset[str] = frozenset()) -> int | None:
     """Is there a choice of the environment's decisions (and of the volatile values before
     each tick, and of the initial values ``init`` leaves as None) under which the reference
     makes exactly these ticks (lists of event names; ``[]`` or ``["idle"]``: no event), and
@@ -1068,7 +1087,7 @@ def admits(xml: str, models: dict[str, Any], conditions: list[str],
     index of the first tick no configuration could make. The configurations are the
     reference's whole states, merged at tick boundaries."""
     frontier = {rt.key(): rt for rt in initial_configurations(xml, models, conditions, init,
-                                                              blackboard)}
+                                                              blackboard, sync=sync)}
     for t, want in enumerate(ticks):
         want = [e for e in want if e != "idle"]
         nxt: dict = {}
@@ -1166,11 +1185,11 @@ def tick_outcomes(rt: Runtime, volatile: list[str], first: bool):
 
 
 def initial_configurations(xml: str, models, conditions, init: dict, blackboard=None,
-                           classes=None) -> list[Runtime]:
+                           classes=None, sync: frozenset[str] = frozenset()) -> list[Runtime]:
     free = [c for c in conditions if init.get(c) is None]
     out = []
     for values in itertools.product([False, True], repeat=len(free)):
         start = {c: (dict(zip(free, values))[c] if c in free else bool(init[c]))
                  for c in conditions}
-        out.append(Runtime(xml, models, conditions, start, None, blackboard, classes))
+        out.append(Runtime(xml, models, conditions, start, None, blackboard, classes, sync))
     return out

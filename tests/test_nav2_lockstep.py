@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import os
 import random
+from pathlib import Path
 
 import pytest
 
@@ -304,3 +305,85 @@ def test_trace_equivalence_can_fail():
     trace, only_system, only_reference = first_difference(
         system("(PipelineSequence (GoalUpdater A) E)"), 4, xml=to_xml(rate))
     assert only_reference and not only_system     # the reference may skip A: we may not
+
+
+# -- nav2's shipped trees (tests/corpus/nav2, unchanged XML) ------------------------------------
+
+CORPUS = sorted((Path(__file__).parent / "corpus" / "nav2").glob("*.xml"))
+NOT_IN_REFERENCE = {"RetryUntilSuccessful", "SequenceWithMemory", "Repeat"}
+
+
+def _corpus_case(path, sync: bool):
+    """The tree's XML as nav2 ships it, our system for it under the bundled nav2 mission
+    (trimmed to the conditions the tree or a leaf model reads: the stepper would otherwise
+    choose all twenty volatile conditions at every tick), and the leaf models. ``sync``:
+    the running-bound-0 actions are BT::SyncActionNodes, as nav2's selectors and path
+    utilities are (SyncActionNode / ActionNodeBase: ticked again, they run again)."""
+    import dataclasses
+    import xml.etree.ElementTree as ET
+
+    from smtbt.mission import load_mission
+    from smtbt.syntax.btcpp import parse_xml
+    text = path.read_text()
+    tags = {e.tag for e in ET.fromstring(text).iter()}
+    if tags & NOT_IN_REFERENCE:
+        return None
+    full = load_mission("nav2")
+    read = {c for a in full.actions for lits in (a.requires, a.results, a.on_running,
+                                                  a.on_failure) for c, _ in lits}
+    conds = tuple(c for c in full.conditions if c in tags or c in read)
+    mission = dataclasses.replace(full, conditions=conds,
+                                  volatile=tuple(c for c in full.volatile if c in conds),
+                                  init=tuple((c, v) for c, v in full.init if c in conds))
+    system = compile_system(mission, parse_xml(text, str(path), mission), str(path))
+    models = R.models_from_mission(mission)
+    sync_ids = frozenset(a for a, m in models.items() if sync and m.running_bound == 0)
+    return text, mission, system, models, sync_ids
+
+
+def _corpus_lockstep(path, seeds: int, sync: bool, walk: bool = True) -> str | None:
+    case = _corpus_case(path, sync)
+    if case is None:
+        return None
+    text, mission, system, models, sync_ids = case
+    conds, vol, fixed = list(mission.conditions), list(mission.volatile), dict(mission.init)
+    for seed in range(seeds):
+        rng = random.Random(seed)
+        init = {c: fixed.get(c, rng.random() < 0.5) for c in conds}
+        ticks = R.run(text, models, conds, init, vol, R.RandomChooser(rng), 15, sync=sync_ids)
+        events, ends = tick_events([t.events for t in ticks])
+        bad = first_mismatch(system, events, ends)
+        if bad is not None:
+            return f"{path.name} seed {seed}: the reference's run leaves ours at {events[:bad + 1]}"
+        if walk:
+            ticks = system_walk(system, rng, 30)
+            t = R.admits(text, models, conds, {c: fixed.get(c) for c in conds}, vol, ticks,
+                         sync=sync_ids)
+            if t is not None:
+                return f"{path.name} seed {seed}: our run is not the reference's: {ticks[:t + 1]}"
+    return None
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("path", CORPUS, ids=lambda p: p.stem)
+def test_shipped_trees_lockstep(path):
+    """nav2's shipped trees (the 13 whose nodes the reference has), both directions, with
+    every action a StatefulActionNode (the harness's leaves): the same runs."""
+    if _corpus_case(path, False) is None:
+        pytest.skip("uses a BT.CPP node the nav2 reference does not implement")
+    big = len(_corpus_case(path, False)[2].transitions) > 5000
+    assert _corpus_lockstep(path, 2 if big else 6, sync=False) is None
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="our system keeps the SUCCESS of every completed action under a "
+                          "PipelineSequence; nav2's selectors and path utilities are "
+                          "SyncActionNode/ActionNodeBase leaves, which run again when ticked "
+                          "again (reported to the nav2.py owner)")
+def test_shipped_tree_with_nav2_leaf_classes():
+    """navigate_w_replanning_time.xml with nav2's own leaf classes: ControllerSelector and
+    PlannerSelector (running bound 0) are SyncActionNodes, re-run at every tick of the
+    PipelineSequence; FollowPath and ComputePathToPose are BtActionNodes."""
+    path = next(p for p in CORPUS if p.stem == "navigate_w_replanning_time")
+    problem = _corpus_lockstep(path, 6, sync=True)
+    assert problem is None, problem
