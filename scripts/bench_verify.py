@@ -31,10 +31,10 @@
    * The ratio is ours / Spot on these totals (< 2 is the target), and on the part after the
      graph ("check"), which is the automaton and product work alone.
 
-   Medians of ``--runs`` runs each; the sides alternate run by run (graph, ours, Spot), so
-   machine load hits both alike. A member that checks in well under ``BATCH`` seconds
-   repeats each side n times per run (fresh systems made outside the clock; the same n on
-   both sides) and reports the time per check.
+   Medians of ``--runs`` runs each (fresh systems, made outside the clock); the sides
+   alternate run by run (graph, ours, Spot), so machine load hits both alike. A member that
+   checks in well under ``BATCH`` seconds gets up to 50 times more runs, so that scheduler
+   preemptions of a few ms on a shared machine do not decide a sub-millisecond median.
 
 Every engine gets a freshly compiled system per run (no result cache); the symbolic engine
 keeps its per-mission LTL templates, as it does inside the synthesizer.
@@ -268,8 +268,8 @@ def fam_objects(k: int) -> tuple[str, str, str]:
 
 FAMILIES = {
     "patrol": (fam_patrol, (2, 3, 4, 5, 6, 7, 8)),
-    "patrol-order": (fam_patrol_order, (2, 3, 4, 5, 6, 7)),
-    "charge-patrol": (fam_charge_patrol, (2, 3, 4, 5, 6)),
+    "patrol-order": (fam_patrol_order, (2, 3, 4, 5, 6, 7, 8)),
+    "charge-patrol": (fam_charge_patrol, (2, 3, 4, 5, 6, 7)),
     "useless": (fam_useless, (1, 8, 32, 128)),
     "objects": (fam_objects, (1, 2, 3, 4)),
 }
@@ -302,7 +302,7 @@ def spot_graph(system, graph, formula):
     return aut
 
 
-BATCH = 0.025       # seconds: a "run" of a small member repeats the check to last this long
+BATCH = 0.025       # seconds: members that check faster get more runs (up to 50x)
 
 
 def family_row(name: str, k: int, runs: int, max_states: int) -> tuple[list[str], list[float]]:
@@ -319,39 +319,37 @@ def family_row(name: str, k: int, runs: int, max_states: int) -> tuple[list[str]
         tree = parse_tree(tree_text)
         t0 = time.perf_counter()
         check(compile_system(m, tree), m.spec, "explicit")      # warm-up: imports, parsers
-        # Small members repeat each side n times per run (fresh systems, made outside the
-        # clock), so that a scheduler preemption of a few ms on this shared machine does not
-        # decide a sub-millisecond median; every figure is per check.
-        n = max(1, min(200, int(BATCH / max(time.perf_counter() - t0, 1e-6))))
+        # Small members take n times more runs: on this shared machine a scheduler
+        # preemption of a few ms hits some of the sub-millisecond checks, and a median over
+        # many single checks ignores them (a mean over a batch would not).
+        n = max(1, min(50, int(BATCH / max(time.perf_counter() - t0, 1e-6))))
         t_graph, t_ours, t_spot, t_conv = [], [], [], []
         r = None
         spot_holds = None
-        for _ in range(runs):
-            systems = [compile_system(m, tree) for _ in range(n)]
-            observe = explicit._observed(systems[0], m.spec)
+        g = None
+        for _ in range(runs * n):
+            system = compile_system(m, tree)
+            observe = explicit._observed(system, m.spec)
             gc.collect()                # a collection of earlier garbage inside a timed part
             t0 = time.perf_counter()
-            for system in systems:
-                graph = explicit._reachable(system, frozenset(), max_states, None, None,
-                                            observe)
-            t_graph.append((time.perf_counter() - t0) / n)
-            systems = [compile_system(m, tree) for _ in range(n)]   # ours from scratch
+            graph = explicit._reachable(system, frozenset(), max_states, None, None, observe)
+            t_graph.append(time.perf_counter() - t0)
+            system = compile_system(m, tree)          # ours from scratch: graph included
+            for cache in (tgba._automaton, buchi._automaton, buchi.translate):
+                cache.cache_clear()                   # cold, as Spot's translation is
             gc.collect()
             t0 = time.perf_counter()
-            for system in systems:
-                for cache in (tgba._automaton, buchi._automaton, buchi.translate):
-                    cache.cache_clear()                           # cold, as Spot's is
-                r = check(system, m.spec, "explicit", Options(max_states=max_states))
-            t_ours.append((time.perf_counter() - t0) / n)
-            t0 = time.perf_counter()
-            g = spot_graph(systems[0], graph, m.spec)
-            t_conv.append(time.perf_counter() - t0)
+            r = check(system, m.spec, "explicit", Options(max_states=max_states))
+            t_ours.append(time.perf_counter() - t0)
+            if g is None:
+                t0 = time.perf_counter()
+                g = spot_graph(system, graph, m.spec)
+                t_conv.append(time.perf_counter() - t0)
             gc.collect()
             t0 = time.perf_counter()
-            for _ in range(n):
-                neg = spot.translate(spot.formula(negated), dict=g.get_dict())
-                spot_holds = not g.intersects(neg)
-            t_spot.append((time.perf_counter() - t0) / n)
+            neg = spot.translate(spot.formula(negated), dict=g.get_dict())
+            spot_holds = not g.intersects(neg)
+            t_spot.append(time.perf_counter() - t0)
         assert r is not None
         if r.verdict is not (Verdict.HOLDS if expect else Verdict.VIOLATED) \
                 or spot_holds is not expect:
@@ -370,8 +368,8 @@ def family_row(name: str, k: int, runs: int, max_states: int) -> tuple[list[str]
 
 
 def families_table(names: list[str], runs: int, max_states: int) -> None:
-    print(f"## Explicit engine against Spot (median ms of {runs} runs; ratio = ours / Spot "
-          f"with the graph, (without))")
+    print(f"## Explicit engine against Spot (median ms of {runs} runs, more for small members; "
+          f"ratio = ours / Spot with the graph, (without))")
     print()
     head = ["family", "K"]
     for what in ("holds", "violated"):
