@@ -92,7 +92,8 @@ def random_tree(rng: random.Random, depth: int, leaves: list[str] | None = None,
 
 
 # nav2's nodes (smtbt/nodes/nav2.py) and the BT.CPP nodes the nav2 reference implements
-NAV2_MANY = ["PipelineSequence", "RoundRobin", "RecoveryNode", "NonblockingSequence"]
+NAV2_MANY = ["PipelineSequence", "RoundRobin", "RecoveryNode", "NonblockingSequence",
+             "PersistentSequence"]
 NAV2_ONE = ["RateController", "DistanceController", "SpeedController", "GoalUpdatedController",
             "SingleTrigger", "GoalUpdater", "PathLongerOnApproach"]
 NAV2_BTCPP_MANY = ["Sequence", "Fallback", "ReactiveSequence", "ReactiveFallback"]
@@ -126,6 +127,8 @@ def random_nav2_tree(rng: random.Random, depth: int, leaves: list[str] | None = 
             kids = tuple(sub() for _ in range(rng.randint(1, 3)))
         if kind == "RoundRobin":
             attrs = (("wrap_around", rng.choice(["true", "false"])),)
+        elif kind == "PersistentSequence":     # its own blackboard entry, 0 at the start
+            attrs = (("current_child_idx", "{ps%d}" % rng.randrange(10**6)),)
         return Node(kind, kids, attrs)
     kind = rng.choice(one if rng.random() < 0.6 else NAV2_BTCPP_ONE)
     attrs = ()

@@ -996,6 +996,17 @@ class Runtime:
                 tuple(sorted(self.blackboard.items())))
 
 
+def persistent_entries(xml: str) -> dict[str, int]:
+    """The blackboard a tree's PersistentSequence nodes start from: each ``{key}`` at 0 (the
+    ``Script code="key := 0"`` nav2's trees run first)."""
+    out = {}
+    for el in ET.fromstring(xml).iter("PersistentSequence"):
+        raw = el.attrib.get("current_child_idx", "").strip()
+        if raw.startswith("{") and raw.endswith("}"):
+            out[raw[1:-1]] = 0
+    return out
+
+
 def _main_tree(xml: str) -> ET.Element:
     root = ET.fromstring(xml)
     main = root.attrib.get("main_tree_to_execute")

@@ -60,7 +60,8 @@ def reference_run(xml: str, rng: random.Random, restart_completed: bool):
     init = {"C1": rng.random() < 0.5, "C2": True}
     R.Runtime.restart_completed = restart_completed
     try:
-        ticks = R.run(xml, MODELS, CONDS, init, VOLATILE, R.RandomChooser(rng), TICKS)
+        ticks = R.run(xml, MODELS, CONDS, init, VOLATILE, R.RandomChooser(rng), TICKS,
+                      blackboard=R.persistent_entries(xml))
     finally:
         R.Runtime.restart_completed = False
     return tick_events([t.events for t in ticks])
@@ -82,7 +83,8 @@ def system_walk(system, rng: random.Random, n: int) -> list[list[str]]:
 def reference_admits(xml: str, ticks, restart_completed: bool) -> int | None:
     R.Runtime.restart_completed = restart_completed
     try:
-        return R.admits(xml, MODELS, CONDS, {"C1": None, "C2": True}, VOLATILE, ticks)
+        return R.admits(xml, MODELS, CONDS, {"C1": None, "C2": True}, VOLATILE, ticks,
+                        blackboard=R.persistent_entries(xml))
     finally:
         R.Runtime.restart_completed = False
 
@@ -237,7 +239,8 @@ def first_difference(system, ticks: int, restart_completed: bool = False,
     xml = xml or to_xml(system)
     R.Runtime.restart_completed = restart_completed
     try:
-        refs = R.initial_configurations(xml, MODELS, CONDS, {"C1": None, "C2": True})
+        refs = R.initial_configurations(xml, MODELS, CONDS, {"C1": None, "C2": True},
+                                        R.persistent_entries(xml))
         layer = [(frozenset(st.initial()), {r.key(): r for r in refs}, ())]
         seen = set()
         for k in range(ticks):

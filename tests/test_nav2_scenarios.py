@@ -27,6 +27,7 @@ from __future__ import annotations
 import pytest
 
 import nav2_reference as R
+from smtbt.errors import CompileError
 from smtbt.export.btcpp import to_xml
 from smtbt.mission import parse_mission
 from smtbt.simulate import first_mismatch
@@ -452,11 +453,18 @@ def verdicts(tree: str, ticks: list[list[str]], expect=None) -> tuple[int | None
     """(the tick where the compiled system leaves the run, the tick where the reference does),
     None where it admits the whole run. ``expect``: per tick, what the reference's nodes
     (by XML name) must return in it (``name``) or be after it (``name:after``)."""
-    system = compile_system(MISSION, parse_tree(tree))
+    if tree.lstrip().startswith("<"):      # a BT.CPP XML body
+        from smtbt.syntax.btcpp import parse_xml
+        text = f'<root BTCPP_format="4"><BehaviorTree ID="M">{tree}</BehaviorTree></root>'
+        system = compile_system(MISSION, parse_xml(text, "scenario.xml", MISSION))
+    else:
+        system = compile_system(MISSION, parse_tree(tree))
     events, ends, tick_of = _flat(ticks)
     bad = first_mismatch(system, events, ends)
     model = None if bad is None else tick_of[bad]
-    ref = R.admits(to_xml(system), MODELS, [], {}, [], ticks, expect=expect)
+    xml = to_xml(system)
+    ref = R.admits(xml, MODELS, [], {}, [], ticks, expect=expect,
+                   blackboard=R.persistent_entries(xml))
     return model, ref
 
 
@@ -730,6 +738,26 @@ def test_scn_nonblocking_skipped_child_throws():
     rt.node("a").change_status(SK)
     with pytest.raises(R.TreeError):
         rt.root.execute_tick()
+
+
+PS = '<PersistentSequence name="T" current_child_idx="{k}"><A/><B/><C/></PersistentSequence>'
+
+
+@pytest.mark.xfail(strict=True, raises=CompileError,
+                   reason="smtbt refuses every PersistentSequence: its current_child_idx port "
+                          "must be a {blackboard} entry (nav2.py's check), and parse_port "
+                          "refuses blackboard entries for every port (reported)")
+def test_scn_persistent_sequence_behavior():
+    # test_persistent_sequence.cpp, test_behavior (the index starts at 0; the test's write of
+    # 1 to the blackboard between ticks, by no node of the tree, is not expressible)
+    assert agree(PS, [["A_r"], ["A_s", "B_r"], ["B_f"], ["A_s", "B_s", "C_r"], ["C_s"]],
+                 [{"T": RN}, {"T": RN}, {"T": F}, {"T": RN}, {"T": S}]) is None
+    assert agree(PS, [["A_r"], ["A_s", "B_r"], ["A_s"]]) == 2       # it resumes at B
+    # a halt does not reset the index (it lives on the blackboard): after the
+    # ReactiveSequence halts it, it resumes at B
+    tree = f"<ReactiveSequence><Inverter><D/></Inverter>{PS}</ReactiveSequence>"
+    assert agree(tree, [["D_f", "A_s", "B_r"], ["D_s", "B_h"], ["D_f", "B_r"]]) is None
+    assert agree(tree, [["D_f", "A_s", "B_r"], ["D_s", "B_h"], ["D_f", "A_s"]]) == 2
 
 
 # -- former disagreements, fixed in smtbt/nodes/nav2.py (they were strict xfails) -----------
