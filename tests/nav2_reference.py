@@ -216,9 +216,6 @@ class Action(Node):
             return self._step()
         if self.status == RUNNING:
             return self._step()             # onRunning
-        if self.rt.restart_completed:       # a diagnostic reading, not BT.CPP's (see Runtime)
-            self.k = 0
-            return self._step()
         return self.status                  # completed and not reset: no call
 
     def halt(self) -> None:
@@ -927,11 +924,6 @@ class RandomChooser:
 
 class Runtime:
     """A built tree, its world (condition values, blackboard) and the events of the tick."""
-
-    # Diagnostic only: an action ticked again while SUCCESS/FAILURE starts afresh, as if it
-    # had been reset (not what StatefulActionNode does). Lets a test look past that one
-    # known disagreement to the next.
-    restart_completed = False
 
     def __init__(self, xml: str, models: dict[str, Any], conditions: list[str],
                  init: dict[str, bool], chooser: Any, blackboard: dict | None = None,

@@ -13,11 +13,7 @@ volatile and environment choices:
 The BT.CPP half of the reference is itself checked against the real BT.CPP 4.8.2
 (``behaviortreepy``) on random trees of those BT.CPP nodes.
 
-One known disagreement is set aside by a diagnostic reading of the reference
-(``Runtime.restart_completed``): an action that a PipelineSequence (or a wrapping RoundRobin)
-left SUCCESS/FAILURE and ticks again starts afresh in our system, while BT.CPP's
-StatefulActionNode returns the old status without a call. ``test_faithful_lockstep`` runs the
-faithful reading and is a strict xfail until our system does the same.
+nav2's shipped trees (tests/corpus/nav2) run the same way from their unchanged XML.
 """
 
 from __future__ import annotations
@@ -56,14 +52,10 @@ def _case(seed: int):
     return rng, tree, system
 
 
-def reference_run(xml: str, rng: random.Random, restart_completed: bool):
+def reference_run(xml: str, rng: random.Random):
     init = {"C1": rng.random() < 0.5, "C2": True}
-    R.Runtime.restart_completed = restart_completed
-    try:
-        ticks = R.run(xml, MODELS, CONDS, init, VOLATILE, R.RandomChooser(rng), TICKS,
-                      blackboard=R.persistent_entries(xml))
-    finally:
-        R.Runtime.restart_completed = False
+    ticks = R.run(xml, MODELS, CONDS, init, VOLATILE, R.RandomChooser(rng), TICKS,
+                  blackboard=R.persistent_entries(xml))
     return tick_events([t.events for t in ticks])
 
 
@@ -80,33 +72,35 @@ def system_walk(system, rng: random.Random, n: int) -> list[list[str]]:
     return ticks
 
 
-def reference_admits(xml: str, ticks, restart_completed: bool) -> int | None:
-    R.Runtime.restart_completed = restart_completed
-    try:
-        return R.admits(xml, MODELS, CONDS, {"C1": None, "C2": True}, VOLATILE, ticks,
-                        blackboard=R.persistent_entries(xml))
-    finally:
-        R.Runtime.restart_completed = False
+def reference_admits(xml: str, ticks) -> int | None:
+    return R.admits(xml, MODELS, CONDS, {"C1": None, "C2": True}, VOLATILE, ticks,
+                    blackboard=R.persistent_entries(xml))
 
 
-def _lockstep(seed: int, restart_completed: bool) -> str | None:
+def _lockstep(seed: int) -> str | None:
     """None if both directions agree on this seed's tree, else what differs."""
     case = _case(seed)
     if case is None:
         return None
     rng, tree, system = case
     xml = to_xml(system)
-    events, ends = reference_run(xml, random.Random(seed * 7 + 1), restart_completed)
+    events, ends = reference_run(xml, random.Random(seed * 7 + 1))
     bad = first_mismatch(system, events, ends)
     if bad is not None:
         return (f"seed {seed}: {to_text(tree)}: the reference's run leaves our system at event "
                 f"{bad}: {events[:bad + 1]}")
     ticks = system_walk(system, rng, WALK)
-    t = reference_admits(xml, ticks, restart_completed)
+    t = reference_admits(xml, ticks)
     if t is not None:
         return (f"seed {seed}: {to_text(tree)}: our run is not the reference's at tick {t}: "
                 f"{ticks[:t + 1]}")
     return None
+
+
+def _nodes(t):
+    yield t
+    for c in getattr(t, "children", ()):
+        yield from _nodes(c)
 
 
 def _seeds(count: int):
@@ -121,36 +115,11 @@ def _seeds(count: int):
         seed += 1
 
 
-def _known(seed: int) -> str | None:
-    """The faithful lockstep; where it differs, whether the diagnostic reading of a completed
-    action (the one known disagreement) accounts for it: None if so."""
-    problem = _lockstep(seed, restart_completed=False)
-    if problem is None:
-        return None
-    other = _lockstep(seed, restart_completed=True)
-    return None if other is None else problem
-
-
 @pytest.mark.slow
 def test_lockstep_reference_and_system():
-    """A few hundred trees with nav2 nodes, both directions; a difference must be the known
-    one (test_faithful_lockstep)."""
+    """A few hundred trees with nav2 nodes, both directions."""
     for seed in _seeds(COUNT):
-        problem = _known(seed)
-        assert problem is None, problem
-
-
-def _nodes(t):
-    yield t
-    for c in getattr(t, "children", ()):
-        yield from _nodes(c)
-
-
-@pytest.mark.slow
-def test_faithful_lockstep():
-    """The same seeds with the reference's faithful reading of a completed action."""
-    for seed in _seeds(COUNT):
-        problem = _lockstep(seed, restart_completed=False)
+        problem = _lockstep(seed)
         assert problem is None, problem
 
 
@@ -208,7 +177,7 @@ def test_admits_can_refuse():
         bad[i][-1] = "D_h" if bad[i][-1] != "D_h" else "A_h"
         events, ends = tick_events([[("", e) for e in t] for t in bad])
         if first_mismatch(system, events, ends) is not None:
-            assert reference_admits(to_xml(system), bad, True) is not None, (seed, bad)
+            assert reference_admits(to_xml(system), bad) is not None, (seed, bad)
             refused += 1
     assert refused >= 20
 
@@ -229,47 +198,42 @@ def _system_ticks(st, system, state):
     return out
 
 
-def first_difference(system, ticks: int, restart_completed: bool = False,
-                     xml: str | None = None):
+def first_difference(system, ticks: int, xml: str | None = None):
     """Do the reference and the system make the same sequences of ticks (events per tick),
     up to ``ticks`` ticks? Both sides are nondeterministic: the sets of states each can be
     in after the same ticks are followed together (subset construction). None, or (the
     ticks so far, tick contents only the system makes, only the reference makes)."""
     st = stepper(system)
     xml = xml or to_xml(system)
-    R.Runtime.restart_completed = restart_completed
-    try:
-        refs = R.initial_configurations(xml, MODELS, CONDS, {"C1": None, "C2": True},
-                                        R.persistent_entries(xml))
-        layer = [(frozenset(st.initial()), {r.key(): r for r in refs}, ())]
-        seen = set()
-        for k in range(ticks):
-            nxt = []
-            for sset, rmap, trace in layer:
-                if (sset, frozenset(rmap)) in seen:
-                    continue
-                seen.add((sset, frozenset(rmap)))
-                s_out: dict = {}
-                for s in sset:
-                    for ev, n in _system_ticks(st, system, s):
-                        s_out.setdefault(ev, set()).add(n)
-                r_out: dict = {}
-                for r in rmap.values():
-                    for ev, _, n in R.tick_outcomes(r, VOLATILE, first=k == 0):
-                        r_out.setdefault(ev or ("idle",), {})[n.key()] = n
-                if set(s_out) != set(r_out):
-                    return trace, sorted(set(s_out) - set(r_out)), sorted(set(r_out) - set(s_out))
-                nxt += [(frozenset(s_out[ev]), r_out[ev], trace + (ev,)) for ev in s_out]
-            layer = nxt
-        return None
-    finally:
-        R.Runtime.restart_completed = False
+    refs = R.initial_configurations(xml, MODELS, CONDS, {"C1": None, "C2": True},
+                                    R.persistent_entries(xml))
+    layer = [(frozenset(st.initial()), {r.key(): r for r in refs}, ())]
+    seen = set()
+    for k in range(ticks):
+        nxt = []
+        for sset, rmap, trace in layer:
+            if (sset, frozenset(rmap)) in seen:
+                continue
+            seen.add((sset, frozenset(rmap)))
+            s_out: dict = {}
+            for s in sset:
+                for ev, n in _system_ticks(st, system, s):
+                    s_out.setdefault(ev, set()).add(n)
+            r_out: dict = {}
+            for r in rmap.values():
+                for ev, _, n in R.tick_outcomes(r, VOLATILE, first=k == 0):
+                    r_out.setdefault(ev or ("idle",), {})[n.key()] = n
+            if set(s_out) != set(r_out):
+                return trace, sorted(set(s_out) - set(r_out)), sorted(set(r_out) - set(s_out))
+            nxt += [(frozenset(s_out[ev]), r_out[ev], trace + (ev,)) for ev in s_out]
+        layer = nxt
+    return None
 
 
 @pytest.mark.slow
 def test_small_trees_trace_equivalent():
     """60 small random trees with nav2 nodes: every run of 5 ticks of either is one of the
-    other (where not, the known completed-action disagreement must account for it)."""
+    other."""
     n, seed = 0, 0
     while n < 60:
         rng = random.Random(10_000 + seed)
@@ -284,9 +248,7 @@ def test_small_trees_trace_equivalent():
         if len(system.locations) > 40:
             continue
         diff = first_difference(system, 5)
-        if diff is not None:     # the known disagreement only (test_faithful_lockstep)
-            assert first_difference(system, 5, restart_completed=True) is None, \
-                (to_text(tree), diff)
+        assert diff is None, (to_text(tree), diff)
         n += 1
 
 
