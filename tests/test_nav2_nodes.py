@@ -83,7 +83,7 @@ def fits(tree: str, ticks: list[list[str]]) -> bool:
 PIPE = "(PipelineSequence A B C)"
 # nav2's DummyNode children are set from SUCCESS to RUNNING or FAILURE without a reset; a bare
 # action left SUCCESS by the pipeline returns SUCCESS again without an event (BT.CPP's
-# StatefulActionNode; tests/test_nav2_scenarios.py has the strict xfail where we differ), an
+# StatefulActionNode; tests/test_nav2_scenarios.py has that case with bare actions), an
 # action under a pass-through GoalUpdater starts afresh (DecoratorNode::executeTick resets it)
 PIPE_G = "(PipelineSequence (GoalUpdater A) (GoalUpdater B) C)"
 

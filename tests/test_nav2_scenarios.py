@@ -19,7 +19,8 @@ Two layers, each naming the nav2 test it comes from (ros-navigation/navigation2 
 What the abstraction cannot express is said where it comes up (the goal and path values
 GoalUpdater and PathLongerOnApproach write; the distances and periods themselves; a
 DummyNode moved from SUCCESS back to RUNNING without a reset). Disagreements between the
-reference and our system are ``xfail(strict=True)`` tests at the end, with the reading.
+reference and our system are ``xfail(strict=True)`` tests with the reading; the former ones,
+fixed in smtbt since, stay as tests at the end.
 """
 
 from __future__ import annotations
@@ -491,7 +492,7 @@ def test_scn_pipeline_failure():
 def test_scn_pipeline_behavior():
     # test_pipeline_sequence.cpp, test_behavior. nav2's DummyNode goes from SUCCESS back to
     # RUNNING without a reset; a mission action cannot (a StatefulActionNode ticked while
-    # SUCCESS returns SUCCESS again: see the xfail below), an action under a pass-through
+    # SUCCESS returns SUCCESS again: see the tests at the end), an action under a pass-through
     # decorator can (DecoratorNode::executeTick resets it when it completes). B succeeds at
     # ticks 3 and 4: a bare B would return its SUCCESS again at tick 4 without an event
     # (StatefulActionNode), so B is under GoalUpdater too.
