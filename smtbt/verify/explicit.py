@@ -19,6 +19,7 @@ from typing import Callable
 from .. import logic as L
 from ..explore import State, stepper
 from ..system import System
+from .product_paths import Adjacency, bfs, bfs_from, marks
 from .tgba import Tgba, automaton
 from .result import Lasso, Options, Result, Step, Verdict
 
@@ -208,18 +209,6 @@ class _Unseen(dict):
         return -2
 
 
-class _Adjacency(dict):
-    """Successors in the explored product, computed when first asked for."""
-
-    def __init__(self, successors: Callable[[int], list[int]]) -> None:
-        super().__init__()
-        self.successors = successors
-
-    def __missing__(self, v: int) -> list[int]:
-        out = self[v] = self.successors(v)
-        return out
-
-
 def _search(events: dict[int, str], conditions: tuple[str, ...], states: list[State],
             succ: list[list[int]], first: list[int], aut: Tgba, options: Options,
             deadline: float | None):
@@ -335,73 +324,21 @@ def _search(events: dict[int, str], conditions: tuple[str, ...], states: list[St
     if found is None:
         return None, num
     members = set(found)
-    adj = _Adjacency(lambda v: [(c >> sh, c & low) for c in successors(v)
+    adj = Adjacency(lambda v: [(c >> sh, c & low) for c in successors(v)
                                 if index[c >> sh] != -2])
-    path = _bfs_from([c >> sh for c in starts], members, adj)   # a start ... first member
+    path = bfs_from([c >> sh for c in starts], members, adj)   # a start ... first member
     entry = path[-1]
     cycle = [entry]
     got = 0                              # marks on the loop so far
     for j in range(sh):
         if got >> j & 1:
             continue
-        seg = _bfs(cycle[-1], lambda m, j=j: m >> j & 1, members, adj)
+        seg = bfs(cycle[-1], lambda m, j=j: m >> j & 1, members, adj)
         for a, b in zip(seg, seg[1:]):
-            got |= _marks(adj, a, b)
+            got |= marks(adj, a, b)
         cycle += seg[1:]
-    cycle += _bfs(cycle[-1], lambda m, w: w == entry, members, adj, on_node=True)[1:]
+    cycle += bfs(cycle[-1], lambda m, w: w == entry, members, adj, on_node=True)[1:]
     # path[-1] == cycle[0] == cycle[-1] == entry
     prefix = [v // nq for v in path[:-1]]
     loop = [v // nq for v in cycle[:-1]]
     return (prefix, loop), num
-
-
-def _marks(adj, a: int, b: int) -> int:
-    """The marks of the product edges from ``a`` to ``b`` (a run may take any of them)."""
-    out = 0
-    for w, m in adj[a]:
-        if w == b:
-            out |= m
-    return out
-
-
-def _bfs_from(starts: list[int], goal: set[int], adj) -> list[int]:
-    """A shortest path (possibly of no edge) from a start node to a goal node."""
-    parent: dict[int, int] = {}
-    queue: deque[int] = deque()
-    for v in starts:
-        if v not in parent:
-            parent[v] = -1
-            queue.append(v)
-    while queue:
-        v = queue.popleft()
-        if v in goal:
-            path = [v]
-            while parent[path[-1]] != -1:
-                path.append(parent[path[-1]])
-            return path[::-1]
-        for w, _ in adj[v]:
-            if w not in parent:
-                parent[w] = v
-                queue.append(w)
-    raise AssertionError("the accepting component is not reachable")
-
-
-def _bfs(start: int, goal, members: set[int], adj, on_node: bool = False) -> list[int]:
-    """Shortest path of at least one edge from ``start``, inside ``members``, whose last edge
-    carries the wanted mark (``goal(marks)``), or (``on_node``) ends where ``goal(_, w)``."""
-    parent: dict[int, int] = {}
-    queue: deque[int] = deque([start])
-    while queue:
-        v = queue.popleft()
-        for w, m in adj[v]:
-            if w not in members:
-                continue
-            if goal(m, w) if on_node else goal(m):
-                path = [w, v]
-                while path[-1] != start:
-                    path.append(parent[path[-1]])
-                return path[::-1]
-            if w not in parent and w != start:
-                parent[w] = v
-                queue.append(w)
-    raise AssertionError("no path inside a strongly connected component")
