@@ -475,6 +475,100 @@ class RunOnce(DecoratorNode):
         return s
 
 
+class SequenceWithMemory(ControlNode):
+    """src/controls/sequence_with_memory_node.cpp: a FAILURE halts the children from the
+    current one on and keeps the index; ``halt()`` keeps it too. After a child that was IDLE
+    succeeds with more to go it emits the wake-up signal and returns RUNNING (every node of
+    a built tree has the signal: ``requiresWakeUp()``; ``tickExactlyOnce`` does not re-tick)."""
+
+    members = ("idx", "skipped")
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.idx = self.skipped = 0
+
+    def tick(self) -> str:
+        n = len(self.children)
+        if not is_active(self.status):
+            self.skipped = 0
+        self.set_status(RUNNING)
+        while self.idx < n:
+            prev = self.children[self.idx].status
+            s = self.tick_child(self.idx)
+            if s == RUNNING:
+                return s
+            if s == FAILURE:
+                for i in range(self.idx, n):
+                    self.halt_child(i)
+                return s
+            if s == SUCCESS:
+                self.idx += 1
+                if prev == IDLE and self.idx < n:
+                    return RUNNING                    # emitWakeUpSignal()
+            elif s == SKIPPED:
+                self.idx += 1
+                self.skipped += 1
+        all_skipped = self.skipped == n
+        if self.idx == n:
+            self.reset_children()
+            self.idx = self.skipped = 0
+        return SKIPPED if all_skipped else SUCCESS
+
+
+class _Loop(DecoratorNode):
+    """src/decorators/retry_node.cpp (``num_attempts``) and repeat_node.cpp (``num_cycles``):
+    the port is read at every tick (and Retry's again after a failure); -1 loops forever; after
+    a child that was IDLE ends an attempt with more to go, the wake-up signal and RUNNING."""
+
+    members = ("count",)
+    port_name, again = "", SUCCESS           # Repeat goes on after SUCCESS, Retry after FAILURE
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.count = 0
+
+    def halt(self) -> None:
+        self.count = 0
+        DecoratorNode.halt(self)
+
+    def tick(self) -> str:
+        if self.port_name not in self.ports:
+            raise TreeError(f"Missing parameter [{self.port_name}] in {self.id}")
+        limit = int(self.ports[self.port_name])
+        loop = self.count < limit or limit == -1
+        self.set_status(RUNNING)
+        while loop:
+            prev = self.child.status
+            s = self.child.execute_tick()
+            if s == IDLE:
+                raise TreeError(f"{self.id}: a child returned IDLE")
+            if s == RUNNING:
+                return RUNNING
+            if s == SKIPPED:
+                self.reset_child()
+                return SKIPPED
+            if s == self.again:
+                self.count += 1
+                loop = self.count < limit or limit == -1
+                self.reset_child()
+                if prev == IDLE and loop:
+                    return RUNNING                    # emitWakeUpSignal()
+            else:
+                self.count = 0
+                self.reset_child()
+                return s
+        self.count = 0
+        return FAILURE if self.again == FAILURE else SUCCESS
+
+
+class RetryUntilSuccessful(_Loop):
+    port_name, again = "num_attempts", FAILURE
+
+
+class Repeat(_Loop):
+    port_name, again = "num_cycles", SUCCESS
+
+
 # ---------------------------------------------------------------------------------------------
 # nav2's control nodes
 
@@ -857,8 +951,9 @@ class RecoveryDummy(DummyNode):
 
 CLASSES: dict[str, type[Node]] = {c.__name__: c for c in (
     AlwaysSuccess, AlwaysFailure, Sequence, Fallback, ReactiveSequence, ReactiveFallback,
-    Inverter, ForceSuccess, ForceFailure, KeepRunningUntilFailure, RunOnce,
-    PipelineSequence, RecoveryNode, RoundRobin, NonblockingSequence, PersistentSequence,
+    Inverter, ForceSuccess, ForceFailure, KeepRunningUntilFailure, RunOnce, SequenceWithMemory,
+    RetryUntilSuccessful, Repeat, PipelineSequence, RecoveryNode, RoundRobin, NonblockingSequence,
+    PersistentSequence,
     RateController, DistanceController, SpeedController, GoalUpdatedController, SingleTrigger,
     GoalUpdater, PathLongerOnApproach)}
 NAV2 = ("PipelineSequence", "RecoveryNode", "RoundRobin", "NonblockingSequence",

@@ -125,7 +125,8 @@ def test_lockstep_reference_and_system():
 
 # -- the reference's BT.CPP half against the real BT.CPP ----------------------------------------
 
-BTCPP_ONLY = set(NAV2_BTCPP_MANY) | set(NAV2_BTCPP_ONE)
+BTCPP_ONLY = set(NAV2_BTCPP_MANY) | set(NAV2_BTCPP_ONE) | {"SequenceWithMemory",
+                                                          "RetryUntilSuccessful", "Repeat"}
 
 
 def _btcpp_only(t) -> bool:
@@ -275,7 +276,7 @@ def test_trace_equivalence_can_fail():
 # -- nav2's shipped trees (tests/corpus/nav2, unchanged XML) ------------------------------------
 
 CORPUS = sorted((Path(__file__).parent / "corpus" / "nav2").glob("*.xml"))
-NOT_IN_REFERENCE = {"RetryUntilSuccessful", "SequenceWithMemory", "Repeat"}
+NOT_IN_REFERENCE: set[str] = set()      # every node of the 15 trees is in the reference
 
 
 def _corpus_case(path, sync: bool):
@@ -332,8 +333,8 @@ def _corpus_lockstep(path, seeds: int, sync: bool, walk: bool = True) -> str | N
 @pytest.mark.slow
 @pytest.mark.parametrize("path", CORPUS, ids=lambda p: p.stem)
 def test_shipped_trees_lockstep(path):
-    """nav2's shipped trees (the 13 whose nodes the reference has), both directions, with
-    every action a StatefulActionNode (the harness's leaves): the same runs."""
+    """nav2's 15 shipped trees, both directions, with every action a StatefulActionNode
+    (the harness's leaves): the same runs."""
     if _corpus_case(path, False) is None:
         pytest.skip("uses a BT.CPP node the nav2 reference does not implement")
     big = len(_corpus_case(path, False)[2].transitions) > 5000
