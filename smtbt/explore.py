@@ -20,7 +20,7 @@ chosen at the tick start (the read value would be lost).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Iterator
 
 from .system import TEST_OPS, System, Transition
@@ -52,6 +52,18 @@ class Stepper:
     starts: tuple[bool, ...]             # per location: volatiles change before its event
     eager: tuple[int, ...] = ()          # lazy steppers: the volatile bits chosen at tick start
     lazy: int = 0                        # lazy steppers: the volatile bits chosen when read
+    rel: tuple[tuple[int, ...], ...] = ()    # per location: the variables its guards test
+    index: dict = field(default_factory=dict)  # (pc, their values) -> transitions they allow
+
+    def _enabled(self, pc: int, vals: tuple[int, ...]) -> tuple[_Fast, ...]:
+        """The transitions from ``pc`` whose variable tests ``vals`` pass (cached)."""
+        key = (pc, tuple(vals[i] for i in self.rel[pc]))
+        got = self.index.get(key)
+        if got is None:
+            got = self.index[key] = tuple(
+                f for f in self.table[pc]
+                if not f.tests or all(fn(vals[i], k) for i, fn, k in f.tests))
+        return got
 
     def initial(self) -> Iterator[State]:
         if self.lazy:               # a lazy condition free at the start is chosen when read
@@ -94,17 +106,18 @@ class Stepper:
                                                              self.volatile_bits)
         else:
             options = [conds]
+        enabled = self._enabled(pc, vals)
         for c in options:
-            for f in self.table[pc]:
-                t = self._fire(f, c, vals)
+            for f in enabled:
+                t = self._fire(f, c, vals, False)
                 if t is not None:
                     yield f.tr, t
 
     @staticmethod
-    def _fire(f: _Fast, c: int, vals: tuple[int, ...]) -> State | None:
+    def _fire(f: _Fast, c: int, vals: tuple[int, ...], test: bool = True) -> State | None:
         if ((c & f.mask) == f.want) != f.holds:
             return None
-        if f.tests and not all(fn(vals[i], k) for i, fn, k in f.tests):
+        if test and f.tests and not all(fn(vals[i], k) for i, fn, k in f.tests):
             return None
         if f.updates:
             lst = list(vals)
@@ -121,18 +134,19 @@ class Stepper:
             options: Iterator[int] | list[int] = self._havoc(base, self.eager)
         else:
             options = [conds]
+        enabled = self._enabled(pc, vals)
         for c in options:
             unknown = c >> sh
-            for f in self.table[pc]:
+            for f in enabled:
                 need = f.mask & unknown
                 if not need:
-                    t = self._fire(f, c, vals)
+                    t = self._fire(f, c, vals, False)
                     if t is not None:
                         yield f.tr, (t[0], t[1] & ~(f.clear << sh), t[2], t[3])
                     continue
                 bits = tuple(b for b in self.volatile_bits if b & need)
                 for c2 in self._havoc(c & ~(need << sh), bits):
-                    t = self._fire(f, c2, vals)
+                    t = self._fire(f, c2, vals, False)
                     if t is not None:
                         yield f.tr, (t[0], t[1] & ~(f.clear << sh), t[2], t[3])
 
@@ -190,7 +204,8 @@ def stepper(system: System, observe: frozenset[str] | None = None) -> Stepper:
         table.append(tuple(row))
     vbits = tuple(1 << idx[c] for c in system.volatile)
     starts = tuple(loc.tick_start for loc in system.locations)
-    st = Stepper(system, tuple(table), sum(vbits), vbits, starts)
+    rel = tuple(tuple(sorted({i for f in row for i, _, _ in f.tests})) for row in table)
+    st = Stepper(system, tuple(table), sum(vbits), vbits, starts, rel=rel)
     object.__setattr__(system, "_stepper", st)
     return st
 
@@ -208,7 +223,8 @@ def _lazy(system: System, observe: frozenset[str]) -> Stepper:
         lazy = full.volatile_mask & ~eager
         st = cache[observe] = Stepper(system, full.table, full.volatile_mask,
                                       full.volatile_bits, full.starts,
-                                      tuple(b for b in full.volatile_bits if b & eager), lazy)
+                                      tuple(b for b in full.volatile_bits if b & eager), lazy,
+                                      full.rel, full.index)
         if not lazy:
             st = cache[observe] = full
     return st

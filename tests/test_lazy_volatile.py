@@ -98,3 +98,42 @@ def test_paper_mission_with_volatile_conditions(monkeypatch) -> None:
             assert lazy.verdict == eager.verdict, (text, formula)
             if lazy.verdict is Verdict.VIOLATED:
                 confirm(system, formula, lazy.counterexample)
+
+
+def test_the_judge_reads_free_conditions_off_the_target() -> None:
+    """verify.lasso's step check (free conditions read off the target, not enumerated) says
+    yes exactly when enumerating every successor finds the target: on real successors and on
+    perturbed ones (a condition flipped, another location, another counter value)."""
+    from smtbt.explore import stepper
+    from smtbt.verify.lasso import _steps_to
+    rng = random.Random(11)
+    yes = no = 0
+    for _ in range(40):
+        system = compile_system(MISSION, random_tree(rng, 3, LEAVES))
+        st = stepper(system)
+        frontier = list(st.initial())
+        seen = set(frontier)
+        for _ in range(60):
+            if not frontier:
+                break
+            s = frontier.pop(rng.randrange(len(frontier)))
+            succ = {t for _, t in st.successors(s)}
+            for t in list(succ)[:6]:
+                pc, conds, vals, ev = t
+                for cand in (t, (pc, conds ^ (1 << rng.randrange(len(system.conditions))),
+                                 vals, ev),
+                             ((pc + 1) % len(system.locations), conds, vals, ev),
+                             (pc, conds, tuple(v ^ 1 for v in vals), ev)):
+                    expect = cand in succ
+                    assert _steps_to(st, s, cand) == expect, (s, cand)
+                    yes += expect
+                    no += not expect
+                if t not in seen:
+                    seen.add(t)
+                    frontier.append(t)
+        first = {t for s0 in st.initial() for _, t in st.successors(s0)}
+        for t in list(first)[:4]:
+            assert _steps_to(st, None, t)
+            flipped = (t[0], t[1] ^ 1, t[2], t[3])
+            assert _steps_to(st, None, flipped) == (flipped in first)
+    assert yes > 100 and no > 100

@@ -63,9 +63,26 @@ def _listed(states, deadline: float | None, banned: frozenset[int] | set[int] = 
     return out
 
 
+def _sampler(system: System):
+    """A lazy stepper (volatile conditions chosen when read, so a state has no 2^volatile
+    successors to list) and a function that gives the conditions a lazy state leaves unchosen
+    random values: each such state stands for all of those valuations, all reachable."""
+    st = stepper(system, frozenset())
+    sh = len(system.conditions)
+    low = (1 << sh) - 1
+
+    def concrete(state: tuple, rng: random.Random) -> tuple:
+        unknown = state[1] >> sh
+        if not unknown:
+            return state
+        return (state[0], (state[1] & low) | (rng.getrandbits(sh) & unknown), state[2],
+                state[3])
+    return st, concrete
+
+
 def _samples(system: System, runs: int, length: int, seed: int,
              deadline: float | None = None) -> list[tuple]:
-    st = stepper(system)
+    st, concrete = _sampler(system)
     rng = random.Random(seed)
     starts = _listed(st.initial(), deadline)
     out = []
@@ -76,7 +93,7 @@ def _samples(system: System, runs: int, length: int, seed: int,
             if not nxt:
                 break
             s = rng.choice(nxt)
-            out.append(s)
+            out.append(concrete(s, rng))
     return out
 
 
@@ -234,7 +251,7 @@ def product_invariant(enc: Encoding, aut: Buchi, avoid: frozenset[str], qbits: i
         return all(atom(x) for x in aut.pos[q]) and not any(atom(x) for x in aut.neg[q])
 
     vals = []
-    st = stepper(sysm)
+    st, concrete = _sampler(sysm)
     rng = random.Random(seed)
     banned = {names[e] for e in avoid if e in names}
     try:
@@ -252,9 +269,10 @@ def product_invariant(enc: Encoding, aut: Buchi, avoid: frozenset[str], qbits: i
             if not nxt:
                 break
             s = rng.choice(nxt)
+            c = concrete(s, rng)
             reach = aut.initial if qs is None else {r for q in qs for r in aut.succ[q]}
-            qs = {r for r in reach if label(r, s)}
-            base = _valuation(enc, s)
+            qs = {r for r in reach if label(r, c)}
+            base = _valuation(enc, c)
             vals += [base + [q == v for v in range(aut.size)] for q in qs]
     n_sys = len(_valuation(enc, next(iter(st.initial()))))
     # Pairs among the state atoms, and of a state atom with an automaton atom: reorder the

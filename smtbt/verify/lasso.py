@@ -36,15 +36,44 @@ def replay(system: System, lasso: Lasso) -> None:
             raise NotARun(f"step {step.event}: ends_tick disagrees with the program counter")
     states = [_state(st, s) for s in steps]
 
-    def can_step(sources: list[State], target: State, what: str) -> None:
-        if not any(t == target for s in sources for _, t in st.successors(s)):
+    def can_step(source: State | None, target: State, what: str) -> None:
+        if not _steps_to(st, source, target):
             raise NotARun(f"{what} is not possible")
 
-    can_step(list(st.initial()), states[0], f"step 0 ({steps[0].event}) from an initial state")
+    can_step(None, states[0], f"step 0 ({steps[0].event}) from an initial state")
     for i in range(1, len(states)):
-        can_step([states[i - 1]], states[i], f"step {i} ({steps[i].event})")
+        can_step(states[i - 1], states[i], f"step {i} ({steps[i].event})")
     k = len(lasso.prefix)
-    can_step([states[-1]], states[k], f"closing the loop back to step {k} ({steps[k].event})")
+    can_step(states[-1], states[k], f"closing the loop back to step {k} ({steps[k].event})")
+
+
+def _steps_to(st, source: State | None, target: State) -> bool:
+    """Does ``source`` (None: some initial state) step to ``target``?
+
+    The conditions that may take any value before the event (the volatile ones at a tick
+    start, the free ones initially) are read off the target instead of enumerated: outside
+    what the event sets they must be the target's; what it sets could have been anything.
+    """
+    system = st.system
+    if source is None:
+        free = sum(1 << i for i, v in enumerate(system.init) if v is None)
+        fixed = sum(1 << i for i, v in enumerate(system.init) if v)
+        starts = [(pc, fixed, values) for pc, values in system.initial]
+    else:
+        pc, conds, values, ev = source
+        free = st.volatile_mask if st.starts[pc] and ev != -1 else 0
+        starts = [(pc, conds & ~free, values)]
+    for pc, base, values in starts:
+        for f in st.table[pc]:
+            if f.event != target[3] or f.tr.target != target[0]:
+                continue
+            known = base | (target[1] & free & ~f.clear)
+            loose = [1 << i for i in range(len(system.conditions)) if free & f.clear >> i & 1]
+            for sub in range(1 << len(loose)):
+                c = known | sum(b for j, b in enumerate(loose) if sub >> j & 1)
+                if st._fire(f, c, values) == target:
+                    return True
+    return False
 
 
 def _state(st, step: Step) -> State:
