@@ -130,7 +130,8 @@ def paper_table(runs: int, use_spin: bool, limit: float) -> None:
 
 def patrol(k: int) -> tuple[Mission, Tree, object, object]:
     conds = [f"At{i}" for i in range(1, k + 1)]
-    lines = [f'name = "patrol{k}"', f"conditions = {conds!r}".replace("'", '"'),
+    lines = [f'name = "patrol{k}"', 'semantics = "paper"',
+             f"conditions = {conds!r}".replace("'", '"'),
              'spec = "true"', "[init]"] + [f"{c} = false" for c in conds]
     for i in range(1, k + 1):
         res = [f"At{i}"] + [f"!At{j}" for j in range(1, k + 1) if j != i]
