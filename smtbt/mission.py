@@ -7,6 +7,8 @@ the key can be found) and the reason.
 
 from __future__ import annotations
 
+import functools
+
 import re
 import sys
 from dataclasses import dataclass, field
@@ -102,9 +104,11 @@ class Mission:
     def node_names(self) -> tuple[str, ...]:
         return tuple(a.name for a in self.actions) + self.conditions
 
-    @property
+    @functools.cached_property
     def events(self) -> tuple[str, ...]:
-        """Every event a spec may name: ``Name_s/_f/_r/_h`` per node name, ``unknown``, ``idle``."""
+        """Every event a spec may name: ``Name_s/_f/_r/_h`` per node name, ``unknown``, ``idle``.
+
+        Computed once per mission (the search and every check ask for it)."""
         return tuple(n + s for n in self.node_names for s in EVENT_SUFFIXES) + (UNKNOWN, IDLE)
 
     def initial_value(self, cond: str) -> bool | None:
