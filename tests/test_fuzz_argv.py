@@ -25,16 +25,18 @@ VALUES = ["", "--", "-", "-1", "0", "1", "3", "2.5", "1e999", "nan", "inf", "x",
 
 OPTIONS = {
     "check": ["--bt", "--spec", "--engine", "--bound", "--solver-timeout", "--max-states",
-              "--time-limit", "--json", "--render", "--semantics", "--tree", "--replay-test"],
+              "--time-limit", "--json", "--render", "--semantics", "--tree", "--replay-test",
+              "--report"],
     "compare": ["--bt", "--spec", "--bound", "--solver-timeout", "--max-states",
-                "--time-limit", "--json", "--semantics", "--tree"],
+                "--time-limit", "--json", "--semantics", "--tree", "--report"],
+    "lint": ["--bt", "--tree", "--semantics", "--max-states", "--json"],
     "export": ["--bt", "--spec", "--format", "-o", "--semantics", "--tree"],
     "render": ["--bt", "-o", "--semantics", "--tree"],
     "monitor": ["--spec", "-o", "--semantics"],
     "synth": ["--semantics", "--seed", "--time-limit", "--jobs", "--engine", "--max-leaves", "--values",
               "--uct-c", "--disable", "--grammar", "--spec", "--width", "--max-candidates",
               "--solver-timeout", "--max-states", "--checkpoint", "--checkpoint-every",
-              "--resume", "--json", "--out"],
+              "--resume", "--json", "--out", "--report"],
 }
 FLAGS = {"--json"}
 MISSIONS = ["pickup", "pickup", "alarm", "charge", "mission.toml", "nowhere", ".", ""]
@@ -47,13 +49,13 @@ GOOD = {"--bt": ["(-> GotoA Pickup GotoB Place)", "@tree.bt", "@tree.xml", "(? A
         "--values": ["paper", "default"], "--disable": ["V1", "V4", "cache"],
         "--width": ["all", "2"], "--checkpoint": ["new.json"], "--resume": ["ckpt.json"],
         "--semantics": ["btcpp", "paper"], "--tree": ["MainTree", "Other"],
-        "--replay-test": ["test_cex.py"]}
+        "--replay-test": ["test_cex.py"], "--report": ["report.html", "/nonexistent/r.html"]}
 NUMERIC = {"--bound", "--solver-timeout", "--max-states", "--time-limit", "--seed", "--jobs",
            "--max-leaves", "--uct-c", "--width", "--max-candidates", "--checkpoint-every"}
 NUMBERS = ["0", "-1", "1", "7", "0.001", "1e-300", "1e999", "-inf", "inf", "nan",
            "99999999999999999999", "0x10", "1_000", " 2 ", "2.0"]
 REQUIRED = {"check": ["--bt"], "compare": ["--bt"], "export": ["--bt", "--format"],
-            "render": ["--bt", "-o"], "synth": [], "monitor": ["-o"]}
+            "render": ["--bt", "-o"], "synth": [], "monitor": ["-o"], "lint": ["--bt"]}
 
 
 @st.composite

@@ -74,8 +74,9 @@ def positive_float(text: str) -> float:
 
 
 def add_mission_arg(p: argparse.ArgumentParser) -> None:
+    from ..mission import bundled_names
     p.add_argument("mission", help="a mission file, or the name of a bundled mission "
-                                   "(charge, patrol1, patrol2, pickup, alarm)")
+                                   f"({', '.join(bundled_names())})")
     p.add_argument("--semantics", choices=SEMANTICS, default=None,
                    help="btcpp (BehaviorTree.CPP 4.8.2's nodes, halts, memory) or paper (the "
                         "paper's memoryless trees); default: what the mission says (btcpp if "
