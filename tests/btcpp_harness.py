@@ -11,7 +11,8 @@ Only the leaves are ours, and they follow the mission's *leaf model* of an actio
 ``requires``, ``results``, ``on_running``, ``on_failure``, running bound and ``may_fail``), with one
 state per node instance (``TreeNode.uid()``):
 
-* An action is a ``StatefulActionNode`` (``register_simple_stateful_action``) with a progress
+* An action is a ``StatefulActionNode`` (``register_simple_stateful_action``), or, when its
+  running bound is 0, a ``SyncActionNode`` (``register_simple_action``: run at every tick), with a progress
   counter ``k``. ``onStart`` sets ``k = 0``, ``onRunning`` keeps it; then both do the same: if
   ``requires`` does not hold in the world it emits ``ID_f``, applies ``on_failure`` and returns
   FAILURE. Otherwise the chooser picks one of the allowed outcomes: ``"s"`` (always), ``"r"``
@@ -511,8 +512,14 @@ def _factory(actions: Models, conditions: list[str], leaves: _Leaves) -> Any:
     factory = bt.BehaviorTreeFactory()
     try:
         for aid in actions:
-            factory.register_simple_stateful_action(
-                aid, leaves.on_start(aid), leaves.on_running(aid), leaves.on_halted(aid))
+            per = actions[aid]
+            models = [per] if isinstance(per, ActionModel) else list(per.values())
+            if all(m.running_bound == 0 for m in models):
+                # synchronous (running_bound 0): a SyncActionNode, run at every tick
+                factory.register_simple_action(aid, leaves.on_start(aid))
+            else:
+                factory.register_simple_stateful_action(
+                    aid, leaves.on_start(aid), leaves.on_running(aid), leaves.on_halted(aid))
         for cid in conditions:
             factory.register_simple_condition(cid, leaves.condition(cid))
     except RuntimeError as err:

@@ -1023,9 +1023,12 @@ class Runtime:
     def __init__(self, xml: str, models: dict[str, Any], conditions: list[str],
                  init: dict[str, bool], chooser: Any, blackboard: dict | None = None,
                  classes: dict[str, type[Node]] | None = None,
-                 sync: frozenset[str] = frozenset()):
+                 sync: frozenset[str] | None = None):
         self.classes = dict(CLASSES, **(classes or {}))
-        self.sync = sync                     # action IDs that are SyncActionNodes
+        # action IDs that are SyncActionNodes; by default the synchronous ones (running
+        # bound 0), as nav2's selectors and path utilities are
+        self.sync = sync if sync is not None else frozenset(
+            a for a, m in models.items() if getattr(m, "running_bound", 1) == 0)
         self.returned: dict[str, str] = {}   # node name -> what it returned in this tick
         self.models, self.conditions = models, list(conditions)
         self.world = {c: bool(init[c]) for c in conditions}
@@ -1115,7 +1118,7 @@ class RefTick:
 
 def run(xml: str, models: dict[str, Any], conditions: list[str], init: dict[str, bool],
         volatile: list[str], chooser: Any, ticks: int, blackboard: dict | None = None,
-        sync: frozenset[str] = frozenset()) -> list[RefTick]:
+        sync: frozenset[str] | None = None) -> list[RefTick]:
     """Tick the tree ``ticks`` times; before every tick but the first the chooser gives the
     volatile conditions new values (as ``btcpp_harness.run_tree`` does)."""
     rt = Runtime(xml, models, conditions, init, chooser, blackboard, sync=sync)
@@ -1175,7 +1178,7 @@ def admits(xml: str, models: dict[str, Any], conditions: list[str],
            statuses: list[str | None] | None = None,
            blackboard: dict | None = None, limit: int = 5000,
            expect: list[dict | None] | None = None,
-           sync: frozenset[str] = frozenset()) -> int | None:
+           sync: frozenset[str] | None = None) -> int | None:
     """Is there a choice of the environment's decisions (and of the volatile values before
     each tick, and of the initial values ``init`` leaves as None) under which the reference
     makes exactly these ticks (lists of event names; ``[]`` or ``["idle"]``: no event), and
@@ -1283,7 +1286,7 @@ def tick_outcomes(rt: Runtime, volatile: list[str], first: bool):
 
 
 def initial_configurations(xml: str, models, conditions, init: dict, blackboard=None,
-                           classes=None, sync: frozenset[str] = frozenset()) -> list[Runtime]:
+                           classes=None, sync: frozenset[str] | None = None) -> list[Runtime]:
     free = [c for c in conditions if init.get(c) is None]
     out = []
     for values in itertools.product([False, True], repeat=len(free)):

@@ -85,7 +85,9 @@ NAV2_TREE = ("(ReactiveFallback (SingleTrigger (RoundRobin wrap_around=true Alwa
 def nav2_mix(tmp_path: Path) -> Inputs:
     mission = tmp_path / "lockstep.toml"
     mission.write_text(LOCKSTEP)
-    return inputs_of(str(mission), NAV2_TREE, "F G idle")
+    # violated by runs that tick nothing at some tick, halt A or E, and do not end idle
+    # forever: so the counterexample has an idle tick and a halt, whatever lasso is found
+    return inputs_of(str(mission), NAV2_TREE, "G !idle | G !(A_h | E_h) | F G idle")
 
 
 def page_of(inputs: Inputs, use_dot: bool | None = None):

@@ -338,14 +338,9 @@ def test_shipped_trees_lockstep(path):
     if _corpus_case(path, False) is None:
         pytest.skip("uses a BT.CPP node the nav2 reference does not implement")
     big = len(_corpus_case(path, False)[2].transitions) > 5000
-    assert _corpus_lockstep(path, 2 if big else 6, sync=False) is None
+    assert _corpus_lockstep(path, 2 if big else 6, sync=True) is None
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="our system keeps the SUCCESS of every completed action under a "
-                          "PipelineSequence; nav2's selectors and path utilities are "
-                          "SyncActionNode/ActionNodeBase leaves, which run again when ticked "
-                          "again (reported to the nav2.py owner)")
 def test_shipped_tree_with_nav2_leaf_classes():
     """navigate_w_replanning_time.xml with nav2's own leaf classes: ControllerSelector and
     PlannerSelector (running bound 0) are SyncActionNodes, re-run at every tick of the

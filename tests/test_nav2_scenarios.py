@@ -744,10 +744,6 @@ def test_scn_nonblocking_skipped_child_throws():
 PS = '<PersistentSequence name="T" current_child_idx="{k}"><A/><B/><C/></PersistentSequence>'
 
 
-@pytest.mark.xfail(strict=True, raises=CompileError,
-                   reason="smtbt refuses every PersistentSequence: its current_child_idx port "
-                          "must be a {blackboard} entry (nav2.py's check), and parse_port "
-                          "refuses blackboard entries for every port (reported)")
 def test_scn_persistent_sequence_behavior():
     # test_persistent_sequence.cpp, test_behavior (the index starts at 0; the test's write of
     # 1 to the blackboard between ticks, by no node of the tree, is not expressible)

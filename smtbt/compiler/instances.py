@@ -179,7 +179,10 @@ class Builder:
             parent = self.insts[inst.parent] if inst.parent is not None else None
             ptype = parent.type if parent else None
             if inst.kind == ACTION:
-                inst.keeps_status = bool(ptype and ptype.keeps_child_status(
+                # only an asynchronous action (BT.CPP's StatefulActionNode, nav2's
+                # BtActionNode) keeps a completed status when ticked again; a synchronous one
+                # (running_bound 0: a SyncActionNode) runs again
+                inst.keeps_status = inst.bound > 0 and bool(ptype and ptype.keeps_child_status(
                     len(parent.children), inst.index))
                 extra = 2 if inst.keeps_status else 0
                 inst.vars["progress"] = self._var(f"{inst.label}", inst.bound + 1 + extra)

@@ -40,7 +40,13 @@ _TRUE, _FALSE = {"true", "1"}, {"false", "0"}
 def parse_port(port: Port, text: str) -> object:
     """A port's value from its attribute text; ``ValueError`` names what is wrong."""
     t = text.strip()
-    if t.startswith("{") and t.endswith("}"):
+    is_entry = t.startswith("{") and t.endswith("}") and len(t) > 2
+    if port.type == "key":                 # the port names a blackboard entry the node keeps
+        if not is_entry:
+            raise ValueError(f"{port.name}={text!r}: must name a blackboard entry, "
+                             f"like {port.name}=\"{{{port.name}}}\"")
+        return t
+    if is_entry:
         raise ValueError(f"{port.name}={text!r}: a blackboard entry; smtbt needs the value "
                          f"written in the tree")
     if port.type == "int":

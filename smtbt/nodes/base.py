@@ -48,7 +48,8 @@ class Var:
 
 @dataclass(frozen=True, slots=True)
 class Port:
-    """An attribute a node reads: its type (``int``/``bool``/``str``) and default."""
+    """An attribute a node reads: its type (``int``/``bool``/``str``, or ``key``: the name of a
+    blackboard entry the node keeps its state in) and default."""
 
     name: str
     type: str

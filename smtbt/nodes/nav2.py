@@ -451,14 +451,6 @@ NONBLOCKING_SEQUENCE = NodeType(
 
 # -- PersistentSequence (control/persistent_sequence.cpp) -------------------------------------
 
-def _ps_check(n: int, p: dict, kids: list[bool]) -> str | None:
-    key = str(p.get("current_child_idx", ""))
-    if not (key.startswith("{") and key.endswith("}") and len(key) > 2):
-        return ("PersistentSequence needs current_child_idx=\"{key}\", a blackboard entry "
-                "(nav2 throws without it)")
-    return None
-
-
 def _ps_resume(c: Ctx, i: int, status: str) -> Action:
     if status == RUNNING:
         return Return(RUNNING)
@@ -476,11 +468,11 @@ def _ps_resume(c: Ctx, i: int, status: str) -> Action:
 
 PERSISTENT_SEQUENCE = NodeType(
     "PersistentSequence", "control", _SRC + "control/persistent_sequence.cpp",
-    ports=(Port("current_child_idx", "str"),), min_children=1, max_children=None,
+    ports=(Port("current_child_idx", "key"),), min_children=1, max_children=None,
     # the index lives on the blackboard: a halt does not reset it (assumed written by this
     # node only; the usual Script that sets it to 0 at the start agrees with the initial value)
     variables=lambda n, p, kids: [Var("idx", n, kept_on_halt=True)],
-    enter=lambda c: Tick(c.get("idx")), resume=_ps_resume, check=_ps_check,
+    enter=lambda c: Tick(c.get("idx")), resume=_ps_resume,
     description="a Sequence whose place is a blackboard entry: it resumes at the child that "
                 "ran, also after a halt; a failure starts it over")
 
