@@ -8,7 +8,6 @@ from pathlib import Path
 
 from .. import logic as L
 from ..errors import SmtbtError
-from ..export.monitor import to_monitor
 from ..spec import parse_spec
 from .common import add_mission_arg, file_name, mission_of, spec_arg
 
@@ -37,6 +36,7 @@ def run(args: argparse.Namespace) -> int:
     if not args.output.endswith(".py"):
         raise SmtbtError(f"{args.output}: the monitor is a Python module: name it *.py")
     try:
+        from ..export.monitor import to_monitor     # networkx: only when it is used
         Path(args.output).write_text(to_monitor(mission, formula), encoding="utf-8")
     except OSError as e:
         raise SmtbtError(f"cannot write {args.output}: {e.strerror}") from None
