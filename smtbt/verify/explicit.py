@@ -6,8 +6,11 @@ automaton (:func:`smtbt.verify.tgba.automaton`, cached by spec) is GPVW's tablea
 rewritten formula (:mod:`.rewrite`), reduced by direct simulation (:mod:`.reduce`) and read as
 a transition-based generalised Büchi automaton (:mod:`.tgba`). The product is explored on the
 fly by Couvreur's SCC-based algorithm, which stops at the first strongly connected part that
-meets every acceptance set; the counterexample is then a shortest path to that part in the
-explored product, and a loop made of shortest paths inside it through every acceptance set.
+meets every acceptance set. The counterexample is then recomputed over the whole product
+reachable from the start (:mod:`.shortest`: the bad event as early as possible, then a short
+loop), within a budget; past it, a shortest path to the part found in the explored product and
+a loop made of shortest paths inside it through every acceptance set
+(:func:`.product_paths.lasso_in`).
 """
 
 from __future__ import annotations
@@ -19,11 +22,17 @@ from typing import Callable
 from .. import logic as L
 from ..explore import State, stepper
 from ..system import System
-from .product_paths import Adjacency, bfs, bfs_from, marks
+from .product_paths import Adjacency, lasso_in
+from .shortest import short_lasso
 from .tgba import Tgba, automaton
 from .result import Lasso, Options, Result, Step, Verdict
 
 ENGINE = "explicit"
+# Once a violation is found, recompute a short lasso (:mod:`.shortest`) over the product
+# reachable from the start, if it has at most this many nodes and time remains; else (or with
+# SHORT_LASSO off) the lasso is made of shortest paths into the component Couvreur's DFS found.
+SHORT_LASSO = True
+SHORT_LASSO_MAX_NODES = 2_000_000
 
 
 class _Limit(Exception):
@@ -219,7 +228,8 @@ def _search(events: dict[int, str], conditions: tuple[str, ...], states: list[St
 
     A product node ``j * nq + Y`` is "system state ``j`` read, automaton in state ``Y``".
     Returns ((prefix, loop) as system state indices, or None) and the product states seen.
-    The lasso is then made short by breadth-first searches in the explored product.
+    The lasso is then made short by :func:`.shortest.short_lasso` (within the budget) or by
+    breadth-first searches in the explored product.
     """
     labels = _Labels(events, conditions, states, aut)
     nq = aut.size
@@ -323,22 +333,21 @@ def _search(events: dict[int, str], conditions: tuple[str, ...], states: list[St
         raise _Limit(f"more than {limit} product states (--max-states)", "states")
     if found is None:
         return None, num
-    members = set(found)
-    adj = Adjacency(lambda v: [(c >> sh, c & low) for c in successors(v)
-                                if index[c >> sh] != -2])
-    path = bfs_from([c >> sh for c in starts], members, adj)   # a start ... first member
-    entry = path[-1]
-    cycle = [entry]
-    got = 0                              # marks on the loop so far
-    for j in range(sh):
-        if got >> j & 1:
-            continue
-        seg = bfs(cycle[-1], lambda m, j=j: m >> j & 1, members, adj)
-        for a, b in zip(seg, seg[1:]):
-            got |= marks(adj, a, b)
-        cycle += seg[1:]
-    cycle += bfs(cycle[-1], lambda m, w: w == entry, members, adj, on_node=True)[1:]
-    # path[-1] == cycle[0] == cycle[-1] == entry
+    path_cycle = None
+    if SHORT_LASSO:
+        term = {q for q in range(nq) for t, pos, neg, m in aut.edges[q]
+                if t == q and not pos and not neg and m == everything}
+        path_cycle = short_lasso([c >> sh for c in starts], successors, sh,
+                                 early=lambda v: v % nq in term,
+                                 skip=lambda v: index[v] == -1,
+                                 max_nodes=min(SHORT_LASSO_MAX_NODES, limit),
+                                 deadline=deadline)
+    if path_cycle is None:
+        adj = Adjacency(lambda v: [(c >> sh, c & low) for c in successors(v)
+                                    if index[c >> sh] != -2])
+        path_cycle = lasso_in(set(found), [c >> sh for c in starts], adj, sh)
+    path, cycle = path_cycle
+    # path[-1] == cycle[0] == cycle[-1]
     prefix = [v // nq for v in path[:-1]]
     loop = [v // nq for v in cycle[:-1]]
     return (prefix, loop), num

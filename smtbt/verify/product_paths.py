@@ -3,7 +3,8 @@
 The product's edges carry acceptance marks (``(successor, marks)`` pairs). After Couvreur's
 check has found a strongly connected part that meets every acceptance set, the lasso is a
 shortest path from a start node into that part (:func:`bfs_from`), then, inside it, a shortest
-path to an edge with each missing mark in turn (:func:`bfs`), and back to where the loop began.
+path to an edge with each missing mark in turn (:func:`bfs`), and back to where the loop began
+(:func:`lasso_in`). :mod:`.shortest` reuses the helpers for a lasso short over the whole product.
 """
 
 from __future__ import annotations
@@ -75,3 +76,23 @@ def bfs(start: int, goal: Callable[..., bool], members: set[int], adj: Adjacency
                 parent[w] = v
                 queue.append(w)
     raise AssertionError("no path inside a strongly connected component")
+
+
+def lasso_in(members: set[int], starts: list[int], adj: Adjacency, sets: int
+             ) -> tuple[list[int], list[int]]:
+    """A lasso into the accepting part ``members``: a shortest path from a start node to it
+    (``path``, ending at the entry node), then a cycle from the entry back to it made of
+    shortest paths inside to an edge with each missing mark in turn (``cycle``)."""
+    path = bfs_from(starts, members, adj)   # a start ... first member
+    entry = path[-1]
+    cycle = [entry]
+    got = 0                              # marks on the loop so far
+    for j in range(sets):
+        if got >> j & 1:
+            continue
+        seg = bfs(cycle[-1], lambda m, j=j: m >> j & 1, members, adj)
+        for a, b in zip(seg, seg[1:]):
+            got |= marks(adj, a, b)
+        cycle += seg[1:]
+    cycle += bfs(cycle[-1], lambda m, w: w == entry, members, adj, on_node=True)[1:]
+    return path, cycle
