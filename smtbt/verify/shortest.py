@@ -16,6 +16,8 @@ Then:
    the component, a shortest cycle through the entry node that meets every acceptance mark
    (breadth-first over (node, marks met so far), exact), or, when that search would be too
    large, shortest legs to each missing mark in turn (:func:`.product_paths.lasso_in`).
+   Up to :data:`CANDIDATES` nodes at the least distance are tried at each step, and the
+   lasso with the shortest prefix, then the shortest total, is kept.
 
 Everything is bounded: ``max_nodes`` product nodes and a ``deadline``; past either,
 :func:`short_lasso` returns None and the caller keeps its own lasso. Nodes are integers,
@@ -33,6 +35,7 @@ from .product_paths import Adjacency, lasso_in
 Successors = Callable[[int], list[int]]     # node -> coded edges ``w << sets | marks``
 
 _EXACT_CYCLE = 1 << 21      # (node, marks) pairs the exact cycle search may visit
+CANDIDATES = 8              # nodes at the least distance whose lassos are compared
 
 
 class Budget(Exception):
@@ -169,28 +172,45 @@ def _close(vn: int, tstack: list[int], nodes: list[int], successors: Successors,
 
 
 def _nearest(starts: list[int], goal: Callable[[int], bool], comps: Components,
-             successors: Successors, sets: int) -> list[int]:
-    """A shortest path (possibly of no edge) from a start to a goal node, through nodes that
-    reach an accepting component (the others lead nowhere)."""
+             successors: Successors, sets: int, cap: int = 1) -> list[list[int]]:
+    """Shortest paths (possibly of no edge) from a start to goal nodes, through nodes that
+    reach an accepting component (the others lead nowhere): one to each goal node at the
+    least distance, at most ``cap`` of them, in the order the search meets them."""
     parent: dict[int, int] = {}
+    depth: dict[int, int] = {}
     queue: deque[int] = deque()
     for v in starts:
         if v not in parent and comps.reaches(v):
             parent[v] = -1
+            depth[v] = 0
             queue.append(v)
+    found: list[int] = []
     while queue:
         v = queue.popleft()
+        if found and depth[v] > depth[found[0]]:
+            break
         if goal(v):
-            path = [v]
-            while parent[path[-1]] != -1:
-                path.append(parent[path[-1]])
-            return path[::-1]
+            found.append(v)
+            if len(found) >= cap:
+                break
+            continue
+        if found:
+            continue                      # the layer of the first goal: no deeper search
         for c in successors(v):
             w = c >> sets
             if w not in parent and comps.reaches(w):
                 parent[w] = v
+                depth[w] = depth[v] + 1
                 queue.append(w)
-    raise AssertionError("no accepting component is reachable")
+    if not found:
+        raise AssertionError("no accepting component is reachable")
+    paths = []
+    for v in found:
+        path = [v]
+        while parent[path[-1]] != -1:
+            path.append(parent[path[-1]])
+        paths.append(path[::-1])
+    return paths
 
 
 def _cycle(entry: int, members: Container[int], successors: Successors, sets: int
@@ -236,14 +256,30 @@ def short_lasso(starts: list[int], successors: Successors, sets: int,
         return None
     if not any(comps.accepting):
         raise AssertionError("no accepting component: the emptiness check said otherwise")
-    path = _nearest(starts, lambda v: comps.accepting_node(v) or early(v), comps,
-                    successors, sets)
-    if not comps.accepting_node(path[-1]):      # the bad prefix is over: on to a loop
-        path += _nearest([path[-1]], comps.accepting_node, comps, successors, sets)[1:]
-    entry = path[-1]
+    best: tuple[list[int], list[int]] | None = None
+    for head in _nearest(starts, lambda v: comps.accepting_node(v) or early(v), comps,
+                         successors, sets, CANDIDATES):
+        if comps.accepting_node(head[-1]):
+            tails = [[head[-1]]]
+        else:                                   # the bad prefix is over: on to a loop
+            tails = _nearest([head[-1]], comps.accepting_node, comps, successors, sets,
+                             CANDIDATES)
+        for tail in tails:
+            path = head + tail[1:]
+            cycle = _loop(path[-1], comps, successors, sets)
+            if best is None or (len(path), len(path) + len(cycle)) < \
+                    (len(best[0]), len(best[0]) + len(best[1])):
+                best = path, cycle
+            if deadline is not None and time.perf_counter() > deadline:
+                return best
+    return best
+
+
+def _loop(entry: int, comps: Components, successors: Successors, sets: int) -> list[int]:
+    """A short accepting cycle from ``entry`` back to it inside its component."""
     members = _Members(comps, comps.comp[comps.num[entry]])
     cycle = _cycle(entry, members, successors, sets)
     if cycle is None:                           # too large: shortest legs, mark by mark
         adj = Adjacency(lambda v: [(c >> sets, c & ((1 << sets) - 1)) for c in successors(v)])
         cycle = lasso_in(members, [entry], adj, sets)[1]  # type: ignore[arg-type]
-    return path, cycle
+    return cycle
