@@ -137,6 +137,34 @@ def test_random_specs_same_verdicts_confirmed_no_longer_prefix(
     assert violated > 40 and liveness > 15, (violated, liveness)
 
 
+def test_avoided_events_stay_out(monkeypatch: pytest.MonkeyPatch) -> None:
+    """``Options.avoid`` leaves dead ends in the graph: the short lasso still avoids the
+    events, is confirmed, and its bad event comes no later than in the old lasso."""
+    rng = random.Random(1)
+    violated = 0
+    for _ in range(80):
+        tree = random_tree(rng, 3)
+        system = compile_system(MISSION, tree)
+        atom = random_atom(rng, tree)
+        if not isinstance(atom, L.Atom) or atom.name == "idle":
+            continue
+        formula = L.Globally(L.Not(atom))
+        opts = Options(avoid=frozenset(rng.sample(list(system.events), 1)), max_states=200_000)
+        new = explicit.check(system, formula, opts)
+        with monkeypatch.context() as m:
+            m.setattr(explicit, "SHORT_LASSO", False)
+            old = explicit.check(system, formula, opts)
+        assert new.verdict == old.verdict
+        if new.verdict is Verdict.VIOLATED:
+            violated += 1
+            confirm(system, formula, new.counterexample)
+            prefix, loop = new.counterexample.events()
+            assert not set(prefix + loop) & opts.avoid
+            assert _position(system, new.counterexample, atom.name) <= \
+                _position(system, old.counterexample, atom.name)
+    assert violated > 20, violated
+
+
 def test_past_the_budget_the_old_lasso(monkeypatch: pytest.MonkeyPatch) -> None:
     """A product larger than SHORT_LASSO_MAX_NODES keeps Couvreur's lasso, unchanged."""
     rng = random.Random(2)
