@@ -6,7 +6,7 @@ that witnesses why the spec fails), ``docs/img/report-synth.png`` (a synthesis: 
 the plot of the best value over time) and ``docs/img/report-large-<name>.png`` for each entry of
 ``LARGE`` (the largest real trees with a failing spec; add a nav2 tree there). Each report is
 made by the real CLI (``smtbt check|synth ... --report``), loaded from a file:// URL, stepped
-with the Right key like a user would, and photographed; the script fails if a PNG is 300 KB
+with the Right key like a user would, and photographed; the script fails if a PNG is 400 KB
 or more.
 
 Needs ``chromium`` and ``chromedriver`` (Debian: ``apt-get install chromium chromium-driver``),
@@ -29,7 +29,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 REAL = "tests/corpus/real/btcpp"
 OUT = ROOT / "docs" / "img"
-MAX_BYTES = 300_000
+MAX_BYTES = 400_000
 sys.path.insert(0, str(ROOT))     # draw with this checkout's smtbt, installed or not
 
 # -- what is drawn (data: add a tree here) ----------------------------------------------------
@@ -47,6 +47,10 @@ LARGE = [
     {"name": "large-t05", "mission": f"{REAL}/t05_crossdoor.toml",
      "bt": f"@{REAL}/t05_crossdoor.xml", "tree": "MainTree", "spec": "@eventually-through",
      "step": 6},
+    # nav2's default tree (38 nodes): a goal update is followed by FollowPath on the old path
+    {"name": "large-nav2", "mission": "nav2",
+     "bt": "@tests/corpus/nav2/navigate_to_pose_w_replanning_and_recovery.xml", "tree": None,
+     "spec": "@replan-after-goal-update", "step": "witness"},
 ]
 WIDTH = 1100
 

@@ -345,12 +345,16 @@ def test_browser_steps_through_the_counterexample(browser, tmp_path, case, use_d
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 5000
 
 
-def test_browser_two_counterexamples_step_separately(browser, tmp_path):
+def test_browser_two_counterexamples_step_separately(browser, tmp_path, monkeypatch):
     """compare: each section has its own position; the keys move the section last used."""
     from selenium.webdriver.common.by import By
     from selenium.webdriver.common.keys import Keys
+    import smtbt.verify.explicit as explicit
     inputs = inputs_of("pickup", "(-> GotoA Pickup Place)")
     system = inputs.system()
+    # the explicit engine's shortest lasso is the symbolic one's here: take its first lasso
+    # (before shortening), a different run, so the page has two sections
+    monkeypatch.setattr(explicit, "SHORT_LASSO", False)
     results = {n: check(system, inputs.formula, n) for n in ("explicit", "symbolic")}
     lassos = [r.counterexample for r in results.values()]
     assert lassos[0] != lassos[1], "the engines' runs differ here (else: one section)"

@@ -36,7 +36,7 @@ from .. import logic as L
 from ..errors import SmtbtError
 from ..report import ticks
 from ..system import HALTED, System
-from ..tree import to_text
+from ..tree import size as tree_size, to_text
 from ..verify.lasso import truth
 from ..verify.result import Lasso, Result
 from ..verify.why import why
@@ -205,7 +205,7 @@ def _cex_section(k: int, title: str, system: System, lasso: Lasso, formula: L.Fo
     <button type="button" class="last">last \u00bb</button>
     <span class="where"></span>
   </div>
-  <div class="cex-grid">
+  <div class="cex-grid{' wide' if tree_size(system.tree) > 12 else ''}">
     <div class="tree-pane">{tree_markup(system, data["prefix"], use_dot)}</div>
     <div class="detail" data-position="" data-node="" data-status="">
       <table>
@@ -237,12 +237,22 @@ def _verdict(v: str) -> str:
 def _header_rows(describe: Mapping[str, object]) -> list[tuple[str, str]]:
     rows = [("mission", _e(str(describe["mission"]))),
             ("semantics", _e(str(describe["semantics"]))),
-            ("tree", f"<code>{_e(str(describe['tree']))}</code>"),
+            ("tree", _fold(str(describe["tree"]), code=True)),
             ("spec", f"<code>{_e(str(describe['spec']))}</code>")]
     if describe.get("unmodelled"):
-        rows.append(("kept, not modelled",
-                     _e(", ".join(map(str, describe["unmodelled"])))))  # type: ignore[arg-type]
+        kept = list(map(str, describe["unmodelled"]))  # type: ignore[arg-type]
+        rows.append(("kept, not modelled", _fold(", ".join(kept), f"{len(kept)} attributes")))
     return rows
+
+
+def _fold(text: str, summary: str | None = None, code: bool = False, limit: int = 160) -> str:
+    """Short text as it is; long text (a nav2-sized tree) folded under its first words."""
+    body = f"<code>{_e(text)}</code>" if code else _e(text)
+    if len(text) <= limit:
+        return body
+    head = summary or text[:limit].rsplit(" ", 1)[0] + " \u2026"
+    return f'<details><summary>{_e(head)}</summary>{body}</details>'
+
 
 
 def _table(rows: list[tuple[str, str]], cls: str = "facts") -> str:
