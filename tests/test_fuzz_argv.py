@@ -36,9 +36,9 @@ OPTIONS = {
     "synth": ["--semantics", "--seed", "--time-limit", "--jobs", "--engine", "--max-leaves", "--values",
               "--uct-c", "--disable", "--grammar", "--spec", "--width", "--max-candidates",
               "--solver-timeout", "--max-states", "--checkpoint", "--checkpoint-every",
-              "--resume", "--json", "--out", "--report"],
+              "--resume", "--json", "--out", "--report", "--workers", "--no-deepen"],
 }
-FLAGS = {"--json"}
+FLAGS = {"--json", "--no-deepen"}
 MISSIONS = ["pickup", "pickup", "alarm", "charge", "mission.toml", "nowhere", ".", ""]
 GOOD = {"--bt": ["(-> GotoA Pickup GotoB Place)", "@tree.bt", "@tree.xml", "(? AtA GotoA)",
                 "(Sequence (RetryUntilSuccessful num_attempts=2 GotoA) Pickup)",
@@ -51,6 +51,7 @@ GOOD = {"--bt": ["(-> GotoA Pickup GotoB Place)", "@tree.bt", "@tree.xml", "(? A
         "--semantics": ["btcpp", "paper"], "--tree": ["MainTree", "Other"],
         "--replay-test": ["test_cex.py"], "--report": ["report.html", "/nonexistent/r.html"]}
 NUMERIC = {"--bound", "--solver-timeout", "--max-states", "--time-limit", "--seed", "--jobs",
+           "--workers",
            "--max-leaves", "--uct-c", "--width", "--max-candidates", "--checkpoint-every"}
 NUMBERS = ["0", "-1", "1", "7", "0.001", "1e-300", "1e999", "-inf", "inf", "nan",
            "99999999999999999999", "0x10", "1_000", " 2 ", "2.0"]

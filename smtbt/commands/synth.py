@@ -70,7 +70,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--width", type=_width, default=DEFAULTS.width, metavar="N|all",
                    help="children simulated per visit (default 1: progressive widening; "
                         "'all': every child of an expansion, the paper's scheme). The batch is "
-                        "what --jobs workers share; the search does not depend on --jobs")
+                        "what --workers share; the search does not depend on --workers")
     p.add_argument("--max-candidates", type=positive_int, default=None, metavar="N",
                    help="stop after N generated candidates (deterministic, unlike time)")
     p.add_argument("--solver-timeout", type=positive_float, default=None, metavar="SEC",
@@ -88,7 +88,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "saving to it (unless --checkpoint); --time-limit is then the time "
                         "of this session")
     p.add_argument("--backend", choices=("local", "dask"), default=DEFAULTS.backend,
-                   help="where --jobs workers run: local processes (loky, default) or a dask "
+                   help="where --workers run: local processes (loky, default) or a dask "
                         "scheduler (--scheduler; needs smtbt[dask])")
     p.add_argument("--scheduler", metavar="ADDRESS",
                    help="dask scheduler address, tcp://HOST:PORT or tls://HOST:PORT (TLS from "
