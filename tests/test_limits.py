@@ -212,3 +212,27 @@ def test_an_iteration_cut_by_time_is_not_applied(monkeypatch, tmp_path: Path) ->
     a, b = done.stats.as_dict(), whole.stats.as_dict()
     a.pop("verifier_seconds"), b.pop("verifier_seconds")
     assert (to_text(done.tree), a) == (to_text(whole.tree), b)
+
+
+def test_ctrl_c_inside_a_z3_call_is_an_interrupt(monkeypatch, capsys) -> None:
+    """SIGINT while ctypes converts a Z3 call's arguments surfaces as ctypes.ArgumentError
+    ("argument 3: KeyboardInterrupt: "), found once by CI timing: it is Ctrl-C, exit 130."""
+    import ctypes
+
+    import smtbt.commands.check as check_cmd
+    import smtbt.commands.compare as compare_cmd
+    from smtbt.cli import main
+
+    def interrupted(*a, **k):
+        raise ctypes.ArgumentError("argument 3: <class 'KeyboardInterrupt'>: ")
+    for module in (check_cmd, compare_cmd):
+        monkeypatch.setattr(module, "check", interrupted)
+    for command in ("check", "compare"):
+        code = main([command, "pickup", "--bt", "(-> GotoA Pickup GotoB Place)"])
+        err = capsys.readouterr().err
+        assert code == 130 and err.startswith("smtbt: interrupted"), err
+    def other(*a, **k):
+        raise ctypes.ArgumentError("argument 1: wrong type")
+    monkeypatch.setattr(check_cmd, "check", other)
+    assert main(["check", "pickup", "--bt", "(-> GotoA)"]) == 2     # not an interrupt
+    assert "internal error" in capsys.readouterr().err

@@ -9,7 +9,7 @@ import sys
 from ..report import format_result
 from ..errors import SmtbtError
 from ..verify import ENGINES, Options, Verdict, check
-from .common import (StatusLine, add_tree_args, describe, file_name, load_inputs, positive_float,
+from .common import (StatusLine, is_interrupt, add_tree_args, describe, file_name, load_inputs, positive_float,
                      positive_int, print_header)
 
 EXIT = {Verdict.HOLDS: 0, Verdict.VIOLATED: 1, Verdict.UNKNOWN: 4}
@@ -94,7 +94,9 @@ def run(args: argparse.Namespace) -> int:
     status = StatusLine(f"check ({args.engine})")
     try:
         result = check(system, inputs.formula, args.engine, options_from(args, progress=status))
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, Exception) as e:
+        if not is_interrupt(e):
+            raise
         return status.interrupted()
     status.clear()
     if getattr(args, "render", None):

@@ -36,6 +36,14 @@ class Inputs:
         return cached
 
 
+def is_interrupt(e: BaseException) -> bool:
+    """Ctrl-C, also when it struck while ctypes converted a Z3 call's arguments: ctypes then
+    raises ``ArgumentError("argument N: KeyboardInterrupt: ")`` instead."""
+    import ctypes
+    return isinstance(e, KeyboardInterrupt) or (
+        isinstance(e, ctypes.ArgumentError) and "KeyboardInterrupt" in str(e))
+
+
 def file_name(text: str) -> str:
     """argparse type: a file name the system can open (no NUL byte)."""
     if "\x00" in text:

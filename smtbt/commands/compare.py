@@ -12,7 +12,7 @@ import sys
 
 from ..verify import Result, Verdict, check
 from .check import add_limit_args, options_from
-from .common import StatusLine, add_tree_args, describe, file_name, load_inputs, print_header
+from .common import StatusLine, add_tree_args, is_interrupt, describe, file_name, load_inputs, print_header
 
 ENGINES = ("explicit", "symbolic")
 BOTH_HOLD, BOTH_VIOLATED, DISAGREE, UNDECIDED = 0, 1, 3, 4
@@ -70,7 +70,9 @@ def run(args: argparse.Namespace) -> int:
         try:
             results[name] = check(system, inputs.formula, name,
                                   options_from(args, progress=line))
-        except KeyboardInterrupt:
+        except (KeyboardInterrupt, Exception) as e:
+            if not is_interrupt(e):
+                raise
             return line.interrupted()
         line.clear()
     code = status(results)
