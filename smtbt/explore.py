@@ -162,7 +162,9 @@ class Stepper:
             return out[:n]
         begin = 0
         for i in range(1, len(word) + 1):
-            if i < len(word) and not self.starts[word[i - 1][0]]:
+            # a tick boundary where word[i] was chosen afresh: after a tick start, but not
+            # after an initial state (the first event keeps the initial values)
+            if i < len(word) and not (self.starts[word[i - 1][0]] and word[i - 1][3] != -1):
                 continue
             for b in self.volatile_bits:       # settle the tick word[begin:i]
                 if not b & self.lazy:

@@ -137,3 +137,18 @@ def test_the_judge_reads_free_conditions_off_the_target() -> None:
             flipped = (t[0], t[1] ^ 1, t[2], t[3])
             assert _steps_to(st, None, flipped) == (flipped in first)
     assert yes > 100 and no > 100
+
+
+def test_settle_gives_a_free_initial_value_the_value_it_was_read_with() -> None:
+    """A run that starts at an initial state (as lint's witnesses do): the first event keeps
+    the initial values, so a free condition read there has that value from the start."""
+    from smtbt.explore import stepper
+    from smtbt.syntax.bt import parse_tree
+    system = compile_system(MISSION, parse_tree("(-> C1 A)"))
+    st = stepper(system, frozenset())
+    c1 = 1 << system.conditions.index("C1")
+    sh = len(system.conditions)
+    start = next(s for s in st.initial() if s[1] >> sh & c1)       # C1 not chosen yet
+    after = next(t for tr, t in st.successors(start) if tr.event == "C1_s")
+    conds = st.settle([start, after], 2)
+    assert conds[0] & c1 and conds[1] & c1

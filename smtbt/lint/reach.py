@@ -93,9 +93,6 @@ def explore(system: System, nodes: list[NodeInfo], reactive: frozenset[int],
                     facts.together[p] = (k, other, run)
                     states += [after] if after else []
                     conds = st.settle(states, len(states))   # a run of the system
-                    unknown = states[0][1] >> len(system.conditions)
-                    if unknown and len(conds) > 1:   # a free initial value, chosen when read
-                        conds[0] = (conds[0] & ~unknown) | (conds[1] & unknown)
                     facts.together_states[p] = [(x[0], c, x[2], x[3])
                                                 for x, c in zip(states, conds)]
                 mask |= 1 << k
