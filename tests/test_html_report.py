@@ -19,6 +19,7 @@ from pathlib import Path
 
 import pytest
 
+from btcpp_gen import MISSION_TEXT
 from smtbt.cli import main
 from smtbt.commands.common import Inputs, describe, load_tree
 from smtbt.export.html_report import check_report, compare_report, synth_report
@@ -52,30 +53,7 @@ def t04b() -> Inputs:
 
 
 # A btcpp tree of nav2's and BT.CPP's nodes over the lockstep mission of tests/btcpp_gen.py
-# (copied: volatile C1, actions that run and may fail); its run has idle ticks and halts.
-LOCKSTEP = """
-name = "lockstep"
-semantics = "btcpp"
-conditions = ["C1", "C2"]
-volatile = ["C1"]
-spec = "G F A_s"
-[init]
-C2 = true
-[actions.A]
-running_bound = 1
-may_fail = true
-[actions.B]
-running_bound = 2
-requires = ["C2"]
-results = ["!C2"]
-[actions.D]
-running_bound = 0
-results = ["C2"]
-[actions.E]
-running_bound = 2
-may_fail = true
-results = ["C2"]
-"""
+# (volatile C1, actions that run and may fail); its run has idle ticks and halts.
 NAV2_TREE = ("(ReactiveFallback (SingleTrigger (RoundRobin wrap_around=true AlwaysSuccess "
              "(PipelineSequence (ReactiveSequence AlwaysSuccess C1 C1) E A))) (RoundRobin "
              "wrap_around=true (PipelineSequence (GoalUpdater C2) (ForceSuccess "
@@ -84,7 +62,7 @@ NAV2_TREE = ("(ReactiveFallback (SingleTrigger (RoundRobin wrap_around=true Alwa
 
 def nav2_mix(tmp_path: Path) -> Inputs:
     mission = tmp_path / "lockstep.toml"
-    mission.write_text(LOCKSTEP)
+    mission.write_text(MISSION_TEXT)
     # violated by runs that tick nothing at some tick, halt A or E, and do not end idle
     # forever: so the counterexample has an idle tick and a halt, whatever lasso is found
     return inputs_of(str(mission), NAV2_TREE, "G !idle | G !(A_h | E_h) | F G idle")

@@ -30,11 +30,11 @@ import pytest
 import nav2_reference as R
 from smtbt.errors import CompileError
 from smtbt.export.btcpp import to_xml
-from smtbt.mission import parse_mission
 from smtbt.simulate import first_mismatch
 from smtbt.syntax.bt import parse_tree
 from smtbt.system import compile_system
 from smtbt.nodes import LIBRARY
+from test_nav2_nodes import MISSION   # the scenarios' mission: A, B, C run up to 3 ticks, D 1
 
 S, F, RN, SK, I = R.SUCCESS, R.FAILURE, R.RUNNING, R.SKIPPED, R.IDLE
 
@@ -419,23 +419,6 @@ def test_ref_persistent_sequence_behavior():
 
 # -- layer 2: the scenarios, in the compiled system and the reference --------------------------
 
-MISSION = parse_mission('''semantics = "btcpp"
-name = "t"
-conditions = []
-spec = "G F A_s"
-[actions.A]
-running_bound = 3
-may_fail = true
-[actions.B]
-running_bound = 3
-may_fail = true
-[actions.C]
-running_bound = 3
-may_fail = true
-[actions.D]
-running_bound = 1
-may_fail = true
-''', "t.toml")
 MODELS = R.models_from_mission(MISSION)
 KEEP = "(KeepRunningUntilFailure AlwaysSuccess)"   # RUNNING at every tick, no event
 
