@@ -48,13 +48,17 @@ import itertools
 import statistics
 import sys
 import time
+from pathlib import Path
 
 from smtbt.mission import Mission, parse_mission
 from smtbt.search.mcts import SearchOptions
 from smtbt.search.synth import synthesize
 from smtbt.system import compile_system
-from smtbt.tree import Leaf, Node, Tree, leaves, to_text
+from smtbt.tree import Tree, leaves, to_text
 from smtbt.verify import Verdict, get_engine
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # its sibling modules
+from size_enumeration import enumerate_trees  # noqa: E402
 
 HEADER = 'semantics = "paper"\nrunning_bound = 2\n'
 
@@ -181,31 +185,6 @@ def bound(family: str, k: int) -> int:
 
 
 # -- size-ordered enumeration (the baseline) ---------------------------------------------------
-def enumerate_trees(m: Mission, n: int, memo: dict) -> list[Tree] | itertools.chain:
-    """Complete trees of the paper's grammar with exactly n leaves (smallest subtrees first)."""
-    if n in memo:
-        return memo[n]
-    acts = [Leaf(a.name) for a in m.actions]
-    conds = [Leaf(c) for c in m.conditions]
-
-    def gen():
-        if n == 1:
-            yield from acts
-            return
-        for kind in ("?", "->"):
-            for r in enumerate_trees(m, n - 1, memo):
-                for c in conds:
-                    yield Node(kind, (c, r))
-            for i in range(1, n):
-                for left in enumerate_trees(m, i, memo):
-                    for right in enumerate_trees(m, n - i, memo):
-                        yield Node(kind, (left, right))
-    if n <= 3:
-        memo[n] = list(gen())
-        return memo[n]
-    return gen()
-
-
 def enumeration(m: Mission, limit: float) -> tuple[Tree | None, float, int]:
     """The first tree, smallest first, that the explicit engine proves; (tree, s, checks)."""
     check = get_engine("explicit")

@@ -28,14 +28,18 @@ import itertools
 import statistics
 import sys
 import time
+from pathlib import Path
 
 from smtbt.mission import load_mission
 from smtbt.search.mcts import SearchOptions
 from smtbt.search.synth import reverify, synthesize
 from smtbt.search.value import Weights
 from smtbt.system import compile_system
-from smtbt.tree import Leaf, Node, Tree, to_text
+from smtbt.tree import to_text
 from smtbt.verify import Verdict, get_engine
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # its sibling modules
+from size_enumeration import enumerate_trees  # noqa: E402
 
 MISSIONS = ["charge", "patrol1", "patrol2", "pickup", "alarm"]
 # shared/reference/missions.md: time (s), candidates, sent to the verifier, pruned by verification
@@ -143,31 +147,6 @@ def section_ablation(args, base: dict | None) -> None:
             row.append(f"{t_all / t:.2f} ({solved(rs)}, {int(med(rs, 'verified'))} ver.)")
         rows.append(row)
     print(table(["mission", "ALL s", "no V1", "no V2", "no V3", "no V4"], rows))
-
-
-def enumerate_trees(m, n: int, memo: dict) -> list[Tree] | itertools.chain:
-    """Complete trees of the paper's grammar with exactly n leaves (smallest subtrees first)."""
-    if n in memo:
-        return memo[n]
-    acts = [Leaf(a.name) for a in m.actions]
-    conds = [Leaf(c) for c in m.conditions]
-
-    def gen():
-        if n == 1:
-            yield from acts
-            return
-        for kind in ("?", "->"):
-            for r in enumerate_trees(m, n - 1, memo):
-                for c in conds:
-                    yield Node(kind, (c, r))
-            for i in range(1, n):
-                for left in enumerate_trees(m, i, memo):
-                    for right in enumerate_trees(m, n - i, memo):
-                        yield Node(kind, (left, right))
-    if n <= 3:
-        memo[n] = list(gen())
-        return memo[n]
-    return gen()
 
 
 def enumeration(name: str, limit: float) -> tuple[int, float, str | None]:
