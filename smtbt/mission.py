@@ -28,12 +28,15 @@ Lit = tuple[str, bool]                  # (condition, value)
 EVENT_SUFFIXES = ("_s", "_f", "_r", "_h")
 UNKNOWN = "unknown"
 IDLE = "idle"                  # btcpp: a tick in which no leaf was ticked or halted
+ROOT = "root"                  # btcpp, root_events: root_s / root_f, the root completed
+ROOT_EVENTS = (ROOT + "_s", ROOT + "_f")
 RESERVED = {"true", "false", "X", "F", "G", "U", "R", "W", "GF", "FG", UNKNOWN, IDLE}
 SEMANTICS = ("btcpp", "paper")
 NAME_RE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 MAX_RUNNING_BOUND = 15
 _TOP_KEYS = {"name", "description", "conditions", "spec", "running_bound", "volatile", "init",
-             "actions", "grammar", "semantics", "instances", "specs"}
+             "actions", "grammar", "semantics", "instances", "specs", "root_events",
+             "stop_on_completion"}
 _ACTION_KEYS = {"requires", "results", "on_running", "on_failure", "running_bound", "may_fail"}
 
 
@@ -68,6 +71,10 @@ class Mission:
     instances: tuple[tuple[str, Action], ...] = ()
     # named specs (``[specs]``): (name, LTL text), checked like the spec when the file is read
     specs: tuple[tuple[str, str], ...] = ()
+    # btcpp: a position ``root_s`` / ``root_f`` after each tick the root completes, and
+    # whether the run then stays there (docs/semantics.md, "Root events")
+    root_events: bool = False
+    stop_on_completion: bool = False
     _by_name: dict = field(default_factory=dict, compare=False, hash=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -92,6 +99,9 @@ class Mission:
         from dataclasses import replace
         if semantics not in SEMANTICS:
             raise MissionError(f"unknown semantics {semantics!r} (valid: {', '.join(SEMANTICS)})")
+        if semantics == "paper" and self.root_events:
+            raise MissionError("the mission says root_events = true, a btcpp mission key: the "
+                               "paper semantics has no root status", source=self.source)
         return replace(self, semantics=semantics, _by_name={})
 
     def is_action(self, name: str) -> bool:
@@ -106,10 +116,13 @@ class Mission:
 
     @functools.cached_property
     def events(self) -> tuple[str, ...]:
-        """Every event a spec may name: ``Name_s/_f/_r/_h`` per node name, ``unknown``, ``idle``.
+        """Every event a spec may name: ``Name_s/_f/_r/_h`` per node name, ``unknown``, ``idle``
+        (and ``root_s``, ``root_f`` with ``root_events``).
 
         Computed once per mission (the search and every check ask for it)."""
-        return tuple(n + s for n in self.node_names for s in EVENT_SUFFIXES) + (UNKNOWN, IDLE)
+        root = ROOT_EVENTS if self.root_events else ()
+        return tuple(n + s for n in self.node_names for s in EVENT_SUFFIXES) + (UNKNOWN, IDLE) \
+            + root
 
     def initial_value(self, cond: str) -> bool | None:
         return dict(self.init).get(cond)
@@ -264,9 +277,10 @@ class _Builder:
             spec_text = spec_raw
         else:
             raise self.fail("'spec' must be an LTL formula (a string) or a list of conjuncts", "spec")
+        root_events, stop = self.root_keys(raw, conditions + tuple(raw_actions))
         mission = Mission(name, description, conditions, actions, tuple(init), volatile, bound,
                           L.TRUE, spec_text, self.source, grammar, semantics, tuple(instances),
-                          self.named_specs(raw))
+                          self.named_specs(raw), root_events, stop)
         from .spec import parse_spec  # spec checking needs the mission's names
         try:
             spec = parse_spec(spec_text, mission)
@@ -284,6 +298,25 @@ class _Builder:
                 raise MissionError(f"specs.{sname}: {e.message}", source=self.source,
                                    line=line, column=col) from None
         return mission.with_spec(spec, spec_text)
+
+    def root_keys(self, raw: dict[str, Any], names: tuple[str, ...]) -> tuple[bool, bool]:
+        """``root_events`` and ``stop_on_completion`` (btcpp only; the second needs the first)."""
+        out = []
+        for key in ("root_events", "stop_on_completion"):
+            v = raw.get(key, False)
+            if not isinstance(v, bool):
+                raise self.fail(f"{key!r} must be true or false", key)
+            if v and self.semantics == "paper":
+                raise self.fail(f"{key!r} is a btcpp mission key (the paper semantics has no "
+                                f"root status)", key)
+            out.append(v)
+        if out[1] and not out[0]:
+            raise self.fail("'stop_on_completion' needs root_events = true (the run stays in "
+                            "its root_s / root_f position)", "stop_on_completion")
+        if out[0] and ROOT in names:
+            raise self.fail(f"{ROOT!r} is a node of the mission: its events would be the "
+                            f"root events of root_events = true", "root_events")
+        return out[0], out[1]
 
     def named_specs(self, raw: dict[str, Any]) -> tuple[tuple[str, str], ...]:
         table = raw.get("specs", {})

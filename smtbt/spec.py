@@ -1,14 +1,15 @@
 """Specs against a mission: which atoms are events and which are conditions.
 
 An atom is an event (``Name_s``, ``Name_f``, ``Name_r``, ``Name_h`` for a node of the mission,
-``unknown`` or ``idle``) or a condition (a state atom). Any other atom is an error, with its position.
+``unknown``, ``idle``, and ``root_s``/``root_f`` where the mission has ``root_events``) or a
+condition (a state atom). Any other atom is an error, with its position.
 """
 
 from __future__ import annotations
 
 from . import logic as L
 from .errors import CompileError, did_you_mean
-from .mission import Mission
+from .mission import ROOT_EVENTS, Mission
 from .syntax.hints import formula_hint
 from .syntax.ltl import parse_formula
 
@@ -19,6 +20,8 @@ def check_atoms(formula: L.Formula, mission: Mission, source: str | None = None)
         if a.name not in known:
             if a.name in mission.node_names:
                 hint = f" (did you mean {a.name}_s?)"
+            elif a.name in ROOT_EVENTS:
+                hint = " (the root's events need root_events = true in the mission)"
             else:
                 hint = did_you_mean(a.name, known)
             words = formula_hint(a.name)

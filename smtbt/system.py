@@ -4,7 +4,8 @@ Every engine, exporter and the simulator read this one object; none re-derives B
 See ``docs/semantics.md`` for the contract. The system is a set of guarded transitions over
 
 * a program counter: the *location* whose event comes next (a leaf about to be ticked, a
-  running action about to be halted, or an idle tick);
+  running action about to be halted, an idle tick, or, with the mission's ``root_events``,
+  the root's completion: event ``root_s`` / ``root_f``);
 * the mission's conditions (Booleans; volatile ones may change before each tick);
 * finite-domain variables: the paper's action counters, or BehaviorTree.CPP's node-local state
   (a Sequence's index, a Retry's attempts, an action instance's progress);
@@ -28,6 +29,7 @@ SUCCESS, FAILURE, RUNNING = "success", "failure", "running"
 HALTED = "halted"
 RESET = "reset"    # in a Transition's ``flow``: the subtree was halted or reset (haltChild)
 ACTION, CONDITION, HOLE, HALT, IDLE_TICK = "action", "condition", "hole", "halt", "idle"
+ROOT_DONE = "root"     # btcpp with root_events: the root completed (event root_s / root_f)
 
 Test = tuple[int, str, int]        # (variable index, "==" "!=" "<" "<=" ">" ">=", value)
 Update = tuple[int, str, int]      # (variable index, "=" | "+", value)
@@ -64,7 +66,7 @@ class Location:
 
     index: int
     name: str              # the node's name, the hole's symbol, or "idle"
-    kind: str              # ACTION | CONDITION | HOLE | HALT | IDLE_TICK
+    kind: str              # ACTION | CONDITION | HOLE | HALT | IDLE_TICK | ROOT_DONE
     leaf: int = -1         # the leaf occurrence (left to right in the tree) it belongs to
     tick_start: bool = False   # its event is the first of a tick: volatiles change before it
     instance: str | None = None  # the node's XML name, where it has one

@@ -1118,9 +1118,17 @@ class RefTick:
 
 def run(xml: str, models: dict[str, Any], conditions: list[str], init: dict[str, bool],
         volatile: list[str], chooser: Any, ticks: int, blackboard: dict | None = None,
-        sync: frozenset[str] | None = None) -> list[RefTick]:
+        sync: frozenset[str] | None = None, stop: bool = False) -> list[RefTick]:
     """Tick the tree ``ticks`` times; before every tick but the first the chooser gives the
-    volatile conditions new values (as ``btcpp_harness.run_tree`` does)."""
+    volatile conditions new values (as ``btcpp_harness.run_tree`` does).
+
+    ``stop``: nav2's navigator loop instead, which ticks only while the root returns RUNNING
+    (``BehaviorTreeEngine::run``, nav2_behavior_tree/src/behavior_tree_engine.cpp: ``while
+    (rclcpp::ok() && result == BT::NodeStatus::RUNNING) { ... result = tree->tickOnce(); }``,
+    called by ``BtActionServer::executeCallback`` in
+    include/nav2_behavior_tree/bt_action_server_impl.hpp, which then reports SUCCEEDED for a
+    SUCCESS and FAILED otherwise): at most ``ticks`` ticks, none after the first that is not
+    RUNNING."""
     rt = Runtime(xml, models, conditions, init, chooser, blackboard, sync=sync)
     out = []
     for t in range(ticks):
@@ -1128,6 +1136,8 @@ def run(xml: str, models: dict[str, Any], conditions: list[str], init: dict[str,
             rt.world.update(chooser.volatile(t, dict(rt.world), list(volatile)))
         events, status = rt.tick()
         out.append(RefTick(list(events), status))
+        if stop and status != RUNNING:
+            break
     return out
 
 
@@ -1182,7 +1192,7 @@ def admits(xml: str, models: dict[str, Any], conditions: list[str],
     """Is there a choice of the environment's decisions (and of the volatile values before
     each tick, and of the initial values ``init`` leaves as None) under which the reference
     makes exactly these ticks (lists of event names; ``[]`` or ``["idle"]``: no event), and
-    returns these root statuses where ``statuses`` gives one, and meets ``expect`` (per
+    returns these root statuses where ``statuses`` gives one (a status or a set of them), and meets ``expect`` (per
     tick: node name -> the status it returned in the tick, None: not ticked; ``"name:after"``
     -> its status after the tick)? Returns None if so, else the
     index of the first tick no configuration could make. The configurations are the
@@ -1215,7 +1225,7 @@ def admits(xml: str, models: dict[str, Any], conditions: list[str],
                     if replay.pos != len(want):
                         continue
                     if statuses is not None and statuses[t] is not None and \
-                            statuses[t] != status:
+                            status not in _statuses(statuses[t]):
                         continue
                     if expect is not None and expect[t] and not _meets(trial, expect[t]):
                         continue
@@ -1227,6 +1237,10 @@ def admits(xml: str, models: dict[str, Any], conditions: list[str],
             return t
         frontier = nxt
     return None
+
+
+def _statuses(want: str | frozenset | set | tuple) -> frozenset:
+    return frozenset([want]) if isinstance(want, str) else frozenset(want)
 
 
 def _meets(rt: Runtime, want: dict) -> bool:

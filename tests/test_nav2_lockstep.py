@@ -348,3 +348,129 @@ def test_shipped_tree_with_nav2_leaf_classes():
     path = next(p for p in CORPUS if p.stem == "navigate_w_replanning_time")
     problem = _corpus_lockstep(path, 6, sync=True)
     assert problem is None, problem
+
+
+# -- the root's events and nav2's stop at completion (docs/semantics.md, btcpp 11 and 12) -------
+
+ROOT_EVENT = {"SUCCESS": "root_s", "FAILURE": "root_f", "SKIPPED": "root_f"}
+ROOT_STATUS = {"root_s": "SUCCESS", "root_f": frozenset({"FAILURE", "SKIPPED"})}
+
+
+def _root_mission(stop: bool):
+    import dataclasses
+    return dataclasses.replace(MISSION, root_events=True, stop_on_completion=stop, _by_name={})
+
+
+def reference_root_run(xml: str, rng: random.Random, stop: bool):
+    """The reference's run as the system labels it with root events: each tick's events,
+    then ``root_s`` / ``root_f`` if the root completed (alone in a tick that ticked no leaf);
+    with ``stop`` the navigator's loop ends there and the run stays (the event twice more)."""
+    init = {"C1": rng.random() < 0.5, "C2": True}
+    ticks = R.run(xml, MODELS, CONDS, init, VOLATILE, R.RandomChooser(rng), TICKS,
+                  blackboard=R.persistent_entries(xml), stop=stop)
+    events, ends = [], []
+    for t in ticks:
+        names = [e for _, e in t.events]
+        if t.status in ROOT_EVENT:
+            names.append(ROOT_EVENT[t.status])
+        names = names or ["idle"]
+        events += names
+        ends += [False] * (len(names) - 1) + [True]
+    if stop and ticks[-1].status != R.RUNNING:
+        ends[-1] = False                        # no tick follows
+        events += [events[-1]] * 2
+        ends += [False, False]
+    return events, ends
+
+
+def system_root_walk(system, rng: random.Random, n: int, stop: bool):
+    """A random walk cut into ticks, each with the root status its root event says (RUNNING
+    where it has none); with the stop, the walk ends at the first root event, and what
+    follows it must be that event again."""
+    st = stepper(system)
+    state = rng.choice(sorted(st.initial()))
+    ticks, statuses, cur = [], [], []
+    done = None
+    for _ in range(n):
+        tr, state = rng.choice(list(st.successors(state)))
+        ev = system.events[state[3]]
+        if done is not None:
+            assert ev == done and not tr.ends_tick, (ev, done)
+            continue
+        cur.append(ev)
+        if ev in ROOT_STATUS:
+            if stop:
+                assert not tr.ends_tick
+                done = ev
+            else:
+                assert tr.ends_tick
+        if tr.ends_tick or done:
+            root = cur[-1] if cur[-1] in ROOT_STATUS else None
+            ticks.append([e for e in cur if e not in ROOT_STATUS])
+            statuses.append(ROOT_STATUS[root] if root else "RUNNING")
+            cur = []
+    return ticks, statuses
+
+
+def _root_lockstep(seed: int, stop: bool) -> str | None:
+    rng = random.Random(seed)
+    tree = random_tree(rng, rng.randint(1, 4), nav2=True)
+    try:
+        system = compile_system(_root_mission(stop), tree)
+    except CompileError:
+        return None
+    xml = to_xml(system)
+    events, ends = reference_root_run(xml, random.Random(seed * 7 + 1), stop)
+    bad = first_mismatch(system, events, ends)
+    if bad is not None:
+        return f"seed {seed}: {to_text(tree)}: the reference's run leaves ours at {events[:bad + 1]}"
+    ticks, statuses = system_root_walk(system, rng, WALK, stop)
+    t = R.admits(xml, MODELS, CONDS, {"C1": None, "C2": True}, VOLATILE, ticks, statuses,
+                 blackboard=R.persistent_entries(xml))
+    if t is not None:
+        return f"seed {seed}: {to_text(tree)}: our run is not the reference's at tick {t}: " \
+               f"{list(zip(ticks, statuses))[:t + 1]}"
+    return None
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("stop", [False, True], ids=["root_events", "stop"])
+def test_root_events_lockstep(stop: bool):
+    """120 trees with nav2 nodes, both directions: the root events come exactly where the
+    reference's root completes, and with the stop no tick follows (nav2's navigator loop)."""
+    n = 0
+    for seed in _seeds(120):
+        problem = _root_lockstep(seed, stop)
+        assert problem is None, problem
+        n += 1
+    assert n == 120
+
+
+def test_root_statuses_can_refuse():
+    """The status half can fail: a walk whose completed ticks are said to be RUNNING is
+    refused by the reference, and a reference run with a root event dropped leaves ours."""
+    refused = dropped = 0
+    for seed in _seeds(40):
+        rng = random.Random(seed)
+        tree = random_tree(rng, rng.randint(1, 4), nav2=True)
+        try:
+            system = compile_system(_root_mission(False), tree)
+        except CompileError:
+            continue
+        xml = to_xml(system)
+        ticks, statuses = system_root_walk(system, rng, 20, False)
+        done = [i for i, s in enumerate(statuses) if s != "RUNNING"]
+        if done:
+            wrong = list(statuses)
+            wrong[done[0]] = "RUNNING"
+            assert R.admits(xml, MODELS, CONDS, {"C1": None, "C2": True}, VOLATILE, ticks,
+                            wrong, blackboard=R.persistent_entries(xml)) == done[0]
+            refused += 1
+        events, ends = reference_root_run(xml, random.Random(seed), False)
+        roots = [i for i, e in enumerate(events) if e in ROOT_STATUS]
+        if roots and roots[0] > 0:
+            i = roots[0]
+            cut_e, cut_n = events[:i] + events[i + 1:], ends[:i - 1] + [True] + ends[i + 1:]
+            if first_mismatch(system, cut_e, cut_n) is not None:
+                dropped += 1
+    assert refused >= 10 and dropped >= 10, (refused, dropped)

@@ -11,6 +11,7 @@ not the node rules (``test_nav2_lockstep`` and ``test_nav2_scenarios`` do that).
 from __future__ import annotations
 
 import random
+from dataclasses import replace
 
 import pytest
 
@@ -73,3 +74,65 @@ def test_nav2_trees_spin_agrees():
             n += 1
     assert n == 200 and 0 < held < n
     assert len(kinds) >= 8, kinds    # most of nav2's nodes were drawn
+
+
+# -- the root's events and the stop at completion (docs/semantics.md, btcpp readings 11, 12) --
+
+ROOT_MISSIONS = {
+    "root_events": replace(MISSION, root_events=True, _by_name={}),
+    "stop": replace(MISSION, root_events=True, stop_on_completion=True, _by_name={}),
+}
+
+
+def root_spec(rng: random.Random, tree) -> L.Formula:
+    """A random spec that names the root's events (and the tree's)."""
+    r = L.Atom(rng.choice(["root_s", "root_f"]))
+    a = random_spec(rng, tree)
+    b = L.atoms(a)
+    x = rng.choice(sorted(b, key=lambda t: t.name)) if b else L.Atom("idle")
+    return rng.choice([L.Finally(r), L.Globally(L.Finally(r)), L.Finally(L.Globally(r)),
+                       L.Globally(L.Implies(x, L.Finally(r))), L.Until(L.Not(r), x),
+                       L.Or(a, L.Finally(r)), L.Implies(L.Globally(L.Finally(x)), L.Finally(r)),
+                       L.Globally(L.Implies(r, L.Until(L.Not(x), L.Not(r))))])
+
+
+@pytest.mark.spin
+@pytest.mark.slow
+@pytest.mark.parametrize("variant", sorted(ROOT_MISSIONS))
+def test_root_events_spin_agrees(variant: str):
+    """100 pairs per variant (20 trees x 5 claims naming root_s / root_f): explicit ==
+    Spin == Spot; the root events are emitted, and with the stop every run that completes
+    stays completed (``G (root_s -> G root_s)``, checked by the three)."""
+    require_spin()
+    mission = ROOT_MISSIONS[variant]
+    rng = random.Random(7 if variant == "stop" else 8)
+    n = held = 0
+    emitted: set[str] = set()
+    made = 0
+    while made < 20:
+        tree = random_tree(rng, rng.randint(2, 4), nav2=True)
+        try:
+            system = compile_system(mission, tree)
+        except CompileError:
+            continue
+        made += 1
+        emitted |= system.emitted & {"root_s", "root_f"}
+        formulas = [root_spec(rng, tree) for _ in range(4)]
+        formulas.append(L.Globally(L.Implies(L.Atom("root_s"), L.Globally(L.Atom("root_s")))))
+        claims = {f"p{i}": f for i, f in enumerate(formulas)}
+        spin = spin_verdicts(system, claims)
+        for name, f in claims.items():
+            r = check(system, f, "explicit", Options(time_limit=20))
+            assert r.verdict is not Verdict.UNKNOWN
+            if r.verdict is Verdict.VIOLATED:
+                confirm(system, f, r.counterexample)
+            e = r.verdict is Verdict.HOLDS
+            s = spot_holds(system, f)
+            assert e == s == spin[name], (variant, to_text(system.tree), L.to_text(f),
+                                          {"explicit": e, "spot": s, "spin": spin[name]})
+            if name == "p4" and variant == "stop":    # the stutter: root_s is never left
+                assert e, to_text(system.tree)
+            held += e
+            n += 1
+    assert n == 100 and 0 < held < n
+    assert emitted == {"root_s", "root_f"}

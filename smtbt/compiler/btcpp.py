@@ -18,10 +18,10 @@ keeps and how it ticks, and turns the rules into guarded transitions:
 from __future__ import annotations
 
 from ..errors import CompileError
-from ..mission import IDLE, UNKNOWN, Lit, Mission
+from ..mission import IDLE, ROOT, UNKNOWN, Lit, Mission
 from ..nodes.base import FAILURE, RUNNING, SUCCESS
-from ..system import (ACTION, CONDITION, HALT, HALTED, HOLE, IDLE_TICK, TEST_OPS, Guard,
-                      Location, System, Transition)
+from ..system import (ACTION, CONDITION, HALT, HALTED, HOLE, IDLE_TICK, ROOT_DONE, TEST_OPS,
+                      Guard, Location, System, Transition)
 from ..tree import Hole, Tree
 from .flow import End, Run
 from .instances import Builder, Inst, where
@@ -87,6 +87,8 @@ class Compiler:
             halts, j = key[1], key[2]
             inst = self.insts[halts[j][0]]
             loc = Location(n, inst.tree.name, HALT, inst.leaf_no, tick_start, inst.name)
+        elif kind == "root":
+            loc = Location(n, ROOT, ROOT_DONE, -1, tick_start)
         else:
             loc = Location(n, IDLE, IDLE_TICK, -1, True)
         self.locations.append(loc)
@@ -142,7 +144,8 @@ class Compiler:
             ok = all(_holds(t, init_vals) for t in path.guard())
             if not ok:
                 continue
-            key = ("leaf", end.leaf, True) if end.leaf is not None else ("idle", True)
+            key = ("leaf", end.leaf, True) if end.leaf is not None else \
+                ("root", end.root, True) if end.root is not None else ("idle", True)
             entry = (self.location(key), tuple(vals))
             if entry not in initial:
                 initial.append(entry)
@@ -182,10 +185,21 @@ class Compiler:
         elif key[0] == "idle":
             for end, path, run in self.paths(None, None, (), count=1):
                 self.emit(src, IDLE, RUNNING, Guard(), (), path, run, end)
+        elif key[0] == "root":
+            event = ROOT + ("_s" if key[1] == SUCCESS else "_f")
+            if self.mission.stop_on_completion:
+                # the run stays: the same event again, no tick (no volatile change)
+                target = self.location(("root", key[1], False))
+                self._add(src, event, key[1], Guard(), (), (), (), target, False)
+                return
+            for end, path, run in self.paths(None, None, (), count=1):
+                self.emit(src, event, key[1], Guard(), (), path, run, end)
         else:
             self.halt_events(src, key)
 
     def _target(self, end: End, prev_count: int) -> int:
+        if end.root is not None:
+            return self.location(("root", end.root, end.count > prev_count))
         if end.leaf is None:
             return self.location(("idle", True))
         return self.location(("leaf", end.leaf, end.count > prev_count))
@@ -213,7 +227,7 @@ class Compiler:
             if extra is None:
                 continue
             ts = h.count > 0
-            target = self.location(("halt", halts, j, end.leaf, end.count, ts))
+            target = self.location(("halt", halts, j, end.leaf, end.count, end.root, ts))
             self._add(src, event, status, guard, sets, base_tests + extra[0],
                       _merge(updates, extra[1]), target, ts, tuple(run.flow))
         tests = []
@@ -228,7 +242,7 @@ class Compiler:
                       tuple(run.flow))
 
     def halt_events(self, src: int, key: tuple) -> None:
-        _, halts, j, leaf, end_count, _ts = key
+        _, halts, j, leaf, end_count, root, _ts = key
         inst = self.insts[halts[j][0]]
         var = inst.vars["progress"]
         base = ((var, "=", 0),)
@@ -245,7 +259,7 @@ class Compiler:
                 e = self.insts[halts[k][0]]
                 tests += [(e.vars["progress"], ">=", 1), (e.vars["progress"], "<=", e.bound)]
                 ts = halts[k][1] > halts[j][1]
-                target = self.location(("halt", halts, k, leaf, end_count, ts))
+                target = self.location(("halt", halts, k, leaf, end_count, root, ts))
             else:
                 # none after j is running: on to the next leaf (or idle)
                 for m in range(j + 1, len(halts)):
@@ -253,7 +267,7 @@ class Compiler:
                     tests += _not_running(e)
                     if e.keeps_status and not halts[m][2]:
                         resets.append((e.vars["progress"], "=", 0))
-                target = self._target(End(leaf, end_count), halts[j][1])
+                target = self._target(End(leaf, end_count, root), halts[j][1])
             tests = _simplify(tests, self.sizes)
             if tests is None:
                 continue

@@ -33,8 +33,9 @@ class Halt:
 class End:
     """Where a path ends: the next leaf tick, or an idle tick."""
 
-    leaf: int | None              # instance id; None: an idle tick
+    leaf: int | None              # instance id; None: an idle tick (or the root's completion)
     count: int                    # how many times the root returned before it
+    root: str | None = None       # root_events: the root completed (SUCCESS | FAILURE)
 
 
 class Run:
@@ -244,6 +245,10 @@ class Run:
             for var in root.vars.values():
                 if self.c.status[var]:
                     self.path.set(var, 0)
+        if self.c.mission.root_events and status != RUNNING:
+            # the root completed: its event is the tick's last (SKIPPED ends nav2's and
+            # BT.CPP's tickWhileRunning loop too, and nav2 reports FAILED: root_f)
+            return End(None, self.count, SUCCESS if status == SUCCESS else FAILURE)
         if not self.emitted_in_tick:
             # the tick ticked no leaf: it is idle unless one of its halts finds a running action
             if not any(self._running(h) for h in self.halts if h.count == self.count):
