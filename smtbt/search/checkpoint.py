@@ -247,6 +247,14 @@ def save(path: str | Path, data: dict[str, Any]) -> None:
 def load(path: str | Path) -> dict[str, Any]:
     """Read and check the envelope of a checkpoint file (format, version, shape); the
     identity and the state are checked by :func:`restore`."""
+    return read_json(path, FORMAT, VERSION,
+                     ("fingerprint", "options", "elapsed", "rng", "stats", "seen", "nodes",
+                      "todo"))
+
+
+def read_json(path: str | Path, fmt: str, version: int, keys: tuple[str, ...]) -> dict[str, Any]:
+    """A checkpoint file's object, checked for its ``format``, ``version`` and ``keys``
+    (synth's and repair's checkpoints share this envelope)."""
     src = str(path)
     try:
         with open(path, "rb") as f:
@@ -262,12 +270,12 @@ def load(path: str | Path) -> dict[str, Any]:
     except (ValueError, RecursionError) as e:
         raise CheckpointError(f"corrupt or truncated checkpoint ({_short(e)})",
                               source=src) from None
-    if not isinstance(data, dict) or data.get("format") != FORMAT:
-        raise CheckpointError(f"not a checkpoint (no \"format\": \"{FORMAT}\")", source=src)
-    if data.get("version") != VERSION:
+    if not isinstance(data, dict) or data.get("format") != fmt:
+        raise CheckpointError(f"not a checkpoint (no \"format\": \"{fmt}\")", source=src)
+    if data.get("version") != version:
         raise CheckpointError(f"checkpoint version {data.get('version')!r} is not supported "
-                              f"(this smtbt reads version {VERSION})", source=src)
-    for key in ("fingerprint", "options", "elapsed", "rng", "stats", "seen", "nodes", "todo"):
+                              f"(this smtbt reads version {version})", source=src)
+    for key in keys:
         if key not in data:
             raise CheckpointError(f"corrupt checkpoint (no {key!r})", source=src)
     return data
@@ -321,10 +329,10 @@ def _strip(t: Any) -> Any:
     restored search identical to the saved one)."""
     from ..tree import Hole, Leaf, Node
     if isinstance(t, Leaf):
-        return Leaf(t.name)
+        return Leaf(t.name, t.attrs)
     if isinstance(t, Hole):
         return Hole(t.symbol)
-    return Node(t.kind, tuple(_strip(c) for c in t.children))
+    return Node(t.kind, tuple(_strip(c) for c in t.children), t.attrs)
 
 
 def _no_constant(name: str) -> Any:

@@ -1,0 +1,140 @@
+"""``smtbt repair``: the fewest edits to a given tree that make the spec hold (issue 11).
+
+A thin layer over :func:`smtbt.repair.repair`: the edits come out as a numbered script, the
+repaired tree in the BT language, a diff of the XML when the tree came from XML, and the
+verdicts of both engines on the result. Exit status 0 repaired (or already holding), 1 no
+repair within the limits (or interrupted), 2 bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import difflib
+import json
+import sys
+import threading
+from pathlib import Path
+
+from ..errors import SmtbtError
+from ..tree import to_text
+from .common import (add_tree_args, describe, file_name, load_inputs, positive_float,
+                     positive_int, read_arg_text)
+
+REVERIFY = ("both", "explicit", "symbolic", "none")
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("repair", help="find the fewest edits that make a tree satisfy the spec",
+                       description="Search edit scripts (insert, delete, replace, wrap, move, "
+                                   "swap) by number of edits, guided by counterexamples, for a "
+                                   "tree that satisfies the spec; see docs/repair.md. Exit "
+                                   "status: 0 repaired or already holding, 1 no repair within "
+                                   "the limits, 2 bad input.")
+    add_tree_args(p)
+    p.add_argument("--max-edits", type=positive_int, default=3, metavar="K",
+                   help="look for scripts of at most K edits (default 3)")
+    p.add_argument("--engine", choices=("explicit", "symbolic"), default="explicit",
+                   help="the verifier in the search loop (default explicit); the answer is "
+                        "re-verified by --reverify")
+    p.add_argument("--reverify", choices=REVERIFY, default="both",
+                   help="engines that check the repaired tree (default both)")
+    p.add_argument("--time-limit", type=positive_float, default=60.0, metavar="SEC",
+                   help="stop searching after SEC seconds (default 60)")
+    p.add_argument("--max-candidates", type=positive_int, default=None, metavar="N",
+                   help="stop after N candidate trees")
+    p.add_argument("--max-states", type=positive_int, default=None, metavar="N",
+                   help="explicit engine: states per check before it says unknown")
+    p.add_argument("--no-localize", dest="localize", action="store_false",
+                   help="try every edit of every tree, not only those that change a node the "
+                        "counterexample ticks (the plain baseline)")
+    p.add_argument("--out", metavar="FILE", type=file_name,
+                   help="write the repaired tree to FILE: .xml keeps the rest of the given "
+                        "XML file as it was; .bt writes the BT language")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--checkpoint", metavar="FILE", type=file_name,
+                   help="save the search to FILE every few seconds and when it stops")
+    p.add_argument("--checkpoint-every", type=positive_float, default=5.0, metavar="SEC",
+                   help="seconds between checkpoints (default 5)")
+    p.add_argument("--resume", metavar="FILE", type=file_name,
+                   help="continue the search saved in FILE (same mission, tree, spec and "
+                        "options); --time-limit is the time of this session")
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..repair.report import outcome_json, outcome_text, repaired_xml
+    from ..repair.search import RepairOptions, repair
+    from ..search.synth import REVERIFY as ENGINES_FOR, accepted, reverify
+    from ..verify import Options
+    from .synth import _stop_on_signals
+    inputs = load_inputs(args)
+    _check_out(args.out, inputs.tree_source)
+    check = Options() if args.max_states is None else Options(max_states=args.max_states)
+    options = RepairOptions(max_edits=args.max_edits, engine=args.engine,
+                            time_limit=args.time_limit, max_candidates=args.max_candidates,
+                            localize=args.localize, check=check)
+    tty = sys.stderr.isatty()
+    stop = threading.Event()
+    with _stop_on_signals(stop):
+        out = repair(inputs.mission, inputs.tree, inputs.formula, options,
+                     progress=_progress if tty else None, stop=stop,
+                     checkpoint=args.checkpoint or args.resume,
+                     checkpoint_every=args.checkpoint_every, resume=args.resume)
+    if tty:
+        sys.stderr.write("\r\033[K")
+    verdicts: dict[str, str] = {}
+    if out.status == "repaired" and args.reverify != "none":
+        verdicts = reverify(inputs.mission, out.tree, inputs.formula,
+                            engines=ENGINES_FOR[args.reverify])
+        if not accepted(verdicts) and "violated" in verdicts.values():  # pragma: no cover
+            raise SmtbtError("internal error: the repaired tree was refuted on re-verification"
+                             f" ({verdicts}); please report it")
+    xml_text = xml_new = None
+    if out.status == "repaired" and inputs.tree_source.endswith(".xml"):
+        xml_text, _ = read_arg_text(args.bt, "tree")
+        xml_new = repaired_xml(xml_text, inputs, out.tree, getattr(args, "tree", None))
+    diff = None
+    if xml_new is not None:
+        name = inputs.tree_source
+        diff = "".join(difflib.unified_diff(xml_text.splitlines(True), xml_new.splitlines(True),
+                                            name, args.out or name + " (repaired)"))
+    if args.out and out.status == "repaired":
+        _write(args.out, inputs, out.tree, xml_new)
+    if args.json:
+        print(json.dumps({**describe(inputs), **outcome_json(out, inputs, verdicts, diff,
+                                                             args.max_edits)}))
+    else:
+        print(outcome_text(out, inputs, verdicts, diff, args.max_edits, args.out))
+    return 0 if out.status in ("repaired", "holds") else 1
+
+
+def _check_out(path: str | None, source: str) -> None:
+    if path is None:
+        return
+    suffix = Path(path).suffix
+    if suffix not in (".xml", ".bt"):
+        raise SmtbtError(f"--out {path}: write the repair as .xml or .bt")
+    if suffix == ".xml" and not source.endswith(".xml"):
+        return                      # a BT-language tree, written as new XML
+
+
+def _write(path: str, inputs, tree, xml_new: str | None) -> None:
+    if path.endswith(".xml") and xml_new is None:
+        from ..export.btcpp import to_xml
+        from ..system import compile_system
+        text = to_xml(compile_system(inputs.mission, tree), inputs.formula)
+    elif path.endswith(".xml"):
+        text = xml_new
+    else:
+        text = to_text(tree) + "\n"
+    try:
+        Path(path).write_text(text, encoding="utf-8")
+    except OSError as e:
+        raise SmtbtError(f"cannot write {path}: {e.strerror}") from None
+
+
+def _progress(r) -> None:
+    c = r.counters
+    sys.stderr.write(f"\r\033[Krepair: {r.elapsed:6.1f} s  edits {r.level}/"
+                     f"{r.options.max_edits}  candidates {c.candidates}  verified {c.verified}")
+    sys.stderr.flush()
