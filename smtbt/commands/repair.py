@@ -47,6 +47,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--no-localize", dest="localize", action="store_false",
                    help="try every edit of every tree, not only those that change a node the "
                         "counterexample ticks (the plain baseline)")
+    p.add_argument("--allow-vacuous", action="store_true",
+                   help="accept a tree that no longer ticks a node the spec names and the "
+                        "given tree ticks (by default such a tree is no repair: it satisfies "
+                        "the spec by switching that behaviour off)")
     p.add_argument("--out", metavar="FILE", type=file_name,
                    help="write the repaired tree to FILE: .xml keeps the rest of the given "
                         "XML file as it was; .bt writes the BT language")
@@ -72,7 +76,8 @@ def run(args: argparse.Namespace) -> int:
     check = Options() if args.max_states is None else Options(max_states=args.max_states)
     options = RepairOptions(max_edits=args.max_edits, engine=args.engine,
                             time_limit=args.time_limit, max_candidates=args.max_candidates,
-                            localize=args.localize, check=check)
+                            localize=args.localize, allow_vacuous=args.allow_vacuous,
+                            check=check)
     tty = sys.stderr.isatty()
     stop = threading.Event()
     with _stop_on_signals(stop):

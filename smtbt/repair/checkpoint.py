@@ -34,7 +34,7 @@ KEYS = ("fingerprint", "elapsed", "counters", "level", "done", "frontier", "next
 def fingerprint(r: Any) -> str:
     m, o = r.mission, r.options
     what = repr((m.name, m.semantics, m.conditions, m.actions, m.init, m.volatile,
-                 m.running_bound, r.formula, r.tree, o.max_edits, o.engine, o.localize,
+                 m.running_bound, r.formula, r.tree, o.max_edits, o.engine, o.localize, o.allow_vacuous,
                  o.check.max_states, o.check.bound))
     return hashlib.sha256(what.encode()).hexdigest()
 

@@ -160,7 +160,7 @@ def _before_removal(to: Path, removed: Path) -> Path:
 
 def _head(t: Tree) -> str:
     if isinstance(t, Node):
-        attrs = "".join(f" {k}={v}" for k, v in t.attrs)
+        attrs = "".join(f" {k}={v}" for k, v in t.attrs if k != "name")
         return f"{t.kind}{attrs}"
     return to_text(t)
 

@@ -42,6 +42,7 @@ class RepairOptions:
     time_limit: float = 60.0
     max_candidates: int | None = None
     localize: bool = True
+    allow_vacuous: bool = False           # accept a tree that no longer emits what the spec names
     check: Options = Options()
 
 
@@ -52,11 +53,12 @@ class Counters:
     seen: int = 0                         # trees reached again
     invalid: int = 0                      # edits the compiler refused (ports, child counts)
     unknown: int = 0                      # verifier calls that decided nothing
+    vacuous: int = 0                      # trees that hold only by no longer doing it
     verifier_seconds: float = 0.0
 
     def as_dict(self) -> dict[str, float]:
         return {"candidates": self.candidates, "verified": self.verified, "seen": self.seen,
-                "invalid": self.invalid, "unknown": self.unknown,
+                "invalid": self.invalid, "unknown": self.unknown, "vacuous": self.vacuous,
                 "verifier_seconds": round(self.verifier_seconds, 4)}
 
 
@@ -157,6 +159,14 @@ class Repairer:
         r.stats["_system"] = system          # for localisation; dropped before reporting
         return r
 
+    def _keeps(self, r: Result) -> bool:
+        """Does the tree of ``r`` still tick every node of ``self.keep`` (:mod:`.vacuity`)?"""
+        if not self.keep:
+            return True
+        from .vacuity import ticked_nodes
+        got, complete = ticked_nodes(r.stats["_system"], self.keep)
+        return got == self.keep or not complete
+
     def _successors(self, entry: Entry):
         changeable = None
         r = entry.result
@@ -176,6 +186,11 @@ class Repairer:
         if first.verdict is Verdict.UNKNOWN:
             raise SmtbtError(f"the {self.options.engine} engine cannot decide the given tree "
                              f"({first.reason or 'unknown'}): nothing to repair against")
+        self.keep = frozenset()
+        if not self.options.allow_vacuous:
+            from .vacuity import spec_nodes, ticked_nodes
+            wanted = spec_nodes(self.formula, self.mission.events)
+            self.keep = ticked_nodes(first.stats["_system"], wanted)[0]
         st = _State(level=1, frontier=[Entry(self.tree, (), first)], done=0, nxt=[],
                     seen={self.tree}, proved=0, exact=True)
         if resume is not None:
@@ -223,7 +238,9 @@ class Repairer:
                 continue
             made = Entry(child, entry.script + (edit,), r)
             if r.verdict is Verdict.HOLDS:
-                return made
+                if self._keeps(r):
+                    return made
+                self.counters.vacuous += 1
             if r.verdict is Verdict.UNKNOWN:
                 st.exact = False
             if not last:
