@@ -4,7 +4,15 @@ The paper's search space (Hong et al., Fig. 2) is a context-free grammar whose t
 the mission's actions and conditions; candidates are sentential forms, i.e. trees with holes
 (:class:`smtbt.tree.Hole`). The grammar is data, so a user can change the search space, and a
 mission may name its own file (the ``grammar`` key). The format is documented at the top of
-``grammars/paper.grammar``.
+``grammars/paper.grammar`` and ``grammars/btcpp.grammar``.
+
+A term may name any node kind of the library (:mod:`smtbt.nodes`) that :func:`grammar_kinds`
+allows for the mission's semantics, with ports written ``key=value``:
+``(RetryUntilSuccessful num_attempts=3 Root)``. Kinds, ports, their values and the number of
+children are checked against the library; each error names file:line:col. The paper semantics
+knows only ``->`` and ``?``, so a grammar naming another kind is refused for a paper mission.
+A grammar in which a symbol derives itself through single-child nodes without adding a leaf
+(``Root ::= (Inverter Root)``) is refused too: the leaf bound would not make the space finite.
 
 Besides parsing, this module offers one language-preserving transformation, :func:`inline`:
 non-terminals whose productions are all single terminals (``A``, ``C``) are substituted into
@@ -23,27 +31,50 @@ from pathlib import Path
 import lark
 from lark.exceptions import UnexpectedInput
 
-from ..errors import MissionError, SyntaxError_
+from ..errors import MissionError, SyntaxError_, did_you_mean
 from ..mission import Mission
+from ..nodes import LIBRARY, lookup, parse_port
 from ..resources import folder
 from ..tree import FALLBACK, SEQUENCE, Hole, Leaf, Node, Tree, holes
 
 DEFAULT_GRAMMAR = "paper.grammar"
+DEFAULT_GRAMMARS = {"paper": "paper.grammar", "btcpp": "btcpp.grammar"}
+# library entries a search grammar may not name: SubTree refers to another <BehaviorTree>
+NOT_IN_GRAMMARS = frozenset({"SubTree"})
 
 _LARK = r"""
 start: rule*
 rule: NAME "::=" alt ("|" alt)*
-?alt: "(" OP alt+ ")"  -> node
-    | NAME             -> name
-    | CLASS            -> klass
+?alt: "(" head port* alt+ ")"  -> node
+    | NAME                     -> name
+    | CLASS                    -> klass
+head: OP | NAME
+port: NAME "=" VALUE
 OP: "->" | "?"
 CLASS: "@actions" | "@conditions"
 NAME: /[A-Za-z_][A-Za-z0-9_]*/
+VALUE: /-?[A-Za-z0-9_.]+/ | /"[^"\n]*"/
 COMMENT: /#[^\n]*/
 %import common.WS
 %ignore WS
 %ignore COMMENT
 """
+
+
+def grammar_kinds(semantics: str) -> frozenset[str]:
+    """The node kinds a search grammar may name under ``semantics``: ``->`` and ``?`` for
+    ``paper``; for ``btcpp`` also every control and decorator of the node library
+    (:data:`smtbt.nodes.LIBRARY`) but SubTree."""
+    paper = frozenset({SEQUENCE, FALLBACK})
+    if semantics == "paper":
+        return paper
+    return paper | frozenset(n for n, t in LIBRARY.items()
+                             if t.category != "leaf" and n not in NOT_IN_GRAMMARS)
+
+
+def default_grammar(semantics: str) -> str:
+    """The file name (in ``grammars/``) of the default search grammar of a semantics."""
+    return DEFAULT_GRAMMARS.get(semantics, DEFAULT_GRAMMAR)
 
 
 @dataclass(frozen=True, slots=True)
@@ -113,7 +144,20 @@ def _leaf_cost(t: Tree, best: dict[str, int]) -> int:
 
 class _Build(lark.Transformer):
     def node(self, children: list) -> tuple:
-        return ("node", str(children[0]), tuple(children[1:]))
+        head, rest = children[0], children[1:]
+        ports = tuple(c[1:] for c in rest if c[0] == "port")
+        kids = tuple(c for c in rest if c[0] != "port")
+        return ("node", str(head), head.line, head.column, ports, kids)
+
+    def head(self, children: list):
+        return children[0]
+
+    def port(self, children: list) -> tuple:
+        k, v = children
+        value = str(v)
+        if value.startswith('"'):
+            value = value[1:-1]
+        return ("port", str(k), value, k.line, k.column)
 
     def name(self, children: list) -> tuple:
         t = children[0]
@@ -172,9 +216,9 @@ def parse_grammar(text: str, mission: Mission, source: str = "<grammar>") -> Gra
                                    f"mission {mission.name!r}", source=source, line=item[2],
                                    column=item[3])
             return [Leaf(n)]
-        kind = SEQUENCE if item[1] == "->" else FALLBACK
-        options = [alts(c) for c in item[2]]
-        return [Node(kind, combo) for combo in itertools.product(*options)]
+        kind, attrs = _check_node(item, mission, source)
+        options = [alts(c) for c in item[5]]
+        return [Node(kind, combo, attrs) for combo in itertools.product(*options)]
 
     rules = []
     for s, line, col, items in raw:
@@ -189,6 +233,7 @@ def parse_grammar(text: str, mission: Mission, source: str = "<grammar>") -> Gra
                                source=source, line=line, column=col)
         rules.append((s, tuple(prods)))
     g = Grammar(symbols[0], tuple(rules), source)
+    _check_unit_cycles(g, {s: (line, col) for s, line, col, _ in raw}, source)
     unproductive = [s for s, n in g.min_leaves.items() if n >= 10 ** 9]
     if unproductive:
         raise SyntaxError_(f"grammar: {', '.join(unproductive)} derive no finite tree",
@@ -196,14 +241,97 @@ def parse_grammar(text: str, mission: Mission, source: str = "<grammar>") -> Gra
     return g
 
 
+def _check_node(item: tuple, mission: Mission, source: str) -> tuple[str, tuple]:
+    """The kind and attributes of a parsed node term, checked against the node library."""
+    _, kind, line, col, ports, kids = item
+
+    def fail(message: str, at_line: int = line, at_col: int = col) -> SyntaxError_:
+        return SyntaxError_(f"grammar: {message}", source=source, line=at_line, column=at_col)
+
+    allowed = grammar_kinds(mission.semantics)
+    if kind not in allowed:
+        if kind in grammar_kinds("btcpp"):
+            raise fail(f"({kind} ...) is a BT.CPP node; mission {mission.name!r} has the paper "
+                       f"semantics, which knows only -> and ? (use the paper grammar, or "
+                       f"--semantics btcpp)")
+        raise fail(f"unknown node kind {kind!r}{did_you_mean(kind, allowed)} (a grammar may "
+                   f"name: {', '.join(sorted(allowed))})")
+    ntype = lookup(kind)
+    assert ntype is not None
+    known = {p.name: p for p in ntype.ports}
+    params: dict = {}
+    seen: set[str] = set()
+    for key, value, pl, pc in ports:
+        if key in seen:
+            raise fail(f"{kind}: port {key!r} given twice", pl, pc)
+        seen.add(key)
+        port = known.get(key)
+        if port is None:
+            raise fail(f"{kind}: unknown port {key!r}{did_you_mean(key, known)} (its ports: "
+                       f"{', '.join(sorted(known)) or 'none'})", pl, pc)
+        try:
+            params[key] = parse_port(port, value)
+        except ValueError as e:
+            raise fail(f"{kind}: {e}", pl, pc) from None
+    for port in ntype.ports:
+        if port.name not in params:
+            if port.default is None:
+                raise fail(f"{kind} needs the port {port.name!r}")
+            params[port.name] = port.default
+    n = len(kids)
+    if n < ntype.min_children or (ntype.max_children is not None and n > ntype.max_children):
+        want = (f"exactly {ntype.min_children}" if ntype.min_children == ntype.max_children
+                else f"at least {ntype.min_children}")
+        raise fail(f"{kind} needs {want} child(ren), not {n}")
+    problem = ntype.check(n, params, [False] * n)
+    if problem:
+        raise fail(f"{kind}: {problem}")
+    attrs = tuple((k, v) for k, v, _, _ in ports)
+    return kind, attrs
+
+
+def _check_unit_cycles(g: Grammar, where: dict[str, tuple[int, int]], source: str) -> None:
+    """Refuse a symbol that derives itself through productions that add no leaf (only
+    single-child nodes above one hole): the leaf bound would leave the space infinite."""
+    unit: dict[str, set[str]] = {}
+    for s, prods in g.rules:
+        for p in prods:
+            hs = holes(p.rhs)
+            if len(hs) == 1 and not any(isinstance(x, Leaf) for x in _tree_leaves(p.rhs)):
+                unit.setdefault(s, set()).add(hs[0].symbol)
+    for s in g.symbols:
+        seen, stack = set(), list(unit.get(s, ()))
+        while stack:
+            t = stack.pop()
+            if t == s:
+                line, col = where[s]
+                raise SyntaxError_(f"grammar: {s!r} derives itself without adding a leaf "
+                                   f"(through single-child nodes): the leaf bound would not "
+                                   f"make the search space finite", source=source, line=line,
+                                   column=col)
+            if t not in seen:
+                seen.add(t)
+                stack.extend(unit.get(t, ()))
+
+
+def _tree_leaves(t: Tree):
+    if isinstance(t, Node):
+        for c in t.children:
+            yield from _tree_leaves(c)
+    else:
+        yield t
+
+
 def load_grammar(mission: Mission, path: str | Path | None = None) -> Grammar:
-    """The mission's grammar: ``path``, else the mission's ``grammar`` key, else the paper's."""
+    """The mission's grammar: ``path``, else the mission's ``grammar`` key, else the default
+    of its semantics (:func:`default_grammar`: the paper's, or ``btcpp.grammar``)."""
     if path is None and mission.grammar:
         base = Path(mission.source).parent
         path = base / mission.grammar
     if path is None:
-        text = folder("grammars").joinpath(DEFAULT_GRAMMAR).read_text("utf-8")
-        return parse_grammar(text, mission, f"grammars/{DEFAULT_GRAMMAR}")
+        name = default_grammar(mission.semantics)
+        text = folder("grammars").joinpath(name).read_text("utf-8")
+        return parse_grammar(text, mission, f"grammars/{name}")
     try:
         text = Path(path).read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as e:
@@ -227,7 +355,8 @@ def inline(g: Grammar) -> Grammar:
         if isinstance(t, Hole) and t.symbol in simple:
             return list(simple[t.symbol])
         if isinstance(t, Node):
-            return [Node(t.kind, c) for c in itertools.product(*(subst(x) for x in t.children))]
+            return [Node(t.kind, c, t.attrs)
+                    for c in itertools.product(*(subst(x) for x in t.children))]
         return [t]
 
     rules = []

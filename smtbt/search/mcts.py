@@ -41,13 +41,14 @@ from typing import TYPE_CHECKING, Callable, Iterator
 
 from .. import logic as L
 from ..mission import Mission
-from ..tree import FALLBACK, SEQUENCE, Hole, Leaf, Node, Tree, holes
+from ..nodes import lookup
+from ..tree import Hole, Leaf, Node, Tree, holes
 from .grammar import Grammar
 from .parallel import Evaluator
 from .prune import cannot_cover, required_nodes, stutter_duplicate
 from .simulate import (ANSWER, DETERMINED, LIMITED, OPEN, REFUTED, UNCOVERED, UNDECIDED,
                        Evaluation, Settings, prior)
-from .space import canonical, expand
+from .space import ASSOCIATIVE, canonical, expand
 from .options import SearchOptions
 
 if TYPE_CHECKING:
@@ -126,7 +127,7 @@ class Search:
         self.grammar = grammar
         self.options = options
         self.progress = progress
-        required = required_nodes(formula, mission) if options.cover else ()
+        required = required_nodes(formula, mission, mission_leaves=True) if options.cover else ()
         self.settings = Settings(mission, formula, options.engine, options.values,
                                  options.weights, options.refute, options.static,
                                  options.seed, required, self.level,
@@ -382,35 +383,43 @@ def _better(a: SNode, b: SNode) -> bool:
 
 
 def _grammar_wraps_conditions(g: Grammar) -> bool:
-    """Does the start symbol derive ``(K c <Start>)`` for both kinds and every condition used?
+    """Does every bare condition leaf of the grammar come from ``Start -> (K c <Start>)``
+    with ``K`` a kind of :data:`.space.ASSOCIATIVE`?
 
-    That is what makes the smaller tree of the stutter rule part of the search space.
+    Then (flattening merges only the same kind) two adjacent occurrences of a condition ``c``
+    arise only as ``(K c (K c R))``, and the smaller tree of the stutter rule, ``(K c R)``, is
+    derived by the same productions: it is part of the search space. A condition inside a
+    decorator (``(Inverter c)``) has no sibling and does not count.
     """
-    wrapped: dict[str, set[str]] = {SEQUENCE: set(), FALLBACK: set()}
     conds = set()
     sub = {s: {p.rhs.name for p in ps if isinstance(p.rhs, Leaf)} for s, ps in g.rules
            if all(isinstance(p.rhs, Leaf) for p in ps)}
+
+    def wrapper(r: Tree) -> bool:
+        return (isinstance(r, Node) and r.kind in ASSOCIATIVE and not r.attrs
+                and len(r.children) == 2 and r.children[1] == Hole(g.start))
+
     for p in g.productions(g.start):
         r = p.rhs
-        if isinstance(r, Node) and len(r.children) == 2 and r.children[1] == Hole(g.start):
+        if wrapper(r):
             first = r.children[0]
             names = ({first.name} if isinstance(first, Leaf)
                      else sub.get(first.symbol, set()) if isinstance(first, Hole) else set())
-            wrapped[r.kind] |= names
             conds |= names
-    if not conds or not wrapped[SEQUENCE] == wrapped[FALLBACK] == conds:
+    if not conds:
         return False
-    # ... and conditions occur nowhere else.
+    # ... and conditions occur nowhere else as bare leaves with siblings.
     for s, ps in g.rules:
         if s in sub:
             continue
         for p in ps:
             r = p.rhs
-            skip = (s == g.start and isinstance(r, Node) and len(r.children) == 2
-                    and r.children[1] == Hole(g.start))
-            rest = r.children[1:] if skip else (r,)
+            rest = r.children[1:] if s == g.start and wrapper(r) else (r,)
             for t in rest:
-                for x in _leaves(t):
+                for x, parent in _leaves(t, None):
+                    if parent is not None and lookup(parent.kind) is not None and \
+                            lookup(parent.kind).category == "decorator":
+                        continue
                     if isinstance(x, Leaf) and x.name in conds:
                         return False
                     if isinstance(x, Hole) and sub.get(x.symbol, set()) & conds:
@@ -418,9 +427,10 @@ def _grammar_wraps_conditions(g: Grammar) -> bool:
     return True
 
 
-def _leaves(t: Tree):
+def _leaves(t: Tree, parent: Node | None):
+    """Leaves and holes of ``t``, each with its parent node (None at the top)."""
     if isinstance(t, Node):
         for c in t.children:
-            yield from _leaves(c)
+            yield from _leaves(c, t)
     else:
-        yield t
+        yield t, parent

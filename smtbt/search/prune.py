@@ -18,7 +18,10 @@ Nothing here re-derives BT semantics from the tree: every rule reads the guarded
   the same condition in the same tick (adjacent siblings of one control node once same-kind
   nesting is flattened, e.g. ``(? c (? c R))``). The second occurrence always returns what the
   first did and changes nothing, so its event repeats the previous position's label: removing
-  it gives a stutter-equivalent run. For specs without ``X`` (stutter-invariant, Peled and
+  it gives a stutter-equivalent run. Only the kinds of :data:`.space.ASSOCIATIVE` count (the
+  paper's, and BT.CPP's Sequence, Fallback and their reactive forms): there the second
+  occurrence is ticked only right after the first, in the same tick (a condition never
+  returns RUNNING, so no index rests on it); a Parallel's thresholds count its children. For specs without ``X`` (stutter-invariant, Peled and
   Wilke 1997) the smaller tree satisfies exactly the same specs, and it is in the search space
   whenever the grammar derives ``(K C Root)`` for that kind (checked by the caller).
 * :func:`cannot_cover` reads the spec, not the tree's behaviour: a spec such as
@@ -35,7 +38,7 @@ from .. import logic as L
 from ..mission import EVENT_SUFFIXES, Mission
 from ..system import HOLE, System, Transition
 from ..tree import Leaf, Node, Tree, holes, leaves
-from .space import flatten
+from .space import ASSOCIATIVE, flatten
 
 # Abstract valuation: (may_be_true mask, may_be_false mask) over System.conditions.
 Abs = tuple[int, int]
@@ -130,15 +133,16 @@ def stutter_duplicate(tree: Tree, conditions: frozenset[str] | set[str]) -> bool
             continue
         prev: Tree | None = None
         for c in t.children:
-            if (isinstance(c, Leaf) and isinstance(prev, Leaf) and c.name == prev.name
-                    and c.name in conditions):
+            if (t.kind in ASSOCIATIVE and isinstance(c, Leaf) and isinstance(prev, Leaf)
+                    and c.name == prev.name and c.name in conditions and not c.attrs):
                 return True
             prev = c
             stack.append(c)
     return False
 
 
-def required_nodes(formula: L.Formula, mission: Mission) -> tuple[frozenset[str], ...]:
+def required_nodes(formula: L.Formula, mission: Mission,
+                   mission_leaves: bool = False) -> tuple[frozenset[str], ...]:
     """Sets of node names, at least one of each must occur in every tree satisfying the spec.
 
     An event ``X_s``/``X_f``/``X_r`` can only be emitted by a leaf ``X``. Over the negation
@@ -150,17 +154,23 @@ def required_nodes(formula: L.Formula, mission: Mission) -> tuple[frozenset[str]
     Two refinements (issue 12, the planning prior made a sound pruning rule):
 
     * *an environment assumption*: in ``a | b``, when ``a`` reads only volatile conditions
-      that no action writes and ``a`` is false on some constant word, every tree has a run on
+      that no action writes and whose initial value is free, and ``a`` is false on some
+      constant word, every tree has a run on
       which ``a`` is false (the environment picks that valuation at every tick), so ``b``'s
       needs are the disjunction's (``F G !LowBattery -> G F GotoA_s`` needs ``GotoA``);
     * *backchaining* (as PA-BT does, Colledanchise et al. 2019): ``X_s`` and ``X_r`` need
       ``X``'s requirement; a required literal ``c = v`` of a non-volatile condition whose
       initial value is ``!v`` needs an action that can make it true (one that applies it on
-      success, running or failure), recursively when that action is the only one (paper
-      semantics only, where conditions change only by the actions' literals).
+      success, running or failure), recursively when that action is the only one. Sound
+      where conditions change only by the actions' literals: under the paper semantics, and
+      under ``btcpp`` for trees whose leaves are all the mission's (``mission_leaves``: the
+      search's trees; a halt sets no condition, and no library leaf such as SetBlackboard
+      writes one), not with per-instance action models (``instances``).
     """
     writes = {c for a in mission.actions for c, _ in a.results + a.on_running + a.on_failure}
-    free = frozenset(mission.volatile) - writes
+    # the environment may hold these at any one value from the start (a fixed initial value
+    # would make position 0 differ: ``c | G F a_s`` holds on every tree when c starts true)
+    free = frozenset(c for c in mission.volatile if mission.initial_value(c) is None) - writes
 
     def node_of(name: str) -> tuple[str, str] | None:
         for suf in EVENT_SUFFIXES:
@@ -201,7 +211,7 @@ def required_nodes(formula: L.Formula, mission: Mission) -> tuple[frozenset[str]
     events = nec(L.nnf(formula))
     for s in events:
         add(frozenset(n for n, _ in filter(None, map(node_of, s))))
-    if mission.semantics == "paper" and not mission.instances:
+    if (mission.semantics == "paper" or mission_leaves) and not mission.instances:
         seen: set[str] = set()
         for s in events:
             if len(s) == 1:

@@ -13,59 +13,106 @@ Size bound: a child is kept only if the fewest leaves any of its completions can
 Canonical form (the transposition table's key): nested control nodes of the same kind are
 flattened, ``(? a (? b c)) == (? (? a b) c) == (? a b c)``. The flattened tree compiles to the
 same locations and the same transitions (a memoryless Sequence or Fallback is associative), so
-two candidates with the same key have the same completions up to the same rewrite. Before
-flattening, the children of a Fallback after a child that never fails are dropped
-(:func:`drop_unreachable`): ``(? GotoA <Root>)`` and ``GotoA`` behave alike in every completion
-when ``GotoA`` has no requirement.
+two candidates with the same key have the same completions up to the same rewrite. Only the
+kinds of :data:`ASSOCIATIVE` are flattened, and only into a parent of the same kind: under
+``btcpp`` BT.CPP's Sequence and Fallback (memory) and ReactiveSequence/ReactiveFallback are
+associative too (docs/synthesis.md gives the argument); a Parallel (its thresholds count
+children) and a decorator (``(Inverter (Inverter a))`` is not ``(Inverter a)``) are not, nor
+is a mix of kinds. Before flattening, the children of a Fallback (of any of the three Fallback
+kinds) after a child that never fails are dropped (:func:`drop_unreachable`): ``(? GotoA
+<Root>)`` and ``GotoA`` behave alike in every completion when ``GotoA`` has no requirement.
+Attributes (a decorator's ports) are kept by every rewrite here.
 """
 
 from __future__ import annotations
 
 from ..mission import Mission
-from ..tree import FALLBACK, Hole, Leaf, Node, Tree, to_text
+from ..tree import FALLBACK, SEQUENCE, Hole, Leaf, Node, Tree, to_text
 from .grammar import Grammar, Production
+
+SEQUENCES = frozenset({SEQUENCE, "Sequence", "ReactiveSequence"})
+FALLBACKS = frozenset({FALLBACK, "Fallback", "ReactiveFallback"})
+# kinds where (K a (K b c)) behaves as (K a b c), and (K a) as a
+ASSOCIATIVE = SEQUENCES | FALLBACKS
 
 
 def flatten(t: Tree) -> Tree:
-    """Merge each child node into its parent when both have the same kind."""
+    """Merge each child node into its parent when both have the same associative kind."""
     if not isinstance(t, Node):
         return t
     out: list[Tree] = []
     for c in t.children:
         f = flatten(c)
-        if isinstance(f, Node) and f.kind == t.kind:
+        if (isinstance(f, Node) and f.kind == t.kind and t.kind in ASSOCIATIVE
+                and not f.attrs and not t.attrs):
             out.extend(f.children)
         else:
             out.append(f)
-    return Node(t.kind, tuple(out))
+    return Node(t.kind, tuple(out), t.attrs)
 
 
 def never_fails(t: Tree, mission: Mission) -> bool:
     """An action without requirement (that may not fail) never fails (the system gives it no
-    failure event); a
-    Fallback with such a child never fails, nor does a Sequence of such children. Holes and
-    conditions may fail."""
+    failure event); a Fallback with such a child never fails, nor does a Sequence of such
+    children, nor a ForceSuccess, nor an Inverter of a child that never succeeds, nor a
+    RetryUntilSuccessful (with attempts) of a child that never fails. Holes, conditions and
+    every other node may fail (a conservative answer)."""
     if isinstance(t, Leaf):
         a = mission.action(t.name)
         return a is not None and not a.requires and not a.may_fail
     if isinstance(t, Node):
-        if t.kind == FALLBACK:
+        if t.kind in FALLBACKS:
             return any(never_fails(c, mission) for c in t.children)
-        return all(never_fails(c, mission) for c in t.children)
+        if t.kind in SEQUENCES:
+            return all(never_fails(c, mission) for c in t.children)
+        if t.kind == "ForceSuccess":
+            return True
+        if t.kind == "Inverter":
+            return never_succeeds(t.children[0], mission)
+        if t.kind == "RetryUntilSuccessful" and t.attr("num_attempts") not in (None, "0"):
+            return never_fails(t.children[0], mission)
+    return False
+
+
+def never_succeeds(t: Tree, mission: Mission) -> bool:
+    """A ForceFailure never succeeds, nor an Inverter of a child that never fails, nor a
+    Sequence with such a child, nor a Fallback of such children. Leaves, holes and every other
+    node may succeed (a conservative answer)."""
+    if isinstance(t, Node):
+        if t.kind in SEQUENCES:
+            return any(never_succeeds(c, mission) for c in t.children)
+        if t.kind in FALLBACKS:
+            return all(never_succeeds(c, mission) for c in t.children)
+        if t.kind == "ForceFailure":
+            return True
+        if t.kind == "Inverter":
+            return never_fails(t.children[0], mission)
     return False
 
 
 def drop_unreachable(t: Tree, mission: Mission) -> Tree:
-    """Remove the children of a Fallback after one that never fails: no completion ticks them.
-    A node left with one child is replaced by it."""
+    """Remove what no completion ticks or changes: the children of a Fallback after one that
+    never fails, and of a Sequence after one that never succeeds (of any of the three kinds of
+    each); a Sequence or Fallback left with one child is replaced by it. A ForceSuccess or a
+    RetryUntilSuccessful over a child that never fails, and a ForceFailure over one that never
+    succeeds, are replaced by the child: they pass every status through unchanged."""
     if not isinstance(t, Node):
         return t
     kids: list[Tree] = []
     for c in t.children:
         kids.append(drop_unreachable(c, mission))
-        if t.kind == FALLBACK and never_fails(c, mission):
+        if t.kind in FALLBACKS and never_fails(c, mission):
             break
-    return kids[0] if len(kids) == 1 else Node(t.kind, tuple(kids))
+        if t.kind in SEQUENCES and never_succeeds(c, mission):
+            break
+    if len(kids) == 1 and t.kind in ASSOCIATIVE and not t.attrs:
+        return kids[0]
+    if len(kids) == 1 and (
+            (t.kind in ("ForceSuccess", "RetryUntilSuccessful") and never_fails(t, mission)
+             and never_fails(kids[0], mission))
+            or (t.kind == "ForceFailure" and never_succeeds(kids[0], mission))):
+        return kids[0]
+    return Node(t.kind, tuple(kids), t.attrs)
 
 
 def canonical(t: Tree, mission: Mission | None = None) -> str:
@@ -88,7 +135,7 @@ def replace_hole(t: Tree, index: int, new: Tree) -> Tree:
             counter[0] -= 1
             return x
         if isinstance(x, Node) and counter[0] >= 0:
-            return Node(x.kind, tuple(go(c) for c in x.children))
+            return Node(x.kind, tuple(go(c) for c in x.children), x.attrs)
         return x
 
     return go(t)
@@ -134,5 +181,5 @@ def complete_minimally(t: Tree, grammar: Grammar) -> Tree:
     if isinstance(t, Hole):
         return complete_minimally(grammar.smallest(t.symbol).rhs, grammar)
     if isinstance(t, Node):
-        return Node(t.kind, tuple(complete_minimally(c, grammar) for c in t.children))
+        return Node(t.kind, tuple(complete_minimally(c, grammar) for c in t.children), t.attrs)
     return t

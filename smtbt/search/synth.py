@@ -122,7 +122,7 @@ def first_level(mission: Mission, formula: L.Formula, grammar: Grammar,
     tree, and (cover rule) the fewest nodes that meet every set the spec requires."""
     lo = grammar.min_leaves[grammar.start]
     if options.cover:
-        lo = max(lo, missing_nodes(Hole(grammar.start), required_nodes(formula, mission)))
+        lo = max(lo, missing_nodes(Hole(grammar.start), required_nodes(formula, mission, mission_leaves=True)))
     return lo
 
 
