@@ -36,7 +36,8 @@ NAME_RE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 MAX_RUNNING_BOUND = 15
 _TOP_KEYS = {"name", "description", "conditions", "spec", "running_bound", "volatile", "init",
              "actions", "grammar", "semantics", "instances", "specs", "root_events",
-             "stop_on_completion"}
+             "stop_on_completion", "goal"}
+GOAL_READERS = ("updated", "globally_updated")   # nav2's goal conditions ([goal] table)
 _ACTION_KEYS = {"requires", "results", "on_running", "on_failure", "running_bound", "may_fail"}
 
 
@@ -75,6 +76,9 @@ class Mission:
     # whether the run then stays there (docs/semantics.md, "Root events")
     root_events: bool = False
     stop_on_completion: bool = False
+    # btcpp, ``[goal]``: the goal may change between ticks and these conditions read it, as
+    # (condition, "updated" | "globally_updated"); None: no goal model (docs/semantics.md)
+    goal: tuple[tuple[str, str], ...] | None = None
     _by_name: dict = field(default_factory=dict, compare=False, hash=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -99,9 +103,9 @@ class Mission:
         from dataclasses import replace
         if semantics not in SEMANTICS:
             raise MissionError(f"unknown semantics {semantics!r} (valid: {', '.join(SEMANTICS)})")
-        if semantics == "paper" and self.root_events:
-            raise MissionError("the mission says root_events = true, a btcpp mission key: the "
-                               "paper semantics has no root status", source=self.source)
+        if semantics == "paper" and (self.root_events or self.goal is not None):
+            raise MissionError("the mission has root_events or [goal], btcpp mission keys: "
+                               "the paper semantics has neither", source=self.source)
         return replace(self, semantics=semantics, _by_name={})
 
     def is_action(self, name: str) -> bool:
@@ -109,6 +113,10 @@ class Mission:
 
     def is_condition(self, name: str) -> bool:
         return name in self.conditions
+
+    def goal_reader(self, name: str) -> str | None:
+        """How condition ``name`` reads the goal (``[goal]``), or None."""
+        return dict(self.goal or ()).get(name)
 
     @property
     def node_names(self) -> tuple[str, ...]:
@@ -278,9 +286,10 @@ class _Builder:
         else:
             raise self.fail("'spec' must be an LTL formula (a string) or a list of conjuncts", "spec")
         root_events, stop = self.root_keys(raw, conditions + tuple(raw_actions))
+        goal = self.goal(raw, conditions, volatile)
         mission = Mission(name, description, conditions, actions, tuple(init), volatile, bound,
                           L.TRUE, spec_text, self.source, grammar, semantics, tuple(instances),
-                          self.named_specs(raw), root_events, stop)
+                          self.named_specs(raw), root_events, stop, goal)
         from .spec import parse_spec  # spec checking needs the mission's names
         try:
             spec = parse_spec(spec_text, mission)
@@ -317,6 +326,29 @@ class _Builder:
             raise self.fail(f"{ROOT!r} is a node of the mission: its events would be the "
                             f"root events of root_events = true", "root_events")
         return out[0], out[1]
+
+    def goal(self, raw: dict[str, Any], conditions: tuple[str, ...],
+             volatile: tuple[str, ...]) -> tuple[tuple[str, str], ...] | None:
+        """``[goal]``: condition = "updated" | "globally_updated" (btcpp only)."""
+        if "goal" not in raw:
+            return None
+        table = raw["goal"]
+        if not isinstance(table, dict):
+            raise self.fail("'goal' must be a table of condition = \"updated\" | "
+                            "\"globally_updated\"", "goal")
+        if self.semantics == "paper":
+            raise self.fail("'goal' is a btcpp mission key", "goal")
+        for c, kind in table.items():
+            if c not in conditions:
+                raise self.fail(f"goal: {c!r} is not a condition{did_you_mean(c, conditions)}",
+                                c, "goal")
+            if kind not in GOAL_READERS:
+                raise self.fail(f"goal: {c!r} must be one of "
+                                f"{', '.join(repr(k) for k in GOAL_READERS)}", c, "goal")
+            if c in volatile:
+                raise self.fail(f"goal: {c!r} reads the goal, so it is not volatile (its "
+                                f"value is what it last returned)", c, "goal")
+        return tuple(table.items())
 
     def named_specs(self, raw: dict[str, Any]) -> tuple[tuple[str, str], ...]:
         table = raw.get("specs", {})

@@ -93,7 +93,7 @@ def random_tree(rng: random.Random, depth: int, leaves: list[str] | None = None,
 
 # nav2's nodes (smtbt/nodes/nav2.py) and the BT.CPP nodes the nav2 reference implements
 NAV2_MANY = ["PipelineSequence", "RoundRobin", "RecoveryNode", "NonblockingSequence",
-             "PersistentSequence"]
+             "PersistentSequence", "PauseResumeController"]
 NAV2_ONE = ["RateController", "DistanceController", "SpeedController", "GoalUpdatedController",
             "SingleTrigger", "GoalUpdater", "PathLongerOnApproach"]
 NAV2_BTCPP_MANY = ["Sequence", "Fallback", "ReactiveSequence", "ReactiveFallback"]

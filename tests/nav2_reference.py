@@ -515,6 +515,36 @@ class SequenceWithMemory(ControlNode):
         return SKIPPED if all_skipped else SUCCESS
 
 
+class WhileDoElse(ControlNode):
+    """src/controls/while_do_else_node.cpp: the condition (child 0) at every tick; SUCCESS:
+    halt the else-branch, tick child 1; FAILURE: halt child 1, tick child 2 (two children:
+    FAILURE). Not RUNNING: resetChildren(). While RUNNING the condition keeps its status."""
+
+    def tick(self) -> str:
+        n = len(self.children)
+        if n not in (2, 3):
+            raise TreeError("WhileDoElse must have either 2 or 3 children")
+        self.set_status(RUNNING)
+        cond = _no_idle(self.tick_child(0), self)
+        if cond == RUNNING:
+            return cond
+        status = IDLE
+        if cond == SUCCESS:
+            if n == 3:
+                self.halt_child(2)
+            status = self.tick_child(1)
+        elif cond == FAILURE:
+            if n == 3:
+                self.halt_child(1)
+                status = self.tick_child(2)
+            else:
+                status = FAILURE
+        if status == RUNNING:
+            return RUNNING
+        self.reset_children()
+        return status
+
+
 class _Loop(DecoratorNode):
     """src/decorators/retry_node.cpp (``num_attempts``) and repeat_node.cpp (``num_cycles``):
     the port is read at every tick (and Retry's again after a failure); -1 loops forever; after
@@ -771,6 +801,64 @@ class PersistentSequence(ControlNode):
         return SUCCESS
 
 
+class PauseResumeController(ControlNode):
+    """nav2_behavior_tree/plugins/control/pause_resume_controller.cpp. ``state_`` starts
+    RESUMED (and again when ticked while IDLE); at each tick ``spin_some()`` serves the pause
+    and resume requests: the environment's ``env(..., "pause")`` / ``"resume"`` say whether
+    one arrives (a pause is accepted unless PAUSED, a resume only when PAUSED; a resume is
+    asked first, then a pause, as both may be queued). A request resets the children and
+    moves to ON_PAUSE / ON_RESUME; the child of the state is ticked (RESUMED 0, PAUSED 1,
+    ON_PAUSE 2, ON_RESUME 3; without it, the next state and RUNNING). SUCCESS / SKIPPED of
+    the RESUMED child: SUCCESS; of another: the next state, RUNNING; FAILURE: FAILURE. It
+    never resets its children on completion. ``halt()``: RESUMED, then ControlNode::halt."""
+
+    members = ("state",)
+    NEXT = {"PAUSE_REQUESTED": "ON_PAUSE", "ON_PAUSE": "PAUSED",
+            "RESUME_REQUESTED": "ON_RESUME", "ON_RESUME": "RESUMED"}
+    CHILD = {"RESUMED": 0, "PAUSED": 1, "ON_PAUSE": 2, "ON_RESUME": 3}
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        if not 1 <= len(self.children) <= 4:
+            raise TreeError("PauseResumeController needs 1 to 4 children")
+        self.state = "RESUMED"
+
+    def _next(self) -> None:
+        self.state = self.NEXT.get(self.state, self.state)
+
+    def tick(self) -> str:
+        if self.status == IDLE:
+            self.state = "RESUMED"
+        self.set_status(RUNNING)
+        env = self.rt.chooser.env
+        if self.state == "PAUSED" and env(self.name, self.id, "resume"):
+            self.state = "RESUME_REQUESTED"
+        if self.state != "PAUSED" and env(self.name, self.id, "pause"):
+            self.state = "PAUSE_REQUESTED"
+        if self.state in ("PAUSE_REQUESTED", "RESUME_REQUESTED"):
+            self.reset_children()
+            self._next()
+        idx = self.CHILD[self.state]
+        if len(self.children) <= idx:
+            self._next()
+            return RUNNING
+        s = self.children[idx].execute_tick()
+        if s == RUNNING:
+            return RUNNING
+        if s in (SUCCESS, SKIPPED):
+            if self.state == "RESUMED":
+                return SUCCESS
+            self._next()
+            return RUNNING
+        if s == FAILURE:
+            return FAILURE
+        raise TreeError("PauseResumeController: a child returned IDLE")
+
+    def halt(self) -> None:
+        self.state = "RESUMED"
+        super().halt()
+
+
 # ---------------------------------------------------------------------------------------------
 # nav2's decorators
 
@@ -895,6 +983,95 @@ class PathLongerOnApproach(DecoratorNode):
         return SUCCESS
 
 
+# ---------------------------------------------------------------------------------------------
+# nav2's goal readers (a run with ``goal=``): the blackboard's goal is ``rt.goal``, a version
+# number that the navigator's preemption bumps between two ticks (a new goal never equals an
+# old one: its stamp is new)
+
+
+class _GoalReader(Node):
+    """Keeps ``goal_`` (the goal it last read); its key says only whether it is stale."""
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.goal = 0
+
+    def key(self) -> tuple:
+        return (self.status, self.goal != self.rt.goal) + tuple(
+            getattr(self, m) for m in self.members)
+
+    def answer(self, ok: bool) -> str:
+        self.rt.emit(self.name, self.id + ("_s" if ok else "_f"))
+        return SUCCESS if ok else FAILURE
+
+    def changed(self) -> bool:
+        if self.goal != self.rt.goal:
+            self.goal = self.rt.goal
+            return True
+        return False
+
+
+class GoalUpdatedCondition(_GoalReader):
+    """nav2_behavior_tree/plugins/condition/goal_updated_condition.cpp: when not active,
+    record the goal and FAILURE; else SUCCESS iff it changed (recording it)."""
+
+    def tick(self) -> str:
+        if not is_active(self.status):
+            self.goal = self.rt.goal
+            return self.answer(False)
+        return self.answer(self.changed())
+
+
+class GloballyUpdatedGoalCondition(_GoalReader):
+    """nav2_behavior_tree/plugins/condition/globally_updated_goal_condition.cpp: SUCCESS at
+    its first tick ever (``first_time``, never reset), later SUCCESS iff the goal changed."""
+
+    members = ("first_time",)
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.first_time = True
+
+    def tick(self) -> str:
+        if self.first_time:
+            self.first_time = False
+            self.goal = self.rt.goal
+            return self.answer(True)
+        return self.answer(self.changed())
+
+
+class GoalReadingController(DecoratorNode):
+    """nav2_behavior_tree/plugins/decorator/goal_updated_controller.cpp, reading the goal:
+    when not active, record it and ``goal_was_updated_``; then a change sets it too; tick
+    the child while it runs or if ``goal_was_updated_`` (cleared), else ``status()``."""
+
+    members = ("goal_was_updated",)
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.goal, self.goal_was_updated = 0, False
+
+    def key(self) -> tuple:
+        return (self.status, self.goal != self.rt.goal, self.goal_was_updated)
+
+    def tick(self) -> str:
+        if not is_active(self.status):
+            self.goal = self.rt.goal
+            self.goal_was_updated = True
+        self.set_status(RUNNING)
+        if self.goal != self.rt.goal:
+            self.goal = self.rt.goal
+            self.goal_was_updated = True
+        if self.child.status == RUNNING or self.goal_was_updated:
+            self.goal_was_updated = False
+            s = self.child.execute_tick()
+            return FAILURE if s == IDLE else s
+        return self.status
+
+
+GOAL_CLASSES = {"updated": GoalUpdatedCondition, "globally_updated": GloballyUpdatedGoalCondition}
+
+
 class DummyNode(Node):
     """nav2_behavior_tree/test/utils/test_dummy_tree_node.hpp: returns the status the test
     requested (``changeStatus``), setting it itself (its ``executeTick`` is its ``tick``);
@@ -952,13 +1129,13 @@ class RecoveryDummy(DummyNode):
 CLASSES: dict[str, type[Node]] = {c.__name__: c for c in (
     AlwaysSuccess, AlwaysFailure, Sequence, Fallback, ReactiveSequence, ReactiveFallback,
     Inverter, ForceSuccess, ForceFailure, KeepRunningUntilFailure, RunOnce, SequenceWithMemory,
-    RetryUntilSuccessful, Repeat, PipelineSequence, RecoveryNode, RoundRobin, NonblockingSequence,
-    PersistentSequence,
+    RetryUntilSuccessful, Repeat, WhileDoElse, PipelineSequence, RecoveryNode, RoundRobin, NonblockingSequence,
+    PersistentSequence, PauseResumeController,
     RateController, DistanceController, SpeedController, GoalUpdatedController, SingleTrigger,
     GoalUpdater, PathLongerOnApproach)}
 NAV2 = ("PipelineSequence", "RecoveryNode", "RoundRobin", "NonblockingSequence",
-        "PersistentSequence", "RateController", "DistanceController", "SpeedController",
-        "GoalUpdatedController", "SingleTrigger", "GoalUpdater", "PathLongerOnApproach")
+        "PersistentSequence", "PauseResumeController", "RateController", "DistanceController",
+        "SpeedController", "GoalUpdatedController", "SingleTrigger", "GoalUpdater", "PathLongerOnApproach")
 LABELS = ("name", "_description", "_uid", "_fullpath", "_autoremap")
 
 
@@ -1023,8 +1200,14 @@ class Runtime:
     def __init__(self, xml: str, models: dict[str, Any], conditions: list[str],
                  init: dict[str, bool], chooser: Any, blackboard: dict | None = None,
                  classes: dict[str, type[Node]] | None = None,
-                 sync: frozenset[str] | None = None):
+                 sync: frozenset[str] | None = None, goal: dict[str, str] | None = None):
         self.classes = dict(CLASSES, **(classes or {}))
+        # goal: condition ID -> "updated" | "globally_updated" (the mission's [goal]); with
+        # it, GoalUpdatedController reads the goal too
+        self.goal_readers = goal
+        self.goal = 0
+        if goal is not None:
+            self.classes["GoalUpdatedController"] = GoalReadingController
         # action IDs that are SyncActionNodes; by default the synchronous ones (running
         # bound 0), as nav2's selectors and path utilities are
         self.sync = sync if sync is not None else frozenset(
@@ -1051,6 +1234,8 @@ class Runtime:
         if tag in self.conditions:
             if kids:
                 raise TreeError(f"condition {tag} with children")
+            if self.goal_readers is not None and tag in self.goal_readers:
+                return GOAL_CLASSES[self.goal_readers[tag]](self, name, tag, ports)
             return Condition(self, name, tag, ports)
         cls = self.classes.get(tag)
         if cls is None:
@@ -1118,7 +1303,8 @@ class RefTick:
 
 def run(xml: str, models: dict[str, Any], conditions: list[str], init: dict[str, bool],
         volatile: list[str], chooser: Any, ticks: int, blackboard: dict | None = None,
-        sync: frozenset[str] | None = None, stop: bool = False) -> list[RefTick]:
+        sync: frozenset[str] | None = None, stop: bool = False,
+        goal: dict[str, str] | None = None) -> list[RefTick]:
     """Tick the tree ``ticks`` times; before every tick but the first the chooser gives the
     volatile conditions new values (as ``btcpp_harness.run_tree`` does).
 
@@ -1128,12 +1314,17 @@ def run(xml: str, models: dict[str, Any], conditions: list[str], init: dict[str,
     called by ``BtActionServer::executeCallback`` in
     include/nav2_behavior_tree/bt_action_server_impl.hpp, which then reports SUCCEEDED for a
     SUCCESS and FAILED otherwise): at most ``ticks`` ticks, none after the first that is not
-    RUNNING."""
-    rt = Runtime(xml, models, conditions, init, chooser, blackboard, sync=sync)
+    RUNNING.
+
+    ``goal``: the goal readers (``Runtime``); before every tick but the first the chooser's
+    ``env("navigator", "goal", "goal changed")`` says whether a new goal arrived."""
+    rt = Runtime(xml, models, conditions, init, chooser, blackboard, sync=sync, goal=goal)
     out = []
     for t in range(ticks):
         if t > 0:
             rt.world.update(chooser.volatile(t, dict(rt.world), list(volatile)))
+            if goal is not None and chooser.env("navigator", "goal", "goal changed"):
+                rt.goal += 1
         events, status = rt.tick()
         out.append(RefTick(list(events), status))
         if stop and status != RUNNING:
@@ -1188,7 +1379,7 @@ def admits(xml: str, models: dict[str, Any], conditions: list[str],
            statuses: list[str | None] | None = None,
            blackboard: dict | None = None, limit: int = 5000,
            expect: list[dict | None] | None = None,
-           sync: frozenset[str] | None = None) -> int | None:
+           sync: frozenset[str] | None = None, goal: dict[str, str] | None = None) -> int | None:
     """Is there a choice of the environment's decisions (and of the volatile values before
     each tick, and of the initial values ``init`` leaves as None) under which the reference
     makes exactly these ticks (lists of event names; ``[]`` or ``["idle"]``: no event), and
@@ -1198,7 +1389,8 @@ def admits(xml: str, models: dict[str, Any], conditions: list[str],
     index of the first tick no configuration could make. The configurations are the
     reference's whole states, merged at tick boundaries."""
     frontier = {rt.key(): rt for rt in initial_configurations(xml, models, conditions, init,
-                                                              blackboard, sync=sync)}
+                                                              blackboard, sync=sync,
+                                                              goal=goal)}
     for t, want in enumerate(ticks):
         want = [e for e in want if e != "idle"]
         nxt: dict = {}
@@ -1206,9 +1398,11 @@ def admits(xml: str, models: dict[str, Any], conditions: list[str],
             vol_choices = [{}] if t == 0 or not volatile else [
                 dict(zip(volatile, vs)) for vs in itertools.product([False, True],
                                                                     repeat=len(volatile))]
-            for vol in vol_choices:
+            news = [False, True] if goal is not None and t > 0 else [False]
+            for vol, new_goal in itertools.product(vol_choices, news):
                 base = copy.deepcopy(rt)
                 base.world.update(vol)
+                base.goal += new_goal
                 stack: list[list[bool]] = [[]]
                 while stack:
                     choices = stack.pop()
@@ -1279,12 +1473,15 @@ class _Enumerate:
 
 def tick_outcomes(rt: Runtime, volatile: list[str], first: bool):
     """Every (events, status, configuration after) of one tick from ``rt``: all volatile
-    values (not before the first tick), action outcomes and environment decisions."""
+    values and goal changes (not before the first tick), action outcomes and environment
+    decisions."""
     vols = [{}] if first or not volatile else [
         dict(zip(volatile, vs)) for vs in itertools.product([False, True], repeat=len(volatile))]
-    for vol in vols:
+    news = [False, True] if rt.goal_readers is not None and not first else [False]
+    for vol, new_goal in itertools.product(vols, news):
         base = copy.deepcopy(rt)
         base.world.update(vol)
+        base.goal += new_goal
         stack: list[list] = [[]]
         while stack:
             prefix = stack.pop()
@@ -1300,11 +1497,13 @@ def tick_outcomes(rt: Runtime, volatile: list[str], first: bool):
 
 
 def initial_configurations(xml: str, models, conditions, init: dict, blackboard=None,
-                           classes=None, sync: frozenset[str] | None = None) -> list[Runtime]:
+                           classes=None, sync: frozenset[str] | None = None,
+                           goal: dict[str, str] | None = None) -> list[Runtime]:
     free = [c for c in conditions if init.get(c) is None]
     out = []
     for values in itertools.product([False, True], repeat=len(free)):
         start = {c: (dict(zip(free, values))[c] if c in free else bool(init[c]))
                  for c in conditions}
-        out.append(Runtime(xml, models, conditions, start, None, blackboard, classes, sync))
+        out.append(Runtime(xml, models, conditions, start, None, blackboard, classes, sync,
+                           goal))
     return out

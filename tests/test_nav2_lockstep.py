@@ -25,14 +25,15 @@ from pathlib import Path
 import pytest
 
 import nav2_reference as R
-from btcpp_gen import MISSION, NAV2_BTCPP_MANY, NAV2_BTCPP_ONE, NAV2_LEAVES, random_tree, \
-    tick_events
+from btcpp_gen import MISSION, MISSION_TEXT, NAV2_BTCPP_MANY, NAV2_BTCPP_ONE, NAV2_LEAVES, \
+    random_tree, tick_events
 from smtbt.errors import CompileError
 from smtbt.explore import stepper
+from smtbt.mission import parse_mission
 from smtbt.export.btcpp import to_xml
 from smtbt.simulate import first_mismatch
 from smtbt.system import compile_system
-from smtbt.tree import Node, to_text
+from smtbt.tree import Leaf, Node, to_text
 
 COUNT = int(os.environ.get("SMTBT_NAV2_LOCKSTEP", "300"))
 TICKS = 12
@@ -199,15 +200,17 @@ def _system_ticks(st, system, state):
     return out
 
 
-def first_difference(system, ticks: int, xml: str | None = None):
+def first_difference(system, ticks: int, xml: str | None = None, goal=None):
     """Do the reference and the system make the same sequences of ticks (events per tick),
     up to ``ticks`` ticks? Both sides are nondeterministic: the sets of states each can be
     in after the same ticks are followed together (subset construction). None, or (the
     ticks so far, tick contents only the system makes, only the reference makes)."""
     st = stepper(system)
     xml = xml or to_xml(system)
-    refs = R.initial_configurations(xml, MODELS, CONDS, {"C1": None, "C2": True},
-                                    R.persistent_entries(xml))
+    conds = list(system.mission.conditions)
+    init = {c: system.mission.initial_value(c) for c in conds}
+    refs = R.initial_configurations(xml, R.models_from_mission(system.mission), conds, init,
+                                    R.persistent_entries(xml), goal=goal)
     layer = [(frozenset(st.initial()), {r.key(): r for r in refs}, ())]
     seen = set()
     for k in range(ticks):
@@ -222,7 +225,8 @@ def first_difference(system, ticks: int, xml: str | None = None):
                     s_out.setdefault(ev, set()).add(n)
             r_out: dict = {}
             for r in rmap.values():
-                for ev, _, n in R.tick_outcomes(r, VOLATILE, first=k == 0):
+                for ev, _, n in R.tick_outcomes(r, list(system.mission.volatile),
+                                                first=k == 0):
                     r_out.setdefault(ev or ("idle",), {})[n.key()] = n
             if set(s_out) != set(r_out):
                 return trace, sorted(set(s_out) - set(r_out)), sorted(set(r_out) - set(s_out))
@@ -279,12 +283,13 @@ CORPUS = sorted((Path(__file__).parent / "corpus" / "nav2").glob("*.xml"))
 NOT_IN_REFERENCE: set[str] = set()      # every node of the 15 trees is in the reference
 
 
-def _corpus_case(path, sync: bool):
+def _corpus_case(path, sync: bool, root: bool = False):
     """The tree's XML as nav2 ships it, our system for it under the bundled nav2 mission
     (trimmed to the conditions the tree or a leaf model reads: the stepper would otherwise
     choose all twenty volatile conditions at every tick), and the leaf models. ``sync``:
     the running-bound-0 actions are BT::SyncActionNodes, as nav2's selectors and path
-    utilities are (SyncActionNode / ActionNodeBase: ticked again, they run again)."""
+    utilities are (SyncActionNode / ActionNodeBase: ticked again, they run again). ``root``:
+    keep the mission's root events and stop at completion."""
     import dataclasses
     import xml.etree.ElementTree as ET
 
@@ -298,9 +303,14 @@ def _corpus_case(path, sync: bool):
     read = {c for a in full.actions for lits in (a.requires, a.results, a.on_running,
                                                   a.on_failure) for c, _ in lits}
     conds = tuple(c for c in full.conditions if c in tags or c in read)
+    # root: the mission's root events and stop at completion; else re-ticked forever (longer
+    # runs of the node rules)
     mission = dataclasses.replace(full, conditions=conds,
                                   volatile=tuple(c for c in full.volatile if c in conds),
-                                  init=tuple((c, v) for c, v in full.init if c in conds))
+                                  init=tuple((c, v) for c, v in full.init if c in conds),
+                                  root_events=full.root_events and root,
+                                  stop_on_completion=full.stop_on_completion and root,
+                                  _by_name={})
     system = compile_system(mission, parse_xml(text, str(path), mission), str(path))
     models = R.models_from_mission(mission)
     sync_ids = frozenset(a for a, m in models.items() if sync and m.running_bound == 0)
@@ -316,7 +326,9 @@ def _corpus_lockstep(path, seeds: int, sync: bool, walk: bool = True) -> str | N
     for seed in range(seeds):
         rng = random.Random(seed)
         init = {c: fixed.get(c, rng.random() < 0.5) for c in conds}
-        ticks = R.run(text, models, conds, init, vol, R.RandomChooser(rng), 15, sync=sync_ids)
+        goal = dict(mission.goal) if mission.goal is not None else None
+        ticks = R.run(text, models, conds, init, vol, R.RandomChooser(rng), 15, sync=sync_ids,
+                      goal=goal)
         events, ends = tick_events([t.events for t in ticks])
         bad = first_mismatch(system, events, ends)
         if bad is not None:
@@ -324,7 +336,7 @@ def _corpus_lockstep(path, seeds: int, sync: bool, walk: bool = True) -> str | N
         if walk:
             ticks = system_walk(system, rng, 30)
             t = R.admits(text, models, conds, {c: fixed.get(c) for c in conds}, vol, ticks,
-                         sync=sync_ids)
+                         sync=sync_ids, goal=goal)
             if t is not None:
                 return f"{path.name} seed {seed}: our run is not the reference's: {ticks[:t + 1]}"
     return None
@@ -474,3 +486,223 @@ def test_root_statuses_can_refuse():
             if first_mismatch(system, cut_e, cut_n) is not None:
                 dropped += 1
     assert refused >= 10 and dropped >= 10, (refused, dropped)
+
+
+# -- nav2's goal, read by GoalUpdated, GlobalUpdatedGoal and GoalUpdatedController ([goal]) ----
+
+GOAL_MISSION = parse_mission(
+    MISSION_TEXT.replace('conditions = ["C1", "C2"]',
+                         'conditions = ["C1", "C2", "GoalUpdated", "GlobalUpdatedGoal"]')
+    .replace("C2 = true", "C2 = true\nGoalUpdated = false\nGlobalUpdatedGoal = false")
+    + '[goal]\nGoalUpdated = "updated"\nGlobalUpdatedGoal = "globally_updated"\n',
+    "goal.toml")
+GOAL = dict(GOAL_MISSION.goal)
+GOAL_LEAVES = NAV2_LEAVES + ["GoalUpdated", "GlobalUpdatedGoal", "GoalUpdated"]
+GOAL_CONDS = list(GOAL_MISSION.conditions)
+GOAL_MODELS = R.models_from_mission(GOAL_MISSION)
+
+
+def _reads_goal(tree) -> bool:
+    return any((isinstance(n, Node) and n.kind == "GoalUpdatedController")
+               or getattr(n, "name", None) in GOAL for n in _nodes(tree))
+
+
+def _goal_cases(count: int, depth: int = 4, max_locations: int | None = None):
+    seed = found = 0
+    while found < count:
+        rng = random.Random(50_000 + seed)
+        seed += 1
+        tree = random_tree(rng, rng.randint(1, depth), GOAL_LEAVES, nav2=True)
+        if rng.random() < 0.5:
+            # WhileDoElse keeps its condition's status while a branch runs: the one BT.CPP
+            # node that ticks a GoalUpdated again while it is active (the Reactive nodes
+            # reset it when a sibling runs, a decorator when it completes)
+            a = random_tree(rng, rng.randint(0, depth - 1), GOAL_LEAVES, nav2=True)
+            b = random_tree(rng, rng.randint(0, depth - 1), GOAL_LEAVES, nav2=True)
+            cond = Leaf(rng.choice(["GoalUpdated", "GoalUpdated", "GlobalUpdatedGoal", "C1"]))
+            w = Node("WhileDoElse", (cond, a, b) if rng.random() < 0.7 else (cond, a))
+            tree = w if rng.random() < 0.5 else Node(
+                rng.choice(["PipelineSequence", "Sequence", "ReactiveFallback"]), (w, tree))
+        if not _reads_goal(tree):
+            continue
+        try:
+            system = compile_system(GOAL_MISSION, tree)
+        except CompileError:
+            continue
+        if max_locations is not None and len(system.locations) > max_locations:
+            continue
+        found += 1
+        yield rng, tree, system
+
+
+def _goal_lockstep(rng, tree, system) -> str | None:
+    xml = to_xml(system)
+    init = {"C1": rng.random() < 0.5, "C2": True, "GoalUpdated": False,
+            "GlobalUpdatedGoal": False}
+    ticks = R.run(xml, GOAL_MODELS, GOAL_CONDS, init, VOLATILE, R.RandomChooser(rng), TICKS,
+                  blackboard=R.persistent_entries(xml), goal=GOAL)
+    events, ends = tick_events([t.events for t in ticks])
+    bad = first_mismatch(system, events, ends)
+    if bad is not None:
+        return f"{to_text(tree)}: the reference's run leaves ours at {events[:bad + 1]}"
+    walk = system_walk(system, rng, WALK)
+    t = R.admits(xml, GOAL_MODELS, GOAL_CONDS, {c: GOAL_MISSION.initial_value(c)
+                                                 for c in GOAL_CONDS}, VOLATILE, walk,
+                 blackboard=R.persistent_entries(xml), goal=GOAL)
+    if t is not None:
+        return f"{to_text(tree)}: our run is not the reference's at tick {t}: {walk[:t + 1]}"
+    return None
+
+
+@pytest.mark.slow
+def test_goal_readers_lockstep():
+    """150 random trees with goal readers, both directions: the goal readers answer as
+    nav2's, against one goal that may change between two ticks."""
+    for rng, tree, system in _goal_cases(150):
+        problem = _goal_lockstep(rng, tree, system)
+        assert problem is None, problem
+
+
+@pytest.mark.slow
+def test_goal_readers_trace_equivalent():
+    """40 small trees with goal readers: every run of 5 ticks of either is one of the other."""
+    for _, tree, system in _goal_cases(40, depth=3, max_locations=30):
+        diff = first_difference(system, 5, goal=GOAL)
+        assert diff is None, (to_text(tree), diff)
+
+
+def test_goal_readers_correlated():
+    """One goal change is seen by every reader: after GlobalUpdatedGoal's first tick, its
+    SUCCESS and a GoalUpdated's (both ticked at every tick, the GoalUpdated kept active by
+    its WhileDoElse while A runs) come together; the old, uncorrelated model (two free conditions) allows them apart, and
+    the reference refuses that run."""
+    from smtbt.syntax.bt import parse_tree
+    tree = parse_tree("(ReactiveSequence (ForceSuccess GlobalUpdatedGoal) "
+                      "(WhileDoElse GoalUpdated D A))")
+    system = compile_system(GOAL_MISSION, tree)
+    ok = [["GlobalUpdatedGoal_s", "GoalUpdated_f", "A_r"],
+          ["GlobalUpdatedGoal_s", "GoalUpdated_s", "A_h", "D_s"]]
+    apart = [["GlobalUpdatedGoal_s", "GoalUpdated_f", "A_r"],
+             ["GlobalUpdatedGoal_f", "GoalUpdated_s", "A_h", "D_s"]]
+    xml = to_xml(system)
+    init = {c: GOAL_MISSION.initial_value(c) for c in GOAL_CONDS}
+    for run, fits in ((ok, True), (apart, False)):
+        events, ends = tick_events([[("", e) for e in t] for t in run])
+        assert (first_mismatch(system, events, ends) is None) == fits, run
+        assert (R.admits(xml, GOAL_MODELS, GOAL_CONDS, init, VOLATILE, run,
+                         goal=GOAL) is None) == fits, run
+    free = compile_system(MISSION_FREE_GOAL, tree)
+    events, ends = tick_events([[("", e) for e in t] for t in apart])
+    assert first_mismatch(free, events, ends) is None
+
+
+MISSION_FREE_GOAL = parse_mission(
+    MISSION_TEXT.replace('conditions = ["C1", "C2"]',
+                         'conditions = ["C1", "C2", "GoalUpdated", "GlobalUpdatedGoal"]')
+    .replace('volatile = ["C1"]', 'volatile = ["C1", "GoalUpdated", "GlobalUpdatedGoal"]'),
+    "free.toml")
+
+
+def test_goal_updated_succeeds_only_when_kept_active():
+    """GoalUpdated answers SUCCESS only when ticked while active (its status kept since its
+    last tick): under WhileDoElse, never under a ReactiveFallback with a running sibling
+    (BT.CPP 4.8.2's reactive_fallback.cpp halts every other child when one is RUNNING), as
+    in nav2's trees' RecoveryFallback. The reference agrees on both."""
+    from smtbt.spec import parse_spec
+    from smtbt.syntax.bt import parse_tree
+    from smtbt.verify import check
+    never = parse_spec("G !GoalUpdated_s", GOAL_MISSION)
+    for text, reachable in (("(WhileDoElse GoalUpdated D A)", True),
+                            ("(ReactiveFallback GoalUpdated (RoundRobin A B))", False)):
+        system = compile_system(GOAL_MISSION, parse_tree(text))
+        r = check(system, never, "explicit")
+        assert (r.verdict.name == "VIOLATED") == reachable, text
+        xml = to_xml(system)
+        rt = R.initial_configurations(xml, GOAL_MODELS, GOAL_CONDS,
+                                      {c: GOAL_MISSION.initial_value(c) for c in GOAL_CONDS},
+                                      goal=GOAL)
+        seen, layer = set(), rt
+        for k in range(4):        # every reference run of 4 ticks
+            nxt = {}
+            for cfg in layer:
+                for ev, _, n in R.tick_outcomes(cfg, VOLATILE, first=k == 0):
+                    seen |= set(ev)
+                    nxt[n.key()] = n
+            layer = list(nxt.values())
+        assert ("GoalUpdated_s" in seen) == reachable, (text, seen)
+
+
+@pytest.mark.skipif(not __import__("importlib").util.find_spec("behaviortreepy"),
+                    reason="needs behaviortreepy")
+def test_reference_while_do_else_matches_real_btcpp():
+    """The reference's WhileDoElse (added for the goal readers) against the real BT.CPP
+    4.8.2: random trees with a WhileDoElse over the BT.CPP nodes, the same events and root
+    statuses tick by tick."""
+    from btcpp_harness import RandomChooser, models_from_mission, run_tree
+    n = 0
+    for seed in range(4000):
+        rng = random.Random(seed)
+        parts = [random_tree(rng, rng.randint(0, 2), NAV2_LEAVES) for _ in range(3)]
+        if not all(map(_btcpp_only, parts)) or not isinstance(parts[0], Leaf):
+            continue
+        w = Node("WhileDoElse", tuple(parts[:rng.choice([2, 3])]))
+        tree = w if rng.random() < 0.5 else Node("Sequence", (w, Leaf("B")))
+        try:
+            xml = to_xml(compile_system(MISSION, tree))
+        except CompileError:
+            continue
+        init = {"C1": seed % 2 == 0, "C2": True}
+        real = run_tree(xml, models_from_mission(MISSION), CONDS, init, VOLATILE,
+                        RandomChooser(random.Random(seed)), TICKS)
+        ref = R.run(xml, MODELS, CONDS, init, VOLATILE, R.RandomChooser(random.Random(seed)),
+                    TICKS)
+        assert [(t.events, t.status) for t in real.ticks] == \
+            [(t.events, t.status) for t in ref], (seed, to_text(tree))
+        n += 1
+        if n == 300:
+            break
+    assert n == 300
+
+
+def _labelled(ticks, stop: bool):
+    """Reference ticks as the system labels them with root events (and the stop)."""
+    events, ends = [], []
+    for t in ticks:
+        names = [e for _, e in t.events]
+        if t.status in ROOT_EVENT:
+            names.append(ROOT_EVENT[t.status])
+        names = names or ["idle"]
+        events += names
+        ends += [False] * (len(names) - 1) + [True]
+    if stop and ticks[-1].status != R.RUNNING:
+        ends[-1] = False
+        events += [events[-1]] * 2
+        ends += [False, False]
+    return events, ends
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("path", [p for p in CORPUS if p.stem in (
+    "navigate_w_replanning_time", "navigate_w_replanning_only_if_goal_is_updated",
+    "navigate_w_replanning_only_if_path_becomes_invalid", "navigate_to_pose_w_bounds_check",
+    "navigate_to_pose_w_replanning_and_recovery")], ids=lambda p: p.stem)
+def test_shipped_trees_as_nav2_runs_them(path):
+    """The bundled mission as it is (root events, stop at completion, the goal): nav2's
+    navigator loop in the reference (``run(stop=True)``) and our system make the same runs,
+    both directions, with the root events exactly where the reference's root completes."""
+    text, mission, system, models, sync_ids = _corpus_case(path, True, root=True)
+    assert mission.stop_on_completion and mission.goal is not None
+    conds, vol, fixed = list(mission.conditions), list(mission.volatile), dict(mission.init)
+    goal = dict(mission.goal)
+    for seed in range(6):
+        rng = random.Random(seed)
+        init = {c: fixed.get(c, rng.random() < 0.5) for c in conds}
+        ticks = R.run(text, models, conds, init, vol, R.RandomChooser(rng), 15, sync=sync_ids,
+                      goal=goal, stop=True)
+        events, ends = _labelled(ticks, True)
+        bad = first_mismatch(system, events, ends)
+        assert bad is None, (seed, events[:bad + 1])
+        walk, statuses = system_root_walk(system, rng, 30, True)
+        t = R.admits(text, models, conds, {c: fixed.get(c) for c in conds}, vol, walk,
+                     statuses, sync=sync_ids, goal=goal)
+        assert t is None, (seed, list(zip(walk, statuses))[:t + 1])

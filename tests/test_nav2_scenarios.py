@@ -779,3 +779,94 @@ def test_gated_decorator_after_skipped_is_active(node):
     # (distance_controller.cpp, speed_controller.cpp, goal_updated_controller.cpp: the same)
     tree = f"(RoundRobin wrap_around=true ({node} (RunOnce A)) C)"
     assert agree(tree, [["A_s"], ["C_r"], ["C_f"], ["C_r"], ["C_f"], []]) is None
+
+
+# -- PauseResumeController (test_pause_resume_controller.cpp) --------------------------------
+# The pause / resume service calls are the environment's decisions, asked at each tick in
+# spin_some(): "resume" only when PAUSED, then "pause" unless PAUSED (a call the node rejects
+# is a question not asked).
+
+PRC = '<PauseResumeController name="T" pause_service_name="pause" ' \
+      'resume_service_name="resume">{}</PauseResumeController>'
+
+
+def test_ref_pause_resume_incorrect_num_children():
+    # test_pause_resume_controller.cpp, test_incorrect_num_children
+    with pytest.raises(R.TreeError):
+        fixture(PRC.format(""))
+
+
+def test_ref_pause_resume_unused_children():
+    # test_pause_resume_controller.cpp, test_unused_children: only the RESUMED child
+    env = Env([False, True, False, True, False, False])
+    rt = fixture(PRC.format('<Dummy name="r"/>'), env)
+    r = rt.node("r")
+    r.change_status(RN)
+    for want_state in ["RESUMED", "PAUSED", "PAUSED", "RESUMED", "RESUMED"]:
+        assert rt.root.execute_tick() == RN
+        assert rt.root.state == want_state
+    assert not env.answers
+
+
+def test_ref_pause_resume_behavior():
+    # test_pause_resume_controller.cpp, test_behavior
+    env = Env([False, True, False, False, False, False, True, False, False, False, False])
+    rt = fixture(PRC.format('<Dummy name="r"/><Dummy name="p"/><Dummy name="op"/>'
+                            '<Dummy name="ores"/>'), env)
+    r, p, op, ores = dummies(rt, "r", "p", "op", "ores")
+    for d in (r, p, op, ores):
+        d.change_status(RN)
+    steps = [(None, RN, "RESUMED"),          # ticks the RESUMED child
+             (None, RN, "ON_PAUSE"),         # the pause call
+             ((op, S), RN, "PAUSED"),
+             ((p, S), RN, "PAUSED"),         # keeps ticking unless RESUMED succeeds
+             ((p, SK), RN, "PAUSED"),
+             (None, RN, "PAUSED")]           # a second pause call is rejected
+    for change, want, state in steps:
+        if change:
+            change[0].change_status(change[1])
+        assert rt.root.execute_tick() == want
+        assert rt.root.state == state
+    ores.change_status(F)                    # the resume call, ON_RESUME fails
+    assert rt.root.execute_tick() == F
+    rt.root.halt_node()                      # Tree::haltTree(): halt() on the root
+    rt.root.reset_status()
+    assert rt.root.execute_tick() == RN and rt.root.state == "RESUMED"
+    r.change_status(S)
+    assert rt.root.execute_tick() == S and rt.root.state == "RESUMED"
+    assert rt.root.execute_tick() == S and rt.root.state == "RESUMED"   # resume rejected
+    assert not env.answers
+
+
+PRC_TREE = "(PauseResumeController name=T A B C D)"
+
+
+def test_scn_pause_resume_behavior():
+    # test_pause_resume_controller.cpp, test_behavior with actions: A (RESUMED) runs; a pause
+    # resets the children (A halted) and ticks C (ON_PAUSE); C succeeds: PAUSED; B (PAUSED)
+    # succeeds and, ticked again without a reset, returns SUCCESS without running (no
+    # event); a resume resets the children and ticks D (ON_RESUME), which fails: FAILURE
+    ticks = [["A_r"], ["A_h", "C_r"], ["C_s"], ["B_s"], [], ["D_f"]]
+    assert agree(PRC_TREE, ticks, [{"T": RN}] * 5 + [{"T": F}]) is None
+    # then RESUMED again (the root was reset): A succeeds, SUCCESS; the next activation
+    # finds A's SUCCESS kept (the node never resets its children when it completes)
+    assert agree(PRC_TREE, ticks + [["A_s"], []], [{"T": RN}] * 5 + [{"T": F}, {"T": S},
+                                                                      {"T": S}]) is None
+    # a pause must halt the running RESUMED child first
+    assert agree(PRC_TREE, [["A_r"], ["C_r"]]) == 1
+    # without children for the pause states, a pause and a resume take one tick each
+    assert agree("(PauseResumeController name=T A)", [["A_r"], ["A_h"], [], ["A_r"], ["A_s"]],
+                 [{"T": RN}] * 4 + [{"T": S}]) is None
+    # a failure of the RESUMED child is the node's FAILURE
+    assert agree("(PauseResumeController name=T A B)", [["A_f"]], [{"T": F}]) is None
+
+
+def test_scn_pause_resume_halted_while_running():
+    # halt() while RUNNING (here its ReactiveSequence's first child fails): the state is
+    # RESUMED again and the children are reset
+    tree = "(ReactiveSequence D (PauseResumeController name=T A B C))"
+    ticks = [["D_s", "A_r"], ["D_s", "A_h", "C_r"], ["D_f", "C_h"], ["D_s", "A_r"]]
+    assert agree(tree, ticks) is None
+    # not PAUSED after the halt: its child B cannot be ticked (a pause goes to ON_PAUSE: C)
+    assert agree(tree, ticks[:3] + [["D_s", "B_s"]]) == 3
+    assert agree(tree, ticks[:3] + [["D_s", "C_r"]]) is None

@@ -38,6 +38,7 @@ class Compiler:
         self.kept = b.kept
         self.status = b.status
         self.unmodelled = b.unmodelled
+        self.goal_vars = b.goal       # set to 1 by a goal change between two ticks ([goal])
         self.sizes = [v.size for v in self.vars]
         self._plans: dict[int, tuple[list[Inst], list[tuple[int, int]]]] = {}
         self.locations: list[Location] = []
@@ -157,12 +158,15 @@ class Compiler:
 
     def paths(self, start: Inst | None, status: str | None, prior: tuple,
               after: Value | None = None, var: int | None = None, was_idle: bool | None = None,
-              count: int = 0):
-        """Every control path after an event: (end, path, run)."""
+              count: int = 0, more: tuple = ()):
+        """Every control path after an event: (end, path, run). ``more``: (variable, value)
+        pairs the event itself sets (a goal reader's)."""
         def go(path: Path):
             for v, op, k in prior:
                 if not path.test(v, op, k):
                     raise Infeasible
+            for v, k in more:
+                path.set(v, k)
             if var is not None and after is not None:
                 kind, k = after
                 path.set(var, k) if kind == "=" else path.add(var, k)
@@ -178,6 +182,9 @@ class Compiler:
         src = self.loc_index[key]
         if key[0] == "leaf":
             inst = self.insts[key[1]]
+            if inst.goal is not None:
+                self.goal_reader_events(src, inst)
+                return
             for event, status, guard, sets, after, idle, tests in self.leaf_outcomes(inst):
                 var = inst.vars.get("progress")
                 for end, path, run in self.paths(inst, status, tests, after, var, idle):
@@ -196,6 +203,20 @@ class Compiler:
                 self.emit(src, event, key[1], Guard(), (), path, run, end)
         else:
             self.halt_events(src, key)
+
+    def goal_reader_events(self, src: int, inst: Inst) -> None:
+        """A condition that reads the mission's goal (nav2's GoalUpdated, GlobalUpdatedGoal):
+        its answer comes from its own variables, not from a free condition value; the
+        condition is set to the answer, so a spec can read it as a state atom."""
+        from ..nodes.nav2 import goal_reader_outcomes
+        name = inst.tree.name
+        for status, tests, updates in goal_reader_outcomes(inst.goal):
+            prior = tuple((inst.vars[v], op, k) for v, op, k in tests)
+            more = tuple((inst.vars[v], k) for v, k in updates)
+            event = name + ("_s" if status == SUCCESS else "_f")
+            for end, path, run in self.paths(inst, status, prior, was_idle=True, more=more):
+                self.emit(src, event, status, Guard(), ((name, status == SUCCESS),), path, run,
+                          end)
 
     def _target(self, end: End, prev_count: int) -> int:
         if end.root is not None:
@@ -284,6 +305,12 @@ class Compiler:
             raise TooManyPaths(f"more than {MAX_TRANSITIONS} transitions")
         self.transitions.append(Transition(src, event, status, g, sets, tuple(updates), target,
                                            ends, flow))
+        if ends and self.goal_vars:
+            # the goal may change before the next tick: every reader's "changed" becomes 1
+            changed = _merge(tuple(updates), tuple((v, "=", 1) for v in self.goal_vars))
+            if changed != tuple(updates):
+                self.transitions.append(Transition(src, event, status, g, sets, changed,
+                                                   target, ends, flow))
 
 
 def _not_running(e: Inst) -> list:

@@ -44,6 +44,7 @@ class Inst:
     vars: dict[str, int] = field(default_factory=dict)   # local name -> variable index
     can_skip: bool = False
     name: str | None = None                  # the XML instance name
+    goal: str | None = None                  # a condition reading the mission's [goal]
 
     @property
     def label(self) -> str:
@@ -67,6 +68,7 @@ class Builder:
         self.vars: list[StateVar] = []
         self.kept: list[bool] = []          # per variable: kept by halt()
         self.status: list[bool] = []        # per variable: cleared by resetStatus()
+        self.goal: list[int] = []           # variables set to 1 when the goal changes
         self.unmodelled: list[str] = []
         self._walk(tree)
         self._declare()
@@ -103,6 +105,9 @@ class Builder:
                 ntype = lookup(t.kind)
                 if ntype is None or ntype.category == "leaf":
                     raise self.fail(self._unknown(t.kind), t)
+                if self.mission.goal is not None and ntype.name == "GoalUpdatedController":
+                    from ..nodes.nav2 import GOAL_UPDATED_CONTROLLER_READING
+                    ntype = GOAL_UPDATED_CONTROLLER_READING    # reads the mission's goal
                 inst.type = ntype
                 inst.params = self._params(ntype, t)
                 n = len(t.children)
@@ -151,6 +156,7 @@ class Builder:
         m = self.mission
         if m.is_condition(t.name):
             inst.kind = CONDITION
+            inst.goal = m.goal_reader(t.name)
         elif m.is_action(t.name):
             inst.kind = ACTION
             inst.action = m.instance_action(t.name, inst.name)
@@ -186,11 +192,16 @@ class Builder:
                     len(parent.children), inst.index))
                 extra = 2 if inst.keeps_status else 0
                 inst.vars["progress"] = self._var(f"{inst.label}", inst.bound + 1 + extra)
+            elif inst.goal is not None:
+                from ..nodes.nav2 import goal_reader_vars
+                for v in goal_reader_vars(inst.goal):
+                    inst.vars[v.name] = self._var(f"{inst.label}.{v.name}", v.size, v.init,
+                                                  v.kept_on_halt, v.status, v.goal)
             elif inst.type is not None:
                 kids = [self.insts[c].can_skip for c in inst.children]
                 for v in inst.type.variables(len(inst.children), inst.params, kids):
                     inst.vars[v.name] = self._var(f"{inst.label}.{v.name}", v.size, v.init,
-                                                  v.kept_on_halt, v.status)
+                                                  v.kept_on_halt, v.status, v.goal)
                 if ptype is not None and ptype.uses_prev_status and inst.type.category != "leaf":
                     inst.vars["running"] = self._var(f"{inst.label}.running", 2, status=True)
                 if inst.type.uses_prev_status and any(
@@ -199,8 +210,10 @@ class Builder:
                     inst.vars["was_idle"] = self._var(f"{inst.label}.was_idle", 2)
 
     def _var(self, name: str, size: int, init: int = 0, kept: bool = False,
-             status: bool = False) -> int:
+             status: bool = False, goal: bool = False) -> int:
         self.vars.append(StateVar(name, size, init))
         self.kept.append(kept)
         self.status.append(status)
+        if goal:
+            self.goal.append(len(self.vars) - 1)
         return len(self.vars) - 1

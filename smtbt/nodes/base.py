@@ -44,6 +44,8 @@ class Var:
     init: int = 0
     kept_on_halt: bool = False     # BT.CPP's halt() does not reset it (SequenceWithMemory)
     status: bool = False           # part of the node's status: resetStatus() clears it too
+    goal: bool = False             # "the goal changed since the node read it": set to 1 when
+                                   # the goal changes, between two ticks (a mission's [goal])
 
 
 @dataclass(frozen=True, slots=True)
