@@ -297,3 +297,35 @@ def test_engines_agree(tree, spec):
     explicit = check(system, formula, "explicit")
     symbolic = check(system, formula, "symbolic")
     assert explicit.verdict == symbolic.verdict, (tree, spec, explicit, symbolic)
+
+
+# -- the mission keys of root events, the stop and the goal: located errors ------------------
+
+_BASE = 'name = "m"\nconditions = ["Goal", "C"]\nspec = "G F A_s"\n[actions.A]\n'
+
+
+@pytest.mark.parametrize("top,tables,words", [
+    ('root_events = 1\n', '', "'root_events' must be true or false"),
+    ('stop_on_completion = true\n', '', "needs root_events = true"),
+    ('semantics = "paper"\nroot_events = true\n', '', "btcpp mission key"),
+    ('root_events = true\n', '[actions.root]\n', "'root' is a node of the mission"),
+    ('volatile = ["Goal"]\n', '[goal]\nGoal = "updated"\n', "is not volatile"),
+    ('', '[goal]\nX = "updated"\n', "'X' is not a condition"),
+    ('', '[goal]\nGoal = "sometimes"\n', "must be one of 'updated', 'globally_updated'"),
+])
+def test_root_and_goal_keys_are_checked(top, tables, words):
+    from smtbt.errors import MissionError
+    with pytest.raises(MissionError) as e:
+        parse_mission(top + _BASE + tables, "m.toml")
+    assert words in str(e.value) and e.value.line is not None, str(e.value)
+
+
+def test_root_atoms_need_root_events():
+    from smtbt.errors import MissionError
+    with pytest.raises(MissionError, match="root_events = true"):
+        parse_mission('name = "m"\nconditions = []\nspec = "F root_s"\n[actions.A]\n', "m.toml")
+    m = parse_mission('name = "m"\nroot_events = true\nconditions = []\nspec = "F root_s"\n'
+                      '[actions.A]\n', "m.toml")
+    assert m.events[-2:] == ("root_s", "root_f")
+    with pytest.raises(MissionError, match="paper semantics"):
+        m.with_semantics("paper")

@@ -136,3 +136,36 @@ def test_root_events_spin_agrees(variant: str):
             n += 1
     assert n == 100 and 0 < held < n
     assert emitted == {"root_s", "root_f"}
+
+
+@pytest.mark.spin
+@pytest.mark.slow
+def test_goal_readers_spin_agrees():
+    """100 pairs (20 trees with goal readers x 5 claims, under [goal] with root events and
+    the stop): explicit == Spin == Spot. The goal change is the transitions' own choice
+    (a second copy of each tick-ending transition), which Spin and Spot read as any other."""
+    from test_nav2_lockstep import GOAL_MISSION, _goal_cases
+    require_spin()
+    mission = replace(GOAL_MISSION, root_events=True, stop_on_completion=True, _by_name={})
+    rng = random.Random(11)
+    n = held = 0
+    for _, tree, _system in _goal_cases(20, depth=3):
+        system = compile_system(mission, tree)
+        formulas = [root_spec(rng, tree) for _ in range(2)] + [random_spec(rng, tree)
+                                                                for _ in range(2)]
+        formulas.append(L.Globally(L.Implies(L.Atom("GoalUpdated_s"),
+                                             L.Finally(L.Atom("GlobalUpdatedGoal_s")))))
+        claims = {f"p{i}": f for i, f in enumerate(formulas)}
+        spin = spin_verdicts(system, claims)
+        for name, f in claims.items():
+            r = check(system, f, "explicit", Options(time_limit=20))
+            assert r.verdict is not Verdict.UNKNOWN
+            if r.verdict is Verdict.VIOLATED:
+                confirm(system, f, r.counterexample)
+            e = r.verdict is Verdict.HOLDS
+            s = spot_holds(system, f)
+            assert e == s == spin[name], (to_text(system.tree), L.to_text(f),
+                                          {"explicit": e, "spot": s, "spin": spin[name]})
+            held += e
+            n += 1
+    assert n == 100 and 0 < held < n
