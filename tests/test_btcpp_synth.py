@@ -5,12 +5,16 @@ action, which restarts: ``tests/test_lockstep.py``). Searching under ``btcpp`` v
 candidate with halts and per-instance progress, so the answer holds there; here each answer is
 exported to XML and ticked for 300 ticks in BT.CPP with leaves that follow the mission and
 restart when halted. Every ``G F X_s`` of the spec must then be seen again and again, and the
-run must be a run of the system.
+run must be a run of the system (lockstep); Spin confirms each answer on the exported Promela.
+The search grammar of a ``btcpp`` mission is ``grammars/btcpp.grammar`` (memory and reactive
+Sequence/Fallback, Parallel, decorators); the two bundled missions ``measure`` and ``grasp``
+need a memory node or a decorator, which the paper's grammar does not have.
 """
 
 from __future__ import annotations
 
 import random
+from pathlib import Path
 
 import pytest
 
@@ -23,10 +27,15 @@ from smtbt.search.mcts import SearchOptions
 from smtbt.search.synth import synthesize
 from smtbt.simulate import first_mismatch
 from smtbt.system import compile_system
-from smtbt.tree import to_text
+from smtbt.tree import Node, leaves, to_text
+
+from spin_oracle import spin_available, spin_verdicts
 
 pytest.importorskip("behaviortreepy")
+# what each spec promises again and again where it is not a top-level G F X conjunct
+RECURRING = {"patrol2": ["GotoA_s", "GotoB_s", "GotoC_s"], "grasp": ["Place_s"]}
 TICKS = 300
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def _conjuncts(formula: L.Formula, pattern) -> list[str]:
@@ -54,17 +63,19 @@ def _recurring(formula: L.Formula) -> list[str]:
     return out
 
 
-@pytest.mark.parametrize("name", ["patrol1", "patrol2", "charge",
+@pytest.mark.parametrize("name", ["patrol1", "patrol2", "charge", "measure", "grasp",
                                   pytest.param("pickup", marks=pytest.mark.slow)])
 def test_btcpp_answers_run_in_btcpp_without_livelock(name):
     m = load_mission(name).with_semantics("btcpp")
     result = synthesize(m, SearchOptions(seed=1, time_limit=120))
     assert result.tree is not None, result.reason
+    assert result.grammar.startswith("grammars/btcpp.grammar")
     assert all(v == "holds" for v in result.reverified.values()), result.reverified
     system = compile_system(m, result.tree)
+    if spin_available():
+        assert spin_verdicts(system, {"p": m.spec}) == {"p": True}, to_text(result.tree)
     # what the spec promises, seen in BT.CPP: again and again (G F), or at least once (F)
-    recurring = _recurring(m.spec) or ([] if name != "patrol2" else
-                                       ["GotoA_s", "GotoB_s", "GotoC_s"])
+    recurring = _recurring(m.spec) or RECURRING.get(name, [])
     once = _conjuncts(m.spec, lambda f: isinstance(f, L.Finally) and isinstance(f.arg, L.Atom))
     for seed in range(5):
         rng = random.Random(seed)
@@ -91,3 +102,30 @@ def test_paper_answer_livelocks_but_btcpp_answer_does_not():
     assert check(compile_system(btcpp, paper.tree), btcpp.spec).verdict is Verdict.VIOLATED
     assert check(compile_system(btcpp, parse_tree(to_text(paper.tree))), btcpp.spec,
                  "symbolic").verdict is Verdict.VIOLATED
+
+
+MEMORY = {"Sequence", "Fallback"}          # BT.CPP's Sequence and Fallback resume where they were
+
+
+def _kinds(t) -> set[str]:
+    if isinstance(t, Node):
+        return {t.kind}.union(*(_kinds(c) for c in t.children))
+    return set()
+
+
+@pytest.mark.parametrize("name, needs", [
+    ("measure", MEMORY),
+    pytest.param("grasp", {"RetryUntilSuccessful"}, marks=pytest.mark.slow)])
+def test_the_two_btcpp_missions_need_memory_or_a_decorator(name, needs):
+    """The paper's grammar (under btcpp: ReactiveSequence and ReactiveFallback only) has no
+    answer of up to 4 leaves; btcpp.grammar has one of at most 3, with what the mission needs
+    (every seed's answer)."""
+    m = load_mission(name)
+    paper = synthesize(m, SearchOptions(seed=1, time_limit=120, max_leaves=4),
+                       grammar_path=str(ROOT / "grammars" / "paper.grammar"))
+    assert not paper.found and paper.reason == "exhausted" and \
+        paper.bound["proved_up_to"] == 4
+    for seed in (1, 2, 3):
+        r = synthesize(m, SearchOptions(seed=seed, time_limit=120))
+        assert r.found and sum(1 for _ in leaves(r.tree)) <= 3
+        assert _kinds(r.tree) & needs, to_text(r.tree)
