@@ -329,3 +329,46 @@ def test_root_atoms_need_root_events():
     assert m.events[-2:] == ("root_s", "root_f")
     with pytest.raises(MissionError, match="paper semantics"):
         m.with_semantics("paper")
+
+
+# -- the py_trees export of nav2's nodes ---------------------------------------------------
+
+def test_pytrees_exports_goal_updater_as_pass_through():
+    """GoalUpdater is py_trees' PassThrough: 150 random BT.CPP trees with GoalUpdater
+    wrappers, exported and ticked in py_trees, make runs of our system."""
+    pytest.importorskip("py_trees")
+    import random
+
+    from btcpp_gen import MISSION as LOCKSTEP, random_tree
+    from smtbt.tree import Node
+    from test_pytrees_btcpp import _lockstep
+
+    def trees():
+        made = 0
+        for seed in range(2000):
+            rng = random.Random(seed)
+            a, b = random_tree(rng, rng.randint(0, 2)), random_tree(rng, rng.randint(0, 2))
+            tree = Node("GoalUpdater", (a,)) if rng.random() < 0.4 else Node(
+                rng.choice(["Sequence", "ReactiveFallback"]), (Node("GoalUpdater", (a,)), b))
+            made += 1
+            yield seed, tree
+            if made == 150:
+                return
+    checked, refused, ticks = _lockstep(LOCKSTEP, trees(), runs=1)
+    assert checked >= 100, (checked, refused)
+
+
+@pytest.mark.parametrize("kind", ["PipelineSequence", "RecoveryNode", "RateController",
+                                  "PauseResumeController"])
+def test_pytrees_refuses_other_nav2_nodes_with_a_located_error(kind):
+    from smtbt.errors import SmtbtError
+    from smtbt.export.pytrees import to_module
+    from smtbt.syntax.btcpp import parse_xml
+    kids = "<A/><B/>" if kind == "RecoveryNode" else "<A/>"
+    text = (f'<root BTCPP_format="4"><BehaviorTree ID="M">\n  <{kind}>{kids}</{kind}>'
+            f'</BehaviorTree></root>')
+    system = compile_system(MISSION, parse_xml(text, "t.xml", MISSION))
+    with pytest.raises(SmtbtError) as e:
+        to_module(system)
+    assert f"nav2's {kind} cannot be exported to py_trees" in str(e.value)
+    assert e.value.line == 2 and "\n" not in str(e.value)

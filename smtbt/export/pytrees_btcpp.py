@@ -12,7 +12,8 @@ from :mod:`smtbt.nodes` (the same rule, written for py_trees):
 * Inverter: ``decorators.Inverter``; ForceSuccess: ``decorators.FailureIsSuccess``;
   ForceFailure: ``decorators.SuccessIsFailure``; KeepRunningUntilFailure:
   ``decorators.SuccessIsRunning``; RunOnce with then_skip=false:
-  ``decorators.OneShot(policy=ON_COMPLETION)``; SubTree: ``decorators.PassThrough``
+  ``decorators.OneShot(policy=ON_COMPLETION)``; SubTree and nav2's GoalUpdater (a pass-through
+  whose goal writing is not modelled): ``decorators.PassThrough``
 * AlwaysSuccess, Script, SetBlackboard, UnsetBlackboard: ``behaviours.Success``;
   AlwaysFailure: ``behaviours.Failure``
 * SequenceWithMemory, Parallel, ParallelAll, IfThenElse, WhileDoElse (``Composite``
@@ -20,6 +21,8 @@ from :mod:`smtbt.nodes` (the same rule, written for py_trees):
   ScriptCondition, Sleep (``Behaviour`` subclasses): the module's own classes
 * mission actions and conditions: the module's ``Action`` and ``Condition``
 * RunOnce with then_skip=true (the default): refused, see below
+* nav2's other controls and decorators: refused with a located error (py_trees has no class
+  that behaves as they do, and the module's own classes cover BT.CPP's nodes only)
 
 Why the module classes: py_trees' ``Parallel`` ticks every child before it decides (BT.CPP
 stops at the threshold) and knows no failure count; its ``Retry``/``Repeat`` return RUNNING
@@ -62,7 +65,8 @@ Semantics btcpp: BehaviorTree.CPP 4.8.2, one `tree.tick()` is one root tick. Nod
   Inverter -> decorators.Inverter; ForceSuccess -> decorators.FailureIsSuccess
   ForceFailure -> decorators.SuccessIsFailure
   KeepRunningUntilFailure -> decorators.SuccessIsRunning
-  RunOnce then_skip=false -> decorators.OneShot(ON_COMPLETION); SubTree -> decorators.PassThrough
+  RunOnce then_skip=false -> decorators.OneShot(ON_COMPLETION); SubTree, nav2's GoalUpdater ->
+  decorators.PassThrough
   AlwaysSuccess, Script, SetBlackboard, UnsetBlackboard -> behaviours.Success
   AlwaysFailure -> behaviours.Failure
   SequenceWithMemory, Parallel, ParallelAll, IfThenElse, WhileDoElse, RetryUntilSuccessful,
@@ -611,6 +615,7 @@ _BUILTIN_DECORATORS = {
     "ForceFailure": "py_trees.decorators.SuccessIsFailure",
     "KeepRunningUntilFailure": "py_trees.decorators.SuccessIsRunning",
     "SubTree": "py_trees.decorators.PassThrough",
+    "GoalUpdater": "py_trees.decorators.PassThrough",    # nav2: the goal it writes: not modelled
 }
 _CUSTOM_CONTROLS = ("SequenceWithMemory", "IfThenElse", "WhileDoElse")
 _BUILTIN_LEAVES = {"AlwaysSuccess": "Success", "Script": "Success", "SetBlackboard": "Success",
@@ -750,4 +755,8 @@ def _node_expr(kind: str, p: dict, label: str, kids: list[str], t: Tree) -> str:
         return f"Timeout({label!r}, {child}, env, {p['msec']!r})"
     if kind == "Delay":
         return f"Delay({label!r}, {child}, env, {p['delay_msec']!r})"
+    ntype = lookup(kind)
+    if ntype is not None and ntype.source.startswith("nav2_behavior_tree/"):
+        raise _refuse(f"nav2's {kind} cannot be exported to py_trees: py_trees has no node "
+                      f"that behaves as it does ({ntype.source}); use --format btcpp", t)
     raise _refuse(f"the py_trees export does not know the node {kind!r}", t)   # pragma: no cover
