@@ -380,19 +380,7 @@ def reference_root_run(xml: str, rng: random.Random, stop: bool):
     init = {"C1": rng.random() < 0.5, "C2": True}
     ticks = R.run(xml, MODELS, CONDS, init, VOLATILE, R.RandomChooser(rng), TICKS,
                   blackboard=R.persistent_entries(xml), stop=stop)
-    events, ends = [], []
-    for t in ticks:
-        names = [e for _, e in t.events]
-        if t.status in ROOT_EVENT:
-            names.append(ROOT_EVENT[t.status])
-        names = names or ["idle"]
-        events += names
-        ends += [False] * (len(names) - 1) + [True]
-    if stop and ticks[-1].status != R.RUNNING:
-        ends[-1] = False                        # no tick follows
-        events += [events[-1]] * 2
-        ends += [False, False]
-    return events, ends
+    return _labelled(ticks, stop)
 
 
 def system_root_walk(system, rng: random.Random, n: int, stop: bool):
@@ -473,11 +461,18 @@ def test_root_statuses_can_refuse():
         ticks, statuses = system_root_walk(system, rng, 20, False)
         done = [i for i, s in enumerate(statuses) if s != "RUNNING"]
         if done:
+            # the first completed tick said to be RUNNING: the reference refuses it exactly
+            # where our system refuses the same run without that root event
+            k = done[0]
             wrong = list(statuses)
-            wrong[done[0]] = "RUNNING"
-            assert R.admits(xml, MODELS, CONDS, {"C1": None, "C2": True}, VOLATILE, ticks,
-                            wrong, blackboard=R.persistent_entries(xml)) == done[0]
-            refused += 1
+            wrong[k] = "RUNNING"
+            ref = R.admits(xml, MODELS, CONDS, {"C1": None, "C2": True}, VOLATILE,
+                           ticks[:k + 1], wrong[:k + 1], blackboard=R.persistent_entries(xml))
+            # (the ticks before k are RUNNING: no root event to put back)
+            events, ends = tick_events([[("", e) for e in t] for t in ticks[:k + 1]])
+            ours = first_mismatch(system, events, ends)
+            assert (ref is None) == (ours is None), (seed, ticks[:k + 1], wrong[:k + 1])
+            refused += ref is not None
         events, ends = reference_root_run(xml, random.Random(seed), False)
         roots = [i for i, e in enumerate(events) if e in ROOT_STATUS]
         if roots and roots[0] > 0:
@@ -665,7 +660,9 @@ def test_reference_while_do_else_matches_real_btcpp():
 
 
 def _labelled(ticks, stop: bool):
-    """Reference ticks as the system labels them with root events (and the stop)."""
+    """Reference ticks as the system labels them with root events: each tick's events, then
+    ``root_s`` / ``root_f`` if the root completed (alone in a tick that ticked no leaf); with
+    ``stop`` no tick follows the completion and the run stays (the event twice more)."""
     events, ends = [], []
     for t in ticks:
         names = [e for _, e in t.events]
