@@ -28,7 +28,7 @@ from .. import logic as L
 from ..mission import UNKNOWN, Mission
 from ..system import HOLE, compile_system
 from ..tree import Leaf, Tree, holes
-from ..verify import Options, Verdict, get_engine
+from ..verify import Options, Verdict, search_engine
 from .grammar import Production
 from .prune import cannot_cover, live_holes
 from .value import Weights, spec_names, v1, v2, v3, v4
@@ -142,7 +142,7 @@ def evaluate(tree: Tree, parent: Tree | None, production: Production | None,
 
 def _evaluate(tree: Tree, parent: Tree | None, production: Production | None,
               s: Settings, deadline: float | None) -> Evaluation:
-    check = get_engine(s.engine)
+    check = search_engine(s.engine)   # symbolic: the incremental engine (verify.incremental)
     if s.required and s.values != "simulator" and cannot_cover(tree, s.required, s.max_leaves):
         # too few leaves left even if every hole is live: no need to compile the candidate
         return Evaluation(UNCOVERED, -math.inf, (), 0, 0.0)

@@ -15,7 +15,7 @@ from ..system import System
 from .result import Lasso, Options, Result, Step, Verdict
 
 __all__ = ["BASE_ENGINES", "ENGINES", "Engine", "Lasso", "Options", "Result", "Step", "Verdict", "check",
-           "get_engine"]
+           "get_engine", "search_engine"]
 
 
 class Engine(Protocol):
@@ -36,6 +36,20 @@ def get_engine(name: str) -> Callable[..., Result]:
     if name not in ENGINES:
         raise EngineError(f"unknown engine {name!r} (valid: {', '.join(sorted(ENGINES))})")
     return importlib.import_module(ENGINES[name]).check
+
+
+# What a search calls per candidate (smtbt.search.simulate): "symbolic" is the incremental
+# engine there (one solver per mission and question, smtbt.verify.incremental; same verdicts),
+# "symbolic-fresh" the plain one (a solver per call), for comparison (scripts/bench_symbolic_loop.py).
+SEARCH_ENGINES: dict[str, str] = {"symbolic": "smtbt.verify.incremental",
+                                  "symbolic-fresh": "smtbt.verify.symbolic"}
+
+
+def search_engine(name: str) -> Callable[..., Result]:
+    """The engine a synthesis search calls on each candidate for ``--engine name``."""
+    if name in SEARCH_ENGINES:
+        return importlib.import_module(SEARCH_ENGINES[name]).check
+    return get_engine(name)
 
 
 def check(system: System, formula: L.Formula, engine: str = "explicit",

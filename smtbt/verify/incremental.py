@@ -1,0 +1,353 @@
+"""The symbolic engine for a search: one Z3 solver shared by every candidate of a mission.
+
+The synthesizer asks the same three questions (the spec avoiding ``unknown``, ``G !unknown``,
+the spec) of thousands of candidate trees of one mission. :mod:`.symbolic` builds a solver,
+the LTL unrolling and the proofs afresh for each; here a :class:`Session` per (mission names,
+formula, avoided events) keeps, once and for all, the part that does not depend on the tree:
+
+* the positions of the linear LTL encoding (:mod:`.bmc_ltl`, Latvala, Biere, Heljanko and
+  Junttila, LMCS 2006): the subformula values, loop selectors, ``InLoop``, the eventuality
+  auxiliaries and the closing constraints of every bound, each behind its activation literal;
+* the state copies that every candidate shares: the program counter (one width for all, a
+  pool of :data:`PC_BITS` bits), the mission's conditions, the last event, and a pool of
+  finite-domain variables keyed by (name, size), created the first time a candidate has one;
+* the loop-state equalities ``l_i -> s_i = E`` over all of them.
+
+A candidate adds only its initial states and its transition relation, at each position, under
+an activation literal of its own (Eén and Sörensson, "Temporal induction by incremental SAT
+solving", BMC 2003); afterwards the literal is asserted false, so its clauses are satisfied
+and the SAT core drops them, and the session is rebuilt after :data:`POOL` candidates. Clauses
+the solver learns about the shared part are kept for the next candidate.
+
+Per candidate, at depth 12 then at the BMC bound: (1) is there a path of that many positions
+on which the negated spec's encoding is not yet contradicted? If not, no run violates the spec
+(every violating run has such a prefix): HOLDS, method ``bmc-prefix``. (2) Else some bound up to
+the depth at once (one query over the disjunction of the activation literals), then smaller
+ones until unsatisfiable: the shortest violating lasso, as :mod:`.symbolic` returns. If
+neither decides at the bound, the candidate goes to :func:`.symbolic.check` itself, so the
+verdict is the non-incremental engine's. ``docs/engines.md`` has the measurements.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import replace
+
+import z3
+
+from .. import logic as L
+from ..system import System
+from . import symbolic
+from .bmc_ltl import ltl_template, _atom
+from .atoms import Atoms, transition_key
+from .encode import _and, _at_most_one, _or, _width
+from .result import Lasso, Options, Result, Step, Verdict
+
+ENGINE = symbolic.ENGINE
+PC_BITS = 6            # program counter width shared by a session's candidates (grown if needed)
+POOL = 50              # candidates per session before it is rebuilt (retired clauses pile up)
+STAGES = (4, 8, symbolic.PROBE)   # the depths asked here; deeper, the fresh engine decides
+SESSIONS = 8           # sessions kept (the search uses three questions per mission)
+
+
+class Session:
+    """The tree-independent half of the lasso BMC for one formula over one mission's names."""
+
+    def __init__(self, events: tuple[str, ...], conditions: tuple[str, ...],
+                 volatile: tuple[str, ...], formula: L.Formula, avoid: frozenset[str],
+                 pc_bits: int = PC_BITS) -> None:
+        self.events, self.conditions, self.volatile = events, conditions, volatile
+        self.formula, self.avoid = formula, avoid
+        self.pc_bits = pc_bits
+        self.ev_bits = _width(len(events) + 1)
+        self.solver = z3.SolverFor("QF_FD")
+        self.tpl = ltl_template(formula, avoid, events, conditions, self.ev_bits)
+        self.pcs: list[z3.BitVecRef] = []
+        self.conds: list[tuple[z3.BoolRef, ...]] = []
+        self.evs: list[z3.BitVecRef] = []
+        self.pool: dict[tuple[str, int], list[z3.BitVecRef]] = {}
+        self.end_pool: dict[tuple[str, int], z3.BitVecRef] = {}
+        self.end = (z3.BitVec("pc@E", pc_bits), tuple(z3.Bool(f"{c}@E") for c in conditions),
+                    z3.BitVec("ev@E", self.ev_bits))
+        self.places: list[tuple] = []
+        self.acts: list[z3.BoolRef] = [z3.BoolVal(False)]   # per bound (index 0 unused)
+        self.upto: dict[int, z3.BoolRef] = {}
+        self.loopval = [z3.Bool(f"L{i}") for i in self.tpl.nextrefs]
+        self.k = 0
+        self.candidates = 0
+        self.timeout: int | None = None
+        self.inputs: list[tuple[z3.BoolRef, ...]] = []     # the volatile inputs, per step
+        self.atoms = Atoms(self.solver, conditions, volatile, events, self.term)
+        self._state(0)
+        self._state(1)
+        self._place(1)
+        if L.is_literal(formula):
+            cur = self.tpl.cur
+            top = z3.substitute(_literal(formula, cur, events, conditions),
+                                *zip([cur.ev, *cur.conds], [self.evs[1], *self.conds[1]]))
+        else:
+            top = self.places[1][0][self.tpl.subs.index(formula)]
+        self.solver.add(top)
+
+    # -- the shared part ------------------------------------------------------------------------
+    def _state(self, i: int) -> None:
+        while len(self.pcs) <= i:
+            j = len(self.pcs)
+            self.pcs.append(z3.BitVec(f"pc@{j}", self.pc_bits))
+            self.conds.append(tuple(z3.Bool(f"{c}@{j}") for c in self.conditions))
+            self.evs.append(z3.BitVec(f"ev@{j}", self.ev_bits))
+            self.inputs.append(tuple(z3.Bool(f"in_{v}@{j}") for v in self.volatile))
+            for (name, size), col in self.pool.items():
+                col.append(z3.BitVec(f"{name}#{size}@{j}", _width(size)))
+
+    def _place(self, i: int) -> None:
+        t = self.tpl
+        while len(self.places) <= i:
+            j = len(self.places)
+            self.places.append((tuple(z3.Bool(f"f{n}@{j}") for n in range(len(t.subs))),
+                                tuple(z3.Bool(f"ff{n}@{j}") for n in t.untils),
+                                z3.Bool(f"l@{j}"), z3.Bool(f"inloop@{j}")))
+
+    def _column(self, name: str, size: int) -> list[z3.BitVecRef]:
+        key = (name, size)
+        col = self.pool.get(key)
+        if col is None:
+            w = _width(size)
+            col = self.pool[key] = [z3.BitVec(f"{name}#{size}@{j}", w)
+                                    for j in range(len(self.pcs))]
+            e = self.end_pool[key] = z3.BitVec(f"{name}#{size}@E", w)
+            for i in range(1, self.k + 1):          # the loop equalities of the positions so far
+                self.solver.add(z3.Implies(self.places[i][2], col[i] == e))
+                self.solver.add(z3.Implies(self.acts[i], col[i + 1] == e))
+        return col
+
+    def _equal_end(self, i: int) -> z3.BoolRef:
+        pc, conds, ev = self.end
+        eqs = [self.pcs[i] == pc, self.evs[i] == ev]
+        eqs += [a == b for a, b in zip(self.conds[i], conds)]
+        eqs += [col[i] == self.end_pool[key] for key, col in self.pool.items()]
+        return _and(z3.main_ctx(), eqs)
+
+    def grow(self) -> None:
+        """Add position ``k + 1`` (and the step into ``s_{k+2}`` of the active candidate)."""
+        self.k += 1
+        k, t = self.k, self.tpl
+        self._state(k + 1)
+        self._place(k + 1)
+        val, ff, sel, inloop = self.places[k]
+        nval = self.places[k + 1][0]
+        if k == 1:
+            prev_inloop, prev_ff = z3.BoolVal(False), tuple(z3.BoolVal(False) for _ in ff)
+        else:
+            prev_inloop, prev_ff = self.places[k - 1][3], self.places[k - 1][1]
+        act = z3.Bool(f"bound@{k}")
+        self.acts.append(act)
+        args = [self.evs[k], *self.conds[k], *val, *ff, sel, inloop, self.evs[k + 1],
+                *self.conds[k + 1], *nval, prev_inloop, *prev_ff, *self.loopval, act]
+        self.solver.add(t.position(args), z3.Implies(sel, self._equal_end(k)), t.bound(args),
+                        z3.Implies(act, self._equal_end(k + 1)))
+
+    def up_to(self, k: int) -> z3.BoolRef:
+        """A literal that, assumed, asks for a lasso closing at some bound ``1 .. k``."""
+        lit = self.upto.get(k)
+        if lit is None:
+            lit = self.upto[k] = z3.Bool(f"upto@{k}")
+            self.solver.add(z3.Implies(lit, z3.Or(*self.acts[1:k + 1])))
+        return lit
+
+    def term(self, kind, i: int) -> z3.BitVecRef:
+        if kind == "pc":
+            return self.pcs[i]
+        if kind == "ev":
+            return self.evs[i]
+        return self.pool[kind][i]
+
+    def fits(self, system: System) -> bool:
+        return (system.events == self.events and system.conditions == self.conditions
+                and system.volatile == self.volatile
+                and len(system.locations) <= 1 << self.pc_bits)
+
+
+class _Candidate:
+    """One tree's transition relation on a session's positions, under its own literal."""
+
+    def __init__(self, session: Session, system: System) -> None:
+        self.session = session
+        self.system = system
+        session.candidates += 1
+        self.lit = z3.Bool(f"cand{session.candidates}")
+        self.columns = [session._column(v.name, v.size) for v in system.variables]
+        self.keys = [(v.name, v.size) for v in system.variables]
+        # identical transitions (BT.CPP may compile two) are one Boolean, not two that
+        # at-most-one would both forbid
+        self.trans = {first: list(dict.fromkeys(transition_key(system, t, first)
+                                                for t in system.transitions))
+                      for first in (True, False)}
+        self.shared = {first: _groups(keys) for first, keys in self.trans.items()}
+        self.touchers = {first: [[j for j, key in enumerate(keys)
+                                  if any(u[0] == var for u in key[6])] for var in self.keys]
+                         for first, keys in self.trans.items()}
+        self.depth = 0            # steps s_0 -> s_1 .. s_{depth-1} -> s_depth are asserted
+        session.solver.add(z3.Implies(self.lit, _and(z3.main_ctx(), self._init())))
+
+    def _init(self) -> list[z3.BoolRef]:
+        s, sysm = self.session, self.system
+        out = [s.evs[0] == z3.BitVecVal(len(s.events), s.ev_bits)]
+        out.append(_or(z3.main_ctx(), [
+            _and(z3.main_ctx(), [s.pcs[0] == z3.BitVecVal(pc, s.pc_bits)]
+                 + [col[0] == z3.BitVecVal(v, col[0].size()) for col, v in zip(self.columns, vals)])
+            for pc, vals in sysm.initial]))
+        for var, value in zip(s.conds[0], sysm.init):
+            if value is not None:
+                out.append(var if value else z3.Not(var))
+        return out
+
+    def extend_to(self, n: int) -> None:
+        """Assert the steps up to ``s_n``."""
+        s, ctx = self.session, z3.main_ctx()
+        while self.depth < n:
+            i = self.depth
+            first = i == 0
+            ts = [s.atoms.transition(key, i, s.conds[i], s.conds[i + 1], s.inputs[i])
+                  for key in self.trans[first]]
+            out = [_or(ctx, ts)]
+            out += [_at_most_one(ctx, [ts[j] for j in g]) for g in self.shared[first]]
+            out += [_or(ctx, [s.atoms.keep(key, i), *[ts[j] for j in js]])
+                    for key, js in zip(self.keys, self.touchers[first])]
+            s.solver.add(z3.Implies(self.lit, _and(ctx, out)))
+            self.depth += 1
+
+    def retire(self) -> None:
+        self.session.solver.add(z3.Not(self.lit))
+
+    def read(self, model: z3.ModelRef, i: int) -> Step:
+        s = self.session
+
+        def num(e: z3.ExprRef) -> int:
+            return model.eval(e, model_completion=True).as_long()
+
+        conds = frozenset(c for c, var in zip(s.conditions, s.conds[i])
+                          if z3.is_true(model.eval(var, model_completion=True)))
+        pc = num(s.pcs[i])
+        return Step(s.events[num(s.evs[i])], conds, tuple(num(col[i]) for col in self.columns),
+                    pc, self.system.locations[pc].tick_start)
+
+    def lasso(self, model: z3.ModelRef, k: int) -> Lasso:
+        s = self.session
+        steps = [self.read(model, i) for i in range(1, k + 1)]
+        targets = [i for i in range(1, k + 1)
+                   if z3.is_true(model.eval(s.places[i][2], model_completion=True))]
+        if len(targets) != 1:
+            raise AssertionError(f"the model selects {len(targets)} loop targets")
+        return Lasso(tuple(steps[:targets[0] - 1]), tuple(steps[targets[0] - 1:]))
+
+
+def _literal(f: L.Formula, cur, events, conditions) -> z3.BoolRef:
+    if isinstance(f, L.Const):
+        return z3.BoolVal(f.value)
+    neg = isinstance(f, L.Not)
+    a = _atom(f.arg.name if neg else f.name, cur.ev, cur.conds, events, conditions)
+    return z3.Not(a) if neg else a
+
+
+def _groups(keys: list[tuple]) -> list[list[int]]:
+    """The transitions alike in source and event (at most one of them fires)."""
+    groups: dict[tuple, list[int]] = {}
+    for j, key in enumerate(keys):
+        groups.setdefault((key[0], key[2]), []).append(j)
+    return [g for g in groups.values() if len(g) > 1]
+
+
+_sessions: dict[tuple, Session] = {}
+
+
+def session_for(system: System, nnf: L.Formula, avoid: frozenset[str]) -> Session:
+    """The session of this question, new or rebuilt when the candidate does not fit it."""
+    key = (system.events, system.conditions, system.volatile, nnf, avoid)
+    s = _sessions.get(key)
+    if s is None or not s.fits(system) or s.candidates >= POOL:
+        bits = max(PC_BITS if s is None else s.pc_bits, _width(len(system.locations)))
+        _sessions.pop(key, None)
+        while len(_sessions) >= SESSIONS:
+            _sessions.pop(next(iter(_sessions)))
+        s = _sessions[key] = Session(system.events, system.conditions, system.volatile, nnf, avoid,
+                                       bits)
+    return s
+
+
+def reset() -> None:
+    """Forget every session (tests; a long-lived process between missions)."""
+    _sessions.clear()
+
+
+def check(system: System, formula: L.Formula, options: Options = Options()) -> Result:
+    """:func:`.symbolic.check` on a shared solver: the same verdict, a shortest lasso."""
+    t0 = time.perf_counter()
+    key = (formula, options.avoid, options.bound, options.solver_timeout)
+    cache = system.__dict__.setdefault("_incremental_cache", {})
+    if key in cache:
+        return replace(cache[key], seconds=time.perf_counter() - t0)
+    result = _decide(system, formula, options, t0)
+    if result is None:                       # undecided here: the whole fresh engine
+        result = symbolic.check(system, formula, options)
+    result.seconds = time.perf_counter() - t0
+    if result.verdict is not Verdict.UNKNOWN:
+        cache[key] = result
+    return result
+
+
+def _decide(system: System, formula: L.Formula, options: Options, t0: float) -> Result | None:
+    if len({v.name for v in system.variables}) != len(system.variables):
+        return None                 # the pool names variables: leave such a system to the fresh engine
+    deadline = t0 + options.time_limit if options.time_limit else None
+    session = session_for(system, L.nnf(formula, negate=True), frozenset(options.avoid))
+    solver = session.solver
+    timeout = int(options.solver_timeout * 1000) if options.solver_timeout else None
+    if timeout != session.timeout:
+        solver.set(timeout=timeout or 4294967295)
+        session.timeout = timeout
+    cand = _Candidate(session, system)
+    done = 0                                 # no lasso of at most this many positions
+    try:
+        for depth in sorted({min(d, options.bound) for d in STAGES}):
+            while session.k < depth:
+                session.grow()
+            cand.extend_to(depth + 1)
+            if deadline is not None and time.perf_counter() > deadline:
+                return None
+            r = solver.check(cand.lit)
+            if r == z3.unsat:
+                return Result(Verdict.HOLDS, ENGINE, method="bmc-prefix", bound=depth,
+                              stats={"bound": depth, "proof_depth": depth})
+            if r != z3.sat:
+                return None
+            found = _shortest(session, cand, done + 1, depth)
+            if found is not None:
+                return found
+            done = depth
+        return None
+    finally:
+        cand.retire()
+
+
+def _shortest(session: Session, cand: _Candidate, lo: int, hi: int) -> Result | None:
+    """A shortest violating lasso of ``lo .. hi`` positions (none shorter exists), if any:
+    one query for all of them, bisection on the bound without models (a model costs more than
+    a query on a grown session), and one model at the least satisfiable bound."""
+    solver = session.solver
+    r = solver.check(cand.lit, session.up_to(hi))
+    if r != z3.sat:
+        return None
+    while lo < hi:
+        mid = (lo + hi) // 2
+        r = solver.check(cand.lit, session.up_to(mid))
+        if r == z3.unknown:
+            return None
+        if r == z3.sat:
+            hi = mid
+        else:
+            lo = mid + 1
+    if solver.check(cand.lit, session.acts[hi]) != z3.sat:
+        return None
+    return Result(Verdict.VIOLATED, ENGINE, cand.lasso(solver.model(), hi), method="bmc",
+                  bound=hi, stats={"bound": hi})
