@@ -7,16 +7,13 @@ spec is a repair only if it can still *tick* every node the spec names that the 
 tick (some event ``X_s``, ``X_f`` or ``X_r`` reachable). Halts are not ticks: "never halt
 MoveBase" keeps MoveBase ticked, not halted. ``--allow-vacuous`` turns this off.
 
-Reachable events come from a breadth-first walk of the system's states through
-:func:`smtbt.explore.stepper`, the one meaning of a transition.
+Whether a node can be ticked is asked of the engine, as the spec ``G !(X_s | X_f | X_r)``:
+it holds exactly when no reachable transition ticks ``X``.
 """
 
 from __future__ import annotations
 
-from collections import deque
-
 from .. import logic as L
-from ..explore import stepper
 from ..system import System
 
 MAX_STATES = 200_000
@@ -40,32 +37,22 @@ def spec_nodes(formula: L.Formula, events: tuple[str, ...]) -> frozenset[str]:
 
 
 def ticked_nodes(system: System, wanted: frozenset[str],
-                 max_states: int = MAX_STATES) -> tuple[frozenset[str], bool]:
-    """Which of the nodes ``wanted`` some reachable transition ticks; and whether the walk
-    finished (it stops once all are seen, or at ``max_states``: the answer is then a lower
+                 engine: str = "explicit") -> tuple[frozenset[str], bool]:
+    """Which of the nodes ``wanted`` some run ticks; and whether every answer was decided
+    (an engine that says unknown counts the node as ticked: the answer is then an upper
     bound and the second value is False)."""
-    if not wanted:
-        return frozenset(), True
-    ticks = {n + s: n for n in wanted for s in TICKS}
-    st = stepper(system)
-    seen_states = set()
-    queue: deque = deque()
-    for s in st.initial():
-        if s not in seen_states:
-            seen_states.add(s)
-            queue.append(s)
+    from ..verify import Options, Verdict, check
     found: set[str] = set()
-    while queue:
-        s = queue.popleft()
-        for t, nxt in st.successors(s):
-            name = ticks.get(t.event)
-            if name is not None:
-                found.add(name)
-                if found == wanted:
-                    return frozenset(found), True
-            if nxt not in seen_states:
-                if len(seen_states) >= max_states:
-                    return frozenset(found), False
-                seen_states.add(nxt)
-                queue.append(nxt)
-    return frozenset(found), True
+    decided = True
+    for name in sorted(wanted):
+        ticks = [L.Atom(name + s) for s in TICKS if name + s in system.events]
+        if not ticks:
+            continue
+        any_tick = ticks[0]
+        for a in ticks[1:]:
+            any_tick = L.Or(any_tick, a)
+        r = check(system, L.Globally(L.Not(any_tick)), engine, Options(max_states=MAX_STATES))
+        if r.verdict is not Verdict.HOLDS:
+            found.add(name)
+            decided = decided and r.verdict is Verdict.VIOLATED
+    return frozenset(found), decided
