@@ -30,6 +30,10 @@ OPTIONS = {
     "compare": ["--bt", "--spec", "--bound", "--solver-timeout", "--max-states",
                 "--time-limit", "--json", "--semantics", "--tree", "--report"],
     "lint": ["--bt", "--tree", "--semantics", "--max-states", "--json"],
+    "repair": ["--bt", "--spec", "--tree", "--semantics", "--max-edits", "--engine", "--reverify",
+               "--time-limit", "--max-candidates", "--max-states", "--no-localize",
+               "--allow-vacuous", "--out", "--json", "--checkpoint", "--checkpoint-every",
+               "--resume"],
     "export": ["--bt", "--spec", "--format", "-o", "--semantics", "--tree"],
     "render": ["--bt", "-o", "--semantics", "--tree"],
     "monitor": ["--spec", "-o", "--semantics"],
@@ -38,7 +42,7 @@ OPTIONS = {
               "--solver-timeout", "--max-states", "--checkpoint", "--checkpoint-every",
               "--resume", "--json", "--out", "--report", "--workers", "--no-deepen"],
 }
-FLAGS = {"--json", "--no-deepen"}
+FLAGS = {"--json", "--no-deepen", "--no-localize", "--allow-vacuous"}
 MISSIONS = ["pickup", "pickup", "alarm", "charge", "mission.toml", "nowhere", ".", ""]
 GOOD = {"--bt": ["(-> GotoA Pickup GotoB Place)", "@tree.bt", "@tree.xml", "(? AtA GotoA)",
                 "(Sequence (RetryUntilSuccessful num_attempts=2 GotoA) Pickup)",
@@ -49,14 +53,16 @@ GOOD = {"--bt": ["(-> GotoA Pickup GotoB Place)", "@tree.bt", "@tree.xml", "(? A
         "--values": ["paper", "default"], "--disable": ["V1", "V4", "cache"],
         "--width": ["all", "2"], "--checkpoint": ["new.json"], "--resume": ["ckpt.json"],
         "--semantics": ["btcpp", "paper"], "--tree": ["MainTree", "Other"],
-        "--replay-test": ["test_cex.py"], "--report": ["report.html", "/nonexistent/r.html"]}
+        "--replay-test": ["test_cex.py"], "--reverify": ["both", "explicit", "none"], "--report": ["report.html", "/nonexistent/r.html"]}
 NUMERIC = {"--bound", "--solver-timeout", "--max-states", "--time-limit", "--seed", "--jobs",
            "--workers",
-           "--max-leaves", "--uct-c", "--width", "--max-candidates", "--checkpoint-every"}
+           "--max-leaves", "--uct-c", "--width", "--max-candidates", "--checkpoint-every",
+           "--max-edits"}
 NUMBERS = ["0", "-1", "1", "7", "0.001", "1e-300", "1e999", "-inf", "inf", "nan",
            "99999999999999999999", "0x10", "1_000", " 2 ", "2.0"]
 REQUIRED = {"check": ["--bt"], "compare": ["--bt"], "export": ["--bt", "--format"],
-            "render": ["--bt", "-o"], "synth": [], "monitor": ["-o"], "lint": ["--bt"]}
+            "render": ["--bt", "-o"], "synth": [], "monitor": ["-o"], "lint": ["--bt"],
+            "repair": ["--bt"]}
 
 
 @st.composite
@@ -78,6 +84,8 @@ def command_lines(draw):
         argv += ["--time-limit", "2", "--max-candidates", "40", "--backend", "local"]
     if command in ("check", "compare"):
         argv += ["--time-limit", "5"]
+    if command == "repair":  # short, and a resume of a synth checkpoint must be refused
+        argv += ["--time-limit", "3", "--max-candidates", "60", "--reverify", "explicit"]
     return argv
 
 
