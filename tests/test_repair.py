@@ -281,3 +281,23 @@ def test_cli_checkpoint_and_resume_give_the_uninterrupted_answer(tmp_path, capsy
     code = main(["repair", "pickup", "--semantics", "paper", "--bt", "(-> GotoA Place)",
                  "--resume", str(ck)])
     assert code == 2 and "another repair" in capsys.readouterr().err
+
+
+def test_ctrl_c_stops_the_search_and_saves_it(tmp_path):
+    import signal
+    import subprocess
+    import sys
+    import time
+    ck = tmp_path / "r.ck"
+    # no tree satisfies this spec (two events at one position), so the search runs on
+    p = subprocess.Popen([sys.executable, "-m", "smtbt.cli", "repair", "pickup", "--semantics",
+                          "paper", "--bt", "(-> GotoA Pickup GotoB Place)", "--spec",
+                          "F (GotoA_s & Pickup_s)", "--max-edits", "4", "--checkpoint",
+                          str(ck)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    time.sleep(4)
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=60)
+    assert p.returncode == 1, (out, err)
+    assert "no repair found: interrupted" in out and "Traceback" not in err
+    assert ck.exists()
