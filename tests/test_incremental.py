@@ -156,5 +156,5 @@ def test_every_candidate_of_a_paper_search(monkeypatch, mission):
 
 @pytest.mark.slow
 def test_candidates_of_the_alarm_search(monkeypatch):
-    """The first 150 candidates of alarm's search (the whole search takes minutes)."""
-    assert _checked_search(monkeypatch, "alarm", time_limit=120, max_candidates=150) > 100
+    """The first 600 candidates of alarm's search (the whole search takes minutes)."""
+    assert _checked_search(monkeypatch, "alarm", time_limit=120, max_candidates=600) > 100

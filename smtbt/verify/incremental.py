@@ -46,7 +46,8 @@ from .result import Lasso, Options, Result, Step, Verdict
 ENGINE = symbolic.ENGINE
 PC_BITS = 6            # program counter width shared by a session's candidates (grown if needed)
 POOL = 50              # candidates per session before it is rebuilt (retired clauses pile up)
-STAGES = (4, 8, symbolic.PROBE)   # the depths asked here; deeper, the fresh engine decides
+STAGES = (4, 8, symbolic.PROBE)   # the depths asked here; deeper, the fresh engine decides ...
+DEEP = (16, 24, 32)               # ... but with avoided events (see _stages)
 SESSIONS = 8           # sessions kept (the search uses three questions per mission)
 
 
@@ -309,7 +310,7 @@ def _decide(system: System, formula: L.Formula, options: Options, t0: float) -> 
     cand = _Candidate(session, system)
     done = 0                                 # no lasso of at most this many positions
     try:
-        for depth in sorted({min(d, options.bound) for d in STAGES}):
+        for depth in _stages(session, options.bound):
             while session.k < depth:
                 session.grow()
             cand.extend_to(depth + 1)
@@ -328,6 +329,18 @@ def _decide(system: System, formula: L.Formula, options: Options, t0: float) -> 
         return None
     finally:
         cand.retire()
+
+
+def _stages(session: Session, bound: int) -> list[int]:
+    """The depths to ask. With avoided events (a search's candidate with holes: most runs soon
+    tick one, and their prefixes die) deeper stages up to the bound pay: on the refutations of
+    alarm's search that need depth 16-24 they are 5-10x faster than the fresh engine's proofs.
+    Without, a spec that holds usually has runs whose prefixes never die (or die deep: the
+    pickup answer's proof needs 156 events), and beyond :data:`STAGES` the fresh engine's
+    proofs are the better bet (replaying the searches' calls: pickup 2.5 s -> 6.2 s with deep
+    stages for its safety-shaped negated spec, patrol2 2.9 s -> 1.9 s with them on avoid)."""
+    deep = DEEP + (bound,) if session.avoid else ()
+    return sorted({min(d, bound) for d in (*STAGES, *deep)})
 
 
 def _shortest(session: Session, cand: _Candidate, lo: int, hi: int) -> Result | None:
