@@ -27,6 +27,7 @@ from typing import Callable
 from .. import logic as L
 from ..errors import SmtbtError
 from ..mission import Mission
+from ..search.prune import missing_nodes
 from ..system import compile_system
 from ..tree import Tree
 from ..verify import Options, Result, Verdict, get_engine
@@ -54,11 +55,13 @@ class Counters:
     invalid: int = 0                      # edits the compiler refused (ports, child counts)
     unknown: int = 0                      # verifier calls that decided nothing
     vacuous: int = 0                      # trees that hold only by no longer doing it
+    uncovered: int = 0                    # trees lacking more nodes the spec needs than edits left
     verifier_seconds: float = 0.0
 
     def as_dict(self) -> dict[str, float]:
         return {"candidates": self.candidates, "verified": self.verified, "seen": self.seen,
                 "invalid": self.invalid, "unknown": self.unknown, "vacuous": self.vacuous,
+                "uncovered": self.uncovered,
                 "verifier_seconds": round(self.verifier_seconds, 4)}
 
 
@@ -116,6 +119,10 @@ class Repairer:
         self.counters = Counters()
         self.vocab: Vocabulary = vocabulary(mission, tree)
         self.engine = get_engine(options.engine)
+        # the cover rule (smtbt.search.prune): one edit adds at most one leaf, so a tree that
+        # lacks more of the nodes the spec needs than it has edits left cannot be repaired
+        from ..search.prune import required_nodes
+        self.required = required_nodes(formula, mission)
         self.level = 0
         self.t0 = time.perf_counter()
         self.before = 0.0                  # seconds searched in earlier sessions (--resume)
@@ -233,6 +240,10 @@ class Repairer:
                 continue
             st.seen.add(child)
             self.counters.candidates += 1
+            if self.required and missing_nodes(child, self.required) > \
+                    self.options.max_edits - len(entry.script) - 1:
+                self.counters.uncovered += 1
+                continue
             r = self.verify(child)
             if r is None:
                 continue
