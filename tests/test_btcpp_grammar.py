@@ -322,3 +322,24 @@ def test_ports_survive_the_rewrites():
     assert drop_unreachable(Node("RetryUntilSuccessful", (Leaf("Go"),),
                                  (("num_attempts", "3"),)), m) == Leaf("Go")
     assert sum(1 for x in leaves(drop_unreachable(t, m)) if isinstance(x, Hole)) == 1
+
+
+@pytest.mark.parametrize("name", ["alarm", "pickup", "grasp"])
+def test_cover_rule_under_btcpp_only_rejects_violating_trees(name):
+    """Backchaining (also through ``F (DoTaskA_s | DoTaskB_s)``) on the trees of the grammar:
+    every tree of btcpp.grammar it rejects violates the spec."""
+    from smtbt.search.prune import missing_nodes, required_nodes
+    from smtbt.verify import Verdict, check
+    m = load_mission(name).with_semantics("btcpp")
+    required = required_nodes(m.spec, m, mission_leaves=True)
+    g = inline(load_grammar(m))
+    rng = random.Random(2)
+    rejected = 0
+    for _ in range(150):
+        t = derive(rng, g, "Root", rng.randint(1, 4))
+        if missing_nodes(t, required) > 0:
+            rejected += 1
+            assert check(compile_system(m, t), m.spec).verdict is Verdict.VIOLATED, to_text(t)
+    assert rejected > 30
+    if name == "alarm":          # the disjunction's achievers: GotoA or GotoB
+        assert frozenset({"GotoA", "GotoB"}) in required

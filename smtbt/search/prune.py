@@ -218,7 +218,33 @@ def required_nodes(formula: L.Formula, mission: Mission,
                 hit = node_of(next(iter(s)))
                 if hit and hit[1] in ("_s", "_r"):
                     _backchain(hit[0], mission, add, seen)
+            elif mission.semantics == "btcpp":
+                _backchain_any(s, node_of, mission, add)
     return tuple(out)
+
+
+def _backchain_any(events: frozenset[str], node_of, mission: Mission, add) -> None:
+    """One of several ``X_s``/``X_r`` must occur (``F (DoTaskA_s | DoTaskB_s)``): the one that
+    does needs its requirement, so some achiever of one literal of each ``X``'s requirement
+    that the initial state lacks is needed: their union is a required set. Nothing when some
+    ``X`` lacks no literal. (Sound under both semantics; used under ``btcpp`` only, so that
+    the paper missions' searches stay as published in this document's tables.)"""
+    union: set[str] = set()
+    for e in events:
+        hit = node_of(e)
+        action = mission.action(hit[0]) if hit else None
+        if action is None or hit[1] not in ("_s", "_r"):
+            return
+        options = []
+        for c, v in action.requires:
+            if c in mission.volatile or mission.initial_value(c) in (None, v):
+                continue
+            options.append({a.name for a in mission.actions
+                            if (c, v) in a.results + a.on_running + a.on_failure})
+        if not options:
+            return
+        union |= min(options, key=len)
+    add(frozenset(union))
 
 
 def _backchain(name: str, mission: Mission, add, seen: set[str]) -> None:
