@@ -16,7 +16,12 @@ Sections (``--only`` picks some):
                paper's grammar with the same verifier (first satisfying tree);
 * ``jobs``     leaf parallelisation, ``--workers 2`` against 1 (``SearchOptions.jobs``; ``--jobs`` is the portfolio since issue 12);
 * ``engines``  the verifier's cost per call, explicit against symbolic, in the default search;
-* ``reverify`` the cost of re-verifying each answer with every engine.
+* ``reverify`` the cost of re-verifying each answer with every engine;
+* ``btcpp``    the five missions re-declared under ``btcpp`` (BT.CPP's semantics) searched over
+               ``grammars/btcpp.grammar`` (its default), beside the ``paper`` rows and the paper's
+               grammar under ``btcpp``; and the two bundled missions that need memory or a
+               decorator (``measure``, ``grasp``): solved, median search s, candidates,
+               verifier calls, answer leaves, and the size proved to have no answer.
 
 Run: ``python scripts/bench_synth.py`` (about 5 minutes on 2 cores).
 """
@@ -35,7 +40,7 @@ from smtbt.search.mcts import SearchOptions
 from smtbt.search.synth import reverify, synthesize
 from smtbt.search.value import Weights
 from smtbt.system import compile_system
-from smtbt.tree import to_text
+from smtbt.tree import leaves, to_text
 from smtbt.verify import Verdict, get_engine
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # its sibling modules
@@ -58,13 +63,18 @@ SIMULATOR = dict(values="simulator", refute=False, static=False, stutter=False, 
                  penalty=None)
 
 
-def runs(name: str, seeds: list[int], limit: float, **kw) -> list[dict]:
+def runs(name: str, seeds: list[int], limit: float, semantics: str | None = None,
+         grammar: str | None = None, **kw) -> list[dict]:
     m = load_mission(name)
+    if semantics is not None:
+        m = m.with_semantics(semantics)
     out = []
     for s in seeds:
-        r = synthesize(m, SearchOptions(seed=s, time_limit=limit, **kw), check_answer=False)
+        r = synthesize(m, SearchOptions(seed=s, time_limit=limit, **kw), check_answer=False,
+                       grammar_path=grammar)
         d = r.to_json()
         d["search_seconds"] = r.search_seconds
+        d["leaves"] = len(list(leaves(r.tree))) if r.tree is not None else None
         out.append(d)
     return out
 
@@ -229,13 +239,46 @@ def section_reverify(args, base: dict | None) -> None:
     print(table(["mission", "answer (seed 1)", "verdicts", "s"], rows))
 
 
+BTCPP_MISSIONS = ["measure", "grasp"]
+PAPER_GRAMMAR = str(Path(__file__).resolve().parents[1] / "grammars" / "paper.grammar")
+
+
+def section_btcpp(args, base: dict | None) -> None:
+    print(f"\n## Synthesis over the BT.CPP library ({len(args.seeds)} seeds, "
+          f"{args.time_limit:g} s per run, medians)\n")
+    print("`paper`: the paper's semantics and grammar (Table 3's runs); `btcpp, paper.grammar`: "
+          "BT.CPP's semantics (-> and ? are ReactiveSequence and ReactiveFallback) over the "
+          "paper's grammar; `btcpp`: BT.CPP's semantics over grammars/btcpp.grammar, the "
+          "default. `no answer <= k`: every run exhausted the trees of k leaves.\n")
+    rows = []
+    for name in MISSIONS + BTCPP_MISSIONS:
+        variants = [("btcpp", "btcpp.grammar", dict(semantics="btcpp"))]
+        if name in MISSIONS:
+            variants = [("paper", "paper.grammar", {}),
+                        ("btcpp", "paper.grammar", dict(semantics="btcpp",
+                                                        grammar=PAPER_GRAMMAR))] + variants
+        for sem, gname, kw in variants:
+            rs = (base[name] if base and sem == "paper" and name in base
+                  else runs(name, args.seeds, args.time_limit, **kw))
+            found = [r for r in rs if r["found"]]
+            size = statistics.median(r["leaves"] for r in found) if found else "-"
+            proved = min((r["bound"].get("proved_up_to") or 0) for r in rs)
+            answer = found[0]["tree"] if found else f"no answer <= {proved}"
+            rows.append([name, sem, gname, solved(rs), time_cell(rs, args.time_limit),
+                         int(med(rs, "candidates")), int(med(rs, "verified")),
+                         int(med(rs, "calls")), size, answer])
+            print(f"  {name} {sem} {gname}: {answer}", file=sys.stderr)
+    print(table(["mission", "semantics", "grammar", "solved", "s", "cand.", "verified",
+                 "calls", "leaves", "answer (first seed that found one)"], rows))
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--seeds", type=int, default=5)
     p.add_argument("--baseline-seeds", type=int, default=3)
     p.add_argument("--time-limit", type=float, default=10.0)
     p.add_argument("--only", nargs="*", default=["table3", "paper", "ablation", "baselines",
-                                                 "jobs", "engines", "reverify"])
+                                                 "jobs", "engines", "reverify", "btcpp"])
     args = p.parse_args()
     args.seeds = list(range(1, args.seeds + 1))
     args.baseline_seeds = list(range(1, args.baseline_seeds + 1))
@@ -255,6 +298,8 @@ def main() -> None:
         section_engines(args)
     if "reverify" in args.only:
         section_reverify(args, base)
+    if "btcpp" in args.only:
+        section_btcpp(args, base)
     print(f"\n(total bench time {time.perf_counter() - t0:.0f} s)")
 
 
