@@ -36,7 +36,7 @@ NAME_RE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 MAX_RUNNING_BOUND = 15
 _TOP_KEYS = {"name", "description", "conditions", "spec", "running_bound", "volatile", "init",
              "actions", "grammar", "semantics", "instances", "specs", "root_events",
-             "stop_on_completion", "goal"}
+             "stop_on_completion", "goal", "path_writers"}
 GOAL_READERS = ("updated", "globally_updated")   # nav2's goal conditions ([goal] table)
 _ACTION_KEYS = {"requires", "results", "on_running", "on_failure", "running_bound", "may_fail"}
 
@@ -79,6 +79,9 @@ class Mission:
     # btcpp, ``[goal]``: the goal may change between ticks and these conditions read it, as
     # (condition, "updated" | "globally_updated"); None: no goal model (docs/semantics.md)
     goal: tuple[tuple[str, str], ...] | None = None
+    # btcpp: the actions whose SUCCESS writes a new path, read by PathLongerOnApproach; None:
+    # no path model (the decorator's "path updated" is the environment's)
+    path_writers: tuple[str, ...] | None = None
     _by_name: dict = field(default_factory=dict, compare=False, hash=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -103,9 +106,10 @@ class Mission:
         from dataclasses import replace
         if semantics not in SEMANTICS:
             raise MissionError(f"unknown semantics {semantics!r} (valid: {', '.join(SEMANTICS)})")
-        if semantics == "paper" and (self.root_events or self.goal is not None):
-            raise MissionError("the mission has root_events or [goal], btcpp mission keys: "
-                               "the paper semantics has neither", source=self.source)
+        if semantics == "paper" and (self.root_events or self.goal is not None
+                                     or self.path_writers is not None):
+            raise MissionError("the mission has root_events, [goal] or path_writers, btcpp "
+                               "mission keys the paper semantics has not", source=self.source)
         return replace(self, semantics=semantics, _by_name={})
 
     def is_action(self, name: str) -> bool:
@@ -287,9 +291,18 @@ class _Builder:
             raise self.fail("'spec' must be an LTL formula (a string) or a list of conjuncts", "spec")
         root_events, stop = self.root_keys(raw, conditions + tuple(raw_actions))
         goal = self.goal(raw, conditions, volatile)
+        writers = None
+        if "path_writers" in raw:
+            writers = tuple(self.names(raw, "path_writers"))
+            if semantics == "paper":
+                raise self.fail("'path_writers' is a btcpp mission key", "path_writers")
+            for w in writers:
+                if w not in raw_actions:
+                    raise self.fail(f"path_writers: {w!r} is not an action"
+                                    f"{did_you_mean(w, list(raw_actions))}", "path_writers")
         mission = Mission(name, description, conditions, actions, tuple(init), volatile, bound,
                           L.TRUE, spec_text, self.source, grammar, semantics, tuple(instances),
-                          self.named_specs(raw), root_events, stop, goal)
+                          self.named_specs(raw), root_events, stop, goal, writers)
         from .spec import parse_spec  # spec checking needs the mission's names
         try:
             spec = parse_spec(spec_text, mission)

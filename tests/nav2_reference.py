@@ -235,6 +235,8 @@ class Action(Node):
                 raise ValueError(f"chooser answered {x!r} for {self.name}, allowed {allowed}")
         if x == "r":
             self.k += 1
+        if x == "s" and self.id in (self.rt.path_writers or ()):
+            self.rt.path += 1                   # a new path on the blackboard
         for c, v in {"s": m.results, "r": m.on_running, "f": m.on_failure}[x]:
             world[c] = v
         self.rt.emit(self.name, f"{self.id}_{x}")
@@ -1072,6 +1074,36 @@ class GoalReadingController(DecoratorNode):
 GOAL_CLASSES = {"updated": GoalUpdatedCondition, "globally_updated": GloballyUpdatedGoalCondition}
 
 
+class PathReadingLongerOnApproach(DecoratorNode):
+    """nav2_behavior_tree/plugins/decorator/path_longer_on_approach.cpp with the path read
+    (a run with ``path_writers=``): ``rt.path`` is the path's version, bumped by a writer's
+    SUCCESS. ``isPathUpdated(new_path_, old_path_)`` needs a new path (its size differs);
+    whether it holds for a new one, and the proximity and length tests, are the
+    environment's. ``old_path_ = new_path_`` unless the child is left RUNNING / SKIPPED."""
+
+    members = ("first_time",)
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.first_time, self.old = True, 0
+
+    def key(self) -> tuple:
+        return (self.status, self.first_time, self.old != self.rt.path)
+
+    def tick(self) -> str:
+        self.set_status(RUNNING)
+        if not self.first_time and self.old != self.rt.path and self.rt.chooser.env(
+                self.name, self.id, "path updated, near the goal, longer, goal unchanged"):
+            s = self.child.execute_tick()
+            if s in (SUCCESS, FAILURE):
+                self.old = self.rt.path
+                self.reset_child()
+            return s
+        self.old = self.rt.path
+        self.first_time = False
+        return SUCCESS
+
+
 class DummyNode(Node):
     """nav2_behavior_tree/test/utils/test_dummy_tree_node.hpp: returns the status the test
     requested (``changeStatus``), setting it itself (its ``executeTick`` is its ``tick``);
@@ -1200,8 +1232,14 @@ class Runtime:
     def __init__(self, xml: str, models: dict[str, Any], conditions: list[str],
                  init: dict[str, bool], chooser: Any, blackboard: dict | None = None,
                  classes: dict[str, type[Node]] | None = None,
-                 sync: frozenset[str] | None = None, goal: dict[str, str] | None = None):
+                 sync: frozenset[str] | None = None, goal: dict[str, str] | None = None,
+                 path_writers: tuple[str, ...] | None = None):
         self.classes = dict(CLASSES, **(classes or {}))
+        # path_writers: the action IDs whose SUCCESS writes a new path; with them,
+        # PathLongerOnApproach reads the path
+        self.path_writers, self.path = path_writers, 0
+        if path_writers is not None:
+            self.classes["PathLongerOnApproach"] = PathReadingLongerOnApproach
         # goal: condition ID -> "updated" | "globally_updated" (the mission's [goal]); with
         # it, GoalUpdatedController reads the goal too
         self.goal_readers = goal
@@ -1304,7 +1342,8 @@ class RefTick:
 def run(xml: str, models: dict[str, Any], conditions: list[str], init: dict[str, bool],
         volatile: list[str], chooser: Any, ticks: int, blackboard: dict | None = None,
         sync: frozenset[str] | None = None, stop: bool = False,
-        goal: dict[str, str] | None = None) -> list[RefTick]:
+        goal: dict[str, str] | None = None,
+        path_writers: tuple[str, ...] | None = None) -> list[RefTick]:
     """Tick the tree ``ticks`` times; before every tick but the first the chooser gives the
     volatile conditions new values (as ``btcpp_harness.run_tree`` does).
 
@@ -1318,7 +1357,8 @@ def run(xml: str, models: dict[str, Any], conditions: list[str], init: dict[str,
 
     ``goal``: the goal readers (``Runtime``); before every tick but the first the chooser's
     ``env("navigator", "goal", "goal changed")`` says whether a new goal arrived."""
-    rt = Runtime(xml, models, conditions, init, chooser, blackboard, sync=sync, goal=goal)
+    rt = Runtime(xml, models, conditions, init, chooser, blackboard, sync=sync, goal=goal,
+                 path_writers=path_writers)
     out = []
     for t in range(ticks):
         if t > 0:
@@ -1379,7 +1419,8 @@ def admits(xml: str, models: dict[str, Any], conditions: list[str],
            statuses: list[str | None] | None = None,
            blackboard: dict | None = None, limit: int = 5000,
            expect: list[dict | None] | None = None,
-           sync: frozenset[str] | None = None, goal: dict[str, str] | None = None) -> int | None:
+           sync: frozenset[str] | None = None, goal: dict[str, str] | None = None,
+           path_writers: tuple[str, ...] | None = None) -> int | None:
     """Is there a choice of the environment's decisions (and of the volatile values before
     each tick, and of the initial values ``init`` leaves as None) under which the reference
     makes exactly these ticks (lists of event names; ``[]`` or ``["idle"]``: no event), and
@@ -1390,7 +1431,8 @@ def admits(xml: str, models: dict[str, Any], conditions: list[str],
     reference's whole states, merged at tick boundaries."""
     frontier = {rt.key(): rt for rt in initial_configurations(xml, models, conditions, init,
                                                               blackboard, sync=sync,
-                                                              goal=goal)}
+                                                              goal=goal,
+                                                              path_writers=path_writers)}
     for t, want in enumerate(ticks):
         want = [e for e in want if e != "idle"]
         nxt: dict = {}
@@ -1498,12 +1540,13 @@ def tick_outcomes(rt: Runtime, volatile: list[str], first: bool):
 
 def initial_configurations(xml: str, models, conditions, init: dict, blackboard=None,
                            classes=None, sync: frozenset[str] | None = None,
-                           goal: dict[str, str] | None = None) -> list[Runtime]:
+                           goal: dict[str, str] | None = None,
+                           path_writers: tuple[str, ...] | None = None) -> list[Runtime]:
     free = [c for c in conditions if init.get(c) is None]
     out = []
     for values in itertools.product([False, True], repeat=len(free)):
         start = {c: (dict(zip(free, values))[c] if c in free else bool(init[c]))
                  for c in conditions}
         out.append(Runtime(xml, models, conditions, start, None, blackboard, classes, sync,
-                           goal))
+                           goal, path_writers))
     return out

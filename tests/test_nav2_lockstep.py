@@ -328,7 +328,7 @@ def _corpus_lockstep(path, seeds: int, sync: bool, walk: bool = True) -> str | N
         init = {c: fixed.get(c, rng.random() < 0.5) for c in conds}
         goal = dict(mission.goal) if mission.goal is not None else None
         ticks = R.run(text, models, conds, init, vol, R.RandomChooser(rng), 15, sync=sync_ids,
-                      goal=goal)
+                      goal=goal, path_writers=mission.path_writers)
         events, ends = tick_events([t.events for t in ticks])
         bad = first_mismatch(system, events, ends)
         if bad is not None:
@@ -336,7 +336,7 @@ def _corpus_lockstep(path, seeds: int, sync: bool, walk: bool = True) -> str | N
         if walk:
             ticks = system_walk(system, rng, 30)
             t = R.admits(text, models, conds, {c: fixed.get(c) for c in conds}, vol, ticks,
-                         sync=sync_ids, goal=goal)
+                         sync=sync_ids, goal=goal, path_writers=mission.path_writers)
             if t is not None:
                 return f"{path.name} seed {seed}: our run is not the reference's: {ticks[:t + 1]}"
     return None
@@ -682,7 +682,8 @@ def _labelled(ticks, stop: bool):
 @pytest.mark.parametrize("path", [p for p in CORPUS if p.stem in (
     "navigate_w_replanning_time", "navigate_w_replanning_only_if_goal_is_updated",
     "navigate_w_replanning_only_if_path_becomes_invalid", "navigate_to_pose_w_bounds_check",
-    "navigate_to_pose_w_replanning_and_recovery")], ids=lambda p: p.stem)
+    "navigate_to_pose_w_replanning_and_recovery",
+    "navigate_to_pose_w_replanning_goal_patience_and_recovery")], ids=lambda p: p.stem)
 def test_shipped_trees_as_nav2_runs_them(path):
     """The bundled mission as it is (root events, stop at completion, the goal): nav2's
     navigator loop in the reference (``run(stop=True)``) and our system make the same runs,
@@ -695,11 +696,70 @@ def test_shipped_trees_as_nav2_runs_them(path):
         rng = random.Random(seed)
         init = {c: fixed.get(c, rng.random() < 0.5) for c in conds}
         ticks = R.run(text, models, conds, init, vol, R.RandomChooser(rng), 15, sync=sync_ids,
-                      goal=goal, stop=True)
+                      goal=goal, stop=True, path_writers=mission.path_writers)
         events, ends = _labelled(ticks, True)
         bad = first_mismatch(system, events, ends)
         assert bad is None, (seed, events[:bad + 1])
         walk, statuses = system_root_walk(system, rng, 30, True)
         t = R.admits(text, models, conds, {c: fixed.get(c) for c in conds}, vol, walk,
-                     statuses, sync=sync_ids, goal=goal)
+                     statuses, sync=sync_ids, goal=goal, path_writers=mission.path_writers)
         assert t is None, (seed, list(zip(walk, statuses))[:t + 1])
+
+
+# -- the path, written by path_writers and read by PathLongerOnApproach ------------------------
+
+PATH_MISSION = parse_mission(MISSION_TEXT.replace('spec = "G F A_s"',
+                                                 'spec = "G F A_s"\npath_writers = ["E"]'),
+                             "path.toml")
+
+
+@pytest.mark.slow
+def test_path_reader_lockstep():
+    """40 random trees with PathLongerOnApproach where E writes the path, both directions:
+    the decorator ticks its child only after a new path, as nav2's isPathUpdated needs."""
+    found = seed = 0
+    while found < 40:
+        rng = random.Random(70_000 + seed)
+        seed += 1
+        tree = random_tree(rng, rng.randint(2, 3), NAV2_LEAVES + ["E", "E"], nav2=True)
+        if not any(isinstance(n, Node) and n.kind == "PathLongerOnApproach"
+                   for n in _nodes(tree)) or "E" not in {getattr(n, "name", None)
+                                                         for n in _nodes(tree)}:
+            continue
+        try:
+            system = compile_system(PATH_MISSION, tree)
+        except CompileError:
+            continue
+        found += 1
+        xml = to_xml(system)
+        init = {"C1": rng.random() < 0.5, "C2": True}
+        ticks = R.run(xml, MODELS, CONDS, init, VOLATILE, R.RandomChooser(rng), TICKS,
+                      blackboard=R.persistent_entries(xml), path_writers=("E",))
+        events, ends = tick_events([t.events for t in ticks])
+        bad = first_mismatch(system, events, ends)
+        assert bad is None, (to_text(tree), events[:bad + 1])
+        walk = system_walk(system, rng, WALK)
+        t = R.admits(xml, MODELS, CONDS, {"C1": None, "C2": True}, VOLATILE, walk,
+                     blackboard=R.persistent_entries(xml), path_writers=("E",))
+        assert t is None, (to_text(tree), walk[:t + 1])
+
+
+def test_path_reader_needs_a_new_path():
+    """Without a successful writer since its last tick, PathLongerOnApproach does not tick
+    its child (the free model did); the reference agrees on both runs."""
+    from smtbt.syntax.bt import parse_tree
+    # a tree where the child could be ticked on a tick without a new path
+    tree = parse_tree("(ReactiveSequence (PathLongerOnApproach A) E)")
+    system, free = compile_system(PATH_MISSION, tree), compile_system(MISSION, tree)
+    xml = to_xml(system)
+    run = [["E_f"], ["A_s", "E_s"]]          # E failed: no new path before tick 2
+    events, ends = tick_events([[("", e) for e in t] for t in run])
+    assert first_mismatch(system, events, ends) is not None
+    assert first_mismatch(free, events, ends) is None
+    assert R.admits(xml, MODELS, CONDS, {"C1": None, "C2": True}, VOLATILE, run,
+                    path_writers=("E",)) is not None
+    run = [["E_s"], ["A_s", "E_s"]]          # a new path at tick 1: A may be ticked at 2
+    events, ends = tick_events([[("", e) for e in t] for t in run])
+    assert first_mismatch(system, events, ends) is None
+    assert R.admits(xml, MODELS, CONDS, {"C1": None, "C2": True}, VOLATILE, run,
+                    path_writers=("E",)) is None

@@ -39,6 +39,7 @@ class Compiler:
         self.status = b.status
         self.unmodelled = b.unmodelled
         self.goal_vars = b.goal       # set to 1 by a goal change between two ticks ([goal])
+        self.path_vars = b.path       # set to 1 when a path writer succeeds (path_writers)
         self.sizes = [v.size for v in self.vars]
         self._plans: dict[int, tuple[list[Inst], list[tuple[int, int]]]] = {}
         self.locations: list[Location] = []
@@ -185,9 +186,14 @@ class Compiler:
             if inst.goal is not None:
                 self.goal_reader_events(src, inst)
                 return
+            writes = bool(self.path_vars) and inst.kind == ACTION and \
+                inst.tree.name in (self.mission.path_writers or ())
             for event, status, guard, sets, after, idle, tests in self.leaf_outcomes(inst):
                 var = inst.vars.get("progress")
-                for end, path, run in self.paths(inst, status, tests, after, var, idle):
+                more = tuple((v, 1) for v in self.path_vars) if writes and status == SUCCESS \
+                    else ()
+                for end, path, run in self.paths(inst, status, tests, after, var, idle,
+                                                 more=more):
                     self.emit(src, event, status, guard, sets, path, run, end)
         elif key[0] == "idle":
             for end, path, run in self.paths(None, None, (), count=1):

@@ -69,6 +69,7 @@ class Builder:
         self.kept: list[bool] = []          # per variable: kept by halt()
         self.status: list[bool] = []        # per variable: cleared by resetStatus()
         self.goal: list[int] = []           # variables set to 1 when the goal changes
+        self.path: list[int] = []           # variables set to 1 when a path writer succeeds
         self.unmodelled: list[str] = []
         self._walk(tree)
         self._declare()
@@ -108,6 +109,9 @@ class Builder:
                 if self.mission.goal is not None and ntype.name == "GoalUpdatedController":
                     from ..nodes.nav2_more import GOAL_UPDATED_CONTROLLER_READING
                     ntype = GOAL_UPDATED_CONTROLLER_READING    # reads the mission's goal
+                if self.mission.path_writers is not None and ntype.name == "PathLongerOnApproach":
+                    from ..nodes.nav2_more import PATH_LONGER_ON_APPROACH_READING
+                    ntype = PATH_LONGER_ON_APPROACH_READING    # reads the mission's path
                 inst.type = ntype
                 inst.params = self._params(ntype, t)
                 n = len(t.children)
@@ -196,12 +200,12 @@ class Builder:
                 from ..nodes.nav2_more import goal_reader_vars
                 for v in goal_reader_vars(inst.goal):
                     inst.vars[v.name] = self._var(f"{inst.label}.{v.name}", v.size, v.init,
-                                                  v.kept_on_halt, v.status, v.goal)
+                                                  v.kept_on_halt, v.status, v.goal, v.path)
             elif inst.type is not None:
                 kids = [self.insts[c].can_skip for c in inst.children]
                 for v in inst.type.variables(len(inst.children), inst.params, kids):
                     inst.vars[v.name] = self._var(f"{inst.label}.{v.name}", v.size, v.init,
-                                                  v.kept_on_halt, v.status, v.goal)
+                                                  v.kept_on_halt, v.status, v.goal, v.path)
                 if ptype is not None and ptype.uses_prev_status and inst.type.category != "leaf":
                     inst.vars["running"] = self._var(f"{inst.label}.running", 2, status=True)
                 if inst.type.uses_prev_status and any(
@@ -210,10 +214,12 @@ class Builder:
                     inst.vars["was_idle"] = self._var(f"{inst.label}.was_idle", 2)
 
     def _var(self, name: str, size: int, init: int = 0, kept: bool = False,
-             status: bool = False, goal: bool = False) -> int:
+             status: bool = False, goal: bool = False, path: bool = False) -> int:
         self.vars.append(StateVar(name, size, init))
         self.kept.append(kept)
         self.status.append(status)
         if goal:
             self.goal.append(len(self.vars) - 1)
+        if path:
+            self.path.append(len(self.vars) - 1)
         return len(self.vars) - 1

@@ -46,6 +46,8 @@ class Var:
     status: bool = False           # part of the node's status: resetStatus() clears it too
     goal: bool = False             # "the goal changed since the node read it": set to 1 when
                                    # the goal changes, between two ticks (a mission's [goal])
+    path: bool = False             # "a new path since the node read it": set to 1 when one of
+                                   # a mission's path_writers succeeds
 
 
 @dataclass(frozen=True, slots=True)

@@ -11,7 +11,8 @@ from __future__ import annotations
 
 from .base import FAILURE, RUNNING, SUCCESS, Action, Ctx, NodeType, Port, Return, \
     Tick, Var
-from .nav2 import _SRC, GOAL_UPDATED_CONTROLLER, _child, _gated, _gated_vars
+from .nav2 import (_SRC, GOAL_UPDATED_CONTROLLER, PATH_LONGER_ON_APPROACH, _child, _gated,
+                   _gated_vars, _longer_resume)
 
 
 # -- the goal ([goal] in the mission): one fact per reader, set when the goal changes ----------
@@ -65,6 +66,41 @@ def goal_reader_outcomes(kind: str) -> list[tuple[str, tuple, tuple]]:
     return [first,
             (SUCCESS, (later, ("changed", "==", 1)), (("changed", 0),)),
             (FAILURE, (later, ("changed", "==", 0)), ())]
+
+
+# -- PathLongerOnApproach reading the path (a mission's path_writers) --------------------------
+# old_path_ is the path it recorded; isPathUpdated(new, old) (nav2_util/src/path_utils.cpp)
+# needs a new path, so the child can be ticked only if a writer succeeded since the record: the
+# variable "updated" (Var.path). The record is made whenever the child is not left RUNNING.
+
+def _longer_path_enter(c: Ctx) -> Action:
+    if c.test("first", "==", 1):                  # first_time_: record the path, SUCCESS
+        c.set("first", 0)
+        c.set("updated", 0)
+        return Return(SUCCESS)
+    if c.test("updated", "==", 1) and c.choose(
+            "the new path is longer, the robot near the goal, for the same goal"):
+        c.set("running", 1)
+        return Tick(0)
+    c.set("updated", 0)                           # old_path_ = new_path_
+    return Return(SUCCESS)
+
+
+def _longer_path_resume(c: Ctx, i: int, status: str) -> Action:
+    if status in (SUCCESS, FAILURE):
+        c.set("updated", 0)                       # old_path_ = new_path_
+    return _longer_resume(c, i, status)
+
+
+PATH_LONGER_ON_APPROACH_READING = NodeType(
+    "PathLongerOnApproach", "decorator", PATH_LONGER_ON_APPROACH.source,
+    min_children=1, max_children=1,
+    variables=lambda n, p, kids: [Var("first", 2, init=1, kept_on_halt=True),
+                                  Var("running", 2, status=True),
+                                  Var("updated", 2, kept_on_halt=True, path=True)],
+    enter=_longer_path_enter, resume=_longer_path_resume, can_skip=_child, open_ports=True,
+    detaches=True, description=PATH_LONGER_ON_APPROACH.description.replace(
+        "(here: at any tick but its first)", "(here: when a path writer succeeded since)"))
 
 
 # -- NonblockingSequence (control/nonblocking_sequence.cpp) -----------------------------------
