@@ -64,7 +64,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--disable", action="append", default=[], metavar="V",
                    choices=("v1", "v2", "v3", "v4"), help="disable one value (ablation)")
     p.add_argument("--grammar", metavar="FILE", type=file_name, help="search grammar file (default: the "
-                                                     "mission's, else grammars/paper.grammar)")
+                                                     "mission's, else grammars/btcpp.grammar "
+                                                     "or, for a paper mission, grammars/paper.grammar)")
     p.add_argument("--spec", metavar="LTL", help="synthesize for this formula instead of the "
                                                  "mission's spec (or @FILE)")
     p.add_argument("--width", type=_width, default=DEFAULTS.width, metavar="N|all",
