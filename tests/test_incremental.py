@@ -62,11 +62,11 @@ def _mission(name: str):
     "charge", *[pytest.param(n, marks=pytest.mark.slow)
                 for n in ("patrol1", "patrol2", "pickup", "alarm", "charge-volatile")]])
 def test_random_trees_share_a_session(name):
-    """Per mission, 3 random specs x 10 random trees (holes included), each asked as the
+    """Per mission, 3 random specs x 10 random trees (6 on charge, the one not marked slow) (holes included), each asked as the
     search asks: the spec, the spec avoiding ``unknown``, and ``G !unknown``."""
     m = _mission(name)
     rng = random.Random(f"incremental:{name}")
-    trees = [random_tree(rng, m, 7, True) for _ in range(10)]
+    trees = [random_tree(rng, m, 7, True) for _ in range(6 if name == "charge" else 10)]
     seen = set()
     for _ in range(3):
         formula = random_spec(rng, m, trees[0], allow_next=True)

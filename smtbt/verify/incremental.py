@@ -9,23 +9,29 @@ formula, avoided events) keeps, once and for all, the part that does not depend 
   Junttila, LMCS 2006): the subformula values, loop selectors, ``InLoop``, the eventuality
   auxiliaries and the closing constraints of every bound, each behind its activation literal;
 * the state copies that every candidate shares: the program counter (one width for all, a
-  pool of :data:`PC_BITS` bits), the mission's conditions, the last event, and a pool of
-  finite-domain variables keyed by (name, size), created the first time a candidate has one;
-* the loop-state equalities ``l_i -> s_i = E`` over all of them.
+  pool of :data:`PC_BITS` bits), the mission's conditions and volatile inputs, the last event,
+  and a pool of finite-domain variables keyed by (name, size), created the first time a
+  candidate has one;
+* the loop-state equalities ``l_i -> s_i = E`` over all of them, and (:mod:`.atoms`) the
+  value atoms ``pc@i=v`` and the transition definitions that candidates have in common.
 
-A candidate adds only its initial states and its transition relation, at each position, under
-an activation literal of its own (Eén and Sörensson, "Temporal induction by incremental SAT
-solving", BMC 2003); afterwards the literal is asserted false, so its clauses are satisfied
-and the SAT core drops them, and the session is rebuilt after :data:`POOL` candidates. Clauses
-the solver learns about the shared part are kept for the next candidate.
+A candidate adds only its initial states and, per position, "one of my transitions fires"
+plus the frame of its variables, under an activation literal of its own (Eén and Sörensson,
+"Temporal induction by incremental SAT solving", BMC 2003); afterwards the literal is asserted
+false, so its clauses are satisfied, and the session is rebuilt after :data:`POOL` candidates
+(the model and the queries of a session slow down as retired clauses pile up). A candidate
+is unrolled only as deep as it is asked, whatever depth the session has reached.
 
-Per candidate, at depth 12 then at the BMC bound: (1) is there a path of that many positions
-on which the negated spec's encoding is not yet contradicted? If not, no run violates the spec
-(every violating run has such a prefix): HOLDS, method ``bmc-prefix``. (2) Else some bound up to
-the depth at once (one query over the disjunction of the activation literals), then smaller
-ones until unsatisfiable: the shortest violating lasso, as :mod:`.symbolic` returns. If
-neither decides at the bound, the candidate goes to :func:`.symbolic.check` itself, so the
-verdict is the non-incremental engine's. ``docs/engines.md`` has the measurements.
+Per candidate, at depths 4, 8 and 12 (and, when events are avoided, 16, 24, 32 and the bound,
+see :func:`_stages`): (1) is there a path of that many positions on which the negated spec's
+encoding is not yet contradicted? If not, no run violates the spec (every violating run has
+such a prefix): HOLDS, method ``bmc-prefix``. (2) Else is there a lasso closing at some bound
+up to the depth? One query over the disjunction of the bounds' activation literals, bisection
+without models, one model at the least bound: a shortest violating lasso, as
+:mod:`.symbolic` returns. If no stage decides, the candidate goes to :func:`.symbolic.check`
+itself, so the verdict is the non-incremental engine's whenever that one decides (the prefix
+proof may decide where the fresh engine runs out of its bounds; both are sound).
+``docs/engines.md`` has the measurements (``scripts/bench_symbolic_loop.py``).
 """
 
 from __future__ import annotations
