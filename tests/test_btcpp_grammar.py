@@ -343,3 +343,26 @@ def test_cover_rule_under_btcpp_only_rejects_violating_trees(name):
     assert rejected > 30
     if name == "alarm":          # the disjunction's achievers: GotoA or GotoB
         assert frozenset({"GotoA", "GotoB"}) in required
+
+
+def test_reactive_form_keeps_the_btcpp_behaviour():
+    """A memory Sequence/Fallback of never-running children (conditions, synchronous actions,
+    their Inverter/Force*) behaves as its reactive form, in BT.CPP; a racing Parallel whose
+    first child never runs is that child (checked with the drop test above)."""
+    pytest.importorskip("behaviortreepy")
+    from smtbt.search.space import reactive_form
+    m = rw_mission()
+    changed = 0
+    for t in _trees(1500, 23):
+        r = reactive_form(t, m)
+        if r == t:
+            continue
+        changed += 1
+        for seed in range(3):
+            assert btcpp_trace(m, t, seed) == btcpp_trace(m, r, seed), (to_text(t), to_text(r))
+    assert changed >= 15
+    par = Node("Parallel", (Leaf("Use"), Leaf("Go")), (("success_count", "1"),
+                                                       ("failure_count", "1")))
+    assert drop_unreachable(par, m) == Leaf("Use")
+    par2 = Node("Parallel", (Leaf("Go"), Leaf("Use")), par.attrs)
+    assert drop_unreachable(par2, m) == par2            # Go may run: Use is ticked too

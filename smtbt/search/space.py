@@ -20,7 +20,10 @@ associative too (docs/synthesis.md gives the argument); a Parallel (its threshol
 children) and a decorator (``(Inverter (Inverter a))`` is not ``(Inverter a)``) are not, nor
 is a mix of kinds. Before flattening, the children of a Fallback (of any of the three Fallback
 kinds) after a child that never fails are dropped (:func:`drop_unreachable`): ``(? GotoA
-<Root>)`` and ``GotoA`` behave alike in every completion when ``GotoA`` has no requirement.
+<Root>)`` and ``GotoA`` behave alike in every completion when ``GotoA`` has no requirement;
+likewise a Sequence's children after one that never succeeds, and a racing Parallel's after a
+first child that never runs. A memory Sequence/Fallback whose children never run is keyed as
+its reactive form (:func:`reactive_form`).
 Attributes (a decorator's ports) are kept by every rewrite here.
 """
 
@@ -90,6 +93,39 @@ def never_succeeds(t: Tree, mission: Mission) -> bool:
     return False
 
 
+MEMORY_TO_REACTIVE = {"Sequence": "ReactiveSequence", "Fallback": "ReactiveFallback"}
+RACE = (("success_count", "1"), ("failure_count", "1"))   # Parallel: the first to complete
+
+
+def never_runs(t: Tree, mission: Mission) -> bool:
+    """Never returns RUNNING: a condition, an action with running bound 0, Inverter,
+    ForceSuccess and ForceFailure of such a child, and the four Sequence/Fallback kinds of
+    such children. Holes, RetryUntilSuccessful (its wake-up returns RUNNING) and every other
+    node may run (a conservative answer)."""
+    if isinstance(t, Leaf):
+        if mission.is_condition(t.name):
+            return True
+        a = mission.action(t.name)
+        return a is not None and mission.bound_of(a) == 0
+    if isinstance(t, Node):
+        if t.kind in ASSOCIATIVE or t.kind in ("Inverter", "ForceSuccess", "ForceFailure"):
+            return all(never_runs(c, mission) for c in t.children)
+    return False
+
+
+def reactive_form(t: Tree, mission: Mission) -> Tree:
+    """BT.CPP's Sequence (Fallback) whose children never run, as a ReactiveSequence
+    (ReactiveFallback): no index ever rests on a RUNNING child, so both tick every child from
+    the first at each tick and return the same. Only for canonical forms."""
+    if not isinstance(t, Node):
+        return t
+    kids = tuple(reactive_form(c, mission) for c in t.children)
+    kind = t.kind
+    if kind in MEMORY_TO_REACTIVE and not t.attrs and all(never_runs(c, mission) for c in kids):
+        kind = MEMORY_TO_REACTIVE[kind]
+    return Node(kind, kids, t.attrs)
+
+
 def drop_unreachable(t: Tree, mission: Mission) -> Tree:
     """Remove what no completion ticks or changes: the children of a Fallback after one that
     never fails, and of a Sequence after one that never succeeds (of any of the three kinds of
@@ -105,6 +141,9 @@ def drop_unreachable(t: Tree, mission: Mission) -> Tree:
             break
         if t.kind in SEQUENCES and never_succeeds(c, mission):
             break
+        if (t.kind == "Parallel" and t.attrs == RACE and len(kids) == 1
+                and never_runs(kids[0], mission)):
+            return kids[0]      # it completes at once: Parallel returns its status, ticks no other
     if len(kids) == 1 and t.kind in ASSOCIATIVE and not t.attrs:
         return kids[0]
     if len(kids) == 1 and (
@@ -116,10 +155,11 @@ def drop_unreachable(t: Tree, mission: Mission) -> Tree:
 
 
 def canonical(t: Tree, mission: Mission | None = None) -> str:
-    """The transposition key of a candidate: unreachable Fallback children dropped (with a
-    mission), then same-kind nesting flattened."""
+    """The transposition key of a candidate: unreachable children dropped and memory nodes of
+    never-running children written in their reactive form (with a mission), then same-kind
+    nesting flattened."""
     if mission is not None:
-        t = drop_unreachable(t, mission)
+        t = reactive_form(drop_unreachable(t, mission), mission)
     return to_text(flatten(t))
 
 
