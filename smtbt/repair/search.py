@@ -36,6 +36,12 @@ from .localize import ticked
 from .neighbours import Vocabulary, neighbours, vocabulary
 
 
+# Product states beyond which the loop's checks skip the short-lasso pass: a shorter
+# counterexample ticks fewer nodes (fewer edits to try), which pays on small products (pickup:
+# 8x fewer calls) but not where one shortening costs seconds (nav2's large trees).
+LARGE_PRODUCT = 100_000
+
+
 @dataclass(frozen=True)
 class RepairOptions:
     max_edits: int = 3
@@ -193,6 +199,11 @@ class Repairer:
         if first.verdict is Verdict.UNKNOWN:
             raise SmtbtError(f"the {self.options.engine} engine cannot decide the given tree "
                              f"({first.reason or 'unknown'}): nothing to repair against")
+        if first.stats.get("product_states", 0) > LARGE_PRODUCT:
+            # a short lasso costs more than it saves there: any counterexample will do
+            from dataclasses import replace
+            self.options = replace(self.options, check=replace(self.options.check,
+                                                               short_counterexample=False))
         self.keep = frozenset()
         if not self.options.allow_vacuous:
             from .vacuity import spec_nodes, ticked_nodes

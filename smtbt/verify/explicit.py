@@ -334,7 +334,7 @@ def _search(events: dict[int, str], conditions: tuple[str, ...], states: list[St
     if found is None:
         return None, num
     path_cycle = None
-    if SHORT_LASSO:
+    if SHORT_LASSO and options.short_counterexample:
         term = {q for q in range(nq) for t, pos, neg, m in aut.edges[q]
                 if t == q and not pos and not neg and m == everything}
         path_cycle = short_lasso([c >> sh for c in starts], successors, sh,

@@ -85,6 +85,9 @@ class Options:
     solver_timeout: float | None = None   # seconds per solver query
     max_states: int = 2_000_000           # explicit: product states before giving up
     time_limit: float | None = None       # seconds for the whole check
+    # explicit: recompute a short lasso once a violation is found (the repair's loop, which
+    # only needs some counterexample, turns it off on large products)
+    short_counterexample: bool = True
     # Called now and then with what the engine is doing ("bmc: no lasso up to bound 12"), for
     # a status line; not part of the question, so not compared or hashed.
     progress: Callable[[str], None] | None = field(default=None, compare=False, repr=False)
