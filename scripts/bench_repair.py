@@ -180,7 +180,7 @@ def main() -> None:
                           f"edits {len(out.script)} {sec:6.2f}s calls "
                           f"{out.counters.verified}", file=sys.stderr, flush=True)
     print(f"\n{'source':<7} {'method':<9} {'mutants':>7} {'repaired':>9} {'<=applied':>9} "
-          f"{'median s':>9} {'p90 s':>8} {'median calls':>12}")
+          f"{'median s':>9} {'p90 s':>8} {'max s':>7} {'median calls':>12} {'total calls':>11}")
     for (group, method), xs in rows.items():
         n = len(xs)
         rep = sum(x[0] for x in xs)
@@ -188,8 +188,8 @@ def main() -> None:
         secs = [x[2] for x in xs]
         calls = [x[3] for x in xs]
         print(f"{group:<7} {method:<9} {n:>7} {rep / n:>9.0%} {within / n:>9.0%} "
-              f"{statistics.median(secs):>9.3f} {p90(secs):>8.3f} "
-              f"{statistics.median(calls):>12.0f}")
+              f"{statistics.median(secs):>9.3f} {p90(secs):>8.3f} {max(secs):>7.2f} "
+              f"{statistics.median(calls):>12.0f} {sum(calls):>11}")
 
 
 if __name__ == "__main__":
