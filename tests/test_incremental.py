@@ -13,6 +13,7 @@ import random
 from dataclasses import replace
 
 import pytest
+import z3
 
 import btcpp_gen
 from randgen import random_spec, random_tree
@@ -158,3 +159,32 @@ def test_every_candidate_of_a_paper_search(monkeypatch, mission):
 def test_candidates_of_the_alarm_search(monkeypatch):
     """The first 600 candidates of alarm's search (the whole search takes minutes)."""
     assert _checked_search(monkeypatch, "alarm", time_limit=120, max_candidates=600) > 100
+
+
+def test_solver_unknown_is_unknown(monkeypatch):
+    """Queries that give up (time-out) leave the candidate to the fresh engine, whose solver
+    here gives up too: UNKNOWN, never a verdict, and the session stays usable."""
+    real = z3.SolverFor
+
+    class GivingUp:
+        def __init__(self, solver):
+            self.solver = solver
+
+        def __getattr__(self, name):
+            return getattr(self.solver, name)
+
+        def check(self, *args):
+            return z3.unknown
+
+        def reason_unknown(self):
+            return "timeout"
+
+    m = load_mission("pickup")
+    tree = random_tree(random.Random(2), m, 5, False)
+    formula = L.Globally(L.Not(L.Atom("Pickup_s")))
+    with monkeypatch.context() as patch:
+        patch.setattr(z3, "SolverFor", lambda *a, **k: GivingUp(real(*a, **k)))
+        r = incremental.check(compile_system(m, tree), formula, Options(solver_timeout=0.5))
+        assert r.verdict is Verdict.UNKNOWN
+    incremental.reset()
+    _same(lambda: compile_system(m, tree), formula)

@@ -295,8 +295,13 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
     if key in cache:
         return replace(cache[key], seconds=time.perf_counter() - t0)
     result = _decide(system, formula, options, t0)
-    if result is None:                       # undecided here: the whole fresh engine
-        result = symbolic.check(system, formula, options)
+    if result is None:                       # undecided here: the whole fresh engine ...
+        left = None if options.time_limit is None else options.time_limit - (
+            time.perf_counter() - t0)        # ... within what is left of the time limit
+        if left is not None and left <= 0:
+            result = Result(Verdict.UNKNOWN, ENGINE, method="bmc", reason="time limit reached")
+        else:
+            result = symbolic.check(system, formula, replace(options, time_limit=left))
     result.seconds = time.perf_counter() - t0
     if result.verdict is not Verdict.UNKNOWN:
         cache[key] = result
@@ -333,8 +338,14 @@ def _decide(system: System, formula: L.Formula, options: Options, t0: float) -> 
                 return found
             done = depth
         return None
+    except _Undecided:                      # a solver unknown (--solver-timeout)
+        return None
     finally:
         cand.retire()
+
+
+class _Undecided(Exception):
+    """A query came back unknown: the fresh engine decides."""
 
 
 def _stages(session: Session, bound: int) -> list[int]:
@@ -355,18 +366,20 @@ def _shortest(session: Session, cand: _Candidate, lo: int, hi: int) -> Result | 
     a query on a grown session), and one model at the least satisfiable bound."""
     solver = session.solver
     r = solver.check(cand.lit, session.up_to(hi))
-    if r != z3.sat:
+    if r == z3.unknown:
+        raise _Undecided
+    if r == z3.unsat:
         return None
     while lo < hi:
         mid = (lo + hi) // 2
         r = solver.check(cand.lit, session.up_to(mid))
         if r == z3.unknown:
-            return None
+            raise _Undecided
         if r == z3.sat:
             hi = mid
         else:
             lo = mid + 1
     if solver.check(cand.lit, session.acts[hi]) != z3.sat:
-        return None
+        raise _Undecided
     return Result(Verdict.VIOLATED, ENGINE, cand.lasso(solver.model(), hi), method="bmc",
                   bound=hi, stats={"bound": hi})
