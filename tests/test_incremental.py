@@ -188,3 +188,16 @@ def test_solver_unknown_is_unknown(monkeypatch):
         assert r.verdict is Verdict.UNKNOWN
     incremental.reset()
     _same(lambda: compile_system(m, tree), formula)
+
+
+@pytest.mark.parametrize("spec", ["GotoA_s", "!GotoA_r", "true", "false", "X GotoA_s", "AtA"])
+def test_literal_and_constant_specs(spec):
+    """Specs whose negation is a literal or a constant (the top of the encoding is not a
+    subformula variable), with and without holes, avoiding ``unknown`` or not."""
+    from smtbt.spec import parse_spec
+    from smtbt.syntax.bt import parse_tree
+    m = load_mission("pickup")
+    formula = parse_spec(spec, m)
+    for text in ("(-> GotoA Pickup)", "(? <Root> GotoA)"):
+        for avoid in (frozenset(), UNKNOWN_AVOIDED):
+            _same(lambda: compile_system(m, parse_tree(text)), formula, avoid)
