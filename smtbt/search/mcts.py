@@ -41,14 +41,14 @@ from typing import TYPE_CHECKING, Callable, Iterator
 
 from .. import logic as L
 from ..mission import Mission
-from ..nodes import lookup
-from ..tree import Hole, Leaf, Node, Tree, holes
+from ..tree import Hole, Tree, holes
 from .grammar import Grammar
 from .parallel import Evaluator
-from .prune import cannot_cover, required_nodes, stutter_duplicate
+from .prune import (cannot_cover, grammar_wraps_conditions, required_nodes,
+                    stutter_duplicate)
 from .simulate import (ANSWER, DETERMINED, LIMITED, OPEN, REFUTED, UNCOVERED, UNDECIDED,
                        Evaluation, Settings, prior)
-from .space import ASSOCIATIVE, canonical, expand
+from .space import canonical, expand
 from .options import SearchOptions
 
 if TYPE_CHECKING:
@@ -138,7 +138,7 @@ class Search:
         self.seen: set[str] = set()
         self.best: SNode | None = None
         self.stutter = options.stutter and not L.has_next(formula) and \
-            _grammar_wraps_conditions(grammar)
+            grammar_wraps_conditions(grammar)
         self.conditions = frozenset(mission.conditions)
         self.root: SNode | None = None
         self.todo: list[SNode] = []    # expanded next, before any selection (last first)
@@ -381,56 +381,3 @@ class _OutOfTime(Exception):
 def _better(a: SNode, b: SNode) -> bool:
     return (a.value, -len(holes(a.tree))) > (b.value, -len(holes(b.tree)))
 
-
-def _grammar_wraps_conditions(g: Grammar) -> bool:
-    """Does every bare condition leaf of the grammar come from ``Start -> (K c <Start>)``
-    with ``K`` a kind of :data:`.space.ASSOCIATIVE`?
-
-    Then (flattening merges only the same kind) two adjacent occurrences of a condition ``c``
-    arise only as ``(K c (K c R))``, and the smaller tree of the stutter rule, ``(K c R)``, is
-    derived by the same productions: it is part of the search space. A condition inside a
-    decorator (``(Inverter c)``) has no sibling and does not count.
-    """
-    conds = set()
-    sub = {s: {p.rhs.name for p in ps if isinstance(p.rhs, Leaf)} for s, ps in g.rules
-           if all(isinstance(p.rhs, Leaf) for p in ps)}
-
-    def wrapper(r: Tree) -> bool:
-        return (isinstance(r, Node) and r.kind in ASSOCIATIVE and not r.attrs
-                and len(r.children) == 2 and r.children[1] == Hole(g.start))
-
-    for p in g.productions(g.start):
-        r = p.rhs
-        if wrapper(r):
-            first = r.children[0]
-            names = ({first.name} if isinstance(first, Leaf)
-                     else sub.get(first.symbol, set()) if isinstance(first, Hole) else set())
-            conds |= names
-    if not conds:
-        return False
-    # ... and conditions occur nowhere else as bare leaves with siblings.
-    for s, ps in g.rules:
-        if s in sub:
-            continue
-        for p in ps:
-            r = p.rhs
-            rest = r.children[1:] if s == g.start and wrapper(r) else (r,)
-            for t in rest:
-                for x, parent in _leaves(t, None):
-                    if parent is not None and lookup(parent.kind) is not None and \
-                            lookup(parent.kind).category == "decorator":
-                        continue
-                    if isinstance(x, Leaf) and x.name in conds:
-                        return False
-                    if isinstance(x, Hole) and sub.get(x.symbol, set()) & conds:
-                        return False
-    return True
-
-
-def _leaves(t: Tree, parent: Node | None):
-    """Leaves and holes of ``t``, each with its parent node (None at the top)."""
-    if isinstance(t, Node):
-        for c in t.children:
-            yield from _leaves(c, t)
-    else:
-        yield t, parent
