@@ -21,6 +21,7 @@ from .common import (add_tree_args, describe, file_name, load_inputs, positive_f
                      positive_int, read_arg_text)
 
 REVERIFY = ("both", "explicit", "symbolic", "none")
+REVERIFY_LIMIT = 30.0    # seconds for re-verifying the repaired tree (a symbolic proof may be slow)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -89,7 +90,7 @@ def run(args: argparse.Namespace) -> int:
         sys.stderr.write("\r\033[K")
     verdicts: dict[str, str] = {}
     if out.status == "repaired" and args.reverify != "none":
-        verdicts = reverify(inputs.mission, out.tree, inputs.formula,
+        verdicts = reverify(inputs.mission, out.tree, inputs.formula, REVERIFY_LIMIT,
                             engines=ENGINES_FOR[args.reverify])
         if not accepted(verdicts) and "violated" in verdicts.values():  # pragma: no cover
             raise SmtbtError("internal error: the repaired tree was refuted on re-verification"

@@ -55,7 +55,7 @@ def outcome_text(out: Outcome, inputs, verdicts: dict[str, str], diff: str | Non
             lines.append(f"  {i}. {describe(e, before, inputs.tree_source)}")
         lines.append(f"repaired: {to_text(out.tree)}")
         if out.proved >= n - 1 and n > 1:
-            lines.append(f"# fewest: no script of at most {n - 1} edits repairs it "
+            lines.append(f"# fewest: no script of at most {_edits(n - 1)} repairs it "
                          "(searched through)")
         if verdicts:
             lines.append("# re-verified: " + ", ".join(f"{k} {v}" for k, v in verdicts.items()))
@@ -67,13 +67,17 @@ def outcome_text(out: Outcome, inputs, verdicts: dict[str, str], diff: str | Non
         lines.append(f"no repair found: {WHY.get(out.status, out.status).format(k=max_edits)}"
                      f" after {out.seconds:.2f} s")
         if out.proved:
-            lines.append(f"# no script of at most {out.proved} edits repairs it (searched "
+            lines.append(f"# no script of at most {_edits(out.proved)} repairs it (searched "
                          "through)" + (f": try --max-edits {max_edits + 1}"
                                        if out.status == "exhausted" else ""))
     lines.append(f"# {c.candidates} candidate trees, {c.verified} verifier calls "
                  f"({c.verifier_seconds:.2f} s), {c.seen} seen before, {c.invalid} refused by "
                  f"the compiler; {out.seconds:.2f} s")
     return "\n".join(lines)
+
+
+def _edits(n: int) -> str:
+    return f"{n} edit" + ("" if n == 1 else "s")
 
 
 def repaired_xml(text: str, inputs, tree: Tree, tree_id: str | None) -> str:
