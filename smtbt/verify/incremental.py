@@ -136,7 +136,7 @@ class Session:
         return _and(z3.main_ctx(), eqs)
 
     def grow(self) -> None:
-        """Add position ``k + 1`` (and the step into ``s_{k+2}`` of the active candidate)."""
+        """Add position ``k + 1`` of the LTL encoding (and the state ``s_{k+2}``)."""
         self.k += 1
         k, t = self.k, self.tpl
         self._state(k + 1)
