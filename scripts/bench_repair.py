@@ -91,9 +91,11 @@ def btcpp_sources():
             yield f"btcpp/{path.stem}:{spec}", m, tree, f
 
 
-def nav2_sources(max_nodes: int):
+def nav2_sources(max_nodes: int, only: str = ""):
     m = load_mission("nav2")
     for path in sorted(NAV2.glob("*.xml")):
+        if only and only not in path.stem:
+            continue
         tree = parse_xml(path.read_text(), str(path), m)
         if nodes(tree) > max_nodes:
             continue
@@ -154,12 +156,13 @@ def main() -> None:
     ap.add_argument("--sources", default="paper,btcpp,nav2")
     ap.add_argument("--max-edits", type=int, default=3)
     ap.add_argument("--nav2-nodes", type=int, default=12)
+    ap.add_argument("--nav2-trees", default="", help="only nav2 trees whose name contains this")
     ap.add_argument("--no-baseline", action="store_true")
     args = ap.parse_args()
     rng = random.Random(args.seed)
     wanted = args.sources.split(",")
     gens = {"paper": paper_sources, "btcpp": btcpp_sources,
-            "nav2": lambda: nav2_sources(args.nav2_nodes)}
+            "nav2": lambda: nav2_sources(args.nav2_nodes, args.nav2_trees)}
     methods = [("repair", True)] + ([] if args.no_baseline else [("baseline", False)])
     rows: dict[tuple[str, str], list[tuple[bool, bool, float, int]]] = {}
     for group in wanted:
