@@ -17,7 +17,8 @@ results = ["Picked"]
 
 
 def test_bundled_missions():
-    assert bundled_names() == ["alarm", "charge", "nav2", "patrol1", "patrol2", "pickup"]
+    assert bundled_names() == ["alarm", "charge", "grasp", "measure", "nav2", "patrol1", "patrol2",
+                              "pickup"]
     alarm = load_mission("alarm")
     assert alarm.initial_value("Alarm") is None and alarm.initial_value("AtA") is False
     assert alarm.running_bound == 2 and alarm.volatile == ()
