@@ -115,6 +115,8 @@ def test_root_events_spin_agrees(variant: str):
             system = compile_system(mission, tree)
         except CompileError:
             continue
+        if len(system.transitions) > 1500:     # Spin's parser runs out of memory on the export
+            continue
         made += 1
         emitted |= system.emitted & {"root_s", "root_f"}
         formulas = [root_spec(rng, tree) for _ in range(4)]
