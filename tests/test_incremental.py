@@ -26,6 +26,7 @@ from smtbt.search.synth import synthesize
 from smtbt.system import compile_system
 from smtbt.verify import Options, Verdict, incremental, search_engine, symbolic
 from smtbt.verify.lasso import confirm
+from z3_stubs import giving_up_solver_for
 
 UNKNOWN_AVOIDED = frozenset({"unknown"})
 NEVER_UNKNOWN = L.Globally(L.Not(L.Atom("unknown")))
@@ -164,26 +165,12 @@ def test_candidates_of_the_alarm_search(monkeypatch):
 def test_solver_unknown_is_unknown(monkeypatch):
     """Queries that give up (time-out) leave the candidate to the fresh engine, whose solver
     here gives up too: UNKNOWN, never a verdict, and the session stays usable."""
-    real = z3.SolverFor
-
-    class GivingUp:
-        def __init__(self, solver):
-            self.solver = solver
-
-        def __getattr__(self, name):
-            return getattr(self.solver, name)
-
-        def check(self, *args):
-            return z3.unknown
-
-        def reason_unknown(self):
-            return "timeout"
-
+    giving_up = giving_up_solver_for()
     m = load_mission("pickup")
     tree = random_tree(random.Random(2), m, 5, False)
     formula = L.Globally(L.Not(L.Atom("Pickup_s")))
     with monkeypatch.context() as patch:
-        patch.setattr(z3, "SolverFor", lambda *a, **k: GivingUp(real(*a, **k)))
+        patch.setattr(z3, "SolverFor", giving_up)
         r = incremental.check(compile_system(m, tree), formula, Options(solver_timeout=0.5))
         assert r.verdict is Verdict.UNKNOWN
     incremental.reset()

@@ -52,6 +52,25 @@ def nav2_pairs(seed: int, n_trees: int, per_tree: int):
 
 @pytest.mark.spin
 @pytest.mark.slow
+def _agree(system, formulas, context: tuple = ()) -> list[bool]:
+    """explicit == Spin (on the Promela export) == Spot on each formula, every counterexample
+    confirmed; the verdicts (True: holds), in order."""
+    claims = {f"p{i}": f for i, f in enumerate(formulas)}
+    spin = spin_verdicts(system, claims)
+    out = []
+    for name, f in claims.items():
+        r = check(system, f, "explicit", Options(time_limit=20))
+        assert r.verdict is not Verdict.UNKNOWN
+        if r.verdict is Verdict.VIOLATED:
+            confirm(system, f, r.counterexample)
+        e = r.verdict is Verdict.HOLDS
+        s = spot_holds(system, f)
+        assert e == s == spin[name], (*context, to_text(system.tree), L.to_text(f),
+                                      {"explicit": e, "spot": s, "spin": spin[name]})
+        out.append(e)
+    return out
+
+
 def test_nav2_trees_spin_agrees():
     """200 pairs (40 trees x 5 claims): explicit == Spin (on the Promela export) == Spot."""
     require_spin()
@@ -59,19 +78,9 @@ def test_nav2_trees_spin_agrees():
     kinds: set[str] = set()
     for system, formulas in nav2_pairs(seed=2026, n_trees=40, per_tree=5):
         kinds |= set(_kinds(system.tree)) & set(NAV2)
-        claims = {f"p{i}": f for i, f in enumerate(formulas)}
-        spin = spin_verdicts(system, claims)
-        for name, f in claims.items():
-            r = check(system, f, "explicit", Options(time_limit=20))
-            assert r.verdict is not Verdict.UNKNOWN
-            if r.verdict is Verdict.VIOLATED:
-                confirm(system, f, r.counterexample)
-            e = r.verdict is Verdict.HOLDS
-            s = spot_holds(system, f)
-            assert e == s == spin[name], (to_text(system.tree), L.to_text(f),
-                                          {"explicit": e, "spot": s, "spin": spin[name]})
-            held += e
-            n += 1
+        verdicts = _agree(system, formulas)
+        held += sum(verdicts)
+        n += len(verdicts)
     assert n == 200 and 0 < held < n
     assert len(kinds) >= 8, kinds    # most of nav2's nodes were drawn
 
@@ -121,21 +130,11 @@ def test_root_events_spin_agrees(variant: str):
         emitted |= system.emitted & {"root_s", "root_f"}
         formulas = [root_spec(rng, tree) for _ in range(4)]
         formulas.append(L.Globally(L.Implies(L.Atom("root_s"), L.Globally(L.Atom("root_s")))))
-        claims = {f"p{i}": f for i, f in enumerate(formulas)}
-        spin = spin_verdicts(system, claims)
-        for name, f in claims.items():
-            r = check(system, f, "explicit", Options(time_limit=20))
-            assert r.verdict is not Verdict.UNKNOWN
-            if r.verdict is Verdict.VIOLATED:
-                confirm(system, f, r.counterexample)
-            e = r.verdict is Verdict.HOLDS
-            s = spot_holds(system, f)
-            assert e == s == spin[name], (variant, to_text(system.tree), L.to_text(f),
-                                          {"explicit": e, "spot": s, "spin": spin[name]})
-            if name == "p4" and variant == "stop":    # the stutter: root_s is never left
-                assert e, to_text(system.tree)
-            held += e
-            n += 1
+        verdicts = _agree(system, formulas, (variant,))
+        if variant == "stop":                   # the stutter: root_s is never left
+            assert verdicts[4], to_text(system.tree)
+        held += sum(verdicts)
+        n += len(verdicts)
     assert n == 100 and 0 < held < n
     assert emitted == {"root_s", "root_f"}
 
@@ -157,17 +156,7 @@ def test_goal_readers_spin_agrees():
                                                                 for _ in range(2)]
         formulas.append(L.Globally(L.Implies(L.Atom("GoalUpdated_s"),
                                              L.Finally(L.Atom("GlobalUpdatedGoal_s")))))
-        claims = {f"p{i}": f for i, f in enumerate(formulas)}
-        spin = spin_verdicts(system, claims)
-        for name, f in claims.items():
-            r = check(system, f, "explicit", Options(time_limit=20))
-            assert r.verdict is not Verdict.UNKNOWN
-            if r.verdict is Verdict.VIOLATED:
-                confirm(system, f, r.counterexample)
-            e = r.verdict is Verdict.HOLDS
-            s = spot_holds(system, f)
-            assert e == s == spin[name], (to_text(system.tree), L.to_text(f),
-                                          {"explicit": e, "spot": s, "spin": spin[name]})
-            held += e
-            n += 1
+        verdicts = _agree(system, formulas)
+        held += sum(verdicts)
+        n += len(verdicts)
     assert n == 100 and 0 < held < n

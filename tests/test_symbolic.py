@@ -15,6 +15,7 @@ from smtbt.syntax.bt import parse_tree
 from smtbt.system import compile_system
 from smtbt.verify import Lasso, Options, Step, Verdict, symbolic
 from smtbt.verify.lasso import confirm, evaluate
+from z3_stubs import giving_up_solver_for
 
 
 def _system(mission: str, tree: str):
@@ -104,22 +105,8 @@ def test_proofs_name_their_method():
 
 def test_solver_unknown_is_unknown(monkeypatch):
     """A solver that gives up (time-out) gives UNKNOWN, never a verdict."""
-    real = z3.SolverFor
-
-    class GivingUp:
-        def __init__(self, solver):
-            self.solver = solver
-
-        def __getattr__(self, name):
-            return getattr(self.solver, name)
-
-        def check(self, *args):
-            return z3.unknown
-
-        def reason_unknown(self):
-            return "timeout"
-
-    monkeypatch.setattr(symbolic.z3, "SolverFor", lambda *a, **k: GivingUp(real(*a, **k)))
+    giving_up = giving_up_solver_for()
+    monkeypatch.setattr(symbolic.z3, "SolverFor", giving_up)
     m, system = _system("pickup", "(-> GotoA Pickup)")
     result = symbolic.check(system, parse_spec("G !Pickup_s", m), Options(solver_timeout=0.5))
     assert result.verdict is Verdict.UNKNOWN and "timeout" in result.reason
