@@ -135,12 +135,25 @@ def _btcpp_only(t) -> bool:
                                                                          t.children)))
 
 
+
+def _same_in_btcpp_and_reference(xml: str, seed: int, tree) -> None:
+    """The real BT.CPP (scripted leaves) and the nav2 reference, run with the same random
+    choices: the same events and root statuses, tick by tick."""
+    from btcpp_harness import RandomChooser, models_from_mission, run_tree
+    init = {"C1": seed % 2 == 0, "C2": True}
+    real = run_tree(xml, models_from_mission(MISSION), CONDS, init, VOLATILE,
+                    RandomChooser(random.Random(seed)), TICKS)
+    ref = R.run(xml, MODELS, CONDS, init, VOLATILE, R.RandomChooser(random.Random(seed)),
+                TICKS)
+    assert [(t.events, t.status) for t in real.ticks] == \
+        [(t.events, t.status) for t in ref], (seed, to_text(tree))
+
+
 def test_reference_btcpp_nodes_match_real_btcpp():
     """Random trees of the BT.CPP nodes the reference implements, run in the real BT.CPP
     (``btcpp_harness``, scripted leaves) and in the reference with the same random choices:
     the same events and root statuses, tick by tick."""
     pytest.importorskip("behaviortreepy")
-    from btcpp_harness import RandomChooser, models_from_mission, run_tree
     n = 0
     for seed in range(3000):
         rng = random.Random(seed)
@@ -148,13 +161,7 @@ def test_reference_btcpp_nodes_match_real_btcpp():
         if not _btcpp_only(tree):
             continue
         xml = to_xml(compile_system(MISSION, tree))
-        init = {"C1": seed % 2 == 0, "C2": True}
-        real = run_tree(xml, models_from_mission(MISSION), CONDS, init, VOLATILE,
-                        RandomChooser(random.Random(seed)), TICKS)
-        ref = R.run(xml, MODELS, CONDS, init, VOLATILE, R.RandomChooser(random.Random(seed)),
-                    TICKS)
-        assert [(t.events, t.status) for t in real.ticks] == \
-            [(t.events, t.status) for t in ref], (seed, to_text(tree))
+        _same_in_btcpp_and_reference(xml, seed, tree)
         n += 1
     assert n >= 1000
 
@@ -633,7 +640,6 @@ def test_reference_while_do_else_matches_real_btcpp():
     """The reference's WhileDoElse (added for the goal readers) against the real BT.CPP
     4.8.2: random trees with a WhileDoElse over the BT.CPP nodes, the same events and root
     statuses tick by tick."""
-    from btcpp_harness import RandomChooser, models_from_mission, run_tree
     n = 0
     for seed in range(4000):
         rng = random.Random(seed)
@@ -646,13 +652,7 @@ def test_reference_while_do_else_matches_real_btcpp():
             xml = to_xml(compile_system(MISSION, tree))
         except CompileError:
             continue
-        init = {"C1": seed % 2 == 0, "C2": True}
-        real = run_tree(xml, models_from_mission(MISSION), CONDS, init, VOLATILE,
-                        RandomChooser(random.Random(seed)), TICKS)
-        ref = R.run(xml, MODELS, CONDS, init, VOLATILE, R.RandomChooser(random.Random(seed)),
-                    TICKS)
-        assert [(t.events, t.status) for t in real.ticks] == \
-            [(t.events, t.status) for t in ref], (seed, to_text(tree))
+        _same_in_btcpp_and_reference(xml, seed, tree)
         n += 1
         if n == 300:
             break
