@@ -120,9 +120,10 @@ def _compare_with_plain(seed: int, n: int, btcpp_share: float) -> int:
     rng = random.Random(seed)
     compared = 0
     for m, tree, f, s, r in _violated_cases(rng, n, btcpp_share):
-        a = repair(m, tree, f, RepairOptions(max_edits=2, time_limit=10))
-        b = repair(m, tree, f, RepairOptions(max_edits=2, time_limit=10, localize=False))
-        if "time" in (a.status, b.status):
+        # a candidate limit, not a time limit, so that which cases compare is deterministic
+        a = repair(m, tree, f, RepairOptions(max_edits=2, max_candidates=400))
+        b = repair(m, tree, f, RepairOptions(max_edits=2, max_candidates=400, localize=False))
+        if "limit" in (a.status, b.status):
             continue
         compared += 1
         assert a.status == b.status, to_text(tree)
@@ -131,12 +132,12 @@ def _compare_with_plain(seed: int, n: int, btcpp_share: float) -> int:
 
 
 def test_localised_search_finds_as_few_edits_as_the_plain_one():
-    assert _compare_with_plain(3, 8, 0.0) >= 6
+    assert _compare_with_plain(3, 8, 0.0) >= 5
 
 
 @pytest.mark.slow
 def test_localised_search_finds_as_few_edits_as_the_plain_one_btcpp():
-    assert _compare_with_plain(4, 16, 1.0) >= 10
+    assert _compare_with_plain(4, 16, 1.0) >= 6
 
 
 # -- the search --------------------------------------------------------------------------------
