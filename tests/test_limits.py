@@ -236,3 +236,24 @@ def test_ctrl_c_inside_a_z3_call_is_an_interrupt(monkeypatch, capsys) -> None:
     monkeypatch.setattr(check_cmd, "check", other)
     assert main(["check", "pickup", "--bt", "(-> GotoA)"]) == 2     # not an interrupt
     assert "internal error" in capsys.readouterr().err
+
+
+def test_a_ctrl_c_python_dropped_is_raised_again_at_the_next_progress_report() -> None:
+    """Python drops an exception raised in a finalizer (Z3's ``AstRef.__del__``), so a SIGINT
+    landing there would be lost (CI found a check that went on after Ctrl-C). The status line
+    notes it and raises it again at the engine's next progress report."""
+    import os
+    import signal
+
+    from smtbt.commands.common import StatusLine
+    status = StatusLine("check (symbolic)")
+    with status.noting_ctrl_c():
+        try:                         # what a finalizer does with the KeyboardInterrupt
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(0.2)
+        except KeyboardInterrupt:
+            pass
+        assert status.noted
+        with pytest.raises(KeyboardInterrupt):
+            status("bmc: no lasso up to bound 3")
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler

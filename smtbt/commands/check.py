@@ -93,10 +93,14 @@ def run(args: argparse.Namespace) -> int:
         check_target(args.report)                 # so does a report path that cannot be written
     status = StatusLine(f"check ({args.engine})")
     try:
-        result = check(system, inputs.formula, args.engine, options_from(args, progress=status))
+        with status.noting_ctrl_c():
+            result = check(system, inputs.formula, args.engine,
+                           options_from(args, progress=status))
     except (KeyboardInterrupt, Exception) as e:
         if not is_interrupt(e):
             raise
+        return status.interrupted()
+    if status.noted:                # Ctrl-C struck where Python drops exceptions
         return status.interrupted()
     status.clear()
     if getattr(args, "render", None):

@@ -3,12 +3,16 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
 import re
+import signal
 import sys
+import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Iterator
 
 from .. import logic as L
 from ..errors import SmtbtError
@@ -213,12 +217,15 @@ class StatusLine:
 
     def __init__(self, label: str) -> None:
         self.label = label
+        self.noted = False          # a SIGINT arrived (see :meth:`noting_ctrl_c`)
         self.text = "starting"
         self.t0 = time.perf_counter()
         self.shown = 0.0
         self.tty = sys.stderr.isatty()
 
     def __call__(self, text: str) -> None:
+        if self.noted:              # the interrupt was swallowed (a finalizer): raise it again
+            raise KeyboardInterrupt
         self.text = text
         now = time.perf_counter()
         if self.tty and now - self.shown >= 0.1:
@@ -230,6 +237,28 @@ class StatusLine:
         if self.tty and self.shown:
             sys.stderr.write("\r\033[K")
             sys.stderr.flush()
+
+    @contextlib.contextmanager
+    def noting_ctrl_c(self) -> Iterator[None]:
+        """Ctrl-C raises KeyboardInterrupt as usual, and is also noted here.
+
+        Python drops an exception raised inside a finalizer ("Exception ignored in ...
+        AstRef.__del__"): a SIGINT that lands while Z3 objects are freed is lost, and the
+        check would go on. Noted, it is raised again at the engine's next progress report,
+        and a check that returns after it counts as interrupted (``noted``)."""
+        if threading.current_thread() is not threading.main_thread():
+            yield
+            return
+
+        def handler(signum: int, frame: object) -> None:
+            self.noted = True
+            raise KeyboardInterrupt
+
+        old = signal.signal(signal.SIGINT, handler)
+        try:
+            yield
+        finally:
+            signal.signal(signal.SIGINT, old)
 
     def interrupted(self) -> int:
         """Report an interruption with the last thing the engine said; exit status 130."""

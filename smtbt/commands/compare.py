@@ -68,11 +68,14 @@ def run(args: argparse.Namespace) -> int:
     for name in ENGINES:
         line = StatusLine(f"compare ({name})")
         try:
-            results[name] = check(system, inputs.formula, name,
-                                  options_from(args, progress=line))
+            with line.noting_ctrl_c():
+                results[name] = check(system, inputs.formula, name,
+                                      options_from(args, progress=line))
         except (KeyboardInterrupt, Exception) as e:
             if not is_interrupt(e):
                 raise
+            return line.interrupted()
+        if line.noted:              # Ctrl-C struck where Python drops exceptions
             return line.interrupted()
         line.clear()
     code = status(results)
