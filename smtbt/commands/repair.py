@@ -73,7 +73,7 @@ def run(args: argparse.Namespace) -> int:
     from ..verify import Options
     from .synth import _stop_on_signals
     inputs = load_inputs(args)
-    _check_out(args.out, inputs.tree_source)
+    _check_out(args.out)
     check = Options() if args.max_states is None else Options(max_states=args.max_states)
     options = RepairOptions(max_edits=args.max_edits, engine=args.engine,
                             time_limit=args.time_limit, max_candidates=args.max_candidates,
@@ -114,14 +114,10 @@ def run(args: argparse.Namespace) -> int:
     return 0 if out.status in ("repaired", "holds") else 1
 
 
-def _check_out(path: str | None, source: str) -> None:
-    if path is None:
-        return
-    suffix = Path(path).suffix
-    if suffix not in (".xml", ".bt"):
+def _check_out(path: str | None) -> None:
+    """A bad ``--out`` fails before the search, not after it."""
+    if path is not None and Path(path).suffix not in (".xml", ".bt"):
         raise SmtbtError(f"--out {path}: write the repair as .xml or .bt")
-    if suffix == ".xml" and not source.endswith(".xml"):
-        return                      # a BT-language tree, written as new XML
 
 
 def _write(path: str, inputs, tree, xml_new: str | None) -> None:

@@ -136,7 +136,7 @@ def changed_nodes(e: Edit) -> list[Path]:
     run; so a run that ticks none of these paths is a run of the edited tree as well (its
     parent ticks the same children in the same order). ``delete``/``insert``/``swap`` change
     the parent's child list; ``move`` changes both parents (the new one is named in the tree
-    before the removal by :func:`_before_removal`).
+    before the removal by :func:`before_removal`).
     """
     k = e.kind
     if k in ("replace-leaf", "replace-node", "wrap", "unwrap"):
@@ -146,11 +146,11 @@ def changed_nodes(e: Edit) -> list[Path]:
     if k in ("insert", "swap"):
         return [e.path]
     if k == "move":
-        return [e.path[:-1], _before_removal(e.to, e.path)]
+        return [e.path[:-1], before_removal(e.to, e.path)]
     raise ValueError(k)
 
 
-def _before_removal(to: Path, removed: Path) -> Path:
+def before_removal(to: Path, removed: Path) -> Path:
     """Path ``to`` (in the tree after removing ``removed``) as a path in the tree before."""
     p, n = list(to), len(removed)
     if len(p) >= n and tuple(p[:n - 1]) == removed[:-1] and p[n - 1] >= removed[-1]:
@@ -203,7 +203,7 @@ def describe(e: Edit, tree: Tree, source: str | None = None) -> str:
         a, b = t.children[e.index], t.children[e.other]
         return f"swap children {e.index + 1} ({label(a)}) and {e.other + 1} ({label(b)}) of {here}"
     if k == "move":
-        before = _before_removal(e.to, e.path)
+        before = before_removal(e.to, e.path)
         dest = at(tree, before)
         return (f"move {here} to child {e.index + 1} of {label(dest)} "
                 f"({location(tree, before, source)})")

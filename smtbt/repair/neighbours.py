@@ -19,7 +19,7 @@ from typing import Iterator
 from ..mission import Mission
 from ..nodes import lookup
 from ..tree import FALLBACK, SEQUENCE, Leaf, Node, Tree
-from .edits import Edit, Path, apply
+from .edits import Edit, Path, apply, at, before_removal
 
 PLACEHOLDER = Leaf("_")
 # what a repair offers under btcpp besides the kinds the tree uses (a choice, not semantics:
@@ -146,25 +146,18 @@ def edits(tree: Tree, vocab: Vocabulary, changeable=None) -> Iterator[Edit]:
                     yield Edit("wrap", p, tpl)
         if p:
             parent = p[:-1]
-            if len(_at(tree, parent).children) >= 2:
+            if len(at(tree, parent).children) >= 2:
                 if ok(parent):
                     yield Edit("delete", p)
                 yield from _moves(tree, p, t, ok)
 
 
-def _at(tree: Tree, p: Path) -> Node:
-    for i in p:
-        tree = tree.children[i]
-    return tree
-
-
 def _moves(tree: Tree, p: Path, t: Tree, ok) -> Iterator[Edit]:
     removed = apply(tree, Edit("delete", p))
-    from .edits import _before_removal
     for q, node in _nodes(removed):
         if not isinstance(node, Node) or not _room(node):
             continue
-        q_before = _before_removal(q, p)
+        q_before = before_removal(q, p)
         if not (ok(p[:-1]) or ok(q_before)):
             continue
         for i in range(len(node.children) + 1):

@@ -13,7 +13,7 @@ WHY = {"exhausted": "every script of at most {k} edits was tried",
        "interrupted": "interrupted"}
 
 
-def script_steps(out: Outcome, source: str | None) -> list[tuple[Any, Tree]]:
+def script_steps(out: Outcome) -> list[tuple[Any, Tree]]:
     """(edit, the tree it applies to) for each edit of the script, in order."""
     steps, t = [], out.original
     for e in out.script:
@@ -28,7 +28,7 @@ def outcome_json(out: Outcome, inputs, verdicts: dict[str, str], diff: str | Non
     d: dict[str, Any] = {
         "status": out.status, "repaired": out.status == "repaired",
         "original": to_text(inputs.tree), "tree": to_text(out.tree),
-        "edits": [e.to_json(before, src) for e, before in script_steps(out, src)],
+        "edits": [e.to_json(before, src) for e, before in script_steps(out)],
         "verdicts": verdicts, "seconds": round(out.seconds, 4),
         "max_edits": max_edits, "level": out.level, "fewest_proved": out.proved,
         **out.counters.as_dict()}
@@ -51,7 +51,7 @@ def outcome_text(out: Outcome, inputs, verdicts: dict[str, str], diff: str | Non
     if out.status == "repaired":
         n = len(out.script)
         lines.append(f"repaired with {n} edit{'s' if n != 1 else ''}:")
-        for i, (e, before) in enumerate(script_steps(out, inputs.tree_source), 1):
+        for i, (e, before) in enumerate(script_steps(out), 1):
             lines.append(f"  {i}. {describe(e, before, inputs.tree_source)}")
         lines.append(f"repaired: {to_text(out.tree)}")
         if out.proved >= n - 1 and n > 1:

@@ -181,7 +181,6 @@ class _Writer:
             head, tail = f"<{_name(t)}{_attrs(t.attrs)}>", f"</{_name(t)}>"
         inner = self._inner_indent(key, indent)
         parts = [head]
-        prev_end = self.spans[key].open_end if key in self.spans else None
         for c in t.children:
             ck = _anchor(c)
             if key in self.kids and ck in self.kids[key]:
@@ -190,7 +189,7 @@ class _Writer:
                     self.spans[key].open_end
                 parts.append(self._comments(self.text[before:self.spans[ck].start], inner))
             parts.append("\n" + inner + self.write(c, inner))
-        if key in self.kids and self.kids[key] and prev_end is not None:
+        if key in self.kids and self.kids[key]:
             last = self.spans[self.kids[key][-1]].end
             parts.append(self._comments(self.text[last:self.spans[key].close], inner))
         parts.append("\n" + indent + tail)
