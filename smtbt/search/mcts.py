@@ -132,7 +132,7 @@ class Search:
                                  options.weights, options.refute, options.static,
                                  options.seed, required, self.level,
                                  solver_timeout=options.solver_timeout,
-                                 max_states=options.max_states)
+                                 max_states=options.max_states, prefixes=options.prefixes)
         self.rng = random.Random(options.seed)
         self.stats = Stats()
         self.seen: set[str] = set()

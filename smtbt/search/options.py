@@ -24,6 +24,7 @@ class SearchOptions:
     uct_c: float = 0.1
     penalty: float | None = 0.0
     refute: bool = True
+    prefixes: bool = True              # refute by bad prefixes before the holes too
     static: bool = True
     transposition: bool = True
     stutter: bool = True

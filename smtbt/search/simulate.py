@@ -29,6 +29,7 @@ from ..mission import UNKNOWN, Mission
 from ..system import HOLE, compile_system
 from ..tree import Leaf, Tree, holes
 from ..verify import Options, Verdict, search_engine
+from ..verify.bad_prefix import bad_prefix
 from .grammar import Production
 from .prune import cannot_cover, live_holes
 from .value import Weights, spec_names, v1, v2, v3, v4
@@ -57,6 +58,7 @@ class Settings:
     max_leaves: int = 10 ** 6
     solver_timeout: float | None = None    # per Z3 query (symbolic engine)
     max_states: int = Options().max_states  # explicit engine
+    prefixes: bool = True                  # refute by a bad prefix before the holes too
     names: frozenset[str] = field(default=frozenset(), compare=False)
 
     def __post_init__(self) -> None:
@@ -150,14 +152,16 @@ def _evaluate(tree: Tree, parent: Tree | None, production: Production | None,
     calls = 0
     spent = 0.0
 
-    def ask(formula: L.Formula, avoid: frozenset[str] = frozenset()):
+    def ask(formula: L.Formula, avoid: frozenset[str] = frozenset(), short: bool = True):
+        # ``short``: the counterexample's length is used (V4); else only the verdict
         nonlocal calls, spent
         t0 = time.perf_counter()
         left = None if deadline is None else deadline - t0
         if left is not None and left <= 0:
             raise _OutOfTime
         r = check(system, formula, Options(avoid=avoid, solver_timeout=s.solver_timeout,
-                                           max_states=s.max_states, time_limit=left))
+                                           max_states=s.max_states, time_limit=left,
+                                           short_counterexample=short))
         t1 = time.perf_counter()
         spent += t1 - t0
         calls += 1
@@ -172,8 +176,18 @@ def _evaluate(tree: Tree, parent: Tree | None, production: Production | None,
         return s.weights.total(v1(tree), v2(production, parent, s.mission), v3(tree, s.names),
                                v4(length))
 
+    def lost_before_holes() -> bool:
+        # a bad prefix that ticks no hole: every completion runs it (module docstring)
+        nonlocal spent
+        if not s.prefixes:
+            return False
+        t0 = time.perf_counter()
+        found = bad_prefix(system, s.formula, AVOID.avoid, s.max_states, deadline)
+        spent += time.perf_counter() - t0
+        return found is not None
+
     def determined() -> Evaluation:
-        r = ask(s.formula)
+        r = ask(s.formula, short=False)
         if r.verdict is Verdict.HOLDS:
             return Evaluation(ANSWER, math.inf, live, calls, spent)
         if r.verdict is Verdict.UNKNOWN:   # a bounded engine: neither answer nor refuted
@@ -207,7 +221,9 @@ def _evaluate(tree: Tree, parent: Tree | None, production: Production | None,
         return Evaluation(OPEN, value(1), live, calls, spent, v4=0.0, at_hole=init)
     avoided = None
     if s.refute:
-        avoided = ask(s.formula, AVOID.avoid).verdict
+        if lost_before_holes():
+            return Evaluation(REFUTED, -math.inf, live, calls, spent)
+        avoided = ask(s.formula, AVOID.avoid, short=False).verdict
         if avoided is Verdict.VIOLATED:
             return Evaluation(REFUTED, -math.inf, live, calls, spent)
     g = ask(NEVER_UNKNOWN)

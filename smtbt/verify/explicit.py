@@ -54,14 +54,10 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
         return Result(Verdict.UNKNOWN, ENGINE, seconds=time.perf_counter() - t0,
                       method="product", reason=str(e), stats={"limit": e.kind})
     states, succ, first = graph
-    observe = _observed(system, formula)
-    st = stepper(system, observe)
-    # event index -> name, from the transitions (every state's event is one); asking
-    # system.events costs a walk over the whole mission on every access
-    events = {f.event: f.tr.event for row in st.table for f in row}
+    st = stepper(system, _observed(system, formula))
+    events = event_names(st)
     conditions = system.conditions
-    spec_events = frozenset(a.name for a in L.atoms(formula)) - frozenset(conditions)
-    aut = automaton(L.Not(formula), spec_events)
+    aut = negated_automaton(system, formula)
     try:
         found, product_size = _search(events, conditions, states, succ, first, aut,
                                       options, deadline)
@@ -88,6 +84,32 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
                   tuple(step(k) for k in range(len(prefix), len(run))))
     return Result(Verdict.VIOLATED, ENGINE, lasso, time.perf_counter() - t0, "product",
                   stats=stats)
+
+
+def event_names(st) -> dict[int, str]:
+    """Event index -> name, from a stepper's transitions (every state's event is one); asking
+    ``system.events`` costs a walk over the whole mission on every access."""
+    return {f.event: f.tr.event for row in st.table for f in row}
+
+
+def negated_automaton(system: System, formula: L.Formula) -> Tgba:
+    """The TGBA of ``!formula`` the product is made with (cached by spec)."""
+    spec_events = frozenset(a.name for a in L.atoms(formula)) - frozenset(system.conditions)
+    return automaton(L.Not(formula), spec_events)
+
+
+def universal_states(aut: Tgba) -> frozenset[int]:
+    """Automaton states with a self-loop that reads every letter and carries every acceptance
+    mark: from one, every word is accepted (a sufficient test, read off the edges)."""
+    everything = (1 << aut.sets) - 1
+    return frozenset(q for q in range(aut.size) for t, pos, neg, m in aut.edges[q]
+                     if t == q and not pos and not neg and m == everything)
+
+
+def reachable_graph(system: System, formula: L.Formula, avoid: frozenset[str],
+                    max_states: int, deadline: float | None = None):
+    """The product's system side (see :func:`_reachable`), cached on the system."""
+    return _reachable(system, avoid, max_states, deadline, None, _observed(system, formula))
 
 
 def _observed(system: System, formula: L.Formula) -> frozenset[str]:
@@ -163,7 +185,7 @@ def _reachable(system: System, avoid: frozenset[str], max_states: int, deadline:
     return result
 
 
-class _Labels:
+class Labels:
     """Which automaton edges may read each system state, through the system state's *letter*:
     its event and conditions cut down to the atoms the automaton reads. Few letters occur, so
     ``step(q, letter)`` (the edges of automaton state ``q`` that read it) is computed once per
@@ -231,7 +253,7 @@ def _search(events: dict[int, str], conditions: tuple[str, ...], states: list[St
     The lasso is then made short by :func:`.shortest.short_lasso` (within the budget) or by
     breadth-first searches in the explored product.
     """
-    labels = _Labels(events, conditions, states, aut)
+    labels = Labels(events, conditions, states, aut)
     nq = aut.size
     sh = aut.sets
     low = (1 << sh) - 1                 # the marks in a coded edge; all of them: accepting
@@ -335,8 +357,7 @@ def _search(events: dict[int, str], conditions: tuple[str, ...], states: list[St
         return None, num
     path_cycle = None
     if SHORT_LASSO and options.short_counterexample:
-        term = {q for q in range(nq) for t, pos, neg, m in aut.edges[q]
-                if t == q and not pos and not neg and m == everything}
+        term = universal_states(aut)
         path_cycle = short_lasso([c >> sh for c in starts], successors, sh,
                                  early=lambda v: v % nq in term,
                                  skip=lambda v: index[v] == -1,
