@@ -153,7 +153,9 @@ def _checked_search(monkeypatch, mission: str, **kw) -> int:
 @pytest.mark.parametrize("mission", ["charge", "patrol1", "patrol2", "pickup"])
 def test_every_candidate_of_a_paper_search(monkeypatch, mission):
     """Every call of a whole search on a paper mission: incremental == fresh."""
-    assert _checked_search(monkeypatch, mission, time_limit=120) > 10
+    # without the macros and the symmetry, which solve patrol1 in one call
+    assert _checked_search(monkeypatch, mission, time_limit=120, macros=False,
+                           symmetry=False) > 10
 
 
 @pytest.mark.slow

@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import functools
 import itertools
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import lark
@@ -97,6 +97,8 @@ class Grammar:
     start: str
     rules: tuple[tuple[str, tuple[Production, ...]], ...]
     source: str = "<grammar>"
+    # the interchangeable indices of the mission (smtbt.search.symmetry), set by the search
+    symmetry: object = field(default=None, compare=False)
 
     def productions(self, symbol: str) -> tuple[Production, ...]:
         return self._by_symbol[symbol]

@@ -134,6 +134,7 @@ class Search:
                                  solver_timeout=options.solver_timeout,
                                  max_states=options.max_states, prefixes=options.prefixes)
         self.rng = random.Random(options.seed)
+        self.symmetry = grammar.symmetry if options.symmetry else None
         self.stats = Stats()
         self.seen: set[str] = set()
         self.best: SNode | None = None
@@ -274,6 +275,8 @@ class Search:
             for child, prod in kids:
                 if o.transposition:
                     key = canonical(child, self.mission)
+                    if self.symmetry:
+                        key = self.symmetry.canonical(key)
                     if key in self.seen:
                         st.cache_hits += 1
                         continue

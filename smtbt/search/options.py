@@ -31,6 +31,8 @@ class SearchOptions:
     lookahead: bool = True             # expand a child valued without a verifier call at once
     cover: bool = True                 # prune candidates that cannot hold the spec's nodes
     inline: bool = True
+    macros: bool = True                # add backchained subtrees as productions (macros.py)
+    symmetry: bool = True              # one candidate per renaming of indices (symmetry.py)
     jobs: int = 1
     progress: float = 1.0              # weight of simulate.fits in the children's prior
     width: int | None = 1              # children simulated per visit (None: all, the paper)

@@ -73,7 +73,7 @@ def _worker(mission: Mission, formula: L.Formula, grammar_path: str | None,
     import signal
     signal.signal(signal.SIGINT, signal.SIG_IGN)   # the stop file is the only signal
     from .synth import deepen, search_grammar
-    grammar = search_grammar(mission, options, grammar_path)
+    grammar = search_grammar(mission, options, grammar_path, formula)
     out = deepen(mission, formula, grammar, options, stop=StopFile(stop_path))  # type: ignore[arg-type]
     if out.answer is not None:
         StopFile(stop_path).set()                  # the others stop at their next iteration

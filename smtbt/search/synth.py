@@ -111,9 +111,23 @@ def accepted(verdicts: dict[str, str]) -> bool:
 
 
 def search_grammar(mission: Mission, options: SearchOptions,
-                   grammar_path: str | Path | None = None) -> Grammar:
+                   grammar_path: str | Path | None = None,
+                   formula: L.Formula | None = None) -> Grammar:
+    """The grammar the search runs on: the mission's (or ``grammar_path``), inlined, with the
+    backchained macro-productions for ``formula`` (:mod:`.macros`; same language) and the
+    mission's interchangeable indices (:mod:`.symmetry`)."""
     g = load_grammar(mission, grammar_path)
-    return inline(g) if options.inline else g
+    g = inline(g) if options.inline else g
+    if formula is None:
+        return g
+    sym = None
+    if options.symmetry and options.transposition:
+        from .symmetry import find
+        sym = find(mission, formula, g)      # of the language, before the macros
+    if options.macros:
+        from .macros import with_macros
+        g = with_macros(g, formula, mission)
+    return dataclasses.replace(g, symmetry=sym) if sym else g
 
 
 def first_level(mission: Mission, formula: L.Formula, grammar: Grammar,
@@ -225,7 +239,7 @@ def synthesize(mission: Mission, options: SearchOptions = SearchOptions(),
     engine gets what is left, at least ``MIN_REVERIFY`` seconds)."""
     t_start = time.perf_counter()
     formula = formula if formula is not None else mission.spec
-    grammar = search_grammar(mission, options, grammar_path)
+    grammar = search_grammar(mission, options, grammar_path, formula)
     seed: int | None = options.seed
     runs: tuple[dict, ...] = ()
     if jobs > 1:

@@ -1,0 +1,119 @@
+"""Macro-productions: whole subtrees proposed by backchaining from the spec's goals.
+
+The grammar builds a tree one node at a time, so a sequence of eight moves is eight levels of
+search, and the partial trees on the way tell the value function little. A planner would
+propose the pieces at once (PA-BT, Colledanchise et al., "Towards blocks-world planning with
+behavior trees", 2019; BT Expansion, Cai et al. 2021): the *goals* are the actions whose
+events the spec requires (:func:`.prune.required_nodes`, singleton sets), in the order the
+spec names them; goals that need the same conditions made true by the same other action
+(``Pickup1``, ``Pickup2`` both need ``AtA``, which ``GotoA`` gives) form a group, and so do
+goals that need nothing of the kind. For each group this module proposes
+
+* ``(-> g1 (-> g2 ...))``: do them all, in the spec's order;
+* ``(? g1 (? g2 ...))``: do whichever can be done;
+* ``(-> achiever (-> g1 ...))``: make their requirement true first, then do them all;
+
+and adds each as a terminal production of every grammar symbol that derives it. Only trees
+the grammar already derives are added (:func:`derives`), so the language, hence every
+exhaustion proof of iterative deepening and the minimality of answers, is unchanged: a macro
+is a shortcut that the search can take in one step and that the priors (V3 counts the spec's
+names) rank high. Every answer is still verified.
+"""
+
+from __future__ import annotations
+
+from .. import logic as L
+from ..mission import Mission
+from ..tree import FALLBACK, SEQUENCE, Hole, Leaf, Node, Tree
+from .grammar import Grammar, Production
+from .prune import required_nodes
+
+KINDS = {"paper": (SEQUENCE, FALLBACK), "btcpp": ("Sequence", "Fallback")}
+
+
+def goals(formula: L.Formula, mission: Mission) -> list[str]:
+    """The actions every answer must contain, in the order the spec first names them."""
+    must = {next(iter(s)) for s in required_nodes(formula, mission) if len(s) == 1}
+    order = [a.name.rsplit("_", 1)[0] for a in L.atoms(formula)]
+    seen: list[str] = []
+    for n in order:
+        if n in must and mission.is_action(n) and n not in seen:
+            seen.append(n)
+    return seen
+
+
+def groups(goal_names: list[str], mission: Mission) -> list[tuple[str | None, list[str]]]:
+    """Goals grouped by the non-goal action that makes their requirements true (None: they
+    need nothing another action gives); goals whose requirement only the environment can
+    make true stay alone."""
+    gs = set(goal_names)
+    out: dict[tuple, list[str]] = {}
+    for n in goal_names:
+        a = mission.action(n)
+        assert a is not None
+        achievers: set[str] = set()
+        alone = False
+        for c, v in a.requires:
+            by = {b.name for b in mission.actions if (c, v) in b.results and b.name not in gs}
+            if by:
+                achievers |= by
+            elif not any((c, v) in b.results for b in mission.actions):
+                alone = True          # only the environment (a volatile condition) gives it
+        if not alone:
+            out.setdefault(tuple(sorted(achievers)), []).append(n)
+    return [(key[0] if len(key) == 1 else None, names) for key, names in out.items()]
+
+
+def _chain(kind: str, items: list[Tree]) -> Tree:
+    t = items[-1]
+    for x in reversed(items[:-1]):
+        t = Node(kind, (x, t))
+    return t
+
+
+def proposals(formula: L.Formula, mission: Mission) -> list[Tree]:
+    """The macro subtrees for ``formula`` (module docstring), without duplicates."""
+    seq, fb = KINDS.get(mission.semantics, KINDS["paper"])
+    out: list[Tree] = []
+    for achiever, names in groups(goals(formula, mission), mission):
+        leaves = [Leaf(n) for n in names]
+        if len(leaves) > 1:
+            out += [_chain(seq, leaves), _chain(fb, leaves)]
+        if achiever is not None:
+            out.append(_chain(seq, [Leaf(achiever)] + leaves))
+    return list(dict.fromkeys(out))
+
+
+def derives(g: Grammar, symbol: str, tree: Tree) -> bool:
+    """Whether ``symbol`` derives exactly ``tree`` in ``g``."""
+    for p in g.productions(symbol):
+        if _match(g, p.rhs, tree):
+            return True
+    return False
+
+
+def _match(g: Grammar, pattern: Tree, tree: Tree) -> bool:
+    if isinstance(pattern, Hole):
+        return derives(g, pattern.symbol, tree)
+    if isinstance(pattern, Leaf):
+        return isinstance(tree, Leaf) and tree == pattern
+    return (isinstance(tree, Node) and tree.kind == pattern.kind and tree.attrs == pattern.attrs
+            and len(tree.children) == len(pattern.children)
+            and all(_match(g, p, t) for p, t in zip(pattern.children, tree.children)))
+
+
+def with_macros(g: Grammar, formula: L.Formula, mission: Mission) -> Grammar:
+    """``g`` with each proposal added to every symbol that derives it (same language)."""
+    macros = proposals(formula, mission)
+    if not macros:
+        return g
+    rules = []
+    added = 0
+    for s, prods in g.rules:
+        extra = tuple(Production(s, m) for m in macros
+                      if Production(s, m) not in prods and derives(g, s, m))
+        added += len(extra)
+        rules.append((s, prods + extra))
+    if not added:
+        return g
+    return Grammar(g.start, tuple(rules), g.source + f" (+{added} macros)")

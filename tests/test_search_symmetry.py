@@ -1,0 +1,152 @@
+"""Macro-productions (smtbt.search.macros) and index symmetry (smtbt.search.symmetry): the
+macros keep the grammar's language, renamings found as symmetries keep the verdict (by Spot),
+and searches with them prove the same sizes empty and find answers of the same size."""
+
+from __future__ import annotations
+
+import importlib.util
+import itertools
+import random
+import sys
+from pathlib import Path
+
+import pytest
+
+from smtbt.mission import load_mission
+from smtbt.search.grammar import load_grammar
+from smtbt.search.macros import derives, goals, proposals, with_macros
+from smtbt.search.options import SearchOptions
+from smtbt.search.symmetry import find, split
+from smtbt.search.synth import search_grammar, synthesize
+from smtbt.syntax.bt import parse_tree
+from smtbt.system import compile_system
+from smtbt.tree import Leaf, Node, Tree, leaves, to_text
+
+from randgen import random_tree
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _bench():
+    spec = importlib.util.spec_from_file_location("bench_scale", ROOT / "scripts" / "bench_scale.py")
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules["bench_scale"] = mod
+    spec.loader.exec_module(mod)
+    return mod
+
+
+B = _bench()
+
+
+def _rename(t: Tree, perm: dict[str, str]) -> Tree:
+    def name(n: str) -> str:
+        sp = split(n)
+        return sp[0] + perm[sp[1]] if sp and sp[1] in perm else n
+    if isinstance(t, Leaf):
+        return Leaf(name(t.name))
+    if isinstance(t, Node):
+        return Node(t.kind, tuple(_rename(c, perm) for c in t.children), t.attrs)
+    return t
+
+
+def test_macros_follow_the_requirements():
+    m = B.mission("objects", 2)
+    assert goals(m.spec, m) == ["Pickup1", "Place1", "Pickup2", "Place2"]
+    got = {to_text(t) for t in proposals(m.spec, m)}
+    assert "(-> GotoA (-> Pickup1 Pickup2))" in got
+    assert "(? Place1 Place2)" in got
+    assert "(-> GotoB (-> Place1 Place2))" in got
+    m = B.mission("patrol-order", 3)          # the spec's order
+    assert "(-> GotoP1 (-> GotoP2 GotoP3))" in {to_text(t) for t in proposals(m.spec, m)}
+    m = B.mission("charge-patrol", 2)         # Recharge needs the environment: alone
+    assert all("Recharge" not in to_text(t) for t in proposals(m.spec, m))
+
+
+def test_macros_change_no_language():
+    """Every tree of up to 4 leaves the base grammar derives is derived with the macros, and
+    every macro is a tree of the base grammar (checked by the derivation, and by its size
+    being one the base's smallest trees allow)."""
+    for m in (B.mission("objects", 2), load_mission("patrol1"), load_mission("pickup")):
+        base = load_grammar(m)
+        g = with_macros(base, m.spec, m)
+        assert g.rules != base.rules
+        for s, prods in g.rules:
+            extra = [p for p in prods if p not in dict(base.rules)[s]]
+            assert all(derives(base, s, p.rhs) for p in extra)
+        names = [Leaf(n) for n in m.node_names][:4]
+        for a, b in itertools.product(names, names):
+            for kind in ("->", "?"):
+                t = Node(kind, (a, b))
+                assert derives(g, g.start, t) == derives(base, base.start, t)
+
+
+@pytest.mark.parametrize("family,k", [("charge-patrol", 3), ("objects", 2), ("patrol", 3)])
+def test_symmetries_keep_verdicts_by_spot(family, k):
+    spot_oracle = pytest.importorskip("spot_oracle")
+    m = B.mission(family, k)
+    sym = find(m, m.spec, load_grammar(m))
+    assert sym.classes == (tuple(str(i) for i in range(1, k + 1)),)
+    rng = random.Random(f"sym:{family}")
+    idx = list(sym.classes[0])
+    for _ in range(40):
+        t = random_tree(rng, m, 6, holes=False)
+        perm = dict(zip(idx, rng.sample(idx, len(idx))))
+        u = _rename(t, perm)
+        v = spot_oracle.spot_holds(compile_system(m, t), m.spec)
+        assert spot_oracle.spot_holds(compile_system(m, u), m.spec) == v, (to_text(t), perm)
+        assert sym.canonical(to_text(t)) == sym.canonical(to_text(u))
+    answer = parse_tree(ANSWERS[family])      # every renaming of an answer is one
+    assert spot_oracle.spot_holds(compile_system(m, answer), m.spec)
+    for p in itertools.permutations(idx):
+        u = _rename(answer, dict(zip(idx, p)))
+        assert spot_oracle.spot_holds(compile_system(m, u), m.spec), to_text(u)
+        assert sym.canonical(to_text(u)) == sym.canonical(to_text(answer))
+
+
+ANSWERS = {"charge-patrol": "(? (-> LowBattery Recharge) (-> GotoP1 (-> GotoP2 GotoP3)))",
+           "objects": "(-> GotoB (? Place2 (? Place1 (-> GotoA (-> Pickup1 Pickup2)))))",
+           "patrol": "(-> GotoP2 (-> GotoP3 GotoP1))"}
+
+
+def test_no_symmetry_where_a_renaming_changes_the_question():
+    for name in ("pickup", "patrol2", "alarm", "charge"):
+        m = load_mission(name)
+        assert not find(m, m.spec, load_grammar(m)), name
+    m = B.mission("patrol-order", 3)          # the order tells the positions apart
+    assert not find(m, m.spec, load_grammar(m))
+    m = B.mission("patrol", 3)                # a spec that names one position only
+    from smtbt.syntax.ltl import parse_formula
+    f = parse_formula("G F GotoP1_s & G F GotoP2_s")
+    assert find(m, f, load_grammar(m)).classes == (("1", "2"),)
+    assert not find(m, parse_formula("G F GotoP1_s"), load_grammar(m)).classes == (("1", "2", "3"),)
+
+
+def test_canonical_tells_different_trees_apart():
+    m = B.mission("patrol", 3)
+    sym = find(m, m.spec, load_grammar(m))
+    assert sym.canonical("(-> GotoP3 GotoP1)") == sym.canonical("(-> GotoP1 GotoP2)")
+    assert sym.canonical("(-> GotoP1 GotoP1)") != sym.canonical("(-> GotoP1 GotoP2)")
+    assert sym.canonical("(? AtP2 GotoP2)") != sym.canonical("(? AtP2 GotoP3)")
+
+
+@pytest.mark.parametrize("family,k,level,found", [("charge-patrol", 3, 4, False),
+                                                   ("charge-patrol", 2, 4, True),
+                                                   ("objects", 2, 6, True),
+                                                   ("patrol", 3, 3, True)])
+def test_the_same_sizes_are_proved_empty_and_answered(family, k, level, found):
+    """With and without macros and symmetry: the same level is exhausted, or answered with a
+    tree of the same size, which Spin-free explicit re-verification accepts."""
+    m = B.mission(family, k)
+    outs = []
+    for on in (True, False):
+        o = SearchOptions(seed=3, time_limit=120, max_leaves=level, macros=on, symmetry=on)
+        r = synthesize(m, o, reverify_with="explicit")
+        outs.append(r)
+        assert r.found == found, (on, r.reason)
+        assert (r.reason == "exhausted") == (not found)
+    if found:
+        assert len(list(leaves(outs[0].tree))) == len(list(leaves(outs[1].tree)))
+    if not found:                          # one tree of each class: fewer checks
+        assert outs[0].stats.verified < outs[1].stats.verified
+    g = search_grammar(m, SearchOptions(), None, m.spec)
+    assert g.symmetry is not None and "macros" in g.source
