@@ -153,9 +153,10 @@ def _checked_search(monkeypatch, mission: str, **kw) -> int:
 @pytest.mark.parametrize("mission", ["charge", "patrol1", "patrol2", "pickup"])
 def test_every_candidate_of_a_paper_search(monkeypatch, mission):
     """Every call of a whole search on a paper mission: incremental == fresh."""
-    # without the macros and the symmetry, which solve patrol1 in one call
+    # without the macros, the symmetry and the bad prefixes, which solve patrol1 in one call
+    # and patrol2 in nine: the point is many calls
     assert _checked_search(monkeypatch, mission, time_limit=120, macros=False,
-                           symmetry=False) > 10
+                           symmetry=False, prefixes=False) > 10
 
 
 @pytest.mark.slow
