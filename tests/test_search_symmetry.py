@@ -56,6 +56,7 @@ def test_macros_follow_the_requirements():
     assert "(-> GotoA (-> Pickup1 Pickup2))" in got
     assert "(? Place1 Place2)" in got
     assert "(-> GotoB (-> Place1 Place2))" in got
+    assert "(-> GotoB (? Place1 (? Place2 <Root>)))" in got      # else: go on (PA-BT)
     m = B.mission("patrol-order", 3)          # the spec's order
     assert "(-> GotoP1 (-> GotoP2 GotoP3))" in {to_text(t) for t in proposals(m.spec, m)}
     m = B.mission("charge-patrol", 2)         # Recharge needs the environment: alone

@@ -12,6 +12,10 @@ goals that need nothing of the kind. For each group this module proposes
 * ``(-> g1 (-> g2 ...))``: do them all, in the spec's order;
 * ``(? g1 (? g2 ...))``: do whichever can be done;
 * ``(-> achiever (-> g1 ...))``: make their requirement true first, then do them all;
+* ``(-> achiever (? g1 (? g2 ... <Root>)))``: make it true, do whichever goal can be done, and
+  else go on with the rest of the tree (the shape PA-BT gives a goal whose other requirements
+  are another group's results: ``Place_i`` needs ``AtB`` and the ``Picked_i`` that a pickup
+  gives);
 
 and adds each as a terminal production of every grammar symbol that derives it. Only trees
 the grammar already derives are added (:func:`derives`), so the language, hence every
@@ -71,8 +75,9 @@ def _chain(kind: str, items: list[Tree]) -> Tree:
     return t
 
 
-def proposals(formula: L.Formula, mission: Mission) -> list[Tree]:
-    """The macro subtrees for ``formula`` (module docstring), without duplicates."""
+def proposals(formula: L.Formula, mission: Mission, symbol: str = "Root") -> list[Tree]:
+    """The macro subtrees for ``formula`` (module docstring), without duplicates; ``symbol``
+    is the hole the open-ended one continues with."""
     seq, fb = KINDS.get(mission.semantics, KINDS["paper"])
     out: list[Tree] = []
     for achiever, names in groups(goals(formula, mission), mission):
@@ -81,11 +86,15 @@ def proposals(formula: L.Formula, mission: Mission) -> list[Tree]:
             out += [_chain(seq, leaves), _chain(fb, leaves)]
         if achiever is not None:
             out.append(_chain(seq, [Leaf(achiever)] + leaves))
+            out.append(Node(seq, (Leaf(achiever), _chain(fb, leaves + [Hole(symbol)]))))
     return list(dict.fromkeys(out))
 
 
 def derives(g: Grammar, symbol: str, tree: Tree) -> bool:
-    """Whether ``symbol`` derives exactly ``tree`` in ``g``."""
+    """Whether ``symbol`` derives exactly ``tree`` in ``g`` (a hole ``<S>`` in ``tree``: a
+    sentential form, where ``S`` stays as it is)."""
+    if isinstance(tree, Hole) and tree.symbol == symbol:
+        return True
     for p in g.productions(symbol):
         if _match(g, p.rhs, tree):
             return True
@@ -104,13 +113,10 @@ def _match(g: Grammar, pattern: Tree, tree: Tree) -> bool:
 
 def with_macros(g: Grammar, formula: L.Formula, mission: Mission) -> Grammar:
     """``g`` with each proposal added to every symbol that derives it (same language)."""
-    macros = proposals(formula, mission)
-    if not macros:
-        return g
     rules = []
     added = 0
     for s, prods in g.rules:
-        extra = tuple(Production(s, m) for m in macros
+        extra = tuple(Production(s, m) for m in proposals(formula, mission, s)
                       if Production(s, m) not in prods and derives(g, s, m))
         added += len(extra)
         rules.append((s, prods + extra))
