@@ -78,5 +78,16 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_BAD_INPUT
 
 
+def entry() -> None:
+    """The ``smtbt`` command: :func:`main`; after an interrupt, quiet about the finalizers the
+    interrupt left half done (Z3's ``AstRef.__del__`` at shutdown prints "Exception ignored
+    in ..." with a traceback; the one line already said what happened). Not in :func:`main`,
+    which a program may call and go on."""
+    code = main()
+    if code == 130:
+        sys.unraisablehook = lambda unraisable: None
+    sys.exit(code)
+
+
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    entry()

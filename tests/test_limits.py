@@ -171,7 +171,8 @@ def test_synth_max_states_reaches_the_engine(hard) -> None:
     """With a small --max-states the explicit engine says unknown at once: nothing is pruned
     or answered on an unknown, and the run ends at the candidate limit, not by time."""
     mission, _ = hard
-    p, wall = smtbt("synth", str(mission), "--max-states", "1000", "--max-candidates", "200",
+    # 100: the macro (-> A0 (-> A1 A2)) holds with fewer than 1000 states
+    p, wall = smtbt("synth", str(mission), "--max-states", "100", "--max-candidates", "200",
                     "--time-limit", "30", "--json")
     assert p.returncode == 1, p.stderr
     out = json.loads(p.stdout)

@@ -68,6 +68,16 @@ def _qvar(enc: Encoding, name: str, bits: int) -> z3.ExprRef:
     return z3.BitVec(name, bits, enc.ctx)
 
 
+def within(solver: z3.Solver, timeout: float | None, deadline: float | None) -> None:
+    """Let the solver's next query run at most ``timeout`` seconds and not past ``deadline``:
+    one query deep in an unrolling can take seconds, and the caller's time limit is a promise
+    (a loaded machine or a long-lived process made a 1 s check take 2.2 s)."""
+    limits = [t for t in (timeout, None if deadline is None else
+                          deadline - time.perf_counter()) if t is not None]
+    if limits:
+        solver.set(timeout=max(1, int(min(limits) * 1000)))
+
+
 def _solver(enc: Encoding, timeout: float | None) -> z3.Solver:
     s = z3.SolverFor("QF_FD", ctx=enc.ctx)
     if timeout:
@@ -101,8 +111,11 @@ def _k_induction(enc: Encoding, p: L.Formula, avoid: frozenset[str], max_k: int,
         bpath.extend_to(k)
         s = bpath.states[k]
         base.add(*enc.avoid(s, avoid))
+        within(base, timeout, deadline)
         r = base.check(z3.Not(_prop(enc, p, s)))
         if r == z3.unknown:
+            if deadline is not None and time.perf_counter() >= deadline:
+                return Proof(None, "kinduction", k, "time limit reached")
             return Proof(None, "kinduction", k, f"solver: {base.reason_unknown()}")
         if r == z3.sat:
             # Every finite path extends to a run (some leaf event is always enabled), so
@@ -121,8 +134,11 @@ def _k_induction(enc: Encoding, p: L.Formula, avoid: frozenset[str], max_k: int,
         last = spath.states[k]
         step.add(enc.started(last), *enc.avoid(last, avoid), *holds_at(enc, inv, last))
         step.add(*[z3.Not(enc.equal(last, t)) for t in spath.states[:k]])
+        within(step, timeout, deadline)
         r = step.check(z3.Not(_prop(enc, p, last)))
         if r == z3.unknown:
+            if deadline is not None and time.perf_counter() >= deadline:
+                return Proof(None, "kinduction", k, "time limit reached")
             return Proof(None, "kinduction", k, f"solver: {step.reason_unknown()}")
         if r == z3.unsat:
             return Proof(True, "kinduction", k)

@@ -29,7 +29,7 @@ from .. import logic as L
 from ..system import System
 from .bmc_ltl import LassoBMC
 from .encode import encoding
-from .prove import Proof, is_invariant, k_induction, k_liveness
+from .prove import Proof, is_invariant, k_induction, k_liveness, within
 from .scc_induction import SccInduction
 from .result import Options, Result, Verdict
 
@@ -75,11 +75,14 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
             if deadline is not None and time.perf_counter() > deadline:
                 return unknown(f"time limit reached at bound {bmc.k}")
             act = bmc.grow()
+            within(solver, options.solver_timeout, deadline)
             r = solver.check(act)
             if r == z3.sat:
                 return Result(Verdict.VIOLATED, ENGINE, bmc.lasso(solver.model()),
                               method="bmc", bound=bmc.k, stats=_stats(solver, bmc.k))
             if r == z3.unknown:
+                if deadline is not None and time.perf_counter() >= deadline:
+                    return unknown(f"time limit reached at bound {bmc.k}")
                 return unknown(f"solver returned unknown at bound {bmc.k}: "
                                f"{solver.reason_unknown()}")
             say(f"bmc: no lasso up to bound {bmc.k}")
