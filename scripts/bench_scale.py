@@ -30,6 +30,7 @@ re-verification (``check_answer=False``: the tests confirm the answers with Spin
 
     python scripts/bench_scale.py [--families patrol,objects] [--kmax N] [--kmin N]
                                   [--limit SEC] [--seeds N] [--no-enum] [--quick]
+                                  [--without prefixes,macros,symmetry]
 
 ``--quick``: 1 seed, 10 s, K up to 4 (a smoke run). To compare with an older commit, run this
 file from the newer tree with the older package first on the path::
@@ -201,8 +202,14 @@ def enumeration(m: Mission, limit: float) -> tuple[Tree | None, float, int]:
 
 
 # -- smtbt ---------------------------------------------------------------------------------
+# search rules --without can turn off (the SearchOptions field of each), for an ablation in one
+# run: bad prefixes, macro-productions, index symmetry
+RULES = ("prefixes", "macros", "symmetry")
+WITHOUT: dict[str, bool] = {}
+
+
 def options(seed: int, limit: float, max_leaves: int) -> SearchOptions:
-    return SearchOptions(seed=seed, time_limit=limit, max_leaves=max_leaves)
+    return SearchOptions(seed=seed, time_limit=limit, max_leaves=max_leaves, **WITHOUT)
 
 
 def smtbt_runs(m: Mission, seeds: list[int], limit: float, max_leaves: int) -> list[dict]:
@@ -298,7 +305,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seeds", type=int, default=5, help="seeds 1..N, median (default 5)")
     ap.add_argument("--no-enum", action="store_true", help="skip size-ordered enumeration")
     ap.add_argument("--quick", action="store_true", help="1 seed, 10 s, K <= 4")
+    ap.add_argument("--without", default="", metavar="RULES",
+                    help=f"comma-separated search rules to turn off: {', '.join(RULES)}")
     args = ap.parse_args(argv)
+    off = [x for x in args.without.split(",") if x]
+    if any(x not in RULES for x in off):
+        ap.error(f"--without takes {', '.join(RULES)}")
+    WITHOUT.clear()
+    WITHOUT.update({x: False for x in off})
     if args.quick:
         args.seeds, args.limit = 1, min(args.limit, 10.0)
         args.kmax = 4 if args.kmax is None else min(args.kmax, 4)
@@ -309,7 +323,7 @@ def main(argv: list[str] | None = None) -> int:
     import smtbt
     t0 = time.perf_counter()
     print(f"# bench_scale: smtbt from {smtbt.__file__}, {args.seeds} seeds, "
-          f"{args.limit:g} s per run\n")
+          f"{args.limit:g} s per run" + (f", without {', '.join(off)}" if off else "") + "\n")
     detail, summary = [], []
     for n in names:
         rows, s = run_family(FAMILIES[n], args)
