@@ -179,7 +179,9 @@ class _Build(lark.Transformer):
 
 @functools.cache
 def _parser() -> lark.Lark:
-    return lark.Lark(_LARK, parser="lalr", propagate_positions=True)
+    from ..syntax.common import lark_cache
+    return lark.Lark(_LARK, parser="lalr", propagate_positions=True,
+                     cache=lark_cache("search-grammar"))
 
 
 def parse_grammar(text: str, mission: Mission, source: str = "<grammar>") -> Grammar:

@@ -21,10 +21,30 @@ def grammar_text(name: str) -> str:
     return folder("grammars").joinpath(name).read_text(encoding="utf-8")
 
 
+def lark_cache(name: str) -> str | bool:
+    """Where lark may keep a grammar's LALR tables between runs: ``smtbt`` under the user's
+    cache directory (``$XDG_CACHE_HOME`` or ``~/.cache``), private to the user, since lark
+    reads the file back with pickle (never the shared temporary directory). lark checks the
+    file's first line, a hash of the grammar, the options and its version, and rebuilds a stale
+    or unreadable one. False (no cache) where the directory cannot be made. Building the
+    parsers costs 0.1 s, a third of a cold ``smtbt check``."""
+    import os
+    from pathlib import Path
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    d = Path(base) / "smtbt"
+    try:
+        d.mkdir(mode=0o700, parents=True, exist_ok=True)
+        if d.stat().st_uid != os.getuid() or not os.access(d, os.W_OK):
+            return False
+    except (OSError, AttributeError):
+        return False
+    return str(d / f"lark-{name}.cache")
+
+
 @functools.cache
 def parser(name: str) -> lark.Lark:
     return lark.Lark(grammar_text(name), parser="lalr", propagate_positions=True,
-                     maybe_placeholders=False)
+                     maybe_placeholders=False, cache=lark_cache(name))
 
 
 def check_size(text: str, what: str, source: str | None) -> None:
