@@ -28,6 +28,11 @@ def outcome(r) -> tuple:
     return (to_text(r.tree) if r.tree else None, r.found, st)
 
 
+# pickup without the macro-productions: with them its answer is found within the first
+# candidates, before any checkpoint these tests need is written
+P = SearchOptions(seed=1, macros=False)
+
+
 def run(mission: str, options: SearchOptions, **kw):
     return synthesize(load_mission(mission), options, check_answer=False, **kw)
 
@@ -76,19 +81,19 @@ def test_snapshot_restore_snapshot_is_identity(tmp_path: Path) -> None:
 
 def test_limits_and_workers_are_not_part_of_the_identity(tmp_path: Path) -> None:
     f = tmp_path / "a.ck"
-    run("pickup", SearchOptions(seed=1, max_candidates=40, time_limit=30), checkpoint=f)
-    r = run("pickup", SearchOptions(seed=1, time_limit=20, jobs=2), resume=f)
+    run("pickup", replace(P, max_candidates=40, time_limit=30), checkpoint=f)
+    r = run("pickup", replace(P, time_limit=20, jobs=2), resume=f)
     assert r.found
 
 
 @pytest.fixture(scope="module")
 def saved(tmp_path_factory) -> Path:
     f = tmp_path_factory.mktemp("ck") / "pickup.ck"
-    run("pickup", SearchOptions(seed=1, max_candidates=60), checkpoint=f)
+    run("pickup", replace(P, max_candidates=60), checkpoint=f)
     return f
 
 
-def _refused(path: Path, mission: str = "pickup", options: SearchOptions = SearchOptions(seed=1),
+def _refused(path: Path, mission: str = "pickup", options: SearchOptions = P,
              match: str = "checkpoint") -> None:
     with pytest.raises(ck.CheckpointError, match=match) as e:
         run(mission, options, resume=path)
@@ -97,11 +102,11 @@ def _refused(path: Path, mission: str = "pickup", options: SearchOptions = Searc
 
 def test_foreign_checkpoints_are_refused(saved: Path) -> None:
     _refused(saved, "alarm", match="another mission")
-    _refused(saved, options=SearchOptions(seed=2), match="other options.*seed=1")
-    _refused(saved, options=SearchOptions(seed=1, max_leaves=4), match="max_leaves")
+    _refused(saved, options=replace(P, seed=2), match="other options.*seed=1")
+    _refused(saved, options=replace(P, max_leaves=4), match="max_leaves")
     m = load_mission("pickup")
     moved = m.with_spec(m.spec)            # same content, another object: accepted
-    assert synthesize(moved, SearchOptions(seed=1), check_answer=False, resume=saved).found
+    assert synthesize(moved, P, check_answer=False, resume=saved).found
 
 
 def test_another_spec_is_refused(saved: Path) -> None:
@@ -109,7 +114,7 @@ def test_another_spec_is_refused(saved: Path) -> None:
     m = load_mission("pickup")
     f = parse_spec("GF GotoA_s", m, "--spec")
     with pytest.raises(ck.CheckpointError, match="another search"):
-        synthesize(m, SearchOptions(seed=1), f, check_answer=False, resume=saved)
+        synthesize(m, P, f, check_answer=False, resume=saved)
 
 
 def _mangle(saved: Path, tmp_path: Path, name: str, change) -> Path:
@@ -171,7 +176,7 @@ def test_checkpoint_error_is_a_one_line_cli_error(saved: Path, tmp_path: Path) -
 
 def test_unwritable_checkpoint_is_an_error(tmp_path: Path) -> None:
     with pytest.raises(ck.CheckpointError, match="cannot write"):
-        run("pickup", SearchOptions(seed=1, max_candidates=10),
+        run("pickup", replace(P, max_candidates=10),
             checkpoint=tmp_path / "no" / "such" / "dir.ck")
 
 

@@ -145,9 +145,9 @@ def test_found_answer_says_it_is_smallest(capsys):
 def test_a_level_not_searched_through_is_said_not_silent(capsys):
     """A too-small time for the level of the answer: the sizes proved, and that the next
     level was not finished (never a bare "time")."""
-    m = B.mission("objects", 2)
-    r = synthesize(m, SearchOptions(seed=1, max_candidates=400, max_leaves=7),
-                   check_answer=False)
+    m = B.mission("objects", 2)   # without the rules that find its answer at once
+    r = synthesize(m, SearchOptions(seed=1, max_candidates=400, max_leaves=7, macros=False,
+                                    symmetry=False, prefixes=False), check_answer=False)
     assert not r.found and r.reason == "limit"
     assert r.bound["proved_up_to"] == 5 and r.bound["level"] == 6
     from smtbt.commands.synth import _text

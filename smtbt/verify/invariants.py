@@ -259,6 +259,8 @@ def product_invariant(enc: Encoding, aut: Buchi, avoid: frozenset[str], qbits: i
     except _Late:
         return []                                # out of time: nothing proved, not cached
     for _ in range(runs):
+        if deadline is not None and time.perf_counter() > deadline:
+            return []                            # out of time: nothing proved, not cached
         s = rng.choice(starts)
         qs: set[int] | None = None
         for _ in range(length):
@@ -274,6 +276,8 @@ def product_invariant(enc: Encoding, aut: Buchi, avoid: frozenset[str], qbits: i
             qs = {r for r in reach if label(r, c)}
             base = _valuation(enc, c)
             vals += [base + [q == v for v in range(aut.size)] for q in qs]
+    if deadline is not None and time.perf_counter() > deadline:
+        return []                                # out of time: nothing proved, not cached
     n_sys = len(_valuation(enc, next(iter(st.initial()))))
     # Pairs among the state atoms, and of a state atom with an automaton atom: reorder the
     # automaton atoms to come right after the paired state atoms.

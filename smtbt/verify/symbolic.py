@@ -108,6 +108,9 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
 
     # (strengthened?, SCC induction depth, BMC depth afterwards)
     for strengthen, scc_depth, upto in ((False, 2 * PROBE, PROBE), (True, 64, 2 * PROBE)):
+        if deadline is not None and time.perf_counter() > deadline:
+            # before mining invariants for the strengthened attempt (seconds on wide trees)
+            return unknown(f"time limit reached at bound {bmc.k}")
         if inv is not None:
             done = proved(k_induction(enc, inv, options.avoid, depth,
                                       options.solver_timeout, deadline, strengthen))
