@@ -245,20 +245,32 @@ class StatusLine:
         Python drops an exception raised inside a finalizer ("Exception ignored in ...
         AstRef.__del__"): a SIGINT that lands while Z3 objects are freed is lost, and the
         check would go on. Noted, it is raised again at the engine's next progress report,
-        and a check that returns after it counts as interrupted (``noted``)."""
+        and a check that returns after it counts as interrupted (``noted``). A SIGINT that
+        lands inside a finalizer is delivered again 20 ms later (SIGALRM), outside it; after
+        one, finalizers' errors are not printed (the process is being interrupted)."""
         if threading.current_thread() is not threading.main_thread():
             yield
             return
 
-        def handler(signum: int, frame: object) -> None:
+        def handler(signum: int, frame) -> None:
             self.noted = True
+            # Z3 objects the interrupt leaves half made print "Exception ignored ... has no
+            # attribute 'ctx'" when freed: the one line saying "interrupted" is the report
+            sys.unraisablehook = lambda unraisable: None
+            if _in_finalizer(frame):
+                # raising here would be dropped: try again in 20 ms, outside it
+                signal.setitimer(signal.ITIMER_REAL, 0.02)
+                return
             raise KeyboardInterrupt
 
         old = signal.signal(signal.SIGINT, handler)
+        old_alarm = signal.signal(signal.SIGALRM, handler)
         try:
             yield
         finally:
+            signal.setitimer(signal.ITIMER_REAL, 0)
             signal.signal(signal.SIGINT, old)
+            signal.signal(signal.SIGALRM, old_alarm)
 
     def interrupted(self) -> int:
         """Report an interruption with the last thing the engine said; exit status 130."""
@@ -266,3 +278,13 @@ class StatusLine:
         print(f"smtbt: interrupted after {time.perf_counter() - self.t0:.1f} s "
               f"({self.label}, {self.text})", file=sys.stderr)
         return 130
+
+
+def _in_finalizer(frame) -> bool:
+    """Whether Python code is running inside a ``__del__`` (Z3 frees its objects there), where
+    an exception is printed as "Exception ignored" and dropped."""
+    while frame is not None:
+        if frame.f_code.co_name == "__del__":
+            return True
+        frame = frame.f_back
+    return False

@@ -21,6 +21,13 @@ from dataclasses import dataclass
 
 import z3
 
+# Ctrl-C is the caller's: with Z3's own handler (``ctrl_c``, on by default) a SIGINT during a
+# query cancels it and the query returns ``unknown``, so Python never sees the interrupt and
+# the engine goes on with its next method (a lost Ctrl-C, found by tests/test_limits.py). Off,
+# the interrupt is raised as KeyboardInterrupt when the query returns; every query is short or
+# bounded by the time left.
+z3.set_param("ctrl_c", False)
+
 from ..system import System, Transition
 
 NO_EVENT_NAME = "<none>"
