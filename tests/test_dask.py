@@ -75,14 +75,14 @@ def test_dask_gives_the_local_result(cluster, counting) -> None:
 def test_dask_default_profile_and_worker_count(cluster) -> None:
     """The default profile (one child per visit) and jobs=1 (the workers' thread count) on
     dask: the serial answer."""
-    m = load_mission("alarm")
-    # One level of 5 leaves: deepening first searches alarm's 4-leaf space through
-    # (thousands of batches, each a round trip to the cluster), which is not the point here.
+    # charge: ten expansions, so ten batches, each a round trip to the cluster. alarm needs
+    # 1800 of them (60 s over the cluster against 5 s serially), which is not the point here.
+    m = load_mission("charge")
     o = SearchOptions(seed=2, width=4, deepen=False, max_leaves=5)
     serial = synthesize(m, o, check_answer=False)
     dask = synthesize(m, replace(o, backend="dask", scheduler=cluster.scheduler_address),
                       check_answer=False)
-    assert outcome(dask) == outcome(serial) and serial.found
+    assert outcome(dask) == outcome(serial) and serial.found and serial.stats.expansions > 1
 
 
 def test_dask_cli(cluster) -> None:
@@ -138,8 +138,8 @@ def test_tls_scheduler_with_dask_security_config() -> None:
     variables); without them the connection is refused with a one-line error."""
     import dask
     sec = distributed.Security.temporary()
-    o = SearchOptions(seed=2, width=4, deepen=False, max_leaves=5)   # one level, as above
-    m = load_mission("alarm")
+    o = SearchOptions(seed=2, width=4, deepen=False, max_leaves=5)   # as above
+    m = load_mission("charge")
     serial = synthesize(m, o, check_answer=False)
     with distributed.LocalCluster(n_workers=1, threads_per_worker=2, processes=False,
                                   protocol="tls", security=sec, dashboard_address=":0",
