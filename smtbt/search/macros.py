@@ -78,7 +78,7 @@ def _chain(kind: str, items: list[Tree]) -> Tree:
 def proposals(formula: L.Formula, mission: Mission, symbol: str = "Root") -> list[Tree]:
     """The macro subtrees for ``formula`` (module docstring), without duplicates; ``symbol``
     is the hole the open-ended one continues with."""
-    seq, fb = KINDS.get(mission.semantics, KINDS["paper"])
+    seq, fb = KINDS[mission.semantics]
     out: list[Tree] = []
     for achiever, names in groups(goals(formula, mission), mission):
         leaves = [Leaf(n) for n in names]

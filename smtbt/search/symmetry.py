@@ -28,6 +28,7 @@ from dataclasses import dataclass
 
 from .. import logic as L
 from ..mission import Mission
+from ..tree import Hole, Leaf, Node, Tree
 from .grammar import Grammar
 
 _INDEX = re.compile(r"^(.*?[A-Za-z_])(\d+)$|^(.*[a-z])([A-Z])$")
@@ -126,8 +127,6 @@ def _formula_key(x: L.Formula, f, conditions: frozenset[str]) -> object:
 
 
 def _grammar_key(g: Grammar, f) -> frozenset:
-    from ..tree import Hole, Leaf, Node, Tree
-
     def tree(t: Tree):
         if isinstance(t, Leaf):
             return ("l", f(t.name))

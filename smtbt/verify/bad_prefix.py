@@ -24,7 +24,7 @@ from __future__ import annotations
 from collections import deque
 
 from .. import logic as L
-from ..explore import State, stepper
+from ..explore import State
 from ..system import System
 from . import explicit as E
 
@@ -35,16 +35,14 @@ def bad_prefix(system: System, formula: L.Formula, avoid: frozenset[str] = froze
     """A shortest run prefix, none of whose events is in ``avoid``, after which every
     continuation violates ``formula``; None if there is none that this test sees (or a limit
     stopped it: no conclusion)."""
-    aut = E.negated_automaton(system, formula)
-    universal = E.universal_states(aut)
+    universal = E.universal_states(E.negated_automaton(system, formula))
     if not universal:
         return None
     try:
-        states, succ, first = E.reachable_graph(system, formula, avoid, max_states, deadline)
-    except E._Limit:
+        lg = E.labelled_graph(system, formula, avoid, max_states, deadline)
+    except E.LimitReached:
         return None
-    labels = E.Labels(E.event_names(stepper(system, E._observed(system, formula))),
-                      system.conditions, states, aut)
+    states, succ, first, aut, labels = lg.states, lg.succ, lg.first, lg.aut, lg.labels
     nq, sh = aut.size, aut.sets
     letter = labels.letter
     parent: dict[int, int] = {}

@@ -17,10 +17,11 @@ from __future__ import annotations
 
 import time
 from collections import deque
+from dataclasses import dataclass
 from typing import Callable
 
 from .. import logic as L
-from ..explore import State, stepper
+from ..explore import State, Stepper, stepper
 from ..system import System
 from .product_paths import Adjacency, lasso_in
 from .shortest import short_lasso
@@ -35,7 +36,7 @@ SHORT_LASSO = True
 SHORT_LASSO_MAX_NODES = 2_000_000
 
 
-class _Limit(Exception):
+class LimitReached(Exception):
     """A limit stopped the search: ``kind`` is "states" or "time" (also in the stats)."""
 
     def __init__(self, message: str, kind: str) -> None:
@@ -48,20 +49,15 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
     t0 = time.perf_counter()
     deadline = t0 + options.time_limit if options.time_limit else None
     try:
-        graph = _reachable(system, options.avoid, options.max_states, deadline,
-                           options.progress, _observed(system, formula))
-    except _Limit as e:
+        lg = labelled_graph(system, formula, options.avoid, options.max_states, deadline,
+                            options.progress)
+    except LimitReached as e:
         return Result(Verdict.UNKNOWN, ENGINE, seconds=time.perf_counter() - t0,
                       method="product", reason=str(e), stats={"limit": e.kind})
-    states, succ, first = graph
-    st = stepper(system, _observed(system, formula))
-    events = event_names(st)
-    conditions = system.conditions
-    aut = negated_automaton(system, formula)
+    states, aut = lg.states, lg.aut
     try:
-        found, product_size = _search(events, conditions, states, succ, first, aut,
-                                      options, deadline)
-    except _Limit as e:
+        found, product_size = _search(lg, options, deadline)
+    except LimitReached as e:
         return Result(Verdict.UNKNOWN, ENGINE, seconds=time.perf_counter() - t0,
                       method="product", reason=str(e),
                       stats={"states": len(states), "automaton_states": aut.size,
@@ -73,6 +69,7 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
                       stats=stats)
     prefix, loop = found
     run = [states[i] for i in prefix + loop]
+    st, events = lg.stepper, lg.events
     conds = st.settle(run, len(prefix))
 
     def step(k: int) -> Step:
@@ -106,10 +103,41 @@ def universal_states(aut: Tgba) -> frozenset[int]:
                      if t == q and not pos and not neg and m == everything)
 
 
-def reachable_graph(system: System, formula: L.Formula, avoid: frozenset[str],
-                    max_states: int, deadline: float | None = None):
-    """The product's system side (see :func:`_reachable`), cached on the system."""
-    return _reachable(system, avoid, max_states, deadline, None, _observed(system, formula))
+@dataclass(frozen=True)
+class LabelledGraph:
+    """The system side of the product for one spec: the reachable graph (see
+    :func:`_reachable`), the TGBA of the negated spec, the letters of the states, and the
+    stepper and event names that turn a run back into steps."""
+
+    states: list[State]
+    succ: list[list[int]]
+    first: list[int]
+    aut: Tgba
+    labels: Labels
+    stepper: Stepper
+    events: dict[int, str]
+
+
+def labelled_graph(system: System, formula: L.Formula, avoid: frozenset[str],
+                   max_states: int, deadline: float | None = None,
+                   progress: Callable[[str], None] | None = None) -> LabelledGraph:
+    """:class:`LabelledGraph` of ``system`` for ``formula``, cached on the system (the search
+    checks one system against one spec several times: bad prefixes, avoid, determined);
+    raises :class:`LimitReached` when a limit stops the graph."""
+    observe = _observed(system, formula)
+    key = ("_labelled", formula, avoid, observe)
+    cache = system.__dict__.setdefault("_explicit_cache", {})
+    hit = cache.get(key)
+    if hit is not None:
+        return hit
+    states, succ, first = _reachable(system, avoid, max_states, deadline, progress, observe)
+    st = stepper(system, observe)
+    events = event_names(st)
+    aut = negated_automaton(system, formula)
+    out = LabelledGraph(states, succ, first, aut, Labels(events, system.conditions, states, aut),
+                        st, events)
+    cache[key] = out
+    return out
 
 
 def _observed(system: System, formula: L.Formula) -> frozenset[str]:
@@ -142,7 +170,7 @@ def _reachable(system: System, avoid: frozenset[str], max_states: int, deadline:
         i = ids.get(s)
         if i is None:
             if len(states) >= max_states:
-                raise _Limit(f"more than {max_states} states (--max-states)", "states")
+                raise LimitReached(f"more than {max_states} states (--max-states)", "states")
             i = ids[s] = len(states)
             states.append(s)
             succ.append([])
@@ -158,7 +186,7 @@ def _reachable(system: System, avoid: frozenset[str], max_states: int, deadline:
         n += 1
         if n & 4095 == 0:
             if deadline is not None and time.perf_counter() > deadline:
-                raise _Limit("time limit reached while building the state space", "time")
+                raise LimitReached("time limit reached while building the state space", "time")
             if progress is not None:
                 progress(f"explicit: {len(states)} reachable states")
 
@@ -240,9 +268,7 @@ class _Unseen(dict):
         return -2
 
 
-def _search(events: dict[int, str], conditions: tuple[str, ...], states: list[State],
-            succ: list[list[int]], first: list[int], aut: Tgba, options: Options,
-            deadline: float | None):
+def _search(lg: LabelledGraph, options: Options, deadline: float | None):
     """On-the-fly emptiness check of the product (Couvreur, FM 1999: one DFS that keeps a stack
     of SCC roots with the union of the acceptance marks inside each, and stops as soon as a
     strongly connected part of the product meets every acceptance set; marks are on the
@@ -253,7 +279,7 @@ def _search(events: dict[int, str], conditions: tuple[str, ...], states: list[St
     The lasso is then made short by :func:`.shortest.short_lasso` (within the budget) or by
     breadth-first searches in the explored product.
     """
-    labels = Labels(events, conditions, states, aut)
+    states, succ, first, aut, labels = lg.states, lg.succ, lg.first, lg.aut, lg.labels
     nq = aut.size
     sh = aut.sets
     low = (1 << sh) - 1                 # the marks in a coded edge; all of them: accepting
@@ -315,10 +341,10 @@ def _search(events: dict[int, str], conditions: tuple[str, ...], states: list[St
                     num += 1
                     if num & 1023 == 0:
                         if num > limit:
-                            raise _Limit(f"more than {limit} product states (--max-states)",
+                            raise LimitReached(f"more than {limit} product states (--max-states)",
                                          "states")
                         if deadline is not None and time.perf_counter() > deadline:
-                            raise _Limit("time limit reached while exploring the product",
+                            raise LimitReached("time limit reached while exploring the product",
                                          "time")
                         if options.progress is not None:
                             options.progress(f"explicit: {num} product states")
@@ -352,7 +378,7 @@ def _search(events: dict[int, str], conditions: tuple[str, ...], states: list[St
         if found is not None:
             break
     if num > limit:
-        raise _Limit(f"more than {limit} product states (--max-states)", "states")
+        raise LimitReached(f"more than {limit} product states (--max-states)", "states")
     if found is None:
         return None, num
     path_cycle = None
