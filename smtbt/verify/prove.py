@@ -13,6 +13,12 @@
   Recursive Programs", CAV 2014) on constrained Horn clauses. On a finite system it is complete:
   without an accepting lasso a run completes at most as many rounds as there are product states
   (the engine caps ``K`` for time, so in practice it is a sound but incomplete attempt).
+  When every tick ends (:func:`ticks_are_finite`: always, for the compiled BTs), the counter
+  counts *ticks* in which a round completed, not rounds: a run has infinitely many rounds iff
+  it has infinitely many such ticks, and the ``K`` needed no longer grows with the events of a
+  tick. Under a fairness assumption on K volatile sensors (the ``sensors-K`` family of
+  ``tests/test_kliveness.py``) K = 2 then proves every member, where counting rounds needs
+  K + 1 or more, and Spacer's time grows with it.
 * SCC induction, in :mod:`.scc_induction`, shares :class:`Proof` with these.
 
 All honour ``avoid`` (runs never emit those events): then HOLDS means "no run that avoids them
@@ -28,6 +34,7 @@ import z3
 
 from .. import logic as L
 from .buchi import Buchi, translate
+from ..system import System
 from .encode import Encoding, StateVars
 from .invariants import holds_at, invariant
 from .unroll import Unrolling
@@ -145,8 +152,9 @@ def _k_induction(enc: Encoding, p: L.Formula, avoid: frozenset[str], max_k: int,
     return Proof(None, "kinduction", max_k, f"not inductive up to k = {max_k}")
 
 
-def _product(enc: Encoding, aut: Buchi, avoid: frozenset[str]):
-    """Horn clauses of the system x automaton x round counter (see the module docstring)."""
+def _product(enc: Encoding, aut: Buchi, avoid: frozenset[str], per_tick: bool):
+    """Horn clauses of the system x automaton x round counter (see the module docstring);
+    ``per_tick``: the counter counts ticks in which some round completed."""
     ctx = enc.ctx
     qbits = max(1, aut.size.bit_length())
     m = len(aut.acceptance)
@@ -155,17 +163,19 @@ def _product(enc: Encoding, aut: Buchi, avoid: frozenset[str]):
         s = enc.state(tag)
         q = _qvar(enc, f"q@{tag}", qbits)
         seen = tuple(z3.Bool(f"seen{j}@{tag}", ctx) for j in range(m))
+        pend = z3.Bool(f"pend@{tag}", ctx)
         cnt = z3.Int(f"cnt@{tag}", ctx)
-        return s, q, seen, cnt, s.all() + [q, *seen, cnt]
+        return s, q, seen, pend, cnt, s.all() + [q, *seen, pend, cnt]
 
-    a, qa, seen_a, cnt_a, xa = vec("a")
-    b, qb, seen_b, cnt_b, xb = vec("b")
+    a, qa, seen_a, pend_a, cnt_a, xa = vec("a")
+    b, qb, seen_b, pend_b, cnt_b, xb = vec("b")
     v = enc.step_vars("x")
     sorts = [e.sort() for e in xa] + [z3.BoolSort(ctx)]
     inv = z3.Function("Inv", *sorts)
     qv = lambda n: z3.BitVecVal(n, qbits, ctx)  # noqa: E731
     init_q = qv(aut.size)
-    init = z3.And(*enc.init(a), qa == init_q, *[z3.Not(x) for x in seen_a], cnt_a == 0)
+    init = z3.And(*enc.init(a), qa == init_q, *[z3.Not(x) for x in seen_a], z3.Not(pend_a),
+                  cnt_a == 0)
     pred: list[list[int]] = [[] for _ in range(aut.size)]
     for q, succ in enumerate(aut.succ):
         for r in succ:
@@ -184,9 +194,43 @@ def _product(enc: Encoding, aut: Buchi, avoid: frozenset[str]):
            for acc in aut.acceptance]
     full = z3.And(*[z3.Or(s, h) for s, h in zip(seen_a, hit)]) if m else z3.BoolVal(True, ctx)
     trans += [sb == z3.And(z3.Not(full), z3.Or(sa, h)) for sa, sb, h in zip(seen_a, seen_b, hit)]
-    trans.append(cnt_b == z3.If(full, cnt_a + 1, cnt_a))
-    extra = [*b.all(), qb, *seen_b, cnt_b, *v.choice, *v.inputs]
+    if per_tick:
+        # one count per tick in which a round completed: ``pend`` says one did in this tick
+        ends = z3.Or(*[b.pc == enc.pc_val(pc) for pc in enc.starts])
+        done = z3.Or(pend_a, full)
+        trans += [pend_b == z3.And(done, z3.Not(ends)),
+                  cnt_b == z3.If(z3.And(done, ends), cnt_a + 1, cnt_a)]
+    else:
+        trans.append(cnt_b == z3.If(full, cnt_a + 1, cnt_a))
+    extra = [*b.all(), qb, *seen_b, pend_b, cnt_b, *v.choice, *v.inputs]
     return inv, xa, xb, init, z3.And(*trans), cnt_a, extra
+
+
+def ticks_are_finite(system: System) -> bool:
+    """Every tick ends: the transitions that do not end a tick (their target is not a tick
+    start) form no cycle, so an infinite run has infinitely many ticks."""
+    inner: dict[int, set[int]] = {}
+    for t in system.transitions:
+        if not system.locations[t.target].tick_start:
+            inner.setdefault(t.source, set()).add(t.target)
+    state: dict[int, int] = {}          # 1 on the DFS stack, 2 done
+    for root in inner:
+        if root in state:
+            continue
+        state[root] = 1
+        stack = [(root, iter(inner.get(root, ())))]
+        while stack:
+            v, it = stack[-1]
+            w = next(it, None)
+            if w is None:
+                state[v] = 2
+                stack.pop()
+            elif state.get(w) == 1:
+                return False
+            elif w not in state:
+                state[w] = 1
+                stack.append((w, iter(inner.get(w, ()))))
+    return True
 
 
 def k_liveness(enc: Encoding, formula: L.Formula, avoid: frozenset[str], max_k: int = 8,
@@ -195,7 +239,7 @@ def k_liveness(enc: Encoding, formula: L.Formula, avoid: frozenset[str], max_k: 
     aut = translate(L.Not(formula), frozenset(enc.events))
     if not aut.initial:
         return Proof(True, "kliveness", 0)
-    inv, xa, xb, init, trans, cnt, extra = _product(enc, aut, avoid)
+    inv, xa, xb, init, trans, cnt, extra = _product(enc, aut, avoid, ticks_are_finite(enc.system))
     fp = z3.Fixedpoint(ctx=enc.ctx)
     fp.set(engine="spacer")
     fp.set("xform.inline_linear", False)

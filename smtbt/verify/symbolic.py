@@ -96,9 +96,28 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
                           stats={**_stats(solver, bmc.k), "proof_depth": p.depth})
         return None
 
+    tried_liveness = False
+
+    def liveness(budget: float | None) -> Result | None:
+        """k-liveness within ``budget`` seconds (the time left when None), or half the time
+        left when the caller set a limit and ``budget`` is given."""
+        now = time.perf_counter()
+        if deadline is None:
+            end = now + (budget or LIVENESS_BUDGET)
+        else:
+            end = deadline if budget is None else now + (deadline - now) / 2
+        if now >= end:
+            return None
+        say(f"kliveness: K up to {LIVENESS_K}")
+        spacer = end - now if options.solver_timeout is None else min(options.solver_timeout,
+                                                                       end - now)
+        return proved(k_liveness(enc, formula, options.avoid, LIVENESS_K, max(0.001, spacer),
+                                 end))
+
     # Cheap attempts first (no mined invariant), deeper BMC, the invariant-strengthened
-    # attempts, a deep one, the whole BMC, then k-liveness: a violated spec with a long
-    # shortest lasso pays little for proofs, and a true spec does not wait for the full BMC.
+    # attempts, a deep one (or k-liveness, when SCC induction cannot work), the whole BMC,
+    # then k-liveness: a violated spec with a long shortest lasso pays little for proofs, and
+    # a true spec does not wait for the full BMC.
     found = search(min(options.bound, PROBE))
     if found is not None:
         return found
@@ -129,6 +148,14 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
         found = search(min(options.bound, upto))
         if found is not None:
             return found
+    if strong is not None and not strong.can_go_deeper:
+        # A fair SCC with a cycle (runs that stay in it without being accepted, as under a
+        # fairness assumption): no depth proves it, k-liveness may, before the deep BMC. Not
+        # earlier: a violated spec has such a cycle too, and its lasso is often within reach.
+        tried_liveness = True
+        done = liveness(LIVENESS_BUDGET)
+        if done is not None:
+            return done
     # Paths inside a fair SCC can be long (150 events and more on the bundled missions): the
     # last attempt goes deep, before the rest of the BMC, whose unsatisfiable bounds cost more
     # (10 s of 15 on patrol over 4 positions). It gives up by itself on a pumpable cycle (a
@@ -142,12 +169,8 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
     found = search(options.bound)
     if found is not None:
         return found
-    end = deadline if deadline is not None else time.perf_counter() + LIVENESS_BUDGET
-    if time.perf_counter() < end:
-        say(f"kliveness: K up to {LIVENESS_K}")
-        done = proved(k_liveness(enc, formula, options.avoid, LIVENESS_K,
-                                 min(options.solver_timeout or LIVENESS_BUDGET,
-                                     max(0.001, end - time.perf_counter())), end))
+    if not tried_liveness:
+        done = liveness(None)
         if done is not None:
             return done
     why = "; ".join(dict.fromkeys(f"{p.method}: {p.reason}" for p in attempts))
