@@ -1,4 +1,5 @@
-"""The default engine ``auto``: explicit within a state budget, symbolic beyond it."""
+"""The default engine ``auto``: explicit within a budget of states and transitions, symbolic
+beyond it."""
 
 from __future__ import annotations
 
@@ -21,7 +22,7 @@ def test_beyond_the_budget_the_symbolic_engine_decides(monkeypatch):
     monkeypatch.setattr(auto, "BUDGET", 5)          # every system is "large" now
     held = check(system, m.spec, "auto")
     assert held.engine == "symbolic" and held.verdict is Verdict.HOLDS
-    assert held.stats["auto"][0] == "explicit: beyond 5 states"
+    assert held.stats["auto"][0] == "explicit: more than 5 states (--max-states)"
     bad = check(system, parse_spec("G !Place_s", m), "auto")
     assert bad.engine == "symbolic" and bad.verdict is Verdict.VIOLATED
     assert bad.counterexample is not None
@@ -43,3 +44,23 @@ def test_check_defaults_to_auto(capsys):
     from smtbt.cli import main
     assert main(["check", "pickup", "--bt", "(-> GotoA Pickup GotoB Place)"]) == 0
     assert "(explicit, product" in capsys.readouterr().out
+
+
+def test_many_volatile_choices_go_to_the_symbolic_engine(monkeypatch):
+    """Few states but 2^K successors each (K volatile sensors, re-chosen every tick): the
+    transition budget sends the check to the symbolic engine, which proves it."""
+    import importlib.util
+    from pathlib import Path
+    path = Path(__file__).resolve().parent.parent / "scripts" / "bench_fairness.py"
+    spec = importlib.util.spec_from_file_location("bench_fairness", path)
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    m, system = bench.sensors(6)                   # 127 states, 64 successors each
+    alone = check(system, m.spec, "explicit", Options(max_transitions=1000))
+    assert alone.verdict is Verdict.UNKNOWN and alone.stats["limit"] == "transitions"
+    assert check(system, m.spec, "explicit").stats["states"] < auto.BUDGET
+    monkeypatch.setattr(auto, "TRANSITIONS", 1000)
+    m, system = bench.sensors(6)                   # no graph cached on it
+    r = check(system, m.spec, "auto")
+    assert (r.engine, r.verdict, r.method) == ("symbolic", Verdict.HOLDS, "kliveness")
+    assert r.stats["auto"][0] == "explicit: more than 1000 transitions"

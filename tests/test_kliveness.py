@@ -3,15 +3,15 @@ number of events in a tick (the fairness family where the symbolic engine must p
 
 from __future__ import annotations
 
+import importlib.util
 import random
 from dataclasses import replace
+from pathlib import Path
 
 import pytest
 
 from randgen import random_spec, random_tree
-from smtbt.mission import load_mission, parse_mission
-from smtbt.spec import parse_spec
-from smtbt.syntax.bt import parse_tree
+from smtbt.mission import load_mission
 from smtbt.system import Transition, compile_system
 from smtbt.verify import Options, Verdict, check
 from smtbt.verify import prove
@@ -20,18 +20,12 @@ from smtbt.verify.prove import k_liveness, ticks_are_finite
 
 spot_oracle = pytest.importorskip("spot_oracle")
 
-
-def sensors(k: int):
-    """K volatile sensors; work only when none is on, and infinitely often if all are off
-    infinitely often (a fairness assumption on the environment)."""
-    ss = [f"S{i}" for i in range(1, k + 1)]
-    names = ", ".join(f'"{s}"' for s in ss)
-    anyone = "(" + " | ".join(ss) + ")"
-    m = parse_mission(f'semantics = "paper"\nname = "sensors-{k}"\nrunning_bound = 0\n'
-                      f'conditions = [{names}]\nvolatile = [{names}]\n'
-                      f'spec = ["G ({anyone} -> !Work_s)", "G F !{anyone} -> G F Work_s"]\n'
-                      '[actions.Work]\nresults = []\n', f"<sensors-{k}>")
-    return m, compile_system(m, parse_tree("(? " + " ".join(ss) + " Work)"))
+ROOT = Path(__file__).resolve().parent.parent
+_spec = importlib.util.spec_from_file_location("bench_fairness",
+                                               ROOT / "scripts" / "bench_fairness.py")
+bench_fairness = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(bench_fairness)
+sensors = bench_fairness.sensors      # the family the benchmark measures
 
 
 def test_bundled_systems_have_finite_ticks():
@@ -88,3 +82,13 @@ def test_never_proves_what_spot_refutes(names):
         proved += bool(p.proved)
         refuted += not holds
     assert proved >= 4 and refuted >= 4
+
+
+@pytest.mark.slow
+def test_the_benchmark_runs(capsys):
+    """``scripts/bench_fairness.py`` on the smallest member: both tables, the same search with
+    one and two workers (the script asserts it)."""
+    assert bench_fairness.main(["--kmin", "2", "--kmax", "2", "--runs", "1", "--synth", "2",
+                                "--limit", "60"]) == 0
+    out = capsys.readouterr().out
+    assert "| 2 | " in out and "(kliveness)" in out and "1/1" in out

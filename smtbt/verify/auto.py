@@ -1,4 +1,4 @@
-"""The default engine: explicit within a state budget, symbolic beyond it.
+"""The default engine: explicit within a budget of states and transitions, symbolic beyond.
 
 On the small and medium systems of behavior trees the explicit engine decides in milliseconds
 where a Z3 proof takes a second or more; where the state space outgrows the budget, the
@@ -19,6 +19,7 @@ from .result import Options, Result, Verdict
 
 ENGINE = "auto"
 BUDGET = 200_000         # reachable/product states the first explicit attempt may build
+TRANSITIONS = 2_000_000  # ... and system transitions computed (5 s on sensors-12)
 
 
 def check(system: System, formula: L.Formula, options: Options = Options()) -> Result:
@@ -36,13 +37,16 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
         return r
 
     budget = min(BUDGET, options.max_states)
-    r = explicit.check(system, formula, replace(options, max_states=budget))
-    if r.verdict is not Verdict.UNKNOWN or r.stats.get("limit") != "states":
+    r = explicit.check(system, formula, replace(options, max_states=budget,
+                                                max_transitions=TRANSITIONS))
+    limit = r.stats.get("limit")
+    if r.verdict is not Verdict.UNKNOWN or limit not in ("states", "transitions"):
         return done(r)
-    attempts.append(f"explicit: beyond {budget} states")
+    attempts.append(f"explicit: {r.reason}")
     from . import symbolic           # Z3 only when it is needed
     r = symbolic.check(system, formula, replace(options, time_limit=left()))
-    if r.verdict is not Verdict.UNKNOWN or budget >= options.max_states or left() == 0.0:
+    if r.verdict is not Verdict.UNKNOWN or left() == 0.0 or (
+            limit == "states" and budget >= options.max_states):    # the same limit again
         return done(r)
     attempts.append(f"symbolic: unknown ({r.reason})")
     return done(explicit.check(system, formula, replace(options, time_limit=left())))

@@ -37,7 +37,8 @@ SHORT_LASSO_MAX_NODES = 2_000_000
 
 
 class LimitReached(Exception):
-    """A limit stopped the search: ``kind`` is "states" or "time" (also in the stats)."""
+    """A limit stopped the search: ``kind`` is "states", "transitions" or "time" (also in the
+    stats)."""
 
     def __init__(self, message: str, kind: str) -> None:
         super().__init__(message)
@@ -50,7 +51,7 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
     deadline = t0 + options.time_limit if options.time_limit else None
     try:
         lg = labelled_graph(system, formula, options.avoid, options.max_states, deadline,
-                            options.progress)
+                            options.progress, options.max_transitions)
     except LimitReached as e:
         return Result(Verdict.UNKNOWN, ENGINE, seconds=time.perf_counter() - t0,
                       method="product", reason=str(e), stats={"limit": e.kind})
@@ -120,7 +121,8 @@ class LabelledGraph:
 
 def labelled_graph(system: System, formula: L.Formula, avoid: frozenset[str],
                    max_states: int, deadline: float | None = None,
-                   progress: Callable[[str], None] | None = None) -> LabelledGraph:
+                   progress: Callable[[str], None] | None = None,
+                   max_transitions: int | None = None) -> LabelledGraph:
     """:class:`LabelledGraph` of ``system`` for ``formula``, cached on the system (the search
     checks one system against one spec several times: bad prefixes, avoid, determined);
     raises :class:`LimitReached` when a limit stops the graph."""
@@ -130,7 +132,8 @@ def labelled_graph(system: System, formula: L.Formula, avoid: frozenset[str],
     hit = cache.get(key)
     if hit is not None:
         return hit
-    states, succ, first = _reachable(system, avoid, max_states, deadline, progress, observe)
+    states, succ, first = _reachable(system, avoid, max_states, deadline, progress, observe,
+                                     max_transitions)
     st = stepper(system, observe)
     events = event_names(st)
     aut = negated_automaton(system, formula)
@@ -148,7 +151,7 @@ def _observed(system: System, formula: L.Formula) -> frozenset[str]:
 
 def _reachable(system: System, avoid: frozenset[str], max_states: int, deadline: float | None,
                progress: Callable[[str], None] | None = None,
-               observe: frozenset[str] | None = None
+               observe: frozenset[str] | None = None, max_transitions: int | None = None
                ) -> tuple[list[State], list[list[int]], list[int]]:
     """Reachable states after at least one event, their successors, and the first positions.
 
@@ -185,6 +188,8 @@ def _reachable(system: System, avoid: frozenset[str], max_states: int, deadline:
         nonlocal n
         n += 1
         if n & 4095 == 0:
+            if max_transitions is not None and n > max_transitions:
+                raise LimitReached(f"more than {max_transitions} transitions", "transitions")
             if deadline is not None and time.perf_counter() > deadline:
                 raise LimitReached("time limit reached while building the state space", "time")
             if progress is not None:

@@ -84,6 +84,9 @@ class Options:
     bound: int = 40                       # symbolic: deepest BMC unrolling
     solver_timeout: float | None = None   # seconds per solver query
     max_states: int = 2_000_000           # explicit: product states before giving up
+    # explicit: system transitions (successors computed) before giving up, None: no limit;
+    # ``auto`` sets it, since 2^K volatile choices per tick cost time without many states
+    max_transitions: int | None = None
     time_limit: float | None = None       # seconds for the whole check
     # explicit: recompute a short lasso once a violation is found (the repair's loop, which
     # only needs some counterexample, turns it off on large products)

@@ -38,7 +38,8 @@ PROBE = 12            # BMC depth explored before the first proof attempt
 DEEP_SCC = 1024       # the last strengthened SCC induction goes this deep, within ...
 SCC_BUDGET = 5.0      # ... these seconds (half the time left when the caller sets a limit)
 LIVENESS_K = 12       # largest K tried by k-liveness (within LIVENESS_BUDGET)
-LIVENESS_BUDGET = 3.0  # seconds for k-liveness when the caller gives no time limit
+LIVENESS_BUDGET = 3.0  # seconds for k-liveness when the caller gives no time limit ...
+STUCK_BUDGET = 30.0    # ... and when SCC induction cannot work, so that it is the last hope
 
 
 def check(system: System, formula: L.Formula, options: Options = Options()) -> Result:
@@ -152,8 +153,9 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
         # A fair SCC with a cycle (runs that stay in it without being accepted, as under a
         # fairness assumption): no depth proves it, k-liveness may, before the deep BMC. Not
         # earlier: a violated spec has such a cycle too, and its lasso is often within reach.
+        # (sensors-12 takes Spacer 16 s: scripts/bench_fairness.py)
         tried_liveness = True
-        done = liveness(LIVENESS_BUDGET)
+        done = liveness(STUCK_BUDGET)
         if done is not None:
             return done
     # Paths inside a fair SCC can be long (150 events and more on the bundled missions): the
