@@ -38,7 +38,7 @@ PROBE = 12            # BMC depth explored before the first proof attempt
 DEEP_SCC = 1024       # the last strengthened SCC induction goes this deep, within ...
 SCC_BUDGET = 5.0      # ... these seconds (half the time left when the caller sets a limit)
 LIVENESS_K = 12       # largest K tried by k-liveness (within LIVENESS_BUDGET)
-LIVENESS_BUDGET = 3.0  # seconds for k-liveness when the caller gives no time limit ...
+LIVENESS_BUDGET = 3.0  # seconds for k-liveness (within the caller's time limit) ...
 STUCK_BUDGET = 30.0    # ... and when SCC induction cannot work, so that it is the last hope
 
 
@@ -97,16 +97,10 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
                           stats={**_stats(solver, bmc.k), "proof_depth": p.depth})
         return None
 
-    tried_liveness = False
-
-    def liveness(budget: float | None) -> Result | None:
-        """k-liveness within ``budget`` seconds (the time left when None), or half the time
-        left when the caller set a limit and ``budget`` is given."""
+    def liveness(budget: float) -> Result | None:
+        """k-liveness for ``budget`` seconds, and not past the caller's deadline."""
         now = time.perf_counter()
-        if deadline is None:
-            end = now + (budget or LIVENESS_BUDGET)
-        else:
-            end = deadline if budget is None else now + (deadline - now) / 2
+        end = now + budget if deadline is None else min(deadline, now + budget)
         if now >= end:
             return None
         say(f"kliveness: K up to {LIVENESS_K}")
@@ -116,9 +110,8 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
                                  end))
 
     # Cheap attempts first (no mined invariant), deeper BMC, the invariant-strengthened
-    # attempts, a deep one (or k-liveness, when SCC induction cannot work), the whole BMC,
-    # then k-liveness: a violated spec with a long shortest lasso pays little for proofs, and
-    # a true spec does not wait for the full BMC.
+    # attempts, a deep one, the whole BMC, then k-liveness: a violated spec with a long
+    # shortest lasso pays little for proofs, and a true spec does not wait for the full BMC.
     found = search(min(options.bound, PROBE))
     if found is not None:
         return found
@@ -149,15 +142,18 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
         found = search(min(options.bound, upto))
         if found is not None:
             return found
-    if strong is not None and not strong.can_go_deeper:
-        # A fair SCC with a cycle (runs that stay in it without being accepted, as under a
-        # fairness assumption): no depth proves it, k-liveness may, before the deep BMC. Not
-        # earlier: a violated spec has such a cycle too, and its lasso is often within reach.
-        # (sensors-12 takes Spacer 16 s: scripts/bench_fairness.py)
-        tried_liveness = True
-        done = liveness(STUCK_BUDGET)
+    stuck = strong is not None and not strong.can_go_deeper
+    retry = True
+    if stuck:
+        # Both SCC induction attempts gave up on a pumpable cycle (runs that stay in a fair
+        # SCC without being accepted, as under a fairness assumption): no depth proves the
+        # spec. A short k-liveness attempt now, before the BMC to the full bound (the deep
+        # unsatisfiable bounds cost seconds on many volatile inputs); a longer one after it.
+        done = liveness(LIVENESS_BUDGET)
         if done is not None:
             return done
+        last = attempts[-1]
+        retry = not (last.method == "kliveness" and last.reason.startswith("no invariant"))
     # Paths inside a fair SCC can be long (150 events and more on the bundled missions): the
     # last attempt goes deep, before the rest of the BMC, whose unsatisfiable bounds cost more
     # (10 s of 15 on patrol over 4 positions). It gives up by itself on a pumpable cycle (a
@@ -171,8 +167,11 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
     found = search(options.bound)
     if found is not None:
         return found
-    if not tried_liveness:
-        done = liveness(None)
+    # k-liveness last, after the whole BMC: a violated spec's lasso is cheaper to find. Where
+    # SCC induction is stuck it is the only method left, so it gets longer (sensors-12 takes
+    # Spacer 16 s: scripts/bench_fairness.py).
+    if retry:
+        done = liveness(STUCK_BUDGET if stuck else LIVENESS_BUDGET)
         if done is not None:
             return done
     why = "; ".join(dict.fromkeys(f"{p.method}: {p.reason}" for p in attempts))
