@@ -39,7 +39,8 @@ DEEP_SCC = 1024       # the last strengthened SCC induction goes this deep, with
 SCC_BUDGET = 5.0      # ... these seconds (half the time left when the caller sets a limit)
 LIVENESS_K = 12       # largest K tried by k-liveness (within LIVENESS_BUDGET)
 LIVENESS_BUDGET = 3.0  # seconds for k-liveness (within the caller's time limit) ...
-STUCK_BUDGET = 30.0    # ... and when SCC induction cannot work, so that it is the last hope
+EARLY_K = 4            # ... and, up to this K, when SCC induction cannot work:
+STUCK_BUDGET = 60.0    # it is the last hope then (sensors-14 takes Spacer 37 s)
 
 
 def check(system: System, formula: L.Formula, options: Options = Options()) -> Result:
@@ -97,17 +98,16 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
                           stats={**_stats(solver, bmc.k), "proof_depth": p.depth})
         return None
 
-    def liveness(budget: float) -> Result | None:
-        """k-liveness for ``budget`` seconds, and not past the caller's deadline."""
+    def liveness(budget: float, max_k: int = LIVENESS_K) -> Result | None:
+        """k-liveness up to ``max_k`` for ``budget`` seconds, not past the caller's deadline."""
         now = time.perf_counter()
         end = now + budget if deadline is None else min(deadline, now + budget)
         if now >= end:
             return None
-        say(f"kliveness: K up to {LIVENESS_K}")
+        say(f"kliveness: K up to {max_k}")
         spacer = end - now if options.solver_timeout is None else min(options.solver_timeout,
                                                                        end - now)
-        return proved(k_liveness(enc, formula, options.avoid, LIVENESS_K, max(0.001, spacer),
-                                 end))
+        return proved(k_liveness(enc, formula, options.avoid, max_k, max(0.001, spacer), end))
 
     # Cheap attempts first (no mined invariant), deeper BMC, the invariant-strengthened
     # attempts, a deep one, the whole BMC, then k-liveness: a violated spec with a long
@@ -118,6 +118,7 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
     inv = is_invariant(formula)
     depth = max(options.bound, PROBE)
     strong: SccInduction | None = None   # the strengthened attempt, resumed below
+    stuck = False                        # an attempt found a pumpable cycle
 
     # (strengthened?, SCC induction depth, BMC depth afterwards)
     for strengthen, scc_depth, upto in ((False, 2 * PROBE, PROBE), (True, 64, 2 * PROBE)):
@@ -139,21 +140,10 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
         done = proved(attempt.attempt(scc_depth, deadline, say))
         if done is not None:
             return done
+        stuck = stuck or not attempt.can_go_deeper
         found = search(min(options.bound, upto))
         if found is not None:
             return found
-    stuck = strong is not None and not strong.can_go_deeper
-    retry = True
-    if stuck:
-        # Both SCC induction attempts gave up on a pumpable cycle (runs that stay in a fair
-        # SCC without being accepted, as under a fairness assumption): no depth proves the
-        # spec. A short k-liveness attempt now, before the BMC to the full bound (the deep
-        # unsatisfiable bounds cost seconds on many volatile inputs); a longer one after it.
-        done = liveness(LIVENESS_BUDGET)
-        if done is not None:
-            return done
-        last = attempts[-1]
-        retry = not (last.method == "kliveness" and last.reason.startswith("no invariant"))
     # Paths inside a fair SCC can be long (150 events and more on the bundled missions): the
     # last attempt goes deep, before the rest of the BMC, whose unsatisfiable bounds cost more
     # (10 s of 15 on patrol over 4 positions). It gives up by itself on a pumpable cycle (a
@@ -164,16 +154,23 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
         done = proved(strong.attempt(DEEP_SCC, end, say))
         if done is not None:
             return done
+        stuck = stuck or not strong.can_go_deeper
+    if stuck:
+        # An SCC induction attempt gave up on a pumpable cycle (runs that stay in a fair SCC
+        # without being accepted, as under a fairness assumption): likely no depth proves the
+        # spec. k-liveness with a small K, before the BMC to the full bound (its deep
+        # unsatisfiable bounds cost seconds on many volatile inputs: 52 s on sensors-14). A
+        # violated spec has such a cycle too: K <= 4 costs it 0.24 s (median; 1.9 s at most on
+        # 52 random violated pairs) where K <= 12 costs 3 s (35 s at most).
+        done = liveness(STUCK_BUDGET, EARLY_K)
+        if done is not None:
+            return done
     found = search(options.bound)
     if found is not None:
         return found
-    # k-liveness last, after the whole BMC: a violated spec's lasso is cheaper to find. Where
-    # SCC induction is stuck it is the only method left, so it gets longer (sensors-12 takes
-    # Spacer 16 s: scripts/bench_fairness.py).
-    if retry:
-        done = liveness(STUCK_BUDGET if stuck else LIVENESS_BUDGET)
-        if done is not None:
-            return done
+    done = liveness(LIVENESS_BUDGET)
+    if done is not None:
+        return done
     why = "; ".join(dict.fromkeys(f"{p.method}: {p.reason}" for p in attempts))
     return unknown(f"no counterexample up to bound {bmc.k} and no proof ({why})")
 
