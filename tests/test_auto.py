@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+import bench_scripts
 from catalog import compiled
 from smtbt.spec import parse_spec
 from smtbt.verify import Options, Verdict, auto, check
@@ -49,12 +50,7 @@ def test_check_defaults_to_auto(capsys):
 def test_many_volatile_choices_go_to_the_symbolic_engine(monkeypatch):
     """Few states but 2^K successors each (K volatile sensors, re-chosen every tick): the
     transition budget sends the check to the symbolic engine, which proves it."""
-    import importlib.util
-    from pathlib import Path
-    path = Path(__file__).resolve().parent.parent / "scripts" / "bench_fairness.py"
-    spec = importlib.util.spec_from_file_location("bench_fairness", path)
-    bench = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(bench)
+    bench = bench_scripts.load("bench_fairness")
     m, system = bench.sensors(6)                   # 127 states, 64 successors each
     alone = check(system, m.spec, "explicit", Options(max_transitions=1000))
     assert alone.verdict is Verdict.UNKNOWN and alone.stats["limit"] == "transitions"

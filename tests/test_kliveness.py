@@ -3,13 +3,12 @@ number of events in a tick (the fairness family where the symbolic engine must p
 
 from __future__ import annotations
 
-import importlib.util
 import random
 from dataclasses import replace
-from pathlib import Path
 
 import pytest
 
+import bench_scripts
 from randgen import random_spec, random_tree
 from smtbt.mission import load_mission
 from smtbt.system import Transition, compile_system
@@ -20,11 +19,7 @@ from smtbt.verify.prove import k_liveness, ticks_are_finite
 
 spot_oracle = pytest.importorskip("spot_oracle")
 
-ROOT = Path(__file__).resolve().parent.parent
-_spec = importlib.util.spec_from_file_location("bench_fairness",
-                                               ROOT / "scripts" / "bench_fairness.py")
-bench_fairness = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(bench_fairness)
+bench_fairness = bench_scripts.load("bench_fairness")
 sensors = bench_fairness.sensors      # the family the benchmark measures
 
 

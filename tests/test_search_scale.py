@@ -4,14 +4,12 @@ bound is too small; the portfolio's winning seed reproduces alone; the families 
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import random
 import signal
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import pytest
 
@@ -26,21 +24,11 @@ from smtbt.system import compile_system
 from smtbt.tree import leaves, to_text
 from smtbt.verify import Verdict, check
 
+import bench_scripts
 from randgen import random_spec, random_tree
 from spin_oracle import spin_available, spin_verdicts
 
-ROOT = Path(__file__).resolve().parents[1]
-
-
-def _bench():
-    spec = importlib.util.spec_from_file_location("bench_scale", ROOT / "scripts" / "bench_scale.py")
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules["bench_scale"] = mod          # dataclasses look their module up
-    spec.loader.exec_module(mod)
-    return mod
-
-
-B = _bench()
+B = bench_scripts.load("bench_scale")
 
 
 def size(tree) -> int:

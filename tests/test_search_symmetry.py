@@ -4,11 +4,8 @@ and searches with them prove the same sizes empty and find answers of the same s
 
 from __future__ import annotations
 
-import importlib.util
 import itertools
 import random
-import sys
-from pathlib import Path
 
 import pytest
 
@@ -22,20 +19,10 @@ from smtbt.syntax.bt import parse_tree
 from smtbt.system import compile_system
 from smtbt.tree import Leaf, Node, Tree, leaves, to_text
 
+import bench_scripts
 from randgen import random_tree
 
-ROOT = Path(__file__).resolve().parents[1]
-
-
-def _bench():
-    spec = importlib.util.spec_from_file_location("bench_scale", ROOT / "scripts" / "bench_scale.py")
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules["bench_scale"] = mod
-    spec.loader.exec_module(mod)
-    return mod
-
-
-B = _bench()
+B = bench_scripts.load("bench_scale")
 
 
 def _rename(t: Tree, perm: dict[str, str]) -> Tree:

@@ -33,8 +33,8 @@ from dataclasses import dataclass
 import z3
 
 from .. import logic as L
-from .buchi import Buchi, translate
 from ..system import System
+from .buchi import Buchi, translate
 from .encode import Encoding, StateVars
 from .invariants import holds_at, invariant
 from .unroll import Unrolling
@@ -209,28 +209,10 @@ def _product(enc: Encoding, aut: Buchi, avoid: frozenset[str], per_tick: bool):
 def ticks_are_finite(system: System) -> bool:
     """Every tick ends: the transitions that do not end a tick (their target is not a tick
     start) form no cycle, so an infinite run has infinitely many ticks."""
-    inner: dict[int, set[int]] = {}
-    for t in system.transitions:
-        if not system.locations[t.target].tick_start:
-            inner.setdefault(t.source, set()).add(t.target)
-    state: dict[int, int] = {}          # 1 on the DFS stack, 2 done
-    for root in inner:
-        if root in state:
-            continue
-        state[root] = 1
-        stack = [(root, iter(inner.get(root, ())))]
-        while stack:
-            v, it = stack[-1]
-            w = next(it, None)
-            if w is None:
-                state[v] = 2
-                stack.pop()
-            elif state.get(w) == 1:
-                return False
-            elif w not in state:
-                state[w] = 1
-                stack.append((w, iter(inner.get(w, ()))))
-    return True
+    import networkx as nx                # only here: the package starts without it
+    inner = nx.DiGraph((t.source, t.target) for t in system.transitions
+                       if not system.locations[t.target].tick_start)
+    return nx.is_directed_acyclic_graph(inner)
 
 
 def k_liveness(enc: Encoding, formula: L.Formula, avoid: frozenset[str], max_k: int = 8,
