@@ -42,6 +42,10 @@ class _Fast:
     set_: int
     event: int
     script: object = None  # the transition's Effect (smtbt.script.effects), evaluated in fire
+    # the system's data atoms (System.derived): (bit, Effect) and their mask, recomputed in
+    # fire from the values after the event
+    derive: tuple = ()
+    dmask: int = 0
 
 
 @dataclass(frozen=True, slots=True)
@@ -141,7 +145,10 @@ class Stepper:
             for i, add, k in f.updates:
                 lst[i] = lst[i] + k if add else k
             vals = tuple(lst)
-        return (f.tr.target, (c & ~f.clear) | f.set_, vals, f.event)
+        c = (c & ~f.clear) | f.set_
+        if f.derive:
+            c = (c & ~f.dmask) | sum(b for b, e in f.derive if e.apply(vals) is not None)
+        return (f.tr.target, c, vals, f.event)
 
     def _lazy_successors(self, state: State) -> Iterator[tuple[Transition, State]]:
         pc, conds, vals, ev = state
@@ -210,6 +217,8 @@ def _full(system: System) -> Stepper:
     idx = {c: i for i, c in enumerate(system.conditions)}
     eidx = {e: i for i, e in enumerate(system.events)}
     table = []
+    derive = tuple((1 << idx[c], e) for c, e in system.derived)
+    dmask = sum(b for b, _ in derive)
     for pc in range(len(system.locations)):
         row = []
         for t in system.outgoing(pc):
@@ -220,7 +229,7 @@ def _full(system: System) -> Stepper:
             tests = tuple((i, TEST_OPS[op], k) for i, op, k in t.guard.tests)
             updates = tuple((i, op == "+", k) for i, op, k in t.updates)
             row.append(_Fast(t, mask, want, t.guard.holds, tests, updates, clear, set_,
-                             eidx[t.event], t.script))
+                             eidx[t.event], t.script, derive, dmask))
         table.append(tuple(row))
     vbits = tuple(1 << idx[c] for c in system.volatile)
     starts = tuple(loc.tick_start for loc in system.locations)

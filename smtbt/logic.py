@@ -2,11 +2,14 @@
 
 Atoms are names: an event (``GotoA_s``, ``unknown``) or a condition (a state atom). Which is
 which is decided against a mission by :mod:`smtbt.spec`. Positions of atoms are kept for error
-messages and take no part in equality.
+messages and take no part in equality. A *data atom* (issue 18) is a name that starts with
+``{``: a BT.CPP script expression over the blackboard, ``{battery < 20}`` or
+``{battery} < 20`` (:func:`is_data`, :func:`data_script`), a state proposition.
 """
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from typing import Iterator, Union
 
@@ -87,6 +90,28 @@ def Until(a: Formula, b: Formula) -> Binary:
 
 def Release(a: Formula, b: Formula) -> Binary:
     return Binary("R", a, b)
+
+
+_PIECES = re.compile(r"""'[^']*'|"[^"]*"|\s+|[^\s'"]+|['"]""")
+
+
+def is_data(name: str) -> bool:
+    """Whether an atom's name is a data atom (a script expression in braces)."""
+    return name.startswith("{")
+
+
+def data_name(text: str) -> str:
+    """The atom name of a data atom's source text: white space outside quotes made one blank,
+    the ends stripped (so that printing and parsing again gives the same atom)."""
+    return "".join(" " if p.isspace() else p for p in _PIECES.findall(text.strip()))
+
+
+def data_script(text: str) -> str:
+    """The script a data atom's text stands for: its braces (outside quotes) made parentheses,
+    so ``{battery} < 20`` is ``(battery) < 20``; the same length, so an offset in the script is
+    one in the text."""
+    return "".join(p if p[:1] in "'\"" else p.replace("{", "(").replace("}", ")")
+                   for p in _PIECES.findall(text))
 
 
 def subformulas(f: Formula) -> Iterator[Formula]:

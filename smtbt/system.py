@@ -125,6 +125,12 @@ class System:
     # (index into ``initial``, values); replay tests set BT.CPP's blackboard from them
     initial_starts: tuple[tuple[int, tuple[int, ...]], ...] = field(
         default=(), compare=False, repr=False)
+    # the data atoms of a spec (issue 18; :func:`smtbt.spec.with_data_atoms`): conditions whose
+    # value after each event is a function of the blackboard variables, as (condition, Effect
+    # of one ScriptCondition step wanting ``true``: the atom holds where ``apply`` is not
+    # None). No transition sets them; they start false (the state before the first event is
+    # not a position); every engine recomputes them from the values after each event
+    derived: tuple[tuple[str, Effect], ...] = ()
     # what engines derive from the system and keep (see :mod:`smtbt.memo`)
     memo: Memo = field(default_factory=Memo, init=False, compare=False, repr=False)
 

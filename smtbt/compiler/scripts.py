@@ -32,12 +32,7 @@ def _where(t: Leaf | Node, source: str | None) -> dict:
             "column": pos.column if pos else None}
 
 
-def _assigns(e) -> bool:
-    if isinstance(e, A.Assign):
-        return True
-    return any(_assigns(getattr(e, f)) for f in ("operand", "left", "right", "cond", "then",
-                                                   "else_") if hasattr(e, f)) or \
-        any(_assigns(o) for o in getattr(e, "operands", ()))
+_assigns = A.assigns
 
 
 def prepare(mission: Mission, t: Leaf | Node,

@@ -99,3 +99,14 @@ def names(expr: "Expr | Script") -> frozenset[str]:
     if isinstance(expr, Conditional):
         return names(expr.cond) | names(expr.then) | names(expr.else_)
     return names(expr.target) | names(expr.value)
+
+
+def assigns(expr: "Expr | Script") -> bool:
+    """Whether an assignment occurs anywhere in ``expr``."""
+    if isinstance(expr, Script):
+        return any(assigns(s) for s in expr.statements)
+    if isinstance(expr, Assign):
+        return True
+    return any(assigns(getattr(expr, f)) for f in ("operand", "left", "right", "cond", "then",
+                                                     "else_") if hasattr(expr, f)) or \
+        any(assigns(o) for o in getattr(expr, "operands", ()))

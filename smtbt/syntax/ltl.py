@@ -6,12 +6,17 @@ from lark import Token, Transformer
 
 from .. import logic as L
 from ..errors import SyntaxError_
+from ..script import ScriptSyntaxError, parse_script
 from ..tree import Pos
 from .common import MAX_NESTING, parse_with, too_deep
 from .hints import formula_hint
 
 
 class _ToFormula(Transformer):
+    def __init__(self, source: str | None = None) -> None:
+        super().__init__()
+        self.source = source
+
     def true(self, _):
         return L.TRUE
 
@@ -21,6 +26,24 @@ class _ToFormula(Transformer):
     def atom(self, children: list[Token]):
         t = children[0]
         return L.Atom(str(t), Pos(t.line, t.column))
+
+    def data(self, children: list[Token]):
+        """A data atom: its script parsed here, so that a syntax error names the column inside
+        the spec (the script is the token with braces made parentheses, of the same length)."""
+        t = children[0]
+        try:
+            parse_script(L.data_script(str(t)))
+        except ScriptSyntaxError as e:
+            before = str(t)[:e.offset]
+            line = t.line + before.count("\n")
+            column = (t.column + e.offset if "\n" not in before
+                      else len(before) - before.rfind("\n"))
+            reason = e.reason
+            if str(t)[e.offset:e.offset + 1] in ("{", "}"):
+                reason = reason.replace("'('", "'{'").replace("')'", "'}'")
+            raise SyntaxError_(f"in the data atom {str(t)!r}: {reason}", source=self.source,
+                               line=line, column=column) from None
+        return L.Atom(L.data_name(str(t)), Pos(t.line, t.column))
 
     def not_(self, c):
         return L.Not(c[0])
@@ -55,7 +78,7 @@ class _ToFormula(Transformer):
 def parse_formula(text: str, source: str | None = None) -> L.Formula:
     """Parse an LTL formula; raises :class:`smtbt.errors.SyntaxError_` with line and column."""
     try:
-        f = parse_with("ltl.lark", text, _ToFormula().transform, "formula", source)
+        f = parse_with("ltl.lark", text, _ToFormula(source).transform, "formula", source)
     except SyntaxError_ as e:
         hint = formula_hint(text)
         if not hint:

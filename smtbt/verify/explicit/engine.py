@@ -23,6 +23,7 @@ from typing import Callable
 
 from ... import logic as L
 from ...explore import State, Stepper, stepper
+from ...spec import with_data_atoms
 from ...ltl.tgba import Tgba, automaton
 from ...system import System
 from ..result import Lasso, Options, Result, Step, Verdict
@@ -127,7 +128,9 @@ def labelled_graph(system: System, formula: L.Formula, avoid: frozenset[str],
                    max_transitions: int | None = None) -> LabelledGraph:
     """:class:`LabelledGraph` of ``system`` for ``formula``, cached on the system (the search
     checks one system against one spec several times: bad prefixes, avoid, determined);
-    raises :class:`LimitReached` when a limit stops the graph."""
+    raises :class:`LimitReached` when a limit stops the graph. The spec's data atoms become
+    conditions of the system (:func:`smtbt.spec.with_data_atoms`)."""
+    system = with_data_atoms(system, formula)
     observe = _observed(system, formula)
     key = ("_labelled", formula, avoid, observe)
     cache = system.memo.table("explicit")

@@ -240,6 +240,12 @@ class Encoding:
                 setters[i].append(x)
                 parts.append(t.conds[i] if val else z3.Not(t.conds[i]))
             out.append(or_any(self.ctx, [z3.Not(x), and_all(self.ctx, parts)]))
+        for name, effect in sysm.derived:      # data atoms: a function of the new values
+            i = self.cond_index[name]
+            g, _ = scripts.encode(effect, self.ctx, dict(enumerate(t.ctrs)),
+                                  dict(enumerate(self.var_bits)))
+            out.append(t.conds[i] == g)
+            setters[i].append(z3.BoolVal(True, self.ctx))
         for i, xs in enumerate(setters):        # frame: conditions no chosen event writes
             out.append(or_any(self.ctx, [*xs, t.conds[i] == eff[i]]))
         for group in self.shared:     # transitions alike in source and event: one at a time

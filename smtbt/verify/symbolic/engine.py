@@ -27,6 +27,7 @@ from dataclasses import replace
 import z3
 
 from ... import logic as L
+from ...spec import with_data_atoms
 from ...system import System
 from ..result import Options, Result, Verdict
 from .bmc import LassoBMC
@@ -52,6 +53,7 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
     """Decide ``system |= formula``: VIOLATED with a shortest lasso, HOLDS with a proof, or
     UNKNOWN with the reason."""
     t0 = time.perf_counter()
+    system = with_data_atoms(system, formula)     # the spec's data atoms: derived conditions
     key = (formula, options.avoid, options.bound, options.solver_timeout)
     cache = system.memo.table("symbolic")
     if key in cache:

@@ -258,7 +258,11 @@ def reset() -> None:
 
 
 def check(system: System, formula: L.Formula, options: Options = Options()) -> Result:
-    """:func:`.engine.check` on a shared solver: the same verdict, a shortest lasso."""
+    """:func:`.engine.check` on a shared solver: the same verdict, a shortest lasso. A spec
+    with data atoms goes to the fresh engine (the shared templates know no derived
+    conditions)."""
+    if any(L.is_data(a.name) for a in L.atoms(formula)):
+        return engine.check(system, formula, options)
     t0 = time.perf_counter()
     key = (formula, options.avoid, options.bound, options.solver_timeout)
     cache = system.memo.table("incremental")

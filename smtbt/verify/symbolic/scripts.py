@@ -50,14 +50,14 @@ class V:
 def refusal(system: System) -> str | None:
     """Why the symbolic engine cannot encode the system's scripts, or None."""
     ctx = z3.Context()
-    for tr in system.transitions:
-        if tr.script is not None:
-            try:
-                _Steps(tr.script, ctx, {i: z3.BitVec(f"v{i}", 32, ctx)
-                                        for _, i, _ in tr.script.vars}).run()
-            except Refused as e:
-                return (f"the symbolic engine does not encode {e} in a script exactly: use "
-                        f"--engine explicit")
+    effects = [(tr.script, "a script") for tr in system.transitions if tr.script is not None]
+    effects += [(e, f"the data atom {name}") for name, e in system.derived]
+    for effect, where in effects:
+        try:
+            _Steps(effect, ctx, {i: z3.BitVec(f"v{i}", 32, ctx) for _, i, _ in effect.vars}).run()
+        except Refused as e:
+            return (f"the symbolic engine does not encode {e} in {where} exactly: use "
+                    f"--engine explicit")
     return None
 
 
