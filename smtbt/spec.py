@@ -88,6 +88,17 @@ def parse_spec(text: str, mission: Mission, source: str | None = None) -> L.Form
     return f
 
 
+def refuse_data(formula: L.Formula, what: str, source: str | None = None) -> None:
+    """A refusal where ``what`` cannot read a spec's data atoms (yet), naming the atom, at
+    its line and column in the spec text ``source`` where the caller gives one."""
+    for a in L.atoms(formula):
+        if L.is_data(a.name):
+            raise CompileError(f"{what} does not read data atoms ({a.name}) yet: check the "
+                               f"spec with smtbt check", source=source,
+                               line=a.pos.line if a.pos and source else None,
+                               column=a.pos.column if a.pos and source else None)
+
+
 def with_data_atoms(system: System, formula: L.Formula) -> System:
     """``system`` with the data atoms of ``formula`` as derived conditions (``System.derived``),
     or ``system`` itself when the formula has none (cached on the system per set of atoms).

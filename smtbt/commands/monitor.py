@@ -8,7 +8,7 @@ from pathlib import Path
 
 from .. import logic as L
 from ..errors import SmtbtError
-from ..spec import parse_spec
+from ..spec import parse_spec, refuse_data
 from .arguments import SPEC_AT, add_mission_arg, file_name
 from .inputs import mission_of, spec_arg
 
@@ -31,9 +31,11 @@ def run(args: argparse.Namespace) -> int:
     mission = mission_of(args)
     if args.spec:
         text, source = spec_arg(args.spec, mission)
-        formula = parse_spec(text, mission, source or "--spec")
+        source = source or "--spec"
+        formula = parse_spec(text, mission, source)
     else:
         formula = mission.spec
+    refuse_data(formula, "smtbt monitor", source if args.spec else None)
     if not args.output.endswith(".py"):
         raise SmtbtError(f"{args.output}: the monitor is a Python module: name it *.py")
     try:

@@ -10,6 +10,7 @@ import importlib
 
 from .. import logic as L
 from ..errors import SmtbtError
+from ..spec import refuse_data
 from ..system import ACTION, CONDITION, HOLE, Location, System
 
 __all__ = ["EXPORTERS", "SCRIPTED", "export", "leaf_locations", "refuse_scripts"]
@@ -31,6 +32,7 @@ def export(format: str, system: System, formula: L.Formula) -> str:
         raise SmtbtError(f"unknown export format {format!r} "
                          f"(valid: {', '.join(sorted(EXPORTERS))})")
     if format not in SCRIPTED:
+        refuse_data(formula, f"the {format} export")
         refuse_scripts(system, f"the {format} export")
     return importlib.import_module(EXPORTERS[format]).export(system, formula)
 

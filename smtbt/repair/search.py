@@ -28,6 +28,7 @@ from .. import logic as L
 from ..errors import SmtbtError
 from ..limits import LimitReached, seconds_text
 from ..mission import Mission
+from ..spec import refuse_data
 from ..search.prune import missing_nodes
 from ..compiler import compile_system
 from ..tree import Tree
@@ -279,6 +280,7 @@ def repair(mission: Mission, tree: Tree, formula: L.Formula | None = None,
     mission, spec, tree and options, else
     :class:`~smtbt.search.checkpoint_file.CheckpointError`)."""
     formula = formula if formula is not None else mission.spec
+    refuse_data(formula, "smtbt repair")
     r = Repairer(mission, tree, formula, options, progress, stop)
     saver = data = None
     if checkpoint is not None or resume is not None:

@@ -20,6 +20,7 @@ from typing import Callable
 from .. import logic as L
 from ..errors import SmtbtError
 from ..mission import Mission
+from ..spec import refuse_data
 from ..tree import Tree, to_text
 from ..verify import Verdict
 from .deepen import deepen, search_grammar
@@ -88,6 +89,7 @@ def synthesize(mission: Mission, options: SearchOptions = SearchOptions(),
     engine gets what is left, at least ``MIN_REVERIFY`` seconds)."""
     t_start = time.perf_counter()
     formula = formula if formula is not None else mission.spec
+    refuse_data(formula, "smtbt synth")
     grammar = search_grammar(mission, options, grammar_path, formula)
     seed: int | None = options.seed
     runs: tuple[dict, ...] = ()
