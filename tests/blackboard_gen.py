@@ -94,6 +94,12 @@ def _truth(rng: random.Random, board) -> str:
     return atom
 
 
+def random_condition(rng: random.Random, board) -> str:
+    """A random condition over the board, as ScriptCondition nodes get (the specs' data atoms
+    of tests/reference/test_data_specs.py)."""
+    return _truth(rng, board)
+
+
 def _assignment(rng: random.Random, board) -> str:
     name, t, table = rng.choice(board)
     r = rng.random()
