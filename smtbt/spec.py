@@ -12,6 +12,7 @@ the engines compute from the variables after each event (docs/semantics.md, read
 
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 
 from . import logic as L
@@ -45,12 +46,11 @@ def _check_data(a: L.Atom, mission: Mission, source: str | None) -> None:
         raise fail("a data atom reads the blackboard, and the mission has no [blackboard] "
                    "(declare its variables there, e.g. battery = { type = \"int\", min = 0, "
                    "max = 100 }; btcpp only)")
-    script = data_script(a.name)
-    if len(script.statements) > 1:
-        raise fail("a data atom is one expression (no ';')", ";")
+    script = data_script(a.name)     # one expression: in parentheses, ';' does not parse
     if A.assigns(script):
+        op = re.search(r":=|\+=|-=|\*=|/=|(?<![=!<>])=(?!=)", a.name)
         raise fail("a data atom only reads the blackboard: no assignment (write == to "
-                   "compare)", "=")
+                   "compare)", op.group() if op else "")
     declared = {d.name for d in mission.blackboard}
     names_enum = enums(mission.blackboard)
     for name in sorted(A.names(script)):
