@@ -44,7 +44,8 @@ def board_json(system: System | None, step: Step) -> dict[str, object] | None:
     out: dict[str, object] = {}
     for d in system.mission.blackboard:
         i = step.counters[names.index(d.name)]
-        out[d.name] = bool(i) if d.type == "bool" else d.values[i]
+        out[d.name] = None if i == d.unset_index else bool(i) if d.type == "bool" \
+            else d.values[i]
     return out
 
 

@@ -27,7 +27,7 @@ from ..tree import Hole, Node, Tree
 from .flow import End, Run
 from .instances import Builder, Inst, where
 from .paths import Infeasible, Path, TooManyPaths, Value, all_paths, chain_tests, simplify
-from .scripts import effect
+from .scripts import effect, with_inferred
 from .starts import initial_states
 
 MAX_TRANSITIONS = 100_000     # beyond this the tree is refused (docs/semantics.md)
@@ -391,7 +391,10 @@ def _merge(updates: tuple, extra: tuple) -> tuple:
 def compile_library(mission: Mission, tree: Tree, source: str | None = None,
                     budget: Budget | None = None) -> System:
     """BT.CPP's semantics: the tree's nodes compiled through the node library, as the phase
-    "compiling the tree" of ``budget`` (checked before each control path)."""
+    "compiling the tree" of ``budget`` (checked before each control path). Blackboard
+    variables the tree's scripts use but the mission does not declare are inferred first
+    (:func:`.scripts.with_inferred`); the system's mission has them."""
+    mission = with_inferred(mission, tree, source)
     c = Compiler(mission, tree, source, budget)
     try:
         with phase(budget, "compiling the tree", c.progress):

@@ -9,12 +9,15 @@ environment's choice, a Script and a SetBlackboard succeed), as before issue 18.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from ..errors import CompileError
 from ..mission import Mission
 from ..script import ast as A
 from ..script import parse_script
 from ..script.domains import enums
 from ..script.ranges import possible
+from ..script.infer import infer
 from ..script.effects import CONDITION, DOMAIN, ERROR, OK, OUTCOMES, SCRIPT, SET, Effect, Step
 from ..tree import Leaf, Node
 
@@ -119,3 +122,36 @@ def effect(mission: Mission, steps: tuple[Step, ...], used: tuple[str, ...],
     names = tuple(dict.fromkeys(used))
     return Effect(steps, tuple((n, index[n], decl[n]) for n in names),
                   tuple(sorted(enums(mission.blackboard or ()).items())))
+
+
+def with_inferred(mission: Mission, tree, source: str | None = None) -> Mission:
+    """``mission`` with the blackboard variables its ``[blackboard]`` does not declare but the
+    tree's scripts only assign literals and compare (:mod:`smtbt.script.infer`; each may be
+    unset), or a located error naming one that cannot be inferred. Without a ``[blackboard]``
+    scripts are not modelled, so nothing is inferred."""
+    if mission.blackboard is None:
+        return mission
+    scripts, blocked = [], {}
+    stack = [tree]
+    while stack:
+        t = stack.pop()
+        if not isinstance(t, (Leaf, Node)):
+            continue
+        name = t.name if isinstance(t, Leaf) else t.kind
+        where = _where(t, source)
+        if name == "SetBlackboard":
+            for key in ("value", "output_key"):
+                v = t.attr(key) or ""
+                blocked[v.strip("{}").lstrip("@")] = where
+        elif name in KINDS and t.attr(ATTRS[name][0]):
+            scripts.append((parse_script(t.attr(ATTRS[name][0]), **where), where))
+        for key in POST:
+            if t.attr(key):
+                scripts.append((parse_script(t.attr(key), **where), where))
+        if isinstance(t, Node):
+            stack.extend(reversed(t.children))
+    declared = {d.name for d in mission.blackboard}
+    found = infer(scripts, declared, set(enums(mission.blackboard)), blocked)
+    if not found:
+        return mission
+    return replace(mission, blackboard=mission.blackboard + found, _by_name={})

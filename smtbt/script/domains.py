@@ -48,18 +48,31 @@ class Declared:
     type: str
     values: tuple[Value, ...]
     init: Optional[int] = None
+    # inferred from the tree (issue 18, item 1; :mod:`.infer`): the entry does not exist until
+    # a script creates it with ``:=``, so "unset" is one more value, the index ``len(values)``,
+    # and the entry a script makes is untyped (no converter)
+    unset: bool = False
 
     @property
     def size(self) -> int:
-        return len(self.values)
+        return len(self.values) + self.unset
+
+    @property
+    def unset_index(self) -> Optional[int]:
+        """The index of "no entry" (an inferred variable before its first write), or None."""
+        return len(self.values) if self.unset else None
 
     @property
     def cpp_type(self) -> str | None:
+        if self.unset:          # made by a script's ':=': untyped
+            return None
         # set<std::string> creates an AnyTypeAllowed entry (blackboard.h, Blackboard::set)
         return {"bool": "bool", "int": "int", "enum": "int", "string": None}[self.type]
 
     def entry(self, index: int) -> Entry:
-        """The blackboard entry holding the value of ``index``."""
+        """The blackboard entry holding the value of ``index`` (None: no entry, unset)."""
+        if index == self.unset_index:
+            return None
         if self.type == "bool":
             return Entry(index, "bool")
         if self.type == "enum":
@@ -77,11 +90,13 @@ class Declared:
             return None
         if self.type == "int":
             lo = int(self.values[0])
-            return value - lo if lo <= value <= lo + self.size - 1 else None
-        return value if 0 <= value < self.size else None
+            return value - lo if lo <= value <= lo + len(self.values) - 1 else None
+        return value if 0 <= value < len(self.values) else None
 
     def show(self, index: int) -> str:
         """The value of ``index`` as a user reads it (counterexamples, reports)."""
+        if index == self.unset_index:
+            return "unset"
         v = self.values[index]
         if self.type == "bool":
             return "true" if index else "false"

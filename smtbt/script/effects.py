@@ -95,6 +95,12 @@ def _set(payload: tuple[str, str], bb: Blackboard) -> tuple[str, dict, Optional[
     return OK, out, None
 
 
+def _index(d: Declared, bb: Blackboard, name: str) -> Optional[int]:
+    """The domain index of variable ``name`` on ``bb`` (no entry: unset), None outside."""
+    e = bb.get(name)
+    return d.unset_index if e is None else d.index(e.value)
+
+
 @dataclass(frozen=True)
 class Effect:
     """The script steps of one transition, over the variables they name: (name, index of the
@@ -127,13 +133,17 @@ class Effect:
         return self._apply(tuple(vals[i] for _, i, _ in self.vars))[1]
 
     def _apply(self, key: tuple[int, ...]):
-        bb = {name: d.entry(v) for (name, _, d), v in zip(self.vars, key)}
+        bb = {}
+        for (name, _, d), v in zip(self.vars, key):
+            e = d.entry(v)
+            if e is not None:           # an unset (inferred) variable: no entry
+                bb[name] = e
         enums = dict(self.enums)
         message = None
         for kind, payload, want in self.steps:
             got, bb, message = outcome_of(kind, payload, bb, enums)
             if got != ERROR:
-                bad = [name for name, _, d in self.vars if d.index(bb[name].value) is None]
+                bad = [name for name, _, d in self.vars if _index(d, bb, name) is None]
                 if bad:
                     got = DOMAIN
                     message = (f"{bad[0]} = {bb[bad[0]].value!r} is outside its declared "
@@ -144,7 +154,7 @@ class Effect:
                 break
         out = []
         for (name, i, d), old in zip(self.vars, key):
-            new = d.index(bb[name].value)
+            new = _index(d, bb, name)
             if new is not None and new != old:
                 out.append((i, new))
         return tuple(out), message

@@ -188,6 +188,9 @@ def possible(kind: str, payload, decl: dict[str, Declared], enums: dict[str, int
         return tuple(o for o in outcomes if o == (OK if ok else DOMAIN))
     if any(_nested(st) for st in payload.statements):
         return outcomes
+    if any(decl[k].unset for k in (n.lstrip("@") for n in A.names(payload)) if k in decl):
+        return outcomes       # an inferred variable may be unset: a read may throw
+
     env = _Env(decl, enums)
     last = None
     throws = False

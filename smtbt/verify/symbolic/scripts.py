@@ -82,6 +82,8 @@ class _Steps:
         for name, i, d in effect.vars:
             if d.type == "string":
                 raise Refused(f"the string variable {name!r}")
+            if d.unset:
+                raise Refused(f"the inferred variable {name!r} (it may be unset)")
             idx = z3.ZeroExt(W - start[i].size(), start[i])
             self.start_index[name] = idx
             self.env[name] = idx + self.c(self._lo(d))

@@ -1,0 +1,123 @@
+"""Blackboard variables a mission does not declare, inferred from the tree's scripts (issue 18,
+item 1), where that is exact: the tree only assigns the variable literals (``x := 3``,
+``x = 'kitchen'``) and compares it (``x == 3``, ``x != 'door'``, ``x < y``). Its domain is then
+the literals that occur, plus *unset*: the entry does not exist until a script's ``:=``
+creates it, and reading it before throws ("Variable not found", BT.CPP 4.8.2's ``ExprName``,
+``include/behaviortree_cpp/scripting/operators.hpp``), a reachable error like any other
+(docs/blackboard.md, "Inferred variables").
+
+An int literal set ``{0, 5}`` gives the range ``0..5`` (every value is one the literals can
+reach or be compared with; a superset is sound); strings give the strings. Any other use
+(arithmetic, a bare truth value, ``+=``, an assignment from an expression, a double, literals
+of two kinds, a SetBlackboard of it) is a located error that names the variable, the script
+and the offset of the use, and says what to declare.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..errors import CompileError
+from . import ast as A
+from .domains import MAX_DOMAIN, Declared
+
+
+@dataclass
+class _Var:
+    literals: list = field(default_factory=list)
+    first: tuple | None = None         # (where, script text, offset) of the first use
+
+
+def _bad(name: str, why: str, where: dict, text: str, offset: int) -> CompileError:
+    return CompileError(
+        f"cannot infer the blackboard variable {name!r}: {why} in script {text!r} at offset "
+        f"{offset} (a variable the [blackboard] does not declare is inferred only where the "
+        f"tree assigns it literals and compares it); declare it, e.g. {name} = "
+        f"{{ type = \"int\", min = 0, max = 9 }} or {name} = \"bool\"", **where)
+
+
+def _key(name: str) -> str:
+    return name[1:] if name.startswith("@") else name
+
+
+def infer(scripts: list[tuple[A.Script, dict]], declared: set[str], enums: set[str],
+          blocked: dict[str, dict] | None = None) -> tuple[Declared, ...]:
+    """The inferred variables of ``scripts`` ((script, where) pairs: where is the attribute's
+    ``source``, ``line``, ``column``), in order of first use; names in ``declared`` or
+    ``enums`` are not inferred. ``blocked``: names a SetBlackboard writes or reads (where),
+    which cannot be inferred."""
+    found: dict[str, _Var] = {}
+
+    def fresh(name: str) -> bool:
+        return name not in enums and _key(name) not in declared
+
+    def note(name: str, where: dict, text: str, offset: int, lit=None) -> None:
+        v = found.setdefault(_key(name), _Var())
+        if v.first is None:
+            v.first = (where, text, offset)
+        if lit is not None:
+            v.literals.append(lit)
+
+    def visit(e: A.Expr, where: dict, text: str) -> None:
+        if isinstance(e, A.Name):
+            if fresh(e.name):
+                raise _bad(_key(e.name), "it is read as a value, not compared", where, text,
+                           e.pos)
+            return
+        if isinstance(e, A.Literal):
+            return
+        if isinstance(e, A.Assign):
+            t = e.target
+            if isinstance(t, A.Name) and fresh(t.name):
+                if e.op not in (":=", "=") or not isinstance(e.value, A.Literal):
+                    raise _bad(_key(t.name), f"it is assigned with {e.op!r} from an "
+                               f"expression", where, text, e.pos)
+                note(t.name, where, text, t.pos, e.value.value)
+                return
+            visit(t, where, text)
+            visit(e.value, where, text)
+            return
+        if isinstance(e, A.Compare):
+            for i, o in enumerate(e.operands):
+                if isinstance(o, A.Name) and fresh(o.name):
+                    note(o.name, where, text, o.pos)
+                    near = [e.operands[j] for j in (i - 1, i + 1) if 0 <= j < len(e.operands)]
+                    for other in near:
+                        if isinstance(other, A.Literal):
+                            note(o.name, where, text, o.pos, other.value)
+                else:
+                    visit(o, where, text)
+            return
+        for f in ("operand", "left", "right", "cond", "then", "else_"):
+            if hasattr(e, f):
+                visit(getattr(e, f), where, text)
+
+    for script, where in scripts:
+        for st in script.statements:
+            visit(st, where, script.text)
+    out = []
+    for name, v in found.items():
+        where, text, offset = v.first
+        if blocked and name in blocked:
+            raise _bad(name, "a SetBlackboard writes or reads it, and it is used", where, text,
+                       offset)
+        lits = v.literals
+        if not lits:
+            raise _bad(name, "it is never assigned or compared with a literal", where, text,
+                       offset)
+        if all(isinstance(x, int) for x in lits):
+            lo, hi = min(lits), max(lits)
+            if hi - lo + 1 > MAX_DOMAIN:
+                raise _bad(name, f"its literals span {hi - lo + 1} values (at most "
+                           f"{MAX_DOMAIN})", where, text, offset)
+            values: tuple = tuple(range(lo, hi + 1))
+            kind = "int"
+        elif all(isinstance(x, str) for x in lits):
+            values = tuple(dict.fromkeys(lits))
+            kind = "string"
+        else:
+            what = "a double" if any(isinstance(x, float) for x in lits) else \
+                "literals of two kinds"
+            raise _bad(name, f"it is assigned or compared with {what}", where, text, offset)
+        out.append(Declared(name, kind, values, init=len(values), unset=True))
+    return tuple(out)
