@@ -84,7 +84,19 @@ def result_json(result: Result, system: System | None = None) -> dict[str, objec
     out = result.to_json()
     if result.counterexample is not None:
         out["counterexample"] = counterexample_json(result.counterexample, system)
+    inferred = inferred_json(system)
+    if inferred:
+        out["inferred"] = inferred
     return out
+
+
+def inferred_json(system: System | None) -> dict[str, dict[str, object]]:
+    """The blackboard variables inferred from the tree (``smtbt.script.infer``): their type
+    and domain, ``null`` standing for unset."""
+    if system is None or not system.mission.blackboard:
+        return {}
+    return {d.name: {"type": d.type, "values": list(d.values) + [None]}
+            for d in system.mission.blackboard if d.unset}
 
 
 def board_text(system: System | None, step: Step) -> str:
