@@ -126,8 +126,9 @@ def test_script_errors_are_located(tmp_path):
     mission = parse_mission(DOOR)
     with pytest.raises(ScriptSyntaxError, match=r"at offset \d+"):
         compile_system(mission, parse_tree('(Sequence (Script code="door_open := := 1") Act)'))
-    with pytest.raises(CompileError, match="'window'.*does not declare"):
-        compile_system(mission, parse_tree('(Sequence (Script code="window := 1") Act)'))
+    # an undeclared variable is inferred only from literals and comparisons (test_infer.py)
+    with pytest.raises(CompileError, match="cannot infer the blackboard variable 'window'"):
+        compile_system(mission, parse_tree('(Sequence (Script code="window += 1") Act)'))
     with pytest.raises(CompileError, match="output_key"):
         compile_system(mission, parse_tree('(SetBlackboard value="1" output_key="x")'))
 
