@@ -242,7 +242,7 @@ class _Builder:
         """The spec and the named specs parsed against the mission's names (an error is
         located at its key, and inside a one-line formula at its column)."""
         try:
-            spec = parse_spec(spec_text, mission)
+            spec = parse_spec(spec_text, mission, infer=True)   # the tree may infer variables
         except SmtbtError as e:
             line, col = _locate(self.text, "spec", None)
             if line is not None and e.column is not None and e.line == 1 and isinstance(spec_raw, str):
@@ -251,7 +251,7 @@ class _Builder:
                                column=col) from None
         for sname, text in mission.specs:
             try:
-                parse_spec(text, mission)
+                parse_spec(text, mission, infer=True)
             except SmtbtError as e:
                 line, col = _locate(self.text, sname, "specs")
                 raise MissionError(f"specs.{sname}: {e.message}", source=self.source,

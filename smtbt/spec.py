@@ -32,8 +32,9 @@ def data_script(name: str) -> A.Script:
     return parse_script(L.data_script(name))
 
 
-def _check_data(a: L.Atom, mission: Mission, source: str | None) -> None:
-    """A located error where a data atom cannot be evaluated over the mission's blackboard."""
+def _check_data(a: L.Atom, mission: Mission, source: str | None, infer: bool) -> None:
+    """A located error where a data atom cannot be evaluated over the mission's blackboard
+    (``infer``: a name it does not declare may still be inferred from a tree)."""
 
     def fail(message: str, at: str = "") -> CompileError:
         col = a.pos.column if a.pos else None
@@ -55,17 +56,21 @@ def _check_data(a: L.Atom, mission: Mission, source: str | None) -> None:
     names_enum = enums(mission.blackboard)
     for name in sorted(A.names(script)):
         key = name[1:] if name.startswith("@") else name
-        if name not in names_enum and key not in declared:
+        if name not in names_enum and key not in declared and not infer:
             raise fail(f"{name!r} is not a variable of the mission's [blackboard] (declare "
                        f"it, e.g. {key} = \"bool\" or {key} = {{ type = \"int\", min = 0, "
                        f"max = 9 }}){did_you_mean(key, declared)}", name)
 
 
-def check_atoms(formula: L.Formula, mission: Mission, source: str | None = None) -> None:
+def check_atoms(formula: L.Formula, mission: Mission, source: str | None = None,
+                infer: bool = False) -> None:
+    """A located error for an atom that names nothing of the mission. ``infer``: the tree is
+    not known yet (a mission file's own specs), so a data atom may name a blackboard variable
+    the tree will infer; the command checks it again against the tree's mission."""
     known = set(mission.events) | set(mission.conditions)
     for a in L.atoms(formula):
         if L.is_data(a.name):
-            _check_data(a, mission, source)
+            _check_data(a, mission, source, infer)
         elif a.name not in known:
             if a.name in mission.node_names:
                 hint = f" (did you mean {a.name}_s?)"
@@ -81,10 +86,12 @@ def check_atoms(formula: L.Formula, mission: Mission, source: str | None = None)
                                column=a.pos.column if a.pos else None)
 
 
-def parse_spec(text: str, mission: Mission, source: str | None = None) -> L.Formula:
-    """Parse an LTL spec and check its atoms against the mission."""
+def parse_spec(text: str, mission: Mission, source: str | None = None,
+               infer: bool = False) -> L.Formula:
+    """Parse an LTL spec and check its atoms against the mission (``infer``: see
+    :func:`check_atoms`)."""
     f = parse_formula(text, source)
-    check_atoms(f, mission, source)
+    check_atoms(f, mission, source, infer)
     return f
 
 

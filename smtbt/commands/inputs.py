@@ -15,7 +15,8 @@ from ..limits import Budget, phase
 from ..memo import Memo
 from ..mission import Mission
 from ..mission_loader import load_mission
-from ..spec import parse_spec
+from ..compiler.scripts import with_inferred
+from ..spec import check_atoms, parse_spec
 from ..syntax.bt import parse_tree
 from ..system import System
 from ..compiler import compile_system
@@ -211,12 +212,18 @@ def load_inputs(args: argparse.Namespace) -> Inputs:
     tree_text = tree_arg(args)
     with phase(budget, "reading the tree", lambda: _what(tree_text)):
         tree, tree_source = load_tree(tree_text, mission, getattr(args, "tree", None))
+    # the blackboard variables the tree's scripts infer are variables a data atom may read
+    inferred = with_inferred(mission, tree, tree_source)
     if getattr(args, "spec", None):
         with phase(budget, "reading the spec"):
             spec_text, spec_source = spec_arg(args.spec, mission)
-            formula = parse_spec(spec_text, mission, spec_source or "--spec")
+            formula = parse_spec(spec_text, inferred, spec_source or "--spec")
     else:
         spec_text, formula = mission.spec_text, mission.spec
+        try:
+            check_atoms(formula, inferred)
+        except SmtbtError as e:
+            raise SmtbtError(f"spec: {e.message}", source=mission.source) from None
     inputs = Inputs(mission, tree, formula, spec_text, tree_source, budget)
     inputs.system()  # report unknown leaf names now, with their position
     return inputs

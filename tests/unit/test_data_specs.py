@@ -186,3 +186,28 @@ def test_consumers_that_cannot_read_data_atoms_refuse_them(capsys, files, tmp_pa
     code, _, err = run(capsys, "monitor", m, "--spec", "G {door_open}", "-o",
                        str(tmp_path / "mon.py"))
     assert code == 2 and "--spec:1:3: smtbt monitor does not read data atoms" in err
+
+
+INFERRED = '''name = "door"
+conditions = []
+spec = "G (Act_s -> {door} == 'open')"
+root_events = true
+[actions.Act]
+[blackboard]
+'''
+
+
+def test_a_data_atom_may_read_an_inferred_variable(capsys, files):
+    """The mission's own spec and --spec may name variables the tree infers (test_infer.py);
+    one it does not is an error at the command, located inside --spec."""
+    m, t = files(INFERRED, '(Sequence (Script code="door := \'open\'") Act '
+                           '(Script code="mode := 2"))')
+    code, out, _ = run(capsys, "check", m, "--bt", t)
+    assert code == 0 and "HOLDS" in out
+    code, out, _ = run(capsys, "check", m, "--bt", t, "--spec", "G {mode} == 2")
+    assert code == 1 and "{door='open', mode=unset}" in out
+    code, _, err = run(capsys, "check", m, "--bt", t, "--spec", "G {moda} == 2")
+    assert code == 2 and "--spec:1:4:" in err and "did you mean mode?" in err
+    m, t = files(INFERRED, "Act")
+    code, _, err = run(capsys, "check", m, "--bt", t)
+    assert code == 2 and "m.toml: spec: data atom" in err and "'door' is not a variable" in err
