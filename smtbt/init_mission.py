@@ -31,6 +31,7 @@ from pathlib import Path
 from .errors import MissionError, SmtbtError, SyntaxError_
 from .mission import EVENT_SUFFIXES, NAME_RE, RESERVED, ROOT, Mission
 from .mission_loader import load_mission, parse_mission
+from .compiler.scripts import has_scripts, inferred_variables, set_blackboard
 from .nodes import lookup
 from .syntax.btcpp_xml import Declared, declared_kinds, parse_xml
 from .tree import Leaf, Node, Tree
@@ -318,6 +319,7 @@ def skeleton_toml(text: str, source: str | None = None, tree_id: str | None = No
                 "reading 11)", "root_events = true",
             "# the default spec: the tree keeps completing (it never runs forever)",
             'spec = "G F (root_s | root_f)"']
+    out += _blackboard(tree, source)
     for g in conditions:
         out += ["", f"# condition {g.name} (line {g.line}): {g.why}"]
         out += _details(g)
@@ -340,6 +342,40 @@ def skeleton_toml(text: str, source: str | None = None, tree_id: str | None = No
         raise SyntaxError_(f"cannot model this tree as a mission: {e.message}",
                            source=source) from None
     return toml
+
+
+def _blackboard(tree: Tree, source: str | None) -> list[str]:
+    """A ``[blackboard]`` for a tree with script nodes, where every variable its scripts use
+    can be inferred (each listed in a comment with its domain; it starts unset); else a
+    comment saying which cannot and what to declare, and no table (the scripts are then not
+    modelled, as without one)."""
+    if not has_scripts(tree):
+        return []
+    try:
+        if set_blackboard(tree):
+            raise SmtbtError(f"a SetBlackboard writes {set_blackboard(tree)[0]!r}, and "
+                             f"only script variables are inferred")
+        found = inferred_variables(tree, (), source)
+    except SmtbtError as e:
+        return ["", *_comment(f"The tree's scripts are not modelled: {e.message}. Add a "
+                              f"[blackboard] table declaring the variables to model them "
+                              f"(docs/missions.md, 'The blackboard').")]
+    out = ["", *_comment("The tree's scripts run over the blackboard (docs/blackboard.md). "
+                         "Every variable they use is inferred from them: only assigned "
+                         "literals and compared, so its values are the literals, or unset "
+                         "until a script's := creates it (reading it unset throws, as in "
+                         "BT.CPP). Declare one here instead if the application writes it "
+                         "before the first tick."),
+           "[blackboard]"]
+    for d in found:
+        shown = ", ".join(d.show(i) for i in range(len(d.values)))
+        kind = f"{d.type} {d.values[0]}..{d.values[-1]}" if d.type == "int" else d.type
+        decl = (f'{{ type = "int", min = {d.values[0]}, max = {d.values[-1]} }}'
+                if d.type == "int" else
+                f'{{ type = "string", values = [{", ".join(_q(str(v)) for v in d.values)}] }}')
+        out += _comment(f"{d.name}: inferred, {kind} ({shown}) or unset; to declare it: "
+                        f"{d.name} = {decl}")
+    return out
 
 
 def _details(g: LeafGuess) -> list[str]:

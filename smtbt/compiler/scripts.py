@@ -131,6 +131,32 @@ def with_inferred(mission: Mission, tree, source: str | None = None) -> Mission:
     scripts are not modelled, so nothing is inferred."""
     if mission.blackboard is None:
         return mission
+    found = inferred_variables(tree, mission.blackboard, source)
+    if not found:
+        return mission
+    return replace(mission, blackboard=mission.blackboard + found, _by_name={})
+
+
+def has_scripts(tree) -> bool:
+    """Whether any node of ``tree`` runs a script or writes the blackboard."""
+    return bool(_scripts(tree, None)[0] or _scripts(tree, None)[1])
+
+
+def set_blackboard(tree) -> list[str]:
+    """The keys the tree's SetBlackboard nodes write (their output_key), in document order."""
+    out, stack = [], [tree]
+    while stack:
+        t = stack.pop()
+        if isinstance(t, Leaf) and t.name == "SetBlackboard":
+            out.append((t.attr("output_key") or "").strip("{}").lstrip("@"))
+        elif isinstance(t, Node):
+            stack.extend(reversed(t.children))
+    return out
+
+
+def _scripts(tree, source: str | None, parse: bool = False):
+    """(the scripts of the tree's script nodes and post attributes, as (code or parsed script,
+    where) pairs; the names SetBlackboard nodes write or read, with where)."""
     scripts, blocked = [], {}
     stack = [tree]
     while stack:
@@ -139,19 +165,21 @@ def with_inferred(mission: Mission, tree, source: str | None = None) -> Mission:
             continue
         name = t.name if isinstance(t, Leaf) else t.kind
         where = _where(t, source)
+        codes = [t.attr(key) for key in POST if t.attr(key)]
         if name == "SetBlackboard":
             for key in ("value", "output_key"):
                 v = t.attr(key) or ""
                 blocked[v.strip("{}").lstrip("@")] = where
         elif name in KINDS and t.attr(ATTRS[name][0]):
-            scripts.append((parse_script(t.attr(ATTRS[name][0]), **where), where))
-        for key in POST:
-            if t.attr(key):
-                scripts.append((parse_script(t.attr(key), **where), where))
+            codes.insert(0, t.attr(ATTRS[name][0]))
+        scripts += [(parse_script(c, **where) if parse else c, where) for c in codes]
         if isinstance(t, Node):
             stack.extend(reversed(t.children))
-    declared = {d.name for d in mission.blackboard}
-    found = infer(scripts, declared, set(enums(mission.blackboard)), blocked)
-    if not found:
-        return mission
-    return replace(mission, blackboard=mission.blackboard + found, _by_name={})
+    return scripts, blocked
+
+
+def inferred_variables(tree, declared: tuple, source: str | None = None) -> tuple:
+    """The variables the tree's scripts infer beyond ``declared`` (:mod:`smtbt.script.infer`),
+    or a located error naming one that cannot be inferred."""
+    scripts, blocked = _scripts(tree, source, parse=True)
+    return infer(scripts, {d.name for d in declared}, set(enums(declared)), blocked)

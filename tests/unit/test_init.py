@@ -37,7 +37,6 @@ TREES = [p for folder in ("real", "nav2", "lint") for p in sorted((CORPUS / fold
 REFUSED = {
     "t18_waypoints.xml": ("unknown node 'LoopDouble'", 5),
     "ex03_sqlite_log.xml": ("pre- and post-condition scripts are not modelled", 9),
-    "t11_groot_howto.xml": ("pre- and post-condition scripts are not modelled", 19),
 }
 LOCATED = re.compile(r"^smtbt: error: [^:\n]+\.xml:\d+:\d+: [^\n]+\n$")
 
