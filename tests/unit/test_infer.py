@@ -105,3 +105,41 @@ def test_cli_lists_inferred_domains_and_shows_unset(capsys, tmp_path: Path):
     err = capsys.readouterr().err
     assert code == 2 and "cannot infer the blackboard variable 'n'" in err
     assert len(err.strip().splitlines()) == 1 and ":1:15:" in err
+
+
+DOOR_XML = '''<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence>
+      <Script code="door_open := true; room := 'kitchen'"/>
+      <OpenDoor/>
+      <Fallback>
+        <ScriptCondition code="mode == 2"/>
+        <Script code="mode := 2"/>
+      </Fallback>
+    </Sequence>
+  </BehaviorTree>
+</root>
+'''
+
+
+def test_init_writes_the_inferred_blackboard_with_comments(tmp_path: Path, capsys):
+    from smtbt.init_mission import skeleton_toml
+    toml = skeleton_toml(DOOR_XML, "door.xml")
+    assert "\n[blackboard]\n" in toml
+    assert "# mode: inferred, int 2..2 (2) or unset; to declare it: mode = { type = \"int\"" \
+        in toml
+    assert "# room: inferred, string ('kitchen') or unset" in toml
+    # the mission it writes checks, and finds BT.CPP's throw: mode is read before written
+    xml, m = tmp_path / "door.xml", tmp_path / "m.toml"
+    xml.write_text(DOOR_XML)
+    m.write_text(toml)
+    code = main(["check", str(m), "--bt", "@" + str(xml), "--spec", "G !ScriptCondition_error"])
+    out = capsys.readouterr().out
+    assert code == 1 and "mode=unset" in out and "ScriptCondition_error" in out
+
+
+def test_init_leaves_scripts_unmodelled_where_a_variable_cannot_be_inferred():
+    from smtbt.init_mission import skeleton_toml
+    toml = skeleton_toml(DOOR_XML.replace("mode := 2", "mode := mode + 1"), "door.xml")
+    assert "\n[blackboard]\n" not in toml
+    assert "cannot infer the blackboard variable 'mode'" in toml
