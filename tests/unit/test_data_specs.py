@@ -211,3 +211,16 @@ def test_a_data_atom_may_read_an_inferred_variable(capsys, files):
     m, t = files(INFERRED, "Act")
     code, _, err = run(capsys, "check", m, "--bt", t)
     assert code == 2 and "m.toml: spec: data atom" in err and "'door' is not a variable" in err
+
+
+def test_the_symbolic_engine_names_a_data_atom_it_does_not_encode():
+    mission = parse_mission(MISSION + 'goal = { type = "string", values = ["a", "b"], '
+                                      'init = "a" }\n')
+    system = compile_system(mission, parse_tree(TREE))
+    f = parse_spec("G {goal == 'a'}", mission)
+    r = check(system, f, "symbolic")
+    assert r.verdict is Verdict.UNKNOWN
+    assert "string variable 'goal' in the data atom {goal == 'a'}" in r.reason
+    assert check(system, f, "auto").verdict is Verdict.HOLDS
+    f = parse_spec("G {battery / 2 >= 0}", mission)      # '/': explicit only
+    assert check(system, f, "auto").verdict is Verdict.HOLDS
