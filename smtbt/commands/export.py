@@ -11,7 +11,8 @@ import sys
 from pathlib import Path
 
 from ..errors import SmtbtError
-from ..export import EXPORTERS, export
+from ..export import EXPORTERS, SCRIPTED, export
+from ..spec import refuse_data
 from .arguments import add_tree_args, file_name
 from .inputs import load_inputs
 
@@ -31,6 +32,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     inputs = load_inputs(args)
+    if args.format not in SCRIPTED:       # a data atom of --spec: refused at its column
+        refuse_data(inputs.formula, f"the {args.format} export", inputs.spec_source)
     text = export(args.format, inputs.system(), inputs.formula)
     if args.output:
         try:

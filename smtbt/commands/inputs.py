@@ -31,6 +31,8 @@ class Inputs:
     spec_text: str
     tree_source: str
     budget: Budget | None = field(default=None, compare=False, repr=False)
+    # where the spec's positions are: "--spec" or its file; None for the mission's own spec
+    spec_source: str | None = None
     memo: Memo = field(default_factory=Memo, init=False, compare=False, repr=False)
 
     def system(self) -> System:
@@ -214,16 +216,19 @@ def load_inputs(args: argparse.Namespace) -> Inputs:
         tree, tree_source = load_tree(tree_text, mission, getattr(args, "tree", None))
     # the blackboard variables the tree's scripts infer are variables a data atom may read
     inferred = with_inferred(mission, tree, tree_source)
+    spec_source = None
     if getattr(args, "spec", None):
         with phase(budget, "reading the spec"):
             spec_text, spec_source = spec_arg(args.spec, mission)
-            formula = parse_spec(spec_text, inferred, spec_source or "--spec")
+            spec_source = spec_source or "--spec"
+            formula = parse_spec(spec_text, inferred, spec_source)
     else:
         spec_text, formula = mission.spec_text, mission.spec
         try:
             check_atoms(formula, inferred)
         except SmtbtError as e:
             raise SmtbtError(f"spec: {e.message}", source=mission.source) from None
-    inputs = Inputs(mission, tree, formula, spec_text, tree_source, budget)
+    inputs = Inputs(mission, tree, formula, spec_text, tree_source, budget,
+                    spec_source=spec_source)
     inputs.system()  # report unknown leaf names now, with their position
     return inputs

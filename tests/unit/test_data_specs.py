@@ -183,6 +183,11 @@ def test_consumers_that_cannot_read_data_atoms_refuse_them(capsys, files, tmp_pa
     m, t = files()
     code, _, err = run(capsys, "export", m, "--bt", t, "--format", "promela")
     assert code == 2 and "promela export does not read data atoms" in err
+    code, _, err = run(capsys, "export", m, "--bt", t, "--format", "csp", "--spec",
+                       "G (Move_s -> {battery} < 3)")
+    assert code == 2 and "--spec:1:14: the csp export does not read data atoms" in err
+    code, out, _ = run(capsys, "export", m, "--bt", t, "--format", "btcpp")
+    assert code == 0 and "<BehaviorTree" in out       # the tree formats carry no spec
     code, _, err = run(capsys, "monitor", m, "--spec", "G {door_open}", "-o",
                        str(tmp_path / "mon.py"))
     assert code == 2 and "--spec:1:3: smtbt monitor does not read data atoms" in err
