@@ -370,6 +370,9 @@ def _blackboard(tree: Tree, source: str | None) -> list[str]:
     for d in found:
         shown = ", ".join(d.show(i) for i in range(len(d.values)))
         kind = f"{d.type} {d.values[0]}..{d.values[-1]}" if d.type == "int" else d.type
+        if d.type == "double":      # a mission declares no double type (yet)
+            out += _comment(f"{d.name}: inferred, double ({shown}) or unset")
+            continue
         decl = (f'{{ type = "int", min = {d.values[0]}, max = {d.values[-1]} }}'
                 if d.type == "int" else
                 f'{{ type = "string", values = [{", ".join(_q(str(v)) for v in d.values)}] }}')

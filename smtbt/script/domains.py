@@ -86,6 +86,10 @@ class Declared:
             if isinstance(value, str) and value in self.values:
                 return self.values.index(value)
             return None
+        if self.type == "double":      # inferred only (script.infer): its literals
+            if isinstance(value, float) and value in self.values:
+                return self.values.index(value)
+            return None
         if not isinstance(value, int) or isinstance(value, bool):
             return None
         if self.type == "int":

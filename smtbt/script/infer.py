@@ -7,10 +7,10 @@ creates it, and reading it before throws ("Variable not found", BT.CPP 4.8.2's `
 (docs/blackboard.md, "Inferred variables").
 
 An int literal set ``{0, 5}`` gives the range ``0..5`` (every value is one the literals can
-reach or be compared with; a superset is sound); strings give the strings. Any other use
-(arithmetic, a bare truth value, ``+=``, an assignment from an expression, a double, literals
-of two kinds, a SetBlackboard of it) is a located error that names the variable, the script
-and the offset of the use, and says what to declare.
+reach or be compared with; a superset is sound); doubles give the doubles (``x := 0.5``),
+strings the strings. Any other use (arithmetic, a bare truth value, ``+=``, an assignment from
+an expression, assigned literals of two kinds, a SetBlackboard of it) is a located error that
+names the variable, the script and the offset of the use, and says what to declare.
 """
 
 from __future__ import annotations
@@ -24,7 +24,8 @@ from .domains import MAX_DOMAIN, Declared
 
 @dataclass
 class _Var:
-    literals: list = field(default_factory=list)
+    literals: list = field(default_factory=list)     # every literal it meets
+    assigned: list = field(default_factory=list)     # the literals assigned to it
     first: tuple | None = None         # (where, script text, offset) of the first use
 
 
@@ -73,6 +74,7 @@ def infer(scripts: list[tuple[A.Script, dict]], declared: set[str], enums: set[s
                     raise _bad(_key(t.name), f"it is assigned with {e.op!r} from an "
                                f"expression", where, text, e.pos)
                 note(t.name, where, text, t.pos, e.value.value)
+                found[_key(t.name)].assigned.append(e.value.value)
                 return
             visit(t, where, text)
             visit(e.value, where, text)
@@ -101,23 +103,43 @@ def infer(scripts: list[tuple[A.Script, dict]], declared: set[str], enums: set[s
         if blocked and name in blocked:
             raise _bad(name, "a SetBlackboard writes or reads it, and it is used", where, text,
                        offset)
-        lits = v.literals
-        if not lits:
-            raise _bad(name, "it is never assigned or compared with a literal", where, text,
-                       offset)
-        if all(isinstance(x, int) for x in lits):
-            lo, hi = min(lits), max(lits)
-            if hi - lo + 1 > MAX_DOMAIN:
-                raise _bad(name, f"its literals span {hi - lo + 1} values (at most "
-                           f"{MAX_DOMAIN})", where, text, offset)
-            values: tuple = tuple(range(lo, hi + 1))
-            kind = "int"
-        elif all(isinstance(x, str) for x in lits):
-            values = tuple(dict.fromkeys(lits))
-            kind = "string"
-        else:
-            what = "a double" if any(isinstance(x, float) for x in lits) else \
-                "literals of two kinds"
-            raise _bad(name, f"it is assigned or compared with {what}", where, text, offset)
-        out.append(Declared(name, kind, values, init=len(values), unset=True))
+        out.append(_domain(name, v, where, text, offset))
     return tuple(out)
+
+
+def _kind(x) -> str:
+    return "string" if isinstance(x, str) else "double" if isinstance(x, float) else "int"
+
+
+def _domain(name: str, v: _Var, where: dict, text: str, offset: int) -> Declared:
+    """The variable's domain. Its kind is the assigned literals' (BT.CPP's ``:=`` on a new
+    entry stores the literal as it is, and the entry keeps that kind: a double then an int
+    converts, an int then a double throws), or, never assigned, the compared ones'; compared
+    literals of that kind (an int compared with a double: none) join the values."""
+    assigned = {_kind(x) for x in v.assigned}
+    if len(assigned) > 1:
+        raise _bad(name, "it is assigned literals of two kinds", where, text, offset)
+    compared = {_kind(x) for x in v.literals}
+    kinds = assigned or compared
+    if not kinds:
+        raise _bad(name, "it is never assigned or compared with a literal", where, text,
+                   offset)
+    if len(kinds) > 1:
+        raise _bad(name, "it is compared with literals of two kinds and never assigned",
+                   where, text, offset)
+    kind = kinds.pop()
+    if kind == "double":
+        lits = [float(x) for x in v.literals if _kind(x) in ("int", "double")]
+    else:
+        lits = [x for x in v.literals if _kind(x) == kind]
+    if kind == "int":
+        lo, hi = min(lits), max(lits)
+        if hi - lo + 1 > MAX_DOMAIN:
+            raise _bad(name, f"its literals span {hi - lo + 1} values (at most {MAX_DOMAIN})",
+                       where, text, offset)
+        values: tuple = tuple(range(lo, hi + 1))
+    elif kind == "double":
+        values = tuple(sorted(set(lits)))
+    else:
+        values = tuple(dict.fromkeys(lits))
+    return Declared(name, kind, values, init=len(values), unset=True)

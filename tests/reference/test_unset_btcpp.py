@@ -46,6 +46,10 @@ TREES = [
     '<Sequence><Script code="k := 2"/><ScriptCondition code="k &lt; 3 &amp;&amp; k != 0"/>'
     '<Script code="k := 7"/></Sequence>',
     '<Fallback><ScriptCondition code="n != 0"/><Script code="n := 0"/></Fallback>',
+    '<Sequence><Script code="v := 0.5"/><ScriptCondition code="v &lt; 1 &amp;&amp; v != 2"/>'
+    '<Script code="v := 1.25"/></Sequence>',
+    '<Fallback><Sequence><Script code="v := 0.5"/><ScriptCondition code="v == 1.25"/>'
+    '</Sequence><Script code="v = 2.0"/></Fallback>',
 ]
 
 

@@ -41,6 +41,14 @@ def test_literals_and_comparisons_give_the_domain_plus_unset():
     assert [v.size for v in s.variables if v.name == "mode"] == [5]
 
 
+def test_doubles_are_their_literals():
+    s = _system('(Sequence (Script code="speed := 0.5") (ScriptCondition code="speed == 2") '
+                '(Script code="speed := 1.25"))')
+    d = s.mission.variable("speed")
+    assert (d.type, d.values, d.unset) == ("double", (0.5, 1.25, 2.0), True)
+    assert d.index(1.25) == 1 and d.index(1) is None and d.show(d.unset_index) == "unset"
+
+
 def test_true_and_false_are_ints():
     s = _system('(Sequence (Script code="flag := true") (ScriptCondition code="flag == false"))')
     d = s.mission.variable("flag")
@@ -53,8 +61,9 @@ def test_true_and_false_are_ints():
     ('(Sequence Act (ScriptCondition code="ok"))', "read as a value", 15),
     ('(Sequence Act (ScriptCondition code="x == y"))', "never assigned or compared with a lit",
      15),
-    ('(Sequence Act (Script code="x := 1.5"))', "a double", 15),
+    ('(Sequence Act (Script code="x := 1; x := 1.5"))', "assigned literals of two kinds", 15),
     ('(Sequence Act (Script code="x := 1; x := \'a\'"))', "two kinds", 15),
+    ('(Sequence Act (ScriptCondition code="x == 1 || x == \'a\'"))', "never assigned", 15),
     ('(Sequence (SetBlackboard value="3" output_key="t") (Script code="t := 1"))',
      "SetBlackboard", 52),
 ])
