@@ -96,7 +96,7 @@ def _truth(rng: random.Random, board) -> str:
 
 def random_condition(rng: random.Random, board) -> str:
     """A random condition over the board, as ScriptCondition nodes get (the specs' data atoms
-    of tests/reference/test_data_specs.py)."""
+    of tests/reference/test_data_specs_btcpp.py)."""
     return _truth(rng, board)
 
 

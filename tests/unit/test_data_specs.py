@@ -2,7 +2,7 @@
 blackboard, evaluated after each event (docs/semantics.md, reading 14). Parsing and printing,
 located errors, the reading of an atom whose expression throws, and the CLI end to end
 (HOLDS, VIOLATED with the values in the counterexample, exit 2 on bad input). BT.CPP's and
-Spot's agreement is tests/reference/test_data_specs.py."""
+Spot's agreement is tests/reference/test_data_specs_btcpp.py."""
 
 from __future__ import annotations
 
