@@ -139,7 +139,8 @@ def with_inferred(mission: Mission, tree, source: str | None = None) -> Mission:
 
 def has_scripts(tree) -> bool:
     """Whether any node of ``tree`` runs a script or writes the blackboard."""
-    return bool(_scripts(tree, None)[0] or _scripts(tree, None)[1])
+    scripts, blocked = _scripts(tree, None)
+    return bool(scripts or blocked)
 
 
 def set_blackboard(tree) -> list[str]:

@@ -229,3 +229,19 @@ def test_the_symbolic_engine_names_a_data_atom_it_does_not_encode():
     assert check(system, f, "auto").verdict is Verdict.HOLDS
     f = parse_spec("G {battery / 2 >= 0}", mission)      # '/': explicit only
     assert check(system, f, "auto").verdict is Verdict.HOLDS
+
+
+def test_the_issues_door_example_end_to_end(capsys, files):
+    """`G !({door_open} && Move_r)`: never moving while the door is open."""
+    mission = MISSION.replace("door_open = \"bool\"", "door_open = { type = \"bool\", "
+                                                      "init = false }")
+    spec = "G !({door_open} && Move_r)"
+    m, t = files(mission, '(Sequence (Fallback (ScriptCondition code="door_open == false") '
+                          '(Script code="door_open := false")) Move)')
+    for engine in ("explicit", "symbolic", "auto"):
+        code, out, _ = run(capsys, "check", m, "--bt", t, "--spec", spec, "--engine", engine)
+        assert code == 0 and "HOLDS" in out, (engine, out)
+    m, t = files(mission, '(Sequence Move (Script code="door_open := true"))')
+    code, out, _ = run(capsys, "check", m, "--bt", t, "--spec", spec)
+    assert code == 1 and "VIOLATED" in out
+    assert "Move_r    [{door_open}] {battery=4, door_open=true, color=GREEN}" in out, out
