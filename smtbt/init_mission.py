@@ -140,13 +140,13 @@ def _check_name(leaf: Leaf, source: str | None) -> None:
                            f"this leaf needs another ID to be modelled", **at)
 
 
-def infer_leaves(text: str, source: str | None = None,
-                 tree_id: str | None = None) -> tuple[Tree, list[LeafGuess]]:
+def infer_leaves(text: str, source: str | None = None, tree_id: str | None = None,
+                 also: tuple[tuple[str, str], ...] = ()) -> tuple[Tree, list[LeafGuess]]:
     """The tree of a BT.CPP XML text and its mission leaves in document order, each with its
     guessed kind; a located ``SmtbtError`` when the XML does not give one tree or a leaf
     cannot be a mission leaf (two kinds, a name that is not an identifier)."""
-    tree = parse_xml(text, source, None, tree_id)
-    decls = declared_kinds(text, source)
+    tree = parse_xml(text, source, None, tree_id, also)   # also: the files registered first
+    decls = declared_kinds(text, source, also)
     trees = {d.name: d for d in decls if d.kind == "tree"}
     declared = _declared([d for d in decls if d.kind != "tree"])
     nav2 = _nav2()
@@ -275,12 +275,13 @@ def _comment(text: str, width: int = 96) -> list[str]:
     return lines + (["# " + cur] if cur else [])
 
 
-def skeleton_toml(text: str, source: str | None = None, tree_id: str | None = None) -> str:
+def skeleton_toml(text: str, source: str | None = None, tree_id: str | None = None,
+                  also: tuple[tuple[str, str], ...] = ()) -> str:
     """The commented mission TOML for the tree of a BT.CPP XML text (``smtbt init``).
 
     The text is checked before it is returned: it loads as a mission and its specs parse.
     """
-    tree, leaves = infer_leaves(text, source, tree_id)
+    tree, leaves = infer_leaves(text, source, tree_id, also)
     file = Path(source).name if source else "the XML"
     stem = Path(source).stem if source else "tree"
     actions = [g for g in leaves if g.kind == "action"]
@@ -382,7 +383,8 @@ def _specs(tree: Tree, actions: list[LeafGuess],
     return out
 
 
-def inferred_mission(path: str, tree_id: str | None = None) -> Mission:
+def inferred_mission(path: str, tree_id: str | None = None,
+                     also: tuple[tuple[str, str], ...] = ()) -> Mission:
     """The skeleton of the XML file ``path`` as a mission, in memory (``smtbt check tree.xml``
     with no mission); a located ``SmtbtError`` when the file cannot be read or modelled."""
     try:
@@ -393,4 +395,5 @@ def inferred_mission(path: str, tree_id: str | None = None) -> Mission:
         text = data.decode("utf-8")
     except UnicodeDecodeError as e:
         raise SmtbtError(f"tree file is not UTF-8 text (byte {e.start})", source=path) from None
-    return parse_mission(skeleton_toml(text, path, tree_id), f"<mission inferred from {path}>")
+    return parse_mission(skeleton_toml(text, path, tree_id, also),
+                         f"<mission inferred from {path}>")

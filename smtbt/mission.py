@@ -79,6 +79,10 @@ class Mission:
     # btcpp, ``[blackboard]``: the declared variables; None: scripts are not modelled (a
     # ScriptCondition is the environment's choice, a Script succeeds)
     blackboard: tuple[Declared, ...] | None = None
+    # the other BT.CPP XML files and folders of trees the application registers (``tree_files``,
+    # ``tree_dirs``: paths as the loader resolved them; smtbt.syntax.tree_files)
+    tree_files: tuple[str, ...] = ()
+    tree_dirs: tuple[str, ...] = ()
     _by_name: dict = field(default_factory=dict, compare=False, hash=False, repr=False)
 
     def __post_init__(self) -> None:

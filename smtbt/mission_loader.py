@@ -28,7 +28,8 @@ else:  # pragma: no cover - exercised on Python 3.10 only
 
 TOP_KEYS = {"name", "description", "conditions", "spec", "running_bound", "volatile", "init",
             "actions", "grammar", "semantics", "instances", "specs", "root_events",
-            "stop_on_completion", "goal", "path_writers", "blackboard"}
+            "stop_on_completion", "goal", "path_writers", "blackboard", "tree_files",
+            "tree_dirs"}
 ACTION_KEYS = {"requires", "results", "on_running", "on_failure", "running_bound", "may_fail"}
 
 
@@ -121,7 +122,9 @@ class _Builder:
         board = self.blackboard(raw, conditions + tuple(raw_actions))
         mission = Mission(name, description, conditions, actions, init, volatile, bound,
                           L.TRUE, spec_text, self.source, grammar, semantics, instances,
-                          self.named_specs(raw), root_events, stop, goal, writers, board)
+                          self.named_specs(raw), root_events, stop, goal, writers, board,
+                          tree_files=self.tree_paths(raw, "tree_files"),
+                          tree_dirs=self.tree_paths(raw, "tree_dirs"))
         return self.with_specs(mission, raw["spec"], spec_text)
 
     def check_keys(self, raw: dict[str, Any]) -> None:
@@ -316,6 +319,25 @@ class _Builder:
             return declare_all(table, names)
         except DeclarationError as e:
             raise self.fail(e.message, e.key, "blackboard") from None
+
+    def tree_paths(self, raw: dict[str, Any], key: str) -> tuple[str, ...]:
+        """``tree_files`` / ``tree_dirs``: the XML files / folders of trees the application
+        registers (:mod:`smtbt.syntax.tree_files`), relative to the mission's folder; each
+        must exist when the mission is read."""
+        items = raw.get(key, [])
+        if not isinstance(items, list) or not all(isinstance(x, str) and x for x in items):
+            raise self.fail(f"{key!r} must be a list of paths (relative to the mission's "
+                            f"folder)", key)
+        base = Path(self.source).parent
+        out = []
+        for item in items:
+            path = base / item
+            ok = path.is_dir() if key == "tree_dirs" else path.is_file()
+            if not ok:
+                raise self.fail(f"{key}: {item!r} is not a {'folder' if key == 'tree_dirs' else 'file'}"
+                                f" (looked for {path})", key)
+            out.append(str(path))
+        return tuple(out)
 
     def named_specs(self, raw: dict[str, Any]) -> tuple[tuple[str, str], ...]:
         table = raw.get("specs", {})

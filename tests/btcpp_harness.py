@@ -478,12 +478,39 @@ def run_tree(xml: str, actions: Models, conditions: list[str], init: dict[str, b
     ends the run instead: the tick's events so far are its last ``Tick``, with status
     ``"ERROR"``, and ``Run.error`` is the message.
     """
+    def create(factory: Any) -> Any:
+        return (factory.create_tree_from_text(xml) if blackboard is None else
+                factory.create_tree_from_text(xml, blackboard))
+    return _run(create, actions, conditions, init, volatile, chooser, ticks, stop_on_error)
+
+
+def run_registered(files: Sequence[str], tree_id: str, actions: Models, conditions: list[str],
+                   init: dict[str, bool], volatile: list[str], chooser: Chooser,
+                   ticks: int) -> Run:
+    """:func:`run_tree` for a tree spread over files, as an application builds it: each of
+    ``files`` registered in order, then ``createTree(tree_id)``.
+
+    behaviortreepy 0.1.4's ``register_behavior_tree_from_file`` takes no Python path (its
+    ``std::filesystem::path`` argument has no type caster), so each file's text is registered
+    with ``register_behavior_tree_from_text``: BT.CPP's ``loadFromFile`` is ``LoadFile`` plus
+    the folder that ``<include path>`` is relative to, so the two agree on files without an
+    ``<include>`` (the caller's files have none)."""
+    def create(factory: Any) -> Any:
+        for f in files:
+            with open(f, encoding="utf-8") as fh:
+                factory.register_behavior_tree_from_text(fh.read())
+        return factory.create_tree(tree_id)
+    return _run(create, actions, conditions, init, volatile, chooser, ticks, False)
+
+
+def _run(create: Callable[[Any], Any], actions: Models, conditions: list[str],
+         init: dict[str, bool], volatile: list[str], chooser: Chooser, ticks: int,
+         stop_on_error: bool) -> Run:
     world = _initial_world(actions, conditions, init, volatile)
     leaves = _Leaves(actions, world, chooser)
     factory = _factory(actions, conditions, leaves)
     try:
-        tree = (factory.create_tree_from_text(xml) if blackboard is None else
-                factory.create_tree_from_text(xml, blackboard))
+        tree = create(factory)
     except RuntimeError as err:
         raise BTCPPError(f"BT.CPP rejected the tree: {err}") from err
     run = Run(init=dict(world), volatile=list(volatile))

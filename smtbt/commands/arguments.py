@@ -70,6 +70,20 @@ def add_bt_arg(p: argparse.ArgumentParser, required: bool = True) -> None:
                                                        "argument is the tree's .xml file"))
     p.add_argument("--tree", metavar="ID", default=None,
                    help="XML: the <BehaviorTree ID> to verify (default: main_tree_to_execute)")
+    add_include_args(p)
+
+
+def add_include_args(p: argparse.ArgumentParser) -> None:
+    """``--include FILE`` and ``--tree-dir DIR`` (both repeatable): the other XML files of
+    trees the application registers, as the mission keys ``tree_files`` and ``tree_dirs``."""
+    p.add_argument("--include", metavar="FILE", action="append", type=file_name, default=[],
+                   help="XML: register this file's trees too, as the application's "
+                        "registerBehaviorTreeFromFile does (repeatable; added to the mission's "
+                        "tree_files)")
+    p.add_argument("--tree-dir", metavar="DIR", action="append", type=file_name, default=[],
+                   help="XML: register every *.xml file directly in DIR, as an application "
+                        "registers its tree library (repeatable; added to the mission's "
+                        "tree_dirs)")
 
 
 SPEC_AT = ("@NAME: the mission's spec NAME (its [specs] table) if it has one, else the file NAME "

@@ -9,7 +9,8 @@ from pathlib import Path
 from ..errors import SmtbtError
 from ..init_mission import skeleton_toml
 from .arguments import file_name
-from .inputs import read_tree_file
+from .arguments import add_include_args
+from .inputs import read_tree_file, registered
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -29,10 +30,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--force", action="store_true", help="overwrite FILE if it exists")
     p.add_argument("--tree", metavar="ID", default=None,
                    help="the <BehaviorTree ID> to model (default: main_tree_to_execute)")
+    add_include_args(p)
     p.set_defaults(run=run)
 
 
-def refusal(toml: str, text: str, xml: str, tree_id: str | None) -> str | None:
+def refusal(toml: str, text: str, xml: str, tree_id: str | None,
+            also: tuple[tuple[str, str], ...] = ()) -> str | None:
     """What ``smtbt check`` would refuse in this tree under its skeleton (a node or an
     attribute smtbt does not model), as the located line check prints; None if nothing."""
     from ..compiler import compile_system
@@ -40,7 +43,7 @@ def refusal(toml: str, text: str, xml: str, tree_id: str | None) -> str | None:
     from ..syntax.btcpp_xml import parse_xml
     mission = parse_mission(toml, f"<skeleton of {xml}>")
     try:
-        compile_system(mission, parse_xml(text, xml, mission, tree_id), xml)
+        compile_system(mission, parse_xml(text, xml, mission, tree_id, also), xml)
     except SmtbtError as e:
         return str(e)
     return None
@@ -48,8 +51,9 @@ def refusal(toml: str, text: str, xml: str, tree_id: str | None) -> str | None:
 
 def run(args: argparse.Namespace) -> int:
     text = read_tree_file(args.xml)
-    toml = skeleton_toml(text, args.xml, args.tree)
-    refused = refusal(toml, text, args.xml, args.tree)
+    also = registered(args, None, args.xml)
+    toml = skeleton_toml(text, args.xml, args.tree, also)
+    refused = refusal(toml, text, args.xml, args.tree, also)
     if refused is not None:
         print(f"smtbt: note: the mission is written, but smtbt check will refuse the tree: "
               f"{refused}", file=sys.stderr)
@@ -64,6 +68,8 @@ def run(args: argparse.Namespace) -> int:
     except OSError as e:
         raise SmtbtError(f"cannot write {args.output}: {e.strerror}") from None
     tree = f" --tree {args.tree}" if args.tree else ""
+    tree += "".join(f" --include {f}" for f in args.include)
+    tree += "".join(f" --tree-dir {d}" for d in args.tree_dir)
     print(f"smtbt: mission written to {args.output}; next: smtbt check {args.output} "
           f"--bt @{args.xml}{tree}", file=sys.stderr)
     return 0

@@ -89,7 +89,8 @@ def mission_of(args: argparse.Namespace) -> Mission:
                              f"it with smtbt init and edit it for another semantics")
         from ..init_mission import inferred_mission
         with phase(budget, "reading the mission", lambda: f"inferred from {args.mission}"):
-            mission = inferred_mission(args.mission, getattr(args, "tree", None))
+            mission = inferred_mission(args.mission, getattr(args, "tree", None),
+                                       registered(args, None, args.mission))
         print(f"smtbt: no mission given: using one inferred from {args.mission} (smtbt init "
               f"writes it)", file=sys.stderr)
     else:
@@ -140,15 +141,33 @@ def spec_arg(value: str, mission: Mission) -> tuple[str, str | None]:
     return read_arg_text(value, "spec")
 
 
-def load_tree(value: str, mission: Mission | None = None,
-              tree_id: str | None = None) -> tuple[Tree, str]:
-    """A tree from ``--bt``: BT text, or @file with BT text or BehaviorTree.CPP XML."""
+def registered(args: argparse.Namespace, mission: Mission | None,
+               tree_source: str | None) -> tuple[tuple[str, str], ...]:
+    """The other XML files the application registers: ``--include`` and the mission's
+    ``tree_files``, then the files of ``--tree-dir`` and the mission's ``tree_dirs``
+    (:mod:`smtbt.syntax.tree_files`), without the tree's own file."""
+    from ..syntax.tree_files import registered_files
+    files = list(getattr(args, "include", None) or ()) + list(mission.tree_files if mission else ())
+    dirs = list(getattr(args, "tree_dir", None) or ()) + list(mission.tree_dirs if mission else ())
+    if not files and not dirs:
+        return ()
+    return registered_files(files, dirs, exclude=tree_source)
+
+
+def load_tree(value: str, mission: Mission | None = None, tree_id: str | None = None,
+              args: argparse.Namespace | None = None) -> tuple[Tree, str]:
+    """A tree from ``--bt``: BT text, or @file with BT text or BehaviorTree.CPP XML; an XML
+    tree's ``<SubTree>`` may call the trees of the files :func:`registered` names."""
     text, source = read_arg_text(value, "tree")
     if source and is_tree_file(source):
         from ..syntax import btcpp_xml as btcpp
-        return btcpp.parse_xml(text, source, mission, tree_id), source
+        also = registered(args, mission, source) if args is not None else ()
+        return btcpp.parse_xml(text, source, mission, tree_id, also), source
     if tree_id is not None:
         raise SmtbtError("--tree picks a <BehaviorTree> of an XML file; --bt is not one")
+    if args is not None and (getattr(args, "include", None) or getattr(args, "tree_dir", None)):
+        raise SmtbtError("--include and --tree-dir register BehaviorTree.CPP XML files for an "
+                         "XML tree (--bt @FILE.xml); this tree is not one")
     if source and source.endswith(".py"):
         exported = _EXPORTED_PY.match(text)
         if exported:    # a module smtbt exported: its docstring carries the tree's text
@@ -210,7 +229,7 @@ def load_inputs(args: argparse.Namespace) -> Inputs:
     mission = mission_of(args)
     tree_text = tree_arg(args)
     with phase(budget, "reading the tree", lambda: _what(tree_text)):
-        tree, tree_source = load_tree(tree_text, mission, getattr(args, "tree", None))
+        tree, tree_source = load_tree(tree_text, mission, getattr(args, "tree", None), args)
     if getattr(args, "spec", None):
         with phase(budget, "reading the spec"):
             spec_text, spec_source = spec_arg(args.spec, mission)

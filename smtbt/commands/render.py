@@ -24,6 +24,6 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     mission = mission_of(args)
     format_of(args.output, PICTURE_FORMATS)   # refuse .xml etc. before any work
-    tree, source = load_tree(args.bt, mission, args.tree)
+    tree, source = load_tree(args.bt, mission, args.tree, args)
     write_tree(args.output, mission, tree, source=source)
     return 0

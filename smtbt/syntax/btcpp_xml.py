@@ -256,7 +256,7 @@ def _document(text: str, source: str | None, trees: dict, seen: set,
             # BT.CPP names a tree without an ID BehaviorTree_0, _1, ... (xml_parsing.cpp)
             tid = el.attrs.get("ID") or f"BehaviorTree_{sum(1 for k in trees if k.startswith('BehaviorTree_'))}"
             if tid in trees:
-                raise _fail(f"<BehaviorTree ID={tid!r}> is defined twice", el, source)
+                raise _fail(_twice(tid, trees[tid], source), el, source)
             trees[tid] = (el, source)
         elif el.tag == "include":
             _include(el, source, trees, seen, models)
@@ -268,6 +268,17 @@ def _document(text: str, source: str | None, trees: dict, seen: set,
     if not trees:
         raise _fail("<root> has no <BehaviorTree>", root, source)
     return root
+
+
+def _twice(tid: str, first: tuple[_Element, str | None], source: str | None) -> str:
+    """The error of a tree ID registered twice, naming both places. BT.CPP 4.8.2 keeps the
+    later one silently (``tree_roots[tree_name] = bt_node`` in ``loadDocImpl``), so which tree
+    a ``<SubTree>`` calls would depend on the order the files are registered in."""
+    el, src = first
+    where = (f"line {el.line}" if src == source
+             else f"{src or 'the tree text'}:{el.line}:{el.column}")
+    return (f"<BehaviorTree ID={tid!r}> is defined twice: here and at {where} (BT.CPP would "
+            f"keep the one registered last; give each tree its own ID)")
 
 
 def _include(el: _Element, source: str | None, trees: dict, seen: set, models: list) -> None:

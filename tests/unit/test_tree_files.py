@@ -1,0 +1,149 @@
+"""Trees spread over files, end to end: ``--include FILE``, ``--tree-dir DIR`` and the mission
+keys ``tree_files`` / ``tree_dirs`` register other XML files, as an application does before
+``createTree(ID)`` (smtbt/syntax/tree_files.py). BT.CPP's own examples t07 and t14 check
+unchanged; a project folder registers its ``*.xml`` files and nothing else; a tree ID defined
+twice, or an XML error in an included file, is one located line naming the file(s), exit 2."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+
+from smtbt.cli import main
+
+ROOT = Path(__file__).resolve().parents[1] / "corpus"
+REAL = ROOT / "real" / "btcpp"
+DIR = ROOT / "treedir"
+T07 = [REAL / f"t07_load_multiple_xml_{x}.xml" for x in "abc"]
+T14 = [REAL / f"t14_subtree_model_{x}.xml" for x in "ab"]
+
+
+def run(capsys, *argv):
+    code = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def verdict(capsys, *argv) -> str:
+    code, out, err = run(capsys, "check", *argv, "--engine", "explicit", "--json")
+    assert code in (0, 1), err
+    return json.loads(out)["verdict"]
+
+
+def test_t07_is_refused_alone_and_checks_with_its_other_documents(capsys):
+    mission = REAL / "t07_load_multiple_xml_a.toml"
+    code, _, err = run(capsys, "check", mission, "--bt", f"@{T07[0]}")
+    assert code == 2 and "<SubTree ID='SubA'>: no <BehaviorTree> has that ID" in err
+    for spec in ("always-talks", "talks-forever", "never-fails"):    # INDEX.toml: all hold
+        assert verdict(capsys, mission, "--bt", f"@{T07[0]}", "--include", T07[1],
+                       "--include", T07[2], "--spec", f"@{spec}") == "holds"
+    # the inlined tree has both subtrees' leaves, from their own files
+    code, out, _ = run(capsys, "check", mission, "--bt", f"@{T07[0]}", "--include", T07[1],
+                       "--include", T07[2])
+    assert code == 0 and "(SubTree ID=SubA (SaySomething message=\"Executing SubA\"))" in out
+    assert "(SubTree ID=SubB (SaySomething message=\"Executing SubB\"))" in out
+
+
+def test_t14_checks_with_the_model_file_registered(capsys):
+    mission = REAL / "t14_subtree_model_b.toml"
+    assert verdict(capsys, mission, "--bt", f"@{T14[1]}", "--include", T14[0]) == "holds"
+
+
+def test_the_mission_key_tree_files_is_include(capsys, tmp_path):
+    text = (REAL / "t07_load_multiple_xml_a.toml").read_text()
+    mission = tmp_path / "t07.toml"
+    mission.write_text(f"tree_files = [{json.dumps(str(T07[1]))}, {json.dumps(str(T07[2]))}]\n"
+                       + text)
+    assert verdict(capsys, mission, "--bt", f"@{T07[0]}") == "holds"
+    # relative to the mission's folder
+    for f in T07:
+        shutil.copy(f, tmp_path / f.name)
+    mission.write_text(f"tree_files = [{json.dumps(T07[1].name)}, {json.dumps(T07[2].name)}]\n"
+                       + text)
+    assert verdict(capsys, mission, "--bt", f"@{tmp_path / T07[0].name}") == "holds"
+
+
+def test_zero_config_check_and_init_read_included_files(capsys, tmp_path):
+    code, out, err = run(capsys, "check", T07[0], "--include", T07[1], "--include", T07[2])
+    assert code == 0 and "verdict: HOLDS" in out and "inferred" in err
+    out_file = tmp_path / "m.toml"
+    code, _, err = run(capsys, "init", T07[0], "--include", T07[1], "--include", T07[2],
+                       "-o", out_file)
+    assert code == 0 and f"--include {T07[1]}" in err
+    assert "[actions.SaySomething]" in out_file.read_text()
+
+
+def test_a_folder_registers_its_xml_files_only(capsys):
+    """project/: main.xml calls Approach and Grasp from two other files; archive/ (a
+    subfolder, never entered) holds another Grasp, NOTES.XML is not *.xml and not XML, the
+    Groot2 project.btproj is not a tree file: none of them is read."""
+    main_xml = DIR / "project" / "main.xml"
+    mission = DIR / "project.toml"           # tree_dirs = ["project"]
+    assert verdict(capsys, mission, "--bt", f"@{main_xml}") == "holds"
+    assert verdict(capsys, mission, "--bt", f"@{main_xml}", "--spec", "@holds") == "violated"
+    code, out, _ = run(capsys, "check", main_xml, "--tree-dir", DIR / "project")
+    assert code == 0 and "(SubTree ID=Grasp (RetryUntilSuccessful" in out
+    # entering archive/ too registers a second Grasp
+    code, _, err = run(capsys, "check", main_xml, "--tree-dir", DIR / "project",
+                       "--tree-dir", DIR / "project" / "archive")
+    assert code == 2 and "grasp_v1.xml" in err and "grasp.xml" in err
+
+
+@pytest.mark.parametrize("how", ["--tree-dir", "--include"])
+def test_a_tree_id_defined_in_two_files_names_both(capsys, how):
+    a, b = DIR / "dup" / "a.xml", DIR / "dup" / "b.xml"
+    extra = DIR / "dup" if how == "--tree-dir" else b
+    code, out, err = run(capsys, "check", a, how, extra)
+    assert code == 2 and out == "" and "\n" not in err.strip().split("error: ", 1)[1]
+    line = err.strip().splitlines()[-1]
+    assert f"{a}:5:3: <BehaviorTree ID='Grasp'> is defined twice" in line
+    assert f"{b}:2:3" in line
+
+
+def test_an_error_in_an_included_file_is_located_in_that_file(capsys, tmp_path):
+    bad = tmp_path / "bad.xml"
+    bad.write_text('<root BTCPP_format="4">\n  <BehaviorTree ID="SubA">\n    <Oops>\n'
+                   '  </BehaviorTree>\n</root>\n')
+    code, _, err = run(capsys, "check", REAL / "t07_load_multiple_xml_a.toml", "--bt",
+                       f"@{T07[0]}", "--include", bad)
+    assert code == 2 and f"{bad}:4:" in err and "mismatched tag" in err
+    # a node error inside an included tree: located in the included file too
+    bad.write_text('<root BTCPP_format="4">\n  <BehaviorTree ID="SubA">\n'
+                   '    <Inverter/>\n  </BehaviorTree>\n</root>\n')
+    code, _, err = run(capsys, "check", REAL / "t07_load_multiple_xml_a.toml", "--bt",
+                       f"@{T07[0]}", "--include", bad, "--include", T07[2])
+    assert code == 2 and f"{bad}:3:5:" in err
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--include", "nowhere.xml"], "nowhere.xml: cannot read tree file"),
+    (["--include", "mission.toml"], "named FILE.xml"),
+    (["--tree-dir", "nowhere"], "--tree-dir nowhere: does not exist"),
+    (["--tree-dir", "empty"], "no .xml file in it"),
+])
+def test_bad_registrations_are_one_line(capsys, tmp_path, monkeypatch, args, message):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "empty").mkdir()
+    (tmp_path / "mission.toml").write_text("")
+    code, out, err = run(capsys, "check", T07[0], *args)
+    assert code == 2 and out == "" and message in err and len(err.strip().splitlines()) <= 2
+
+
+def test_bad_mission_keys_are_located(capsys, tmp_path):
+    mission = tmp_path / "m.toml"
+    text = (REAL / "t07_load_multiple_xml_a.toml").read_text()
+    mission.write_text('tree_dirs = ["no_such_folder"]\n' + text)
+    code, _, err = run(capsys, "check", mission, "--bt", f"@{T07[0]}")
+    assert code == 2 and f"{mission}:1:" in err and "'no_such_folder' is not a folder" in err
+    mission.write_text('tree_files = "b.xml"\n' + text)
+    code, _, err = run(capsys, "check", mission, "--bt", f"@{T07[0]}")
+    assert code == 2 and f"{mission}:1:" in err and "must be a list of paths" in err
+
+
+def test_include_needs_an_xml_tree(capsys):
+    code, _, err = run(capsys, "check", "pickup", "--bt", "(-> GotoA Pickup)", "--include",
+                       T07[1])
+    assert code == 2 and "--include and --tree-dir register BehaviorTree.CPP XML" in err
