@@ -484,21 +484,20 @@ def run_tree(xml: str, actions: Models, conditions: list[str], init: dict[str, b
     return _run(create, actions, conditions, init, volatile, chooser, ticks, stop_on_error)
 
 
-def run_registered(files: Sequence[str], tree_id: str, actions: Models, conditions: list[str],
+def run_registered(texts: Sequence[str], tree_id: str, actions: Models, conditions: list[str],
                    init: dict[str, bool], volatile: list[str], chooser: Chooser,
                    ticks: int) -> Run:
-    """:func:`run_tree` for a tree spread over files, as an application builds it: each of
-    ``files`` registered in order, then ``createTree(tree_id)``.
+    """:func:`run_tree` for a tree spread over files, as an application builds it: the XML
+    text of each file registered in order, then ``createTree(tree_id)``.
 
-    behaviortreepy 0.1.4's ``register_behavior_tree_from_file`` takes no Python path (its
-    ``std::filesystem::path`` argument has no type caster), so each file's text is registered
-    with ``register_behavior_tree_from_text``: BT.CPP's ``loadFromFile`` is ``LoadFile`` plus
-    the folder that ``<include path>`` is relative to, so the two agree on files without an
-    ``<include>`` (the caller's files have none)."""
+    Texts, not file names: behaviortreepy 0.1.4's ``register_behavior_tree_from_file`` takes
+    no Python path (its ``std::filesystem::path`` argument has no type caster), so each file's
+    text goes to ``register_behavior_tree_from_text``. BT.CPP's ``loadFromFile`` is
+    ``LoadFile`` plus the folder an ``<include path>`` is relative to, so the two agree on
+    files without an ``<include>``."""
     def create(factory: Any) -> Any:
-        for f in files:
-            with open(f, encoding="utf-8") as fh:
-                factory.register_behavior_tree_from_text(fh.read())
+        for text in texts:
+            factory.register_behavior_tree_from_text(text)
         return factory.create_tree(tree_id)
     return _run(create, actions, conditions, init, volatile, chooser, ticks, False)
 

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from ..errors import CompileError
 from ..mission import Action, Mission
 from ..nodes import LIBRARY, lookup, parse_port
+from ..nodes.attributes import btcpp_ignores
 from ..nodes.base import NodeType
 from ..system import ACTION, CONDITION, HOLE, StateVar
 from ..tree import Hole, Leaf, Node, Tree
@@ -200,7 +201,8 @@ class Builder:
         label = t.kind if isinstance(t, Node) else t.name
         modelled = POST if self.mission.blackboard is not None else ()
         for key, value in t.attrs:
-            if key not in known and key not in LABELS and key not in modelled:
+            if (key not in known and key not in LABELS and key not in modelled
+                    and not btcpp_ignores(key)):      # an editor's _collapsed, _uid, ...
                 if ntype.category == "leaf" or isinstance(t, Leaf) or ntype.open_ports:
                     self.unmodelled.append(f"{label}.{key}={value}")
                 else:
@@ -232,7 +234,7 @@ class Builder:
         else:
             raise unknown_leaf(m, t, self.source)
         for key, value in t.attrs:
-            if key not in LABELS:
+            if key not in LABELS and not btcpp_ignores(key):
                 self.unmodelled.append(f"{t.name}.{key}={value}")
 
     def _declare(self) -> None:

@@ -31,6 +31,7 @@ import defusedxml.sax
 from ..errors import SyntaxError_
 from ..mission import Mission
 from ..nodes import lookup
+from ..nodes.attributes import btcpp_ignores
 from ..semantics import DEFAULT, Semantics
 from ..tree import FALLBACK, SEQUENCE, Leaf, Node, Pos, Tree
 from .common import MAX_NESTING, MAX_TEXT
@@ -348,7 +349,7 @@ class _Reader:
         if explicit == "subtree":
             return self.subtree(el, source, active)
         if not self.rules.node_library:
-            if attrs and not all(k in ("name", "_description") for k, _ in attrs):
+            if attrs and not all(k == "name" or btcpp_ignores(k) for k, _ in attrs):
                 raise _fail(f"<{el.tag}>: attributes (ports) are outside the paper semantics; "
                             f"use --semantics btcpp", el, source)
             if el.children:
