@@ -7,6 +7,7 @@ messages and take no part in equality.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from typing import Iterator, Union
 
@@ -135,6 +136,15 @@ def depth(f: Formula) -> int:
     return best
 
 
+_PLAIN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
+
+
+def _quoted(name: str) -> str:
+    """An atom that is not an identifier (a BT.CPP name such as ``bt_demo::Pick_s``), quoted
+    as grammars/ltl.lark reads it back."""
+    return f"'{name}'" if '"' in name else f'"{name}"'
+
+
 def to_text(f: Formula) -> str:
     """Fully parseable text with minimal parentheses; parse(to_text(f)) == f."""
     return _text(f, 0)
@@ -144,7 +154,7 @@ def _text(f: Formula, ctx: int) -> str:
     if isinstance(f, Const):
         return "true" if f.value else "false"
     if isinstance(f, Atom):
-        return f.name
+        return f.name if _PLAIN.match(f.name) or f.name.startswith("{") else _quoted(f.name)
     if isinstance(f, UNARY):
         return _UNARY_TEXT[type(f)] + _text(f.arg, 9)
     if isinstance(f, Binary):

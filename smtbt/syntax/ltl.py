@@ -22,6 +22,11 @@ class _ToFormula(Transformer):
         t = children[0]
         return L.Atom(str(t), Pos(t.line, t.column))
 
+    def quoted_atom(self, children: list[Token]):
+        """``"bt_demo::Pick_s"``: the atom is the text between the quotes, verbatim."""
+        t = children[0]
+        return L.Atom(str(t)[1:-1], Pos(t.line, t.column))
+
     def not_(self, c):
         return L.Not(c[0])
 
