@@ -29,7 +29,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .errors import MissionError, SmtbtError, SyntaxError_
-from .mission import EVENT_SUFFIXES, NAME_RE, RESERVED, ROOT, Mission
+from . import logic as L
+from .mission import EVENT_SUFFIXES, RESERVED, ROOT, Mission, node_name_problem
 from .mission_loader import load_mission, parse_mission
 from .nodes import lookup
 from .syntax.btcpp_xml import Declared, declared_kinds, parse_xml
@@ -72,6 +73,7 @@ def _nav2() -> Mission:
 
 
 def _name_hint(name: str) -> str | None:
+    name = re.split(r"::|/|\.", name)[-1]      # bt_demo_skills::IsArmed: its last part
     m = _COND_PREFIX.match(name)
     if m:
         return f"its name starts with {m.group(1)!r}"
@@ -132,9 +134,10 @@ def _at(leaf: Leaf, source: str | None) -> dict:
 
 def _check_name(leaf: Leaf, source: str | None) -> None:
     at = _at(leaf, source)
-    if not NAME_RE.match(leaf.name):
-        raise SyntaxError_(f"<{leaf.name}>: smtbt names a mission leaf with an identifier "
-                           f"[A-Za-z_][A-Za-z0-9_]*; this one needs another ID", **at)
+    problem = node_name_problem(leaf.name)
+    if problem is not None:
+        raise SyntaxError_(f"<{leaf.name}>: a mission leaf's name {problem}; this one needs "
+                           f"another ID", **at)
     if leaf.name in RESERVED or leaf.name == ROOT:
         raise SyntaxError_(f"<{leaf.name}>: {leaf.name!r} is a reserved word of smtbt's specs; "
                            f"this leaf needs another ID to be modelled", **at)
@@ -263,6 +266,26 @@ def _q(text: str) -> str:
     return json.dumps(text)
 
 
+def _key(name: str) -> str:
+    """A TOML key for a node name: bare when TOML allows it, else quoted
+    (``[actions."bt_demo_skills::Trigger"]``)."""
+    return name if re.fullmatch(r"[A-Za-z0-9_-]+", name) else _q(name)
+
+
+def _ev(name: str, suffix: str) -> str:
+    """An event atom of a spec, quoted when it is not an identifier."""
+    return L.to_text(L.Atom(name + suffix))
+
+
+def _cond(name: str) -> str:
+    return L.to_text(L.Atom(name))
+
+
+def _spec_name(text: str) -> str:
+    """A node name inside a spec name (``[A-Za-z_][A-Za-z0-9_.-]*``)."""
+    return re.sub(r"[^A-Za-z0-9_.-]", "-", text)
+
+
 def _comment(text: str, width: int = 96) -> list[str]:
     text = " ".join(text.split())
     lines, cur = [], ""
@@ -325,7 +348,7 @@ def skeleton_toml(text: str, source: str | None = None, tree_id: str | None = No
     for g in actions:
         out += ["", f"# action {g.name} (line {g.line}): {g.why}"]
         out += _details(g)
-        out += [f"[actions.{g.name}]",
+        out += [f"[actions.{_key(g.name)}]",
                 "may_fail = true                # it may fail whatever the world is",
                 f"running_bound = {g.running_bound}"
                 + ("              # it may return RUNNING for a tick first"
@@ -366,20 +389,20 @@ def _specs(tree: Tree, actions: list[LeafGuess],
     running = [g.name for g in actions if g.running_bound > 0]
     if running:
         out += ["# no RUNNING action is ever halted (interrupted by a reactive node, a "
-                "timeout, ...)", f"never-halted = {_q('G !(' + ' | '.join(n + '_h' for n in running) + ')')}"]
+                "timeout, ...)", f"never-halted = {_q('G !(' + ' | '.join(_ev(n, '_h') for n in running) + ')')}"]
     kinds = {g.name: g.kind for g in actions + conditions}
     last_leaves = [leaf.name for leaf in _leaves(tree) if kinds.get(leaf.name) == "action"]
     if last_leaves:
         last = last_leaves[-1]
         out += [f"# the tree's last action ({last}) succeeds at some tick: often its goal",
-                f"reaches-{last} = {_q(f'F {last}_s')}"]
+                f"reaches-{_spec_name(last)} = {_q('F ' + _ev(last, '_s'))}"]
     for action, cond, val in _guards(tree, kinds):
-        lit = cond if val else f"!{cond}"
+        lit = _cond(cond) if val else f"!{_cond(cond)}"
         out += [*_comment(f"{action} succeeds only while {lit} holds ({cond} is checked before "
                           f"it in a sequence; a Sequence does not check it again while {action} "
                           f"runs, a ReactiveSequence does)"),
-                f"{action}-only-while-{'' if val else 'not-'}{cond} = "
-                f"{_q(f'G ({action}_s -> {lit})')}"]
+                f"{_spec_name(action)}-only-while-{'' if val else 'not-'}{_spec_name(cond)} = "
+                f"{_q('G (' + _ev(action, '_s') + ' -> ' + lit + ')')}"]
     return out
 
 

@@ -26,6 +26,32 @@ ROOT = "root"                  # btcpp, root_events: root_s / root_f, the root c
 ROOT_EVENTS = (ROOT + "_s", ROOT + "_f")
 RESERVED = {"true", "false", "X", "F", "G", "U", "R", "W", "GF", "FG", UNKNOWN, IDLE}
 NAME_RE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
+
+
+def node_name_problem(name: str) -> str | None:
+    """Why ``name`` cannot name a mission's action or condition, or None if it can.
+
+    BT.CPP registers a node under any string (``BehaviorTreeFactory::registerBuilder`` checks
+    only that the ID is new), and the XML reaches it as an element name (tinyxml2's names:
+    ``bt_demo_skills::Trigger``, ``a.b-c``) or as an ``ID`` attribute (anything:
+    ``<Action ID="arm/close gripper"/>``). A mission may use any of these names; a spec writes
+    one that is not an identifier in quotes (``"bt_demo_skills::Trigger_s"``). Refused: the
+    empty name, control characters, spaces at either end, both quote characters (no quoting
+    can hold it), a leading ``{`` (a blackboard entry's form) and a leading ``!`` (a negated
+    literal in ``requires``)."""
+    if not name:
+        return "is empty"
+    if any(ord(c) < 32 or ord(c) == 127 for c in name):
+        return "has a control character"
+    if name != name.strip():
+        return "starts or ends with a space"
+    if '"' in name and "'" in name:
+        return "has both quote characters"
+    if name.startswith("{"):
+        return "starts with { (a blackboard entry)"
+    if name.startswith("!"):
+        return "starts with ! (a negated literal in requires and results)"
+    return None
 MAX_RUNNING_BOUND = 15
 GOAL_READERS = ("updated", "globally_updated")   # nav2's goal conditions ([goal] table)
 # btcpp with a [blackboard]: the terminal event of a script node whose tick throws (or leaves

@@ -15,7 +15,7 @@ from typing import Any
 from . import logic as L
 from .errors import MissionError, SmtbtError, did_you_mean
 from .mission import (EVENT_SUFFIXES, MAX_RUNNING_BOUND, NAME_RE, RESERVED, ROOT, GOAL_READERS,
-                      Action, Lit, Mission)
+                      Action, Lit, Mission, node_name_problem)
 from .resources import folder
 from .script.domains import DeclarationError, Declared, declare_all
 from .semantics import DEFAULT, SEMANTICS, semantics_named
@@ -368,9 +368,14 @@ class _Builder:
         return v
 
     def check_name(self, name: str, what: str, key: str, section: str | None = None) -> None:
-        if not NAME_RE.match(name):
-            raise self.fail(f"{what} name {name!r} is not an identifier [A-Za-z_][A-Za-z0-9_]*",
-                            key, section)
+        """A variable's name is an identifier (scripts name it); a node's is any name BT.CPP
+        accepts (:func:`smtbt.mission.node_name_problem`)."""
+        if what == "variable":
+            if not NAME_RE.match(name):
+                raise self.fail(f"{what} name {name!r} is not an identifier "
+                                f"[A-Za-z_][A-Za-z0-9_]*", key, section)
+        elif (problem := node_name_problem(name)) is not None:
+            raise self.fail(f"{what} name {name!r} {problem}", key, section)
         if name in RESERVED:
             raise self.fail(f"{what} name {name!r} is reserved", key, section)
 

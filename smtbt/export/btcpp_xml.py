@@ -39,9 +39,6 @@ def leaf_kinds(system: System) -> dict[str, str]:
     """Each leaf name of the tree -> ACTION or CONDITION, as the system compiled it."""
     kinds: dict[str, str] = {}
     for loc in leaf_locations(system):
-        if not NAME_RE.match(loc.name):
-            raise SmtbtError(f"node name {loc.name!r} is not a BT.CPP ID "
-                             f"[A-Za-z_][A-Za-z0-9_]*")
         kinds[loc.name] = loc.kind
     return kinds
 
@@ -173,14 +170,14 @@ def _document(system: System, header: list[str], kinds: dict[str, str]) -> str:
            f'<root BTCPP_format="4" main_tree_to_execute="{MAIN}">',
            f'  <BehaviorTree ID="{MAIN}">']
     subtrees: dict[str, Tree] = {}
-    _tree(system.tree, 2, out, subtrees)
+    _tree(system.tree, 2, out, subtrees, kinds)
     out.append("  </BehaviorTree>")
     done: set[str] = set()
     while len(done) < len(subtrees):        # SubTree nodes refer to trees of their own
         sid = next(k for k in subtrees if k not in done)
         done.add(sid)
         out.append(f"  <BehaviorTree ID={quoteattr(sid)}>")
-        _tree(subtrees[sid], 2, out, subtrees)
+        _tree(subtrees[sid], 2, out, subtrees, kinds)
         out.append("  </BehaviorTree>")
     out.append("  <TreeNodesModel>")
     order = [a.name for a in system.mission.actions] + list(system.mission.conditions)
@@ -191,8 +188,12 @@ def _document(system: System, header: list[str], kinds: dict[str, str]) -> str:
     return "\n".join(out) + "\n"
 
 
-def _tree(tree: Tree, indent: int, out: list[str], subtrees: dict[str, Tree]) -> None:
+def _tree(tree: Tree, indent: int, out: list[str], subtrees: dict[str, Tree],
+          kinds: dict[str, str]) -> None:
     """Append the elements of ``tree``; iterative so that deep trees cannot overflow.
+
+    A leaf whose name is not an identifier (``bt_demo::Pick``, ``arm/close``) is written in the
+    explicit form, ``<Action ID="arm/close"/>``, which holds any name BT.CPP registers.
 
     A ``SubTree`` node is written as the reference BT.CPP reads, ``<SubTree ID=.../>`` with
     its remappings; its tree goes to ``subtrees``, to be written as a ``<BehaviorTree>``.
@@ -216,8 +217,11 @@ def _tree(tree: Tree, indent: int, out: list[str], subtrees: dict[str, Tree]) ->
             stack.append((t, ind, True))
             for child in reversed(t.children):
                 stack.append((child, ind + 1, False))
-        else:
+        elif NAME_RE.match(t.name) or t.name not in kinds:  # type: ignore[union-attr]
             out.append(f"{pad}<{t.name}{_attrs(t.attrs)}/>")  # type: ignore[union-attr]
+        else:
+            tag = "Action" if kinds[t.name] == ACTION else "Condition"  # type: ignore[union-attr]
+            out.append(f"{pad}<{tag} ID={quoteattr(t.name)}{_attrs(t.attrs)}/>")  # type: ignore[union-attr]
 
 
 def _attrs(attrs: tuple[tuple[str, str], ...]) -> str:

@@ -58,6 +58,9 @@ class Names:
         taken = set(_RESERVED)
 
         def fresh(name: str) -> str:
+            if not _IDENT.match(name):     # a BT.CPP name: bt_demo::Pick_s, arm/close_f
+                name = re.sub(r"[^A-Za-z0-9_]", "_", name)
+                name = name if name[:1].isalpha() or name[:1] == "_" else "v" + name
             out = "u" + name if name.startswith("_") else name
             while out in taken:
                 out += "_"

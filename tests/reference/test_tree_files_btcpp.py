@@ -185,3 +185,21 @@ def test_a_missing_subtree_is_refused_by_both():
                        1)
     with pytest.raises(SmtbtError, match="SubA"):
         parse_xml(t07.read_text(), str(t07))
+
+
+def test_names_btcpp_accepts_run_as_smtbt_reads_them():
+    """bt_demo_skills::Trigger as an element, "arm/close gripper" as an ID: BT.CPP registers
+    and runs them, and its runs are runs of the system; the exported XML (explicit form for
+    such names) is what BT.CPP runs too."""
+    from smtbt.export.btcpp_xml import to_xml
+    mission = load_mission(CORPUS / "names" / "skills.toml")
+    path = CORPUS / "names" / "skills.xml"
+    tree = parse_xml(path.read_text(), str(path), mission)
+    exported = to_xml(compile_system(mission, tree))
+    assert '<Action ID="arm/close gripper"/>' in exported
+    for xml in (path.read_text(), exported):
+        def runs(seed: int, xml=xml):
+            return run_tree(xml, models_from_mission(mission), list(mission.conditions),
+                            _init(mission, seed), list(mission.volatile),
+                            RandomChooser(random.Random(seed)), TICKS)
+        assert _lockstep(mission, tree, runs) > SEEDS * TICKS
