@@ -214,20 +214,35 @@ def _what(value: str) -> str:
         return value[1:]
 
 
-def tree_arg(args: argparse.Namespace) -> str:
-    """``--bt``, or ``@FILE.xml`` when the mission argument is the tree (zero-config)."""
+def tree_arg(args: argparse.Namespace, mission: Mission | None = None) -> str:
+    """``--bt``, or ``@FILE.xml`` when the mission argument is the tree (zero-config), or, with
+    ``--tree ID`` and registered files (``--include``, ``--tree-dir``, the mission's
+    ``tree_files`` / ``tree_dirs``), the file that defines that tree: the application registers
+    its library and calls ``createTree(ID)``."""
     if getattr(args, "bt", None) is not None:
         return args.bt
     if is_tree_file(args.mission):
         return "@" + args.mission
+    tree_id = getattr(args, "tree", None)
+    if tree_id is not None:
+        files = registered(args, mission, None)
+        if files:
+            from ..syntax.btcpp_xml import declared_kinds
+            for text, name in files:
+                if any(d.kind == "tree" and d.name == tree_id and d.source == name
+                       for d in declared_kinds(text, name)):
+                    return "@" + name
+            raise SmtbtError(f"--tree {tree_id}: no registered file defines <BehaviorTree "
+                             f"ID={tree_id!r}> ({len(files)} file(s) read)")
     raise SmtbtError(f"--bt is required with a mission (or give a tree FILE.xml alone: "
-                     f"smtbt {args.command} FILE.xml)")
+                     f"smtbt {args.command} FILE.xml, or --tree ID with --include / "
+                     f"--tree-dir)")
 
 
 def load_inputs(args: argparse.Namespace) -> Inputs:
     budget = getattr(args, "budget", None)
     mission = mission_of(args)
-    tree_text = tree_arg(args)
+    tree_text = tree_arg(args, mission)
     with phase(budget, "reading the tree", lambda: _what(tree_text)):
         tree, tree_source = load_tree(tree_text, mission, getattr(args, "tree", None), args)
     if getattr(args, "spec", None):

@@ -21,7 +21,7 @@ from ..tree import to_text
 from ..verify import BASE_ENGINES
 from .arguments import (add_time_limit_arg, add_tree_args, file_name, positive_float,
                         positive_int)
-from .inputs import describe, load_inputs, read_arg_text
+from .inputs import describe, load_inputs, read_arg_text, registered
 from .signals import stop_on_signals
 
 REVERIFY = ("both", *BASE_ENGINES, "none")
@@ -119,7 +119,8 @@ def run(args: argparse.Namespace) -> int:
     xml_text = xml_new = None
     if out.status == "repaired" and inputs.tree_source.endswith(".xml"):
         xml_text, _ = read_arg_text(args.bt, "tree")
-        xml_new = repaired_xml(xml_text, inputs, out.tree, getattr(args, "tree", None))
+        also = registered(args, inputs.mission, inputs.tree_source)
+        xml_new = repaired_xml(xml_text, inputs, out.tree, getattr(args, "tree", None), also)
     diff = None
     if xml_new is not None:
         name = inputs.tree_source

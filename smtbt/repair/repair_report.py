@@ -80,6 +80,9 @@ def _edits(n: int) -> str:
     return f"{n} edit" + ("" if n == 1 else "s")
 
 
-def repaired_xml(text: str, inputs, tree: Tree, tree_id: str | None) -> str:
+def repaired_xml(text: str, inputs, tree: Tree, tree_id: str | None,
+                 also: tuple[tuple[str, str], ...] = ()) -> str:
+    """The tree's XML file with the repair written in (``also``: the other files registered,
+    whose trees its ``<SubTree>`` nodes call)."""
     from .xml_patch import patch
-    return patch(text, inputs.tree_source, inputs.tree, tree, inputs.mission, tree_id)
+    return patch(text, inputs.tree_source, inputs.tree, tree, inputs.mission, tree_id, also)

@@ -213,7 +213,8 @@ def _attrs(attrs) -> str:
 
 
 def patch(text: str, source: str | None, original: Tree, repaired: Tree,
-          mission: Mission | None = None, tree_id: str | None = None) -> str:
+          mission: Mission | None = None, tree_id: str | None = None,
+          also: tuple[tuple[str, str], ...] = ()) -> str:
     """``text`` (the XML ``original`` was read from) with ``repaired`` in its place."""
     if original.pos is None:
         raise SmtbtError("the tree has no positions in its XML file")
@@ -225,7 +226,11 @@ def patch(text: str, source: str | None, original: Tree, repaired: Tree,
     except (ValueError, KeyError) as e:
         raise SmtbtError(f"cannot write the repair into {source or 'the XML file'}: {e}; "
                          "write it with --out FILE.bt instead") from None
-    again = reader.parse_xml(new, source, mission, tree_id)
+    try:
+        again = reader.parse_xml(new, source, mission, tree_id, also)
+    except SmtbtError as e:    # e.g. an edit inside a tree that another registered file holds
+        raise SmtbtError(f"cannot write the repair into {source or 'the XML file'} exactly "
+                         f"({e.message}); write it with --out FILE.bt instead") from None
     if again != repaired:
         raise SmtbtError(f"cannot write the repair into {source or 'the XML file'} exactly; "
                          "write it with --out FILE.bt instead")

@@ -147,3 +147,38 @@ def test_include_needs_an_xml_tree(capsys):
     code, _, err = run(capsys, "check", "pickup", "--bt", "(-> GotoA Pickup)", "--include",
                        T07[1])
     assert code == 2 and "--include and --tree-dir register BehaviorTree.CPP XML" in err
+
+
+def test_a_repair_is_written_into_the_main_file_with_the_other_files_registered():
+    from smtbt.errors import SmtbtError
+    from smtbt.mission_loader import load_mission
+    from smtbt.repair.xml_patch import patch
+    from smtbt.syntax.btcpp_xml import parse_xml
+    from smtbt.syntax.tree_files import registered_files
+    from smtbt.tree import Node
+    mission = load_mission(DIR / "project.toml")
+    main_xml = DIR / "project" / "main.xml"
+    also = registered_files([], [str(DIR / "project")], exclude=str(main_xml))
+    tree = parse_xml(main_xml.read_text(), str(main_xml), mission, None, also)
+    swapped = Node(tree.kind, tree.children[::-1], tree.attrs, tree.pos)
+    new = patch(main_xml.read_text(), str(main_xml), tree, swapped, mission, None, also)
+    assert new.index('ID="Grasp"') < new.index('ID="Approach"')
+    grasp = tree.children[1]
+    inner = Node(grasp.kind, (Node("ForceSuccess", grasp.children),), grasp.attrs, grasp.pos)
+    with pytest.raises(SmtbtError, match="cannot write the repair into .*main.xml exactly"):
+        patch(main_xml.read_text(), str(main_xml), tree,
+              Node(tree.kind, (tree.children[0], inner), tree.attrs, tree.pos), mission, None,
+              also)
+
+
+def test_a_tree_of_the_library_by_its_id_alone(capsys):
+    """No --bt: with --tree ID the tree is the registered file that defines ID, as an
+    application registers its folder and calls createTree(ID)."""
+    mission = DIR / "project.toml"
+    assert verdict(capsys, mission, "--tree", "MainTree") == "holds"
+    code, out, _ = run(capsys, "check", mission, "--tree", "Grasp")
+    assert code == 0 and "tree:    (RetryUntilSuccessful num_attempts=2" in out
+    code, _, err = run(capsys, "check", mission, "--tree", "Nope")
+    assert code == 2 and "no registered file defines <BehaviorTree ID='Nope'>" in err
+    code, _, err = run(capsys, "check", mission)
+    assert code == 2 and "--bt is required" in err and "--tree ID with --include" in err
