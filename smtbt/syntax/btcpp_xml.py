@@ -12,15 +12,15 @@ the mission); this module only builds the tree and keeps positions.
 Under the ``paper`` semantics, ReactiveSequence and ReactiveFallback are the paper's memoryless
 ``->`` and ``?``, and the other control nodes are refused (never read as something else).
 
-tinyxml2, which BT.CPP uses, accepts a bare ``&`` in an attribute (``code="a && b"``); expat does
-not, so a bare ``&`` is escaped before parsing. The XML is parsed with ``defusedxml`` (SAX, so
-every element keeps its line and column): entity declarations and external references are
-refused, so no entity is ever expanded.
+tinyxml2, which BT.CPP uses, reads what expat does not: a bare ``&`` (``code="a && b"``), ``<``
+inside an attribute value, ``--`` inside a comment. :mod:`.tinyxml` rewrites those spots
+before parsing, positions kept. The XML is parsed with ``defusedxml`` (SAX, so every element
+keeps its line and column): entity declarations and external references are refused, so no
+entity is ever expanded.
 """
 
 from __future__ import annotations
 
-import re
 import xml.sax
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -35,13 +35,13 @@ from ..nodes.attributes import btcpp_ignores
 from ..semantics import DEFAULT, Semantics
 from ..tree import FALLBACK, SEQUENCE, Leaf, Node, Pos, Tree
 from .common import MAX_NESTING, MAX_TEXT
+from .tinyxml import expat_text, restore
 
 __all__ = ["parse_xml", "declared_kinds", "Declared", "PAPER_CONTROLS"]
 
 PAPER_CONTROLS = {"ReactiveSequence": SEQUENCE, "ReactiveFallback": FALLBACK}
 EXPLICIT = {"Action": "action", "Condition": "condition", "Control": "control",
             "Decorator": "decorator", "SubTree": "subtree"}
-_BARE_AMP = re.compile(r"&(?!(?:[A-Za-z_][A-Za-z0-9_.-]*|#[0-9]+|#x[0-9A-Fa-f]+);)")
 
 
 @dataclass
@@ -81,7 +81,7 @@ class _Builder(xml.sax.ContentHandler):
         if len(self.stack) >= MAX_NESTING:
             raise SyntaxError_(f"XML is nested too deeply (more than {MAX_NESTING} levels)",
                                source=self.source, line=line, column=col)
-        el = _Element(name, dict(attrs.items()), line, col)
+        el = _Element(name, {k: restore(v) for k, v in attrs.items()}, line, col)
         if self.stack:
             self.stack[-1].children.append(el)
         else:
@@ -93,7 +93,7 @@ class _Builder(xml.sax.ContentHandler):
 
     def characters(self, content: str) -> None:
         if self.stack:
-            self.stack[-1].text += content
+            self.stack[-1].text += restore(content)
 
 
 def parse_xml(text: str, source: str | None = None, mission: Mission | None = None,
@@ -198,7 +198,7 @@ def _read(text: str, source: str | None) -> _Element:
     if len(text) > MAX_TEXT:
         raise SyntaxError_(f"XML is too long ({len(text)} characters, at most {MAX_TEXT})",
                            source=source)
-    text = _BARE_AMP.sub("&amp;", text)     # what tinyxml2 accepts: a bare & in a script
+    text = expat_text(text)     # what tinyxml2 reads: a bare &, < in a value, -- in a comment
     text = _blank_outside_root(text)
     builder = _Builder(source)
     try:
