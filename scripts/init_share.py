@@ -10,8 +10,10 @@ For each XML file under tests/corpus/real, tests/corpus/nav2 and tests/corpus/li
   ``main_tree_to_execute``, the ID its example's C++ passes to ``createTree`` (INDEX.toml's
   ``main``). nav2's control and decorator nodes are nav2 plugins, which bare BT.CPP lacks:
   its shipped trees are counted as loading (nav2 runs them).
-* **init** writes a mission (``smtbt init FILE [--tree ID] -o M``), then **check** runs
-  ``smtbt check M --bt @FILE [--tree ID] --time-limit SEC`` (default engine) on its default
+* **init** writes a mission (``smtbt init FILE [--tree ID] [--include F ...] -o M``), then
+  **check** runs ``smtbt check M --bt @FILE [--tree ID] [--include F ...] --time-limit SEC``
+  (default engine; ``--include``: the other documents INDEX.toml's ``also`` lists, which the
+  example's C++ registers first, and BT.CPP registers them too) on its default
   spec: a verdict (HOLDS / VIOLATED), UNKNOWN, or a one-line located refusal (exit 2: what
   smtbt does not model, or a file BT.CPP refuses too).
 
@@ -49,6 +51,19 @@ def tree_id(path: Path) -> tuple[str, ...]:
     return ("--tree", INDEX[path.relative_to(CORPUS / "real").as_posix()]["main"])
 
 
+def includes(path: Path) -> tuple[str, ...]:
+    """``--include F`` for each other document the example's C++ registers first (INDEX.toml's
+    ``also``: t07_a, t14_b)."""
+    try:
+        rel = path.relative_to(CORPUS / "real").as_posix()
+    except ValueError:
+        return ()
+    out: tuple[str, ...] = ()
+    for other in INDEX.get(rel, {}).get("also", []):
+        out += ("--include", str(CORPUS / "real" / other))
+    return out
+
+
 def run(*argv: str) -> tuple[int, str, str]:
     out, err = io.StringIO(), io.StringIO()
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
@@ -73,7 +88,8 @@ def strip_leaf_ports(text: str, leaves: set[str]) -> str:
     return re.sub(r"<([A-Za-z_][\w.-]*)((?:\s[^>]*?)?)(/?)>", tag, text)
 
 
-def btcpp_loads(path: Path, mission_path: Path | None, tree: tuple[str, ...]) -> bool:
+def btcpp_loads(path: Path, mission_path: Path | None, tree: tuple[str, ...],
+                also: tuple[str, ...] = ()) -> bool:
     import behaviortreepy as bt
     factory = bt.BehaviorTreeFactory()
     text = path.read_text()
@@ -91,10 +107,13 @@ def btcpp_loads(path: Path, mission_path: Path | None, tree: tuple[str, ...]) ->
             shutil.copytree(path.parent, copy)
             for other in copy.rglob("*.xml"):
                 other.write_text(strip_leaf_ports(other.read_text(), leaves))
-            if tree:     # (the bindings' _from_file takes no str; includes: see the cwd)
+            others = [Path(a) for a in also[1::2]]        # registered before the tree
+            if tree or others:  # (the bindings' _from_file takes no str; includes: the cwd)
                 with contextlib.chdir(copy):
+                    for other in others:
+                        factory.register_behavior_tree_from_text((copy / other.name).read_text())
                     factory.register_behavior_tree_from_text((copy / path.name).read_text())
-                    factory.create_tree(tree[1])
+                    factory.create_tree(tree[1] if tree else _only_tree(path))
             else:
                 factory.create_tree_from_file(str(copy / path.name))
     except Exception:                       # BT.CPP's own refusal, whatever its type
@@ -102,13 +121,19 @@ def btcpp_loads(path: Path, mission_path: Path | None, tree: tuple[str, ...]) ->
     return True
 
 
+def _only_tree(path: Path) -> str:
+    m = re.search(r'<BehaviorTree\s+ID\s*=\s*"([^"]*)"', path.read_text())
+    return m.group(1) if m else "BehaviorTree_0"
+
+
 def measure(path: Path, folder: str, time_limit: float, engine: str,
             work: Path) -> dict[str, object]:
-    tree = tree_id(path)
+    tree = tree_id(path) + includes(path)
     mission = work / (path.stem + ".toml")
     code, _, err = run("init", str(path), "-o", str(mission), "--force", *tree)
     wrote = code == 0
-    loads = True if folder == "nav2" else btcpp_loads(path, mission if wrote else None, tree)
+    loads = True if folder == "nav2" else btcpp_loads(path, mission if wrote else None,
+                                                      tree_id(path), includes(path))
     row: dict[str, object] = {"file": path.relative_to(CORPUS).as_posix(), "folder": folder,
                               "loads": loads, "init": wrote, "outcome": "init refused",
                               "why": err.strip().splitlines()[-1] if not wrote else ""}
