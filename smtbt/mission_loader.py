@@ -332,7 +332,8 @@ class _Builder:
         out = []
         for item in items:
             path = base / item
-            ok = path.is_dir() if key == "tree_dirs" else path.is_file()
+            folder = Path(str(path)[:-3]) if item.endswith("/**") else path
+            ok = folder.is_dir() if key == "tree_dirs" else path.is_file()
             if not ok:
                 raise self.fail(f"{key}: {item!r} is not a {'folder' if key == 'tree_dirs' else 'file'}"
                                 f" (looked for {path})", key)

@@ -81,9 +81,9 @@ def add_include_args(p: argparse.ArgumentParser) -> None:
                         "registerBehaviorTreeFromFile does (repeatable; added to the mission's "
                         "tree_files)")
     p.add_argument("--tree-dir", metavar="DIR", action="append", type=file_name, default=[],
-                   help="XML: register every *.xml file directly in DIR, as an application "
-                        "registers its tree library (repeatable; added to the mission's "
-                        "tree_dirs)")
+                   help="XML: register every *.xml file directly in DIR (DIR/**: and in its "
+                        "subfolders), as an application registers its tree library "
+                        "(repeatable; added to the mission's tree_dirs)")
 
 
 SPEC_AT = ("@NAME: the mission's spec NAME (its [specs] table) if it has one, else the file NAME "

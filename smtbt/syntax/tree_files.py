@@ -14,7 +14,8 @@ that load a tree library walk the folder themselves with ``std::filesystem::dire
 (not recursive) and register each entry whose extension is ``.xml``. ``--tree-dir DIR`` and
 the mission key ``tree_dirs`` do the same: every regular file directly in DIR whose name ends in
 ``.xml`` (exactly: ``std::filesystem::path::extension() == ".xml"`` is case-sensitive), in name
-order, subfolders not entered. A Groot2 project file (``.btproj``) is not a tree file.
+order, subfolders not entered (``DIR/**`` enters them: smtbt's spelling of a
+``recursive_directory_iterator``). A Groot2 project file (``.btproj``) is not a tree file.
 
 Every file is read whole and its XML errors are located in that file; one file named twice (or
 the tree's own file inside a registered folder) is read once, as registering it twice would
@@ -33,21 +34,24 @@ __all__ = ["folder_files", "registered_files"]
 
 def folder_files(folder: str) -> list[str]:
     """The tree files of a folder, as an application registers them: every regular file
-    directly in ``folder`` whose name ends in ``.xml``, sorted by name. A folder that does not
-    exist, or has no such file, is an error (a library of no tree is a mistake)."""
-    path = Path(folder)
+    directly in ``folder`` whose name ends in ``.xml``, sorted by name. ``DIR/**`` also takes
+    those of every subfolder (a ``recursive_directory_iterator``), sorted by path. A folder
+    that does not exist, or has no such file, is an error (a library of no tree is a
+    mistake)."""
+    recursive = folder.endswith(("/**", "\\**"))
+    path = Path(folder[:-3] if recursive else folder)
     if not path.is_dir():
         what = "is not a folder" if path.exists() else "does not exist"
         raise SmtbtError(f"--tree-dir {folder}: {what}", source=folder)
     try:
-        files = sorted(p for p in path.iterdir() if p.suffix == ".xml" and p.is_file())
+        found = path.rglob("*.xml") if recursive else path.iterdir()
+        files = sorted(p for p in found if p.suffix == ".xml" and p.is_file())
     except OSError as e:
         raise SmtbtError(f"--tree-dir {folder}: cannot list it: {e.strerror}",
                          source=folder) from None
     if not files:
-        raise SmtbtError(f"--tree-dir {folder}: no .xml file in it (subfolders are not "
-                         f"searched, as an application's directory_iterator does not)",
-                         source=folder)
+        raise SmtbtError(f"--tree-dir {folder}: no .xml file in it" + (
+            "" if recursive else " (subfolders are searched with DIR/**)"), source=folder)
     return [str(p) for p in files]
 
 

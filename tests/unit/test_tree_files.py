@@ -86,10 +86,16 @@ def test_a_folder_registers_its_xml_files_only(capsys):
     assert verdict(capsys, mission, "--bt", f"@{main_xml}", "--spec", "@holds") == "violated"
     code, out, _ = run(capsys, "check", main_xml, "--tree-dir", DIR / "project")
     assert code == 0 and "(SubTree ID=Grasp (RetryUntilSuccessful" in out
-    # entering archive/ too registers a second Grasp
+    # entering archive/ too registers a second Grasp: by naming it, or with DIR/**
     code, _, err = run(capsys, "check", main_xml, "--tree-dir", DIR / "project",
                        "--tree-dir", DIR / "project" / "archive")
     assert code == 2 and "grasp_v1.xml" in err and "grasp.xml" in err
+    code, _, err = run(capsys, "check", main_xml, "--tree-dir", f"{DIR / 'project'}/**")
+    assert code == 2 and "archive/grasp_v1.xml:4:3" in err
+    from smtbt.syntax.tree_files import folder_files
+    assert [Path(f).relative_to(DIR).as_posix() for f in folder_files(f"{DIR}/**")] == [
+        "dup/a.xml", "dup/b.xml", "project/approach.xml", "project/archive/grasp_v1.xml",
+        "project/grasp.xml", "project/main.xml"]
 
 
 @pytest.mark.parametrize("how", ["--tree-dir", "--include"])
