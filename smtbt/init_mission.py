@@ -34,7 +34,7 @@ from .mission import EVENT_SUFFIXES, RESERVED, ROOT, Mission, node_name_problem
 from .mission_loader import load_mission, parse_mission
 from .nodes import lookup
 from .syntax.btcpp_xml import Declared, declared_kinds, parse_xml
-from .tree import Leaf, Node, Tree
+from .tree import Leaf, Node, Tree, located
 
 __all__ = ["LeafGuess", "infer_leaves", "skeleton_toml", "inferred_mission", "unmodelled_inner"]
 
@@ -127,9 +127,9 @@ def _declared(decls: list[Declared]) -> dict[str, Declared]:
 
 
 def _at(leaf: Leaf, source: str | None) -> dict:
-    """The location keywords of an error at ``leaf``."""
-    return {"source": source, "line": leaf.pos.line if leaf.pos else None,
-            "column": leaf.pos.column if leaf.pos else None}
+    """The location keywords of an error at ``leaf`` (in its own file, when another
+    registered file holds it)."""
+    return located(leaf.pos, source)
 
 
 def _check_name(leaf: Leaf, source: str | None) -> None:

@@ -23,10 +23,20 @@ FALLBACK = "?"
 
 @dataclass(frozen=True, slots=True)
 class Pos:
-    """A 1-based line and column in some source text."""
+    """A 1-based line and column in some source text; ``source``: the file, when it is not
+    the tree's own (a tree that another registered XML file defines)."""
 
     line: int
     column: int
+    source: str | None = field(default=None, compare=False)
+
+
+def located(pos: Pos | None, source: str | None) -> dict:
+    """The ``source``/``line``/``column`` keywords of an error at ``pos`` of a tree read from
+    ``source`` (the position's own file wins)."""
+    if pos is None:
+        return {"source": source, "line": None, "column": None}
+    return {"source": pos.source or source, "line": pos.line, "column": pos.column}
 
 
 Attrs = tuple[tuple[str, str], ...]

@@ -17,7 +17,7 @@ from ..nodes import LIBRARY, lookup, parse_port
 from ..nodes.attributes import btcpp_ignores
 from ..nodes.base import NodeType
 from ..system import ACTION, CONDITION, HOLE, StateVar
-from ..tree import Hole, Leaf, Node, Tree
+from ..tree import Hole, Leaf, Node, Tree, located
 from .paper import unknown_leaf
 from .scripts import ATTRS, KINDS, POST, prepare, prepare_post
 
@@ -55,9 +55,7 @@ class Inst:
 
 
 def where(t: Tree, source: str | None) -> dict:
-    pos = getattr(t, "pos", None)
-    return {"source": source, "line": pos.line if pos else None,
-            "column": pos.column if pos else None}
+    return located(getattr(t, "pos", None), source)
 
 
 class Builder:

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from ..errors import CompileError, did_you_mean
 from ..limits import Budget, phase
 from ..mission import EVENT_SUFFIXES, UNKNOWN, Lit, Mission
-from ..tree import FALLBACK, SEQUENCE, Hole, Leaf, Node, Tree
+from ..tree import FALLBACK, SEQUENCE, Hole, Leaf, Node, Tree, located
 from ..system import (ACTION, CONDITION, FAILURE, HOLE, RUNNING, SUCCESS, Guard, Location,
                       StateVar, System, Transition)
 
@@ -27,8 +27,8 @@ def unknown_leaf(mission: Mission, leaf: Leaf, source: str | None) -> CompileErr
     stem = leaf.name[:-2] if leaf.name[-2:] in EVENT_SUFFIXES else leaf.name
     return CompileError(
         f"{leaf.name!r} is neither an action nor a condition of mission "
-        f"{mission.name!r}{did_you_mean(stem, mission.node_names)}", source=source,
-        line=leaf.pos.line if leaf.pos else None, column=leaf.pos.column if leaf.pos else None)
+        f"{mission.name!r}{did_you_mean(stem, mission.node_names)}",
+        **located(leaf.pos, source))
 
 
 Steps = tuple[tuple[Node, int], ...]    # (node, child index) from the root down to a leaf

@@ -16,7 +16,7 @@ from ..script import parse_script
 from ..script.domains import enums
 from ..script.ranges import possible
 from ..script.effects import CONDITION, DOMAIN, ERROR, OK, OUTCOMES, SCRIPT, SET, Effect, Step
-from ..tree import Leaf, Node
+from ..tree import Leaf, Node, located
 
 KINDS = {"Script": SCRIPT, "ScriptCondition": CONDITION, "SetBlackboard": SET,
          "Precondition": CONDITION}
@@ -27,9 +27,7 @@ ATTRS = {"Script": ("code",), "ScriptCondition": ("code",), "SetBlackboard": ("v
 
 
 def _where(t: Leaf | Node, source: str | None) -> dict:
-    pos = t.pos
-    return {"source": source, "line": pos.line if pos else None,
-            "column": pos.column if pos else None}
+    return located(t.pos, source)
 
 
 def _assigns(e) -> bool:

@@ -82,7 +82,7 @@ def node_table(tree: Tree, source: str | None) -> list[NodeInfo]:
     for k, (t, parent, index, kids, no, _) in enumerate(raw):
         kids.sort(key=lambda c: raw[c][2])
         pos = getattr(t, "pos", None)
-        src = source or "<tree>"
+        src = (pos.source if pos is not None and pos.source else None) or source or "<tree>"
         where = f"{src}:{pos.line}:{pos.column}" if pos else src
         nodes.append(NodeInfo(k, t, parent, index, tuple(kids), no, "", where, 0))
     # paths and subtree masks (children have larger numbers than their parent)

@@ -179,7 +179,7 @@ def location(tree: Tree, path: Path, source: str | None = None) -> str:
     where = "/".join(str(i) for i in path) or "root"
     if pos is None:
         return f"node {where}"
-    return f"{source or '<tree>'}:{pos.line}:{pos.column}"
+    return f"{pos.source or source or '<tree>'}:{pos.line}:{pos.column}"
 
 
 def describe(e: Edit, tree: Tree, source: str | None = None) -> str:

@@ -125,7 +125,7 @@ def parse_xml(text: str, source: str | None = None, mission: Mission | None = No
         raise SyntaxError_(f"no <BehaviorTree ID={main!r}> (trees: {', '.join(trees)})",
                            source=source, **root.at())
     rules = mission.rules if mission is not None else DEFAULT
-    reader = _Reader(trees, rules, mission)
+    reader = _Reader(trees, rules, mission, source)
     for model, src in models:         # declarations must agree with the mission
         for decl in model.children:
             if "ID" in decl.attrs:
@@ -306,8 +306,9 @@ def _is_inner(tag: str) -> bool:
 
 class _Reader:
     def __init__(self, trees: dict[str, tuple[_Element, str | None]], rules: Semantics,
-                 mission: Mission | None = None) -> None:
+                 mission: Mission | None = None, main: str | None = None) -> None:
         self.trees = trees
+        self.main = main              # the tree's own file: positions elsewhere name theirs
         self.rules = rules            # the XML policy: node_library or the paper's -> and ?
         self.mission = mission
 
@@ -332,7 +333,7 @@ class _Reader:
         return self.node(kids[0], source, active + (tid,))
 
     def node(self, el: _Element, source: str | None, active: tuple[str, ...]) -> Tree:
-        pos = Pos(el.line, el.column)
+        pos = self.pos(el, source)
         attrs = tuple(el.attrs.items())
         tag = el.tag
         explicit = EXPLICIT.get(tag)
@@ -386,4 +387,8 @@ class _Reader:
         inner = self.tree(tid, active)
         if not self.rules.node_library:
             return inner     # the paper's trees have no SubTree node: inlined as it is
-        return Node("SubTree", (inner,), tuple(el.attrs.items()), Pos(el.line, el.column))
+        return Node("SubTree", (inner,), tuple(el.attrs.items()), self.pos(el, source))
+
+    def pos(self, el: _Element, source: str | None) -> Pos:
+        """Where ``el`` is: its file too when that is not the tree's own."""
+        return Pos(el.line, el.column, None if source == self.main else source)

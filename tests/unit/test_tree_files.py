@@ -188,3 +188,24 @@ def test_a_tree_of_the_library_by_its_id_alone(capsys):
     assert code == 2 and "no registered file defines <BehaviorTree ID='Nope'>" in err
     code, _, err = run(capsys, "check", mission)
     assert code == 2 and "--bt is required" in err and "--tree ID with --include" in err
+
+
+@pytest.mark.parametrize("node, message", [
+    ('<RetryUntilSuccessful num_attempts="x"><SaySomething/></RetryUntilSuccessful>',
+     "num_attempts='x' is not an integer"),
+    ("<Sequence><Nobody/></Sequence>", "'Nobody' is neither an action nor a condition"),
+    ('<Sequence colour="red"><SaySomething/></Sequence>', "unknown attribute 'colour'"),
+])
+def test_a_compile_error_in_an_included_tree_names_its_file(capsys, tmp_path, node, message):
+    inc = tmp_path / "sub_a.xml"
+    inc.write_text(f'<root BTCPP_format="4">\n  <BehaviorTree ID="SubA">\n\n    {node}\n'
+                   f'  </BehaviorTree>\n</root>\n')
+    code, _, err = run(capsys, "check", REAL / "t07_load_multiple_xml_a.toml", "--bt",
+                       f"@{T07[0]}", "--include", inc, "--include", T07[2])
+    assert code == 2 and message in err
+    assert err.startswith(f"smtbt: error: {inc}:4:"), err
+
+
+def test_lint_findings_in_another_file_name_it(capsys):
+    code, out, _ = run(capsys, "lint", DIR / "project.toml", "--tree", "MainTree")
+    assert code == 1 and f"{DIR / 'project' / 'grasp.xml'}:5:9: never-fails" in out
