@@ -268,7 +268,23 @@ def _document(text: str, source: str | None, trees: dict, seen: set,
                         f"<BehaviorTree>, <include> and <TreeNodesModel>", el, source)
     if not trees:
         raise _fail("<root> has no <BehaviorTree>", root, source)
+    _verify_root(root, source)
     return root
+
+
+def _verify_root(root: _Element, source: str | None) -> None:
+    """Two rules of BT.CPP's ``VerifyXML`` (``src/xml_parsing.cpp``) on ``<root>``'s
+    children: at most one ``<TreeNodesModel>``, and a ``<BehaviorTree>`` without ``ID`` only
+    as the one child element."""
+    models = [el for el in root.children if el.tag == "TreeNodesModel"]
+    if len(models) > 1:
+        raise _fail("only one <TreeNodesModel> per file (BT.CPP refuses a second one)",
+                    models[1], source)
+    if len(root.children) > 1:
+        for el in root.children:
+            if el.tag == "BehaviorTree" and not el.attrs.get("ID"):
+                raise _fail("<BehaviorTree> needs an ID when <root> has other elements "
+                            "(BT.CPP refuses it)", el, source)
 
 
 def _twice(tid: str, first: tuple[_Element, str | None], source: str | None) -> str:

@@ -1,5 +1,6 @@
 """BT.CPP's tinyxml2 (behaviortreepy) decides which XML texts load; smtbt reads exactly those of
-a list of lenient and broken spellings (smtbt/syntax/tinyxml.py), and reads the same
+a list of lenient and broken spellings (smtbt/syntax/tinyxml.py, and two rules of BT.CPP's
+VerifyXML on <root>'s children), and reads the same
 attribute values (a Script writes the value into the blackboard, and BT.CPP's value is read
 back)."""
 
@@ -28,6 +29,12 @@ CASES = {
     "mismatched tag": TREE.format("<Sequence><AlwaysSuccess></Sequence>"),
     "unclosed comment": "<!-- open " + TREE.format("<AlwaysSuccess/>"),
     "< in text": TREE.format("<AlwaysSuccess/> a < b "),
+    # BT.CPP's VerifyXML on <root>'s children
+    "two TreeNodesModel": "<TreeNodesModel/><TreeNodesModel/>" + TREE.format("<AlwaysSuccess/>"),
+    "one TreeNodesModel": "<TreeNodesModel/>" + TREE.format("<AlwaysSuccess/>"),
+    "a tree without ID and a sibling": "<TreeNodesModel/><BehaviorTree><AlwaysSuccess/>"
+                                       "</BehaviorTree>",
+    "a tree without ID alone": "<BehaviorTree><AlwaysSuccess/></BehaviorTree>",
 }
 
 
