@@ -1,7 +1,8 @@
 """BehaviorTree.CPP XML (v3 and v4) -> :class:`smtbt.tree.Tree`, for ``--bt tree.xml``.
 
 What BT.CPP reads is read: every ``<BehaviorTree>`` of the file and of its ``<include>`` files
-(relative to the including file), the tree ``main_tree_to_execute`` names (or ``--tree ID``),
+(relative to the including file), and of the files registered before it (``also``:
+``--include``, ``--tree-dir``; :mod:`.tree_files`), the tree ``main_tree_to_execute`` names (or ``--tree ID``),
 ``SubTree`` nodes inlined under a ``SubTree`` node that keeps their attributes (port remappings
 are kept, not modelled), the compact form (``<Sequence>``, ``<GotoA/>``) and the explicit one
 (``<Action ID="GotoA"/>``, ``<Control ID="Sequence">``). Every attribute is kept on its node,

@@ -64,3 +64,23 @@ def test_an_unclosed_comment_is_located():
     with pytest.raises(SyntaxError_) as e:
         parse_xml('<root BTCPP_format="4">\n<!-- open\n<BehaviorTree ID="M"/>', "t.xml")
     assert e.value.line is not None
+
+
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+from smtbt.errors import SmtbtError  # noqa: E402
+
+_PIECES = st.sampled_from(['<', '>', '"', "'", '&', '-', '!', '?', '=', ' ', '\n', 'a', '/',
+                           '<!--', '-->', '<![CDATA[', ']]>', '&amp;', '&#65;', '&nbsp;',
+                           '<root BTCPP_format="4">', '</root>', '<BehaviorTree ID="M">',
+                           '</BehaviorTree>', '<AlwaysSuccess/>', ' x="', '"/>'])
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(_PIECES, max_size=30).map("".join))
+def test_any_text_keeps_its_length_and_fails_only_located(text):
+    assert len(expat_text(text)) == len(text)
+    try:
+        parse_xml(text, "t.xml")
+    except SmtbtError as e:
+        assert e.line is None or e.line >= 1
