@@ -258,6 +258,8 @@ def _document(text: str, source: str | None, trees: dict, seen: set,
             # BT.CPP names a tree without an ID BehaviorTree_0, _1, ... (xml_parsing.cpp)
             tid = el.attrs.get("ID") or f"BehaviorTree_{sum(1 for k in trees if k.startswith('BehaviorTree_'))}"
             if tid in trees:
+                if _same_element(trees[tid], el, source):
+                    continue    # one file registered twice (a project file includes it too)
                 raise _fail(_twice(tid, trees[tid], source), el, source)
             trees[tid] = (el, source)
         elif el.tag == "include":
@@ -286,6 +288,13 @@ def _verify_root(root: _Element, source: str | None) -> None:
             if el.tag == "BehaviorTree" and not el.attrs.get("ID"):
                 raise _fail("<BehaviorTree> needs an ID when <root> has other elements "
                             "(BT.CPP refuses it)", el, source)
+
+
+def _same_element(first: tuple[_Element, str | None], el: _Element, source: str | None) -> bool:
+    other, src = first
+    if (other.line, other.column) != (el.line, el.column) or src is None or source is None:
+        return False
+    return src == source or Path(src).resolve() == Path(source).resolve()
 
 
 def _twice(tid: str, first: tuple[_Element, str | None], source: str | None) -> str:

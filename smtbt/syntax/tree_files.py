@@ -19,7 +19,9 @@ order, subfolders not entered (``DIR/**`` enters them: smtbt's spelling of a
 
 Every file is read whole and its XML errors are located in that file; one file named twice (or
 the tree's own file inside a registered folder) is read once, as registering it twice would
-only replace its trees by themselves.
+only replace its trees by themselves. ``--include`` takes any file name, as
+``registerBehaviorTreeFromFile`` does: a Groot2 project file (``project.btproj``) whose
+``<include>`` elements name the tree files registers them all.
 """
 
 from __future__ import annotations
@@ -87,9 +89,8 @@ def _key(name: str) -> Path:
 def _read(name: str) -> str:
     if "\x00" in name:
         raise SmtbtError("a tree file name contains a NUL byte")
-    if not name.lower().endswith(".xml"):
-        raise SmtbtError(f"{name}: an included tree file is BehaviorTree.CPP XML, named "
-                         f"FILE.xml", source=name)
+    if name.lower().endswith(".toml"):
+        raise SmtbtError(f"{name} is a mission (TOML), not a file of trees", source=name)
     try:
         data = Path(name).read_bytes()
     except OSError as e:

@@ -203,3 +203,24 @@ def test_names_btcpp_accepts_run_as_smtbt_reads_them():
                             _init(mission, seed), list(mission.volatile),
                             RandomChooser(random.Random(seed)), TICKS)
         assert _lockstep(mission, tree, runs) > SEEDS * TICKS
+
+
+def test_btcpp_registers_a_project_file_and_the_same_file_again(monkeypatch):
+    """The Groot2 project file's <include>s register the folder's trees (relative to the cwd,
+    as loadFromText reads them; loadFromFile would use the file's folder), and registering
+    main.xml again afterwards is no error: smtbt reads the pair as one registration."""
+    folder = DIR / "project"
+    monkeypatch.chdir(folder)
+    factory = bt.BehaviorTreeFactory()
+    for name in ("MoveTo", "CloseGripper"):
+        factory.register_simple_action(name, lambda node: bt.NodeStatus.SUCCESS)
+    factory.register_simple_condition("IsNear", lambda node: bt.NodeStatus.SUCCESS)
+    factory.register_behavior_tree_from_text((folder / "project.btproj").read_text())
+    factory.register_behavior_tree_from_text((folder / "main.xml").read_text())
+    assert set(factory.registered_behavior_trees()) == {"MainTree", "Approach", "Grasp"}
+    # (MainTree calls MoveTo goal=..., a port a Python leaf cannot declare: Grasp has none)
+    assert factory.create_tree("Grasp").tick_once() == bt.NodeStatus.SUCCESS
+    also = registered_files([str(folder / "project.btproj")], exclude=str(folder / "main.xml"))
+    tree = parse_xml((folder / "main.xml").read_text(), str(folder / "main.xml"), None, None,
+                     also)
+    assert tree.kind == "Sequence" and len(tree.children) == 2

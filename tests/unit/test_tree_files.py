@@ -126,7 +126,7 @@ def test_an_error_in_an_included_file_is_located_in_that_file(capsys, tmp_path):
 
 @pytest.mark.parametrize("args, message", [
     (["--include", "nowhere.xml"], "nowhere.xml: cannot read tree file"),
-    (["--include", "mission.toml"], "named FILE.xml"),
+    (["--include", "mission.toml"], "is a mission (TOML), not a file of trees"),
     (["--tree-dir", "nowhere"], "--tree-dir nowhere: does not exist"),
     (["--tree-dir", "empty"], "no .xml file in it"),
 ])
@@ -209,3 +209,14 @@ def test_a_compile_error_in_an_included_tree_names_its_file(capsys, tmp_path, no
 def test_lint_findings_in_another_file_name_it(capsys):
     code, out, _ = run(capsys, "lint", DIR / "project.toml", "--tree", "MainTree")
     assert code == 1 and f"{DIR / 'project' / 'grasp.xml'}:5:9: never-fails" in out
+
+
+def test_a_groot2_project_file_registers_the_files_it_includes(capsys):
+    """project.btproj <include>s main.xml, approach.xml and grasp.xml: registered with the
+    tree's own main.xml (and the mission's folder), each tree is the same element, once."""
+    main_xml = DIR / "project" / "main.xml"
+    btproj = DIR / "project" / "project.btproj"
+    assert verdict(capsys, DIR / "project.toml", "--bt", f"@{main_xml}", "--include",
+                   btproj) == "holds"
+    code, out, _ = run(capsys, "check", main_xml, "--include", btproj)
+    assert code == 0 and "(SubTree ID=Grasp (RetryUntilSuccessful" in out
