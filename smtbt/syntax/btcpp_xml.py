@@ -13,21 +13,14 @@ the mission); this module only builds the tree and keeps positions.
 Under the ``paper`` semantics, ReactiveSequence and ReactiveFallback are the paper's memoryless
 ``->`` and ``?``, and the other control nodes are refused (never read as something else).
 
-tinyxml2, which BT.CPP uses, reads what expat does not: a bare ``&`` (``code="a && b"``), ``<``
-inside an attribute value, ``--`` inside a comment. :mod:`.tinyxml` rewrites those spots
-before parsing, positions kept. The XML is parsed with ``defusedxml`` (SAX, so every element
-keeps its line and column): entity declarations and external references are refused, so no
-entity is ever expanded.
+The elements and their positions come from :mod:`.xml_elements`, which reads what tinyxml2
+(BT.CPP's parser) reads and refuses entity declarations and external references.
 """
 
 from __future__ import annotations
 
-import xml.sax
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
-
-import defusedxml
-import defusedxml.sax
 
 from ..errors import SyntaxError_
 from ..mission import Mission
@@ -35,66 +28,13 @@ from ..nodes import lookup
 from ..nodes.attributes import btcpp_ignores
 from ..semantics import DEFAULT, Semantics
 from ..tree import FALLBACK, SEQUENCE, Leaf, Node, Pos, Tree
-from .common import MAX_NESTING, MAX_TEXT
-from .tinyxml import expat_text, restore
+from .xml_elements import Element, read_elements
 
 __all__ = ["parse_xml", "declared_kinds", "Declared", "PAPER_CONTROLS"]
 
 PAPER_CONTROLS = {"ReactiveSequence": SEQUENCE, "ReactiveFallback": FALLBACK}
 EXPLICIT = {"Action": "action", "Condition": "condition", "Control": "control",
             "Decorator": "decorator", "SubTree": "subtree"}
-
-
-@dataclass
-class _Element:
-    tag: str
-    attrs: dict[str, str]
-    line: int
-    column: int
-    children: list["_Element"] = field(default_factory=list)
-    text: str = ""
-
-    def at(self) -> dict[str, int]:
-        return {"line": self.line, "column": self.column}
-
-
-class _Builder(xml.sax.ContentHandler):
-    """Collects a light element tree with positions (the locator's column is 0-based)."""
-
-    def __init__(self, source: str | None) -> None:
-        super().__init__()
-        self.source = source
-        self.stack: list[_Element] = []
-        self.root: _Element | None = None
-        self.locator = None
-
-    def setDocumentLocator(self, locator) -> None:  # noqa: N802 - SAX's name
-        self.locator = locator
-
-    def pos(self) -> tuple[int, int]:
-        """The (line, 1-based column) the parser is at."""
-        if self.locator is None:
-            return 1, 1
-        return self.locator.getLineNumber(), self.locator.getColumnNumber() + 1
-
-    def startElement(self, name: str, attrs) -> None:  # noqa: N802
-        line, col = self.pos()
-        if len(self.stack) >= MAX_NESTING:
-            raise SyntaxError_(f"XML is nested too deeply (more than {MAX_NESTING} levels)",
-                               source=self.source, line=line, column=col)
-        el = _Element(name, {k: restore(v) for k, v in attrs.items()}, line, col)
-        if self.stack:
-            self.stack[-1].children.append(el)
-        else:
-            self.root = el
-        self.stack.append(el)
-
-    def endElement(self, name: str) -> None:  # noqa: N802
-        self.stack.pop()
-
-    def characters(self, content: str) -> None:
-        if self.stack:
-            self.stack[-1].text += restore(content)
 
 
 def parse_xml(text: str, source: str | None = None, mission: Mission | None = None,
@@ -106,8 +46,8 @@ def parse_xml(text: str, source: str | None = None, mission: Mission | None = No
     ``createTree``; without it that file is an error, as in BT.CPP (the message names the tree
     no ``<SubTree>`` uses, when there is one).
     """
-    trees: dict[str, tuple[_Element, str | None]] = {}
-    models: list[tuple[_Element, str | None]] = []
+    trees: dict[str, tuple[Element, str | None]] = {}
+    models: list[tuple[Element, str | None]] = []
     for other_text, other_source in also:   # files registered before this one, as in C++
         _document(other_text, other_source, trees, set(), models)
     root = _document(text, source, trees, set(), models)
@@ -155,8 +95,8 @@ def declared_kinds(text: str, source: str | None = None,
     ``<TreeNodesModel>`` entries first, then each ``<BehaviorTree>`` (kind ``"tree"``)
     followed by the explicit elements inside it. A located
     ``SyntaxError_`` when the file does not parse (as :func:`parse_xml`)."""
-    trees: dict[str, tuple[_Element, str | None]] = {}
-    models: list[tuple[_Element, str | None]] = []
+    trees: dict[str, tuple[Element, str | None]] = {}
+    models: list[tuple[Element, str | None]] = []
     for other_text, other_source in also:
         _document(other_text, other_source, trees, set(), models)
     _document(text, source, trees, set(), models)
@@ -170,7 +110,7 @@ def declared_kinds(text: str, source: str | None = None,
                 out.append(Declared(decl.attrs["ID"], kind, "model", ports, src, decl.line,
                                     decl.column))
 
-    def walk(el: _Element, src: str | None) -> None:
+    def walk(el: Element, src: str | None) -> None:
         kind = EXPLICIT.get(el.tag)
         if kind in ("action", "condition", "control", "decorator") and "ID" in el.attrs:
             out.append(Declared(el.attrs["ID"], kind, "element", (), src, el.line, el.column))
@@ -182,7 +122,7 @@ def declared_kinds(text: str, source: str | None = None,
     return out
 
 
-def _roots(ids: list[str], trees: dict[str, tuple[_Element, str | None]]) -> list[str]:
+def _roots(ids: list[str], trees: dict[str, tuple[Element, str | None]]) -> list[str]:
     """The trees of ``ids`` that no ``<SubTree>`` of any tree uses (the examples' C++ passes
     the one such tree to ``createTree``)."""
     used: set[str] = set()
@@ -195,58 +135,14 @@ def _roots(ids: list[str], trees: dict[str, tuple[_Element, str | None]]) -> lis
     return [k for k in ids if k not in used]
 
 
-def _read(text: str, source: str | None) -> _Element:
-    if len(text) > MAX_TEXT:
-        raise SyntaxError_(f"XML is too long ({len(text)} characters, at most {MAX_TEXT})",
-                           source=source)
-    text = expat_text(text)     # what tinyxml2 reads: a bare &, < in a value, -- in a comment
-    text = _blank_outside_root(text)
-    builder = _Builder(source)
-    try:
-        defusedxml.sax.parseString(text.encode("utf-8"), builder, forbid_dtd=False,
-                                   forbid_entities=True, forbid_external=True)
-    except xml.sax.SAXParseException as e:
-        raise SyntaxError_(f"XML: {e.getMessage()}", source=source, line=e.getLineNumber(),
-                           column=e.getColumnNumber() + 1) from None
-    except LookupError as e:      # the XML declaration names an encoding Python lacks
-        raise SyntaxError_(f"XML: {e}", source=source, line=1, column=1) from None
-    except defusedxml.DTDForbidden:
-        raise SyntaxError_("XML: a DTD is refused (no entity is ever expanded)",
-                           source=source, **_where(builder)) from None
-    except defusedxml.EntitiesForbidden as e:
-        raise SyntaxError_(f"XML: entity declaration {e.name!r} refused (no entity is ever "
-                           f"expanded)", source=source, **_where(builder)) from None
-    except defusedxml.DefusedXmlException as e:
-        raise SyntaxError_(f"XML: refused: {e}", source=source, **_where(builder)) from None
-    assert builder.root is not None  # expat rejects a document without an element
-    return builder.root
-
-
-def _blank_outside_root(text: str) -> str:
-    """Text before the first element or after the last one (tinyxml2 keeps it as a text node
-    that BT.CPP never reads; expat refuses it), blanked with positions kept."""
-    first, last = text.find("<"), text.rfind(">")
-    if first < 0 or last < first:
-        return text
-
-    def blank(part: str) -> str:
-        return "".join(c if c in "\r\n" else " " for c in part)
-    return blank(text[:first]) + text[first:last + 1] + blank(text[last + 1:])
-
-
-def _where(builder: _Builder) -> dict[str, int]:
-    line, col = builder.pos()
-    return {"line": line, "column": col}
-
-
-def _fail(message: str, el: _Element, source: str | None) -> SyntaxError_:
+def _fail(message: str, el: Element, source: str | None) -> SyntaxError_:
     return SyntaxError_(message, source=source, **el.at())
 
 
 def _document(text: str, source: str | None, trees: dict, seen: set,
-              models: list) -> _Element:
+              models: list) -> Element:
     """Read one file's trees (and its includes') into ``trees``; return its <root>."""
-    root = _read(text, source)
+    root = read_elements(text, source)
     if root.tag != "root":
         raise _fail(f"the document element is <{root.tag}>; BT.CPP XML starts with "
                     f"<root BTCPP_format=\"4\">", root, source)
@@ -275,7 +171,7 @@ def _document(text: str, source: str | None, trees: dict, seen: set,
     return root
 
 
-def _verify_root(root: _Element, source: str | None) -> None:
+def _verify_root(root: Element, source: str | None) -> None:
     """Two rules of BT.CPP's ``VerifyXML`` (``src/xml_parsing.cpp``) on ``<root>``'s
     children: at most one ``<TreeNodesModel>``, and a ``<BehaviorTree>`` without ``ID`` only
     as the one child element."""
@@ -290,14 +186,14 @@ def _verify_root(root: _Element, source: str | None) -> None:
                             "(BT.CPP refuses it)", el, source)
 
 
-def _same_element(first: tuple[_Element, str | None], el: _Element, source: str | None) -> bool:
+def _same_element(first: tuple[Element, str | None], el: Element, source: str | None) -> bool:
     other, src = first
     if (other.line, other.column) != (el.line, el.column) or src is None or source is None:
         return False
     return src == source or Path(src).resolve() == Path(source).resolve()
 
 
-def _twice(tid: str, first: tuple[_Element, str | None], source: str | None) -> str:
+def _twice(tid: str, first: tuple[Element, str | None], source: str | None) -> str:
     """The error of a tree ID registered twice, naming both places. BT.CPP 4.8.2 keeps the
     later one silently (``tree_roots[tree_name] = bt_node`` in ``loadDocImpl``), so which tree
     a ``<SubTree>`` calls would depend on the order the files are registered in."""
@@ -308,7 +204,7 @@ def _twice(tid: str, first: tuple[_Element, str | None], source: str | None) -> 
             f"keep the one registered last; give each tree its own ID)")
 
 
-def _include(el: _Element, source: str | None, trees: dict, seen: set, models: list) -> None:
+def _include(el: Element, source: str | None, trees: dict, seen: set, models: list) -> None:
     rel = el.attrs.get("path")
     if rel is None:
         raise _fail("<include> has no path attribute", el, source)
@@ -331,14 +227,14 @@ def _is_inner(tag: str) -> bool:
 
 
 class _Reader:
-    def __init__(self, trees: dict[str, tuple[_Element, str | None]], rules: Semantics,
+    def __init__(self, trees: dict[str, tuple[Element, str | None]], rules: Semantics,
                  mission: Mission | None = None, main: str | None = None) -> None:
         self.trees = trees
         self.main = main              # the tree's own file: positions elsewhere name theirs
         self.rules = rules            # the XML policy: node_library or the paper's -> and ?
         self.mission = mission
 
-    def check_kind(self, name: str, kind: str | None, el: _Element, source: str | None) -> None:
+    def check_kind(self, name: str, kind: str | None, el: Element, source: str | None) -> None:
         """An explicit <Action>/<Condition> must agree with the mission."""
         m = self.mission
         if m is None or kind not in ("action", "condition"):
@@ -358,7 +254,7 @@ class _Reader:
                         f"{len(kids)}", el, source)
         return self.node(kids[0], source, active + (tid,))
 
-    def node(self, el: _Element, source: str | None, active: tuple[str, ...]) -> Tree:
+    def node(self, el: Element, source: str | None, active: tuple[str, ...]) -> Tree:
         pos = self.pos(el, source)
         attrs = tuple(el.attrs.items())
         tag = el.tag
@@ -397,7 +293,7 @@ class _Reader:
             raise _fail(f"<{tag}> has no children", el, source)
         return Leaf(tag, attrs, pos)
 
-    def subtree(self, el: _Element, source: str | None, active: tuple[str, ...]) -> Tree:
+    def subtree(self, el: Element, source: str | None, active: tuple[str, ...]) -> Tree:
         tid = el.attrs.get("ID")
         if tid is None:
             raise _fail("<SubTree> has no ID attribute", el, source)
@@ -415,6 +311,6 @@ class _Reader:
             return inner     # the paper's trees have no SubTree node: inlined as it is
         return Node("SubTree", (inner,), tuple(el.attrs.items()), self.pos(el, source))
 
-    def pos(self, el: _Element, source: str | None) -> Pos:
+    def pos(self, el: Element, source: str | None) -> Pos:
         """Where ``el`` is: its file too when that is not the tree's own."""
         return Pos(el.line, el.column, None if source == self.main else source)
