@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import argparse
+import json
+import os
 import sys
 from pathlib import Path
 
 from ..errors import SmtbtError
 from ..init_mission import skeleton_toml
-from .arguments import file_name
-from .arguments import add_include_args
+from .arguments import add_include_args, file_name
 from .inputs import read_tree_file, registered
 
 
@@ -35,13 +36,14 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def refusal(toml: str, text: str, xml: str, tree_id: str | None,
-            also: tuple[tuple[str, str], ...] = ()) -> str | None:
+            also: tuple[tuple[str, str], ...] = (), source: str | None = None) -> str | None:
     """What ``smtbt check`` would refuse in this tree under its skeleton (a node or an
     attribute smtbt does not model), as the located line check prints; None if nothing."""
     from ..compiler import compile_system
     from ..mission_loader import parse_mission
     from ..syntax.btcpp_xml import parse_xml
-    mission = parse_mission(toml, f"<skeleton of {xml}>")
+    # source: where the mission will live (its tree_files are relative to it)
+    mission = parse_mission(toml, source or f"<skeleton of {xml}>")
     try:
         compile_system(mission, parse_xml(text, xml, mission, tree_id, also), xml)
     except SmtbtError as e:
@@ -49,11 +51,35 @@ def refusal(toml: str, text: str, xml: str, tree_id: str | None,
     return None
 
 
+def with_registered(toml: str, args: argparse.Namespace) -> str:
+    """The skeleton with ``tree_files`` / ``tree_dirs`` for the ``--include`` / ``--tree-dir``
+    given, relative to the folder the mission is written to (the mission's own rule), so that
+    ``smtbt check MISSION --bt @TREE.xml`` needs no flag."""
+    if not args.include and not args.tree_dir:
+        return toml
+    base = Path(args.output).resolve().parent if args.output else Path.cwd()
+
+    def rel(p: str) -> str:      # relative when below the mission's folder, else absolute
+        tail = "/**" if p.endswith("/**") else ""
+        path = Path(p[:-3] if tail else p).resolve()
+        r = Path(os.path.relpath(path, base)).as_posix()
+        return (path.as_posix() if r.startswith("../") else r) + tail
+    lines = ["", "# the other XML files of trees the application registers before the tree's "
+                 "own", "# (smtbt init --include / --tree-dir; relative to this file's folder)"]
+    if args.include:
+        lines.append(f"tree_files = [{', '.join(json.dumps(rel(f)) for f in args.include)}]")
+    if args.tree_dir:
+        lines.append(f"tree_dirs = [{', '.join(json.dumps(rel(d)) for d in args.tree_dir)}]")
+    head, sep, rest = toml.partition('semantics = "btcpp"\n')
+    return head + sep + "\n".join(lines[1:]) + "\n" + rest if sep else toml
+
+
 def run(args: argparse.Namespace) -> int:
     text = read_tree_file(args.xml)
     also = registered(args, None, args.xml)
-    toml = skeleton_toml(text, args.xml, args.tree, also)
-    refused = refusal(toml, text, args.xml, args.tree, also)
+    toml = with_registered(skeleton_toml(text, args.xml, args.tree, also), args)
+    source = str(Path(args.output)) if args.output else "mission.toml"
+    refused = refusal(toml, text, args.xml, args.tree, also, source)
     if refused is not None:
         print(f"smtbt: note: the mission is written, but smtbt check will refuse the tree: "
               f"{refused}", file=sys.stderr)
@@ -68,8 +94,6 @@ def run(args: argparse.Namespace) -> int:
     except OSError as e:
         raise SmtbtError(f"cannot write {args.output}: {e.strerror}") from None
     tree = f" --tree {args.tree}" if args.tree else ""
-    tree += "".join(f" --include {f}" for f in args.include)
-    tree += "".join(f" --tree-dir {d}" for d in args.tree_dir)
     print(f"smtbt: mission written to {args.output}; next: smtbt check {args.output} "
           f"--bt @{args.xml}{tree}", file=sys.stderr)
     return 0

@@ -72,8 +72,20 @@ def test_zero_config_check_and_init_read_included_files(capsys, tmp_path):
     out_file = tmp_path / "m.toml"
     code, _, err = run(capsys, "init", T07[0], "--include", T07[1], "--include", T07[2],
                        "-o", out_file)
-    assert code == 0 and f"--include {T07[1]}" in err
-    assert "[actions.SaySomething]" in out_file.read_text()
+    assert code == 0 and "note:" not in err
+    text = out_file.read_text()
+    assert "[actions.SaySomething]" in text
+    assert f'tree_files = ["{T07[1].as_posix()}", "{T07[2].as_posix()}"]' in text   # absolute:
+    assert verdict(capsys, out_file, "--bt", f"@{T07[0]}") == "holds"    # not below tmp_path
+
+
+def test_init_writes_tree_dirs_relative_to_the_mission(capsys, tmp_path):
+    lib = tmp_path / "lib"
+    shutil.copytree(DIR / "project", lib)
+    out_file = tmp_path / "m.toml"
+    code, _, _ = run(capsys, "init", lib / "main.xml", "--tree-dir", lib, "-o", out_file)
+    assert code == 0 and 'tree_dirs = ["lib"]' in out_file.read_text()
+    assert verdict(capsys, out_file, "--bt", f"@{lib / 'main.xml'}") == "holds"
 
 
 def test_a_folder_registers_its_xml_files_only(capsys):
