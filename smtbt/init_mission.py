@@ -389,7 +389,8 @@ def _specs(tree: Tree, actions: list[LeafGuess],
     running = [g.name for g in actions if g.running_bound > 0]
     if running:
         out += ["# no RUNNING action is ever halted (interrupted by a reactive node, a "
-                "timeout, ...)", f"never-halted = {_q('G !(' + ' | '.join(_ev(n, '_h') for n in running) + ')')}"]
+                "timeout, ...)",
+                f"never-halted = {_q('G !(' + ' | '.join(_ev(n, '_h') for n in running) + ')')}"]
     kinds = {g.name: g.kind for g in actions + conditions}
     last_leaves = [leaf.name for leaf in _leaves(tree) if kinds.get(leaf.name) == "action"]
     if last_leaves:

@@ -333,10 +333,10 @@ class _Builder:
         for item in items:
             path = base / item
             folder = Path(str(path)[:-3]) if item.endswith("/**") else path
-            ok = folder.is_dir() if key == "tree_dirs" else path.is_file()
-            if not ok:
-                raise self.fail(f"{key}: {item!r} is not a {'folder' if key == 'tree_dirs' else 'file'}"
-                                f" (looked for {path})", key)
+            dirs = key == "tree_dirs"
+            if not (folder.is_dir() if dirs else path.is_file()):
+                raise self.fail(f"{key}: {item!r} is not a {'folder' if dirs else 'file'} "
+                                f"(looked for {path})", key)
             out.append(str(path))
         return tuple(out)
 

@@ -220,8 +220,9 @@ def _tree(tree: Tree, indent: int, out: list[str], subtrees: dict[str, Tree],
         elif NAME_RE.match(t.name) or t.name not in kinds:  # type: ignore[union-attr]
             out.append(f"{pad}<{t.name}{_attrs(t.attrs)}/>")  # type: ignore[union-attr]
         else:
-            tag = "Action" if kinds[t.name] == ACTION else "Condition"  # type: ignore[union-attr]
-            out.append(f"{pad}<{tag} ID={quoteattr(t.name)}{_attrs(t.attrs)}/>")  # type: ignore[union-attr]
+            name = t.name  # type: ignore[union-attr]
+            tag = "Action" if kinds[name] == ACTION else "Condition"
+            out.append(f"{pad}<{tag} ID={quoteattr(name)}{_attrs(t.attrs)}/>")
 
 
 def _attrs(attrs: tuple[tuple[str, str], ...]) -> str:

@@ -2,8 +2,8 @@
 
 What BT.CPP reads is read: every ``<BehaviorTree>`` of the file and of its ``<include>`` files
 (relative to the including file), and of the files registered before it (``also``:
-``--include``, ``--tree-dir``; :mod:`.tree_files`), the tree ``main_tree_to_execute`` names (or ``--tree ID``),
-``SubTree`` nodes inlined under a ``SubTree`` node that keeps their attributes (port remappings
+``--include``, ``--tree-dir``; :mod:`.tree_files`), the tree ``main_tree_to_execute`` names
+(or ``--tree ID``), ``SubTree`` nodes inlined under a ``SubTree`` node that keeps their attributes (port remappings
 are kept, not modelled), the compact form (``<Sequence>``, ``<GotoA/>``) and the explicit one
 (``<Action ID="GotoA"/>``, ``<Control ID="Sequence">``). Every attribute is kept on its node,
 so a tree read from XML is written back with its ports. Which node names exist, and which
