@@ -15,7 +15,7 @@ from typing import Any
 from . import logic as L
 from .errors import MissionError, SmtbtError, did_you_mean
 from .mission import (EVENT_SUFFIXES, MAX_RUNNING_BOUND, NAME_RE, RESERVED, ROOT, GOAL_READERS,
-                      Action, Lit, Mission)
+                      Action, Lit, Mission, node_name_problem)
 from .resources import folder
 from .script.domains import DeclarationError, Declared, declare_all
 from .semantics import DEFAULT, SEMANTICS, semantics_named
@@ -28,7 +28,8 @@ else:  # pragma: no cover - exercised on Python 3.10 only
 
 TOP_KEYS = {"name", "description", "conditions", "spec", "running_bound", "volatile", "init",
             "actions", "grammar", "semantics", "instances", "specs", "root_events",
-            "stop_on_completion", "goal", "path_writers", "blackboard"}
+            "stop_on_completion", "goal", "path_writers", "blackboard", "tree_files",
+            "tree_dirs"}
 ACTION_KEYS = {"requires", "results", "on_running", "on_failure", "running_bound", "may_fail"}
 
 
@@ -121,7 +122,9 @@ class _Builder:
         board = self.blackboard(raw, conditions + tuple(raw_actions))
         mission = Mission(name, description, conditions, actions, init, volatile, bound,
                           L.TRUE, spec_text, self.source, grammar, semantics, instances,
-                          self.named_specs(raw), root_events, stop, goal, writers, board)
+                          self.named_specs(raw), root_events, stop, goal, writers, board,
+                          tree_files=self.tree_paths(raw, "tree_files"),
+                          tree_dirs=self.tree_paths(raw, "tree_dirs"))
         return self.with_specs(mission, raw["spec"], spec_text)
 
     def check_keys(self, raw: dict[str, Any]) -> None:
@@ -317,6 +320,26 @@ class _Builder:
         except DeclarationError as e:
             raise self.fail(e.message, e.key, "blackboard") from None
 
+    def tree_paths(self, raw: dict[str, Any], key: str) -> tuple[str, ...]:
+        """``tree_files`` / ``tree_dirs``: the XML files / folders of trees the application
+        registers (:mod:`smtbt.syntax.tree_files`), relative to the mission's folder; each
+        must exist when the mission is read."""
+        items = raw.get(key, [])
+        if not isinstance(items, list) or not all(isinstance(x, str) and x for x in items):
+            raise self.fail(f"{key!r} must be a list of paths (relative to the mission's "
+                            f"folder)", key)
+        base = Path(self.source).parent
+        out = []
+        for item in items:
+            path = base / item
+            folder = Path(str(path)[:-3]) if item.endswith("/**") else path
+            dirs = key == "tree_dirs"
+            if not (folder.is_dir() if dirs else path.is_file()):
+                raise self.fail(f"{key}: {item!r} is not a {'folder' if dirs else 'file'} "
+                                f"(looked for {path})", key)
+            out.append(str(path))
+        return tuple(out)
+
     def named_specs(self, raw: dict[str, Any]) -> tuple[tuple[str, str], ...]:
         table = raw.get("specs", {})
         if not isinstance(table, dict) or not all(isinstance(v, str) for v in table.values()):
@@ -346,9 +369,14 @@ class _Builder:
         return v
 
     def check_name(self, name: str, what: str, key: str, section: str | None = None) -> None:
-        if not NAME_RE.match(name):
-            raise self.fail(f"{what} name {name!r} is not an identifier [A-Za-z_][A-Za-z0-9_]*",
-                            key, section)
+        """A variable's name is an identifier (scripts name it); a node's is any name BT.CPP
+        accepts (:func:`smtbt.mission.node_name_problem`)."""
+        if what == "variable":
+            if not NAME_RE.match(name):
+                raise self.fail(f"{what} name {name!r} is not an identifier "
+                                f"[A-Za-z_][A-Za-z0-9_]*", key, section)
+        elif (problem := node_name_problem(name)) is not None:
+            raise self.fail(f"{what} name {name!r} {problem}", key, section)
         if name in RESERVED:
             raise self.fail(f"{what} name {name!r} is reserved", key, section)
 
