@@ -42,8 +42,10 @@ def run(mission: str, options: SearchOptions, **kw):
 CASES = [("pickup", SearchOptions(seed=1)),
          pytest.param("alarm", SearchOptions(seed=3), marks=pytest.mark.slow),
          ("pickup", SearchOptions(seed=2, width=None)),
+         # the paper's values never find an alarm answer: a candidate cap (not the 60 s
+         # time limit, which made the comparison depend on the machine's speed) ends it
          pytest.param("alarm", SearchOptions(seed=1, width=3, values="paper", progress=0.0,
-                                             penalty=None, inline=False),
+                                             penalty=None, inline=False, max_candidates=3000),
                       marks=pytest.mark.slow)]
 
 
@@ -55,7 +57,7 @@ def test_resume_gives_the_uninterrupted_result(tmp_path: Path, mission: str,
     n = whole.stats.generated
     f = tmp_path / "run.ck"
     # Interrupted three times (after about a tenth, a third and two thirds of the run),
-    # resumed each time from the file, the last time without a limit.
+    # resumed each time from the file, the last time with the run's own options.
     limits = sorted({max(1, n // 10), max(2, n // 3), max(3, 2 * n // 3)})
     first = run(mission, replace(options, max_candidates=limits[0]), checkpoint=f)
     assert first.reason == "limit" and not first.found

@@ -4,6 +4,7 @@ being a run of the system that violates the spec (the independent judge of verif
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 import pytest
@@ -20,6 +21,7 @@ TREES = sorted(CORPUS.glob("*.xml"))
 MISSION = load_mission("nav2")
 
 
+@functools.cache
 def _system(path: Path):
     tree = parse_xml(path.read_text(), str(path), MISSION)
     return compile_system(MISSION, tree, str(path))
@@ -47,16 +49,26 @@ def test_explicit_decides_the_navigation_specs(path: Path) -> None:
             confirm(system, formula, ex.counterexample)
 
 
+def _out_of_reach(path: Path, spec: str) -> bool:
+    """The pairs the symbolic engine does not decide in minutes (issue 21, item 4): the
+    liveness under fairness everywhere, and "navigation ends" on the replanning trees."""
+    return spec == "follow-under-fairness" or (
+        spec == "navigation-ends" and path.stem.startswith("navigate_w_replanning"))
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("path", TINY, ids=lambda p: p.stem)
 def test_symbolic_agrees_where_it_decides(path: Path) -> None:
-    """The symbolic engine proves little here (20 volatile conditions): where it decides
-    within its budget, it agrees with the explicit one."""
+    """The symbolic engine decides every navigation spec on the small trees but the ones out
+    of its reach (20 volatile conditions), and agrees with the explicit one. Those it does
+    not decide get a short budget: whatever it answers in it must agree too."""
     system = _system(path)
     for name, text in MISSION.specs:
         formula = parse_spec(text, MISSION)
-        sy = check(system, formula, "symbolic", Options(time_limit=5))
+        hard = _out_of_reach(path, name)
+        sy = check(system, formula, "symbolic", Options(time_limit=1 if hard else 60))
         if sy.verdict is Verdict.UNKNOWN:
+            assert hard, (path.name, name, sy.reason)
             continue
         assert sy.verdict == check(system, formula, "explicit").verdict, (path.name, name)
         if sy.verdict is Verdict.VIOLATED:
