@@ -8,6 +8,7 @@ automaton. Every counterexample must pass the independent lasso judge.
 
 from __future__ import annotations
 
+import itertools
 import random
 
 import pytest
@@ -23,10 +24,18 @@ from smtbt.verify import Options, Verdict, check
 from smtbt.verify.lasso import confirm
 
 
-def _pairs(seed: int, n_trees: int, per_tree: int):
-    rng = random.Random(seed)
+CHUNKS = 4       # each long loop below runs as this many parametrized chunks (pytest-xdist)
+
+
+def _pairs(seed: int, n_trees: int, per_tree: int, chunk: int = 0):
+    """``n_trees / CHUNKS`` systems with ``per_tree`` random specs each: chunk ``chunk``'s
+    share of the trees. Tree ``i`` is drawn from its own generator, so a chunk draws and
+    compiles only its own trees; the ones the compiler refuses are passed over."""
     made = 0
-    while made < n_trees:
+    for i in itertools.count(chunk, CHUNKS):
+        if made == n_trees // CHUNKS:
+            return
+        rng = random.Random(f"{seed}:{i}")
         tree = random_tree(rng, rng.randint(1, 4))
         try:
             system = compile_system(MISSION, tree)
@@ -45,11 +54,13 @@ def _verdict(system, formula, engine: str):
 
 @pytest.mark.spin
 @pytest.mark.slow
-def test_promela_export_agrees_with_spin_and_spot():
-    """300 pairs (60 trees x 5 claims): explicit == Spin (on the Promela export) == Spot."""
+@pytest.mark.parametrize("chunk", range(CHUNKS))
+def test_promela_export_agrees_with_spin_and_spot(chunk: int):
+    """300 pairs (60 trees x 5 claims, a quarter per chunk): explicit == Spin (on the Promela
+    export) == Spot."""
     require_spin()
     n = held = 0
-    for system, formulas in _pairs(seed=91, n_trees=60, per_tree=5):
+    for system, formulas in _pairs(seed=91, n_trees=60, per_tree=5, chunk=chunk):
         claims = {f"p{i}": f for i, f in enumerate(formulas)}
         spin = spin_verdicts(system, claims)
         for name, f in claims.items():
@@ -60,15 +71,17 @@ def test_promela_export_agrees_with_spin_and_spot():
                 to_text(system.tree), L.to_text(f), {"explicit": e, "spot": s, "spin": spin[name]})
             held += e is Verdict.HOLDS
             n += 1
-    assert n == 300 and 0 < held < n
+    assert n == 300 // CHUNKS and 0 < held < n
 
 
 @pytest.mark.slow
-def test_engines_agree():
-    """300 more pairs: the symbolic engine never contradicts the explicit one, and decides
-    most of them (it may say UNKNOWN where a proof is out of its reach, never a wrong verdict)."""
+@pytest.mark.parametrize("chunk", range(CHUNKS))
+def test_engines_agree(chunk: int):
+    """300 more pairs (a quarter per chunk): the symbolic engine never contradicts the
+    explicit one, and decides most of them (it may say UNKNOWN where a proof is out of its
+    reach, never a wrong verdict)."""
     n = decided = 0
-    for system, formulas in _pairs(seed=17, n_trees=100, per_tree=3):
+    for system, formulas in _pairs(seed=17, n_trees=100, per_tree=3, chunk=chunk):
         for f in formulas:
             e = _verdict(system, f, "explicit")
             s = _verdict(system, f, "symbolic")
@@ -76,4 +89,4 @@ def test_engines_agree():
             assert s in (e, Verdict.UNKNOWN), (to_text(system.tree), L.to_text(f), e, s)
             decided += s is not Verdict.UNKNOWN
             n += 1
-    assert n == 300 and decided >= 0.9 * n, decided
+    assert n == 300 // CHUNKS and decided >= 0.9 * n, decided

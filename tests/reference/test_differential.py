@@ -38,15 +38,21 @@ def _holds(system, formula, engine: str = "explicit") -> bool:
     return r.verdict is Verdict.HOLDS
 
 
-def _pairs(seed: int, n_trees: int, specs_per_tree: int, allow_next: bool):
-    """Seeded (mission, system, [formulas]) triples, missions in turn."""
+CHUNKS = 4          # the Spin comparison below runs as this many parametrized chunks
+
+
+def _pairs(seed: int, n_trees: int, specs_per_tree: int, allow_next: bool,
+           chunk: int | None = None):
+    """Seeded (mission, system, [formulas]) triples, missions in turn; with ``chunk``, only
+    every ``CHUNKS``-th of them (the same triples: all are drawn, the chunk's compiled)."""
     rng = random.Random(seed)
     missions = [load_mission(m) for m in MISSIONS]
     for i in range(n_trees):
         m = missions[i % len(missions)]
         tree = random_tree(rng, m, max_leaves=9, holes=True)
-        yield m, compile_system(m, tree), [random_spec(rng, m, tree, allow_next)
-                                          for _ in range(specs_per_tree)]
+        formulas = [random_spec(rng, m, tree, allow_next) for _ in range(specs_per_tree)]
+        if chunk is None or i % CHUNKS == chunk:
+            yield m, compile_system(m, tree), formulas
 
 
 def test_spot_oracle_on_the_catalog():
@@ -81,13 +87,16 @@ def test_explicit_agrees_with_spot():
 
 @pytest.mark.spin
 @pytest.mark.slow
-def test_engines_agree_with_spin_and_spot():
-    """300 X-free pairs, 5 claims per Spin model: explicit and symbolic vs Spin (pan on the
-    exported model, Spin's own LTL translation) vs Spot; all four must agree."""
+@pytest.mark.parametrize("chunk", range(CHUNKS))
+def test_engines_agree_with_spin_and_spot(chunk: int):
+    """300 X-free pairs (a quarter per chunk), 5 claims per Spin model: explicit and symbolic
+    vs Spin (pan on the exported model, Spin's own LTL translation) vs Spot; all four must
+    agree."""
     require_spin()
     n = 0
     held = 0
-    for m, system, formulas in _pairs(seed=77, n_trees=60, specs_per_tree=5, allow_next=False):
+    for m, system, formulas in _pairs(seed=77, n_trees=60, specs_per_tree=5, allow_next=False,
+                                      chunk=chunk):
         claims = {f"p{i}": f for i, f in enumerate(formulas)}
         spin = spin_verdicts(system, claims)
         for name, f in claims.items():
@@ -98,4 +107,4 @@ def test_engines_agree_with_spin_and_spot():
                 {"explicit": e, "symbolic": sym, "spot": s, "spin": spin[name]})
             held += e
             n += 1
-    assert n == 300 and 0 < held < n
+    assert n == 300 // CHUNKS and 0 < held < n

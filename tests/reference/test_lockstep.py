@@ -11,6 +11,7 @@ timers run in real time, which a lockstep test cannot choose.
 
 from __future__ import annotations
 
+import functools
 import os
 import random
 
@@ -36,6 +37,7 @@ def bt_events(xml: str, seed: int) -> tuple[list[str], list[bool]]:
     return tick_events(t.events for t in run.ticks)
 
 
+@functools.cache
 def _case(seed: int):
     rng = random.Random(seed)
     tree = random_tree(rng, rng.randint(1, 4))
@@ -48,10 +50,17 @@ def _case(seed: int):
     return tree, system
 
 
+RUN_CHUNKS = 5        # the lockstep loop below, as this many parametrized chunks
+
+
 @pytest.mark.slow
-def test_btcpp_runs_are_runs_of_the_system():
+@pytest.mark.parametrize("chunk", range(RUN_CHUNKS))
+def test_btcpp_runs_are_runs_of_the_system(chunk: int):
+    """COUNT random trees (every ``RUN_CHUNKS``-th seed per chunk): each of BT.CPP's runs is
+    a run of the system."""
     checked = 0
-    for seed in range(COUNT):
+    seeds = range(chunk, COUNT, RUN_CHUNKS)
+    for seed in seeds:
         case = _case(seed)
         if case is None:
             continue
@@ -62,7 +71,7 @@ def test_btcpp_runs_are_runs_of_the_system():
         assert bad is None, (f"seed {seed}: {to_text(tree)}: BT.CPP's run leaves our system at "
                              f"event {bad}: {events[:bad + 1]}")
         checked += 1
-    assert checked >= COUNT * 0.9
+    assert checked >= len(seeds) * 0.9
 
 
 def symbolic_admits(system, events: list[str], ends: list[bool]) -> bool:

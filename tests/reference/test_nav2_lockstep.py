@@ -19,7 +19,6 @@ nav2's shipped trees (tests/corpus/nav2) run the same way from their unchanged X
 from __future__ import annotations
 
 import functools
-import itertools
 import os
 import random
 from pathlib import Path
@@ -47,17 +46,24 @@ VOLATILE = list(MISSION.volatile)
 
 
 @functools.cache
-def _compiled(seed: int):
-    """The seed's tree, its system and the generator's state after drawing the tree; cached,
-    since the seeds are chosen by compiling their trees (``_seeds``), and every chunk of a
-    test chooses from the first seed on."""
+def _drawn(seed: int):
+    """The seed's tree and the generator's state after drawing it."""
     rng = random.Random(seed)
     tree = random_tree(rng, rng.randint(1, 4), nav2=True)
+    return rng.getstate(), tree
+
+
+@functools.cache
+def _compiled(seed: int):
+    """The seed's tree, its system and the generator's state after drawing the tree, or None
+    if the compiler refuses the tree (too large: a located error, not a run); cached, since
+    several tests run the same seeds."""
+    state, tree = _drawn(seed)
     try:
         system = compile_system(MISSION, tree)
     except CompileError:
-        return None        # too large for the compiler (a located error): not a run
-    return rng.getstate(), tree, system
+        return None
+    return state, tree, system
 
 
 def _case(seed: int):
@@ -99,7 +105,7 @@ def _lockstep(seed: int) -> str | None:
     """None if both directions agree on this seed's tree, else what differs."""
     case = _case(seed)
     if case is None:
-        return None
+        return REFUSED
     rng, tree, system = case
     xml = to_xml(system)
     events, ends = reference_run(xml, random.Random(seed * 7 + 1))
@@ -121,13 +127,18 @@ def _nodes(t):
         yield from _nodes(c)
 
 
+def _has_nav2(tree) -> bool:
+    return any(isinstance(n, Node) and n.kind in R.NAV2 for n in _nodes(tree))
+
+
 def _seeds(count: int):
-    """The first ``count`` seeds whose tree compiles and has a nav2 node."""
+    """The first ``count`` seeds whose tree has a nav2 node. They are chosen from the drawn
+    trees, not the compiled ones, so that a chunk compiles only its own seeds (pytest-xdist
+    runs the chunks on different workers); the few trees the compiler refuses are counted by
+    :func:`_run_chunk`."""
     seed = found = 0
     while found < count:
-        case = _case(seed)
-        if case is not None and any(isinstance(n, Node) and n.kind in R.NAV2
-                                    for n in _nodes(case[1])):
+        if _has_nav2(_drawn(seed)[1]):
             found += 1
             yield seed
         seed += 1
@@ -138,14 +149,26 @@ def _seed_list(count: int) -> tuple[int, ...]:
     return tuple(_seeds(count))
 
 
+REFUSED = "refused"     # what a check returns for a tree the compiler refuses (too large)
+
+
+def _run_chunk(seeds, check) -> None:
+    """``check(seed)`` on each seed: fails on the first problem, or if the compiler refused
+    more than one tree in twenty (the test would then check little)."""
+    refused = 0
+    for seed in seeds:
+        problem = check(seed)
+        refused += problem is REFUSED
+        assert problem in (None, REFUSED), problem
+    assert refused * 20 <= len(seeds), f"{refused} of {len(seeds)} trees refused"
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("chunk", range(CHUNKS))
 def test_lockstep_reference_and_system(chunk: int):
     """A few hundred trees with nav2 nodes, both directions (every ``CHUNKS``-th of them per
     chunk, so that pytest-xdist can spread them; the chunks together take every seed)."""
-    for seed in _seed_list(COUNT)[chunk::CHUNKS]:
-        problem = _lockstep(seed)
-        assert problem is None, problem
+    _run_chunk(_seed_list(COUNT)[chunk::CHUNKS], _lockstep)
 
 
 # -- the reference's BT.CPP half against the real BT.CPP ----------------------------------------
@@ -458,7 +481,7 @@ def _root_lockstep(seed: int, stop: bool) -> str | None:
     try:
         system = compile_system(_root_mission(stop), tree)
     except CompileError:
-        return None
+        return REFUSED
     xml = to_xml(system)
     events, ends = reference_root_run(xml, random.Random(seed * 7 + 1), stop)
     bad = first_mismatch(system, events, ends)
@@ -481,9 +504,7 @@ def test_root_events_lockstep(stop: bool, chunk: int):
     reference's root completes, and with the stop no tick follows (nav2's navigator loop).
     Every fourth tree per chunk."""
     seeds = _seed_list(120)
-    for seed in seeds[chunk::4]:
-        problem = _root_lockstep(seed, stop)
-        assert problem is None, problem
+    _run_chunk(seeds[chunk::4], lambda seed: _root_lockstep(seed, stop))
     assert len(seeds) == 120
 
 
@@ -544,9 +565,9 @@ def _reads_goal(tree) -> bool:
 
 
 @functools.cache
-def _goal_case(seed: int, depth: int, max_locations: int | None):
-    """Seed ``seed``'s tree with a goal reader, its system and the generator's state after
-    them, or None (cached, as ``_compiled``)."""
+def _goal_drawn(seed: int, depth: int):
+    """Seed ``seed``'s tree with a goal reader and the generator's state after it, or None
+    if the drawn tree reads no goal."""
     rng = random.Random(50_000 + seed)
     tree = random_tree(rng, rng.randint(1, depth), GOAL_LEAVES, nav2=True)
     if rng.random() < 0.5:
@@ -561,27 +582,42 @@ def _goal_case(seed: int, depth: int, max_locations: int | None):
             rng.choice(["PipelineSequence", "Sequence", "ReactiveFallback"]), (w, tree))
     if not _reads_goal(tree):
         return None
+    return rng.getstate(), tree
+
+
+@functools.cache
+def _goal_compiled(seed: int, depth: int):
+    state, tree = _goal_drawn(seed, depth)
     try:
-        system = compile_system(GOAL_MISSION, tree)
+        return compile_system(GOAL_MISSION, tree)
     except CompileError:
         return None
-    if max_locations is not None and len(system.locations) > max_locations:
-        return None
-    return rng.getstate(), tree, system
 
 
-def _goal_cases(count: int, depth: int = 4, max_locations: int | None = None):
+def _goal_seeds(count: int, depth: int, max_locations: int | None = None):
+    """The first ``count`` seeds whose tree reads a goal (and, with ``max_locations``,
+    compiles to at most that many locations). Without a bound they are chosen from the drawn
+    trees, so that a chunk compiles only its own."""
     seed = found = 0
     while found < count:
-        case = _goal_case(seed, depth, max_locations)
+        if _goal_drawn(seed, depth) is not None and (max_locations is None or (
+                _goal_compiled(seed, depth) is not None
+                and len(_goal_compiled(seed, depth).locations) <= max_locations)):
+            found += 1
+            yield seed
         seed += 1
-        if case is None:
-            continue
-        found += 1
-        state, tree, system = case
-        rng = random.Random()
-        rng.setstate(state)
-        yield rng, tree, system
+
+
+def _goal_case(seed: int, depth: int):
+    """A fresh generator in the state after the seed's tree, the tree and its system, or
+    None if the compiler refuses the tree."""
+    system = _goal_compiled(seed, depth)
+    if system is None:
+        return None
+    state, tree = _goal_drawn(seed, depth)
+    rng = random.Random()
+    rng.setstate(state)
+    return rng, tree, system
 
 
 def _goal_lockstep(rng, tree, system) -> str | None:
@@ -609,15 +645,17 @@ def test_goal_readers_lockstep(chunk: int):
     """150 random trees with goal readers, both directions: the goal readers answer as
     nav2's, against one goal that may change between two ticks (every ``CHUNKS``-th tree per
     chunk)."""
-    for rng, tree, system in itertools.islice(_goal_cases(150), chunk, None, CHUNKS):
-        problem = _goal_lockstep(rng, tree, system)
-        assert problem is None, problem
+    def check(seed: int) -> str | None:
+        case = _goal_case(seed, 4)
+        return REFUSED if case is None else _goal_lockstep(*case)
+    _run_chunk(list(_goal_seeds(150, 4))[chunk::CHUNKS], check)
 
 
 @pytest.mark.slow
 def test_goal_readers_trace_equivalent():
     """40 small trees with goal readers: every run of 5 ticks of either is one of the other."""
-    for _, tree, system in _goal_cases(40, depth=3, max_locations=30):
+    for seed in _goal_seeds(40, 3, max_locations=30):
+        _, tree, system = _goal_case(seed, 3)
         diff = first_difference(system, 5, goal=GOAL)
         assert diff is None, (to_text(tree), diff)
 

@@ -10,6 +10,7 @@ not the node rules (``test_nav2_lockstep`` and ``test_nav2_scenarios`` do that).
 
 from __future__ import annotations
 
+import itertools
 import random
 from dataclasses import replace
 
@@ -34,14 +35,28 @@ def _kinds(t):
             yield from _kinds(c)
 
 
-def nav2_pairs(seed: int, n_trees: int, per_tree: int):
-    """Trees that compile and use a nav2 node, each with ``per_tree`` random specs."""
-    rng = random.Random(seed)
-    made = 0
-    while made < n_trees:
+CHUNKS = 4        # the long comparison below runs as this many parametrized chunks
+
+
+def _nav2_tree(seed: int, i: int):
+    """Tree ``i`` of the sample ``seed`` and its generator: a tree with a nav2 node (drawn
+    again until it has one), from its own generator so that a chunk draws only its own."""
+    rng = random.Random(f"{seed}:{i}")
+    while True:
         tree = random_tree(rng, rng.randint(2, 4), nav2=True)
-        if not any(k in NAV2 for k in _kinds(tree)):
-            continue
+        if any(k in NAV2 for k in _kinds(tree)):
+            return rng, tree
+
+
+def nav2_pairs(seed: int, n_trees: int, per_tree: int, chunk: int = 0, chunks: int = 1):
+    """Trees that compile and use a nav2 node, each with ``per_tree`` random specs: chunk
+    ``chunk`` of ``chunks``'s share, ``n_trees / chunks`` of them (the ones the compiler
+    refuses are passed over)."""
+    made = 0
+    for i in itertools.count(chunk, chunks):
+        if made == n_trees // chunks:
+            return
+        rng, tree = _nav2_tree(seed, i)
         try:
             system = compile_system(MISSION, tree)
         except CompileError:
@@ -71,18 +86,25 @@ def _agree(system, formulas, context: tuple = ()) -> list[bool]:
 
 @pytest.mark.spin
 @pytest.mark.slow
-def test_nav2_trees_spin_agrees():
-    """200 pairs (40 trees x 5 claims): explicit == Spin (on the Promela export) == Spot."""
+@pytest.mark.parametrize("chunk", range(CHUNKS))
+def test_nav2_trees_spin_agrees(chunk: int):
+    """200 pairs (40 trees x 5 claims, a quarter per chunk): explicit == Spin (on the Promela
+    export) == Spot."""
     require_spin()
     n = held = 0
-    kinds: set[str] = set()
-    for system, formulas in nav2_pairs(seed=2026, n_trees=40, per_tree=5):
-        kinds |= set(_kinds(system.tree)) & set(NAV2)
+    for system, formulas in nav2_pairs(2026, 40, 5, chunk, CHUNKS):
         verdicts = _agree(system, formulas)
         held += sum(verdicts)
         n += len(verdicts)
-    assert n == 200 and 0 < held < n
-    assert len(kinds) >= 8, kinds    # most of nav2's nodes were drawn
+    assert n == 200 // CHUNKS and 0 < held < n
+
+
+def test_nav2_sample_draws_most_nodes():
+    """The first 40 trees drawn for the comparison above have most of nav2's nodes."""
+    kinds: set[str] = set()
+    for i in range(40):
+        kinds |= set(_kinds(_nav2_tree(2026, i)[1])) & set(NAV2)
+    assert len(kinds) >= 8, kinds
 
 
 # -- the root's events and the stop at completion (docs/semantics.md, btcpp readings 11, 12) --

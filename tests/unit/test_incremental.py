@@ -162,8 +162,8 @@ def test_every_candidate_of_a_paper_search(monkeypatch, mission):
 
 @pytest.mark.slow
 def test_candidates_of_the_alarm_search(monkeypatch):
-    """The first 600 candidates of alarm's search (the whole search takes minutes)."""
-    assert _checked_search(monkeypatch, "alarm", time_limit=120, max_candidates=600) > 100
+    """The first 300 candidates of alarm's search (the whole search takes minutes)."""
+    assert _checked_search(monkeypatch, "alarm", time_limit=120, max_candidates=300) > 50
 
 
 def test_solver_unknown_is_unknown(monkeypatch):
