@@ -146,13 +146,15 @@ class Run:
         members are reset by the same halt), then everything is reset in one pass.
         """
         self.flow.append((k, RESET))
-        plan, resets = self.c.halt_plan(k)
-        # a node that detaches passes the halt on only while it is RUNNING
-        open_ = {g: self.path.test(g, "==", 1) for _, _, gate in resets for g in gate}
-        open_.update((g, self.path.test(g, "==", 1)) for _, gate in plan for g in gate
-                     if g not in open_)
-        actions = [inst for inst, gate in plan if all(open_[g] for g in gate)]
-        resets = [(var, init) for var, init, gate in resets if all(open_[g] for g in gate)]
+        plan = self.c.halt_plan(k)
+        if plan.gates:
+            # a node that detaches passes the halt on only while it is RUNNING
+            open_ = {g: self.path.test(g, "==", 1) for g in plan.gates}
+            actions = [inst for inst, gate in plan.actions if all(open_[g] for g in gate)]
+            resets = {var: ("=", init) for var, init, gate in plan.resets
+                      if all(open_[g] for g in gate)}
+        else:
+            actions, resets = plan.plain_actions, plan.plain_resets
         keep = {inst.id: inst.keeps_status and self._parent_idle(inst) for inst in actions}
         now, path = self.path.now, self.path
         for inst in actions:
@@ -164,8 +166,7 @@ class Run:
                 self.halts.append(Halt(inst.id, value, self.count, keep[inst.id]))
             if not keep[inst.id]:
                 path.set(var, 0)
-        for var, init in resets:
-            path.set(var, init)
+        now.update(resets)            # Path.set of each (variable, initial value)
 
     def _parent_idle(self, leaf: Inst) -> bool:
         """Is the parent that keeps ``leaf``'s status not RUNNING (so not halted, only reset)?

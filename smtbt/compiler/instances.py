@@ -10,6 +10,7 @@ fail here, located at the node.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 from ..errors import CompileError
 from ..mission import Action, Mission
@@ -59,6 +60,19 @@ def where(t: Tree, source: str | None) -> dict:
             "column": pos.column if pos else None}
 
 
+class HaltPlan(NamedTuple):
+    """What halting an instance touches (:meth:`Builder.halt_plan`): the actions below and
+    the (variable, initial value, gate) resets; ``gates``, the gate variables in the order
+    the halt tests them; ``plain_actions`` and ``plain_resets`` (variable -> its value after
+    the halt, as :attr:`.paths.Path.now` keeps it), the same without gates (what the halt
+    does when no node below detaches)."""
+    actions: list[tuple[Inst, tuple[int, ...]]]
+    resets: list[tuple[int, int, tuple[int, ...]]]
+    gates: tuple[int, ...]
+    plain_actions: list[Inst]
+    plain_resets: dict[int, tuple[str, int]]
+
+
 class Builder:
     """Instances and variables of a tree (the static part of the compilation), and what
     halting an instance touches (:meth:`halt_plan`, which a :class:`~.flow.Run` asks)."""
@@ -73,16 +87,14 @@ class Builder:
         self.goal: list[int] = []           # variables set to 1 when the goal changes
         self.path: list[int] = []           # variables set to 1 when a path writer succeeds
         self.unmodelled: list[str] = []
-        self._plans: dict[int, tuple[list[tuple[Inst, tuple[int, ...]]],
-                                     list[tuple[int, int, tuple[int, ...]]]]] = {}
+        self._plans: dict[int, HaltPlan] = {}
         self.blackboard: dict[str, int] = {}  # declared variable -> variable index
         self._walk(tree)
         self._declare()
         for d in mission.blackboard or ():
             self.blackboard[d.name] = self._var(d.name, d.size, d.init or 0, kept=True)
 
-    def halt_plan(self, k: int) -> tuple[list[tuple[Inst, tuple[int, ...]]],
-                                         list[tuple[int, int, tuple[int, ...]]]]:
+    def halt_plan(self, k: int) -> HaltPlan:
         """What halting instance ``k`` touches, worked out once: the action instances below it
         (depth first, left to right: BT.CPP's halting order) and the (variable, initial value)
         pairs its halt() resets (all but the members BT.CPP keeps). Each comes with its gate:
@@ -104,7 +116,11 @@ class Builder:
                 detaches = inst.type is not None and inst.type.detaches
                 below = gate + (inst.vars["running"],) if detaches else gate
                 stack.extend((c, below) for c in reversed(inst.children))
-            plan = self._plans[k] = (actions, resets)
+            gates = tuple(dict.fromkeys([g for _, _, gate in resets for g in gate]
+                                        + [g for _, gate in actions for g in gate]))
+            plan = self._plans[k] = HaltPlan(actions, resets, gates,
+                                             [inst for inst, _ in actions],
+                                             {var: ("=", init) for var, init, _ in resets})
         return plan
 
     def fail(self, message: str, t: Tree) -> CompileError:

@@ -29,6 +29,8 @@ def point(v: int) -> Intervals:
 
 def count(s: Intervals) -> int:
     """How many values."""
+    if len(s) == 1:                      # the common case, kept off the generator
+        return s[0][1] - s[0][0] + 1
     return sum(hi - lo + 1 for lo, hi in s)
 
 
@@ -43,7 +45,13 @@ def contains(s: Intervals, v: int) -> bool:
 
 
 def clip(s: Intervals, lo: int, hi: int) -> Intervals:
-    """The values of ``s`` in ``[lo, hi]``."""
+    """The values of ``s`` in ``[lo, hi]`` (``s`` itself when it has no other)."""
+    if len(s) == 1:                      # the common case: one interval
+        a, b = s[0]
+        if a >= lo and b <= hi:
+            return s
+        a, b = max(a, lo), min(b, hi)
+        return ((a, b),) if a <= b else EMPTY
     out = []
     for a, b in s:
         a, b = max(a, lo), min(b, hi)

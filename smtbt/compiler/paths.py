@@ -24,6 +24,8 @@ T = TypeVar("T")
 
 Value = tuple[str, int]       # ("=", c): the constant c; ("+", d): the start value plus d
 
+_UNCHANGED: Value = ("+", 0)  # a variable the path has not changed
+
 EXCLUSIONS = 64               # value_tests: up to this many excluded values, one "!=" each
 
 
@@ -38,8 +40,10 @@ class TooManyPaths(Exception):
 class Path:
     """One run of the code: the choices made, and what the path knows of the variables."""
 
-    def __init__(self, sizes: list[int], choices: list[int]) -> None:
+    def __init__(self, sizes: list[int], choices: list[int],
+                 fulls: list[Intervals] | None = None) -> None:
         self.sizes = sizes
+        self.fulls = fulls if fulls is not None else [I.full(n) for n in sizes]
         self.choices = choices
         self.arity: list[int] = []
         self.pos = 0
@@ -63,16 +67,18 @@ class Path:
     def start_values(self, var: int) -> Intervals:
         """The start values of ``var`` this path allows."""
         got = self.possible.get(var)
-        return got if got is not None else I.full(self.sizes[var])
+        return got if got is not None else self.fulls[var]
 
     def test(self, var: int, op: str, value: int, now: Value | None = None) -> bool:
         """``var op value`` (``var`` as it is now, or as ``now`` says); forks if undecided."""
-        kind, k = now if now is not None else self.now.get(var, ("+", 0))
-        starts = self.start_values(var)
-        if not starts:
-            return True
+        kind, k = now if now is not None else self.now.get(var, _UNCHANGED)
         if kind == "=":
-            return TEST_OPS[op](k, value)
+            return True if not self.start_values(var) else TEST_OPS[op](k, value)
+        starts = self.possible.get(var)
+        if starts is None:
+            starts = self.fulls[var]
+        elif not starts:
+            return True
         yes = I.restrict(starts, op, value - k)
         if yes == starts:
             return True
@@ -220,10 +226,11 @@ def all_paths(sizes: list[int], run: Callable[[Path], T], limit: int = 20_000,
     ``check`` is called before each path (the command's limits: it raises to stop)."""
     choices: list[int] = []
     count = 0
+    fulls = [I.full(n) for n in sizes]
     while True:
         if check is not None:
             check()
-        path = Path(sizes, list(choices))
+        path = Path(sizes, list(choices), fulls)
         try:
             result = run(path)
         except Infeasible:
