@@ -167,13 +167,23 @@ def test_goal_readers_spin_agrees():
     """100 pairs (20 trees with goal readers x 5 claims, under [goal] with root events and
     the stop): explicit == Spin == Spot. The goal change is the transitions' own choice
     (a second copy of each tick-ending transition), which Spin and Spot read as any other."""
-    from test_nav2_lockstep import GOAL_MISSION, _goal_cases
+    from test_nav2_lockstep import GOAL_MISSION, _goal_drawn
     require_spin()
     mission = replace(GOAL_MISSION, root_events=True, stop_on_completion=True, _by_name={})
     rng = random.Random(11)
-    n = held = 0
-    for _, tree, _system in _goal_cases(20, depth=3):
-        system = compile_system(mission, tree)
+    n = held = made = 0
+    for seed in itertools.count():
+        if made == 20:
+            break
+        drawn = _goal_drawn(seed, 3)       # the lockstep test's trees with goal readers
+        if drawn is None:
+            continue
+        tree = drawn[1]
+        try:
+            system = compile_system(mission, tree)
+        except CompileError:
+            continue
+        made += 1
         formulas = [root_spec(rng, tree) for _ in range(2)] + [random_spec(rng, tree)
                                                                 for _ in range(2)]
         formulas.append(L.Globally(L.Implies(L.Atom("GoalUpdated_s"),

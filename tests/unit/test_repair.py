@@ -116,7 +116,27 @@ def test_edits_off_the_counterexample_never_repair():
     assert checked > 200                    # the rule does leave edits out
 
 
-def _compare_with_plain(seed: int, n: int, btcpp_share: float) -> int:
+def _memo_compile(monkeypatch) -> None:
+    """The repair search compiles through a cache: the localised search's candidates are
+    among the plain one's, and a tree's system does not depend on which search asks."""
+    import smtbt.repair.search as search
+    seen: dict = {}
+
+    def compiled(mission, tree):
+        key = (id(mission), tree)
+        if key not in seen:
+            try:
+                seen[key] = compile_system(mission, tree)
+            except SmtbtError as e:
+                seen[key] = e
+        if isinstance(seen[key], SmtbtError):
+            raise seen[key]
+        return seen[key]
+    monkeypatch.setattr(search, "compile_system", compiled)
+
+
+def _compare_with_plain(seed: int, n: int, btcpp_share: float, monkeypatch) -> int:
+    _memo_compile(monkeypatch)
     rng = random.Random(seed)
     compared = 0
     for m, tree, f, s, r in _violated_cases(rng, n, btcpp_share):
@@ -131,13 +151,13 @@ def _compare_with_plain(seed: int, n: int, btcpp_share: float) -> int:
     return compared
 
 
-def test_localised_search_finds_as_few_edits_as_the_plain_one():
-    assert _compare_with_plain(3, 8, 0.0) >= 5
+def test_localised_search_finds_as_few_edits_as_the_plain_one(monkeypatch):
+    assert _compare_with_plain(3, 8, 0.0, monkeypatch) >= 5
 
 
 @pytest.mark.slow
-def test_localised_search_finds_as_few_edits_as_the_plain_one_btcpp():
-    assert _compare_with_plain(4, 16, 1.0) >= 6
+def test_localised_search_finds_as_few_edits_as_the_plain_one_btcpp(monkeypatch):
+    assert _compare_with_plain(4, 16, 1.0, monkeypatch) >= 6
 
 
 # -- the search --------------------------------------------------------------------------------
