@@ -9,6 +9,7 @@ a mission leaf's tick, or an idle tick.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NoReturn
 
 from ..nodes.base import COMPLETED, RUNNING, SKIPPED, SUCCESS, FAILURE, Return, Tick
 from ..mission import POST_ERROR
@@ -137,6 +138,10 @@ class Run:
 
     def child_can_skip(self, i: int) -> bool:
         return self.c.insts[self.node.children[i]].can_skip
+
+    def unreachable(self, why: str) -> NoReturn:
+        """No run reaches the path's start (the node's local invariant): no transition."""
+        raise Infeasible(why)
 
     # -- halting --------------------------------------------------------------------------
     def _halt(self, k: int) -> None:

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import random
 from dataclasses import dataclass, field
-from typing import Callable, Protocol, Union
+from typing import Callable, NoReturn, Protocol, Union
 
 SUCCESS, FAILURE, RUNNING, SKIPPED = "success", "failure", "running", "skipped"
 COMPLETED = (SUCCESS, FAILURE)
@@ -96,6 +96,11 @@ class Ctx(Protocol):
     def reset_children(self) -> None: ...            # BT.CPP's resetChildren()
     def child_was_idle(self, i: int) -> bool: ...    # child i's status was IDLE before its tick
     def child_can_skip(self, i: int) -> bool: ...    # child i may return SKIPPED
+    # the rule reached a configuration of the node's own variables that no run reaches (a
+    # local invariant of the node, proven in docs/semantics.md, "Parallel nodes"): the
+    # compiler drops the path; the outcome analysis, which visits exactly the reachable
+    # configurations, treats reaching it as a broken invariant (never returns)
+    def unreachable(self, why: str) -> NoReturn: ...
 
 
 @dataclass(frozen=True, slots=True)

@@ -16,7 +16,7 @@ followed further; its outcome is taken as unknown, any status.
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import Callable
+from typing import Callable, NoReturn
 
 from .base import FAILURE, RUNNING, SKIPPED, SUCCESS, NodeType, Return, Tick, Var
 
@@ -66,6 +66,12 @@ class _Abstract:
 
     def child_can_skip(self, i: int) -> bool:
         return SKIPPED in self._kids[i]
+
+    def unreachable(self, why: str) -> NoReturn:
+        # this analysis visits exactly the node's reachable configurations: a rule that calls
+        # a reached one unreachable is wrong (the compiler would drop real runs)
+        raise AssertionError(f"internal: a reachable configuration declared unreachable: "
+                             f"{why} ({self.state})")
 
     def halt_child(self, i: int) -> None:          # abstract children keep no state
         pass

@@ -45,13 +45,14 @@ def _parallel_vars(n: int, p: dict, kids: list[bool]) -> list[Var]:
 def _parallel_enter(c: Ctx) -> Action:
     if c.child_can_skip_any:
         c.set("skipped", 0)
-    return _parallel_visit(c, 0)
+    return _parallel_visit(c, 0, fresh=True)
 
 
-def _parallel_visit(c: Ctx, i: int) -> Action:
+def _parallel_visit(c: Ctx, i: int, fresh: bool = False) -> Action:
+    """Child ``i`` next; ``fresh``: no child was ticked since the node's tick began."""
     if c.test(f"done{i}", "==", 0):
         return Tick(i)
-    return _parallel_after(c, i)
+    return _parallel_after(c, i, fresh)
 
 
 def _parallel_clear(c: Ctx) -> None:
@@ -61,7 +62,7 @@ def _parallel_clear(c: Ctx) -> None:
     c.set("failures", 0)
 
 
-def _parallel_after(c: Ctx, i: int) -> Action:
+def _parallel_after(c: Ctx, i: int, fresh: bool = False) -> Action:
     n = c.children
     raw_s = c.param("success_count")
     need = _threshold(raw_s, n)
@@ -73,19 +74,32 @@ def _parallel_after(c: Ctx, i: int) -> Action:
             if c.test("skipped", "==", k):
                 done = c.test("successes", ">=", need - k)
                 break
+    failed = not done and (c.test("failures", ">", n - need) or c.test("failures", "==", fail_at))
+    if (done or failed) and fresh:
+        _fresh_completion(c)
     if done:
         _parallel_clear(c)
         c.reset_children()
         return Return(SUCCESS)
-    if c.test("failures", ">", n - need) or c.test("failures", "==", fail_at):
+    if failed:
         _parallel_clear(c)
         c.reset_children()
         return Return(FAILURE)
     if i + 1 < n:
-        return _parallel_visit(c, i + 1)
+        return _parallel_visit(c, i + 1, fresh)
+    if fresh:
+        c.unreachable("Parallel ticked with every child done")
     if c.child_can_skip_any and c.test("skipped", "==", n):
         return Return(SKIPPED)
     return Return(RUNNING)
+
+
+def _fresh_completion(c: Ctx) -> None:
+    """The counts decide before any child was ticked in this tick: they are the counts the
+    node kept at its last return, where they decided nothing (else it completed and cleared
+    them), unless they are the cleared ones (``success_count="0"``: BT.CPP succeeds at once)."""
+    if not (c.test("successes", "==", 0) and c.test("failures", "==", 0)):
+        c.unreachable("Parallel entered with counts that completed it at its last tick")
 
 
 def _parallel_resume(c: Ctx, i: int, status: str) -> Action:
@@ -123,8 +137,11 @@ PARALLEL = NodeType(
 # -- ParallelAll (parallel_all_node.cpp) ---------------------------------------------------
 
 def _pall_vars(n: int, p: dict, kids: list[bool]) -> list[Var]:
+    # BT.CPP's completed_list_ is the done bits; its size is their sum, a count kept only
+    # where SKIPPED children make "finished" a comparison with the skipped count
     out = [Var(f"done{i}", 2) for i in range(n)]
-    out += [Var("completed", n + 1), Var("failures", n + 1)]
+    out += [Var("completed", n + 1), Var("failures", n + 1)] if any(kids) else \
+        [Var("failures", n + 1)]
     if any(kids):
         out.append(Var("skipped", n + 1))
     return out
@@ -142,14 +159,17 @@ def _pall_check(n: int, p: dict, kids: list[bool]) -> str | None:
 def _pall_enter(c: Ctx) -> Action:
     if c.child_can_skip_any:
         c.set("skipped", 0)
-    return _pall_visit(c, 0)
+    return _pall_visit(c, 0, fresh=True)
 
 
-def _pall_visit(c: Ctx, i: int) -> Action:
+def _pall_visit(c: Ctx, i: int, fresh: bool = False) -> Action:
+    """The next child not done from ``i``; ``fresh``: none was ticked in this tick yet."""
     while i < c.children:
         if c.test(f"done{i}", "==", 0):
             return Tick(i)
         i += 1
+    if fresh:   # the tick that set the last done bit found them all done and cleared them
+        c.unreachable("ParallelAll ticked with every child done")
     return _pall_end(c)
 
 
@@ -164,14 +184,15 @@ def _pall_end(c: Ctx) -> Action:
                 finished = c.test("completed", ">=", n - k)
                 break
     else:
-        finished = c.test("completed", ">=", n)
+        finished = all(c.test(f"done{i}", "==", 1) for i in range(n))
     if not finished:
         return Return(RUNNING)
     failed = c.test("failures", ">=", _threshold(c.param("max_failures"), n))
     for i in range(n):
         c.halt_child(i)
         c.set(f"done{i}", 0)
-    c.set("completed", 0)
+    if c.child_can_skip_any:
+        c.set("completed", 0)
     c.set("failures", 0)
     return Return(FAILURE if failed else SUCCESS)
 
@@ -179,7 +200,8 @@ def _pall_end(c: Ctx) -> Action:
 def _pall_resume(c: Ctx, i: int, status: str) -> Action:
     if status in (SUCCESS, FAILURE):
         c.set(f"done{i}", 1)
-        c.add("completed", 1)
+        if c.child_can_skip_any:
+            c.add("completed", 1)
         if status == FAILURE:
             c.add("failures", 1)
     elif status == SKIPPED:
