@@ -172,6 +172,10 @@ class NodeType:
     uses_prev_status: bool = False
     # child i keeps its SUCCESS/FAILURE status and may be ticked again before a reset
     keeps_child_status: Callable[[int, int], bool] = lambda n, i: False
+    # tests (variable, op, value) on the node's own variables that hold whenever it ticks
+    # child i (n children), and until that child returns: what the compiler may assume at a
+    # leaf below child i (checked on every reachable configuration by :mod:`.outcomes`)
+    ticking: Callable[[int, int], tuple[tuple[str, str, int], ...]] = lambda n, i: ()
     # may this node return SKIPPED, given which children may
     can_skip: Callable[[dict, list[bool]], bool] = lambda p, kids: False
     # static checks of the instance (children count, thresholds): an error message or None

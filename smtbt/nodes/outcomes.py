@@ -118,6 +118,10 @@ def _one_tick(ntype: NodeType, params: dict, kids: tuple[frozenset[str], ...],
             ends.append(st)
             continue
         assert isinstance(action, Tick), action
+        for var, op, value in ntype.ticking(len(kids), action.child):
+            if not _OPS[op](st[var], value):    # the compiler assumes it at the leaves below
+                raise AssertionError(f"internal: {ntype.name} ticks child {action.child} "
+                                     f"with not {var} {op} {value} ({st})")
         here = (action.child, _key(st))
         if here in seen:                         # a loop within the tick: not followed
             returned |= ANY

@@ -128,6 +128,7 @@ PARALLEL = NodeType(
     ports=(Port("success_count", "int", -1), Port("failure_count", "int", 1)),
     min_children=1, max_children=None, variables=_parallel_vars, enter=_parallel_enter,
     resume=_parallel_resume, can_skip=all_may_skip, check=_parallel_check,
+    ticking=lambda n, i: ((f"done{i}", "==", 0),),
     description="ticks every child not yet done; succeeds at success_count successes, fails "
                 "at failure_count failures (negative: counted from the number of children)",
     pytrees=runtime_control("Parallel", ", {p[success_count]!r}, {p[failure_count]!r}"),
@@ -213,7 +214,7 @@ PARALLEL_ALL = NodeType(
     "ParallelAll", "control", "src/controls/parallel_all_node.cpp",
     ports=(Port("max_failures", "int", 1),), min_children=1, max_children=None,
     variables=_pall_vars, enter=_pall_enter, resume=_pall_resume, can_skip=all_may_skip,
-    check=_pall_check,
+    check=_pall_check, ticking=lambda n, i: ((f"done{i}", "==", 0),),
     description="ticks every child until all are done; fails if max_failures of them failed",
     pytrees=runtime_control("ParallelAll", ", {p[max_failures]!r}"),
     generate=Generate(attrs=lambda rng, n: (("max_failures", str(rng.randint(0, n))),)))
