@@ -89,6 +89,29 @@ def random_tree(rng: random.Random, depth: int, leaves: list[str] | None = None,
 
 
 
+PARALLEL_KINDS = ("Parallel", "ParallelAll")
+
+
+def random_parallel_tree(rng: random.Random, depth: int,
+                         leaves: list[str] | None = None) -> Tree:
+    """A tree of at most ``depth`` levels whose inner nodes are mostly Parallel and
+    ParallelAll (thresholds drawn by their ``generate`` facet), nested in one another: the
+    trees whose control paths multiply (issue 21); the rest are the library's controls and
+    decorators as :func:`random_tree` draws them; ``leaves`` as there."""
+    if depth == 0 or rng.random() < 0.2:
+        return random_tree(rng, 0, leaves)
+    sub = lambda: random_parallel_tree(rng, depth - 1, leaves)  # noqa: E731
+    if rng.random() < 0.75:
+        kind = rng.choice(PARALLEL_KINDS)
+        kids = tuple(sub() for _ in range(rng.randint(1, 3)))
+        return Node(kind, kids, _attrs(kind, rng, len(kids)))
+    if rng.random() < 0.5:
+        kind = rng.choice(drawn("btcpp", "decorator"))
+        return Node(kind, (sub(),), _attrs(kind, rng, 1))
+    kind = rng.choice(drawn("btcpp", "control"))
+    kids = tuple(sub() for _ in range(rng.randint(1, 3)))
+    return Node(kind, kids, _attrs(kind, rng, len(kids)))
+
 
 # the BT.CPP nodes the nav2 reference (tests/nav2_reference.py) implements: a fact of that
 # reference, not of the nodes; nav2's own are the library's "nav2" pool

@@ -259,3 +259,51 @@ def test_halted_if_then_else_resets_its_condition():
     assert events == ["C1_s", "A_s", "E_r", "C1_f", "E_h", "C1_s", "A_s", "E_r"]
     ends = [False, False, True, False, True, False, False, True]
     assert first_mismatch(system, events, ends) is None
+
+
+# -- nested Parallel nodes (issue 21: the compiler drops the paths no run reaches) -----------
+
+PARALLEL_QUICK = 30   # seeds the quick tier checks; the slow test checks the rest
+PARALLEL_COUNT = int(os.environ.get("SMTBT_LOCKSTEP_PARALLEL", "200"))
+
+
+def _parallel_case(seed: int):
+    from btcpp_gen import random_parallel_tree
+    from smtbt.errors import CompileError
+    rng = random.Random(seed)
+    tree = random_parallel_tree(rng, rng.randint(2, 3), REPLAY_LEAVES)
+    try:
+        return tree, compile_system(MISSION, tree), rng
+    except CompileError:     # thresholds beyond the children: BT.CPP refuses them too
+        return None
+
+
+def _parallel_lockstep(seeds: range) -> None:
+    """Both directions on random trees of nested Parallel / ParallelAll: every BT.CPP run is
+    a run of the system (no path the compiler dropped as unreachable is one BT.CPP takes),
+    and random runs of the system replay in BT.CPP event for event."""
+    checked = nested = 0
+    for seed in seeds:
+        case = _parallel_case(seed)
+        if case is None:
+            continue
+        tree, system, rng = case
+        xml = to_xml(system)
+        for run in range(3):
+            events, ends = bt_events(xml, 1000 * seed + run)
+            bad = first_mismatch(system, events, ends)
+            assert bad is None, (f"seed {seed}: {to_text(tree)}: BT.CPP's run leaves our "
+                                 f"system at event {bad}: {events[:bad + 1]}")
+        _replay(system, random_states(system, 40, rng))
+        checked += 1
+        nested += to_text(tree).count("Parallel") >= 2
+    assert checked >= len(seeds) * 0.8 and nested >= checked // 2, (checked, nested)
+
+
+def test_nested_parallel_runs_are_runs_of_the_system():
+    _parallel_lockstep(range(PARALLEL_QUICK))
+
+
+@pytest.mark.slow
+def test_more_nested_parallel_runs_are_runs_of_the_system():
+    _parallel_lockstep(range(PARALLEL_QUICK, PARALLEL_COUNT))
