@@ -127,6 +127,19 @@ class Run:
         for k in self.node.children:
             self._halt(k)
 
+    def reset_child_status(self, i: int) -> None:
+        """haltChild of a completed child: resetStatus() only (``control_node.cpp``: halt()
+        is called only on a RUNNING child), so nothing below it is halted or reset: the
+        child's status variables go back to IDLE (an action's kept status, its ``running``)."""
+        k = self.node.children[i]
+        self.flow.append((k, RESET))
+        child = self.c.insts[k]
+        for var in child.vars.values():
+            if self.c.status[var]:
+                self.path.set(var, self.c.vars[var].init)
+        if child.kind == ACTION and child.keeps_status:
+            self.path.set(child.vars["progress"], 0)
+
     def child_was_idle(self, i: int) -> bool:
         k = self.node.children[i]
         if k in self.leaf_was_idle:

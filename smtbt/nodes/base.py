@@ -93,6 +93,9 @@ class Ctx(Protocol):
     # truth (a condition's), True otherwise; an error outcome stops the tree (never returns)
     def script(self, kind: str) -> bool: ...
     def halt_child(self, i: int) -> None: ...        # BT.CPP's haltChild(i)
+    # BT.CPP's haltChild(i) of a child the rule knows is not RUNNING (it completed and was
+    # not ticked since): haltChild halts only a RUNNING child, so this is resetStatus() only
+    def reset_child_status(self, i: int) -> None: ...
     def reset_children(self) -> None: ...            # BT.CPP's resetChildren()
     def child_was_idle(self, i: int) -> bool: ...    # child i's status was IDLE before its tick
     def child_can_skip(self, i: int) -> bool: ...    # child i may return SKIPPED

@@ -79,6 +79,9 @@ class _Abstract:
     def reset_children(self) -> None:
         pass
 
+    def reset_child_status(self, i: int) -> None:
+        pass
+
 
 def _paths(call: Callable[[_Abstract], object], make: Callable[[tuple], _Abstract]):
     """(result, state after) of ``call`` on every path of its choices."""

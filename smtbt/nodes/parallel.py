@@ -190,7 +190,10 @@ def _pall_end(c: Ctx) -> Action:
         return Return(RUNNING)
     failed = c.test("failures", ">=", _threshold(c.param("max_failures"), n))
     for i in range(n):
-        c.halt_child(i)
+        if c.child_can_skip_any:
+            c.halt_child(i)    # a SKIPPED child keeps the status it had (tree_node.cpp)
+        else:
+            c.reset_child_status(i)    # every child is done: SUCCESS or FAILURE, not halted
         c.set(f"done{i}", 0)
     if c.child_can_skip_any:
         c.set("completed", 0)
