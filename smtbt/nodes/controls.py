@@ -36,9 +36,20 @@ def _memory(go_on: str, stop: str, keep_on_stop: bool, yield_after_sync: bool):
             c.set("active", 1)
         return Tick(c.get("idx"))
 
+    def reset(c: Ctx) -> None:
+        """resetChildren() as the node completes: the children before the current one
+        completed, the current one just did, the later ones were not ticked since the last
+        reset (IDLE); none is RUNNING, so BT.CPP resets their status only. A SKIPPED child
+        keeps the status it had (tree_node.cpp), so with one that may skip, they are halted."""
+        if c.child_can_skip_any or keep_on_stop:
+            c.reset_children()
+            return
+        for j in range(c.children):
+            c.reset_child_status(j)
+
     def finish(c: Ctx) -> Action:
         all_skipped = c.child_can_skip_any and c.test("skipped", "==", c.children)
-        c.reset_children()
+        reset(c)
         c.set("idx", 0)
         if c.child_can_skip_any:
             c.set("skipped", 0)
@@ -52,7 +63,7 @@ def _memory(go_on: str, stop: str, keep_on_stop: bool, yield_after_sync: bool):
                 for j in range(i, c.children):
                     c.halt_child(j)
             else:
-                c.reset_children()
+                reset(c)
                 c.set("idx", 0)
             return Return(stop)
         c.set("idx", i + 1)

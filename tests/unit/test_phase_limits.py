@@ -3,9 +3,11 @@ start and stops parsing, compiling, the automaton, lint's exploration, a synthes
 as well as the engines; ``--max-memory`` stops a blow-up; either way exit status 4 and one
 line naming the phase and how far it got. Ctrl-C says the same.
 
-The slow inputs: nested ``ParallelAll`` nodes (their children's control paths multiply: a
-minute to compile 3 x 3 of them; a ``RecoveryNode`` with a large ``number_of_retries`` was
-the slow one until counts became interval sets), a spec whose automaton is exponential (GPVW on
+The slow inputs: nested ``ParallelAll`` nodes (8 x 4 of them, 32 leaves: the next event after
+a leaf may be at any leaf whose branch is not done, so the transitions grow with the square of
+the leaves, about 10 s to compile on a quiet machine; 3 x 3 took a minute until the compiler
+dropped the paths no run reaches, and a ``RecoveryNode`` with a large ``number_of_retries``
+was the slow one until counts became interval sets), a spec whose automaton is exponential (GPVW on
 the negation of eight disjuncts), many volatile conditions (lint's walk), a large objects
 mission (the search's cover rule), nav2's shipped trees (the slowest of the corpus to compile).
 """
@@ -98,7 +100,7 @@ def inputs(tmp_path_factory) -> dict[str, Path]:
     files = {"retries.toml": RETRIES, "r1e3.xml": recovery_xml(1000),
              "r1e6.xml": recovery_xml(1_000_000),
              "wide16.toml": wide(16),
-             "wide9.toml": wide(9), "par33.xml": nested_parallel_xml(3, 3),
+             "wide32.toml": wide(32), "par84.xml": nested_parallel_xml(8, 4),
              "gpvw.toml": exponential_spec(),
              "objects8.toml": bench_scripts.load("bench_scale").objects(8),
              "big.bt": "(-> " + " ".join("(? Done A)" for _ in range(60_000)) + ")"}
@@ -222,14 +224,14 @@ def test_lint_stops_its_walk_at_the_limit_and_keeps_what_it_saw(inputs) -> None:
 # -- each slow phase from the CLI: exit status 4, the phase named, within the limit + 1 s ------
 SLOW_PHASES = {
     "parse": (("check", "retries", "@big"), "reading the tree: ", "big.bt (660004 bytes)"),
-    "compile": (("check", "wide9", "@par33", "--engine", "explicit"), "compiling the tree: ",
-                "par33.xml:"),
+    "compile": (("check", "wide32", "@par84", "--engine", "explicit"), "compiling the tree: ",
+                "par84.xml:"),
     "automaton": (("check", "gpvw", "(-> A)", "--engine", "explicit"),
                   "checking with the explicit engine: ", "translating the spec into an automaton"),
     "lint": (("lint", "wide16", "(Sequence " + " ".join(f"(Fallback C{i} A{i})" for i in range(16))
               + ")"), "exploring the reachable states: ", "states explored"),
-    "repair": (("repair", "wide9", "@par33"), "compiling the tree: ",
-               "par33.xml:"),
+    "repair": (("repair", "wide32", "@par84"), "compiling the tree: ",
+               "par84.xml:"),
 }
 
 
@@ -248,7 +250,7 @@ def test_a_slow_phase_stops_at_the_time_limit(inputs, phase: str) -> None:
 
 def test_check_json_says_unknown_and_where(inputs) -> None:
     import json
-    p, wall = smtbt("check", inputs["wide9"], "--bt", f"@{inputs['par33']}", "--json",
+    p, wall = smtbt("check", inputs["wide32"], "--bt", f"@{inputs['par84']}", "--json",
                     "--time-limit", LIMIT)
     assert p.returncode == 4, p.stderr
     out = json.loads(p.stdout)
@@ -260,7 +262,7 @@ def test_check_json_says_unknown_and_where(inputs) -> None:
 def test_a_memory_blow_up_stops_with_the_phase_named(inputs) -> None:
     """The nested parallel nodes' control paths fill memory while compiling: the budget
     stops them, and the line names the phase."""
-    p, wall = smtbt("check", inputs["wide9"], "--bt", f"@{inputs['par33']}",
+    p, wall = smtbt("check", inputs["wide32"], "--bt", f"@{inputs['par84']}",
                     "--max-memory", "100M")
     assert p.returncode == 4, p.stderr
     assert p.stderr.startswith("smtbt: memory limit (100 MiB) reached while compiling the "
@@ -269,8 +271,8 @@ def test_a_memory_blow_up_stops_with_the_phase_named(inputs) -> None:
 
 
 def test_ctrl_c_while_compiling_says_where(inputs) -> None:
-    p = subprocess.Popen([sys.executable, "-m", "smtbt.cli", "check", str(inputs["wide9"]),
-                          "--bt", f"@{inputs['par33']}"], stdout=subprocess.PIPE,
+    p = subprocess.Popen([sys.executable, "-m", "smtbt.cli", "check", str(inputs["wide32"]),
+                          "--bt", f"@{inputs['par84']}"], stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE, text=True, cwd=ROOT,
                          preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     time.sleep(1.5)                 # past the imports: compiling
@@ -278,7 +280,7 @@ def test_ctrl_c_while_compiling_says_where(inputs) -> None:
     _, err = p.communicate(timeout=30)
     assert p.returncode == 130, err
     assert re.fullmatch(r"smtbt: interrupted after [\d.]+ s while compiling the tree: \d+ "
-                        r"control paths? run, .*running node .*par33\.xml:\d+:\d+\n", err), err
+                        r"control paths? run, .*running node .*par84\.xml:\d+:\d+\n", err), err
 
 
 # -- every command on the slowest inputs found: within the limit + 1 s ---------------------------

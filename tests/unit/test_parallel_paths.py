@@ -1,0 +1,89 @@
+"""Nested Parallel nodes compile without enumerating configurations no run reaches (issue 21).
+
+The compiler drops a control path whose start no run reaches: a Parallel or ParallelAll
+entered with every child done, or with counts that completed it at its last tick
+(``Ctx.unreachable``), and, at a leaf, an ancestor Parallel whose branch to the leaf is done
+(``NodeType.ticking``). Those are claims about every reachable configuration of the node; the
+outcome analysis (:mod:`smtbt.nodes.outcomes`) visits exactly those and fails on a claim that
+one of them breaks. Here: every threshold of both nodes passes it, a wrong claim fails it,
+and the compiled systems stay small (the lockstep tests check them against BT.CPP).
+"""
+
+from __future__ import annotations
+
+import itertools
+import time
+from dataclasses import replace
+
+import pytest
+
+import bench_scripts
+from smtbt.compiler import compile_system
+from smtbt.mission_loader import parse_mission
+from smtbt.nodes import LIBRARY
+from smtbt.nodes.base import FAILURE, RUNNING, SKIPPED, SUCCESS
+from smtbt.nodes.outcomes import _may_return, may_return
+from smtbt.syntax.btcpp_xml import parse_xml
+from smtbt.verify import Verdict, check
+from smtbt.spec import parse_spec
+
+B = bench_scripts.load("bench_parallel_nodes")
+KID_SETS = [frozenset(s) for r in range(1, 5)
+            for s in itertools.combinations((SUCCESS, FAILURE, RUNNING, SKIPPED), r)]
+
+
+def _ports(kind: str, n: int):
+    if kind == "ParallelAll":
+        return [{"max_failures": f} for f in range(-n - 1, n + 1)
+                if (f if f >= 0 else max(n + f + 1, 0)) <= n]
+    th = [v for v in range(-n - 1, n + 1) if (v if v >= 0 else max(n + v + 1, 0)) <= n]
+    return [{"success_count": s, "failure_count": f} for s in th for f in th]
+
+
+@pytest.mark.parametrize("kind", ["Parallel", "ParallelAll"])
+def test_the_claims_hold_on_every_reachable_configuration(kind: str) -> None:
+    """The outcome analysis runs the rule from every configuration a run reaches (any child
+    outcomes, halts, resets): no claim of unreachability and no ticking fact fails there."""
+    ntype = LIBRARY[kind]
+    runs = 0
+    for n in (1, 2, 3):
+        for ports in _ports(kind, n):
+            for kids in itertools.product(KID_SETS, repeat=n):
+                out = may_return(ntype, ports, kids)
+                assert out <= {SUCCESS, FAILURE, RUNNING, SKIPPED}
+                runs += 1
+    assert runs > 1000
+
+
+def test_a_wrong_claim_fails_the_analysis() -> None:
+    """A ticking fact that is false (ParallelAll ticks child i with done_i == 1) is found."""
+    wrong = replace(LIBRARY["ParallelAll"], ticking=lambda n, i: ((f"done{i}", "==", 1),))
+    _may_return.cache_clear()
+    with pytest.raises(AssertionError, match="ticks child 0 with not done0 == 1"):
+        may_return(wrong, {"max_failures": 1}, (frozenset({SUCCESS, RUNNING}),) * 2)
+
+
+def _system(kind: str, outer: int, inner: int):
+    m = parse_mission(B.mission(outer * inner), "parallel.toml")
+    return m, compile_system(m, parse_xml(B.xml(kind, outer, inner), "parallel.xml", m))
+
+
+def test_nested_parallel_all_has_a_location_per_leaf() -> None:
+    """No halt location: every completion finds its children done (reset, not halted), and
+    the leaves' paths assume their branch is not done."""
+    _, system = _system("ParallelAll", 3, 3)
+    assert len(system.locations) == 18 + 17    # 9 actions and 9 conditions; no idle tick
+    assert {loc.kind for loc in system.locations} == {"action", "condition"}
+    assert len(system.transitions) < 4000      # 8718 with the configurations no run reaches
+
+
+def test_a_tree_once_too_large_is_decided() -> None:
+    """4 x 3 nested ParallelAll was "too large for the btcpp compiler" (over 100,000
+    transitions); it compiles in seconds and both engines decide it."""
+    t0 = time.perf_counter()
+    m, system = _system("ParallelAll", 4, 3)
+    assert time.perf_counter() - t0 < 30 and len(system.transitions) < 10_000
+    spec = parse_spec("G (A0_s -> C0)", m)
+    assert check(system, spec, "explicit").verdict is Verdict.HOLDS
+    r = check(system, parse_spec("G !A5_f", m), "symbolic")
+    assert r.verdict is Verdict.VIOLATED
