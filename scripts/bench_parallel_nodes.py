@@ -6,8 +6,9 @@ same kind (``ParallelAll``, or ``Parallel`` with its default thresholds), over a
 each ``Ai`` may run a tick, may fail, and makes ``Ci`` true (:func:`mission`, :func:`xml`).
 Each cell compiles the tree in a fresh process (``--runs`` times, the median is printed) and
 reports the system's locations and transitions and its reachable states (explored up to
-``--states-upto``; the same count before and after is a check that the two systems have the
-same runs). ``--before DIR``: the same cells with the package of another checkout (e.g.
+``--states-upto``). "same runs": the reachable graphs before and after are bisimilar, labelled
+by event, conditions and tick ends (so the two systems have the same runs; their state counts
+may differ, as duplicate halt locations before made copies of a state). ``--before DIR``: the same cells with the package of another checkout (e.g.
 ``git archive main | tar -x -C DIR``), compiled by that checkout's compiler.
 
     python scripts/bench_parallel_nodes.py [--sizes 2x2,2x3,3x3,4x3,4x4] [--kinds ParallelAll]
@@ -22,6 +23,7 @@ import os
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -51,23 +53,57 @@ def xml(kind: str, outer: int, inner: int) -> str:
             f'    <{kind} name="Outer">\n{body}\n    </{kind}>\n  </BehaviorTree>\n</root>\n')
 
 
-def reachable(system, upto: int) -> int | None:
-    """The number of reachable states (None: more than ``upto``)."""
+def reachable(system, upto: int) -> dict | None:
+    """The reachable graph (None: more than ``upto`` states): per state its label (the last
+    event, the true conditions, whether a tick starts next) and its successors, by number;
+    ``initial`` the initial states' numbers."""
     from smtbt.explore import stepper
     st = stepper(system)
-    seen = set(st.initial())
-    todo = list(seen)
+    number: dict = {}
+    labels: list = []
+    succ: list[list[int]] = []
+
+    def visit(x) -> int:
+        if x not in number:
+            pc, conds, _, ev = x
+            number[x] = len(labels)
+            labels.append([system.events[ev] if ev >= 0 else "", sorted(st.conds(conds)),
+                           system.locations[pc].tick_start])
+            succ.append([])
+            todo.append(x)
+        return number[x]
+
+    todo: list = []
+    initial = [visit(x) for x in st.initial()]
     while todo:
-        for _, nxt in st.successors(todo.pop()):
-            if nxt not in seen:
-                seen.add(nxt)
-                todo.append(nxt)
-                if len(seen) > upto:
-                    return None
-    return len(seen)
+        x = todo.pop()
+        if len(labels) > upto:
+            return None
+        succ[number[x]] = sorted({visit(y) for _, y in st.successors(x)})
+    return {"labels": labels, "succ": succ, "initial": initial}
 
 
-def one(kind: str, outer: int, inner: int, runs: int, upto: int) -> dict:
+def bisimilar(a: dict, b: dict) -> bool:
+    """Do the two reachable graphs have the same runs, label for label? (Strong bisimulation
+    of their initial states, by partition refinement over the two graphs side by side: the
+    state numbers differ, the systems' variables may too.)"""
+    n = len(a["labels"])
+    labels = [json.dumps(x) for x in a["labels"] + b["labels"]]
+    succ = a["succ"] + [[n + y for y in ys] for ys in b["succ"]]
+    block = labels
+    while True:
+        sig = [(block[i], tuple(sorted({block[j] for j in succ[i]}))) for i in range(len(succ))]
+        ids: dict = {}
+        new = [ids.setdefault(x, len(ids)) for x in sig]
+        if len(ids) == len(set(block)):
+            break
+        block = new
+    first = {block[i] for i in a["initial"]}
+    return first == {block[n + i] for i in b["initial"]}
+
+
+def one(kind: str, outer: int, inner: int, runs: int, upto: int,
+        graph: Path | None = None) -> dict:
     """One cell in this process (the ``smtbt`` on ``sys.path``): median compile seconds."""
     from smtbt.compiler import compile_system
     from smtbt.mission_loader import parse_mission
@@ -84,16 +120,19 @@ def one(kind: str, outer: int, inner: int, runs: int, upto: int) -> dict:
         times.append(time.perf_counter() - t0)
         if times[-1] > 20:       # a slow compile: one run is the measurement
             break
+    g = reachable(system, upto)
+    if g is not None and graph is not None:
+        graph.write_text(json.dumps(g))
     return {"seconds": statistics.median(times), "runs": len(times),
             "locations": len(system.locations), "transitions": len(system.transitions),
-            "states": reachable(system, upto)}
+            "states": None if g is None else len(g["labels"])}
 
 
 def cell(package: Path, kind: str, outer: int, inner: int, runs: int, upto: int,
-         timeout: float) -> dict:
+         timeout: float, graph: Path) -> dict:
     env = dict(os.environ, PYTHONPATH=str(package), PYTHONDONTWRITEBYTECODE="1")
     cmd = [sys.executable, __file__, "--one", f"{kind}:{outer}x{inner}", "--runs", str(runs),
-           "--states-upto", str(upto)]
+           "--states-upto", str(upto), "--graph", str(graph)]
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=timeout,
                            cwd=package)
@@ -121,16 +160,19 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--timeout", type=float, default=300.0)
     ap.add_argument("--states-upto", type=int, default=200_000)
     ap.add_argument("--one", help=argparse.SUPPRESS)
+    ap.add_argument("--graph", type=Path, help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.one:
         kind, size = args.one.split(":")
         outer, inner = map(int, size.split("x"))
-        print(json.dumps(one(kind, outer, inner, args.runs, args.states_upto)))
+        print(json.dumps(one(kind, outer, inner, args.runs, args.states_upto, args.graph)))
         return 0
     sides = ([("before", args.before)] if args.before else []) + [("after", ROOT)]
     head = ["kind", "k x m", "leaves"]
     for side, _ in sides:
         head += [f"{side}: compile s", "locations", "transitions", "reachable states"]
+    if args.before:
+        head.append("same runs")
     print(f"median of {args.runs} compiles in a fresh process; reachable states explored up "
           f"to {args.states_upto}")
     print("| " + " | ".join(head) + " |")
@@ -139,9 +181,16 @@ def main(argv: list[str] | None = None) -> int:
         for size in args.sizes.split(","):
             outer, inner = map(int, size.split("x"))
             row = [kind, size, str(outer * inner)]
-            for _, package in sides:
-                row += _cells(cell(package, kind, outer, inner, args.runs, args.states_upto,
-                                   args.timeout), args.runs)
+            graphs = []
+            with tempfile.TemporaryDirectory() as tmp:
+                for side, package in sides:
+                    path = Path(tmp) / f"{side}.json"
+                    row += _cells(cell(package, kind, outer, inner, args.runs,
+                                       args.states_upto, args.timeout, path), args.runs)
+                    graphs.append(json.loads(path.read_text()) if path.exists() else None)
+            if args.before:
+                row.append("-" if None in graphs else
+                           "yes" if bisimilar(graphs[0], graphs[1]) else "**no**")
             print("| " + " | ".join(row) + " |", flush=True)
     return 0
 
