@@ -116,7 +116,9 @@ def one(kind: str, outer: int, inner: int, runs: int, upto: int,
         try:
             system = compile_system(m, tree)
         except Exception as e:   # noqa: BLE001 - "too large" before: reported in the table
-            return {"error": str(e).split(" (")[0][-60:], "seconds": time.perf_counter() - t0}
+            text = str(e)
+            why = "refused: too large" if "too large" in text else text.split(": ")[-1][:40]
+            return {"error": why, "seconds": time.perf_counter() - t0}
         times.append(time.perf_counter() - t0)
         if times[-1] > 20:       # a slow compile: one run is the measurement
             break
