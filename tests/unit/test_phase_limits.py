@@ -5,10 +5,10 @@ line naming the phase and how far it got. Ctrl-C says the same.
 
 The slow inputs: nested ``ParallelAll`` nodes (8 x 4 of them, 32 leaves: the next event after
 a leaf may be at any leaf whose branch is not done, so the transitions grow with the square of
-the leaves: 10 s to compile here; 3 x 3 took a minute until the compiler
-dropped the paths no run reaches, and a ``RecoveryNode`` with a large ``number_of_retries``
-was the slow one until counts became interval sets), a spec whose automaton is exponential (GPVW on
-the negation of eight disjuncts), many volatile conditions (lint's walk), a large objects
+the leaves, 10 s to compile here; 3 x 3 took a minute until the compiler dropped the paths no
+run reaches, and a ``RecoveryNode`` with a large ``number_of_retries`` was the slow one until
+counts became interval sets), a spec whose automaton is exponential (GPVW on the negation of
+eight disjuncts), many volatile conditions (lint's walk), a large objects
 mission (the search's cover rule), nav2's shipped trees (the slowest of the corpus to compile).
 """
 
