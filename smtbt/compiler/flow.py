@@ -9,6 +9,7 @@ a mission leaf's tick, or an idle tick.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NoReturn
 
 from ..nodes.base import COMPLETED, RUNNING, SKIPPED, SUCCESS, FAILURE, Return, Tick
 from ..mission import POST_ERROR
@@ -126,6 +127,19 @@ class Run:
         for k in self.node.children:
             self._halt(k)
 
+    def reset_child_status(self, i: int) -> None:
+        """haltChild of a completed child: resetStatus() only (``control_node.cpp``: halt()
+        is called only on a RUNNING child), so nothing below it is halted or reset: the
+        child's status variables go back to IDLE (an action's kept status, its ``running``)."""
+        k = self.node.children[i]
+        self.flow.append((k, RESET))
+        child = self.c.insts[k]
+        for var in child.vars.values():
+            if self.c.status[var]:
+                self.path.set(var, self.c.vars[var].init)
+        if child.kind == ACTION and child.keeps_status:
+            self.path.set(child.vars["progress"], 0)
+
     def child_was_idle(self, i: int) -> bool:
         k = self.node.children[i]
         if k in self.leaf_was_idle:
@@ -137,6 +151,10 @@ class Run:
 
     def child_can_skip(self, i: int) -> bool:
         return self.c.insts[self.node.children[i]].can_skip
+
+    def unreachable(self, why: str) -> NoReturn:
+        """No run reaches the path's start (the node's local invariant): no transition."""
+        raise Infeasible(why)
 
     # -- halting --------------------------------------------------------------------------
     def _halt(self, k: int) -> None:

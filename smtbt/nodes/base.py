@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import random
 from dataclasses import dataclass, field
-from typing import Callable, Protocol, Union
+from typing import Callable, NoReturn, Protocol, Union
 
 SUCCESS, FAILURE, RUNNING, SKIPPED = "success", "failure", "running", "skipped"
 COMPLETED = (SUCCESS, FAILURE)
@@ -93,9 +93,17 @@ class Ctx(Protocol):
     # truth (a condition's), True otherwise; an error outcome stops the tree (never returns)
     def script(self, kind: str) -> bool: ...
     def halt_child(self, i: int) -> None: ...        # BT.CPP's haltChild(i)
+    # BT.CPP's haltChild(i) of a child the rule knows is not RUNNING (it completed and was
+    # not ticked since): haltChild halts only a RUNNING child, so this is resetStatus() only
+    def reset_child_status(self, i: int) -> None: ...
     def reset_children(self) -> None: ...            # BT.CPP's resetChildren()
     def child_was_idle(self, i: int) -> bool: ...    # child i's status was IDLE before its tick
     def child_can_skip(self, i: int) -> bool: ...    # child i may return SKIPPED
+    # the rule reached a configuration of the node's own variables that no run reaches (a
+    # local invariant of the node, proven in docs/semantics.md, "Parallel nodes"): the
+    # compiler drops the path; the outcome analysis, which visits exactly the reachable
+    # configurations, treats reaching it as a broken invariant (never returns)
+    def unreachable(self, why: str) -> NoReturn: ...
 
 
 @dataclass(frozen=True, slots=True)
@@ -167,6 +175,10 @@ class NodeType:
     uses_prev_status: bool = False
     # child i keeps its SUCCESS/FAILURE status and may be ticked again before a reset
     keeps_child_status: Callable[[int, int], bool] = lambda n, i: False
+    # tests (variable, op, value) on the node's own variables that hold whenever it ticks
+    # child i (n children), and until that child returns: what the compiler may assume at a
+    # leaf below child i (checked on every reachable configuration by :mod:`.outcomes`)
+    ticking: Callable[[int, int], tuple[tuple[str, str, int], ...]] = lambda n, i: ()
     # may this node return SKIPPED, given which children may
     can_skip: Callable[[dict, list[bool]], bool] = lambda p, kids: False
     # static checks of the instance (children count, thresholds): an error message or None

@@ -16,7 +16,7 @@ followed further; its outcome is taken as unknown, any status.
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import Callable
+from typing import Callable, NoReturn
 
 from .base import FAILURE, RUNNING, SKIPPED, SUCCESS, NodeType, Return, Tick, Var
 
@@ -67,10 +67,19 @@ class _Abstract:
     def child_can_skip(self, i: int) -> bool:
         return SKIPPED in self._kids[i]
 
+    def unreachable(self, why: str) -> NoReturn:
+        # this analysis visits exactly the node's reachable configurations: a rule that calls
+        # a reached one unreachable is wrong (the compiler would drop real runs)
+        raise AssertionError(f"internal: a reachable configuration declared unreachable: "
+                             f"{why} ({self.state})")
+
     def halt_child(self, i: int) -> None:          # abstract children keep no state
         pass
 
     def reset_children(self) -> None:
+        pass
+
+    def reset_child_status(self, i: int) -> None:
         pass
 
 
@@ -112,6 +121,10 @@ def _one_tick(ntype: NodeType, params: dict, kids: tuple[frozenset[str], ...],
             ends.append(st)
             continue
         assert isinstance(action, Tick), action
+        for var, op, value in ntype.ticking(len(kids), action.child):
+            if not _OPS[op](st[var], value):    # the compiler assumes it at the leaves below
+                raise AssertionError(f"internal: {ntype.name} ticks child {action.child} "
+                                     f"with not {var} {op} {value} ({st})")
         here = (action.child, _key(st))
         if here in seen:                         # a loop within the tick: not followed
             returned |= ANY
