@@ -463,7 +463,7 @@ class _Leaves:
 
 def run_tree(xml: str, actions: Models, conditions: list[str], init: dict[str, bool],
              volatile: list[str], chooser: Chooser, ticks: int, blackboard: Any = None,
-             stop_on_error: bool = False) -> Run:
+             stop_on_error: bool = False, factory: Callable[[], Any] | None = None) -> Run:
     """Build ``xml`` in BT.CPP with model-driven leaves and tick its root ``ticks`` times
     (``tick_exactly_once``), recording the leaf events and root status of every tick.
 
@@ -476,11 +476,13 @@ def run_tree(xml: str, actions: Models, conditions: list[str], init: dict[str, b
     ``blackboard``: a ``behaviortreepy.Blackboard`` the tree is created on (the caller fills
     and reads it). ``stop_on_error``: an exception BT.CPP raises during a tick (a script's)
     ends the run instead: the tick's events so far are its last ``Tick``, with status
-    ``"ERROR"``, and ``Run.error`` is the message.
+    ``"ERROR"``, and ``Run.error`` is the message. ``factory``: makes the BT.CPP factory the
+    leaves are registered in (default ``behaviortreepy.BehaviorTreeFactory``; another
+    release's, over a pipe: :mod:`btcpp_versions`).
     """
     world = _initial_world(actions, conditions, init, volatile)
     leaves = _Leaves(actions, world, chooser)
-    factory = _factory(actions, conditions, leaves)
+    factory = _factory(actions, conditions, leaves, factory or bt.BehaviorTreeFactory)
     try:
         tree = (factory.create_tree_from_text(xml) if blackboard is None else
                 factory.create_tree_from_text(xml, blackboard))
@@ -523,8 +525,9 @@ def _all_models(actions: Models) -> list[ActionModel]:
             for m in ([per] if isinstance(per, ActionModel) else per.values())]
 
 
-def _factory(actions: Models, conditions: list[str], leaves: _Leaves) -> Any:
-    factory = bt.BehaviorTreeFactory()
+def _factory(actions: Models, conditions: list[str], leaves: _Leaves,
+             make: Callable[[], Any]) -> Any:
+    factory = make()
     try:
         for aid in actions:
             per = actions[aid]
