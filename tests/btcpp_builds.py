@@ -32,7 +32,8 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-TAGS = ("3.8.7", "4.3.5", "4.10.0")     # the tags the version lockstep tests use
+# the tags the version tests use; 4.8.2 too, to check the driver against behaviortreepy
+TAGS = ("3.8.7", "4.3.5", "4.8.2", "4.10.0")
 MIRROR = Path("/work/.mirror/BehaviorTree+BehaviorTree.CPP/repo")
 UPSTREAM = "https://github.com/BehaviorTree/BehaviorTree.CPP.git"
 DRIVER_SRC = Path(__file__).resolve().parent / "btcpp_driver" / "driver.cpp"

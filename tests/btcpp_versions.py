@@ -28,26 +28,27 @@ from btcpp_harness import (ActionModel, BTCPPError, Models, RandomChooser, Run, 
 from btcpp_harness import run_tree as run_tree_bundled
 
 BUNDLED = "4.8.2"                 # the release behaviortreepy 0.1.4 bundles
-VERSIONS = (BUNDLED, *TAGS)       # the releases a lockstep test can run in
+VERSIONS = TAGS                   # the releases a lockstep test can run in
 
 _LETTER = {"SUCCESS": "S", "FAILURE": "F", "RUNNING": "R"}
 
 
 def run_tree(xml: str, actions: Models, conditions: list[str], init: dict[str, bool],
              volatile: list[str], chooser: Any, ticks: int, *, version: str = BUNDLED,
-             **options: Any) -> Run:
+             driver: bool = False, **options: Any) -> Run:
     """:func:`btcpp_harness.run_tree` in BT.CPP ``version`` (a tag such as ``4.3.5``).
 
-    The driver of a tag other than 4.8.2 is built on first use (minutes; see
-    :mod:`btcpp_builds`). A ``blackboard`` is supported under 4.8.2 only."""
-    if version == BUNDLED:
+    4.8.2 runs in behaviortreepy unless ``driver`` (the driver built from the tag, to check
+    the driver against the bindings). A driver is built on first use (minutes; see
+    :mod:`btcpp_builds`). A ``blackboard`` is supported in behaviortreepy only."""
+    if version == BUNDLED and not driver:
         return run_tree_bundled(xml, actions, conditions, init, volatile, chooser, ticks,
                                 **options)
     if options.get("blackboard") is not None:
         raise TypeError(f"a blackboard is supported only under BT.CPP {BUNDLED}")
-    driver = ensure_built(version).driver
+    path = ensure_built(version).driver
     return run_tree_bundled(xml, actions, conditions, init, volatile, chooser, ticks,
-                            factory=lambda: PipeFactory(driver), **options)
+                            factory=lambda: PipeFactory(path), **options)
 
 
 class _Node:

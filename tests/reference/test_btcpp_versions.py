@@ -1,0 +1,147 @@
+"""BehaviorTree.CPP releases built from source, run through the version harness (issue 19).
+
+What it checks: that ``btcpp_versions.run_tree`` really runs the tagged release (each test
+shows a behaviour one release has and another has not, with leaves scripted to the same
+choices), and that the pipe driver is faithful (the 4.8.2 driver built from the tag makes the
+same runs as PyPI ``behaviortreepy``, which bundles 4.8.2). The facts are the ones the git
+history gives (docs/semantics.md, "BT.CPP versions"): the commit is named at each test.
+
+The drivers are built on first use (minutes each) and cached (``tests/btcpp_builds.py``);
+``.ci/run`` builds them before the tests.
+"""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+
+pytest.importorskip("behaviortreepy")
+
+from btcpp_harness import ActionModel, main_tree  # noqa: E402
+from btcpp_versions import BTCPPError, RandomChooser, ScriptedChooser, run_tree  # noqa: E402
+
+ACTIONS = {"A": ActionModel(running_bound=2, may_fail=True),
+           "E": ActionModel(running_bound=2, may_fail=True)}
+CONDITIONS = ["C1", "C2"]
+
+
+def v3_tree(body: str) -> str:
+    """A BT.CPP 3 document (no BTCPP_format) holding one tree whose root is ``body``."""
+    return f'<root main_tree_to_execute="Main"><BehaviorTree ID="Main">{body}</BehaviorTree></root>'
+
+
+def scripted(version: str, xml: str, script: list[str]) -> tuple[list[str], str | None]:
+    """The compact run of ``xml`` in ``version`` with leaves choosing as ``script`` says, and
+    the chooser's first disagreement with the script (None: the release ran the script)."""
+    chooser = ScriptedChooser(script)
+    run = run_tree(xml, ACTIONS, CONDITIONS, {"C1": True, "C2": True}, ["C1"], chooser,
+                   len(script), version=version, stop_on_error=True)
+    return run.compact(), chooser.mismatch
+
+
+def test_v3_names_load_only_in_3_8():
+    """3.8.7's factory registers SequenceStar and BlackboardCheckInt (src/bt_factory.cpp);
+    4.x has neither (SequenceStar only under USE_BTCPP3_OLD_NAMES)."""
+    for body in ('<SequenceStar><A/><E/></SequenceStar>',
+                 '<BlackboardCheckInt value_A="1" value_B="1"><A/></BlackboardCheckInt>'):
+        got, miss = scripted("3.8.7", v3_tree(body), ["A_s E_s|SUCCESS"] if "Star" in body
+                             else ["A_s|SUCCESS"])
+        assert miss is None, (body, got, miss)
+        for v in ("4.3.5", "4.8.2", "4.10.0"):
+            with pytest.raises(BTCPPError, match="not recognized"):
+                scripted(v, main_tree(body), ["A_s"])
+
+
+@pytest.mark.parametrize("name", ["RetryUntilSuccesful", "FallbackStar", "SequenceWithMemory"])
+def test_names_3_8_does_not_register(name: str):
+    """RetryUntilSuccesful's registration is commented out since 3.6.1 (4b87a8e5, "remove
+    deprecated code"); FallbackStar is BT.CPP 2's name (3.8's MigrationGuide); and
+    SequenceWithMemory is 4.x's name for SequenceStar."""
+    extra = ' num_attempts="2"' if "Retry" in name else ""
+    body = f"<{name}{extra}><A/></{name}>" if "Retry" in name else f"<{name}><A/><E/></{name}>"
+    with pytest.raises(BTCPPError, match=f"not recognized: {name}"):
+        scripted("3.8.7", v3_tree(body), ["A_s"])
+
+
+def test_retry_retries_within_the_tick_in_3_8_and_yields_in_4():
+    """3.8's RetryNode loops inside one tick; every 4.x (retry_node.cpp since 4.0.1) returns
+    RUNNING after a failed attempt and retries at the next root tick."""
+    body = '<RetryUntilSuccessful num_attempts="3"><A/></RetryUntilSuccessful>'
+    assert scripted("3.8.7", v3_tree(body), ["A_f A_s|SUCCESS"]) == (["A_f A_s|SUCCESS"], None)
+    for v in ("4.3.5", "4.8.2", "4.10.0"):
+        assert scripted(v, main_tree(body), ["A_f|RUNNING", "A_s|SUCCESS"]) == (
+            ["A_f|RUNNING", "A_s|SUCCESS"], None), v
+
+
+def test_reactive_fallback_resets_the_failed_children_from_4_3_6():
+    """Before 4fec9893 (4.3.6) a RUNNING child of ReactiveFallback halted only the children
+    after it: a stateful child that had failed kept its FAILURE and was not ticked again (its
+    tick returns the old status). 3.8.7 (51f92c49 in 3.8.6, db25cfbd) and 4.3.6+ reset it."""
+    xml = main_tree("<ReactiveFallback><E/><A/></ReactiveFallback>")
+    script = ["E_f A_r|RUNNING", "E_s A_h|SUCCESS"]
+    got, miss = scripted("4.3.5", xml, script)
+    assert got == ["E_f A_r|RUNNING", "A_s|SUCCESS"] and miss is not None
+    for v in ("4.8.2", "4.10.0"):
+        assert scripted(v, xml, script) == (script, None), v
+    assert scripted("3.8.7", v3_tree("<ReactiveFallback><E/><A/></ReactiveFallback>"),
+                    script) == (script, None)
+
+
+def test_reactive_sequence_throws_on_a_second_running_child_until_4_6():
+    """From 53e1f153 (4.3.8; the check itself since 1e27f646, 4.2.0) to 97a434d7 (4.6.0),
+    ReactiveSequence threw when a second child returned RUNNING; 4.6.0 made it opt-in."""
+    script = ["E_r|RUNNING", "E_s A_r|RUNNING", "E_r A_h|RUNNING"]
+    xml = main_tree("<ReactiveSequence><E/><A/></ReactiveSequence>")
+    got, _ = scripted("4.3.5", xml, script)
+    assert got[-1] == "E_s A_r|ERROR", got
+    for v in ("4.8.2", "4.10.0"):
+        assert scripted(v, xml, script) == (script, None), v
+    assert scripted("3.8.7", v3_tree("<ReactiveSequence><E/><A/></ReactiveSequence>"),
+                    script) == (script, None)
+
+
+def test_halted_sequence_with_memory_keeps_its_place_from_4_4_1():
+    """f3a6c429 (4.4.1, "don't reset SequenceWithMemory when halted"): a halted
+    SequenceWithMemory resumes at the child it had reached; 4.3.5 and 3.8's SequenceStar
+    start over. (4.x also yields RUNNING after a child's synchronous success.)"""
+    body = "<ReactiveSequence><C1/><SequenceWithMemory><A/><E/></SequenceWithMemory></ReactiveSequence>"
+    first = ["C1_s A_s|RUNNING", "C1=0 C1_f|FAILURE"]
+    assert scripted("4.3.5", main_tree(body), first + ["C1=1 C1_s A_s|RUNNING"]) == (
+        ["C1_s A_s|RUNNING", "C1_f|FAILURE", "C1_s A_s|RUNNING"], None)
+    for v in ("4.8.2", "4.10.0"):
+        assert scripted(v, main_tree(body), first + ["C1=1 C1_s E_s|SUCCESS"]) == (
+            ["C1_s A_s|RUNNING", "C1_f|FAILURE", "C1_s E_s|SUCCESS"], None), v
+    v3 = v3_tree(body.replace("SequenceWithMemory", "SequenceStar"))
+    script = ["C1_s A_s E_r|RUNNING", "C1=0 C1_f E_h|FAILURE", "C1=1 C1_s A_s E_s|SUCCESS"]
+    assert scripted("3.8.7", v3, script) == (script, None)
+
+
+@pytest.mark.slow
+def test_driver_makes_the_runs_of_the_bindings():
+    """The pipe driver built from tag 4.8.2 and behaviortreepy (bundling 4.8.2) make the same
+    runs on test_lockstep's first 150 seeded trees: the driver adds nothing of its own."""
+    from btcpp_gen import MISSION, random_tree
+    from btcpp_harness import models_from_mission
+    from smtbt.compiler import compile_system
+    from smtbt.errors import CompileError
+    from smtbt.export.btcpp_xml import to_xml
+
+    compared = 0
+    for seed in range(150):
+        rng = random.Random(seed)
+        tree = random_tree(rng, rng.randint(1, 4))
+        try:
+            xml = to_xml(compile_system(MISSION, tree))
+        except CompileError:
+            continue
+        runs = []
+        for driver in (False, True):
+            r = random.Random(seed)
+            init = {"C1": r.random() < 0.5, "C2": True}
+            runs.append(run_tree(xml, models_from_mission(MISSION), list(MISSION.conditions),
+                                 init, list(MISSION.volatile), RandomChooser(r), 12,
+                                 version="4.8.2", driver=driver, stop_on_error=True).compact())
+        assert runs[0] == runs[1], (seed, runs)
+        compared += 1
+    assert compared >= 130
