@@ -40,6 +40,11 @@ def scripted(version: str, xml: str, script: list[str]) -> tuple[list[str], str 
     return run.compact(), chooser.mismatch
 
 
+def plain(script: list[str]) -> list[str]:
+    """A script as the run's compact form: without the volatile settings ``C=0``/``C=1``."""
+    return [" ".join(t for t in tick.split(" ") if "=" not in t) for tick in script]
+
+
 def test_v3_names_load_only_in_3_8():
     """3.8.7's factory registers SequenceStar and BlackboardCheckInt (src/bt_factory.cpp);
     4.x has neither (SequenceStar only under USE_BTCPP3_OLD_NAMES)."""
@@ -49,7 +54,7 @@ def test_v3_names_load_only_in_3_8():
                              else ["A_s|SUCCESS"])
         assert miss is None, (body, got, miss)
         for v in ("4.3.5", "4.8.2", "4.10.0"):
-            with pytest.raises(BTCPPError, match="not recognized"):
+            with pytest.raises(BTCPPError, match="not recognized|not a registered node"):
                 scripted(v, main_tree(body), ["A_s"])
 
 
@@ -114,7 +119,7 @@ def test_halted_sequence_with_memory_keeps_its_place_from_4_4_1():
             ["C1_s A_s|RUNNING", "C1_f|FAILURE", "C1_s E_s|SUCCESS"], None), v
     v3 = v3_tree(body.replace("SequenceWithMemory", "SequenceStar"))
     script = ["C1_s A_s E_r|RUNNING", "C1=0 C1_f E_h|FAILURE", "C1=1 C1_s A_s E_s|SUCCESS"]
-    assert scripted("3.8.7", v3, script) == (script, None)
+    assert scripted("3.8.7", v3, script) == (plain(script), None)
 
 
 @pytest.mark.slow
