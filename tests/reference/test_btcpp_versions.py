@@ -150,3 +150,25 @@ def test_driver_makes_the_runs_of_the_bindings():
         assert runs[0] == runs[1], (seed, runs)
         compared += 1
     assert compared >= 130
+
+
+def test_parallel_ports_by_version():
+    """3.8's Parallel reads ``success_threshold`` / ``failure_threshold`` (3.8.7
+    ``parallel_node.h``; without success_threshold its tick throws), 4.x reads
+    ``success_count`` / ``failure_count`` (4.0.1 on); a port of the other version, or
+    ``threshold``, is a port the node does not declare: BT.CPP refuses the tree."""
+    v3 = "<Parallel {}><A/><E/></Parallel>"
+    got, miss = scripted("3.8.7", v3_tree(v3.format('success_threshold="1"')),
+                         ["A_r E_s A_h|SUCCESS"])
+    assert (got, miss) == (["A_r E_s A_h|SUCCESS"], None)
+    got, _ = scripted("3.8.7", v3_tree(v3.format("")), ["A_r"])
+    assert got == ["|ERROR"]
+    for port in ('threshold="1"', 'success_count="1"'):
+        with pytest.raises(BTCPPError, match="does not contain a port"):
+            scripted("3.8.7", v3_tree(v3.format(port)), ["A_r"])
+    for v in ("4.3.5", "4.8.2", "4.10.0"):
+        assert scripted(v, main_tree(v3.format('success_count="1"')),
+                        ["A_r E_s A_h|SUCCESS"]) == (["A_r E_s A_h|SUCCESS"], None), v
+        for port in ('threshold="1"', 'success_threshold="1"'):
+            with pytest.raises(BTCPPError):
+                scripted(v, main_tree(v3.format(port)), ["A_r"])
