@@ -79,10 +79,16 @@ class Mission:
     # btcpp, ``[blackboard]``: the declared variables; None: scripts are not modelled (a
     # ScriptCondition is the environment's choice, a Script succeeds)
     blackboard: tuple[Declared, ...] | None = None
+    # btcpp: the BT.CPP release the robot runs (``btcpp_version``); None: the semantics'
+    # own (4.8.2). Kept in :attr:`rules` (``Semantics.release``)
+    btcpp_version: str | None = None
     _by_name: dict = field(default_factory=dict, compare=False, hash=False, repr=False)
 
     def __post_init__(self) -> None:
-        rules = semantics_named(self.semantics)
+        try:
+            rules = self.rules
+        except MissionError as err:
+            raise MissionError(err.message, source=self.source) from None
         if not rules.is_btcpp and (self.root_events or self.goal is not None
                                    or self.path_writers is not None
                                    or self.blackboard is not None):
@@ -108,12 +114,18 @@ class Mission:
 
     @property
     def rules(self) -> Semantics:
-        """The record of the mission's semantics (what the name decides)."""
-        return semantics_named(self.semantics)
+        """The record of the mission's semantics (what the name decides), at the BT.CPP
+        release the mission names (``btcpp_version``)."""
+        rules = semantics_named(self.semantics)
+        return rules if self.btcpp_version is None else rules.at_release(self.btcpp_version)
 
     def with_semantics(self, semantics: str) -> "Mission":
         """The mission under another semantics (checked as at construction)."""
         return replace(self, semantics=semantics, _by_name={})
+
+    def with_btcpp_version(self, version: str) -> "Mission":
+        """The mission for a robot running BT.CPP ``version`` (checked as at construction)."""
+        return replace(self, btcpp_version=version, _by_name={})
 
     def is_action(self, name: str) -> bool:
         return name in self._by_name

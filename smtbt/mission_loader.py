@@ -28,7 +28,7 @@ else:  # pragma: no cover - exercised on Python 3.10 only
 
 TOP_KEYS = {"name", "description", "conditions", "spec", "running_bound", "volatile", "init",
             "actions", "grammar", "semantics", "instances", "specs", "root_events",
-            "stop_on_completion", "goal", "path_writers", "blackboard"}
+            "stop_on_completion", "goal", "path_writers", "blackboard", "btcpp_version"}
 ACTION_KEYS = {"requires", "results", "on_running", "on_failure", "running_bound", "may_fail"}
 
 
@@ -121,7 +121,8 @@ class _Builder:
         board = self.blackboard(raw, conditions + tuple(raw_actions))
         mission = Mission(name, description, conditions, actions, init, volatile, bound,
                           L.TRUE, spec_text, self.source, grammar, semantics, instances,
-                          self.named_specs(raw), root_events, stop, goal, writers, board)
+                          self.named_specs(raw), root_events, stop, goal, writers, board,
+                          btcpp_version=self.rules.release)
         return self.with_specs(mission, raw["spec"], spec_text)
 
     def check_keys(self, raw: dict[str, Any]) -> None:
@@ -157,6 +158,11 @@ class _Builder:
             raise self.fail(f"'semantics' must be one of {', '.join(repr(x) for x in SEMANTICS)}"
                             f"{did_you_mean(semantics, SEMANTICS)}", "semantics")
         self.rules = semantics_named(semantics)
+        if "btcpp_version" in raw:      # the release the robot runs, kept in the record
+            try:
+                self.rules = self.rules.at_release(self.string(raw, "btcpp_version"))
+            except MissionError as err:
+                raise self.fail(err.message, "btcpp_version") from None
         return semantics
 
     def running_bound(self, raw: dict[str, Any]) -> int:

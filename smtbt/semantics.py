@@ -17,10 +17,20 @@ function itself would make the mission import the compilers that import the miss
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from .errors import MissionError
 from .tree import FALLBACK, SEQUENCE
+
+# Every released BehaviorTree.CPP tag from 3.8.0 (ROS 2 Humble's series) to the newest stored
+# (BT.CPP's git tags; there is no 4.0.0 tag), oldest first: what ``btcpp_version`` accepts.
+BTCPP_RELEASES: tuple[str, ...] = (
+    "3.8.0", "3.8.1", "3.8.2", "3.8.3", "3.8.4", "3.8.5", "3.8.6", "3.8.7", "3.8.8",
+    "4.0.1", "4.0.2", "4.1.0", "4.1.1", "4.2.0", "4.2.1",
+    "4.3.0", "4.3.1", "4.3.2", "4.3.3", "4.3.4", "4.3.5", "4.3.6", "4.3.7", "4.3.8",
+    "4.4.0", "4.4.1", "4.4.2", "4.4.3", "4.5.0", "4.5.1", "4.5.2", "4.6.0", "4.6.1", "4.6.2",
+    "4.7.0", "4.7.1", "4.7.2", "4.7.3", "4.8.0", "4.8.1", "4.8.2", "4.8.3", "4.8.4",
+    "4.9.0", "4.9.1", "4.10.0")
 
 
 @dataclass(frozen=True, slots=True)
@@ -51,6 +61,30 @@ class Semantics:
     resets_results: bool
     # the (sequence, fallback) kinds a synthesis macro writes (smtbt.search.macros)
     macro_kinds: tuple[str, str]
+    # the BT.CPP release the robot runs (mission key ``btcpp_version``, ``--btcpp-version``);
+    # None: ``btcpp_version``. The node rules stay ``btcpp_version``'s (issue 19, part 2)
+    release: str | None = None
+
+    def at_release(self, version: str) -> "Semantics":
+        """This semantics for a robot running BT.CPP ``version``, one of
+        :data:`BTCPP_RELEASES`; else a one-line :class:`MissionError` giving the range."""
+        if not self.is_btcpp:
+            raise MissionError(f"btcpp_version is a key of the btcpp semantics (the {self.name} "
+                               f"semantics is not BehaviorTree.CPP's)")
+        if version not in BTCPP_RELEASES:
+            raise MissionError(f"unknown BehaviorTree.CPP version {version!r} (supported: the "
+                               f"releases {BTCPP_RELEASES[0]} to {BTCPP_RELEASES[-1]})")
+        return replace(self, release=version)
+
+    @property
+    def runs_release(self) -> str | None:
+        """The BT.CPP release the tree is checked for (None: not BT.CPP's semantics)."""
+        return self.release or self.btcpp_version
+
+    @property
+    def models_release(self) -> bool:
+        """Do the node rules model the release the tree is checked for?"""
+        return self.runs_release == self.btcpp_version
 
     @property
     def is_btcpp(self) -> bool:

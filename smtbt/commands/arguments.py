@@ -61,6 +61,10 @@ def add_mission_arg(p: argparse.ArgumentParser, infer: bool = False) -> None:
                    help="btcpp (BehaviorTree.CPP 4.8.2's nodes, halts, memory) or paper (the "
                         "paper's memoryless trees); default: what the mission says (btcpp if "
                         "it says nothing)")
+    p.add_argument("--btcpp-version", metavar="X.Y.Z", default=None,
+                   help="the BehaviorTree.CPP release the robot runs (3.8.0 to 4.10.0; "
+                        "default: the mission's btcpp_version, else 4.8.2); the node rules "
+                        "are still 4.8.2's (docs/semantics.md, 'BT.CPP versions')")
 
 
 def add_bt_arg(p: argparse.ArgumentParser, required: bool = True) -> None:

@@ -99,6 +99,16 @@ def mission_of(args: argparse.Namespace) -> Mission:
             mission = load_mission(args.mission)
     if getattr(args, "semantics", None):
         mission = mission.with_semantics(args.semantics)
+    if getattr(args, "btcpp_version", None):
+        try:
+            mission = mission.with_btcpp_version(args.btcpp_version)
+        except SmtbtError as err:
+            raise SmtbtError(f"--btcpp-version: {err.message}") from None
+    rules = mission.rules
+    if not rules.models_release:
+        print(f"smtbt: checked for BehaviorTree.CPP {rules.runs_release} with the node rules of "
+              f"{rules.btcpp_version} (versioned node rules are not modelled yet; "
+              f"docs/semantics.md, 'BT.CPP versions' lists what differs)", file=sys.stderr)
     return mission
 
 

@@ -1,0 +1,94 @@
+"""``btcpp_version`` (mission key) and ``--btcpp-version``: the BT.CPP release a robot runs.
+
+Validation only for now (issue 19, part 1): a released version from 3.8.0 to 4.10.0 is kept in
+the semantics record (``Semantics.release``), anything else is one located line, exit 2; the
+default stays 4.8.2 and the node rules stay 4.8.2's, which a command says on stderr when the
+release differs.
+"""
+
+from __future__ import annotations
+
+import pickle
+
+import pytest
+
+from btcpp_gen import MISSION_TEXT
+from smtbt.cli import main
+from smtbt.errors import MissionError
+from smtbt.mission_loader import load_mission, parse_mission
+from smtbt.semantics import BTCPP, BTCPP_RELEASES, DEFAULT, PAPER
+
+TREE = "(ReactiveFallback GoalUpdated (RoundRobin Spin Wait))"
+
+
+def test_the_releases_are_the_tags_from_3_8_0_to_the_newest():
+    assert BTCPP_RELEASES[0] == "3.8.0" and BTCPP_RELEASES[-1] == "4.10.0"
+    assert "4.8.2" in BTCPP_RELEASES and "4.0.0" not in BTCPP_RELEASES  # 4.0.0 was never tagged
+    key = [tuple(map(int, v.split("."))) for v in BTCPP_RELEASES]
+    assert key == sorted(key) and len(set(key)) == len(key)
+
+
+def test_the_default_is_4_8_2_and_models_itself():
+    assert DEFAULT.runs_release == "4.8.2" and DEFAULT.models_release
+    assert PAPER.runs_release is None
+
+
+def test_a_release_is_kept_in_the_record():
+    r = BTCPP.at_release("4.3.5")
+    assert (r.release, r.runs_release, r.btcpp_version, r.models_release) == (
+        "4.3.5", "4.3.5", "4.8.2", False)
+    assert BTCPP.at_release("4.8.2").models_release
+    assert pickle.loads(pickle.dumps(r)) == r and r != BTCPP
+
+
+@pytest.mark.parametrize("bad", ["4.3.9", "4.0.0", "3.7.0", "4.10", "v4.8.2", ""])
+def test_an_unknown_release_is_one_line_with_the_range(bad: str):
+    with pytest.raises(MissionError) as err:
+        BTCPP.at_release(bad)
+    msg = str(err.value)
+    assert "\n" not in msg and "3.8.0 to 4.10.0" in msg and repr(bad) in msg
+
+
+def test_the_paper_semantics_has_no_release():
+    with pytest.raises(MissionError, match="key of the btcpp semantics"):
+        PAPER.at_release("4.8.2")
+
+
+def test_the_mission_key():
+    m = parse_mission('btcpp_version = "3.8.7"\n' + MISSION_TEXT, "m.toml")
+    assert m.btcpp_version == "3.8.7" and m.rules.runs_release == "3.8.7"
+    assert parse_mission(MISSION_TEXT, "m.toml").rules.runs_release == "4.8.2"
+    with pytest.raises(MissionError) as err:
+        parse_mission('\n\nbtcpp_version = "4.3.9"\n' + MISSION_TEXT, "m.toml")
+    e = err.value
+    assert (e.source, e.line, e.column) == ("m.toml", 3, 17)  # at the value and "3.8.0 to 4.10.0" in e.message
+    with pytest.raises(MissionError, match="'btcpp_version' must be a string"):
+        parse_mission("btcpp_version = 4.3\n" + MISSION_TEXT, "m.toml")
+    paper = MISSION_TEXT.replace('semantics = "btcpp"', 'semantics = "paper"')
+    with pytest.raises(MissionError, match="key of the btcpp semantics") as err:
+        parse_mission('btcpp_version = "4.8.2"\n' + paper.replace(
+            "[actions.A]\nrunning_bound = 1\nmay_fail = true", "[actions.A]"), "m.toml")
+    assert err.value.line == 1
+
+
+def test_a_mission_for_a_release_cannot_go_paper():
+    m = load_mission("nav2").with_btcpp_version("4.3.6")
+    assert m.rules.release == "4.3.6"
+    with pytest.raises(MissionError, match="key of the btcpp semantics"):
+        m.with_semantics("paper")
+
+
+def test_the_flag(capsys):
+    code = main(["check", "nav2", "--bt", TREE, "--spec", "G !GoalUpdated_s",
+                 "--btcpp-version", "4.3.9"])
+    out, err = capsys.readouterr()
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
+    assert "--btcpp-version" in err and "3.8.0 to 4.10.0" in err
+    code = main(["check", "nav2", "--bt", TREE, "--spec", "G !GoalUpdated_s",
+                 "--btcpp-version", "4.3.5"])
+    out, err = capsys.readouterr()
+    assert "BehaviorTree.CPP 4.3.5 with the node rules of 4.8.2" in err and "verdict:" in out
+    for argv in ([], ["--btcpp-version", "4.8.2"]):
+        main(["check", "nav2", "--bt", TREE, "--spec", "G !GoalUpdated_s", *argv])
+        out, err = capsys.readouterr()
+        assert "node rules" not in err and "verdict: HOLDS" in out
