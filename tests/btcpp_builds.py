@@ -96,6 +96,21 @@ def driver_path(tag: str) -> Path:
     return cache_root() / tag / f"driver-{digest}"
 
 
+def missing_tools() -> list[str]:
+    """The build tools (CMake, make, a C++ compiler, git) not on PATH."""
+    need = {"cmake": ["cmake"], "make": ["make"], "a C++ compiler": ["c++", "g++", "clang++"],
+            "git": ["git"]}
+    return [what for what, names in need.items() if not any(shutil.which(n) for n in names)]
+
+
+def can_run(tags: tuple[str, ...] = TAGS) -> str | None:
+    """None if every tag's driver is cached or can be built here, else why not."""
+    if all(driver_path(t).exists() for t in tags):
+        return None
+    missing = missing_tools()
+    return f"cannot build BT.CPP drivers: no {', '.join(missing)}" if missing else None
+
+
 def ensure_built(tag: str, jobs: int = 1) -> Build:
     """The driver for ``tag``, built (library and driver) unless already cached."""
     target = driver_path(tag)

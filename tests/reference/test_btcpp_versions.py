@@ -18,12 +18,15 @@ import pytest
 
 pytest.importorskip("behaviortreepy")
 
+from btcpp_builds import can_run  # noqa: E402
 from btcpp_harness import ActionModel, main_tree  # noqa: E402
 from btcpp_versions import BTCPPError, RandomChooser, ScriptedChooser, run_tree  # noqa: E402
 
 ACTIONS = {"A": ActionModel(running_bound=2, may_fail=True),
            "E": ActionModel(running_bound=2, may_fail=True)}
 CONDITIONS = ["C1", "C2"]
+
+pytestmark = pytest.mark.skipif(can_run() is not None, reason=str(can_run()))
 
 
 def v3_tree(body: str) -> str:
@@ -172,3 +175,53 @@ def test_parallel_ports_by_version():
         for port in ('threshold="1"', 'success_threshold="1"'):
             with pytest.raises(BTCPPError):
                 scripted(v, main_tree(v3.format(port)), ["A_r"])
+
+
+def _lockstep_mismatches(version: str, count: int) -> tuple[int, list[tuple[int, str]]]:
+    """test_lockstep's first ``count`` seeded trees run in ``version`` (same seeds and
+    choosers), each run checked against the compiled (4.8.2) system: how many trees were run,
+    and (seed, tree text) of those whose run leaves the system or makes BT.CPP raise."""
+    from btcpp_gen import MISSION, random_tree, tick_events
+    from btcpp_harness import models_from_mission
+    from smtbt.compiler import compile_system
+    from smtbt.errors import CompileError
+    from smtbt.export.btcpp_xml import to_xml
+    from smtbt.runs import first_mismatch
+    from smtbt.tree import to_text
+
+    checked, bad = 0, []
+    for seed in range(count):
+        rng = random.Random(seed)
+        tree = random_tree(rng, rng.randint(1, 4))
+        try:
+            system = compile_system(MISSION, tree)
+        except CompileError:
+            continue
+        init = {"C1": rng.random() < 0.5, "C2": True}
+        run = run_tree(to_xml(system), models_from_mission(MISSION), list(MISSION.conditions),
+                       init, list(MISSION.volatile), RandomChooser(rng), 12, version=version,
+                       stop_on_error=True)
+        events, ends = tick_events(t.events for t in run.ticks)
+        if run.error is not None or first_mismatch(system, events, ends) is not None:
+            bad.append((seed, to_text(tree)))
+        checked += 1
+    return checked, bad
+
+
+@pytest.mark.slow
+def test_newest_release_runs_are_runs_of_the_system():
+    """Nothing in the history between 4.8.2 and 4.10.0 touches what the lockstep trees use
+    (docs/semantics.md, "BT.CPP versions"), and indeed 4.10.0's runs of 400 of them are runs
+    of the 4.8.2 system, as 4.8.2's are (test_lockstep)."""
+    checked, bad = _lockstep_mismatches("4.10.0", 400)
+    assert checked >= 360 and bad == [], bad[:3]
+
+
+@pytest.mark.slow
+def test_4_3_5_leaves_the_system_only_under_reactive_nodes():
+    """4.3.5 predates the ReactiveFallback reset (4.3.6), the halt of every other child
+    (4.3.8) and the end of the multiple-RUNNING throw (4.6.0): some of its runs leave the
+    4.8.2 system, and each such tree has a ReactiveSequence or a ReactiveFallback."""
+    checked, bad = _lockstep_mismatches("4.3.5", 400)
+    assert checked >= 360 and bad, "4.3.5 made only 4.8.2's runs: is it really 4.3.5?"
+    assert all("Reactive" in text for _, text in bad), bad
