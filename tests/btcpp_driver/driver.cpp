@@ -81,13 +81,23 @@ const char* status_name(BT::NodeStatus s) {
   return "UNKNOWN";
 }
 
-BT::NodeStatus tick_once(BT::Tree& tree) {
 #ifdef SMTBT_BTCPP_V3
-  return tree.tickRoot();        // 3.x: one executeTick of the root, no wake-up loop
-#else
-  return tree.tickExactlyOnce();
-#endif
+BT::NodeStatus tick_once(BT::Tree& tree) {
+  return tree.tickRoot();  // 3.x: one executeTick of the root, no wake-up loop
 }
+#else
+// 4.1.0 on: tickExactlyOnce (tickOnce then loops on a wake-up signal, 2361662d);
+// 4.0.x has no tickExactlyOnce, and its tickOnce ticks once.
+template <typename T>
+auto tick_impl(T& tree, int) -> decltype(tree.tickExactlyOnce()) {
+  return tree.tickExactlyOnce();
+}
+template <typename T>
+BT::NodeStatus tick_impl(T& tree, long) {
+  return tree.tickOnce();
+}
+BT::NodeStatus tick_once(BT::Tree& tree) { return tick_impl(tree, 0); }
+#endif
 
 }  // namespace
 
