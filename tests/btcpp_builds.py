@@ -32,8 +32,10 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-# the tags the version tests use; 4.8.2 too, to check the driver against behaviortreepy
-TAGS = ("3.8.7", "4.3.5", "4.8.2", "4.10.0")
+# the tags the version tests use: ROS 2 Humble's series, the releases on both sides of the
+# reactive-node changes issue 19 names (3.8.5/3.8.6, 4.3.5/4.3.6), 4.8.2 (to check the driver
+# against behaviortreepy) and the newest
+TAGS = ("3.8.5", "3.8.6", "3.8.7", "4.3.5", "4.3.6", "4.8.2", "4.10.0")
 MIRROR = Path("/work/.mirror/BehaviorTree+BehaviorTree.CPP/repo")
 UPSTREAM = "https://github.com/BehaviorTree/BehaviorTree.CPP.git"
 DRIVER_SRC = Path(__file__).resolve().parent / "btcpp_driver" / "driver.cpp"

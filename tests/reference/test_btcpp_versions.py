@@ -225,3 +225,18 @@ def test_4_3_5_leaves_the_system_only_under_reactive_nodes():
     checked, bad = _lockstep_mismatches("4.3.5", 400)
     assert checked >= 360 and bad, "4.3.5 made only 4.8.2's runs: is it really 4.3.5?"
     assert all("Reactive" in text for _, text in bad), bad
+
+
+@pytest.mark.parametrize("version,resets", [("3.8.5", False), ("3.8.6", True), ("3.8.7", True),
+                                             ("4.3.5", False), ("4.3.6", True), ("4.8.2", True)])
+def test_the_reactive_fallback_reset_boundary(version: str, resets: bool):
+    """The releases issue 19 names for nav2's GoalUpdated finding: ReactiveFallback re-ticks
+    a child that failed before the RUNNING one from 3.8.6 (51f92c49) and 4.3.6 (4fec9893), not
+    in 3.8.5 and 4.3.5, where the failed stateful child keeps FAILURE and is skipped."""
+    body = "<ReactiveFallback><E/><A/></ReactiveFallback>"
+    xml = v3_tree(body) if version.startswith("3.") else main_tree(body)
+    got, miss = scripted(version, xml, ["E_f A_r|RUNNING", "E_s A_h|SUCCESS"])
+    if resets:
+        assert (got, miss) == (["E_f A_r|RUNNING", "E_s A_h|SUCCESS"], None)
+    else:
+        assert got == ["E_f A_r|RUNNING", "A_s|SUCCESS"] and miss is not None
