@@ -113,6 +113,12 @@ def can_run(tags: tuple[str, ...] = TAGS) -> str | None:
     return f"cannot build BT.CPP drivers: no {', '.join(missing)}" if missing else None
 
 
+def driver_for(tag: str) -> Path:
+    """The driver executable of ``tag``: the cached one (no other work), else built now."""
+    target = driver_path(tag)
+    return target if target.exists() else ensure_built(tag).driver
+
+
 def ensure_built(tag: str, jobs: int = 1) -> Build:
     """The driver for ``tag``, built (library and driver) unless already cached."""
     target = driver_path(tag)
@@ -163,10 +169,13 @@ def _export(tag: str, dest: Path) -> None:
         if repo is None:
             repo = str(Path(tmp) / "clone")
             _run(["git", "clone", "-q", "--depth", "1", "--branch", tag, UPSTREAM, repo], tag)
-        dest.mkdir(parents=True, exist_ok=True)
-        archive = Path(tmp) / "src.tar"
+        archive, part = Path(tmp) / "src.tar", dest.with_name(dest.name + ".part")
         _run(["git", "-C", repo, "archive", "--format=tar", "-o", str(archive), tag], tag)
-        _run(["tar", "-xf", str(archive), "-C", str(dest)], tag)
+        shutil.rmtree(part, ignore_errors=True)
+        part.mkdir(parents=True)
+        _run(["tar", "-xf", str(archive), "-C", str(part)], tag)
+        shutil.rmtree(dest, ignore_errors=True)
+        part.rename(dest)               # whole or not at all: an interrupted export is redone
 
 
 def _run(cmd: list[str], tag: str) -> None:

@@ -22,7 +22,7 @@ from pathlib import Path
 from types import SimpleNamespace
 from typing import Any, Callable
 
-from btcpp_builds import TAGS, ensure_built
+from btcpp_builds import TAGS, driver_for
 from btcpp_harness import (ActionModel, BTCPPError, Models, RandomChooser, Run,  # noqa: F401
                            ScriptedChooser, ScriptTick, Tick, main_tree, models_from_mission)
 from btcpp_harness import run_tree as run_tree_bundled
@@ -46,7 +46,7 @@ def run_tree(xml: str, actions: Models, conditions: list[str], init: dict[str, b
                                 **options)
     if options.get("blackboard") is not None:
         raise TypeError(f"a blackboard is supported only under BT.CPP {BUNDLED}")
-    path = ensure_built(version).driver
+    path = driver_for(version)
     return run_tree_bundled(xml, actions, conditions, init, volatile, chooser, ticks,
                             factory=lambda: PipeFactory(path), **options)
 
