@@ -6,11 +6,14 @@ import argparse
 import json
 import sys
 
+from .. import logic as L
+
 from ..result_text import format_result, result_json
 from ..errors import SmtbtError
 from ..limits import phase
 from ..verify import ENGINES, Options, Verdict, check
 from .arguments import add_time_limit_arg, add_tree_args, file_name, positive_float, positive_int
+from .ci_output import add_ci_args, run_trees
 from .inputs import describe, load_inputs, print_header
 from .signals import StatusLine, is_interrupt
 
@@ -22,10 +25,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("check", help="check a tree against a mission's LTL spec",
                        description="Check a tree against the mission's spec (or --spec). With a "
                                    "tree FILE.xml alone, its mission is the one `smtbt init "
-                                   "FILE.xml` writes. Exit status: 0 holds, 1 violated, 2 bad "
-                                   "input, 4 unknown (or a time or memory limit stopped a "
-                                   "phase).")
+                                   "FILE.xml` writes; several FILE.xml: each so, one after "
+                                   "the other. Exit status: 0 holds, 1 violated, 2 bad input, "
+                                   "4 unknown (or a time or memory limit stopped a phase); "
+                                   "several trees: the first of 2, 1, 4 that occurred, else 0.")
     add_tree_args(p, infer=True)
+    add_ci_args(p)
     add_engine_args(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--replay-test", metavar="FILE", type=file_name,
@@ -113,7 +118,29 @@ def write_replay_test(path: str, inputs, system, lasso) -> None:
           f"make this counterexample", file=sys.stderr)
 
 
+WORDS = {0: "hold", 1: "violated", 2: "bad input", 4: "undecided"}
+
+
 def run(args: argparse.Namespace) -> int:
+    return run_trees(args, check_tree, WORDS)
+
+
+def spec_name(args: argparse.Namespace, inputs) -> tuple[str, str]:
+    """The checked spec's name and rule id in a report: a named spec of the mission
+    (``spec/NAME``), the mission's own spec (``spec``), or a formula given with ``--spec``
+    (named by its text, rule ``spec/custom``)."""
+    value = getattr(args, "spec", None)
+    if not value:
+        return "spec", "spec"
+    if value.startswith("@") and value[1:] in dict(inputs.mission.specs):
+        return value[1:], f"spec/{value[1:]}"
+    return L.to_text(inputs.formula), "spec/custom"
+
+
+def check_tree(args: argparse.Namespace) -> tuple[int, list]:
+    """Check one tree; print the text or JSON output (``--format``); the exit status and the
+    check's CI case."""
+    from ..export.ci_cases import check_case
     inputs = load_inputs(args)
     system = inputs.system()
     if getattr(args, "render", None):
@@ -130,9 +157,9 @@ def run(args: argparse.Namespace) -> int:
     except (KeyboardInterrupt, Exception) as e:
         if not is_interrupt(e):
             raise
-        return interrupted(args, args.engine, status)
+        return interrupted(args, args.engine, status), []
     if status.noted:                # Ctrl-C struck where Python drops exceptions
-        return interrupted(args, args.engine, status)
+        return interrupted(args, args.engine, status), []
     status.clear()
     if getattr(args, "render", None):
         if result.counterexample is not None:
@@ -154,17 +181,21 @@ def run(args: argparse.Namespace) -> int:
     if getattr(args, "report", None) is not None:
         from ..export.html_report import check_report, write_report
         write_report(args.report, check_report(describe(inputs), system, inputs.formula, result))
-    if args.json:
+    text = format_result(result, system)
+    if explanation is not None:
+        text += f"\nwhy: {explanation.text}"
+    if args.format == "json":
         out = {**describe(inputs), **result_json(result, system)}
         if explanation is not None:
             out["reason"] = explanation.to_json()
         print(json.dumps(out))
-    else:
+    elif args.format == "text":
         print_header(inputs)
-        print(format_result(result, system))
-        if explanation is not None:
-            print(f"why: {explanation.text}")
+        print(text)
         if result.verdict is Verdict.UNKNOWN and args.engine == "symbolic":
             print("hint: --engine explicit decides every spec whose state space fits in "
                   "--max-states")
-    return EXIT[result.verdict]
+    name, rule = spec_name(args, inputs)
+    case = check_case(system, inputs.tree_source, name, L.to_text(inputs.formula), result,
+                      text, explanation.positions if explanation is not None else (), rule)
+    return EXIT[result.verdict], [case]

@@ -5,10 +5,12 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import time
 
 from ..lint import DEFAULT_MAX_STATES, lint
 from ..result_text import count
 from .arguments import add_bt_arg, add_mission_arg, add_time_limit_arg, positive_int
+from .ci_output import add_ci_args, run_trees
 from .inputs import describe, load_inputs
 from .signals import StatusLine
 
@@ -24,9 +26,11 @@ def register(sub: argparse._SubParsersAction) -> None:
                                    "findings, 2 bad input, 4 no finding but the state budget, "
                                    "the time limit or the memory budget ran out before every "
                                    "rule was decided, 130 interrupted (Ctrl-C) with no "
-                                   "finding.")
+                                   "finding; several trees FILE.xml: the first of 2, 1, 4 that "
+                                   "occurred, else 0.")
     add_mission_arg(p, infer=True)
     add_bt_arg(p, required=False)
+    add_ci_args(p)
     p.add_argument("--max-states", type=positive_int, default=DEFAULT_MAX_STATES, metavar="N",
                    help=f"explore at most N states (default {DEFAULT_MAX_STATES}); beyond it "
                         f"only witnessed findings are reported")
@@ -36,28 +40,43 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(run=run)
 
 
+WORDS = {0: "clean", 1: "with findings", 2: "bad input", 4: "undecided"}
+
+
 def run(args: argparse.Namespace) -> int:
+    return run_trees(args, lint_tree, WORDS)
+
+
+def lint_tree(args: argparse.Namespace) -> tuple[int, list]:
+    """Lint one tree; print the text or JSON output (``--format``); the exit status and one
+    CI case per rule."""
+    from ..export.ci_cases import lint_cases
+    from ..lint import RULES
     inputs = load_inputs(args)
     system = inputs.system()
     status = StatusLine("lint")
+    t0 = time.perf_counter()
     report = lint(system, inputs.tree_source, args.max_states, progress=status,
                   budget=getattr(args, "budget", None))
+    seconds = time.perf_counter() - t0
     status.clear()
     if report.limit is not None:
         print(f"smtbt: {report.limit}", file=sys.stderr)
-    if args.json:
+    if args.format == "json":
         d = describe(inputs)
         d.pop("spec", None)
         print(json.dumps({**d, **report.to_json()}))
-    else:
+    elif args.format == "text":
         for f in report.findings:
             print(f.text())
         for note in report.notes:
             print(f"note: {note}")
         print(f"{len(report.findings)} finding(s); {count(report.states, 'state')} explored"
               f"{'' if report.complete else ' (incomplete)'}")
+    cases = lint_cases(report.findings, inputs.tree_source, RULES, report.undecided,
+                       seconds=seconds)
     if report.findings:
-        return EXIT_FINDINGS
+        return EXIT_FINDINGS, cases
     if report.interrupted:
-        return 130
-    return EXIT_CLEAN if report.complete else EXIT_UNDECIDED
+        return 130, cases
+    return (EXIT_CLEAN if report.complete else EXIT_UNDECIDED), cases

@@ -1,0 +1,152 @@
+"""``check`` and ``lint`` in a pipeline: several tree files in one command, ``--format
+text|json|sarif|junit`` and ``--output FILE``.
+
+A command's per-tree function returns its exit status and its CI cases
+(:mod:`smtbt.export.ci_cases`); :func:`run_trees` runs it on every tree named, keeps going past
+a tree that cannot be read (its one-line error on stderr, an error case in the report), and
+exits with the most serious status: 2 (bad input), then 1 (violated, findings), then 4
+(undecided), else 0. Ctrl-C stops at once (130).
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import io
+import sys
+from pathlib import Path
+from typing import Callable
+
+from .. import __version__
+from ..errors import SmtbtError
+from ..export.ci_cases import Case, Where, error_case
+from ..limits import LimitReached
+from .arguments import file_name
+
+FORMATS = ("text", "json", "sarif", "junit")
+SEVERITY = (2, 1, 4, 0)          # the exit status of several trees: the first one that occurred
+INTERRUPTED = 130
+
+TreeRun = Callable[[argparse.Namespace], "tuple[int, list[Case]]"]
+
+
+def add_ci_args(p: argparse.ArgumentParser) -> None:
+    """More tree files, ``--format`` and ``--output``."""
+    p.add_argument("more", nargs="*", metavar="TREE.xml",
+                   help="more BT.CPP tree files, each checked under its inferred mission "
+                        "(as the first; one line per tree and a summary)")
+    p.add_argument("--format", choices=FORMATS, default=None,
+                   help="text (default), json (as --json), sarif (SARIF 2.1.0, for code "
+                        "scanning) or junit (JUnit XML, one test case per spec or rule)")
+    p.add_argument("--output", "-o", metavar="FILE", type=file_name, default=None,
+                   help="write the --format output to FILE instead of standard output")
+
+
+def output_format(args: argparse.Namespace) -> str:
+    """The output format: ``--format``, or json with ``--json``."""
+    fmt = getattr(args, "format", None)
+    if fmt is None:
+        return "json" if getattr(args, "json", False) else "text"
+    if getattr(args, "json", False) and fmt != "json":
+        raise SmtbtError(f"--json and --format {fmt}: give one of them")
+    return fmt
+
+
+def _trees(args: argparse.Namespace) -> list[str]:
+    more = list(getattr(args, "more", []) or [])
+    if not more:
+        return [args.mission]
+    if getattr(args, "bt", None) is not None:
+        raise SmtbtError(f"several trees ({args.mission}, {more[0]}, ...) and --bt: give "
+                         f"the tree files alone (each under its inferred mission), or one "
+                         f"mission with --bt")
+    for f in [args.mission] + more:
+        if not f.lower().endswith(".xml"):
+            raise SmtbtError(f"{f}: with several arguments, each is a tree file FILE.xml "
+                             f"(a mission with --bt checks one tree)")
+    return [args.mission] + more
+
+
+def _check_output(path: str | None) -> None:
+    if path is None:
+        return
+    parent = Path(path).resolve().parent
+    if not parent.is_dir():
+        raise SmtbtError(f"cannot write --output {path}: no folder {parent}")
+    if Path(path).is_dir():
+        raise SmtbtError(f"cannot write --output {path}: it is a folder")
+
+
+def _write(text: str, path: str | None) -> None:
+    if path is None:
+        sys.stdout.write(text)
+        sys.stdout.flush()
+        return
+    try:
+        Path(path).write_text(text, encoding="utf-8")
+    except OSError as e:
+        raise SmtbtError(f"cannot write --output {path}: {e.strerror}") from None
+
+
+def _error_case(tree: str, e: SmtbtError) -> Case:
+    where = Where(e.source or tree, e.line, e.column if e.line is not None else None)
+    return error_case(tree, "input", str(e), where)
+
+
+def run_trees(args: argparse.Namespace, one: TreeRun, words: dict[int, str]) -> int:
+    """Run ``one`` on each tree named; print the ``--format`` report; the exit status.
+
+    ``words``: what each exit status means, for the summary of several trees."""
+    fmt = output_format(args)
+    trees = _trees(args)
+    _check_output(args.output)
+    if args.output is not None and fmt in ("text",):
+        raise SmtbtError("--output writes a report: give --format json, sarif or junit too")
+    args.format = fmt
+    capture = io.StringIO() if fmt == "json" and args.output is not None else None
+    with contextlib.redirect_stdout(capture) if capture is not None else \
+            contextlib.nullcontext():
+        codes, cases = _each(args, trees, one, fmt)
+    if capture is not None:
+        _write(capture.getvalue(), args.output)
+    if codes[-1] == INTERRUPTED:
+        return INTERRUPTED
+    status = next((c for c in SEVERITY if c in codes), max(codes))
+    if len(trees) > 1 and fmt == "text":
+        parts = [f"{codes.count(c)} {words.get(c, f'exit status {c}')}"
+                 for c in (0, 1, 4, 2) if codes.count(c)]
+        print(f"\n{len(trees)} trees: {', '.join(parts)}")
+    command = " ".join(["smtbt", args.command] + trees)
+    if fmt == "sarif":
+        from ..export.sarif import sarif_text
+        _write(sarif_text(cases, __version__, command, status), args.output)
+    elif fmt == "junit":
+        from ..export.junit import junit_xml
+        _write(junit_xml(cases, f"smtbt {args.command}"), args.output)
+    return status
+
+
+def _each(args: argparse.Namespace, trees: list[str], one: TreeRun,
+          fmt: str) -> tuple[list[int], list[Case]]:
+    """The exit status and cases of each tree, in order (stopping after an interrupt)."""
+    codes: list[int] = []
+    cases: list[Case] = []
+    for k, tree in enumerate(trees):
+        sub = argparse.Namespace(**vars(args))
+        sub.mission, sub.more = tree, []
+        if len(trees) > 1 and fmt == "text":
+            print(("" if k == 0 else "\n") + f"== {tree} ==")
+        try:
+            code, found = one(sub)
+        except LimitReached:
+            raise
+        except SmtbtError as e:
+            if len(trees) == 1 and fmt in ("text", "json"):
+                raise                           # one tree: the CLI's one line, as ever
+            print(f"smtbt: error: {e}", file=sys.stderr)
+            code, found = 2, [_error_case(tree, e)]
+        codes.append(code)
+        cases += found
+        if code == INTERRUPTED:
+            break
+    return codes, cases
