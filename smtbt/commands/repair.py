@@ -17,12 +17,13 @@ from pathlib import Path
 
 from ..errors import SmtbtError
 from ..limits import LimitReached, phase, seconds_text
+from ..result_text import count
 from ..tree import to_text
 from ..verify import BASE_ENGINES
 from .arguments import (add_time_limit_arg, add_tree_args, file_name, positive_float,
                         positive_int)
 from .inputs import describe, load_inputs, read_arg_text
-from .signals import stop_on_signals
+from .signals import PlainLines, stop_on_signals
 
 REVERIFY = ("both", *BASE_ENGINES, "none")
 REVERIFY_LIMIT = 30.0    # seconds for re-verifying the repaired tree (a symbolic proof may be slow)
@@ -86,6 +87,7 @@ def run(args: argparse.Namespace) -> int:
                             localize=args.localize, allow_vacuous=args.allow_vacuous,
                             check=check)
     tty = sys.stderr.isatty()
+    lines = None if tty else PlainLines("repair")   # a log: a plain line every 10 s
     stop = threading.Event()
     seen: list = []
 
@@ -93,6 +95,8 @@ def run(args: argparse.Namespace) -> int:
         seen[:] = [r]
         if tty:
             _progress(r)
+        elif lines is not None:
+            lines(lambda: _plain_counts(r))
     try:
         with stop_on_signals(stop), phase(budget, "repairing",
                                           lambda: _counts(seen[0]) if seen else ""):
@@ -165,6 +169,13 @@ def _counts(r) -> str:
             f"{c.verified}")
 
 
+def _plain_counts(r) -> str:
+    """How far the repair got, in words for people."""
+    c = r.counters
+    return (f"trying {count(r.level, 'edit')} (of at most {r.options.max_edits}), "
+            f"{count(c.candidates, 'candidate')}, {c.verified} verified")
+
+
 def _progress(r) -> None:
-    sys.stderr.write(f"\r\033[Krepair: {r.elapsed:6.1f} s  {_counts(r).replace(', ', '  ')}")
+    sys.stderr.write(f"\r\033[Krepair: {r.elapsed:6.1f} s  {_plain_counts(r)}")
     sys.stderr.flush()

@@ -5,11 +5,13 @@
 from __future__ import annotations
 
 import contextlib
+import os
+import re
 import signal
 import sys
 import threading
 import time
-from typing import Iterator
+from typing import Callable, Iterator
 
 from ..limits import in_finalizer
 
@@ -22,12 +24,66 @@ def is_interrupt(e: BaseException) -> bool:
         isinstance(e, ctypes.ArgumentError) and "KeyboardInterrupt" in str(e))
 
 
-class StatusLine:
-    """What a long check is doing, as one line rewritten on a terminal's stderr.
+PLAIN_EVERY = 10.0     # seconds between two progress lines when stderr is not a terminal
 
-    Called with the engine's progress texts (``Options.progress``); writes at most ten times a
-    second, only when stderr is a terminal, and always remembers the last text, which an
-    interrupted command reports.
+# the engines' progress texts, in words for people (the raw text stays in an interrupt's line)
+_PLAIN = (
+    (r"explicit: (\d+) reachable states; translating the spec into an automaton",
+     r"\1 states of the tree explored; preparing the spec"),
+    (r"explicit: (\d+) reachable states", r"\1 states of the tree explored"),
+    (r"explicit: (\d+) product states", r"\1 states explored against the spec"),
+    (r"bmc: no lasso up to bound (\d+)", r"no counterexample of up to \1 steps"),
+    (r"scc-induction: paths of (\d+) steps checked",
+     r"looking for a proof (paths of \1 steps checked)"),
+    (r"[a-z-]+: (proved|undecided|.*)$", r"looking for a proof"),
+)
+
+
+def plain(text: str) -> str:
+    """An engine's progress text in plain words ("bmc: no lasso up to bound 12" -> "no
+    counterexample of up to 12 steps")."""
+    for pattern, words in _PLAIN:
+        m = re.fullmatch(pattern, text)
+        if m:
+            return m.expand(words)
+    return text
+
+
+def plain_every() -> float:
+    """Seconds between two plain progress lines (``SMTBT_PROGRESS_EVERY``, default
+    :data:`PLAIN_EVERY`; the tests shorten it)."""
+    try:
+        return max(float(os.environ.get("SMTBT_PROGRESS_EVERY", PLAIN_EVERY)), 0.0)
+    except ValueError:
+        return PLAIN_EVERY
+
+
+class PlainLines:
+    """Progress for a log (stderr not a terminal): one plain line, at most every
+    :func:`plain_every` seconds and only once that long has passed, with no carriage return
+    nor escape sequence, so that a CI log shows a long run is alive."""
+
+    def __init__(self, label: str) -> None:
+        self.label = label
+        self.every = plain_every()
+        self.t0 = time.perf_counter()
+        self.last = self.t0
+
+    def __call__(self, text: Callable[[], str]) -> None:
+        now = time.perf_counter()
+        if now - self.last >= self.every:
+            self.last = now
+            sys.stderr.write(f"{self.label}: {now - self.t0:.0f} s: {text()}\n")
+            sys.stderr.flush()
+
+
+class StatusLine:
+    """What a long check is doing, as one line rewritten on a terminal's stderr, or as a
+    plain line every 10 s (:class:`PlainLines`) when stderr is not a terminal.
+
+    Called with the engine's progress texts (``Options.progress``); on a terminal writes at
+    most ten times a second, and always remembers the last text, which an interrupted command
+    reports.
     """
 
     def __init__(self, label: str) -> None:
@@ -37,6 +93,7 @@ class StatusLine:
         self.t0 = time.perf_counter()
         self.shown = 0.0
         self.tty = sys.stderr.isatty()
+        self.lines = None if self.tty else PlainLines(label)
 
     def __call__(self, text: str) -> None:
         if self.noted:              # the interrupt was swallowed (a finalizer): raise it again
@@ -45,8 +102,10 @@ class StatusLine:
         now = time.perf_counter()
         if self.tty and now - self.shown >= 0.1:
             self.shown = now
-            sys.stderr.write(f"\r\033[K{self.label}: {now - self.t0:6.1f} s  {text}")
+            sys.stderr.write(f"\r\033[K{self.label}: {now - self.t0:6.1f} s  {plain(text)}")
             sys.stderr.flush()
+        elif self.lines is not None:
+            self.lines(lambda: plain(text))
 
     def clear(self) -> None:
         if self.tty and self.shown:

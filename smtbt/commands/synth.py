@@ -27,7 +27,7 @@ if TYPE_CHECKING:   # the search is imported when synth runs, not when the parse
 from .arguments import (SPEC_AT, add_mission_arg, add_time_limit_arg, file_name, finite_float,
                         positive_float, positive_int)
 from .inputs import mission_of, spec_arg
-from .signals import stop_on_signals
+from .signals import PlainLines, stop_on_signals
 
 DEFAULTS = SearchOptions()
 
@@ -151,6 +151,7 @@ def run(args: argparse.Namespace) -> int:
         from ..export.html_report import check_target
         check_target(args.report)       # before the search, not after it
     tty = sys.stderr.isatty()
+    lines = None if tty else PlainLines("synth")    # a log: a plain line every 10 s
     stop = threading.Event()
     seen: list = []
 
@@ -158,6 +159,8 @@ def run(args: argparse.Namespace) -> int:
         seen[:] = [search]
         if tty:
             _progress(search, seconds)
+        elif lines is not None:
+            lines(lambda: _plain_counts(search))
     with stop_on_signals(stop), phase(budget, "synthesizing",
                                       lambda: _counts(seen[0]) if seen else ""):
         result = synthesize(mission, options, formula, args.grammar,
@@ -200,8 +203,15 @@ def _counts(search: Search) -> str:
             f"value {value}")
 
 
+def _plain_counts(search: Search) -> str:
+    """How far the search got, in words for people (no search internals)."""
+    st = search.stats
+    return (f"{count(st.generated, 'candidate tree')} built, {st.verified} verified, "
+            f"{st.pruned} ruled out")
+
+
 def _progress(search: Search, seconds: float) -> None:
-    sys.stderr.write(f"\r\033[Ksynth: {seconds:6.1f} s  {_counts(search).replace(', ', '  ')}")
+    sys.stderr.write(f"\r\033[Ksynth: {seconds:6.1f} s  {_plain_counts(search)}")
     sys.stderr.flush()
 
 
