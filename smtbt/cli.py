@@ -63,7 +63,7 @@ def build_parser() -> argparse.ArgumentParser:
 def limit_json(args: argparse.Namespace, e: LimitReached, budget: Budget) -> None:
     """With ``--json``, a limit is one JSON object too (``check``'s verdict: unknown; synth's
     and repair's reason: time or memory)."""
-    if not getattr(args, "json", False):
+    if not (getattr(args, "json", False) or getattr(args, "format", None) == "json"):
         return
     import json
     out: dict[str, object] = {"verdict": "unknown"} if args.command == "check" else \
