@@ -15,13 +15,15 @@ import contextlib
 import io
 import sys
 from pathlib import Path
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 from .. import __version__
 from ..errors import SmtbtError
-from ..export.ci_cases import Case, Where, error_case
 from ..limits import LimitReached
 from .arguments import file_name
+
+if TYPE_CHECKING:     # the report's modules load only when a command runs
+    from ..export.ci_cases import Case
 
 FORMATS = ("text", "json", "sarif", "junit")
 SEVERITY = (2, 1, 4, 0)          # the exit status of several trees: the first one that occurred
@@ -88,7 +90,8 @@ def _write(text: str, path: str | None) -> None:
         raise SmtbtError(f"cannot write --output {path}: {e.strerror}") from None
 
 
-def _error_case(tree: str, e: SmtbtError) -> Case:
+def _error_case(tree: str, e: SmtbtError) -> "Case":
+    from ..export.ci_cases import Where, error_case
     where = Where(e.source or tree, e.line, e.column if e.line is not None else None)
     return error_case(tree, "input", str(e), where)
 
@@ -127,10 +130,10 @@ def run_trees(args: argparse.Namespace, one: TreeRun, words: dict[int, str]) -> 
 
 
 def _each(args: argparse.Namespace, trees: list[str], one: TreeRun,
-          fmt: str) -> tuple[list[int], list[Case]]:
+          fmt: str) -> "tuple[list[int], list[Case]]":
     """The exit status and cases of each tree, in order (stopping after an interrupt)."""
     codes: list[int] = []
-    cases: list[Case] = []
+    cases: list["Case"] = []
     for k, tree in enumerate(trees):
         sub = argparse.Namespace(**vars(args))
         sub.mission, sub.more = tree, []

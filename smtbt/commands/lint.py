@@ -41,6 +41,19 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 WORDS = {0: "clean", 1: "with findings", 2: "bad input", 4: "undecided"}
+# what each rule asks of a tree (SARIF's rule descriptions; docs/lint.md, "The rules")
+SUMMARIES = {
+    "unreachable": "every node is ticked in some run",
+    "action-never-ticked": "every mission action is ticked in some run",
+    "never-succeeds": "every node whose type can succeed succeeds in some run",
+    "never-fails": "every node whose type can fail fails in some run",
+    "parallel-threshold": "every Parallel threshold is met in some run",
+    "retry-livelock": "no RetryUntilSuccessful num_attempts=-1 retries forever",
+    "constant-condition": "every condition that is not volatile changes in some run",
+    "reactive-multiple-running": "no reactive node has two children RUNNING together "
+                                 "(BehaviorTree.CPP issue #573)",
+    "port-written-never-read": "every port written is read",
+}
 
 
 def run(args: argparse.Namespace) -> int:
@@ -74,7 +87,7 @@ def lint_tree(args: argparse.Namespace) -> tuple[int, list]:
         print(f"{len(report.findings)} finding(s); {count(report.states, 'state')} explored"
               f"{'' if report.complete else ' (incomplete)'}")
     cases = lint_cases(report.findings, inputs.tree_source, RULES, report.undecided,
-                       seconds=seconds)
+                       SUMMARIES, seconds)
     if report.findings:
         return EXIT_FINDINGS, cases
     if report.interrupted:

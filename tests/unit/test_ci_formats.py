@@ -109,6 +109,12 @@ def test_lint_findings_are_warnings_with_their_rule_ids_on_their_lines(capsys, t
                    ("lint/action-never-ticked", "warning", line_of(trees["lint"], "<OpenDoor"))}
     ids = [r["id"] for r in log["runs"][0]["tool"]["driver"]["rules"]]
     assert set(f"lint/{r}" for r in RULES) <= set(ids)
+    from smtbt.commands.lint import SUMMARIES
+    from smtbt.lint import PORTS_RULE
+    assert set(SUMMARIES) == set(RULES) | {PORTS_RULE}      # a new rule gets its description
+    described = {r["id"]: r["shortDescription"]["text"]
+                 for r in log["runs"][0]["tool"]["driver"]["rules"]}
+    assert described["lint/never-succeeds"] == SUMMARIES["never-succeeds"]
 
 
 def test_junit_has_one_test_case_per_rule_and_the_finding_as_failure(capsys, trees):
