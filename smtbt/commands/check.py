@@ -30,6 +30,10 @@ def register(sub: argparse._SubParsersAction) -> None:
                                    "4 unknown (or a time or memory limit stopped a phase); "
                                    "several trees: the first of 2, 1, 4 that occurred, else 0.")
     add_tree_args(p, infer=True)
+    p.add_argument("--all-specs", action="store_true",
+                   help="check the mission's spec and each of its named specs ([specs]): one "
+                        "result each (one JUnit test case each); the exit status is the most "
+                        "serious one")
     add_ci_args(p)
     add_engine_args(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
@@ -122,7 +126,31 @@ WORDS = {0: "hold", 1: "violated", 2: "bad input", 4: "undecided"}
 
 
 def run(args: argparse.Namespace) -> int:
-    return run_trees(args, check_tree, WORDS)
+    if getattr(args, "all_specs", False) and getattr(args, "spec", None):
+        raise SmtbtError("--all-specs checks every spec of the mission: drop --spec")
+    return run_trees(args, check_all_specs if args.all_specs else check_tree, WORDS)
+
+
+def check_all_specs(args: argparse.Namespace) -> tuple[int, list]:
+    """The mission's spec and each named spec on one tree, one after the other (as many
+    ``smtbt check --spec @NAME`` runs); the most serious exit status (2, 1, 4, else 0)."""
+    from .ci_output import SEVERITY
+    from .inputs import mission_of
+    mission = mission_of(args)
+    names = [name for name, _ in mission.specs]
+    same = any(text.strip() == mission.spec_text.strip() for _, text in mission.specs)
+    codes, cases = [], []
+    for k, name in enumerate(([] if same else [None]) + names):   # the spec once, by its name
+        sub = argparse.Namespace(**vars(args))
+        sub.spec, sub.inferred_said = (None if name is None else f"@{name}"), True
+        if sub.format == "text":
+            print(("" if k == 0 else "\n") + f"-- {'spec' if name is None else name} --")
+        code, found = check_tree(sub)
+        codes.append(code)
+        cases += found
+        if code == 130:
+            return code, cases
+    return next((c for c in SEVERITY if c in codes), max(codes)), cases
 
 
 def spec_name(args: argparse.Namespace, inputs) -> tuple[str, str]:

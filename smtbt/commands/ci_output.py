@@ -5,7 +5,8 @@ A command's per-tree function returns its exit status and its CI cases
 (:mod:`smtbt.export.ci_cases`); :func:`run_trees` runs it on every tree named, keeps going past
 a tree that cannot be read (its one-line error on stderr, an error case in the report), and
 exits with the most serious status: 2 (bad input), then 1 (violated, findings), then 4
-(undecided), else 0. Ctrl-C stops at once (130).
+(undecided), else 0. Ctrl-C stops at once (130); so does a time or memory limit (4), after the
+SARIF or JUnit report is written, its tree undecided.
 """
 
 from __future__ import annotations
@@ -109,12 +110,14 @@ def run_trees(args: argparse.Namespace, one: TreeRun, words: dict[int, str]) -> 
     capture = io.StringIO() if fmt == "json" and args.output is not None else None
     with contextlib.redirect_stdout(capture) if capture is not None else \
             contextlib.nullcontext():
-        codes, cases = _each(args, trees, one, fmt)
+        codes, cases, limit = _each(args, trees, one, fmt)
     if capture is not None:
         _write(capture.getvalue(), args.output)
-    if codes[-1] == INTERRUPTED:
+    if limit is not None and fmt not in ("sarif", "junit"):
+        raise limit
+    if codes and codes[-1] == INTERRUPTED:
         return INTERRUPTED
-    status = next((c for c in SEVERITY if c in codes), max(codes))
+    status = next((c for c in SEVERITY if c in codes), max(codes)) if limit is None else 4
     if len(trees) > 1 and fmt == "text":
         parts = [f"{codes.count(c)} {words.get(c, f'exit status {c}')}"
                  for c in (0, 1, 4, 2) if codes.count(c)]
@@ -126,12 +129,16 @@ def run_trees(args: argparse.Namespace, one: TreeRun, words: dict[int, str]) -> 
     elif fmt == "junit":
         from ..export.junit import junit_xml
         _write(junit_xml(cases, f"smtbt {args.command}"), args.output)
+    if limit is not None:      # the report is written: now the limit's line, exit status 4
+        raise limit
     return status
 
 
 def _each(args: argparse.Namespace, trees: list[str], one: TreeRun,
-          fmt: str) -> "tuple[list[int], list[Case]]":
-    """The exit status and cases of each tree, in order (stopping after an interrupt)."""
+          fmt: str) -> "tuple[list[int], list[Case], LimitReached | None]":
+    """The exit status and cases of each tree, in order, stopping after an interrupt or at a
+    time or memory limit (which is returned, its tree an undecided case: the command's limit
+    covers every tree, so the next ones would stop too)."""
     codes: list[int] = []
     cases: list["Case"] = []
     for k, tree in enumerate(trees):
@@ -141,8 +148,11 @@ def _each(args: argparse.Namespace, trees: list[str], one: TreeRun,
             print(("" if k == 0 else "\n") + f"== {tree} ==")
         try:
             code, found = one(sub)
-        except LimitReached:
-            raise
+        except LimitReached as e:
+            from ..export.ci_cases import limit_case
+            cases.append(limit_case(tree, str(e)))
+            codes.append(4)
+            return codes, cases, e
         except SmtbtError as e:
             if len(trees) == 1 and fmt in ("text", "json"):
                 raise                           # one tree: the CLI's one line, as ever
@@ -152,4 +162,4 @@ def _each(args: argparse.Namespace, trees: list[str], one: TreeRun,
         cases += found
         if code == INTERRUPTED:
             break
-    return codes, cases
+    return codes, cases, None

@@ -90,8 +90,9 @@ def mission_of(args: argparse.Namespace) -> Mission:
         from ..init_mission import inferred_mission
         with phase(budget, "reading the mission", lambda: f"inferred from {args.mission}"):
             mission = inferred_mission(args.mission, getattr(args, "tree", None))
-        print(f"smtbt: no mission given: using one inferred from {args.mission} (smtbt init "
-              f"writes it)", file=sys.stderr)
+        if not getattr(args, "inferred_said", False):   # once per tree (check --all-specs)
+            print(f"smtbt: no mission given: using one inferred from {args.mission} (smtbt "
+                  f"init writes it)", file=sys.stderr)
     else:
         if Path(args.mission).is_file():
             _refuse_xml_text(args.mission)

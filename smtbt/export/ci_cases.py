@@ -188,3 +188,10 @@ def error_case(source: str, name: str, message: str, where: Where | None = None)
     return Case(source, name, "input", "the input can be read", ERROR, message,
                 where or Where(source))
 
+
+
+def limit_case(source: str, message: str) -> Case:
+    """A tree a time or memory limit stopped before its verdict: undecided, with the limit's
+    one line (which phase, how far it got)."""
+    return Case(source, "limits", "limits", "the check ends within the limits", UNDECIDED,
+                message, Where(source))

@@ -185,3 +185,42 @@ def test_output_file_and_refusals(capsys, trees, tmp_path):
         assert code == 2 and says in err and len(err.strip().splitlines()) == 1
     code, _, err = run(capsys, "check", "pickup", str(trees["t04"]), "--bt", "(-> GotoA)")
     assert code == 2 and "several trees" in err
+
+
+def test_a_limit_still_writes_the_report_with_the_tree_undecided(capsys, trees, monkeypatch,
+                                                                 tmp_path):
+    import smtbt.commands.check as check_cmd
+    from smtbt.limits import LimitReached
+    calls = []
+
+    def limited(*a, **k):
+        calls.append(1)
+        raise LimitReached("time", "1 s", "checking with the auto engine", "12 states explored")
+    monkeypatch.setattr(check_cmd, "check", limited)
+    report = tmp_path / "r.sarif"
+    code, out, err = run(capsys, "check", str(trees["t04"]), str(trees["lint"]), "--format",
+                         "sarif", "-o", str(report))
+    assert code == 4 and len(calls) == 1          # the limit covers every tree: stop at once
+    assert err.strip().splitlines()[-1] == \
+        "smtbt: time limit (1 s) reached while checking with the auto engine: 12 states explored"
+    log = json.loads(report.read_text())
+    assert sarif_check.problems(log) == []
+    (res,) = log["runs"][0]["results"]
+    assert (res["kind"], res["level"], res["ruleId"]) == ("open", "none", "limits")
+    assert log["runs"][0]["invocations"][0]["exitCode"] == 4
+
+
+def test_all_specs_is_one_test_case_per_spec_of_the_mission(capsys, trees):
+    from smtbt.init_mission import inferred_mission
+    named = [n for n, _ in inferred_mission(str(trees["t04"]), None).specs]
+    code, out, err = run(capsys, "check", str(trees["t04"]), "--all-specs", "--format", "junit")
+    assert code == 1
+    assert err.count("no mission given") == 1
+    cases = {tc.get("name"): tc for tc in ET.fromstring(out).iter("testcase")}
+    assert list(cases) == named         # the mission's spec is one of them (keeps-completing)
+    for name in named:                  # each verdict as a check of that spec alone says
+        alone = main(["check", str(trees["t04"]), "--spec", f"@{name}"])
+        capsys.readouterr()
+        assert (cases[name].find("failure") is not None) == (alone == 1), name
+    code, _, err = run(capsys, "check", str(trees["t04"]), "--all-specs", "--spec", "@succeeds")
+    assert code == 2 and "drop --spec" in err
