@@ -141,7 +141,8 @@ def check_case(system: System, source: str, spec_name: str, spec_text: str, resu
     violation is located at the leaf of the last event that witnesses the failure
     (``witness``: 1-based positions in the run, as :func:`smtbt.verify.why.why` gives them),
     else of the run's last event; anything else at the root. ``rule``: its SARIF rule id
-    (default ``spec/NAME``)."""
+    (default ``spec/NAME``). A counterexample's ``details`` are its located steps, one a
+    line, in the words of the code flow (``details`` given: the text of anything else)."""
     outcome = {Verdict.HOLDS: PASS, Verdict.VIOLATED: FAIL, Verdict.UNKNOWN: UNDECIDED}
     where = tree_where(system.tree, source)
     flow: tuple[FlowStep, ...] = ()
@@ -150,6 +151,7 @@ def check_case(system: System, source: str, spec_name: str, spec_text: str, resu
         flow = counterexample_flow(system, result.counterexample, source)
         last = max((p for p in witness if 1 <= p <= len(flow)), default=len(flow))
         where = flow[last - 1].where
+        details = "\n".join([message] + [f"{s.where.text()}: {s.message}" for s in flow])
     return Case(source, spec_name, rule or f"spec/{spec_name}", f"the spec {spec_text} holds",
                 outcome[result.verdict], message, where, details, flow, result.seconds)
 
@@ -158,9 +160,10 @@ def lint_cases(findings: Iterable, source: str, rules: Sequence[str],
                undecided: Sequence[str] = (), summaries: dict[str, str] | None = None,
                seconds: float = 0.0) -> list[Case]:
     """One case per lint rule on the tree of ``source``: failed with each of its
-    ``findings`` (objects with ``rule``, ``location``, ``message``, ``text()``), undecided if
+    ``findings`` (objects with ``rule``, ``location``, ``message``), undecided if
     listed in ``undecided``, else passed. A rule with several findings gives one case per
-    finding (each is a SARIF result on its own line), all in the rule's JUnit test case."""
+    finding (each is a SARIF result on its own line), all in the rule's JUnit test case (its
+    text: ``file:line:col: rule: message`` per finding)."""
     by_rule: dict[str, list] = {}
     for f in findings:
         by_rule.setdefault(f.rule, []).append(f)
@@ -172,8 +175,8 @@ def lint_cases(findings: Iterable, source: str, rules: Sequence[str],
         if found:
             for f in found:
                 out.append(Case(source, rule, f"lint/{rule}", summary, FAIL, f.message,
-                                parse_where(f.location), f.text(), seconds=seconds,
-                                level="warning"))
+                                parse_where(f.location), f"{f.location}: {rule}: {f.message}",
+                                seconds=seconds, level="warning"))
         elif rule in undecided:
             out.append(Case(source, rule, f"lint/{rule}", summary, UNDECIDED,
                             f"not decided: {rule}", seconds=seconds))

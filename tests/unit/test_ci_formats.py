@@ -131,6 +131,7 @@ def test_junit_has_one_test_case_per_rule_and_the_finding_as_failure(capsys, tre
     assert suite.get("failures") == "2" == root.get("failures")
     f = cases["action-never-ticked"].find("failure")
     assert f.get("message") == "action OpenDoor is never ticked: its events never happen"
+    assert f.text == f"{trees['lint']}:5:7: action-never-ticked: {f.get('message')}"
     assert cases["action-never-ticked"].get("line") == str(line_of(trees["lint"], "<OpenDoor"))
 
 
@@ -144,7 +145,11 @@ def test_junit_of_a_check_fails_with_the_one_line_verdict(capsys, trees):
     assert "\n" not in failure.get("message")
     assert failure.get("message").startswith("violated: G (MoveBase_s -> BatteryOK); "
                                              "counterexample over ")
-    assert "tick 1:" in failure.text          # the counterexample, as the text output shows it
+    # the counterexample, one located step a line, as the SARIF code flow says it
+    steps = failure.text.splitlines()[1:]
+    assert steps[0] == f"{trees['t04']}:{line_of(trees['t04'], '<BatteryOK')}:13: tick 1: " \
+                       "BatteryOK_s (BatteryOK succeeded); true after it: BatteryOK"
+    assert not INTERNAL.search(failure.text)
 
 
 def test_several_trees_one_report_a_bad_one_reported_and_the_most_serious_status(
