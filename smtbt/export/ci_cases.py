@@ -13,7 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Iterable, Sequence
 
-from ..system import HALTED, System
+from ..system import HALTED, IDLE_TICK, ROOT_DONE, System
 from ..tree import Node, Tree, leaves
 from ..verify.result import Lasso, Result, Verdict
 from .dot import leaf_of, step_sources, step_status
@@ -99,8 +99,12 @@ def counterexample_flow(system: System, lasso: Lasso, source: str) -> tuple[Flow
         did = _DID.get(step_status(system, pc, step), "")
         conds = ", ".join(sorted(step.conditions)) or "none"
         loop = i == len(lasso.prefix)
-        text = (f"tick {tick}: {step.event}" + (f" ({system.locations[pc].name} {did})"
-                                                  if did and leaf is not None else "")
+        kind = system.locations[pc].kind
+        who = ("the tree" if kind == ROOT_DONE else
+               system.locations[pc].name if leaf is not None else None)
+        what = (f" ({who} {did})" if did and who else
+                " (no action or condition ticked)" if kind == IDLE_TICK else "")
+        text = (f"tick {tick}: {step.event}" + what
                 + f"; true after it: {conds}"
                 + ("; from here on the run repeats forever" if loop else ""))
         out.append(FlowStep(where, text, loop))

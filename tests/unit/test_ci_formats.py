@@ -229,3 +229,23 @@ def test_all_specs_is_one_test_case_per_spec_of_the_mission(capsys, trees):
         assert (cases[name].find("failure") is not None) == (alone == 1), name
     code, _, err = run(capsys, "check", str(trees["t04"]), "--all-specs", "--spec", "@succeeds")
     assert code == 2 and "drop --spec" in err
+
+
+def test_the_code_flow_names_the_tree_completing_and_ticks_without_a_leaf(capsys, tmp_path):
+    never = tmp_path / "never.xml"
+    never.write_text(T04.read_text().replace("<BatteryOK/>", "<BatteryOK/>\n<KeepRunningUntilFailure>"
+                                             "<AlwaysSuccess/></KeepRunningUntilFailure>"))
+    code, out, _ = run(capsys, "check", str(never), "--format", "sarif")
+    assert code == 1                   # G F (root_s | root_f): the tree never completes
+    (res,) = json.loads(out)["runs"][0]["results"]
+    steps = [s["location"]["message"]["text"]
+             for s in res["codeFlows"][0]["threadFlows"][0]["locations"]]
+    assert steps[-1].startswith("tick 2: idle (no action or condition ticked)")
+    code, out, _ = run(capsys, "check", str(never), "--spec", "@never-fails", "--format",
+                       "sarif")
+    (res,) = json.loads(out)["runs"][0]["results"]
+    texts = [s["location"]["message"]["text"]
+             for s in res["codeFlows"][0]["threadFlows"][0]["locations"]]
+    assert any(t.startswith("tick 1: root_f (the tree failed)") for t in texts)
+    root = res["locations"][0]["physicalLocation"]["region"]["startLine"]
+    assert root == line_of(never, "<Sequence")     # root_f breaks G !root_f: at the root
