@@ -63,6 +63,7 @@ class Case:
     flow: tuple[FlowStep, ...] = ()
     seconds: float = 0.0
     level: str = "error"                  # SARIF's level of a failure: error or warning
+    alert: bool = True                    # UNDECIDED: a SARIF result too (a spec), or not (a rule)
 
 
 def parse_where(location: str) -> Where:
@@ -165,7 +166,8 @@ def lint_cases(findings: Iterable, source: str, rules: Sequence[str],
                seconds: float = 0.0) -> list[Case]:
     """One case per lint rule on the tree of ``source``: failed with each of its
     ``findings`` (objects with ``rule``, ``location``, ``message``), undecided if
-    listed in ``undecided``, else passed. A rule with several findings gives one case per
+    listed in ``undecided`` (skipped in JUnit, no SARIF result: a rule that is not modelled
+    would be an alert on every tree), else passed. A rule with several findings gives one case per
     finding (each is a SARIF result on its own line), all in the rule's JUnit test case (its
     text: ``file:line:col: rule: message`` per finding)."""
     by_rule: dict[str, list] = {}
@@ -183,7 +185,7 @@ def lint_cases(findings: Iterable, source: str, rules: Sequence[str],
                                 seconds=seconds, level="warning"))
         elif rule in undecided:
             out.append(Case(source, rule, f"lint/{rule}", summary, UNDECIDED,
-                            f"not decided: {rule}", seconds=seconds))
+                            f"not decided: {rule}", seconds=seconds, alert=False))
         else:
             out.append(Case(source, rule, f"lint/{rule}", summary, PASS, f"clean: {rule}",
                             seconds=seconds))

@@ -4,8 +4,9 @@ read to show a finding on its line.
 Only problems are results, as code scanning expects (GitHub shows every result as an alert,
 whatever its ``kind``): a violated spec (``kind`` fail, ``level`` error, located at the node its
 counterexample ends at, the counterexample as a ``codeFlow``), a lint finding (level warning,
-its rule id), and an undecided spec or rule (``kind`` open, level none, the SARIF spec's
-"could not tell"). A tree that could not be read is a tool execution notification of the run's
+its rule id), and an undecided spec (``kind`` open, level none, the SARIF spec's "could not
+tell"; an undecided lint rule is not an alert, as the ports rule would be on every tree with
+ports: the JUnit report has it, skipped). A tree that could not be read is a tool execution notification of the run's
 invocation, with its file, line and column. Specs that hold and rules that are clean are in
 the driver's rules, with no result.
 
@@ -89,7 +90,7 @@ def sarif_log(cases: Sequence[Case], version: str, command: str,
             rules[case.rule] = len(descriptors)
             descriptors.append({"id": case.rule, "name": case.name,
                                 "shortDescription": {"text": case.summary}})
-        if case.outcome in (FAIL, UNDECIDED):
+        if case.outcome == FAIL or case.outcome == UNDECIDED and case.alert:
             results.append(_result(case, rules[case.rule]))
     invocation: dict[str, object] = {"executionSuccessful": not notes,
                                      "commandLine": command}

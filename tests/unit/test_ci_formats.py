@@ -249,3 +249,18 @@ def test_the_code_flow_names_the_tree_completing_and_ticks_without_a_leaf(capsys
     assert any(t.startswith("tick 1: root_f (the tree failed)") for t in texts)
     root = res["locations"][0]["physicalLocation"]["region"]["startLine"]
     assert root == line_of(never, "<Sequence")     # root_f breaks G !root_f: at the root
+
+
+def test_an_undecided_lint_rule_is_no_alert_but_an_undecided_spec_is(capsys, trees):
+    ports = ROOT / "tests/corpus/real/btcpp/t02_basic_ports.xml"     # ports: not modelled
+    code, out, _ = run(capsys, "lint", str(ports), "--format", "sarif")
+    assert code == 0 and json.loads(out)["runs"][0]["results"] == []
+    code, out, _ = run(capsys, "lint", str(ports), "--format", "junit")
+    (skipped,) = [tc for tc in ET.fromstring(out).iter("testcase") if tc.find("skipped") is not None]
+    assert skipped.get("name") == "port-written-never-read"
+    code, out, _ = run(capsys, "check", str(trees["t04"]), "--engine", "explicit",
+                       "--max-states", "5", "--format", "sarif")
+    assert code == 4
+    (res,) = json.loads(out)["runs"][0]["results"]
+    assert (res["kind"], res["level"]) == ("open", "none")
+    assert res["message"]["text"].startswith("undecided: G F (root_s | root_f)")
