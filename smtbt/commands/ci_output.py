@@ -37,7 +37,8 @@ def add_ci_args(p: argparse.ArgumentParser) -> None:
     """More tree files, ``--format`` and ``--output``."""
     p.add_argument("more", nargs="*", metavar="TREE.xml",
                    help="more BT.CPP tree files, each checked under its inferred mission "
-                        "(as the first; one line per tree and a summary)")
+                        "(as the first): one line per verdict or finding, at its "
+                        "file:line:col, and a summary line")
     p.add_argument("--format", choices=FORMATS, default=None,
                    help="text (default), json (as --json), sarif (SARIF 2.1.0, for code "
                         "scanning) or junit (JUnit XML, one test case per spec or rule)")
@@ -121,7 +122,7 @@ def run_trees(args: argparse.Namespace, one: TreeRun, words: dict[int, str]) -> 
     if len(trees) > 1 and fmt == "text":
         parts = [f"{codes.count(c)} {words.get(c, f'exit status {c}')}"
                  for c in (0, 1, 4, 2) if codes.count(c)]
-        print(f"\n{len(trees)} trees: {', '.join(parts)}")
+        print(f"{len(trees)} trees: {', '.join(parts)}")
     command = " ".join(["smtbt", args.command] + trees)
     if fmt == "sarif":
         from ..export.sarif import sarif_text
@@ -134,6 +135,23 @@ def run_trees(args: argparse.Namespace, one: TreeRun, words: dict[int, str]) -> 
     return status
 
 
+def tree_lines(tree: str, cases: "list[Case]") -> list[str]:
+    """One tree's lines among several: each verdict, each finding or undecided spec, at its
+    ``file:line:col``; a tree with nothing to say, ``FILE: clean``. A tree that could not be
+    read has its line on stderr already."""
+    from ..export.ci_cases import ERROR, FAIL, PASS
+    out = []
+    for c in cases:
+        where = c.where.text() if c.where is not None else c.suite
+        if c.outcome == FAIL or (c.outcome != PASS and c.outcome != ERROR and c.alert) or \
+                (c.outcome == PASS and c.rule.startswith("spec")):
+            named = "" if c.rule in ("spec", "spec/custom") else f"{c.name}: "
+            out.append(f"{where}: {named}{c.message}")
+    if not out and not any(c.outcome == ERROR for c in cases):
+        out.append(f"{tree}: clean")
+    return out
+
+
 def _each(args: argparse.Namespace, trees: list[str], one: TreeRun,
           fmt: str) -> "tuple[list[int], list[Case], LimitReached | None]":
     """The exit status and cases of each tree, in order, stopping after an interrupt or at a
@@ -144,8 +162,9 @@ def _each(args: argparse.Namespace, trees: list[str], one: TreeRun,
     for k, tree in enumerate(trees):
         sub = argparse.Namespace(**vars(args))
         sub.mission, sub.more = tree, []
-        if len(trees) > 1 and fmt == "text":
-            print(("" if k == 0 else "\n") + f"== {tree} ==")
+        compact = len(trees) > 1 and fmt == "text"
+        if compact:
+            sub.format = "lines"            # the tree's lines are printed here, from its cases
         try:
             code, found = one(sub)
         except LimitReached as e:
@@ -160,6 +179,9 @@ def _each(args: argparse.Namespace, trees: list[str], one: TreeRun,
             code, found = 2, [_error_case(tree, e)]
         codes.append(code)
         cases += found
+        if compact:
+            for line in tree_lines(tree, found):
+                print(line)
         if code == INTERRUPTED:
             break
     return codes, cases, None

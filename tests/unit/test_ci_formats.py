@@ -163,8 +163,18 @@ def test_several_trees_one_report_a_bad_one_reported_and_the_most_serious_status
     (bad,) = root.findall(f"testsuite[@name='{trees['broken']}']/testcase")
     assert bad.find("error").get("message").startswith(f"{trees['broken']}:3:")
     code, out, err = run(capsys, "lint", str(trees["t04"]), str(trees["lint"]))
-    assert code == 1
-    assert out.count("== ") == 2 and out.rstrip().endswith("2 trees: 1 clean, 1 with findings")
+    assert code == 1        # one line per tree or finding, at its place, and the summary
+    assert out.splitlines() == [
+        f"{trees['t04']}: clean",
+        f"{trees['lint']}:5:7: action-never-ticked: action OpenDoor is never ticked: its "
+        "events never happen",
+        f"{trees['lint']}:3:5: never-succeeds: Sequence never succeeds (returns only "
+        "{failure}): given what its children return: AlwaysFailure {failure}, OpenDoor nothing",
+        "2 trees: 1 clean, 1 with findings"]
+    code, out, err = run(capsys, "check", str(trees["t04"]), str(trees["t04"]), "--spec", SAFETY)
+    assert out.splitlines()[0] == f"{trees['t04']}:9:13: MoveBase-only-while-BatteryOK: " \
+        "violated: G (MoveBase_s -> BatteryOK); counterexample over 4 ticks, repeating from tick 2"
+    assert out.splitlines()[-1] == "2 trees: 2 violated"
     code, out, _ = run(capsys, "check", *files, "--format", "sarif")
     log = json.loads(out)
     assert sarif_check.problems(log) == []

@@ -107,4 +107,4 @@ def test_each_hook_passes_a_good_tree_and_fails_a_bad_one(hook_id, tmp_path):
     if hook_id == "smtbt-lint":
         assert "trees/fails.xml:5:7: action-never-ticked" in out
     else:
-        assert "G F (root_s | root_f) fails" in out
+        assert "trees/fails.xml:3:5: violated: G F (root_s | root_f); counterexample" in out
