@@ -11,8 +11,9 @@ leaves answer over a pipe (:mod:`btcpp_versions`). The result is cached in
 a changed driver source rebuilds only the driver. Concurrent builders (pytest-xdist workers)
 wait on a lock file, so a tag is never built twice at the same time.
 
-The BT.CPP repository is ``$SMTBT_BTCPP_REPO`` if set, else the stored mirror if present,
-else a shallow clone of the tag from GitHub (CI on a fresh machine).
+The source is ``$SMTBT_BTCPP_REPO`` (a BT.CPP git repository) if set, else the tag's files kept
+in ``tests/btcpp_sources/`` (CI cannot reach GitHub), else the stored mirror, else a shallow
+clone of the tag from GitHub.
 
 Run ``python tests/btcpp_builds.py [TAG ...]`` to build (default: :data:`TAGS`) and print each
 build's time and size; ``.ci/run`` does that before the tests.
@@ -38,6 +39,7 @@ from pathlib import Path
 TAGS = ("3.8.5", "3.8.6", "3.8.7", "4.3.5", "4.3.6", "4.8.2", "4.10.0")
 MIRROR = Path("/work/.mirror/BehaviorTree+BehaviorTree.CPP/repo")
 UPSTREAM = "https://github.com/BehaviorTree/BehaviorTree.CPP.git"
+VENDORED = Path(__file__).resolve().parent / "btcpp_sources"   # see its README.md
 DRIVER_SRC = Path(__file__).resolve().parent / "btcpp_driver" / "driver.cpp"
 
 # No build type (no optimisation): the build is the CI cost, the pipe dominates a run.
@@ -163,8 +165,20 @@ def _build(tag: str, folder: Path, target: Path, jobs: int) -> None:
 
 
 def _export(tag: str, dest: Path) -> None:
-    """BT.CPP's tree at ``tag`` into ``dest``, from the local repository or a shallow clone."""
-    repo = os.environ.get("SMTBT_BTCPP_REPO") or (str(MIRROR) if MIRROR.exists() else None)
+    """BT.CPP's tree at ``tag`` into ``dest``: from ``$SMTBT_BTCPP_REPO`` if set, else from
+    the sources kept in ``tests/btcpp_sources/`` (what the build reads, for machines that
+    cannot reach GitHub, as CI), else from the mirror or a shallow clone."""
+    repo = os.environ.get("SMTBT_BTCPP_REPO")
+    kept = VENDORED / f"{tag}.tar.xz"
+    if repo is None and kept.exists():
+        part = dest.with_name(dest.name + ".part")
+        shutil.rmtree(part, ignore_errors=True)
+        part.mkdir(parents=True)
+        _run(["tar", "-xJf", str(kept), "-C", str(part)], tag)
+        shutil.rmtree(dest, ignore_errors=True)
+        part.rename(dest)
+        return
+    repo = repo or (str(MIRROR) if MIRROR.exists() else None)
     with tempfile.TemporaryDirectory() as tmp:
         if repo is None:
             repo = str(Path(tmp) / "clone")
