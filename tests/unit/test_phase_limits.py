@@ -31,6 +31,7 @@ from smtbt.lint import lint
 from smtbt.mission_loader import load_mission, parse_mission
 
 ROOT = Path(__file__).resolve().parents[2]
+PARALLEL = bench_scripts.load("bench_parallel_nodes")     # the nested Parallel family
 CORPUS = ROOT / "tests" / "corpus"
 LIMIT = 1.0
 WALL = LIMIT + 1.0          # "ends within limit + 1 s wall", interpreter start included
@@ -57,20 +58,6 @@ def recovery_xml(retries: int) -> str:
   </BehaviorTree>
 </root>
 """
-
-
-def nested_parallel_xml(outer: int, inner: int) -> str:
-    """``outer`` ParallelAll nodes of ``inner`` (Fallback Ck Ak) each, under one ParallelAll
-    (the conditions and actions of :func:`wide`)."""
-    kids = []
-    for i in range(outer):
-        leaves = "".join(f'<Fallback><Condition ID="C{i * inner + j}"/>'
-                         f'<Action ID="A{i * inner + j}"/></Fallback>' for j in range(inner))
-        kids.append(f'      <ParallelAll name="Inner{i}">{leaves}</ParallelAll>')
-    body = "\n".join(kids)
-    return (f'<root BTCPP_format="4" main_tree_to_execute="Main">\n  <BehaviorTree ID="Main">\n'
-            f'    <ParallelAll name="Outer">\n{body}\n    </ParallelAll>\n  </BehaviorTree>\n'
-            f'</root>\n')
 
 
 def wide(n: int) -> str:
@@ -100,7 +87,7 @@ def inputs(tmp_path_factory) -> dict[str, Path]:
     files = {"retries.toml": RETRIES, "r1e3.xml": recovery_xml(1000),
              "r1e6.xml": recovery_xml(1_000_000),
              "wide16.toml": wide(16),
-             "wide32.toml": wide(32), "par84.xml": nested_parallel_xml(8, 4),
+             "par32.toml": PARALLEL.mission(32), "par84.xml": PARALLEL.xml("ParallelAll", 8, 4),
              "gpvw.toml": exponential_spec(),
              "objects8.toml": bench_scripts.load("bench_scale").objects(8),
              "big.bt": "(-> " + " ".join("(? Done A)" for _ in range(60_000)) + ")"}
@@ -224,13 +211,13 @@ def test_lint_stops_its_walk_at_the_limit_and_keeps_what_it_saw(inputs) -> None:
 # -- each slow phase from the CLI: exit status 4, the phase named, within the limit + 1 s ------
 SLOW_PHASES = {
     "parse": (("check", "retries", "@big"), "reading the tree: ", "big.bt (660004 bytes)"),
-    "compile": (("check", "wide32", "@par84", "--engine", "explicit"), "compiling the tree: ",
+    "compile": (("check", "par32", "@par84", "--engine", "explicit"), "compiling the tree: ",
                 "par84.xml:"),
     "automaton": (("check", "gpvw", "(-> A)", "--engine", "explicit"),
                   "checking with the explicit engine: ", "translating the spec into an automaton"),
     "lint": (("lint", "wide16", "(Sequence " + " ".join(f"(Fallback C{i} A{i})" for i in range(16))
               + ")"), "exploring the reachable states: ", "states explored"),
-    "repair": (("repair", "wide32", "@par84"), "compiling the tree: ",
+    "repair": (("repair", "par32", "@par84"), "compiling the tree: ",
                "par84.xml:"),
 }
 
@@ -250,7 +237,7 @@ def test_a_slow_phase_stops_at_the_time_limit(inputs, phase: str) -> None:
 
 def test_check_json_says_unknown_and_where(inputs) -> None:
     import json
-    p, wall = smtbt("check", inputs["wide32"], "--bt", f"@{inputs['par84']}", "--json",
+    p, wall = smtbt("check", inputs["par32"], "--bt", f"@{inputs['par84']}", "--json",
                     "--time-limit", LIMIT)
     assert p.returncode == 4, p.stderr
     out = json.loads(p.stdout)
@@ -262,16 +249,16 @@ def test_check_json_says_unknown_and_where(inputs) -> None:
 def test_a_memory_blow_up_stops_with_the_phase_named(inputs) -> None:
     """The nested parallel nodes' control paths fill memory while compiling: the budget
     stops them, and the line names the phase."""
-    p, wall = smtbt("check", inputs["wide32"], "--bt", f"@{inputs['par84']}",
-                    "--max-memory", "100M")
+    p, wall = smtbt("check", inputs["par32"], "--bt", f"@{inputs['par84']}",
+                    "--max-memory", "50M")
     assert p.returncode == 4, p.stderr
-    assert p.stderr.startswith("smtbt: memory limit (100 MiB) reached while compiling the "
+    assert p.stderr.startswith("smtbt: memory limit (50 MiB) reached while compiling the "
                                "tree: "), p.stderr
     assert p.stderr.count("\n") == 1 and wall < 10
 
 
 def test_ctrl_c_while_compiling_says_where(inputs) -> None:
-    p = subprocess.Popen([sys.executable, "-m", "smtbt.cli", "check", str(inputs["wide32"]),
+    p = subprocess.Popen([sys.executable, "-m", "smtbt.cli", "check", str(inputs["par32"]),
                           "--bt", f"@{inputs['par84']}"], stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE, text=True, cwd=ROOT,
                          preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
