@@ -107,6 +107,20 @@ class Builder:
             plan = self._plans[k] = (actions, resets)
         return plan
 
+    def ticking_facts(self, inst: Inst) -> tuple:
+        """Tests that hold whenever leaf ``inst`` is ticked: each ancestor's
+        :attr:`~smtbt.nodes.base.NodeType.ticking` facts for the child the leaf is under (a
+        Parallel ticks only a child that is not done). Assumed at the start of the leaf's
+        control paths, they drop the paths of configurations no run reaches."""
+        out: list = []
+        child = inst
+        while child.parent is not None:
+            parent = self.insts[child.parent]
+            for name, op, k in parent.type.ticking(len(parent.children), child.index):
+                out.append((parent.vars[name], op, k))
+            child = parent
+        return tuple(out)
+
     def fail(self, message: str, t: Tree) -> CompileError:
         return CompileError(message, **where(t, self.source))
 

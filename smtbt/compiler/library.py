@@ -222,7 +222,7 @@ class Compiler:
                 return
             writes = bool(self.path_vars) and inst.kind == ACTION and \
                 inst.tree.name in (self.mission.path_writers or ())
-            facts = self.ticking_facts(inst)
+            facts = self.instances.ticking_facts(inst)
             for event, status, guard, sets, after, idle, tests in self.leaf_outcomes(inst):
                 var = inst.vars.get("progress")
                 more = tuple((v, 1) for v in self.path_vars) if writes and status == SUCCESS \
@@ -249,20 +249,6 @@ class Compiler:
         else:
             self.halt_events(src, key)
 
-    def ticking_facts(self, inst: Inst) -> tuple:
-        """Tests that hold whenever leaf ``inst`` is ticked: each ancestor's
-        :attr:`~smtbt.nodes.base.NodeType.ticking` facts for the child the leaf is under (a
-        Parallel ticks only a child that is not done). Assumed at the start of the leaf's
-        control paths, they drop the paths of configurations no run reaches."""
-        out: list = []
-        child = inst
-        while child.parent is not None:
-            parent = self.insts[child.parent]
-            for name, op, k in parent.type.ticking(len(parent.children), child.index):
-                out.append((parent.vars[name], op, k))
-            child = parent
-        return tuple(out)
-
     def goal_reader_events(self, src: int, inst: Inst) -> None:
         """A condition that reads the mission's goal (nav2's GoalUpdated, GlobalUpdatedGoal):
         its answer comes from its own variables, not from a free condition value; the
@@ -270,7 +256,8 @@ class Compiler:
         from ..nodes.nav2_readers import goal_reader_outcomes
         name = inst.tree.name
         for status, tests, updates in goal_reader_outcomes(inst.goal):
-            prior = self.ticking_facts(inst) + tuple((inst.vars[v], op, k) for v, op, k in tests)
+            prior = self.instances.ticking_facts(inst) + tuple(
+                (inst.vars[v], op, k) for v, op, k in tests)
             more = tuple((inst.vars[v], k) for v, k in updates)
             event = name + ("_s" if status == SUCCESS else "_f")
             for end, path, run in self.paths(inst, status, prior, was_idle=True, more=more):
