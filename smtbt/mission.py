@@ -32,7 +32,8 @@ GOAL_READERS = ("updated", "globally_updated")   # nav2's goal conditions ([goal
 # a variable outside its domain): the tree stops there (docs/blackboard.md, "Errors")
 SCRIPT_NODES = ("Script", "ScriptCondition", "SetBlackboard", "Precondition")
 POST_ERROR = "Post_error"     # a post-condition attribute's script (_onSuccess ...) throws
-ERROR_EVENTS = tuple(n + "_error" for n in SCRIPT_NODES) + (POST_ERROR,)
+PRE_ERROR = "Pre_error"       # a pre-condition attribute's script (_skipIf ...) throws
+ERROR_EVENTS = tuple(n + "_error" for n in SCRIPT_NODES) + (POST_ERROR, PRE_ERROR)
 
 
 @dataclass(frozen=True, slots=True)

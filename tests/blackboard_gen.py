@@ -4,8 +4,10 @@
 A case is a random ``[blackboard]`` (1 to 3 variables: bool, a small int range, a string set;
 each with an ``init`` or free), the lockstep mission (``btcpp_gen.MISSION_TEXT``) with it, and a
 random tree of the BT.CPP library whose leaves are the mission's and script nodes
-(``Script``, ``ScriptCondition``, ``SetBlackboard``, ``Precondition`` decorators and the
-``_onSuccess`` / ``_onFailure`` / ``_post`` attributes on any node) with random code over the
+(``Script``, ``ScriptCondition``, ``SetBlackboard``, ``Precondition`` decorators, the
+pre-condition attributes ``_skipIf`` / ``_successIf`` / ``_failureIf`` / ``_while`` and the
+post-condition attributes ``_onSuccess`` / ``_onFailure`` / ``_post`` / ``_onHalted`` on any
+node) with random code over the
 variables:
 mostly well typed, some that throw in BT.CPP (a string into an int, a cast of 2 to bool, a
 copy between types), some that leave the declared domain (``x := x + 1`` at the top).
@@ -107,6 +109,19 @@ def _assignment(rng: random.Random, board) -> str:
     return f"{name} {rng.choice([':=', '='])} {_literal(rng, t, table)}"
 
 
+def _safe(rng: random.Random, board) -> str:
+    """An assignment BT.CPP never throws on (its own type's literal, ``+= 1`` on an int): an
+    ``_onHalted`` script. ~Tree() halts every node, running every ``_onHalted`` (haltTree's
+    visitor, bt_factory.cpp 489-504), and a throw there aborts the process."""
+    name, t, table = rng.choice(board)
+    if t == "int" and rng.random() < 0.4:
+        return f"{name} {rng.choice(['+=', '-='])} 1"
+    lit = _literal(rng, t, table)
+    if lit == "'zz'":
+        lit = repr(table["values"][0])
+    return f"{name} := {lit}"
+
+
 def random_node(rng: random.Random, kind: str, board) -> Leaf:
     if kind == "Script":
         code = "; ".join(_assignment(rng, board) for _ in range(rng.randint(1, 2)))
@@ -130,10 +145,15 @@ def _fill(t: Tree, rng: random.Random, board) -> Tree:
     else:
         out = Node(t.kind, tuple(_fill(c, rng, board) for c in t.children), t.attrs)
     if rng.random() < 0.15:      # a post-condition attribute on it
-        key = rng.choice(["_onSuccess", "_onFailure", "_post"])
-        post = ((key, _assignment(rng, board)),)
+        key = rng.choice(["_onSuccess", "_onFailure", "_post", "_onHalted", "_onHalted"])
+        post = ((key, _safe(rng, board) if key == "_onHalted" else _assignment(rng, board)),)
         out = Leaf(out.name, out.attrs + post) if isinstance(out, Leaf) else \
             Node(out.kind, out.children, out.attrs + post)
+    if rng.random() < 0.14:      # a pre-condition attribute on it
+        key = rng.choice(["_skipIf", "_successIf", "_failureIf", "_while", "_while"])
+        pre = ((key, _truth(rng, board)),)
+        out = Leaf(out.name, out.attrs + pre) if isinstance(out, Leaf) else \
+            Node(out.kind, out.children, out.attrs + pre)
     if rng.random() < 0.12:      # a Precondition decorator around it
         out = Node("Precondition", (out,), (("if", _truth(rng, board)),
                                             ("else", rng.choice(["SUCCESS", "FAILURE",

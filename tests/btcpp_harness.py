@@ -496,6 +496,9 @@ def run_tree(xml: str, actions: Models, conditions: list[str], init: dict[str, b
                     raise
                 run.ticks.append(Tick(leaves.events, "ERROR"))
                 run.error = str(err)
+                on_error = getattr(chooser, "on_error", None)
+                if on_error is not None:   # before ~Tree(), whose halts run _onHalted
+                    on_error(t)
                 break
     finally:
         leaves.closed = True    # ~Tree() halts RUNNING nodes: not part of the run

@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..nodes.base import COMPLETED, RUNNING, SKIPPED, SUCCESS, FAILURE, Return, Tick
-from ..mission import POST_ERROR
+from ..mission import POST_ERROR, PRE_ERROR
 from ..system import ACTION, CONDITION, HOLE, RESET
 from .instances import Builder, Inst
 from ..script.effects import CONDITION as CONDITION_STEP, DOMAIN, FALSE, STOPS
@@ -35,6 +35,7 @@ class Halt:
     value: Value                  # its progress value at the halt
     count: int                    # how many times the root returned before the halt
     keep_done: bool = False       # a completed status survives (its parent was not running)
+    steps: int = 0                # how many script steps the path took before the halt
 
 
 @dataclass(frozen=True)
@@ -119,6 +120,37 @@ class Run:
             if key in post:
                 self._step(post[key], POST_ERROR)
 
+    def _pre(self, inst: Inst) -> str | None:
+        """The node's pre-condition scripts before its tick (TreeNode::executeTick,
+        checkPreConditions): while the node is IDLE, ``_failureIf``, ``_successIf``,
+        ``_skipIf`` in that order, the first true one gives the status, and a false
+        ``_while`` SKIPPED; while it is RUNNING only ``_while``, whose falsity halts the node
+        (haltNode: its halt, then its ``_onHalted``) and gives SKIPPED. None: tick it."""
+        pre = inst.params["pre"]
+        if self._idle(inst):
+            for key, status in (("_failureIf", FAILURE), ("_successIf", SUCCESS),
+                                ("_skipIf", SKIPPED), ("_while", None)):
+                if key in pre:
+                    truth = self._step(pre[key], PRE_ERROR)
+                    if truth and status is not None:
+                        return status
+                    if not truth and status is None:
+                        return SKIPPED
+            return None
+        if "_while" in pre and not self._step(pre["_while"], PRE_ERROR):
+            self._halt(inst.id, own=True)
+            return SKIPPED
+        return None
+
+    def _idle(self, inst: Inst) -> bool:
+        """Is the node's status IDLE before its tick (else RUNNING)? A mission condition and
+        a script node always are; an action while its progress is 0."""
+        if inst.kind == ACTION:
+            return self.path.test(inst.vars["progress"], "==", 0)
+        if "running" in inst.vars:
+            return self.path.test(inst.vars["running"], "==", 0)
+        return True
+
     def halt_child(self, i: int) -> None:
         self._halt(self.node.children[i])
 
@@ -139,11 +171,15 @@ class Run:
         return self.c.insts[self.node.children[i]].can_skip
 
     # -- halting --------------------------------------------------------------------------
-    def _halt(self, k: int) -> None:
+    def _halt(self, k: int, own: bool = False) -> None:
         """BT.CPP's haltChild: running actions below get onHalted; members are reset.
 
         What a halted action keeps is decided on the state before the halt (its parent's
-        members are reset by the same halt), then everything is reset in one pass.
+        members are reset by the same halt), then everything is reset in one pass. The
+        ``_onHalted`` scripts below run in BT.CPP's order (``haltNode``: the node's halt(),
+        its children's first, then its own script), each only where its node is RUNNING
+        (``haltChild`` halts only a running child; ``own``: a false ``_while`` halts the
+        running node itself).
         """
         self.flow.append((k, RESET))
         plan, resets = self.c.halt_plan(k)
@@ -155,15 +191,30 @@ class Run:
         resets = [(var, init) for var, init, gate in resets if all(open_[g] for g in gate)]
         keep = {inst.id: inst.keeps_status and self._parent_idle(inst) for inst in actions}
         now, path = self.path.now, self.path
-        for inst in actions:
+        scripted = self.c.halt_scripts(k)
+        order = [inst for inst, gate in scripted if all(open_[g] for g in gate)] \
+            if scripted else actions
+        for inst in order:
+            if inst.kind != ACTION:        # a node with _onHalted: if it is running
+                # (a leaf of the library without a status variable never runs: a script)
+                if inst.id == k and own or "running" in inst.vars and \
+                        self.path.test(inst.vars["running"], "==", 1):
+                    self._step(inst.params["post"]["_onHalted"], POST_ERROR)
+                continue
             var = inst.vars["progress"]
+            value = now.get(var, ("+", 0))
             if inst.id not in self.halted:
                 self.halted.add(inst.id)
-                value = now.get(var, ("+", 0))
                 self.held[var] = value
-                self.halts.append(Halt(inst.id, value, self.count, keep[inst.id]))
+                self.halts.append(Halt(inst.id, value, self.count, keep[inst.id],
+                                       len(path.steps)))
+            halted = inst.params.get("post", {}).get("_onHalted")
+            if halted is not None and self.path.test(var, ">=", 1, value) \
+                    and self.path.test(var, "<=", inst.bound, value):
+                self._step(halted, POST_ERROR)  # after its onHalted: the halt event first
+        for inst in actions:
             if not keep[inst.id]:
-                path.set(var, 0)
+                path.set(inst.vars["progress"], 0)
         for var, init in resets:
             path.set(var, init)
 
@@ -211,6 +262,12 @@ class Run:
                 and child.type.category != "leaf":
             idle = self.path.test(child.vars["running"], "==", 0)
             self.path.set(parent.vars["was_idle"], 1 if idle else 0)
+        if "pre" in child.params:
+            if child.kind != "" or child.type.category == "leaf":
+                self.leaf_was_idle[k] = self._idle(child)
+            got = self._pre(child)
+            if got is not None:
+                return "status", got
         if child.kind in (CONDITION, HOLE):
             return "emit", k
         if child.kind == ACTION:
@@ -239,7 +296,21 @@ class Run:
                 self._post(start, status)
             return self._run(start, status)
         except Stopped as e:
+            self._settle()
             return End(None, self.count, error=e.event, domain=e.domain)
+
+    def _settle(self) -> None:
+        """A stop inside a halt (an ``_onHalted`` script) may leave a node's member midway
+        (a Fallback's index past its last child before its reset): the run stops there, and
+        a member out of its range keeps its old value in the stopped state."""
+        path = self.path
+        for var, (kind, k) in list(path.now.items()):
+            starts = path.start_values(var)
+            if not starts:
+                continue
+            lo, hi = (k, k) if kind == "=" else (starts[0][0] + k, starts[-1][1] + k)
+            if lo < 0 or hi >= path.sizes[var]:
+                del path.now[var]
 
     def _run(self, start: Inst | None, status: str | None) -> End:
         insts = self.c.insts
@@ -250,6 +321,10 @@ class Run:
             self.emitted_in_tick = False
         while True:
             if act is None and node is None:      # a tick begins at the root
+                got = self._pre(root) if "pre" in root.params else None
+                if got is not None:
+                    node, act = root, Return(got)
+                    continue
                 if root.kind:
                     return End(root.id, self.count)
                 if root.type.category == "leaf":

@@ -18,7 +18,7 @@ from ..nodes.base import NodeType
 from ..system import ACTION, CONDITION, HOLE, StateVar
 from ..tree import Hole, Leaf, Node, Tree
 from .paper import unknown_leaf
-from .scripts import ATTRS, KINDS, POST, prepare, prepare_post
+from .scripts import ATTRS, KINDS, POST, prepare, prepare_post, prepare_pre
 
 # attributes that change what a node does and are not modelled: refused, never ignored
 PRE_POST = ("_skipIf", "_successIf", "_failureIf", "_while", "_onSuccess", "_onFailure",
@@ -76,6 +76,7 @@ class Builder:
         self._plans: dict[int, tuple[list[tuple[Inst, tuple[int, ...]]],
                                      list[tuple[int, int, tuple[int, ...]]]]] = {}
         self.blackboard: dict[str, int] = {}  # declared variable -> variable index
+        self._scripts: dict[int, list | None] = {}
         self._walk(tree)
         self._declare()
         for d in mission.blackboard or ():
@@ -107,6 +108,34 @@ class Builder:
             plan = self._plans[k] = (actions, resets)
         return plan
 
+    def halt_scripts(self, k: int) -> list[tuple[Inst, tuple[int, ...]]] | None:
+        """Where the subtree of ``k`` has ``_onHalted`` scripts: its action instances and the
+        other nodes with ``_onHalted``, in the order BT.CPP's halt reaches them (post-order:
+        ``haltNode`` halts the children before it runs the node's script), with their gates
+        (as :meth:`halt_plan`'s); None where it has none."""
+        got = self._scripts.get(k, 0)
+        if got == 0:
+            out: list[tuple[Inst, tuple[int, ...]]] = []
+            any_script = False
+
+            def walk(i: int, gate: tuple[int, ...]) -> None:
+                nonlocal any_script
+                inst = self.insts[i]
+                halted = "_onHalted" in inst.params.get("post", {})
+                any_script = any_script or halted
+                if inst.kind == ACTION:
+                    out.append((inst, gate))
+                    return
+                detaches = inst.type is not None and inst.type.detaches
+                below = gate + (inst.vars["running"],) if detaches else gate
+                for c in inst.children:
+                    walk(c, below)
+                if halted:
+                    out.append((inst, gate))
+            walk(k, ())
+            got = self._scripts[k] = out if any_script else None
+        return got
+
     def fail(self, message: str, t: Tree) -> CompileError:
         return CompileError(message, **where(t, self.source))
 
@@ -127,13 +156,10 @@ class Builder:
             attrs = t.attrs
             inst.name = dict(attrs).get("name")
             for key, value in attrs:
-                if key in POST and self.mission.blackboard is not None:
-                    continue       # modelled (the node's "post" steps, below)
-                if key in PRE_POST:
+                if key in PRE_POST and self.mission.blackboard is None:
                     raise self.fail(f"attribute {key}={value!r}: pre- and post-condition scripts "
-                                    f"are not modelled (remove it, or model its effect in the "
-                                    f"tree; with a [blackboard], _onSuccess, _onFailure and "
-                                    f"_post are)", t)
+                                    f"are modelled only with a [blackboard] in the mission "
+                                    f"(declare the variables they use, or remove it)", t)
             if isinstance(t, Leaf):
                 inst.leaf_no = leaf_no
                 leaf_no += 1
@@ -167,14 +193,19 @@ class Builder:
             inst.children.sort(key=lambda c: self.insts[c].index)
 
     def _post(self, inst: Inst, t: Tree) -> None:
-        """A node's post-condition steps (with a [blackboard]); they are not unmodelled."""
+        """A node's pre- and post-condition steps (with a [blackboard]); they are not
+        unmodelled."""
         if self.mission.blackboard is None:
             return
         post = prepare_post(self.mission, t, self.source)
+        pre = prepare_pre(self.mission, t, self.source)
         if post:
             inst.params["post"] = post
+        if pre:
+            inst.params["pre"] = pre
+        if post or pre:
             label = t.kind if isinstance(t, Node) else t.name
-            drop = {f"{label}.{k}={v}" for k, v in t.attrs if k in POST}
+            drop = {f"{label}.{k}={v}" for k, v in t.attrs if k in PRE_POST}
             self.unmodelled[:] = [u for u in self.unmodelled if u not in drop]
 
     def _unknown(self, kind: str) -> str:
@@ -198,7 +229,7 @@ class Builder:
             else:
                 out[port.name] = port.default
         label = t.kind if isinstance(t, Node) else t.name
-        modelled = POST if self.mission.blackboard is not None else ()
+        modelled = PRE_POST if self.mission.blackboard is not None else ()
         for key, value in t.attrs:
             if key not in known and key not in LABELS and key not in modelled:
                 if ntype.category == "leaf" or isinstance(t, Leaf) or ntype.open_ports:
@@ -244,9 +275,17 @@ class Builder:
                 if problem:
                     raise self.fail(problem, inst.tree)
                 inst.can_skip = inst.type.can_skip(inst.params, kids)
+            inst.can_skip = inst.can_skip or pre_skips(inst)
         for inst in self.insts:
             parent = self.insts[inst.parent] if inst.parent is not None else None
             ptype = parent.type if parent else None
+            if "pre" in inst.params and ptype is not None and ptype.keeps_child_status(
+                    len(parent.children), inst.index):
+                raise self.fail(f"{', '.join(inst.params['pre'])} on a child that "
+                                f"{ptype.name} ticks again before resetting it: BT.CPP skips "
+                                f"the pre-condition of a completed node, and smtbt does not "
+                                f"model that status yet (move the attribute to the "
+                                f"{ptype.name})", inst.tree)
             if inst.kind == ACTION:
                 # only an asynchronous action (BT.CPP's StatefulActionNode, nav2's
                 # BtActionNode) keeps a completed status when ticked again; a synchronous one
@@ -265,7 +304,11 @@ class Builder:
                 for v in inst.type.variables(len(inst.children), inst.params, kids):
                     inst.vars[v.name] = self._var(f"{inst.label}.{v.name}", v.size, v.init,
                                                   v.kept_on_halt, v.status, v.goal, v.path)
-                if ptype is not None and ptype.uses_prev_status and inst.type.category != "leaf":
+                scripted = "pre" in inst.params or "_onHalted" in inst.params.get("post", {})
+                if inst.type.category != "leaf" and "running" not in inst.vars and (
+                        scripted or ptype is not None and ptype.uses_prev_status):
+                    # its status (RUNNING or not): a parent's "was idle", a pre-condition's
+                    # "only when IDLE", _onHalted's "only when halted while RUNNING"
                     inst.vars["running"] = self._var(f"{inst.label}.running", 2, status=True)
                 if inst.type.uses_prev_status and any(
                         self.insts[c].type is not None and self.insts[c].type.category != "leaf"
@@ -282,3 +325,9 @@ class Builder:
         if path:
             self.path.append(len(self.vars) - 1)
         return len(self.vars) - 1
+
+
+def pre_skips(inst: Inst) -> bool:
+    """May the node's pre-conditions make it return SKIPPED (``_skipIf``, ``_while``)?"""
+    pre = inst.params.get("pre", {})
+    return "_skipIf" in pre or "_while" in pre

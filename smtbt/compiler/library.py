@@ -262,12 +262,34 @@ class Compiler:
                 self.emit(src, event, status, Guard(), ((name, status == SUCCESS),), path, run,
                           end)
 
-    def effect_of(self, path: Path, run: Run):
-        """The path's script steps as one effect (None: it ran no modelled script node)."""
+    def effect_of(self, path: Path, run: Run, upto: int | None = None):
+        """The path's script steps as one effect (None: it ran no modelled script node);
+        its updates those of the first ``upto`` steps (None: all)."""
         steps = path.script_steps()
         if not steps:
             return None
-        return effect(self.mission, steps, tuple(run.used), self.instances.blackboard)
+        return effect(self.mission, steps, tuple(run.used), self.instances.blackboard, upto)
+
+    def _tail(self, path: Path, run: Run, j: int) -> tuple:
+        """The steps the path takes after its ``j``-th halt, for the halt locations' keys:
+        (steps, where each later halt falls among them, the variables named); () if none.
+        A halt event sees the blackboard of its moment, so the steps after it belong to
+        the halt transitions (:meth:`halt_events`)."""
+        steps = path.script_steps()
+        at = run.halts[j].steps
+        if at >= len(steps):
+            return ()
+        return (steps[at:], tuple(max(0, h.steps - at) for h in run.halts),
+                tuple(dict.fromkeys(run.used)))
+
+    def _tail_effect(self, tail: tuple, lo: int, hi: int | None):
+        """The effect of steps ``lo:hi`` of a halt location's tail (None: none)."""
+        if not tail or lo >= len(tail[0]):
+            return None
+        steps = tail[0][lo:hi]
+        if not steps:
+            return None
+        return effect(self.mission, steps, tail[2], self.instances.blackboard)
 
     def _target(self, end: End, prev_count: int) -> int:
         if end.error is not None:
@@ -302,10 +324,12 @@ class Compiler:
             if extra is None:
                 continue
             ts = h.count > 0
+            tail = self._tail(path, run, j)
             target = self.location(("halt", halts, j, end.leaf, end.count, end.root,
-                                    (end.error, end.domain), ts))
+                                    (end.error, end.domain), ts, tail))
             self._add(src, event, status, guard, sets, base_tests + extra[0],
-                      _merge(updates, extra[1]), target, ts, tuple(run.flow), eff)
+                      _merge(updates, extra[1]), target, ts, tuple(run.flow),
+                      self.effect_of(path, run, h.steps) if tail else eff)
         tests = []
         for h in run.halts:
             e = self.insts[h.inst]
@@ -318,7 +342,7 @@ class Compiler:
                       tuple(run.flow), eff)
 
     def halt_events(self, src: int, key: tuple) -> None:
-        _, halts, j, leaf, end_count, root, error, _ts = key
+        _, halts, j, leaf, end_count, root, error, _ts, tail = key
         inst = self.insts[halts[j][0]]
         var = inst.vars["progress"]
         base = ((var, "=", 0),)
@@ -335,7 +359,12 @@ class Compiler:
                 e = self.insts[halts[k][0]]
                 tests += [(e.vars["progress"], ">=", 1), (e.vars["progress"], "<=", e.bound)]
                 ts = halts[k][1] > halts[j][1]
-                target = self.location(("halt", halts, k, leaf, end_count, root, error, ts))
+                cut = tail[1][k] if tail else 0
+                rest = () if not tail or cut >= len(tail[0]) else \
+                    (tail[0][cut:], tuple(max(0, m - cut) for m in tail[1]), tail[2])
+                script = self._tail_effect(tail, 0, cut)
+                target = self.location(("halt", halts, k, leaf, end_count, root, error, ts,
+                                        rest))
             else:
                 # none after j is running: on to the next leaf (or idle)
                 for m in range(j + 1, len(halts)):
@@ -344,11 +373,13 @@ class Compiler:
                     if e.keeps_status and not halts[m][2]:
                         resets.append((e.vars["progress"], "=", 0))
                 target = self._target(End(leaf, end_count, root, *error), halts[j][1])
+                script = self._tail_effect(tail, 0, None)
             tests = simplify(tests, self.sizes)
             if tests is None:
                 continue
             self._add(src, event, HALTED, Guard(tests=tuple(tests)), (),
-                      (), base + tuple(resets), target, self.locations[target].tick_start)
+                      (), base + tuple(resets), target, self.locations[target].tick_start,
+                      (), script)
 
     def _add(self, src: int, event: str, status: str, guard: Guard, sets: tuple[Lit, ...],
              tests: tuple, updates: tuple, target: int, ends: bool, flow: tuple = (),

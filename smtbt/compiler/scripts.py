@@ -81,21 +81,33 @@ def prepare(mission: Mission, t: Leaf | Node,
 
 
 # the post-condition attributes (tree_node.cpp, checkPostConditions): run after the node's
-# tick returned SUCCESS (``_onSuccess``) or FAILURE (``_onFailure``), then ``_post``
-POST = ("_onSuccess", "_onFailure", "_post")
+# tick returned SUCCESS (``_onSuccess``) or FAILURE (``_onFailure``), then ``_post``;
+# ``_onHalted`` after its halt() (haltNode)
+POST = ("_onSuccess", "_onFailure", "_post", "_onHalted")
+# the pre-condition attributes, in BT.CPP's order of evaluation (tree_node.h, PreCond)
+PRE = ("_failureIf", "_successIf", "_skipIf", "_while")
 
 
 def prepare_post(mission: Mission, t: Leaf | Node, source: str | None) -> dict[str, tuple]:
     """The steps of a node's post-condition attributes (an empty script is none)."""
     where = _where(t, source)
-    return {key: _code(mission, SCRIPT, t.attr(key), where) for key in POST
-            if t.attr(key)}
+    # an empty attribute is parsed, and refused ("Empty Script", bt_factory.cpp 300-314)
+    return {key: _code(mission, SCRIPT, t.attr(key), where, attribute=True) for key in POST
+            if t.attr(key) is not None}
 
 
-def _code(mission: Mission, kind: str, code: str, where: dict):
+def prepare_pre(mission: Mission, t: Leaf | Node, source: str | None) -> dict[str, tuple]:
+    """The condition steps of a node's pre-condition attributes (``cast<bool>`` of the value,
+    as a ScriptCondition's); an empty one is refused as BT.CPP refuses it."""
+    where = _where(t, source)
+    return {key: _code(mission, CONDITION, t.attr(key), where, attribute=True) for key in PRE
+            if t.attr(key) is not None}
+
+
+def _code(mission: Mission, kind: str, code: str, where: dict, attribute: bool = False):
     names_enum = enums(mission.blackboard or ())
     declared = {d.name for d in mission.blackboard or ()}
-    if code == "":
+    if code == "" and not attribute:      # a node's cached empty script is never parsed
         return kind, None, (), ((OK,) if kind == SCRIPT else (ERROR,))
     script = parse_script(code, **where)
     used = []
@@ -118,9 +130,10 @@ def _code(mission: Mission, kind: str, code: str, where: dict):
 
 
 def effect(mission: Mission, steps: tuple[Step, ...], used: tuple[str, ...],
-           index: dict[str, int]) -> Effect:
-    """The effect of a path's steps over the variables they name."""
+           index: dict[str, int], upto: int | None = None) -> Effect:
+    """The effect of a path's steps over the variables they name (updates: of the first
+    ``upto`` steps, None: all)."""
     decl = {d.name: d for d in mission.blackboard or ()}
     names = tuple(dict.fromkeys(used))
     return Effect(steps, tuple((n, index[n], decl[n]) for n in names),
-                  tuple(sorted(enums(mission.blackboard or ()).items())))
+                  tuple(sorted(enums(mission.blackboard or ()).items())), upto)

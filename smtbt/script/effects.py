@@ -103,6 +103,10 @@ class Effect:
     steps: tuple[Step, ...]
     vars: tuple[tuple[str, int, Declared], ...]
     enums: tuple[tuple[str, int], ...] = ()
+    # the updates are what the first ``upto`` steps leave (None: all of them); the guard is
+    # every step's. A transition into a halt takes the steps before the halt; the halt
+    # event's transition the rest (the halt event sees the values of its moment)
+    upto: Optional[int] = None
     _cache: dict = field(default_factory=dict, compare=False, hash=False, repr=False)
 
     @property
@@ -130,7 +134,11 @@ class Effect:
         bb = {name: d.entry(v) for (name, _, d), v in zip(self.vars, key)}
         enums = dict(self.enums)
         message = None
-        for kind, payload, want in self.steps:
+        upto = len(self.steps) if self.upto is None else self.upto
+        kept = None                 # the blackboard after the first ``upto`` steps
+        for n, (kind, payload, want) in enumerate(self.steps):
+            if n == upto:
+                kept = bb
             got, bb, message = outcome_of(kind, payload, bb, enums)
             if got != ERROR:
                 bad = [name for name, _, d in self.vars if d.index(bb[name].value) is None]
@@ -142,6 +150,7 @@ class Effect:
                 return None, None
             if got in STOPS:
                 break
+        bb = kept if kept is not None else bb
         out = []
         for (name, i, d), old in zip(self.vars, key):
             new = d.index(bb[name].value)

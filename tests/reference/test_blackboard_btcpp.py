@@ -93,6 +93,10 @@ class Snapshots(RandomChooser):
         self.at_ends.append(_read(self.bb, self.board))
         self.at_events.append([])
 
+    def on_error(self, tick):
+        """The blackboard after the exception, before ~Tree() halts (and runs _onHalted)."""
+        self.at_error = _read(self.bb, self.board)
+
 
 def observed(run, snaps: Snapshots, bb, board):
     """(events, ends, blackboard snapshots) of a BT.CPP run, labelled as the system labels it."""
@@ -103,7 +107,7 @@ def observed(run, snaps: Snapshots, bb, board):
         if tick.status == "ERROR":
             events += names + [frozenset(ERROR_EVENTS)]
             ends += [False] * (len(names) + 1)
-            values += at + [_read(bb, board)]
+            values += at + [snaps.at_error]
             break
         if not names:
             names, at = ["idle"], [snaps.at_ends[i]]

@@ -106,7 +106,10 @@ class _Steps:
         domain indices of width W (a value outside the domain keeps its old index)."""
         guard = []
         index = dict(self.start_index)
-        for kind, payload, want in self.effect.steps:
+        kept = None                 # the indices after the first ``upto`` steps
+        for n, (kind, payload, want) in enumerate(self.effect.steps):
+            if n == self.effect.upto:
+                kept = dict(index)
             if payload is None:
                 raise Refused('code=""')
             before = dict(self.env)
@@ -130,7 +133,7 @@ class _Steps:
                 guard.append(z3.And(ok))
             if want in (ERROR, DOMAIN):
                 break
-        return z3.And(guard), index
+        return z3.And(guard), kept if kept is not None else index
 
     def _outside(self, name: str) -> z3.BoolRef:
         lo, hi = self._range(self.decl[name])
