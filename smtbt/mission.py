@@ -30,7 +30,7 @@ MAX_RUNNING_BOUND = 15
 GOAL_READERS = ("updated", "globally_updated")   # nav2's goal conditions ([goal] table)
 # btcpp with a [blackboard]: the terminal event of a script node whose tick throws (or leaves
 # a variable outside its domain): the tree stops there (docs/blackboard.md, "Errors")
-SCRIPT_NODES = ("Script", "ScriptCondition", "SetBlackboard", "Precondition")
+SCRIPT_NODES = ("Script", "ScriptCondition", "SetBlackboard", "Precondition", "UnsetBlackboard")
 POST_ERROR = "Post_error"     # a post-condition attribute's script (_onSuccess ...) throws
 PRE_ERROR = "Pre_error"       # a pre-condition attribute's script (_skipIf ...) throws
 ERROR_EVENTS = tuple(n + "_error" for n in SCRIPT_NODES) + (POST_ERROR, PRE_ERROR)

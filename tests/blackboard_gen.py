@@ -22,7 +22,10 @@ from smtbt.mission_loader import parse_mission
 from smtbt.tree import Leaf, Node, Tree
 
 STRINGS = ["a", "b", "kitchen"]
-PLACEHOLDERS = {"_S": "Script", "_C": "ScriptCondition", "_B": "SetBlackboard"}
+PLACEHOLDERS = {"_S": "Script", "_C": "ScriptCondition", "_B": "SetBlackboard",
+                "_U": "UnsetBlackboard"}
+# a Switch's cases: values of the string variables, and strings that match none of them
+CASES = STRINGS + ["zz", " a", "5", "kitchen "]
 
 
 def random_board(rng: random.Random) -> list[tuple[str, str, dict]]:
@@ -109,17 +112,17 @@ def _assignment(rng: random.Random, board) -> str:
     return f"{name} {rng.choice([':=', '='])} {_literal(rng, t, table)}"
 
 
-def _safe(rng: random.Random, board) -> str:
-    """An assignment BT.CPP never throws on (its own type's literal, ``+= 1`` on an int): an
-    ``_onHalted`` script. ~Tree() halts every node, running every ``_onHalted`` (haltTree's
-    visitor, bt_factory.cpp 489-504), and a throw there aborts the process."""
-    name, t, table = rng.choice(board)
-    if t == "int" and rng.random() < 0.4:
-        return f"{name} {rng.choice(['+=', '-='])} 1"
-    lit = _literal(rng, t, table)
-    if lit == "'zz'":
-        lit = repr(table["values"][0])
-    return f"{name} := {lit}"
+def _safe(rng: random.Random, board) -> str | None:
+    """An assignment BT.CPP never throws on, for an ``_onHalted`` script: ``:=`` of a literal
+    into a bool or int variable (``:=`` creates an erased entry again; a string entry that
+    SetBlackboard emptied refuses a string). ~Tree() halts every node, running every
+    ``_onHalted`` (haltTree's visitor, bt_factory.cpp 489-504), and a throw there aborts the
+    process. None: the board has only strings."""
+    numbers = [(name, t, table) for name, t, table in board if t != "string"]
+    if not numbers:
+        return None
+    name, t, table = rng.choice(numbers)
+    return f"{name} := {_literal(rng, t, table)}"
 
 
 def random_node(rng: random.Random, kind: str, board) -> Leaf:
@@ -128,6 +131,8 @@ def random_node(rng: random.Random, kind: str, board) -> Leaf:
         return Leaf("Script", (("code", code),))
     if kind == "ScriptCondition":
         return Leaf("ScriptCondition", (("code", _truth(rng, board)),))
+    if kind == "UnsetBlackboard":
+        return Leaf("UnsetBlackboard", (("key", rng.choice(board)[0]),))
     name, t, table = rng.choice(board)
     if rng.random() < 0.25:
         value = "{" + rng.choice(board)[0] + "}"
@@ -138,15 +143,36 @@ def random_node(rng: random.Random, kind: str, board) -> Leaf:
     return Leaf("SetBlackboard", (("value", value), ("output_key", name)))
 
 
+def _switch(rng: random.Random, children: tuple, board) -> Node:
+    """A SwitchN over a string variable (else a literal variable) with the children, padded
+    with mission leaves to N + 1 (N from 2 to 6); each case a value, a near miss or absent."""
+    kids = list(children)
+    while len(kids) < 3:
+        kids.append(Leaf(rng.choice(MISSION_LEAVES)))
+    strings = [name for name, t, _ in board if t == "string"]
+    var = "{" + rng.choice(strings) + "}" if strings and rng.random() < 0.9 else \
+        rng.choice(CASES)
+    attrs = [("variable", var)]
+    for i in range(1, len(kids)):
+        if rng.random() < 0.9:
+            attrs.append((f"case_{i}", rng.choice(CASES)))
+    return Node(f"Switch{len(kids) - 1}", tuple(kids), tuple(attrs))
+
+
 def _fill(t: Tree, rng: random.Random, board) -> Tree:
     if isinstance(t, Leaf):
         out: Tree = random_node(rng, PLACEHOLDERS[t.name], board) \
             if t.name in PLACEHOLDERS else t
     else:
-        out = Node(t.kind, tuple(_fill(c, rng, board) for c in t.children), t.attrs)
+        kids = tuple(_fill(c, rng, board) for c in t.children)
+        out = _switch(rng, kids, board) if rng.random() < 0.15 and len(kids) < 7 and \
+            t.kind not in ("IfThenElse", "WhileDoElse") else Node(t.kind, kids, t.attrs)
     if rng.random() < 0.15:      # a post-condition attribute on it
         key = rng.choice(["_onSuccess", "_onFailure", "_post", "_onHalted", "_onHalted"])
-        post = ((key, _safe(rng, board) if key == "_onHalted" else _assignment(rng, board)),)
+        code = _safe(rng, board) if key == "_onHalted" else None
+        if code is None:
+            key, code = key.replace("_onHalted", "_post"), _assignment(rng, board)
+        post = ((key, code),)
         out = Leaf(out.name, out.attrs + post) if isinstance(out, Leaf) else \
             Node(out.kind, out.children, out.attrs + post)
     if rng.random() < 0.14:      # a pre-condition attribute on it
@@ -166,7 +192,7 @@ def random_case(seed: int):
     rng = random.Random(seed)
     board = random_board(rng)
     mission = parse_mission(mission_text(board), "blackboard.toml")
-    pool = MISSION_LEAVES + ["AlwaysSuccess"] + list(PLACEHOLDERS) * 2
+    pool = MISSION_LEAVES + ["AlwaysSuccess"] + ["_S", "_C", "_B"] * 2 + ["_U"]
     tree = _fill(random_tree(rng, rng.randint(1, 3), pool), rng, board)
     return board, mission, tree
 

@@ -95,8 +95,16 @@ class Run:
     def choose(self, what: str) -> bool:
         return self.path.fork(2) == 0
 
-    def script(self, kind: str) -> bool:
-        """A script node's step (:mod:`.scripts`); not modelled without a [blackboard]."""
+    def script(self, kind: str, which: int | None = None) -> bool:
+        """A script node's step (:mod:`.scripts`); not modelled without a [blackboard].
+        ``which``: a Switch's case (True / False where the compiler decided it)."""
+        if which is not None:
+            case = self.node.params["cases"][which]
+            if isinstance(case, bool):
+                return case
+            if case is None:                     # no [blackboard]: the environment's choice
+                return self.path.fork(2) == 0
+            return self._step(case, "Switch_error")
         step = self.node.params.get("step")
         if step is None:
             return self.path.fork(2) == 0 if kind == CONDITION_STEP else True

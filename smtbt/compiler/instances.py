@@ -18,7 +18,9 @@ from ..nodes.base import NodeType
 from ..system import ACTION, CONDITION, HOLE, StateVar
 from ..tree import Hole, Leaf, Node, Tree
 from .paper import unknown_leaf
-from .scripts import ATTRS, KINDS, POST, prepare, prepare_post, prepare_pre
+from .scripts import ATTRS, KINDS, POST, prepare, prepare_post, prepare_pre, switch_cases
+
+SWITCHES = {f"Switch{n}": n for n in range(2, 7)}
 
 # attributes that change what a node does and are not modelled: refused, never ignored
 PRE_POST = ("_skipIf", "_successIf", "_failureIf", "_while", "_onSuccess", "_onFailure",
@@ -179,6 +181,9 @@ class Builder:
                 inst.params = self._params(ntype, t)
                 if self.mission.blackboard is not None and ntype.name in KINDS:
                     inst.params["step"] = prepare(self.mission, t, self.source)
+                if ntype.name in SWITCHES:
+                    inst.params["cases"] = switch_cases(self.mission, t, inst.params,
+                                                        SWITCHES[ntype.name], self.source)
                 self._post(inst, t)
                 n = len(t.children)
                 if n < ntype.min_children or (ntype.max_children is not None

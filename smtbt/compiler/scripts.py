@@ -15,15 +15,17 @@ from ..script import ast as A
 from ..script import parse_script
 from ..script.domains import enums
 from ..script.ranges import possible
-from ..script.effects import CONDITION, DOMAIN, ERROR, OK, OUTCOMES, SCRIPT, SET, Effect, Step
+from ..script.effects import (CONDITION, DOMAIN, ERROR, FALSE, MATCH, OK, OUTCOMES, SCRIPT, SET,
+                              TRUE, UNSET, Effect, Step)
+from ..script.values import switch_equal
 from ..tree import Leaf, Node
 
 KINDS = {"Script": SCRIPT, "ScriptCondition": CONDITION, "SetBlackboard": SET,
-         "Precondition": CONDITION}
+         "Precondition": CONDITION, "UnsetBlackboard": UNSET}
 # the attribute holding a node's script (SetBlackboard: its two ports)
 ATTRS = {"Script": ("code",), "ScriptCondition": ("code",), "SetBlackboard": ("value",
                                                                              "output_key"),
-         "Precondition": ("if",)}
+         "Precondition": ("if",), "UnsetBlackboard": ("key",)}
 
 
 def _where(t: Leaf | Node, source: str | None) -> dict:
@@ -51,6 +53,17 @@ def prepare(mission: Mission, t: Leaf | Node,
     where = _where(t, source)
     declared = {d.name for d in mission.blackboard or ()}
     names_enum = enums(mission.blackboard or ())
+    if kind == UNSET:
+        key = t.attr("key")
+        if key is None:
+            raise CompileError("UnsetBlackboard needs the attribute 'key'", **where)
+        if key.startswith("{") or key.lstrip("@") not in declared:
+            raise CompileError(f"UnsetBlackboard key={key!r}: not a variable the mission's "
+                               f"[blackboard] declares (a {{key}} key, naming the entry "
+                               f"through another, is not modelled)", **where)
+        # the entry is erased: this slice has no "unset" value, so the run leaves the
+        # declared domain there (docs/blackboard.md, "Errors and stops")
+        return kind, key.lstrip("@"), (key.lstrip("@"),), (DOMAIN,)
     if kind == SET:
         value, key = t.attr("value"), t.attr("output_key")
         if value is None or key is None:
@@ -127,6 +140,45 @@ def _code(mission: Mission, kind: str, code: str, where: dict, attribute: bool =
     decl = {d.name: d for d in mission.blackboard or ()}
     outcomes = possible(kind, script, decl, names_enum, outcomes)
     return kind, script, tuple(dict.fromkeys(used)), outcomes
+
+
+def switch_cases(mission: Mission, t: Node, params: dict, cases: int,
+                 source: str | None) -> list:
+    """Per case of a ``SwitchN``: True / False where the compiler decides it (a literal
+    variable, an absent case, a case no value of the variable matches), else a match step
+    over the variable (None without a [blackboard]: the environment's choice)."""
+    where = _where(t, source)
+    var = params["variable"]
+    texts = [params[f"case_{i}"] for i in range(1, cases + 1)]
+    for i, c in enumerate(texts, start=1):
+        if isinstance(c, str) and c.startswith("{") and c.endswith("}"):
+            raise CompileError(f"{t.kind} case_{i}={c!r}: a case read from the blackboard is "
+                               f"not modelled yet (write the case's value)", **where)
+    names_enum = enums(mission.blackboard or ())
+    if not (var.startswith("{") and var.endswith("}")):
+        return [c != () and switch_equal(var, c, names_enum) for c in texts]
+    if mission.blackboard is None:
+        return [False if c == () else None for c in texts]
+    key = var[1:-1].lstrip("@")
+    d = mission.variable(key)
+    if d is None:
+        raise CompileError(f"{t.kind} variable={var!r}: {key!r} is not a variable the "
+                           f"mission's [blackboard] declares (declare it, e.g. {key} = "
+                           f"{{ type = \"string\", values = [...] }})", **where)
+    if d.type != "string":
+        raise CompileError(f"{t.kind} variable={var!r}: {key} is a {d.type} variable; its "
+                           f"port is a std::string, and BT.CPP refuses to create the tree on "
+                           f"an entry of another type (declare {key} a string variable)",
+                           **where)
+    out: list = []
+    for c in texts:
+        values = () if c == () else tuple(v for v in d.values
+                                          if switch_equal(v, c, names_enum))
+        if not values or len(values) == d.size:
+            out.append(bool(values))
+        else:
+            out.append((MATCH, (key, values), (key,), (TRUE, FALSE)))
+    return out
 
 
 def effect(mission: Mission, steps: tuple[Step, ...], used: tuple[str, ...],

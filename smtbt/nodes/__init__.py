@@ -19,11 +19,13 @@ from .controls import CONTROLS
 from .decorators import DECORATORS
 from .leaves import LEAVES
 from .nav2 import NAV2
+from .switch import SWITCHES
 
 __all__ = ["LIBRARY", "PAPER_KINDS", "lookup", "parse_port", "register", "registered", "NodeType",
            "PyTrees", "Generate", "Without"]
 
-LIBRARY: dict[str, NodeType] = {t.name: t for t in CONTROLS + DECORATORS + LEAVES + NAV2}
+LIBRARY: dict[str, NodeType] = {t.name: t for t in CONTROLS + SWITCHES + DECORATORS + LEAVES
+                                 + NAV2}
 PAPER_KINDS = {SEQUENCE: "ReactiveSequence", FALLBACK: "ReactiveFallback"}
 
 
@@ -72,6 +74,8 @@ def parse_port(port: Port, text: str) -> object:
             raise ValueError(f"{port.name}={text!r}: must name a blackboard entry, "
                              f"like {port.name}=\"{{{port.name}}}\"")
         return t
+    if port.type == "text":                # a literal or an entry, read as written
+        return text
     if is_entry:
         raise ValueError(f"{port.name}={text!r}: a blackboard entry; smtbt needs the value "
                          f"written in the tree")

@@ -68,8 +68,9 @@ class Var:
 
 @dataclass(frozen=True, slots=True)
 class Port:
-    """An attribute a node reads: its type (``int``/``bool``/``str``, or ``key``: the name of a
-    blackboard entry the node keeps its state in) and default."""
+    """An attribute a node reads: its type (``int``/``bool``/``str``, ``key``: the name of a
+    blackboard entry the node keeps its state in, ``text``: a literal or a ``{key}`` entry,
+    kept as written) and default."""
 
     name: str
     type: str
@@ -90,8 +91,9 @@ class Ctx(Protocol):
     def add(self, var: str, delta: int) -> None: ...
     def choose(self, what: str) -> bool: ...         # the environment decides (time, a script)
     # a script node's step (kind: "script" | "condition" | "set", smtbt.script.effects): its
-    # truth (a condition's), True otherwise; an error outcome stops the tree (never returns)
-    def script(self, kind: str) -> bool: ...
+    # truth (a condition's), True otherwise; an error outcome stops the tree (never returns).
+    # kind "match", ``which`` i: does a Switch's variable match its case i
+    def script(self, kind: str, which: int | None = None) -> bool: ...
     def halt_child(self, i: int) -> None: ...        # BT.CPP's haltChild(i)
     def reset_children(self) -> None: ...            # BT.CPP's resetChildren()
     def child_was_idle(self, i: int) -> bool: ...    # child i's status was IDLE before its tick

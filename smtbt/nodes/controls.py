@@ -1,8 +1,8 @@
 """BehaviorTree.CPP 4.8.2's control nodes (``src/controls/*.cpp``), as tick rules.
 
 Each rule follows the named source file line by line; ``docs/semantics.md`` gives the reading
-in words. The asynchronous variants (``AsyncSequence``, ``AsyncFallback``) and ``Switch*`` are
-not in the library.
+in words. The asynchronous variants (``AsyncSequence``, ``AsyncFallback``) are not in the
+library; ``Switch2`` ... ``Switch6`` are in ``switch.py``.
 """
 
 from __future__ import annotations

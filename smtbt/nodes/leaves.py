@@ -2,7 +2,8 @@
 
 They have no effect on the mission's conditions and emit no event: what they do shows only in
 the control flow. ``Script``, ``ScriptCondition`` and ``SetBlackboard`` run their scripts
-through ``Ctx.script`` when the mission declares a ``[blackboard]`` (docs/blackboard.md);
+(and ``UnsetBlackboard`` erases its entry) through ``Ctx.script`` when the mission declares a
+``[blackboard]`` (docs/blackboard.md);
 without one their scripts are kept on the tree and reported as not modelled, and a
 ``ScriptCondition``'s result is the environment's choice. ``Sleep`` with ``msec > 0`` is RUNNING at its first tick and then ends at any tick
 (time is abstracted as for ``Delay``).
@@ -66,7 +67,9 @@ SET_BLACKBOARD = _leaf("SetBlackboard", _ACTIONS + "set_blackboard_node.h", _set
                        "it succeeds)",
                        pytrees=SUCCEEDS, generate=AS_ALWAYS_SUCCESS)
 UNSET_BLACKBOARD = _leaf("UnsetBlackboard", _ACTIONS + "unset_blackboard_node.h",
-                         _const(SUCCESS), "erases a blackboard entry (not modelled: it succeeds)",
+                         _script, "erases the entry key (with a [blackboard]: the variable "
+                         "leaves its declared domain, a stop; without one: not modelled, it "
+                         "succeeds)",
                          pytrees=SUCCEEDS, generate=AS_ALWAYS_SUCCESS)
 SCRIPT_CONDITION = _leaf("ScriptCondition", _ACTIONS + "script_condition.h", _script_condition,
                          "SUCCESS / FAILURE by the script's cast to bool, or the tree stops "

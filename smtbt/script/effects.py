@@ -29,10 +29,12 @@ from .evaluate import Blackboard, Entry, Outcome, condition, key_of, run
 from .values import Fault, Value, from_string
 
 SCRIPT, CONDITION, SET = "script", "condition", "set"
+MATCH = "match"        # a Switch's case: does the (string) variable hold one of these values
+UNSET = "unset"        # UnsetBlackboard: erases a declared variable (its domain is left)
 OK, TRUE, FALSE, ERROR, DOMAIN = "ok", "true", "false", "error", "domain"
 # ERROR: BT.CPP's tick throws; DOMAIN: the node leaves a variable outside its declared domain
 OUTCOMES = {SCRIPT: (OK, ERROR, DOMAIN), CONDITION: (TRUE, FALSE, ERROR, DOMAIN),
-            SET: (OK, ERROR, DOMAIN)}
+            SET: (OK, ERROR, DOMAIN), UNSET: (DOMAIN,)}
 STOPS = (ERROR, DOMAIN)
 
 # (kind, what it runs, outcome): a script's parsed code (None: ``code=""``); a SetBlackboard's
@@ -45,6 +47,13 @@ def outcome_of(step_kind: str, payload, bb: Blackboard,
     """(outcome, blackboard after, error message) of one step run on ``bb``."""
     if step_kind == SET:
         return _set(payload, bb)
+    if step_kind == UNSET:     # Blackboard::unset erases the entry: no value of the domain
+        out = dict(bb)
+        out[payload] = Entry(None, bb[payload].cpp_type, bb[payload].writes)
+        return OK, out, None
+    if step_kind == MATCH:
+        key, values = payload
+        return (TRUE if bb[key].value in values else FALSE), dict(bb), None
     if payload is None:            # code="": Script succeeds, ScriptCondition throws
         if step_kind == SCRIPT:
             return OK, dict(bb), None

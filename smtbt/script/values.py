@@ -213,3 +213,30 @@ def complement(rv: float) -> float:
         raise Fault("Number out of range for bitwise operation")
     n = INT64_MIN if (math.isnan(rv) or rv == _TWO63) else int(rv)
     return float(~n)
+
+
+def _stoi(s: str) -> int | None:
+    """``std::stoi``: leading white space, a sign, decimal digits (a prefix); None where it
+    throws (no digit, beyond int)."""
+    m = re.match(r"[ \t\n\v\f\r]*([+-]?[0-9]+)", s)
+    if not m:
+        return None
+    n = int(m.group(1))
+    return n if INT32_MIN <= n <= INT32_MAX else None
+
+
+def switch_equal(variable: str, case: str, enums: Mapping[str, int] | None) -> bool:
+    """``details::CheckStringEquality`` (src/controls/switch_node.cpp 22-87), a Switch's test
+    of its variable against a case, both strings: the same string; else both integers (an
+    enum's name, else ``std::stoi``: the build has no ``from_chars``, as for StringToDouble)
+    and equal; else both reals by ``std::stod`` within float's epsilon."""
+    if variable == case:
+        return True
+    a = enums[variable] if enums and variable in enums else _stoi(variable)
+    b = enums[case] if enums and case in enums else _stoi(case)
+    if a is not None and b is not None and a == b:
+        return True
+    try:
+        return abs(stod(variable) - stod(case)) <= EPS
+    except Fault:
+        return False

@@ -42,7 +42,7 @@ DEFAULT_GRAMMAR = "paper.grammar"
 DEFAULT_GRAMMARS = {s.name: s.grammar for s in REGISTRY.values()}
 # library entries a search grammar may not name: SubTree refers to another <BehaviorTree>,
 # Precondition needs a script over the blackboard
-NOT_IN_GRAMMARS = frozenset({"SubTree", "Precondition"})
+NOT_IN_GRAMMARS = frozenset({"SubTree", "Precondition"} | {f"Switch{n}" for n in range(2, 7)})
 
 _LARK = r"""
 start: rule*

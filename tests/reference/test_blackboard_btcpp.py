@@ -126,17 +126,24 @@ def _case(seed: int):
     return board, mission, tree, system
 
 
-def _stopped_outside(system, m, events) -> bool:
+def _stopped_outside(system, m, events, ends, values) -> bool:
     """Where BT.CPP's run leaves the system, had the system stopped outside a domain (a value
-    BT.CPP held between two events, never seen at one)? Then BT.CPP goes on and we do not."""
+    BT.CPP held between two events, never seen at one)? Then BT.CPP goes on and we do not.
+    (The states before the mismatching event's values are compared: a stop keeps the
+    values it had.)"""
     want = events[m.mismatch]
     names = {want} if isinstance(want, str) else set(want)
     st = stepper(system)
-    for state in m.frontier:
+    i = m.mismatch
+    before = match_run(system, events[:i], ends[:i], values[:i]).frontier if i else m.frontier
+    for state in before:
         if system.locations[state[0]].kind == DOMAIN:
             return True
         for tr, succ in st.successors(state):
-            if system.events[succ[3]] in names and system.locations[succ[0]].kind == DOMAIN:
+            if system.locations[succ[0]].kind == DOMAIN and (
+                    system.events[succ[3]] in names or system.events[succ[3]] in ERROR_EVENTS):
+                # the event BT.CPP goes on with, or the stop (an UnsetBlackboard that a later
+                # script undoes before any leaf sees it)
                 return True
     return False
 
@@ -169,7 +176,7 @@ def check_btcpp_run(seed: int) -> str:
             return "domain"
         values.append(got)
     m = match_run(system, events, ends, values)
-    if m.mismatch is not None and _stopped_outside(system, m, events):
+    if m.mismatch is not None and _stopped_outside(system, m, events, ends, values):
         return "domain"
     assert m.mismatch is None, (
         f"seed {seed}: {to_text(tree)} from {start}: BT.CPP's run leaves the system at event "

@@ -23,14 +23,14 @@ STATUSES = {SUCCESS, FAILURE, RUNNING}
 
 
 def _params(t) -> dict:
-    fill = {"int": 2, "bool": False, "str": "x", "key": "{k}"}
+    fill = {"int": 2, "bool": False, "str": "x", "key": "{k}", "text": "{k}"}
     return {p.name: fill[p.type] if p.default is None else p.default for p in t.ports}
 
 
 def _children(t) -> int:
     if t.category == "leaf":
         return 0
-    return 2 if t.min_children >= 2 else 1
+    return max(2 if t.min_children >= 2 else 1, t.min_children)   # a Switch: cases + 1
 
 
 @pytest.mark.parametrize("t", ENTRIES, ids=lambda t: t.name)

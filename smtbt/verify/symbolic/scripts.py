@@ -24,7 +24,7 @@ import z3
 
 from ...script import ast as A
 from ...script.domains import Declared
-from ...script.effects import CONDITION, DOMAIN, ERROR, FALSE, SET, TRUE, Effect
+from ...script.effects import CONDITION, DOMAIN, ERROR, FALSE, MATCH, SET, TRUE, UNSET, Effect
 from ...script.values import Fault, from_string
 from ...system import System
 
@@ -79,9 +79,10 @@ class _Steps:
         # the variables' values (not indices), and their intervals
         self.env: dict[str, z3.BitVecRef] = {}
         self.start_index: dict[str, z3.BitVecRef] = {}
+        self.strings: set[str] = set()   # encoded by index: a Switch's match reads them
         for name, i, d in effect.vars:
             if d.type == "string":
-                raise Refused(f"the string variable {name!r}")
+                self.strings.add(name)
             idx = z3.ZeroExt(W - start[i].size(), start[i])
             self.start_index[name] = idx
             self.env[name] = idx + self.c(self._lo(d))
@@ -113,7 +114,16 @@ class _Steps:
             if payload is None:
                 raise Refused('code=""')
             before = dict(self.env)
-            if kind == SET:
+            if kind == UNSET:          # always leaves the domain: the step's one outcome
+                guard.append(z3.BoolVal(want == DOMAIN, self.ctx))
+                break
+            if kind == MATCH:
+                key, values = payload
+                d = self.decl[key]
+                err = self.f()
+                truth = z3.Or([self.env[key] == self.c(self._lo(d) + d.index(v))
+                               for v in values] or [self.f()])
+            elif kind == SET:
                 err, truth = self._set(payload), None
             else:
                 err, truth = self._script(payload, kind == CONDITION)
@@ -169,6 +179,8 @@ class _Steps:
         name = st.target.name.lstrip("@")
         if name not in self.decl:
             raise Refused(f"the variable {name!r}")
+        if name in self.strings:
+            raise Refused(f"the string variable {name!r}")
         value = self.value(st.value)
         if st.op in (":=", "="):
             return value, value.err
@@ -181,6 +193,8 @@ class _Steps:
     def _set(self, payload: tuple[str, str]) -> z3.BoolRef:
         value, key = payload
         dst = self.decl[key]
+        if key in self.strings or value.strip("{}@") in self.strings:
+            raise Refused(f"the string variable {key if key in self.strings else value!r}")
         if value.startswith("{") and value.endswith("}"):
             src = value[1:-1].lstrip("@")
             if self.decl[src].cpp_type != dst.cpp_type:
@@ -213,6 +227,8 @@ class _Steps:
             name = e.name.lstrip("@")
             if name not in self.decl:
                 raise Refused(f"the variable {name!r}")
+            if name in self.strings:
+                raise Refused(f"the string variable {name!r}")
             lo, hi = self._range(self.decl[name])
             return V("int", self.env[name], lo, hi, self.f())
         if isinstance(e, A.Unary):
