@@ -24,6 +24,7 @@ from smtbt.tree import Leaf, Node, Tree
 STRINGS = ["a", "b", "kitchen"]
 PLACEHOLDERS = {"_S": "Script", "_C": "ScriptCondition", "_B": "SetBlackboard",
                 "_U": "UnsetBlackboard"}
+COUNTED = {"Repeat": "num_cycles", "RetryUntilSuccessful": "num_attempts"}
 # a Switch's cases: values of the string variables, and strings that match none of them
 CASES = STRINGS + ["zz", " a", "5", "kitchen "]
 
@@ -165,8 +166,12 @@ def _fill(t: Tree, rng: random.Random, board) -> Tree:
             if t.name in PLACEHOLDERS else t
     else:
         kids = tuple(_fill(c, rng, board) for c in t.children)
+        attrs = t.attrs
+        ints = [name for name, ty, _ in board if ty == "int"]
+        if t.kind in COUNTED and ints and rng.random() < 0.6:   # a count from the board
+            attrs = ((COUNTED[t.kind], "{" + rng.choice(ints) + "}"),)
         out = _switch(rng, kids, board) if rng.random() < 0.15 and len(kids) < 7 and \
-            t.kind not in ("IfThenElse", "WhileDoElse") else Node(t.kind, kids, t.attrs)
+            t.kind not in ("IfThenElse", "WhileDoElse") else Node(t.kind, kids, attrs)
     if rng.random() < 0.15:      # a post-condition attribute on it
         key = rng.choice(["_onSuccess", "_onFailure", "_post", "_onHalted", "_onHalted"])
         code = _safe(rng, board) if key == "_onHalted" else None
@@ -180,6 +185,10 @@ def _fill(t: Tree, rng: random.Random, board) -> Tree:
         pre = ((key, _truth(rng, board)),)
         out = Leaf(out.name, out.attrs + pre) if isinstance(out, Leaf) else \
             Node(out.kind, out.children, out.attrs + pre)
+    ints = [name for name, ty, _ in board if ty == "int"]
+    if ints and rng.random() < 0.05:      # a count read from the board around it
+        kind = rng.choice(sorted(COUNTED))
+        out = Node(kind, (out,), ((COUNTED[kind], "{" + rng.choice(ints) + "}"),))
     if rng.random() < 0.12:      # a Precondition decorator around it
         out = Node("Precondition", (out,), (("if", _truth(rng, board)),
                                             ("else", rng.choice(["SUCCESS", "FAILURE",

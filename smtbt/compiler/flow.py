@@ -95,9 +95,11 @@ class Run:
     def choose(self, what: str) -> bool:
         return self.path.fork(2) == 0
 
-    def script(self, kind: str, which: int | None = None) -> bool:
+    def script(self, kind: str, which: int | str | None = None) -> bool:
         """A script node's step (:mod:`.scripts`); not modelled without a [blackboard].
         ``which``: a Switch's case (True / False where the compiler decided it)."""
+        if kind == "count":                      # a count read from the blackboard
+            return self._step(self.node.params["count_steps"][which], POST_ERROR)
         if which is not None:
             case = self.node.params["cases"][which]
             if isinstance(case, bool):
@@ -204,10 +206,13 @@ class Run:
             if scripted else actions
         for inst in order:
             if inst.kind != ACTION:        # a node with _onHalted: if it is running
+                if "count_steps" in inst.params:      # halt(): repeat_count_ = 0
+                    self._step(inst.params["count_steps"]["reset"], POST_ERROR)
+                halted = inst.params.get("post", {}).get("_onHalted")
                 # (a leaf of the library without a status variable never runs: a script)
-                if inst.id == k and own or "running" in inst.vars and \
-                        self.path.test(inst.vars["running"], "==", 1):
-                    self._step(inst.params["post"]["_onHalted"], POST_ERROR)
+                if halted is not None and (inst.id == k and own or "running" in inst.vars and
+                                           self.path.test(inst.vars["running"], "==", 1)):
+                    self._step(halted, POST_ERROR)
                 continue
             var = inst.vars["progress"]
             value = now.get(var, ("+", 0))

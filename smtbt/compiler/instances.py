@@ -18,7 +18,8 @@ from ..nodes.base import NodeType
 from ..system import ACTION, CONDITION, HOLE, StateVar
 from ..tree import Hole, Leaf, Node, Tree
 from .paper import unknown_leaf
-from .scripts import ATTRS, KINDS, POST, prepare, prepare_post, prepare_pre, switch_cases
+from .scripts import (ATTRS, KINDS, POST, count_steps, prepare, prepare_post, prepare_pre,
+                      switch_cases)
 
 SWITCHES = {f"Switch{n}": n for n in range(2, 7)}
 
@@ -79,10 +80,13 @@ class Builder:
                                      list[tuple[int, int, tuple[int, ...]]]]] = {}
         self.blackboard: dict[str, int] = {}  # declared variable -> variable index
         self._scripts: dict[int, list | None] = {}
+        self.synthetic: dict = {}            # the compiler's own script variables (counts)
         self._walk(tree)
         self._declare()
         for d in mission.blackboard or ():
             self.blackboard[d.name] = self._var(d.name, d.size, d.init or 0, kept=True)
+        for name, d in self.synthetic.items():
+            self.blackboard[name] = self._var(name, d.size, d.init or 0, kept=True)
 
     def halt_plan(self, k: int) -> tuple[list[tuple[Inst, tuple[int, ...]]],
                                          list[tuple[int, int, tuple[int, ...]]]]:
@@ -111,8 +115,9 @@ class Builder:
         return plan
 
     def halt_scripts(self, k: int) -> list[tuple[Inst, tuple[int, ...]]] | None:
-        """Where the subtree of ``k`` has ``_onHalted`` scripts: its action instances and the
-        other nodes with ``_onHalted``, in the order BT.CPP's halt reaches them (post-order:
+        """Where the subtree of ``k`` has ``_onHalted`` scripts (or a count read from the
+        blackboard, whose halt() resets it): its action instances and the other nodes with
+        them, in the order BT.CPP's halt reaches them (post-order:
         ``haltNode`` halts the children before it runs the node's script), with their gates
         (as :meth:`halt_plan`'s); None where it has none."""
         got = self._scripts.get(k, 0)
@@ -123,7 +128,8 @@ class Builder:
             def walk(i: int, gate: tuple[int, ...]) -> None:
                 nonlocal any_script
                 inst = self.insts[i]
-                halted = "_onHalted" in inst.params.get("post", {})
+                halted = "_onHalted" in inst.params.get("post", {}) or \
+                    "count_steps" in inst.params      # halt() resets a count read
                 any_script = any_script or halted
                 if inst.kind == ACTION:
                     out.append((inst, gate))
@@ -181,6 +187,13 @@ class Builder:
                 inst.params = self._params(ntype, t)
                 if self.mission.blackboard is not None and ntype.name in KINDS:
                     inst.params["step"] = prepare(self.mission, t, self.source)
+                for port in ntype.ports:
+                    v = inst.params.get(port.name)
+                    if port.type == "count" and isinstance(v, str):
+                        decls, steps = count_steps(self.mission, t, port.name, v, inst.id,
+                                                   self.source)
+                        self.synthetic.update(decls)
+                        inst.params["count_steps"] = steps
                 if ntype.name in SWITCHES:
                     inst.params["cases"] = switch_cases(self.mission, t, inst.params,
                                                         SWITCHES[ntype.name], self.source)

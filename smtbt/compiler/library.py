@@ -268,7 +268,8 @@ class Compiler:
         steps = path.script_steps()
         if not steps:
             return None
-        return effect(self.mission, steps, tuple(run.used), self.instances.blackboard, upto)
+        return effect(self.mission, steps, tuple(run.used), self.instances.blackboard, upto,
+                      self.instances.synthetic)
 
     def _tail(self, path: Path, run: Run, j: int) -> tuple:
         """The steps the path takes after its ``j``-th halt, for the halt locations' keys:
@@ -289,7 +290,8 @@ class Compiler:
         steps = tail[0][lo:hi]
         if not steps:
             return None
-        return effect(self.mission, steps, tail[2], self.instances.blackboard)
+        return effect(self.mission, steps, tail[2], self.instances.blackboard, None,
+                      self.instances.synthetic)
 
     def _target(self, end: End, prev_count: int) -> int:
         if end.error is not None:

@@ -13,7 +13,7 @@ from ..errors import CompileError
 from ..mission import Mission
 from ..script import ast as A
 from ..script import parse_script
-from ..script.domains import enums
+from ..script.domains import Declared, declare, enums
 from ..script.ranges import possible
 from ..script.effects import (CONDITION, DOMAIN, ERROR, FALSE, MATCH, OK, OUTCOMES, SCRIPT, SET,
                               TRUE, UNSET, Effect, Step)
@@ -181,11 +181,54 @@ def switch_cases(mission: Mission, t: Node, params: dict, cases: int,
     return out
 
 
+def count_steps(mission: Mission, t: Node, port: str, value: str, uid: int,
+                source: str | None) -> tuple[dict[str, Declared], dict[str, tuple]]:
+    """A Repeat's or a Retry's count read from the blackboard (``num_cycles="{n}"``): two
+    variables of its own beside the declared ones, the value read (BT.CPP's member
+    ``num_cycles_``) and the counter (``repeat_count_``, kept at most the largest count: a
+    count of -1 never ends, and beyond it every later comparison is the same), and the steps
+    the rule runs on them (``read``, ``more``, ``inc``, ``reset``). Their outcomes are
+    expressions over the variables: the count's range forks no control path."""
+    where = _where(t, source)
+    key = value[1:-1].lstrip("@")
+    if mission.blackboard is None:
+        raise CompileError(f"{t.kind} {port}={value!r}: a count read from the blackboard needs "
+                           f"the mission's [blackboard] to declare {key!r}", **where)
+    d = mission.variable(key)
+    if d is None:
+        raise CompileError(f"{t.kind} {port}={value!r}: {key!r} is not a variable the "
+                           f"mission's [blackboard] declares (declare it, e.g. {key} = "
+                           f"{{ type = \"int\", min = 0, max = 5 }})", **where)
+    if d.type not in ("int", "enum"):
+        raise CompileError(f"{t.kind} {port}={value!r}: {key} is a {d.type} variable; the "
+                           f"port is an int (BT.CPP refuses a bool entry when it creates the "
+                           f"tree; a string one is not modelled yet)", **where)
+    lo, hi = int(d.values[0]) if d.type == "int" else 0, \
+        int(d.values[-1]) if d.type == "int" else d.size - 1
+    top = max(hi, 1)
+    taken = {x.name for x in mission.blackboard}
+    n, c = f"smtbt_{port}_{uid}", f"smtbt_count_{uid}"
+    while n in taken or c in taken:
+        n, c = n + "_", c + "_"
+    decls = {n: declare(n, {"type": "int", "min": min(lo, 0), "max": max(hi, 0), "init": 0}),
+             c: declare(c, {"type": "int", "min": 0, "max": top, "init": 0})}
+
+    def step(kind: str, code: str, outcomes: tuple[str, ...], used: tuple[str, ...]):
+        return kind, parse_script(code, **where), used, outcomes
+    steps = {"read": step(SCRIPT, f"{n} := {key}", (OK,), (n, key)),
+             "more": step(CONDITION, f"{c} < {n} || {n} == -1", (TRUE, FALSE), (c, n)),
+             "inc": step(SCRIPT, f"{c} := {c} < {top} ? {c} + 1 : {top} + 0", (OK,), (c,)),
+             "reset": step(SCRIPT, f"{c} := 0", (OK,), (c,))}
+    return decls, steps
+
+
 def effect(mission: Mission, steps: tuple[Step, ...], used: tuple[str, ...],
-           index: dict[str, int], upto: int | None = None) -> Effect:
+           index: dict[str, int], upto: int | None = None,
+           extra: dict[str, Declared] | None = None) -> Effect:
     """The effect of a path's steps over the variables they name (updates: of the first
-    ``upto`` steps, None: all)."""
+    ``upto`` steps, None: all; ``extra``: the compiler's own variables, a count's)."""
     decl = {d.name: d for d in mission.blackboard or ()}
+    decl.update(extra or {})
     names = tuple(dict.fromkeys(used))
     return Effect(steps, tuple((n, index[n], decl[n]) for n in names),
                   tuple(sorted(enums(mission.blackboard or ()).items())), upto)

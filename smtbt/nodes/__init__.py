@@ -76,10 +76,12 @@ def parse_port(port: Port, text: str) -> object:
         return t
     if port.type == "text":                # a literal or an entry, read as written
         return text
+    if port.type == "count" and is_entry:  # an int literal, or an entry read at each tick
+        return t
     if is_entry:
         raise ValueError(f"{port.name}={text!r}: a blackboard entry; smtbt needs the value "
                          f"written in the tree")
-    if port.type == "int":
+    if port.type in ("int", "count"):
         try:
             v = int(t)
         except ValueError:

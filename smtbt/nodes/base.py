@@ -92,8 +92,9 @@ class Ctx(Protocol):
     def choose(self, what: str) -> bool: ...         # the environment decides (time, a script)
     # a script node's step (kind: "script" | "condition" | "set", smtbt.script.effects): its
     # truth (a condition's), True otherwise; an error outcome stops the tree (never returns).
-    # kind "match", ``which`` i: does a Switch's variable match its case i
-    def script(self, kind: str, which: int | None = None) -> bool: ...
+    # kind "match", ``which`` i: does a Switch's variable match its case i; kind "count",
+    # ``which`` read | more | inc | reset: a count read from the blackboard (decorators.py)
+    def script(self, kind: str, which: int | str | None = None) -> bool: ...
     def halt_child(self, i: int) -> None: ...        # BT.CPP's haltChild(i)
     def reset_children(self) -> None: ...            # BT.CPP's resetChildren()
     def child_was_idle(self, i: int) -> bool: ...    # child i's status was IDLE before its tick

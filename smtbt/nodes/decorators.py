@@ -76,24 +76,41 @@ def _subtree(c: Ctx, i: int, status: str) -> Action:
 def _counted_vars(port: str):
     def variables(n: int, p: dict, kids: list[bool]) -> list[Var]:
         m = p[port]
-        return [Var("count", m + 1)] if m > 0 else []
+        # a count read from the blackboard keeps its counter beside the variables
+        return [Var("count", m + 1)] if isinstance(m, int) and m > 0 else []
     return variables
 
 
 def _counted(port: str, again: str):
-    """Retry (``again`` = FAILURE: try again after a failure) and Repeat (after a success)."""
+    """Retry (``again`` = FAILURE: try again after a failure) and Repeat (after a success).
+
+    A count from the blackboard (``num_cycles="{n}"``) is read as BT.CPP reads it: at every
+    tick (``getInput`` at the top of ``tick()``) and, for Retry, again after each failure
+    ("Refresh max_attempts_"); the counter and the value read are then variables of the
+    scripts (``Ctx.script("count", op)``: ``read``, ``more`` (count < n or n == -1),
+    ``inc``, ``reset``), so the variable's range forks no path."""
     stop = SUCCESS if again == FAILURE else FAILURE
     final = FAILURE if again == FAILURE else SUCCESS
 
     def enter(c: Ctx) -> Action:
-        if c.param(port) == 0:
+        m = c.param(port)
+        if isinstance(m, str):
+            c.script("count", "read")
+            if not c.script("count", "more"):
+                c.script("count", "reset")
+                return Return(final)
+            return Tick(0)
+        if m == 0:
             return Return(final)            # do_loop is false from the start
         return Tick(0)
 
     def resume(c: Ctx, i: int, status: str) -> Action:
         m = c.param(port)
+        read = isinstance(m, str)
         if status == stop:
-            if m > 0:
+            if read:
+                c.script("count", "reset")
+            elif m > 0:
                 c.set("count", 0)
             c.reset_children()
             return Return(stop)
@@ -103,9 +120,17 @@ def _counted(port: str, again: str):
             c.reset_children()
             return Return(SKIPPED)
         # status == again: count it, and loop while attempts remain
-        more = m == -1 or c.test("count", "<", m - 1)
-        if m > 0:
-            c.add("count", 1) if more else c.set("count", 0)
+        if read:
+            c.script("count", "inc")
+            if again == FAILURE:
+                c.script("count", "read")
+            more = c.script("count", "more")
+            if not more:
+                c.script("count", "reset")
+        else:
+            more = m == -1 or c.test("count", "<", m - 1)
+            if m > 0:
+                c.add("count", 1) if more else c.set("count", 0)
         was_idle = c.child_was_idle(0)
         c.reset_children()
         if not more:
@@ -121,10 +146,16 @@ def _counted_type(name: str, source: str, port: str, again: str, description: st
                   **facets) -> NodeType:
     enter, resume = _counted(port, again)
     return _decorator(name, source, resume, description, enter=enter,
-                      ports=(Port(port, "int", None, minimum=-1),),
+                      ports=(Port(port, "count", None, minimum=-1),),
                       variables=_counted_vars(port), uses_prev_status=True,
-                      pytrees=PyTrees(f"{name}({{label!r}}, {{child}}, {{p[{port}]!r}})"),
+                      pytrees=PyTrees(f"{name}({{label!r}}, {{child}}, {{p[{port}]!r}})",
+                                      refuse=lambda p: _FROM_BOARD if isinstance(p[port], str)
+                                      else None),
                       generate=_drawn(port, [-1, 1, 2, 3]), **facets)
+
+
+_FROM_BOARD = ("a count read from the blackboard cannot be exported to py_trees (it has no "
+               "BT.CPP blackboard); use --format btcpp")
 
 
 RETRY = _counted_type("RetryUntilSuccessful", "src/decorators/retry_node.cpp", "num_attempts",

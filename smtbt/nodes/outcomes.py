@@ -61,9 +61,11 @@ class _Abstract:
     def child_was_idle(self, i: int) -> bool:
         return self.choose(f"child {i} was idle")
 
-    def script(self, kind: str, which: int | None = None) -> bool:
-        # an error returns nothing: not collected; a condition or a Switch's case: either
-        return self.choose("script holds") if kind in ("condition", "match") else True
+    def script(self, kind: str, which: int | str | None = None) -> bool:
+        # an error returns nothing: not collected; a condition, a Switch's case or a count's
+        # test: either
+        return self.choose("script holds") if kind in ("condition", "match") or \
+            which == "more" else True
 
     def child_can_skip(self, i: int) -> bool:
         return SKIPPED in self._kids[i]

@@ -23,7 +23,7 @@ STATUSES = {SUCCESS, FAILURE, RUNNING}
 
 
 def _params(t) -> dict:
-    fill = {"int": 2, "bool": False, "str": "x", "key": "{k}", "text": "{k}"}
+    fill = {"int": 2, "bool": False, "str": "x", "key": "{k}", "text": "{k}", "count": 2}
     return {p.name: fill[p.type] if p.default is None else p.default for p in t.ports}
 
 
