@@ -360,3 +360,34 @@ def test_system_runs_replay_in_btcpp(chunk: int):
 def test_mission_is_the_lockstep_mission():
     _, mission, _ = random_case(0)
     assert mission.actions == MISSION.actions and mission.blackboard
+
+
+# -- Switch's comparison, against BT.CPP's own ------------------------------------------------
+
+_PIECES = ["5", "05", "+5", "-5", " ", "5.0", "5e0", "0x5", "abc", "nan", "inf", "1", "",
+           "5.0000001", "99999999999", "kitchen", ".", "e", "x"]
+
+
+def _btcpp_switch(variable: str, case: str) -> bool:
+    """Does BT.CPP's Switch2 take case_1 for this (string) variable?"""
+    from xml.sax.saxutils import quoteattr
+    bb = bt.Blackboard.create()
+    bb.set_string("v", variable)
+    xml = (f'<root BTCPP_format="4"><BehaviorTree ID="Main"><Switch2 variable="{{v}}" '
+           f'case_1={quoteattr(case)} case_2="zz_none"><AlwaysSuccess/><AlwaysFailure/>'
+           f'<AlwaysFailure/></Switch2></BehaviorTree></root>')
+    tree = bt.BehaviorTreeFactory().create_tree_from_text(xml, bb)
+    return tree.tick_once() == bt.NodeStatus.SUCCESS
+
+
+def test_switch_compares_as_btcpp_does():
+    """``switch_equal`` (CheckStringEquality) on 300 random pairs of number-like strings:
+    the case BT.CPP's Switch2 takes is the one smtbt's takes."""
+    from smtbt.script.values import switch_equal
+    rng = random.Random(18)
+    for _ in range(300):
+        a = "".join(rng.choice(_PIECES) for _ in range(rng.randint(1, 2)))
+        b = "".join(rng.choice(_PIECES) for _ in range(rng.randint(1, 2)))
+        if rng.random() < 0.3:
+            b = a
+        assert switch_equal(a, b, {}) == _btcpp_switch(a, b), (a, b)
