@@ -328,7 +328,7 @@ class Compiler:
             ts = h.count > 0
             tail = self._tail(path, run, j)
             target = self.location(("halt", halts, j, end.leaf, end.count, end.root,
-                                    (end.error, end.domain), ts, tail))
+                                    (end.error, end.domain), tail, ts))
             self._add(src, event, status, guard, sets, base_tests + extra[0],
                       _merge(updates, extra[1]), target, ts, tuple(run.flow),
                       self.effect_of(path, run, h.steps) if tail else eff)
@@ -344,7 +344,7 @@ class Compiler:
                       tuple(run.flow), eff)
 
     def halt_events(self, src: int, key: tuple) -> None:
-        _, halts, j, leaf, end_count, root, error, _ts, tail = key
+        _, halts, j, leaf, end_count, root, error, tail, _ts = key
         inst = self.insts[halts[j][0]]
         var = inst.vars["progress"]
         base = ((var, "=", 0),)
@@ -365,8 +365,8 @@ class Compiler:
                 rest = () if not tail or cut >= len(tail[0]) else \
                     (tail[0][cut:], tuple(max(0, m - cut) for m in tail[1]), tail[2])
                 script = self._tail_effect(tail, 0, cut)
-                target = self.location(("halt", halts, k, leaf, end_count, root, error, ts,
-                                        rest))
+                target = self.location(("halt", halts, k, leaf, end_count, root, error, rest,
+                                        ts))
             else:
                 # none after j is running: on to the next leaf (or idle)
                 for m in range(j + 1, len(halts)):
