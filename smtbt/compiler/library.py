@@ -27,7 +27,7 @@ from ..tree import Hole, Node, Tree
 from .flow import End, Run
 from .instances import Builder, Inst, where
 from .paths import Infeasible, Path, TooManyPaths, Value, all_paths, chain_tests, simplify
-from .scripts import effect
+from .scripts import effect, writes
 from .starts import initial_states
 
 MAX_TRANSITIONS = 100_000     # beyond this the tree is refused (docs/semantics.md)
@@ -278,9 +278,13 @@ class Compiler:
         the halt transitions (:meth:`halt_events`)."""
         steps = path.script_steps()
         at = run.halts[j].steps
-        if at >= len(steps):
+        # only the steps that may write: the first transition's guard has checked every
+        # step's outcome on the start state already (so halt locations stay shared)
+        keep = [i for i in range(at, len(steps)) if writes(steps[i])]
+        if not keep:
             return ()
-        return (steps[at:], tuple(max(0, h.steps - at) for h in run.halts),
+        return (tuple(steps[i] for i in keep),
+                tuple(sum(1 for i in keep if i < h.steps) for h in run.halts),
                 tuple(dict.fromkeys(run.used)))
 
     def _tail_effect(self, tail: tuple, lo: int, hi: int | None):

@@ -42,6 +42,16 @@ def _assigns(e) -> bool:
         any(_assigns(o) for o in getattr(e, "operands", ()))
 
 
+def writes(step: Step) -> bool:
+    """May a step change the blackboard (an assignment, SetBlackboard, UnsetBlackboard)?"""
+    kind, payload, _ = step
+    if kind in (SET, UNSET):
+        return True
+    if kind in (SCRIPT, CONDITION) and isinstance(payload, A.Script):
+        return any(_assigns(st) for st in payload.statements)
+    return False
+
+
 def prepare(mission: Mission, t: Leaf | Node,
             source: str | None) -> tuple[str, object, tuple[str, ...], tuple[str, ...]]:
     """(step kind, what it runs, the variables it names, its possible outcomes) of a script

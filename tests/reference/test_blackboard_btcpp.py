@@ -27,7 +27,7 @@ from btcpp_harness import RandomChooser, ScriptedChooser, ScriptTick, models_fro
 from smtbt.errors import CompileError
 from smtbt.explore import stepper
 from smtbt.export.btcpp_xml import to_xml
-from smtbt.compiler import compile_system
+from smtbt.compiler import compile_system, library
 from smtbt.mission import ERROR_EVENTS
 from smtbt.runs import match_run, random_states
 from smtbt.system import DOMAIN, ERROR
@@ -117,12 +117,19 @@ def observed(run, snaps: Snapshots, bb, board):
     return events, ends, values
 
 
+MAX_TRANSITIONS = 10_000     # a larger random tree (1 in 320) costs more than the rest
+
+
 def _case(seed: int):
     board, mission, tree = random_case(seed)
+    limit = library.MAX_TRANSITIONS
+    library.MAX_TRANSITIONS = MAX_TRANSITIONS      # refused beyond: a skip, as a refusal
     try:
         system = compile_system(mission, tree)
     except CompileError:
         return None
+    finally:
+        library.MAX_TRANSITIONS = limit
     return board, mission, tree, system
 
 
