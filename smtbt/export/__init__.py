@@ -41,7 +41,9 @@ def refuse_scripts(system: System, what: str) -> None:
     write yet."""
     if any(t.script is not None for t in system.transitions):
         raise SmtbtError(f"{what} does not model script nodes over the blackboard yet "
-                         f"(Script, ScriptCondition, SetBlackboard with a [blackboard]): "
+                         f"(with a [blackboard]: Script, ScriptCondition, SetBlackboard, "
+                         f"UnsetBlackboard, Precondition, Switch2..6, the _skipIf/_onSuccess... "
+                         f"attributes, a count read from the blackboard): "
                          f"export btcpp or dot, or check with --engine explicit")
 
 
