@@ -21,6 +21,9 @@ from smtbt.verify.result import Options
 from smtbt.verify.symbolic.scripts import refusal
 
 SEEDS = 60
+# beyond this the symbolic engine's 10 s mostly end UNKNOWN (no comparison): seed 14 (5046
+# transitions) costs 100 s of CPU for two UNKNOWNs, seed 37 (549) 22 s for two
+MAX_TRANSITIONS = 500
 
 
 @pytest.mark.parametrize("chunk", range(2))
@@ -32,7 +35,7 @@ def test_explicit_and_symbolic_agree(chunk: int):
             system = compile_system(mission, tree)
         except CompileError:
             continue
-        if refusal(system) is not None:
+        if refusal(system) is not None or len(system.transitions) > MAX_TRANSITIONS:
             continue
         rng = random.Random(seed)
         for _ in range(2):
