@@ -323,8 +323,9 @@ class Builder:
                     inst.vars[v.name] = self._var(f"{inst.label}.{v.name}", v.size, v.init,
                                                   v.kept_on_halt, v.status, v.goal, v.path)
                 scripted = "pre" in inst.params or "_onHalted" in inst.params.get("post", {})
-                if inst.type.category != "leaf" and "running" not in inst.vars and (
-                        scripted or ptype is not None and ptype.uses_prev_status):
+                if inst.type.category != "leaf" and (
+                        ptype is not None and ptype.uses_prev_status
+                        or scripted and "running" not in inst.vars):
                     # its status (RUNNING or not): a parent's "was idle", a pre-condition's
                     # "only when IDLE", _onHalted's "only when halted while RUNNING"
                     inst.vars["running"] = self._var(f"{inst.label}.running", 2, status=True)
