@@ -27,7 +27,7 @@ from ..tree import Hole, Node, Tree
 from .flow import End, Run
 from .instances import Builder, Inst, where
 from .paths import Infeasible, Path, TooManyPaths, Value, all_paths, chain_tests, simplify
-from .scripts import effect, writes
+from .scripts import effect, halt_tail
 from .starts import initial_states
 
 MAX_TRANSITIONS = 100_000     # beyond this the tree is refused (docs/semantics.md)
@@ -272,30 +272,15 @@ class Compiler:
                       self.instances.synthetic)
 
     def _tail(self, path: Path, run: Run, j: int) -> tuple:
-        """The steps the path takes after its ``j``-th halt, for the halt locations' keys:
-        (steps, where each later halt falls among them, the variables named); () if none.
-        A halt event sees the blackboard of its moment, so the steps after it belong to
-        the halt transitions (:meth:`halt_events`)."""
-        steps = path.script_steps()
-        at = run.halts[j].steps
-        # only the steps that may write: the first transition's guard has checked every
-        # step's outcome on the start state already (so halt locations stay shared)
-        keep = [i for i in range(at, len(steps)) if writes(steps[i])]
-        if not keep:
-            return ()
-        return (tuple(steps[i] for i in keep),
-                tuple(sum(1 for i in keep if i < h.steps) for h in run.halts),
-                tuple(dict.fromkeys(run.used)))
+        """The writing steps after the path's ``j``-th halt (:func:`.scripts.halt_tail`)."""
+        return halt_tail(path.script_steps(), run.halts[j].steps,
+                         tuple(h.steps for h in run.halts), tuple(run.used))
 
     def _tail_effect(self, tail: tuple, lo: int, hi: int | None):
         """The effect of steps ``lo:hi`` of a halt location's tail (None: none)."""
-        if not tail or lo >= len(tail[0]):
-            return None
-        steps = tail[0][lo:hi]
-        if not steps:
-            return None
+        steps = tail[0][lo:hi] if tail else ()
         return effect(self.mission, steps, tail[2], self.instances.blackboard, None,
-                      self.instances.synthetic)
+                      self.instances.synthetic) if steps else None
 
     def _target(self, end: End, prev_count: int) -> int:
         if end.error is not None:

@@ -52,6 +52,20 @@ def writes(step: Step) -> bool:
     return False
 
 
+def halt_tail(steps: tuple[Step, ...], at: int, marks: tuple[int, ...],
+              used: tuple[str, ...]) -> tuple:
+    """The steps a path takes after a halt (at step ``at``), for the halt locations' keys:
+    (steps, where each of the path's halts (``marks``) falls among them, the variables
+    named); () if none. A halt event sees the blackboard of its moment, so the steps after it
+    belong to the halt transitions. Only the steps that may write: the first transition's
+    guard has checked every step's outcome on the start state (so halts stay shared)."""
+    keep = [i for i in range(at, len(steps)) if writes(steps[i])]
+    if not keep:
+        return ()
+    return (tuple(steps[i] for i in keep), tuple(sum(1 for i in keep if i < m) for m in marks),
+            tuple(dict.fromkeys(used)))
+
+
 def prepare(mission: Mission, t: Leaf | Node,
             source: str | None) -> tuple[str, object, tuple[str, ...], tuple[str, ...]]:
     """(step kind, what it runs, the variables it names, its possible outcomes) of a script
