@@ -4,8 +4,10 @@
 A case is a random ``[blackboard]`` (1 to 3 variables: bool, a small int range, a string set;
 each with an ``init`` or free), the lockstep mission (``btcpp_gen.MISSION_TEXT``) with it, and a
 random tree of the BT.CPP library whose leaves are the mission's and script nodes
-(``Script``, ``ScriptCondition``, ``SetBlackboard``, ``Precondition`` decorators and the
-``_onSuccess`` / ``_onFailure`` / ``_post`` attributes on any node) with random code over the
+(``Script``, ``ScriptCondition``, ``SetBlackboard``, ``Precondition`` decorators, the
+pre-condition attributes ``_skipIf`` / ``_successIf`` / ``_failureIf`` / ``_while`` and the
+post-condition attributes ``_onSuccess`` / ``_onFailure`` / ``_post`` / ``_onHalted`` on any
+node) with random code over the
 variables:
 mostly well typed, some that throw in BT.CPP (a string into an int, a cast of 2 to bool, a
 copy between types), some that leave the declared domain (``x := x + 1`` at the top).
@@ -20,7 +22,11 @@ from smtbt.mission_loader import parse_mission
 from smtbt.tree import Leaf, Node, Tree
 
 STRINGS = ["a", "b", "kitchen"]
-PLACEHOLDERS = {"_S": "Script", "_C": "ScriptCondition", "_B": "SetBlackboard"}
+PLACEHOLDERS = {"_S": "Script", "_C": "ScriptCondition", "_B": "SetBlackboard",
+                "_U": "UnsetBlackboard"}
+COUNTED = {"Repeat": "num_cycles", "RetryUntilSuccessful": "num_attempts"}
+# a Switch's cases: values of the string variables, and strings that match none of them
+CASES = STRINGS + ["zz", " a", "5", "kitchen "]
 
 
 def random_board(rng: random.Random) -> list[tuple[str, str, dict]]:
@@ -113,12 +119,27 @@ def _assignment(rng: random.Random, board) -> str:
     return f"{name} {rng.choice([':=', '='])} {_literal(rng, t, table)}"
 
 
+def _safe(rng: random.Random, board) -> str | None:
+    """An assignment BT.CPP never throws on, for an ``_onHalted`` script: ``:=`` of a literal
+    into a bool or int variable (``:=`` creates an erased entry again; a string entry that
+    SetBlackboard emptied refuses a string). ~Tree() halts every node, running every
+    ``_onHalted`` (haltTree's visitor, bt_factory.cpp 489-504), and a throw there aborts the
+    process. None: the board has only strings."""
+    numbers = [(name, t, table) for name, t, table in board if t != "string"]
+    if not numbers:
+        return None
+    name, t, table = rng.choice(numbers)
+    return f"{name} := {_literal(rng, t, table)}"
+
+
 def random_node(rng: random.Random, kind: str, board) -> Leaf:
     if kind == "Script":
         code = "; ".join(_assignment(rng, board) for _ in range(rng.randint(1, 2)))
         return Leaf("Script", (("code", code),))
     if kind == "ScriptCondition":
         return Leaf("ScriptCondition", (("code", _truth(rng, board)),))
+    if kind == "UnsetBlackboard":
+        return Leaf("UnsetBlackboard", (("key", rng.choice(board)[0]),))
     name, t, table = rng.choice(board)
     if rng.random() < 0.25:
         value = "{" + rng.choice(board)[0] + "}"
@@ -129,17 +150,51 @@ def random_node(rng: random.Random, kind: str, board) -> Leaf:
     return Leaf("SetBlackboard", (("value", value), ("output_key", name)))
 
 
+def _switch(rng: random.Random, children: tuple, board) -> Node:
+    """A SwitchN over a string variable (else a literal variable) with the children, padded
+    with mission leaves to N + 1 (N from 2 to 6); each case a value, a near miss or absent."""
+    kids = list(children)
+    while len(kids) < 3:
+        kids.append(Leaf(rng.choice(MISSION_LEAVES)))
+    strings = [name for name, t, _ in board if t == "string"]
+    var = "{" + rng.choice(strings) + "}" if strings and rng.random() < 0.9 else \
+        rng.choice(CASES)
+    attrs = [("variable", var)]
+    for i in range(1, len(kids)):
+        if rng.random() < 0.9:
+            attrs.append((f"case_{i}", rng.choice(CASES)))
+    return Node(f"Switch{len(kids) - 1}", tuple(kids), tuple(attrs))
+
+
 def _fill(t: Tree, rng: random.Random, board) -> Tree:
     if isinstance(t, Leaf):
         out: Tree = random_node(rng, PLACEHOLDERS[t.name], board) \
             if t.name in PLACEHOLDERS else t
     else:
-        out = Node(t.kind, tuple(_fill(c, rng, board) for c in t.children), t.attrs)
+        kids = tuple(_fill(c, rng, board) for c in t.children)
+        attrs = t.attrs
+        ints = [name for name, ty, _ in board if ty == "int"]
+        if t.kind in COUNTED and ints and rng.random() < 0.6:   # a count from the board
+            attrs = ((COUNTED[t.kind], "{" + rng.choice(ints) + "}"),)
+        out = _switch(rng, kids, board) if rng.random() < 0.15 and len(kids) < 7 and \
+            t.kind not in ("IfThenElse", "WhileDoElse") else Node(t.kind, kids, attrs)
     if rng.random() < 0.15:      # a post-condition attribute on it
-        key = rng.choice(["_onSuccess", "_onFailure", "_post"])
-        post = ((key, _assignment(rng, board)),)
+        key = rng.choice(["_onSuccess", "_onFailure", "_post", "_onHalted", "_onHalted"])
+        code = _safe(rng, board) if key == "_onHalted" else None
+        if code is None:
+            key, code = key.replace("_onHalted", "_post"), _assignment(rng, board)
+        post = ((key, code),)
         out = Leaf(out.name, out.attrs + post) if isinstance(out, Leaf) else \
             Node(out.kind, out.children, out.attrs + post)
+    if rng.random() < 0.14:      # a pre-condition attribute on it
+        key = rng.choice(["_skipIf", "_successIf", "_failureIf", "_while", "_while"])
+        pre = ((key, _truth(rng, board)),)
+        out = Leaf(out.name, out.attrs + pre) if isinstance(out, Leaf) else \
+            Node(out.kind, out.children, out.attrs + pre)
+    ints = [name for name, ty, _ in board if ty == "int"]
+    if ints and rng.random() < 0.05:      # a count read from the board around it
+        kind = rng.choice(sorted(COUNTED))
+        out = Node(kind, (out,), ((COUNTED[kind], "{" + rng.choice(ints) + "}"),))
     if rng.random() < 0.12:      # a Precondition decorator around it
         out = Node("Precondition", (out,), (("if", _truth(rng, board)),
                                             ("else", rng.choice(["SUCCESS", "FAILURE",
@@ -152,7 +207,7 @@ def random_case(seed: int):
     rng = random.Random(seed)
     board = random_board(rng)
     mission = parse_mission(mission_text(board), "blackboard.toml")
-    pool = MISSION_LEAVES + ["AlwaysSuccess"] + list(PLACEHOLDERS) * 2
+    pool = MISSION_LEAVES + ["AlwaysSuccess"] + ["_S", "_C", "_B"] * 2 + ["_U"]
     tree = _fill(random_tree(rng, rng.randint(1, 3), pool), rng, board)
     return board, mission, tree
 

@@ -20,7 +20,10 @@ from ..nodes.base import NodeType
 from ..system import ACTION, CONDITION, HOLE, StateVar
 from ..tree import Hole, Leaf, Node, Tree, located
 from .paper import unknown_leaf
-from .scripts import ATTRS, KINDS, POST, prepare, prepare_post
+from .scripts import (ATTRS, KINDS, POST, count_steps, prepare, prepare_post, prepare_pre,
+                      switch_cases)
+
+SWITCHES = {f"Switch{n}": n for n in range(2, 7)}
 
 # attributes that change what a node does and are not modelled: refused, never ignored
 PRE_POST = ("_skipIf", "_successIf", "_failureIf", "_while", "_onSuccess", "_onFailure",
@@ -88,10 +91,14 @@ class Builder:
         self.unmodelled: list[str] = []
         self._plans: dict[int, HaltPlan] = {}
         self.blackboard: dict[str, int] = {}  # declared variable -> variable index
+        self._scripts: dict[int, list | None] = {}
+        self.synthetic: dict = {}            # the compiler's own script variables (counts)
         self._walk(tree)
         self._declare()
         for d in mission.blackboard or ():
             self.blackboard[d.name] = self._var(d.name, d.size, d.init or 0, kept=True)
+        for name, d in self.synthetic.items():
+            self.blackboard[name] = self._var(name, d.size, d.init or 0, kept=True)
 
     def halt_plan(self, k: int) -> HaltPlan:
         """What halting instance ``k`` touches, worked out once: the action instances below it
@@ -136,6 +143,36 @@ class Builder:
             child = parent
         return tuple(out)
 
+    def halt_scripts(self, k: int) -> list[tuple[Inst, tuple[int, ...]]] | None:
+        """Where the subtree of ``k`` has ``_onHalted`` scripts (or a count read from the
+        blackboard, whose halt() resets it): its action instances and the other nodes with
+        them, in the order BT.CPP's halt reaches them (post-order:
+        ``haltNode`` halts the children before it runs the node's script), with their gates
+        (as :meth:`halt_plan`'s); None where it has none."""
+        got = self._scripts.get(k, 0)
+        if got == 0:
+            out: list[tuple[Inst, tuple[int, ...]]] = []
+            any_script = False
+
+            def walk(i: int, gate: tuple[int, ...]) -> None:
+                nonlocal any_script
+                inst = self.insts[i]
+                halted = "_onHalted" in inst.params.get("post", {}) or \
+                    "count_steps" in inst.params      # halt() resets a count read
+                any_script = any_script or halted
+                if inst.kind == ACTION:
+                    out.append((inst, gate))
+                    return
+                detaches = inst.type is not None and inst.type.detaches
+                below = gate + (inst.vars["running"],) if detaches else gate
+                for c in inst.children:
+                    walk(c, below)
+                if halted:
+                    out.append((inst, gate))
+            walk(k, ())
+            got = self._scripts[k] = out if any_script else None
+        return got
+
     def fail(self, message: str, t: Tree) -> CompileError:
         return CompileError(message, **where(t, self.source))
 
@@ -156,13 +193,10 @@ class Builder:
             attrs = t.attrs
             inst.name = dict(attrs).get("name")
             for key, value in attrs:
-                if key in POST and self.mission.blackboard is not None:
-                    continue       # modelled (the node's "post" steps, below)
-                if key in PRE_POST:
+                if key in PRE_POST and self.mission.blackboard is None:
                     raise self.fail(f"attribute {key}={value!r}: pre- and post-condition scripts "
-                                    f"are not modelled (remove it, or model its effect in the "
-                                    f"tree; with a [blackboard], _onSuccess, _onFailure and "
-                                    f"_post are)", t)
+                                    f"are modelled only with a [blackboard] in the mission "
+                                    f"(declare the variables they use, or remove it)", t)
             if isinstance(t, Leaf):
                 inst.leaf_no = leaf_no
                 leaf_no += 1
@@ -182,6 +216,16 @@ class Builder:
                 inst.params = self._params(ntype, t)
                 if self.mission.blackboard is not None and ntype.name in KINDS:
                     inst.params["step"] = prepare(self.mission, t, self.source)
+                for port in ntype.ports:
+                    v = inst.params.get(port.name)
+                    if port.type == "count" and isinstance(v, str):
+                        decls, steps = count_steps(self.mission, t, port.name, v, inst.id,
+                                                   self.source)
+                        self.synthetic.update(decls)
+                        inst.params["count_steps"] = steps
+                if ntype.name in SWITCHES:
+                    inst.params["cases"] = switch_cases(self.mission, t, inst.params,
+                                                        SWITCHES[ntype.name], self.source)
                 self._post(inst, t)
                 n = len(t.children)
                 if n < ntype.min_children or (ntype.max_children is not None
@@ -196,14 +240,19 @@ class Builder:
             inst.children.sort(key=lambda c: self.insts[c].index)
 
     def _post(self, inst: Inst, t: Tree) -> None:
-        """A node's post-condition steps (with a [blackboard]); they are not unmodelled."""
+        """A node's pre- and post-condition steps (with a [blackboard]); they are not
+        unmodelled."""
         if self.mission.blackboard is None:
             return
         post = prepare_post(self.mission, t, self.source)
+        pre = prepare_pre(self.mission, t, self.source)
         if post:
             inst.params["post"] = post
+        if pre:
+            inst.params["pre"] = pre
+        if post or pre:
             label = t.kind if isinstance(t, Node) else t.name
-            drop = {f"{label}.{k}={v}" for k, v in t.attrs if k in POST}
+            drop = {f"{label}.{k}={v}" for k, v in t.attrs if k in PRE_POST}
             self.unmodelled[:] = [u for u in self.unmodelled if u not in drop]
 
     def _unknown(self, kind: str) -> str:
@@ -227,7 +276,7 @@ class Builder:
             else:
                 out[port.name] = port.default
         label = t.kind if isinstance(t, Node) else t.name
-        modelled = POST if self.mission.blackboard is not None else ()
+        modelled = PRE_POST if self.mission.blackboard is not None else ()
         for key, value in t.attrs:
             if (key not in known and key not in LABELS and key not in modelled
                     and not btcpp_ignores(key)):      # an editor's _collapsed, _uid, ...
@@ -274,9 +323,17 @@ class Builder:
                 if problem:
                     raise self.fail(problem, inst.tree)
                 inst.can_skip = inst.type.can_skip(inst.params, kids)
+            inst.can_skip = inst.can_skip or pre_skips(inst)
         for inst in self.insts:
             parent = self.insts[inst.parent] if inst.parent is not None else None
             ptype = parent.type if parent else None
+            if "pre" in inst.params and ptype is not None and ptype.keeps_child_status(
+                    len(parent.children), inst.index):
+                raise self.fail(f"{', '.join(inst.params['pre'])} on a child that "
+                                f"{ptype.name} ticks again before resetting it: BT.CPP skips "
+                                f"the pre-condition of a completed node, and smtbt does not "
+                                f"model that status yet (move the attribute to the "
+                                f"{ptype.name})", inst.tree)
             if inst.kind == ACTION:
                 # only an asynchronous action (BT.CPP's StatefulActionNode, nav2's
                 # BtActionNode) keeps a completed status when ticked again; a synchronous one
@@ -295,7 +352,12 @@ class Builder:
                 for v in inst.type.variables(len(inst.children), inst.params, kids):
                     inst.vars[v.name] = self._var(f"{inst.label}.{v.name}", v.size, v.init,
                                                   v.kept_on_halt, v.status, v.goal, v.path)
-                if ptype is not None and ptype.uses_prev_status and inst.type.category != "leaf":
+                scripted = "pre" in inst.params or "_onHalted" in inst.params.get("post", {})
+                if inst.type.category != "leaf" and (
+                        ptype is not None and ptype.uses_prev_status
+                        or scripted and "running" not in inst.vars):
+                    # its status (RUNNING or not): a parent's "was idle", a pre-condition's
+                    # "only when IDLE", _onHalted's "only when halted while RUNNING"
                     inst.vars["running"] = self._var(f"{inst.label}.running", 2, status=True)
                 if inst.type.uses_prev_status and any(
                         self.insts[c].type is not None and self.insts[c].type.category != "leaf"
@@ -312,3 +374,9 @@ class Builder:
         if path:
             self.path.append(len(self.vars) - 1)
         return len(self.vars) - 1
+
+
+def pre_skips(inst: Inst) -> bool:
+    """May the node's pre-conditions make it return SKIPPED (``_skipIf``, ``_while``)?"""
+    pre = inst.params.get("pre", {})
+    return "_skipIf" in pre or "_while" in pre

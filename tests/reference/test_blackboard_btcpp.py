@@ -27,7 +27,7 @@ from btcpp_harness import RandomChooser, ScriptedChooser, ScriptTick, models_fro
 from smtbt.errors import CompileError
 from smtbt.explore import stepper
 from smtbt.export.btcpp_xml import to_xml
-from smtbt.compiler import compile_system
+from smtbt.compiler import compile_system, library
 from smtbt.mission import ERROR_EVENTS
 from smtbt.runs import match_run, random_states
 from smtbt.system import DOMAIN, ERROR
@@ -93,6 +93,10 @@ class Snapshots(RandomChooser):
         self.at_ends.append(_read(self.bb, self.board))
         self.at_events.append([])
 
+    def on_error(self, tick):
+        """The blackboard after the exception, before ~Tree() halts (and runs _onHalted)."""
+        self.at_error = _read(self.bb, self.board)
+
 
 def observed(run, snaps: Snapshots, bb, board):
     """(events, ends, blackboard snapshots) of a BT.CPP run, labelled as the system labels it."""
@@ -103,7 +107,7 @@ def observed(run, snaps: Snapshots, bb, board):
         if tick.status == "ERROR":
             events += names + [frozenset(ERROR_EVENTS)]
             ends += [False] * (len(names) + 1)
-            values += at + [_read(bb, board)]
+            values += at + [snaps.at_error]
             break
         if not names:
             names, at = ["idle"], [snaps.at_ends[i]]
@@ -113,26 +117,40 @@ def observed(run, snaps: Snapshots, bb, board):
     return events, ends, values
 
 
+MAX_TRANSITIONS = 10_000     # a larger random tree (1 in 320) costs more than the rest
+
+
 def _case(seed: int):
     board, mission, tree = random_case(seed)
+    limit = library.MAX_TRANSITIONS
+    library.MAX_TRANSITIONS = MAX_TRANSITIONS      # refused beyond: a skip, as a refusal
     try:
         system = compile_system(mission, tree)
     except CompileError:
         return None
+    finally:
+        library.MAX_TRANSITIONS = limit
     return board, mission, tree, system
 
 
-def _stopped_outside(system, m, events) -> bool:
+def _stopped_outside(system, m, events, ends, values) -> bool:
     """Where BT.CPP's run leaves the system, had the system stopped outside a domain (a value
-    BT.CPP held between two events, never seen at one)? Then BT.CPP goes on and we do not."""
+    BT.CPP held between two events, never seen at one)? Then BT.CPP goes on and we do not.
+    (The states before the mismatching event's values are compared: a stop keeps the
+    values it had.)"""
     want = events[m.mismatch]
     names = {want} if isinstance(want, str) else set(want)
     st = stepper(system)
-    for state in m.frontier:
+    i = m.mismatch
+    before = match_run(system, events[:i], ends[:i], values[:i]).frontier if i else m.frontier
+    for state in before:
         if system.locations[state[0]].kind == DOMAIN:
             return True
         for tr, succ in st.successors(state):
-            if system.events[succ[3]] in names and system.locations[succ[0]].kind == DOMAIN:
+            if system.locations[succ[0]].kind == DOMAIN and (
+                    system.events[succ[3]] in names or system.events[succ[3]] in ERROR_EVENTS):
+                # the event BT.CPP goes on with, or the stop (an UnsetBlackboard that a later
+                # script undoes before any leaf sees it)
                 return True
     return False
 
@@ -165,7 +183,7 @@ def check_btcpp_run(seed: int) -> str:
             return "domain"
         values.append(got)
     m = match_run(system, events, ends, values)
-    if m.mismatch is not None and _stopped_outside(system, m, events):
+    if m.mismatch is not None and _stopped_outside(system, m, events, ends, values):
         return "domain"
     assert m.mismatch is None, (
         f"seed {seed}: {to_text(tree)} from {start}: BT.CPP's run leaves the system at event "
@@ -349,3 +367,34 @@ def test_system_runs_replay_in_btcpp(chunk: int):
 def test_mission_is_the_lockstep_mission():
     _, mission, _ = random_case(0)
     assert mission.actions == MISSION.actions and mission.blackboard
+
+
+# -- Switch's comparison, against BT.CPP's own ------------------------------------------------
+
+_PIECES = ["5", "05", "+5", "-5", " ", "5.0", "5e0", "0x5", "abc", "nan", "inf", "1", "",
+           "5.0000001", "99999999999", "kitchen", ".", "e", "x"]
+
+
+def _btcpp_switch(variable: str, case: str) -> bool:
+    """Does BT.CPP's Switch2 take case_1 for this (string) variable?"""
+    from xml.sax.saxutils import quoteattr
+    bb = bt.Blackboard.create()
+    bb.set_string("v", variable)
+    xml = (f'<root BTCPP_format="4"><BehaviorTree ID="Main"><Switch2 variable="{{v}}" '
+           f'case_1={quoteattr(case)} case_2="zz_none"><AlwaysSuccess/><AlwaysFailure/>'
+           f'<AlwaysFailure/></Switch2></BehaviorTree></root>')
+    tree = bt.BehaviorTreeFactory().create_tree_from_text(xml, bb)
+    return tree.tick_once() == bt.NodeStatus.SUCCESS
+
+
+def test_switch_compares_as_btcpp_does():
+    """``switch_equal`` (CheckStringEquality) on 300 random pairs of number-like strings:
+    the case BT.CPP's Switch2 takes is the one smtbt's takes."""
+    from smtbt.script.values import switch_equal
+    rng = random.Random(18)
+    for _ in range(300):
+        a = "".join(rng.choice(_PIECES) for _ in range(rng.randint(1, 2)))
+        b = "".join(rng.choice(_PIECES) for _ in range(rng.randint(1, 2)))
+        if rng.random() < 0.3:
+            b = a
+        assert switch_equal(a, b, {}) == _btcpp_switch(a, b), (a, b)
