@@ -308,7 +308,7 @@ def _scripts(tree, source: str | None, parse: bool = False):
             v = t.attr(key) or ""
             if name in _NOT_INFERRED or (v.startswith("{") and v.endswith("}")):
                 blocked[v.strip("{}").lstrip("@")] = where
-        if name in KINDS and name != "SetBlackboard" and t.attr(ATTRS[name][0]):
+        if name in KINDS and name not in _NOT_INFERRED and t.attr(ATTRS[name][0]):
             codes.insert(0, t.attr(ATTRS[name][0]))
         scripts += [(parse_script(c, **where) if parse else c, where) for c in codes]
         if isinstance(t, Node):

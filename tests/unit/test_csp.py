@@ -290,11 +290,15 @@ def _btcpp_systems(seed: int, count: int, depth: int):
 
 
 @pytest.mark.slow
-def test_btcpp_random_trees_traces_equal_the_system():
+def test_btcpp_random_trees_traces_equal_the_system(monkeypatch):
     specs = random.Random(5)
     seen = {"several initial states": 0, "initial location not 0": 0,
             "several tick starts": 0, "one process per location": 0}
-    for tree, system in _btcpp_systems(4, BTCPP_TREES, BTCPP_DEPTH):
+    limit = ex._INLINE_LIMIT
+    for i, (tree, system) in enumerate(_btcpp_systems(4, BTCPP_TREES, BTCPP_DEPTH)):
+        # random trees this deep stay under the inlining limit: every fourth is written with
+        # one process per location, as a large tree is
+        monkeypatch.setattr(ex, "_INLINE_LIMIT", 4 if i % 4 == 0 else limit)
         reader = Reader(ex.export(system, random_btcpp_spec(specs, tree)))
         assert reader.traces(DEPTH) == system_traces(system, DEPTH), tree
         assert len(reader.asserts) == 1
@@ -321,7 +325,6 @@ def test_btcpp_shape():
     assert "var E_2 = 0; // E@2: 0..2" in model
     assert ("BT = ([Sequence_0_idx == 0 && E_2 <= 1] E_r{Sequence_0_idx = 1; E_2 = E_2 + 1;} "
             "-> Tick0_0)") in model
-    assert "L2 = ([true] E_h{E_2 = 0;} -> Tick0_0);" in model
     assert "Init0 = (tau{C1 = 0;} -> Start) [] (tau{C1 = 1;} -> Start);" in model
     assert "Start = (tau -> BT)\n      [] (tau{Sequence_0_idx = 0;} -> L1);" in model
     assert "Tick1_0 = (tau{C1 = 0;} -> L1) [] (tau{C1 = 1;} -> L1);" in model

@@ -36,7 +36,6 @@ TREES = [p for folder in ("real", "nav2", "lint") for p in sorted((CORPUS / fold
 # what smtbt does not model, said at the node's line (BT.CPP loads these trees)
 REFUSED = {
     "t18_waypoints.xml": ("unknown node 'LoopDouble'", 5),
-    "ex03_sqlite_log.xml": ("scripts are modelled only with a [blackboard]", 9),
 }
 LOCATED = re.compile(r"^smtbt: error: [^:\n]+\.xml:\d+:\d+: [^\n]+\n$")
 
