@@ -270,7 +270,7 @@ def with_inferred(mission: Mission, tree, source: str | None = None) -> Mission:
 def has_scripts(tree) -> bool:
     """Whether any node of ``tree`` runs a script or writes the blackboard."""
     scripts, blocked = _scripts(tree, None)
-    return bool(scripts or blocked)
+    return bool(scripts) or any(why != _PORT for why in blocked.values())
 
 
 def set_blackboard(tree) -> list[str]:
@@ -288,12 +288,21 @@ def set_blackboard(tree) -> list[str]:
 _NOT_INFERRED = {"SetBlackboard": ("value", "output_key"), "UnsetBlackboard": ("key",),
                  **{f"Switch{n}": ("variable",) for n in range(2, 7)}}
 _COUNTS = {"Repeat": ("num_cycles",), "RetryUntilSuccessful": ("num_attempts",)}
+# why a name is not inferred (the text of infer's error)
+_WHY = {"SetBlackboard": "a SetBlackboard writes or reads it",
+        "UnsetBlackboard": "an UnsetBlackboard erases it",
+        **{f"Switch{n}": "a Switch reads it" for n in range(2, 7)},
+        "Repeat": "a Repeat reads its count from it",
+        "RetryUntilSuccessful": "a RetryUntilSuccessful reads its count from it"}
+_PORT = ("a port names it (BT.CPP creates the entry with the tree, and smtbt does not model "
+         "ports yet)")
 
 
 def _scripts(tree, source: str | None, parse: bool = False):
     """(the scripts of the tree's script nodes and pre/post attributes, as (code or parsed
     script, where) pairs; the names read or written other than by a script -- SetBlackboard,
-    UnsetBlackboard, a Switch's variable, a count read from the blackboard -- with where)."""
+    UnsetBlackboard, a Switch's variable, a count read from the blackboard, a port -- with
+    why they are not inferred)."""
     scripts, blocked = [], {}
     stack = [tree]
     while stack:
@@ -307,7 +316,14 @@ def _scripts(tree, source: str | None, parse: bool = False):
         for key in _NOT_INFERRED.get(name, ()) + _COUNTS.get(name, ()):
             v = t.attr(key) or ""
             if name in _NOT_INFERRED or (v.startswith("{") and v.endswith("}")):
-                blocked[v.strip("{}").lstrip("@")] = where
+                blocked[v.strip("{}").lstrip("@")] = _WHY[name]
+        # a port remapped to an entry ({goal}): BT.CPP creates the entry when it creates the
+        # tree, so a script's "=" on it does not throw as on a missing one; ports are not
+        # modelled yet, so such a name is declared, never inferred
+        script_attrs = set(PRE + POST) | set(ATTRS.get(name, ()) if name in KINDS else ())
+        for key, v in t.attrs:
+            if key not in script_attrs and v.startswith("{") and v.endswith("}"):
+                blocked.setdefault(v.strip("{}").lstrip("@"), _PORT)
         if name in KINDS and name not in _NOT_INFERRED and t.attr(ATTRS[name][0]):
             codes.insert(0, t.attr(ATTRS[name][0]))
         scripts += [(parse_script(c, **where) if parse else c, where) for c in codes]

@@ -42,10 +42,11 @@ def _key(name: str) -> str:
 
 
 def infer(scripts: list[tuple[A.Script, dict]], declared: set[str], enums: set[str],
-          blocked: dict[str, dict] | None = None) -> tuple[Declared, ...]:
+          blocked: dict[str, str] | None = None) -> tuple[Declared, ...]:
     """The inferred variables of ``scripts`` ((script, where) pairs: where is the attribute's
     ``source``, ``line``, ``column``), in order of first use; names in ``declared`` or
-    ``enums`` are not inferred. ``blocked``: names a SetBlackboard writes or reads (where),
+    ``enums`` are not inferred. ``blocked``: names a node other than a script reads or writes
+    (a SetBlackboard, a Switch, a count, a port), with why,
     which cannot be inferred."""
     found: dict[str, _Var] = {}
 
@@ -101,8 +102,7 @@ def infer(scripts: list[tuple[A.Script, dict]], declared: set[str], enums: set[s
     for name, v in found.items():
         where, text, offset = v.first
         if blocked and name in blocked:
-            raise _bad(name, "a SetBlackboard writes or reads it, and it is used", where, text,
-                       offset)
+            raise _bad(name, f"{blocked[name]}, and it is used", where, text, offset)
         out.append(_domain(name, v, where, text, offset))
     return tuple(out)
 

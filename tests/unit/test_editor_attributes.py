@@ -62,7 +62,7 @@ def test_ignored_attributes_on_any_node(capsys, tmp_path, attr):
     ("colour", "Sequence: unknown attribute 'colour' (its ports: none)"),
     ("Colour", "Sequence: unknown attribute 'Colour'"),
     ("x:y", "Sequence: unknown attribute 'x:y'"),
-    ("_skipIf", "attribute _skipIf='1': pre- and post-condition scripts are not modelled"),
+    ("_skipIf", "attribute _skipIf='1': pre- and post-condition scripts are modelled only with a [blackboard]"),
 ])
 def test_other_attributes_stay_located_errors(capsys, tmp_path, attr, message):
     f = _tree(tmp_path, f'<Sequence {attr}="1"><IsNear/></Sequence>')

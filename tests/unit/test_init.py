@@ -36,6 +36,10 @@ TREES = [p for folder in ("real", "nav2", "lint") for p in sorted((CORPUS / fold
 # what smtbt does not model, said at the node's line (BT.CPP loads these trees)
 REFUSED = {
     "t18_waypoints.xml": ("unknown node 'LoopDouble'", 5),
+    # their script variables are named by ports (a SubTree's remapping, SetTask's output),
+    # which smtbt does not model yet: init infers no [blackboard] for them
+    "t11_groot_howto.xml": ("scripts are modelled only with a [blackboard]", 19),
+    "ex03_sqlite_log.xml": ("scripts are modelled only with a [blackboard]", 9),
 }
 LOCATED = re.compile(r"^smtbt: error: [^:\n]+\.xml:\d+:\d+: [^\n]+\n$")
 
