@@ -10,7 +10,7 @@ cannot reach it at N = 10^8, and the engines say UNKNOWN, never the wrong verdic
 from __future__ import annotations
 
 import json
-import resource
+import os
 import subprocess
 import sys
 import time
@@ -91,15 +91,20 @@ def test_the_cli_decides_two_nested_recoveries_of_1e8(tmp_path, engine):
     tree = tmp_path / "nested.xml"
     tree.write_text(F.xml("nested", 10 ** 8))
     for spec in ("F (root_s | root_f)", "G !A_s"):
+        out, err = tmp_path / "out", tmp_path / "err"
         t0 = time.perf_counter()
-        p = subprocess.run([sys.executable, "-m", "smtbt.cli", "check", str(mission), "--bt",
-                            f"@{tree}", "--spec", spec, "--engine", engine, "--time-limit", "9",
-                            "--json"], capture_output=True, text=True, timeout=60)
+        with out.open("w") as o, err.open("w") as e:
+            p = subprocess.Popen([sys.executable, "-m", "smtbt.cli", "check", str(mission),
+                                  "--bt", f"@{tree}", "--spec", spec, "--engine", engine,
+                                  "--time-limit", "9", "--json"], stdout=o, stderr=e)
+            # this child's own peak (RUSAGE_CHILDREN would be the largest child the test
+            # process ever had, whichever test made it)
+            _, status, usage = os.wait4(p.pid, 0)
+            p.returncode = os.waitstatus_to_exitcode(status)      # reaped here, not by p
         wall = time.perf_counter() - t0
-        data = json.loads(p.stdout)
+        data = json.loads(out.read_text())
         want = _exact("nested", spec)
-        assert data["verdict"] == want.value and p.returncode == (0 if want is Verdict.HOLDS
-                                                                  else 1), p.stderr
+        assert data["verdict"] == want.value and p.returncode == (
+            0 if want is Verdict.HOLDS else 1), err.read_text()
         assert wall < 10
-    peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss * 1024   # Linux: KiB
-    assert peak < 2 ** 30
+        assert usage.ru_maxrss * 1024 < 2 ** 30         # Linux: KiB
