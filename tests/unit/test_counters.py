@@ -10,7 +10,6 @@ cannot reach it at N = 10^8, and the engines say UNKNOWN, never the wrong verdic
 from __future__ import annotations
 
 import json
-import os
 import subprocess
 import sys
 import time
@@ -94,17 +93,16 @@ def test_the_cli_decides_two_nested_recoveries_of_1e8(tmp_path, engine):
         out, err = tmp_path / "out", tmp_path / "err"
         t0 = time.perf_counter()
         with out.open("w") as o, err.open("w") as e:
+            # 1 GiB as smtbt's own limit: the rusage of a child counts the memory of the
+            # (large, forked) test process before its exec, so it cannot say this
             p = subprocess.Popen([sys.executable, "-m", "smtbt.cli", "check", str(mission),
                                   "--bt", f"@{tree}", "--spec", spec, "--engine", engine,
-                                  "--time-limit", "9", "--json"], stdout=o, stderr=e)
-            # this child's own peak (RUSAGE_CHILDREN would be the largest child the test
-            # process ever had, whichever test made it)
-            _, status, usage = os.wait4(p.pid, 0)
-            p.returncode = os.waitstatus_to_exitcode(status)      # reaped here, not by p
+                                  "--time-limit", "9", "--max-memory", "1G", "--json"],
+                                 stdout=o, stderr=e)
+            p.wait()
         wall = time.perf_counter() - t0
         data = json.loads(out.read_text())
         want = _exact("nested", spec)
         assert data["verdict"] == want.value and p.returncode == (
             0 if want is Verdict.HOLDS else 1), err.read_text()
         assert wall < 10
-        assert usage.ru_maxrss * 1024 < 2 ** 30         # Linux: KiB
