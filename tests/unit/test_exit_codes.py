@@ -17,20 +17,10 @@ import smtbt.commands.compare as compare_cmd
 from smtbt.cli import main
 from smtbt.verify import check as real_check
 from smtbt.verify.result import Result, Verdict
+from ci_trees import NEVER_DONE
 
 ROOT = Path(__file__).resolve().parents[2]
 T04 = ROOT / "tests/corpus/real/btcpp/t04_reactive_sequence_a.xml"
-NEVER_DONE = """<root BTCPP_format="4" main_tree_to_execute="Main">
-  <BehaviorTree ID="Main">
-    <Sequence>
-      <BatteryOK/>
-      <KeepRunningUntilFailure>
-        <AlwaysSuccess/>
-      </KeepRunningUntilFailure>
-    </Sequence>
-  </BehaviorTree>
-</root>
-"""
 PICKUP = ["pickup", "--bt", "(-> GotoA Pickup GotoB Place)"]
 
 

@@ -20,6 +20,7 @@ except ModuleNotFoundError:   # Python 3.10
     import tomli as tomllib
 
 import pytest
+from ci_trees import NEVER_DONE
 
 yaml = pytest.importorskip("yaml")   # PyYAML: what pre-commit itself reads the file with
 
@@ -35,17 +36,6 @@ FAILS = """<root BTCPP_format="4" main_tree_to_execute="Main">
     <Sequence>
       <AlwaysFailure/>
       <OpenDoor/>
-    </Sequence>
-  </BehaviorTree>
-</root>
-"""
-NEVER_DONE = """<root BTCPP_format="4" main_tree_to_execute="Main">
-  <BehaviorTree ID="Main">
-    <Sequence>
-      <BatteryOK/>
-      <KeepRunningUntilFailure>
-        <AlwaysSuccess/>
-      </KeepRunningUntilFailure>
     </Sequence>
   </BehaviorTree>
 </root>
