@@ -23,6 +23,7 @@ so): a command gives them :meth:`Budget.remaining`.
 from __future__ import annotations
 
 import contextlib
+import gc
 import os
 import signal
 import sys
@@ -96,10 +97,12 @@ def bytes_text(n: int) -> str:
 
 
 def in_finalizer(frame) -> bool:
-    """Whether Python code is running inside a ``__del__`` (Z3 frees its objects there), where
+    """Whether Python code is running inside a ``__del__`` (Z3 frees its objects there) or a
+    garbage-collector callback (``gc.callbacks``: hypothesis times collections there), where
     an exception is printed as "Exception ignored" and dropped."""
+    callbacks = {getattr(callback, "__code__", None) for callback in gc.callbacks}
     while frame is not None:
-        if frame.f_code.co_name == "__del__":
+        if frame.f_code.co_name == "__del__" or frame.f_code in callbacks:
             return True
         frame = frame.f_back
     return False

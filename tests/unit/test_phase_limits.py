@@ -162,6 +162,37 @@ def test_the_backstop_stops_a_step_that_never_checks() -> None:
     assert time.monotonic() - t0 < 0.3 + GRACE + 0.5
 
 
+def test_the_backstop_waits_out_a_garbage_collector_callback() -> None:
+    """Python drops an exception raised in a ``gc.callbacks`` function (hypothesis times
+    collections there) as "Exception ignored", which pytest reports as a failure (CI found
+    it): the backstop does not raise there, and raises once the callback has returned."""
+    import gc
+    import sys as _sys
+    dropped: list[object] = []
+    inside: list[bool] = []
+
+    def slow_callback(phase: str, info: dict) -> None:
+        inside.append(True)
+        time.sleep(0.5)                      # the backstop fires while we are here
+
+    b = Budget(0.1, None)
+    old_hook = _sys.unraisablehook
+    _sys.unraisablehook = dropped.append
+    gc.callbacks.append(slow_callback)
+    try:
+        with pytest.raises(LimitReached, match="while collecting"):
+            with b.watch(hard_exit=False), b.phase("collecting", None):
+                gc.collect()
+                gc.callbacks.remove(slow_callback)
+                for _ in range(300):         # a dropped raise is not sent again: 3 s, fail
+                    time.sleep(0.01)
+    finally:
+        if slow_callback in gc.callbacks:
+            gc.callbacks.remove(slow_callback)
+        _sys.unraisablehook = old_hook
+    assert inside and dropped == []
+
+
 def test_a_phase_that_swallows_the_limit_is_ended_by_the_process_exit() -> None:
     """Stuck for good (the raise caught and ignored, as C code stuck in a call would be):
     HARD_GRACE seconds after the backstop fired, the line is printed and the process exits 4."""
