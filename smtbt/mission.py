@@ -112,6 +112,9 @@ class Mission:
     # btcpp: the BT.CPP release the robot runs (``btcpp_version``); None: the semantics'
     # own (4.8.2). Kept in :attr:`rules` (``Semantics.release``)
     btcpp_version: str | None = None
+    # btcpp, ``[nodes.NAME]``: the project's own control and decorator nodes
+    # (:class:`smtbt.nodes.custom.CustomNode`), ``like`` a library node or opaque
+    custom_nodes: tuple = ()
     _by_name: dict = field(default_factory=dict, compare=False, hash=False, repr=False)
 
     def __post_init__(self) -> None:

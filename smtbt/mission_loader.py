@@ -16,6 +16,7 @@ from . import logic as L
 from .errors import MissionError, SmtbtError, did_you_mean
 from .mission import (EVENT_SUFFIXES, MAX_RUNNING_BOUND, NAME_RE, RESERVED, ROOT, GOAL_READERS,
                       Action, Lit, Mission, node_name_problem)
+from .nodes.custom import read_custom_nodes, use_mission_nodes
 from .resources import folder
 from .script.domains import DeclarationError, Declared, declare_all
 from .semantics import DEFAULT, SEMANTICS, semantics_named
@@ -29,7 +30,7 @@ else:  # pragma: no cover - exercised on Python 3.10 only
 TOP_KEYS = {"name", "description", "conditions", "spec", "running_bound", "volatile", "init",
             "actions", "grammar", "semantics", "instances", "specs", "root_events",
             "stop_on_completion", "goal", "path_writers", "blackboard", "tree_files",
-            "tree_dirs", "btcpp_version"}
+            "tree_dirs", "btcpp_version", "nodes"}
 ACTION_KEYS = {"requires", "results", "on_running", "on_failure", "running_bound", "may_fail"}
 
 
@@ -82,7 +83,9 @@ def parse_mission(data: bytes | str, source: str = "<mission>") -> Mission:
                            line=line, column=column) from None
     except RecursionError:
         raise MissionError("invalid TOML: nested too deeply", source=source) from None
-    return _Builder(text, source).build(raw)
+    mission = _Builder(text, source).build(raw)
+    use_mission_nodes(mission.custom_nodes)     # its <NAME> elements are library nodes now
+    return mission
 
 
 class _Builder:
@@ -125,8 +128,19 @@ class _Builder:
                           self.named_specs(raw), root_events, stop, goal, writers, board,
                           tree_files=self.tree_paths(raw, "tree_files"),
                           tree_dirs=self.tree_paths(raw, "tree_dirs"),
-                          btcpp_version=self.rules.release)
+                          btcpp_version=self.rules.release,
+                          custom_nodes=self.custom_nodes(raw, conditions + tuple(raw_actions)))
         return self.with_specs(mission, raw["spec"], spec_text)
+
+    def custom_nodes(self, raw: dict[str, Any], leaves: tuple[str, ...]) -> tuple:
+        """``[nodes.NAME]``: the project's control and decorator nodes (btcpp only)."""
+        if "nodes" not in raw:
+            return ()
+        if not self.rules.is_btcpp:
+            raise self.fail("[nodes.*] (custom control and decorator nodes) is a btcpp "
+                            "mission key; the paper semantics has only -> and ?", "nodes")
+        return read_custom_nodes(raw["nodes"], leaves,
+                                 lambda msg, key, section: self.fail(msg, key, section))
 
     def check_keys(self, raw: dict[str, Any]) -> None:
         """No unknown top-level key; the required ones are there."""

@@ -11,6 +11,7 @@ from typing import Callable
 
 from ..limits import Budget
 from ..mission import Mission
+from ..nodes.custom import use_mission_nodes
 from ..system import System
 from ..tree import Tree
 from .library import compile_library
@@ -28,5 +29,6 @@ def compile_system(mission: Mission, tree: Tree, source: str | None = None,
 
     ``budget``: the command's limits (:mod:`smtbt.limits`); the compiler runs as its phase
     "compiling the tree" and checks it as it goes (:class:`~smtbt.limits.LimitReached`)."""
+    use_mission_nodes(mission.custom_nodes)      # the mission's [nodes.*], in the library
     return COMPILERS[mission.rules.compiler](mission, tree, source, budget)
 

@@ -204,3 +204,6 @@ class NodeType:
     # the tree already uses it
     repair: tuple[tuple[str, str], ...] | None = None
     generate: Generate | Without | None = None
+    # how the BT.CPP export writes a mission's custom node (smtbt.nodes.custom.Placeholder):
+    # as a library node BT.CPP loads, with a comment; None: under its own name
+    placeholder: object = None

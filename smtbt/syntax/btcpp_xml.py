@@ -26,6 +26,7 @@ from ..errors import SyntaxError_
 from ..mission import Mission
 from ..nodes import lookup
 from ..nodes.attributes import btcpp_ignores
+from ..nodes.custom import use_mission_nodes
 from ..semantics import DEFAULT, Semantics
 from ..tree import FALLBACK, SEQUENCE, Leaf, Node, Pos, Tree
 from .xml_elements import Element, read_elements
@@ -66,6 +67,8 @@ def parse_xml(text: str, source: str | None = None, mission: Mission | None = No
         raise SyntaxError_(f"no <BehaviorTree ID={main!r}> (trees: {', '.join(trees)})",
                            source=source, **root.at())
     rules = mission.rules if mission is not None else DEFAULT
+    if mission is not None:
+        use_mission_nodes(mission.custom_nodes)    # its [nodes.*] are inner nodes here
     reader = _Reader(trees, rules, mission, source)
     for model, src in models:         # declarations must agree with the mission
         for decl in model.children:
