@@ -26,10 +26,11 @@ from .base import (FAILURE, RUNNING, SKIPPED, SUCCESS, Action, Ctx, NodeType, Re
                    Var, Without)
 
 KINDS = ("control", "decorator")
-# the child ticks an opaque node may do in one tick, by default: two per child (a Repeat or
-# RetryUntilSuccessful ticks its child twice in a tick, once more after a RUNNING child
-# completes; IfThenElse and WhileDoElse tick two children; Sequence-like nodes each child once)
-DEFAULT_TICKS_PER_CHILD = 2
+# the child ticks an opaque node may do in one tick, by default: one more than its children
+# (a Repeat or RetryUntilSuccessful ticks its child twice in a tick, once more after a
+# RUNNING child completes; IfThenElse and WhileDoElse two children; Sequence, Fallback,
+# their reactive forms and Parallel each child at most once)
+DEFAULT_EXTRA_TICKS = 1
 OPAQUE_SOURCE = "include/behaviortree_cpp/control_node.h, decorator_node.h (the contract)"
 
 
@@ -37,7 +38,7 @@ OPAQUE_SOURCE = "include/behaviortree_cpp/control_node.h, decorator_node.h (the 
 class CustomNode:
     """One ``[nodes.NAME]`` table: a control or decorator behaving as the library node
     ``like``, or (``like`` None) opaque, ticking its children at most ``ticks`` times per tick
-    (None: :data:`DEFAULT_TICKS_PER_CHILD` per child)."""
+    (None: one more than its children, :data:`DEFAULT_EXTRA_TICKS`)."""
 
     name: str
     kind: str                      # "control" | "decorator"
@@ -88,23 +89,32 @@ def node_type(c: CustomNode) -> NodeType:
 
 def max_ticks(c: CustomNode, n: int) -> int:
     """The child ticks an opaque node with ``n`` children may do in one tick."""
-    return c.ticks if c.ticks is not None else DEFAULT_TICKS_PER_CHILD * n
+    return c.ticks if c.ticks is not None else n + DEFAULT_EXTRA_TICKS
 
 
 def _opaque(c: CustomNode) -> NodeType:
     def variables(n: int, p: dict, kids: list[bool]) -> list[Var]:
-        # the child ticks done in this tick; the node's status RUNNING (it may return with a
-        # child still RUNNING: a halt from above then reaches the child only while it runs)
-        return [Var("ticks", max_ticks(c, n) + 1), Var("running", 2, status=True)]
+        # the child ticks done in this tick; what each child last returned (0: IDLE or reset,
+        # 1: RUNNING, 2: SUCCESS/FAILURE, kept until a reset), kept by halt() since a halt
+        # that does not reach the node (it returned with a child RUNNING) leaves them true,
+        # and a stale 1 or 2 only allows a halt that changes nothing; the node's status
+        # RUNNING (it may return with a child still RUNNING: a halt from above then reaches
+        # the child only while the node runs)
+        return ([Var("ticks", max_ticks(c, n) + 1)]
+                + [Var(f"child{j}", 3, kept_on_halt=True) for j in range(n)]
+                + [Var("running", 2, status=True)])
 
     def step(ctx: Ctx) -> Action:
-        """One step of a tick: halts of any children in any order, then a child's tick
-        (while the bound allows) or a return of any status."""
+        """One step of a tick: halts (haltChild) of any RUNNING children, in any order, then
+        a child's tick (while the bound allows) or a return of any status. A completed child
+        keeps its status until reset; resetting it is silent (no event, no state but the
+        status), so the reset is chosen just before the child is ticked again."""
         left = list(range(ctx.children))
         while left:
             for j in left:
-                if ctx.choose(f"{c.name} halts child {j}"):
+                if ctx.test(f"child{j}", "==", 1) and ctx.choose(f"{c.name} halts child {j}"):
                     ctx.halt_child(j)
+                    ctx.set(f"child{j}", 0)
                     left.remove(j)
                     break
             else:
@@ -112,6 +122,8 @@ def _opaque(c: CustomNode) -> NodeType:
         if ctx.test("ticks", "<", max_ticks(c, ctx.children)):
             for i in range(ctx.children):
                 if ctx.choose(f"{c.name} ticks child {i}"):
+                    if ctx.test(f"child{i}", "==", 2) and ctx.choose(f"{c.name} resets {i}"):
+                        ctx.reset_child_status(i)
                     ctx.add("ticks", 1)
                     return Tick(i)
         for status in (SUCCESS, FAILURE, RUNNING):
@@ -124,6 +136,8 @@ def _opaque(c: CustomNode) -> NodeType:
         return step(ctx)
 
     def resume(ctx: Ctx, i: int, status: str) -> Action:
+        # SKIPPED keeps the child IDLE (TreeNode::executeTick)
+        ctx.set(f"child{i}", {RUNNING: 1, SUCCESS: 2, FAILURE: 2}.get(status, 0))
         return step(ctx)
 
     decorator = c.kind == "decorator"
@@ -136,7 +150,7 @@ def _opaque(c: CustomNode) -> NodeType:
         can_skip=lambda p, kids: True, open_ports=True,
         description=f"an opaque custom {c.kind} of the mission: any behaviour BT.CPP's "
                     f"{'DecoratorNode' if decorator else 'ControlNode'} allows, up to "
-                    f"{c.ticks if c.ticks is not None else f'{DEFAULT_TICKS_PER_CHILD} per child'}"
+                    f"{c.ticks if c.ticks is not None else 'one more than its children'}"
                     f" child ticks per tick",
         pytrees=Without(f"{c.name} is opaque ([nodes.{c.name}] opaque = true): it has no "
                         f"behaviour to write; give it like = \"...\", or use --format btcpp"),
@@ -193,7 +207,7 @@ def read_custom_nodes(table: object, leaves: tuple[str, ...], fail) -> tuple[Cus
         if not isinstance(v, dict):
             raise fail(f"nodes.{name} must be a table ([nodes.{name}] with kind = ...)",
                        name, "nodes")
-        if name in LIBRARY or name in PAPER_KINDS:
+        if (name in LIBRARY and not is_custom(name)) or name in PAPER_KINDS:
             raise fail(f"[nodes.{name}]: {name!r} is a node of the library already (a "
                        f"custom node needs a name of its own)", name, "nodes")
         if name in leaves:
