@@ -14,6 +14,7 @@ from typing import NamedTuple
 
 from ..errors import CompileError
 from ..mission import Action, Mission
+from ..nodes.custom import is_custom
 from ..nodes import LIBRARY, lookup, parse_port
 from ..nodes.attributes import btcpp_ignores
 from ..nodes.base import NodeType
@@ -174,7 +175,9 @@ class Builder:
                                               and n > ntype.max_children):
                     want = (f"exactly {ntype.min_children}" if ntype.min_children ==
                             ntype.max_children else f"at least {ntype.min_children}")
-                    raise self.fail(f"{t.kind} needs {want} child(ren), not {n}", t)
+                    mine = (f" (a custom {ntype.category} of the mission: [nodes.{t.kind}])"
+                            if is_custom(t.kind) else "")
+                    raise self.fail(f"{t.kind} needs {want} child(ren), not {n}{mine}", t)
                 for i in reversed(range(n)):
                     stack.append((t.children[i], inst.id, i))
         # children were appended in reverse order of the stack pops: restore the order
