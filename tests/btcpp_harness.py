@@ -483,7 +483,8 @@ def run_tree(xml: str, actions: Models, conditions: list[str], init: dict[str, b
     def create(factory: Any) -> Any:
         return (factory.create_tree_from_text(xml) if blackboard is None else
                 factory.create_tree_from_text(xml, blackboard))
-    return _run(create, actions, conditions, init, volatile, chooser, ticks, stop_on_error)
+    return _run(create, actions, conditions, init, volatile, chooser, ticks, stop_on_error,
+                factory)
 
 
 def run_registered(texts: Sequence[str], tree_id: str, actions: Models, conditions: list[str],
@@ -506,10 +507,10 @@ def run_registered(texts: Sequence[str], tree_id: str, actions: Models, conditio
 
 def _run(create: Callable[[Any], Any], actions: Models, conditions: list[str],
          init: dict[str, bool], volatile: list[str], chooser: Chooser, ticks: int,
-         stop_on_error: bool) -> Run:
+         stop_on_error: bool, make: Callable[[], Any] | None = None) -> Run:
     world = _initial_world(actions, conditions, init, volatile)
     leaves = _Leaves(actions, world, chooser)
-    factory = _factory(actions, conditions, leaves, factory or bt.BehaviorTreeFactory)
+    factory = _factory(actions, conditions, leaves, make or bt.BehaviorTreeFactory)
     try:
         tree = create(factory)
     except RuntimeError as err:

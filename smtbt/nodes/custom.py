@@ -72,18 +72,15 @@ def _no_generate(c: CustomNode) -> Without:
 def node_type(c: CustomNode) -> NodeType:
     """The library entry of a mission's custom node (one object per declaration, so that
     registering it again is a no-op). ``like`` must name a library node of ``kind``
-    (the loader checks it and reports where)."""
+    (the loader checks it and reports where); such a node is exported under its own name,
+    which the project registers."""
     from . import LIBRARY
     if c.like is not None:
         base = LIBRARY[c.like]
         return replace(base, name=c.name, source=f"[nodes.{c.name}] like {c.like}: {base.source}",
                        description=f"a custom {c.kind} of the mission, behaving as {c.like}: "
                                    f"{base.description}",
-                       synthesis=False, repair=None, generate=_no_generate(c),
-                       placeholder=Placeholder(c.like, (), "*",
-                                               f"{c.name}: a custom {c.kind} of the mission, "
-                                               f"checked as {c.like} (like = {c.like!r}); "
-                                               f"written here as {c.like}"))
+                       synthesis=False, repair=None, generate=_no_generate(c))
     return _opaque(c)
 
 
