@@ -34,6 +34,7 @@ from .mission import EVENT_SUFFIXES, RESERVED, ROOT, Mission, node_name_problem
 from .mission_loader import load_mission, parse_mission
 from .compiler.scripts import has_scripts, inferred_variables, set_blackboard
 from .nodes import lookup
+from .nodes.custom import use_mission_nodes
 from .syntax.btcpp_xml import Declared, declared_kinds, parse_xml
 from .tree import Leaf, Node, Tree, located
 
@@ -149,6 +150,7 @@ def infer_leaves(text: str, source: str | None = None, tree_id: str | None = Non
     """The tree of a BT.CPP XML text and its mission leaves in document order, each with its
     guessed kind; a located ``SmtbtError`` when the XML does not give one tree or a leaf
     cannot be a mission leaf (two kinds, a name that is not an identifier)."""
+    use_mission_nodes(())          # no mission yet: only the library's own inner nodes
     tree = parse_xml(text, source, None, tree_id, also)   # also: the files registered first
     decls = declared_kinds(text, source, also)
     trees = {d.name: d for d in decls if d.kind == "tree"}
@@ -359,6 +361,7 @@ def skeleton_toml(text: str, source: str | None = None, tree_id: str | None = No
                 "# requires = []               # conditions it fails without",
                 "# results = []                # conditions its success sets (\"C\", \"!C\")"]
     out += ["", *_specs(tree, actions, conditions)]
+    out += _custom_nodes(tree, text, source, also)
     toml = "\n".join(out) + "\n"
     try:
         parse_mission(toml, f"<skeleton of {file}>")
@@ -366,6 +369,37 @@ def skeleton_toml(text: str, source: str | None = None, tree_id: str | None = No
         raise SyntaxError_(f"cannot model this tree as a mission: {e.message}",
                            source=source) from None
     return toml
+
+
+def _custom_nodes(tree: Tree, text: str, source: str | None,
+                  also: tuple[tuple[str, str], ...]) -> list[str]:
+    """``[nodes.NAME]`` tables, opaque, for the inner nodes the library does not have (a
+    project's own controls and decorators): a decorator where the XML declares one or every
+    use has one child, else a control."""
+    uses: dict[str, list[Node]] = {}
+    for n in unmodelled_inner(tree):
+        uses.setdefault(n.kind, []).append(n)
+    if not uses:
+        return []
+    declared = {d.name: d.kind for d in declared_kinds(text, source, also)
+                if d.kind in ("control", "decorator")}
+    out = ["", *_comment("The tree's inner nodes that smtbt's library does not have (the "
+                         "project's own). Each is opaque: checked as any behaviour BT.CPP "
+                         "allows a node of its kind (docs/semantics.md, 'Opaque custom "
+                         "nodes'), so a verdict HOLDS holds whatever the node does. One that "
+                         "behaves as a library node can say so instead, like = \"Repeat\" "
+                         "(its ports mapped by name), and is then checked as that node.")]
+    for name, nodes in uses.items():
+        kind = declared.get(name) or ("decorator" if all(len(n.children) == 1 for n in nodes)
+                                      else "control")
+        first = nodes[0].pos
+        why = (f"declared <{kind.capitalize()}>" if name in declared else
+               "one child at every use" if kind == "decorator" else "several children")
+        out += ["", f"# {name} (line {first.line if first else '?'}, {len(nodes)} use"
+                    f"{'s' if len(nodes) != 1 else ''}): a {kind}, {why}",
+                f"[nodes.{_key(name)}]", f"kind = {_q(kind)}",
+                "opaque = true                  # or: like = \"LibraryNode\""]
+    return out
 
 
 def _blackboard(tree: Tree, source: str | None) -> list[str]:

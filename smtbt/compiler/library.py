@@ -21,6 +21,7 @@ from ..errors import CompileError
 from ..limits import Budget, phase
 from ..mission import IDLE, ROOT, UNKNOWN, Lit, Mission
 from ..nodes.base import FAILURE, RUNNING, SUCCESS
+from ..nodes.custom import is_opaque
 from ..system import (ACTION, CONDITION, DOMAIN, ERROR, HALT, HALTED, HOLE, IDLE_TICK, ROOT_DONE,
                       TEST_OPS, Guard, Location, System, Transition)
 from ..tree import Hole, Node, Tree
@@ -416,8 +417,12 @@ def compile_library(mission: Mission, tree: Tree, source: str | None = None,
             initial = c.build()
     except TooManyPaths as e:
         # nested Parallel nodes multiply the control paths of one step: not yet scalable
-        raise CompileError(f"the tree is too large for the btcpp compiler ({e}; nested "
-                           f"Parallel nodes multiply them)", **where(tree, source)) from None
+        opaque = any(is_opaque(c.insts[i].type) for i in range(len(c.insts)))
+        why = ("opaque custom nodes ([nodes.*] opaque = true) may do anything at each step, "
+               "and several of them multiply the paths: give one like = \"...\" or a "
+               "smaller ticks" if opaque else "nested Parallel nodes multiply them")
+        raise CompileError(f"the tree is too large for the btcpp compiler ({e}; {why})",
+                           **where(tree, source)) from None
     init = tuple(mission.initial_value(x) for x in mission.conditions)
     return System(mission, tree, mission.conditions, init, mission.volatile, tuple(c.vars),
                   tuple(c.locations), tuple(c.transitions), tuple(initial), mission.semantics,

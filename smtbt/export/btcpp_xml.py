@@ -25,6 +25,7 @@ from xml.sax.saxutils import quoteattr
 from .. import logic as L
 from ..errors import SmtbtError
 from ..mission import NAME_RE
+from ..nodes import lookup
 from ..system import ACTION, CONDITION, RUNNING, System, Transition
 from . import leaf_locations
 from ..tree import FALLBACK, SEQUENCE, Leaf, Node, Tree, leaves, to_text
@@ -209,11 +210,13 @@ def _tree(tree: Tree, indent: int, out: list[str], subtrees: dict[str, Tree],
             out.append(f"{pad}<SubTree{_attrs(t.attrs)}/>")
             continue
         if isinstance(t, Node):
-            tag = CONTROL.get(t.kind, t.kind)
+            tag, attrs, note = _element(t)
             if closing:
                 out.append(f"{pad}</{tag}>")
                 continue
-            out.append(f"{pad}<{tag}{_attrs(t.attrs)}>")
+            if note:
+                out.append(f"{pad}<!-- {_comment(note)} -->")
+            out.append(f"{pad}<{tag}{_attrs(attrs)}>")
             stack.append((t, ind, True))
             for child in reversed(t.children):
                 stack.append((child, ind + 1, False))
@@ -223,6 +226,22 @@ def _tree(tree: Tree, indent: int, out: list[str], subtrees: dict[str, Tree],
             name = t.name  # type: ignore[union-attr]
             tag = "Action" if kinds[name] == ACTION else "Condition"
             out.append(f"{pad}<{tag} ID={quoteattr(name)}{_attrs(t.attrs)}/>")
+
+
+def _element(t: Node) -> tuple[str, tuple[tuple[str, str], ...], str]:
+    """The tag, attributes and comment (or "") of an inner node. An opaque custom node (a
+    mission's ``[nodes.NAME] opaque = true``) has no behaviour to write: it becomes its
+    placeholder, a library node of its kind BT.CPP loads without the project's plugin, named
+    after it and preceded by a comment saying so (``smtbt.nodes.custom.Placeholder``)."""
+    ntype = lookup(t.kind)
+    spot = ntype.placeholder if ntype is not None else None
+    if spot is None:
+        return CONTROL.get(t.kind, t.kind), t.attrs, ""
+    given = dict(t.attrs)
+    kept = [(k, v) for k, v in t.attrs if k != "name" and (spot.keep == "*")]
+    dropped = [k for k, _ in t.attrs if k != "name" and spot.keep != "*"]
+    note = spot.comment + (f" (its attributes {', '.join(dropped)} dropped)" if dropped else "")
+    return spot.kind, (("name", given.get("name", t.kind)),) + spot.attrs + tuple(kept), note
 
 
 def _attrs(attrs: tuple[tuple[str, str], ...]) -> str:
