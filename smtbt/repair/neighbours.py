@@ -18,6 +18,7 @@ from typing import Iterator
 
 from ..mission import Mission
 from ..nodes import LIBRARY, lookup
+from ..nodes.custom import is_opaque, use_mission_nodes
 from ..tree import FALLBACK, SEQUENCE, Leaf, Node, Tree
 from .edits import Edit, Path, apply, at, before_removal
 
@@ -53,13 +54,20 @@ def _template(kind: str, attrs=()) -> Node:
     return Node(kind, (PLACEHOLDER,), tuple(attrs))
 
 
+def _sealed(t: Tree) -> bool:
+    """A node whose inside a repair never edits: a SubTree (another tree), or an opaque
+    custom node (``[nodes.NAME] opaque = true``: what it does with its children is unknown, so
+    an edit there could not be explained); it is kept, moved or deleted whole."""
+    return isinstance(t, Node) and (t.kind == SUBTREE or is_opaque(lookup(t.kind)))
+
+
 def _inner(tree: Tree) -> Iterator[Node]:
     stack = [tree]
     while stack:
         t = stack.pop()
         if isinstance(t, Node):
             yield t
-            if t.kind != SUBTREE:
+            if not _sealed(t):
                 stack.extend(t.children)
 
 
@@ -72,6 +80,7 @@ def category(kind: str) -> str:
 
 
 def vocabulary(mission: Mission, tree: Tree) -> Vocabulary:
+    use_mission_nodes(mission.custom_nodes)      # its [nodes.*] are nodes of the tree
     leaves = tuple(a.name for a in mission.actions) + tuple(mission.conditions)
     if not mission.rules.node_library:
         return Vocabulary(leaves, (_template(SEQUENCE), _template(FALLBACK)), ())
@@ -84,7 +93,7 @@ def vocabulary(mission: Mission, tree: Tree) -> Vocabulary:
         controls.append(_template(kind))
     decorators = [_template(k, a) for k, a in btcpp_decorators()]
     for n in used:                     # the kinds the tree uses, with their ports
-        if n.kind == SUBTREE:
+        if _sealed(n):
             continue
         attrs = tuple((k, v) for k, v in n.attrs if k not in KEPT_ATTRS)
         t = _template(n.kind, attrs)
@@ -100,19 +109,19 @@ def _keep(attrs, template: Node) -> tuple:
 
 
 def _nodes(tree: Tree) -> Iterator[tuple[Path, Tree]]:
-    """Editable nodes in preorder: the inside of a SubTree is not."""
+    """Editable nodes in preorder: the inside of a SubTree or an opaque node is not."""
     stack: list[tuple[Path, Tree]] = [((), tree)]
     while stack:
         p, t = stack.pop()
         yield p, t
-        if isinstance(t, Node) and t.kind != SUBTREE:
+        if isinstance(t, Node) and not _sealed(t):
             for i in reversed(range(len(t.children))):
                 stack.append((p + (i,), t.children[i]))
 
 
 def _room(node: Node) -> bool:
     """May ``node`` take one more child?"""
-    if node.kind == SUBTREE or category(node.kind) != "control":
+    if _sealed(node) or category(node.kind) != "control":
         return False
     t = lookup(node.kind)
     return t is None or t.max_children is None or len(node.children) < t.max_children
@@ -130,7 +139,7 @@ def edits(tree: Tree, vocab: Vocabulary, changeable=None) -> Iterator[Edit]:
                 for name in vocab.leaves:
                     if name != t.name:
                         yield Edit("replace-leaf", p, Leaf(name))
-        elif isinstance(t, Node) and t.kind != SUBTREE:
+        elif isinstance(t, Node) and not _sealed(t):
             if here:
                 pool = vocab.decorators if category(t.kind) == "decorator" else vocab.controls
                 for tpl in pool:

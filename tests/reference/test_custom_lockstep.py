@@ -30,6 +30,7 @@ from smtbt.errors import CompileError
 from smtbt.explore import stepper
 from smtbt.export.btcpp_xml import to_xml
 from smtbt.mission_loader import parse_mission
+from smtbt.nodes.custom import use_mission_nodes
 from smtbt.runs import first_mismatch, random_states
 from smtbt.tree import Node, Tree, to_text
 
@@ -49,6 +50,12 @@ SEEDS = 150
 TICKS = 12
 
 S = bt.NodeStatus
+
+
+@pytest.fixture(autouse=True)
+def _nodes():
+    """The library has this mission's nodes (another module's may have replaced them)."""
+    use_mission_nodes(MISSION.custom_nodes)
 
 
 def _mapped(table: dict) -> object:
@@ -186,3 +193,17 @@ def test_the_lockstep_can_fail():
     assert events[:2] == ["C2_s", "D_s"]        # the wrong Flipper let the Sequence go on
     # the system's Flipper fails, so its tick ends at C2_s: the run leaves it there
     assert first_mismatch(system, events, ends) == 0
+
+
+def test_btcpp_loads_the_placeholder_of_an_opaque_node():
+    """An opaque node exports as a library node BT.CPP builds without the project's plugin."""
+    from smtbt.syntax.bt import parse_tree
+    mission = parse_mission(MISSION_TEXT + '[nodes.Gate]\nkind = "decorator"\nopaque = true\n'
+                            '[nodes.Mix]\nkind = "control"\nopaque = true\nticks = 1\n',
+                            "opaque.toml")
+    system = compile_system(mission, parse_tree("(Sequence (Gate D) (Mix C2))"))
+    xml = to_xml(system)
+    run = run_tree(xml, models_from_mission(mission), list(mission.conditions),
+                   {"C1": True, "C2": True}, list(mission.volatile),
+                   RandomChooser(random.Random(0)), 2)
+    assert [e for _, e in run.ticks[0].events] == ["D_s", "C2_s"]

@@ -19,6 +19,7 @@ from smtbt.compiler import compile_system
 from smtbt.errors import CompileError, MissionError
 from smtbt.mission_loader import parse_mission
 from smtbt.nodes import LIBRARY, lookup
+from smtbt.nodes.custom import use_mission_nodes
 from smtbt.spec import parse_spec
 from smtbt.syntax.bt import parse_tree
 from smtbt.syntax.btcpp_xml import parse_xml
@@ -37,6 +38,13 @@ kind = "control"
 opaque = true
 '''
 MISSION = parse_mission(MISSION_TEXT + NODES, "custom.toml")
+
+
+@pytest.fixture(autouse=True)
+def _nodes():
+    """The library has this mission's nodes (another module's mission may have replaced
+    them since this one was read)."""
+    use_mission_nodes(MISSION.custom_nodes)
 
 
 def _error(text: str) -> MissionError:
@@ -190,3 +198,29 @@ def test_the_opaque_model_is_not_everything():
     assert check(system, parse_spec("G F D_s", MISSION), "explicit").verdict is Verdict.VIOLATED
     assert check(system, parse_spec("F D_s", MISSION), "explicit").verdict is Verdict.HOLDS
     assert isinstance(parse_tree("(Gate A)"), Node) and Leaf("A") is not None
+
+
+def test_repair_never_edits_inside_an_opaque_node():
+    from smtbt.repair.neighbours import edits, vocabulary
+    tree = parse_tree("(Sequence (Mix A C2) (Gate B) D)")
+    vocab = vocabulary(MISSION, tree)
+    assert all(t.kind not in ("Mix", "Gate") for t in vocab.controls + vocab.decorators)
+    found = list(edits(tree, vocab))
+    assert found and all(len(e.path) < 2 for e in found), \
+        [e for e in found if len(e.path) >= 2][:3]
+    inside = [e for e in found if e.path in ((0,), (1,)) and e.kind in
+              ("replace-node", "unwrap", "insert", "swap")]
+    assert not inside, inside[:3]
+    assert any(e.kind == "delete" and e.path == (0,) for e in found)   # kept, moved, deleted whole
+    assert not any(e.kind == "move" and e.to in ((0,), (1,)) for e in found)
+
+
+def test_the_btcpp_export_writes_an_opaque_node_as_a_placeholder():
+    from smtbt.export.btcpp_xml import to_xml
+    system = compile_system(MISSION, parse_tree("(Sequence (Gate name=g D) "
+                                                "(ForEach num_cycles=2 A))"))
+    xml = to_xml(system)
+    assert '<Repeat name="g" num_cycles="1">' in xml
+    assert not any(line.lstrip().startswith("<Gate") for line in xml.splitlines())
+    assert "Gate: an opaque custom decorator" in xml
+    assert '<ForEach num_cycles="2">' in xml          # a like node: its own name, registered
