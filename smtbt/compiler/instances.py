@@ -248,6 +248,11 @@ class Builder:
                 self.unmodelled[before:] = [u for u in self.unmodelled[before:]
                                             if u not in read]
             return
+        elif is_custom(t.name):
+            kind = LIBRARY[t.name].category
+            raise self.fail(f"{t.name} is a custom {kind} of the mission ([nodes.{t.name}]) "
+                            f"and needs {'one child' if kind == 'decorator' else 'children'}, "
+                            f"not none", t)
         else:
             raise unknown_leaf(m, t, self.source)
         for key, value in t.attrs:

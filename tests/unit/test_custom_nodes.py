@@ -94,6 +94,11 @@ def test_a_tree_that_disagrees_with_the_kind_is_a_located_error():
     with pytest.raises(CompileError) as e:
         compile_system(MISSION, tree, "t.xml")
     assert e.value.line == 2 and "Gate" in e.value.message and "decorator" in e.value.message
+    leaf = parse_xml(xml.replace("<Gate><A/><B/></Gate>", "<Sequence><Gate/></Sequence>"),
+                     "t.xml", MISSION)
+    with pytest.raises(CompileError) as e:
+        compile_system(MISSION, leaf, "t.xml")
+    assert e.value.line == 2 and "custom decorator" in e.value.message
 
 
 def test_the_cli_says_one_located_line_and_exits_2(tmp_path):
@@ -224,3 +229,21 @@ def test_the_btcpp_export_writes_an_opaque_node_as_a_placeholder():
     assert not any(line.lstrip().startswith("<Gate") for line in xml.splitlines())
     assert "Gate: an opaque custom decorator" in xml
     assert '<ForEach num_cycles="2">' in xml          # a like node: its own name, registered
+
+
+def test_the_soundness_property_can_fail():
+    """A decorator that is not an over-approximation (a pass-through) in the opaque node's
+    place is caught: some verdict HOLDS for it and not for a library decorator."""
+    from smtbt.nodes import NodeType, Without, registered
+    from smtbt.nodes.base import COMPLETED, Return, Tick
+
+    def resume(c, i, status):
+        if status in COMPLETED:
+            c.reset_children()
+        return Return(status)
+    same = NodeType("PassThrough", "decorator", "tests/unit/test_custom_nodes.py",
+                    min_children=1, max_children=1, enter=lambda c: Tick(0), resume=resume,
+                    can_skip=lambda p, kids: kids[0], description="passes its child's status",
+                    pytrees=Without("a test's"), generate=Without("a test's"))
+    with registered(same), pytest.raises(AssertionError):
+        _implied("decorator", "PassThrough", range(40), 1)
