@@ -16,7 +16,7 @@ import pytest
 
 from btcpp_gen import MISSION_TEXT, random_spec, random_tree
 from smtbt.compiler import compile_system
-from smtbt.errors import CompileError, MissionError
+from smtbt.errors import CompileError, MissionError, SmtbtError
 from smtbt.mission_loader import parse_mission
 from smtbt.nodes import LIBRARY, lookup
 from smtbt.nodes.custom import use_mission_nodes
@@ -94,11 +94,13 @@ def test_a_tree_that_disagrees_with_the_kind_is_a_located_error():
     with pytest.raises(CompileError) as e:
         compile_system(MISSION, tree, "t.xml")
     assert e.value.line == 2 and "Gate" in e.value.message and "decorator" in e.value.message
-    leaf = parse_xml(xml.replace("<Gate><A/><B/></Gate>", "<Sequence><Gate/></Sequence>"),
-                     "t.xml", MISSION)
-    with pytest.raises(CompileError) as e:
-        compile_system(MISSION, leaf, "t.xml")
-    assert e.value.line == 2 and "custom decorator" in e.value.message
+    with pytest.raises(SmtbtError) as e:      # the XML reader: an inner node with none
+        parse_xml(xml.replace("<Gate><A/><B/></Gate>", "<Sequence><Gate/></Sequence>"),
+                  "t.xml", MISSION)
+    assert e.value.line == 2 and "<Gate> has no children" in e.value.message
+    with pytest.raises(CompileError) as e:      # the BT text: a leaf named after it
+        compile_system(MISSION, parse_tree("(Sequence Gate A)"))
+    assert "custom decorator of the mission ([nodes.Gate])" in e.value.message
 
 
 def test_the_cli_says_one_located_line_and_exits_2(tmp_path):
