@@ -249,3 +249,18 @@ def test_the_soundness_property_can_fail():
                     pytrees=Without("a test's"), generate=Without("a test's"))
     with registered(same), pytest.raises(AssertionError):
         _implied("decorator", "PassThrough", range(40), 1)
+
+
+def test_init_writes_opaque_tables_for_unknown_inner_nodes():
+    from smtbt.init_mission import skeleton_toml
+    xml = ('<root BTCPP_format="4"><BehaviorTree ID="T">\n<Sequence>\n'
+           '  <ForEachPose poses="{p}"><MoveTo/></ForEachPose>\n'
+           '  <WaitAll><IsReady/></WaitAll>\n</Sequence>\n</BehaviorTree></root>')
+    toml = skeleton_toml(xml, "proj.xml")
+    assert '[nodes.ForEachPose]\nkind = "decorator"\nopaque = true' in toml
+    assert '[nodes.WaitAll]\nkind = "decorator"' in toml      # one child at its one use
+    assert "# ForEachPose (line 3, 1 use)" in toml
+    mission = parse_mission(toml, "proj.toml")
+    assert [c.name for c in mission.custom_nodes] == ["ForEachPose", "WaitAll"]
+    system = compile_system(mission, parse_xml(xml, "proj.xml", mission))
+    assert check(system, mission.spec).verdict in (Verdict.HOLDS, Verdict.VIOLATED)
