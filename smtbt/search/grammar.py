@@ -71,7 +71,8 @@ def grammar_kinds(semantics: str) -> frozenset[str]:
     if not semantics_named(semantics).node_library:
         return paper
     return paper | frozenset(n for n, t in LIBRARY.items()
-                             if t.category != "leaf" and n not in NOT_IN_GRAMMARS)
+                             if t.category != "leaf" and n not in NOT_IN_GRAMMARS
+                             and t.synthesis)       # not a mission's [nodes.*]
 
 
 def default_grammar(semantics: str) -> str:

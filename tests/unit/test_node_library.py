@@ -11,6 +11,7 @@ import pytest
 from smtbt import resources
 from smtbt.nodes import LIBRARY, Generate, PyTrees, Without
 from smtbt.nodes.base import FAILURE, RUNNING, SUCCESS
+from smtbt.nodes.custom import is_custom
 from smtbt.nodes.nav2_readers import (GOAL_UPDATED_CONTROLLER_READING,
                                       PATH_LONGER_ON_APPROACH_READING)
 from smtbt.nodes.outcomes import may_return
@@ -80,8 +81,11 @@ def test_generator_entry_draws_valid_ports(t):
 
 
 def test_grammars_name_only_kinds_synthesis_may_use():
-    allowed = {n for n, t in LIBRARY.items() if t.category != "leaf" and t.synthesis}
-    assert NOT_IN_GRAMMARS == {n for n, t in LIBRARY.items()
+    # a mission's [nodes.*] (in the library while that mission is the current one) are not
+    # the library's own: a grammar may not name them
+    own = {n: t for n, t in LIBRARY.items() if not is_custom(n)}
+    allowed = {n for n, t in own.items() if t.category != "leaf" and t.synthesis}
+    assert NOT_IN_GRAMMARS == {n for n, t in own.items()
                                if t.category != "leaf" and not t.synthesis}
     assert grammar_kinds("btcpp") - {"->", "?"} == allowed
     # the files under grammars/ (the worktree's, not an installed copy)
