@@ -33,11 +33,14 @@ def _loads_alone(path: Path) -> bool:
 
 TREES = [p for folder in ("real", "nav2", "lint") for p in sorted((CORPUS / folder).rglob("*.xml"))
          if _loads_alone(p)]
-# what smtbt does not model, said at the node's line (BT.CPP loads these trees)
+# what smtbt does not model, said at the node's line (BT.CPP loads these trees); t18's
+# LoopDouble, a control smtbt's library does not have, is an opaque [nodes.LoopDouble] now
 REFUSED = {
-    "t18_waypoints.xml": ("unknown node 'LoopDouble'", 5),
     "ex03_sqlite_log.xml": ("pre- and post-condition scripts are not modelled", 9),
 }
+# trees whose check needs more than 2 s: t18's two opaque loops (LoopDouble, LoopPose) take
+# about 3 s to compile (docs/semantics.md, "Opaque custom nodes": their cost)
+TIME_LIMIT = {"t18_waypoints.xml": "20"}
 LOCATED = re.compile(r"^smtbt: error: [^:\n]+\.xml:\d+:\d+: [^\n]+\n$")
 
 
@@ -70,8 +73,8 @@ def test_init_then_check_runs_without_edits(path: Path, tmp_path: Path, capsys) 
     assert f"smtbt check {mission} --bt @{path}{' '.join(('',) + tree)}\n" in err
     assert ("smtbt check will refuse the tree" in err) == (path.name in REFUSED), err
     load_mission(mission)          # the file as written loads, every named spec included
-    code, out, err = _run(capsys, "check", mission, "--bt", f"@{path}", "--time-limit", "2",
-                          *tree)
+    code, out, err = _run(capsys, "check", mission, "--bt", f"@{path}", "--time-limit",
+                          TIME_LIMIT.get(path.name, "2"), *tree)
     if path.name in REFUSED:
         what, line = REFUSED[path.name]
         assert code == 2 and LOCATED.match(err) and what in err and f":{line}:" in err, err
