@@ -237,11 +237,9 @@ def _element(t: Node) -> tuple[str, tuple[tuple[str, str], ...], str]:
     spot = ntype.placeholder if ntype is not None else None
     if spot is None:
         return CONTROL.get(t.kind, t.kind), t.attrs, ""
-    given = dict(t.attrs)
-    kept = [(k, v) for k, v in t.attrs if k != "name" and (spot.keep == "*")]
-    dropped = [k for k, _ in t.attrs if k != "name" and spot.keep != "*"]
+    dropped = [k for k, _ in t.attrs if k != "name"]
     note = spot.comment + (f" (its attributes {', '.join(dropped)} dropped)" if dropped else "")
-    return spot.kind, (("name", given.get("name", t.kind)),) + spot.attrs + tuple(kept), note
+    return spot.kind, (("name", dict(t.attrs).get("name", t.kind)),) + spot.attrs, note
 
 
 def _attrs(attrs: tuple[tuple[str, str], ...]) -> str:

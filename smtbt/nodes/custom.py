@@ -53,13 +53,12 @@ class CustomNode:
 
 @dataclass(frozen=True)
 class Placeholder:
-    """How the BT.CPP export writes a custom node: as the library node ``kind`` (which BT.CPP
-    loads without the project's plugin), keeping the ports ``keep`` ("*": all) and preceded by
-    ``comment``."""
+    """How the BT.CPP export writes an opaque node: as the library node ``kind`` with
+    ``attrs`` (which BT.CPP loads without the project's plugin), named after the node, its
+    own attributes dropped (the library node has no such ports), preceded by ``comment``."""
 
     kind: str
     attrs: tuple[tuple[str, str], ...]
-    keep: str
     comment: str
 
 
@@ -152,7 +151,7 @@ def _opaque(c: CustomNode) -> NodeType:
         pytrees=Without(f"{c.name} is opaque ([nodes.{c.name}] opaque = true): it has no "
                         f"behaviour to write; give it like = \"...\", or use --format btcpp"),
         synthesis=False, repair=None, generate=_no_generate(c),
-        placeholder=Placeholder(library, attrs, "",
+        placeholder=Placeholder(library, attrs,
                                 f"{c.name}: an opaque custom {c.kind} of the mission "
                                 f"(checked as any behaviour BT.CPP allows a {c.kind}); "
                                 f"{library} is a placeholder BT.CPP loads: register the "
