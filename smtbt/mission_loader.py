@@ -139,6 +139,9 @@ class _Builder:
         if not self.rules.is_btcpp:
             raise self.fail("[nodes.*] (custom control and decorator nodes) is a btcpp "
                             "mission key; the paper semantics has only -> and ?", "nodes")
+        if isinstance(raw["nodes"], dict):
+            for name in raw["nodes"]:
+                self.check_name(name, "node", name, "nodes")
         return read_custom_nodes(raw["nodes"], leaves,
                                  lambda msg, key, section: self.fail(msg, key, section))
 

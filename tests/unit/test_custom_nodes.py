@@ -264,3 +264,11 @@ def test_init_writes_opaque_tables_for_unknown_inner_nodes():
     assert [c.name for c in mission.custom_nodes] == ["ForEachPose", "WaitAll"]
     system = compile_system(mission, parse_xml(xml, "proj.xml", mission))
     assert check(system, mission.spec).verdict in (Verdict.HOLDS, Verdict.VIOLATED)
+
+
+def test_a_node_name_is_any_name_bt_cpp_registers():
+    text = '[nodes."bt_demo::ForEach"]\nkind = "decorator"\nlike = "Repeat"\n'
+    mission = parse_mission(MISSION_TEXT + text, "names.toml")
+    assert mission.custom_nodes[0].name == "bt_demo::ForEach"
+    e = _error('[nodes." Loop"]\nkind = "decorator"\nopaque = true\n')
+    assert "node name ' Loop' starts or ends with a space" in e.message
