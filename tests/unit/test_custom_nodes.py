@@ -83,7 +83,7 @@ def test_bad_tables_are_located_errors():
     assert "a node of the library already" in e.message
     e = _error('[nodes.A]\nkind = "control"\nopaque = true\n')
     assert "an action or condition" in e.message
-    e = _error('[nodes.F]\nkind = "control"\nlike = "Sequence"\nticks = 3\n')
+    e = _error('[nodes.Fx]\nkind = "control"\nlike = "Sequence"\nticks = 3\n')
     assert "ticks bounds an opaque node" in e.message
 
 
