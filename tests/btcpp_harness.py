@@ -525,6 +525,9 @@ def _run(create: Callable[[Any], Any], actions: Models, conditions: list[str],
                     raise
                 run.ticks.append(Tick(leaves.events, "ERROR"))
                 run.error = str(err)
+                on_error = getattr(chooser, "on_error", None)
+                if on_error is not None:   # before ~Tree(), whose halts run _onHalted
+                    on_error(t)
                 break
     finally:
         leaves.closed = True    # ~Tree() halts RUNNING nodes: not part of the run

@@ -28,7 +28,7 @@ from ..tree import Hole, Node, Tree
 from .flow import End, Run
 from .instances import Builder, Inst, where
 from .paths import Infeasible, Path, TooManyPaths, Value, all_paths, chain_tests, simplify
-from .scripts import effect, with_inferred
+from .scripts import effect, halt_tail, with_inferred
 from .starts import initial_states
 
 MAX_TRANSITIONS = 100_000     # beyond this the tree is refused (docs/semantics.md)
@@ -223,7 +223,7 @@ class Compiler:
                 return
             writes = bool(self.path_vars) and inst.kind == ACTION and \
                 inst.tree.name in (self.mission.path_writers or ())
-            facts = self.ticking_facts(inst)
+            facts = self.instances.ticking_facts(inst)
             for event, status, guard, sets, after, idle, tests in self.leaf_outcomes(inst):
                 var = inst.vars.get("progress")
                 more = tuple((v, 1) for v in self.path_vars) if writes and status == SUCCESS \
@@ -250,20 +250,6 @@ class Compiler:
         else:
             self.halt_events(src, key)
 
-    def ticking_facts(self, inst: Inst) -> tuple:
-        """Tests that hold whenever leaf ``inst`` is ticked: each ancestor's
-        :attr:`~smtbt.nodes.base.NodeType.ticking` facts for the child the leaf is under (a
-        Parallel ticks only a child that is not done). Assumed at the start of the leaf's
-        control paths, they drop the paths of configurations no run reaches."""
-        out: list = []
-        child = inst
-        while child.parent is not None:
-            parent = self.insts[child.parent]
-            for name, op, k in parent.type.ticking(len(parent.children), child.index):
-                out.append((parent.vars[name], op, k))
-            child = parent
-        return tuple(out)
-
     def goal_reader_events(self, src: int, inst: Inst) -> None:
         """A condition that reads the mission's goal (nav2's GoalUpdated, GlobalUpdatedGoal):
         its answer comes from its own variables, not from a free condition value; the
@@ -271,19 +257,33 @@ class Compiler:
         from ..nodes.nav2_readers import goal_reader_outcomes
         name = inst.tree.name
         for status, tests, updates in goal_reader_outcomes(inst.goal):
-            prior = self.ticking_facts(inst) + tuple((inst.vars[v], op, k) for v, op, k in tests)
+            prior = self.instances.ticking_facts(inst) + tuple(
+                (inst.vars[v], op, k) for v, op, k in tests)
             more = tuple((inst.vars[v], k) for v, k in updates)
             event = name + ("_s" if status == SUCCESS else "_f")
             for end, path, run in self.paths(inst, status, prior, was_idle=True, more=more):
                 self.emit(src, event, status, Guard(), ((name, status == SUCCESS),), path, run,
                           end)
 
-    def effect_of(self, path: Path, run: Run):
-        """The path's script steps as one effect (None: it ran no modelled script node)."""
+    def effect_of(self, path: Path, run: Run, upto: int | None = None):
+        """The path's script steps as one effect (None: it ran no modelled script node);
+        its updates those of the first ``upto`` steps (None: all)."""
         steps = path.script_steps()
         if not steps:
             return None
-        return effect(self.mission, steps, tuple(run.used), self.instances.blackboard)
+        return effect(self.mission, steps, tuple(run.used), self.instances.blackboard, upto,
+                      self.instances.synthetic)
+
+    def _tail(self, path: Path, run: Run, j: int) -> tuple:
+        """The writing steps after the path's ``j``-th halt (:func:`.scripts.halt_tail`)."""
+        return halt_tail(path.script_steps(), run.halts[j].steps,
+                         tuple(h.steps for h in run.halts), tuple(run.used))
+
+    def _tail_effect(self, tail: tuple, lo: int, hi: int | None):
+        """The effect of steps ``lo:hi`` of a halt location's tail (None: none)."""
+        steps = tail[0][lo:hi] if tail else ()
+        return effect(self.mission, steps, tail[2], self.instances.blackboard, None,
+                      self.instances.synthetic) if steps else None
 
     def _target(self, end: End, prev_count: int) -> int:
         if end.error is not None:
@@ -318,10 +318,12 @@ class Compiler:
             if extra is None:
                 continue
             ts = h.count > 0
+            tail = self._tail(path, run, j)
             target = self.location(("halt", halts, j, end.leaf, end.count, end.root,
-                                    (end.error, end.domain), ts))
+                                    (end.error, end.domain), tail, ts))
             self._add(src, event, status, guard, sets, base_tests + extra[0],
-                      _merge(updates, extra[1]), target, ts, tuple(run.flow), eff)
+                      _merge(updates, extra[1]), target, ts, tuple(run.flow),
+                      self.effect_of(path, run, h.steps) if tail else eff)
         tests = []
         for h in run.halts:
             e = self.insts[h.inst]
@@ -334,7 +336,7 @@ class Compiler:
                       tuple(run.flow), eff)
 
     def halt_events(self, src: int, key: tuple) -> None:
-        _, halts, j, leaf, end_count, root, error, _ts = key
+        _, halts, j, leaf, end_count, root, error, tail, _ts = key
         inst = self.insts[halts[j][0]]
         var = inst.vars["progress"]
         base = ((var, "=", 0),)
@@ -351,7 +353,12 @@ class Compiler:
                 e = self.insts[halts[k][0]]
                 tests += [(e.vars["progress"], ">=", 1), (e.vars["progress"], "<=", e.bound)]
                 ts = halts[k][1] > halts[j][1]
-                target = self.location(("halt", halts, k, leaf, end_count, root, error, ts))
+                cut = tail[1][k] if tail else 0
+                rest = () if not tail or cut >= len(tail[0]) else \
+                    (tail[0][cut:], tuple(max(0, m - cut) for m in tail[1]), tail[2])
+                script = self._tail_effect(tail, 0, cut)
+                target = self.location(("halt", halts, k, leaf, end_count, root, error, rest,
+                                        ts))
             else:
                 # none after j is running: on to the next leaf (or idle)
                 for m in range(j + 1, len(halts)):
@@ -360,11 +367,13 @@ class Compiler:
                     if e.keeps_status and not halts[m][2]:
                         resets.append((e.vars["progress"], "=", 0))
                 target = self._target(End(leaf, end_count, root, *error), halts[j][1])
+                script = self._tail_effect(tail, 0, None)
             tests = simplify(tests, self.sizes)
             if tests is None:
                 continue
             self._add(src, event, HALTED, Guard(tests=tuple(tests)), (),
-                      (), base + tuple(resets), target, self.locations[target].tick_start)
+                      (), base + tuple(resets), target, self.locations[target].tick_start,
+                      (), script)
 
     def _add(self, src: int, event: str, status: str, guard: Guard, sets: tuple[Lit, ...],
              tests: tuple, updates: tuple, target: int, ends: bool, flow: tuple = (),

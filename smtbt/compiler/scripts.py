@@ -15,18 +15,20 @@ from ..errors import CompileError
 from ..mission import Mission
 from ..script import ast as A
 from ..script import parse_script
-from ..script.domains import enums
+from ..script.domains import Declared, declare, enums
 from ..script.ranges import possible
 from ..script.infer import infer
-from ..script.effects import CONDITION, DOMAIN, ERROR, OK, OUTCOMES, SCRIPT, SET, Effect, Step
+from ..script.effects import (CONDITION, DOMAIN, ERROR, FALSE, MATCH, OK, OUTCOMES, SCRIPT, SET,
+                              TRUE, UNSET, Effect, Step)
+from ..script.values import switch_equal
 from ..tree import Leaf, Node, located
 
 KINDS = {"Script": SCRIPT, "ScriptCondition": CONDITION, "SetBlackboard": SET,
-         "Precondition": CONDITION}
+         "Precondition": CONDITION, "UnsetBlackboard": UNSET}
 # the attribute holding a node's script (SetBlackboard: its two ports)
 ATTRS = {"Script": ("code",), "ScriptCondition": ("code",), "SetBlackboard": ("value",
                                                                              "output_key"),
-         "Precondition": ("if",)}
+         "Precondition": ("if",), "UnsetBlackboard": ("key",)}
 
 
 def _where(t: Leaf | Node, source: str | None) -> dict:
@@ -34,6 +36,30 @@ def _where(t: Leaf | Node, source: str | None) -> dict:
 
 
 _assigns = A.assigns
+
+
+def writes(step: Step) -> bool:
+    """May a step change the blackboard (an assignment, SetBlackboard, UnsetBlackboard)?"""
+    kind, payload, _ = step
+    if kind in (SET, UNSET):
+        return True
+    if kind in (SCRIPT, CONDITION) and isinstance(payload, A.Script):
+        return any(_assigns(st) for st in payload.statements)
+    return False
+
+
+def halt_tail(steps: tuple[Step, ...], at: int, marks: tuple[int, ...],
+              used: tuple[str, ...]) -> tuple:
+    """The steps a path takes after a halt (at step ``at``), for the halt locations' keys:
+    (steps, where each of the path's halts (``marks``) falls among them, the variables
+    named); () if none. A halt event sees the blackboard of its moment, so the steps after it
+    belong to the halt transitions. Only the steps that may write: the first transition's
+    guard has checked every step's outcome on the start state (so halts stay shared)."""
+    keep = [i for i in range(at, len(steps)) if writes(steps[i])]
+    if not keep:
+        return ()
+    return (tuple(steps[i] for i in keep), tuple(sum(1 for i in keep if i < m) for m in marks),
+            tuple(dict.fromkeys(used)))
 
 
 def prepare(mission: Mission, t: Leaf | Node,
@@ -47,6 +73,17 @@ def prepare(mission: Mission, t: Leaf | Node,
     where = _where(t, source)
     declared = {d.name for d in mission.blackboard or ()}
     names_enum = enums(mission.blackboard or ())
+    if kind == UNSET:
+        key = t.attr("key")
+        if key is None:
+            raise CompileError("UnsetBlackboard needs the attribute 'key'", **where)
+        if key.startswith("{") or key.lstrip("@") not in declared:
+            raise CompileError(f"UnsetBlackboard key={key!r}: not a variable the mission's "
+                               f"[blackboard] declares (a {{key}} key, naming the entry "
+                               f"through another, is not modelled)", **where)
+        # the entry is erased: this slice has no "unset" value, so the run leaves the
+        # declared domain there (docs/blackboard.md, "Errors and stops")
+        return kind, key.lstrip("@"), (key.lstrip("@"),), (DOMAIN,)
     if kind == SET:
         value, key = t.attr("value"), t.attr("output_key")
         if value is None or key is None:
@@ -77,21 +114,33 @@ def prepare(mission: Mission, t: Leaf | Node,
 
 
 # the post-condition attributes (tree_node.cpp, checkPostConditions): run after the node's
-# tick returned SUCCESS (``_onSuccess``) or FAILURE (``_onFailure``), then ``_post``
-POST = ("_onSuccess", "_onFailure", "_post")
+# tick returned SUCCESS (``_onSuccess``) or FAILURE (``_onFailure``), then ``_post``;
+# ``_onHalted`` after its halt() (haltNode)
+POST = ("_onSuccess", "_onFailure", "_post", "_onHalted")
+# the pre-condition attributes, in BT.CPP's order of evaluation (tree_node.h, PreCond)
+PRE = ("_failureIf", "_successIf", "_skipIf", "_while")
 
 
 def prepare_post(mission: Mission, t: Leaf | Node, source: str | None) -> dict[str, tuple]:
     """The steps of a node's post-condition attributes (an empty script is none)."""
     where = _where(t, source)
-    return {key: _code(mission, SCRIPT, t.attr(key), where) for key in POST
-            if t.attr(key)}
+    # an empty attribute is parsed, and refused ("Empty Script", bt_factory.cpp 300-314)
+    return {key: _code(mission, SCRIPT, t.attr(key), where, attribute=True) for key in POST
+            if t.attr(key) is not None}
 
 
-def _code(mission: Mission, kind: str, code: str, where: dict):
+def prepare_pre(mission: Mission, t: Leaf | Node, source: str | None) -> dict[str, tuple]:
+    """The condition steps of a node's pre-condition attributes (``cast<bool>`` of the value,
+    as a ScriptCondition's); an empty one is refused as BT.CPP refuses it."""
+    where = _where(t, source)
+    return {key: _code(mission, CONDITION, t.attr(key), where, attribute=True) for key in PRE
+            if t.attr(key) is not None}
+
+
+def _code(mission: Mission, kind: str, code: str, where: dict, attribute: bool = False):
     names_enum = enums(mission.blackboard or ())
     declared = {d.name for d in mission.blackboard or ()}
-    if code == "":
+    if code == "" and not attribute:      # a node's cached empty script is never parsed
         return kind, None, (), ((OK,) if kind == SCRIPT else (ERROR,))
     script = parse_script(code, **where)
     used = []
@@ -113,13 +162,96 @@ def _code(mission: Mission, kind: str, code: str, where: dict):
     return kind, script, tuple(dict.fromkeys(used)), outcomes
 
 
+def switch_cases(mission: Mission, t: Node, params: dict, cases: int,
+                 source: str | None) -> list:
+    """Per case of a ``SwitchN``: True / False where the compiler decides it (a literal
+    variable, an absent case, a case no value of the variable matches), else a match step
+    over the variable (None without a [blackboard]: the environment's choice)."""
+    where = _where(t, source)
+    var = params["variable"]
+    texts = [params[f"case_{i}"] for i in range(1, cases + 1)]
+    for i, c in enumerate(texts, start=1):
+        if isinstance(c, str) and c.startswith("{") and c.endswith("}"):
+            raise CompileError(f"{t.kind} case_{i}={c!r}: a case read from the blackboard is "
+                               f"not modelled yet (write the case's value)", **where)
+    names_enum = enums(mission.blackboard or ())
+    if not (var.startswith("{") and var.endswith("}")):
+        return [c != () and switch_equal(var, c, names_enum) for c in texts]
+    if mission.blackboard is None:
+        return [False if c == () else None for c in texts]
+    key = var[1:-1].lstrip("@")
+    d = mission.variable(key)
+    if d is None:
+        raise CompileError(f"{t.kind} variable={var!r}: {key!r} is not a variable the "
+                           f"mission's [blackboard] declares (declare it, e.g. {key} = "
+                           f"{{ type = \"string\", values = [...] }})", **where)
+    if d.type != "string":
+        raise CompileError(f"{t.kind} variable={var!r}: {key} is a {d.type} variable; its "
+                           f"port is a std::string, and BT.CPP refuses to create the tree on "
+                           f"an entry of another type (declare {key} a string variable)",
+                           **where)
+    out: list = []
+    for c in texts:
+        values = () if c == () else tuple(v for v in d.values
+                                          if switch_equal(v, c, names_enum))
+        if not values or len(values) == d.size:
+            out.append(bool(values))
+        else:
+            out.append((MATCH, (key, values), (key,), (TRUE, FALSE)))
+    return out
+
+
+def count_steps(mission: Mission, t: Node, port: str, value: str, uid: int,
+                source: str | None) -> tuple[dict[str, Declared], dict[str, tuple]]:
+    """A Repeat's or a Retry's count read from the blackboard (``num_cycles="{n}"``): two
+    variables of its own beside the declared ones, the value read (BT.CPP's member
+    ``num_cycles_``) and the counter (``repeat_count_``, kept at most the largest count: a
+    count of -1 never ends, and beyond it every later comparison is the same), and the steps
+    the rule runs on them (``read``, ``more``, ``inc``, ``reset``). Their outcomes are
+    expressions over the variables: the count's range forks no control path."""
+    where = _where(t, source)
+    key = value[1:-1].lstrip("@")
+    if mission.blackboard is None:
+        raise CompileError(f"{t.kind} {port}={value!r}: a count read from the blackboard needs "
+                           f"the mission's [blackboard] to declare {key!r}", **where)
+    d = mission.variable(key)
+    if d is None:
+        raise CompileError(f"{t.kind} {port}={value!r}: {key!r} is not a variable the "
+                           f"mission's [blackboard] declares (declare it, e.g. {key} = "
+                           f"{{ type = \"int\", min = 0, max = 5 }})", **where)
+    if d.type not in ("int", "enum"):
+        raise CompileError(f"{t.kind} {port}={value!r}: {key} is a {d.type} variable; the "
+                           f"port is an int (BT.CPP refuses a bool entry when it creates the "
+                           f"tree; a string one is not modelled yet)", **where)
+    lo, hi = int(d.values[0]) if d.type == "int" else 0, \
+        int(d.values[-1]) if d.type == "int" else d.size - 1
+    top = max(hi, 1)
+    taken = {x.name for x in mission.blackboard}
+    n, c = f"smtbt_{port}_{uid}", f"smtbt_count_{uid}"
+    while n in taken or c in taken:
+        n, c = n + "_", c + "_"
+    decls = {n: declare(n, {"type": "int", "min": min(lo, 0), "max": max(hi, 0), "init": 0}),
+             c: declare(c, {"type": "int", "min": 0, "max": top, "init": 0})}
+
+    def step(kind: str, code: str, outcomes: tuple[str, ...], used: tuple[str, ...]):
+        return kind, parse_script(code, **where), used, outcomes
+    steps = {"read": step(SCRIPT, f"{n} := {key}", (OK,), (n, key)),
+             "more": step(CONDITION, f"{c} < {n} || {n} == -1", (TRUE, FALSE), (c, n)),
+             "inc": step(SCRIPT, f"{c} := {c} < {top} ? {c} + 1 : {top} + 0", (OK,), (c,)),
+             "reset": step(SCRIPT, f"{c} := 0", (OK,), (c,))}
+    return decls, steps
+
+
 def effect(mission: Mission, steps: tuple[Step, ...], used: tuple[str, ...],
-           index: dict[str, int]) -> Effect:
-    """The effect of a path's steps over the variables they name."""
+           index: dict[str, int], upto: int | None = None,
+           extra: dict[str, Declared] | None = None) -> Effect:
+    """The effect of a path's steps over the variables they name (updates: of the first
+    ``upto`` steps, None: all; ``extra``: the compiler's own variables, a count's)."""
     decl = {d.name: d for d in mission.blackboard or ()}
+    decl.update(extra or {})
     names = tuple(dict.fromkeys(used))
     return Effect(steps, tuple((n, index[n], decl[n]) for n in names),
-                  tuple(sorted(enums(mission.blackboard or ()).items())))
+                  tuple(sorted(enums(mission.blackboard or ()).items())), upto)
 
 
 def with_inferred(mission: Mission, tree, source: str | None = None) -> Mission:
@@ -138,7 +270,7 @@ def with_inferred(mission: Mission, tree, source: str | None = None) -> Mission:
 def has_scripts(tree) -> bool:
     """Whether any node of ``tree`` runs a script or writes the blackboard."""
     scripts, blocked = _scripts(tree, None)
-    return bool(scripts or blocked)
+    return bool(scripts) or any(why != _PORT for why in blocked.values())
 
 
 def set_blackboard(tree) -> list[str]:
@@ -153,9 +285,24 @@ def set_blackboard(tree) -> list[str]:
     return out
 
 
+_NOT_INFERRED = {"SetBlackboard": ("value", "output_key"), "UnsetBlackboard": ("key",),
+                 **{f"Switch{n}": ("variable",) for n in range(2, 7)}}
+_COUNTS = {"Repeat": ("num_cycles",), "RetryUntilSuccessful": ("num_attempts",)}
+# why a name is not inferred (the text of infer's error)
+_WHY = {"SetBlackboard": "a SetBlackboard writes or reads it",
+        "UnsetBlackboard": "an UnsetBlackboard erases it",
+        **{f"Switch{n}": "a Switch reads it" for n in range(2, 7)},
+        "Repeat": "a Repeat reads its count from it",
+        "RetryUntilSuccessful": "a RetryUntilSuccessful reads its count from it"}
+_PORT = ("a port names it (BT.CPP creates the entry with the tree, and smtbt does not model "
+         "ports yet)")
+
+
 def _scripts(tree, source: str | None, parse: bool = False):
-    """(the scripts of the tree's script nodes and post attributes, as (code or parsed script,
-    where) pairs; the names SetBlackboard nodes write or read, with where)."""
+    """(the scripts of the tree's script nodes and pre/post attributes, as (code or parsed
+    script, where) pairs; the names read or written other than by a script -- SetBlackboard,
+    UnsetBlackboard, a Switch's variable, a count read from the blackboard, a port -- with
+    why they are not inferred)."""
     scripts, blocked = [], {}
     stack = [tree]
     while stack:
@@ -164,12 +311,20 @@ def _scripts(tree, source: str | None, parse: bool = False):
             continue
         name = t.name if isinstance(t, Leaf) else t.kind
         where = _where(t, source)
-        codes = [t.attr(key) for key in POST if t.attr(key)]
-        if name == "SetBlackboard":
-            for key in ("value", "output_key"):
-                v = t.attr(key) or ""
-                blocked[v.strip("{}").lstrip("@")] = where
-        elif name in KINDS and t.attr(ATTRS[name][0]):
+        codes = [t.attr(key) for key in PRE + POST if t.attr(key)]
+        # names read or written other than by a script: declared, never inferred
+        for key in _NOT_INFERRED.get(name, ()) + _COUNTS.get(name, ()):
+            v = t.attr(key) or ""
+            if name in _NOT_INFERRED or (v.startswith("{") and v.endswith("}")):
+                blocked[v.strip("{}").lstrip("@")] = _WHY[name]
+        # a port remapped to an entry ({goal}): BT.CPP creates the entry when it creates the
+        # tree, so a script's "=" on it does not throw as on a missing one; ports are not
+        # modelled yet, so such a name is declared, never inferred
+        script_attrs = set(PRE + POST) | set(ATTRS.get(name, ()) if name in KINDS else ())
+        for key, v in t.attrs:
+            if key not in script_attrs and v.startswith("{") and v.endswith("}"):
+                blocked.setdefault(v.strip("{}").lstrip("@"), _PORT)
+        if name in KINDS and name not in _NOT_INFERRED and t.attr(ATTRS[name][0]):
             codes.insert(0, t.attr(ATTRS[name][0]))
         scripts += [(parse_script(c, **where) if parse else c, where) for c in codes]
         if isinstance(t, Node):

@@ -29,10 +29,12 @@ from .evaluate import Blackboard, Entry, Outcome, condition, key_of, run
 from .values import Fault, Value, from_string
 
 SCRIPT, CONDITION, SET = "script", "condition", "set"
+MATCH = "match"        # a Switch's case: does the (string) variable hold one of these values
+UNSET = "unset"        # UnsetBlackboard: erases a declared variable (its domain is left)
 OK, TRUE, FALSE, ERROR, DOMAIN = "ok", "true", "false", "error", "domain"
 # ERROR: BT.CPP's tick throws; DOMAIN: the node leaves a variable outside its declared domain
 OUTCOMES = {SCRIPT: (OK, ERROR, DOMAIN), CONDITION: (TRUE, FALSE, ERROR, DOMAIN),
-            SET: (OK, ERROR, DOMAIN)}
+            SET: (OK, ERROR, DOMAIN), UNSET: (DOMAIN,)}
 STOPS = (ERROR, DOMAIN)
 
 # (kind, what it runs, outcome): a script's parsed code (None: ``code=""``); a SetBlackboard's
@@ -45,6 +47,13 @@ def outcome_of(step_kind: str, payload, bb: Blackboard,
     """(outcome, blackboard after, error message) of one step run on ``bb``."""
     if step_kind == SET:
         return _set(payload, bb)
+    if step_kind == UNSET:     # Blackboard::unset erases the entry: no value of the domain
+        out = dict(bb)
+        out[payload] = Entry(None, bb[payload].cpp_type, bb[payload].writes)
+        return OK, out, None
+    if step_kind == MATCH:
+        key, values = payload
+        return (TRUE if bb[key].value in values else FALSE), dict(bb), None
     if payload is None:            # code="": Script succeeds, ScriptCondition throws
         if step_kind == SCRIPT:
             return OK, dict(bb), None
@@ -109,6 +118,10 @@ class Effect:
     steps: tuple[Step, ...]
     vars: tuple[tuple[str, int, Declared], ...]
     enums: tuple[tuple[str, int], ...] = ()
+    # the updates are what the first ``upto`` steps leave (None: all of them); the guard is
+    # every step's. A transition into a halt takes the steps before the halt; the halt
+    # event's transition the rest (the halt event sees the values of its moment)
+    upto: Optional[int] = None
     _cache: dict = field(default_factory=dict, compare=False, hash=False, repr=False)
 
     @property
@@ -140,7 +153,11 @@ class Effect:
                 bb[name] = e
         enums = dict(self.enums)
         message = None
-        for kind, payload, want in self.steps:
+        upto = len(self.steps) if self.upto is None else self.upto
+        kept = None                 # the blackboard after the first ``upto`` steps
+        for n, (kind, payload, want) in enumerate(self.steps):
+            if n == upto:
+                kept = bb
             got, bb, message = outcome_of(kind, payload, bb, enums)
             if got != ERROR:
                 bad = [name for name, _, d in self.vars if _index(d, bb, name) is None]
@@ -152,6 +169,7 @@ class Effect:
                 return None, None
             if got in STOPS:
                 break
+        bb = kept if kept is not None else bb
         out = []
         for (name, i, d), old in zip(self.vars, key):
             new = _index(d, bb, name)
