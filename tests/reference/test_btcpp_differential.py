@@ -46,7 +46,10 @@ def _pairs(seed: int, n_trees: int, per_tree: int, chunk: int = 0):
 
 
 def _verdict(system, formula, engine: str):
-    r = check(system, formula, engine, Options(time_limit=20))
+    """The engine's verdict, a counterexample confirmed by the lasso judge. The symbolic
+    engine gets 5 s: a proof it has not found by then is an UNKNOWN the test allows (at 20 s
+    one such pair cost 20 s and turned into no verdict either)."""
+    r = check(system, formula, engine, Options(time_limit=5 if engine == "symbolic" else 20))
     if r.verdict is Verdict.VIOLATED:
         confirm(system, formula, r.counterexample)
     return r.verdict

@@ -52,13 +52,30 @@ def refusal(system: System) -> str | None:
     ctx = z3.Context()
     effects = [(tr.script, "a script") for tr in system.transitions if tr.script is not None]
     effects += [(e, f"the data atom {name}") for name, e in system.derived]
+    seen: set = set()
     for effect, where in effects:
+        key = (_encoded_steps(effect), effect.vars, effect.enums)
+        if key in seen:
+            continue
+        seen.add(key)
         try:
             _Steps(effect, ctx, {i: z3.BitVec(f"v{i}", 32, ctx) for _, i, _ in effect.vars}).run()
         except Refused as e:
             return (f"the symbolic engine does not encode {e} in {where} exactly: use "
                     f"--engine explicit")
     return None
+
+
+def _encoded_steps(effect: Effect) -> tuple:
+    """The (kind, payload) of the steps :class:`_Steps` reads, up to the one it stops at:
+    what a refusal can name. Many transitions share them (the outcomes of one path's steps),
+    so :func:`refusal` reads each once."""
+    read = []
+    for kind, payload, want in effect.steps:
+        read.append((kind, payload))
+        if kind == UNSET or want in (ERROR, DOMAIN):
+            break
+    return tuple(read)
 
 
 def encode(effect: Effect, ctx: z3.Context, start: dict[int, z3.BitVecRef],
