@@ -21,6 +21,7 @@ from ..nodes.base import NodeType
 from ..system import ACTION, CONDITION, HOLE, StateVar
 from ..tree import Hole, Leaf, Node, Tree, located
 from .paper import unknown_leaf
+from .scopes import ROOT, Scope, Scopes
 from .scripts import (ATTRS, KINDS, POST, count_steps, prepare, prepare_post, prepare_pre,
                       switch_cases)
 
@@ -178,10 +179,11 @@ class Builder:
         return CompileError(message, **where(t, self.source))
 
     def _walk(self, tree: Tree) -> None:
-        stack: list[tuple[Tree, int | None, int]] = [(tree, None, 0)]
+        stack: list[tuple[Tree, int | None, int, Scope | None]] = [(tree, None, 0, ROOT)]
+        scopes = Scopes(self.source)
         leaf_no = 0
         while stack:
-            t, parent, index = stack.pop()
+            t, parent, index, scope = stack.pop()
             inst = Inst(len(self.insts), t, parent, index)
             self.insts.append(inst)
             if parent is not None:
@@ -201,8 +203,8 @@ class Builder:
             if isinstance(t, Leaf):
                 inst.leaf_no = leaf_no
                 leaf_no += 1
-                self._leaf(inst, t)
-                self._post(inst, t)
+                self._leaf(inst, t, scope)
+                self._post(inst, t, scope)
             else:
                 ntype = lookup(t.kind)
                 if ntype is None or ntype.category == "leaf":
@@ -216,18 +218,22 @@ class Builder:
                 inst.type = ntype
                 inst.params = self._params(ntype, t)
                 if self.mission.blackboard is not None and ntype.name in KINDS:
-                    inst.params["step"] = prepare(self.mission, t, self.source)
+                    inst.params["step"] = prepare(self.mission, t, self.source, scope)
                 for port in ntype.ports:
                     v = inst.params.get(port.name)
                     if port.type == "count" and isinstance(v, str):
                         decls, steps = count_steps(self.mission, t, port.name, v, inst.id,
-                                                   self.source)
+                                                   self.source, scope)
                         self.synthetic.update(decls)
                         inst.params["count_steps"] = steps
                 if ntype.name in SWITCHES:
                     inst.params["cases"] = switch_cases(self.mission, t, inst.params,
-                                                        SWITCHES[ntype.name], self.source)
-                self._post(inst, t)
+                                                        SWITCHES[ntype.name], self.source,
+                                                        scope)
+                self._post(inst, t, scope)
+                inner = scope
+                if ntype.name == "SubTree" and self.mission.blackboard is not None:
+                    inner = scopes.enter(scope, t)     # the subtree's own blackboard
                 n = len(t.children)
                 if n < ntype.min_children or (ntype.max_children is not None
                                               and n > ntype.max_children):
@@ -237,18 +243,19 @@ class Builder:
                             if is_custom(t.kind) else "")
                     raise self.fail(f"{t.kind} needs {want} child(ren), not {n}{mine}", t)
                 for i in reversed(range(n)):
-                    stack.append((t.children[i], inst.id, i))
+                    stack.append((t.children[i], inst.id, i, inner))
         # children were appended in reverse order of the stack pops: restore the order
         for inst in self.insts:
             inst.children.sort(key=lambda c: self.insts[c].index)
 
-    def _post(self, inst: Inst, t: Tree) -> None:
+    def _post(self, inst: Inst, t: Tree, scope: Scope | None = ROOT) -> None:
         """A node's pre- and post-condition steps (with a [blackboard]); they are not
-        unmodelled."""
+        unmodelled. A ``<SubTree>``'s own run in its caller's blackboard (BT.CPP creates the
+        node with the caller's, before the subtree's)."""
         if self.mission.blackboard is None:
             return
-        post = prepare_post(self.mission, t, self.source)
-        pre = prepare_pre(self.mission, t, self.source)
+        post = prepare_post(self.mission, t, self.source, scope)
+        pre = prepare_pre(self.mission, t, self.source, scope)
         if post:
             inst.params["post"] = post
         if pre:
@@ -283,6 +290,8 @@ class Builder:
         for key, value in t.attrs:
             if (key not in known and key not in LABELS and key not in modelled
                     and not btcpp_ignores(key)):      # an editor's _collapsed, _uid, ...
+                if ntype.name == "SubTree" and self.mission.blackboard is not None:
+                    continue      # its remappings: the scope of the scripts inside (scopes.py)
                 if ntype.category == "leaf" or isinstance(t, Leaf) or ntype.open_ports:
                     self.unmodelled.append(f"{label}.{key}={value}")
                 else:
@@ -290,7 +299,7 @@ class Builder:
                                     f"{', '.join(sorted(known)) or 'none'})", t)
         return out
 
-    def _leaf(self, inst: Inst, t: Leaf) -> None:
+    def _leaf(self, inst: Inst, t: Leaf, scope: Scope | None = ROOT) -> None:
         m = self.mission
         if m.is_condition(t.name):
             inst.kind = CONDITION
@@ -306,7 +315,7 @@ class Builder:
             before = len(self.unmodelled)
             inst.params = self._params(inst.type, t)
             if modelled:
-                inst.params["step"] = prepare(m, t, self.source)
+                inst.params["step"] = prepare(m, t, self.source, scope)
                 read = {f"{t.name}.{k}={v}" for k, v in t.attrs if k in ATTRS[t.name]}
                 self.unmodelled[before:] = [u for u in self.unmodelled[before:]
                                             if u not in read]

@@ -22,6 +22,7 @@ from ..script.effects import (CONDITION, DOMAIN, ERROR, FALSE, MATCH, OK, OUTCOM
                               TRUE, UNSET, Effect, Step)
 from ..script.values import switch_equal
 from ..tree import Leaf, Node, located
+from .scopes import ROOT, Scope, Scopes, crosses, rename, resolve, substitute, through
 
 KINDS = {"Script": SCRIPT, "ScriptCondition": CONDITION, "SetBlackboard": SET,
          "Precondition": CONDITION, "UnsetBlackboard": UNSET}
@@ -62,12 +63,13 @@ def halt_tail(steps: tuple[Step, ...], at: int, marks: tuple[int, ...],
             tuple(dict.fromkeys(used)))
 
 
-def prepare(mission: Mission, t: Leaf | Node,
-            source: str | None) -> tuple[str, object, tuple[str, ...], tuple[str, ...]]:
+def prepare(mission: Mission, t: Leaf | Node, source: str | None,
+            scope: Scope | None = ROOT) -> tuple[str, object, tuple[str, ...], tuple[str, ...]]:
     """(step kind, what it runs, the variables it names, its possible outcomes) of a script
     node, or a located error: a script that does not parse, or a name the blackboard does not
     declare. A script without an assignment cannot leave a domain; ``code=""`` has one
-    outcome (Script: success, ScriptCondition: it throws)."""
+    outcome (Script: success, ScriptCondition: it throws). ``scope``: the ``<SubTree>``
+    blackboard the node sits in (:mod:`.scopes`), whose names resolve to real variables."""
     name = t.name if isinstance(t, Leaf) else t.kind
     kind = KINDS[name]
     where = _where(t, source)
@@ -77,18 +79,23 @@ def prepare(mission: Mission, t: Leaf | Node,
         key = t.attr("key")
         if key is None:
             raise CompileError("UnsetBlackboard needs the attribute 'key'", **where)
-        if key.startswith("{") or key.lstrip("@") not in declared:
+        _in_subtree(t, "key", key, scope, where)
+        var = resolve(scope, key)
+        if key.startswith("{") or var not in declared:
             raise CompileError(f"UnsetBlackboard key={key!r}: not a variable the mission's "
                                f"[blackboard] declares (a {{key}} key, naming the entry "
                                f"through another, is not modelled)", **where)
         # the entry is erased: this slice has no "unset" value, so the run leaves the
         # declared domain there (docs/blackboard.md, "Errors and stops")
-        return kind, key.lstrip("@"), (key.lstrip("@"),), (DOMAIN,)
+        return kind, var, (var,), (DOMAIN,)
     if kind == SET:
         value, key = t.attr("value"), t.attr("output_key")
         if value is None or key is None:
             raise CompileError("SetBlackboard needs the attributes 'value' and 'output_key'",
                                **where)
+        _in_subtree(t, "output_key", key, scope, where)
+        if not key.startswith("{"):
+            key = resolve(scope, key)
         if key.startswith("{") or key.lstrip("@") not in declared:
             raise CompileError(f"SetBlackboard output_key={key!r}: not a variable the "
                                f"mission's [blackboard] declares (declare it, e.g. "
@@ -101,7 +108,9 @@ def prepare(mission: Mission, t: Leaf | Node,
                                f"Script: {key} := NAME)", **where)
         used = [key.lstrip("@")]
         if value.startswith("{") and value.endswith("}"):
-            src = value[1:-1].lstrip("@")
+            _in_subtree(t, "value", value[1:-1], scope, where)
+            src = resolve(scope, value[1:-1])
+            value = "{" + src + "}"
             if src not in declared:
                 raise CompileError(f"SetBlackboard value={value!r}: {src!r} is not a variable "
                                    f"the mission's [blackboard] declares", **where)
@@ -110,7 +119,20 @@ def prepare(mission: Mission, t: Leaf | Node,
         decl = {d.name: d for d in mission.blackboard or ()}
         return kind, payload, tuple(dict.fromkeys(used)), possible(kind, payload, decl,
                                                                    names_enum, OUTCOMES[kind])
-    return _code(mission, kind, t.attr(ATTRS[name][0], ""), where)
+    return _code(mission, kind, t.attr(ATTRS[name][0], ""), where, scope=scope)
+
+
+def _in_subtree(t, port: str, key: str, scope: Scope | None, where: dict) -> None:
+    """SetBlackboard and UnsetBlackboard inside a ``<SubTree>`` on a caller's entry: refused.
+    ``Blackboard::set`` there creates through ``createEntryImpl`` without the type checks of
+    an existing local entry, and ``unset`` erases the subtree's own storage only
+    (``blackboard.h`` 187-236): neither is modelled yet."""
+    if scope is not None and crosses(scope, key):
+        name = t.name if isinstance(t, Leaf) else t.kind
+        raise CompileError(f"{name} {port}={key!r} inside a <SubTree>: "
+                           f"{'; '.join(through(scope, key))}, and a {name} on a caller's "
+                           f"entry from inside a subtree is not modelled yet (write it in the "
+                           f"caller, or use '@{resolve(scope, key)}')", **where)
 
 
 # the post-condition attributes (tree_node.cpp, checkPostConditions): run after the node's
@@ -121,38 +143,52 @@ POST = ("_onSuccess", "_onFailure", "_post", "_onHalted")
 PRE = ("_failureIf", "_successIf", "_skipIf", "_while")
 
 
-def prepare_post(mission: Mission, t: Leaf | Node, source: str | None) -> dict[str, tuple]:
+def prepare_post(mission: Mission, t: Leaf | Node, source: str | None,
+                 scope: Scope | None = ROOT) -> dict[str, tuple]:
     """The steps of a node's post-condition attributes (an empty script is none)."""
     where = _where(t, source)
     # an empty attribute is parsed, and refused ("Empty Script", bt_factory.cpp 300-314)
-    return {key: _code(mission, SCRIPT, t.attr(key), where, attribute=True) for key in POST
-            if t.attr(key) is not None}
+    return {key: _code(mission, SCRIPT, t.attr(key), where, attribute=True, scope=scope)
+            for key in POST if t.attr(key) is not None}
 
 
-def prepare_pre(mission: Mission, t: Leaf | Node, source: str | None) -> dict[str, tuple]:
+def prepare_pre(mission: Mission, t: Leaf | Node, source: str | None,
+                scope: Scope | None = ROOT) -> dict[str, tuple]:
     """The condition steps of a node's pre-condition attributes (``cast<bool>`` of the value,
     as a ScriptCondition's); an empty one is refused as BT.CPP refuses it."""
     where = _where(t, source)
-    return {key: _code(mission, CONDITION, t.attr(key), where, attribute=True) for key in PRE
-            if t.attr(key) is not None}
+    return {key: _code(mission, CONDITION, t.attr(key), where, attribute=True, scope=scope)
+            for key in PRE if t.attr(key) is not None}
 
 
-def _code(mission: Mission, kind: str, code: str, where: dict, attribute: bool = False):
+def _undeclared(code: str, name: str, key: str, scope: Scope | None) -> str:
+    """The message for a script's name that reaches no declared variable."""
+    path = through(scope, name)
+    if "/" in key:
+        return (f"script {code!r} names {name!r}, the <SubTree>'s own entry {key!r} (neither "
+                f"remapped nor autoremapped), and it cannot be inferred; remap it to a "
+                f"declared variable ({name}=\"{{{name}}}\" on the <SubTree>)")
+    via = f" ({'; '.join(path)})" if path else ""
+    return (f"script {code!r} names {name!r}{via}, which the mission's "
+            f"[blackboard] does not declare (declare it, e.g. {key} = "
+            f"\"bool\" or {key} = {{ type = \"int\", min = 0, max = 9 }})")
+
+
+def _code(mission: Mission, kind: str, code: str, where: dict, attribute: bool = False,
+          scope: Scope | None = ROOT):
     names_enum = enums(mission.blackboard or ())
     declared = {d.name for d in mission.blackboard or ()}
     if code == "" and not attribute:      # a node's cached empty script is never parsed
         return kind, None, (), ((OK,) if kind == SCRIPT else (ERROR,))
-    script = parse_script(code, **where)
+    written = parse_script(code, **where)
+    script = rename(written, scope, frozenset(names_enum))
     used = []
-    for name in sorted(A.names(script)):
-        key = name[1:] if name.startswith("@") else name
+    for name in sorted(A.names(written)):
+        key = resolve(scope, name)
         if name in names_enum:
             continue
         if key not in declared:
-            raise CompileError(f"script {code!r} names {name!r}, which the mission's "
-                               f"[blackboard] does not declare (declare it, e.g. {key} = "
-                               f"\"bool\" or {key} = {{ type = \"int\", min = 0, max = 9 }})",
-                               **where)
+            raise CompileError(_undeclared(code, name, key, scope), **where)
         used.append(key)
     outcomes = OUTCOMES[kind]
     if not any(_assigns(st) for st in script.statements):
@@ -163,7 +199,7 @@ def _code(mission: Mission, kind: str, code: str, where: dict, attribute: bool =
 
 
 def switch_cases(mission: Mission, t: Node, params: dict, cases: int,
-                 source: str | None) -> list:
+                 source: str | None, scope: Scope | None = ROOT) -> list:
     """Per case of a ``SwitchN``: True / False where the compiler decides it (a literal
     variable, an absent case, a case no value of the variable matches), else a match step
     over the variable (None without a [blackboard]: the environment's choice)."""
@@ -179,7 +215,7 @@ def switch_cases(mission: Mission, t: Node, params: dict, cases: int,
         return [c != () and switch_equal(var, c, names_enum) for c in texts]
     if mission.blackboard is None:
         return [False if c == () else None for c in texts]
-    key = var[1:-1].lstrip("@")
+    key = resolve(scope, var[1:-1])
     d = mission.variable(key)
     if d is None:
         raise CompileError(f"{t.kind} variable={var!r}: {key!r} is not a variable the "
@@ -202,7 +238,8 @@ def switch_cases(mission: Mission, t: Node, params: dict, cases: int,
 
 
 def count_steps(mission: Mission, t: Node, port: str, value: str, uid: int,
-                source: str | None) -> tuple[dict[str, Declared], dict[str, tuple]]:
+                source: str | None,
+                scope: Scope | None = ROOT) -> tuple[dict[str, Declared], dict[str, tuple]]:
     """A Repeat's or a Retry's count read from the blackboard (``num_cycles="{n}"``): two
     variables of its own beside the declared ones, the value read (BT.CPP's member
     ``num_cycles_``) and the counter (``repeat_count_``, kept at most the largest count: a
@@ -210,7 +247,7 @@ def count_steps(mission: Mission, t: Node, port: str, value: str, uid: int,
     the rule runs on them (``read``, ``more``, ``inc``, ``reset``). Their outcomes are
     expressions over the variables: the count's range forks no control path."""
     where = _where(t, source)
-    key = value[1:-1].lstrip("@")
+    key = resolve(scope, value[1:-1])
     if mission.blackboard is None:
         raise CompileError(f"{t.kind} {port}={value!r}: a count read from the blackboard needs "
                            f"the mission's [blackboard] to declare {key!r}", **where)
@@ -234,8 +271,10 @@ def count_steps(mission: Mission, t: Node, port: str, value: str, uid: int,
              c: declare(c, {"type": "int", "min": 0, "max": top, "init": 0})}
 
     def step(kind: str, code: str, outcomes: tuple[str, ...], used: tuple[str, ...]):
-        return kind, parse_script(code, **where), used, outcomes
-    steps = {"read": step(SCRIPT, f"{n} := {key}", (OK,), (n, key)),
+        # the key may be a subtree's own variable (Sub/n): parsed as a placeholder
+        script = substitute(parse_script(code, **where), lambda x: key if x == "KEY_" else x)
+        return kind, script, used, outcomes
+    steps = {"read": step(SCRIPT, f"{n} := KEY_", (OK,), (n, key)),
              "more": step(CONDITION, f"{c} < {n} || {n} == -1", (TRUE, FALSE), (c, n)),
              "inc": step(SCRIPT, f"{c} := {c} < {top} ? {c} + 1 : {top} + 0", (OK,), (c,)),
              "reset": step(SCRIPT, f"{c} := 0", (OK,), (c,))}
@@ -269,7 +308,7 @@ def with_inferred(mission: Mission, tree, source: str | None = None) -> Mission:
 
 def has_scripts(tree) -> bool:
     """Whether any node of ``tree`` runs a script or writes the blackboard."""
-    scripts, blocked = _scripts(tree, None)
+    scripts, blocked, _ = _scripts(tree, None)
     return bool(scripts) or any(why != _PORT for why in blocked.values())
 
 
@@ -298,15 +337,17 @@ _PORT = ("a port names it (BT.CPP creates the entry with the tree, and smtbt doe
          "ports yet)")
 
 
-def _scripts(tree, source: str | None, parse: bool = False):
+def _scripts(tree, source: str | None, parse: bool = False, names_enum=frozenset()):
     """(the scripts of the tree's script nodes and pre/post attributes, as (code or parsed
-    script, where) pairs; the names read or written other than by a script -- SetBlackboard,
+    script, where) pairs, a parsed one's names resolved through the ``<SubTree>`` scopes
+    (:mod:`.scopes`); the names read or written other than by a script -- SetBlackboard,
     UnsetBlackboard, a Switch's variable, a count read from the blackboard, a port -- with
-    why they are not inferred)."""
+    why they are not inferred; the subtrees' literal variables, with where they are set)."""
     scripts, blocked = [], {}
-    stack = [tree]
+    scopes = Scopes(source)
+    stack: list = [(tree, ROOT)]
     while stack:
-        t = stack.pop()
+        t, scope = stack.pop()
         if not isinstance(t, (Leaf, Node)):
             continue
         name = t.name if isinstance(t, Leaf) else t.kind
@@ -316,24 +357,49 @@ def _scripts(tree, source: str | None, parse: bool = False):
         for key in _NOT_INFERRED.get(name, ()) + _COUNTS.get(name, ()):
             v = t.attr(key) or ""
             if name in _NOT_INFERRED or (v.startswith("{") and v.endswith("}")):
-                blocked[v.strip("{}").lstrip("@")] = _WHY[name]
+                blocked[resolve(scope, v.strip("{}"))] = _WHY[name]
         # a port remapped to an entry ({goal}): BT.CPP creates the entry when it creates the
         # tree, so a script's "=" on it does not throw as on a missing one; ports are not
-        # modelled yet, so such a name is declared, never inferred
+        # modelled yet, so such a name is declared, never inferred. A SubTree's remapping
+        # creates no entry (recursivelyCreateSubtree, xml_parsing.cpp 980-995): modelled.
         script_attrs = set(PRE + POST) | set(ATTRS.get(name, ()) if name in KINDS else ())
-        for key, v in t.attrs:
-            if key not in script_attrs and v.startswith("{") and v.endswith("}"):
-                blocked.setdefault(v.strip("{}").lstrip("@"), _PORT)
+        if name != "SubTree":
+            for key, v in t.attrs:
+                if key not in script_attrs and v.startswith("{") and v.endswith("}"):
+                    blocked.setdefault(resolve(scope, v.strip("{}")), _PORT)
         if name in KINDS and name not in _NOT_INFERRED and t.attr(ATTRS[name][0]):
             codes.insert(0, t.attr(ATTRS[name][0]))
-        scripts += [(parse_script(c, **where) if parse else c, where) for c in codes]
+        scripts += [(rename(parse_script(c, **where), scope, names_enum) if parse else c,
+                     where) for c in codes]
         if isinstance(t, Node):
-            stack.extend(reversed(t.children))
-    return scripts, blocked
+            inner = scopes.enter(scope, t) if name == "SubTree" else scope
+            stack.extend((c, inner) for c in reversed(t.children))
+    return scripts, blocked, {k: (v, scopes.where[k]) for k, v in scopes.literals.items()}
 
 
 def inferred_variables(tree, declared: tuple, source: str | None = None) -> tuple:
     """The variables the tree's scripts infer beyond ``declared`` (:mod:`smtbt.script.infer`),
-    or a located error naming one that cannot be inferred."""
-    scripts, blocked = _scripts(tree, source, parse=True)
-    return infer(scripts, {d.name for d in declared}, set(enums(declared)), blocked)
+    or a located error naming one that cannot be inferred. A ``<SubTree>``'s literal
+    (``c="text"``) is its own string variable that starts as the text (never unset), where a
+    script inside uses it."""
+    names_enum = frozenset(enums(declared))
+    scripts, blocked, literals = _scripts(tree, source, parse=True, names_enum=names_enum)
+    used = set().union(*(A.names(sc) for sc, _ in scripts)) if scripts else set()
+    start = []
+    for var, (text, where) in literals.items():
+        if var in used:       # BT.CPP's new_bb->set(c, std::string(text)) before the tick
+            key = var.rsplit("/", 1)[1]
+            start.append((A.Script((A.Assign(":=", A.Name(var, 0), A.Literal(text, 0), 0),),
+                                   f'{key}="{text}"'), where))
+    found = infer(start + scripts, {d.name for d in declared}, set(names_enum), blocked)
+    out = []
+    for d in found:
+        if d.name in literals and d.name in used:
+            text = literals[d.name][0]
+            if d.type != "string":
+                raise CompileError(f"the <SubTree>'s literal {d.name.rsplit('/', 1)[1]}="
+                                   f"{text!r} is a string entry, and its scripts assign it "
+                                   f"a {d.type} (not modelled)", **literals[d.name][1])
+            d = replace(d, init=d.values.index(text), unset=False)
+        out.append(d)
+    return tuple(out)
