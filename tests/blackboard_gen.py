@@ -19,7 +19,7 @@ import random
 
 from btcpp_gen import MISSION_LEAVES, MISSION_TEXT, random_tree
 from smtbt.mission_loader import parse_mission
-from smtbt.tree import Leaf, Node, Tree
+from smtbt.tree import Leaf, Node, Tree, to_text
 
 STRINGS = ["a", "b", "kitchen"]
 PLACEHOLDERS = {"_S": "Script", "_C": "ScriptCondition", "_B": "SetBlackboard",
@@ -225,3 +225,114 @@ def start_values(rng: random.Random, board) -> dict:
         else:
             out[name] = rng.choice(table["values"])
     return out
+
+
+# -- SubTree blackboards (issue 18, item 4): remapping, literals, _autoremap, @ ----------------
+
+# a subtree's literal remappings: strings its scripts compare (and copy into string variables)
+SUB_LITERALS = ["a", "kitchen", "5", "zz"]
+
+
+def _scope(rng: random.Random, board, depth: int):
+    """(the SubTree's attributes, the board its scripts see by their own names, its literal
+    ports): each variable of the caller's ``board`` remapped (``p="{v}"``, ``v="{=}"``), reached
+    by ``_autoremap``, or by ``@v`` (a root variable, ``depth`` 0 only, where the caller's board
+    is the root's), or not at all; and maybe a literal port."""
+    attrs, inner, literals = [], [], []
+    auto = rng.random() < 0.3
+    if auto:
+        attrs.append(("_autoremap", rng.choice(["true", "1", "True"])))
+    for name, t, table in board:
+        r = rng.random()
+        if auto and r < 0.5:
+            inner.append((name, t, table))
+        elif r < 0.55:
+            port = f"p{depth}{name.lstrip('@')}"
+            attrs.append((port, "{" + name + "}"))
+            inner.append((port, t, table))
+        elif r < 0.7 and not name.startswith("@"):
+            attrs.append((name, "{=}"))
+            inner.append((name, t, table))
+        elif r < 0.85 and depth == 0:
+            inner.append(("@" + name, t, table))
+    if rng.random() < 0.5:
+        port = f"c{depth}"
+        attrs.append((port, rng.choice(SUB_LITERALS)))
+        literals.append(port)
+    return attrs, inner, literals
+
+
+def _own(rng: random.Random, inner, literals, board=()) -> list[Leaf]:
+    """Leaves over the subtree's own entries: a local ``l`` (assigned a literal and compared:
+    read before any write it throws, "Variable not found"), the literal ports, and a
+    caller's variable the subtree does not reach (so its own, never written: it throws)."""
+    out = []
+    reached = {n.lstrip("@") for n, _, _ in inner}
+    hidden = [(n, t, table) for n, t, table in board if n not in reached and "@" not in n]
+    if hidden and rng.random() < 0.5:
+        name, t, table = rng.choice(hidden)
+        lit = f"'{rng.choice(table['values'])}'" if t == "string" else "1"
+        out.append(Leaf("ScriptCondition", (("code", f"{name} == {lit}"),)))
+    if rng.random() < 0.5:
+        out += [Leaf("Script", (("code", f"l := {rng.randint(0, 2)}"),)),
+                Leaf("ScriptCondition", (("code", f"l {rng.choice(['==', '!='])} 1"),))]
+    for c in literals:
+        out.append(Leaf("ScriptCondition", (("code", f"{c} {rng.choice(['==', '!='])} "
+                                             f"'{rng.choice(SUB_LITERALS)}'"),)))
+        strings = [n for n, t, _ in inner if t == "string"]
+        if strings and rng.random() < 0.5:     # a copy into a caller's string variable
+            out.append(Leaf("Script", (("code", f"{rng.choice(strings)} := {c}"),)))
+    rng.shuffle(out)
+    return out[:2]
+
+
+def _subtree(rng: random.Random, board, depth: int, ids: list) -> Node:
+    """A ``<SubTree>`` node (its own ID) over a random tree of script nodes and mission
+    leaves (no SetBlackboard or UnsetBlackboard: not modelled on a caller's entry), maybe
+    with a SubTree of its own inside."""
+    attrs, inner, literals = _scope(rng, board, depth)
+    ids.append(f"S{len(ids)}")
+    sid = ids[-1]
+    pool = MISSION_LEAVES + ["_S", "_C"] * 2
+    body = _fill(random_tree(rng, 1, pool), rng, inner) if inner else \
+        Leaf(rng.choice(MISSION_LEAVES))
+    kids = [body] + _own(rng, inner, literals, board)
+    if depth == 0 and inner and rng.random() < 0.3:
+        kids.insert(rng.randint(0, len(kids)), _subtree(rng, inner, 1, ids))
+    root = Node(rng.choice(["Sequence", "Fallback"]), tuple(kids)) \
+        if len(kids) > 1 else kids[0]
+    return Node("SubTree", (root,), (("ID", sid),) + tuple(attrs))
+
+
+def random_subtree_case(seed: int):
+    """(board, mission, tree) of one seed: a :func:`random_case`-like tree in which some
+    leaves' places hold ``<SubTree>`` nodes (:func:`_subtree`). A stream of its own: the draws
+    of :func:`random_case` are unchanged."""
+    rng = random.Random(f"subtree-{seed}")
+    board = random_board(rng)
+    mission = parse_mission(mission_text(board), "blackboard.toml")
+    while True:      # small trees without Parallel nodes: their control paths stay cheap
+        tree = _subtree_tree(rng, board)
+        if _size(tree) <= 14 and "Parallel" not in to_text(tree):
+            return board, mission, tree
+
+
+def _size(t: Tree) -> int:
+    return 1 + sum(_size(c) for c in t.children) if isinstance(t, Node) else 1
+
+
+def _subtree_tree(rng: random.Random, board) -> Tree:
+    pool = MISSION_LEAVES + ["_S", "_C", "_T"]
+    ids: list[str] = []
+
+    def place(t: Tree) -> Tree:
+        if isinstance(t, Leaf):
+            if t.name != "_T":
+                return t
+            sub = _subtree(rng, board, 0, ids)    # its pre/post attributes: the caller's
+            return Node(sub.kind, sub.children, sub.attrs + t.attrs)
+        return Node(t.kind, tuple(place(c) for c in t.children), t.attrs)
+    tree = place(_fill(random_tree(rng, 1, pool[:-1]), rng, board))
+    if not ids:
+        tree = Node("Sequence", (tree, _subtree(rng, board, 0, ids)))
+    return tree

@@ -391,7 +391,8 @@ def inferred_variables(tree, declared: tuple, source: str | None = None) -> tupl
             key = var.rsplit("/", 1)[1]
             start.append((A.Script((A.Assign(":=", A.Name(var, 0), A.Literal(text, 0), 0),),
                                    f'{key}="{text}"'), where))
-    found = infer(start + scripts, {d.name for d in declared}, set(names_enum), blocked)
+    found = infer(start + scripts, {d.name for d in declared}, set(names_enum), blocked,
+                  frozenset(literals))
     out = []
     for d in found:
         if d.name in literals and d.name in used:

@@ -42,12 +42,14 @@ def _key(name: str) -> str:
 
 
 def infer(scripts: list[tuple[A.Script, dict]], declared: set[str], enums: set[str],
-          blocked: dict[str, str] | None = None) -> tuple[Declared, ...]:
+          blocked: dict[str, str] | None = None,
+          readable: frozenset[str] = frozenset()) -> tuple[Declared, ...]:
     """The inferred variables of ``scripts`` ((script, where) pairs: where is the attribute's
     ``source``, ``line``, ``column``), in order of first use; names in ``declared`` or
     ``enums`` are not inferred. ``blocked``: names a node other than a script reads or writes
     (a SetBlackboard, a Switch, a count, a port), with why,
-    which cannot be inferred."""
+    which cannot be inferred. ``readable``: names that may also be read as a value (a
+    ``<SubTree>``'s literal port: it always holds one of its literals, never unset)."""
     found: dict[str, _Var] = {}
 
     def fresh(name: str) -> bool:
@@ -62,7 +64,7 @@ def infer(scripts: list[tuple[A.Script, dict]], declared: set[str], enums: set[s
 
     def visit(e: A.Expr, where: dict, text: str) -> None:
         if isinstance(e, A.Name):
-            if fresh(e.name):
+            if fresh(e.name) and _key(e.name) not in readable:
                 raise _bad(_key(e.name), "it is read as a value, not compared", where, text,
                            e.pos)
             return

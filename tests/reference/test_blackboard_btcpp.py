@@ -16,12 +16,13 @@ BT.CPP's behaviour is read from BT.CPP (the harness imports nothing of smtbt).
 
 from __future__ import annotations
 
+import functools
 import os
 import random
 
 import pytest
 
-from blackboard_gen import random_case, start_values
+from blackboard_gen import random_case, random_subtree_case, start_values
 from btcpp_gen import MISSION
 from btcpp_harness import RandomChooser, ScriptedChooser, ScriptTick, models_from_mission, run_tree
 from smtbt.errors import CompileError
@@ -120,10 +121,16 @@ def observed(run, snaps: Snapshots, bb, board):
 MAX_TRANSITIONS = 10_000     # a larger random tree (1 in 320) costs more than the rest
 
 
-def _case(seed: int):
-    board, mission, tree = random_case(seed)
+def _case(seed: int, make=random_case):
+    if make is random_subtree_case:
+        return _subtree_case(seed)
+    return _compiled(seed, make, MAX_TRANSITIONS)
+
+
+def _compiled(seed: int, make, most: int):
+    board, mission, tree = make(seed)
     limit = library.MAX_TRANSITIONS
-    library.MAX_TRANSITIONS = MAX_TRANSITIONS      # refused beyond: a skip, as a refusal
+    library.MAX_TRANSITIONS = most      # refused beyond: a skip, as a refusal
     try:
         system = compile_system(mission, tree)
     except CompileError:
@@ -155,9 +162,9 @@ def _stopped_outside(system, m, events, ends, values) -> bool:
     return False
 
 
-def check_btcpp_run(seed: int) -> str:
+def check_btcpp_run(seed: int, make=random_case) -> str:
     """'ok', 'domain' (the system stops where BT.CPP leaves the domain) or 'skip'."""
-    case = _case(seed)
+    case = _case(seed, make)
     if case is None:
         return "skip"
     board, mission, tree, system = case
@@ -398,3 +405,44 @@ def test_switch_compares_as_btcpp_does():
         if rng.random() < 0.3:
             b = a
         assert switch_equal(a, b, {}) == _btcpp_switch(a, b), (a, b)
+
+
+# -- SubTree blackboards: remapping, literals, _autoremap, @ ----------------------------------
+
+SUBTREE_COUNT = int(os.environ.get("SMTBT_SUBTREE_LOCKSTEP", "100"))
+
+
+@functools.lru_cache(maxsize=None)
+def _subtree_case(seed: int):
+    """A SubTree case compiled once for both directions (beyond 2000 transitions: a skip; 1
+    in 16 is, and those cost half the compile time)."""
+    return _compiled(seed, random_subtree_case, 2000)
+
+
+def test_subtree_runs_are_runs_of_the_system():
+    """Random trees with ``<SubTree>`` nodes (``blackboard_gen.random_subtree_case``: remapped
+    ports ``p="{v}"`` and ``v="{=}"``, literal ports, ``_autoremap``, ``@v``, a subtree's own
+    entries, a SubTree inside a SubTree, scripts and pre/post attributes inside and on the
+    SubTree node) run in BT.CPP; every run is a run of the system, the root blackboard's
+    values (read from BT.CPP) included."""
+    counts: dict[str, int] = {}
+    for seed in range(SUBTREE_COUNT):
+        what = check_btcpp_run(seed, random_subtree_case)
+        counts[what] = counts.get(what, 0) + 1
+    n = sum(counts.values())     # 100 seeds: 65 ok, 23 throw, 2 domain, 10 refused
+    assert counts.get("skip", 0) <= n // 8, counts
+    assert counts.get("ok", 0) > n // 2 and counts.get("error", 0) >= n // 20, counts
+
+
+def test_subtree_system_runs_replay_in_btcpp():
+    """Random runs of those systems replay in BT.CPP: the same events, the same values."""
+    counts: dict[str, int] = {}
+    for seed in range(0, SUBTREE_COUNT, 2):
+        case = _case(seed, random_subtree_case)
+        if case is None:
+            continue
+        board, _, _, system = case
+        what = _replay(system, board, random_states(system, 30, random.Random(seed)))
+        counts[what] = counts.get(what, 0) + 1
+    n = sum(counts.values())
+    assert counts.get("ok", 0) > n // 2 and counts.get("error", 0) >= n // 40, counts
