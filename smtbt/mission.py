@@ -116,6 +116,9 @@ class Mission:
     # btcpp, ``[nodes.NAME]``: the project's own control and decorator nodes
     # (:class:`smtbt.nodes.custom.CustomNode`), ``like`` a library node or opaque
     custom_nodes: tuple = ()
+    # btcpp: the ``[instances.NAME]`` tables that select their nodes by ports rather than by
+    # XML name: (instance, ((port, text as written), ...))
+    instance_ports: tuple[tuple[str, tuple[tuple[str, str], ...]], ...] = ()
     _by_name: dict = field(default_factory=dict, compare=False, hash=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -134,11 +137,20 @@ class Mission:
     def action(self, name: str) -> Action | None:
         return self._by_name.get(name)
 
-    def instance_action(self, name: str, instance: str | None) -> Action | None:
-        """The model of one node instance: its own ``[instances.NAME]`` table, else its action's."""
+    def instance_action(self, name: str, instance: str | None,
+                        ports: dict[str, str] | None = None) -> Action | None:
+        """The model of one node instance: the first ``[instances.NAME]`` table with ``ports``
+        whose every port the node writes so (``ports``: the node's port attributes, a
+        ``<SubTree>``'s remapping resolved), else its own by XML name, else its action's."""
+        by_ports = dict(self.instance_ports)
+        if ports is not None:
+            for iname, model in self.instances:
+                want = by_ports.get(iname)
+                if want and model.name == name and all(ports.get(k) == v for k, v in want):
+                    return model
         if instance is not None:
             for iname, model in self.instances:
-                if iname == instance and model.name == name:
+                if iname == instance and model.name == name and iname not in by_ports:
                     return model
         return self.action(name)
 

@@ -16,6 +16,7 @@ from . import logic as L
 from .errors import MissionError, SmtbtError, did_you_mean
 from .mission import (EVENT_SUFFIXES, MAX_RUNNING_BOUND, NAME_RE, RESERVED, ROOT, GOAL_READERS,
                       Action, Lit, Mission, node_name_problem)
+from .nodes.attributes import is_port_name
 from .nodes.custom import read_custom_nodes, use_mission_nodes
 from .resources import folder
 from .script.domains import DeclarationError, Declared, declare_all
@@ -129,7 +130,8 @@ class _Builder:
                           tree_files=self.tree_paths(raw, "tree_files"),
                           tree_dirs=self.tree_paths(raw, "tree_dirs"),
                           btcpp_version=self.rules.release,
-                          custom_nodes=self.custom_nodes(raw, conditions + tuple(raw_actions)))
+                          custom_nodes=self.custom_nodes(raw, conditions + tuple(raw_actions)),
+                          instance_ports=self.instance_ports(raw))
         return self.with_specs(mission, raw["spec"], spec_text)
 
     def custom_nodes(self, raw: dict[str, Any], leaves: tuple[str, ...]) -> tuple:
@@ -238,9 +240,35 @@ class _Builder:
                 raise self.fail(f"instance {iname!r}: {v['action']!r} is not an action"
                                 f"{did_you_mean(v['action'], list(by_action))}", "action", section)
             merged = {k: x for k, x in raw_actions[base.name].items()}
-            merged.update({k: x for k, x in v.items() if k != "action"})
+            merged.update({k: x for k, x in v.items() if k not in ("action", "ports")})
             instances.append((iname, self.action(base.name, merged, conditions, section)))
         return tuple(instances)
+
+    def instance_ports(self, raw: dict[str, Any]) -> tuple[tuple[str, tuple], ...]:
+        """``ports = { goal = "{kitchen}" }`` of an ``[instances.NAME]`` table: the model is
+        that of every node of its action whose ports are written so (after a ``<SubTree>``'s
+        remapping), rather than of the node named NAME. A value is the attribute's text: a
+        literal, or ``{entry}``."""
+        out = []
+        for iname, v in (raw.get("instances") or {}).items():
+            ports = v.get("ports") if isinstance(v, dict) else None
+            if ports is None:
+                continue
+            section = f"instances.{iname}"
+            if not isinstance(ports, dict) or not ports:
+                raise self.fail(f"instance {iname!r}: 'ports' must be a table port = \"value\" "
+                                f"(e.g. ports = {{ goal = \"{{kitchen}}\" }})", "ports", section)
+            for port, value in ports.items():
+                if not isinstance(value, str):
+                    raise self.fail(f"instance {iname!r}: ports.{port} must be a string, the "
+                                    f"port's text in the XML (\"{{entry}}\" or a literal), not "
+                                    f"{type(value).__name__} {value!r}", "ports", section)
+                if not is_port_name(port):
+                    raise self.fail(f"instance {iname!r}: ports.{port}: not a port name (BT.CPP's "
+                                    f"IsAllowedPortName: a letter first, not name, ID or a "
+                                    f"script attribute)", "ports", section)
+            out.append((iname, tuple(sorted(ports.items()))))
+        return tuple(out)
 
     def spec_text(self, spec_raw: Any) -> str:
         """``spec``: a formula, or a list of conjuncts."""

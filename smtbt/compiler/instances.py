@@ -16,12 +16,12 @@ from ..errors import CompileError
 from ..mission import Action, Mission
 from ..nodes.custom import is_custom
 from ..nodes import LIBRARY, lookup, parse_port
-from ..nodes.attributes import btcpp_ignores
+from ..nodes.attributes import btcpp_ignores, is_port_name
 from ..nodes.base import NodeType
 from ..system import ACTION, CONDITION, HOLE, StateVar
 from ..tree import Hole, Leaf, Node, Tree, located
 from .paper import unknown_leaf
-from .scopes import ROOT, Scope, Scopes
+from .scopes import ROOT, Scope, Scopes, resolve
 from .scripts import (ATTRS, KINDS, POST, count_steps, prepare, prepare_post, prepare_pre,
                       switch_cases)
 
@@ -60,6 +60,18 @@ class Inst:
         return f"{head}@{self.id}" if self.name is None else f"{head}[{self.name}]@{self.id}"
 
 
+def _ports(t: Leaf, scope: Scope | None) -> dict[str, str]:
+    """A leaf's port attributes as BT.CPP reads them: ``{entry}`` the variable it reaches
+    (:mod:`.scopes`, without ``@``), a literal as written."""
+    out = {}
+    for key, value in t.attrs:
+        if is_port_name(key):
+            if len(value) >= 3 and value.startswith("{") and value.endswith("}"):
+                value = "{" + resolve(scope, value[1:-1]) + "}"
+            out[key] = value
+    return out
+
+
 def where(t: Tree, source: str | None) -> dict:
     return located(getattr(t, "pos", None), source)
 
@@ -91,6 +103,7 @@ class Builder:
         self.goal: list[int] = []           # variables set to 1 when the goal changes
         self.path: list[int] = []           # variables set to 1 when a path writer succeeds
         self.unmodelled: list[str] = []
+        self.modelled_ports: set[str] = set()     # leaf ports that chose an [instances] model
         self._plans: dict[int, HaltPlan] = {}
         self.blackboard: dict[str, int] = {}  # declared variable -> variable index
         self._scripts: dict[int, list | None] = {}
@@ -232,7 +245,7 @@ class Builder:
                                                         scope)
                 self._post(inst, t, scope)
                 inner = scope
-                if ntype.name == "SubTree" and self.mission.blackboard is not None:
+                if ntype.name == "SubTree":
                     inner = scopes.enter(scope, t)     # the subtree's own blackboard
                 n = len(t.children)
                 if n < ntype.min_children or (ntype.max_children is not None
@@ -290,8 +303,8 @@ class Builder:
         for key, value in t.attrs:
             if (key not in known and key not in LABELS and key not in modelled
                     and not btcpp_ignores(key)):      # an editor's _collapsed, _uid, ...
-                if ntype.name == "SubTree" and self.mission.blackboard is not None:
-                    continue      # its remappings: the scope of the scripts inside (scopes.py)
+                if ntype.name == "SubTree":
+                    continue      # its remappings: the scope of the names inside (scopes.py)
                 if ntype.category == "leaf" or isinstance(t, Leaf) or ntype.open_ports:
                     self.unmodelled.append(f"{label}.{key}={value}")
                 else:
@@ -306,8 +319,15 @@ class Builder:
             inst.goal = m.goal_reader(t.name)
         elif m.is_action(t.name):
             inst.kind = ACTION
-            inst.action = m.instance_action(t.name, inst.name)
+            ports = _ports(t, scope)
+            inst.action = m.instance_action(t.name, inst.name, ports)
             assert inst.action is not None
+            models = dict(m.instances)
+            for iname, want in m.instance_ports:
+                if models.get(iname) is inst.action:     # the ports that chose its model
+                    self.modelled_ports |= {f"{t.name}.{k}={v}" for k, v in t.attrs
+                                            if k in dict(want)}
+                    break
             inst.bound = m.bound_of(inst.action)
         elif t.name in LIBRARY and LIBRARY[t.name].category == "leaf":
             inst.type = LIBRARY[t.name]
@@ -328,7 +348,8 @@ class Builder:
         else:
             raise unknown_leaf(m, t, self.source)
         for key, value in t.attrs:
-            if key not in LABELS and not btcpp_ignores(key):
+            if key not in LABELS and not btcpp_ignores(key) and \
+                    f"{t.name}.{key}={value}" not in self.modelled_ports:
                 self.unmodelled.append(f"{t.name}.{key}={value}")
 
     def _declare(self) -> None:

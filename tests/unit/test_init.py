@@ -36,9 +36,9 @@ TREES = [p for folder in ("real", "nav2", "lint") for p in sorted((CORPUS / fold
 # what smtbt does not model, said at the node's line (BT.CPP loads these trees); t18's
 # LoopDouble, a control smtbt's library does not have, is an opaque [nodes.LoopDouble] now
 REFUSED = {
-    # their script variables are named by ports (a SubTree's remapping, SetTask's output),
-    # which smtbt does not model yet: init infers no [blackboard] for them
-    "t11_groot_howto.xml": ("scripts are modelled only with a [blackboard]", 19),
+    # its script variable is named by an action's output port (SetTask's), which smtbt does
+    # not model yet: init infers no [blackboard] for it. (t11's door_open, named by a
+    # SubTree's remapping, is inferred since the remapping is modelled: smtbt.compiler.scopes)
     "ex03_sqlite_log.xml": ("scripts are modelled only with a [blackboard]", 9),
 }
 # trees whose check needs more than 2 s: t18's two opaque loops (LoopDouble, LoopPose) take
