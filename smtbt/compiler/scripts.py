@@ -308,7 +308,7 @@ def with_inferred(mission: Mission, tree, source: str | None = None) -> Mission:
 
 def has_scripts(tree) -> bool:
     """Whether any node of ``tree`` runs a script or writes the blackboard."""
-    scripts, blocked, _ = _scripts(tree, None)
+    scripts, blocked, _, _ = _scripts(tree, None)
     return bool(scripts) or any(why != _PORT for why in blocked.values())
 
 
@@ -343,7 +343,7 @@ def _scripts(tree, source: str | None, parse: bool = False, names_enum=frozenset
     (:mod:`.scopes`); the names read or written other than by a script -- SetBlackboard,
     UnsetBlackboard, a Switch's variable, a count read from the blackboard, a port -- with
     why they are not inferred; the subtrees' literal variables, with where they are set)."""
-    scripts, blocked = [], {}
+    scripts, blocked, via = [], {}, {}
     scopes = Scopes(source)
     stack: list = [(tree, ROOT)]
     while stack:
@@ -369,12 +369,19 @@ def _scripts(tree, source: str | None, parse: bool = False, names_enum=frozenset
                     blocked.setdefault(resolve(scope, v.strip("{}")), _PORT)
         if name in KINDS and name not in _NOT_INFERRED and t.attr(ATTRS[name][0]):
             codes.insert(0, t.attr(ATTRS[name][0]))
-        scripts += [(rename(parse_script(c, **where), scope, names_enum) if parse else c,
-                     where) for c in codes]
+        parsed = [parse_script(c, **where) for c in codes] if parse else []
+        for sc in parsed:           # how a name inside a SubTree reaches its variable
+            for n in A.names(sc):
+                if scope is not None and n not in names_enum and through(scope, n):
+                    via.setdefault(resolve(scope, n), f"{n!r} in the subtree: "
+                                   + "; ".join(through(scope, n)))
+        scripts += [(rename(sc, scope, names_enum), where) for sc in parsed] if parse else \
+            [(c, where) for c in codes]
         if isinstance(t, Node):
             inner = scopes.enter(scope, t) if name == "SubTree" else scope
             stack.extend((c, inner) for c in reversed(t.children))
-    return scripts, blocked, {k: (v, scopes.where[k]) for k, v in scopes.literals.items()}
+    literals = {k: (v, scopes.where[k]) for k, v in scopes.literals.items()}
+    return scripts, blocked, literals, via
 
 
 def inferred_variables(tree, declared: tuple, source: str | None = None) -> tuple:
@@ -383,7 +390,8 @@ def inferred_variables(tree, declared: tuple, source: str | None = None) -> tupl
     (``c="text"``) is its own string variable that starts as the text (never unset), where a
     script inside uses it."""
     names_enum = frozenset(enums(declared))
-    scripts, blocked, literals = _scripts(tree, source, parse=True, names_enum=names_enum)
+    scripts, blocked, literals, via = _scripts(tree, source, parse=True,
+                                               names_enum=names_enum)
     used = set().union(*(A.names(sc) for sc, _ in scripts)) if scripts else set()
     start = []
     for var, (text, where) in literals.items():
@@ -392,7 +400,7 @@ def inferred_variables(tree, declared: tuple, source: str | None = None) -> tupl
             start.append((A.Script((A.Assign(":=", A.Name(var, 0), A.Literal(text, 0), 0),),
                                    f'{key}="{text}"'), where))
     found = infer(start + scripts, {d.name for d in declared}, set(names_enum), blocked,
-                  frozenset(literals))
+                  frozenset(literals), via)
     out = []
     for d in found:
         if d.name in literals and d.name in used:

@@ -13,7 +13,8 @@ from ..errors import SmtbtError
 from ..spec import refuse_data
 from ..system import ACTION, CONDITION, HOLE, Location, System
 
-__all__ = ["EXPORTERS", "SCRIPTED", "export", "leaf_locations", "refuse_scripts"]
+__all__ = ["EXPORTERS", "SCRIPTED", "export", "leaf_locations", "refuse_port_models",
+           "refuse_scripts"]
 
 EXPORTERS: dict[str, str] = {
     "promela": "smtbt.export.promela",
@@ -34,6 +35,8 @@ def export(format: str, system: System, formula: L.Formula) -> str:
     if format not in SCRIPTED:
         refuse_data(formula, f"the {format} export")
         refuse_scripts(system, f"the {format} export")
+    if format == "pytrees":
+        refuse_port_models(system, "the pytrees export")
     return importlib.import_module(EXPORTERS[format]).export(system, formula)
 
 
@@ -47,6 +50,15 @@ def refuse_scripts(system: System, what: str) -> None:
                          f"UnsetBlackboard, Precondition, Switch2..6, the _skipIf/_onSuccess... "
                          f"attributes, a count read from the blackboard): "
                          f"export btcpp or dot, or check with --engine explicit")
+
+
+def refuse_port_models(system: System, what: str) -> None:
+    """A clear refusal where ``what`` reads each leaf's model from the mission by XML name
+    (py_trees, the replay test) and the mission chooses some by ports."""
+    if system.mission.instance_ports:
+        names = ", ".join(f"[instances.{i}]" for i, _ in system.mission.instance_ports)
+        raise SmtbtError(f"{what} does not choose a leaf's model by its ports yet ({names} "
+                         f"has ports = {{...}}): export btcpp, dot, promela or csp")
 
 
 def leaf_locations(system: System) -> tuple[Location, ...]:

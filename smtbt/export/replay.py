@@ -161,8 +161,9 @@ def replay_test(system: System, formula: L.Formula, lasso: Lasso, xml_name: str)
     m = system.mission
     if not system.rules.is_btcpp:
         raise SmtbtError("a replay test runs BehaviorTree.CPP: check with --semantics btcpp")
-    from . import refuse_scripts
+    from . import refuse_port_models, refuse_scripts
     refuse_scripts(system, "the replay test (it does not set the blackboard yet)")
+    refuse_port_models(system, "the replay test")
     models: dict[str, dict[str, tuple]] = {a.name: {"*": _model(m, a)} for a in m.actions}
     for name, a in m.instances:
         models[a.name][name] = _model(m, a)

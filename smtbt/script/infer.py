@@ -29,12 +29,20 @@ class _Var:
     first: tuple | None = None         # (where, script text, offset) of the first use
 
 
-def _bad(name: str, why: str, where: dict, text: str, offset: int) -> CompileError:
+def _bad(name: str, why: str, where: dict, text: str, offset: int,
+         aliases: dict[str, str] | None = None) -> CompileError:
+    via = f" ({aliases[name]})" if aliases and name in aliases else ""
+    if "/" in name:     # a <SubTree>'s own entry (smtbt.compiler.scopes): not declarable
+        own = name.rsplit("/", 1)[1]
+        fix = (f"it is the <SubTree>'s own entry: remap it to a declared variable "
+               f"({own}=\"{{{own}}}\" or _autoremap=\"true\" on the <SubTree>)")
+    else:
+        fix = (f"declare it, e.g. {name} = {{ type = \"int\", min = 0, max = 9 }} or "
+               f"{name} = \"bool\"")
     return CompileError(
-        f"cannot infer the blackboard variable {name!r}: {why} in script {text!r} at offset "
+        f"cannot infer the blackboard variable {name!r}{via}: {why} in script {text!r} at offset "
         f"{offset} (a variable the [blackboard] does not declare is inferred only where the "
-        f"tree assigns it literals and compares it); declare it, e.g. {name} = "
-        f"{{ type = \"int\", min = 0, max = 9 }} or {name} = \"bool\"", **where)
+        f"tree assigns it literals and compares it); {fix}", **where)
 
 
 def _key(name: str) -> str:
@@ -43,13 +51,15 @@ def _key(name: str) -> str:
 
 def infer(scripts: list[tuple[A.Script, dict]], declared: set[str], enums: set[str],
           blocked: dict[str, str] | None = None,
-          readable: frozenset[str] = frozenset()) -> tuple[Declared, ...]:
+          readable: frozenset[str] = frozenset(),
+          aliases: dict[str, str] | None = None) -> tuple[Declared, ...]:
     """The inferred variables of ``scripts`` ((script, where) pairs: where is the attribute's
     ``source``, ``line``, ``column``), in order of first use; names in ``declared`` or
     ``enums`` are not inferred. ``blocked``: names a node other than a script reads or writes
     (a SetBlackboard, a Switch, a count, a port), with why,
     which cannot be inferred. ``readable``: names that may also be read as a value (a
-    ``<SubTree>``'s literal port: it always holds one of its literals, never unset)."""
+    ``<SubTree>``'s literal port: it always holds one of its literals, never unset);
+    ``aliases``: how a name inside a ``<SubTree>`` reaches a variable, for the errors."""
     found: dict[str, _Var] = {}
 
     def fresh(name: str) -> bool:
@@ -66,7 +76,7 @@ def infer(scripts: list[tuple[A.Script, dict]], declared: set[str], enums: set[s
         if isinstance(e, A.Name):
             if fresh(e.name) and _key(e.name) not in readable:
                 raise _bad(_key(e.name), "it is read as a value, not compared", where, text,
-                           e.pos)
+                           e.pos, aliases)
             return
         if isinstance(e, A.Literal):
             return
@@ -75,7 +85,7 @@ def infer(scripts: list[tuple[A.Script, dict]], declared: set[str], enums: set[s
             if isinstance(t, A.Name) and fresh(t.name):
                 if e.op not in (":=", "=") or not isinstance(e.value, A.Literal):
                     raise _bad(_key(t.name), f"it is assigned with {e.op!r} from an "
-                               f"expression", where, text, e.pos)
+                               f"expression", where, text, e.pos, aliases)
                 note(t.name, where, text, t.pos, e.value.value)
                 found[_key(t.name)].assigned.append(e.value.value)
                 return
@@ -104,8 +114,16 @@ def infer(scripts: list[tuple[A.Script, dict]], declared: set[str], enums: set[s
     for name, v in found.items():
         where, text, offset = v.first
         if blocked and name in blocked:
-            raise _bad(name, f"{blocked[name]}, and it is used", where, text, offset)
-        out.append(_domain(name, v, where, text, offset))
+            raise _bad(name, f"{blocked[name]}, and it is used", where, text, offset, aliases)
+        try:
+            out.append(_domain(name, v, where, text, offset))
+        except CompileError as e:
+            if not aliases or name not in aliases:
+                raise
+            head = f"variable {name!r}:"
+            raise CompileError(e.message.replace(head, f"variable {name!r} ({aliases[name]}):",
+                                                 1), source=e.source, line=e.line,
+                               column=e.column) from None
     return tuple(out)
 
 
