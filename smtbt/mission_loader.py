@@ -33,6 +33,8 @@ TOP_KEYS = {"name", "description", "conditions", "spec", "running_bound", "volat
             "stop_on_completion", "goal", "path_writers", "blackboard", "tree_files",
             "tree_dirs", "btcpp_version", "nodes"}
 ACTION_KEYS = {"requires", "results", "on_running", "on_failure", "running_bound", "may_fail"}
+# an [instances.NAME] table's own keys, beside an action's
+INSTANCE_KEYS = {"action", "ports"}
 
 
 def bundled_names() -> list[str]:
@@ -240,7 +242,7 @@ class _Builder:
                 raise self.fail(f"instance {iname!r}: {v['action']!r} is not an action"
                                 f"{did_you_mean(v['action'], list(by_action))}", "action", section)
             merged = {k: x for k, x in raw_actions[base.name].items()}
-            merged.update({k: x for k, x in v.items() if k not in ("action", "ports")})
+            merged.update({k: x for k, x in v.items() if k not in INSTANCE_KEYS})
             instances.append((iname, self.action(base.name, merged, conditions, section)))
         return tuple(instances)
 

@@ -429,7 +429,7 @@ def test_subtree_runs_are_runs_of_the_system():
     for seed in range(SUBTREE_COUNT):
         what = check_btcpp_run(seed, random_subtree_case)
         counts[what] = counts.get(what, 0) + 1
-    n = sum(counts.values())     # 100 seeds: 65 ok, 23 throw, 2 domain, 10 refused
+    n = sum(counts.values())     # 100 seeds: 61 ok, 20 throw, 9 domain, 10 refused
     assert counts.get("skip", 0) <= n // 8, counts
     assert counts.get("ok", 0) > n // 2 and counts.get("error", 0) >= n // 20, counts
 

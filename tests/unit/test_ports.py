@@ -188,3 +188,13 @@ def test_compile_error_names_the_subtree_own_entry():
                                   (("ID", "Sub"),)), Leaf("Act")))
     with pytest.raises(CompileError, match=r"'Sub/x'.*remap it .*x=\"\{x\}\""):
         compile_system(mission, tree)
+
+
+def test_docs_name_every_instance_key():
+    """docs/missions.md's instances table lists the loader's own instance keys, as the
+    blackboard's docs test does for the top-level keys."""
+    from smtbt.mission_loader import INSTANCE_KEYS
+    doc = (Path(__file__).parents[2] / "docs" / "missions.md").read_text()
+    section = doc[doc.index("## Node instances"):doc.index("## The blackboard")]
+    for key in sorted(INSTANCE_KEYS):
+        assert f"| `{key}` |" in section, key
