@@ -53,6 +53,8 @@ SUMMARIES = {
     "reactive-multiple-running": "no reactive node has two children RUNNING together "
                                  "(BehaviorTree.CPP issue #573)",
     "port-written-never-read": "every port written is read",
+    "written-never-read": "every blackboard entry a node writes is read by some node",
+    "read-before-write": "no run reads a blackboard entry before it is written",
 }
 
 

@@ -25,6 +25,16 @@ from ..limits import Budget, LimitReached, phase
 from ..system import ACTION, CONDITION, HALT, HOLE, RESET, RUNNING, System
 from .findings import NodeInfo
 
+
+def unset_read(message: str | None) -> str | None:
+    """The variable an error message says was read (or ``=``-assigned) while unset
+    (``ExprName`` / ``ExprAssignment``, operators.hpp; smtbt.script.evaluate's texts)."""
+    for head, end in (("Variable not found: ", None), ("The blackboard entry [", "]")):
+        if message and message.startswith(head):
+            rest = message[len(head):]
+            return rest.split(end, 1)[0] if end else rest.split()[0]
+    return None
+
 Witness = tuple[tuple[str, ...], ...]
 
 
@@ -43,6 +53,8 @@ class Facts:
     complete: bool = True
     interrupted: bool = False
     limit: LimitReached | None = None      # the time or memory limit that stopped the walk
+    # variable -> the first run in which a step read it while unset (BT.CPP throws)
+    unset_reads: dict[str, Witness] = field(default_factory=dict)
 
 
 def explore(system: System, nodes: list[NodeInfo], reactive: frozenset[int],
@@ -134,6 +146,10 @@ def explore(system: System, nodes: list[NodeInfo], reactive: frozenset[int],
                 for tr, nxt in st.successors(state):
                     loc = locations[tr.source]
                     step = (tr.event, tr.ends_tick)
+                    if tr.script is not None and tr.script.errors:
+                        var = unset_read(tr.script.explain(state[2]))
+                        if var is not None and var not in facts.unset_reads:
+                            facts.unset_reads[var] = witness(key, step)[0]
                     facts.changed |= state[1] ^ nxt[1]
                     if loc.kind in (ACTION, CONDITION, HOLE):
                         k = leaf_node[loc.leaf]

@@ -24,6 +24,7 @@ from __future__ import annotations
 from ..nodes import lookup
 from ..system import ACTION, CONDITION, FAILURE, HALT, RUNNING, SUCCESS, System
 from ..tree import Leaf, Node
+from .data import DATA_RULES, data_findings
 from .findings import Finding, NodeInfo
 from .outcomes import returns_over, type_returns
 from .reach import Facts
@@ -35,8 +36,9 @@ THRESHOLDS = {"Parallel": {SUCCESS: "success_count", FAILURE: "failure_count"},
 WORD = {SUCCESS: "succeeds", FAILURE: "fails"}
 RULES = ("unreachable", "action-never-ticked", "never-succeeds", "never-fails",
          "parallel-threshold", "retry-livelock", "constant-condition",
-         "reactive-multiple-running")
-WITNESSED = ("reactive-multiple-running",)
+         "reactive-multiple-running") + DATA_RULES
+# reported even when the exploration stops early (a run seen, or the tree's text)
+WITNESSED = ("reactive-multiple-running", "read-before-write", "written-never-read")
 
 
 def library_name(n: NodeInfo) -> str | None:
@@ -93,7 +95,7 @@ class Judge:
 
     # -- the rules -------------------------------------------------------------------------
     def findings(self, complete: bool) -> list[Finding]:
-        out = self._together()
+        out = self._together() + data_findings(self.system, self.nodes, self.facts.unset_reads)
         if complete:
             out += self._dead() + self._outcome_rules() + self._constant()
         out.sort(key=lambda f: (self.order[f.path], RULES.index(f.rule)))

@@ -198,3 +198,25 @@ def test_docs_name_every_instance_key():
     section = doc[doc.index("## Node instances"):doc.index("## The blackboard")]
     for key in sorted(INSTANCE_KEYS):
         assert f"| `{key}` |" in section, key
+
+
+def test_lint_finds_data_written_never_read_and_read_before_write(tmp_path, capsys):
+    """``written-never-read``: 'done' at the root and the subtree's own 'y' are written and
+    never read; ``read-before-write``: the subtree's own 'x' (no remapping) is read unset in a
+    reachable run. With the remapping x="{x}" the subtree reads the caller's x: no finding."""
+    mission, tree = _files(tmp_path, "", '<Sequence><ScriptCondition code="x == 1"/>'
+                                         '<Script code="y := 2"/></Sequence>')
+    text = (tmp_path / "t.xml").read_text().replace(
+        "<Sequence><SubTree", '<Sequence><Act/><Script code="done := 1"/><SubTree')
+    (tmp_path / "t.xml").write_text(text)
+    code = main(["lint", str(mission), "--bt", tree])
+    out = capsys.readouterr().out
+    found = {(m.group(1), m.group(2)) for m in re.finditer(
+        r": ([a-z-]+): blackboard entry '([^']+)'", out)}
+    assert code == 1 and found == {("written-never-read", "done"),
+                                   ("written-never-read", "Sub/y"),
+                                   ("read-before-write", "Sub/x")}, out
+    (tmp_path / "t.xml").write_text(text.replace('<SubTree ID="Sub"', '<SubTree ID="Sub" x="{x}"'))
+    main(["lint", str(mission), "--bt", tree])
+    out = capsys.readouterr().out
+    assert "read-before-write" not in out and "'Sub/y'" in out, out
