@@ -32,7 +32,7 @@ from .errors import MissionError, SmtbtError, SyntaxError_
 from . import logic as L
 from .mission import EVENT_SUFFIXES, RESERVED, ROOT, Mission, node_name_problem
 from .mission_loader import load_mission, parse_mission
-from .compiler.scripts import has_scripts, inferred_variables, set_blackboard
+from .compiler.inference import has_scripts, inferred_variables, set_blackboard
 from .nodes import lookup
 from .nodes.custom import use_mission_nodes
 from .syntax.btcpp_xml import Declared, declared_kinds, parse_xml

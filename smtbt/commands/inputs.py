@@ -15,7 +15,7 @@ from ..limits import Budget, phase
 from ..memo import Memo
 from ..mission import Mission
 from ..mission_loader import load_mission
-from ..compiler.scripts import with_inferred
+from ..compiler.inference import with_inferred
 from ..spec import check_atoms, parse_spec
 from ..syntax.bt import parse_tree
 from ..system import System

@@ -28,7 +28,8 @@ from ..tree import Hole, Node, Tree
 from .flow import End, Run
 from .instances import Builder, Inst, where
 from .paths import Infeasible, Path, TooManyPaths, Value, all_paths, chain_tests, simplify
-from .scripts import effect, halt_tail, with_inferred
+from .inference import with_inferred
+from .scripts import effect, halt_tail
 from .starts import initial_states
 
 MAX_TRANSITIONS = 100_000     # beyond this the tree is refused (docs/semantics.md)
