@@ -73,6 +73,9 @@ class Action:
     on_failure: tuple[Lit, ...]
     running_bound: int | None = None     # None: the mission's running_bound
     may_fail: bool = False               # may fail even when its requirement holds
+    # btcpp, with a [blackboard]: what the action's output ports write when it succeeds, as
+    # (port, script expression); the node's port "{entry}" names the variable written
+    outputs: tuple[tuple[str, str], ...] = ()
 
 
 @dataclass(frozen=True)

@@ -19,6 +19,7 @@ from .mission import (EVENT_SUFFIXES, MAX_RUNNING_BOUND, NAME_RE, RESERVED, ROOT
 from .nodes.attributes import is_port_name
 from .nodes.custom import read_custom_nodes, use_mission_nodes
 from .resources import folder
+from .script import parse_script
 from .script.domains import DeclarationError, Declared, declare_all
 from .semantics import DEFAULT, SEMANTICS, semantics_named
 from .spec import parse_spec
@@ -32,7 +33,8 @@ TOP_KEYS = {"name", "description", "conditions", "spec", "running_bound", "volat
             "actions", "grammar", "semantics", "instances", "specs", "root_events",
             "stop_on_completion", "goal", "path_writers", "blackboard", "tree_files",
             "tree_dirs", "btcpp_version", "nodes"}
-ACTION_KEYS = {"requires", "results", "on_running", "on_failure", "running_bound", "may_fail"}
+ACTION_KEYS = {"requires", "results", "on_running", "on_failure", "running_bound", "may_fail",
+               "outputs"}
 # an [instances.NAME] table's own keys, beside an action's
 INSTANCE_KEYS = {"action", "ports"}
 
@@ -478,7 +480,35 @@ class _Builder:
         if not isinstance(may_fail, bool):
             raise self.fail(f"action {name!r}: 'may_fail' must be true or false", "may_fail",
                             section)
-        return Action(name, lits("requires"), results, on_running, on_failure, bound, may_fail)
+        return Action(name, lits("requires"), results, on_running, on_failure, bound, may_fail,
+                      self.outputs(name, v, section))
+
+    def outputs(self, name: str, v: dict, section: str) -> tuple[tuple[str, str], ...]:
+        """``outputs = { port = "expression" }``: what the action's output ports write when it
+        succeeds (a script expression; its syntax is checked here, its names when a tree uses
+        the action)."""
+        raw = v.get("outputs")
+        if raw is None:
+            return ()
+        if not isinstance(raw, dict) or not raw:
+            raise self.fail(f"action {name!r}: 'outputs' must be a table port = \"expression\" "
+                            f"(e.g. outputs = {{ task = \"'A'\" }})", "outputs", section)
+        for port, expr in raw.items():
+            if not isinstance(expr, str):
+                raise self.fail(f"action {name!r}: outputs.{port} must be a string, a script "
+                                f"expression (\"'A'\", \"3\", \"battery - 1\"), not "
+                                f"{type(expr).__name__} {expr!r}", "outputs", section)
+            if not is_port_name(port):
+                raise self.fail(f"action {name!r}: outputs.{port}: not a port name",
+                                "outputs", section)
+            try:
+                parse_script(f"(\n{expr}\n)")
+            except SmtbtError as e:
+                raise self.fail(f"action {name!r}: outputs.{port}: {e.message}", "outputs",
+                                section) from None
+        if not self.rules.is_btcpp:
+            raise self.fail(f"action {name!r}: 'outputs' is a btcpp key", "outputs", section)
+        return tuple(raw.items())
 
 
 def _locate(text: str, key: str | None, section: str | None) -> tuple[int | None, int | None]:

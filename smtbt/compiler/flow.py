@@ -127,7 +127,9 @@ class Run:
         post = inst.params.get("post")
         if not post or status not in COMPLETED:
             return
-        for key in ("_onSuccess" if status == SUCCESS else "_onFailure", "_post"):
+        # an action's output ports (a mission's outputs) are written inside its tick
+        first = ("_output", "_onSuccess") if status == SUCCESS else ("_onFailure",)
+        for key in first + ("_post",):
             if key in post:
                 self._step(post[key], POST_ERROR)
 

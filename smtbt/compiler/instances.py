@@ -22,8 +22,8 @@ from ..system import ACTION, CONDITION, HOLE, StateVar
 from ..tree import Hole, Leaf, Node, Tree, located
 from .paper import unknown_leaf
 from .scopes import ROOT, Scope, Scopes, resolve
-from .scripts import (ATTRS, KINDS, POST, count_steps, prepare, prepare_post, prepare_pre,
-                      switch_cases)
+from .scripts import (ATTRS, KINDS, POST, count_steps, prepare, prepare_outputs, prepare_post,
+                      prepare_pre, switch_cases)
 
 SWITCHES = {f"Switch{n}": n for n in range(2, 7)}
 
@@ -270,7 +270,7 @@ class Builder:
         post = prepare_post(self.mission, t, self.source, scope)
         pre = prepare_pre(self.mission, t, self.source, scope)
         if post:
-            inst.params["post"] = post
+            inst.params["post"] = {**inst.params.get("post", {}), **post}
         if pre:
             inst.params["pre"] = pre
         if post or pre:
@@ -322,6 +322,12 @@ class Builder:
             ports = _ports(t, scope)
             inst.action = m.instance_action(t.name, inst.name, ports)
             assert inst.action is not None
+            if m.blackboard is not None and inst.action.outputs:
+                step = prepare_outputs(m, t, inst.action.outputs, self.source, scope)
+                if step is not None:
+                    inst.params.setdefault("post", {})["_output"] = step
+                    self.modelled_ports |= {f"{t.name}.{k}={v}" for k, v in t.attrs
+                                            if k in dict(inst.action.outputs)}
             models = dict(m.instances)
             for iname, want in m.instance_ports:
                 if models.get(iname) is inst.action:     # the ports that chose its model

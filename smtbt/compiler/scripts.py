@@ -158,6 +158,29 @@ def prepare_pre(mission: Mission, t: Leaf | Node, source: str | None,
             for key in PRE if t.attr(key) is not None}
 
 
+def output_code(t: Leaf, outputs: tuple[tuple[str, str], ...]) -> str | None:
+    """The script an action's output ports amount to when it succeeds (``entry := (expr)`` per
+    output port the node writes ``{entry}``; a port with a literal or absent writes nothing:
+    BT.CPP's ``setOutput`` needs an entry), or None."""
+    out = []
+    for port, expr in outputs:
+        v = t.attr(port)
+        if v is not None and len(v) >= 3 and v.startswith("{") and v.endswith("}"):
+            out.append(f"{v[1:-1]} := ({expr})")
+    return "; ".join(out) or None
+
+
+def prepare_outputs(mission: Mission, t: Leaf, outputs: tuple[tuple[str, str], ...],
+                    source: str | None, scope: Scope | None = ROOT) -> tuple | None:
+    """The step of an action's output ports (:func:`output_code`), run after it returned
+    SUCCESS and before its ``_onSuccess`` (the action writes its outputs inside its tick,
+    ``TreeNode::setOutput``, ``include/behaviortree_cpp/tree_node.h``), or None."""
+    code = output_code(t, outputs)
+    if code is None:
+        return None
+    return _code(mission, SCRIPT, code, _where(t, source), attribute=True, scope=scope)
+
+
 def _undeclared(code: str, name: str, key: str, scope: Scope | None) -> str:
     """The message for a script's name that reaches no declared variable."""
     path = through(scope, name)

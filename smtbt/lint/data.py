@@ -86,7 +86,20 @@ def uses(system: System, nodes: list[NodeInfo]) -> dict[int, tuple[set[str], set
         elif name == "UnsetBlackboard":
             writes.add(resolve(scope, (t.attr("key") or "").strip("{}")))
         elif name != "SubTree":
+            mission = system.mission
+            action = mission.instance_action(t.name, t.attr("name")) \
+                if isinstance(t, Leaf) and mission.is_action(t.name) else None
+            outputs = dict(action.outputs) if action is not None else {}
+            for port, expr in outputs.items():      # the mission's outputs: written
+                value = t.attr(port) or ""
+                if len(value) >= 3 and value.startswith("{") and value.endswith("}"):
+                    writes.add(resolve(scope, value[1:-1]))
+                    r: set[str] = set()
+                    _script_uses(parse_script(f"({expr})"), r, set())
+                    reads |= {resolve(scope, x) for x in r if x not in names_enum}
             for key, value in t.attrs:     # a Switch's variable, a count, a leaf's port
+                if key in outputs:
+                    continue
                 if (is_port_name(key) or key == _COUNTS.get(name)) and len(value) >= 3 \
                         and value.startswith("{") and value.endswith("}"):
                     reads.add(resolve(scope, value[1:-1]))

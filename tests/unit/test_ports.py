@@ -191,13 +191,16 @@ def test_compile_error_names_the_subtree_own_entry():
 
 
 def test_docs_name_every_instance_key():
-    """docs/missions.md's instances table lists the loader's own instance keys, as the
-    blackboard's docs test does for the top-level keys."""
-    from smtbt.mission_loader import INSTANCE_KEYS
+    """docs/missions.md's actions and instances tables list the loader's keys (outputs,
+    ports), as the blackboard's docs test does for the top-level keys."""
+    from smtbt.mission_loader import ACTION_KEYS, INSTANCE_KEYS
     doc = (Path(__file__).parents[2] / "docs" / "missions.md").read_text()
     section = doc[doc.index("## Node instances"):doc.index("## The blackboard")]
     for key in sorted(INSTANCE_KEYS):
         assert f"| `{key}` |" in section, key
+    actions = doc[doc.index("## Actions"):doc.index("## Node instances")]
+    for key in sorted(ACTION_KEYS):
+        assert f"| `{key}` |" in actions, key
 
 
 def test_lint_finds_data_written_never_read_and_read_before_write(tmp_path, capsys):
@@ -220,3 +223,55 @@ def test_lint_finds_data_written_never_read_and_read_before_write(tmp_path, caps
     main(["lint", str(mission), "--bt", tree])
     out = capsys.readouterr().out
     assert "read-before-write" not in out and "'Sub/y'" in out, out
+
+
+OUTPUTS = '''name = "out"
+semantics = "btcpp"
+conditions = []
+spec = "G F Done_s"
+[actions.Pick]
+running_bound = 1
+outputs = { obj = "'cup'", n = "1" }
+[actions.Done]
+running_bound = 0
+[blackboard]
+held = { type = "string", values = ["none", "cup"], init = "none" }
+count = { type = "int", min = 0, max = 3, init = 0 }
+'''
+OUT_TREE = '''<root BTCPP_format="4"><BehaviorTree ID="Main"><Sequence>
+<Pick obj="{held}" n="{count}"/><ScriptCondition code="held == 'cup' &amp;&amp; count CMP"/>
+<Done/></Sequence></BehaviorTree></root>
+'''
+
+
+@pytest.mark.parametrize("cmp, verdict", [("== 1", 0), ("== 0", 1)])
+def test_an_action_output_port_writes_what_the_mission_says(tmp_path, capsys, cmp, verdict):
+    """Pick writes 'cup' into {held} and 1 into {count} when it succeeds, before the
+    ScriptCondition after it reads them (so Done is reached iff the condition wants 1)."""
+    (tmp_path / "m.toml").write_text(OUTPUTS)
+    (tmp_path / "t.xml").write_text(OUT_TREE.replace("CMP", cmp))
+    got, out, err = _check(capsys, tmp_path / "m.toml", "--bt", f"@{tmp_path / 't.xml'}")
+    assert got == verdict, out + err
+    assert "Pick.obj" not in out, out          # the ports are modelled, not kept
+
+
+def test_an_output_expression_reads_the_blackboard(tmp_path, capsys):
+    """outputs n = "count + 1": each success of Pick counts; at 3 the next one leaves the
+    declared domain, a stop (shown with the values)."""
+    (tmp_path / "m.toml").write_text(OUTPUTS.replace('n = "1"', 'n = "count + 1"'))
+    (tmp_path / "t.xml").write_text(OUT_TREE.replace("CMP", ">= 1"))
+    got, out, _ = _check(capsys, tmp_path / "m.toml", "--bt", f"@{tmp_path / 't.xml'}",
+                         "--spec", "G {count < 3}", "--engine", "explicit")
+    assert got == 1 and "count=3" in out, out
+
+
+@pytest.mark.parametrize("outputs, what", [
+    ("{ obj = 5 }", "outputs.obj must be a string"),
+    ("{ obj = \"1 +\" }", "outputs.obj:"),
+])
+def test_bad_outputs_are_located(tmp_path, capsys, outputs, what):
+    text = OUTPUTS.replace('{ obj = "\'cup\'", n = "1" }', outputs)
+    (tmp_path / "m.toml").write_text(text)
+    (tmp_path / "t.xml").write_text(OUT_TREE.replace("CMP", "== 1"))
+    got, _, err = _check(capsys, tmp_path / "m.toml", "--bt", f"@{tmp_path / 't.xml'}")
+    assert got == 2 and LOCATED.match(err) and what in err and ":7:" in err, err
