@@ -16,8 +16,10 @@ from . import logic as L
 from .errors import MissionError, SmtbtError, did_you_mean
 from .mission import (EVENT_SUFFIXES, MAX_RUNNING_BOUND, NAME_RE, RESERVED, ROOT, GOAL_READERS,
                       Action, Lit, Mission, node_name_problem)
+from .nodes.attributes import is_port_name
 from .nodes.custom import read_custom_nodes, use_mission_nodes
 from .resources import folder
+from .script import parse_script
 from .script.domains import DeclarationError, Declared, declare_all
 from .semantics import DEFAULT, SEMANTICS, semantics_named
 from .spec import parse_spec
@@ -31,7 +33,10 @@ TOP_KEYS = {"name", "description", "conditions", "spec", "running_bound", "volat
             "actions", "grammar", "semantics", "instances", "specs", "root_events",
             "stop_on_completion", "goal", "path_writers", "blackboard", "tree_files",
             "tree_dirs", "btcpp_version", "nodes"}
-ACTION_KEYS = {"requires", "results", "on_running", "on_failure", "running_bound", "may_fail"}
+ACTION_KEYS = {"requires", "results", "on_running", "on_failure", "running_bound", "may_fail",
+               "outputs"}
+# an [instances.NAME] table's own keys, beside an action's
+INSTANCE_KEYS = {"action", "ports"}
 
 
 def bundled_names() -> list[str]:
@@ -129,7 +134,8 @@ class _Builder:
                           tree_files=self.tree_paths(raw, "tree_files"),
                           tree_dirs=self.tree_paths(raw, "tree_dirs"),
                           btcpp_version=self.rules.release,
-                          custom_nodes=self.custom_nodes(raw, conditions + tuple(raw_actions)))
+                          custom_nodes=self.custom_nodes(raw, conditions + tuple(raw_actions)),
+                          instance_ports=self.instance_ports(raw))
         return self.with_specs(mission, raw["spec"], spec_text)
 
     def custom_nodes(self, raw: dict[str, Any], leaves: tuple[str, ...]) -> tuple:
@@ -238,9 +244,35 @@ class _Builder:
                 raise self.fail(f"instance {iname!r}: {v['action']!r} is not an action"
                                 f"{did_you_mean(v['action'], list(by_action))}", "action", section)
             merged = {k: x for k, x in raw_actions[base.name].items()}
-            merged.update({k: x for k, x in v.items() if k != "action"})
+            merged.update({k: x for k, x in v.items() if k not in INSTANCE_KEYS})
             instances.append((iname, self.action(base.name, merged, conditions, section)))
         return tuple(instances)
+
+    def instance_ports(self, raw: dict[str, Any]) -> tuple[tuple[str, tuple], ...]:
+        """``ports = { goal = "{kitchen}" }`` of an ``[instances.NAME]`` table: the model is
+        that of every node of its action whose ports are written so (after a ``<SubTree>``'s
+        remapping), rather than of the node named NAME. A value is the attribute's text: a
+        literal, or ``{entry}``."""
+        out = []
+        for iname, v in (raw.get("instances") or {}).items():
+            ports = v.get("ports") if isinstance(v, dict) else None
+            if ports is None:
+                continue
+            section = f"instances.{iname}"
+            if not isinstance(ports, dict) or not ports:
+                raise self.fail(f"instance {iname!r}: 'ports' must be a table port = \"value\" "
+                                f"(e.g. ports = {{ goal = \"{{kitchen}}\" }})", "ports", section)
+            for port, value in ports.items():
+                if not isinstance(value, str):
+                    raise self.fail(f"instance {iname!r}: ports.{port} must be a string, the "
+                                    f"port's text in the XML (\"{{entry}}\" or a literal), not "
+                                    f"{type(value).__name__} {value!r}", "ports", section)
+                if not is_port_name(port):
+                    raise self.fail(f"instance {iname!r}: ports.{port}: not a port name (BT.CPP's "
+                                    f"IsAllowedPortName: a letter first, not name, ID or a "
+                                    f"script attribute)", "ports", section)
+            out.append((iname, tuple(sorted(ports.items()))))
+        return tuple(out)
 
     def spec_text(self, spec_raw: Any) -> str:
         """``spec``: a formula, or a list of conjuncts."""
@@ -448,7 +480,35 @@ class _Builder:
         if not isinstance(may_fail, bool):
             raise self.fail(f"action {name!r}: 'may_fail' must be true or false", "may_fail",
                             section)
-        return Action(name, lits("requires"), results, on_running, on_failure, bound, may_fail)
+        return Action(name, lits("requires"), results, on_running, on_failure, bound, may_fail,
+                      self.outputs(name, v, section))
+
+    def outputs(self, name: str, v: dict, section: str) -> tuple[tuple[str, str], ...]:
+        """``outputs = { port = "expression" }``: what the action's output ports write when it
+        succeeds (a script expression; its syntax is checked here, its names when a tree uses
+        the action)."""
+        raw = v.get("outputs")
+        if raw is None:
+            return ()
+        if not isinstance(raw, dict) or not raw:
+            raise self.fail(f"action {name!r}: 'outputs' must be a table port = \"expression\" "
+                            f"(e.g. outputs = {{ task = \"'A'\" }})", "outputs", section)
+        for port, expr in raw.items():
+            if not isinstance(expr, str):
+                raise self.fail(f"action {name!r}: outputs.{port} must be a string, a script "
+                                f"expression (\"'A'\", \"3\", \"battery - 1\"), not "
+                                f"{type(expr).__name__} {expr!r}", "outputs", section)
+            if not is_port_name(port):
+                raise self.fail(f"action {name!r}: outputs.{port}: not a port name",
+                                "outputs", section)
+            try:
+                parse_script(f"(\n{expr}\n)")
+            except SmtbtError as e:
+                raise self.fail(f"action {name!r}: outputs.{port}: {e.message}", "outputs",
+                                section) from None
+        if not self.rules.is_btcpp:
+            raise self.fail(f"action {name!r}: 'outputs' is a btcpp key", "outputs", section)
+        return tuple(raw.items())
 
 
 def _locate(text: str, key: str | None, section: str | None) -> tuple[int | None, int | None]:

@@ -16,13 +16,14 @@ from ..errors import CompileError
 from ..mission import Action, Mission
 from ..nodes.custom import is_custom
 from ..nodes import LIBRARY, lookup, parse_port
-from ..nodes.attributes import btcpp_ignores
+from ..nodes.attributes import btcpp_ignores, is_port_name
 from ..nodes.base import NodeType
 from ..system import ACTION, CONDITION, HOLE, StateVar
 from ..tree import Hole, Leaf, Node, Tree, located
 from .paper import unknown_leaf
-from .scripts import (ATTRS, KINDS, POST, count_steps, prepare, prepare_post, prepare_pre,
-                      switch_cases)
+from .scopes import ROOT, Scope, Scopes, resolve
+from .scripts import (ATTRS, KINDS, POST, count_steps, prepare, prepare_outputs, prepare_post,
+                      prepare_pre, switch_cases)
 
 SWITCHES = {f"Switch{n}": n for n in range(2, 7)}
 
@@ -59,6 +60,18 @@ class Inst:
         return f"{head}@{self.id}" if self.name is None else f"{head}[{self.name}]@{self.id}"
 
 
+def _ports(t: Leaf, scope: Scope | None) -> dict[str, str]:
+    """A leaf's port attributes as BT.CPP reads them: ``{entry}`` the variable it reaches
+    (:mod:`.scopes`, without ``@``), a literal as written."""
+    out = {}
+    for key, value in t.attrs:
+        if is_port_name(key):
+            if len(value) >= 3 and value.startswith("{") and value.endswith("}"):
+                value = "{" + resolve(scope, value[1:-1]) + "}"
+            out[key] = value
+    return out
+
+
 def where(t: Tree, source: str | None) -> dict:
     return located(getattr(t, "pos", None), source)
 
@@ -90,6 +103,7 @@ class Builder:
         self.goal: list[int] = []           # variables set to 1 when the goal changes
         self.path: list[int] = []           # variables set to 1 when a path writer succeeds
         self.unmodelled: list[str] = []
+        self.modelled_ports: set[str] = set()     # leaf ports that chose an [instances] model
         self._plans: dict[int, HaltPlan] = {}
         self.blackboard: dict[str, int] = {}  # declared variable -> variable index
         self._scripts: dict[int, list | None] = {}
@@ -178,10 +192,11 @@ class Builder:
         return CompileError(message, **where(t, self.source))
 
     def _walk(self, tree: Tree) -> None:
-        stack: list[tuple[Tree, int | None, int]] = [(tree, None, 0)]
+        stack: list[tuple[Tree, int | None, int, Scope | None]] = [(tree, None, 0, ROOT)]
+        scopes = Scopes(self.source)
         leaf_no = 0
         while stack:
-            t, parent, index = stack.pop()
+            t, parent, index, scope = stack.pop()
             inst = Inst(len(self.insts), t, parent, index)
             self.insts.append(inst)
             if parent is not None:
@@ -201,8 +216,8 @@ class Builder:
             if isinstance(t, Leaf):
                 inst.leaf_no = leaf_no
                 leaf_no += 1
-                self._leaf(inst, t)
-                self._post(inst, t)
+                self._leaf(inst, t, scope)
+                self._post(inst, t, scope)
             else:
                 ntype = lookup(t.kind)
                 if ntype is None or ntype.category == "leaf":
@@ -216,18 +231,22 @@ class Builder:
                 inst.type = ntype
                 inst.params = self._params(ntype, t)
                 if self.mission.blackboard is not None and ntype.name in KINDS:
-                    inst.params["step"] = prepare(self.mission, t, self.source)
+                    inst.params["step"] = prepare(self.mission, t, self.source, scope)
                 for port in ntype.ports:
                     v = inst.params.get(port.name)
                     if port.type == "count" and isinstance(v, str):
                         decls, steps = count_steps(self.mission, t, port.name, v, inst.id,
-                                                   self.source)
+                                                   self.source, scope)
                         self.synthetic.update(decls)
                         inst.params["count_steps"] = steps
                 if ntype.name in SWITCHES:
                     inst.params["cases"] = switch_cases(self.mission, t, inst.params,
-                                                        SWITCHES[ntype.name], self.source)
-                self._post(inst, t)
+                                                        SWITCHES[ntype.name], self.source,
+                                                        scope)
+                self._post(inst, t, scope)
+                inner = scope
+                if ntype.name == "SubTree":
+                    inner = scopes.enter(scope, t)     # the subtree's own blackboard
                 n = len(t.children)
                 if n < ntype.min_children or (ntype.max_children is not None
                                               and n > ntype.max_children):
@@ -237,20 +256,21 @@ class Builder:
                             if is_custom(t.kind) else "")
                     raise self.fail(f"{t.kind} needs {want} child(ren), not {n}{mine}", t)
                 for i in reversed(range(n)):
-                    stack.append((t.children[i], inst.id, i))
+                    stack.append((t.children[i], inst.id, i, inner))
         # children were appended in reverse order of the stack pops: restore the order
         for inst in self.insts:
             inst.children.sort(key=lambda c: self.insts[c].index)
 
-    def _post(self, inst: Inst, t: Tree) -> None:
+    def _post(self, inst: Inst, t: Tree, scope: Scope | None = ROOT) -> None:
         """A node's pre- and post-condition steps (with a [blackboard]); they are not
-        unmodelled."""
+        unmodelled. A ``<SubTree>``'s own run in its caller's blackboard (BT.CPP creates the
+        node with the caller's, before the subtree's)."""
         if self.mission.blackboard is None:
             return
-        post = prepare_post(self.mission, t, self.source)
-        pre = prepare_pre(self.mission, t, self.source)
+        post = prepare_post(self.mission, t, self.source, scope)
+        pre = prepare_pre(self.mission, t, self.source, scope)
         if post:
-            inst.params["post"] = post
+            inst.params["post"] = {**inst.params.get("post", {}), **post}
         if pre:
             inst.params["pre"] = pre
         if post or pre:
@@ -283,6 +303,8 @@ class Builder:
         for key, value in t.attrs:
             if (key not in known and key not in LABELS and key not in modelled
                     and not btcpp_ignores(key)):      # an editor's _collapsed, _uid, ...
+                if ntype.name == "SubTree":
+                    continue      # its remappings: the scope of the names inside (scopes.py)
                 if ntype.category == "leaf" or isinstance(t, Leaf) or ntype.open_ports:
                     self.unmodelled.append(f"{label}.{key}={value}")
                 else:
@@ -290,15 +312,28 @@ class Builder:
                                     f"{', '.join(sorted(known)) or 'none'})", t)
         return out
 
-    def _leaf(self, inst: Inst, t: Leaf) -> None:
+    def _leaf(self, inst: Inst, t: Leaf, scope: Scope | None = ROOT) -> None:
         m = self.mission
         if m.is_condition(t.name):
             inst.kind = CONDITION
             inst.goal = m.goal_reader(t.name)
         elif m.is_action(t.name):
             inst.kind = ACTION
-            inst.action = m.instance_action(t.name, inst.name)
+            ports = _ports(t, scope)
+            inst.action = m.instance_action(t.name, inst.name, ports)
             assert inst.action is not None
+            if m.blackboard is not None and inst.action.outputs:
+                step = prepare_outputs(m, t, inst.action.outputs, self.source, scope)
+                if step is not None:
+                    inst.params.setdefault("post", {})["_output"] = step
+                    self.modelled_ports |= {f"{t.name}.{k}={v}" for k, v in t.attrs
+                                            if k in dict(inst.action.outputs)}
+            models = dict(m.instances)
+            for iname, want in m.instance_ports:
+                if models.get(iname) is inst.action:     # the ports that chose its model
+                    self.modelled_ports |= {f"{t.name}.{k}={v}" for k, v in t.attrs
+                                            if k in dict(want)}
+                    break
             inst.bound = m.bound_of(inst.action)
         elif t.name in LIBRARY and LIBRARY[t.name].category == "leaf":
             inst.type = LIBRARY[t.name]
@@ -306,7 +341,7 @@ class Builder:
             before = len(self.unmodelled)
             inst.params = self._params(inst.type, t)
             if modelled:
-                inst.params["step"] = prepare(m, t, self.source)
+                inst.params["step"] = prepare(m, t, self.source, scope)
                 read = {f"{t.name}.{k}={v}" for k, v in t.attrs if k in ATTRS[t.name]}
                 self.unmodelled[before:] = [u for u in self.unmodelled[before:]
                                             if u not in read]
@@ -319,7 +354,8 @@ class Builder:
         else:
             raise unknown_leaf(m, t, self.source)
         for key, value in t.attrs:
-            if key not in LABELS and not btcpp_ignores(key):
+            if key not in LABELS and not btcpp_ignores(key) and \
+                    f"{t.name}.{key}={value}" not in self.modelled_ports:
                 self.unmodelled.append(f"{t.name}.{key}={value}")
 
     def _declare(self) -> None:
