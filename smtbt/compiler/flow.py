@@ -15,7 +15,7 @@ from ..nodes.base import COMPLETED, RUNNING, SKIPPED, SUCCESS, FAILURE, Return, 
 from ..mission import POST_ERROR, PRE_ERROR
 from ..system import ACTION, CONDITION, HOLE, RESET
 from .instances import Builder, Inst
-from ..script.effects import CONDITION as CONDITION_STEP, DOMAIN, FALSE, STOPS
+from ..script.effects import CONDITION as CONDITION_STEP, DOMAIN, FALSE, STOPS, UPDATED
 from .paths import Infeasible, Path, Value
 
 
@@ -109,8 +109,8 @@ class Run:
                 return self.path.fork(2) == 0
             return self._step(case, "Switch_error")
         step = self.node.params.get("step")
-        if step is None:
-            return self.path.fork(2) == 0 if kind == CONDITION_STEP else True
+        if step is None:       # a condition or an entry's update: the environment's choice
+            return self.path.fork(2) == 0 if kind in (CONDITION_STEP, UPDATED) else True
         return self._step(step, self.node.type.name + "_error")
 
     def _step(self, step: tuple, event: str) -> bool:

@@ -20,6 +20,7 @@ from ..nodes.attributes import btcpp_ignores
 from ..nodes.base import NodeType
 from ..system import ACTION, CONDITION, HOLE, StateVar
 from ..tree import Hole, Leaf, Node, Tree, located
+from .entries import UPDATED_NODES, updated_step
 from .paper import unknown_leaf
 from .scripts import (ATTRS, KINDS, POST, count_steps, prepare, prepare_post, prepare_pre,
                       switch_cases)
@@ -94,6 +95,7 @@ class Builder:
         self.blackboard: dict[str, int] = {}  # declared variable -> variable index
         self._scripts: dict[int, list | None] = {}
         self.synthetic: dict = {}            # the compiler's own script variables (counts)
+        self.watch: dict[str, list[str]] = {}  # entry -> the "updated" bits watching it
         self._walk(tree)
         self._declare()
         for d in mission.blackboard or ():
@@ -122,7 +124,8 @@ class Builder:
                            if not self.kept[var]]
                 detaches = inst.type is not None and inst.type.detaches
                 below = gate + (inst.vars["running"],) if detaches else gate
-                stack.extend((c, below) for c in reversed(inst.children))
+                if inst.type is None or inst.type.halts_child:
+                    stack.extend((c, below) for c in reversed(inst.children))
             gates = tuple(dict.fromkeys([g for _, _, gate in resets for g in gate]
                                         + [g for _, gate in actions for g in gate]))
             plan = self._plans[k] = HaltPlan(actions, resets, gates,
@@ -166,7 +169,7 @@ class Builder:
                     return
                 detaches = inst.type is not None and inst.type.detaches
                 below = gate + (inst.vars["running"],) if detaches else gate
-                for c in inst.children:
+                for c in inst.children if inst.type is None or inst.type.halts_child else ():
                     walk(c, below)
                 if halted:
                     out.append((inst, gate))
@@ -217,6 +220,7 @@ class Builder:
                 inst.params = self._params(ntype, t)
                 if self.mission.blackboard is not None and ntype.name in KINDS:
                     inst.params["step"] = prepare(self.mission, t, self.source)
+                self._updated(inst, t)
                 for port in ntype.ports:
                     v = inst.params.get(port.name)
                     if port.type == "count" and isinstance(v, str):
@@ -241,6 +245,16 @@ class Builder:
         # children were appended in reverse order of the stack pops: restore the order
         for inst in self.insts:
             inst.children.sort(key=lambda c: self.insts[c].index)
+
+    def _updated(self, inst: Inst, t: Tree) -> None:
+        """A WasEntryUpdated-like node's bit and step (:mod:`.entries`), with a
+        [blackboard]; without one its answer is the environment's choice."""
+        if self.mission.blackboard is None or inst.type.name not in UPDATED_NODES:
+            return
+        decls, bit, key, step = updated_step(self.mission, t, inst.id, self.source)
+        self.synthetic.update(decls)
+        self.watch.setdefault(key, []).append(bit)
+        inst.params["step"] = step
 
     def _post(self, inst: Inst, t: Tree) -> None:
         """A node's pre- and post-condition steps (with a [blackboard]); they are not
@@ -305,6 +319,7 @@ class Builder:
             modelled = m.blackboard is not None and t.name in KINDS
             before = len(self.unmodelled)
             inst.params = self._params(inst.type, t)
+            self._updated(inst, t)
             if modelled:
                 inst.params["step"] = prepare(m, t, self.source)
                 read = {f"{t.name}.{k}={v}" for k, v in t.attrs if k in ATTRS[t.name]}

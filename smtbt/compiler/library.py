@@ -272,7 +272,7 @@ class Compiler:
         if not steps:
             return None
         return effect(self.mission, steps, tuple(run.used), self.instances.blackboard, upto,
-                      self.instances.synthetic)
+                      self.instances.synthetic, self.instances.watch)
 
     def _tail(self, path: Path, run: Run, j: int) -> tuple:
         """The writing steps after the path's ``j``-th halt (:func:`.scripts.halt_tail`)."""
@@ -283,7 +283,7 @@ class Compiler:
         """The effect of steps ``lo:hi`` of a halt location's tail (None: none)."""
         steps = tail[0][lo:hi] if tail else ()
         return effect(self.mission, steps, tail[2], self.instances.blackboard, None,
-                      self.instances.synthetic) if steps else None
+                      self.instances.synthetic, self.instances.watch) if steps else None
 
     def _target(self, end: End, prev_count: int) -> int:
         if end.error is not None:

@@ -19,7 +19,7 @@ from ..script.domains import Declared, declare, enums
 from ..script.ranges import possible
 from ..script.infer import infer
 from ..script.effects import (CONDITION, DOMAIN, ERROR, FALSE, MATCH, OK, OUTCOMES, SCRIPT, SET,
-                              TRUE, UNSET, Effect, Step)
+                              TRUE, UNSET, UPDATED, Effect, Step)
 from ..script.values import switch_equal
 from ..tree import Leaf, Node, located
 
@@ -41,7 +41,7 @@ _assigns = A.assigns
 def writes(step: Step) -> bool:
     """May a step change the blackboard (an assignment, SetBlackboard, UnsetBlackboard)?"""
     kind, payload, _ = step
-    if kind in (SET, UNSET):
+    if kind in (SET, UNSET, UPDATED):        # UPDATED clears its node's bit
         return True
     if kind in (SCRIPT, CONDITION) and isinstance(payload, A.Script):
         return any(_assigns(st) for st in payload.statements)
@@ -244,14 +244,24 @@ def count_steps(mission: Mission, t: Node, port: str, value: str, uid: int,
 
 def effect(mission: Mission, steps: tuple[Step, ...], used: tuple[str, ...],
            index: dict[str, int], upto: int | None = None,
-           extra: dict[str, Declared] | None = None) -> Effect:
+           extra: dict[str, Declared] | None = None,
+           watch: dict[str, list[str]] | None = None) -> Effect:
     """The effect of a path's steps over the variables they name (updates: of the first
-    ``upto`` steps, None: all; ``extra``: the compiler's own variables, a count's)."""
+    ``upto`` steps, None: all; ``extra``: the compiler's own variables, a count's;
+    ``watch``: per entry, the "updated" bits of the WasEntryUpdated-like nodes that watch it,
+    which a step writing the entry sets)."""
     decl = {d.name: d for d in mission.blackboard or ()}
     decl.update(extra or {})
-    names = tuple(dict.fromkeys(used))
+    names = list(dict.fromkeys(used))
+    pairs: list[tuple[str, str]] = []
+    if watch and any(writes(st) for st in steps):
+        for key in list(names):
+            for bit in watch.get(key, ()):
+                pairs.append((bit, key))
+                if bit not in names:
+                    names.append(bit)
     return Effect(steps, tuple((n, index[n], decl[n]) for n in names),
-                  tuple(sorted(enums(mission.blackboard or ()).items())), upto)
+                  tuple(sorted(enums(mission.blackboard or ()).items())), upto, tuple(pairs))
 
 
 def with_inferred(mission: Mission, tree, source: str | None = None) -> Mission:

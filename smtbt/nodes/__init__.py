@@ -20,12 +20,13 @@ from .decorators import DECORATORS
 from .leaves import LEAVES
 from .nav2 import NAV2
 from .switch import SWITCHES
+from .updated import UPDATED_DECORATORS, UPDATED_LEAVES
 
 __all__ = ["LIBRARY", "PAPER_KINDS", "lookup", "parse_port", "register", "registered", "NodeType",
            "PyTrees", "Generate", "Without"]
 
 LIBRARY: dict[str, NodeType] = {t.name: t for t in CONTROLS + SWITCHES + DECORATORS + LEAVES
-                                 + NAV2}
+                                 + UPDATED_DECORATORS + UPDATED_LEAVES + NAV2}
 PAPER_KINDS = {SEQUENCE: "ReactiveSequence", FALLBACK: "ReactiveFallback"}
 
 

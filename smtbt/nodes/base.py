@@ -196,6 +196,10 @@ class NodeType:
     # resetChildren halt only RUNNING nodes: a halt reaches the child only while the node is
     # RUNNING. Such a node declares a ``running`` status variable.
     detaches: bool = False
+    # its halt() halts its child (DecoratorNode::halt's resetChild); False: its halt() leaves
+    # the child as it is, RUNNING too (EntryUpdatedDecorator::halt, updated_decorator.cpp
+    # 73-76), and only resets the node's own members
+    halts_child: bool = True
     # -- facets beyond the rules (see the class docstring) --
     pytrees: PyTrees | Without | None = None
     # the statuses whose absence from may_return synthesis may use to prune (SUCCESS,

@@ -31,10 +31,13 @@ from .values import Fault, Value, from_string
 SCRIPT, CONDITION, SET = "script", "condition", "set"
 MATCH = "match"        # a Switch's case: does the (string) variable hold one of these values
 UNSET = "unset"        # UnsetBlackboard: erases a declared variable (its domain is left)
+# WasEntryUpdated, SkipUnlessUpdated, WaitValueUpdate: was the entry written since the node
+# last looked (its "updated" bit, a variable of the compiler's own), and clear the bit
+UPDATED = "updated"
 OK, TRUE, FALSE, ERROR, DOMAIN = "ok", "true", "false", "error", "domain"
 # ERROR: BT.CPP's tick throws; DOMAIN: the node leaves a variable outside its declared domain
 OUTCOMES = {SCRIPT: (OK, ERROR, DOMAIN), CONDITION: (TRUE, FALSE, ERROR, DOMAIN),
-            SET: (OK, ERROR, DOMAIN), UNSET: (DOMAIN,)}
+            SET: (OK, ERROR, DOMAIN), UNSET: (DOMAIN,), UPDATED: (TRUE, FALSE)}
 STOPS = (ERROR, DOMAIN)
 
 # (kind, what it runs, outcome): a script's parsed code (None: ``code=""``); a SetBlackboard's
@@ -54,6 +57,11 @@ def outcome_of(step_kind: str, payload, bb: Blackboard,
     if step_kind == MATCH:
         key, values = payload
         return (TRUE if bb[key].value in values else FALSE), dict(bb), None
+    if step_kind == UPDATED:       # the node takes the entry's sequence_id: the bit clears
+        bit, _ = payload
+        out = dict(bb)
+        out[bit] = Entry(0, bb[bit].cpp_type, bb[bit].writes)
+        return (TRUE if bb[bit].value == 1 else FALSE), out, None
     if payload is None:            # code="": Script succeeds, ScriptCondition throws
         if step_kind == SCRIPT:
             return OK, dict(bb), None
@@ -122,6 +130,9 @@ class Effect:
     # every step's. A transition into a halt takes the steps before the halt; the halt
     # event's transition the rest (the halt event sees the values of its moment)
     upto: Optional[int] = None
+    # (bit, key): an "updated" bit of a WasEntryUpdated-like node watching entry ``key``; a
+    # step that writes the entry (bumps BT.CPP's sequence_id, ``Entry.writes``) sets it
+    watch: tuple[tuple[str, str], ...] = ()
     _cache: dict = field(default_factory=dict, compare=False, hash=False, repr=False)
 
     @property
@@ -158,7 +169,11 @@ class Effect:
         for n, (kind, payload, want) in enumerate(self.steps):
             if n == upto:
                 kept = bb
+            before = {key: bb[key].writes if key in bb else 0 for _, key in self.watch}
             got, bb, message = outcome_of(kind, payload, bb, enums)
+            for bit, key in self.watch:
+                if key in bb and bit in bb and bb[key].writes > before[key]:
+                    bb[bit] = Entry(1, bb[bit].cpp_type, bb[bit].writes)
             if got != ERROR:
                 bad = [name for name, _, d in self.vars if _index(d, bb, name) is None]
                 if bad:

@@ -24,7 +24,8 @@ import z3
 
 from ...script import ast as A
 from ...script.domains import Declared
-from ...script.effects import CONDITION, DOMAIN, ERROR, FALSE, MATCH, SET, TRUE, UNSET, Effect
+from ...script.effects import (CONDITION, DOMAIN, ERROR, FALSE, MATCH, SET, TRUE, UNSET, UPDATED,
+                               Effect)
 from ...script.values import Fault, from_string
 from ...system import System
 
@@ -116,6 +117,7 @@ class _Steps:
             if payload is None:
                 raise Refused('code=""')
             before = dict(self.env)
+            self.wrote: dict[str, z3.BoolRef] = {}     # entries the step writes, and when
             if kind == UNSET:          # always leaves the domain: the step's one outcome
                 guard.append(z3.BoolVal(want == DOMAIN, self.ctx))
                 break
@@ -125,10 +127,17 @@ class _Steps:
                 err = self.f()
                 truth = z3.Or([self.env[key] == self.c(self._lo(d) + d.index(v))
                                for v in values] or [self.f()])
+            elif kind == UPDATED:          # the node's bit, which it clears
+                bit, _ = payload
+                err, truth = self.f(), self.env[bit] == self.c(1)
+                self.env[bit] = self.c(0)
             elif kind == SET:
                 err, truth = self._set(payload), None
             else:
                 err, truth = self._script(payload, kind == CONDITION)
+            for bit, key in self.effect.watch:   # a write bumps the entry's sequence_id
+                if key in self.wrote and bit in self.env:
+                    self.env[bit] = z3.If(self.wrote[key], self.c(1), self.env[bit])
             written = [n for n in self.env if not z3.eq(self.env[n], before[n])]
             out_of = z3.Or([self._outside(n) for n in written] or [self.f()])
             for n in written:
@@ -168,6 +177,7 @@ class _Steps:
             if new is not None:     # a throwing statement leaves the entry as it was
                 name = st.target.name.lstrip("@")
                 self.env[name] = z3.If(stop, before[name], new.term)
+                self.wrote[name] = z3.Or(self.wrote.get(name, self.f()), z3.Not(stop))
             err = stop
         truth = None
         if condition:
@@ -202,6 +212,7 @@ class _Steps:
             if self.decl[src].cpp_type != dst.cpp_type:
                 return z3.BoolVal(True, self.ctx)
             self.env[key] = self.env[src]
+            self.wrote[key] = z3.BoolVal(True, self.ctx)
             return self.f()
         try:
             new = from_string(dst.cpp_type, value)
@@ -210,6 +221,7 @@ class _Steps:
         if abs(int(new)) > LIMIT:
             raise Refused("a value beyond 2^53")
         self.env[key] = self.c(int(new))
+        self.wrote[key] = z3.BoolVal(True, self.ctx)
         return self.f()
 
     # -- expressions --------------------------------------------------------------------------

@@ -1,0 +1,58 @@
+"""The compiler's side of BehaviorTree.CPP 4.8.2's nodes that read an entry's sequence id
+(``WasEntryUpdated``, ``SkipUnlessUpdated``, ``WaitValueUpdate``) and of the ``Loop*``
+decorators' queues: the variables of the compiler's own they need beside the declared ones,
+and the script steps their rules run (docs/blackboard.md, "Entry updates and loops").
+
+An updated-node keeps BT.CPP's ``sequence_id_`` (``decorators/updated_decorator.h`` 40,
+``actions/updated_action.h`` 39), the entry's sequence id when it last looked. What its rule
+can observe is one bit, "the entry was written since this node last looked": every
+assignment, ``SetBlackboard`` or output port bumps the entry's ``sequence_id``
+(``blackboard.h`` 234, 254, 309; ``scripting/operators.hpp`` 605, 661), the value
+written is never compared, and the node copies the id when it looks. So the bit is a
+variable ``smtbt_updated_<node>`` (0 / 1) that every step writing the entry sets
+(:class:`~smtbt.script.effects.Effect`'s ``watch``) and the node's step clears.
+"""
+
+from __future__ import annotations
+
+from ..errors import CompileError
+from ..mission import Mission
+from ..script.domains import Declared, declare
+from ..script.effects import FALSE, TRUE, UPDATED
+from ..tree import Leaf, Node, located
+
+UPDATED_NODES = ("WasEntryUpdated", "SkipUnlessUpdated", "WaitValueUpdate")
+
+
+def entry_key(text: str) -> str:
+    """The key an ``entry`` port names: ``{key}`` or the bare key (``isBlackboardPointer``
+    strips the braces, updated_decorator.cpp 24-38), ``@`` the root blackboard's."""
+    if text.startswith("{") and text.endswith("}"):
+        text = text[1:-1]
+    return text.lstrip("@")
+
+
+def updated_step(mission: Mission, t: Leaf | Node, uid: int,
+                 source: str | None) -> tuple[dict[str, Declared], str, str, tuple]:
+    """(the node's bit variable declared, its name, the entry's key, the step that reads
+    and clears it) of a WasEntryUpdated-like node with a ``[blackboard]``, or a located
+    error: an entry the mission neither declares nor infers (nothing smtbt models writes
+    it). The bit starts at 1 for a declared variable (the application set it before the
+    first tick, so its sequence id is past the node's 0: "true, the first time") and at 0
+    for an inferred one (no entry: ``getEntry`` fails and the node says "not updated"
+    without taking an id, until a script's ``:=`` creates and writes it)."""
+    where = located(t.pos, source)
+    name = t.name if isinstance(t, Leaf) else t.kind
+    key = entry_key(t.attr("entry") or "")
+    d = mission.variable(key)
+    if d is None:
+        raise CompileError(f"{name} entry={t.attr('entry')!r}: {key!r} is not a variable the "
+                           f"mission's [blackboard] declares or the tree's scripts infer "
+                           f"(declare it, e.g. {key} = \"int\"; an entry only a leaf's port "
+                           f"writes is not modelled yet)", **where)
+    taken = {x.name for x in mission.blackboard or ()}
+    bit = f"smtbt_updated_{uid}"
+    while bit in taken:
+        bit += "_"
+    decl = declare(bit, {"type": "int", "min": 0, "max": 1, "init": 0 if d.unset else 1})
+    return {bit: decl}, bit, key, (UPDATED, (bit, key), (bit,), (TRUE, FALSE))
