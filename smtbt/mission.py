@@ -59,7 +59,8 @@ GOAL_READERS = ("updated", "globally_updated")   # nav2's goal conditions ([goal
 SCRIPT_NODES = ("Script", "ScriptCondition", "SetBlackboard", "Precondition", "UnsetBlackboard")
 POST_ERROR = "Post_error"     # a post-condition attribute's script (_onSuccess ...) throws
 PRE_ERROR = "Pre_error"       # a pre-condition attribute's script (_skipIf ...) throws
-ERROR_EVENTS = tuple(n + "_error" for n in SCRIPT_NODES) + (POST_ERROR, PRE_ERROR)
+LOOP_ERROR = "Loop_error"     # a Loop* wrote an element outside its value's declared domain
+ERROR_EVENTS = tuple(n + "_error" for n in SCRIPT_NODES) + (POST_ERROR, PRE_ERROR, LOOP_ERROR)
 
 
 @dataclass(frozen=True, slots=True)

@@ -17,8 +17,10 @@ from __future__ import annotations
 
 from ..errors import CompileError
 from ..mission import Mission
+from ..script import parse_script
 from ..script.domains import Declared, declare
-from ..script.effects import FALSE, TRUE, UPDATED
+from ..script.effects import DOMAIN, FALSE, OK, SCRIPT, TRUE, UPDATED
+from ..script.values import Fault, from_string
 from ..tree import Leaf, Node, located
 
 UPDATED_NODES = ("WasEntryUpdated", "SkipUnlessUpdated", "WaitValueUpdate")
@@ -56,3 +58,45 @@ def updated_step(mission: Mission, t: Leaf | Node, uid: int,
         bit += "_"
     decl = declare(bit, {"type": "int", "min": 0, "max": 1, "init": 0 if d.unset else 1})
     return {bit: decl}, bit, key, (UPDATED, (bit, key), (bit,), (TRUE, FALSE))
+
+
+def loop_steps(mission: Mission, t: Node, params: dict, source: str | None) -> list | None:
+    """Per element of a ``Loop*``'s literal queue, the step that writes it into the ``value``
+    port's variable (None: nothing modelled writes, without a [blackboard] or a ``value``),
+    or a located error: a part ``convertFromString<T>`` refuses (BT.CPP throws when it
+    creates the tree), a queue read from the blackboard, a ``value`` that is not a declared
+    variable of the element's type."""
+    from ..nodes.loops import ELEMENT, split_queue
+    where = located(t.pos, source)
+    queue, value = params["queue"], params["value"]
+    if queue.startswith("{") and queue.endswith("}"):
+        raise CompileError(f"{t.kind} queue={queue!r}: a queue read from the blackboard is not "
+                           f"modelled yet (write the elements, queue=\"1;2;3\")", **where)
+    element = ELEMENT[t.kind]
+    values = []
+    for i, part in enumerate(split_queue(queue), start=1):
+        try:
+            values.append(part if element == "string" else from_string(element, part))
+        except Fault as f:
+            raise CompileError(f"{t.kind} queue={queue!r}: element {i} {part!r}: {f} (BT.CPP "
+                               f"throws when it creates the tree)", **where) from None
+    if mission.blackboard is None or value == "":
+        return None
+    if not (value.startswith("{") and value.endswith("}")):
+        raise CompileError(f"{t.kind} value={value!r}: an output port names a blackboard "
+                           f"entry, value=\"{{name}}\"", **where)
+    key = value[1:-1].lstrip("@")
+    d = mission.variable(key)
+    want = {"int": "int", "bool": "bool"}.get(element)
+    if d is None or want is None or d.type != want:
+        what = "not a variable the mission's [blackboard] declares" if d is None else \
+            f"a {d.type} variable"
+        raise CompileError(f"{t.kind} value={value!r}: {key!r} is {what}; smtbt models a "
+                           f"LoopInt writing an int variable and a LoopBool a bool one "
+                           f"(Blackboard::set<T> into another type is not modelled yet)",
+                           **where)
+    steps = []
+    for v in values:
+        outcome = (OK,) if d.index(v) is not None else (DOMAIN,)
+        steps.append((SCRIPT, parse_script(f"{key} := {v}", **where), (key,), outcome))
+    return steps

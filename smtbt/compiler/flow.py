@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from typing import NoReturn
 
 from ..nodes.base import COMPLETED, RUNNING, SKIPPED, SUCCESS, FAILURE, Return, Tick
-from ..mission import POST_ERROR, PRE_ERROR
+from ..mission import LOOP_ERROR, POST_ERROR, PRE_ERROR
 from ..system import ACTION, CONDITION, HOLE, RESET
 from .instances import Builder, Inst
 from ..script.effects import CONDITION as CONDITION_STEP, DOMAIN, FALSE, STOPS, UPDATED
@@ -99,6 +99,9 @@ class Run:
     def script(self, kind: str, which: int | str | None = None) -> bool:
         """A script node's step (:mod:`.scripts`); not modelled without a [blackboard].
         ``which``: a Switch's case (True / False where the compiler decided it)."""
+        if kind == "loop":                       # a Loop's element into its value port
+            steps = self.node.params.get("loop_steps")
+            return True if steps is None else self._step(steps[which], LOOP_ERROR)
         if kind == "count":                      # a count read from the blackboard
             return self._step(self.node.params["count_steps"][which], POST_ERROR)
         if which is not None:

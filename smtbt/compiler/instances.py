@@ -20,12 +20,13 @@ from ..nodes.attributes import btcpp_ignores
 from ..nodes.base import NodeType
 from ..system import ACTION, CONDITION, HOLE, StateVar
 from ..tree import Hole, Leaf, Node, Tree, located
-from .entries import UPDATED_NODES, updated_step
+from .entries import UPDATED_NODES, loop_steps, updated_step
 from .paper import unknown_leaf
 from .scripts import (ATTRS, KINDS, POST, count_steps, prepare, prepare_post, prepare_pre,
                       switch_cases)
 
 SWITCHES = {f"Switch{n}": n for n in range(2, 7)}
+LOOPS = ("LoopInt", "LoopBool", "LoopDouble", "LoopString")
 
 # attributes that change what a node does and are not modelled: refused, never ignored
 PRE_POST = ("_skipIf", "_successIf", "_failureIf", "_while", "_onSuccess", "_onFailure",
@@ -228,6 +229,9 @@ class Builder:
                                                    self.source)
                         self.synthetic.update(decls)
                         inst.params["count_steps"] = steps
+                if ntype.name in LOOPS:
+                    inst.params["loop_steps"] = loop_steps(self.mission, t, inst.params,
+                                                           self.source)
                 if ntype.name in SWITCHES:
                     inst.params["cases"] = switch_cases(self.mission, t, inst.params,
                                                         SWITCHES[ntype.name], self.source)
@@ -357,6 +361,12 @@ class Builder:
                                 f"the pre-condition of a completed node, and smtbt does not "
                                 f"model that status yet (move the attribute to the "
                                 f"{ptype.name})", inst.tree)
+            if inst.type is not None and inst.type.name in LOOPS and ptype is not None and \
+                    ptype.keeps_child_status(len(parent.children), inst.index):
+                raise self.fail(f"{inst.type.name} as a child that {ptype.name} ticks again "
+                                f"before resetting it: BT.CPP's LoopNode then goes on from "
+                                f"its completed status (no new copy of the queue), which "
+                                f"smtbt does not model yet", inst.tree)
             if inst.kind == ACTION:
                 # only an asynchronous action (BT.CPP's StatefulActionNode, nav2's
                 # BtActionNode) keeps a completed status when ticked again; a synchronous one
