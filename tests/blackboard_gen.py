@@ -23,7 +23,10 @@ from smtbt.tree import Leaf, Node, Tree
 
 STRINGS = ["a", "b", "kitchen"]
 PLACEHOLDERS = {"_S": "Script", "_C": "ScriptCondition", "_B": "SetBlackboard",
-                "_U": "UnsetBlackboard"}
+                "_U": "UnsetBlackboard", "_W": "WasEntryUpdated"}
+# seeds from here on also draw the fourth slice's nodes: WasEntryUpdated, SkipUnlessUpdated,
+# WaitValueUpdate, LoopInt and LoopBool (the seeds below keep the trees they always had)
+ENTRY_SEEDS = 100_000
 COUNTED = {"Repeat": "num_cycles", "RetryUntilSuccessful": "num_attempts"}
 # a Switch's cases: values of the string variables, and strings that match none of them
 CASES = STRINGS + ["zz", " a", "5", "kitchen "]
@@ -140,6 +143,8 @@ def random_node(rng: random.Random, kind: str, board) -> Leaf:
         return Leaf("ScriptCondition", (("code", _truth(rng, board)),))
     if kind == "UnsetBlackboard":
         return Leaf("UnsetBlackboard", (("key", rng.choice(board)[0]),))
+    if kind == "WasEntryUpdated":
+        return Leaf("WasEntryUpdated", (("entry", _entry(rng, board)),))
     name, t, table = rng.choice(board)
     if rng.random() < 0.25:
         value = "{" + rng.choice(board)[0] + "}"
@@ -148,6 +153,49 @@ def random_node(rng: random.Random, kind: str, board) -> Leaf:
         if t == "bool":
             value = rng.choice(["true", "false", "1", "0", "yes"])
     return Leaf("SetBlackboard", (("value", value), ("output_key", name)))
+
+
+def _entry(rng: random.Random, board) -> str:
+    """An ``entry`` port: a variable, as ``{name}`` or ``name``."""
+    name = rng.choice(board)[0]
+    return "{" + name + "}" if rng.random() < 0.5 else name
+
+
+def _queue(rng: random.Random, t: str, table: dict | None) -> str:
+    """A literal queue of 0 to 3 elements of type ``t`` (an int's mostly within its domain)."""
+    out = []
+    for _ in range(rng.choice([0, 1, 2, 2, 3, 3])):
+        if t == "bool":
+            out.append(rng.choice(["true", "false", "1", "0"]))
+        elif table is None:
+            out.append(str(rng.randint(-2, 4)))
+        else:
+            out.append(str(rng.randint(table["min"] - (rng.random() < 0.1), table["max"])))
+    return ";".join(out)
+
+
+def _entry_nodes(rng: random.Random, out: Tree, board) -> Tree:
+    """The fourth slice's decorators around ``out``: SkipUnlessUpdated, WaitValueUpdate, a
+    LoopInt / LoopBool writing a variable of its type (or none)."""
+    r = rng.random()
+    if r < 0.16:
+        kind = rng.choice(["SkipUnlessUpdated", "WaitValueUpdate"])
+        return Node(kind, (out,), (("entry", _entry(rng, board)),))
+    if r < 0.26:
+        kind = rng.choice(["LoopInt", "LoopBool"])
+        t = "int" if kind == "LoopInt" else "bool"
+        typed = [(name, table) for name, ty, table in board if ty == t]
+        attrs = []
+        if typed and rng.random() < 0.8:
+            name, table = rng.choice(typed)
+            attrs.append(("value", "{" + name + "}"))
+        else:
+            table = None
+        attrs.insert(0, ("queue", _queue(rng, t, table)))
+        if rng.random() < 0.3:
+            attrs.append(("if_empty", rng.choice(["SUCCESS", "FAILURE", "SKIPPED"])))
+        return Node(kind, (out,), tuple(attrs))
+    return out
 
 
 def _switch(rng: random.Random, children: tuple, board) -> Node:
@@ -166,12 +214,12 @@ def _switch(rng: random.Random, children: tuple, board) -> Node:
     return Node(f"Switch{len(kids) - 1}", tuple(kids), tuple(attrs))
 
 
-def _fill(t: Tree, rng: random.Random, board) -> Tree:
+def _fill(t: Tree, rng: random.Random, board, entries: bool = False) -> Tree:
     if isinstance(t, Leaf):
         out: Tree = random_node(rng, PLACEHOLDERS[t.name], board) \
             if t.name in PLACEHOLDERS else t
     else:
-        kids = tuple(_fill(c, rng, board) for c in t.children)
+        kids = tuple(_fill(c, rng, board, entries) for c in t.children)
         attrs = t.attrs
         ints = [name for name, ty, _ in board if ty == "int"]
         if t.kind in COUNTED and ints and rng.random() < 0.6:   # a count from the board
@@ -199,6 +247,8 @@ def _fill(t: Tree, rng: random.Random, board) -> Tree:
         out = Node("Precondition", (out,), (("if", _truth(rng, board)),
                                             ("else", rng.choice(["SUCCESS", "FAILURE",
                                                                  "SKIPPED"]))))
+    if entries:
+        out = _entry_nodes(rng, out, board)
     return out
 
 
@@ -208,7 +258,10 @@ def random_case(seed: int):
     board = random_board(rng)
     mission = parse_mission(mission_text(board), "blackboard.toml")
     pool = MISSION_LEAVES + ["AlwaysSuccess"] + ["_S", "_C", "_B"] * 2 + ["_U"]
-    tree = _fill(random_tree(rng, rng.randint(1, 3), pool), rng, board)
+    entries = seed >= ENTRY_SEEDS
+    if entries:
+        pool = pool + ["_W"] * 2
+    tree = _fill(random_tree(rng, rng.randint(1, 3), pool), rng, board, entries)
     return board, mission, tree
 
 

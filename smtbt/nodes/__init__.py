@@ -20,6 +20,7 @@ from .decorators import DECORATORS
 from .leaves import LEAVES
 from .nav2 import NAV2
 from .loops import LOOPS
+from .manual import MANUAL_SELECTOR
 from .switch import SWITCHES
 from .updated import UPDATED_DECORATORS, UPDATED_LEAVES
 
@@ -27,7 +28,7 @@ __all__ = ["LIBRARY", "PAPER_KINDS", "lookup", "parse_port", "register", "regist
            "PyTrees", "Generate", "Without"]
 
 LIBRARY: dict[str, NodeType] = {t.name: t for t in CONTROLS + SWITCHES + DECORATORS + LEAVES
-                                 + UPDATED_DECORATORS + UPDATED_LEAVES + LOOPS + NAV2}
+                                 + UPDATED_DECORATORS + UPDATED_LEAVES + LOOPS + (MANUAL_SELECTOR,) + NAV2}
 PAPER_KINDS = {SEQUENCE: "ReactiveSequence", FALLBACK: "ReactiveFallback"}
 
 

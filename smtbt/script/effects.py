@@ -169,10 +169,10 @@ class Effect:
         for n, (kind, payload, want) in enumerate(self.steps):
             if n == upto:
                 kept = bb
-            before = {key: bb[key].writes if key in bb else 0 for _, key in self.watch}
+            before = {k: bb[k].writes if k in bb else 0 for _, k in self.watch}
             got, bb, message = outcome_of(kind, payload, bb, enums)
-            for bit, key in self.watch:
-                if key in bb and bit in bb and bb[key].writes > before[key]:
+            for bit, k in self.watch:       # a write bumped the entry's sequence_id
+                if k in bb and bit in bb and bb[k].writes > before[k]:
                     bb[bit] = Entry(1, bb[bit].cpp_type, bb[bit].writes)
             if got != ERROR:
                 bad = [name for name, _, d in self.vars if _index(d, bb, name) is None]
