@@ -46,6 +46,9 @@ def updated_step(mission: Mission, t: Leaf | Node, uid: int,
     where = located(t.pos, source)
     name = t.name if isinstance(t, Leaf) else t.kind
     key = entry_key(t.attr("entry") or "")
+    if not t.attr("entry"):       # the constructor throws (updated_decorator.cpp 24-28)
+        raise CompileError(f"{name} needs a non-empty attribute 'entry' (BT.CPP: \"Missing "
+                           f"port 'entry'\")", **where)
     d = mission.variable(key)
     if d is None:
         raise CompileError(f"{name} entry={t.attr('entry')!r}: {key!r} is not a variable the "

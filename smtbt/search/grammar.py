@@ -42,7 +42,9 @@ DEFAULT_GRAMMAR = "paper.grammar"
 DEFAULT_GRAMMARS = {s.name: s.grammar for s in REGISTRY.values()}
 # library entries a search grammar may not name: SubTree refers to another <BehaviorTree>,
 # Precondition needs a script over the blackboard
-NOT_IN_GRAMMARS = frozenset({"SubTree", "Precondition"} | {f"Switch{n}" for n in range(2, 7)})
+NOT_IN_GRAMMARS = frozenset({"SubTree", "Precondition"} | {f"Switch{n}" for n in range(2, 7)}
+                            | {"SkipUnlessUpdated", "WaitValueUpdate", "ManualSelector"}
+                            | {f"Loop{t}" for t in ("Int", "Bool", "Double", "String")})
 
 _LARK = r"""
 start: rule*

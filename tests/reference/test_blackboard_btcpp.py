@@ -398,3 +398,34 @@ def test_switch_compares_as_btcpp_does():
         if rng.random() < 0.3:
             b = a
         assert switch_equal(a, b, {}) == _btcpp_switch(a, b), (a, b)
+
+
+# -- the fourth slice: WasEntryUpdated, SkipUnlessUpdated, WaitValueUpdate, LoopInt, LoopBool
+
+ENTRY_COUNT = int(os.environ.get("SMTBT_ENTRY_LOCKSTEP", "36"))
+
+
+def test_entry_nodes_btcpp_runs_are_runs_of_the_system():
+    """Seeds from ENTRY_SEEDS draw the updated-nodes and the Loops (tests/blackboard_gen.py);
+    BT.CPP's runs, blackboard included, are runs of the system (100 seeds: 69 run through,
+    12 throw, 10 leave a domain, 9 refused, none differs)."""
+    from blackboard_gen import ENTRY_SEEDS
+    counts: dict[str, int] = {}
+    for seed in range(ENTRY_SEEDS, ENTRY_SEEDS + ENTRY_COUNT):
+        what = check_btcpp_run(seed)
+        counts[what] = counts.get(what, 0) + 1
+    n = sum(counts.values())
+    assert counts.get("skip", 0) < n // 5 and counts.get("ok", 0) > n // 2, counts
+
+
+def test_entry_nodes_system_runs_replay_in_btcpp():
+    from blackboard_gen import ENTRY_SEEDS
+    counts: dict[str, int] = {}
+    for seed in range(ENTRY_SEEDS, ENTRY_SEEDS + ENTRY_COUNT // 2):
+        case = _case(seed)
+        if case is None:
+            continue
+        board, _, _, system = case
+        what = _replay(system, board, random_states(system, 30, random.Random(seed)))
+        counts[what] = counts.get(what, 0) + 1
+    assert counts.get("ok", 0) > sum(counts.values()) // 2, counts

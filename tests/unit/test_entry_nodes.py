@@ -1,0 +1,110 @@
+"""WasEntryUpdated, SkipUnlessUpdated, WaitValueUpdate, the Loop* decorators and ManualSelector
+(BT.CPP 4.8.2; docs/blackboard.md, "Entry updates, loops and ManualSelector"): verdicts on
+both engines, the CLI check a new node decides, and the located refusals (exit 2)."""
+
+from __future__ import annotations
+
+import pytest
+
+from smtbt.cli import main
+from smtbt.compiler import compile_system
+from smtbt.mission_loader import parse_mission
+from smtbt.spec import parse_spec
+from smtbt.syntax.bt import parse_tree
+from smtbt.verify import Verdict, check
+
+MISSION = '''name = "robot"
+conditions = []
+spec = "G !Alarm_s"
+[actions.Alarm]
+[actions.Go]
+[actions.Act]
+running_bound = 1
+'''
+BOARD = '''[blackboard]
+n = { type = "int", min = 0, max = 3, init = 0 }
+b = "bool"
+'''
+
+
+def _verdicts(tree: str, spec: str, board: str = BOARD) -> set:
+    mission = parse_mission(MISSION + board, "m.toml")
+    system = compile_system(mission, parse_tree(tree))
+    return {check(system, parse_spec(spec, mission), e).verdict
+            for e in ("explicit", "symbolic")}
+
+
+@pytest.mark.parametrize("tree,spec,verdict", [
+    # a declared entry is "updated" at the first look only (sequence_id_ starts at 0)
+    ('(Sequence (WasEntryUpdated entry="n") Alarm)', "F Alarm_s", Verdict.HOLDS),
+    ('(Sequence (WasEntryUpdated entry="{n}") Alarm)', "F G !Alarm_s", Verdict.HOLDS),
+    # a write of the same value still bumps the sequence id
+    ('(Sequence (Script code="n := n") (WasEntryUpdated entry="n") Alarm)', "G F Alarm_s",
+     Verdict.HOLDS),
+    # a write of another entry does not
+    ('(Sequence (Script code="b := true") (WasEntryUpdated entry="n") Alarm)', "F G !Alarm_s",
+     Verdict.HOLDS),
+    # one bit per node: a second node's look does not clear the first's
+    ('(Sequence (Script code="n := 1") (WasEntryUpdated entry="n") (WasEntryUpdated entry="n") '
+     'Alarm)', "G F Alarm_s", Verdict.HOLDS),
+    ('(Sequence (SkipUnlessUpdated entry="n" Alarm) Go)', "F G !Alarm_s", Verdict.HOLDS),
+    # WaitValueUpdate: RUNNING while not updated, so the Sequence never reaches Go again
+    ('(Sequence (WaitValueUpdate entry="n" Act) Go)', "F G !Go_s", Verdict.HOLDS),
+    # a loop pops one element per tick; 1;2;3 never reaches the failing 0
+    ('(Sequence (LoopInt queue="1;2;3" value="{n}" (ScriptCondition code="n > 0")) Alarm)',
+     "F Alarm_s", Verdict.HOLDS),
+    ('(Sequence (LoopInt queue="1;0" value="{n}" (ScriptCondition code="n > 0")) Alarm)',
+     "G !Alarm_s", Verdict.HOLDS),
+    ('(Sequence (LoopInt queue="1;2;5" value="{n}" Act) Alarm)', "G !Loop_error",
+     Verdict.VIOLATED),
+    ('(Sequence (LoopBool queue="" if_empty="FAILURE" Act) Alarm)', "G !Alarm_s",
+     Verdict.HOLDS),
+])
+def test_verdicts_on_both_engines(tree, spec, verdict):
+    assert _verdicts(tree, spec) == {verdict}
+
+
+def test_manual_selector_is_the_operators_choice():
+    assert _verdicts('(Sequence (ManualSelector Act Go) Alarm)', "G !Alarm_s", "") == \
+        {Verdict.VIOLATED}
+    assert _verdicts('(ManualSelector Act Go)', "G !Alarm_s", "") == {Verdict.HOLDS}
+
+
+def _run(capsys, tmp_path, mission: str, tree: str, *more):
+    m, t = tmp_path / "m.toml", tmp_path / "t.bt"
+    m.write_text(mission)
+    t.write_text(tree)
+    code = main(["check", str(m), "--bt", "@" + str(t), *more])
+    out, err = capsys.readouterr()
+    return code, out, err, str(t)
+
+
+def test_cli_check_decided_by_skip_unless_updated(capsys, tmp_path):
+    """The Alarm runs only when n was written since the SkipUnlessUpdated last looked, and
+    nothing writes it after the first tick: F G !Alarm_s holds with the [blackboard], and is
+    a false alarm without it (the look is then the environment's choice)."""
+    tree = '(Sequence (SkipUnlessUpdated entry="n" Alarm) Go)'
+    code, out, _, _ = _run(capsys, tmp_path, MISSION + BOARD, tree, "--spec", "F G !Alarm_s",
+                           "--engine", "explicit")
+    assert code == 0 and "HOLDS" in out, out
+    code, out, _, _ = _run(capsys, tmp_path, MISSION, tree, "--spec", "F G !Alarm_s",
+                           "--engine", "explicit")
+    assert code == 1 and "VIOLATED" in out, out
+
+
+@pytest.mark.parametrize("tree,message", [
+    ('(WasEntryUpdated)', "needs the attribute 'entry'"),
+    ('(WasEntryUpdated entry="")', "Missing port 'entry'"),
+    ('(WasEntryUpdated entry="{m}")', "'m' is not a variable"),
+    ('(LoopInt queue="1;x;3" value="{n}" Act)', "element 2 'x'"),
+    ('(LoopInt queue="1;;3" Act)', "element 2 ''"),
+    ('(LoopInt queue="{q}" value="{n}" Act)', "a queue read from the blackboard"),
+    ('(LoopInt queue="1" value="{b}" Act)', "a bool variable"),
+    ('(LoopInt queue="1" if_empty="RUNNING" Act)', "if_empty='RUNNING'"),
+    ('(ManualSelector repeat_last_selection="true" Act Go)', "undefined behaviour"),
+])
+def test_bad_input_is_one_located_line_and_exit_2(capsys, tmp_path, tree, message):
+    code, _, err, path = _run(capsys, tmp_path, MISSION + BOARD, tree)
+    lines = err.strip().splitlines()
+    assert code == 2 and len(lines) == 1 and message in lines[0], err
+    assert f"{path}:1:" in lines[0], lines[0]
