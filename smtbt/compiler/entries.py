@@ -19,8 +19,8 @@ from ..errors import CompileError
 from ..mission import Mission
 from ..script import parse_script
 from ..script.domains import Declared, declare
-from ..script.effects import DOMAIN, FALSE, OK, SCRIPT, TRUE, UPDATED
-from ..script.values import Fault, from_string
+from ..script.effects import DOMAIN, FALSE, OK, POP, SCRIPT, TRUE, UPDATED
+from ..script.values import Fault, from_string, split_queue
 from ..tree import Leaf, Node, located
 
 UPDATED_NODES = ("WasEntryUpdated", "SkipUnlessUpdated", "WaitValueUpdate")
@@ -63,41 +63,61 @@ def updated_step(mission: Mission, t: Leaf | Node, uid: int,
     return {bit: decl}, bit, key, (UPDATED, (bit, key), (bit,), (TRUE, FALSE))
 
 
-def loop_steps(mission: Mission, t: Node, params: dict, source: str | None) -> list | None:
-    """Per element of a ``Loop*``'s literal queue, the step that writes it into the ``value``
-    port's variable (None: nothing modelled writes, without a [blackboard] or a ``value``),
-    or a located error: a part ``convertFromString<T>`` refuses (BT.CPP throws when it
-    creates the tree), a queue read from the blackboard, a ``value`` that is not a declared
-    variable of the element's type."""
-    from ..nodes.loops import ELEMENT, split_queue
+def loop_steps(mission: Mission, t: Node, params: dict, source: str | None):
+    """What a ``Loop*`` runs: for a literal queue, per element the step that writes it into
+    the ``value`` port's variable (a list; None: nothing modelled writes, without a
+    [blackboard] or a ``value``); for a ``{q}`` queue the step that pops it (None without a
+    [blackboard]: whether it is empty is the environment's choice). A located error: a part
+    ``convertFromString<T>`` refuses (BT.CPP throws when it creates the tree), a ``{q}``
+    that is not a queue variable of the element's type, a ``value`` that is not a declared
+    variable of that type."""
+    from ..nodes.loops import ELEMENT
     where = located(t.pos, source)
     queue, value = params["queue"], params["value"]
-    if queue.startswith("{") and queue.endswith("}"):
-        raise CompileError(f"{t.kind} queue={queue!r}: a queue read from the blackboard is not "
-                           f"modelled yet (write the elements, queue=\"1;2;3\")", **where)
     element = ELEMENT[t.kind]
+    from_board = queue.startswith("{") and queue.endswith("}")
     values = []
-    for i, part in enumerate(split_queue(queue), start=1):
+    for i, part in enumerate(() if from_board else split_queue(queue), start=1):
         try:
             values.append(part if element == "string" else from_string(element, part))
         except Fault as f:
             raise CompileError(f"{t.kind} queue={queue!r}: element {i} {part!r}: {f} (BT.CPP "
                                f"throws when it creates the tree)", **where) from None
-    if mission.blackboard is None or value == "":
+    if mission.blackboard is None:
         return None
-    if not (value.startswith("{") and value.endswith("}")):
-        raise CompileError(f"{t.kind} value={value!r}: an output port names a blackboard "
-                           f"entry, value=\"{{name}}\"", **where)
-    key = value[1:-1].lstrip("@")
-    d = mission.variable(key)
-    want = {"int": "int", "bool": "bool"}.get(element)
-    if d is None or want is None or d.type != want:
-        what = "not a variable the mission's [blackboard] declares" if d is None else \
-            f"a {d.type} variable"
-        raise CompileError(f"{t.kind} value={value!r}: {key!r} is {what}; smtbt models a "
-                           f"LoopInt writing an int variable and a LoopBool a bool one "
-                           f"(Blackboard::set<T> into another type is not modelled yet)",
-                           **where)
+    q = None
+    if from_board:
+        q = mission.variable(queue[1:-1])
+        if q is None or q.type != "queue" or q.of != element:
+            what = "not a variable the mission's [blackboard] declares" if q is None else \
+                f"a {q.type}{' of ' + q.of if q.type == 'queue' else ''} variable"
+            raise CompileError(f"{t.kind} queue={queue!r}: {queue[1:-1]!r} is {what}; declare "
+                               f"it a queue of {element}, e.g. {queue[1:-1].lstrip('@')} = {{ "
+                               f"type = \"queue\", of = \"{element}\", "
+                               f"{'min = 0, max = 3, ' if element == 'int' else ''}"
+                               f"max_length = 3 }} (LoopInt and LoopBool only)", **where)
+    key = d = None
+    if value != "":
+        if not (value.startswith("{") and value.endswith("}")):
+            raise CompileError(f"{t.kind} value={value!r}: an output port names a blackboard "
+                               f"entry, value=\"{{name}}\"", **where)
+        key = value[1:-1].lstrip("@")
+        d = mission.variable(key)
+        want = {"int": "int", "bool": "bool"}.get(element)
+        if d is None or want is None or d.type != want:
+            what = "not a variable the mission's [blackboard] declares" if d is None else \
+                f"a {d.type} variable"
+            raise CompileError(f"{t.kind} value={value!r}: {key!r} is {what}; smtbt models a "
+                               f"LoopInt writing an int variable and a LoopBool a bool one "
+                               f"(Blackboard::set<T> into another type is not modelled yet)",
+                               **where)
+    if q is not None:
+        elements = {x for v in q.values for x in v}
+        outside = d is not None and any(d.index(x) is None for x in elements)
+        return (POP, (q.name, key), (q.name,) + ((key,) if key else ()),
+                (TRUE, FALSE, DOMAIN) if outside else (TRUE, FALSE))
+    if key is None:
+        return None
     steps = []
     for v in values:
         outcome = (OK,) if d.index(v) is not None else (DOMAIN,)

@@ -102,6 +102,9 @@ class Run:
         if kind == "loop":                       # a Loop's element into its value port
             steps = self.node.params.get("loop_steps")
             return True if steps is None else self._step(steps[which], LOOP_ERROR)
+        if kind == "pop":                        # a Loop's {queue}: pop, if not empty
+            step = self.node.params.get("loop_steps")
+            return self.path.fork(2) == 0 if step is None else self._step(step, LOOP_ERROR)
         if kind == "count":                      # a count read from the blackboard
             return self._step(self.node.params["count_steps"][which], POST_ERROR)
         if which is not None:

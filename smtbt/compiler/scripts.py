@@ -19,7 +19,7 @@ from ..script.domains import Declared, declare, enums
 from ..script.ranges import possible
 from ..script.infer import infer
 from ..script.effects import (CONDITION, DOMAIN, ERROR, FALSE, MATCH, OK, OUTCOMES, SCRIPT, SET,
-                              TRUE, UNSET, UPDATED, Effect, Step)
+                              POP, TRUE, UNSET, UPDATED, Effect, Step)
 from ..script.values import switch_equal
 from ..tree import Leaf, Node, located
 
@@ -41,7 +41,7 @@ _assigns = A.assigns
 def writes(step: Step) -> bool:
     """May a step change the blackboard (an assignment, SetBlackboard, UnsetBlackboard)?"""
     kind, payload, _ = step
-    if kind in (SET, UNSET, UPDATED):        # UPDATED clears its node's bit
+    if kind in (SET, UNSET, UPDATED, POP):   # UPDATED clears its node's bit
         return True
     if kind in (SCRIPT, CONDITION) and isinstance(payload, A.Script):
         return any(_assigns(st) for st in payload.statements)
@@ -95,6 +95,11 @@ def prepare(mission: Mission, t: Leaf | Node,
                                f"{key.strip('{}@')} = \"int\"; a {{key}} output_key is not "
                                f"modelled yet)", **where)
         d = mission.variable(key)
+        src_d = mission.variable(value.strip("{}")) if value.startswith("{") else None
+        if (d is not None and d.type == "queue") or (src_d is not None and
+                                                     src_d.type == "queue"):
+            raise CompileError("SetBlackboard of a queue variable is not modelled yet (a "
+                               "Script may assign it a string literal: q := '1;2;3')", **where)
         if d is not None and d.type == "enum":
             raise CompileError(f"SetBlackboard output_key={key!r}: writing an enum variable "
                                f"through its string converter is not modelled yet (use a "
@@ -154,12 +159,34 @@ def _code(mission: Mission, kind: str, code: str, where: dict, attribute: bool =
                                f"\"bool\" or {key} = {{ type = \"int\", min = 0, max = 9 }})",
                                **where)
         used.append(key)
+    decl = {d.name: d for d in mission.blackboard or ()}
+    queues = [k for k in used if decl[k].type == "queue"]
+    if queues:
+        _queue_uses(script, code, set(queues), where)
+        return kind, script, tuple(dict.fromkeys(used)), OUTCOMES[kind]
     outcomes = OUTCOMES[kind]
     if not any(_assigns(st) for st in script.statements):
         outcomes = tuple(o for o in outcomes if o != DOMAIN)
     decl = {d.name: d for d in mission.blackboard or ()}
     outcomes = possible(kind, script, decl, names_enum, outcomes)
     return kind, script, tuple(dict.fromkeys(used)), outcomes
+
+
+def _queue_uses(script: A.Script, code: str, queues: set[str], where: dict) -> None:
+    """A script may name a queue variable only to assign it a string literal, ``q :=
+    '1;2;3'``, which the entry's converter parses (``convertFromString<SharedQueue<T>>``);
+    any other use of a ``SharedQueue`` in a script is refused (not modelled)."""
+    for st in script.statements:
+        named = {n.lstrip("@") for n in A.names(st)} & queues
+        if not named:
+            continue
+        if isinstance(st, A.Assign) and isinstance(st.target, A.Name) and \
+                st.op in (":=", "=") and isinstance(st.value, A.Literal) and \
+                isinstance(st.value.value, str) and named == {st.target.name.lstrip("@")}:
+            continue
+        raise CompileError(f"script {code!r} uses the queue variable {sorted(named)[0]!r}: a "
+                           f"script may only assign it a string literal (q := '1;2;3'); "
+                           f"other uses of a queue are not modelled", **where)
 
 
 def switch_cases(mission: Mission, t: Node, params: dict, cases: int,

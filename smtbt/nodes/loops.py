@@ -24,27 +24,21 @@ IF_EMPTY = {"SUCCESS": SUCCESS, "FAILURE": FAILURE, "SKIPPED": SKIPPED}
 ELEMENT = {"LoopInt": "int", "LoopBool": "bool", "LoopDouble": "double", "LoopString": "string"}
 
 
-def split_queue(text: str) -> list[str]:
-    """BT.CPP's ``splitString(str, ';')`` (``src/basic_types.cpp`` 362-380): the parts
-    between semicolons; a trailing ``;`` ends the last part, an empty text has none."""
-    parts, pos = [], 0
-    while pos < len(text):
-        end = text.find(";", pos)
-        end = len(text) if end < 0 else end
-        parts.append(text[pos:end])
-        pos = end + 1
-    return parts
-
-
 def _size(queue: str) -> int:
     """The number of elements of a literal queue (a ``{key}`` queue is refused by the
     compiler before a rule runs)."""
-    return 0 if queue.startswith("{") else len(split_queue(queue))
+    if queue.startswith("{") or not queue:     # splitString: the parts between ';'
+        return 0
+    return queue.count(";") + (0 if queue.endswith(";") else 1)
 
 
 def _enter(c: Ctx) -> Action:
     if c.test("child_running", "==", 1):           # no pop while the child is RUNNING
         return Tick(0)
+    if c.param("queue").startswith("{"):             # the entry's queue, popped in place
+        if c.script("pop"):
+            return Tick(0)
+        return Return(IF_EMPTY[c.param("if_empty")])
     n = _size(c.param("queue"))
     for k in range(n):
         if c.test("pos", "==", k):

@@ -64,7 +64,8 @@ class _Abstract:
     def script(self, kind: str, which: int | str | None = None) -> bool:
         # an error returns nothing: not collected; a condition, a Switch's case or a count's
         # test: either
-        return self.choose("script holds") if kind in ("condition", "match") or \
+        return self.choose("script holds") if kind in ("condition", "match", "updated",
+                                                        "pop") or \
             which == "more" else True
 
     def child_can_skip(self, i: int) -> bool:

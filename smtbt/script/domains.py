@@ -24,9 +24,10 @@ from typing import Any, Mapping, Optional
 from .evaluate import Entry
 from .values import INT32_MAX, INT32_MIN, Value
 
-TYPES = ("bool", "int", "enum", "string")
+TYPES = ("bool", "int", "enum", "string", "queue")
 KEYS = {"bool": {"type", "init"}, "int": {"type", "min", "max", "init"},
-        "enum": {"type", "values", "init"}, "string": {"type", "values", "init"}}
+        "enum": {"type", "values", "init"}, "string": {"type", "values", "init"},
+        "queue": {"type", "of", "min", "max", "max_length", "init"}}
 MAX_DOMAIN = 1 << 16       # values of one variable (the explicit engine enumerates starts)
 
 
@@ -52,6 +53,7 @@ class Declared:
     # a script creates it with ``:=``, so "unset" is one more value, the index ``len(values)``,
     # and the entry a script makes is untyped (no converter)
     unset: bool = False
+    of: str = ""            # a queue's element type: "int" or "bool"
 
     @property
     def size(self) -> int:
@@ -66,8 +68,11 @@ class Declared:
     def cpp_type(self) -> str | None:
         if self.unset:          # made by a script's ':=': untyped
             return None
+        if self.type == "queue":   # SharedQueue<T>: its converter parses "1;2;3"
+            return "queue:" + self.of
         # set<std::string> creates an AnyTypeAllowed entry (blackboard.h, Blackboard::set)
         return {"bool": "bool", "int": "int", "enum": "int", "string": None}[self.type]
+
 
     def entry(self, index: int) -> Entry:
         """The blackboard entry holding the value of ``index`` (None: no entry, unset)."""
@@ -75,6 +80,8 @@ class Declared:
             return None
         if self.type == "bool":
             return Entry(index, "bool")
+        if self.type == "queue":
+            return Entry(self.values[index], self.cpp_type)
         if self.type == "enum":
             return Entry(index, "int")
         return Entry(self.values[index], self.cpp_type)
@@ -82,6 +89,10 @@ class Declared:
     def index(self, value: Optional[Value]) -> Optional[int]:
         """The index of a value an entry of this variable holds after a script, or None when
         it is outside the declared domain (an error outcome of smtbt's, see docs)."""
+        if self.type == "queue":
+            if not isinstance(value, tuple):
+                return None
+            return _queue_index(self.values).get(value)
         if self.type == "string":
             if isinstance(value, str) and value in self.values:
                 return self.values.index(value)
@@ -104,6 +115,9 @@ class Declared:
         v = self.values[index]
         if self.type == "bool":
             return "true" if index else "false"
+        if self.type == "queue":
+            return "[" + ", ".join(("true" if x else "false") if self.of == "bool" else str(x)
+                                   for x in v) + "]"
         return repr(v) if self.type == "string" else str(v)
 
 
@@ -174,6 +188,8 @@ def declare(name: str, raw: Any) -> Declared:
             raise DeclarationError(f"blackboard: {name!r}: {hi - lo + 1} values is more than "
                                    f"the {MAX_DOMAIN} smtbt enumerates (narrow min .. max)", name)
         values = tuple(range(lo, hi + 1))
+    elif t == "queue":
+        return _queue(name, table)
     else:
         vs = table.get("values")
         if not isinstance(vs, list) or not vs or not all(isinstance(x, str) for x in vs):
@@ -188,6 +204,63 @@ def declare(name: str, raw: Any) -> Declared:
     if "init" in table:
         init = _init(name, t, values, table["init"])
     return Declared(name, t, values, init)
+
+
+_INDEX: dict[tuple, dict] = {}
+
+
+def _queue_index(values: tuple) -> dict:
+    """Index of each queue value (the domains are tuples of tuples; built once per domain)."""
+    got = _INDEX.get(values)
+    if got is None:
+        got = _INDEX[values] = {v: i for i, v in enumerate(values)}
+    return got
+
+
+def _queue(name: str, table: Mapping[str, Any]) -> Declared:
+    """A ``SharedQueue<T>`` entry that a ``Loop*`` pops (``decorators/loop_node.h``):
+    ``of`` int (with ``min`` and ``max``) or bool; every sequence of at most ``max_length``
+    elements, shortest first; ``init`` a list."""
+    of = table.get("of")
+    if of not in ("int", "bool"):
+        raise DeclarationError(f"blackboard: {name!r}: a queue needs 'of', \"int\" or "
+                               f"\"bool\"", name)
+    if "max_length" not in table:
+        raise DeclarationError(f"blackboard: {name!r}: a queue needs 'max_length'", name)
+    length = _int(table["max_length"], f"blackboard: {name!r}: 'max_length'", name)
+    if of == "int":
+        elements = declare(name, {"type": "int", "min": table.get("min"),
+                                  "max": table.get("max")}).values \
+            if "min" in table and "max" in table else None
+        if elements is None:
+            raise DeclarationError(f"blackboard: {name!r}: a queue of int needs 'min' and "
+                                   f"'max'", name)
+    else:
+        if "min" in table or "max" in table:
+            raise DeclarationError(f"blackboard: {name!r}: a queue of bool has no 'min' or "
+                                   f"'max'", name)
+        elements = (0, 1)
+    total = sum(len(elements) ** k for k in range(length + 1)) if length >= 0 else 0
+    if length < 0 or total > MAX_DOMAIN:
+        raise DeclarationError(f"blackboard: {name!r}: {total} queues is more than the "
+                               f"{MAX_DOMAIN} smtbt enumerates (lower max_length)", name)
+    values: list[tuple] = [()]
+    layer: list[tuple] = [()]
+    for _ in range(length):
+        layer = [q + (e,) for q in layer for e in elements]
+        values += layer
+    init = None
+    if "init" in table:
+        v = table["init"]
+        if not isinstance(v, list) or any(isinstance(x, bool) != (of == "bool") or
+                                          not isinstance(x, int) for x in v):
+            raise DeclarationError(f"blackboard: {name!r}: 'init' must be a list of {of}s",
+                                   name)
+        init = _queue_index(tuple(values)).get(tuple(int(x) for x in v))
+        if init is None:
+            raise DeclarationError(f"blackboard: {name!r}: 'init' must be one of its values "
+                                   f"(at most max_length elements within min .. max)", name)
+    return Declared(name, "queue", tuple(values), init, of=of)
 
 
 def _init(name: str, t: str, values: tuple[Value, ...], v: Any) -> int:

@@ -34,10 +34,14 @@ UNSET = "unset"        # UnsetBlackboard: erases a declared variable (its domain
 # WasEntryUpdated, SkipUnlessUpdated, WaitValueUpdate: was the entry written since the node
 # last looked (its "updated" bit, a variable of the compiler's own), and clear the bit
 UPDATED = "updated"
+# a Loop* with a {queue} from the blackboard: pop the front element (in place: no sequence_id
+# bump) into its value port's variable (set<T>: a write)
+POP = "pop"
 OK, TRUE, FALSE, ERROR, DOMAIN = "ok", "true", "false", "error", "domain"
 # ERROR: BT.CPP's tick throws; DOMAIN: the node leaves a variable outside its declared domain
 OUTCOMES = {SCRIPT: (OK, ERROR, DOMAIN), CONDITION: (TRUE, FALSE, ERROR, DOMAIN),
-            SET: (OK, ERROR, DOMAIN), UNSET: (DOMAIN,), UPDATED: (TRUE, FALSE)}
+            SET: (OK, ERROR, DOMAIN), UNSET: (DOMAIN,), UPDATED: (TRUE, FALSE),
+            POP: (TRUE, FALSE, DOMAIN)}
 STOPS = (ERROR, DOMAIN)
 
 # (kind, what it runs, outcome): a script's parsed code (None: ``code=""``); a SetBlackboard's
@@ -57,6 +61,19 @@ def outcome_of(step_kind: str, payload, bb: Blackboard,
     if step_kind == MATCH:
         key, values = payload
         return (TRUE if bb[key].value in values else FALSE), dict(bb), None
+    if step_kind == POP:           # loop_node.h 68-87
+        queue, value_key = payload
+        out = dict(bb)
+        e = bb[queue]
+        if e.value is None:
+            return ERROR, out, "Any::cast failed because it is empty"
+        if not e.value:
+            return FALSE, out, None
+        out[queue] = Entry(e.value[1:], e.cpp_type, e.writes)
+        if value_key is not None:
+            dst = bb[value_key]
+            out[value_key] = Entry(e.value[0], dst.cpp_type, dst.writes + 1)
+        return TRUE, out, None
     if step_kind == UPDATED:       # the node takes the entry's sequence_id: the bit clears
         bit, _ = payload
         out = dict(bb)

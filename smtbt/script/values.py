@@ -159,9 +159,25 @@ def stod(text: str, message: str = "stod") -> float:
     return value
 
 
+def split_queue(text: str) -> list[str]:
+    """BT.CPP's ``splitString(str, ';')`` (``src/basic_types.cpp`` 362-380): the parts
+    between semicolons; a trailing ``;`` ends the last part, an empty text has none."""
+    parts, pos = [], 0
+    while pos < len(text):
+        end = text.find(";", pos)
+        end = len(text) if end < 0 else end
+        parts.append(text[pos:end])
+        pos = end + 1
+    return parts
+
+
 def from_string(cpp_type: str, s: str) -> Value:
     """The entry's string converter (``convertFromString<T>``, src/basic_types.cpp 113-296),
-    for an entry the application created with type ``cpp_type``."""
+    for an entry the application created with type ``cpp_type``; ``queue:T`` is a
+    ``SharedQueue<T>`` (``decorators/loop_node.h`` 125-200: each ``;``-part converted), a
+    tuple here."""
+    if cpp_type.startswith("queue:"):
+        return tuple(from_string(cpp_type[6:], part) for part in split_queue(s))
     if cpp_type == "string":
         return s
     if cpp_type == "bool":

@@ -155,9 +155,11 @@ def _stopped_outside(system, m, events, ends, values) -> bool:
     return False
 
 
-def check_btcpp_run(seed: int) -> str:
-    """'ok', 'domain' (the system stops where BT.CPP leaves the domain) or 'skip'."""
-    case = _case(seed)
+def check_btcpp_run(seed: int, case=None) -> str:
+    """'ok', 'domain' (the system stops where BT.CPP leaves the domain) or 'skip'; ``case``:
+    (board, mission, tree, system) instead of the seed's random case (the board lists the
+    variables BT.CPP's blackboard is set and read by, a queue's is not)."""
+    case = _case(seed) if case is None else case
     if case is None:
         return "skip"
     board, mission, tree, system = case
@@ -429,3 +431,44 @@ def test_entry_nodes_system_runs_replay_in_btcpp():
         what = _replay(system, board, random_states(system, 30, random.Random(seed)))
         counts[what] = counts.get(what, 0) + 1
     assert counts.get("ok", 0) > sum(counts.values()) // 2, counts
+
+
+# A queue variable (q = { type = "queue", ... }) cannot be set nor read from Python
+# (behaviortreepy has no SharedQueue), so these trees fill it with a Script first: the
+# Loop's port creates the entry typed SharedQueue<int> when the tree is created, and the
+# script's string goes through its converter (measured). BT.CPP's events and n's values at
+# every event must be a run of the system, whatever q's declared start.
+QUEUE_BOARD = ('[blackboard]\nn = { type = "int", min = 0, max = 3, init = 0 }\n'
+               'b = "bool"\nq = { type = "queue", of = "int", min = 0, max = 3, max_length = 3 }\n'
+               'p = { type = "queue", of = "bool", max_length = 2 }\n')
+QUEUE_TREES = [
+    '(Sequence (Script code="q := \'1;2;3\'") (LoopInt queue="{q}" value="{n}" A))',
+    '(Sequence (Script code="q := \'1;2;3\'") (LoopInt queue="{q}" value="{n}" '
+    '(ScriptCondition code="n != 2")) D)',
+    '(Sequence (Script code="q := \'3\'") (LoopInt queue="{q}" value="{n}" if_empty=FAILURE '
+    '(Sequence A (ScriptCondition code="n == 3"))) D)',
+    '(Sequence (Script code="q := \'\'") (LoopInt queue="{q}" value="{n}" if_empty=SKIPPED A) '
+    'D)',
+    '(Sequence (Script code="q := \'0;1\'") (LoopInt queue="{q}" value="{n}" '
+    '(Sequence B (Script code="q = \'2\'"))))',
+    '(Sequence (Script code="p := \'true;0\'") (LoopBool queue="{p}" value="{b}" '
+    '(Sequence (ScriptCondition code="b") A)) D)',
+    '(Sequence (Script code="q := \'2;1\'") (WasEntryUpdated entry="n") '
+    '(LoopInt queue="{q}" value="{n}" (SkipUnlessUpdated entry="n" A)))',
+    '(Sequence (Script code="q := \'1;x\'") (LoopInt queue="{q}" value="{n}" A))',
+]
+
+
+@pytest.mark.parametrize("text", QUEUE_TREES)
+def test_queue_loops_are_btcpps(text):
+    from blackboard_gen import mission_text
+    from smtbt.mission_loader import parse_mission
+    from smtbt.syntax.bt import parse_tree
+    mission = parse_mission(mission_text([]).replace("[blackboard]\n", "") + QUEUE_BOARD,
+                            "queue.toml")
+    board = [("n", "int", {"type": "int", "min": 0, "max": 3, "init": 0}),
+             ("b", "bool", {"type": "bool", "init": False})]
+    tree = parse_tree(text)
+    for seed in range(3):
+        what = check_btcpp_run(seed, (board, mission, tree, compile_system(mission, tree)))
+        assert what in ("ok", "error"), (text, what)

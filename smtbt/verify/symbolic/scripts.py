@@ -86,6 +86,8 @@ class _Steps:
                 self.strings.add(name)
             if d.unset:
                 raise Refused(f"the inferred variable {name!r} (it may be unset)")
+            if d.type == "queue":
+                raise Refused(f"the queue variable {name!r}")
             idx = z3.ZeroExt(W - start[i].size(), start[i])
             self.start_index[name] = idx
             self.env[name] = idx + self.c(self._lo(d))
