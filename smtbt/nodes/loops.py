@@ -80,7 +80,8 @@ def _loop(name: str) -> NodeType:
         description=f"pops the elements of its queue ({ELEMENT[name]}s) into `value`, one "
                     f"per tick, ticking its child for each (RUNNING while any remain, FAILURE "
                     f"when the child fails), then returns if_empty",
-        pytrees=Without("py_trees has no queue ports; a Loop writes the blackboard"),
+        pytrees=Without("it pops a queue into a blackboard entry, which the py_trees export does "
+                         "not model"),
         generate=Without("its value port writes the blackboard: drawn by "
                          "tests/blackboard_gen.py"))
 

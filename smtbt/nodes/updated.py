@@ -21,7 +21,8 @@ from __future__ import annotations
 from .base import (COMPLETED, FAILURE, RUNNING, SKIPPED, SUCCESS, Action, Ctx, NodeType, Port,
                    Return, Tick, Var, Without)
 
-_PY = Without("py_trees has no BT.CPP blackboard with sequence ids; the node reads one")
+_PY = Without("it reads a blackboard entry's sequence id, which py_trees' blackboard does not "
+              "have")
 _GEN = Without("its entry is a blackboard entry: drawn by tests/blackboard_gen.py")
 
 

@@ -233,12 +233,20 @@ def symbolic_admits(system, events, ends, values) -> bool:
 def test_btcpp_runs_are_runs_of_the_symbolic_encoding(chunk: int):
     """Every 8th case the symbolic engine encodes (no string variable), its BT.CPP run asked
     of the Z3 encoding, values included; and a run with one value changed is not admitted."""
+    checked = sum(_symbolic_sample(seed) for seed in range(chunk * 4, COUNT, 8))
+    assert checked >= COUNT // 40
+
+
+def _symbolic_sample(seed: int, most: int | None = None) -> bool:
+    """The seed's BT.CPP run is a path of the Z3 encoding, and with one value changed it is
+    not (False: the symbolic engine refuses the case, BT.CPP left a domain, or the system
+    has more than ``most`` transitions)."""
     from smtbt.verify.symbolic.scripts import refusal
-    checked = 0
-    for seed in range(chunk * 4, COUNT, 8):
+    for _ in (0,):
         case = _case(seed)
-        if case is None or refusal(case[3]) is not None:
-            continue
+        if case is None or refusal(case[3]) is not None or (
+                most is not None and len(case[3].transitions) > most):
+            return False
         board, mission, tree, system = case
         rng = random.Random(seed)
         bb = _board(board, start_values(rng, board))
@@ -249,15 +257,15 @@ def test_btcpp_runs_are_runs_of_the_symbolic_encoding(chunk: int):
         events, ends, snapshots = observed(run, snaps, bb, board)
         values = [_indices(system, board, snap) for snap in snapshots]
         if any(v is None for v in values):
-            continue                          # left the domain: the explicit test's case
+            return False                      # left the domain: the explicit test's case
         assert symbolic_admits(system, events, ends, values), (seed, to_text(tree), events)
         k, v = next(iter(values[-1].items()))
         size = system.variables[k].size
         bad = values[:-1] + [{**values[-1], k: (v + 1) % size}]
         if match_run(system, events, ends, bad).mismatch is not None:
             assert not symbolic_admits(system, events, ends, bad), (seed, to_text(tree))
-        checked += 1
-    assert checked >= COUNT // 40
+        return True
+    return False
 
 
 # -- smtbt -> BT.CPP -----------------------------------------------------------------------
@@ -404,7 +412,7 @@ def test_switch_compares_as_btcpp_does():
 
 # -- the fourth slice: WasEntryUpdated, SkipUnlessUpdated, WaitValueUpdate, LoopInt, LoopBool
 
-ENTRY_COUNT = int(os.environ.get("SMTBT_ENTRY_LOCKSTEP", "36"))
+ENTRY_COUNT = int(os.environ.get("SMTBT_ENTRY_LOCKSTEP", "24"))
 
 
 def test_entry_nodes_btcpp_runs_are_runs_of_the_system():
@@ -418,6 +426,14 @@ def test_entry_nodes_btcpp_runs_are_runs_of_the_system():
         counts[what] = counts.get(what, 0) + 1
     n = sum(counts.values())
     assert counts.get("skip", 0) < n // 5 and counts.get("ok", 0) > n // 2, counts
+
+
+def test_entry_nodes_btcpp_runs_are_runs_of_the_symbolic_encoding():
+    from blackboard_gen import ENTRY_SEEDS
+    # (a system beyond 500 transitions costs Z3 20 s: seed 100030, with SMTBT_ENTRY_LOCKSTEP=36)
+    checked = sum(_symbolic_sample(seed, 500) for seed in range(ENTRY_SEEDS,
+                                                                ENTRY_SEEDS + ENTRY_COUNT, 2))
+    assert checked >= 6, checked
 
 
 def test_entry_nodes_system_runs_replay_in_btcpp():

@@ -27,11 +27,11 @@ b = "bool"
 '''
 
 
-def _verdicts(tree: str, spec: str, board: str = BOARD) -> set:
+def _verdicts(tree: str, spec: str, board: str = BOARD,
+              engines: tuple[str, ...] = ("explicit", "symbolic")) -> set:
     mission = parse_mission(MISSION + board, "m.toml")
     system = compile_system(mission, parse_tree(tree))
-    return {check(system, parse_spec(spec, mission), e).verdict
-            for e in ("explicit", "symbolic")}
+    return {check(system, parse_spec(spec, mission), e).verdict for e in engines}
 
 
 @pytest.mark.parametrize("tree,spec,verdict", [
@@ -98,13 +98,64 @@ def test_cli_check_decided_by_skip_unless_updated(capsys, tmp_path):
     ('(WasEntryUpdated entry="{m}")', "'m' is not a variable"),
     ('(LoopInt queue="1;x;3" value="{n}" Act)', "element 2 'x'"),
     ('(LoopInt queue="1;;3" Act)', "element 2 ''"),
-    ('(LoopInt queue="{q}" value="{n}" Act)', "a queue read from the blackboard"),
+    ('(LoopInt queue="{q}" value="{n}" Act)', "declare it a queue of int"),
     ('(LoopInt queue="1" value="{b}" Act)', "a bool variable"),
     ('(LoopInt queue="1" if_empty="RUNNING" Act)', "if_empty='RUNNING'"),
     ('(ManualSelector repeat_last_selection="true" Act Go)', "undefined behaviour"),
 ])
 def test_bad_input_is_one_located_line_and_exit_2(capsys, tmp_path, tree, message):
     code, _, err, path = _run(capsys, tmp_path, MISSION + BOARD, tree)
+    lines = err.strip().splitlines()
+    assert code == 2 and len(lines) == 1 and message in lines[0], err
+    assert f"{path}:1:" in lines[0], lines[0]
+
+
+QUEUE = '''q = { type = "queue", of = "int", min = 0, max = 3, max_length = 2 }
+p = { type = "queue", of = "bool", max_length = 1, init = [true] }
+'''
+
+
+def test_a_queue_from_the_blackboard_is_consumed_in_place():
+    """A {q} queue is popped in the entry itself: after a failure the next tick goes on
+    with what is left (no copy, unlike a literal queue), so the Alarm always comes."""
+    tree = ('(Sequence (LoopInt queue="{q}" value="{n}" (ScriptCondition code="n > 0")) '
+            'Alarm)')
+    # (the symbolic engine refuses a queue variable by name: auto decides explicitly)
+    both = ("explicit", "auto")
+    assert _verdicts(tree, "F Alarm_s", BOARD + QUEUE, both) == {Verdict.HOLDS}
+    literal = tree.replace('"{q}"', '"0"')
+    assert _verdicts(literal, "F Alarm_s", BOARD + QUEUE, both) == {Verdict.VIOLATED}
+    # a script assigns it a string: the SharedQueue converter
+    filled = ('(Sequence (Script code="q := \'1;2\'") (LoopInt queue="{q}" value="{n}" '
+              '(ScriptCondition code="n > 0")) Alarm)')
+    assert _verdicts(filled, "G F Alarm_s", BOARD + QUEUE, both) == {Verdict.HOLDS}
+
+
+@pytest.mark.parametrize("board,message", [
+    ('q = { type = "queue", of = "int", max_length = 2 }', "needs 'min' and 'max'"),
+    ('q = { type = "queue", of = "string", max_length = 2 }', "needs 'of'"),
+    ('q = { type = "queue", of = "bool" }', "needs 'max_length'"),
+    ('q = { type = "queue", of = "int", min = 0, max = 9, max_length = 6 }', "more than"),
+    ('q = { type = "queue", of = "int", min = 0, max = 3, max_length = 1, init = [1, 2] }',
+     "'init' must be one of"),
+])
+def test_bad_queue_declarations_are_located(capsys, tmp_path, board, message):
+    code, _, err, _ = _run(capsys, tmp_path, MISSION + "[blackboard]\n" + board + "\n",
+                           '(Sequence Act)')
+    lines = err.strip().splitlines()
+    assert code == 2 and len(lines) == 1 and message in lines[0], err
+    assert "m.toml:" in lines[0]
+
+
+@pytest.mark.parametrize("tree,message", [
+    ('(LoopInt queue="{p}" value="{n}" Act)', "a queue of bool variable"),
+    ('(LoopInt queue="{n}" Act)', "a int variable"),
+    ('(Sequence (ScriptCondition code="q == 1") Act)', "uses the queue variable 'q'"),
+    ('(Sequence (Script code="q := n") Act)', "uses the queue variable 'q'"),
+    ('(SetBlackboard value="1;2" output_key="q")', "SetBlackboard of a queue"),
+])
+def test_queue_misuse_is_one_located_line(capsys, tmp_path, tree, message):
+    code, _, err, path = _run(capsys, tmp_path, MISSION + BOARD + QUEUE, tree)
     lines = err.strip().splitlines()
     assert code == 2 and len(lines) == 1 and message in lines[0], err
     assert f"{path}:1:" in lines[0], lines[0]
