@@ -175,8 +175,9 @@ def _queue(rng: random.Random, t: str, table: dict | None) -> str:
 
 
 def _entry_nodes(rng: random.Random, out: Tree, board) -> Tree:
-    """The fourth slice's decorators around ``out``: SkipUnlessUpdated, WaitValueUpdate, a
-    LoopInt / LoopBool writing a variable of its type (or none)."""
+    """The fourth slice's nodes: a Sequence or Fallback made asynchronous, and decorators
+    around ``out``: SkipUnlessUpdated, WaitValueUpdate, a LoopInt / LoopBool writing a
+    variable of its type (or none)."""
     r = rng.random()
     if r < 0.16:
         kind = rng.choice(["SkipUnlessUpdated", "WaitValueUpdate"])
@@ -224,8 +225,11 @@ def _fill(t: Tree, rng: random.Random, board, entries: bool = False) -> Tree:
         ints = [name for name, ty, _ in board if ty == "int"]
         if t.kind in COUNTED and ints and rng.random() < 0.6:   # a count from the board
             attrs = ((COUNTED[t.kind], "{" + rng.choice(ints) + "}"),)
+        kind = t.kind
+        if entries and kind in ("Sequence", "Fallback") and rng.random() < 0.3:
+            kind = "Async" + kind
         out = _switch(rng, kids, board) if rng.random() < 0.15 and len(kids) < 7 and \
-            t.kind not in ("IfThenElse", "WhileDoElse") else Node(t.kind, kids, attrs)
+            t.kind not in ("IfThenElse", "WhileDoElse") else Node(kind, kids, attrs)
     if rng.random() < 0.15:      # a post-condition attribute on it
         key = rng.choice(["_onSuccess", "_onFailure", "_post", "_onHalted", "_onHalted"])
         code = _safe(rng, board) if key == "_onHalted" else None

@@ -1,14 +1,17 @@
 """BehaviorTree.CPP 4.8.2's control nodes (``src/controls/*.cpp``), as tick rules.
 
 Each rule follows the named source file line by line; ``docs/semantics.md`` gives the reading
-in words. The asynchronous variants (``AsyncSequence``, ``AsyncFallback``) are not in the
-library; ``Switch2`` ... ``Switch6`` are in ``switch.py``.
+in words. The asynchronous variants ``AsyncSequence`` and ``AsyncFallback`` are the same
+classes with ``asynch_`` (``src/bt_factory.cpp`` 42, 44): after a child that was IDLE
+completes with the status that goes on, they emit the wake-up signal and return RUNNING
+(``sequence_node.cpp`` 66-72, ``fallback_node.cpp`` 57-63). ``Switch2`` ... ``Switch6`` are
+in ``switch.py``.
 """
 
 from __future__ import annotations
 
 from .base import (FAILURE, RUNNING, SKIPPED, SUCCESS, Action, Ctx, Generate, NodeType,
-                   PyTrees, Return, Tick, Var, all_may_skip)
+                   PyTrees, Return, Tick, Var, Without, all_may_skip)
 from .parallel import PARALLEL, PARALLEL_ALL, runtime_control
 
 # what synthesis may rely on of the Sequence/Fallback kinds' derived outcomes: all of it
@@ -104,6 +107,20 @@ FALLBACK = _memory_type("Fallback", "src/controls/fallback_node.cpp", FAILURE, S
                         False, "tries its children in order, resuming at the running one",
                         pytrees=_composite("Selector", True), search_facts=ALL_FACTS,
                         repair=(), generate=Generate())
+_ASYNC_PY = Without("py_trees' composites do not return RUNNING after a child's success to "
+                    "yield, and the shipped runtime has no such class")
+_ASYNC_GEN = Without("drawn by tests/blackboard_gen.py's entry seeds (the btcpp pool's trees "
+                     "stay as they were)")
+ASYNC_SEQUENCE = _memory_type(
+    "AsyncSequence", "src/controls/sequence_node.cpp", SUCCESS, FAILURE, False, True,
+    "like Sequence, but after a child that was IDLE succeeds it returns RUNNING (the root is "
+    "ticked again) before the next child", synthesis=False, pytrees=_ASYNC_PY,
+    generate=_ASYNC_GEN)
+ASYNC_FALLBACK = _memory_type(
+    "AsyncFallback", "src/controls/fallback_node.cpp", FAILURE, SUCCESS, False, True,
+    "like Fallback, but after a child that was IDLE fails it returns RUNNING (the root is "
+    "ticked again) before the next child", synthesis=False, pytrees=_ASYNC_PY,
+    generate=_ASYNC_GEN)
 SEQUENCE_WITH_MEMORY = _memory_type(
     "SequenceWithMemory", "src/controls/sequence_with_memory_node.cpp", SUCCESS, FAILURE, True,
     True, "like Sequence, but a failure keeps its place: the next tick resumes at the child "
@@ -243,5 +260,6 @@ WHILE_DO_ELSE = NodeType(
 
 
 # in the order the lockstep generator and the repair vocabulary draw them
-CONTROLS = (SEQUENCE, FALLBACK, REACTIVE_SEQUENCE, REACTIVE_FALLBACK, SEQUENCE_WITH_MEMORY,
+CONTROLS = (SEQUENCE, FALLBACK, ASYNC_SEQUENCE, ASYNC_FALLBACK, REACTIVE_SEQUENCE,
+            REACTIVE_FALLBACK, SEQUENCE_WITH_MEMORY,
             PARALLEL, PARALLEL_ALL, IF_THEN_ELSE, WHILE_DO_ELSE)

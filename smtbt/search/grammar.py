@@ -43,7 +43,8 @@ DEFAULT_GRAMMARS = {s.name: s.grammar for s in REGISTRY.values()}
 # library entries a search grammar may not name: SubTree refers to another <BehaviorTree>,
 # Precondition needs a script over the blackboard
 NOT_IN_GRAMMARS = frozenset({"SubTree", "Precondition"} | {f"Switch{n}" for n in range(2, 7)}
-                            | {"SkipUnlessUpdated", "WaitValueUpdate", "ManualSelector"}
+                            | {"SkipUnlessUpdated", "WaitValueUpdate", "ManualSelector",
+                               "AsyncSequence", "AsyncFallback"}
                             | {f"Loop{t}" for t in ("Int", "Bool", "Double", "String")})
 
 _LARK = r"""
