@@ -9,8 +9,8 @@ children's names and SUCCESS, FAILURE, RUNNING): here the environment's choice. 
 picked is ticked and its status returned, as it is: the node never resets a completed child
 (it is ticked again from its SUCCESS or FAILURE: ``keeps_child_status``) and never halts a
 RUNNING child when another is picked; its ``halt()`` halts the running children
-(``ControlNode::halt``). With no children BT.CPP asks for a status (``selectStatus``); a
-childless element is a leaf to smtbt, refused as an unknown leaf.
+(``ControlNode::halt``). With no children BT.CPP asks for a status (``selectStatus``); smtbt's
+readers refuse a childless control.
 
 ``repeat_last_selection="true"`` ticks the child picked last without asking, and after a
 status was picked indexes ``children_nodes_[253]`` (``NUM_SUCCESS``): undefined behaviour, a

@@ -26,8 +26,8 @@ INDEX = tomllib.loads((ROOT / "INDEX.toml").read_text())["tree"]
 
 # Files smtbt refuses, with the reason it gives (each a located one-line error).
 REFUSED = {
-    "btcpp/t18_waypoints.xml": "unknown node 'LoopDouble'",      # a loop over a queue
-    "btcpp/ex03_ncurses_manual_selector.xml": "unknown node 'ManualSelector'",  # BT.CPP too
+    # BT.CPP 4.8.2 does not register ManualSelector; smtbt models it, but not childless
+    "btcpp/ex03_ncurses_manual_selector.xml": "<ManualSelector> has no children",
     "btcpp/ex03_sqlite_log.xml": "attribute _skipIf=",           # pre-conditions: not modelled
     "btcpp/t11_groot_howto.xml": "attribute _onSuccess=",        # post-conditions: not modelled
     # the mission models CheckBattery as the condition it is in C++; the file says <Action>
