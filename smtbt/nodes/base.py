@@ -93,7 +93,10 @@ class Ctx(Protocol):
     # a script node's step (kind: "script" | "condition" | "set", smtbt.script.effects): its
     # truth (a condition's), True otherwise; an error outcome stops the tree (never returns).
     # kind "match", ``which`` i: does a Switch's variable match its case i; kind "count",
-    # ``which`` read | more | inc | reset: a count read from the blackboard (decorators.py)
+    # ``which`` read | more | inc | reset: a count read from the blackboard (decorators.py);
+    # kind "updated": was the node's entry written since it last looked (updated.py); kind
+    # "loop", ``which`` k: a Loop writes its k-th element; kind "pop": a Loop pops its
+    # {queue}, False when empty (loops.py)
     def script(self, kind: str, which: int | str | None = None) -> bool: ...
     def halt_child(self, i: int) -> None: ...        # BT.CPP's haltChild(i)
     # BT.CPP's haltChild(i) of a child the rule knows is not RUNNING (it completed and was
