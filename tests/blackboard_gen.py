@@ -165,7 +165,9 @@ def _queue(rng: random.Random, t: str, table: dict | None) -> str:
     """A literal queue of 0 to 3 elements of type ``t`` (an int's mostly within its domain)."""
     out = []
     for _ in range(rng.choice([0, 1, 2, 2, 3, 3])):
-        if t == "bool":
+        if t == "string":
+            out.append(rng.choice(STRINGS + ["zz"]))
+        elif t == "bool":
             out.append(rng.choice(["true", "false", "1", "0"]))
         elif table is None:
             out.append(str(rng.randint(-2, 4)))
@@ -176,15 +178,15 @@ def _queue(rng: random.Random, t: str, table: dict | None) -> str:
 
 def _entry_nodes(rng: random.Random, out: Tree, board) -> Tree:
     """The fourth slice's nodes: a Sequence or Fallback made asynchronous, and decorators
-    around ``out``: SkipUnlessUpdated, WaitValueUpdate, a LoopInt / LoopBool writing a
-    variable of its type (or none)."""
+    around ``out``: SkipUnlessUpdated, WaitValueUpdate, a LoopInt / LoopBool / LoopString
+    writing a variable of its type (or none)."""
     r = rng.random()
     if r < 0.16:
         kind = rng.choice(["SkipUnlessUpdated", "WaitValueUpdate"])
         return Node(kind, (out,), (("entry", _entry(rng, board)),))
     if r < 0.26:
-        kind = rng.choice(["LoopInt", "LoopBool"])
-        t = "int" if kind == "LoopInt" else "bool"
+        kind = rng.choice(["LoopInt", "LoopBool", "LoopString"])
+        t = {"LoopInt": "int", "LoopBool": "bool", "LoopString": "string"}[kind]
         typed = [(name, table) for name, ty, table in board if ty == t]
         attrs = []
         if typed and rng.random() < 0.8:

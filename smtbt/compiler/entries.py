@@ -63,14 +63,17 @@ def updated_step(mission: Mission, t: Leaf | Node, uid: int,
     return {bit: decl}, bit, key, (UPDATED, (bit, key), (bit,), (TRUE, FALSE))
 
 
-def loop_steps(mission: Mission, t: Node, params: dict, source: str | None):
+def loop_steps(mission: Mission, t: Node, params: dict, source: str | None,
+               set_keys: frozenset[str] = frozenset()):
     """What a ``Loop*`` runs: for a literal queue, per element the step that writes it into
     the ``value`` port's variable (a list; None: nothing modelled writes, without a
     [blackboard] or a ``value``); for a ``{q}`` queue the step that pops it (None without a
     [blackboard]: whether it is empty is the environment's choice). A located error: a part
     ``convertFromString<T>`` refuses (BT.CPP throws when it creates the tree), a ``{q}``
     that is not a queue variable of the element's type, a ``value`` that is not a declared
-    variable of that type."""
+    variable of that type. A LoopString's ``value`` may write a string variable that no
+    SetBlackboard writes: its ``set<std::string>`` makes the untyped entry typed, which only
+    a later SetBlackboard of a string would see (docs/blackboard.md)."""
     from ..nodes.loops import ELEMENT
     where = located(t.pos, source)
     queue, value = params["queue"], params["value"]
@@ -103,14 +106,19 @@ def loop_steps(mission: Mission, t: Node, params: dict, source: str | None):
                                f"entry, value=\"{{name}}\"", **where)
         key = value[1:-1].lstrip("@")
         d = mission.variable(key)
-        want = {"int": "int", "bool": "bool"}.get(element)
+        want = {"int": "int", "bool": "bool", "string": "string"}.get(element)
         if d is None or want is None or d.type != want:
             what = "not a variable the mission's [blackboard] declares" if d is None else \
                 f"a {d.type} variable"
             raise CompileError(f"{t.kind} value={value!r}: {key!r} is {what}; smtbt models a "
-                               f"LoopInt writing an int variable and a LoopBool a bool one "
-                               f"(Blackboard::set<T> into another type is not modelled yet)",
-                               **where)
+                               f"LoopInt writing an int variable, a LoopBool a bool one and a "
+                               f"LoopString a string one (Blackboard::set<T> into another "
+                               f"type is not modelled yet)", **where)
+        if element == "string" and key in set_keys:
+            raise CompileError(f"{t.kind} value={value!r}: a SetBlackboard also writes {key!r}; "
+                               f"the Loop's set<std::string> makes the entry typed, which "
+                               f"changes what a later SetBlackboard of a string does, and "
+                               f"smtbt does not model that yet", **where)
     if q is not None:
         elements = {x for v in q.values for x in v}
         outside = d is not None and any(d.index(x) is None for x in elements)
@@ -121,5 +129,10 @@ def loop_steps(mission: Mission, t: Node, params: dict, source: str | None):
     steps = []
     for v in values:
         outcome = (OK,) if d.index(v) is not None else (DOMAIN,)
+        if element == "string":       # the script's string literal: no escapes
+            if "'" in v and '"' in v:
+                raise CompileError(f"{t.kind} queue={queue!r}: an element with both quote "
+                                   f"characters is not modelled", **where)
+            v = f"'{v}'" if "'" not in v else f'"{v}"'
         steps.append((SCRIPT, parse_script(f"{key} := {v}", **where), (key,), outcome))
     return steps

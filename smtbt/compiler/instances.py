@@ -23,7 +23,7 @@ from ..tree import Hole, Leaf, Node, Tree, located
 from .entries import UPDATED_NODES, loop_steps, updated_step
 from .paper import unknown_leaf
 from .scripts import (ATTRS, KINDS, POST, count_steps, prepare, prepare_post, prepare_pre,
-                      switch_cases)
+                      set_blackboard, switch_cases)
 
 SWITCHES = {f"Switch{n}": n for n in range(2, 7)}
 LOOPS = ("LoopInt", "LoopBool", "LoopDouble", "LoopString")
@@ -97,6 +97,7 @@ class Builder:
         self._scripts: dict[int, list | None] = {}
         self.synthetic: dict = {}            # the compiler's own script variables (counts)
         self.watch: dict[str, list[str]] = {}  # entry -> the "updated" bits watching it
+        self.set_keys = frozenset(set_blackboard(tree))   # the keys SetBlackboard writes
         self._walk(tree)
         self._declare()
         for d in mission.blackboard or ():
@@ -231,7 +232,7 @@ class Builder:
                         inst.params["count_steps"] = steps
                 if ntype.name in LOOPS:
                     inst.params["loop_steps"] = loop_steps(self.mission, t, inst.params,
-                                                           self.source)
+                                                           self.source, self.set_keys)
                 if ntype.name in SWITCHES:
                     inst.params["cases"] = switch_cases(self.mission, t, inst.params,
                                                         SWITCHES[ntype.name], self.source)

@@ -27,8 +27,9 @@ from .updated import UPDATED_DECORATORS, UPDATED_LEAVES
 __all__ = ["LIBRARY", "PAPER_KINDS", "lookup", "parse_port", "register", "registered", "NodeType",
            "PyTrees", "Generate", "Without"]
 
-LIBRARY: dict[str, NodeType] = {t.name: t for t in CONTROLS + SWITCHES + DECORATORS + LEAVES
-                                 + UPDATED_DECORATORS + UPDATED_LEAVES + LOOPS + (MANUAL_SELECTOR,) + NAV2}
+LIBRARY: dict[str, NodeType] = {t.name: t for t in CONTROLS + (MANUAL_SELECTOR,) + SWITCHES
+                                 + DECORATORS + UPDATED_DECORATORS + LOOPS + LEAVES
+                                 + UPDATED_LEAVES + NAV2}
 PAPER_KINDS = {SEQUENCE: "ReactiveSequence", FALLBACK: "ReactiveFallback"}
 
 

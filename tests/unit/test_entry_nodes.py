@@ -24,6 +24,7 @@ running_bound = 1
 BOARD = '''[blackboard]
 n = { type = "int", min = 0, max = 3, init = 0 }
 b = "bool"
+s = { type = "string", values = ["a", "b"], init = "a" }
 '''
 
 
@@ -64,6 +65,17 @@ def test_verdicts_on_both_engines(tree, spec, verdict):
     assert _verdicts(tree, spec) == {verdict}
 
 
+def test_loop_string_writes_a_string_variable():
+    """(the symbolic engine refuses string variables by name: auto decides explicitly)"""
+    both = ("explicit", "auto")
+    fails = ('(Sequence (LoopString queue="b;a" value="{s}" '
+             '(ScriptCondition code="s == \'b\'")) Alarm)')
+    assert _verdicts(fails, "G !Alarm_s", BOARD, both) == {Verdict.HOLDS}
+    assert _verdicts(fails.replace("b;a", "b;b"), "F Alarm_s", BOARD, both) == {Verdict.HOLDS}
+    assert _verdicts(fails.replace("b;a", "b;zz"), "G !Loop_error", BOARD, both) == \
+        {Verdict.VIOLATED}
+
+
 def test_manual_selector_is_the_operators_choice():
     assert _verdicts('(Sequence (ManualSelector Act Go) Alarm)', "G !Alarm_s", "") == \
         {Verdict.VIOLATED}
@@ -102,6 +114,8 @@ def test_cli_check_decided_by_skip_unless_updated(capsys, tmp_path):
     ('(LoopInt queue="1" value="{b}" Act)', "a bool variable"),
     ('(LoopInt queue="1" if_empty="RUNNING" Act)', "if_empty='RUNNING'"),
     ('(ManualSelector repeat_last_selection="true" Act Go)', "undefined behaviour"),
+    ('(Sequence (SetBlackboard value="a" output_key="s") (LoopString queue="b" value="{s}" Act))',
+     "a SetBlackboard also writes 's'"),
 ])
 def test_bad_input_is_one_located_line_and_exit_2(capsys, tmp_path, tree, message):
     code, _, err, path = _run(capsys, tmp_path, MISSION + BOARD, tree)
