@@ -416,9 +416,10 @@ ENTRY_COUNT = int(os.environ.get("SMTBT_ENTRY_LOCKSTEP", "24"))
 
 
 def test_entry_nodes_btcpp_runs_are_runs_of_the_system():
-    """Seeds from ENTRY_SEEDS draw the updated-nodes and the Loops (tests/blackboard_gen.py);
-    BT.CPP's runs, blackboard included, are runs of the system (100 seeds: 69 run through,
-    12 throw, 10 leave a domain, 9 refused, none differs)."""
+    """Seeds from ENTRY_SEEDS draw the updated-nodes, the Loops and the async Sequence /
+    Fallback (tests/blackboard_gen.py); BT.CPP's runs, blackboard included, are runs of the
+    system (SMTBT_ENTRY_LOCKSTEP=100: 68 run through, 13 throw, 10 leave a domain, 9 are
+    refused, none differs)."""
     from blackboard_gen import ENTRY_SEEDS
     counts: dict[str, int] = {}
     for seed in range(ENTRY_SEEDS, ENTRY_SEEDS + ENTRY_COUNT):
