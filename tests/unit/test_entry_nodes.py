@@ -173,3 +173,13 @@ def test_queue_misuse_is_one_located_line(capsys, tmp_path, tree, message):
     lines = err.strip().splitlines()
     assert code == 2 and len(lines) == 1 and message in lines[0], err
     assert f"{path}:1:" in lines[0], lines[0]
+
+
+def test_an_inferred_entry_is_not_updated_until_a_script_creates_it():
+    """Measured in BT.CPP: with no entry WasEntryUpdated fails and takes no id; the first
+    ':=' creates and writes it, so the next look succeeds."""
+    both = ("explicit", "auto")
+    before = '(Sequence (WasEntryUpdated entry="m") (Script code="m := 1") Alarm)'
+    assert _verdicts(before, "G !Alarm_s", "[blackboard]\n", both) == {Verdict.HOLDS}
+    after = '(Sequence (Script code="m := 1") (WasEntryUpdated entry="m") Alarm)'
+    assert _verdicts(after, "G F Alarm_s", "[blackboard]\n", both) == {Verdict.HOLDS}
