@@ -56,6 +56,10 @@ def _check_data(a: L.Atom, mission: Mission, source: str | None, infer: bool) ->
     names_enum = enums(mission.blackboard)
     for name in sorted(A.names(script)):
         key = name[1:] if name.startswith("@") else name
+        d = mission.variable(key)
+        if name not in names_enum and d is not None and d.type == "queue":
+            raise fail(f"{name!r} is a queue variable: a data atom cannot read a SharedQueue "
+                       f"(a script cannot either; not modelled)", name)
         if name not in names_enum and key not in declared and not infer:
             raise fail(f"{name!r} is not a variable of the mission's [blackboard] (declare "
                        f"it, e.g. {key} = \"bool\" or {key} = {{ type = \"int\", min = 0, "

@@ -183,3 +183,9 @@ def test_an_inferred_entry_is_not_updated_until_a_script_creates_it():
     assert _verdicts(before, "G !Alarm_s", "[blackboard]\n", both) == {Verdict.HOLDS}
     after = '(Sequence (Script code="m := 1") (WasEntryUpdated entry="m") Alarm)'
     assert _verdicts(after, "G F Alarm_s", "[blackboard]\n", both) == {Verdict.HOLDS}
+
+
+def test_a_data_atom_over_a_queue_is_located(capsys, tmp_path):
+    code, _, err, _ = _run(capsys, tmp_path, MISSION + BOARD + QUEUE, '(Sequence Act)',
+                           "--spec", "G {q == 1}")
+    assert code == 2 and err.count("\n") == 1 and "--spec:1:" in err and "queue" in err, err
