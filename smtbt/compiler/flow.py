@@ -12,10 +12,10 @@ from dataclasses import dataclass
 from typing import NoReturn
 
 from ..nodes.base import COMPLETED, RUNNING, SKIPPED, SUCCESS, FAILURE, Return, Tick
-from ..mission import POST_ERROR, PRE_ERROR
+from ..mission import LOOP_ERROR, POST_ERROR, PRE_ERROR
 from ..system import ACTION, CONDITION, HOLE, RESET
 from .instances import Builder, Inst
-from ..script.effects import CONDITION as CONDITION_STEP, DOMAIN, FALSE, STOPS
+from ..script.effects import CONDITION as CONDITION_STEP, DOMAIN, FALSE, STOPS, UPDATED
 from .paths import Infeasible, Path, Value
 
 
@@ -99,6 +99,12 @@ class Run:
     def script(self, kind: str, which: int | str | None = None) -> bool:
         """A script node's step (:mod:`.scripts`); not modelled without a [blackboard].
         ``which``: a Switch's case (True / False where the compiler decided it)."""
+        if kind == "loop":                       # a Loop's element into its value port
+            steps = self.node.params.get("loop_steps")
+            return True if steps is None else self._step(steps[which], LOOP_ERROR)
+        if kind == "pop":                        # a Loop's {queue}: pop, if not empty
+            step = self.node.params.get("loop_steps")
+            return self.path.fork(2) == 0 if step is None else self._step(step, LOOP_ERROR)
         if kind == "count":                      # a count read from the blackboard
             return self._step(self.node.params["count_steps"][which], POST_ERROR)
         if which is not None:
@@ -109,8 +115,8 @@ class Run:
                 return self.path.fork(2) == 0
             return self._step(case, "Switch_error")
         step = self.node.params.get("step")
-        if step is None:
-            return self.path.fork(2) == 0 if kind == CONDITION_STEP else True
+        if step is None:       # a condition or an entry's update: the environment's choice
+            return self.path.fork(2) == 0 if kind in (CONDITION_STEP, UPDATED) else True
         return self._step(step, self.node.type.name + "_error")
 
     def _step(self, step: tuple, event: str) -> bool:

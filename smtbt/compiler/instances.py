@@ -20,12 +20,15 @@ from ..nodes.attributes import btcpp_ignores, is_port_name
 from ..nodes.base import NodeType
 from ..system import ACTION, CONDITION, HOLE, StateVar
 from ..tree import Hole, Leaf, Node, Tree, located
+from .entries import UPDATED_NODES, loop_steps, updated_step
 from .paper import unknown_leaf
+from .inference import set_blackboard
 from .scopes import ROOT, Scope, Scopes, resolve
 from .scripts import (ATTRS, KINDS, POST, count_steps, prepare, prepare_outputs, prepare_post,
                       prepare_pre, switch_cases)
 
 SWITCHES = {f"Switch{n}": n for n in range(2, 7)}
+LOOPS = ("LoopInt", "LoopBool", "LoopDouble", "LoopString")
 
 # attributes that change what a node does and are not modelled: refused, never ignored
 PRE_POST = ("_skipIf", "_successIf", "_failureIf", "_while", "_onSuccess", "_onFailure",
@@ -108,6 +111,8 @@ class Builder:
         self.blackboard: dict[str, int] = {}  # declared variable -> variable index
         self._scripts: dict[int, list | None] = {}
         self.synthetic: dict = {}            # the compiler's own script variables (counts)
+        self.watch: dict[str, list[str]] = {}  # entry -> the "updated" bits watching it
+        self.set_keys = frozenset(set_blackboard(tree))   # the keys SetBlackboard writes
         self._walk(tree)
         self._declare()
         for d in mission.blackboard or ():
@@ -136,7 +141,8 @@ class Builder:
                            if not self.kept[var]]
                 detaches = inst.type is not None and inst.type.detaches
                 below = gate + (inst.vars["running"],) if detaches else gate
-                stack.extend((c, below) for c in reversed(inst.children))
+                if inst.type is None or inst.type.halts_child:
+                    stack.extend((c, below) for c in reversed(inst.children))
             gates = tuple(dict.fromkeys([g for _, _, gate in resets for g in gate]
                                         + [g for _, gate in actions for g in gate]))
             plan = self._plans[k] = HaltPlan(actions, resets, gates,
@@ -180,7 +186,7 @@ class Builder:
                     return
                 detaches = inst.type is not None and inst.type.detaches
                 below = gate + (inst.vars["running"],) if detaches else gate
-                for c in inst.children:
+                for c in inst.children if inst.type is None or inst.type.halts_child else ():
                     walk(c, below)
                 if halted:
                     out.append((inst, gate))
@@ -232,6 +238,7 @@ class Builder:
                 inst.params = self._params(ntype, t)
                 if self.mission.blackboard is not None and ntype.name in KINDS:
                     inst.params["step"] = prepare(self.mission, t, self.source, scope)
+                self._updated(inst, t, scope)
                 for port in ntype.ports:
                     v = inst.params.get(port.name)
                     if port.type == "count" and isinstance(v, str):
@@ -239,6 +246,11 @@ class Builder:
                                                    self.source, scope)
                         self.synthetic.update(decls)
                         inst.params["count_steps"] = steps
+                if ntype.name in LOOPS:
+                    if self.mission.blackboard is not None:
+                        self._root_scope_only(inst, t, scope)
+                    inst.params["loop_steps"] = loop_steps(self.mission, t, inst.params,
+                                                           self.source, self.set_keys)
                 if ntype.name in SWITCHES:
                     inst.params["cases"] = switch_cases(self.mission, t, inst.params,
                                                         SWITCHES[ntype.name], self.source,
@@ -260,6 +272,26 @@ class Builder:
         # children were appended in reverse order of the stack pops: restore the order
         for inst in self.insts:
             inst.children.sort(key=lambda c: self.insts[c].index)
+
+    def _updated(self, inst: Inst, t: Tree, scope: Scope | None = ROOT) -> None:
+        """A WasEntryUpdated-like node's bit and step (:mod:`.entries`), with a
+        [blackboard]; without one its answer is the environment's choice."""
+        if self.mission.blackboard is None or inst.type.name not in UPDATED_NODES:
+            return
+        self._root_scope_only(inst, t, scope)
+        decls, bit, key, step = updated_step(self.mission, t, inst.id, self.source)
+        self.synthetic.update(decls)
+        self.watch.setdefault(key, []).append(bit)
+        inst.params["step"] = step
+
+    def _root_scope_only(self, inst: Inst, t: Tree, scope: Scope | None) -> None:
+        """The entry-updated nodes and the Loops name their entries outside scripts, and
+        those names are not resolved through a ``<SubTree>``'s blackboard yet: refused there
+        (never read as the root's entry)."""
+        if scope is not ROOT:
+            raise self.fail(f"{inst.type.name} inside a <SubTree> is not modelled yet (its "
+                            f"entry would be resolved through the subtree's remapping); "
+                            f"use it in the main tree", t)
 
     def _post(self, inst: Inst, t: Tree, scope: Scope | None = ROOT) -> None:
         """A node's pre- and post-condition steps (with a [blackboard]); they are not
@@ -340,6 +372,7 @@ class Builder:
             modelled = m.blackboard is not None and t.name in KINDS
             before = len(self.unmodelled)
             inst.params = self._params(inst.type, t)
+            self._updated(inst, t)
             if modelled:
                 inst.params["step"] = prepare(m, t, self.source, scope)
                 read = {f"{t.name}.{k}={v}" for k, v in t.attrs if k in ATTRS[t.name]}
@@ -378,6 +411,12 @@ class Builder:
                                 f"the pre-condition of a completed node, and smtbt does not "
                                 f"model that status yet (move the attribute to the "
                                 f"{ptype.name})", inst.tree)
+            if inst.type is not None and inst.type.name in LOOPS and ptype is not None and \
+                    ptype.keeps_child_status(len(parent.children), inst.index):
+                raise self.fail(f"{inst.type.name} as a child that {ptype.name} ticks again "
+                                f"before resetting it: BT.CPP's LoopNode then goes on from "
+                                f"its completed status (no new copy of the queue), which "
+                                f"smtbt does not model yet", inst.tree)
             if inst.kind == ACTION:
                 # only an asynchronous action (BT.CPP's StatefulActionNode, nav2's
                 # BtActionNode) keeps a completed status when ticked again; a synchronous one

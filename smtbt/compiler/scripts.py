@@ -16,7 +16,7 @@ from ..script import parse_script
 from ..script.domains import Declared, declare, enums
 from ..script.ranges import possible
 from ..script.effects import (CONDITION, DOMAIN, ERROR, FALSE, MATCH, OK, OUTCOMES, SCRIPT, SET,
-                              TRUE, UNSET, Effect, Step)
+                              POP, TRUE, UNSET, UPDATED, Effect, Step)
 from ..script.values import switch_equal
 from ..tree import Leaf, Node, located
 from .scopes import ROOT, Scope, crosses, rename, resolve, substitute, through
@@ -39,7 +39,7 @@ _assigns = A.assigns
 def writes(step: Step) -> bool:
     """May a step change the blackboard (an assignment, SetBlackboard, UnsetBlackboard)?"""
     kind, payload, _ = step
-    if kind in (SET, UNSET):
+    if kind in (SET, UNSET, UPDATED, POP):   # UPDATED clears its node's bit
         return True
     if kind in (SCRIPT, CONDITION) and isinstance(payload, A.Script):
         return any(_assigns(st) for st in payload.statements)
@@ -99,6 +99,11 @@ def prepare(mission: Mission, t: Leaf | Node, source: str | None,
                                f"{key.strip('{}@')} = \"int\"; a {{key}} output_key is not "
                                f"modelled yet)", **where)
         d = mission.variable(key)
+        src_d = mission.variable(value.strip("{}")) if value.startswith("{") else None
+        if (d is not None and d.type == "queue") or (src_d is not None and
+                                                     src_d.type == "queue"):
+            raise CompileError("SetBlackboard of a queue variable is not modelled yet (a "
+                               "Script may assign it a string literal: q := '1;2;3')", **where)
         if d is not None and d.type == "enum":
             raise CompileError(f"SetBlackboard output_key={key!r}: writing an enum variable "
                                f"through its string converter is not modelled yet (use a "
@@ -210,12 +215,34 @@ def _code(mission: Mission, kind: str, code: str, where: dict, attribute: bool =
         if key not in declared:
             raise CompileError(_undeclared(code, name, key, scope), **where)
         used.append(key)
+    decl = {d.name: d for d in mission.blackboard or ()}
+    queues = [k for k in used if decl[k].type == "queue"]
+    if queues:
+        _queue_uses(script, code, set(queues), where)
+        return kind, script, tuple(dict.fromkeys(used)), OUTCOMES[kind]
     outcomes = OUTCOMES[kind]
     if not any(_assigns(st) for st in script.statements):
         outcomes = tuple(o for o in outcomes if o != DOMAIN)
     decl = {d.name: d for d in mission.blackboard or ()}
     outcomes = possible(kind, script, decl, names_enum, outcomes)
     return kind, script, tuple(dict.fromkeys(used)), outcomes
+
+
+def _queue_uses(script: A.Script, code: str, queues: set[str], where: dict) -> None:
+    """A script may name a queue variable only to assign it a string literal, ``q :=
+    '1;2;3'``, which the entry's converter parses (``convertFromString<SharedQueue<T>>``);
+    any other use of a ``SharedQueue`` in a script is refused (not modelled)."""
+    for st in script.statements:
+        named = {n.lstrip("@") for n in A.names(st)} & queues
+        if not named:
+            continue
+        if isinstance(st, A.Assign) and isinstance(st.target, A.Name) and \
+                st.op in (":=", "=") and isinstance(st.value, A.Literal) and \
+                isinstance(st.value.value, str) and named == {st.target.name.lstrip("@")}:
+            continue
+        raise CompileError(f"script {code!r} uses the queue variable {sorted(named)[0]!r}: a "
+                           f"script may only assign it a string literal (q := '1;2;3'); "
+                           f"other uses of a queue are not modelled", **where)
 
 
 def switch_cases(mission: Mission, t: Node, params: dict, cases: int,
@@ -303,11 +330,21 @@ def count_steps(mission: Mission, t: Node, port: str, value: str, uid: int,
 
 def effect(mission: Mission, steps: tuple[Step, ...], used: tuple[str, ...],
            index: dict[str, int], upto: int | None = None,
-           extra: dict[str, Declared] | None = None) -> Effect:
+           extra: dict[str, Declared] | None = None,
+           watch: dict[str, list[str]] | None = None) -> Effect:
     """The effect of a path's steps over the variables they name (updates: of the first
-    ``upto`` steps, None: all; ``extra``: the compiler's own variables, a count's)."""
+    ``upto`` steps, None: all; ``extra``: the compiler's own variables, a count's;
+    ``watch``: per entry, the "updated" bits of the WasEntryUpdated-like nodes that watch it,
+    which a step writing the entry sets)."""
     decl = {d.name: d for d in mission.blackboard or ()}
     decl.update(extra or {})
-    names = tuple(dict.fromkeys(used))
+    names = list(dict.fromkeys(used))
+    pairs: list[tuple[str, str]] = []
+    if watch and any(writes(st) for st in steps):
+        for key in list(names):
+            for bit in watch.get(key, ()):
+                pairs.append((bit, key))
+                if bit not in names:
+                    names.append(bit)
     return Effect(steps, tuple((n, index[n], decl[n]) for n in names),
-                  tuple(sorted(enums(mission.blackboard or ()).items())), upto)
+                  tuple(sorted(enums(mission.blackboard or ()).items())), upto, tuple(pairs))

@@ -162,9 +162,11 @@ def _stopped_outside(system, m, events, ends, values) -> bool:
     return False
 
 
-def check_btcpp_run(seed: int, make=random_case) -> str:
-    """'ok', 'domain' (the system stops where BT.CPP leaves the domain) or 'skip'."""
-    case = _case(seed, make)
+def check_btcpp_run(seed: int, make=random_case, case=None) -> str:
+    """'ok', 'domain' (the system stops where BT.CPP leaves the domain) or 'skip'; ``case``:
+    (board, mission, tree, system) instead of the seed's random case (the board lists the
+    variables BT.CPP's blackboard is set and read by, a queue's is not)."""
+    case = _case(seed, make) if case is None else case
     if case is None:
         return "skip"
     board, mission, tree, system = case
@@ -238,12 +240,20 @@ def symbolic_admits(system, events, ends, values) -> bool:
 def test_btcpp_runs_are_runs_of_the_symbolic_encoding(chunk: int):
     """Every 8th case the symbolic engine encodes (no string variable), its BT.CPP run asked
     of the Z3 encoding, values included; and a run with one value changed is not admitted."""
+    checked = sum(_symbolic_sample(seed) for seed in range(chunk * 4, COUNT, 8))
+    assert checked >= COUNT // 40
+
+
+def _symbolic_sample(seed: int, most: int | None = None) -> bool:
+    """The seed's BT.CPP run is a path of the Z3 encoding, and with one value changed it is
+    not (False: the symbolic engine refuses the case, BT.CPP left a domain, or the system
+    has more than ``most`` transitions)."""
     from smtbt.verify.symbolic.scripts import refusal
-    checked = 0
-    for seed in range(chunk * 4, COUNT, 8):
+    for _ in (0,):
         case = _case(seed)
-        if case is None or refusal(case[3]) is not None:
-            continue
+        if case is None or refusal(case[3]) is not None or (
+                most is not None and len(case[3].transitions) > most):
+            return False
         board, mission, tree, system = case
         rng = random.Random(seed)
         bb = _board(board, start_values(rng, board))
@@ -254,15 +264,15 @@ def test_btcpp_runs_are_runs_of_the_symbolic_encoding(chunk: int):
         events, ends, snapshots = observed(run, snaps, bb, board)
         values = [_indices(system, board, snap) for snap in snapshots]
         if any(v is None for v in values):
-            continue                          # left the domain: the explicit test's case
+            return False                      # left the domain: the explicit test's case
         assert symbolic_admits(system, events, ends, values), (seed, to_text(tree), events)
         k, v = next(iter(values[-1].items()))
         size = system.variables[k].size
         bad = values[:-1] + [{**values[-1], k: (v + 1) % size}]
         if match_run(system, events, ends, bad).mismatch is not None:
             assert not symbolic_admits(system, events, ends, bad), (seed, to_text(tree))
-        checked += 1
-    assert checked >= COUNT // 40
+        return True
+    return False
 
 
 # -- smtbt -> BT.CPP -----------------------------------------------------------------------
@@ -446,3 +456,84 @@ def test_subtree_system_runs_replay_in_btcpp():
         counts[what] = counts.get(what, 0) + 1
     n = sum(counts.values())
     assert counts.get("ok", 0) > n // 2 and counts.get("error", 0) >= n // 40, counts
+
+
+# -- the fourth slice: WasEntryUpdated, SkipUnlessUpdated, WaitValueUpdate, LoopInt, LoopBool
+
+ENTRY_COUNT = int(os.environ.get("SMTBT_ENTRY_LOCKSTEP", "24"))
+
+
+def test_entry_nodes_btcpp_runs_are_runs_of_the_system():
+    """Seeds from ENTRY_SEEDS draw the updated-nodes, the Loops and the async Sequence /
+    Fallback (tests/blackboard_gen.py); BT.CPP's runs, blackboard included, are runs of the
+    system (SMTBT_ENTRY_LOCKSTEP=100: 68 run through, 13 throw, 10 leave a domain, 9 are
+    refused, none differs)."""
+    from blackboard_gen import ENTRY_SEEDS
+    counts: dict[str, int] = {}
+    for seed in range(ENTRY_SEEDS, ENTRY_SEEDS + ENTRY_COUNT):
+        what = check_btcpp_run(seed)
+        counts[what] = counts.get(what, 0) + 1
+    n = sum(counts.values())
+    assert counts.get("skip", 0) < n // 5 and counts.get("ok", 0) > n // 2, counts
+
+
+def test_entry_nodes_btcpp_runs_are_runs_of_the_symbolic_encoding():
+    from blackboard_gen import ENTRY_SEEDS
+    # (a system beyond 500 transitions costs Z3 20 s: seed 100030, with SMTBT_ENTRY_LOCKSTEP=36)
+    checked = sum(_symbolic_sample(seed, 500) for seed in range(ENTRY_SEEDS,
+                                                                ENTRY_SEEDS + ENTRY_COUNT, 2))
+    assert checked >= 6, checked
+
+
+def test_entry_nodes_system_runs_replay_in_btcpp():
+    from blackboard_gen import ENTRY_SEEDS
+    counts: dict[str, int] = {}
+    for seed in range(ENTRY_SEEDS, ENTRY_SEEDS + ENTRY_COUNT // 2):
+        case = _case(seed)
+        if case is None:
+            continue
+        board, _, _, system = case
+        what = _replay(system, board, random_states(system, 30, random.Random(seed)))
+        counts[what] = counts.get(what, 0) + 1
+    assert counts.get("ok", 0) > sum(counts.values()) // 2, counts
+
+
+# A queue variable (q = { type = "queue", ... }) cannot be set nor read from Python
+# (behaviortreepy has no SharedQueue), so these trees fill it with a Script first: the
+# Loop's port creates the entry typed SharedQueue<int> when the tree is created, and the
+# script's string goes through its converter (measured). BT.CPP's events and n's values at
+# every event must be a run of the system, whatever q's declared start.
+QUEUE_BOARD = ('[blackboard]\nn = { type = "int", min = 0, max = 3, init = 0 }\n'
+               'b = "bool"\nq = { type = "queue", of = "int", min = 0, max = 3, max_length = 3 }\n'
+               'p = { type = "queue", of = "bool", max_length = 2 }\n')
+QUEUE_TREES = [
+    '(Sequence (Script code="q := \'1;2;3\'") (LoopInt queue="{q}" value="{n}" A))',
+    '(Sequence (Script code="q := \'1;2;3\'") (LoopInt queue="{q}" value="{n}" '
+    '(ScriptCondition code="n != 2")) D)',
+    '(Sequence (Script code="q := \'3\'") (LoopInt queue="{q}" value="{n}" if_empty=FAILURE '
+    '(Sequence A (ScriptCondition code="n == 3"))) D)',
+    '(Sequence (Script code="q := \'\'") (LoopInt queue="{q}" value="{n}" if_empty=SKIPPED A) '
+    'D)',
+    '(Sequence (Script code="q := \'0;1\'") (LoopInt queue="{q}" value="{n}" '
+    '(Sequence B (Script code="q = \'2\'"))))',
+    '(Sequence (Script code="p := \'true;0\'") (LoopBool queue="{p}" value="{b}" '
+    '(Sequence (ScriptCondition code="b") A)) D)',
+    '(Sequence (Script code="q := \'2;1\'") (WasEntryUpdated entry="n") '
+    '(LoopInt queue="{q}" value="{n}" (SkipUnlessUpdated entry="n" A)))',
+    '(Sequence (Script code="q := \'1;x\'") (LoopInt queue="{q}" value="{n}" A))',
+]
+
+
+@pytest.mark.parametrize("text", QUEUE_TREES)
+def test_queue_loops_are_btcpps(text):
+    from blackboard_gen import mission_text
+    from smtbt.mission_loader import parse_mission
+    from smtbt.syntax.bt import parse_tree
+    mission = parse_mission(mission_text([]).replace("[blackboard]\n", "") + QUEUE_BOARD,
+                            "queue.toml")
+    board = [("n", "int", {"type": "int", "min": 0, "max": 3, "init": 0}),
+             ("b", "bool", {"type": "bool", "init": False})]
+    tree = parse_tree(text)
+    for seed in range(3):
+        what = check_btcpp_run(seed, case=(board, mission, tree, compile_system(mission, tree)))
+        assert what in ("ok", "error"), (text, what)
