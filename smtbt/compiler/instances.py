@@ -372,7 +372,7 @@ class Builder:
             modelled = m.blackboard is not None and t.name in KINDS
             before = len(self.unmodelled)
             inst.params = self._params(inst.type, t)
-            self._updated(inst, t)
+            self._updated(inst, t, scope)
             if modelled:
                 inst.params["step"] = prepare(m, t, self.source, scope)
                 read = {f"{t.name}.{k}={v}" for k, v in t.attrs if k in ATTRS[t.name]}

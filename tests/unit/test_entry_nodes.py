@@ -189,3 +189,21 @@ def test_a_data_atom_over_a_queue_is_located(capsys, tmp_path):
     code, _, err, _ = _run(capsys, tmp_path, MISSION + BOARD + QUEUE, '(Sequence Act)',
                            "--spec", "G {q == 1}")
     assert code == 2 and err.count("\n") == 1 and "--spec:1:" in err and "queue" in err, err
+
+
+@pytest.mark.parametrize("node", ['<WasEntryUpdated entry="n"/>',
+                                  '<LoopInt queue="1;2" value="{n}"><Act/></LoopInt>'])
+def test_inside_a_subtree_they_are_refused_not_read_as_the_roots(capsys, tmp_path, node):
+    """Their entries are named outside scripts and not resolved through a SubTree's
+    blackboard yet: a located refusal, never the root's entry of that name."""
+    xml = ('<root BTCPP_format="4" main_tree_to_execute="Main">\n'
+           '<BehaviorTree ID="Main"><SubTree ID="Inner" n="{n}"/></BehaviorTree>\n'
+           f'<BehaviorTree ID="Inner"><Sequence>{node}<Go/></Sequence></BehaviorTree>\n'
+           '</root>\n')
+    m, t = tmp_path / "m.toml", tmp_path / "t.xml"
+    m.write_text(MISSION + BOARD)
+    t.write_text(xml)
+    code = main(["check", str(m), "--bt", "@" + str(t)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and "inside a <SubTree> is not modelled" in err[0], err
+    assert f"{t}:3:" in err[0], err
