@@ -68,6 +68,15 @@ def parse_mission(data: bytes | str, source: str = "<mission>") -> Mission:
     text = text.removeprefix("\ufeff")  # a byte-order mark some editors write
     if len(text) > 1_000_000:
         raise MissionError("mission file is too long", source=source)
+    raw = read_toml(text, source)
+    mission = _Builder(text, source).build(raw)
+    use_mission_nodes(mission.custom_nodes)     # its <NAME> elements are library nodes now
+    return mission
+
+
+def read_toml(text: str, source: str) -> dict[str, Any]:
+    """The table of a TOML text; a syntax error is a :class:`MissionError` at its line and
+    column (a mission's, or a project file's: :mod:`smtbt.commands.project`)."""
     try:
         raw = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
@@ -83,9 +92,7 @@ def parse_mission(data: bytes | str, source: str = "<mission>") -> Mission:
                            line=line, column=column) from None
     except RecursionError:
         raise MissionError("invalid TOML: nested too deeply", source=source) from None
-    mission = _Builder(text, source).build(raw)
-    use_mission_nodes(mission.custom_nodes)     # its <NAME> elements are library nodes now
-    return mission
+    return raw
 
 
 class _Builder:

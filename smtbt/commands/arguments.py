@@ -51,10 +51,13 @@ def add_mission_arg(p: argparse.ArgumentParser, infer: bool = False) -> None:
     """The mission positional; ``infer``: it may be a BT.CPP XML tree instead (check, lint),
     whose mission is then inferred (``smtbt init``'s skeleton) and which is then the tree."""
     from ..mission_loader import bundled_names
-    p.add_argument("mission", help="a mission file, or the name of a bundled mission "
+    p.add_argument("mission", nargs="?" if infer else None, default=None,
+                   help="a mission file, or the name of a bundled mission "
                                    f"({', '.join(bundled_names())})"
                                    + ("; or a BT.CPP tree FILE.xml with no --bt: checked under "
-                                      "the mission `smtbt init FILE.xml` would write"
+                                      "the mission `smtbt init FILE.xml` would write; "
+                                      "none: every tree of the project file (smtbt.toml, "
+                                      "or [tool.smtbt] in pyproject.toml)"
                                       if infer else ""))
     p.set_defaults(infer_mission=infer)
     p.add_argument("--semantics", choices=SEMANTICS, default=None,
