@@ -79,6 +79,16 @@ def run(args: argparse.Namespace) -> int:
     budget = getattr(args, "budget", None)
     inputs = load_inputs(args)
     _check_out(args.out)
+    from ..search.impossible import impossible_goal
+    impossible = impossible_goal(inputs.mission, inputs.formula)
+    if impossible is not None:      # no edit can help: say why, at once
+        if args.json:
+            print(json.dumps({**describe(inputs), "status": "impossible",
+                              "repaired_tree": None, "impossible": impossible.to_json()}))
+        else:
+            print(f"no repair: {impossible.text}; no edit script was searched (make the goal "
+                  f"reachable in the mission, or check another spec)")
+        return 1
     check = Options() if args.max_states is None else Options(max_states=args.max_states)
     left = budget.remaining() if budget is not None else None   # parsing took its part
     options = RepairOptions(max_edits=args.max_edits, engine=args.engine,

@@ -143,6 +143,10 @@ def run(args: argparse.Namespace) -> int:
         with phase(budget, "reading the spec"):
             text, source = spec_arg(args.spec, mission)
             formula = parse_spec(text, mission, source or "--spec")
+    from ..search.impossible import impossible_goal
+    impossible = impossible_goal(mission, formula)
+    if impossible is not None:      # no search could find one: say why, at once
+        return _say_impossible(args, mission.name, impossible)
     options = options_from(args)
     if budget is not None and budget.deadline is not None:   # reading took its part
         options = dataclasses.replace(options, time_limit=max(budget.remaining(), 0.001))
@@ -184,6 +188,18 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(_text(mission.name, result))
     return 0 if result.found else 1
+
+
+def _say_impossible(args: argparse.Namespace, name: str, impossible) -> int:
+    """No tree can satisfy the spec (:mod:`smtbt.search.impossible`): exit status 1 (not
+    found), with the reason, and no search."""
+    if args.json:
+        print(json.dumps({"mission": name, "found": False, "reason": "impossible",
+                          "impossible": impossible.to_json()}))
+    else:
+        print(f"# no tree found for {name}: {impossible.text}; nothing was searched (make the "
+              f"goal reachable in the mission, or check another spec)")
+    return 1
 
 
 def _write_report(path: str, mission, formula, result: SynthResult) -> None:
