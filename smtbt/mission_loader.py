@@ -478,7 +478,8 @@ def _locate(text: str, key: str | None, section: str | None) -> tuple[int | None
             rest = lines[i][eq + 1:]
             col = eq + 2 + (len(rest) - len(rest.lstrip()))
             return i + 1, col
-    sec_re = re.compile(r"\s*\[\s*" + r"(actions\s*\.\s*)?" + re.escape(key) + r"\s*\]")
+    # ``[key]``, ``[actions.key]``, or a table under it (``[action.OpenDoor]``: a misspelt key)
+    sec_re = re.compile(r"\s*\[\[?\s*" + r"(actions\s*\.\s*)?" + re.escape(key) + r"\s*[\].]")
     for i, ln in enumerate(lines):
         if sec_re.match(ln):
             return i + 1, 1

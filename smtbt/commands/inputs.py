@@ -173,6 +173,11 @@ def load_tree(value: str, mission: Mission | None = None, tree_id: str | None = 
     """A tree from ``--bt``: BT text, or @file with BT text or BehaviorTree.CPP XML; an XML
     tree's ``<SubTree>`` may call the trees of the files :func:`registered` names."""
     text, source = read_arg_text(value, "tree")
+    if source and source.lower().endswith(".toml"):
+        raise SmtbtError("this is a mission file (.toml), not a tree: --bt takes a tree, as "
+                         "@FILE.xml (BehaviorTree.CPP XML), @FILE.bt or text like "
+                         "'(Sequence A B)'; the mission is the first argument",
+                         source=source, line=1, column=1)
     if source and is_tree_file(source):
         from ..syntax import btcpp_xml as btcpp
         also = registered(args, mission, source) if args is not None else ()

@@ -84,7 +84,7 @@ def lint_tree(args: argparse.Namespace) -> tuple[int, list]:
             print(f.text())
         for note in report.notes:
             print(f"note: {note}")
-        print(f"{len(report.findings)} finding(s); {count(report.states, 'state')} explored"
+        print(f"{count(len(report.findings), 'finding')}; {count(report.states, 'state')} explored"
               f"{'' if report.complete else ' (incomplete)'}")
     cases = lint_cases(report.findings, inputs.tree_source, RULES, report.undecided,
                        SUMMARIES, seconds)

@@ -115,10 +115,13 @@ class Judge:
 
     def _dead(self) -> list[Finding]:
         out = []
+        elsewhere = {n.tree.name for n in self.nodes
+                     if self.kind.get(n.id) == ACTION and self.ticked(n)}
         for n in self.nodes:
             if self.ticked(n):
                 continue
-            is_action = self.kind.get(n.id) == ACTION
+            # an action ticked at another place of the tree has events: this place is dead
+            is_action = self.kind.get(n.id) == ACTION and n.tree.name not in elsewhere
             if is_action:
                 out.append(self._finding("action-never-ticked", n,
                                          f"action {n.tree.name} is never ticked: its events "
@@ -165,7 +168,7 @@ class Judge:
                 continue
             did, can = self.did(n), self.can(n)
             lacking[n.id] = set()
-            if SUCCESS not in can and RUNNING in can:
+            if SUCCESS not in can and RUNNING in can and self._runs_on(n):
                 self.forever.add(n.id)        # KeepRunningUntilFailure, Repeat -1, a hole
             for s in (SUCCESS, FAILURE):
                 if s in did or s not in can:
@@ -184,6 +187,15 @@ class Judge:
                 lacking[n.id].add(s)
                 out.append(self._outcome_finding(n, s, reason))
         return out
+
+    def _runs_on(self, n: NodeInfo) -> bool:
+        """The node runs on by its type: it returns RUNNING even when no child does
+        (KeepRunningUntilFailure, ``Repeat num_cycles=-1``), unlike ForceFailure, which only
+        passes a child's RUNNING on and is meant to fail."""
+        if not isinstance(n.tree, Node):
+            return True
+        done = frozenset({SUCCESS, FAILURE})
+        return RUNNING in returns_over(n.tree, [done] * len(n.children))
 
     def _special(self, n: NodeInfo, s: str) -> bool:
         """A Parallel threshold never met, a Retry that never ends: reported where they are,
@@ -261,7 +273,10 @@ class Judge:
                 continue
             writers = [a.name for a in system.mission.actions
                        if any(x == c for x, _ in a.results + a.on_running + a.on_failure)]
-            how = ("no action writes it" if not writers else
+            reads = system.mission.goal_reader(c)
+            how = (f"it reads the goal ([goal] {c} = \"{reads}\"), which no run changes "
+                   f"before it is ticked again" if reads is not None else
+                   "no action writes it" if not writers else
                    f"{', '.join(writers)} could write it but never change it in a run")
             init = system.mission.initial_value(c)
             start = "its initial value" if init is None else f"initially {str(init).lower()}"

@@ -77,7 +77,7 @@ def test_cli_text_one_finding_per_line_and_exit_status(capsys):
     rc = main(["lint", str(MISSION), "--bt", "@" + str(CORPUS / "clean.xml")])
     out = capsys.readouterr().out
     assert rc == 0 and not any(LINE.match(line) for line in out.splitlines())
-    assert "0 finding(s)" in out
+    assert "0 findings" in out
 
 
 def test_cli_json_is_one_object_with_findings(capsys):

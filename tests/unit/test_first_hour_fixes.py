@@ -1,0 +1,86 @@
+"""More of issue 20's list ("Claims and messages that are wrong", "Output that a roboticist
+cannot act on"), through the CLI: each test failed before its fix."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from smtbt.cli import main
+
+ROOT = Path(__file__).resolve().parents[2]
+DOOR = """name = "door"
+conditions = ["DoorOpen", "AtDoor"]
+volatile = ["DoorOpen"]
+spec = "F GoThrough_s"
+[actions.GotoDoor]
+results = ["AtDoor"]
+[actions.GoThrough]
+requires = ["AtDoor", "DoorOpen"]
+"""
+
+
+def run(capsys, *argv: str) -> tuple[int, str, str]:
+    code = main(list(argv))
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+@pytest.fixture
+def door(tmp_path: Path) -> Path:
+    p = tmp_path / "door.toml"
+    p.write_text(DOOR)
+    return p
+
+
+def test_sequence_over_force_failure_never_succeeds(capsys, door):
+    """``(Sequence A (ForceFailure B))`` gets the finding ``(Sequence A AlwaysFailure)`` gets:
+    ForceFailure passes a RUNNING on, it does not run on by design."""
+    for tree in ("(Sequence GotoDoor (ForceFailure GoThrough))",
+                 "(Sequence GotoDoor AlwaysFailure)"):
+        code, out, _ = run(capsys, "lint", str(door), "--bt", tree)
+        assert code == 1 and "--bt:1:1: never-succeeds: Sequence never succeeds" in out, tree
+    code, out, _ = run(capsys, "lint", str(door), "--bt",
+                       "(Sequence GotoDoor (KeepRunningUntilFailure GoThrough))")
+    assert "never-succeeds" not in out      # the idiom "run until something fails"
+
+
+def test_a_dead_place_of_an_action_ticked_elsewhere_is_not_action_never_ticked(capsys, door):
+    code, out, _ = run(capsys, "lint", str(door), "--bt", "(Fallback GotoDoor GotoDoor)")
+    assert code == 1
+    assert "action-never-ticked" not in out and "its events never happen" not in out
+    assert "--bt:1:20: unreachable: never ticked" in out
+    code, out, _ = run(capsys, "lint", str(door), "--bt", "(Fallback GotoDoor GoThrough)")
+    assert "action-never-ticked: action GoThrough is never ticked" in out
+
+
+def test_a_goal_reader_is_not_explained_as_no_action_writes_it(capsys):
+    code, out, _ = run(capsys, "lint", "nav2", "--bt", "(Sequence GoalUpdated ComputePathToPose)")
+    line = next(x for x in out.splitlines() if "constant-condition" in x)
+    assert "no action writes it" not in line
+    assert 'it reads the goal ([goal] GoalUpdated = "updated")' in line
+
+
+def test_a_misspelt_table_is_located(capsys, tmp_path):
+    bad = tmp_path / "m.toml"
+    bad.write_text('name = "x"\nconditions = ["A"]\nspec = "F A"\n\n[action.OpenDoor]\n'
+                   'results = ["A"]\n')
+    code, _, err = run(capsys, "check", str(bad), "--bt", "A")
+    assert code == 2
+    assert err.startswith(f"smtbt: error: {bad}:5:1: unknown key 'action' (did you mean "
+                          f"actions?)")
+
+
+def test_a_mission_given_as_the_tree_says_so(capsys):
+    code, _, err = run(capsys, "check", "pickup", "--bt", "@missions/pickup.toml")
+    assert code == 2
+    assert err == ("smtbt: error: missions/pickup.toml:1:1: this is a mission file (.toml), "
+                   "not a tree: --bt takes a tree, as @FILE.xml (BehaviorTree.CPP XML), "
+                   "@FILE.bt or text like '(Sequence A B)'; the mission is the first "
+                   "argument\n")
+
+
+def test_lint_counts_one_finding_in_the_singular(capsys, door):
+    _, out, _ = run(capsys, "lint", str(door), "--bt", "(Sequence GotoDoor AlwaysFailure)")
+    assert out.splitlines()[-1].startswith("1 finding; ")
