@@ -109,7 +109,7 @@ def run(args: argparse.Namespace) -> int:
             lines(lambda: _plain_counts(r))
     try:
         with stop_on_signals(stop), phase(budget, "repairing",
-                                          lambda: _counts(seen[0]) if seen else ""):
+                                          lambda: _plain_counts(seen[0]) if seen else ""):
             out = repair(inputs.mission, inputs.tree, inputs.formula, options,
                          progress=progress, stop=stop,
                          checkpoint=args.checkpoint or args.resume,
@@ -172,12 +172,6 @@ def _write(path: str, inputs, tree, xml_new: str | None) -> None:
         Path(path).write_text(text, encoding="utf-8")
     except OSError as e:
         raise SmtbtError(f"cannot write {path}: {e.strerror}") from None
-
-
-def _counts(r) -> str:
-    c = r.counters
-    return (f"edits {r.level}/{r.options.max_edits}, candidates {c.candidates}, verified "
-            f"{c.verified}")
 
 
 def _plain_counts(r) -> str:

@@ -166,7 +166,7 @@ def run(args: argparse.Namespace) -> int:
         elif lines is not None:
             lines(lambda: _plain_counts(search))
     with stop_on_signals(stop), phase(budget, "synthesizing",
-                                      lambda: _counts(seen[0]) if seen else ""):
+                                      lambda: _plain_counts(seen[0]) if seen else ""):
         result = synthesize(mission, options, formula, args.grammar,
                             progress=progress,
                             checkpoint=args.checkpoint or args.resume,
@@ -209,14 +209,6 @@ def _write_report(path: str, mission, formula, result: SynthResult) -> None:
     write_report(path, synth_report(mission.name, mission.semantics,
                                     formula if formula is not None else mission.spec, result,
                                     system))
-
-
-def _counts(search: Search) -> str:
-    st = search.stats
-    best = search.best
-    value = f"{best.value:.2f}" if best is not None else "-"
-    return (f"candidates {st.generated}, verified {st.verified}, pruned {st.pruned}, best "
-            f"value {value}")
 
 
 def _plain_counts(search: Search) -> str:
@@ -270,15 +262,16 @@ def _text(name: str, r: SynthResult) -> str:
                          f"end: more --time-limit, or a smaller --max-leaves to search it "
                          "through")
         if r.best is not None:
-            lines.append(f"# best candidate: {to_text(r.best)}")
+            lines.append(_best_line(r.best))
     lines.append(f"# tried {count(st.generated, 'candidate')} (trees, some still with open "
                  f"places); {st.verified} went to the model checker ({count(st.calls, 'check')}, "
                  f"{st.verifier_seconds:.2f} s)")
     lines.append(f"# ruled out: {count(st.pruned_determined, 'complete tree')} that break"
                  f"{'s' if st.pruned_determined == 1 else ''} the spec, "
-                 f"{count(st.pruned_refuted, 'partial tree')} whose counterexample no completion "
-                 f"can avoid, {st.pruned_structure} by their shape alone; {st.cache_hits} seen "
-                 f"before")
+                 f"{count(st.pruned_refuted, 'unfinished tree')} that break"
+                 f"{'s' if st.pruned_refuted == 1 else ''} it however "
+                 f"{'it is' if st.pruned_refuted == 1 else 'they are'} completed, "
+                 f"{st.pruned_structure} by their shape alone; {st.cache_hits} seen before")
     lines.append(f"# looked at trees of at most "
                  f"{_leaves(r.bound.get('level', r.bound.get('max_leaves')))} "
                  f"(--max-leaves {r.bound.get('max_leaves')}), grown in up to "
@@ -293,6 +286,15 @@ def _text(name: str, r: SynthResult) -> str:
                      "winner's" if r.seed is not None else
                      f"# portfolio of {len(r.portfolio)} searches: {won}")
     return "\n".join(lines)
+
+
+def _best_line(best) -> str:
+    """The best candidate, its open places (the grammar's ``<Root>``...) written ``...``."""
+    import re
+    text, holes = re.subn(r"<[A-Za-z_][A-Za-z0-9_]*>", "...", to_text(best))
+    return f"# best candidate: {text}" + (
+        f" (... : {'a part' if holes == 1 else 'parts'} the search had not chosen yet)"
+        if holes else "")
 
 
 def _leaves(n: int | None) -> str:

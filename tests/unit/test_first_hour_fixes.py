@@ -84,3 +84,26 @@ def test_a_mission_given_as_the_tree_says_so(capsys):
 def test_lint_counts_one_finding_in_the_singular(capsys, door):
     _, out, _ = run(capsys, "lint", str(door), "--bt", "(Sequence GotoDoor AlwaysFailure)")
     assert out.splitlines()[-1].startswith("1 finding; ")
+
+
+@pytest.mark.parametrize("mission", ["pickup", "patrol1", "patrol2"])
+def test_the_readmes_synthesis_table_is_what_synth_prints(capsys, mission):
+    """README, "The paper's missions, synthesized" (drawn by scripts/render_missions.py
+    --synth 60): the tree of each row is the first line `smtbt synth MISSION --seed 1`
+    prints (charge and alarm, the slowest searches, are left to that script)."""
+    import re
+    readme = (ROOT / "README.md").read_text()
+    row = re.search(rf"^\| {mission} \| `([^`]*)` \|", readme, re.M)
+    assert row is not None
+    assert main(["synth", mission, "--seed", "1"]) == 0
+    assert capsys.readouterr().out.splitlines()[0] == row.group(1)
+
+
+def test_synth_says_what_it_did_in_words(capsys):
+    """No `<Root>` hole in the best candidate, no "counterexample no completion can avoid"."""
+    assert main(["synth", "alarm", "--max-candidates", "200", "--seed", "1"]) == 1
+    out = capsys.readouterr().out
+    best = next(x for x in out.splitlines() if x.startswith("# best candidate"))
+    assert "<" not in best and "... : a part the search had not chosen yet" in best
+    assert "no completion can avoid" not in out
+    assert "unfinished trees that break it however they are completed" in out
