@@ -11,6 +11,7 @@ from pathlib import Path
 
 from .. import logic as L
 from ..errors import SmtbtError, did_you_mean
+from ..result_text import count
 from ..limits import Budget, phase
 from ..memo import Memo
 from ..mission import Mission
@@ -214,13 +215,39 @@ def describe(inputs: Inputs) -> dict[str, object]:
     return out
 
 
+FOLD = 120          # a header line longer than this is folded (the JSON keeps it whole)
+SHOWN_UNMODELLED = 3
+
+
+def _nodes(tree: Tree) -> int:
+    return 1 + sum(_nodes(c) for c in getattr(tree, "children", ()))
+
+
+def folded_tree(inputs: Inputs, text: str) -> str:
+    """The tree's text for the header: whole when short; else its start, with where it is
+    and its size (a nav2 tree is 3,000 characters on one line)."""
+    if len(text) <= FOLD:
+        return text
+    pos = getattr(inputs.tree, "pos", None)
+    where = (f"{pos.source or inputs.tree_source}:{pos.line}:{pos.column}"
+             if pos is not None and pos.line is not None else inputs.tree_source)
+    return (f"{text[:FOLD].rstrip()} ... ({count(_nodes(inputs.tree), 'node')}, at {where}; "
+            f"--json gives it whole)")
+
+
 def print_header(inputs: Inputs) -> None:
     d = describe(inputs)
     print(f"mission: {d['mission']} ({d['semantics']} semantics)")
-    for key in ("tree", "spec"):
-        print(f"{key + ':':<8} {d[key]}")
+    print(f"tree:    {folded_tree(inputs, str(d['tree']))}")
+    print(f"spec:    {d['spec']}")
     if "unmodelled" in d:
-        print(f"kept, not modelled: {', '.join(d['unmodelled'])}")  # type: ignore[arg-type]
+        kept: list[str] = d["unmodelled"]  # type: ignore[assignment]
+        if len(kept) <= SHOWN_UNMODELLED:
+            print(f"kept, not modelled: {', '.join(kept)}")
+        else:
+            many = count(len(kept), "port or attribute", "ports and attributes")
+            print(f"kept, not modelled: {many} the verdict does not read, as "
+                  f"{', '.join(kept[:2])} (--json lists them all)")
 
 
 def _what(value: str) -> str:

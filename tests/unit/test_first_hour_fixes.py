@@ -3,6 +3,7 @@ cannot act on"), through the CLI: each test failed before its fix."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -107,3 +108,33 @@ def test_synth_says_what_it_did_in_words(capsys):
     assert "<" not in best and "... : a part the search had not chosen yet" in best
     assert "no completion can avoid" not in out
     assert "unfinished trees that break it however they are completed" in out
+
+
+PORTS_XML = """<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence>
+      <Say message="a" volume="1"/>
+      <Say message="b" volume="2"/>
+      <Say message="c" volume="3"/>
+    </Sequence>
+  </BehaviorTree>
+</root>
+"""
+
+
+def test_a_long_tree_and_many_unmodelled_ports_are_folded(capsys, tmp_path):
+    """A nav2 tree printed its 3,000 characters on one line and 55 ports before the verdict:
+    the header folds both, with the tree's file and line and the count."""
+    tree = "(-> " + " ".join(["GotoA Pickup GotoB Place"] * 8) + ")"
+    code, out, _ = run(capsys, "check", "pickup", "--bt", tree)
+    line = next(x for x in out.splitlines() if x.startswith("tree:"))
+    assert len(line) < 220 and line.endswith("... (33 nodes, at --bt:1:1; --json gives it "
+                                             "whole)")
+    xml = tmp_path / "ports.xml"
+    xml.write_text(PORTS_XML)
+    code, out, _ = run(capsys, "check", str(xml))
+    kept = next(x for x in out.splitlines() if x.startswith("kept, not modelled"))
+    assert kept == ("kept, not modelled: 6 ports and attributes the verdict does not read, as "
+                    "Say.message=a, Say.volume=1 (--json lists them all)")
+    code, out, _ = run(capsys, "check", str(xml), "--json")
+    assert len(json.loads(out)["unmodelled"]) == 6
