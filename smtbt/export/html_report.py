@@ -116,7 +116,7 @@ def counterexample_data(system: System, lasso: Lasso, formula: L.Formula) -> dic
         entry: dict[str, Any] = {
             "pos": i + 1, "tick": tick, "event": step.event, "status": status, "node": node,
             "leaf": system.locations[pc].name, "conditions": sorted(step.conditions),
-            "counters": dict(zip(system.var_names, step.counters)),
+            "counters": _board(system, step),
             "ends_tick": step.ends_tick, "loop": i >= len(lasso.prefix),
             "witness": i + 1 in witness, "statuses": {str(n): s for n, s in done.items()},
             "path": sorted(path)}
@@ -130,6 +130,15 @@ def counterexample_data(system: System, lasso: Lasso, formula: L.Formula) -> dic
             "nodes": [s.id for s in shapes],
             "labels": {str(s.id): s.label.replace("\n", " ") for s in shapes},
             "why": reason.to_json() if reason else None}
+
+
+def _board(system: System, step) -> dict[str, str]:
+    """The blackboard after ``step``, by the mission's variable names: the page shows no
+    compiler counter (``RoundRobin[RecoveryActions]@31.idx``, ``GoThrough@4``), which no
+    reader of the tree can act on (issue 20); ``--json`` of check keeps the run itself."""
+    names = system.var_names
+    return {d.name: d.show(step.counters[names.index(d.name)])
+            for d in system.mission.blackboard or ()}
 
 
 def _timeline(lasso: Lasso, data: dict[str, Any]) -> str:
@@ -207,7 +216,7 @@ def _cex_section(k: int, title: str, system: System, lasso: Lasso, formula: L.Fo
         <tr><th>ticked node</th><td class="d-node"></td></tr>
         <tr><th>status</th><td class="d-status"></td></tr>
         <tr><th>conditions after</th><td><ul class="d-conds"></ul></td></tr>
-        <tr><th>counters after</th><td class="d-counters"></td></tr>
+        <tr><th>blackboard after</th><td class="d-counters"></td></tr>
         <tr><th>spec here</th><td class="d-spec"></td></tr>
       </table>
     </div>

@@ -138,3 +138,17 @@ def test_a_long_tree_and_many_unmodelled_ports_are_folded(capsys, tmp_path):
                     "Say.message=a, Say.volume=1 (--json lists them all)")
     code, out, _ = run(capsys, "check", str(xml), "--json")
     assert len(json.loads(out)["unmodelled"]) == 6
+
+
+def test_the_html_report_shows_no_compiler_counter(capsys, door, tmp_path):
+    """``RoundRobin[RecoveryActions]@31.idx = 0``, ``GoThrough@4 = 0``: the page's step
+    detail shows the blackboard, by the mission's names, and no compiler counter."""
+    import re
+    report = tmp_path / "r.html"
+    code, _, _ = run(capsys, "check", str(door), "--bt",
+                     "(Sequence GotoDoor (RoundRobin GoThrough GotoDoor))", "--report",
+                     str(report))
+    assert code == 1
+    page = report.read_text()
+    assert "blackboard after" in page and "counters after" not in page
+    assert not re.search(r"@\d", page)
