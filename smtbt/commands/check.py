@@ -15,7 +15,7 @@ from ..verify import ENGINES, Options, Verdict, check
 from .arguments import add_time_limit_arg, add_tree_args, file_name, positive_float, positive_int
 from .ci_output import add_ci_args, run_trees
 from .inputs import describe, load_inputs, print_header
-from .signals import StatusLine, is_interrupt
+from .signals import StatusLine, is_interrupt, plain
 
 EXIT = {Verdict.HOLDS: 0, Verdict.VIOLATED: 1, Verdict.UNKNOWN: 4}
 DEFAULT_ENGINE = "auto"  # explicit within a state budget, symbolic beyond it
@@ -82,7 +82,8 @@ def options_from(args: argparse.Namespace, share: int = 1, **extra) -> Options:
 def engine_phase(args: argparse.Namespace, engine: str, status: StatusLine):
     """The phase of the command's budget in which ``engine`` runs (its status line says how
     far it got)."""
-    return phase(getattr(args, "budget", None), engine_phase_name(engine), lambda: status.text)
+    return phase(getattr(args, "budget", None), engine_phase_name(engine),
+                 lambda: plain(status.text))
 
 
 def engine_phase_name(engine: str) -> str:

@@ -26,7 +26,8 @@ def is_interrupt(e: BaseException) -> bool:
 
 PLAIN_EVERY = 10.0     # seconds between two progress lines when stderr is not a terminal
 
-# the engines' progress texts, in words for people (the raw text stays in an interrupt's line)
+# the engines' progress texts, in words for people (in status lines, and in the line of an
+# interrupt or a limit; ``--json``'s limit keeps the phase's words too)
 _PLAIN = (
     (r"explicit: (\d+) reachable states; translating the spec into an automaton",
      r"\1 states of the tree explored; preparing the spec"),
@@ -153,7 +154,8 @@ class StatusLine:
         since this status line's). Exit status 130."""
         self.clear()
         seconds = time.perf_counter() - self.t0 if elapsed is None else elapsed
-        where = f"while {phase}: {self.text}" if phase else f"({self.label}, {self.text})"
+        said = plain(self.text)
+        where = f"while {phase}: {said}" if phase else f"({self.label}, {said})"
         print(f"smtbt: interrupted after {seconds:.1f} s {where}", file=sys.stderr)
         return 130
 

@@ -83,8 +83,9 @@ def test_ctrl_c_stops_a_check_and_says_where_it_was(hard, engine: str) -> None:
     assert p.returncode == 130, err
     assert time.monotonic() - t0 < SLACK
     assert err.count("\n") == 1 and "Traceback" not in err
-    said = r"explicit: \d+ (reachable|product) states" if engine == "explicit" else \
-        r"(bmc|scc-induction|kinduction|kliveness): "
+    # the engine's progress in words (issue 20: not "bmc: no lasso up to bound 12")
+    said = r"\d+ states (of the tree )?explored" if engine == "explicit" else \
+        r"(no counterexample of up to \d+ steps|looking for a proof)"
     assert re.match(rf"smtbt: interrupted after [\d.]+ s while checking with the {engine} "
                     rf"engine: {said}", err), err
 
