@@ -261,6 +261,12 @@ def _table(rows: list[tuple[str, str]], cls: str = "facts") -> str:
                                              for k, v in rows) + "</table>"
 
 
+# an engine's statistics in words (the keys stay in check --json)
+STAT_WORDS = {"states": "states of the tree", "automaton_states": "states of the spec's automaton",
+              "product_states": "states checked against the spec",
+              "variables": "solver variables", "clauses": "solver clauses"}
+
+
 def _result_rows(r: Result) -> list[tuple[str, str]]:
     rows = [("verdict", _verdict(r.verdict.value)), ("engine", _e(r.engine))]
     if r.method:
@@ -270,7 +276,8 @@ def _result_rows(r: Result) -> list[tuple[str, str]]:
     rows.append(("time", f"{r.seconds * 1000:.1f} ms"))
     stats = {k: v for k, v in r.stats.items() if isinstance(v, (int, float, str))}
     if stats:
-        rows.append(("statistics", _e(", ".join(f"{k} {v}" for k, v in stats.items()))))
+        rows.append(("statistics", _e(", ".join(f"{v} {STAT_WORDS.get(k, k.replace('_', ' '))}"
+                                                for k, v in stats.items()))))
     if r.reason:
         rows.append(("reason", _e(r.reason)))
     return rows

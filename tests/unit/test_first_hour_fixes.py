@@ -152,3 +152,5 @@ def test_the_html_report_shows_no_compiler_counter(capsys, door, tmp_path):
     page = report.read_text()
     assert "blackboard after" in page and "counters after" not in page
     assert not re.search(r"@\d", page)
+    assert "automaton_states" not in page and "product_states" not in page
+    assert re.search(r"\d+ states of the tree, \d+ states of the spec&#x27;s automaton", page)
