@@ -159,7 +159,9 @@ def run_trees(args: argparse.Namespace, one: TreeRun, words: dict[int, str]) -> 
     ``words``: what each exit status means, for the summary of several trees."""
     fmt = output_format(args)
     runs, project = _runs(args)
-    trees = list(dict.fromkeys(tree for tree, _ in runs))
+    trees = [tree for tree, _ in runs]          # as named (a tree named twice: twice)
+    if project is not None:                     # a project's tree under two specs: once
+        trees = list(dict.fromkeys(trees))
     _check_output(args.output)
     if args.output is not None and fmt in ("text",):
         raise SmtbtError("--output writes a report: give --format json, sarif or junit too")
