@@ -167,7 +167,7 @@ def test_zero_config_check_and_lint(tmp_path: Path, capsys) -> None:
     code, out, err = _run(capsys, "check", path, "--spec", "@MoveBase-only-while-BatteryOK")
     assert code == 1 and err == note and "counterexample:" in out and "why:" in out
     code, out, err = _run(capsys, "lint", path)
-    assert code in (0, 1) and err == note and re.search(r"finding\(s\); \d+ states", out)
+    assert code in (0, 1) and err == note and re.search(r"\d+ findings?; \d+ states", out)
     code, _, err = _run(capsys, "check", path, "--json")
     assert err == note
 

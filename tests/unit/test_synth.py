@@ -84,9 +84,10 @@ def test_cli_bad_input_is_status_2(capsys):
 
 
 def test_ctrl_c_reports_what_was_found_so_far(tmp_path):
-    # A space without an answer, so the search is still running when SIGINT arrives.
+    # A space without an answer, so the search is still running when SIGINT arrives (a spec
+    # smtbt.search.impossible does not see through: F DoTaskA_s is, DoTaskA needing Alarm).
     p = subprocess.Popen([sys.executable, "-m", "smtbt.cli", "synth", "alarm", "--spec",
-                          "F DoTaskA_s & G !DoTaskA_s", "--max-leaves", "9", "--time-limit",
+                          "F GotoA_s & G !GotoA_s", "--max-leaves", "9", "--time-limit",
                           "60"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     time.sleep(3)
     p.send_signal(signal.SIGINT)
