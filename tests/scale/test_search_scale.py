@@ -202,8 +202,9 @@ def test_portfolio_cli_names_the_seed_and_refuses_checkpoints(tmp_path):
 
 @pytest.mark.slow
 def test_portfolio_ctrl_c_stops_every_search_and_keeps_the_best():
+    # a spec without an answer that the impossible-goal notice does not answer at once
     p = subprocess.Popen([sys.executable, "-m", "smtbt.cli", "synth", "alarm", "--spec",
-                          "F DoTaskA_s & G !DoTaskA_s", "--max-leaves", "9", "--time-limit",
+                          "F GotoA_s & G !GotoA_s", "--max-leaves", "9", "--time-limit",
                           "120", "--jobs", "2"], stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE, text=True)
     time.sleep(6)
