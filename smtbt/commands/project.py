@@ -196,10 +196,18 @@ class _Reader:
         out = []
         excluded = {p for g in exclude for p in self.expand(folder, g)}
         for glob in files:
-            found = [p for p in self.expand(folder, glob) if p not in excluded]
+            where = self.string_at(glob, *span) or at("files")
+            matched = self.expand(folder, glob)
+            found = [p for p in matched if p not in excluded]
             if not found:
-                raise self.fail(f"no XML file matches {glob!r} (in {_shown(folder) or '.'})",
-                                self.string_at(glob, *span) or at("files"))
+                raise self.fail(f"every file {glob!r} matches is excluded ('exclude')" if matched
+                                else f"no file matches {glob!r} (in {_shown(folder)})", where)
+            if mission is None:
+                other = next((p for p in found if p.suffix.lower() != ".xml"), None)
+                if other is not None:
+                    raise self.fail(f"{_shown(other)} is not a BT.CPP XML file: an entry "
+                                    f"without 'mission' takes FILE.xml trees (their mission "
+                                    f"is inferred); narrow the glob, or give 'mission'", where)
             out += [Entry(_shown(p), mission, tuple(specs), table.get("tree")) for p in found]
         return out
 

@@ -111,7 +111,10 @@ def test_lint_reads_tool_smtbt_of_pyproject_and_exits_with_the_worst_tree(capsys
     ("[[trees]]\nfiles = \"trees/*.xml\"\nmision = \"t04.toml\"\n", "3:10",
      "unknown key 'mision' in a [[trees]] table (did you mean mission?)"),
     ("[[trees]]\nfiles = [\"trees/*.xml\", \"tres/*.xml\"]\n", "2:25",
-     "no XML file matches 'tres/*.xml'"),
+     "no file matches 'tres/*.xml'"),
+    ("[[trees]]\nfiles = \"trees/t04*\"\nexclude = [\"trees/*.xml\"]\n", "2:9",
+     "every file 'trees/t04*' matches is excluded"),
+    ("[[trees]]\nfiles = \"*\"\n", "2:9", "smtbt.toml is not a BT.CPP XML file"),
     ("[[trees]]\nfiles = \"trees/t04*.xml\"\nmission = \"t04.toml\"\n"
      "specs = [\"@arrive\"]\n", "4:10", "mission 't04_a' has no spec named 'arrive'"),
     ("[[trees]]\nfiles = \"trees/t04*.xml\"\nmission = \"t04.toml\"\n"
