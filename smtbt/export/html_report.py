@@ -188,9 +188,14 @@ def _cex_section(k: int, title: str, system: System, lasso: Lasso, formula: L.Fo
         pos = (f"witness positions {', '.join(map(str, reason['positions']))} (framed red "
                f"in the timeline)" if reason["positions"] else
                "no witness position: what should happen never does")
+        # the failing conjunct and part, each only where it is not already the text above
+        # it (a long spec was printed four times: header, spec line, conjunct, part)
+        conj, sub = reason["conjunct"], reason["subformula"]
+        parts = ([f"failing conjunct <code>{_e(conj)}</code>"]
+                 if conj != L.to_text(formula) else []) + \
+            ([f"failing part <code>{_e(sub)}</code>"] if sub != conj else [])
         why_html = (f'<p class="why">why: {_e(reason["text"])}</p>'
-                    f'<p>failing conjunct <code>{_e(reason["conjunct"])}</code>, failing part '
-                    f'<code>{_e(reason["subformula"])}</code>; {_e(pos)}</p>')
+                    f'<p>{", ".join(parts + [_e(pos)])}</p>')
     n, pre = len(lasso), len(lasso.prefix)
     body = f"""
 <section class="cex" data-cex="{k}" id="cex{k}" tabindex="-1">

@@ -153,4 +153,9 @@ def test_the_html_report_shows_no_compiler_counter(capsys, door, tmp_path):
     assert "blackboard after" in page and "counters after" not in page
     assert not re.search(r"@\d", page)
     assert "automaton_states" not in page and "product_states" not in page
+    # the spec is written in the header, the counterexample's spec line and the why line;
+    # no "failing conjunct"/"failing part" repeats it when it is the whole spec
+    import html as H
+    text = H.unescape(re.sub(r"<[^>]+>", "", re.sub(r"(?s)<(script|style).*?</\1>", "", page)))
+    assert text.count("F GoThrough_s") == 3, text
     assert re.search(r"\d+ states of the tree, \d+ states of the spec&#x27;s automaton", page)
