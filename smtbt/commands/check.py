@@ -178,6 +178,9 @@ def check_tree(args: argparse.Namespace) -> tuple[int, list]:
     if getattr(args, "report", None) is not None:
         from ..export.html_report import check_target
         check_target(args.report)                 # so does a report path that cannot be written
+    if args.format == "text":
+        print_header(inputs)        # what is checked, before a check that may take minutes
+        sys.stdout.flush()
     status = StatusLine(f"check ({args.engine})")
     try:
         with status.noting_ctrl_c(), engine_phase(args, args.engine, status):
@@ -219,7 +222,6 @@ def check_tree(args: argparse.Namespace) -> tuple[int, list]:
             out["reason"] = explanation.to_json()
         print(json.dumps(out))
     elif args.format == "text":
-        print_header(inputs)
         print(text)
         if result.verdict is Verdict.UNKNOWN and args.engine == "symbolic":
             print("hint: --engine explicit decides every spec whose state space fits in "

@@ -215,7 +215,7 @@ def describe(inputs: Inputs) -> dict[str, object]:
     return out
 
 
-FOLD = 120          # a header line longer than this is folded (the JSON keeps it whole)
+FOLD = 300          # a header tree longer than this is folded (the JSON keeps it whole)
 SHOWN_UNMODELLED = 3
 
 

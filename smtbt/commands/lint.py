@@ -69,8 +69,9 @@ def lint_tree(args: argparse.Namespace) -> tuple[int, list]:
     system = inputs.system()
     status = StatusLine("lint")
     t0 = time.perf_counter()
-    report = lint(system, inputs.tree_source, args.max_states, progress=status,
-                  budget=getattr(args, "budget", None))
+    with status.ticking():
+        report = lint(system, inputs.tree_source, args.max_states, progress=status,
+                      budget=getattr(args, "budget", None))
     seconds = time.perf_counter() - t0
     status.clear()
     if report.limit is not None:

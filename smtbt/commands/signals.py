@@ -69,13 +69,15 @@ class PlainLines:
         self.every = plain_every()
         self.t0 = time.perf_counter()
         self.last = self.t0
+        self.lock = threading.Lock()
 
     def __call__(self, text: Callable[[], str]) -> None:
-        now = time.perf_counter()
-        if now - self.last >= self.every:
-            self.last = now
-            sys.stderr.write(f"{self.label}: {now - self.t0:.0f} s: {text()}\n")
-            sys.stderr.flush()
+        with self.lock:         # the engine and the ticking thread (StatusLine.ticking)
+            now = time.perf_counter()
+            if now - self.last >= self.every:
+                self.last = now
+                sys.stderr.write(f"{self.label}: {now - self.t0:.0f} s: {text()}\n")
+                sys.stderr.flush()
 
 
 class StatusLine:
@@ -114,6 +116,29 @@ class StatusLine:
             sys.stderr.flush()
 
     @contextlib.contextmanager
+    def ticking(self) -> Iterator[None]:
+        """For a log (stderr not a terminal): a plain line every :func:`plain_every` seconds
+        for the duration of the block even while the engine is silent (one solver call of a
+        symbolic check took 25 s without a report); on a terminal, nothing more. The lines
+        are written from a daemon thread, which ends with the block."""
+        if self.lines is None:
+            yield
+            return
+        done = threading.Event()
+        lines = self.lines
+
+        def tick() -> None:
+            while not done.wait(min(1.0, max(lines.every / 4, 0.01))):
+                lines(lambda: plain(self.text))
+        thread = threading.Thread(target=tick, name="smtbt-progress", daemon=True)
+        thread.start()
+        try:
+            yield
+        finally:
+            done.set()
+            thread.join()
+
+    @contextlib.contextmanager
     def noting_ctrl_c(self) -> Iterator[None]:
         """Ctrl-C raises KeyboardInterrupt as usual, and is also noted here.
 
@@ -124,7 +149,8 @@ class StatusLine:
         lands inside a finalizer is delivered again 20 ms later (SIGALRM), outside it; after
         one, finalizers' errors are not printed (the process is being interrupted)."""
         if threading.current_thread() is not threading.main_thread():
-            yield
+            with self.ticking():
+                yield
             return
 
         def handler(signum: int, frame) -> None:
@@ -141,7 +167,8 @@ class StatusLine:
         old = signal.signal(signal.SIGINT, handler)
         old_alarm = signal.signal(signal.SIGALRM, handler)
         try:
-            yield
+            with self.ticking():
+                yield
         finally:
             signal.setitimer(signal.ITIMER_REAL, 0)
             signal.signal(signal.SIGINT, old)

@@ -125,10 +125,10 @@ PORTS_XML = """<root BTCPP_format="4" main_tree_to_execute="Main">
 def test_a_long_tree_and_many_unmodelled_ports_are_folded(capsys, tmp_path):
     """A nav2 tree printed its 3,000 characters on one line and 55 ports before the verdict:
     the header folds both, with the tree's file and line and the count."""
-    tree = "(-> " + " ".join(["GotoA Pickup GotoB Place"] * 8) + ")"
+    tree = "(-> " + " ".join(["GotoA Pickup GotoB Place"] * 16) + ")"
     code, out, _ = run(capsys, "check", "pickup", "--bt", tree)
     line = next(x for x in out.splitlines() if x.startswith("tree:"))
-    assert len(line) < 220 and line.endswith("... (33 nodes, at --bt:1:1; --json gives it "
+    assert len(line) < 400 and line.endswith("... (65 nodes, at --bt:1:1; --json gives it "
                                              "whole)")
     xml = tmp_path / "ports.xml"
     xml.write_text(PORTS_XML)
@@ -159,3 +159,27 @@ def test_the_html_report_shows_no_compiler_counter(capsys, door, tmp_path):
     text = H.unescape(re.sub(r"<[^>]+>", "", re.sub(r"(?s)<(script|style).*?</\1>", "", page)))
     assert text.count("F GoThrough_s") == 3, text
     assert re.search(r"\d+ states of the tree, \d+ states of the spec&#x27;s automaton", page)
+
+
+def test_a_silent_engine_still_gets_a_progress_line_and_the_header_comes_first(
+        capsys, monkeypatch, door):
+    """A symbolic nav2 check printed nothing for its first 10 s, then nothing for 25 s while
+    one solver call ran: in a log, the header is printed before the engine starts, and a
+    plain line comes every interval (here 0.1 s) even while the engine reports nothing."""
+    import time as T
+    import smtbt.commands.check as check_cmd
+    from smtbt.verify import check as real_check
+    seen = {}
+
+    def silent(system, formula, engine, options):
+        seen["out"] = capsys.readouterr().out        # what was printed before the engine
+        T.sleep(0.6)                                  # and no progress report
+        return real_check(system, formula, engine, options)
+    monkeypatch.setattr(check_cmd, "check", silent)
+    monkeypatch.setenv("SMTBT_PROGRESS_EVERY", "0.1")
+    code, out, err = run(capsys, "check", str(door), "--bt", "(Sequence GotoDoor GoThrough)")
+    assert code == 1
+    assert seen["out"].startswith("mission: door (btcpp semantics)\ntree:")
+    lines = [x for x in err.splitlines() if x.startswith("check (auto): ")]
+    assert len(lines) >= 3 and all(x.endswith(": starting") for x in lines), err
+    assert out.startswith("verdict: VIOLATED")
