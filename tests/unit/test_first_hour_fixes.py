@@ -183,3 +183,21 @@ def test_a_silent_engine_still_gets_a_progress_line_and_the_header_comes_first(
     lines = [x for x in err.splitlines() if x.startswith("check (auto): ")]
     assert len(lines) >= 3 and all(x.endswith(": starting") for x in lines), err
     assert out.startswith("verdict: VIOLATED")
+
+
+def test_the_line_of_an_interrupted_search_counts_in_words(capsys, monkeypatch):
+    """"interrupted ... while synthesizing: candidates 5, ..., best value 3.13" said what only
+    the search's authors read: now the counts in words, and no value."""
+    import types
+    import smtbt.search.synthesis as synthesis
+
+    def interrupted(mission, options, formula, grammar, progress, **_):
+        stats = types.SimpleNamespace(generated=5, verified=2, pruned=1)
+        progress(types.SimpleNamespace(stats=stats, best=types.SimpleNamespace(value=3.13)),
+                 1.0)
+        raise KeyboardInterrupt
+    monkeypatch.setattr(synthesis, "synthesize", interrupted)
+    assert main(["synth", "pickup"]) == 130
+    err = capsys.readouterr().err
+    assert "while synthesizing: 5 candidate trees built, 2 verified, 1 ruled out" in err, err
+    assert "best value" not in err and "3.13" not in err
