@@ -73,6 +73,15 @@ def parse_mission(data: bytes | str, source: str = "<mission>") -> Mission:
     text = text.removeprefix("\ufeff")  # a byte-order mark some editors write
     if len(text) > 1_000_000:
         raise MissionError("mission file is too long", source=source)
+    raw = read_toml(text, source)
+    mission = _Builder(text, source).build(raw)
+    use_mission_nodes(mission.custom_nodes)     # its <NAME> elements are library nodes now
+    return mission
+
+
+def read_toml(text: str, source: str) -> dict[str, Any]:
+    """The table of a TOML text; a syntax error is a :class:`MissionError` at its line and
+    column (a mission's, or a project file's: :mod:`smtbt.commands.project`)."""
     try:
         raw = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
@@ -88,9 +97,7 @@ def parse_mission(data: bytes | str, source: str = "<mission>") -> Mission:
                            line=line, column=column) from None
     except RecursionError:
         raise MissionError("invalid TOML: nested too deeply", source=source) from None
-    mission = _Builder(text, source).build(raw)
-    use_mission_nodes(mission.custom_nodes)     # its <NAME> elements are library nodes now
-    return mission
+    return raw
 
 
 class _Builder:
@@ -531,7 +538,8 @@ def _locate(text: str, key: str | None, section: str | None) -> tuple[int | None
             rest = lines[i][eq + 1:]
             col = eq + 2 + (len(rest) - len(rest.lstrip()))
             return i + 1, col
-    sec_re = re.compile(r"\s*\[\s*" + r"(actions\s*\.\s*)?" + re.escape(key) + r"\s*\]")
+    # ``[key]``, ``[actions.key]``, or a table under it (``[action.OpenDoor]``: a misspelt key)
+    sec_re = re.compile(r"\s*\[\[?\s*" + r"(actions\s*\.\s*)?" + re.escape(key) + r"\s*[\].]")
     for i, ln in enumerate(lines):
         if sec_re.match(ln):
             return i + 1, 1

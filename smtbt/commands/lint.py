@@ -71,8 +71,9 @@ def lint_tree(args: argparse.Namespace) -> tuple[int, list]:
     system = inputs.system()
     status = StatusLine("lint")
     t0 = time.perf_counter()
-    report = lint(system, inputs.tree_source, args.max_states, progress=status,
-                  budget=getattr(args, "budget", None))
+    with status.ticking():
+        report = lint(system, inputs.tree_source, args.max_states, progress=status,
+                      budget=getattr(args, "budget", None))
     seconds = time.perf_counter() - t0
     status.clear()
     if report.limit is not None:
@@ -86,7 +87,7 @@ def lint_tree(args: argparse.Namespace) -> tuple[int, list]:
             print(f.text())
         for note in report.notes:
             print(f"note: {note}")
-        print(f"{len(report.findings)} finding(s); {count(report.states, 'state')} explored"
+        print(f"{count(len(report.findings), 'finding')}; {count(report.states, 'state')} explored"
               f"{'' if report.complete else ' (incomplete)'}")
     cases = lint_cases(report.findings, inputs.tree_source, RULES, report.undecided,
                        SUMMARIES, seconds)

@@ -79,6 +79,16 @@ def run(args: argparse.Namespace) -> int:
     budget = getattr(args, "budget", None)
     inputs = load_inputs(args)
     _check_out(args.out)
+    from ..search.impossible import impossible_goal
+    impossible = impossible_goal(inputs.mission, inputs.formula)
+    if impossible is not None:      # no edit can help: say why, at once
+        if args.json:
+            print(json.dumps({**describe(inputs), "status": "impossible",
+                              "repaired_tree": None, "impossible": impossible.to_json()}))
+        else:
+            print(f"no repair: {impossible.text}; no edit script was searched (make the goal "
+                  f"reachable in the mission, or check another spec)")
+        return 1
     check = Options() if args.max_states is None else Options(max_states=args.max_states)
     left = budget.remaining() if budget is not None else None   # parsing took its part
     options = RepairOptions(max_edits=args.max_edits, engine=args.engine,
@@ -99,7 +109,7 @@ def run(args: argparse.Namespace) -> int:
             lines(lambda: _plain_counts(r))
     try:
         with stop_on_signals(stop), phase(budget, "repairing",
-                                          lambda: _counts(seen[0]) if seen else ""):
+                                          lambda: _plain_counts(seen[0]) if seen else ""):
             out = repair(inputs.mission, inputs.tree, inputs.formula, options,
                          progress=progress, stop=stop,
                          checkpoint=args.checkpoint or args.resume,
@@ -162,12 +172,6 @@ def _write(path: str, inputs, tree, xml_new: str | None) -> None:
         Path(path).write_text(text, encoding="utf-8")
     except OSError as e:
         raise SmtbtError(f"cannot write {path}: {e.strerror}") from None
-
-
-def _counts(r) -> str:
-    c = r.counters
-    return (f"edits {r.level}/{r.options.max_edits}, candidates {c.candidates}, verified "
-            f"{c.verified}")
 
 
 def _plain_counts(r) -> str:

@@ -143,6 +143,10 @@ def run(args: argparse.Namespace) -> int:
         with phase(budget, "reading the spec"):
             text, source = spec_arg(args.spec, mission)
             formula = parse_spec(text, mission, source or "--spec")
+    from ..search.impossible import impossible_goal
+    impossible = impossible_goal(mission, formula)
+    if impossible is not None:      # no search could find one: say why, at once
+        return _say_impossible(args, mission.name, impossible)
     options = options_from(args)
     if budget is not None and budget.deadline is not None:   # reading took its part
         options = dataclasses.replace(options, time_limit=max(budget.remaining(), 0.001))
@@ -162,7 +166,7 @@ def run(args: argparse.Namespace) -> int:
         elif lines is not None:
             lines(lambda: _plain_counts(search))
     with stop_on_signals(stop), phase(budget, "synthesizing",
-                                      lambda: _counts(seen[0]) if seen else ""):
+                                      lambda: _plain_counts(seen[0]) if seen else ""):
         result = synthesize(mission, options, formula, args.grammar,
                             progress=progress,
                             checkpoint=args.checkpoint or args.resume,
@@ -186,6 +190,18 @@ def run(args: argparse.Namespace) -> int:
     return 0 if result.found else 1
 
 
+def _say_impossible(args: argparse.Namespace, name: str, impossible) -> int:
+    """No tree can satisfy the spec (:mod:`smtbt.search.impossible`): exit status 1 (not
+    found), with the reason, and no search."""
+    if args.json:
+        print(json.dumps({"mission": name, "found": False, "reason": "impossible",
+                          "impossible": impossible.to_json()}))
+    else:
+        print(f"# no tree found for {name}: {impossible.text}; nothing was searched (make the "
+              f"goal reachable in the mission, or check another spec)")
+    return 1
+
+
 def _write_report(path: str, mission, formula, result: SynthResult) -> None:
     from ..export.html_report import synth_report, write_report
     from ..compiler import compile_system
@@ -193,14 +209,6 @@ def _write_report(path: str, mission, formula, result: SynthResult) -> None:
     write_report(path, synth_report(mission.name, mission.semantics,
                                     formula if formula is not None else mission.spec, result,
                                     system))
-
-
-def _counts(search: Search) -> str:
-    st = search.stats
-    best = search.best
-    value = f"{best.value:.2f}" if best is not None else "-"
-    return (f"candidates {st.generated}, verified {st.verified}, pruned {st.pruned}, best "
-            f"value {value}")
 
 
 def _plain_counts(search: Search) -> str:
@@ -254,15 +262,16 @@ def _text(name: str, r: SynthResult) -> str:
                          f"end: more --time-limit, or a smaller --max-leaves to search it "
                          "through")
         if r.best is not None:
-            lines.append(f"# best candidate: {to_text(r.best)}")
+            lines.append(_best_line(r.best))
     lines.append(f"# tried {count(st.generated, 'candidate')} (trees, some still with open "
                  f"places); {st.verified} went to the model checker ({count(st.calls, 'check')}, "
                  f"{st.verifier_seconds:.2f} s)")
     lines.append(f"# ruled out: {count(st.pruned_determined, 'complete tree')} that break"
                  f"{'s' if st.pruned_determined == 1 else ''} the spec, "
-                 f"{count(st.pruned_refuted, 'partial tree')} whose counterexample no completion "
-                 f"can avoid, {st.pruned_structure} by their shape alone; {st.cache_hits} seen "
-                 f"before")
+                 f"{count(st.pruned_refuted, 'unfinished tree')} that break"
+                 f"{'s' if st.pruned_refuted == 1 else ''} it however "
+                 f"{'it is' if st.pruned_refuted == 1 else 'they are'} completed, "
+                 f"{st.pruned_structure} by their shape alone; {st.cache_hits} seen before")
     lines.append(f"# looked at trees of at most "
                  f"{_leaves(r.bound.get('level', r.bound.get('max_leaves')))} "
                  f"(--max-leaves {r.bound.get('max_leaves')}), grown in up to "
@@ -277,6 +286,15 @@ def _text(name: str, r: SynthResult) -> str:
                      "winner's" if r.seed is not None else
                      f"# portfolio of {len(r.portfolio)} searches: {won}")
     return "\n".join(lines)
+
+
+def _best_line(best) -> str:
+    """The best candidate, its open places (the grammar's ``<Root>``...) written ``...``."""
+    import re
+    text, holes = re.subn(r"<[A-Za-z_][A-Za-z0-9_]*>", "...", to_text(best))
+    return f"# best candidate: {text}" + (
+        f" (... : {'a part' if holes == 1 else 'parts'} the search had not chosen yet)"
+        if holes else "")
 
 
 def _leaves(n: int | None) -> str:

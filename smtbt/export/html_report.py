@@ -116,7 +116,7 @@ def counterexample_data(system: System, lasso: Lasso, formula: L.Formula) -> dic
         entry: dict[str, Any] = {
             "pos": i + 1, "tick": tick, "event": step.event, "status": status, "node": node,
             "leaf": system.locations[pc].name, "conditions": sorted(step.conditions),
-            "counters": dict(zip(system.var_names, step.counters)),
+            "counters": _board(system, step),
             "ends_tick": step.ends_tick, "loop": i >= len(lasso.prefix),
             "witness": i + 1 in witness, "statuses": {str(n): s for n, s in done.items()},
             "path": sorted(path)}
@@ -130,6 +130,15 @@ def counterexample_data(system: System, lasso: Lasso, formula: L.Formula) -> dic
             "nodes": [s.id for s in shapes],
             "labels": {str(s.id): s.label.replace("\n", " ") for s in shapes},
             "why": reason.to_json() if reason else None}
+
+
+def _board(system: System, step) -> dict[str, str]:
+    """The blackboard after ``step``, by the mission's variable names: the page shows no
+    compiler counter (``RoundRobin[RecoveryActions]@31.idx``, ``GoThrough@4``), which no
+    reader of the tree can act on (issue 20); ``--json`` of check keeps the run itself."""
+    names = system.var_names
+    return {d.name: d.show(step.counters[names.index(d.name)])
+            for d in system.mission.blackboard or ()}
 
 
 def _timeline(lasso: Lasso, data: dict[str, Any]) -> str:
@@ -179,9 +188,14 @@ def _cex_section(k: int, title: str, system: System, lasso: Lasso, formula: L.Fo
         pos = (f"witness positions {', '.join(map(str, reason['positions']))} (framed red "
                f"in the timeline)" if reason["positions"] else
                "no witness position: what should happen never does")
+        # the failing conjunct and part, each only where it is not already the text above
+        # it (a long spec was printed four times: header, spec line, conjunct, part)
+        conj, sub = reason["conjunct"], reason["subformula"]
+        parts = ([f"failing conjunct <code>{_e(conj)}</code>"]
+                 if conj != L.to_text(formula) else []) + \
+            ([f"failing part <code>{_e(sub)}</code>"] if sub != conj else [])
         why_html = (f'<p class="why">why: {_e(reason["text"])}</p>'
-                    f'<p>failing conjunct <code>{_e(reason["conjunct"])}</code>, failing part '
-                    f'<code>{_e(reason["subformula"])}</code>; {_e(pos)}</p>')
+                    f'<p>{", ".join(parts + [_e(pos)])}</p>')
     n, pre = len(lasso), len(lasso.prefix)
     body = f"""
 <section class="cex" data-cex="{k}" id="cex{k}" tabindex="-1">
@@ -207,7 +221,7 @@ def _cex_section(k: int, title: str, system: System, lasso: Lasso, formula: L.Fo
         <tr><th>ticked node</th><td class="d-node"></td></tr>
         <tr><th>status</th><td class="d-status"></td></tr>
         <tr><th>conditions after</th><td><ul class="d-conds"></ul></td></tr>
-        <tr><th>counters after</th><td class="d-counters"></td></tr>
+        <tr><th>blackboard after</th><td class="d-counters"></td></tr>
         <tr><th>spec here</th><td class="d-spec"></td></tr>
       </table>
     </div>
@@ -252,6 +266,12 @@ def _table(rows: list[tuple[str, str]], cls: str = "facts") -> str:
                                              for k, v in rows) + "</table>"
 
 
+# an engine's statistics in words (the keys stay in check --json)
+STAT_WORDS = {"states": "states of the tree", "automaton_states": "states of the spec's automaton",
+              "product_states": "states checked against the spec",
+              "variables": "solver variables", "clauses": "solver clauses"}
+
+
 def _result_rows(r: Result) -> list[tuple[str, str]]:
     rows = [("verdict", _verdict(r.verdict.value)), ("engine", _e(r.engine))]
     if r.method:
@@ -261,7 +281,8 @@ def _result_rows(r: Result) -> list[tuple[str, str]]:
     rows.append(("time", f"{r.seconds * 1000:.1f} ms"))
     stats = {k: v for k, v in r.stats.items() if isinstance(v, (int, float, str))}
     if stats:
-        rows.append(("statistics", _e(", ".join(f"{k} {v}" for k, v in stats.items()))))
+        rows.append(("statistics", _e(", ".join(f"{v} {STAT_WORDS.get(k, k.replace('_', ' '))}"
+                                                for k, v in stats.items()))))
     if r.reason:
         rows.append(("reason", _e(r.reason)))
     return rows
