@@ -50,9 +50,11 @@ class V:
 
 def refusal(system: System) -> str | None:
     """Why the symbolic engine cannot encode the system's scripts, or None."""
-    ctx = z3.Context()
     effects = [(tr.script, "a script") for tr in system.transitions if tr.script is not None]
     effects += [(e, f"the data atom {name}") for name, e in system.derived]
+    if not effects:                  # a Z3 context costs milliseconds: none without scripts
+        return None
+    ctx = z3.Context()
     seen: set = set()
     for effect, where in effects:
         key = (_encoded_steps(effect), effect.vars, effect.enums)
