@@ -78,6 +78,15 @@ class Action:
     outputs: tuple[tuple[str, str], ...] = ()
 
 
+@dataclass(frozen=True, slots=True)
+class ConditionModel:
+    """A condition node's answer chosen by its ports (``[instances.NAME] condition = "C"``):
+    SUCCESS iff every literal of ``holds`` holds (``()``: always SUCCESS)."""
+
+    name: str
+    holds: tuple[Lit, ...]
+
+
 @dataclass(frozen=True)
 class Mission:
     name: str
@@ -122,6 +131,12 @@ class Mission:
     # btcpp: the ``[instances.NAME]`` tables that select their nodes by ports rather than by
     # XML name: (instance, ((port, text as written), ...))
     instance_ports: tuple[tuple[str, tuple[tuple[str, str], ...]], ...] = ()
+    # btcpp: the ``[instances.NAME]`` tables that apply where the node's ports READ these
+    # values when it is ticked (``when = { goal = "kitchen" }``): (instance, ((port, value),
+    # ...)), value a str, int or bool as the TOML writes it
+    instance_when: tuple[tuple[str, tuple[tuple[str, object], ...]], ...] = ()
+    # btcpp: ``[instances.NAME] condition = "C"`` tables: (instance, ConditionModel)
+    condition_instances: tuple[tuple[str, ConditionModel], ...] = ()
     _by_name: dict = field(default_factory=dict, compare=False, hash=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -144,18 +159,47 @@ class Mission:
                         ports: dict[str, str] | None = None) -> Action | None:
         """The model of one node instance: the first ``[instances.NAME]`` table with ``ports``
         whose every port the node writes so (``ports``: the node's port attributes, a
-        ``<SubTree>``'s remapping resolved), else its own by XML name, else its action's."""
+        ``<SubTree>``'s remapping resolved), else its own by XML name, else its action's.
+        Tables with ``when`` are not static models (:meth:`value_models`)."""
+        return self._static(self.instances, name, instance, ports) or self.action(name)
+
+    def condition_model(self, name: str, instance: str | None,
+                        ports: dict[str, str] | None = None) -> ConditionModel | None:
+        """A condition node's model chosen as :meth:`instance_action` chooses an action's;
+        None: the condition answers its own value."""
+        return self._static(self.condition_instances, name, instance, ports)
+
+    def _static(self, tables, name: str, instance: str | None, ports: dict[str, str] | None):
         by_ports = dict(self.instance_ports)
+        when = dict(self.instance_when)
         if ports is not None:
-            for iname, model in self.instances:
+            for iname, model in tables:
                 want = by_ports.get(iname)
-                if want and model.name == name and all(ports.get(k) == v for k, v in want):
+                if want and iname not in when and model.name == name and \
+                        all(ports.get(k) == v for k, v in want):
                     return model
         if instance is not None:
-            for iname, model in self.instances:
-                if iname == instance and model.name == name and iname not in by_ports:
+            for iname, model in tables:
+                if iname == instance and model.name == name and iname not in by_ports \
+                        and iname not in when:
                     return model
-        return self.action(name)
+        return None
+
+    def value_models(self, name: str, ports: dict[str, str]) -> tuple[tuple[str, tuple, object], ...]:
+        """The ``when`` tables of node ``name`` (an action's or a condition's) whose
+        ``ports``, if any, the node writes so, in file order: (instance, ((port, value),
+        ...), Action | ConditionModel). Each applies at a tick where the node's ports read
+        those values; the first that matches wins (docs/blackboard.md, "Models by port
+        value")."""
+        by_ports = dict(self.instance_ports)
+        out = []
+        for iname, when in self.instance_when:
+            model = dict(self.instances).get(iname) or dict(self.condition_instances).get(iname)
+            if model is None or model.name != name:
+                continue
+            if all(ports.get(k) == v for k, v in by_ports.get(iname, ())):
+                out.append((iname, when, model))
+        return tuple(out)
 
     def bound_of(self, action: Action) -> int:
         """How many ticks in a row ``action`` may return RUNNING."""

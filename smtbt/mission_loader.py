@@ -15,7 +15,7 @@ from typing import Any
 from . import logic as L
 from .errors import MissionError, SmtbtError, did_you_mean
 from .mission import (EVENT_SUFFIXES, MAX_RUNNING_BOUND, NAME_RE, RESERVED, ROOT, GOAL_READERS,
-                      Action, Lit, Mission, node_name_problem)
+                      Action, ConditionModel, Lit, Mission, node_name_problem)
 from .nodes.attributes import is_port_name
 from .nodes.custom import read_custom_nodes, use_mission_nodes
 from .resources import folder
@@ -36,7 +36,9 @@ TOP_KEYS = {"name", "description", "conditions", "spec", "running_bound", "volat
 ACTION_KEYS = {"requires", "results", "on_running", "on_failure", "running_bound", "may_fail",
                "outputs"}
 # an [instances.NAME] table's own keys, beside an action's
-INSTANCE_KEYS = {"action", "ports"}
+INSTANCE_KEYS = {"action", "ports", "when"}
+# an [instances.NAME] table of a condition (``condition = "C"``): all its keys
+CONDITION_INSTANCE_KEYS = {"condition", "ports", "when", "holds"}
 
 
 def bundled_names() -> list[str]:
@@ -122,7 +124,7 @@ class _Builder:
         grammar = self.string(raw, "grammar") if "grammar" in raw else None
         if not self.rules.is_btcpp:
             self.check_paper_actions(raw, actions)
-        instances = self.instances(raw, raw_actions, actions, conditions)
+        instances, cond_instances = self.instances(raw, raw_actions, actions, conditions)
         spec_text = self.spec_text(raw["spec"])
         root_events, stop = self.root_keys(raw, conditions + tuple(raw_actions))
         goal = self.goal(raw, conditions, volatile)
@@ -135,7 +137,9 @@ class _Builder:
                           tree_dirs=self.tree_paths(raw, "tree_dirs"),
                           btcpp_version=self.rules.release,
                           custom_nodes=self.custom_nodes(raw, conditions + tuple(raw_actions)),
-                          instance_ports=self.instance_ports(raw))
+                          instance_ports=self.instance_ports(raw),
+                          instance_when=self.instance_when(raw),
+                          condition_instances=cond_instances)
         return self.with_specs(mission, raw["spec"], spec_text)
 
     def custom_nodes(self, raw: dict[str, Any], leaves: tuple[str, ...]) -> tuple:
@@ -226,27 +230,95 @@ class _Builder:
                             "no node instances)", "instances")
 
     def instances(self, raw: dict[str, Any], raw_actions: dict[str, Any],
-                  actions: tuple[Action, ...],
-                  conditions: tuple[str, ...]) -> tuple[tuple[str, Action], ...]:
-        """``[instances.NAME]``: an action's table with keys of its own, per node instance."""
+                  actions: tuple[Action, ...], conditions: tuple[str, ...]
+                  ) -> tuple[tuple[tuple[str, Action], ...], tuple[tuple[str, ConditionModel], ...]]:
+        """``[instances.NAME]``: an action's table with keys of its own, per node instance
+        (or per port text, ``ports``, or per value read, ``when``); or a condition's
+        (``condition = "C"``, ``holds``: its answer)."""
         by_action = {a.name: a for a in actions}
-        instances = []
+        instances, cond = [], []
         raw_inst = raw.get("instances", {})
         if not isinstance(raw_inst, dict):
             raise self.fail("'instances' must be a table of [instances.NAME] sections", "instances")
         for iname, v in raw_inst.items():
             section = f"instances.{iname}"
+            if isinstance(v, dict) and "condition" in v:
+                cond.append((iname, self.condition_instance(iname, v, conditions, section)))
+                continue
             if not isinstance(v, dict) or not isinstance(v.get("action"), str):
-                raise self.fail(f"instance {iname!r} must be a table with action = \"ID\" and "
-                                f"the keys of an action", iname, "instances")
+                raise self.fail(f"instance {iname!r} must be a table with action = \"ID\" (or "
+                                f"condition = \"C\") and the keys of an action", iname,
+                                "instances")
             base = by_action.get(v["action"])
             if base is None:
                 raise self.fail(f"instance {iname!r}: {v['action']!r} is not an action"
                                 f"{did_you_mean(v['action'], list(by_action))}", "action", section)
+            if "when" in v and "running_bound" in v:
+                raise self.fail(f"instance {iname!r}: a 'when' table cannot set running_bound "
+                                f"(the node's RUNNING counter does not depend on a value it "
+                                f"reads)", "running_bound", section)
             merged = {k: x for k, x in raw_actions[base.name].items()}
             merged.update({k: x for k, x in v.items() if k not in INSTANCE_KEYS})
             instances.append((iname, self.action(base.name, merged, conditions, section)))
-        return tuple(instances)
+        return tuple(instances), tuple(cond)
+
+    def condition_instance(self, iname: str, v: dict, conditions: tuple[str, ...],
+                           section: str) -> ConditionModel:
+        """``[instances.NAME] condition = "C"``: where its ``ports`` / ``when`` say, condition
+        node C answers SUCCESS iff every literal of ``holds`` holds."""
+        name = v["condition"]
+        if not isinstance(name, str) or name not in conditions:
+            raise self.fail(f"instance {iname!r}: condition {name!r} is not a condition"
+                            f"{did_you_mean(str(name), conditions)}", "condition", section)
+        for k in v:
+            if k not in CONDITION_INSTANCE_KEYS:
+                raise self.fail(f"instance {iname!r}: unknown key {k!r} for a condition's table "
+                                f"(known: {', '.join(sorted(CONDITION_INSTANCE_KEYS))})", k,
+                                section)
+        if "holds" not in v:
+            raise self.fail(f"instance {iname!r}: a condition's table needs holds = [...], the "
+                            f"literals whose conjunction it answers", "condition", section)
+        items = v["holds"]
+        if not isinstance(items, list) or not all(isinstance(x, str) for x in items):
+            raise self.fail(f"instance {iname!r}: 'holds' must be a list of literals like "
+                            f"\"C\" or \"!C\"", "holds", section)
+        out: dict[str, bool] = {}
+        for item in items:
+            neg = item.strip().startswith("!")
+            c = item.strip()[1:].strip() if neg else item.strip()
+            if c not in conditions or out.get(c) == neg:
+                why = "is not a condition" if c not in conditions else "is both true and false"
+                raise self.fail(f"instance {iname!r}: holds: {c!r} {why}"
+                                f"{did_you_mean(c, conditions)}", "holds", section)
+            out[c] = not neg
+        return ConditionModel(name, tuple(out.items()))
+
+    def instance_when(self, raw: dict[str, Any]) -> tuple[tuple[str, tuple], ...]:
+        """``when = { goal = "kitchen" }`` of an ``[instances.NAME]`` table: the model applies
+        at each tick where the node's port reads that value (a string, an integer or a
+        bool, as BT.CPP's ``getInput`` returns it; the port names a blackboard entry or is a
+        literal), to every node of its action whose ``ports`` (if given) match."""
+        out = []
+        for iname, v in (raw.get("instances") or {}).items():
+            when = v.get("when") if isinstance(v, dict) else None
+            if when is None:
+                continue
+            section = f"instances.{iname}"
+            if not isinstance(when, dict) or not when:
+                raise self.fail(f"instance {iname!r}: 'when' must be a table port = value "
+                                f"(e.g. when = {{ goal = \"kitchen\" }})", "when", section)
+            for port, value in when.items():
+                if not isinstance(value, (str, int, bool)):
+                    raise self.fail(f"instance {iname!r}: when.{port} must be a string, an "
+                                    f"integer or a bool (the value the port reads), not "
+                                    f"{type(value).__name__} {value!r}", "when", section)
+                if not is_port_name(port):
+                    raise self.fail(f"instance {iname!r}: when.{port}: not a port name",
+                                    "when", section)
+            if not self.rules.is_btcpp:
+                raise self.fail(f"instance {iname!r}: 'when' is a btcpp key", "when", section)
+            out.append((iname, tuple(when.items())))
+        return tuple(out)
 
     def instance_ports(self, raw: dict[str, Any]) -> tuple[tuple[str, tuple], ...]:
         """``ports = { goal = "{kitchen}" }`` of an ``[instances.NAME]`` table: the model is
@@ -501,6 +573,8 @@ class _Builder:
             if not is_port_name(port):
                 raise self.fail(f"action {name!r}: outputs.{port}: not a port name",
                                 "outputs", section)
+            if expr == "*":            # any value of the entry's domain
+                continue
             try:
                 parse_script(f"(\n{expr}\n)")
             except SmtbtError as e:

@@ -65,6 +65,7 @@ class Run:
         self.node: Inst | None = None
         self.flow: list[tuple[int, str]] = []     # (instance, status | RESET): Transition.flow
         self.used: list[str] = []                 # blackboard variables the steps name
+        self.leaf_output: dict[int, tuple] = {}   # the event's per-value outputs (library.py)
 
     # -- Ctx: the primitives rules are written in -----------------------------------------
     @property
@@ -124,14 +125,23 @@ class Run:
     def _post(self, inst: Inst, status: str) -> None:
         """The node's post-condition scripts after it returned (TreeNode::executeTick,
         checkPostConditions): ``_onSuccess`` / ``_onFailure``, then ``_post``."""
-        post = inst.params.get("post")
-        if not post or status not in COMPLETED:
+        post = inst.params.get("post") or {}
+        if status not in COMPLETED or not post and inst.id not in self.leaf_output:
             return
-        # an action's output ports (a mission's outputs) are written inside its tick
-        first = ("_output", "_onSuccess") if status == SUCCESS else ("_onFailure",)
-        for key in first + ("_post",):
+        if status == SUCCESS:
+            # an action's output ports (a mission's outputs) are written inside its tick: the
+            # expressions, then each free one, a choice among the values of its domain
+            step, free = self.leaf_output.get(inst.id) or (post.get("_output"),
+                                                            post.get("_free", ()))
+            if step is not None:
+                self._step(step, POST_ERROR)
+            for steps in free:
+                self._step(steps[self.path.fork(len(steps))], POST_ERROR)
+        for key in ("_onSuccess",) if status == SUCCESS else ("_onFailure",):
             if key in post:
                 self._step(post[key], POST_ERROR)
+        if "_post" in post:
+            self._step(post["_post"], POST_ERROR)
 
     def _pre(self, inst: Inst) -> str | None:
         """The node's pre-condition scripts before its tick (TreeNode::executeTick,

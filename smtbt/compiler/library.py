@@ -118,16 +118,36 @@ class Compiler:
 
     # -- the events of a location ---------------------------------------------------------
     def leaf_outcomes(self, inst: Inst) -> list[tuple[str, str, Guard, tuple[Lit, ...],
-                                                      Value | None, bool | None, tuple]]:
-        """(event, status, condition guard, sets, progress value after, was idle, tests)."""
+                                                      Value | None, bool | None, tuple, object]]:
+        """(event, status, condition guard, sets, progress value after, was idle, tests, the
+        outputs the event writes: None, the node's own, else (step, free steps) of a
+        per-value model). A node with ``when`` models (:mod:`.port_values`) has the outcomes
+        of each case's model, under the case's tests."""
         if inst.kind == HOLE:
-            return [(UNKNOWN, RUNNING, Guard(), (), None, False, ())]
+            return [(UNKNOWN, RUNNING, Guard(), (), None, False, (), None)]
+        board = self.instances.blackboard
         if inst.kind == CONDITION:
-            lit = ((inst.tree.name, True),)
-            return [(inst.tree.name + "_s", SUCCESS, Guard(lit), (), None, True, ()),
-                    (inst.tree.name + "_f", FAILURE, Guard(lit, holds=False), (), None, True,
-                     ())]
-        a = inst.action
+            name = inst.tree.name
+            out = []
+            for case in inst.params.get("by_value") or [None]:
+                model = inst.params.get("model") if case is None else case.model
+                tests = () if case is None else \
+                    tuple((board[v], op, k) for v, op, k in case.tests)
+                lit = ((name, True),) if model is None else model.holds
+                out.append((name + "_s", SUCCESS, Guard(lit), (), None, True, tests, None))
+                if lit:
+                    out.append((name + "_f", FAILURE, Guard(lit, holds=False), (), None, True,
+                                tests, None))
+            return out
+        out = []
+        for case, output in inst.params.get("by_value") or [(None, None)]:
+            a = inst.action if case is None else case.model
+            more = () if case is None else tuple((board[v], op, k) for v, op, k in case.tests)
+            for row in self._action_outcomes(inst, a):
+                out.append(row[:6] + (row[6] + more, output))
+        return out
+
+    def _action_outcomes(self, inst: Inst, a) -> list[tuple]:
         var, n = inst.vars["progress"], inst.bound
         done_s = ("=", n + 1) if inst.keeps_status else ("=", 0)
         done_f = ("=", n + 2) if inst.keeps_status else ("=", 0)
@@ -193,9 +213,10 @@ class Compiler:
 
     def paths(self, start: Inst | None, status: str | None, prior: tuple,
               after: Value | None = None, var: int | None = None, was_idle: bool | None = None,
-              count: int = 0, more: tuple = ()):
+              count: int = 0, more: tuple = (), output: tuple | None = None):
         """Every control path after an event: (end, path, run). ``more``: (variable, value)
-        pairs the event itself sets (a goal reader's)."""
+        pairs the event itself sets (a goal reader's); ``output``: the outputs the event
+        writes where a per-value model chose them (None: the node's own)."""
         def go(path: Path):
             for v, op, k in prior:
                 if not path.test(v, op, k):
@@ -210,6 +231,8 @@ class Compiler:
             self.running = run
             if start is not None and was_idle is not None:
                 run.leaf_was_idle[start.id] = was_idle
+            if start is not None and output is not None:
+                run.leaf_output[start.id] = output
             run.count = count
             end = run.run(start, status)
             return end, path, run
@@ -225,12 +248,13 @@ class Compiler:
             writes = bool(self.path_vars) and inst.kind == ACTION and \
                 inst.tree.name in (self.mission.path_writers or ())
             facts = self.instances.ticking_facts(inst)
-            for event, status, guard, sets, after, idle, tests in self.leaf_outcomes(inst):
+            for event, status, guard, sets, after, idle, tests, output in \
+                    self.leaf_outcomes(inst):
                 var = inst.vars.get("progress")
                 more = tuple((v, 1) for v in self.path_vars) if writes and status == SUCCESS \
                     else ()
                 for end, path, run in self.paths(inst, status, facts + tests, after, var, idle,
-                                                 more=more):
+                                                 more=more, output=output):
                     self.emit(src, event, status, guard, sets, path, run, end)
         elif key[0] == "idle":
             for end, path, run in self.paths(None, None, (), count=1):

@@ -158,27 +158,66 @@ def prepare_pre(mission: Mission, t: Leaf | Node, source: str | None,
             for key in PRE if t.attr(key) is not None}
 
 
+FREE = "*"           # outputs = { pose = "*" }: any value of the entry's domain
+MAX_FREE = 256       # values a free output may choose among (one transition each)
+
+
 def output_code(t: Leaf, outputs: tuple[tuple[str, str], ...]) -> str | None:
     """The script an action's output ports amount to when it succeeds (``entry := (expr)`` per
     output port the node writes ``{entry}``; a port with a literal or absent writes nothing:
-    BT.CPP's ``setOutput`` needs an entry), or None."""
+    BT.CPP's ``setOutput`` needs an entry; a free output, ``"*"``, is not a script), or None."""
     out = []
     for port, expr in outputs:
         v = t.attr(port)
-        if v is not None and len(v) >= 3 and v.startswith("{") and v.endswith("}"):
+        if expr != FREE and v is not None and len(v) >= 3 and v.startswith("{") \
+                and v.endswith("}"):
             out.append(f"{v[1:-1]} := ({expr})")
     return "; ".join(out) or None
 
 
+def _literal(d: Declared, i: int) -> str | None:
+    """Value ``i`` of ``d`` as a script literal (None: a string no literal can hold)."""
+    v = d.values[i]
+    if d.type == "bool":
+        return "true" if i else "false"
+    if d.type == "string":
+        return None if "'" in v else f"'{v}'"
+    return str(v)
+
+
 def prepare_outputs(mission: Mission, t: Leaf, outputs: tuple[tuple[str, str], ...],
-                    source: str | None, scope: Scope | None = ROOT) -> tuple | None:
-    """The step of an action's output ports (:func:`output_code`), run after it returned
-    SUCCESS and before its ``_onSuccess`` (the action writes its outputs inside its tick,
-    ``TreeNode::setOutput``, ``include/behaviortree_cpp/tree_node.h``), or None."""
+                    source: str | None, scope: Scope | None = ROOT) -> tuple:
+    """(the step of an action's output ports, :func:`output_code`, or None; the free ones):
+    run after it returned SUCCESS and before its ``_onSuccess`` (the action writes its
+    outputs inside its tick, ``TreeNode::setOutput``, ``include/behaviortree_cpp/tree_node.h``).
+    A free output (``"*"``) is a choice among one step per value of the entry's declared
+    domain (the environment's choice: the action's result is not the tree's to decide)."""
+    where = _where(t, source)
     code = output_code(t, outputs)
-    if code is None:
-        return None
-    return _code(mission, SCRIPT, code, _where(t, source), attribute=True, scope=scope)
+    step = None if code is None else _code(mission, SCRIPT, code, where, attribute=True,
+                                           scope=scope)
+    free = []
+    for port, expr in outputs:
+        v = t.attr(port)
+        if expr != FREE or v is None or not (len(v) >= 3 and v[0] == "{" and v[-1] == "}"):
+            continue
+        name = v[1:-1]
+        key = resolve(scope, name)
+        d = mission.variable(key)
+        if d is None:
+            raise CompileError(f"{t.name} {port}={v!r}: outputs.{port} = \"*\" writes any value "
+                               f"of {key!r}, which the mission's [blackboard] does not declare "
+                               f"(declare its domain, e.g. {key} = {{ type = \"string\", "
+                               f"values = [...] }})", **where)
+        texts = [_literal(d, i) for i in range(len(d.values))]
+        if len(texts) > MAX_FREE or None in texts:
+            why = (f"{len(texts)} values (at most {MAX_FREE}: one transition each)"
+                   if len(texts) > MAX_FREE else "a value with a quote")
+            raise CompileError(f"{t.name} {port}={v!r}: outputs.{port} = \"*\" over {key!r}: "
+                               f"{why}; give an expression instead", **where)
+        free.append(tuple(_code(mission, SCRIPT, f"{name} := {x}", where, attribute=True,
+                                scope=scope) for x in texts))
+    return step, tuple(free)
 
 
 def _undeclared(code: str, name: str, key: str, scope: Scope | None) -> str:

@@ -90,10 +90,14 @@ def uses(system: System, nodes: list[NodeInfo]) -> dict[int, tuple[set[str], set
             action = mission.instance_action(t.name, t.attr("name")) \
                 if isinstance(t, Leaf) and mission.is_action(t.name) else None
             outputs = dict(action.outputs) if action is not None else {}
+            for _, _, model in mission.value_models(t.name, {}) if action is not None else ():
+                outputs.update(dict(model.outputs))  # a per-value model's outputs too
             for port, expr in outputs.items():      # the mission's outputs: written
                 value = t.attr(port) or ""
                 if len(value) >= 3 and value.startswith("{") and value.endswith("}"):
                     writes.add(resolve(scope, value[1:-1]))
+                    if expr == "*":                 # any value: reads nothing
+                        continue
                     r: set[str] = set()
                     _script_uses(parse_script(f"({expr})"), r, set())
                     reads |= {resolve(scope, x) for x in r if x not in names_enum}

@@ -1,0 +1,110 @@
+"""Leaf models chosen by the value a port reads when the node is ticked (issue 18, item 4):
+``[instances.NAME] when = { goal = "kitchen" }`` applies to a ``<MoveTo goal="{target}"/>``
+at each tick where ``target`` holds ``"kitchen"``.
+
+A node's ``when`` tables become its *cases*: one per combination of the values the tables
+name for each variable its ports read, plus "other" (none of them) per variable; each case is
+a conjunction of tests on the variables (``target == kitchen``, or ``target != kitchen`` and
+``target != door``) and the model of the first table it satisfies (else the node's model
+without ``when``). So a leaf costs one control path per named value plus one, whatever the
+size of the variable's domain: the compiler never enumerates it. A port written as a literal
+is decided here (its text against the value), a port the node does not write never matches.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+from ..errors import CompileError
+from ..mission import Mission
+from ..script.domains import Declared
+from ..tree import Leaf, located
+
+MAX_CASES = 256          # cases of one node (the product over its variables' named values)
+
+
+@dataclass(frozen=True)
+class Case:
+    """One case of a node: the tests on the start state (variable name, op, domain index),
+    the model (an :class:`~smtbt.mission.Action`, a :class:`~smtbt.mission.ConditionModel`,
+    or None: a condition's own value) and the table that chose it (None: no ``when``
+    table)."""
+
+    tests: tuple[tuple[str, str, int], ...]
+    model: object
+    table: str | None
+
+
+def _text(value: object) -> str:
+    """The text a literal port must have to read ``value`` (BT.CPP converts the string)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return str(value)
+
+
+def value_index(d: Declared, value: object) -> int | None:
+    """The domain index of a ``when`` value in variable ``d`` (None: not a value of it)."""
+    if d.type == "bool":
+        return int(value) if isinstance(value, bool) else None
+    if d.type == "enum":
+        return d.values.index(value) if isinstance(value, str) and value in d.values else None
+    if isinstance(value, bool):
+        return None
+    return d.index(value)
+
+
+def value_cases(mission: Mission, t: Leaf, ports: dict[str, str], base: object,
+                source: str | None) -> list[Case] | None:
+    """The cases of leaf ``t`` (``ports``: its port attributes, ``{entry}`` resolved through
+    the SubTree scopes; ``base``: its model without ``when``), or None where no ``when`` table
+    names its node. A located error where a table's port reads a variable the blackboard
+    does not declare, or names a value outside the variable's domain."""
+    tables = mission.value_models(t.name, ports)
+    if not tables:
+        return None
+    where = located(t.pos, source)
+    named: dict[str, list[int]] = {}
+    conds: list[tuple[str, object, list[tuple[str, int]] | None]] = []
+    for iname, when, model in tables:
+        need: list[tuple[str, int]] | None = []
+        for port, want in when:
+            text = ports.get(port)
+            if text is None or not (len(text) >= 3 and text[0] == "{" and text[-1] == "}"):
+                if text != _text(want):
+                    need = None         # a literal that reads another value, or no port
+                    break
+                continue
+            var = text[1:-1]
+            d = mission.variable(var)
+            if d is None:
+                raise CompileError(f"{t.name} {port}={text!r}: [instances.{iname}] when.{port} "
+                                   f"reads {var!r}, which the mission's [blackboard] does not "
+                                   f"declare (declare it, e.g. {var} = {{ type = \"string\", "
+                                   f"values = [{_text(want)!r}] }})", **where)
+            k = value_index(d, want)
+            if k is None:
+                raise CompileError(f"{t.name} {port}={text!r}: [instances.{iname}] when.{port} "
+                                   f"= {want!r} is not a value of the {d.type} variable {var!r} "
+                                   f"(its values: {', '.join(d.show(i) for i in range(len(d.values)))})",
+                                   **where)
+            need.append((var, k))
+            if k not in named.setdefault(var, []):
+                named[var].append(k)
+        conds.append((iname, model, need))
+    names = sorted(named)
+    combos = list(itertools.product(*[named[v] + [None] for v in names]))
+    if len(combos) > MAX_CASES:
+        raise CompileError(f"{t.name}: its when tables name {len(combos)} combinations of "
+                           f"values (at most {MAX_CASES})", **where)
+    out = []
+    for combo in combos:
+        value = dict(zip(names, combo))
+        tests: list[tuple[str, str, int]] = []
+        for var, k in value.items():
+            tests += [(var, "==", k)] if k is not None else [(var, "!=", j) for j in named[var]]
+        chosen = next(((iname, model) for iname, model, need in conds
+                       if need is not None and all(value[v] == k for v, k in need)),
+                      (None, base))
+        out.append(Case(tuple(tests), chosen[1], chosen[0]))
+    return out
