@@ -55,10 +55,13 @@ def refuse_scripts(system: System, what: str) -> None:
 def refuse_port_models(system: System, what: str) -> None:
     """A clear refusal where ``what`` reads each leaf's model from the mission by XML name
     (py_trees, the replay test) and the mission chooses some by ports."""
-    if system.mission.instance_ports:
-        names = ", ".join(f"[instances.{i}]" for i, _ in system.mission.instance_ports)
+    m = system.mission
+    tables = [i for i, _ in m.instance_ports + m.instance_when + m.condition_instances]
+    if tables:
+        names = ", ".join(f"[instances.{i}]" for i in dict.fromkeys(tables))
         raise SmtbtError(f"{what} does not choose a leaf's model by its ports yet ({names} "
-                         f"has ports = {{...}}): export btcpp, dot, promela or csp")
+                         f"has ports = {{...}}, when = {{...}} or condition = ...): export "
+                         f"btcpp, dot, promela or csp")
 
 
 def leaf_locations(system: System) -> tuple[Location, ...]:

@@ -254,10 +254,14 @@ class Judge:
         out = []
         system = self.system
         volatile = set(system.volatile)
+        # a condition an [instances] table models answers other literals: not its own
+        modelled = {m.name for _, m in system.mission.condition_instances}
         for n in self.nodes:
             if self.kind.get(n.id) != CONDITION or not self.ticked(n):
                 continue
             c = n.tree.name
+            if c in modelled:
+                continue
             bit = 1 << system.conditions.index(c)
             if c in volatile or self.facts.changed & bit:
                 continue
