@@ -63,10 +63,14 @@ class Inst:
 
 def _ports(t: Leaf, scope: Scope | None) -> dict[str, str]:
     """A leaf's port attributes as BT.CPP reads them: ``{entry}`` the variable it reaches
-    (:mod:`.scopes`, without ``@``), a literal as written."""
+    (:mod:`.scopes`, without ``@``; ``{=}`` and ``=`` are ``{port}``, as
+    ``TreeNode::getRemappedKey``, ``src/tree_node.cpp`` 405-418, reads them), a literal as
+    written."""
     out = {}
     for key, value in t.attrs:
         if is_port_name(key):
+            if value in ("{=}", "="):       # getRemappedKey: the entry named as the port
+                value = "{" + key + "}"
             if len(value) >= 3 and value.startswith("{") and value.endswith("}"):
                 value = "{" + resolve(scope, value[1:-1]) + "}"
             out[key] = value

@@ -14,12 +14,14 @@ is decided here (its text against the value), a port the node does not write nev
 from __future__ import annotations
 
 import itertools
+import re
 from dataclasses import dataclass
 
 from ..errors import CompileError
 from ..mission import Mission
 from ..script.domains import Declared
 from ..tree import Leaf, located
+from .scopes import BOOL_TEXT as _BOOL
 
 MAX_CASES = 256          # cases of one node (the product over its variables' named values)
 
@@ -37,10 +39,21 @@ class Case:
 
 
 def _text(value: object) -> str:
-    """The text a literal port must have to read ``value`` (BT.CPP converts the string)."""
+    """``value`` as a user writes it in an XML attribute (messages)."""
     if isinstance(value, bool):
         return "true" if value else "false"
     return str(value)
+
+
+def reads(text: str, value: object) -> bool:
+    """Does a literal port ``text`` read ``value``? ``getInput`` parses the attribute's text
+    with ``parseString<T>`` (``include/behaviortree_cpp/tree_node.h`` 451-510): a string as
+    it is, an integer in decimal, a bool as ``convertFromString<bool>`` takes it."""
+    if isinstance(value, bool):
+        return _BOOL.get(text) is value
+    if isinstance(value, int):
+        return re.fullmatch(r"[+-]?[0-9]+", text) is not None and int(text) == value
+    return text == value
 
 
 def value_index(d: Declared, value: object) -> int | None:
@@ -71,7 +84,7 @@ def value_cases(mission: Mission, t: Leaf, ports: dict[str, str], base: object,
         for port, want in when:
             text = ports.get(port)
             if text is None or not (len(text) >= 3 and text[0] == "{" and text[-1] == "}"):
-                if text != _text(want):
+                if text is None or not reads(text, want):
                     need = None         # a literal that reads another value, or no port
                     break
                 continue

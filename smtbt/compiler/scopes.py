@@ -35,7 +35,7 @@ from ..script import ast as A
 from ..tree import Node, located
 
 # convertFromString<bool> (src/basic_types.cpp): what _autoremap accepts
-_BOOL = {"true": True, "TRUE": True, "True": True, "1": True,
+BOOL_TEXT = _BOOL = {"true": True, "TRUE": True, "True": True, "1": True,
          "false": False, "FALSE": False, "False": False, "0": False}
 
 

@@ -162,13 +162,20 @@ FREE = "*"           # outputs = { pose = "*" }: any value of the entry's domain
 MAX_FREE = 256       # values a free output may choose among (one transition each)
 
 
+def port_text(t: Leaf, port: str) -> str | None:
+    """A leaf's port attribute, ``{=}`` and ``=`` read as ``{port}`` (``setOutput`` writes the
+    entry named as the port: ``include/behaviortree_cpp/tree_node.h`` 571-600)."""
+    v = t.attr(port)
+    return "{" + port + "}" if v in ("{=}", "=") else v
+
+
 def output_code(t: Leaf, outputs: tuple[tuple[str, str], ...]) -> str | None:
     """The script an action's output ports amount to when it succeeds (``entry := (expr)`` per
     output port the node writes ``{entry}``; a port with a literal or absent writes nothing:
     BT.CPP's ``setOutput`` needs an entry; a free output, ``"*"``, is not a script), or None."""
     out = []
     for port, expr in outputs:
-        v = t.attr(port)
+        v = port_text(t, port)
         if expr != FREE and v is not None and len(v) >= 3 and v.startswith("{") \
                 and v.endswith("}"):
             out.append(f"{v[1:-1]} := ({expr})")
@@ -198,7 +205,7 @@ def prepare_outputs(mission: Mission, t: Leaf, outputs: tuple[tuple[str, str], .
                                            scope=scope)
     free = []
     for port, expr in outputs:
-        v = t.attr(port)
+        v = port_text(t, port)
         if expr != FREE or v is None or not (len(v) >= 3 and v[0] == "{" and v[-1] == "}"):
             continue
         name = v[1:-1]

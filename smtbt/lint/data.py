@@ -94,6 +94,7 @@ def uses(system: System, nodes: list[NodeInfo]) -> dict[int, tuple[set[str], set
                 outputs.update(dict(model.outputs))  # a per-value model's outputs too
             for port, expr in outputs.items():      # the mission's outputs: written
                 value = t.attr(port) or ""
+                value = "{" + port + "}" if value in ("{=}", "=") else value
                 if len(value) >= 3 and value.startswith("{") and value.endswith("}"):
                     writes.add(resolve(scope, value[1:-1]))
                     if expr == "*":                 # any value: reads nothing
