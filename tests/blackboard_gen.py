@@ -336,3 +336,66 @@ def _subtree_tree(rng: random.Random, board) -> Tree:
     if not ids:
         tree = Node("Sequence", (tree, _subtree(rng, board, 0, ids)))
     return tree
+
+
+# -- Action output ports (issue 18, item 4): setOutput of a literal or of any value -----------
+
+WRITER = '''[actions.Put]
+running_bound = 1
+may_fail = true
+'''
+
+
+def _output(rng: random.Random, t: str, table: dict) -> tuple[str, list]:
+    """(the mission's outputs text, the values BT.CPP may write): a literal of the variable's
+    type (1 in 7 outside its domain), or ``"*"``, any value of it."""
+    if rng.random() < 0.35:
+        values = [False, True] if t == "bool" else \
+            list(range(table["min"], table["max"] + 1)) if t == "int" else list(table["values"])
+        return "*", values
+    if t == "bool":
+        v = rng.random() < 0.5
+        return ("true" if v else "false"), [v]
+    if t == "int":
+        v = rng.randint(table["min"], table["max"] + (1 if rng.random() < 0.15 else 0))
+        return str(v), [v]
+    v = rng.choice(table["values"] + (["zz"] if rng.random() < 0.15 else []))
+    return f"'{v}'", [v]
+
+
+def random_output_case(seed: int):
+    """(board, mission, tree, outputs) of one seed: a random tree of mission leaves, Script
+    and ScriptCondition nodes and writers ``<Put name="wI" o="{v}"/>`` (an action whose output
+    port ``o`` writes a random literal or any value, ``[instances.wI] outputs``), some inside
+    a ``<SubTree>`` that remaps the port's entry (``p="{v}"`` over ``o="{p}"``). ``outputs``:
+    instance name -> (the port's XML text, the variable's type, the values it may write). A
+    random stream of its own."""
+    rng = random.Random(f"outputs-{seed}")
+    board = random_board(rng)
+    pool = MISSION_LEAVES + ["Put"] * 3 + ["_S", "_C"]
+    tree = _fill(random_tree(rng, rng.randint(1, 3), pool), rng, board)
+    outputs: dict[str, tuple[str, str, list]] = {}
+    tables: list[str] = []
+    subs: list[str] = []
+
+    def place(t: Tree) -> Tree:
+        if isinstance(t, Node):
+            return Node(t.kind, tuple(place(c) for c in t.children), t.attrs)
+        if t.name != "Put":
+            return t
+        name, typ, table = rng.choice(board)
+        text, values = _output(rng, typ, table)
+        inst = f"w{len(outputs)}"
+        tables.append(f'[instances.{inst}]\naction = "Put"\noutputs = {{ o = "{text}" }}\n')
+        if rng.random() < 0.3:        # inside a SubTree that remaps its entry
+            subs.append(f"O{len(subs)}")
+            outputs[inst] = ("{p}", typ, values)
+            leaf = Leaf("Put", (("name", inst), ("o", "{p}")))
+            return Node("SubTree", (leaf,), (("ID", subs[-1]), ("p", "{" + name + "}")))
+        outputs[inst] = ("{" + name + "}", typ, values)
+        return Leaf("Put", (("name", inst), ("o", "{" + name + "}")))
+    tree = place(tree)
+    if not outputs:
+        tree = place(Node("Sequence", (Leaf("Put"), tree)))
+    text = mission_text(board).replace("[blackboard]", WRITER + "".join(tables) + "[blackboard]")
+    return board, parse_mission(text, "outputs.toml"), tree, outputs

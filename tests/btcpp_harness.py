@@ -72,6 +72,7 @@ class ActionModel:
     on_failure: list[Lit] = field(default_factory=list)   # applied on failure
     running_bound: int = 0    # RUNNING at most this many ticks in a row since its onStart
     may_fail: bool = False    # may fail even when `requires` holds
+    outputs: list["OutputPort"] = field(default_factory=list)   # written on success
 
     @classmethod
     def from_action(cls, action: Any, running_bound: int) -> "ActionModel":
@@ -88,6 +89,33 @@ class ActionModel:
 
     def literals(self) -> Iterable[Lit]:
         return [*self.requires, *self.results, *self.on_running, *self.on_failure]
+
+
+@dataclass
+class OutputPort:
+    """An output port the action writes when it succeeds, as ``TreeNode::setOutput`` does
+    (``include/behaviortree_cpp/tree_node.h`` 571-600, BT.CPP 4.8.2): the port's XML text
+    (``remap``: ``{key}``, or ``{=}`` / ``=`` for the key named as the port) gives the key,
+    then ``config().blackboard->set<T>(key, value)`` on the node's own blackboard (a
+    SubTree's, whose remapping BT.CPP follows). ``kind`` is T (``string``, ``int``, ``bool``,
+    ``double``: behaviortreepy's ``Blackboard.set_<kind>``); ``values``: what it may write,
+    the chooser's pick (``Chooser.value``) when there are several.
+
+    behaviortreepy 0.1.4's ``register_simple_action`` declares no ports, and BT.CPP refuses a
+    port attribute the manifest lacks, so the caller leaves the attribute out of the XML it
+    gives BT.CPP and passes its text here; the write itself is BT.CPP's ``Blackboard::set``."""
+
+    port: str
+    remap: str
+    kind: str
+    values: list
+
+    def key(self) -> str:
+        if self.remap in ("{=}", "="):
+            return self.port
+        if not (self.remap.startswith("{") and self.remap.endswith("}")):
+            raise ValueError(f"setOutput requires a blackboard pointer, not {self.remap!r}")
+        return self.remap[1:-1]
 
 
 Models = Mapping[str, Union[ActionModel, Mapping[str, ActionModel]]]
@@ -123,6 +151,11 @@ class Chooser(Protocol):
         A volatile condition left out keeps its value."""
         ...
 
+    def value(self, instance: str, port: str, values: list) -> Any:
+        """What an output port with several possible values writes (one of ``values``); only
+        asked of a chooser whose models have such ports."""
+        ...
+
 
 class Observer(Protocol):
     """Optional hooks: a chooser that defines them is told every event and tick end."""
@@ -149,6 +182,9 @@ class RandomChooser:
 
     def volatile(self, tick: int, conds: dict[str, bool], volatile: list[str]) -> dict[str, bool]:
         return {c: self.rng.random() < self.p_true for c in volatile}
+
+    def value(self, instance: str, port: str, values: list) -> Any:
+        return self.rng.choice(values)
 
 
 @dataclass
@@ -347,6 +383,7 @@ class _Instance:
     name: str
     model: ActionModel
     k: int = 0
+    node: Any = None          # the BT.CPP node of the latest callback (its blackboard)
 
 
 class _Leaves:
@@ -415,6 +452,11 @@ class _Leaves:
         self._apply({"s": inst.model.results, "r": inst.model.on_running,
                      "f": inst.model.on_failure}[x])
         self._emit(inst, x)
+        if x == "s":        # inside the tick, after the event's snapshot: setOutput
+            for out in inst.model.outputs:
+                value = out.values[0] if len(out.values) == 1 else \
+                    self.chooser.value(inst.name, out.port, list(out.values))
+                getattr(inst.node.config().blackboard, f"set_{out.kind}")(out.key(), value)
         return {"s": bt.NodeStatus.SUCCESS, "r": bt.NodeStatus.RUNNING,
                 "f": bt.NodeStatus.FAILURE}[x]
 
@@ -428,6 +470,7 @@ class _Leaves:
         inst = self.instances.get(uid)
         if inst is None:
             inst = self.instances[uid] = _Instance(aid, node.name(), self._model(aid, node.name()))
+        inst.node = node
         return inst
 
     def _model(self, aid: str, name: str) -> ActionModel:

@@ -16,15 +16,18 @@ BT.CPP's behaviour is read from BT.CPP (the harness imports nothing of smtbt).
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import os
 import random
+import re
 
 import pytest
 
-from blackboard_gen import random_case, random_subtree_case, start_values
+from blackboard_gen import random_case, random_output_case, random_subtree_case, start_values
 from btcpp_gen import MISSION
-from btcpp_harness import RandomChooser, ScriptedChooser, ScriptTick, models_from_mission, run_tree
+from btcpp_harness import (OutputPort, RandomChooser, ScriptedChooser, ScriptTick,
+                           models_from_mission, run_tree)
 from smtbt.errors import CompileError
 from smtbt.explore import stepper
 from smtbt.export.btcpp_xml import to_xml
@@ -162,9 +165,11 @@ def _stopped_outside(system, m, events, ends, values) -> bool:
     return False
 
 
-def check_btcpp_run(seed: int, make=random_case) -> str:
-    """'ok', 'domain' (the system stops where BT.CPP leaves the domain) or 'skip'."""
-    case = _case(seed, make)
+def check_btcpp_run(seed: int, make=random_case, case=None, prepare=None) -> str:
+    """'ok', 'domain' (the system stops where BT.CPP leaves the domain) or 'skip'. ``case``:
+    the compiled case (else ``make``'s, compiled); ``prepare(xml, models)``: what BT.CPP runs
+    instead of the system's XML and the mission's models."""
+    case = case or _case(seed, make)
     if case is None:
         return "skip"
     board, mission, tree, system = case
@@ -172,7 +177,10 @@ def check_btcpp_run(seed: int, make=random_case) -> str:
     start = start_values(rng, board)
     bb = _board(board, start)
     snaps = Snapshots(rng, bb, board)
-    run = run_tree(to_xml(system), models_from_mission(mission), list(mission.conditions),
+    xml, models = to_xml(system), models_from_mission(mission)
+    if prepare is not None:
+        xml, models = prepare(xml, models)
+    run = run_tree(xml, models, list(mission.conditions),
                    {"C1": rng.random() < 0.5, "C2": True}, list(mission.volatile), snaps,
                    TICKS, blackboard=bb, stop_on_error=True)
     events, ends, snapshots = observed(run, snaps, bb, board)
@@ -446,3 +454,54 @@ def test_subtree_system_runs_replay_in_btcpp():
         counts[what] = counts.get(what, 0) + 1
     n = sum(counts.values())
     assert counts.get("ok", 0) > n // 2 and counts.get("error", 0) >= n // 40, counts
+
+
+# -- Action output ports: setOutput of a literal or of any value of the domain ----------------
+
+OUTPUT_COUNT = int(os.environ.get("SMTBT_OUTPUT_LOCKSTEP", "100"))
+_PORT_O = re.compile(r'(<Put\b[^>]*?)\s+o="[^"]*"')
+
+
+def check_output_run(seed: int) -> str:
+    """One ``random_output_case`` run in BT.CPP: each ``Put`` writes its output port as
+    ``setOutput`` does (the harness's ``OutputPort``: ``Blackboard::set<T>`` on the node's own
+    blackboard, through a SubTree's remapping; a free output's value the random chooser's);
+    the run, the root blackboard after every event included, is a run of the system."""
+    board, mission, tree, outputs = random_output_case(seed)
+    case = _compiled_case(seed, board, mission, tree)
+    if case is None:
+        return "skip"
+
+    def prepare(xml: str, models):
+        # behaviortreepy's simple actions declare no ports: the attribute goes to the model
+        per = models["Put"]
+        for inst, (text, kind, values) in outputs.items():
+            per[inst] = dataclasses.replace(per.get(inst, per.get("*")),
+                                            outputs=[OutputPort("o", text, kind, values)])
+        return _PORT_O.sub(r"\1", xml), models
+    return check_btcpp_run(seed, case=case, prepare=prepare)
+
+
+def _compiled_case(seed: int, board, mission, tree):
+    limit = library.MAX_TRANSITIONS
+    library.MAX_TRANSITIONS = 2000
+    try:
+        return board, mission, tree, compile_system(mission, tree)
+    except CompileError:
+        return None
+    finally:
+        library.MAX_TRANSITIONS = limit
+
+
+def test_output_port_runs_are_runs_of_the_system():
+    """Random trees whose ``Put`` actions write output ports (a literal of the variable's
+    type, sometimes outside its domain, or ``"*"``, any value; some inside a SubTree that
+    remaps the entry) run in BT.CPP 4.8.2; every run is a run of the system, the root
+    blackboard (read from BT.CPP at every event) included."""
+    counts: dict[str, int] = {}
+    for seed in range(OUTPUT_COUNT):
+        what = check_output_run(seed)
+        counts[what] = counts.get(what, 0) + 1
+    n = sum(counts.values())
+    assert counts.get("skip", 0) <= n // 8, counts
+    assert counts.get("ok", 0) > n // 2 and counts.get("domain", 0) >= n // 40, counts
