@@ -21,9 +21,9 @@ from ..nodes.base import NodeType
 from ..system import ACTION, CONDITION, HOLE, StateVar
 from ..tree import Hole, Leaf, Node, Tree, located
 from .paper import unknown_leaf
-from .port_values import value_cases
+from .port_values import action_leaf, condition_leaf
 from .scopes import ROOT, Scope, Scopes, resolve
-from .scripts import (ATTRS, KINDS, POST, count_steps, prepare, prepare_outputs, prepare_post,
+from .scripts import (ATTRS, KINDS, POST, count_steps, prepare, prepare_post,
                       prepare_pre, switch_cases)
 
 SWITCHES = {f"Switch{n}": n for n in range(2, 7)}
@@ -322,43 +322,14 @@ class Builder:
         if m.is_condition(t.name):
             inst.kind = CONDITION
             inst.goal = m.goal_reader(t.name)
-            ports = _ports(t, scope)
-            model = m.condition_model(t.name, inst.name, ports)
-            cases = value_cases(m, t, ports, model, self.source)
-            if inst.goal is not None and (model is not None or cases):
-                raise self.fail(f"{t.name} reads the mission's [goal]: its answer cannot also "
-                                f"come from an [instances] table", t)
-            inst.params["model"] = model
-            if cases:
-                inst.params["by_value"] = cases
-            self._modelled(t, model, cases, m.condition_instances)
+            inst.params, keys = condition_leaf(m, t, inst.name, _ports(t, scope), self.source)
+            self.modelled_ports |= keys
         elif m.is_action(t.name):
             inst.kind = ACTION
-            ports = _ports(t, scope)
-            inst.action = m.instance_action(t.name, inst.name, ports)
-            assert inst.action is not None
-            cases = value_cases(m, t, ports, inst.action, self.source)
+            inst.action, inst.params, keys = action_leaf(m, t, inst.name, _ports(t, scope),
+                                                         self.source, scope)
             inst.bound = m.bound_of(inst.action)
-            for case in cases or ():
-                if m.bound_of(case.model) != inst.bound:
-                    raise self.fail(f"{t.name}: [instances.{case.table}] has running_bound "
-                                    f"{m.bound_of(case.model)}, the node's model "
-                                    f"{inst.bound}: a node's RUNNING counter cannot depend on "
-                                    f"a value it reads", t)
-            if m.blackboard is not None:
-                outs = {id(a): prepare_outputs(m, t, a.outputs, self.source, scope)
-                        for a in [inst.action] + [c.model for c in cases or ()] if a.outputs}
-                step, free = outs.get(id(inst.action), (None, ()))
-                if step is not None:
-                    inst.params.setdefault("post", {})["_output"] = step
-                if free:
-                    inst.params.setdefault("post", {})["_free"] = free
-                if cases:
-                    inst.params["by_value"] = [(c, outs.get(id(c.model), (None, ())))
-                                               for c in cases]
-            elif cases:
-                inst.params["by_value"] = [(c, (None, ())) for c in cases]
-            self._modelled(t, inst.action, cases, m.instances)
+            self.modelled_ports |= keys
         elif t.name in LIBRARY and LIBRARY[t.name].category == "leaf":
             inst.type = LIBRARY[t.name]
             modelled = m.blackboard is not None and t.name in KINDS
@@ -381,18 +352,6 @@ class Builder:
             if key not in LABELS and not btcpp_ignores(key) and \
                     f"{t.name}.{key}={value}" not in self.modelled_ports:
                 self.unmodelled.append(f"{t.name}.{key}={value}")
-
-    def _modelled(self, t: Leaf, model, cases, tables) -> None:
-        """The ports that chose a leaf's model (``ports``, ``when``) or that its outputs
-        write: modelled, not "kept, not modelled"."""
-        models = [model] + [c.model for c in cases or ()]
-        keys = {k for a in models if a is not None for k, _ in getattr(a, "outputs", ())}
-        by_ports, when = dict(self.mission.instance_ports), dict(self.mission.instance_when)
-        for iname, table in tables:
-            if any(table is a for a in models):
-                keys |= {k for k, _ in by_ports.get(iname, ())}
-                keys |= {k for k, _ in when.get(iname, ())}
-        self.modelled_ports |= {f"{t.name}.{k}={v}" for k, v in t.attrs if k in keys}
 
     def _declare(self) -> None:
         """Variables, bottom-up (``can_skip`` needs the children's)."""
@@ -445,7 +404,12 @@ class Builder:
                         or scripted and "running" not in inst.vars):
                     # its status (RUNNING or not): a parent's "was idle", a pre-condition's
                     # "only when IDLE", _onHalted's "only when halted while RUNNING"
-                    inst.vars["running"] = self._var(f"{inst.label}.running", 2, status=True)
+                    # (a rule's own member named "running", Precondition's, keeps its
+                    # variable; the status's has a name of its own: engines that name
+                    # variables, Z3, must not make the two one)
+                    own = "running" in inst.vars
+                    inst.vars["running"] = self._var(
+                        f"{inst.label}.{'status' if own else 'running'}", 2, status=True)
                 if inst.type.uses_prev_status and any(
                         self.insts[c].type is not None and self.insts[c].type.category != "leaf"
                         for c in inst.children):

@@ -19,16 +19,17 @@ from __future__ import annotations
 
 from ..errors import CompileError
 from ..limits import Budget, phase
-from ..mission import IDLE, ROOT, UNKNOWN, Lit, Mission
-from ..nodes.base import FAILURE, RUNNING, SUCCESS
+from ..mission import IDLE, ROOT, Lit, Mission
+from ..nodes.base import RUNNING, SUCCESS
 from ..nodes.custom import is_opaque
-from ..system import (ACTION, CONDITION, DOMAIN, ERROR, HALT, HALTED, HOLE, IDLE_TICK, ROOT_DONE,
+from ..system import (ACTION, DOMAIN, ERROR, HALT, HALTED, IDLE_TICK, ROOT_DONE,
                       TEST_OPS, Guard, Location, System, Transition)
 from ..tree import Hole, Node, Tree
 from .flow import End, Run
 from .instances import Builder, Inst, where
 from .paths import Infeasible, Path, TooManyPaths, Value, all_paths, chain_tests, simplify
 from .inference import with_inferred
+from .leaves import leaf_outcomes
 from .scripts import effect, halt_tail
 from .starts import initial_states
 
@@ -117,60 +118,10 @@ class Compiler:
         return n
 
     # -- the events of a location ---------------------------------------------------------
-    def leaf_outcomes(self, inst: Inst) -> list[tuple[str, str, Guard, tuple[Lit, ...],
-                                                      Value | None, bool | None, tuple, object]]:
-        """(event, status, condition guard, sets, progress value after, was idle, tests, the
-        outputs the event writes: None, the node's own, else (step, free steps) of a
-        per-value model). A node with ``when`` models (:mod:`.port_values`) has the outcomes
-        of each case's model, under the case's tests."""
-        if inst.kind == HOLE:
-            return [(UNKNOWN, RUNNING, Guard(), (), None, False, (), None)]
-        board = self.instances.blackboard
-        if inst.kind == CONDITION:
-            name = inst.tree.name
-            out = []
-            for case in inst.params.get("by_value") or [None]:
-                model = inst.params.get("model") if case is None else case.model
-                tests = () if case is None else \
-                    tuple((board[v], op, k) for v, op, k in case.tests)
-                lit = ((name, True),) if model is None else model.holds
-                out.append((name + "_s", SUCCESS, Guard(lit), (), None, True, tests, None))
-                if lit:
-                    out.append((name + "_f", FAILURE, Guard(lit, holds=False), (), None, True,
-                                tests, None))
-            return out
-        out = []
-        for case, output in inst.params.get("by_value") or [(None, None)]:
-            a = inst.action if case is None else case.model
-            more = () if case is None else tuple((board[v], op, k) for v, op, k in case.tests)
-            for row in self._action_outcomes(inst, a):
-                out.append(row[:6] + (row[6] + more, output))
-        return out
-
-    def _action_outcomes(self, inst: Inst, a) -> list[tuple]:
-        var, n = inst.vars["progress"], inst.bound
-        done_s = ("=", n + 1) if inst.keeps_status else ("=", 0)
-        done_f = ("=", n + 2) if inst.keeps_status else ("=", 0)
+    def leaf_outcomes(self, inst: Inst) -> list[tuple]:
+        """The events of leaf ``inst`` (:func:`.leaves.leaf_outcomes`)."""
         parent = self.insts[inst.parent] if inst.parent is not None else None
-        split = bool(parent and parent.type.uses_prev_status)
-        out = []
-        starts = [(True, ((var, "==", 0),)), (False, ((var, ">=", 1), (var, "<=", n)))] \
-            if split and n > 0 else [(None, ((var, "<=", n),) if inst.keeps_status else ())]
-        name = inst.tree.name
-        for idle, tests in starts:
-            if split and n == 0:
-                idle = True
-            if a.requires:
-                out.append((name + "_f", FAILURE, Guard(a.requires, holds=False), a.on_failure,
-                            done_f, idle, tests))
-            if n > 0:
-                out.append((name + "_r", RUNNING, Guard(a.requires), a.on_running, ("+", 1),
-                            idle, tests + ((var, "<", n),)))
-            out.append((name + "_s", SUCCESS, Guard(a.requires), a.results, done_s, idle, tests))
-            if a.may_fail:
-                out.append((name + "_f", FAILURE, Guard(a.requires), a.on_failure, done_f,
-                            idle, tests))
-        return out
+        return leaf_outcomes(inst, parent, self.instances.blackboard)
 
     def build(self) -> list[tuple[int, tuple[int, ...]]]:
         """Every location and transition reachable from the start; returns the initial

@@ -18,10 +18,12 @@ import re
 from dataclasses import dataclass
 
 from ..errors import CompileError
-from ..mission import Mission
+from ..mission import Action, Mission
 from ..script.domains import Declared
 from ..tree import Leaf, located
 from .scopes import BOOL_TEXT as _BOOL
+from .scopes import ROOT, Scope
+from .scripts import prepare_outputs
 
 MAX_CASES = 256          # cases of one node (the product over its variables' named values)
 
@@ -121,3 +123,64 @@ def value_cases(mission: Mission, t: Leaf, ports: dict[str, str], base: object,
                       (None, base))
         out.append(Case(tuple(tests), chosen[1], chosen[0]))
     return out
+
+
+def condition_leaf(mission: Mission, t: Leaf, instance: str | None, ports: dict[str, str],
+                   source: str | None) -> tuple[dict, set[str]]:
+    """A condition node's parameters (``model``: its :class:`~smtbt.mission.ConditionModel`
+    by ports or XML name, None for its own value; ``by_value``: its cases) and the port
+    attributes that chose them (modelled, not "kept")."""
+    model = mission.condition_model(t.name, instance, ports)
+    cases = value_cases(mission, t, ports, model, source)
+    if mission.goal_reader(t.name) is not None and (model is not None or cases):
+        raise CompileError(f"{t.name} reads the mission's [goal]: its answer cannot also come "
+                           f"from an [instances] table", **located(t.pos, source))
+    params: dict = {"model": model}
+    if cases:
+        params["by_value"] = cases
+    return params, _modelled(mission, t, model, cases, mission.condition_instances)
+
+
+def action_leaf(mission: Mission, t: Leaf, instance: str | None, ports: dict[str, str],
+                source: str | None, scope: Scope | None = ROOT) -> tuple[Action, dict, set[str]]:
+    """An action node's model (by ports or XML name), its parameters (``post``: the output
+    steps of that model, ``_output`` and ``_free``; ``by_value``: (case, (output step, free
+    steps)) per case) and the port attributes that chose or that the outputs write. A case
+    whose running bound differs from the node's is a located error."""
+    action = mission.instance_action(t.name, instance, ports)
+    assert action is not None
+    cases = value_cases(mission, t, ports, action, source)
+    bound = mission.bound_of(action)
+    for case in cases or ():
+        if mission.bound_of(case.model) != bound:
+            raise CompileError(f"{t.name}: [instances.{case.table}] has running_bound "
+                               f"{mission.bound_of(case.model)}, the node's model {bound}: a "
+                               f"node's RUNNING counter cannot depend on a value it reads",
+                               **located(t.pos, source))
+    params: dict = {}
+    outs: dict = {}
+    if mission.blackboard is not None:
+        outs = {id(a): prepare_outputs(mission, t, a.outputs, source, scope)
+                for a in [action] + [c.model for c in cases or ()] if a.outputs}
+        step, free = outs.get(id(action), (None, ()))
+        if step is not None:
+            params.setdefault("post", {})["_output"] = step
+        if free:
+            params.setdefault("post", {})["_free"] = free
+    if cases:
+        params["by_value"] = [(c, outs.get(id(c.model), (None, ()))) for c in cases]
+    return action, params, _modelled(mission, t, action, cases, mission.instances)
+
+
+def _modelled(mission: Mission, t: Leaf, model, cases, tables) -> set[str]:
+    """The ports that chose a leaf's model (``ports``, ``when``) or that its outputs write,
+    as the compiler's "kept, not modelled" list names them."""
+    models = [model] + [c.model for c in cases or ()]
+    keys = {k for a in models if a is not None for k, _ in getattr(a, "outputs", ())} \
+        if mission.blackboard is not None else set()     # without one: kept, not modelled
+    by_ports, when = dict(mission.instance_ports), dict(mission.instance_when)
+    for iname, table in tables:
+        if any(table is a for a in models):
+            keys |= {k for k, _ in by_ports.get(iname, ())}
+            keys |= {k for k, _ in when.get(iname, ())}
+    return {f"{t.name}.{k}={v}" for k, v in t.attrs if k in keys}

@@ -467,10 +467,17 @@ def check_output_run(seed: int) -> str:
     ``setOutput`` does (the harness's ``OutputPort``: ``Blackboard::set<T>`` on the node's own
     blackboard, through a SubTree's remapping; a free output's value the random chooser's);
     the run, the root blackboard after every event included, is a run of the system."""
-    board, mission, tree, outputs = random_output_case(seed)
-    case = _compiled_case(seed, board, mission, tree)
+    case, prepare = _output_case(seed)
     if case is None:
         return "skip"
+    return check_btcpp_run(seed, case=case, prepare=prepare)
+
+
+@functools.lru_cache(maxsize=None)
+def _output_case(seed: int):
+    """(the compiled case or None, what BT.CPP runs: ``prepare(xml, models)``)."""
+    board, mission, tree, outputs = random_output_case(seed)
+    case = _compiled_case(seed, board, mission, tree)
 
     def prepare(xml: str, models):
         # behaviortreepy's simple actions declare no ports: the attribute goes to the model
@@ -479,7 +486,7 @@ def check_output_run(seed: int) -> str:
             per[inst] = dataclasses.replace(per.get(inst, per.get("*")),
                                             outputs=[OutputPort("o", text, kind, values)])
         return _PORT_O.sub(r"\1", xml), models
-    return check_btcpp_run(seed, case=case, prepare=prepare)
+    return case, prepare
 
 
 def _compiled_case(seed: int, board, mission, tree):
@@ -505,3 +512,35 @@ def test_output_port_runs_are_runs_of_the_system():
     n = sum(counts.values())
     assert counts.get("skip", 0) <= n // 8, counts
     assert counts.get("ok", 0) > n // 2 and counts.get("domain", 0) >= n // 40, counts
+
+
+def test_output_port_runs_are_runs_of_the_symbolic_encoding():
+    """The output cases the symbolic engine encodes (no string variable): each BT.CPP run is
+    a path of the Z3 encoding, values included; one value changed at the end is not."""
+    from smtbt.verify.symbolic.scripts import refusal
+    checked = 0
+    for seed in range(0, OUTPUT_COUNT, 2):
+        if checked == OUTPUT_COUNT // 10:     # Z3 over 8 ticks: ~0.3 s a case
+            break
+        case, prepare = _output_case(seed)
+        if case is None or refusal(case[3]) is not None:
+            continue
+        board, mission, tree, system = case
+        rng = random.Random(seed)
+        bb = _board(board, start_values(rng, board))
+        snaps = Snapshots(rng, bb, board)
+        xml, models = prepare(to_xml(system), models_from_mission(mission))
+        run = run_tree(xml, models, list(mission.conditions), {"C1": rng.random() < 0.5,
+                       "C2": True}, list(mission.volatile), snaps, TICKS, blackboard=bb,
+                       stop_on_error=True)
+        events, ends, snapshots = observed(run, snaps, bb, board)
+        values = [_indices(system, board, snap) for snap in snapshots]
+        if any(v is None for v in values):
+            continue                          # left the domain: the explicit test's case
+        assert symbolic_admits(system, events, ends, values), (seed, to_text(tree), events)
+        k, v = next(iter(values[-1].items()))
+        bad = values[:-1] + [{**values[-1], k: (v + 1) % system.variables[k].size}]
+        if match_run(system, events, ends, bad).mismatch is not None:
+            assert not symbolic_admits(system, events, ends, bad), (seed, to_text(tree))
+        checked += 1
+    assert checked >= OUTPUT_COUNT // 10, checked

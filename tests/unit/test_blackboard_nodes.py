@@ -181,3 +181,17 @@ def test_pre_and_post_attributes_need_a_blackboard_and_parse():
         compile_system(mission, parse_tree('(Act _skipIf="n ==")'))
     with pytest.raises(CompileError, match="ticks again before resetting"):
         compile_system(mission, parse_tree('(IfThenElse (Act _successIf="n == 1") Alarm)'))
+
+
+def test_a_precondition_under_a_memory_sequence_has_two_variables_with_two_names():
+    """Precondition keeps its own member ``running`` (BT.CPP's ``_children_running``), and
+    under a parent that reads its previous status it gets a status variable too: they used to
+    share a name, which Z3 made one variable, so the symbolic engine answered HOLDS for
+    ``G !Act_s`` where the explicit engine (and BT.CPP: GoDoor succeeds, the SequenceWithMemory
+    yields, the next tick reaches Act) finds a run."""
+    ints = BOARD.replace('target = { type = "string", values = ["kitchen", "door"] }\n', "")
+    tree = '(SequenceWithMemory GoDoor (Precondition if="true" else=SKIPPED Act))'
+    _, system = _system(tree, ints)
+    names = [v.name for v in system.variables]
+    assert len(names) == len(set(names)), names
+    assert set(_holds(tree, "G !Act_s", ints).values()) == {Verdict.VIOLATED}
