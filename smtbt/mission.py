@@ -185,7 +185,8 @@ class Mission:
                     return model
         return None
 
-    def value_models(self, name: str, ports: dict[str, str]) -> tuple[tuple[str, tuple, object], ...]:
+    def value_models(self, name: str,
+                     ports: dict[str, str]) -> tuple[tuple[str, tuple, object], ...]:
         """The ``when`` tables of node ``name`` (an action's or a condition's) whose
         ``ports``, if any, the node writes so, in file order: (instance, ((port, value),
         ...), Action | ConditionModel). Each applies at a tick where the node's ports read

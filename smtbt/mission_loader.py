@@ -231,7 +231,8 @@ class _Builder:
 
     def instances(self, raw: dict[str, Any], raw_actions: dict[str, Any],
                   actions: tuple[Action, ...], conditions: tuple[str, ...]
-                  ) -> tuple[tuple[tuple[str, Action], ...], tuple[tuple[str, ConditionModel], ...]]:
+                  ) -> tuple[tuple[tuple[str, Action], ...],
+                             tuple[tuple[str, ConditionModel], ...]]:
         """``[instances.NAME]``: an action's table with keys of its own, per node instance
         (or per port text, ``ports``, or per value read, ``when``); or a condition's
         (``condition = "C"``, ``holds``: its answer)."""

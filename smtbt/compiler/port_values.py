@@ -99,10 +99,10 @@ def value_cases(mission: Mission, t: Leaf, ports: dict[str, str], base: object,
                                    f"values = [{_text(want)!r}] }})", **where)
             k = value_index(d, want)
             if k is None:
+                shown = ", ".join(d.show(i) for i in range(len(d.values)))
                 raise CompileError(f"{t.name} {port}={text!r}: [instances.{iname}] when.{port} "
                                    f"= {want!r} is not a value of the {d.type} variable {var!r} "
-                                   f"(its values: {', '.join(d.show(i) for i in range(len(d.values)))})",
-                                   **where)
+                                   f"(its values: {shown})", **where)
             need.append((var, k))
             if k not in named.setdefault(var, []):
                 named[var].append(k)
