@@ -308,16 +308,22 @@ def _script(system, states):
 class SnapshotsScripted(ScriptedChooser):
     """A scripted chooser that also reads the blackboard at every leaf event."""
 
-    def __init__(self, ticks, bb, board):
+    def __init__(self, ticks, bb, board, written=()):
         super().__init__(ticks)
         self.bb, self.board, self.seen = bb, board, []
+        self.written = list(written)      # the system run's free outputs, in order
+
+    def value(self, instance, port, values):
+        return self.written.pop(0) if self.written else values[0]
 
     def on_event(self, tick, instance, event):
         self.seen.append(_read(self.bb, self.board))
         super().on_event(tick, instance, event)
 
 
-def _replay(system, board, states) -> str:
+def _replay(system, board, states, prepare=None, values_written=()) -> str:
+    """Replay a system run in BT.CPP (``prepare``: as :func:`check_btcpp_run`'s;
+    ``values_written``: what the free output ports write, in order)."""
     ticks, last, volatile, stopped, seen, last_seen = _script(system, states)
     if stopped == DOMAIN:
         return "domain"         # BT.CPP goes on where the declaration is left: not replayed
@@ -336,10 +342,12 @@ def _replay(system, board, states) -> str:
         values[name] = bool(v) if t == "bool" else v
     bb = _board(board, values)
     init = {c: bool(start[1] >> i & 1) for i, c in enumerate(system.conditions)}
-    chooser = SnapshotsScripted(ticks, bb, board)
-    run = run_tree(to_xml(system), models_from_mission(system.mission),
-                   list(system.conditions), init, list(system.volatile), chooser, len(ticks),
-                   blackboard=bb, stop_on_error=True)
+    chooser = SnapshotsScripted(ticks, bb, board, values_written)
+    xml, models = to_xml(system), models_from_mission(system.mission)
+    if prepare is not None:
+        xml, models = prepare(xml, models)
+    run = run_tree(xml, models, list(system.conditions), init, list(system.volatile), chooser,
+                   len(ticks), blackboard=bb, stop_on_error=True)
     text = to_text(system.tree)
     if stopped:
         assert run.error is not None and [t.events for t in run.ticks] == \
@@ -544,3 +552,37 @@ def test_output_port_runs_are_runs_of_the_symbolic_encoding():
             assert not symbolic_admits(system, events, ends, bad), (seed, to_text(tree))
         checked += 1
     assert checked >= OUTPUT_COUNT // 10, checked
+
+
+def _free_writes(system, states, outputs) -> list:
+    """The values the system run's free outputs write, in order: the first step of each
+    ``Put_s`` transition of a writer with ``"*"`` is ``entry := literal``."""
+    st = stepper(system)
+    out = []
+    for before, after in zip(states, states[1:]):
+        loc = system.locations[before[0]]
+        spec = outputs.get(loc.instance or "")
+        if system.events[after[3]] != "Put_s" or spec is None or len(spec[2]) < 2:
+            continue
+        tr = next(tr for tr, succ in st.successors(before) if succ == after)
+        literal = tr.script.steps[0][1].text.partition(":=")[2].strip()
+        out.append(literal.strip("'") if literal.startswith("'") else
+                   literal == "true" if literal in ("true", "false") else int(literal))
+    return out
+
+
+def test_output_port_system_runs_replay_in_btcpp():
+    """Random runs of the output cases' systems replay in BT.CPP, each free output writing
+    the value the run chose: the same events, the same values at every event."""
+    counts: dict[str, int] = {}
+    for seed in range(0, OUTPUT_COUNT, 2):
+        case, prepare = _output_case(seed)
+        if case is None:
+            continue
+        board, _, _, system = case
+        states = random_states(system, 30, random.Random(seed))
+        outputs = random_output_case(seed)[3]
+        what = _replay(system, board, states, prepare, _free_writes(system, states, outputs))
+        counts[what] = counts.get(what, 0) + 1
+    n = sum(counts.values())
+    assert counts.get("ok", 0) > n // 2, counts
