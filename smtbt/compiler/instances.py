@@ -23,8 +23,9 @@ from ..tree import Hole, Leaf, Node, Tree, located
 from .entries import UPDATED_NODES, loop_steps, updated_step
 from .paper import unknown_leaf
 from .inference import set_blackboard
+from .port_values import action_leaf, condition_leaf
 from .scopes import ROOT, Scope, Scopes, resolve
-from .scripts import (ATTRS, KINDS, POST, count_steps, prepare, prepare_outputs, prepare_post,
+from .scripts import (ATTRS, KINDS, POST, count_steps, prepare, prepare_post,
                       prepare_pre, switch_cases)
 
 SWITCHES = {f"Switch{n}": n for n in range(2, 7)}
@@ -65,10 +66,14 @@ class Inst:
 
 def _ports(t: Leaf, scope: Scope | None) -> dict[str, str]:
     """A leaf's port attributes as BT.CPP reads them: ``{entry}`` the variable it reaches
-    (:mod:`.scopes`, without ``@``), a literal as written."""
+    (:mod:`.scopes`, without ``@``; ``{=}`` and ``=`` are ``{port}``, as
+    ``TreeNode::getRemappedKey``, ``src/tree_node.cpp`` 405-418, reads them), a literal as
+    written."""
     out = {}
     for key, value in t.attrs:
         if is_port_name(key):
+            if value in ("{=}", "="):       # getRemappedKey: the entry named as the port
+                value = "{" + key + "}"
             if len(value) >= 3 and value.startswith("{") and value.endswith("}"):
                 value = "{" + resolve(scope, value[1:-1]) + "}"
             out[key] = value
@@ -349,24 +354,14 @@ class Builder:
         if m.is_condition(t.name):
             inst.kind = CONDITION
             inst.goal = m.goal_reader(t.name)
+            inst.params, keys = condition_leaf(m, t, inst.name, _ports(t, scope), self.source)
+            self.modelled_ports |= keys
         elif m.is_action(t.name):
             inst.kind = ACTION
-            ports = _ports(t, scope)
-            inst.action = m.instance_action(t.name, inst.name, ports)
-            assert inst.action is not None
-            if m.blackboard is not None and inst.action.outputs:
-                step = prepare_outputs(m, t, inst.action.outputs, self.source, scope)
-                if step is not None:
-                    inst.params.setdefault("post", {})["_output"] = step
-                    self.modelled_ports |= {f"{t.name}.{k}={v}" for k, v in t.attrs
-                                            if k in dict(inst.action.outputs)}
-            models = dict(m.instances)
-            for iname, want in m.instance_ports:
-                if models.get(iname) is inst.action:     # the ports that chose its model
-                    self.modelled_ports |= {f"{t.name}.{k}={v}" for k, v in t.attrs
-                                            if k in dict(want)}
-                    break
+            inst.action, inst.params, keys = action_leaf(m, t, inst.name, _ports(t, scope),
+                                                         self.source, scope)
             inst.bound = m.bound_of(inst.action)
+            self.modelled_ports |= keys
         elif t.name in LIBRARY and LIBRARY[t.name].category == "leaf":
             inst.type = LIBRARY[t.name]
             modelled = m.blackboard is not None and t.name in KINDS
@@ -423,6 +418,13 @@ class Builder:
                 # (running_bound 0: a SyncActionNode) runs again
                 inst.keeps_status = inst.bound > 0 and bool(ptype and ptype.keeps_child_status(
                     len(parent.children), inst.index))
+                if inst.keeps_status and any(
+                        out != (inst.params.get("post", {}).get("_output"),
+                                inst.params.get("post", {}).get("_free", ()))
+                        for _, out in inst.params.get("by_value", ())):
+                    raise self.fail(f"{inst.tree.name}: outputs that depend on a value it reads, "
+                                    f"on an asynchronous action its parent ticks again when "
+                                    f"done, are not modelled yet", inst.tree)
                 extra = 2 if inst.keeps_status else 0
                 inst.vars["progress"] = self._var(f"{inst.label}", inst.bound + 1 + extra)
             elif inst.goal is not None:
@@ -441,7 +443,12 @@ class Builder:
                         or scripted and "running" not in inst.vars):
                     # its status (RUNNING or not): a parent's "was idle", a pre-condition's
                     # "only when IDLE", _onHalted's "only when halted while RUNNING"
-                    inst.vars["running"] = self._var(f"{inst.label}.running", 2, status=True)
+                    # (a rule's own member named "running", Precondition's, keeps its
+                    # variable; the status's has a name of its own: engines that name
+                    # variables, Z3, must not make the two one)
+                    own = "running" in inst.vars
+                    inst.vars["running"] = self._var(
+                        f"{inst.label}.{'status' if own else 'running'}", 2, status=True)
                 if inst.type.uses_prev_status and any(
                         self.insts[c].type is not None and self.insts[c].type.category != "leaf"
                         for c in inst.children):

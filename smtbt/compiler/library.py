@@ -19,16 +19,17 @@ from __future__ import annotations
 
 from ..errors import CompileError
 from ..limits import Budget, phase
-from ..mission import IDLE, ROOT, UNKNOWN, Lit, Mission
-from ..nodes.base import FAILURE, RUNNING, SUCCESS
+from ..mission import IDLE, ROOT, Lit, Mission
+from ..nodes.base import RUNNING, SUCCESS
 from ..nodes.custom import is_opaque
-from ..system import (ACTION, CONDITION, DOMAIN, ERROR, HALT, HALTED, HOLE, IDLE_TICK, ROOT_DONE,
+from ..system import (ACTION, DOMAIN, ERROR, HALT, HALTED, IDLE_TICK, ROOT_DONE,
                       TEST_OPS, Guard, Location, System, Transition)
 from ..tree import Hole, Node, Tree
 from .flow import End, Run
 from .instances import Builder, Inst, where
 from .paths import Infeasible, Path, TooManyPaths, Value, all_paths, chain_tests, simplify
 from .inference import with_inferred
+from .leaves import leaf_outcomes
 from .scripts import effect, halt_tail
 from .starts import initial_states
 
@@ -117,40 +118,10 @@ class Compiler:
         return n
 
     # -- the events of a location ---------------------------------------------------------
-    def leaf_outcomes(self, inst: Inst) -> list[tuple[str, str, Guard, tuple[Lit, ...],
-                                                      Value | None, bool | None, tuple]]:
-        """(event, status, condition guard, sets, progress value after, was idle, tests)."""
-        if inst.kind == HOLE:
-            return [(UNKNOWN, RUNNING, Guard(), (), None, False, ())]
-        if inst.kind == CONDITION:
-            lit = ((inst.tree.name, True),)
-            return [(inst.tree.name + "_s", SUCCESS, Guard(lit), (), None, True, ()),
-                    (inst.tree.name + "_f", FAILURE, Guard(lit, holds=False), (), None, True,
-                     ())]
-        a = inst.action
-        var, n = inst.vars["progress"], inst.bound
-        done_s = ("=", n + 1) if inst.keeps_status else ("=", 0)
-        done_f = ("=", n + 2) if inst.keeps_status else ("=", 0)
+    def leaf_outcomes(self, inst: Inst) -> list[tuple]:
+        """The events of leaf ``inst`` (:func:`.leaves.leaf_outcomes`)."""
         parent = self.insts[inst.parent] if inst.parent is not None else None
-        split = bool(parent and parent.type.uses_prev_status)
-        out = []
-        starts = [(True, ((var, "==", 0),)), (False, ((var, ">=", 1), (var, "<=", n)))] \
-            if split and n > 0 else [(None, ((var, "<=", n),) if inst.keeps_status else ())]
-        name = inst.tree.name
-        for idle, tests in starts:
-            if split and n == 0:
-                idle = True
-            if a.requires:
-                out.append((name + "_f", FAILURE, Guard(a.requires, holds=False), a.on_failure,
-                            done_f, idle, tests))
-            if n > 0:
-                out.append((name + "_r", RUNNING, Guard(a.requires), a.on_running, ("+", 1),
-                            idle, tests + ((var, "<", n),)))
-            out.append((name + "_s", SUCCESS, Guard(a.requires), a.results, done_s, idle, tests))
-            if a.may_fail:
-                out.append((name + "_f", FAILURE, Guard(a.requires), a.on_failure, done_f,
-                            idle, tests))
-        return out
+        return leaf_outcomes(inst, parent, self.instances.blackboard)
 
     def build(self) -> list[tuple[int, tuple[int, ...]]]:
         """Every location and transition reachable from the start; returns the initial
@@ -193,9 +164,10 @@ class Compiler:
 
     def paths(self, start: Inst | None, status: str | None, prior: tuple,
               after: Value | None = None, var: int | None = None, was_idle: bool | None = None,
-              count: int = 0, more: tuple = ()):
+              count: int = 0, more: tuple = (), output: tuple | None = None):
         """Every control path after an event: (end, path, run). ``more``: (variable, value)
-        pairs the event itself sets (a goal reader's)."""
+        pairs the event itself sets (a goal reader's); ``output``: the outputs the event
+        writes where a per-value model chose them (None: the node's own)."""
         def go(path: Path):
             for v, op, k in prior:
                 if not path.test(v, op, k):
@@ -210,6 +182,8 @@ class Compiler:
             self.running = run
             if start is not None and was_idle is not None:
                 run.leaf_was_idle[start.id] = was_idle
+            if start is not None and output is not None:
+                run.leaf_output[start.id] = output
             run.count = count
             end = run.run(start, status)
             return end, path, run
@@ -225,12 +199,13 @@ class Compiler:
             writes = bool(self.path_vars) and inst.kind == ACTION and \
                 inst.tree.name in (self.mission.path_writers or ())
             facts = self.instances.ticking_facts(inst)
-            for event, status, guard, sets, after, idle, tests in self.leaf_outcomes(inst):
+            for event, status, guard, sets, after, idle, tests, output in \
+                    self.leaf_outcomes(inst):
                 var = inst.vars.get("progress")
                 more = tuple((v, 1) for v in self.path_vars) if writes and status == SUCCESS \
                     else ()
                 for end, path, run in self.paths(inst, status, facts + tests, after, var, idle,
-                                                 more=more):
+                                                 more=more, output=output):
                     self.emit(src, event, status, guard, sets, path, run, end)
         elif key[0] == "idle":
             for end, path, run in self.paths(None, None, (), count=1):

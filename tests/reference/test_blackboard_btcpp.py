@@ -16,15 +16,18 @@ BT.CPP's behaviour is read from BT.CPP (the harness imports nothing of smtbt).
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import os
 import random
+import re
 
 import pytest
 
-from blackboard_gen import random_case, random_subtree_case, start_values
+from blackboard_gen import random_case, random_output_case, random_subtree_case, start_values
 from btcpp_gen import MISSION
-from btcpp_harness import RandomChooser, ScriptedChooser, ScriptTick, models_from_mission, run_tree
+from btcpp_harness import (OutputPort, RandomChooser, ScriptedChooser, ScriptTick,
+                           models_from_mission, run_tree)
 from smtbt.errors import CompileError
 from smtbt.explore import stepper
 from smtbt.export.btcpp_xml import to_xml
@@ -162,10 +165,10 @@ def _stopped_outside(system, m, events, ends, values) -> bool:
     return False
 
 
-def check_btcpp_run(seed: int, make=random_case, case=None) -> str:
-    """'ok', 'domain' (the system stops where BT.CPP leaves the domain) or 'skip'; ``case``:
-    (board, mission, tree, system) instead of the seed's random case (the board lists the
-    variables BT.CPP's blackboard is set and read by, a queue's is not)."""
+def check_btcpp_run(seed: int, make=random_case, case=None, prepare=None) -> str:
+    """'ok', 'domain' (the system stops where BT.CPP leaves the domain) or 'skip'. ``case``:
+    the compiled case (else ``make``'s, compiled); ``prepare(xml, models)``: what BT.CPP runs
+    instead of the system's XML and the mission's models."""
     case = _case(seed, make) if case is None else case
     if case is None:
         return "skip"
@@ -174,7 +177,10 @@ def check_btcpp_run(seed: int, make=random_case, case=None) -> str:
     start = start_values(rng, board)
     bb = _board(board, start)
     snaps = Snapshots(rng, bb, board)
-    run = run_tree(to_xml(system), models_from_mission(mission), list(mission.conditions),
+    xml, models = to_xml(system), models_from_mission(mission)
+    if prepare is not None:
+        xml, models = prepare(xml, models)
+    run = run_tree(xml, models, list(mission.conditions),
                    {"C1": rng.random() < 0.5, "C2": True}, list(mission.volatile), snaps,
                    TICKS, blackboard=bb, stop_on_error=True)
     events, ends, snapshots = observed(run, snaps, bb, board)
@@ -310,16 +316,22 @@ def _script(system, states):
 class SnapshotsScripted(ScriptedChooser):
     """A scripted chooser that also reads the blackboard at every leaf event."""
 
-    def __init__(self, ticks, bb, board):
+    def __init__(self, ticks, bb, board, written=()):
         super().__init__(ticks)
         self.bb, self.board, self.seen = bb, board, []
+        self.written = list(written)      # the system run's free outputs, in order
+
+    def value(self, instance, port, values):
+        return self.written.pop(0) if self.written else values[0]
 
     def on_event(self, tick, instance, event):
         self.seen.append(_read(self.bb, self.board))
         super().on_event(tick, instance, event)
 
 
-def _replay(system, board, states) -> str:
+def _replay(system, board, states, prepare=None, values_written=()) -> str:
+    """Replay a system run in BT.CPP (``prepare``: as :func:`check_btcpp_run`'s;
+    ``values_written``: what the free output ports write, in order)."""
     ticks, last, volatile, stopped, seen, last_seen = _script(system, states)
     if stopped == DOMAIN:
         return "domain"         # BT.CPP goes on where the declaration is left: not replayed
@@ -338,10 +350,12 @@ def _replay(system, board, states) -> str:
         values[name] = bool(v) if t == "bool" else v
     bb = _board(board, values)
     init = {c: bool(start[1] >> i & 1) for i, c in enumerate(system.conditions)}
-    chooser = SnapshotsScripted(ticks, bb, board)
-    run = run_tree(to_xml(system), models_from_mission(system.mission),
-                   list(system.conditions), init, list(system.volatile), chooser, len(ticks),
-                   blackboard=bb, stop_on_error=True)
+    chooser = SnapshotsScripted(ticks, bb, board, values_written)
+    xml, models = to_xml(system), models_from_mission(system.mission)
+    if prepare is not None:
+        xml, models = prepare(xml, models)
+    run = run_tree(xml, models, list(system.conditions), init, list(system.volatile), chooser,
+                   len(ticks), blackboard=bb, stop_on_error=True)
     text = to_text(system.tree)
     if stopped:
         assert run.error is not None and [t.events for t in run.ticks] == \
@@ -537,3 +551,127 @@ def test_queue_loops_are_btcpps(text):
     for seed in range(3):
         what = check_btcpp_run(seed, case=(board, mission, tree, compile_system(mission, tree)))
         assert what in ("ok", "error"), (text, what)
+
+
+# -- Action output ports: setOutput of a literal or of any value of the domain ----------------
+
+OUTPUT_COUNT = int(os.environ.get("SMTBT_OUTPUT_LOCKSTEP", "100"))
+_PORT_O = re.compile(r'(<Put\b[^>]*?)\s+o="[^"]*"')
+
+
+def check_output_run(seed: int) -> str:
+    """One ``random_output_case`` run in BT.CPP: each ``Put`` writes its output port as
+    ``setOutput`` does (the harness's ``OutputPort``: ``Blackboard::set<T>`` on the node's own
+    blackboard, through a SubTree's remapping; a free output's value the random chooser's);
+    the run, the root blackboard after every event included, is a run of the system."""
+    case, prepare = _output_case(seed)
+    if case is None:
+        return "skip"
+    return check_btcpp_run(seed, case=case, prepare=prepare)
+
+
+@functools.lru_cache(maxsize=None)
+def _output_case(seed: int):
+    """(the compiled case or None, what BT.CPP runs: ``prepare(xml, models)``)."""
+    board, mission, tree, outputs = random_output_case(seed)
+    case = _compiled_case(seed, board, mission, tree)
+
+    def prepare(xml: str, models):
+        # behaviortreepy's simple actions declare no ports: the attribute goes to the model
+        per = models["Put"]
+        for inst, (text, kind, values) in outputs.items():
+            per[inst] = dataclasses.replace(per.get(inst, per.get("*")),
+                                            outputs=[OutputPort("o", text, kind, values)])
+        return _PORT_O.sub(r"\1", xml), models
+    return case, prepare
+
+
+def _compiled_case(seed: int, board, mission, tree):
+    limit = library.MAX_TRANSITIONS
+    library.MAX_TRANSITIONS = 2000
+    try:
+        return board, mission, tree, compile_system(mission, tree)
+    except CompileError:
+        return None
+    finally:
+        library.MAX_TRANSITIONS = limit
+
+
+def test_output_port_runs_are_runs_of_the_system():
+    """Random trees whose ``Put`` actions write output ports (a literal of the variable's
+    type, sometimes outside its domain, or ``"*"``, any value; some inside a SubTree that
+    remaps the entry) run in BT.CPP 4.8.2; every run is a run of the system, the root
+    blackboard (read from BT.CPP at every event) included."""
+    counts: dict[str, int] = {}
+    for seed in range(OUTPUT_COUNT):
+        what = check_output_run(seed)
+        counts[what] = counts.get(what, 0) + 1
+    n = sum(counts.values())
+    assert counts.get("skip", 0) <= n // 8, counts
+    assert counts.get("ok", 0) > n // 2 and counts.get("domain", 0) >= n // 40, counts
+
+
+def test_output_port_runs_are_runs_of_the_symbolic_encoding():
+    """The output cases the symbolic engine encodes (no string variable): each BT.CPP run is
+    a path of the Z3 encoding, values included; one value changed at the end is not."""
+    from smtbt.verify.symbolic.scripts import refusal
+    checked = 0
+    for seed in range(0, OUTPUT_COUNT, 2):
+        if checked == OUTPUT_COUNT // 10:     # Z3 over 8 ticks: ~0.3 s a case
+            break
+        case, prepare = _output_case(seed)
+        if case is None or refusal(case[3]) is not None:
+            continue
+        board, mission, tree, system = case
+        rng = random.Random(seed)
+        bb = _board(board, start_values(rng, board))
+        snaps = Snapshots(rng, bb, board)
+        xml, models = prepare(to_xml(system), models_from_mission(mission))
+        run = run_tree(xml, models, list(mission.conditions), {"C1": rng.random() < 0.5,
+                       "C2": True}, list(mission.volatile), snaps, TICKS, blackboard=bb,
+                       stop_on_error=True)
+        events, ends, snapshots = observed(run, snaps, bb, board)
+        values = [_indices(system, board, snap) for snap in snapshots]
+        if any(v is None for v in values):
+            continue                          # left the domain: the explicit test's case
+        assert symbolic_admits(system, events, ends, values), (seed, to_text(tree), events)
+        k, v = next(iter(values[-1].items()))
+        bad = values[:-1] + [{**values[-1], k: (v + 1) % system.variables[k].size}]
+        if match_run(system, events, ends, bad).mismatch is not None:
+            assert not symbolic_admits(system, events, ends, bad), (seed, to_text(tree))
+        checked += 1
+    assert checked >= OUTPUT_COUNT // 10, checked
+
+
+def _free_writes(system, states, outputs) -> list:
+    """The values the system run's free outputs write, in order: the first step of each
+    ``Put_s`` transition of a writer with ``"*"`` is ``entry := literal``."""
+    st = stepper(system)
+    out = []
+    for before, after in zip(states, states[1:]):
+        loc = system.locations[before[0]]
+        spec = outputs.get(loc.instance or "")
+        if system.events[after[3]] != "Put_s" or spec is None or len(spec[2]) < 2:
+            continue
+        tr = next(tr for tr, succ in st.successors(before) if succ == after)
+        literal = tr.script.steps[0][1].text.partition(":=")[2].strip()
+        out.append(literal.strip("'") if literal.startswith("'") else
+                   literal == "true" if literal in ("true", "false") else int(literal))
+    return out
+
+
+def test_output_port_system_runs_replay_in_btcpp():
+    """Random runs of the output cases' systems replay in BT.CPP, each free output writing
+    the value the run chose: the same events, the same values at every event."""
+    counts: dict[str, int] = {}
+    for seed in range(0, OUTPUT_COUNT, 2):
+        case, prepare = _output_case(seed)
+        if case is None:
+            continue
+        board, _, _, system = case
+        states = random_states(system, 30, random.Random(seed))
+        outputs = random_output_case(seed)[3]
+        what = _replay(system, board, states, prepare, _free_writes(system, states, outputs))
+        counts[what] = counts.get(what, 0) + 1
+    n = sum(counts.values())
+    assert counts.get("ok", 0) > n // 2, counts
