@@ -245,7 +245,7 @@ SLOW_PHASES = {
     "compile": (("check", "par32", "@par84", "--engine", "explicit"), "compiling the tree: ",
                 "par84.xml:"),
     "automaton": (("check", "gpvw", "(-> A)", "--engine", "explicit"),
-                  "checking with the explicit engine: ", "translating the spec into an automaton"),
+                  "checking with the explicit engine: ", "preparing the spec"),
     "lint": (("lint", "wide16", "(Sequence " + " ".join(f"(Fallback C{i} A{i})" for i in range(16))
               + ")"), "exploring the reachable states: ", "states explored"),
     "repair": (("repair", "par32", "@par84"), "compiling the tree: ",
