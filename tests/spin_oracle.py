@@ -7,6 +7,7 @@ an error, never "holds".
 
 from __future__ import annotations
 
+import os
 import re
 import shutil
 import subprocess
@@ -19,10 +20,19 @@ from smtbt import logic as L
 from smtbt.export.promela import NONE_ATOM, Names, shift, to_promela
 from smtbt.system import System
 
-# -O0: the models are small, so gcc -O2 (3-4 s per model here) costs more than pan ever
-# saves. -DNOREDUCE: the model is one process, so partial-order reduction buys nothing;
-# turning it off removes one moving part. -DMEMLIM (MB): pan stops and says so rather than swap.
-CFLAGS = ["-O0", "-w", "-DNOREDUCE", "-DMEMLIM=2048", "-DVECTORSZ=4096"]
+# -DNOREDUCE: the model is one process, so partial-order reduction buys nothing; turning it
+# off removes one moving part. -DMEMLIM (MB): pan stops and says so rather than swap.
+DEFINES = ["-DNOREDUCE", "-DMEMLIM=2048", "-DVECTORSZ=4096"]
+# The C compiler for pan.c. pan's search is cheap next to compiling it: a 1,322-transition
+# model's pan.c (6.7 MB with its tables) takes gcc -O0 10.8 s and tcc 0.25 s, and pan runs
+# 0.03 s a claim. tcc (Debian `tcc`) is used where installed, gcc -O0 otherwise;
+# SMTBT_SPIN_CC names one. test_promela checks that both give pan the same verdicts.
+CC = os.environ.get("SMTBT_SPIN_CC") or ("tcc" if shutil.which("tcc") else "gcc")
+
+
+def cflags(cc: str) -> list[str]:
+    """The flags for compiling pan.c with ``cc`` (gcc: -O0, as -O2 costs more than it saves)."""
+    return ["-w", *DEFINES] if cc == "tcc" else ["-O0", "-w", *DEFINES]
 DEPTH = 200_000        # pan -m: deeper searches fail loudly ("max search depth too small")
 HASH = 20              # pan -w: 2^20 slots; a collision costs time, never correctness
 _ERRORS = re.compile(r"errors: (\d+)")
@@ -37,7 +47,7 @@ class SpinFailed(AssertionError):
 
 
 def spin_available() -> bool:
-    return shutil.which("spin") is not None and shutil.which("gcc") is not None
+    return shutil.which("spin") is not None and shutil.which(CC) is not None
 
 
 def require_spin() -> None:
@@ -56,11 +66,12 @@ def _run(cmd: list[str], cwd: Path, timeout: float) -> str:
     return out
 
 
-def compile_model(model: str, workdir: Path, timeout: float = 300) -> Path:
-    """Write ``model``, run ``spin -a`` and gcc in ``workdir``; return the pan binary."""
+def compile_model(model: str, workdir: Path, timeout: float = 300, cc: str = CC) -> Path:
+    """Write ``model``, run ``spin -a`` and the C compiler in ``workdir``; return the pan
+    binary."""
     (workdir / "model.pml").write_text(model)
     _run(["spin", "-a", "model.pml"], workdir, timeout)
-    _run(["gcc", *CFLAGS, "-o", "pan", "pan.c"], workdir, timeout)
+    _run([cc, *cflags(cc), "-o", "pan", "pan.c"], workdir, timeout)
     return workdir / "pan"
 
 
@@ -121,7 +132,7 @@ def spot_never_claim(system: System, name: str, formula: L.Formula) -> str:
 
 
 def spin_verdicts(system: System, claims: dict[str, L.Formula], timeout: float = 300,
-                  translator: str = "spin") -> dict[str, bool]:
+                  translator: str = "spin", cc: str = CC) -> dict[str, bool]:
     """Per claim name: True iff Spin says the formula holds on every run of ``system``.
 
     ``translator="spot"``: the never claims are made by Spot (:func:`spot_never_claim`) rather
@@ -137,5 +148,5 @@ def spin_verdicts(system: System, claims: dict[str, L.Formula], timeout: float =
         raise ValueError(f"unknown translator {translator!r}")
     with tempfile.TemporaryDirectory(prefix="smtbt-spin-") as d:
         work = Path(d)
-        compile_model(model, work, timeout)
+        compile_model(model, work, timeout, cc)
         return {name: run_claim(work, name, timeout) for name in claims}

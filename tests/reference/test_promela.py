@@ -276,3 +276,45 @@ def test_constants_and_propositional_claims_through_spin():
     got = spin_verdicts(system, claims)
     assert got == {k: spot_holds(system, f) for k, f in claims.items()}
     assert got["t"] and not got["f"] and not got["p"] and got["q"] and got["r"]
+
+
+@pytest.mark.spin
+def test_pan_compiled_by_tcc_searches_as_pan_compiled_by_gcc(tmp_path: Path):
+    """The oracle compiles pan.c with tcc where it is installed (40 times faster than gcc -O0
+    on a large model): pan built by either compiler finds the same verdict and stores the
+    same number of states, on random BT.CPP trees and specs (btcpp_gen's)."""
+    import re as _re
+    import shutil
+
+    import btcpp_gen
+    from smtbt.errors import CompileError
+    require_spin()
+    if not (shutil.which("tcc") and shutil.which("gcc")):
+        pytest.skip("needs both tcc and gcc")
+    stored = _re.compile(r"(\d+) states, stored")
+    made = 0
+    for seed in range(40):
+        if made == 4:
+            break
+        rng = random.Random(f"tcc:{seed}")
+        tree = btcpp_gen.random_tree(rng, rng.randint(2, 4))
+        try:
+            system = compile_system(btcpp_gen.MISSION, tree)
+        except CompileError:
+            continue
+        made += 1
+        claims = {f"p{i}": btcpp_gen.random_spec(rng, tree) for i in range(3)}
+        model = to_promela(system, claims)
+        runs = {}
+        for cc in ("gcc", "tcc"):
+            work = tmp_path / f"{seed}-{cc}"
+            work.mkdir()
+            compile_model(model, work, cc=cc)
+            runs[cc] = {}
+            for name in claims:
+                p = subprocess.run(["./pan", "-a", "-n", "-m200000", "-w20", "-N", name],
+                                   cwd=work, capture_output=True, text=True, timeout=120)
+                runs[cc][name] = (run_claim(work, name), stored.findall(p.stdout))
+        assert runs["gcc"] == runs["tcc"], (seed, runs)
+        assert all(found for _, found in runs["tcc"].values()), runs
+    assert made == 4
