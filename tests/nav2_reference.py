@@ -40,7 +40,6 @@ from __future__ import annotations
 
 import copy
 import itertools
-import pickle
 import random
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
@@ -1443,13 +1442,13 @@ def admits(xml: str, models: dict[str, Any], conditions: list[str],
                                                                     repeat=len(volatile))]
             news = [False, True] if goal is not None and t > 0 else [False]
             for vol, new_goal in itertools.product(vol_choices, news):
-                base = clone(rt)
+                base = copy.deepcopy(rt)
                 base.world.update(vol)
                 base.goal += new_goal
                 stack: list[list[bool]] = [[]]
                 while stack:
                     choices = stack.pop()
-                    trial = clone(base)
+                    trial = copy.deepcopy(base)
                     replay = _Replay(want, choices)
                     trial.chooser = replay
                     try:
@@ -1514,20 +1513,6 @@ class _Enumerate:
         return self._next([False, True])
 
 
-def clone(rt: "Runtime") -> "Runtime":
-    """A copy of a whole configuration, as ``copy.deepcopy`` makes it (the nodes, the world,
-    the blackboard, the events), by a pickle round trip: the same object graph, made in C
-    (deepcopy was a fifth of a lockstep test's time). The chooser is deep-copied apart: it
-    may hold what pickle cannot."""
-    chooser, rt.chooser = rt.chooser, None
-    try:
-        new = pickle.loads(pickle.dumps(rt, pickle.HIGHEST_PROTOCOL))
-    finally:
-        rt.chooser = chooser
-    new.chooser = copy.deepcopy(chooser)
-    return new
-
-
 def tick_outcomes(rt: Runtime, volatile: list[str], first: bool):
     """Every (events, status, configuration after) of one tick from ``rt``: all volatile
     values and goal changes (not before the first tick), action outcomes and environment
@@ -1536,13 +1521,13 @@ def tick_outcomes(rt: Runtime, volatile: list[str], first: bool):
         dict(zip(volatile, vs)) for vs in itertools.product([False, True], repeat=len(volatile))]
     news = [False, True] if rt.goal_readers is not None and not first else [False]
     for vol, new_goal in itertools.product(vols, news):
-        base = clone(rt)
+        base = copy.deepcopy(rt)
         base.world.update(vol)
         base.goal += new_goal
         stack: list[list] = [[]]
         while stack:
             prefix = stack.pop()
-            trial = clone(base)
+            trial = copy.deepcopy(base)
             chooser = trial.chooser = _Enumerate(prefix)
             try:
                 events, status = trial.tick()
