@@ -74,7 +74,7 @@ class Run:
 
     @property
     def child_can_skip_any(self) -> bool:
-        return any(self.c.insts[k].can_skip for k in self.node.children)
+        return self.node.child_can_skip
 
     def param(self, name: str) -> object:
         return self.node.params[name]

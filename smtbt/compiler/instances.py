@@ -55,6 +55,7 @@ class Inst:
     params: dict = field(default_factory=dict)
     vars: dict[str, int] = field(default_factory=dict)   # local name -> variable index
     can_skip: bool = False
+    child_can_skip: bool = False             # can any child return SKIPPED
     name: str | None = None                  # the XML instance name
     goal: str | None = None                  # a condition reading the mission's [goal]
 
@@ -396,6 +397,7 @@ class Builder:
                     raise self.fail(problem, inst.tree)
                 inst.can_skip = inst.type.can_skip(inst.params, kids)
             inst.can_skip = inst.can_skip or pre_skips(inst)
+            inst.child_can_skip = any(kids)
         for inst in self.insts:
             parent = self.insts[inst.parent] if inst.parent is not None else None
             ptype = parent.type if parent else None

@@ -49,6 +49,7 @@ class Compiler:
         self.source = source
         self.check = budget.check if budget is not None else None
         self.paths_run = 0            # control paths run so far (what a limit reports)
+        self._simplified: dict[tuple, tuple | None] = {}   # simplify() by its tests
         self.running: Run | None = None   # the path being run: its node, for the report
         self.insts = b.insts
         self.vars = b.vars
@@ -354,10 +355,14 @@ class Compiler:
     def _add(self, src: int, event: str, status: str, guard: Guard, sets: tuple[Lit, ...],
              tests: tuple, updates: tuple, target: int, ends: bool, flow: tuple = (),
              script=None) -> None:
-        tests = simplify(list(guard.tests) + list(tests), self.sizes)
-        if tests is None:
+        key = tuple(guard.tests) + tuple(tests)
+        got = self._simplified.get(key, 0)
+        if got == 0:                  # many paths end in the same tests: simplified once
+            plain = simplify(list(key), self.sizes)
+            got = self._simplified[key] = None if plain is None else tuple(plain)
+        if got is None:
             return
-        g = Guard(guard.literals, guard.holds, tuple(tests))
+        g = Guard(guard.literals, guard.holds, got)
         if len(self.transitions) >= MAX_TRANSITIONS:
             raise TooManyPaths(f"more than {MAX_TRANSITIONS} transitions")
         self.transitions.append(Transition(src, event, status, g, sets, tuple(updates), target,
