@@ -50,11 +50,17 @@ def clip(s: Intervals, lo: int, hi: int) -> Intervals:
         a, b = s[0]
         if a >= lo and b <= hi:
             return s
-        a, b = max(a, lo), min(b, hi)
+        if a < lo:                       # (not max/min: the compiler's hottest line)
+            a = lo
+        if b > hi:
+            b = hi
         return ((a, b),) if a <= b else EMPTY
     out = []
     for a, b in s:
-        a, b = max(a, lo), min(b, hi)
+        if a < lo:
+            a = lo
+        if b > hi:
+            b = hi
         if a <= b:
             out.append((a, b))
     return tuple(out)
