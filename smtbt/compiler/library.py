@@ -281,36 +281,45 @@ class Compiler:
         for var, value in run.held.items():   # a halted action's progress: the halt resets it
             now[var] = value
         updates = path.updates(now)
-        # which halted action is the first that is running (linear: first-running order)
+        # which halted action is the first that is running (linear: first-running order).
+        # Each halted action's test reads only its own variable, so the tests of "these are
+        # idle, that one runs" are the pieces of each, worked out once (chain_tests per item)
+        pieces = []
+        for h in run.halts:
+            e = self.insts[h.inst]
+            pieces.append((e, chain_tests(path, [("idle", e.vars["progress"], h.value,
+                                                  e.bound, h.keep_done)])))
+        idle_tests: tuple = ()
+        idle_resets: tuple = ()
         for j, h in enumerate(run.halts):
-            inst = self.insts[h.inst]
+            if j > 0:
+                before = pieces[j - 1][1]
+                if before is None:      # an earlier halted action is never idle here
+                    return
+                idle_tests += before[0]
+                idle_resets += before[1]
+            inst = pieces[j][0]
             var = inst.vars["progress"]
-            tests = []
-            for earlier in run.halts[:j]:
-                e = self.insts[earlier.inst]
-                tests.append(("idle", e.vars["progress"], earlier.value, e.bound,
-                              earlier.keep_done))
-            tests.append(("running", var, h.value, inst.bound, False))
-            extra = chain_tests(path, tests)
-            if extra is None:
+            running = chain_tests(path, [("running", var, h.value, inst.bound, False)])
+            if running is None:
                 continue
             ts = h.count > 0
             tail = self._tail(path, run, j)
             target = self.location(("halt", halts, j, end.leaf, end.count, end.root,
                                     (end.error, end.domain), tail, ts))
-            self._add(src, event, status, guard, sets, base_tests + extra[0],
-                      _merge(updates, extra[1]), target, ts, tuple(run.flow),
+            self._add(src, event, status, guard, sets, base_tests + idle_tests + running[0],
+                      _merge(updates, idle_resets + running[1]), target, ts, tuple(run.flow),
                       self.effect_of(path, run, h.steps) if tail else eff)
-        tests = []
-        for h in run.halts:
-            e = self.insts[h.inst]
-            tests.append(("idle", e.vars["progress"], h.value, e.bound, h.keep_done))
-        extra = chain_tests(path, tests)
-        if extra is not None:
-            target = self._target(end, 0)
-            self._add(src, event, status, guard, sets, base_tests + extra[0],
-                      _merge(updates, extra[1]), target, self.locations[target].tick_start,
-                      tuple(run.flow), eff)
+        if pieces:
+            last = pieces[-1][1]
+            if last is None:
+                return
+            idle_tests += last[0]
+            idle_resets += last[1]
+        target = self._target(end, 0)
+        self._add(src, event, status, guard, sets, base_tests + idle_tests,
+                  _merge(updates, idle_resets), target, self.locations[target].tick_start,
+                  tuple(run.flow), eff)
 
     def halt_events(self, src: int, key: tuple) -> None:
         _, halts, j, leaf, end_count, root, error, tail, _ts = key
