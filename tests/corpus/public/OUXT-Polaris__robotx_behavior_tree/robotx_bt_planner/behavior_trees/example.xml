@@ -1,0 +1,7 @@
+<root>
+    <BehaviorTree>
+        <Sequence>
+            <ExampleAction/>
+        </Sequence>
+    </BehaviorTree>
+</root>

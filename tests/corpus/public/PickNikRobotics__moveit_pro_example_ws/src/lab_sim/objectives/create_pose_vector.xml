@@ -1,0 +1,127 @@
+<?xml version="1.0" encoding="utf-8" ?>
+<root BTCPP_format="4" main_tree_to_execute="Create Pose Vector">
+  <!--//////////-->
+  <BehaviorTree
+    ID="Create Pose Vector"
+    _favorite="false"
+    _description="Creates a sequence of stamped poses and adds them to a vector"
+    target_poses="{target_poses}"
+  >
+    <Control ID="Sequence">
+      <Action
+        ID="CreatePoseStamped"
+        orientation_xyzw="0;-1;0;0"
+        position_xyz="0.75;0.5;0.9"
+        pose_stamped="{pose_stamped}"
+        reference_frame="world"
+      />
+      <Action ID="ResetVector" vector="{target_poses}" />
+      <Action
+        ID="PushBackVector"
+        input_vector="{target_poses}"
+        element="{pose_stamped}"
+        output_vector="{target_poses}"
+      />
+      <Action
+        ID="CreatePoseStamped"
+        orientation_xyzw="0;-1;0;0"
+        position_xyz="0.5;0.5;0.8"
+        pose_stamped="{pose_stamped}"
+        reference_frame="world"
+      />
+      <Action
+        ID="PushBackVector"
+        input_vector="{target_poses}"
+        element="{pose_stamped}"
+        output_vector="{target_poses}"
+      />
+      <Action
+        ID="CreatePoseStamped"
+        orientation_xyzw="0;-1;0;0"
+        position_xyz="0.25;0.5;0.7"
+        pose_stamped="{pose_stamped}"
+        reference_frame="world"
+      />
+      <Action
+        ID="PushBackVector"
+        input_vector="{target_poses}"
+        element="{pose_stamped}"
+        output_vector="{target_poses}"
+      />
+      <Action
+        ID="CreatePoseStamped"
+        orientation_xyzw="0;-1;0;0"
+        position_xyz="0;0.5;0.6"
+        pose_stamped="{pose_stamped}"
+        reference_frame="world"
+      />
+      <Action
+        ID="PushBackVector"
+        input_vector="{target_poses}"
+        element="{pose_stamped}"
+        output_vector="{target_poses}"
+      />
+      <Action
+        ID="CreatePoseStamped"
+        orientation_xyzw="0;-1;0;0"
+        position_xyz="-0.25;0.5;0.7"
+        pose_stamped="{pose_stamped}"
+        reference_frame="world"
+      />
+      <Action
+        ID="PushBackVector"
+        input_vector="{target_poses}"
+        element="{pose_stamped}"
+        output_vector="{target_poses}"
+      />
+      <Action
+        ID="CreatePoseStamped"
+        orientation_xyzw="0;-1;0;0"
+        position_xyz="-0.5;0.5;0.8"
+        pose_stamped="{pose_stamped}"
+        reference_frame="world"
+      />
+      <Action
+        ID="PushBackVector"
+        input_vector="{target_poses}"
+        element="{pose_stamped}"
+        output_vector="{target_poses}"
+      />
+      <Action
+        ID="CreatePoseStamped"
+        orientation_xyzw="0;-1;0;0"
+        position_xyz="-0.75;0.5;0.9"
+        pose_stamped="{pose_stamped}"
+        reference_frame="world"
+      />
+      <Action
+        ID="PushBackVector"
+        input_vector="{target_poses}"
+        element="{pose_stamped}"
+        output_vector="{target_poses}"
+      />
+      <Action
+        ID="CreatePoseStamped"
+        orientation_xyzw="0;-1;0;0"
+        position_xyz="-1;0.5;1"
+        pose_stamped="{pose_stamped}"
+        reference_frame="world"
+      />
+      <Action
+        ID="PushBackVector"
+        input_vector="{target_poses}"
+        element="{pose_stamped}"
+        output_vector="{target_poses}"
+      />
+    </Control>
+  </BehaviorTree>
+  <TreeNodesModel>
+    <SubTree ID="Create Pose Vector">
+      <inout_port name="target_poses" default="{target_poses}" />
+      <MetadataFields>
+        <Metadata subcategory="Vector Handling" />
+        <Metadata runnable="false" />
+      </MetadataFields>
+    </SubTree>
+  </TreeNodesModel>
+</root>

@@ -1,0 +1,8 @@
+<root BTCPP_format="4" main_tree_to_execute = "MainTree" >
+    <BehaviorTree ID="MainTree">
+       <Sequence name="root_sequence">
+           <OpenGripper    name="open_gripper"/>
+           <CloseGripper   name="close_gripper"/>
+       </Sequence>
+    </BehaviorTree>
+</root>

@@ -1,0 +1,7 @@
+<root BTCPP_format="4" main_tree_to_execute = "MainTree" >
+    <BehaviorTree ID="MainTree">
+       <Sequence name="root_sequence">
+           <Move    name="move" goal="{arg2}" />
+       </Sequence>
+    </BehaviorTree>
+</root>
