@@ -35,6 +35,7 @@ import contextlib
 import io
 import json
 import multiprocessing as mp
+import os
 import re
 import sys
 import tempfile
@@ -120,7 +121,12 @@ def tinyxml_reads(text: str) -> bool:
 
 
 def loadable(path: Path, project: str, registered: set[str]) -> tuple[str, str]:
-    """('yes' | 'no' | 'n/a', why) by the static rule of the module docstring."""
+    """('yes' | 'no' | 'n/a', why) by the rule of the module docstring, in a forked child
+    (BT.CPP prints its format warnings on the process's own stdout, and may abort)."""
+    return _forked(_loadable, path, project, registered)
+
+
+def _loadable(path: Path, project: str, registered: set[str]) -> tuple[str, str]:
     text = path.read_text(errors="replace")
     if not tinyxml_reads(text):
         return "no", "tinyxml2 cannot parse the file"
@@ -142,6 +148,78 @@ def loadable(path: Path, project: str, registered: set[str]) -> tuple[str, str]:
                 missing.append(f"SubTree {s}")
     if missing:
         return "no", "not registered: " + ", ".join(sorted(set(missing))[:4])
+    return stand_in_loads(path, lib, seen)
+
+
+def _forked(fn, *args) -> tuple[str, str]:
+    """``fn(*args)`` in a forked child: BT.CPP may abort the process (an exception thrown
+    through the bindings, e.g. by a Script whose blackboard entry the application would
+    set before creating the tree); that counts as loadable, said so."""
+    ctx = mp.get_context("fork")
+    parent, child = ctx.Pipe(duplex=False)
+    def run() -> None:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, 1)
+        os.dup2(devnull, 2)
+        child.send(fn(*args))
+
+    proc = ctx.Process(target=run)
+    proc.start()
+    child.close()
+    try:
+        got = parent.recv() if parent.poll(60) else ("yes", "the stand-in check timed out")
+    except EOFError:
+        got = ("yes", "the stand-in check aborted inside BT.CPP (a script needs a blackboard "
+                      "entry that the application sets)")
+    proc.kill()
+    proc.join()
+    return got
+
+
+def _stand_in(elem) -> None:
+    """Replace, in place, every node BT.CPP does not know by a built-in of the same shape
+    (leaf: AlwaysSuccess, one child: Inverter, more: Sequence), without its attributes."""
+    for child in list(elem):
+        _stand_in(child)
+    tag = elem.tag
+    if tag in _NOT_NODES or tag == "SubTree" or not isinstance(tag, str):
+        return
+    name = elem.get("ID") if tag in ("Action", "Condition", "Decorator", "Control") else tag
+    if name is None or btcpp_builtin(name):
+        return
+    kept = {k: v for k, v in elem.attrib.items() if k == "name"}
+    elem.attrib.clear()
+    elem.attrib.update(kept)
+    elem.tag = ("AlwaysSuccess", "Inverter")[len(elem)] if len(elem) < 2 else "Sequence"
+
+
+def stand_in_loads(path: Path, lib: dict[str, Path], files: set[Path]) -> tuple[str, str]:
+    """BT.CPP 4.8.2 itself builds the tree (and the SubTrees it calls from its folder) with
+    each project node replaced by a built-in stand-in of its shape: this checks the built-in
+    nodes' ports and attributes, the structure and the SubTree resolution that the name rule
+    cannot. A file expat cannot read (tinyxml2 can) keeps the name rule's 'yes'."""
+    import xml.etree.ElementTree as StdET
+
+    import behaviortreepy as bt
+    factory = bt.BehaviorTreeFactory()
+    texts = []
+    for p in sorted(files):
+        try:
+            root = StdET.fromstring(p.read_bytes())
+        except StdET.ParseError:
+            return "yes", "by the name rule (expat cannot read the file for the stand-in check)"
+        for model in root.findall("TreeNodesModel"):
+            root.remove(model)
+        for inc in root.findall("include"):
+            root.remove(inc)
+        _stand_in(root)
+        texts.append(StdET.tostring(root, encoding="unicode"))
+    try:
+        for text in texts:
+            factory.register_behavior_tree_from_text(text)
+        factory.create_tree(main_tree(path.read_text(errors="replace")) or "")
+    except Exception as e:   # noqa: BLE001 - BT.CPP's refusal, whatever its type
+        return "no", "BT.CPP: " + str(e).splitlines()[0][:160]
     return "yes", ""
 
 
@@ -212,7 +290,9 @@ def reason(why: str) -> str:
     why = re.sub(r"^(init|check): ", "", why)
     why = re.sub(r"^smtbt: error: ", "", why)
     why = re.sub(r"^\S+?:\d+:\d+: ", "", why)          # file:line:col
-    why = re.sub(r"'[^']*'|\"[^\"]*\"|`[^`]*`|<[^>]*>", "…", why)
+    why = re.sub(r"<(/?[\w:.-]+)[^>]*>", r"<\1>", why)              # a tag, not its attributes
+    why = re.sub(r"(?<![\w<])/\S+", "FILE", why)
+    why = re.sub(r"'[^']*'|\"[^\"]*\"|`[^`]*`", "…", why)
     why = re.sub(r"\d+", "N", why)
     return why.split(";")[0].split(" (")[0].strip()[:90]
 
@@ -240,12 +320,20 @@ def collect(limit: float, hard: float, verbose: bool, only: str | None = None) -
     return rows
 
 
+def relabel(rows: list[dict]) -> None:
+    nodes = json.loads((PUBLIC / "NODES.json").read_text())
+    nav2 = set(nodes.get("ros-navigation/navigation2", []))
+    for r in rows:
+        registered = set(nodes.get(r["project"].replace("__", "/", 1), [])) | nav2
+        r["loadable"], r["load_why"] = loadable(PUBLIC / r["file"], r["project"], registered)
+
+
 def table(runs: list[tuple[str, list[dict]]]) -> str:
     """One row per project: trees, loadable, then per run verdict / refused / limit."""
     head = "| project | trees | BT.CPP-loadable |"
     sep = "|---|---|---|"
     for name, _ in runs:
-        head += f" {name}: verdict | {name}: refused | {name}: limit |"
+        head += f" {name}: verdict | {name}: refused | {name}: limit reached |"
         sep += "---|---|---|"
     lines = [head, sep]
     projects = sorted({r["project"] for _, rows in runs for r in rows}, key=str.lower)
@@ -282,8 +370,10 @@ def main_(argv: list[str] | None = None) -> None:
     ap.add_argument("--only", help="only the projects whose folder name contains this")
     ap.add_argument("--verbose", action="store_true", help="one line per file")
     args = ap.parse_args(argv)
-    if args.table:
-        print(table([(p.stem, json.loads(p.read_text())) for p in args.table]))
+    if args.table:   # the loadable column is recomputed: it does not depend on smtbt
+        runs = [(p.stem, json.loads(p.read_text())) for p in args.table]
+        relabel([r for _, rows in runs for r in rows])
+        print(table(runs))
         return
     sys.path.insert(0, str(args.smtbt.resolve()))
     import smtbt  # noqa: F401  (imported once, before the children fork)
