@@ -11,13 +11,15 @@ came from):
 * **init** writes a mission (``smtbt init FILE [--tree ID] [--tree-dir D] -o M``), then
   **check** runs ``smtbt check M --bt @FILE [--tree ID] [--tree-dir D] --time-limit SEC`` on
   its default spec, each file in a forked child killed after SEC + 15 s (``limit``).
-* **BT.CPP-loadable** (a static decision, no plugin is built): BehaviorTree.CPP 4.8.2's own
-  XML parser (``behaviortreepy``, tinyxml2) reads the file, and every node the tree (and the
+* **BT.CPP-loadable** (no plugin is built, so it is decided): BehaviorTree.CPP 4.8.2's own
+  XML parser (``behaviortreepy``, tinyxml2) reads the file; every node the tree (and the
   SubTrees it calls, found in its folder) uses is a BT.CPP built-in (BT.CPP itself is asked),
   a node the project's public sources register (NODES.json: the IDs that appear quoted, as a
-  class name or as a registration macro's argument in its C++/Python/YAML), or a nav2
-  behavior-tree node (nav2's registrations, NODES.json too), and every SubTree ID resolves.
-  A project whose node plugins are not public (MoveIt Pro's core behaviors) is ``n/a``.
+  class name or as a registration macro's argument in its C++/Python/YAML) or a nav2
+  behavior-tree node (nav2's registrations, NODES.json too); and BT.CPP then builds the tree
+  with each project node replaced by a built-in stand-in of its shape (its ports, structure
+  and SubTree IDs checked). A project whose node plugins are not public (MoveIt Pro's core
+  behaviours) is ``n/a``. ``--table`` recomputes this column (it does not depend on smtbt).
 
 Outcomes: ``verdict`` (HOLDS / VIOLATED), ``unknown`` (exit 4: a limit inside smtbt),
 ``limit`` (killed by the hard limit), ``refused`` (exit 2 from init or check: one located
