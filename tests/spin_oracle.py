@@ -75,13 +75,18 @@ def compile_model(model: str, workdir: Path, timeout: float = 300, cc: str = CC)
     return workdir / "pan"
 
 
-def run_claim(workdir: Path, name: str, timeout: float = 300) -> bool:
-    """True iff pan finds no acceptance cycle for claim ``name`` (the claim holds)."""
+def run_pan(workdir: Path, name: str, timeout: float = 300) -> subprocess.CompletedProcess:
+    """pan's acceptance-cycle search for claim ``name``, as run_claim reads it."""
     try:
-        p = subprocess.run(["./pan", "-a", "-n", f"-m{DEPTH}", f"-w{HASH}", "-N", name],
-                           cwd=workdir, capture_output=True, text=True, timeout=timeout)
+        return subprocess.run(["./pan", "-a", "-n", f"-m{DEPTH}", f"-w{HASH}", "-N", name],
+                              cwd=workdir, capture_output=True, text=True, timeout=timeout)
     except subprocess.TimeoutExpired:
         raise SpinFailed(f"pan -N {name}: timed out after {timeout} s") from None
+
+
+def run_claim(workdir: Path, name: str, timeout: float = 300) -> bool:
+    """True iff pan finds no acceptance cycle for claim ``name`` (the claim holds)."""
+    p = run_pan(workdir, name, timeout)
     out = p.stdout + p.stderr
     m = _ERRORS.findall(out)
     if len(m) != 1:

@@ -381,16 +381,23 @@ def _same_values(system, board, observed, seen, text):
                 text, want, got)
 
 
-@pytest.mark.parametrize("chunk", range(2))
-def test_system_runs_replay_in_btcpp(chunk: int):
+def _replay_counts(seeds, make=random_case) -> dict[str, int]:
+    """Per outcome of :func:`_replay`, how many of the seeds' systems (``make``'s cases; the
+    ones the compiler refuses passed over) replay a random 30-step run so in BT.CPP."""
     counts: dict[str, int] = {}
-    for seed in range(chunk, COUNT // 2, 2):
-        case = _case(seed)
+    for seed in seeds:
+        case = _case(seed, make)
         if case is None:
             continue
         board, _, _, system = case
         what = _replay(system, board, random_states(system, 30, random.Random(seed)))
         counts[what] = counts.get(what, 0) + 1
+    return counts
+
+
+@pytest.mark.parametrize("chunk", range(2))
+def test_system_runs_replay_in_btcpp(chunk: int):
+    counts = _replay_counts(range(chunk, COUNT // 2, 2))
     n = sum(counts.values())
     assert counts.get("ok", 0) > n // 2 and counts.get("error", 0) >= n // 40, counts
 
@@ -460,14 +467,7 @@ def test_subtree_runs_are_runs_of_the_system():
 
 def test_subtree_system_runs_replay_in_btcpp():
     """Random runs of those systems replay in BT.CPP: the same events, the same values."""
-    counts: dict[str, int] = {}
-    for seed in range(0, SUBTREE_COUNT, 2):
-        case = _case(seed, random_subtree_case)
-        if case is None:
-            continue
-        board, _, _, system = case
-        what = _replay(system, board, random_states(system, 30, random.Random(seed)))
-        counts[what] = counts.get(what, 0) + 1
+    counts = _replay_counts(range(0, SUBTREE_COUNT, 2), random_subtree_case)
     n = sum(counts.values())
     assert counts.get("ok", 0) > n // 2 and counts.get("error", 0) >= n // 40, counts
 
@@ -501,14 +501,7 @@ def test_entry_nodes_btcpp_runs_are_runs_of_the_symbolic_encoding():
 
 def test_entry_nodes_system_runs_replay_in_btcpp():
     from blackboard_gen import ENTRY_SEEDS
-    counts: dict[str, int] = {}
-    for seed in range(ENTRY_SEEDS, ENTRY_SEEDS + ENTRY_COUNT // 2):
-        case = _case(seed)
-        if case is None:
-            continue
-        board, _, _, system = case
-        what = _replay(system, board, random_states(system, 30, random.Random(seed)))
-        counts[what] = counts.get(what, 0) + 1
+    counts = _replay_counts(range(ENTRY_SEEDS, ENTRY_SEEDS + ENTRY_COUNT // 2))
     assert counts.get("ok", 0) > sum(counts.values()) // 2, counts
 
 

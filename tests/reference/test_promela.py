@@ -13,7 +13,7 @@ import pytest
 
 from catalog import cases, compiled
 from randgen import random_spec, random_tree
-from spin_oracle import compile_model, require_spin, run_claim, spin_verdicts
+from spin_oracle import compile_model, require_spin, run_claim, run_pan, spin_verdicts
 from spot_oracle import spot_holds
 from smtbt import logic as L
 from smtbt.cli import main
@@ -283,7 +283,7 @@ def test_pan_compiled_by_tcc_searches_as_pan_compiled_by_gcc(tmp_path: Path):
     """The oracle compiles pan.c with tcc where it is installed (40 times faster than gcc -O0
     on a large model): pan built by either compiler finds the same verdict and stores the
     same number of states, on random BT.CPP trees and specs (btcpp_gen's)."""
-    import re as _re
+    import re
     import shutil
 
     import btcpp_gen
@@ -291,7 +291,7 @@ def test_pan_compiled_by_tcc_searches_as_pan_compiled_by_gcc(tmp_path: Path):
     require_spin()
     if not (shutil.which("tcc") and shutil.which("gcc")):
         pytest.skip("needs both tcc and gcc")
-    stored = _re.compile(r"(\d+) states, stored")
+    stored = re.compile(r"(\d+) states, stored")
     made = 0
     for seed in range(40):
         if made == 4:
@@ -312,9 +312,8 @@ def test_pan_compiled_by_tcc_searches_as_pan_compiled_by_gcc(tmp_path: Path):
             compile_model(model, work, cc=cc)
             runs[cc] = {}
             for name in claims:
-                p = subprocess.run(["./pan", "-a", "-n", "-m200000", "-w20", "-N", name],
-                                   cwd=work, capture_output=True, text=True, timeout=120)
-                runs[cc][name] = (run_claim(work, name), stored.findall(p.stdout))
+                runs[cc][name] = (run_claim(work, name),
+                                  stored.findall(run_pan(work, name).stdout))
         assert runs["gcc"] == runs["tcc"], (seed, runs)
         assert all(found for _, found in runs["tcc"].values()), runs
     assert made == 4

@@ -167,7 +167,6 @@ def test_the_backstop_waits_out_a_garbage_collector_callback() -> None:
     collections there) as "Exception ignored", which pytest reports as a failure (CI found
     it): the backstop does not raise there, and raises once the callback has returned."""
     import gc
-    import sys as _sys
     dropped: list[object] = []
     inside: list[bool] = []
 
@@ -176,8 +175,8 @@ def test_the_backstop_waits_out_a_garbage_collector_callback() -> None:
         time.sleep(0.5)                      # the backstop fires while we are here
 
     b = Budget(0.1, None)
-    old_hook = _sys.unraisablehook
-    _sys.unraisablehook = dropped.append
+    old_hook = sys.unraisablehook
+    sys.unraisablehook = dropped.append
     gc.callbacks.append(slow_callback)
     try:
         with pytest.raises(LimitReached, match="while collecting"):
@@ -189,7 +188,7 @@ def test_the_backstop_waits_out_a_garbage_collector_callback() -> None:
     finally:
         if slow_callback in gc.callbacks:
             gc.callbacks.remove(slow_callback)
-        _sys.unraisablehook = old_hook
+        sys.unraisablehook = old_hook
     assert inside and dropped == []
 
 
