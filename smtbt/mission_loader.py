@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import re
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -307,11 +308,7 @@ class _Builder:
         bool, as BT.CPP's ``getInput`` returns it; the port names a blackboard entry or is a
         literal), to every node of its action whose ``ports`` (if given) match."""
         out = []
-        for iname, v in (raw.get("instances") or {}).items():
-            when = v.get("when") if isinstance(v, dict) else None
-            if when is None:
-                continue
-            section = f"instances.{iname}"
+        for iname, when, section in _instance_key(raw, "when"):
             if not isinstance(when, dict) or not when:
                 raise self.fail(f"instance {iname!r}: 'when' must be a table port = value "
                                 f"(e.g. when = {{ goal = \"kitchen\" }})", "when", section)
@@ -334,11 +331,7 @@ class _Builder:
         remapping), rather than of the node named NAME. A value is the attribute's text: a
         literal, or ``{entry}``."""
         out = []
-        for iname, v in (raw.get("instances") or {}).items():
-            ports = v.get("ports") if isinstance(v, dict) else None
-            if ports is None:
-                continue
-            section = f"instances.{iname}"
+        for iname, ports, section in _instance_key(raw, "ports"):
             if not isinstance(ports, dict) or not ports:
                 raise self.fail(f"instance {iname!r}: 'ports' must be a table port = \"value\" "
                                 f"(e.g. ports = {{ goal = \"{{kitchen}}\" }})", "ports", section)
@@ -619,3 +612,11 @@ def _locate(text: str, key: str | None, section: str | None) -> tuple[int | None
         if sec_re.match(ln):
             return i + 1, 1
     return None, None
+
+
+def _instance_key(raw: dict[str, Any], key: str) -> Iterator[tuple[str, Any, str]]:
+    """(name, value, section) of each ``[instances.NAME]`` table that gives ``key``."""
+    for iname, v in (raw.get("instances") or {}).items():
+        value = v.get(key) if isinstance(v, dict) else None
+        if value is not None:
+            yield iname, value, f"instances.{iname}"

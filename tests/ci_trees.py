@@ -12,3 +12,14 @@ NEVER_DONE = """<root BTCPP_format="4" main_tree_to_execute="Main">
   </BehaviorTree>
 </root>
 """
+
+# a tree with a finding for lint: OpenDoor is never ticked (AlwaysFailure ends the Sequence)
+NEVER_TICKED = """<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence>
+      <AlwaysFailure/>
+      <OpenDoor/>
+    </Sequence>
+  </BehaviorTree>
+</root>
+"""

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from smtbt.cli import main
+from cli_run import run
 from smtbt.compiler import compile_system
 from smtbt.errors import CompileError
 from smtbt.mission_loader import parse_mission
@@ -41,11 +41,6 @@ SWITCH = ('(Switch3 variable="{target}" case_1="kitchen" case_2="door" case_3="l
 TREE = (f'(Sequence (Script code="target := \'kitchen\'") {SWITCH} '
         f'(Alarm _skipIf="target != \'door\'"))')
 
-
-def run(capsys, *argv):
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def _files(tmp_path: Path, mission: str, tree: str) -> tuple[str, str]:

@@ -14,6 +14,8 @@ from xml.etree import ElementTree as ET
 
 import pytest
 
+from ci_trees import NEVER_TICKED
+from cli_run import run
 import sarif_check
 from smtbt.cli import main
 from smtbt.lint import RULES
@@ -21,15 +23,7 @@ from smtbt.lint import RULES
 ROOT = Path(__file__).resolve().parents[2]
 T04 = ROOT / "tests/corpus/real/btcpp/t04_reactive_sequence_a.xml"
 SAFETY = "@MoveBase-only-while-BatteryOK"     # a named spec of t04's inferred mission
-LINT_XML = """<root BTCPP_format="4" main_tree_to_execute="Main">
-  <BehaviorTree ID="Main">
-    <Sequence>
-      <AlwaysFailure/>
-      <OpenDoor/>
-    </Sequence>
-  </BehaviorTree>
-</root>
-"""
+LINT_XML = NEVER_TICKED
 # words of the engines and the search that a report for people must not carry (issue 20)
 INTERNAL = re.compile(r"\bbmc\b|lasso|product|automaton|\(cont\.\)|positions?\b|best value"
                       r"|kliveness|scc|@\d")
@@ -38,11 +32,6 @@ INTERNAL = re.compile(r"\bbmc\b|lasso|product|automaton|\(cont\.\)|positions?\b|
 def line_of(path: Path, text: str) -> int:
     return next(i for i, line in enumerate(path.read_text().splitlines(), 1) if text in line)
 
-
-def run(capsys, *argv: str) -> tuple[int, str, str]:
-    code = main(list(argv))
-    out = capsys.readouterr()
-    return code, out.out, out.err
 
 
 @pytest.fixture

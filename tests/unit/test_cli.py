@@ -6,15 +6,11 @@ import sys
 
 import pytest
 
+from cli_run import run
 from smtbt.cli import main
 
 PICKUP = "(? Place (-> GotoA (-> Pickup GotoB)))"
 
-
-def run(capsys, *argv):
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def test_check_holds(capsys):

@@ -12,17 +12,12 @@ from pathlib import Path
 
 import pytest
 
-from smtbt.cli import main
+from cli_run import run
 from smtbt.nodes.attributes import POST_CONDITIONS, PRE_CONDITIONS, btcpp_ignores, is_port_name
 
 DIR = Path(__file__).resolve().parents[1] / "corpus" / "groot2"
 MISSION = DIR / "pick.toml"
 
-
-def run(capsys, *argv):
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 @pytest.mark.parametrize("engine", ["explicit", "symbolic"])

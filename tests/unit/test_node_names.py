@@ -11,17 +11,12 @@ from pathlib import Path
 
 import pytest
 
-from smtbt.cli import main
+from cli_run import run
 from smtbt.mission import node_name_problem
 
 DIR = Path(__file__).resolve().parents[1] / "corpus" / "names"
 MISSION, TREE = DIR / "skills.toml", DIR / "skills.xml"
 
-
-def run(capsys, *argv):
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def verdict(capsys, *argv) -> str:

@@ -20,7 +20,7 @@ except ModuleNotFoundError:   # Python 3.10
     import tomli as tomllib
 
 import pytest
-from ci_trees import NEVER_DONE
+from ci_trees import NEVER_DONE, NEVER_TICKED
 
 yaml = pytest.importorskip("yaml")   # PyYAML: what pre-commit itself reads the file with
 
@@ -31,15 +31,7 @@ ALLOWED = REQUIRED | {"files", "exclude", "types", "types_or", "exclude_types", 
                       "description", "language_version", "minimum_pre_commit_version",
                       "args", "stages", "alias"}
 T04 = ROOT / "tests/corpus/real/btcpp/t04_reactive_sequence_a.xml"
-FAILS = """<root BTCPP_format="4" main_tree_to_execute="Main">
-  <BehaviorTree ID="Main">
-    <Sequence>
-      <AlwaysFailure/>
-      <OpenDoor/>
-    </Sequence>
-  </BehaviorTree>
-</root>
-"""
+FAILS = NEVER_TICKED
 BAD = {"smtbt-lint": FAILS, "smtbt-check": NEVER_DONE}   # a finding; a tree that never completes
 
 

@@ -14,7 +14,8 @@ from xml.etree import ElementTree as ET
 
 import pytest
 
-from smtbt.cli import main
+from ci_trees import NEVER_TICKED
+from cli_run import run
 from smtbt.commands.project import PROJECT_KEYS, TREE_KEYS
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -29,21 +30,8 @@ mission = "t04.toml"
 specs = ["@arrive-with-battery", "F MoveBase_s"]
 """
 # lint: OpenDoor is never ticked
-UNREACHABLE = """<root BTCPP_format="4" main_tree_to_execute="Main">
-  <BehaviorTree ID="Main">
-    <Sequence>
-      <AlwaysFailure/>
-      <OpenDoor/>
-    </Sequence>
-  </BehaviorTree>
-</root>
-"""
+UNREACHABLE = NEVER_TICKED
 
-
-def run(capsys, *argv: str) -> tuple[int, str, str]:
-    code = main(list(argv))
-    out = capsys.readouterr()
-    return code, out.out, out.err
 
 
 @pytest.fixture

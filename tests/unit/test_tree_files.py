@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from smtbt.cli import main
+from cli_run import run
 
 ROOT = Path(__file__).resolve().parents[1] / "corpus"
 REAL = ROOT / "real" / "btcpp"
@@ -20,11 +20,6 @@ DIR = ROOT / "treedir"
 T07 = [REAL / f"t07_load_multiple_xml_{x}.xml" for x in "abc"]
 T14 = [REAL / f"t14_subtree_model_{x}.xml" for x in "ab"]
 
-
-def run(capsys, *argv):
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def verdict(capsys, *argv) -> str:
