@@ -248,14 +248,20 @@ def _each(args: argparse.Namespace, runs: "list[tuple[str, dict[str, object]]]",
                 raise                           # one tree: the CLI's one line, as ever
             print(f"smtbt: error: {e}", file=sys.stderr)
             code, found = 2, [_error_case(tree, e)]
-        codes.append(code)
-        cases += found
-        if compact:
-            for line in tree_lines(tree, found):
-                print(line)
+        _record(tree, code, found, codes, cases, compact)
         if code == INTERRUPTED:
             break
     return codes, cases, None
+
+
+def _record(tree: str, code: int, found: "list[Case]", codes: list[int],
+            cases: "list[Case]", compact: bool) -> None:
+    """A tree's exit status and cases appended, its compact lines printed (both loops)."""
+    codes.append(code)
+    cases += found
+    if compact:
+        for line in tree_lines(tree, found):
+            print(line)
 
 
 def _job(one: TreeRun, values: dict[str, object], start: float, time_limit: float | None,
@@ -314,11 +320,7 @@ def _each_in_processes(args: argparse.Namespace, runs: "list[tuple[str, dict[str
                 e = SmtbtError(result[1], source=result[2], line=result[3], column=result[4])
                 print(f"smtbt: error: {e}", file=sys.stderr)
                 code, found = 2, [_error_case(tree, e)]
-            codes.append(code)
-            cases += found
-            if compact:
-                for line in tree_lines(tree, found):
-                    print(line)
+            _record(tree, code, found, codes, cases, compact)
             sys.stdout.flush()
     except KeyboardInterrupt:
         codes.append(INTERRUPTED)

@@ -24,10 +24,10 @@ import re
 import pytest
 
 from btcpp_gen import MISSION_TEXT, random_tree, tick_events
-from btcpp_harness import RandomChooser, ScriptTick, ScriptedChooser, models_from_mission, run_tree
+from btcpp_harness import RandomChooser, ScriptedChooser, models_from_mission, run_tree
+from replay_script import script_of_run
 from smtbt.compiler import compile_system
 from smtbt.errors import CompileError
-from smtbt.explore import stepper
 from smtbt.export.btcpp_xml import to_xml
 from smtbt.mission_loader import parse_mission
 from smtbt.nodes.custom import use_mission_nodes
@@ -128,29 +128,6 @@ def test_btcpp_runs_of_like_nodes_are_runs_of_the_system():
     assert used >= SEEDS // 3, used
 
 
-def _script(system, states) -> list[ScriptTick]:
-    """Per tick of a run of the system: its (instance, event) pairs and the volatile values
-    before it (as tests/reference/test_lockstep.py replays a run)."""
-    st = stepper(system)
-    ticks, cur, volatile = [], [], {}
-    for i in range(1, len(states)):
-        before, after = states[i - 1], states[i]
-        pc, conds, vals, ev = before
-        if st.starts[pc] and ev != -1 and system.volatile:
-            for c in st._havoc(conds & ~st.volatile_mask):
-                if any(t == after for _, t in st.successors((pc, c, vals, -1))):
-                    volatile = {v: bool(c >> system.conditions.index(v) & 1)
-                                for v in system.volatile}
-                    break
-        loc = system.locations[after[0]]
-        event = system.events[after[3]]
-        src = system.locations[pc]
-        if event != "idle":
-            cur.append(((src.instance or src.name), event))
-        if loc.tick_start:
-            ticks.append(ScriptTick(cur, None, volatile))
-            cur, volatile = [], {}
-    return ticks
 
 
 def test_system_runs_with_like_nodes_replay_in_btcpp():
@@ -161,7 +138,7 @@ def test_system_runs_with_like_nodes_replay_in_btcpp():
             continue
         tree, system, rng = case
         states = random_states(system, 40, rng)
-        ticks = _script(system, states)
+        ticks = script_of_run(system, states)
         if not ticks:
             continue
         init = {c: bool(states[0][1] >> i & 1) for i, c in enumerate(system.conditions)}

@@ -19,6 +19,7 @@ import pytest
 
 from btcpp_gen import MISSION, random_tree, tick_events
 from btcpp_harness import RandomChooser, models_from_mission, run_tree
+from replay_script import script_of_run
 from smtbt.export.btcpp_xml import to_xml
 from smtbt.runs import first_mismatch, random_states
 from smtbt.compiler import compile_system
@@ -180,37 +181,11 @@ def test_patrol1_livelock_is_found_and_replays_in_btcpp():
 REPLAY_LEAVES = ["A", "B", "D", "E", "C1", "C2", "AlwaysSuccess", "AlwaysFailure"]
 
 
-def _script(system, states):
-    """BT.CPP's script for a run of states (initial first): per tick, the volatile values
-    before it and the (instance, event) pairs. Only whole ticks are kept."""
-    from btcpp_harness import ScriptTick
-    from smtbt.explore import stepper
-    st = stepper(system)
-    ticks, cur, volatile = [], [], {}
-    for i in range(1, len(states)):
-        before, after = states[i - 1], states[i]
-        pc, conds, vals, ev = before
-        if st.starts[pc] and ev != -1 and system.volatile:
-            # which values the volatile conditions took before this tick
-            for c in st._havoc(conds & ~st.volatile_mask):
-                if any(t == after for _, t in st.successors((pc, c, vals, -1))):
-                    volatile = {v: bool(c >> system.conditions.index(v) & 1)
-                                for v in system.volatile}
-                    break
-        loc = system.locations[after[0]]
-        event = system.events[after[3]]
-        src = system.locations[pc]
-        if event != "idle":
-            cur.append(((src.instance or src.name), event))
-        if loc.tick_start:
-            ticks.append(ScriptTick(cur, None, volatile))
-            cur, volatile = [], {}
-    return ticks
 
 
 def _replay(system, states) -> None:
     from btcpp_harness import ScriptedChooser
-    ticks = _script(system, states)
+    ticks = script_of_run(system, states)
     if not ticks:
         return
     st0 = states[0]

@@ -22,6 +22,7 @@ from pathlib import Path
 import pytest
 
 from catalog import PAPER_TREES
+from replay_script import script_of_run
 from smtbt.cli import main
 from smtbt.commands.inputs import load_tree
 from smtbt.compiler.instances import Builder
@@ -403,28 +404,6 @@ def test_paper_node_statuses_match_the_reference_interpreter(mission_name, monke
             assert got == ref.get(id(n.tree), set()), (tree, n.path)
 
 
-def _script(system, states):
-    """BT.CPP's script (per tick: volatile values before it, (instance, event) pairs) for a
-    run of system states, initial first; the run must end at a tick start."""
-    from btcpp_harness import ScriptTick
-    from smtbt.explore import stepper
-    st = stepper(system)
-    ticks, cur, volatile = [], [], {}
-    for before, after in zip(states, states[1:]):
-        pc, conds, vals, ev = before
-        if st.starts[pc] and ev != -1 and system.volatile:
-            for c in st._havoc(conds & ~st.volatile_mask):
-                if any(t == after for _, t in st.successors((pc, c, vals, -1))):
-                    volatile = {v: bool(c >> system.conditions.index(v) & 1)
-                                for v in system.volatile}
-                    break
-        src, event = system.locations[pc], system.events[after[3]]
-        if event != "idle":
-            cur.append((src.instance or src.name, event))
-        if system.locations[after[0]].tick_start:
-            ticks.append(ScriptTick(cur, None, volatile))
-            cur, volatile = [], {}
-    return ticks
 
 
 @pytest.mark.slow
@@ -462,7 +441,7 @@ def test_reactive_witnesses_replay_in_btcpp_and_btcpp_halts_the_other_child():
             at = states[-1]
             while not system.locations[states[-1][0]].tick_start:    # finish the tick
                 states.append(next(iter(st.successors(states[-1])))[1])
-            ticks = _script(system, states)
+            ticks = script_of_run(system, states)
             init = {c: bool(states[0][1] >> k & 1) for k, c in enumerate(system.conditions)}
             chooser = ScriptedChooser(ticks)
             out = run_tree(to_xml(system), models_from_mission(GEN), list(GEN.conditions),

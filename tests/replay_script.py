@@ -1,0 +1,37 @@
+"""Our system's runs as BT.CPP scripts: the replay direction of the lockstep tests (a run of
+the system must be a run the real BT.CPP makes). Kept apart from :mod:`btcpp_harness`, which
+knows nothing of smtbt."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from btcpp_harness import Event, ScriptTick
+
+
+def script_of_run(system: Any, states: Sequence[Any]) -> list[ScriptTick]:
+    """BT.CPP's script for a run of our system's states (initial first): per tick, the
+    volatile values before it and the (instance, event) pairs; only whole ticks are kept.
+    The replay tests (our run -> BT.CPP) give it to :class:`ScriptedChooser`."""
+    from smtbt.explore import stepper
+    st = stepper(system)
+    ticks: list[ScriptTick] = []
+    cur: list[Event] = []
+    volatile: dict[str, bool] = {}
+    for before, after in zip(states, states[1:]):
+        pc, conds, vals, ev = before
+        if st.starts[pc] and ev != -1 and system.volatile:
+            # which values the volatile conditions took before this tick
+            for c in st._havoc(conds & ~st.volatile_mask):
+                if any(t == after for _, t in st.successors((pc, c, vals, -1))):
+                    volatile = {v: bool(c >> system.conditions.index(v) & 1)
+                                for v in system.volatile}
+                    break
+        src, event = system.locations[pc], system.events[after[3]]
+        if event != "idle":
+            cur.append((src.instance or src.name, event))
+        if system.locations[after[0]].tick_start:
+            ticks.append(ScriptTick(cur, None, volatile))
+            cur, volatile = [], {}
+    return ticks
