@@ -35,8 +35,22 @@ def _forget_solver_sessions():
     """The incremental symbolic engine keeps Z3 sessions alive between calls (that is its
     point). Across test modules they only hold memory, and a full garbage collection over
     their objects in the middle of a timing test made it overrun its deadline; so each module
-    ends by dropping them and collecting."""
+    ends by dropping them and collecting (only then: a full collection over the heap a long
+    session builds costs seconds)."""
     yield
     from smtbt.verify.symbolic import incremental
-    incremental.reset()
+    if incremental.reset():
+        gc.collect()
+
+
+def pytest_collection_finish(session):
+    """The collector's garbage thresholds for a test process. Everything alive after
+    collection (Z3, Spot, the grammars, module-level systems) is frozen out of the collector,
+    and collections run less often: the tests build large acyclic structures (systems of
+    tens of thousands of transitions, cached per seed), over which CPython's default
+    thresholds ran a full collection every few seconds, a fifth of test_nav2_lockstep's time
+    (measured with gc.callbacks). Reference counting frees those structures; the cycles left
+    for the collector are few."""
     gc.collect()
+    gc.freeze()
+    gc.set_threshold(100_000, 20, 10)

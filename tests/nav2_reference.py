@@ -41,6 +41,7 @@ from __future__ import annotations
 import copy
 import itertools
 import random
+import weakref
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from typing import Any, Callable
@@ -72,7 +73,10 @@ class Node:
     members: tuple[str, ...] = ()     # the state a test compares (besides the status)
 
     def __init__(self, rt: "Runtime", name: str, node_id: str, ports: dict[str, str]):
-        self.rt, self.name, self.id, self.ports = rt, name, node_id, ports
+        # a weak reference: a runtime and its nodes make no cycle, so that the copies the
+        # search in ``admits`` makes are freed when dropped, not left to the collector
+        self.rt = rt if isinstance(rt, weakref.ProxyType) else weakref.proxy(rt)
+        self.name, self.id, self.ports = name, node_id, ports
         self.status = IDLE
 
     def execute_tick(self) -> str:
@@ -1307,6 +1311,51 @@ class Runtime:
     def key(self) -> tuple:
         return (tuple(n.key() for n in self.nodes), tuple(sorted(self.world.items())),
                 tuple(sorted(self.blackboard.items())))
+
+    def __deepcopy__(self, memo: dict) -> "Runtime":
+        """The copy ``copy.deepcopy`` makes, built directly: the nodes and the containers are
+        new, re-linked to the new runtime; immutable values and the read-only leaf models
+        are shared. The search in :func:`admits` copies a runtime for every trial, and
+        deepcopy's generic walk was a quarter of the nav2 lockstep tests' time."""
+        new = object.__new__(Runtime)
+        memo[id(self)] = new
+        for n in self.nodes:
+            memo[id(n)] = object.__new__(type(n))
+        rt = weakref.proxy(new)
+        for n in self.nodes:
+            memo[id(n)].__dict__.update({k: rt if k == "rt" else _clone(v, memo)
+                                         for k, v in n.__dict__.items()})
+        new.__dict__.update({k: _clone(v, memo) for k, v in self.__dict__.items()})
+        return new
+
+
+_SHARED = (str, int, float, type(None), frozenset, type)
+
+
+def _clone(v: Any, memo: dict) -> Any:
+    """``v`` for a copied runtime: a node or the runtime -> its copy (in ``memo``); lists,
+    tuples, dicts and sets -> new ones of cloned items (one copy of each, as in deepcopy;
+    the runtime being copied keeps the originals alive, so their ids stay unique);
+    immutable values and leaf models shared; anything else deep-copied."""
+    if isinstance(v, _SHARED) or isinstance(v, LeafModel):
+        return v
+    got = memo.get(id(v))
+    if got is not None:
+        return got
+    if isinstance(v, tuple):
+        return tuple(_clone(x, memo) for x in v)
+    if isinstance(v, list):
+        out: Any = []
+        memo[id(v)] = out
+        out += (_clone(x, memo) for x in v)
+    elif isinstance(v, dict):
+        out = memo[id(v)] = {}
+        out.update((k, _clone(x, memo)) for k, x in v.items())
+    elif isinstance(v, set):
+        out = memo[id(v)] = {_clone(x, memo) for x in v}
+    else:
+        return copy.deepcopy(v, memo)
+    return out
 
 
 def persistent_entries(xml: str) -> dict[str, int]:

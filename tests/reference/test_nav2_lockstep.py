@@ -171,6 +171,41 @@ def test_lockstep_reference_and_system(chunk: int):
     _run_chunk(_seed_list(COUNT)[chunk::CHUNKS], _lockstep)
 
 
+def test_a_copied_reference_runtime_runs_on_as_the_original():
+    """``admits`` copies a runtime for every trial with ``Runtime.__deepcopy__`` (a direct
+    copy, not deepcopy's generic walk). On random nav2 trees, after each tick, a copy ticks
+    on to the same events, statuses and states as a runtime that made the same ticks without
+    being copied, and ticking the copy leaves the original as it was."""
+    import copy
+    compared = 0
+    for seed in _seed_list(40):
+        if _compiled(seed) is None:
+            continue
+        xml = to_xml(_compiled(seed)[2])
+
+        def fresh(ticks: int):
+            rt = R.Runtime(xml, MODELS, CONDS, {"C1": True, "C2": True},
+                           R.RandomChooser(random.Random(seed)),
+                           blackboard=R.persistent_entries(xml))
+            for _ in range(ticks):
+                rt.tick()
+            return rt
+
+        for k in range(1, 6):
+            rt, same = fresh(k), fresh(k)
+            before = rt.key()
+            cp = copy.deepcopy(rt)
+            assert cp.key() == before and cp is not rt and cp.root is not rt.root
+            for other in (cp, same):
+                other.chooser = R.RandomChooser(random.Random(seed + k))
+            for _ in range(3):
+                assert cp.tick() == same.tick(), (seed, to_text(_drawn(seed)[1]))
+                assert cp.key() == same.key(), (seed, to_text(_drawn(seed)[1]))
+            assert rt.key() == before, (seed, to_text(_drawn(seed)[1]))
+            compared += 1
+    assert compared >= 100, compared
+
+
 # -- the reference's BT.CPP half against the real BT.CPP ----------------------------------------
 
 BTCPP_ONLY = set(NAV2_BTCPP_MANY) | set(NAV2_BTCPP_ONE) | {"SequenceWithMemory",

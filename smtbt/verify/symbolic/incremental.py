@@ -252,9 +252,12 @@ def session_for(system: System, nnf: L.Formula, avoid: frozenset[str]) -> Sessio
     return s
 
 
-def reset() -> None:
-    """Forget every session (tests; a long-lived process between missions)."""
+def reset() -> int:
+    """Forget every session (tests; a long-lived process between missions); how many there
+    were."""
+    n = len(_sessions)
     _sessions.clear()
+    return n
 
 
 def check(system: System, formula: L.Formula, options: Options = Options()) -> Result:
