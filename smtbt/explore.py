@@ -128,7 +128,10 @@ class Stepper:
             return None
         if test and f.tests and not all(fn(vals[i], k) for i, fn, k in f.tests):
             return None
+        read = None         # the values the data atoms read, where not the new ones
         if f.script is not None:
+            if f.derive and f.script.tick_end is not None:
+                read = vals           # the start values: ended() runs the steps from them
             # guard and update expressions over the start values (cached per valuation)
             got = f.script.apply(vals)
             if got is None:
@@ -147,7 +150,9 @@ class Stepper:
             vals = tuple(lst)
         c = (c & ~f.clear) | f.set_
         if f.derive:
-            c = (c & ~f.dmask) | sum(b for b, e in f.derive if e.apply(vals) is not None)
+            # the blackboard after the event; at a tick's end, when tickOnce returned
+            read = vals if read is None else f.script.ended(read)
+            c = (c & ~f.dmask) | sum(b for b, e in f.derive if e.apply(read) is not None)
         return (f.tr.target, c, vals, f.event)
 
     def _lazy_successors(self, state: State) -> Iterator[tuple[Transition, State]]:

@@ -271,6 +271,35 @@ def random_case(seed: int):
     return board, mission, tree
 
 
+# roots that run their first children again at the next tick, or resume after a yield
+LEADING_ROOTS = ["Sequence", "Sequence", "SequenceWithMemory", "SequenceWithMemory",
+                 "AsyncSequence", "AsyncSequence", "Fallback", "AsyncFallback"]
+
+
+def random_leading_case(seed: int):
+    """(board, mission, tree) of one seed: a random tree (:func:`random_case`'s nodes) under a
+    root whose first children are Script nodes (and maybe a ScriptCondition), and maybe one
+    after it, so each tick runs scripts before its first event; 1 in 6 has no mission leaf at
+    all (every tick is idle): ``(SequenceWithMemory (Script code="p := 1") (Script code="p
+    := 3"))`` and the like. The case where a tick's end and the next tick's start differ
+    (docs/semantics.md, reading 14). A stream of its own."""
+    rng = random.Random(f"leading-{seed}")
+    board = random_board(rng)
+    mission = parse_mission(mission_text(board), "blackboard.toml")
+    pool = MISSION_LEAVES + ["AlwaysSuccess"] + ["_S", "_C", "_B"] * 2
+    lead = [random_node(rng, "Script", board) for _ in range(rng.randint(1, 2))]
+    if rng.random() < 0.3:
+        lead.append(random_node(rng, "ScriptCondition", board))
+    if rng.random() < 1 / 6:
+        body: list[Tree] = [random_node(rng, "Script", board)]
+    else:
+        body = [_fill(random_tree(rng, rng.randint(1, 2), pool), rng, board)]
+    if rng.random() < 0.4:
+        body.append(random_node(rng, "Script", board))
+    tree = Node(rng.choice(LEADING_ROOTS), tuple(lead + body))
+    return board, mission, tree
+
+
 def start_values(rng: random.Random, board) -> dict:
     """A start value for every variable: its init, else a random value of its domain."""
     out = {}

@@ -66,6 +66,10 @@ class Run:
         self.flow: list[tuple[int, str]] = []     # (instance, status | RESET): Transition.flow
         self.used: list[str] = []                 # blackboard variables the steps name
         self.leaf_output: dict[int, tuple] = {}   # the event's per-value outputs (library.py)
+        # per tick of the path (by its count), how many script steps it had taken when that
+        # tick ended (what a spec's data atoms read: the blackboard when tickOnce returned);
+        # a path that starts a tick (count 1) had taken none when the one before it ended
+        self.tick_ends: list[int] = []
 
     # -- Ctx: the primitives rules are written in -----------------------------------------
     @property
@@ -429,6 +433,7 @@ class Run:
             # the tick ticked no leaf: it is idle unless one of its halts finds a running action
             if not any(self._running(h) for h in self.halts if h.count == self.count):
                 return End(None, self.count + 1)
+        self.tick_ends.append(len(self.path.steps))
         self.count += 1
         self.emitted_in_tick = False
         return None

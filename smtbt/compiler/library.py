@@ -186,6 +186,7 @@ class Compiler:
             if start is not None and output is not None:
                 run.leaf_output[start.id] = output
             run.count = count
+            run.tick_ends = [0] * count     # the event's tick ended before this path
             end = run.run(start, status)
             return end, path, run
         return list(all_paths(self.sizes, go, check=self.check))
@@ -242,25 +243,32 @@ class Compiler:
                 self.emit(src, event, status, Guard(), ((name, status == SUCCESS),), path, run,
                           end)
 
-    def effect_of(self, path: Path, run: Run, upto: int | None = None):
+    def effect_of(self, path: Path, run: Run, upto: int | None = None,
+                  ends: bool = False):
         """The path's script steps as one effect (None: it ran no modelled script node);
-        its updates those of the first ``upto`` steps (None: all)."""
+        its updates those of the first ``upto`` steps (None: all); ``ends``: the event
+        ended its tick, whose end the data atoms read (``Effect.tick_end``)."""
         steps = path.script_steps()
         if not steps:
             return None
         return effect(self.mission, steps, tuple(run.used), self.instances.blackboard, upto,
-                      self.instances.synthetic, self.instances.watch)
+                      self.instances.synthetic, self.instances.watch,
+                      run.tick_ends[0] if ends else None)
 
     def _tail(self, path: Path, run: Run, j: int) -> tuple:
         """The writing steps after the path's ``j``-th halt (:func:`.scripts.halt_tail`)."""
         return halt_tail(path.script_steps(), run.halts[j].steps,
-                         tuple(h.steps for h in run.halts), tuple(run.used))
+                         tuple(h.steps for h in run.halts), tuple(run.used),
+                         tuple(run.tick_ends))
 
-    def _tail_effect(self, tail: tuple, lo: int, hi: int | None):
-        """The effect of steps ``lo:hi`` of a halt location's tail (None: none)."""
+    def _tail_effect(self, tail: tuple, lo: int, hi: int | None, tick: int | None = None):
+        """The effect of steps ``lo:hi`` of a halt location's tail (None: none); ``tick``:
+        the halt event's tick (its count), where the transition ends it."""
         steps = tail[0][lo:hi] if tail else ()
+        end = tail[3][tick] if steps and tick is not None and tick < len(tail[3]) else None
         return effect(self.mission, steps, tail[2], self.instances.blackboard, None,
-                      self.instances.synthetic, self.instances.watch) if steps else None
+                      self.instances.synthetic, self.instances.watch,
+                      None if end is None else end - lo) if steps else None
 
     def _target(self, end: End, prev_count: int) -> int:
         if end.error is not None:
@@ -275,7 +283,6 @@ class Compiler:
              path: Path, run: Run, end: End) -> None:
         """Transitions for one control path: straight to the next event, or into halts."""
         halts = tuple((h.inst, h.count, h.keep_done) for h in run.halts)
-        eff = self.effect_of(path, run)
         base_tests = path.guard()
         now = dict(path.now)
         for var, value in run.held.items():   # a halted action's progress: the halt resets it
@@ -309,7 +316,7 @@ class Compiler:
                                     (end.error, end.domain), tail, ts))
             self._add(src, event, status, guard, sets, base_tests + idle_tests + running[0],
                       _merge(updates, idle_resets + running[1]), target, ts, tuple(run.flow),
-                      self.effect_of(path, run, h.steps) if tail else eff)
+                      self.effect_of(path, run, h.steps if tail else None, ts))
         if pieces:
             last = pieces[-1][1]
             if last is None:
@@ -317,9 +324,10 @@ class Compiler:
             idle_tests += last[0]
             idle_resets += last[1]
         target = self._target(end, 0)
+        ends = self.locations[target].tick_start
         self._add(src, event, status, guard, sets, base_tests + idle_tests,
-                  _merge(updates, idle_resets), target, self.locations[target].tick_start,
-                  tuple(run.flow), eff)
+                  _merge(updates, idle_resets), target, ends, tuple(run.flow),
+                  self.effect_of(path, run, None, ends))
 
     def halt_events(self, src: int, key: tuple) -> None:
         _, halts, j, leaf, end_count, root, error, tail, _ts = key
@@ -341,8 +349,9 @@ class Compiler:
                 ts = halts[k][1] > halts[j][1]
                 cut = tail[1][k] if tail else 0
                 rest = () if not tail or cut >= len(tail[0]) else \
-                    (tail[0][cut:], tuple(max(0, m - cut) for m in tail[1]), tail[2])
-                script = self._tail_effect(tail, 0, cut)
+                    (tail[0][cut:], tuple(max(0, m - cut) for m in tail[1]), tail[2],
+                     tuple(max(0, m - cut) for m in tail[3]))
+                script = self._tail_effect(tail, 0, cut, halts[j][1] if ts else None)
                 target = self.location(("halt", halts, k, leaf, end_count, root, error, rest,
                                         ts))
             else:
@@ -353,7 +362,8 @@ class Compiler:
                     if e.keeps_status and not halts[m][2]:
                         resets.append((e.vars["progress"], "=", 0))
                 target = self._target(End(leaf, end_count, root, *error), halts[j][1])
-                script = self._tail_effect(tail, 0, None)
+                script = self._tail_effect(tail, 0, None, halts[j][1]
+                                           if self.locations[target].tick_start else None)
             tests = simplify(tests, self.sizes)
             if tests is None:
                 continue

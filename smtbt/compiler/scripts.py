@@ -47,17 +47,19 @@ def writes(step: Step) -> bool:
 
 
 def halt_tail(steps: tuple[Step, ...], at: int, marks: tuple[int, ...],
-              used: tuple[str, ...]) -> tuple:
+              used: tuple[str, ...], ends: tuple[int, ...] = ()) -> tuple:
     """The steps a path takes after a halt (at step ``at``), for the halt locations' keys:
     (steps, where each of the path's halts (``marks``) falls among them, the variables
-    named); () if none. A halt event sees the blackboard of its moment, so the steps after it
-    belong to the halt transitions. Only the steps that may write: the first transition's
-    guard has checked every step's outcome on the start state (so halts stay shared)."""
+    named, where each tick of the path ended among them (``ends``: the path's steps at each
+    tick's end)); () if none. A halt event sees the blackboard of its moment, so the steps
+    after it belong to the halt transitions. Only the steps that may write: the first
+    transition's guard has checked every step's outcome on the start state (so halts stay
+    shared)."""
     keep = [i for i in range(at, len(steps)) if writes(steps[i])]
     if not keep:
         return ()
     return (tuple(steps[i] for i in keep), tuple(sum(1 for i in keep if i < m) for m in marks),
-            tuple(dict.fromkeys(used)))
+            tuple(dict.fromkeys(used)), tuple(sum(1 for i in keep if i < m) for m in ends))
 
 
 def prepare(mission: Mission, t: Leaf | Node, source: str | None,
@@ -377,11 +379,13 @@ def count_steps(mission: Mission, t: Node, port: str, value: str, uid: int,
 def effect(mission: Mission, steps: tuple[Step, ...], used: tuple[str, ...],
            index: dict[str, int], upto: int | None = None,
            extra: dict[str, Declared] | None = None,
-           watch: dict[str, list[str]] | None = None) -> Effect:
+           watch: dict[str, list[str]] | None = None,
+           tick_end: int | None = None) -> Effect:
     """The effect of a path's steps over the variables they name (updates: of the first
     ``upto`` steps, None: all; ``extra``: the compiler's own variables, a count's;
     ``watch``: per entry, the "updated" bits of the WasEntryUpdated-like nodes that watch it,
-    which a step writing the entry sets)."""
+    which a step writing the entry sets; ``tick_end``: where the event's tick ended among
+    the steps, what a spec's data atoms read, kept only where a later step writes)."""
     decl = {d.name: d for d in mission.blackboard or ()}
     decl.update(extra or {})
     names = list(dict.fromkeys(used))
@@ -392,5 +396,9 @@ def effect(mission: Mission, steps: tuple[Step, ...], used: tuple[str, ...],
                 pairs.append((bit, key))
                 if bit not in names:
                     names.append(bit)
+    last = len(steps) if upto is None else upto
+    if tick_end is not None and not any(writes(st) for st in steps[tick_end:last]):
+        tick_end = None
     return Effect(steps, tuple((n, index[n], decl[n]) for n in names),
-                  tuple(sorted(enums(mission.blackboard or ()).items())), upto, tuple(pairs))
+                  tuple(sorted(enums(mission.blackboard or ()).items())), upto, tuple(pairs),
+                  tick_end)

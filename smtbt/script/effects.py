@@ -150,6 +150,11 @@ class Effect:
     # (bit, key): an "updated" bit of a WasEntryUpdated-like node watching entry ``key``; a
     # step that writes the entry (bumps BT.CPP's sequence_id, ``Entry.writes``) sets it
     watch: tuple[tuple[str, str], ...] = ()
+    # where the transition's event ended a tick and the steps go on into the next one: the
+    # first ``tick_end`` steps are the ending tick's, and a spec's data atoms read what they
+    # leave (the blackboard when ``tickOnce`` returned; docs/semantics.md, reading 14). None:
+    # the atoms read the updates (no step after the tick's end writes)
+    tick_end: Optional[int] = None
     _cache: dict = field(default_factory=dict, compare=False, hash=False, repr=False)
 
     @property
@@ -169,6 +174,23 @@ class Effect:
             got = self._cache[key] = self._apply(key)[0]
         return got
 
+    def ended(self, vals: tuple[int, ...]) -> tuple[int, ...]:
+        """The values at the end of the tick (:attr:`tick_end`) from start values ``vals``
+        on which the guard holds: what a spec's data atoms read after the event."""
+        if self.tick_end is None:
+            got = self.apply(vals) or ()
+        else:
+            key = tuple(vals[i] for _, i, _ in self.vars)
+            got = self._cache.get(("end", key))
+            if got is None:
+                got = self._cache[("end", key)] = self._apply(key)[2] or ()
+        if not got:
+            return vals
+        out = list(vals)
+        for i, k in got:
+            out[i] = k
+        return tuple(out)
+
     def explain(self, vals: tuple[int, ...]) -> Optional[str]:
         """The error message of the failing step on ``vals`` (counterexamples), or None."""
         return self._apply(tuple(vals[i] for _, i, _ in self.vars))[1]
@@ -183,9 +205,12 @@ class Effect:
         message = None
         upto = len(self.steps) if self.upto is None else self.upto
         kept = None                 # the blackboard after the first ``upto`` steps
+        ended = None                # ... after the first ``tick_end`` steps
         for n, (kind, payload, want) in enumerate(self.steps):
             if n == upto:
                 kept = bb
+            if n == self.tick_end:
+                ended = bb
             before = {k: bb[k].writes if k in bb else 0 for _, k in self.watch}
             got, bb, message = outcome_of(kind, payload, bb, enums)
             for bit, k in self.watch:       # a write bumped the entry's sequence_id
@@ -198,13 +223,17 @@ class Effect:
                     message = (f"{bad[0]} = {bb[bad[0]].value!r} is outside its declared "
                                f"domain")
             if got != want:
-                return None, None
+                return None, None, None
             if got in STOPS:
                 break
-        bb = kept if kept is not None else bb
+        return (self._changes(key, kept if kept is not None else bb), message,
+                None if ended is None else self._changes(key, ended))
+
+    def _changes(self, key: tuple[int, ...], bb: Blackboard) -> tuple[tuple[int, int], ...]:
+        """The (variable, new index) pairs of ``bb`` against the start indices ``key``."""
         out = []
         for (name, i, d), old in zip(self.vars, key):
             new = _index(d, bb, name)
             if new is not None and new != old:
                 out.append((i, new))
-        return tuple(out), message
+        return tuple(out)

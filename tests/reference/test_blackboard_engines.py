@@ -1,7 +1,8 @@
 """The two engines agree on systems with script steps: the explicit engine (held to BT.CPP by
 ``test_blackboard_btcpp.py``) and the symbolic engine's Z3 terms for the same guard and update
 expressions, on the random blackboard cases it encodes, two random specs each (events of the
-tree's leaves, and "no script node ever stops")."""
+tree's leaves, and "no script node ever stops"); and on trees whose ticks begin with scripts,
+specs over data atoms, which after a tick's last event read the tick's end (reading 14)."""
 
 from __future__ import annotations
 
@@ -9,12 +10,15 @@ import random
 
 import pytest
 
-from blackboard_gen import random_case
+from blackboard_gen import random_case, random_condition, random_leading_case
 from btcpp_gen import random_spec
 from smtbt import logic as L
-from smtbt.compiler import compile_system
+from smtbt.compiler import compile_system, library
 from smtbt.errors import CompileError
+from smtbt.explore import stepper
 from smtbt.mission import ERROR_EVENTS
+from smtbt.runs import random_states
+from smtbt.spec import with_data_atoms
 from smtbt.tree import to_text
 from smtbt.verify import Verdict, check
 from smtbt.verify.result import Options
@@ -49,3 +53,67 @@ def test_explicit_and_symbolic_agree(chunk: int):
             assert a.verdict is b.verdict, (seed, to_text(tree), L.to_text(f))
             same += 1
     assert same >= SEEDS // 2
+
+
+
+LEADING_SEEDS = 40
+
+
+def _z3_admits(system, states) -> bool:
+    """Is the explicit run ``states`` (pc, conditions, values, event), exactly, a path of the
+    symbolic engine's encoding?"""
+    import z3
+
+    from smtbt.verify.symbolic.encode import encoding
+    from smtbt.verify.symbolic.unroll import Unrolling
+    enc = encoding(system)
+    solver = z3.SolverFor("QF_FD", ctx=enc.ctx)
+    path = Unrolling(enc, solver)
+    path.extend_to(len(states) - 1)
+    for z, (pc, conds, vals, ev) in zip(path.states, states):
+        solver.add(z.pc == enc.pc_val(pc), z.ev == enc.ev_val(
+            enc.no_event if ev == -1 else enc.event_index[system.events[ev]]))
+        solver.add(*[c == bool(conds >> i & 1) for i, c in enumerate(z.conds)])
+        solver.add(*[n == enc.var_val(k, v) for k, (n, v) in enumerate(zip(z.ctrs, vals))])
+    return solver.check() == z3.sat
+
+
+def test_explicit_and_symbolic_read_data_atoms_at_tick_ends_alike():
+    """Trees whose ticks begin with scripts (``blackboard_gen.random_leading_case``), where
+    an atom after a tick's last event reads the tick's end, not the state's values: a random
+    run of the explicit engine's stepper, its atom values included, is a path of the Z3
+    encoding, and with an atom flipped after a tick's end it is not."""
+    admitted = flipped = 0
+    for seed in range(LEADING_SEEDS):
+        board, mission, tree = random_leading_case(seed)
+        limit, library.MAX_TRANSITIONS = library.MAX_TRANSITIONS, 100   # Z3: 3 s at 323
+        try:
+            system = compile_system(mission, tree)
+        except CompileError:
+            continue
+        finally:
+            library.MAX_TRANSITIONS = limit
+        rng = random.Random(seed)
+        atoms = [L.Atom("{" + random_condition(rng, board) + "}") for _ in range(2)]
+        aug = with_data_atoms(system, L.And(*atoms))
+        if refusal(aug) is not None:
+            continue
+        st = stepper(aug)
+        states = random_states(aug, 12, rng)
+        assert _z3_admits(aug, states), (seed, to_text(tree))
+        admitted += 1
+        bits = sum(1 << aug.conditions.index(n) for n in {a.name for a in atoms})
+        for i in range(1, len(states)):
+            tr = next(tr for tr, t in st.successors(states[i - 1]) if t == states[i])
+            if tr.script is None or tr.script.tick_end is None:
+                continue
+            pc, conds, vals, ev = states[i]
+            bad = (pc, conds ^ (bits & -bits), vals, ev)      # the first atom flipped
+            if any(t == bad for _, t in st.successors(states[i - 1])):
+                break
+            assert not _z3_admits(aug, states[:i] + [bad]), (seed, to_text(tree), i)
+            flipped += 1
+            break
+    print(f"tick ends: {admitted} explicit runs admitted by Z3, {flipped} flipped atoms not")
+    assert admitted >= LEADING_SEEDS // 2 and flipped >= LEADING_SEEDS // 5, (admitted,
+                                                                              flipped)

@@ -212,6 +212,7 @@ class Encoding:
         out: list[z3.BoolRef] = [z3.Or(*v.choice)] if v.choice else [z3.BoolVal(False, self.ctx)]
         setters: list[list[z3.BoolRef]] = [[] for _ in sysm.conditions]
         touchers: list[list[z3.BoolRef]] = [[] for _ in sysm.variables]
+        ended: list[tuple[z3.BoolRef, dict]] = []   # (choice, indices at its tick's end)
         for x, tr in zip(v.choice, self.transitions):
             parts = [s.pc == self.pc_val(tr.source), t.pc == self.pc_val(tr.target),
                      t.ev == self.ev_val(self.event_index[tr.event])]
@@ -229,8 +230,10 @@ class Encoding:
                     parts.append(t.ctrs[k] == self.var_val(k, val))
             if tr.script is not None:
                 # guard and update expressions over the blackboard variables (.scripts)
-                g, new = scripts.encode(tr.script, self.ctx, dict(enumerate(s.ctrs)),
-                                        dict(enumerate(self.var_bits)))
+                g, new, end = scripts.encode_ended(tr.script, self.ctx, dict(enumerate(s.ctrs)),
+                                                   dict(enumerate(self.var_bits)))
+                if end is not None and sysm.derived:
+                    ended.append((x, end))
                 parts.append(g)
                 for k, term in new.items():
                     touchers[k].append(x)
@@ -240,9 +243,15 @@ class Encoding:
                 setters[i].append(x)
                 parts.append(t.conds[i] if val else z3.Not(t.conds[i]))
             out.append(or_any(self.ctx, [z3.Not(x), and_all(self.ctx, parts)]))
-        for name, effect in sysm.derived:      # data atoms: a function of the new values
+        # data atoms: a function of the new values, or, where the event ended a tick and the
+        # next one's scripts ran before its first event, of the values when the tick ended
+        read = list(t.ctrs)
+        for x, end in reversed(ended):
+            for k, term in end.items():
+                read[k] = z3.If(x, term, read[k])
+        for name, effect in sysm.derived:
             i = self.cond_index[name]
-            g, _ = scripts.encode(effect, self.ctx, dict(enumerate(t.ctrs)),
+            g, _ = scripts.encode(effect, self.ctx, dict(enumerate(read)),
                                   dict(enumerate(self.var_bits)))
             out.append(t.conds[i] == g)
             setters[i].append(z3.BoolVal(True, self.ctx))

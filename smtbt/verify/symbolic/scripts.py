@@ -84,11 +84,21 @@ def _encoded_steps(effect: Effect) -> tuple:
 def encode(effect: Effect, ctx: z3.Context, start: dict[int, z3.BitVecRef],
            widths: dict[int, int]) -> tuple[z3.BoolRef, dict[int, z3.BitVecRef]]:
     """(guard, new index per variable) of ``effect`` over the start indices ``start``."""
-    guard, env = _Steps(effect, ctx, start).run()
-    out = {}
-    for name, i, d in effect.vars:
-        out[i] = z3.Extract(widths[i] - 1, 0, env[name])
+    guard, out, _ = encode_ended(effect, ctx, start, widths)
     return guard, out
+
+
+def encode_ended(effect: Effect, ctx: z3.Context, start: dict[int, z3.BitVecRef],
+                 widths: dict[int, int]) -> tuple[z3.BoolRef, dict[int, z3.BitVecRef],
+                                                  dict[int, z3.BitVecRef] | None]:
+    """:func:`encode`, and the index per variable at the end of the event's tick (what a
+    spec's data atoms read, ``Effect.tick_end``; None where it is the new one)."""
+    steps = _Steps(effect, ctx, start)
+    guard, env = steps.run()
+
+    def cut(index):
+        return {i: z3.Extract(widths[i] - 1, 0, index[name]) for name, i, _ in effect.vars}
+    return guard, cut(env), None if steps.ended is None else cut(steps.ended)
 
 
 class _Steps:
@@ -132,9 +142,12 @@ class _Steps:
         guard = []
         index = dict(self.start_index)
         kept = None                 # the indices after the first ``upto`` steps
+        self.ended = None           # ... after the first ``tick_end`` steps
         for n, (kind, payload, want) in enumerate(self.effect.steps):
             if n == self.effect.upto:
                 kept = dict(index)
+            if n == self.effect.tick_end:
+                self.ended = dict(index)
             if payload is None:
                 raise Refused('code=""')
             before = dict(self.env)
