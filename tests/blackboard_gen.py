@@ -374,33 +374,36 @@ def _own(rng: random.Random, inner, literals, board=()) -> list[Leaf]:
     return out[:2]
 
 
-def _subtree(rng: random.Random, board, depth: int, ids: list) -> Node:
+def _subtree(rng: random.Random, board, depth: int, ids: list, entries: bool = False) -> Node:
     """A ``<SubTree>`` node (its own ID) over a random tree of script nodes and mission
     leaves (no SetBlackboard or UnsetBlackboard: not modelled on a caller's entry), maybe
-    with a SubTree of its own inside."""
+    with a SubTree of its own inside; ``entries``: the fourth slice's nodes too
+    (WasEntryUpdated, SkipUnlessUpdated, WaitValueUpdate, the Loops, the async Sequence and
+    Fallback), their entries named as the subtree sees them."""
     attrs, inner, literals = _scope(rng, board, depth)
     ids.append(f"S{len(ids)}")
     sid = ids[-1]
-    pool = MISSION_LEAVES + ["_S", "_C"] * 2
-    body = _fill(random_tree(rng, 1, pool), rng, inner) if inner else \
+    pool = MISSION_LEAVES + ["_S", "_C"] * 2 + (["_W"] * 2 if entries else [])
+    body = _fill(random_tree(rng, 1, pool), rng, inner, entries) if inner else \
         Leaf(rng.choice(MISSION_LEAVES))
     kids = [body] + _own(rng, inner, literals, board)
     if depth == 0 and inner and rng.random() < 0.3:
-        kids.insert(rng.randint(0, len(kids)), _subtree(rng, inner, 1, ids))
+        kids.insert(rng.randint(0, len(kids)), _subtree(rng, inner, 1, ids, entries))
     root = Node(rng.choice(["Sequence", "Fallback"]), tuple(kids)) \
         if len(kids) > 1 else kids[0]
     return Node("SubTree", (root,), (("ID", sid),) + tuple(attrs))
 
 
-def random_subtree_case(seed: int):
+def random_subtree_case(seed: int, entries: bool = False):
     """(board, mission, tree) of one seed: a :func:`random_case`-like tree in which some
     leaves' places hold ``<SubTree>`` nodes (:func:`_subtree`). A stream of its own: the draws
-    of :func:`random_case` are unchanged."""
-    rng = random.Random(f"subtree-{seed}")
+    of :func:`random_case` are unchanged. ``entries``: the subtrees hold the entry-updated
+    nodes and the Loops too (a stream of its own again)."""
+    rng = random.Random(f"subtree-{seed}" + ("-entries" if entries else ""))
     board = random_board(rng)
     mission = parse_mission(mission_text(board), "blackboard.toml")
     while True:      # small trees without Parallel nodes: their control paths stay cheap
-        tree = _subtree_tree(rng, board)
+        tree = _subtree_tree(rng, board, entries)
         if _size(tree) <= 14 and "Parallel" not in to_text(tree):
             return board, mission, tree
 
@@ -409,7 +412,12 @@ def _size(t: Tree) -> int:
     return 1 + sum(_size(c) for c in t.children) if isinstance(t, Node) else 1
 
 
-def _subtree_tree(rng: random.Random, board) -> Tree:
+def random_subtree_entry_case(seed: int):
+    """:func:`random_subtree_case` whose subtrees hold the entry-updated nodes and Loops."""
+    return random_subtree_case(seed, entries=True)
+
+
+def _subtree_tree(rng: random.Random, board, entries: bool = False) -> Tree:
     pool = MISSION_LEAVES + ["_S", "_C", "_T"]
     ids: list[str] = []
 
@@ -417,12 +425,12 @@ def _subtree_tree(rng: random.Random, board) -> Tree:
         if isinstance(t, Leaf):
             if t.name != "_T":
                 return t
-            sub = _subtree(rng, board, 0, ids)    # its pre/post attributes: the caller's
+            sub = _subtree(rng, board, 0, ids, entries)  # its pre/post attributes: the caller's
             return Node(sub.kind, sub.children, sub.attrs + t.attrs)
         return Node(t.kind, tuple(place(c) for c in t.children), t.attrs)
     tree = place(_fill(random_tree(rng, 1, pool[:-1]), rng, board))
     if not ids:
-        tree = Node("Sequence", (tree, _subtree(rng, board, 0, ids)))
+        tree = Node("Sequence", (tree, _subtree(rng, board, 0, ids, entries)))
     return tree
 
 

@@ -22,20 +22,30 @@ from ..script.domains import Declared, declare
 from ..script.effects import DOMAIN, FALSE, OK, POP, SCRIPT, TRUE, UPDATED
 from ..script.values import Fault, from_string, split_queue
 from ..tree import Leaf, Node, located
+from .scopes import ROOT, Scope, resolve, substitute
 
 UPDATED_NODES = ("WasEntryUpdated", "SkipUnlessUpdated", "WaitValueUpdate")
 
 
-def entry_key(text: str) -> str:
-    """The key an ``entry`` port names: ``{key}`` or the bare key (``isBlackboardPointer``
-    strips the braces, updated_decorator.cpp 24-38), ``@`` the root blackboard's."""
+def entry_key(text: str, scope: Scope | None = ROOT) -> str:
+    """The variable an ``entry`` port reaches: ``{key}`` or the bare key
+    (``isBlackboardPointer`` strips the braces, updated_decorator.cpp 24-38), ``@`` the root
+    blackboard's, inside a ``<SubTree>`` through its blackboard (the node's
+    ``config().blackboard->getEntry``, ``src/blackboard.cpp`` 46-78: :func:`.scopes.resolve`)."""
     if text.startswith("{") and text.endswith("}"):
         text = text[1:-1]
-    return text.lstrip("@")
+    return resolve(scope, text)
 
 
-def updated_step(mission: Mission, t: Leaf | Node, uid: int,
-                 source: str | None) -> tuple[dict[str, Declared], str, str, tuple]:
+def _write(key: str, literal: str, where: dict):
+    """The script ``key := literal`` for a variable that may be a subtree's own (``Sub/x``,
+    no script name): parsed with a placeholder, as the count steps are."""
+    return substitute(parse_script(f"KEY_ := {literal}", **where),
+                      lambda x: key if x == "KEY_" else x)
+
+
+def updated_step(mission: Mission, t: Leaf | Node, uid: int, source: str | None,
+                 scope: Scope | None = ROOT) -> tuple[dict[str, Declared], str, str, tuple]:
     """(the node's bit variable declared, its name, the entry's key, the step that reads
     and clears it) of a WasEntryUpdated-like node with a ``[blackboard]``, or a located
     error: an entry the mission neither declares nor infers (nothing smtbt models writes
@@ -45,7 +55,7 @@ def updated_step(mission: Mission, t: Leaf | Node, uid: int,
     without taking an id, until a script's ``:=`` creates and writes it)."""
     where = located(t.pos, source)
     name = t.name if isinstance(t, Leaf) else t.kind
-    key = entry_key(t.attr("entry") or "")
+    key = entry_key(t.attr("entry") or "", scope)
     if not t.attr("entry"):       # the constructor throws (updated_decorator.cpp 24-28)
         raise CompileError(f"{name} needs a non-empty attribute 'entry' (BT.CPP: \"Missing "
                            f"port 'entry'\")", **where)
@@ -64,7 +74,7 @@ def updated_step(mission: Mission, t: Leaf | Node, uid: int,
 
 
 def loop_steps(mission: Mission, t: Node, params: dict, source: str | None,
-               set_keys: frozenset[str] = frozenset()):
+               set_keys: frozenset[str] = frozenset(), scope: Scope | None = ROOT):
     """What a ``Loop*`` runs: for a literal queue, per element the step that writes it into
     the ``value`` port's variable (a list; None: nothing modelled writes, without a
     [blackboard] or a ``value``); for a ``{q}`` queue the step that pops it (None without a
@@ -73,7 +83,11 @@ def loop_steps(mission: Mission, t: Node, params: dict, source: str | None,
     that is not a queue variable of the element's type, a ``value`` that is not a declared
     variable of that type. A LoopString's ``value`` may write a string variable that no
     SetBlackboard writes: its ``set<std::string>`` makes the untyped entry typed, which only
-    a later SetBlackboard of a string would see (docs/blackboard.md)."""
+    a later SetBlackboard of a string would see (docs/blackboard.md). Inside a ``<SubTree>``
+    (``scope``) both names reach their variables through its blackboard: the pop's
+    ``getLockedPortContent`` is a ``getEntry``, ``setOutput``'s ``Blackboard::set<T>`` finds
+    the caller's entry through ``createEntryImpl`` (``src/blackboard.cpp`` 216-269) and
+    stores the value there, measured in BT.CPP."""
     from ..nodes.loops import ELEMENT
     where = located(t.pos, source)
     queue, value = params["queue"], params["value"]
@@ -90,7 +104,7 @@ def loop_steps(mission: Mission, t: Node, params: dict, source: str | None,
         return None
     q = None
     if from_board:
-        q = mission.variable(queue[1:-1])
+        q = mission.variable(resolve(scope, queue[1:-1]))
         if q is None or q.type != "queue" or q.of != element:
             what = "not a variable the mission's [blackboard] declares" if q is None else \
                 f"a {q.type}{' of ' + q.of if q.type == 'queue' else ''} variable"
@@ -104,7 +118,7 @@ def loop_steps(mission: Mission, t: Node, params: dict, source: str | None,
         if not (value.startswith("{") and value.endswith("}")):
             raise CompileError(f"{t.kind} value={value!r}: an output port names a blackboard "
                                f"entry, value=\"{{name}}\"", **where)
-        key = value[1:-1].lstrip("@")
+        key = resolve(scope, value[1:-1])
         d = mission.variable(key)
         want = {"int": "int", "bool": "bool", "string": "string"}.get(element)
         if d is None or want is None or d.type != want:
@@ -114,7 +128,7 @@ def loop_steps(mission: Mission, t: Node, params: dict, source: str | None,
                                f"LoopInt writing an int variable, a LoopBool a bool one and a "
                                f"LoopString a string one (Blackboard::set<T> into another "
                                f"type is not modelled yet)", **where)
-        if element == "string" and key in set_keys:
+        if element == "string" and (key in set_keys or value[1:-1] in set_keys):
             raise CompileError(f"{t.kind} value={value!r}: a SetBlackboard also writes {key!r}; "
                                f"the Loop's set<std::string> makes the entry typed, which "
                                f"changes what a later SetBlackboard of a string does, and "
@@ -134,5 +148,5 @@ def loop_steps(mission: Mission, t: Node, params: dict, source: str | None,
                 raise CompileError(f"{t.kind} queue={queue!r}: an element with both quote "
                                    f"characters is not modelled", **where)
             v = f"'{v}'" if "'" not in v else f'"{v}"'
-        steps.append((SCRIPT, parse_script(f"{key} := {v}", **where), (key,), outcome))
+        steps.append((SCRIPT, _write(key, str(v), where), (key,), outcome))
     return steps

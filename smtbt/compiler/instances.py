@@ -253,10 +253,8 @@ class Builder:
                         self.synthetic.update(decls)
                         inst.params["count_steps"] = steps
                 if ntype.name in LOOPS:
-                    if self.mission.blackboard is not None:
-                        self._root_scope_only(inst, t, scope)
                     inst.params["loop_steps"] = loop_steps(self.mission, t, inst.params,
-                                                           self.source, self.set_keys)
+                                                           self.source, self.set_keys, scope)
                 if ntype.name in SWITCHES:
                     inst.params["cases"] = switch_cases(self.mission, t, inst.params,
                                                         SWITCHES[ntype.name], self.source,
@@ -280,24 +278,15 @@ class Builder:
             inst.children.sort(key=lambda c: self.insts[c].index)
 
     def _updated(self, inst: Inst, t: Tree, scope: Scope | None = ROOT) -> None:
-        """A WasEntryUpdated-like node's bit and step (:mod:`.entries`), with a
-        [blackboard]; without one its answer is the environment's choice."""
+        """A WasEntryUpdated-like node's bit and step (:mod:`.entries`; its entry resolved
+        through the ``<SubTree>`` blackboard it sits in), with a [blackboard]; without one its
+        answer is the environment's choice."""
         if self.mission.blackboard is None or inst.type.name not in UPDATED_NODES:
             return
-        self._root_scope_only(inst, t, scope)
-        decls, bit, key, step = updated_step(self.mission, t, inst.id, self.source)
+        decls, bit, key, step = updated_step(self.mission, t, inst.id, self.source, scope)
         self.synthetic.update(decls)
         self.watch.setdefault(key, []).append(bit)
         inst.params["step"] = step
-
-    def _root_scope_only(self, inst: Inst, t: Tree, scope: Scope | None) -> None:
-        """The entry-updated nodes and the Loops name their entries outside scripts, and
-        those names are not resolved through a ``<SubTree>``'s blackboard yet: refused there
-        (never read as the root's entry)."""
-        if scope is not ROOT:
-            raise self.fail(f"{inst.type.name} inside a <SubTree> is not modelled yet (its "
-                            f"entry would be resolved through the subtree's remapping); "
-                            f"use it in the main tree", t)
 
     def _post(self, inst: Inst, t: Tree, scope: Scope | None = ROOT) -> None:
         """A node's pre- and post-condition steps (with a [blackboard]); they are not

@@ -24,7 +24,8 @@ import re
 
 import pytest
 
-from blackboard_gen import random_case, random_output_case, random_subtree_case, start_values
+from blackboard_gen import (random_case, random_output_case, random_subtree_case,
+                            random_subtree_entry_case, start_values)
 from btcpp_gen import MISSION
 from btcpp_harness import (OutputPort, RandomChooser, ScriptedChooser, ScriptTick,
                            models_from_mission, run_tree)
@@ -125,8 +126,8 @@ MAX_TRANSITIONS = 10_000     # a larger random tree (1 in 320) costs more than t
 
 
 def _case(seed: int, make=random_case):
-    if make is random_subtree_case:
-        return _subtree_case(seed)
+    if make in (random_subtree_case, random_subtree_entry_case):
+        return _subtree_case(seed, make)
     return _compiled(seed, make, MAX_TRANSITIONS)
 
 
@@ -444,10 +445,10 @@ SUBTREE_COUNT = int(os.environ.get("SMTBT_SUBTREE_LOCKSTEP", "100"))
 
 
 @functools.lru_cache(maxsize=None)
-def _subtree_case(seed: int):
+def _subtree_case(seed: int, make=random_subtree_case):
     """A SubTree case compiled once for both directions (beyond 2000 transitions: a skip; 1
     in 16 is, and those cost half the compile time)."""
-    return _compiled(seed, random_subtree_case, 2000)
+    return _compiled(seed, make, 2000)
 
 
 def test_subtree_runs_are_runs_of_the_system():
@@ -470,6 +471,26 @@ def test_subtree_system_runs_replay_in_btcpp():
     counts = _replay_counts(range(0, SUBTREE_COUNT, 2), random_subtree_case)
     n = sum(counts.values())
     assert counts.get("ok", 0) > n // 2 and counts.get("error", 0) >= n // 40, counts
+
+
+SUBTREE_ENTRY_COUNT = int(os.environ.get("SMTBT_SUBTREE_ENTRY_LOCKSTEP", "30"))
+
+
+def test_subtree_entry_nodes_are_btcpps():
+    """Inside ``<SubTree>`` nodes (``blackboard_gen.random_subtree_entry_case``), the
+    entry-updated nodes and the Loops name their ``entry``, ``queue`` and ``value`` as the
+    subtree sees them (remapped, autoremapped, ``@``, its own): BT.CPP's runs are runs of the
+    system, the root blackboard's values included, and random runs of the system replay in
+    BT.CPP with the same events and values."""
+    counts: dict[str, int] = {}
+    for seed in range(SUBTREE_ENTRY_COUNT):
+        what = check_btcpp_run(seed, random_subtree_entry_case)
+        counts[what] = counts.get(what, 0) + 1
+    n = sum(counts.values())     # 40 seeds: 19 run through, 13 throw, 1 domain, 7 refused
+    assert counts.get("skip", 0) <= n // 4, counts
+    assert counts.get("ok", 0) + counts.get("error", 0) > n // 2, counts
+    replayed = _replay_counts(range(0, SUBTREE_ENTRY_COUNT, 3), random_subtree_entry_case)
+    assert replayed.get("ok", 0) > sum(replayed.values()) // 2, replayed
 
 
 # -- the fourth slice: WasEntryUpdated, SkipUnlessUpdated, WaitValueUpdate, LoopInt, LoopBool

@@ -191,13 +191,36 @@ def test_a_data_atom_over_a_queue_is_located(capsys, tmp_path):
     assert code == 2 and err.count("\n") == 1 and "--spec:1:" in err and "queue" in err, err
 
 
+@pytest.mark.parametrize("tree,spec,verdict", [
+    # the entry reached through the SubTree's remapping: the root's n, written by the root
+    ('(Sequence (Script code="n := n") (SubTree ID=Inner p={n} (Sequence (WasEntryUpdated '
+     'entry="p") Alarm)))', "G F Alarm_s", Verdict.HOLDS),
+    ('(Sequence (Script code="b := true") (SubTree ID=Inner p={n} (Sequence (WasEntryUpdated '
+     'entry="{p}") Alarm)))', "F G !Alarm_s", Verdict.HOLDS),
+    # _autoremap and @: the root's n; a write inside the subtree bumps the root's entry
+    ('(Sequence (SubTree ID=Inner _autoremap=true (Script code="n := 1")) (WasEntryUpdated '
+     'entry="n") Alarm)', "G F Alarm_s", Verdict.HOLDS),
+    ('(SubTree ID=Inner (Sequence (Script code="@n := 2") (SkipUnlessUpdated entry="@n" '
+     'Alarm) Go))', "G F Alarm_s", Verdict.HOLDS),
+    # a Loop's value and queue through the remapping: the root's n takes 1, then 2
+    ('(Sequence (SubTree ID=Inner v={n} (LoopInt queue="1;2" value="{v}" Act)) '
+     '(ScriptCondition code="n == 2") Alarm)', "F Alarm_s", Verdict.HOLDS),
+    ('(Sequence (SubTree ID=Inner v={n} (LoopInt queue="1;2" value="{v}" '
+     '(ScriptCondition code="n == 1"))) Alarm)', "G !Alarm_s", Verdict.HOLDS),
+    ('(Sequence (SubTree ID=Inner v={n} (LoopInt queue="1;5" value="{v}" Act)) Alarm)',
+     "G !Loop_error", Verdict.VIOLATED),
+])
+def test_inside_a_subtree_entries_are_resolved_through_its_blackboard(tree, spec, verdict):
+    assert _verdicts(tree, spec) == {verdict}
+
+
 @pytest.mark.parametrize("node", ['<WasEntryUpdated entry="n"/>',
                                   '<LoopInt queue="1;2" value="{n}"><Act/></LoopInt>'])
-def test_inside_a_subtree_they_are_refused_not_read_as_the_roots(capsys, tmp_path, node):
-    """Their entries are named outside scripts and not resolved through a SubTree's
-    blackboard yet: a located refusal, never the root's entry of that name."""
+def test_a_subtrees_own_entry_is_not_read_as_the_roots(capsys, tmp_path, node):
+    """Inside a SubTree that does not remap ``n``, ``n`` is the subtree's own entry
+    (``Inner/n``), never the root's: nothing declares it, a located refusal that names it."""
     xml = ('<root BTCPP_format="4" main_tree_to_execute="Main">\n'
-           '<BehaviorTree ID="Main"><SubTree ID="Inner" n="{n}"/></BehaviorTree>\n'
+           '<BehaviorTree ID="Main"><SubTree ID="Inner" m="{n}"/></BehaviorTree>\n'
            f'<BehaviorTree ID="Inner"><Sequence>{node}<Go/></Sequence></BehaviorTree>\n'
            '</root>\n')
     m, t = tmp_path / "m.toml", tmp_path / "t.xml"
@@ -205,5 +228,5 @@ def test_inside_a_subtree_they_are_refused_not_read_as_the_roots(capsys, tmp_pat
     t.write_text(xml)
     code = main(["check", str(m), "--bt", "@" + str(t)])
     err = capsys.readouterr().err.strip().splitlines()
-    assert code == 2 and len(err) == 1 and "inside a <SubTree> is not modelled" in err[0], err
+    assert code == 2 and len(err) == 1 and "'Inner/n'" in err[0], err
     assert f"{t}:3:" in err[0], err
