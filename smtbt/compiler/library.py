@@ -128,6 +128,7 @@ class Compiler:
         """Every location and transition reachable from the start; returns the initial
         (location, variable values) pairs (``System.initial``)."""
         initial: list[tuple[int, tuple[int, ...]]] = []
+        seen: dict[tuple[int, tuple[int, ...]], int] = {}     # entry -> its index in initial
         init_vals = [v.init for v in self.vars]
         board = set(self.instances.blackboard.values())
         pinned = tuple((k, "==", v) for k, v in enumerate(init_vals) if k not in board)
@@ -142,9 +143,10 @@ class Compiler:
                 ("error", end.error, end.domain, False) if end.error is not None else \
                 ("idle", True)
             eff = self.effect_of(path, run)
+            updates = path.updates()
             for start in starts:
                 vals = list(start)
-                for var, op, k in path.updates():
+                for var, op, k in updates:
                     vals[var] = k if op == "=" else vals[var] + k
                 if eff is not None:
                     got = eff.apply(tuple(start))
@@ -153,11 +155,13 @@ class Compiler:
                     for var, k in got:
                         vals[var] = k
                 entry = (self.location(key), tuple(vals))
-                if entry not in initial:
+                at = seen.get(entry)
+                if at is None:      # a dict: a free variable of 4096 values has as many
+                    at = seen[entry] = len(initial)
                     initial.append(entry)
-                self.initial_flows.append((initial.index(entry), tuple(run.flow)))
+                self.initial_flows.append((at, tuple(run.flow)))
                 if self.instances.blackboard:
-                    self.initial_starts.append((initial.index(entry), tuple(start)))
+                    self.initial_starts.append((at, tuple(start)))
         while self.todo:
             key = self.todo.pop()
             self.events_of(key)
@@ -283,6 +287,17 @@ class Compiler:
              path: Path, run: Run, end: End) -> None:
         """Transitions for one control path: straight to the next event, or into halts."""
         halts = tuple((h.inst, h.count, h.keep_done) for h in run.halts)
+        eff = self.effect_of(path, run)
+        ended: list = []        # the effect whose atoms read the event's tick end, made once
+
+        def whole(ends: bool):
+            """All the path's steps; where the event ends its tick, with its tick's end."""
+            if not ends or eff is None:
+                return eff
+            if not ended:
+                e = self.effect_of(path, run, None, True)
+                ended.append(eff if e.tick_end is None else e)
+            return ended[0]
         base_tests = path.guard()
         now = dict(path.now)
         for var, value in run.held.items():   # a halted action's progress: the halt resets it
@@ -316,7 +331,7 @@ class Compiler:
                                     (end.error, end.domain), tail, ts))
             self._add(src, event, status, guard, sets, base_tests + idle_tests + running[0],
                       _merge(updates, idle_resets + running[1]), target, ts, tuple(run.flow),
-                      self.effect_of(path, run, h.steps if tail else None, ts))
+                      self.effect_of(path, run, h.steps, ts) if tail else whole(ts))
         if pieces:
             last = pieces[-1][1]
             if last is None:
@@ -326,8 +341,7 @@ class Compiler:
         target = self._target(end, 0)
         ends = self.locations[target].tick_start
         self._add(src, event, status, guard, sets, base_tests + idle_tests,
-                  _merge(updates, idle_resets), target, ends, tuple(run.flow),
-                  self.effect_of(path, run, None, ends))
+                  _merge(updates, idle_resets), target, ends, tuple(run.flow), whole(ends))
 
     def halt_events(self, src: int, key: tuple) -> None:
         _, halts, j, leaf, end_count, root, error, tail, _ts = key
