@@ -7,7 +7,8 @@ condition (a state atom). Any other atom is an error, with its position.
 A data atom (``{battery} < 20``, :func:`smtbt.logic.is_data`) is a script expression over the
 mission's ``[blackboard]``: it must name declared variables (or enum values) only and assign
 nothing. :func:`with_data_atoms` adds a spec's data atoms to a compiled system as conditions
-the engines compute from the variables after each event (docs/semantics.md, reading 14).
+the engines compute from the variables after each event, or at a tick-ending event from the
+values at the tick's end (``Effect.tick_end``; docs/semantics.md, reading 14).
 """
 
 from __future__ import annotations

@@ -129,7 +129,8 @@ class System:
     # value after each event is a function of the blackboard variables, as (condition, Effect
     # of one ScriptCondition step wanting ``true``: the atom holds where ``apply`` is not
     # None). No transition sets them; they start false (the state before the first event is
-    # not a position); every engine recomputes them from the values after each event
+    # not a position); every engine recomputes them from the values after each event (where
+    # the transition's Effect has a ``tick_end``, from the values at its tick's end)
     derived: tuple[tuple[str, Effect], ...] = ()
     # what engines derive from the system and keep (see :mod:`smtbt.memo`)
     memo: Memo = field(default_factory=Memo, init=False, compare=False, repr=False)
