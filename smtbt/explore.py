@@ -211,6 +211,36 @@ class Stepper:
         return out[:n]
 
 
+def tick_end_values(system: System, before: tuple[int, tuple[int, ...]] | None, event: str,
+                    target: int, after: tuple[int, ...]) -> tuple[int, ...]:
+    """The variables' values when the tick that ``event`` ended returned (BT.CPP's blackboard
+    after ``tickOnce``; what a spec's data atoms read, ``Effect.tick_end``), for a
+    counterexample's display: the transition from ``before`` (location, values; None: the
+    run's first event, from an initial state) that emits ``event`` into ``target`` with the
+    values ``after``, read up to its tick's end. ``after`` where that transition runs no
+    script step after the tick's end (or none is found)."""
+    starts = [before] if before is not None else list(system.initial)
+    for pc, vals in starts:
+        for tr in system.outgoing(pc):
+            if tr.event != event or tr.target != target or \
+                    not all(TEST_OPS[op](vals[i], k) for i, op, k in tr.guard.tests):
+                continue
+            got = tr.script.apply(vals) if tr.script is not None else ()
+            if got is None:
+                continue
+            new = list(vals)
+            for i, op, k in tr.updates:
+                new[i] = new[i] + k if op == "+" else k
+            for i, k in got:
+                new[i] = k
+            if tuple(new) != tuple(after):
+                continue
+            if tr.script is None or tr.script.tick_end is None:
+                return tuple(after)
+            return tr.script.ended(tuple(vals))
+    return tuple(after)
+
+
 def stepper(system: System, observe: frozenset[str] | None = None) -> Stepper:
     """The (cached) stepper of a system; reduced for a checker that observes only ``observe``."""
     if observe is not None:

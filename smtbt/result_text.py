@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from .explore import tick_end_values
 from .system import System
 from .verify.result import Lasso, Result, Step, Verdict
 
@@ -35,15 +36,33 @@ def ticks(lasso: Lasso) -> list[tuple[str, list[Step]]]:
     return lines
 
 
-def board_json(system: System | None, step: Step) -> dict[str, object] | None:
-    """The blackboard variables after ``step`` as JSON values, or None without a
-    [blackboard]."""
+def tick_board(system: System | None, lasso: Lasso) -> dict[int, tuple[int, ...]]:
+    """Per position (from 0) of the lasso's word that ends a tick, the variables' values when
+    that tick returned (:func:`~smtbt.explore.tick_end_values`): what a counterexample shows
+    after a tick, and what its data atoms read; the state's own values hold the next tick's
+    scripts up to its first event."""
+    if system is None or not system.mission.blackboard:
+        return {}
+    word = lasso.prefix + lasso.loop
+    out = {}
+    for i, step in enumerate(word):
+        if step.ends_tick:
+            before = (word[i - 1].pc, word[i - 1].counters) if i else None
+            out[i] = tick_end_values(system, before, step.event, step.pc, step.counters)
+    return out
+
+
+def board_json(system: System | None, step: Step,
+               values: tuple[int, ...] | None = None) -> dict[str, object] | None:
+    """The blackboard variables after ``step`` (``values``: these instead of the state's) as
+    JSON values, or None without a [blackboard]."""
     if system is None or not system.mission.blackboard:
         return None
     names = system.var_names
+    counters = step.counters if values is None else values
     out: dict[str, object] = {}
     for d in system.mission.blackboard:
-        i = step.counters[names.index(d.name)]
+        i = counters[names.index(d.name)]
         out[d.name] = None if i == d.unset_index else bool(i) if d.type == "bool" \
             else d.values[i]
     return out
@@ -54,17 +73,19 @@ def ticks_json(lasso: Lasso, system: System | None = None) -> list[dict[str, obj
     start cuts), with its events, the conditions true after it, ``loop`` (the part is in the
     loop) and ``continued`` (the part continues the tick before the loop's start)."""
     out: list[dict[str, object]] = []
-    tick, in_loop = 1, False
+    tick, in_loop, at = 1, False, -1
+    ended = tick_board(system, lasso)
     for label, steps in ticks(lasso):
         if label == "loop":
             in_loop = True
             continue
+        at += len(steps)
         continued = label.endswith("(cont.)")
         tick = int(label.split()[1])
         out.append({"tick": tick, "events": [s.event for s in steps],
                     "conditions": sorted(steps[-1].conditions), "loop": in_loop,
                     "continued": continued})
-        board = board_json(system, steps[-1])
+        board = board_json(system, steps[-1], ended.get(at))
         if board is not None:
             out[-1]["blackboard"] = board
     return out
@@ -99,13 +120,15 @@ def inferred_json(system: System | None) -> dict[str, dict[str, object]]:
             for d in system.mission.blackboard if d.unset}
 
 
-def board_text(system: System | None, step: Step) -> str:
+def board_text(system: System | None, step: Step, values: tuple[int, ...] | None = None) -> str:
     """`` {x=1, door_open=true}``: the blackboard variables after ``step`` (after its event
-    and the script nodes that ran after it), or ``""`` without a [blackboard]."""
+    and the script nodes that ran after it; ``values``: these instead, a tick's end from
+    :func:`tick_board`), or ``""`` without a [blackboard]."""
     if system is None or not system.mission.blackboard:
         return ""
     names = system.var_names
-    parts = [f"{d.name}={d.show(step.counters[names.index(d.name)])}"
+    counters = step.counters if values is None else values
+    parts = [f"{d.name}={d.show(counters[names.index(d.name)])}"
              for d in system.mission.blackboard]
     return " {" + ", ".join(parts) + "}"
 
@@ -114,14 +137,16 @@ def format_counterexample(lasso: Lasso, system: System | None = None) -> str:
     out = []
     lines = ticks(lasso)
     width = max(len(label) for label, _ in lines)
+    ended, at = tick_board(system, lasso), -1
     for label, steps in lines:
         if label == "loop":
             out.append("  -- loop: from here on the run repeats forever --")
             continue
+        at += len(steps)
         events = " ".join(s.event for s in steps)
         conds = ", ".join(sorted(steps[-1].conditions)) or "-"
         out.append(f"  {label + ':':<{width + 1}} {events}    [{conds}]"
-                   + board_text(system, steps[-1]))
+                   + board_text(system, steps[-1], ended.get(at)))
     return "\n".join(out)
 
 

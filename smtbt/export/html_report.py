@@ -34,7 +34,7 @@ from typing import Any, Mapping
 
 from .. import logic as L
 from ..errors import SmtbtError
-from ..result_text import count, ticks
+from ..result_text import count, tick_board, ticks
 from ..system import HALTED, System
 from ..tree import size as tree_size, to_text
 from ..verify.lasso import truth
@@ -100,6 +100,7 @@ def counterexample_data(system: System, lasso: Lasso, formula: L.Formula) -> dic
     table = truth(lasso)
     witness = set(reason.positions) if reason else set()
     out: list[dict[str, Any]] = []
+    ended = tick_board(system, lasso)   # the blackboard when each tick returned
     tick, done = 1, {}               # leaf statuses the current tick has produced so far
     path: set[int] = set()           # the inner nodes above the leaves ticked so far
     for i, step in enumerate(steps):
@@ -116,7 +117,7 @@ def counterexample_data(system: System, lasso: Lasso, formula: L.Formula) -> dic
         entry: dict[str, Any] = {
             "pos": i + 1, "tick": tick, "event": step.event, "status": status, "node": node,
             "leaf": system.locations[pc].name, "conditions": sorted(step.conditions),
-            "counters": _board(system, step),
+            "counters": _board(system, step, ended.get(i)),
             "ends_tick": step.ends_tick, "loop": i >= len(lasso.prefix),
             "witness": i + 1 in witness, "statuses": {str(n): s for n, s in done.items()},
             "path": sorted(path)}
@@ -132,12 +133,15 @@ def counterexample_data(system: System, lasso: Lasso, formula: L.Formula) -> dic
             "why": reason.to_json() if reason else None}
 
 
-def _board(system: System, step) -> dict[str, str]:
-    """The blackboard after ``step``, by the mission's variable names: the page shows no
-    compiler counter (``RoundRobin[RecoveryActions]@31.idx``, ``GoThrough@4``), which no
-    reader of the tree can act on (issue 20); ``--json`` of check keeps the run itself."""
+def _board(system: System, step, values: tuple[int, ...] | None = None) -> dict[str, str]:
+    """The blackboard after ``step`` (``values``: at its tick's end instead, where the event
+    ended a tick: :func:`~smtbt.result_text.tick_board`), by the mission's variable names:
+    the page shows no compiler counter (``RoundRobin[RecoveryActions]@31.idx``,
+    ``GoThrough@4``), which no reader of the tree can act on (issue 20); ``--json`` of check
+    keeps the run itself."""
     names = system.var_names
-    return {d.name: d.show(step.counters[names.index(d.name)])
+    counters = step.counters if values is None else values
+    return {d.name: d.show(counters[names.index(d.name)])
             for d in system.mission.blackboard or ()}
 
 

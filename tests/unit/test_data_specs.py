@@ -168,6 +168,38 @@ def test_cli_holds_and_violated_with_the_values(capsys, files):
                              "{battery} > 1" not in tk["conditions"] for tk in ticks)
 
 
+LEADING = '''name = "p"
+conditions = []
+spec = "G !{p == 1}"
+[blackboard]
+p = { type = "int", min = 0, max = 3, init = 0 }
+'''
+
+
+@pytest.mark.parametrize("engine", ["explicit", "symbolic"])
+def test_a_counterexample_shows_the_blackboard_each_tick_returned_with(capsys, files, tmp_path,
+                                                                      engine):
+    """After a tick, the counterexample's blackboard is BT.CPP's when the tick returned (the
+    values the atoms read), not the next tick's leading script's: tick 1 of
+    (SequenceWithMemory (Script p := 1) (Script p := 3)) ends with p = 1 (text, --json and the
+    HTML report)."""
+    m, t = files(LEADING, '(SequenceWithMemory (Script code="p := 1") (Script code="p := 3"))')
+    code, out, _ = run(capsys, "check", m, "--bt", t, "--engine", engine)
+    assert code == 1 and "tick 1: idle    [{p == 1}] {p=1}" in out, out
+    assert "tick 2: idle    [-] {p=3}" in out, out
+    code, out, _ = run(capsys, "check", m, "--bt", t, "--engine", engine, "--json")
+    assert [tk["blackboard"]["p"] for tk in json.loads(out)["counterexample"]["ticks"]] == [1, 3]
+    from smtbt.export.html_report import counterexample_data
+    from smtbt.mission_loader import parse_mission
+    mission = parse_mission(LEADING, "p.toml")
+    system = compile_system(mission, parse_tree(
+        '(SequenceWithMemory (Script code="p := 1") (Script code="p := 3"))'))
+    f = parse_spec("G !{p == 1}", mission)
+    lasso = check(system, f, engine).counterexample
+    assert [s["counters"]["p"] for s in counterexample_data(system, lasso, f)["steps"]] == \
+        ["1", "3"]
+
+
 @pytest.mark.parametrize("spec, words", [
     ("G {battery <}", "--spec:1:13: in the data atom"),
     ("G {batery < 3}", "'batery' is not a variable"),
