@@ -131,7 +131,10 @@ def _case(seed: int, make=random_case):
     return _compiled(seed, make, MAX_TRANSITIONS)
 
 
+@functools.cache
 def _compiled(seed: int, make, most: int):
+    """The seed's case and its system (None: refused); cached, since three tests (both
+    directions and the symbolic encoding) run the same seeds."""
     board, mission, tree = make(seed)
     limit = library.MAX_TRANSITIONS
     library.MAX_TRANSITIONS = most      # refused beyond: a skip, as a refusal

@@ -18,6 +18,7 @@ scripted leaves give the same events, tick by tick.
 
 from __future__ import annotations
 
+import functools
 import random
 import re
 
@@ -96,13 +97,26 @@ def _xml(system) -> str:
     return xml
 
 
-def _case(seed: int):
+@functools.cache
+def _compiled(seed: int):
     rng = random.Random(seed)
     tree = _twins(random_tree(rng, rng.randint(1, 4), LEAVES))
     try:
-        return tree, compile_system(MISSION, tree), rng
+        return tree, compile_system(MISSION, tree), rng.getstate()
     except CompileError:
         return None
+
+
+def _case(seed: int):
+    """The seed's tree, its system and the generator after drawing the tree (None: refused);
+    the system is compiled once for both directions."""
+    got = _compiled(seed)
+    if got is None:
+        return None
+    tree, system, state = got
+    rng = random.Random()
+    rng.setstate(state)
+    return tree, system, rng
 
 
 def _uses_twins(tree: Tree) -> bool:
@@ -126,8 +140,6 @@ def test_btcpp_runs_of_like_nodes_are_runs_of_the_system():
         bad = first_mismatch(system, events, ends)
         assert bad is None, (seed, to_text(tree), events[:bad + 1])
     assert used >= SEEDS // 3, used
-
-
 
 
 def test_system_runs_with_like_nodes_replay_in_btcpp():
