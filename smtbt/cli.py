@@ -132,7 +132,10 @@ def entry() -> None:
     """The ``smtbt`` command: :func:`main`; after an interrupt, quiet about the finalizers the
     interrupt left half done (Z3's ``AstRef.__del__`` at shutdown prints "Exception ignored
     in ..." with a traceback; the one line already said what happened). Not in :func:`main`,
-    which a program may call and go on."""
+    which a program may call and go on. The collector is tuned for one run
+    (:mod:`smtbt.collector`)."""
+    from . import collector
+    collector.for_one_run()
     code = main()
     if code == EXIT_INTERRUPTED:
         sys.unraisablehook = lambda unraisable: None

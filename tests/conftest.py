@@ -44,13 +44,9 @@ def _forget_solver_sessions():
 
 
 def pytest_collection_finish(session):
-    """The collector's garbage thresholds for a test process. Everything alive after
-    collection (Z3, Spot, the grammars, module-level systems) is frozen out of the collector,
-    and collections run less often: the tests build large acyclic structures (systems of
-    tens of thousands of transitions, cached per seed), over which CPython's default
-    thresholds ran a full collection every few seconds, a fifth of test_nav2_lockstep's time
-    (measured with gc.callbacks). Reference counting frees those structures; the cycles left
-    for the collector are few."""
-    gc.collect()
-    gc.freeze()
-    gc.set_threshold(100_000, 20, 10)
+    """The test process's collector is the command's (:mod:`smtbt.collector`), set once
+    collection has imported everything: the tests build the same large acyclic structures,
+    cached per seed, and under CPython's default thresholds the collector was a fifth of
+    test_nav2_lockstep's CPU (measured with gc.callbacks)."""
+    from smtbt import collector
+    collector.for_one_run()

@@ -23,7 +23,7 @@ PACKAGE = ROOT / "smtbt"
 # Lowest first. A unit is a top-level module or subpackage of smtbt; a module may import from
 # its own unit and from units of lower layers only.
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("smtbt", "errors", "memo", "resources", "tree"),
+    ("smtbt", "collector", "errors", "memo", "resources", "tree"),
     ("limits",),
     ("logic", "nodes", "script", "semantics"),
     ("mission", "ltl"),
