@@ -244,8 +244,10 @@ class Mission:
         Computed once per mission (the search and every check ask for it)."""
         root = ROOT_EVENTS if self.root_events else ()
         errors = ERROR_EVENTS if self.blackboard is not None else ()
+        facts = self.rules.node_facts        # the LogicErrors of the release's node rules
+        thrown = facts.error_events if facts is not None else ()
         return tuple(n + s for n in self.node_names for s in EVENT_SUFFIXES) + (UNKNOWN, IDLE) \
-            + root + errors
+            + root + errors + thrown
 
     def variable(self, name: str) -> Declared | None:
         """The declared blackboard variable ``name`` (``@name`` too), or None."""

@@ -18,6 +18,7 @@ function itself would make the mission import the compilers that import the miss
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from functools import lru_cache
 
 from .errors import MissionError
 from .tree import FALLBACK, SEQUENCE
@@ -31,6 +32,80 @@ BTCPP_RELEASES: tuple[str, ...] = (
     "4.4.0", "4.4.1", "4.4.2", "4.4.3", "4.5.0", "4.5.1", "4.5.2", "4.6.0", "4.6.1", "4.6.2",
     "4.7.0", "4.7.1", "4.7.2", "4.7.3", "4.8.0", "4.8.1", "4.8.2", "4.8.3", "4.8.4",
     "4.9.0", "4.9.1", "4.10.0")
+
+# The releases whose node rules smtbt models (:class:`NodeFacts`): each is lockstep-tested
+# against its build from source (tests/reference/test_btcpp_versions.py). Another release is
+# checked with the rules of ``btcpp_version`` (4.8.2), and a command says so.
+MODELLED_RELEASES: tuple[str, ...] = ("4.3.5", "4.3.6", "4.8.2", "4.10.0")
+
+
+def release_key(version: str) -> tuple[int, ...]:
+    """``"4.3.10"`` -> ``(4, 3, 10)``: the one way releases are compared (a string
+    comparison would put 4.10.0 before 4.3.5)."""
+    return tuple(int(part) for part in version.split("."))
+
+
+@dataclass(frozen=True, slots=True)
+class NodeFacts:
+    """What the node rules (:mod:`smtbt.nodes`) need to know of one BT.CPP release: the rows of
+    docs/semantics.md's table "BT.CPP versions", each read from BT.CPP's git history (the
+    commit and its first release at each field). A node entry's ``at_release`` reads these
+    fields, never the release's name.
+    """
+
+    release: str
+    # which children a RUNNING child of ReactiveSequence halts: "after" it (before c45c8ad4,
+    # 4.3.1), "before" it (4.3.1-4.3.7), every "other" (53e1f153, 4.3.8)
+    reactive_sequence_halts: str
+    # the same of ReactiveFallback: "after" (before 4fec9893, 4.3.6), "before" (4.3.6-4.3.7),
+    # "other" (53e1f153, 4.3.8)
+    reactive_fallback_halts: str
+    # ReactiveFallback resets its children whenever it returns FAILURE (4fec9893, 4.3.6);
+    # before, only when every child failed (a FAILURE with a SKIPPED child keeps the others)
+    reactive_fallback_resets_on_failure: bool
+    # "[ReactiveSequence]: only a single child can return RUNNING": a LogicError when a child
+    # other than the first that returned RUNNING does (1e27f646, 4.2.0; off by default from
+    # 97a434d7, 4.6.0)
+    reactive_sequence_throws: bool
+    # the same check in ReactiveFallback (53e1f153, 4.3.8, to 4.6.0)
+    reactive_fallback_throws: bool
+    # that first RUNNING child (``running_child_``) is never forgotten; from 53e1f153 (4.3.8)
+    # it is forgotten when the node is halted or ticked from IDLE
+    reactive_running_child_sticky: bool
+    # a halted SequenceWithMemory keeps its child index (f3a6c429, 4.4.1; 4.0.2-4.4.0 reset
+    # it, 410e8885)
+    sequence_with_memory_halt_keeps_index: bool
+
+    @property
+    def error_events(self) -> tuple[str, ...]:
+        """The events of the LogicErrors this release's node rules may throw (the tree
+        stops, as a script's error: docs/semantics.md, "BT.CPP versions")."""
+        return tuple(f"{name}_error" for name, throws in (
+            ("ReactiveSequence", self.reactive_sequence_throws),
+            ("ReactiveFallback", self.reactive_fallback_throws)) if throws)
+
+
+@lru_cache(maxsize=None)
+def node_facts(release: str) -> NodeFacts:
+    """The :class:`NodeFacts` of a release of :data:`BTCPP_RELEASES` (4.x; the 3.x branch has
+    other rules and is not modelled)."""
+    key = release_key(release)
+
+    def since(version: str) -> bool:
+        return key >= release_key(version)
+
+    def halts(before_from: str) -> str:
+        return "other" if since("4.3.8") else "before" if since(before_from) else "after"
+
+    return NodeFacts(
+        release=release,
+        reactive_sequence_halts=halts("4.3.1"),
+        reactive_fallback_halts=halts("4.3.6"),
+        reactive_fallback_resets_on_failure=since("4.3.6"),
+        reactive_sequence_throws=since("4.2.0") and not since("4.6.0"),
+        reactive_fallback_throws=since("4.3.8") and not since("4.6.0"),
+        reactive_running_child_sticky=not since("4.3.8"),
+        sequence_with_memory_halt_keeps_index=since("4.4.1") or release == "4.0.1")
 
 
 @dataclass(frozen=True, slots=True)
@@ -62,7 +137,8 @@ class Semantics:
     # the (sequence, fallback) kinds a synthesis macro writes (smtbt.search.macros)
     macro_kinds: tuple[str, str]
     # the BT.CPP release the robot runs (mission key ``btcpp_version``, ``--btcpp-version``);
-    # None: ``btcpp_version``. The node rules stay ``btcpp_version``'s (issue 19, part 2)
+    # None: ``btcpp_version``. The node rules are that release's if it is one of
+    # MODELLED_RELEASES (:attr:`node_facts`), else ``btcpp_version``'s
     release: str | None = None
 
     def at_release(self, version: str) -> "Semantics":
@@ -84,7 +160,19 @@ class Semantics:
     @property
     def models_release(self) -> bool:
         """Do the node rules model the release the tree is checked for?"""
-        return self.runs_release == self.btcpp_version
+        return self.runs_release == self.btcpp_version or self.runs_release in MODELLED_RELEASES
+
+    @property
+    def rules_release(self) -> str | None:
+        """The release whose node rules the tree is compiled with: :attr:`runs_release` if
+        modelled, else ``btcpp_version`` (None: not BT.CPP's semantics)."""
+        return self.runs_release if self.models_release else self.btcpp_version
+
+    @property
+    def node_facts(self) -> NodeFacts | None:
+        """The facts the node rules read (None: not BT.CPP's semantics, the paper's)."""
+        release = self.rules_release
+        return node_facts(release) if release is not None else None
 
     @property
     def is_btcpp(self) -> bool:

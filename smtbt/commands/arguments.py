@@ -7,7 +7,7 @@ import argparse
 import math
 import re
 
-from ..semantics import SEMANTICS
+from ..semantics import MODELLED_RELEASES, SEMANTICS
 
 
 def file_name(text: str) -> str:
@@ -67,7 +67,8 @@ def add_mission_arg(p: argparse.ArgumentParser, infer: bool = False) -> None:
     p.add_argument("--btcpp-version", metavar="X.Y.Z", default=None,
                    help="the BehaviorTree.CPP release the robot runs (3.8.0 to 4.10.0; "
                         "default: the mission's btcpp_version, else 4.8.2); the node rules "
-                        "are still 4.8.2's (docs/semantics.md, 'BT.CPP versions')")
+                        f"are the release's for {', '.join(MODELLED_RELEASES)}, else 4.8.2's "
+                        "(docs/semantics.md, 'BT.CPP versions')")
 
 
 def add_bt_arg(p: argparse.ArgumentParser, required: bool = True) -> None:

@@ -19,6 +19,7 @@ from ..mission_loader import load_mission
 from ..compiler.inference import with_inferred
 from ..spec import check_atoms, parse_spec
 from ..syntax.bt import parse_tree
+from ..semantics import MODELLED_RELEASES
 from ..system import System
 from ..compiler import compile_system
 from ..tree import Tree, to_text
@@ -113,8 +114,9 @@ def mission_of(args: argparse.Namespace) -> Mission:
     rules = mission.rules
     if not rules.models_release:
         print(f"smtbt: checked for BehaviorTree.CPP {rules.runs_release} with the node rules of "
-              f"{rules.btcpp_version} (versioned node rules are not modelled yet; "
-              f"docs/semantics.md, 'BT.CPP versions' lists what differs)", file=sys.stderr)
+              f"{rules.rules_release} ({rules.runs_release}'s are not modelled: only "
+              f"{', '.join(MODELLED_RELEASES)}'s are; docs/semantics.md, 'BT.CPP versions' "
+              f"lists what differs)", file=sys.stderr)
     return mission
 
 

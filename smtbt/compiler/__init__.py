@@ -29,6 +29,6 @@ def compile_system(mission: Mission, tree: Tree, source: str | None = None,
 
     ``budget``: the command's limits (:mod:`smtbt.limits`); the compiler runs as its phase
     "compiling the tree" and checks it as it goes (:class:`~smtbt.limits.LimitReached`)."""
-    use_mission_nodes(mission.custom_nodes)      # the mission's [nodes.*], in the library
+    use_mission_nodes(mission.custom_nodes, mission.rules.node_facts)   # its [nodes.*], release
     return COMPILERS[mission.rules.compiler](mission, tree, source, budget)
 

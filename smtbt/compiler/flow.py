@@ -120,6 +120,10 @@ class Run:
             return self.path.fork(2) == 0 if kind in (CONDITION_STEP, UPDATED) else True
         return self._step(step, self.node.type.name + "_error")
 
+    def throw(self, event: str) -> NoReturn:
+        """The node's tick throws (a LogicError of its release): the tree stops."""
+        raise Stopped(event, False)
+
     def _step(self, step: tuple, event: str) -> bool:
         kind, payload, used, outcomes = step
         outcome = self.path.script_step(kind, payload, outcomes)

@@ -25,12 +25,23 @@ from .switch import SWITCHES
 from .updated import UPDATED_DECORATORS, UPDATED_LEAVES
 
 __all__ = ["LIBRARY", "PAPER_KINDS", "lookup", "parse_port", "register", "registered", "NodeType",
-           "PyTrees", "Generate", "Without"]
+           "PyTrees", "Generate", "Without", "use_release"]
 
 LIBRARY: dict[str, NodeType] = {t.name: t for t in CONTROLS + (MANUAL_SELECTOR,) + SWITCHES
                                  + DECORATORS + UPDATED_DECORATORS + LOOPS + LEAVES
                                  + UPDATED_LEAVES + NAV2}
 PAPER_KINDS = {SEQUENCE: "ReactiveSequence", FALLBACK: "ReactiveFallback"}
+# the entries whose rules differ by BT.CPP release, as 4.8.2 has them
+_VERSIONED: dict[str, NodeType] = {n: t for n, t in LIBRARY.items() if t.at_release is not None}
+
+
+def use_release(facts: object | None) -> None:
+    """Make the library's entries those of the release ``facts`` describes (a
+    :class:`smtbt.semantics.NodeFacts`; None: ``btcpp_version``'s, 4.8.2), in place of the
+    previous mission's: the compiler, the XML reader and the repair call it (through
+    :func:`smtbt.nodes.custom.use_mission_nodes`) for the mission they are given."""
+    for name, base in _VERSIONED.items():
+        LIBRARY[name] = base if facts is None else base.at_release(facts)
 
 
 def lookup(kind: str) -> NodeType | None:

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import random
 from dataclasses import dataclass, field
-from typing import Callable, NoReturn, Protocol, Union
+from typing import Any, Callable, NoReturn, Protocol, Union
 
 SUCCESS, FAILURE, RUNNING, SKIPPED = "success", "failure", "running", "skipped"
 COMPLETED = (SUCCESS, FAILURE)
@@ -110,6 +110,9 @@ class Ctx(Protocol):
     # compiler drops the path; the outcome analysis, which visits exactly the reachable
     # configurations, treats reaching it as a broken invariant (never returns)
     def unreachable(self, why: str) -> NoReturn: ...
+    # BT.CPP's tick throws a LogicError (ReactiveSequence's "only a single child can return
+    # RUNNING" in 4.2.0-4.5.2): the tree stops with the event ``event`` (never returns)
+    def throw(self, event: str) -> NoReturn: ...
 
 
 @dataclass(frozen=True, slots=True)
@@ -217,3 +220,8 @@ class NodeType:
     # how the BT.CPP export writes a mission's custom node (smtbt.nodes.custom.Placeholder):
     # as a library node BT.CPP loads, with a comment; None: under its own name
     placeholder: object = None
+    # the entry as another BT.CPP release has it, given that release's facts
+    # (:class:`smtbt.semantics.NodeFacts`; :func:`smtbt.nodes.use_release` installs it);
+    # None: every modelled release has this entry's rules. ``at_release`` of the facts of
+    # 4.8.2 (``btcpp_version``) is the entry itself
+    at_release: "Callable[[Any], NodeType] | None" = None

@@ -91,12 +91,14 @@ def _memory_vars(kept: bool):
 
 
 def _memory_type(name: str, source: str, go_on: str, stop: str, keep: bool, yields: bool,
-                 description: str, **facets) -> NodeType:
+                 description: str, halt_keeps: bool | None = None, **facets) -> NodeType:
+    """``halt_keeps``: a halt keeps the child index (default: ``keep``, SequenceWithMemory's
+    from 4.4.1)."""
     enter, resume = _memory(go_on, stop, keep, yields)
     return NodeType(name, "control", source, min_children=1, max_children=None,
-                    variables=_memory_vars(keep), enter=enter, resume=resume,
-                    uses_prev_status=yields, can_skip=all_may_skip, description=description,
-                    **facets)
+                    variables=_memory_vars(keep if halt_keeps is None else halt_keeps),
+                    enter=enter, resume=resume, uses_prev_status=yields, can_skip=all_may_skip,
+                    description=description, **facets)
 
 
 SEQUENCE = _memory_type("Sequence", "src/controls/sequence_node.cpp", SUCCESS, FAILURE, False,
@@ -121,26 +123,61 @@ ASYNC_FALLBACK = _memory_type(
     "like Fallback, but after a child that was IDLE fails it returns RUNNING (the root is "
     "ticked again) before the next child", synthesis=False, pytrees=_ASYNC_PY,
     generate=_ASYNC_GEN)
+_SWM_FACETS = dict(pytrees=runtime_control("SequenceWithMemory"), repair=(),
+                   generate=Generate())
+_SWM_DESCRIPTION = ("like Sequence, but a failure keeps its place: the next tick resumes at "
+                    "the child that failed")
+
+
+def _swm_at_release(facts) -> NodeType:
+    """SequenceWithMemory as a release has it: 4.0.2-4.4.0's halt() resets the child index
+    (410e8885), 4.4.1's keeps it (f3a6c429, "don't reset SequenceWithMemory when halted")."""
+    return SEQUENCE_WITH_MEMORY if facts.sequence_with_memory_halt_keeps_index else \
+        _SWM_HALT_RESETS
+
+
 SEQUENCE_WITH_MEMORY = _memory_type(
     "SequenceWithMemory", "src/controls/sequence_with_memory_node.cpp", SUCCESS, FAILURE, True,
-    True, "like Sequence, but a failure keeps its place: the next tick resumes at the child "
-    "that failed", pytrees=runtime_control("SequenceWithMemory"), repair=(),
-    generate=Generate())
+    True, _SWM_DESCRIPTION, at_release=_swm_at_release, **_SWM_FACETS)
+_SWM_HALT_RESETS = _memory_type(
+    "SequenceWithMemory", "src/controls/sequence_star_node.cpp (4.0.2-4.4.0)", SUCCESS,
+    FAILURE, True, True, _SWM_DESCRIPTION, halt_keeps=False, at_release=_swm_at_release,
+    **_SWM_FACETS)
 
 
 # -- ReactiveSequence / ReactiveFallback (reactive_sequence.cpp, reactive_fallback.cpp) -----
+#
+# 4.8.2's rule is the default; ``at_release`` builds an earlier release's from its NodeFacts
+# (smtbt.semantics; docs/semantics.md, "BT.CPP versions"): which children a RUNNING child
+# halts, whether ReactiveFallback resets its children on every FAILURE, and the LogicError on
+# a second RUNNING child.
 
-def _reactive(go_on: str, stop: str):
+def _reactive(name: str, go_on: str, stop: str, halts: str, resets_on_go_on: bool,
+              throws: bool):
+    """``halts``: the children a RUNNING child halts ("other", "before", "after" it);
+    ``resets_on_go_on``: resetChildren() whenever the node returns ``go_on`` (False: only
+    when no child returned SKIPPED, 4.3.5's ``failure_count == childrenCount()``);
+    ``throws``: a RUNNING child other than ``running_child_`` throws a LogicError."""
+    def halted(i: int, j: int) -> bool:
+        return j != i and (halts == "other" or (j < i) == (halts == "before"))
+
     def enter(c: Ctx) -> Action:
         if c.child_can_skip_any:
             c.set("notskipped", 0)
+            if not resets_on_go_on:
+                c.set("skips", 0)
         return Tick(0)
 
     def resume(c: Ctx, i: int, status: str) -> Action:
         if status == RUNNING:
             for j in range(c.children):
-                if j != i:
+                if halted(i, j):
                     c.halt_child(j)
+            if throws:
+                if c.test("running_child", "==", 0):
+                    c.set("running_child", i + 1)
+                elif c.test("running_child", "!=", i + 1):
+                    c.throw(f"{name}_error")
             return Return(RUNNING)
         if c.child_can_skip_any and status != SKIPPED:
             c.set("notskipped", 1)
@@ -149,22 +186,65 @@ def _reactive(go_on: str, stop: str):
             return Return(stop)
         if status == SKIPPED:
             c.halt_child(i)
+            if not resets_on_go_on:
+                c.set("skips", 1)
         if i + 1 < c.children:
             return Tick(i + 1)
         all_skipped = c.child_can_skip_any and c.test("notskipped", "==", 0)
-        c.reset_children()
+        if resets_on_go_on or not c.child_can_skip_any or c.test("skips", "==", 0):
+            c.reset_children()
         return Return(SKIPPED if all_skipped else go_on)
 
     return enter, resume
 
 
+def _reactive_vars(resets_on_go_on: bool, throws: bool, sticky: bool):
+    def variables(n: int, p: dict, kids: list[bool]) -> list[Var]:
+        out = [Var("notskipped", 2)] if any(kids) else []
+        if any(kids) and not resets_on_go_on:
+            out.append(Var("skips", 2))
+        if throws:
+            # running_child_ + 1 (0: -1); 4.2.0-4.3.7 never reset it, 4.3.8 on when halted
+            # or ticked from IDLE (part of the status)
+            out.append(Var("running_child", n + 1, kept_on_halt=sticky, status=not sticky))
+        return out
+    return variables
+
+
+_REACTIVE_ENTRIES: dict[tuple, NodeType] = {}
+
+
 def _reactive_type(name: str, source: str, go_on: str, stop: str, description: str,
-                   **facets) -> NodeType:
-    enter, resume = _reactive(go_on, stop)
-    return NodeType(name, "control", source, min_children=1, max_children=None,
-                    variables=lambda n, p, kids: [Var("notskipped", 2)] if any(kids) else [],
-                    enter=enter, resume=resume, can_skip=all_may_skip, description=description,
-                    search_facts=ALL_FACTS, repair=(), generate=Generate(), **facets)
+                   pytrees: PyTrees, halts: str = "other", resets_on_go_on: bool = True,
+                   throws: bool = False, sticky: bool = False) -> NodeType:
+    """The entry for one combination of the release facts (one object per combination)."""
+    key = (name, halts, resets_on_go_on, throws, sticky and throws)
+    if key in _REACTIVE_ENTRIES:
+        return _REACTIVE_ENTRIES[key]
+    enter, resume = _reactive(name, go_on, stop, halts, resets_on_go_on, throws)
+    sequence = go_on == SUCCESS
+
+    def at_release(facts) -> NodeType:
+        return _reactive_type(
+            name, source, go_on, stop, description, pytrees,
+            halts=facts.reactive_sequence_halts if sequence else facts.reactive_fallback_halts,
+            resets_on_go_on=sequence or facts.reactive_fallback_resets_on_failure,
+            throws=(facts.reactive_sequence_throws if sequence
+                    else facts.reactive_fallback_throws),
+            sticky=facts.reactive_running_child_sticky)
+
+    # a child before the RUNNING one that 4.3.5's ReactiveFallback does not halt, or a
+    # FAILURE it does not reset, keeps its status and is ticked again
+    keeps = (lambda n, i: True) if halts == "after" or not resets_on_go_on else \
+        (lambda n, i: False)
+    entry = NodeType(name, "control", source, min_children=1, max_children=None,
+                     variables=_reactive_vars(resets_on_go_on, throws, sticky),
+                     enter=enter, resume=resume, can_skip=all_may_skip,
+                     keeps_child_status=keeps, description=description,
+                     search_facts=ALL_FACTS, repair=(), generate=Generate(), pytrees=pytrees,
+                     at_release=at_release)
+    _REACTIVE_ENTRIES[key] = entry
+    return entry
 
 
 REACTIVE_SEQUENCE = _reactive_type(

@@ -67,15 +67,18 @@ def _no_generate(c: CustomNode) -> Without:
                    f"generator draws the library's nodes")
 
 
-@functools.lru_cache(maxsize=None)
 def node_type(c: CustomNode) -> NodeType:
-    """The library entry of a mission's custom node (one object per declaration, so that
-    registering it again is a no-op). ``like`` must name a library node of ``kind``
+    """The library entry of a mission's custom node (one object per declaration and release,
+    so that registering it again is a no-op). ``like`` must name a library node of ``kind``
     (the loader checks it and reports where); such a node is exported under its own name,
-    which the project registers."""
+    which the project registers, and follows the library entry of the release in use."""
     from . import LIBRARY
-    if c.like is not None:
-        base = LIBRARY[c.like]
+    return _node_type(c, LIBRARY[c.like] if c.like is not None else None)
+
+
+@functools.lru_cache(maxsize=None)
+def _node_type(c: CustomNode, base: NodeType | None) -> NodeType:
+    if base is not None:
         return replace(base, name=c.name, source=f"[nodes.{c.name}] like {c.like}: {base.source}",
                        description=f"a custom {c.kind} of the mission, behaving as {c.like}: "
                                    f"{base.description}",
@@ -161,9 +164,12 @@ def _opaque(c: CustomNode) -> NodeType:
 _ACTIVE: list[str] = []
 
 
-def use_mission_nodes(nodes: tuple[CustomNode, ...]) -> None:
-    """Make ``nodes`` the library's custom nodes, in place of the previous mission's."""
-    from . import LIBRARY
+def use_mission_nodes(nodes: tuple[CustomNode, ...], facts: object | None = None) -> None:
+    """Make ``nodes`` the library's custom nodes, in place of the previous mission's, and the
+    library's entries those of the BT.CPP release ``facts`` describes (``Semantics.node_facts``;
+    None: 4.8.2's, :func:`smtbt.nodes.use_release`)."""
+    from . import LIBRARY, use_release
+    use_release(facts)
     types = [node_type(c) for c in nodes]
     if [t.name for t in types] == _ACTIVE and all(LIBRARY.get(t.name) is t for t in types):
         return

@@ -26,6 +26,10 @@ _OPS: dict[str, Callable[[int, int], bool]] = {
     "<=": lambda a, b: a <= b, ">": lambda a, b: a > b, ">=": lambda a, b: a >= b}
 
 
+class _Thrown(Exception):
+    """A rule's ``throw``: this path of the tick ends the run."""
+
+
 class _Abstract:
     """The Ctx primitives over one state, with the choices of one path (a prefix replayed,
     False after it; :func:`_paths` tries the other values)."""
@@ -77,6 +81,10 @@ class _Abstract:
         raise AssertionError(f"internal: a reachable configuration declared unreachable: "
                              f"{why} ({self.state})")
 
+    def throw(self, event: str) -> NoReturn:
+        # the tree stops: the tick returns nothing (not collected)
+        raise _Thrown(event)
+
     def halt_child(self, i: int) -> None:          # abstract children keep no state
         pass
 
@@ -93,8 +101,12 @@ def _paths(call: Callable[[_Abstract], object], make: Callable[[tuple], _Abstrac
     while stack:
         prefix = stack.pop()
         ctx = make(prefix)
-        result = call(ctx)
-        yield result, ctx.state
+        try:
+            result = call(ctx)
+        except _Thrown:
+            pass
+        else:
+            yield result, ctx.state
         for k in range(len(prefix), len(ctx.made)):
             stack.append(tuple(ctx.made[:k]) + (True,))
 

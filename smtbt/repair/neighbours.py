@@ -80,7 +80,7 @@ def category(kind: str) -> str:
 
 
 def vocabulary(mission: Mission, tree: Tree) -> Vocabulary:
-    use_mission_nodes(mission.custom_nodes)      # its [nodes.*] are nodes of the tree
+    use_mission_nodes(mission.custom_nodes, mission.rules.node_facts)  # its [nodes.*]
     leaves = tuple(a.name for a in mission.actions) + tuple(mission.conditions)
     if not mission.rules.node_library:
         return Vocabulary(leaves, (_template(SEQUENCE), _template(FALLBACK)), ())

@@ -68,7 +68,7 @@ def parse_xml(text: str, source: str | None = None, mission: Mission | None = No
                            source=source, **root.at())
     rules = mission.rules if mission is not None else DEFAULT
     if mission is not None:
-        use_mission_nodes(mission.custom_nodes)    # its [nodes.*] are inner nodes here
+        use_mission_nodes(mission.custom_nodes, rules.node_facts)   # its [nodes.*], release
     reader = _Reader(trees, rules, mission, source)
     for model, src in models:         # declarations must agree with the mission
         for decl in model.children:

@@ -1,9 +1,9 @@
 """``btcpp_version`` (mission key) and ``--btcpp-version``: the BT.CPP release a robot runs.
 
-Validation only for now (issue 19, part 1): a released version from 3.8.0 to 4.10.0 is kept in
-the semantics record (``Semantics.release``), anything else is one located line, exit 2; the
-default stays 4.8.2 and the node rules stay 4.8.2's, which a command says on stderr when the
-release differs.
+A released version from 3.8.0 to 4.10.0 is kept in the semantics record (``Semantics.release``),
+anything else is one located line, exit 2; the default stays 4.8.2. The node rules are the
+release's for the modelled ones (``MODELLED_RELEASES``, part 2), else 4.8.2's, which a command
+says on stderr.
 """
 
 from __future__ import annotations
@@ -36,8 +36,11 @@ def test_the_default_is_4_8_2_and_models_itself():
 def test_a_release_is_kept_in_the_record():
     r = BTCPP.at_release("4.3.5")
     assert (r.release, r.runs_release, r.btcpp_version, r.models_release) == (
-        "4.3.5", "4.3.5", "4.8.2", False)
+        "4.3.5", "4.3.5", "4.8.2", True)
+    assert r.node_facts.release == "4.3.5"
     assert BTCPP.at_release("4.8.2").models_release
+    other = BTCPP.at_release("4.5.0")
+    assert not other.models_release and other.node_facts.release == "4.8.2"
     assert pickle.loads(pickle.dumps(r)) == r and r != BTCPP
 
 
@@ -85,9 +88,15 @@ def test_the_flag(capsys):
     assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
     assert "--btcpp-version" in err and "3.8.0 to 4.10.0" in err
     code = main(["check", "nav2", "--bt", TREE, "--spec", "G !GoalUpdated_s",
+                 "--btcpp-version", "4.5.0"])
+    out, err = capsys.readouterr()
+    assert "BehaviorTree.CPP 4.5.0 with the node rules of 4.8.2" in err and "verdict:" in out
+    assert len(err.strip().splitlines()) == 1 and "4.3.5, 4.3.6, 4.8.2, 4.10.0" in err
+    # a modelled release: no line, and its own verdict (nav2 #6082; tests/unit/test_goal_updated_versions.py)
+    code = main(["check", "nav2", "--bt", TREE, "--spec", "G !GoalUpdated_s",
                  "--btcpp-version", "4.3.5"])
     out, err = capsys.readouterr()
-    assert "BehaviorTree.CPP 4.3.5 with the node rules of 4.8.2" in err and "verdict:" in out
+    assert "node rules" not in err and "verdict: VIOLATED" in out and code == 1
     for argv in ([], ["--btcpp-version", "4.8.2"]):
         main(["check", "nav2", "--bt", TREE, "--spec", "G !GoalUpdated_s", *argv])
         out, err = capsys.readouterr()
