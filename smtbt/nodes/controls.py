@@ -81,24 +81,52 @@ def _memory(go_on: str, stop: str, keep_on_stop: bool, yield_after_sync: bool):
     return enter, resume
 
 
-def _memory_vars(kept: bool):
+def _halt_resets_index(enter, resume):
+    """The rule of a node whose halt() sets its index to 0 (SequenceWithMemory 4.0.2-4.4.0).
+
+    BT.CPP calls halt() only on a RUNNING node (``haltChild``); a halt of a node that failed
+    and kept its index (its parent's resetChildren()) leaves the index. The compiler's halt
+    resets a node's members whether it ran or not, so the index is kept over halts and the
+    rule forgets it at its next tick if it was halted while RUNNING: ``ran`` (kept over halts)
+    says it last returned RUNNING, ``live`` (reset by every halt) that no halt came since."""
+    def enter_(c: Ctx) -> Action:
+        if c.test("ran", "==", 1) and c.test("live", "==", 0):
+            c.set("idx", 0)
+        return enter(c)
+
+    def resume_(c: Ctx, i: int, status: str) -> Action:
+        act = resume(c, i, status)
+        if isinstance(act, Return):
+            running = 1 if act.status == RUNNING else 0
+            c.set("ran", running)
+            c.set("live", running)
+        return act
+
+    return enter_, resume_
+
+
+def _memory_vars(kept: bool, halt_resets: bool = False):
     def variables(n: int, p: dict, kids: list[bool]) -> list[Var]:
         out = [Var("idx", n, kept_on_halt=kept)]
         if any(kids):
             out += [Var("skipped", n + 1), Var("active", 2, status=True)]
+        if halt_resets:
+            out += [Var("ran", 2, kept_on_halt=True), Var("live", 2)]
         return out
     return variables
 
 
 def _memory_type(name: str, source: str, go_on: str, stop: str, keep: bool, yields: bool,
-                 description: str, halt_keeps: bool | None = None, **facets) -> NodeType:
-    """``halt_keeps``: a halt keeps the child index (default: ``keep``, SequenceWithMemory's
-    from 4.4.1)."""
+                 description: str, halt_resets: bool = False, **facets) -> NodeType:
+    """``halt_resets``: a halt of the RUNNING node sets its index to 0 (SequenceWithMemory
+    4.0.2-4.4.0; from 4.4.1 its index is kept, as it is on a failure)."""
     enter, resume = _memory(go_on, stop, keep, yields)
+    if halt_resets:
+        enter, resume = _halt_resets_index(enter, resume)
     return NodeType(name, "control", source, min_children=1, max_children=None,
-                    variables=_memory_vars(keep if halt_keeps is None else halt_keeps),
-                    enter=enter, resume=resume, uses_prev_status=yields, can_skip=all_may_skip,
-                    description=description, **facets)
+                    variables=_memory_vars(keep, halt_resets), enter=enter, resume=resume,
+                    uses_prev_status=yields, can_skip=all_may_skip, description=description,
+                    **facets)
 
 
 SEQUENCE = _memory_type("Sequence", "src/controls/sequence_node.cpp", SUCCESS, FAILURE, False,
@@ -141,7 +169,7 @@ SEQUENCE_WITH_MEMORY = _memory_type(
     True, _SWM_DESCRIPTION, at_release=_swm_at_release, **_SWM_FACETS)
 _SWM_HALT_RESETS = _memory_type(
     "SequenceWithMemory", "src/controls/sequence_star_node.cpp (4.0.2-4.4.0)", SUCCESS,
-    FAILURE, True, True, _SWM_DESCRIPTION, halt_keeps=False, at_release=_swm_at_release,
+    FAILURE, True, True, _SWM_DESCRIPTION, halt_resets=True, at_release=_swm_at_release,
     **_SWM_FACETS)
 
 

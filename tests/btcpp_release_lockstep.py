@@ -1,0 +1,141 @@
+"""Lockstep of a BehaviorTree.CPP release built from source with the system compiled at it.
+
+What it is for: issue 19's versioned node rules must be right release by release. For a
+release V, a seeded random tree (``btcpp_gen``'s, as ``tests/reference/test_lockstep.py``
+draws them) is compiled under the mission at ``btcpp_version = V`` (the node rules of V) and
+checked both ways against V's build (``btcpp_versions``'s pipe driver):
+
+* :func:`btcpp_mismatch`: BT.CPP's run, with leaves choosing at random, is a run of the
+  system; a run BT.CPP ends by throwing (4.3.5's ReactiveSequence ``LogicError``) must end
+  with the system's error event of that node;
+* :func:`replay_mismatch`: a random run of the system, replayed in BT.CPP with leaves
+  scripted to the same choices, is made event for event (a run that ends in an error event
+  must make BT.CPP throw there).
+
+Each returns None or a one-line description of the difference, so one process checks many
+trees and a test asserts the list is empty. :func:`script_of` is test_lockstep's ``_script``
+(also copied in test_custom_lockstep) with the stop at an error event added.
+"""
+
+from __future__ import annotations
+
+import random
+import re
+from typing import Any
+
+from btcpp_gen import MISSION, random_tree, tick_events
+from btcpp_versions import (BTCPPError, RandomChooser, ScriptedChooser, ScriptTick,
+                            models_from_mission, run_tree)
+from smtbt.compiler import compile_system
+from smtbt.errors import CompileError
+from smtbt.explore import stepper
+from smtbt.export.btcpp_xml import to_xml
+from smtbt.mission import Mission
+from smtbt.runs import match_run, random_states
+from smtbt.system import ERROR, System
+from smtbt.tree import Tree, to_text
+
+TICKS = 12                 # as test_lockstep
+RUN_STEPS = 40             # the length of a replayed random run, as test_lockstep
+_THROWER = re.compile(r"\[(\w+)\]: only a single child can return RUNNING")
+
+
+def mission_at(version: str) -> Mission:
+    """test_lockstep's mission at BT.CPP ``version``."""
+    return MISSION.with_btcpp_version(version)
+
+
+# the leaves of test_lockstep's replayed trees: no script node, whose outcome a scripted
+# leaf cannot choose
+REPLAY_LEAVES = ["A", "B", "D", "E", "C1", "C2", "AlwaysSuccess", "AlwaysFailure"]
+
+
+def case(version: str, seed: int, leaves: list[str] | None = None
+         ) -> tuple[Tree, System] | None:
+    """(tree, system at ``version``) of test_lockstep's seed (its replayed trees with
+    ``leaves``), None if it does not compile."""
+    rng = random.Random(seed)
+    tree = random_tree(rng, rng.randint(1, 4), *([leaves] if leaves else []))
+    try:
+        return tree, compile_system(mission_at(version), tree)
+    except CompileError:
+        return None
+
+
+def btcpp_mismatch(version: str, seed: int, tree: Tree, system: System) -> str | None:
+    """Where BT.CPP ``version``'s run of the tree (test_lockstep's seed and chooser) leaves
+    the system; None if it is a run of it."""
+    rng = random.Random(seed)
+    init = {"C1": rng.random() < 0.5, "C2": True}
+    try:
+        run = run_tree(to_xml(system), models_from_mission(MISSION), list(MISSION.conditions),
+                       init, list(MISSION.volatile), RandomChooser(rng), TICKS,
+                       version=version, stop_on_error=True)
+    except BTCPPError as err:
+        return f"seed {seed}: {to_text(tree)}: BT.CPP refused it: {err}"
+    ticks = [t.events for t in run.ticks]
+    last = ticks.pop() if run.error is not None else None
+    events: list[Any] = []
+    ends: list[Any] = []
+    events, ends = map(list, tick_events(ticks)) if ticks else ([], [])
+    if last is not None:                   # the tick BT.CPP's exception ended
+        thrower = _THROWER.search(run.error or "")
+        names = [e for _, e in last]
+        events += names + [f"{thrower.group(1)}_error" if thrower else f"raised {run.error}"]
+        ends += [False] * len(names) + [None]
+    m = match_run(system, events, ends)
+    if m.mismatch is None:
+        return None
+    return (f"seed {seed}: {to_text(tree)}: BT.CPP {version}'s run leaves the system at event "
+            f"{m.mismatch}: {events[:m.mismatch + 1]}")
+
+
+def script_of(system: System, states: list) -> tuple[list[ScriptTick], bool]:
+    """BT.CPP's script for a run of states (initial first): per tick, the volatile values
+    before it and the (instance, event) pairs; and whether the run ends in an error event
+    (the tick it ends is kept, partial). Otherwise only whole ticks are kept."""
+    st = stepper(system)
+    ticks, cur, volatile = [], [], {}
+    for i in range(1, len(states)):
+        before, after = states[i - 1], states[i]
+        pc, conds, vals, ev = before
+        if st.starts[pc] and ev != -1 and system.volatile:
+            # which values the volatile conditions took before this tick
+            for c in st._havoc(conds & ~st.volatile_mask):
+                if any(t == after for _, t in st.successors((pc, c, vals, -1))):
+                    volatile = {v: bool(c >> system.conditions.index(v) & 1)
+                                for v in system.volatile}
+                    break
+        loc = system.locations[after[0]]
+        event = system.events[after[3]]
+        src = system.locations[pc]
+        if event != "idle":
+            cur.append(((src.instance or src.name), event))
+        if loc.kind == ERROR:              # the tree stops after this event: BT.CPP throws
+            ticks.append(ScriptTick(cur, None, volatile))
+            return ticks, True
+        if loc.tick_start:
+            ticks.append(ScriptTick(cur, None, volatile))
+            cur, volatile = [], {}
+    return ticks, False
+
+
+def replay_mismatch(version: str, seed: int, tree: Tree, system: System) -> str | None:
+    """Where BT.CPP ``version``, its leaves scripted to a random run of the system, makes
+    other events (or throws, or does not); None if it makes the same."""
+    rng = random.Random(seed)
+    states = random_states(system, RUN_STEPS, rng)
+    ticks, stops = script_of(system, states)
+    if not ticks:
+        return None
+    init = {c: bool(states[0][1] >> i & 1) for i, c in enumerate(system.conditions)}
+    chooser = ScriptedChooser(ticks)
+    run = run_tree(to_xml(system), models_from_mission(MISSION), list(MISSION.conditions),
+                   init, list(MISSION.volatile), chooser, len(ticks), version=version,
+                   stop_on_error=True)
+    made, want = [t.events for t in run.ticks], [t.events for t in ticks]
+    if chooser.mismatch is None and made == want and (run.error is not None) == stops:
+        return None
+    return (f"seed {seed}: {to_text(tree)}: BT.CPP {version} replays {made} "
+            f"(error {run.error}) for the system's {want} (error: {stops}); "
+            f"{chooser.mismatch}")
