@@ -12,8 +12,8 @@ checked both ways against V's build (``btcpp_versions``'s pipe driver):
   scripted to the same choices, is made event for event (a run that ends in an error event
   must make BT.CPP throw there).
 
-Each returns None or a one-line description of the difference, so one process checks many
-trees and a test asserts the list is empty. :func:`script_of` is test_lockstep's ``_script``
+Each returns (None or a one-line description of the difference, whether the run ended in an
+error), so one process checks many trees and a test asserts the list is empty. :func:`script_of` is test_lockstep's ``_script``
 (also copied in test_custom_lockstep) with the stop at an error event added.
 """
 
@@ -62,9 +62,10 @@ def case(version: str, seed: int, leaves: list[str] | None = None
         return None
 
 
-def btcpp_mismatch(version: str, seed: int, tree: Tree, system: System) -> str | None:
+def btcpp_mismatch(version: str, seed: int, tree: Tree, system: System
+                   ) -> tuple[str | None, bool]:
     """Where BT.CPP ``version``'s run of the tree (test_lockstep's seed and chooser) leaves
-    the system; None if it is a run of it."""
+    the system (None if it is a run of it), and whether BT.CPP threw."""
     rng = random.Random(seed)
     init = {"C1": rng.random() < 0.5, "C2": True}
     try:
@@ -72,11 +73,11 @@ def btcpp_mismatch(version: str, seed: int, tree: Tree, system: System) -> str |
                        init, list(MISSION.volatile), RandomChooser(rng), TICKS,
                        version=version, stop_on_error=True)
     except BTCPPError as err:
-        return f"seed {seed}: {to_text(tree)}: BT.CPP refused it: {err}"
+        return f"seed {seed}: {to_text(tree)}: BT.CPP refused it: {err}", False
     ticks = [t.events for t in run.ticks]
     last = ticks.pop() if run.error is not None else None
-    events: list[Any] = []
-    ends: list[Any] = []
+    events: list[Any]
+    ends: list[Any]
     events, ends = map(list, tick_events(ticks)) if ticks else ([], [])
     if last is not None:                   # the tick BT.CPP's exception ended
         thrower = _THROWER.search(run.error or "")
@@ -85,9 +86,9 @@ def btcpp_mismatch(version: str, seed: int, tree: Tree, system: System) -> str |
         ends += [False] * len(names) + [None]
     m = match_run(system, events, ends)
     if m.mismatch is None:
-        return None
+        return None, last is not None
     return (f"seed {seed}: {to_text(tree)}: BT.CPP {version}'s run leaves the system at event "
-            f"{m.mismatch}: {events[:m.mismatch + 1]}")
+            f"{m.mismatch}: {events[:m.mismatch + 1]}"), last is not None
 
 
 def script_of(system: System, states: list) -> tuple[list[ScriptTick], bool]:
@@ -120,14 +121,16 @@ def script_of(system: System, states: list) -> tuple[list[ScriptTick], bool]:
     return ticks, False
 
 
-def replay_mismatch(version: str, seed: int, tree: Tree, system: System) -> str | None:
+def replay_mismatch(version: str, seed: int, tree: Tree, system: System
+                    ) -> tuple[str | None, bool]:
     """Where BT.CPP ``version``, its leaves scripted to a random run of the system, makes
-    other events (or throws, or does not); None if it makes the same."""
+    other events (or throws, or does not; None if it makes the same), and whether the
+    system's run ends in an error."""
     rng = random.Random(seed)
     states = random_states(system, RUN_STEPS, rng)
     ticks, stops = script_of(system, states)
     if not ticks:
-        return None
+        return None, False
     init = {c: bool(states[0][1] >> i & 1) for i, c in enumerate(system.conditions)}
     chooser = ScriptedChooser(ticks)
     run = run_tree(to_xml(system), models_from_mission(MISSION), list(MISSION.conditions),
@@ -135,7 +138,7 @@ def replay_mismatch(version: str, seed: int, tree: Tree, system: System) -> str 
                    stop_on_error=True)
     made, want = [t.events for t in run.ticks], [t.events for t in ticks]
     if chooser.mismatch is None and made == want and (run.error is not None) == stops:
-        return None
+        return None, stops
     return (f"seed {seed}: {to_text(tree)}: BT.CPP {version} replays {made} "
             f"(error {run.error}) for the system's {want} (error: {stops}); "
-            f"{chooser.mismatch}")
+            f"{chooser.mismatch}"), stops
