@@ -33,7 +33,7 @@ from smtbt.export.btcpp_xml import to_xml
 from smtbt.mission import Mission
 from smtbt.runs import match_run, random_states
 from smtbt.system import ERROR, System
-from smtbt.tree import Tree, to_text
+from smtbt.tree import Node, Tree, to_text
 
 TICKS = 12                 # as test_lockstep
 RUN_STEPS = 40             # the length of a replayed random run, as test_lockstep
@@ -50,12 +50,29 @@ def mission_at(version: str) -> Mission:
 REPLAY_LEAVES = ["A", "B", "D", "E", "C1", "C2", "AlwaysSuccess", "AlwaysFailure"]
 
 
-def case(version: str, seed: int, leaves: list[str] | None = None
+# the kinds whose rules differ between the modelled releases (smtbt.semantics.NodeFacts)
+VERSIONED_KINDS = ("ReactiveSequence", "ReactiveFallback", "SequenceWithMemory")
+
+
+def versioned_tree(rng: random.Random, depth: int, leaves: list[str] | None = None) -> Tree:
+    """A tree of at most ``depth`` levels whose inner nodes are mostly :data:`VERSIONED_KINDS`
+    nested in one another, with two or three children (where the releases differ: a second
+    child RUNNING, a failed child before a RUNNING one); the rest as :func:`random_tree`."""
+    if depth == 0 or rng.random() < 0.15:
+        return random_tree(rng, 0, leaves)
+    kids = tuple(versioned_tree(rng, depth - 1, leaves) if rng.random() < 0.6
+                 else random_tree(rng, depth - 1, leaves) for _ in range(rng.randint(2, 3)))
+    return Node(rng.choice(VERSIONED_KINDS), kids)
+
+
+def case(version: str, seed: int, leaves: list[str] | None = None, versioned: bool = False
          ) -> tuple[Tree, System] | None:
     """(tree, system at ``version``) of test_lockstep's seed (its replayed trees with
-    ``leaves``), None if it does not compile."""
+    ``leaves``; ``versioned``: :func:`versioned_tree`'s), None if it does not compile."""
     rng = random.Random(seed)
-    tree = random_tree(rng, rng.randint(1, 4), *([leaves] if leaves else []))
+    draw = versioned_tree if versioned else random_tree
+    tree = draw(rng, rng.randint(1, 4) if not versioned else 2,
+                *([leaves] if leaves else []))
     try:
         return tree, compile_system(mission_at(version), tree)
     except CompileError:
@@ -113,6 +130,9 @@ def script_of(system: System, states: list) -> tuple[list[ScriptTick], bool]:
         if event != "idle":
             cur.append(((src.instance or src.name), event))
         if loc.kind == ERROR:              # the tree stops after this event: BT.CPP throws
+            if loc.tick_start:             # ... in the next tick, before any leaf event
+                ticks.append(ScriptTick(cur, None, volatile))
+                cur, volatile = [], {}
             ticks.append(ScriptTick(cur, None, volatile))
             return ticks, True
         if loc.tick_start:

@@ -244,38 +244,42 @@ def test_the_reactive_fallback_reset_boundary(version: str, resets: bool):
 
 # -- versioned node rules: each release's build against the system compiled at it ----------
 
-RELEASE_TREES = 150          # seeds per release and direction
+RELEASE_TREES = 150          # test_lockstep's seeded trees, per release and direction
+VERSIONED_TREES = 60         # and btcpp_release_lockstep.versioned_tree's
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("version", ["4.3.5", "4.3.6", "4.10.0"])
 def test_release_runs_are_runs_of_the_system_at_that_release(version: str):
     """With the node rules of ``version`` (smtbt.semantics.NodeFacts), its build's runs of
-    test_lockstep's first RELEASE_TREES seeded trees are runs of the system compiled at that
-    release, and random runs of the system (test_lockstep's replayed trees) replay in it event
-    for event: 0 differences, in both directions. A run BT.CPP ends with 4.3.5's / 4.3.6's
-    LogicError ("only a single child can return RUNNING") must end in the system's
-    ReactiveSequence_error, and some do. (4.8.2 is test_lockstep's, over 1000 trees; the
-    4.8.2 system's differences from 4.3.5 are test_4_3_5_leaves_the_system_only_under_...)"""
+    test_lockstep's first RELEASE_TREES seeded trees, and of VERSIONED_TREES trees nested of
+    the kinds whose rules differ by release (ReactiveSequence, ReactiveFallback,
+    SequenceWithMemory), are runs of the system compiled at that release; and random runs of
+    the system (over test_lockstep's replayed leaves) replay in it event for event: 0
+    differences, in both directions. A run BT.CPP ends with 4.3.5's / 4.3.6's LogicError
+    ("only a single child can return RUNNING") must end in the system's
+    ReactiveSequence_error, and some do. (4.8.2 is test_lockstep's, over 1000 trees; that the
+    4.8.2 system is wrong for 4.3.5, test_4_3_5_leaves_the_system_only_under_reactive_nodes.)"""
     from btcpp_release_lockstep import (REPLAY_LEAVES, btcpp_mismatch, case, mission_at,
                                         replay_mismatch)
     from smtbt.nodes import use_release
     bad, checked, errors = [], [0, 0], [0, 0]
     try:
-        for seed in range(RELEASE_TREES):
-            for k, (differs, leaves) in enumerate(((btcpp_mismatch, None),
-                                                   (replay_mismatch, REPLAY_LEAVES))):
-                got = case(version, seed, leaves)
-                if got is None:
-                    continue
-                checked[k] += 1
-                problem, stopped = differs(version, seed, *got)
-                errors[k] += stopped
-                if problem is not None:
-                    bad.append(problem)
+        for versioned, count in ((False, RELEASE_TREES), (True, VERSIONED_TREES)):
+            for seed in range(count):
+                for k, (differs, leaves) in enumerate(((btcpp_mismatch, None),
+                                                       (replay_mismatch, REPLAY_LEAVES))):
+                    got = case(version, seed, leaves, versioned)
+                    if got is None:
+                        continue
+                    checked[k] += 1
+                    problem, stopped = differs(version, seed, *got)
+                    errors[k] += stopped
+                    if problem is not None:
+                        bad.append(problem)
     finally:
         use_release(None)            # the library as 4.8.2 has it, for the tests after
     assert bad == [], bad[:3]
-    assert min(checked) >= RELEASE_TREES * 0.9, checked
+    assert min(checked) >= (RELEASE_TREES + VERSIONED_TREES) * 0.9, checked
     throws = mission_at(version).rules.node_facts.error_events
     assert (min(errors) > 0) == bool(throws), (errors, throws)
