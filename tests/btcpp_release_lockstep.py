@@ -65,13 +65,14 @@ def versioned_tree(rng: random.Random, depth: int, leaves: list[str] | None = No
     return Node(rng.choice(VERSIONED_KINDS), kids)
 
 
-def case(version: str, seed: int, leaves: list[str] | None = None, versioned: bool = False
-         ) -> tuple[Tree, System] | None:
+def case(version: str, seed: int, leaves: list[str] | None = None, versioned: bool = False,
+         depth: int = 2) -> tuple[Tree, System] | None:
     """(tree, system at ``version``) of test_lockstep's seed (its replayed trees with
-    ``leaves``; ``versioned``: :func:`versioned_tree`'s), None if it does not compile."""
+    ``leaves``; ``versioned``: :func:`versioned_tree`'s of ``depth`` levels), None if it does
+    not compile."""
     rng = random.Random(seed)
     draw = versioned_tree if versioned else random_tree
-    tree = draw(rng, rng.randint(1, 4) if not versioned else 2,
+    tree = draw(rng, rng.randint(1, 4) if not versioned else depth,
                 *([leaves] if leaves else []))
     try:
         return tree, compile_system(mission_at(version), tree)
