@@ -13,8 +13,9 @@ checked both ways against V's build (``btcpp_versions``'s pipe driver):
   must make BT.CPP throw there).
 
 Each returns (None or a one-line description of the difference, whether the run ended in an
-error), so one process checks many trees and a test asserts the list is empty. :func:`script_of` is test_lockstep's ``_script``
-(also copied in test_custom_lockstep) with the stop at an error event added.
+error), so one process checks many trees and a test asserts the list is empty.
+:func:`script_of` is test_lockstep's ``_script`` (also copied in test_custom_lockstep) with
+the stop at an error event added.
 """
 
 from __future__ import annotations

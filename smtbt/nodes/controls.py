@@ -170,7 +170,9 @@ SEQUENCE_WITH_MEMORY = _memory_type(
 _SWM_HALT_RESETS = _memory_type(
     "SequenceWithMemory", "src/controls/sequence_star_node.cpp (4.0.2-4.4.0)", SUCCESS,
     FAILURE, True, True, _SWM_DESCRIPTION, halt_resets=True, at_release=_swm_at_release,
-    **_SWM_FACETS)
+    **{**_SWM_FACETS, "pytrees": Without(
+        "SequenceWithMemory as BT.CPP 4.0.2-4.4.0 has it (a halt resets its index) is not the "
+        "shipped runtime's class: export under --btcpp-version 4.8.2")})
 
 
 # -- ReactiveSequence / ReactiveFallback (reactive_sequence.cpp, reactive_fallback.cpp) -----
@@ -243,7 +245,7 @@ _REACTIVE_ENTRIES: dict[tuple, NodeType] = {}
 
 
 def _reactive_type(name: str, source: str, go_on: str, stop: str, description: str,
-                   pytrees: PyTrees, halts: str = "other", resets_on_go_on: bool = True,
+                   pytrees: PyTrees | Without, halts: str = "other", resets_on_go_on: bool = True,
                    throws: bool = False, sticky: bool = False) -> NodeType:
     """The entry for one combination of the release facts (one object per combination)."""
     key = (name, halts, resets_on_go_on, throws, sticky and throws)
@@ -261,6 +263,11 @@ def _reactive_type(name: str, source: str, go_on: str, stop: str, description: s
                     else facts.reactive_fallback_throws),
             sticky=facts.reactive_running_child_sticky)
 
+    if (halts, resets_on_go_on, throws) != ("other", True, False):
+        also = ", a second RUNNING child throws" if throws else ""
+        pytrees = Without(f"{name} as this BT.CPP release has it (a RUNNING child halts the "
+                          f"children {halts} it{also}) is no py_trees composite: export "
+                          f"under --btcpp-version 4.8.2")
     # a child before the RUNNING one that 4.3.5's ReactiveFallback does not halt, or a
     # FAILURE it does not reset, keeps its status and is ticked again
     keeps = (lambda n, i: True) if halts == "after" or not resets_on_go_on else \

@@ -92,7 +92,7 @@ def test_the_flag(capsys):
     out, err = capsys.readouterr()
     assert "BehaviorTree.CPP 4.5.0 with the node rules of 4.8.2" in err and "verdict:" in out
     assert len(err.strip().splitlines()) == 1 and "4.3.5, 4.3.6, 4.8.2, 4.10.0" in err
-    # a modelled release: no line, and its own verdict (nav2 #6082; tests/unit/test_goal_updated_versions.py)
+    # a modelled release: no line, and its own verdict (nav2 #6082; test_goal_updated_versions)
     code = main(["check", "nav2", "--bt", TREE, "--spec", "G !GoalUpdated_s",
                  "--btcpp-version", "4.3.5"])
     out, err = capsys.readouterr()
@@ -101,3 +101,55 @@ def test_the_flag(capsys):
         main(["check", "nav2", "--bt", TREE, "--spec", "G !GoalUpdated_s", *argv])
         out, err = capsys.readouterr()
         assert "node rules" not in err and "verdict: HOLDS" in out
+
+
+# -- the versioned node rules (part 2) ----------------------------------------------------
+
+def test_releases_compare_as_numbers():
+    from smtbt.semantics import release_key
+    assert release_key("4.10.0") > release_key("4.3.5") > release_key("4.3.1")
+    assert [v for v in BTCPP_RELEASES if release_key(v) >= release_key("4.9.0")] == [
+        "4.9.0", "4.9.1", "4.10.0"]
+
+
+def test_the_facts_of_the_modelled_releases():
+    """The rows of docs/semantics.md's table, per release."""
+    from smtbt.semantics import MODELLED_RELEASES, node_facts
+    assert MODELLED_RELEASES == ("4.3.5", "4.3.6", "4.8.2", "4.10.0")
+    f = {v: node_facts(v) for v in MODELLED_RELEASES}
+    assert [(x.reactive_sequence_halts, x.reactive_fallback_halts) for x in f.values()] == [
+        ("before", "after"), ("before", "before"), ("other", "other"), ("other", "other")]
+    assert [x.reactive_fallback_resets_on_failure for x in f.values()] == [False, True, True,
+                                                                          True]
+    assert [x.error_events for x in f.values()] == [("ReactiveSequence_error",)] * 2 + [()] * 2
+    assert [x.sequence_with_memory_halt_keeps_index for x in f.values()] == [False, False,
+                                                                            True, True]
+    from dataclasses import replace
+    assert replace(f["4.10.0"], release="4.8.2") == f["4.8.2"]   # nothing in between
+
+
+def test_the_library_follows_the_release_and_comes_back():
+    from smtbt.compiler import compile_system
+    from smtbt.nodes import LIBRARY, use_release
+    from smtbt.semantics import node_facts
+    from smtbt.syntax.bt import parse_tree
+    base = dict(LIBRARY)
+    m = load_mission("nav2").with_btcpp_version("4.3.5")
+    assert "ReactiveSequence_error" in m.events
+    assert "ReactiveSequence_error" not in load_mission("nav2").events
+    compile_system(m, parse_tree("(ReactiveSequence Spin Wait)"))
+    changed = {n for n in base if LIBRARY[n] is not base[n]}
+    assert changed == {"ReactiveSequence", "ReactiveFallback", "SequenceWithMemory"}
+    use_release(node_facts("4.10.0"))          # the same rules as 4.8.2: the same entries
+    assert all(LIBRARY[n] is base[n] for n in base)
+    use_release(None)
+    assert all(LIBRARY[n] is base[n] for n in base)
+
+
+def test_a_release_rule_is_not_exported_to_py_trees(capsys):
+    code = main(["export", "nav2", "--bt", "(ReactiveFallback Spin Wait)", "--format",
+                 "pytrees", "--btcpp-version", "4.3.5"])
+    out, err = capsys.readouterr()
+    assert code == 2 and "no py_trees composite" in err and len(err.strip().splitlines()) == 1
+    from smtbt.nodes import use_release
+    use_release(None)
