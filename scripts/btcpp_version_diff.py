@@ -7,6 +7,9 @@ trees of ``tests/reference/test_lockstep.py`` (same seeds, same leaf choices) ar
 differs is a behaviour of that release that 4.8.2 does not have (or BT.CPP refusing the tree,
 or raising during a tick). The table gives per release the trees run, how many agree, and the
 differing ones grouped by the node kinds of the tree; ``--show N`` prints N differences each.
+``--system``: also, for a release smtbt models (``MODELLED_RELEASES``), how many of the
+release's runs are runs of the system compiled at that release (its node rules; column
+``system``, ``-`` for a release not modelled).
 
     PYTHONPATH=$PWD python scripts/btcpp_version_diff.py --count 300 4.3.5 4.10.0
 """
@@ -25,10 +28,12 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests"))
 
 from btcpp_gen import MISSION, random_tree  # noqa: E402
+from btcpp_release_lockstep import btcpp_mismatch, case  # noqa: E402
 from btcpp_versions import BTCPPError, RandomChooser, models_from_mission, run_tree  # noqa: E402
 from smtbt.compiler import compile_system  # noqa: E402
 from smtbt.errors import CompileError  # noqa: E402
 from smtbt.export.btcpp_xml import to_xml  # noqa: E402
+from smtbt.semantics import MODELLED_RELEASES  # noqa: E402
 from smtbt.tree import Node, Tree, to_text  # noqa: E402
 
 TICKS = 12          # as test_lockstep
@@ -80,11 +85,13 @@ def main(argv: list[str]) -> int:
     ap.add_argument("versions", nargs="+")
     ap.add_argument("--count", type=int, default=200, help="seeds (test_lockstep's first N)")
     ap.add_argument("--show", type=int, default=3, help="differences printed per release")
+    ap.add_argument("--system", action="store_true",
+                    help="also compare each run with the system compiled at its release")
     args = ap.parse_args(argv)
     cases = list(trees(args.count))
     base = {seed: run(xml, seed, "4.8.2") for seed, _, xml in cases}
     print(f"{'release':<8} {'trees':>5} {'agree':>5} {'differ':>6} {'errors':>6} {'s':>6}  "
-          "kinds in differing trees (count)")
+          + (f"{'system':>6}  " if args.system else "") + "kinds in differing trees (count)")
     shown: list[str] = []
     for v in args.versions:
         start = time.monotonic()
@@ -105,8 +112,17 @@ def main(argv: list[str]) -> int:
                              f"{got[:i]}")
         secs = time.monotonic() - start
         top = ", ".join(f"{k} {c}" for k, c in differ.most_common(8))
+        system = ""
+        if args.system:
+            system = f"{'-':>6}  "
+            if v in MODELLED_RELEASES:
+                fits = 0                 # (a tree that does not compile there: no fit)
+                for seed, _, _ in cases:
+                    got = case(v, seed)
+                    fits += got is not None and btcpp_mismatch(v, seed, *got)[0] is None
+                system = f"{fits:>6}  "
         print(f"{v:<8} {len(cases):>5} {len(cases) - n_diff:>5} {n_diff:>6} {n_err:>6} "
-              f"{secs:>6.1f}  {top}", flush=True)
+              f"{secs:>6.1f}  {system}{top}", flush=True)
     for s in shown:
         print(s)
     return 0
