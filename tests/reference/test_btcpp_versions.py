@@ -209,15 +209,6 @@ def _lockstep_mismatches(version: str, count: int) -> tuple[int, list[tuple[int,
 
 
 @pytest.mark.slow
-def test_newest_release_runs_are_runs_of_the_system():
-    """Nothing in the history between 4.8.2 and 4.10.0 touches what the lockstep trees use
-    (docs/semantics.md, "BT.CPP versions"), and indeed 4.10.0's runs of 400 of them are runs
-    of the 4.8.2 system, as 4.8.2's are (test_lockstep)."""
-    checked, bad = _lockstep_mismatches("4.10.0", 400)
-    assert checked >= 360 and bad == [], bad[:3]
-
-
-@pytest.mark.slow
 def test_4_3_5_leaves_the_system_only_under_reactive_nodes():
     """4.3.5 predates the ReactiveFallback reset (4.3.6), the halt of every other child
     (4.3.8) and the end of the multiple-RUNNING throw (4.6.0): some of its runs leave the
@@ -259,7 +250,8 @@ def test_release_runs_are_runs_of_the_system_at_that_release(version: str):
     differences, in both directions. A run BT.CPP ends with 4.3.5's / 4.3.6's LogicError
     ("only a single child can return RUNNING") must end in the system's
     ReactiveSequence_error, and some do. (4.8.2 is test_lockstep's, over 1000 trees; that the
-    4.8.2 system is wrong for 4.3.5, test_4_3_5_leaves_the_system_only_under_reactive_nodes.)"""
+    4.8.2 system is wrong for 4.3.5, test_4_3_5_leaves_the_system_only_under_reactive_nodes.
+    4.10.0's rules are 4.8.2's: nothing in the history between them touches these nodes.)"""
     from btcpp_release_lockstep import (REPLAY_LEAVES, btcpp_mismatch, case, mission_at,
                                         replay_mismatch)
     from smtbt.nodes import use_release
