@@ -47,9 +47,11 @@ def _stand_in(i: int, want: Statuses) -> tuple[Tree, str | None]:
 
 
 @lru_cache(maxsize=4096)
-def node_returns(kind: str, attrs: tuple, kids: tuple[Statuses, ...]) -> Statuses:
+def node_returns(kind: str, attrs: tuple, kids: tuple[Statuses, ...],
+                 release: str | None = None) -> Statuses:
     """The statuses node ``kind`` (with ``attrs``) returns over stand-in children returning
-    ``kids[i]`` (an empty set: any status). ANY when the library refuses the combination."""
+    ``kids[i]`` (an empty set: any status), under the node rules of BT.CPP ``release`` (None:
+    the default, 4.8.2). ANY when the library refuses the combination."""
     from .findings import node_table
     from .reach import explore
     children, tables = [], []
@@ -60,7 +62,7 @@ def node_returns(kind: str, attrs: tuple, kids: tuple[Statuses, ...]) -> Statuse
             tables.append(table)
     tree: Tree = Node(kind, tuple(children), attrs) if children else Leaf(kind, attrs)
     try:
-        system = compile_system(_mission("\n".join(tables)), tree, None)
+        system = compile_system(_mission("\n".join(tables), release), tree, None)
     except SmtbtError:
         return ANY
     facts = explore(system, node_table(tree, None), frozenset(), 100_000)
@@ -70,18 +72,21 @@ def node_returns(kind: str, attrs: tuple, kids: tuple[Statuses, ...]) -> Statuse
 
 
 @lru_cache(maxsize=256)
-def _mission(tables: str) -> Mission:
-    text = ('name = "lint-stand-in"\nsemantics = "btcpp"\nconditions = ["Unused"]\n'
-            'spec = "F idle"\n' + tables)
+def _mission(tables: str, release: str | None = None) -> Mission:
+    version = f'btcpp_version = "{release}"\n' if release is not None else ""
+    text = ('name = "lint-stand-in"\nsemantics = "btcpp"\n' + version
+            + 'conditions = ["Unused"]\nspec = "F idle"\n' + tables)
     return parse_mission(text, "<lint stand-in>")
 
 
-def type_returns(tree: Tree) -> Statuses:
-    """What the node's type can return when its children may return anything."""
+def type_returns(tree: Tree, release: str | None = None) -> Statuses:
+    """What the node's type can return when its children may return anything (at BT.CPP
+    ``release``, the mission's ``btcpp_version``)."""
     if isinstance(tree, Node):
-        return node_returns(_kind(tree), tree.attrs, tuple(FREE for _ in tree.children))
+        return node_returns(_kind(tree), tree.attrs, tuple(FREE for _ in tree.children),
+                            release)
     if isinstance(tree, Leaf):
-        return node_returns(tree.name, tree.attrs, ())
+        return node_returns(tree.name, tree.attrs, (), release)
     return frozenset({RUNNING})
 
 
@@ -91,6 +96,6 @@ def _kind(tree: Node) -> str:
     return PAPER_KINDS.get(tree.kind, tree.kind)
 
 
-def returns_over(tree: Node, kids: list[Statuses]) -> Statuses:
-    """What the node returns when child i returns the statuses ``kids[i]``."""
-    return node_returns(_kind(tree), tree.attrs, tuple(frozenset(k) for k in kids))
+def returns_over(tree: Node, kids: list[Statuses], release: str | None = None) -> Statuses:
+    """What the node returns when child i returns the statuses ``kids[i]`` (at ``release``)."""
+    return node_returns(_kind(tree), tree.attrs, tuple(frozenset(k) for k in kids), release)

@@ -64,6 +64,8 @@ class Judge:
 
     def __init__(self, system: System, nodes: list[NodeInfo], facts: Facts) -> None:
         self.system, self.nodes, self.facts = system, nodes, facts
+        # the stand-ins that say what a node type can return follow the mission's release
+        self.release = system.mission.btcpp_version
         self.kind: dict[int, str] = {}   # leaf id -> ACTION | CONDITION | HOLE | "" (library)
         self.order = {n.path: n.id for n in nodes}
         self.leaf_can: dict[int, frozenset[str]] = {}
@@ -91,7 +93,7 @@ class Judge:
         """What the node's type (or the leaf's model) can return at all."""
         if n.id in self.leaf_can:
             return self.leaf_can[n.id]
-        return type_returns(n.tree)
+        return type_returns(n.tree, self.release)
 
     # -- the rules -------------------------------------------------------------------------
     def findings(self, complete: bool) -> list[Finding]:
@@ -197,7 +199,7 @@ class Judge:
         if not isinstance(n.tree, Node):
             return True
         done = frozenset({SUCCESS, FAILURE})
-        return RUNNING in returns_over(n.tree, [done] * len(n.children))
+        return RUNNING in returns_over(n.tree, [done] * len(n.children), self.release)
 
     def _special(self, n: NodeInfo, s: str) -> bool:
         """A Parallel threshold never met, a Retry that never ends: reported where they are,
@@ -216,10 +218,10 @@ class Judge:
             return "leaf"
         kids = [self.nodes[c] for c in n.children]
         now = [frozenset(self.did(k)) for k in kids]
-        if s in returns_over(n.tree, now):
+        if s in returns_over(n.tree, now, self.release):
             return "interplay"
         more = [frozenset(self.did(k)) | lacking.get(k.id, set()) for k in kids]
-        if more != now and s in returns_over(n.tree, more):
+        if more != now and s in returns_over(n.tree, more, self.release):
             return None
         if s == SUCCESS and any(k.id in self.forever for k in kids):
             return "forever"      # a child runs on by design (the idiom "run until failure")

@@ -62,3 +62,12 @@ def test_the_command_says_it(capsys):
     code = main(["check", "nav2", "--bt", TREE, "--spec", SPEC, "--btcpp-version", "4.3.6"])
     out, err = capsys.readouterr()
     assert code == 0 and "verdict: HOLDS" in out and "node rules" not in err
+
+
+def test_lint_says_it_by_release(capsys):
+    """lint's never-succeeds finding on GoalUpdated is 4.3.6+'s: under 4.3.5 it can succeed
+    (the stand-ins that say what a node can return are compiled at the mission's release)."""
+    for version, findings in (("4.3.5", False), ("4.8.2", True)):
+        main(["lint", "nav2", "--bt", TREE, "--btcpp-version", version])
+        out, err = capsys.readouterr()
+        assert ("never-succeeds: condition GoalUpdated" in out + err) is findings, version
