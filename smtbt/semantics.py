@@ -75,6 +75,14 @@ class NodeFacts:
     # a halted SequenceWithMemory keeps its child index (f3a6c429, 4.4.1; 4.0.2-4.4.0 reset
     # it, 410e8885)
     sequence_with_memory_halt_keeps_index: bool
+    # the release whose factory's names apply: the one the robot runs, even where its rules
+    # are not modelled (``release`` is then 4.8.2)
+    names_of: str = ""
+
+    def registers(self, since: str | None) -> bool:
+        """Does the factory of :attr:`names_of` register a node registered from ``since`` on
+        (None: from before every modelled release)?"""
+        return since is None or release_key(self.names_of or self.release) >= release_key(since)
 
     @property
     def error_events(self) -> tuple[str, ...]:
@@ -172,7 +180,11 @@ class Semantics:
     def node_facts(self) -> NodeFacts | None:
         """The facts the node rules read (None: not BT.CPP's semantics, the paper's)."""
         release = self.rules_release
-        return node_facts(release) if release is not None else None
+        if release is None:
+            return None
+        facts = node_facts(release)
+        return facts if self.runs_release == release else replace(facts,
+                                                                  names_of=self.runs_release)
 
     @property
     def is_btcpp(self) -> bool:

@@ -11,6 +11,8 @@ elsewhere is added with :func:`register` (or :func:`registered`, for a block).
 from __future__ import annotations
 
 from contextlib import contextmanager
+from dataclasses import replace
+from functools import lru_cache
 from typing import Iterator
 
 from ..tree import FALLBACK, SEQUENCE
@@ -32,7 +34,16 @@ LIBRARY: dict[str, NodeType] = {t.name: t for t in CONTROLS + (MANUAL_SELECTOR,)
                                  + UPDATED_LEAVES + NAV2}
 PAPER_KINDS = {SEQUENCE: "ReactiveSequence", FALLBACK: "ReactiveFallback"}
 # the entries whose rules differ by BT.CPP release, as 4.8.2 has them
-_VERSIONED: dict[str, NodeType] = {n: t for n, t in LIBRARY.items() if t.at_release is not None}
+_VERSIONED: dict[str, NodeType] = {n: t for n, t in LIBRARY.items()
+                                   if t.at_release is not None or t.since is not None}
+
+
+@lru_cache(maxsize=None)
+def _unregistered(entry: NodeType, release: str) -> NodeType:
+    """``entry`` under a release whose factory does not register it: every use is refused."""
+    message = (f"{entry.name} is registered from BT.CPP {entry.since} on; {release} does not "
+               f"have it (check with --btcpp-version {entry.since} or later)")
+    return replace(entry, check=lambda n, p, kids: message)
 
 
 def use_release(facts: object | None) -> None:
@@ -41,7 +52,10 @@ def use_release(facts: object | None) -> None:
     previous mission's: the compiler, the XML reader and the repair call it (through
     :func:`smtbt.nodes.custom.use_mission_nodes`) for the mission they are given."""
     for name, base in _VERSIONED.items():
-        LIBRARY[name] = base if facts is None else base.at_release(facts)
+        entry = base if facts is None or base.at_release is None else base.at_release(facts)
+        if facts is not None and not facts.registers(entry.since):
+            entry = _unregistered(entry, facts.names_of or facts.release)
+        LIBRARY[name] = entry
 
 
 def lookup(kind: str) -> NodeType | None:

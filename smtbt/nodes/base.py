@@ -225,3 +225,7 @@ class NodeType:
     # None: every modelled release has this entry's rules. ``at_release`` of the facts of
     # 4.8.2 (``btcpp_version``) is the entry itself
     at_release: "Callable[[Any], NodeType] | None" = None
+    # the first BT.CPP release whose factory registers it (src/bt_factory.cpp; the commit is
+    # in docs/semantics.md's "Names by release"); None: every modelled release. Under an
+    # earlier release a tree that uses it is refused (:func:`smtbt.nodes.use_release`)
+    since: str | None = None

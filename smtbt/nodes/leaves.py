@@ -70,7 +70,8 @@ UNSET_BLACKBOARD = _leaf("UnsetBlackboard", _ACTIONS + "unset_blackboard_node.h"
                          _script, "erases the entry key (with a [blackboard]: the variable "
                          "leaves its declared domain, a stop; without one: not modelled, it "
                          "succeeds)",
-                         pytrees=SUCCEEDS, generate=AS_ALWAYS_SUCCESS)
+                         pytrees=SUCCEEDS, generate=AS_ALWAYS_SUCCESS,
+                         since="4.4.3")           # ceb25a7f, src/bt_factory.cpp
 SCRIPT_CONDITION = _leaf("ScriptCondition", _ACTIONS + "script_condition.h", _script_condition,
                          "SUCCESS / FAILURE by the script's cast to bool, or the tree stops "
                          "(without a [blackboard]: not modelled, either result)",

@@ -36,9 +36,11 @@ def _was_updated(c: Ctx) -> str:
     return SUCCESS if c.script("updated") else FAILURE
 
 
+SINCE = "4.6.0"        # registered from ecd41b1c (4.6.0), src/bt_factory.cpp
+
 WAS_ENTRY_UPDATED = NodeType(
     "WasEntryUpdated", "leaf", "src/actions/updated_action.cpp", leaf=_was_updated,
-    ports=(Port("entry", "text"),), check=_entry_check, synthesis=False,
+    ports=(Port("entry", "text"),), check=_entry_check, synthesis=False, since=SINCE,
     description="SUCCESS if the entry was written since the node last looked (the first "
                 "time: if it exists), else FAILURE", pytrees=_PY, generate=_GEN)
 
@@ -62,7 +64,7 @@ def _decorator(name: str, if_not: str) -> NodeType:
         ports=(Port("entry", "text"),), min_children=1, max_children=1,
         variables=lambda n, p, kids: [Var("executing", 2)], enter=enter, resume=resume,
         can_skip=lambda p, kids: if_not == SKIPPED or kids[0], check=_entry_check,
-        halts_child=False, synthesis=False,
+        halts_child=False, synthesis=False, since=SINCE,
         description=f"ticks its child when the entry was written since it last looked, else "
                     f"returns {if_not.upper()}; a RUNNING child is ticked again without "
                     f"looking; its halt() does not halt the child",

@@ -139,7 +139,9 @@ def test_the_library_follows_the_release_and_comes_back():
     assert "ReactiveSequence_error" not in load_mission("nav2").events
     compile_system(m, parse_tree("(ReactiveSequence Spin Wait)"))
     changed = {n for n in base if LIBRARY[n] is not base[n]}
-    assert changed == {"ReactiveSequence", "ReactiveFallback", "SequenceWithMemory"}
+    assert changed == {"ReactiveSequence", "ReactiveFallback", "SequenceWithMemory",
+                       "UnsetBlackboard", "WasEntryUpdated", "SkipUnlessUpdated",
+                       "WaitValueUpdate"}      # the rules, and names 4.3.5 does not register
     use_release(node_facts("4.10.0"))          # the same rules as 4.8.2: the same entries
     assert all(LIBRARY[n] is base[n] for n in base)
     use_release(None)
@@ -153,3 +155,21 @@ def test_a_release_rule_is_not_exported_to_py_trees(capsys):
     assert code == 2 and "no py_trees composite" in err and len(err.strip().splitlines()) == 1
     from smtbt.nodes import use_release
     use_release(None)
+
+
+@pytest.mark.parametrize("tree,version,since", [
+    ("(Sequence Spin UnsetBlackboard)", "4.3.5", "4.4.3"),
+    ("(Sequence Spin (SkipUnlessUpdated entry=goal Wait))", "4.3.6", "4.6.0"),
+    ("(Sequence Spin UnsetBlackboard)", "4.4.0", "4.4.3")])     # not modelled: names still
+def test_a_node_the_release_does_not_register_is_one_located_line(capsys, tree, version,
+                                                                   since):
+    """src/bt_factory.cpp: UnsetBlackboard from ceb25a7f (4.4.3), the entry-updated nodes from
+    ecd41b1c (4.6.0)."""
+    code = main(["check", "nav2", "--bt", tree, "--spec", "G !Spin_s", "--btcpp-version",
+                 version])
+    out, err = capsys.readouterr()
+    line = err.strip().splitlines()[-1]
+    assert code == 2 and out == "" and line.startswith("smtbt: error: --bt:1:")
+    assert f"registered from BT.CPP {since} on; {version} does not have it" in line
+    assert main(["check", "nav2", "--bt", tree, "--spec", "G !Spin_s"]) in (0, 1)
+    capsys.readouterr()
