@@ -14,8 +14,8 @@ checked both ways against V's build (``btcpp_versions``'s pipe driver):
 
 Each returns (None or a one-line description of the difference, whether the run ended in an
 error), so one process checks many trees and a test asserts the list is empty.
-:func:`script_of` is test_lockstep's ``_script`` (also copied in test_custom_lockstep) with
-the stop at an error event added.
+The replay's script is :func:`replay_script.script_and_error` (a run that ends in an error
+event keeps its last, partial tick).
 """
 
 from __future__ import annotations
@@ -25,15 +25,15 @@ import re
 from typing import Any
 
 from btcpp_gen import MISSION, random_tree, tick_events
-from btcpp_versions import (BTCPPError, RandomChooser, ScriptedChooser, ScriptTick,
-                            models_from_mission, run_tree)
+from btcpp_versions import (BTCPPError, RandomChooser, ScriptedChooser, models_from_mission,
+                            run_tree)
+from replay_script import script_and_error
 from smtbt.compiler import compile_system
 from smtbt.errors import CompileError
-from smtbt.explore import stepper
 from smtbt.export.btcpp_xml import to_xml
 from smtbt.mission import Mission
 from smtbt.runs import match_run, random_states
-from smtbt.system import ERROR, System
+from smtbt.system import System
 from smtbt.tree import Node, Tree, to_text
 
 TICKS = 12                 # as test_lockstep
@@ -110,39 +110,6 @@ def btcpp_mismatch(version: str, seed: int, tree: Tree, system: System
             f"{m.mismatch}: {events[:m.mismatch + 1]}"), last is not None
 
 
-def script_of(system: System, states: list) -> tuple[list[ScriptTick], bool]:
-    """BT.CPP's script for a run of states (initial first): per tick, the volatile values
-    before it and the (instance, event) pairs; and whether the run ends in an error event
-    (the tick it ends is kept, partial). Otherwise only whole ticks are kept."""
-    st = stepper(system)
-    ticks, cur, volatile = [], [], {}
-    for i in range(1, len(states)):
-        before, after = states[i - 1], states[i]
-        pc, conds, vals, ev = before
-        if st.starts[pc] and ev != -1 and system.volatile:
-            # which values the volatile conditions took before this tick
-            for c in st._havoc(conds & ~st.volatile_mask):
-                if any(t == after for _, t in st.successors((pc, c, vals, -1))):
-                    volatile = {v: bool(c >> system.conditions.index(v) & 1)
-                                for v in system.volatile}
-                    break
-        loc = system.locations[after[0]]
-        event = system.events[after[3]]
-        src = system.locations[pc]
-        if event != "idle":
-            cur.append(((src.instance or src.name), event))
-        if loc.kind == ERROR:              # the tree stops after this event: BT.CPP throws
-            if loc.tick_start:             # ... in the next tick, before any leaf event
-                ticks.append(ScriptTick(cur, None, volatile))
-                cur, volatile = [], {}
-            ticks.append(ScriptTick(cur, None, volatile))
-            return ticks, True
-        if loc.tick_start:
-            ticks.append(ScriptTick(cur, None, volatile))
-            cur, volatile = [], {}
-    return ticks, False
-
-
 def replay_mismatch(version: str, seed: int, tree: Tree, system: System
                     ) -> tuple[str | None, bool]:
     """Where BT.CPP ``version``, its leaves scripted to a random run of the system, makes
@@ -150,7 +117,7 @@ def replay_mismatch(version: str, seed: int, tree: Tree, system: System
     system's run ends in an error."""
     rng = random.Random(seed)
     states = random_states(system, RUN_STEPS, rng)
-    ticks, stops = script_of(system, states)
+    ticks, stops = script_and_error(system, states)
     if not ticks:
         return None, False
     init = {c: bool(states[0][1] >> i & 1) for i, c in enumerate(system.conditions)}

@@ -14,6 +14,13 @@ def script_of_run(system: Any, states: Sequence[Any]) -> list[ScriptTick]:
     """BT.CPP's script for a run of our system's states (initial first): per tick, the
     volatile values before it and the (instance, event) pairs; only whole ticks are kept.
     The replay tests (our run -> BT.CPP) give it to :class:`ScriptedChooser`."""
+    return script_and_error(system, states)[0]
+
+
+def script_and_error(system: Any, states: Sequence[Any]) -> tuple[list[ScriptTick], bool]:
+    """:func:`script_of_run`, and whether the run ends in an error event (BT.CPP throws:
+    the tick it ends is kept, partial)."""
+    from smtbt.system import ERROR
     from smtbt.explore import stepper
     st = stepper(system)
     ticks: list[ScriptTick] = []
@@ -28,10 +35,16 @@ def script_of_run(system: Any, states: Sequence[Any]) -> list[ScriptTick]:
                     volatile = {v: bool(c >> system.conditions.index(v) & 1)
                                 for v in system.volatile}
                     break
-        src, event = system.locations[pc], system.events[after[3]]
+        loc, src, event = system.locations[after[0]], system.locations[pc], system.events[after[3]]
         if event != "idle":
             cur.append((src.instance or src.name, event))
-        if system.locations[after[0]].tick_start:
+        if loc.kind == ERROR:              # the tree stops after this event: BT.CPP throws
+            if loc.tick_start:             # ... in the next tick, before any leaf event
+                ticks.append(ScriptTick(cur, None, volatile))
+                cur, volatile = [], {}
+            ticks.append(ScriptTick(cur, None, volatile))
+            return ticks, True
+        if loc.tick_start:
             ticks.append(ScriptTick(cur, None, volatile))
             cur, volatile = [], {}
-    return ticks
+    return ticks, False
