@@ -108,6 +108,10 @@ class StepVars:
     inputs: tuple[z3.BoolRef, ...]     # per ``System.volatile``
 
 
+_COMPARE = {"==": lambda a, b: a == b, "!=": lambda a, b: a != b, "<": z3.ULT, "<=": z3.ULE,
+            ">": z3.UGT, ">=": z3.UGE}     # a test over a variable (unsigned bit-vectors)
+
+
 class Encoding:
     """Z3 terms for the state, the initial condition, one step, and the LTL atoms."""
 
@@ -133,6 +137,9 @@ class Encoding:
             groups.setdefault((t.source, t.event), []).append(i)
         self.shared = tuple(tuple(g) for g in groups.values() if len(g) > 1)
         self._templates: dict[object, Template] = {}
+        self._pcs: dict[int, z3.ExprRef] = {}
+        self._evs: dict[int, z3.ExprRef] = {}
+        self._vals: dict[tuple[int, int], z3.ExprRef] = {}
 
     # -- variables -------------------------------------------------------------------------
     def state(self, tag: str) -> StateVars:
@@ -149,22 +156,31 @@ class Encoding:
         return StepVars(tuple(z3.Bool(f"x{i}@{tag}", c) for i in range(len(self.transitions))),
                         tuple(z3.Bool(f"in_{v}@{tag}", c) for v in self.system.volatile))
 
+    # The constants are made once per encoding: a step's terms name the same few values
+    # thousands of times, and each z3 constant is a call into Z3 and a Python object.
     def pc_val(self, pc: int) -> z3.ExprRef:
-        return z3.BitVecVal(pc, self.pc_bits, self.ctx)
+        got = self._pcs.get(pc)
+        if got is None:
+            got = self._pcs[pc] = z3.BitVecVal(pc, self.pc_bits, self.ctx)
+        return got
 
     def ev_val(self, ev: int) -> z3.ExprRef:
-        return z3.BitVecVal(ev, self.ev_bits, self.ctx)
+        got = self._evs.get(ev)
+        if got is None:
+            got = self._evs[ev] = z3.BitVecVal(ev, self.ev_bits, self.ctx)
+        return got
 
     def var_val(self, k: int, n: int) -> z3.ExprRef:
-        return z3.BitVecVal(n, self.var_bits[k], self.ctx)
+        got = self._vals.get((k, n))
+        if got is None:
+            got = self._vals[k, n] = z3.BitVecVal(n, self.var_bits[k], self.ctx)
+        return got
 
     def lt(self, a: z3.ExprRef, b: z3.ExprRef) -> z3.BoolRef:
         return z3.ULT(a, b)
 
     def compare(self, a: z3.ExprRef, op: str, b: z3.ExprRef) -> z3.BoolRef:
-        return {"==": lambda: a == b, "!=": lambda: a != b, "<": lambda: z3.ULT(a, b),
-                "<=": lambda: z3.ULE(a, b), ">": lambda: z3.UGT(a, b),
-                ">=": lambda: z3.UGE(a, b)}[op]()
+        return _COMPARE[op](a, b)
 
     def le(self, a: z3.ExprRef, b: z3.ExprRef) -> z3.BoolRef:
         return z3.ULE(a, b)
