@@ -367,6 +367,15 @@ def _parse_bool(text: str, where: str) -> bool:
     raise ValueError(f"bad truth value {text!r} in {where!r}")
 
 
+def btcpp_loads(xml: str) -> bool:
+    """Does BT.CPP's factory (with its own nodes only) build a tree from this XML text?"""
+    try:
+        bt.BehaviorTreeFactory().create_tree_from_text(xml)
+    except RuntimeError:
+        return False
+    return True
+
+
 def main_tree(body: str, tree_id: str = "Main") -> str:
     """A BT.CPP v4 document holding one tree whose root is the XML ``body``."""
     return (f'<root BTCPP_format="4" main_tree_to_execute="{tree_id}">'

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import pytest
 
+from btcpp_harness import btcpp_loads
 from smtbt.errors import SmtbtError
 from smtbt.syntax.btcpp_xml import parse_xml
 
@@ -41,11 +42,7 @@ CASES = {
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_smtbt_reads_what_tinyxml2_reads(name):
     xml = f'<root BTCPP_format="4">{CASES[name]}</root>'
-    try:
-        bt.BehaviorTreeFactory().create_tree_from_text(xml)
-        loads = True
-    except RuntimeError:
-        loads = False
+    loads = btcpp_loads(xml)
     try:
         parse_xml(xml, "t.xml")
         ours = True

@@ -23,8 +23,8 @@ from pathlib import Path
 import pytest
 
 from btcpp_gen import tick_events
-from btcpp_harness import (BTCPPError, RandomChooser, models_from_mission, run_registered,
-                           run_tree)
+from btcpp_harness import (BTCPPError, RandomChooser, btcpp_loads, models_from_mission,
+                           run_registered, run_tree)
 from smtbt.compiler import compile_system
 from smtbt.errors import SmtbtError
 from smtbt.mission_loader import load_mission, parse_mission
@@ -53,11 +53,7 @@ PLAIN = parse_mission('name = "m"\nsemantics = "btcpp"\nconditions = []\nspec = 
 @pytest.mark.parametrize("attr", NAMES)
 def test_btcpp_builds_the_tree_exactly_when_smtbt_compiles_it(attr, host):
     xml = f'<root BTCPP_format="4"><BehaviorTree ID="M">{host.format(a=attr)}</BehaviorTree></root>'
-    try:
-        bt.BehaviorTreeFactory().create_tree_from_text(xml)
-        loads = True
-    except RuntimeError:
-        loads = False
+    loads = btcpp_loads(xml)
     try:
         system = compile_system(PLAIN, parse_xml(xml, "t.xml", PLAIN), "t.xml")
         ours = True
