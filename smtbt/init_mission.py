@@ -35,6 +35,7 @@ from .mission_loader import load_mission, parse_mission
 from .compiler.inference import has_scripts, inferred_variables, set_blackboard
 from .nodes import lookup
 from .nodes.custom import use_mission_nodes
+from .nodes.old_names import old_name_hint
 from .syntax.btcpp_xml import Declared, declared_kinds, parse_xml
 from .tree import Leaf, Node, Tree, located
 
@@ -395,8 +396,10 @@ def _custom_nodes(tree: Tree, text: str, source: str | None,
         first = nodes[0].pos
         why = (f"declared <{kind.capitalize()}>" if name in declared else
                "one child at every use" if kind == "decorator" else "several children")
+        old = old_name_hint(name)
         out += ["", f"# {name} (line {first.line if first else '?'}, {len(nodes)} use"
                     f"{'s' if len(nodes) != 1 else ''}): a {kind}, {why}",
+                *(_comment(f"{name} is {old}") if old else ()),
                 f"[nodes.{_key(name)}]", f"kind = {_q(kind)}",
                 "opaque = true                  # or: like = \"LibraryNode\""]
     return out

@@ -17,6 +17,7 @@ from ..mission import Action, Mission
 from ..nodes.custom import is_custom
 from ..nodes import LIBRARY, lookup, parse_port
 from ..nodes.attributes import btcpp_ignores, is_port_name
+from ..nodes.old_names import old_name_hint, unknown_kind
 from ..nodes.base import NodeType
 from ..system import ACTION, CONDITION, HOLE, StateVar
 from ..tree import Hole, Leaf, Node, Tree, located
@@ -317,10 +318,9 @@ class Builder:
             self.unmodelled[:] = [u for u in self.unmodelled if u not in drop]
 
     def _unknown(self, kind: str) -> str:
-        inner = sorted(n for n, t in LIBRARY.items() if t.category != "leaf")
-        return (f"unknown node {kind!r} (supported: ->, ?, {', '.join(inner)}; leaves: the "
-                f"mission's actions and conditions and "
-                f"{', '.join(sorted(n for n, t in LIBRARY.items() if t.category == 'leaf'))})")
+        """An older BT.CPP's name gets the BT.CPP 4 node; a slip the closest library kinds
+        (:mod:`smtbt.nodes.old_names`), not the whole library."""
+        return unknown_kind(kind, [n for n, t in LIBRARY.items() if t.category != "leaf"])
 
     def _params(self, ntype: NodeType, t: Tree) -> dict:
         given = dict(t.attrs)
@@ -380,6 +380,8 @@ class Builder:
             raise self.fail(f"{t.name} is a custom {kind} of the mission ([nodes.{t.name}]) "
                             f"and needs {'one child' if kind == 'decorator' else 'children'}, "
                             f"not none", t)
+        elif old_name_hint(t.name):     # <SequenceStar/> without children
+            raise self.fail(unknown_kind(t.name, ()), t)
         else:
             raise unknown_leaf(m, t, self.source)
         for key, value in t.attrs:

@@ -260,7 +260,7 @@ COMPILE_BAD = [
     ("<Parallel failure_count=\"-4\"><GotoA/></Parallel>", None),
     ("<Sequence _skipIf=\"x\"><GotoA/></Sequence>", "attribute _skipIf='x'"),
     ("<Sequence foo=\"1\"><GotoA/></Sequence>", "Sequence: unknown attribute 'foo'"),
-    ("<Frobnicate><GotoA/></Frobnicate>", "unknown node 'Frobnicate' (supported: ->, ?,"),
+    ("<Frobnicate><GotoA/></Frobnicate>", "unknown node 'Frobnicate'; smtbt's nodes: docs/semantics.md, 'btcpp'"),
     ("<IfThenElse><GotoA/></IfThenElse>", "IfThenElse needs at least 2 child(ren), not 1"),
     ("<IfThenElse><RunOnce><AtA/></RunOnce><GotoA/></IfThenElse>", "may return SKIPPED"),
 ]
