@@ -11,27 +11,53 @@ def count(n: int, noun: str, plural: str | None = None) -> str:
     return f"{n} {noun if n == 1 else plural or noun + 's'}"
 
 
-def ticks(lasso: Lasso) -> list[tuple[str, list[Step]]]:
-    """The lasso's steps as (label, steps) lines: one per tick, split where the loop starts.
+LOOP, AGAIN = "loop", "again"      # the markers among the lines of :func:`ticks`
 
-    A ``("loop", [])`` line marks the loop's start; a tick cut by it continues as "(cont.)".
-    """
+
+def _parts(lasso: Lasso) -> list[tuple[int, list[Step], bool, bool, bool]]:
+    """The lasso's steps cut at each tick's end and at the loop's start: (tick, steps, in the
+    loop, continues the tick before the loop's start, ends its tick)."""
     steps = lasso.prefix + lasso.loop
-    lines: list[tuple[str, list[Step]]] = []
+    parts: list[tuple[int, list[Step], bool, bool, bool]] = []
     current: list[Step] = []
     tick, cont = 1, False
     for i, step in enumerate(steps):
-        if i == len(lasso.prefix):
-            if current:
-                lines.append((f"tick {tick}", current))
-                current, cont = [], True
-            lines.append(("loop", []))
+        if i == len(lasso.prefix) and current:
+            parts.append((tick, current, False, False, False))
+            current, cont = [], True
         current.append(step)
         if step.ends_tick:
-            lines.append((f"tick {tick}" + (" (cont.)" if cont else ""), current))
+            parts.append((tick, current, i >= len(lasso.prefix), cont, True))
             current, tick, cont = [], tick + 1, False
     if current:
-        lines.append((f"tick {tick}" + (" (cont.)" if cont else ""), current))
+        parts.append((tick, current, True, cont, False))
+    return parts
+
+
+def ticks(lasso: Lasso) -> list[tuple[str, list[Step]]]:
+    """The lasso's steps as (label, steps) lines: one per tick, split where the loop starts.
+
+    A ``(LOOP, [])`` line marks the loop's start. Where the loop starts inside a tick, no line
+    claims a tick it is not: the tick's part before the loop is its "first part" and the part
+    in the loop its "rest"; the loop's last line, a tick the loop's start ends, is a "first
+    part" too, and an ``(AGAIN, [])`` line after it says that the tick ends at the loop's
+    start (rotating the lasso to start the loop at a tick would renumber the run's positions,
+    which the spec's explanation, ``--json`` and the replay test name, and tests pin).
+    """
+    lines: list[tuple[str, list[Step]]] = []
+    in_loop = False
+    for tick, steps, loop, cont, ends in _parts(lasso):
+        if loop and not in_loop:
+            lines.append((LOOP, []))
+            in_loop = True
+        label = f"tick {tick}"
+        if cont:
+            label += ", rest" if ends else ", rest (it never ends)"
+        elif not ends:
+            label += ", first part"
+        lines.append((label, steps))
+        if loop and not ends and not cont:
+            lines.append((AGAIN, []))
     return lines
 
 
@@ -54,16 +80,10 @@ def ticks_json(lasso: Lasso, system: System | None = None) -> list[dict[str, obj
     start cuts), with its events, the conditions true after it, ``loop`` (the part is in the
     loop) and ``continued`` (the part continues the tick before the loop's start)."""
     out: list[dict[str, object]] = []
-    tick, in_loop = 1, False
-    for label, steps in ticks(lasso):
-        if label == "loop":
-            in_loop = True
-            continue
-        continued = label.endswith("(cont.)")
-        tick = int(label.split()[1])
+    for tick, steps, loop, cont, _ in _parts(lasso):
         out.append({"tick": tick, "events": [s.event for s in steps],
-                    "conditions": sorted(steps[-1].conditions), "loop": in_loop,
-                    "continued": continued})
+                    "conditions": sorted(steps[-1].conditions), "loop": loop,
+                    "continued": cont})
         board = board_json(system, steps[-1])
         if board is not None:
             out[-1]["blackboard"] = board
@@ -114,10 +134,15 @@ def format_counterexample(lasso: Lasso, system: System | None = None) -> str:
     out = []
     lines = ticks(lasso)
     width = max(len(label) for label, _ in lines)
+    last = ""
     for label, steps in lines:
-        if label == "loop":
+        if label == LOOP:
             out.append("  -- loop: from here on the run repeats forever --")
             continue
+        if label == AGAIN:
+            out.append(f"  -- back to the loop's start: its first line ends {last} --")
+            continue
+        last = label.split(",")[0]
         events = " ".join(s.event for s in steps)
         conds = ", ".join(sorted(steps[-1].conditions)) or "-"
         out.append(f"  {label + ':':<{width + 1}} {events}    [{conds}]"

@@ -34,7 +34,7 @@ from typing import Any, Mapping
 
 from .. import logic as L
 from ..errors import SmtbtError
-from ..result_text import count, ticks
+from ..result_text import AGAIN, LOOP, count, ticks
 from ..system import HALTED, System
 from ..tree import size as tree_size, to_text
 from ..verify.lasso import truth
@@ -143,12 +143,17 @@ def _board(system: System, step) -> dict[str, str]:
 
 def _timeline(lasso: Lasso, data: dict[str, Any]) -> str:
     steps = data["steps"]
-    rows, i = [], 0
+    rows, i, last = [], 0, ""
     for label, group in ticks(lasso):
-        if label == "loop":
+        if label == LOOP:
             rows.append('<li class="loop-mark">\u27f2 loop: from here on the run repeats '
                         'forever</li>')
             continue
+        if label == AGAIN:
+            rows.append(f'<li class="loop-mark">\u27f2 back to the loop\'s start: its first '
+                        f'line ends {_e(last)}</li>')
+            continue
+        last = label.split(",")[0]
         buttons = []
         for _ in group:
             s = steps[i]

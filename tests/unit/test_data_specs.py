@@ -160,7 +160,7 @@ def test_cli_holds_and_violated_with_the_values(capsys, files):
     assert code == 1 and "VIOLATED" in out
     assert "{battery=1, door_open=false, color=GREEN}" in out
     assert "[{battery} > 1] {battery=3" in out      # the atom is listed where it holds
-    assert "{battery} > 1 is false at position" in out
+    assert "{battery} > 1 is false at the fifth event (Move_s in tick 3)" in out
     code, out, _ = run(capsys, "check", m, "--bt", t, "--spec", "G {battery} > 1",
                        "--engine", "symbolic", "--json")
     ticks = json.loads(out)["counterexample"]["ticks"]

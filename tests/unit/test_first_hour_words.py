@@ -61,3 +61,41 @@ def test_init_says_which_bt_cpp_4_node_an_old_name_is():
     toml = skeleton_toml(XML.format(kind="SequenceStar"), "t.xml")
     assert "[nodes.SequenceStar]" in toml
     assert "# SequenceStar is BT.CPP 3's name; BT.CPP 4 calls it SequenceWithMemory" in toml
+
+
+# --- the counterexample in ticks and events, not "positions 1-1" ----------------------------
+
+def test_why_speaks_of_events_and_ticks_and_json_keeps_the_numbers(capsys):
+    """A one-event prefix was "not in the prefix (positions 1-1)"."""
+    import json
+    argv = ["check", "pickup", "--bt", "(? Pickup GotoA)", "--spec", "F Place_s",
+            "--engine", "explicit"]
+    code, out, _ = run(capsys, *argv)
+    assert code == 1
+    why = next(ln for ln in out.splitlines() if ln.startswith("why: "))
+    assert why == ("why: F Place_s fails: Place_s never holds: not in the first event "
+                   "(Pickup_f in tick 1), nor in the loop after it, events 2 to 4 (ticks 1 to "
+                   "3), which repeats forever")
+    code, out, _ = run(capsys, *argv, "--json")
+    reason = json.loads(out)["reason"]
+    assert reason["positions"] == [] and "position" not in reason["text"]
+    code, out, _ = run(capsys, "check", "pickup", "--bt", "(-> GotoA Pickup GotoB Place)",
+                       "--spec", "G !Place_s", "--engine", "explicit", "--json")
+    assert json.loads(out)["reason"]["positions"] == [4]
+
+
+def test_a_loop_that_starts_inside_a_tick_claims_no_tick_it_is_not(capsys):
+    """The loop starts after GotoB_s, inside tick 1: its first line is the rest of tick 1,
+    its last one the first part of tick 2, which the loop's first line ends (it was "tick 1
+    (cont.)" and a "tick 2" of three events that was not a whole tick)."""
+    code, out, _ = run(capsys, "check", "pickup", "--bt", "(-> GotoA Pickup GotoB Place)",
+                       "--spec", "G !Place_s", "--engine", "explicit")
+    assert code == 1
+    lines = [ln.strip() for ln in out.splitlines() if ln.startswith("  ")]
+    assert lines == [
+        "tick 1, first part: GotoA_s Pickup_s GotoB_s    [AtB, Picked]",
+        "-- loop: from here on the run repeats forever --",
+        "tick 1, rest:       Place_s    [AtB, Placed]",
+        "tick 2, first part: GotoA_s Pickup_s GotoB_s    [AtB, Picked, Placed]",
+        "-- back to the loop's start: its first line ends tick 2 --"]
+    assert "(cont.)" not in out

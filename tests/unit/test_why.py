@@ -20,11 +20,12 @@ from smtbt.verify.why import conjuncts, why
 
 @pytest.mark.parametrize("mission,tree,spec,text", [
     ("pickup", "(-> GotoA Pickup GotoB Place)", "G !Place_s",
-     "G !Place_s fails: Place_s holds at position 4 (tick 1)"),
+     "G !Place_s fails: Place_s holds at the fourth event (in tick 1)"),
     ("pickup", "(-> GotoA Pickup)", None,
-     "F Place_s fails: Place_s never holds: not in the loop"),
+     "F Place_s fails: Place_s never holds: the run repeats events 1 to 4 (ticks 1 to 2) "
+     "forever"),
     ("pickup", "(-> GotoA Pickup GotoB Place)", "G (GotoA_s -> AtB)",
-     "G (GotoA_s -> AtB) fails: GotoA_s holds at position 1 (tick 1) and AtB does not"),
+     "G (GotoA_s -> AtB) fails: GotoA_s holds at the first event (in tick 1) and AtB does not"),
 ])
 def test_sentences(mission, tree, spec, text):
     m, system = compiled(mission, tree)
@@ -77,7 +78,7 @@ def test_check_prints_and_json_carries_it(capsys):
     from smtbt.cli import main
     assert main(["check", "pickup", "--bt", "(-> GotoA Pickup GotoB Place)", "--spec",
                  "G !Place_s", "--engine", "explicit"]) == 1
-    assert "why: G !Place_s fails: Place_s holds at position 4" in capsys.readouterr().out
+    assert "why: G !Place_s fails: Place_s holds at the fourth event (in tick 1)" in capsys.readouterr().out
     main(["check", "pickup", "--bt", "(-> GotoA Pickup GotoB Place)", "--spec", "G !Place_s",
           "--engine", "explicit", "--json"])
     reason = json.loads(capsys.readouterr().out)["reason"]
