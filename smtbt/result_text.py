@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 from .system import System
 from .verify.result import Lasso, Result, Step, Verdict
 
@@ -150,19 +152,75 @@ def format_counterexample(lasso: Lasso, system: System | None = None) -> str:
     return "\n".join(out)
 
 
-def format_result(result: Result, system: System | None = None) -> str:
+# what each method showed, in words (``--json`` and ``--verbose`` keep the method's name)
+_PROVED = {"kinduction": "proved by induction",
+           "scc-induction": "proved by induction: no run can stay in a violation forever",
+           "kliveness": "proved: no run can keep coming back to a violation forever"}
+_REASONS = (
+    (r"no counterexample up to bound (\d+) and no proof \((.*)\)",
+     lambda m: f"no counterexample of up to {count(int(m[1]), 'event')}, and no proof found "
+               f"(--verbose names the attempts)"),
+    (r"time limit reached at bound (\d+)",
+     lambda m: f"time limit reached, with no counterexample of up to "
+               f"{count(int(m[1]), 'event')}"),
+    (r"solver returned unknown at bound (\d+): (.*)",
+     lambda m: f"the solver gave up on runs of {count(int(m[1]), 'event')} ({m[2]})"),
+)
+
+
+def shown(result: Result) -> str:
+    """What the engine showed, in words a reader without model checking reads: "all 199
+    states checked", "proved by induction", "no counterexample of up to 12 events"."""
+    states = result.stats.get("states")
+    bound = result.bound
+    if result.verdict is Verdict.HOLDS:
+        if result.method == "product" and states is not None:
+            return f"all {count(states, 'state')} of the tree checked"
+        if result.method == "bmc-prefix" and bound is not None:
+            return (f"proved: no run's first {count(bound, 'event')} can begin a "
+                    f"counterexample")
+        return _PROVED.get(result.method, "proved")
+    if result.verdict is Verdict.VIOLATED:
+        if result.method == "bmc" and bound is not None:
+            return f"found by trying runs of up to {count(bound, 'event')}"
+        if states is not None:
+            return f"found among {count(states, 'state')}"
+        return "found"
+    if result.method == "bmc" and bound is not None:
+        return f"no counterexample of up to {count(bound, 'event')}"
+    if states is not None:
+        return f"stopped after {count(states, 'state')}"
+    return "stopped by a limit" if result.stats.get("limit") else "undecided"
+
+
+def reason_text(reason: str) -> str:
+    """An UNKNOWN's reason in words (the engines' own text stays in ``--json``)."""
+    for pattern, words in _REASONS:
+        m = re.fullmatch(pattern, reason)
+        if m:
+            return words(m)
+    return reason
+
+
+def format_result(result: Result, system: System | None = None, verbose: bool = False) -> str:
+    """The verdict line (what was shown, in words; ``verbose``: the engine's method, bound
+    and state count, as ``--json`` has them), an UNKNOWN's reason and the counterexample."""
     word = {Verdict.HOLDS: "HOLDS", Verdict.VIOLATED: "VIOLATED", Verdict.UNKNOWN: "UNKNOWN"}
-    details = [result.engine]
-    if result.method:
-        details.append(result.method)
-    if result.bound is not None:
-        details.append(f"bound {result.bound}")
-    details.append(f"{result.seconds * 1000:.1f} ms")
-    if "states" in result.stats:
-        details.append(f"{result.stats['states']} states")
-    line = f"verdict: {word[result.verdict]} ({', '.join(details)})"
+    ms = f"{result.seconds * 1000:.1f} ms"
+    if verbose:
+        details = [result.engine]
+        if result.method:
+            details.append(result.method)
+        if result.bound is not None:
+            details.append(f"bound {result.bound}")
+        details.append(ms)
+        if "states" in result.stats:
+            details.append(f"{result.stats['states']} states")
+        line = f"verdict: {word[result.verdict]} ({', '.join(details)})"
+    else:
+        line = f"verdict: {word[result.verdict]} ({result.engine}: {shown(result)}, {ms})"
     if result.verdict is Verdict.UNKNOWN and result.reason:
-        line += f"\nreason: {result.reason}"
+        line += f"\nreason: {result.reason if verbose else reason_text(result.reason)}"
     if result.counterexample is not None:
         n = len(result.counterexample)
         line += (f"\ncounterexample: {count(n, 'event')} ({len(result.counterexample.prefix)} before the "

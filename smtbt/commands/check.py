@@ -37,6 +37,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_ci_args(p)
     add_engine_args(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("-v", "--verbose", action="store_true",
+                   help="the verdict line names the engine's method, bound and states (as "
+                        "--json does), and an undecided check's reason each proof attempt")
     p.add_argument("--replay-test", metavar="FILE", type=file_name,
                    help="btcpp: write a standalone pytest FILE that replays the counterexample "
                         "in BehaviorTree.CPP and fails while the tree can still make it (a "
@@ -213,7 +216,7 @@ def check_tree(args: argparse.Namespace) -> tuple[int, list]:
     if getattr(args, "report", None) is not None:
         from ..export.html_report import check_report, write_report
         write_report(args.report, check_report(describe(inputs), system, inputs.formula, result))
-    text = format_result(result, system)
+    text = format_result(result, system, getattr(args, "verbose", False))
     if explanation is not None:
         text += f"\nwhy: {explanation.text}"
     if args.format == "json":

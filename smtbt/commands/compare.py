@@ -10,7 +10,7 @@ import argparse
 import json
 import sys
 
-from ..result_text import result_json
+from ..result_text import count, reason_text, result_json, shown
 from ..verify import BASE_ENGINES, Result, Verdict, check
 from .check import add_limit_args, engine_phase, interrupted, options_from
 from .arguments import add_tree_args, file_name
@@ -30,6 +30,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_tree_args(p)
     add_limit_args(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("-v", "--verbose", action="store_true",
+                   help="name each engine's method, its bound and the automaton's and the "
+                        "product's states (as --json does)")
     p.add_argument("--report", metavar="FILE", type=file_name,
                    help="write a self-contained HTML report to FILE (no network needed): both "
                         "verdicts side by side and the counterexamples to step through")
@@ -46,18 +49,23 @@ def status(results: dict[str, Result]) -> int:
     return BOTH_HOLD if verdicts == {Verdict.HOLDS} else BOTH_VIOLATED
 
 
-def size(result: Result) -> str:
-    """The engine's problem size: reachable/automaton states, or variables/clauses/bound."""
+def size(result: Result, verbose: bool = False) -> str:
+    """The engine's problem size: the tree's states (and with the spec's automaton), or the
+    solver's variables and clauses and the runs' length; ``verbose``: the stats' own names
+    (automaton states, product states, bound), as ``--json`` has them."""
     s = result.stats
     if result.engine == "explicit":
-        parts = [f"{s[k]} {label}" for k, label in (("states", "states"),
-                                                    ("automaton_states", "automaton states"),
-                                                    ("product_states", "product states"))
-                 if k in s]
+        names = ((("states", "states"), ("automaton_states", "automaton states"),
+                  ("product_states", "product states")) if verbose else
+                 (("states", "states of the tree"), ("product_states", "with the spec")))
+        parts = [f"{s[k]} {label}" for k, label in names if k in s]
     else:
         parts = [f"{s[k]} {k}" for k in ("variables", "clauses") if k in s]
+        if not verbose and parts:
+            parts[-1] += " in the solver"
         if result.bound is not None:
-            parts.append(f"bound {result.bound}")
+            parts.append(f"bound {result.bound}" if verbose else
+                         f"runs of up to {count(result.bound, 'event')}")
     return ", ".join(parts) or "-"
 
 
@@ -92,10 +100,10 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(out))
     else:
         print_header(inputs)
-        print(table(results))
+        print(table(results, args.verbose))
         for n, r in results.items():
             if r.verdict is Verdict.UNKNOWN and r.reason:
-                print(f"{n} unknown: {r.reason}")
+                print(f"{n} unknown: {r.reason if args.verbose else reason_text(r.reason)}")
     if code == DISAGREE:
         print("smtbt: ENGINES DISAGREE: "
               + ", ".join(f"{n} says {r.verdict.value}" for n, r in results.items())
@@ -104,14 +112,19 @@ def run(args: argparse.Namespace) -> int:
     return code
 
 
-def table(results: dict[str, Result]) -> str:
+def table(results: dict[str, Result], verbose: bool = False) -> str:
+    """The engines side by side: what each showed in words (``verbose``: its method's
+    name), its counterexample's length, time and problem size."""
     rows = [("", *results)]
     rows.append(("verdict", *[r.verdict.value for r in results.values()]))
-    rows.append(("method", *[r.method or "-" for r in results.values()]))
-    rows.append(("cex length", *[str(r.length) if r.length is not None else "-"
-                                 for r in results.values()]))
+    if verbose:
+        rows.append(("method", *[r.method or "-" for r in results.values()]))
+    else:
+        rows.append(("how", *[shown(r) for r in results.values()]))
+    rows.append(("counterexample", *[count(r.length, "event") if r.length is not None else "-"
+                                     for r in results.values()]))
     rows.append(("time", *[f"{r.seconds * 1000:.1f} ms" for r in results.values()]))
-    rows.append(("size", *[size(r) for r in results.values()]))
+    rows.append(("size", *[size(r, verbose) for r in results.values()]))
     widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
     return "\n".join("  ".join(c.ljust(w) for c, w in zip(row, widths)).rstrip()
                      for row in rows)

@@ -34,7 +34,7 @@ from typing import Any, Mapping
 
 from .. import logic as L
 from ..errors import SmtbtError
-from ..result_text import AGAIN, LOOP, count, ticks
+from ..result_text import AGAIN, LOOP, count, reason_text, shown, ticks
 from ..system import HALTED, System
 from ..tree import size as tree_size, to_text
 from ..verify.lasso import truth
@@ -278,18 +278,15 @@ STAT_WORDS = {"states": "states of the tree", "automaton_states": "states of the
 
 
 def _result_rows(r: Result) -> list[tuple[str, str]]:
-    rows = [("verdict", _verdict(r.verdict.value)), ("engine", _e(r.engine))]
-    if r.method:
-        rows.append(("method", _e(r.method)))
-    if r.bound is not None:
-        rows.append(("bound", str(r.bound)))
+    rows = [("verdict", _verdict(r.verdict.value)), ("engine", _e(r.engine)),
+            ("how", _e(shown(r)))]           # the method's name and bound: check --json
     rows.append(("time", f"{r.seconds * 1000:.1f} ms"))
     stats = {k: v for k, v in r.stats.items() if isinstance(v, (int, float, str))}
     if stats:
         rows.append(("statistics", _e(", ".join(f"{v} {STAT_WORDS.get(k, k.replace('_', ' '))}"
                                                 for k, v in stats.items()))))
     if r.reason:
-        rows.append(("reason", _e(r.reason)))
+        rows.append(("reason", _e(reason_text(r.reason))))
     return rows
 
 

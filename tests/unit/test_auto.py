@@ -44,7 +44,7 @@ def test_when_symbolic_cannot_decide_explicit_goes_on(monkeypatch):
 def test_check_defaults_to_auto(capsys):
     from smtbt.cli import main
     assert main(["check", "pickup", "--bt", "(-> GotoA Pickup GotoB Place)"]) == 0
-    assert "(explicit, product" in capsys.readouterr().out
+    assert "(explicit: all 199 states of the tree checked" in capsys.readouterr().out
 
 
 def test_many_volatile_choices_go_to_the_symbolic_engine(monkeypatch):

@@ -61,6 +61,11 @@ def test_disagreement_is_loud(capsys, monkeypatch):
 def test_text_table(capsys):
     assert main(["compare", "pickup", "--bt", "GotoA", "--spec", "G !GotoA_s"]) == 1
     out = capsys.readouterr().out
-    for row in ("verdict", "method", "cex length", "time", "size"):
+    for row in ("verdict", "how", "counterexample", "time", "size"):
         assert row in out
     assert "explicit" in out and "symbolic" in out and "variables" in out
+    # the method's names, the automaton's and the product's states: --verbose (and --json)
+    assert "bmc" not in out and "automaton" not in out and "product" not in out
+    assert main(["compare", "pickup", "--bt", "GotoA", "--spec", "G !GotoA_s", "-v"]) == 1
+    out = capsys.readouterr().out
+    assert "method" in out and "bmc" in out and "automaton states" in out

@@ -4,7 +4,7 @@ names in the verdict line. Each test failed before its fix."""
 
 from __future__ import annotations
 
-from pathlib import Path
+import re
 
 import pytest
 
@@ -99,3 +99,40 @@ def test_a_loop_that_starts_inside_a_tick_claims_no_tick_it_is_not(capsys):
         "tick 2, first part: GotoA_s Pickup_s GotoB_s    [AtB, Picked, Placed]",
         "-- back to the loop's start: its first line ends tick 2 --"]
     assert "(cont.)" not in out
+
+
+# --- the verdict line says what was shown, not the method's name ----------------------------
+
+METHODS = re.compile(r"\bbmc\b|product|kinduction|kliveness|scc|bound \d|automaton")
+
+
+@pytest.mark.parametrize("engine,bt,spec,words,method", [
+    ("explicit", "GotoA", "F GotoA_s", "HOLDS (explicit: all 3 states of the tree checked, ",
+     "product"),
+    ("symbolic", "GotoA", "G !GotoA_s", "VIOLATED (symbolic: found by trying runs of up to 1 "
+     "event, ", "bmc"),
+    ("symbolic", "Pickup", "G Pickup_f", "HOLDS (symbolic: proved by induction, ",
+     "kinduction"),
+])
+def test_the_verdict_line_says_what_was_shown_in_words(capsys, engine, bt, spec, words,
+                                                       method):
+    import json
+    argv = ["check", "pickup", "--bt", bt, "--spec", spec, "--engine", engine]
+    code, out, _ = run(capsys, *argv)
+    verdict = next(ln for ln in out.splitlines() if ln.startswith("verdict: "))
+    assert verdict.startswith("verdict: " + words), verdict
+    assert not METHODS.search(verdict), verdict
+    code, out, _ = run(capsys, *argv, "--verbose")
+    assert f"({engine}, {method}" in out
+    code, out, _ = run(capsys, *argv, "--json")
+    assert json.loads(out)["method"] == method
+
+
+def test_an_undecided_check_says_why_in_words(capsys):
+    from smtbt.result_text import reason_text
+    said = reason_text("no counterexample up to bound 12 and no proof (kinduction: not "
+                       "inductive up to k = 10; kliveness: spacer: canceled)")
+    assert said == ("no counterexample of up to 12 events, and no proof found (--verbose "
+                    "names the attempts)")
+    assert reason_text("time limit reached at bound 1") == (
+        "time limit reached, with no counterexample of up to 1 event")
