@@ -36,6 +36,7 @@ from .compiler.inference import has_scripts, inferred_variables, set_blackboard
 from .nodes import lookup
 from .nodes.custom import use_mission_nodes
 from .nodes.old_names import old_name_hint
+from .init_counts import Count, count_note, count_writes, counts
 from .syntax.btcpp_xml import Declared, declared_kinds, parse_xml
 from .tree import Leaf, Node, Tree, located
 
@@ -335,7 +336,13 @@ def skeleton_toml(text: str, source: str | None = None, tree_id: str | None = No
                         "so the world may give each one either value before every tick: "
                         "volatile. Remove one from this list once an action's results set it.")
     out.append(f"volatile = [{', '.join(_q(g.name) for g in conditions)}]")
-    entries = blackboard_entries(tree)
+    found = counts(tree, source)
+    for c in found:         # a condition's port is no mission output: it is not modelled
+        c.others += [f"the condition {leaf}'s port {port}" for leaf, port in c.writers
+                     if leaf not in {g.name for g in actions}]
+    board = _blackboard(tree, source, found)
+    entries = [e for e in blackboard_entries(tree) if "[blackboard]" not in board
+               or not any(c.name == e and c.declared for c in found)]    # declared below
     if entries:
         out += _comment(f"Blackboard entries the tree's ports name: {', '.join(entries)}. smtbt "
                         f"keeps them but does not model them; a Boolean one that a condition "
@@ -346,7 +353,9 @@ def skeleton_toml(text: str, source: str | None = None, tree_id: str | None = No
                 "reading 11)", "root_events = true",
             "# the default spec: the tree keeps completing (it never runs forever)",
             'spec = "G F (root_s | root_f)"']
-    out += _blackboard(tree, source)
+    out += board
+    writes = count_writes(found, {g.name: g.ports for g in actions}) \
+        if "[blackboard]" in board else {}
     for g in conditions:
         out += ["", f"# condition {g.name} (line {g.line}): {g.why}"]
         out += _details(g)
@@ -361,6 +370,13 @@ def skeleton_toml(text: str, source: str | None = None, tree_id: str | None = No
                                                            "RUNNING"),
                 "# requires = []               # conditions it fails without",
                 "# results = []                # conditions its success sets (\"C\", \"!C\")"]
+        if g.name in writes:
+            out += _comment(f"its port{'s' if len(writes[g.name]) > 1 else ''} "
+                            f"{', '.join(writes[g.name])} name{'' if len(writes[g.name]) > 1 else 's'} "
+                            f"a count the blackboard declares: when it succeeds it may write "
+                            f"any value of that domain")
+            out.append("outputs = { " + ", ".join(f'{_key(p)} = "*"' for p in writes[g.name])
+                       + " }")
     out += ["", *_specs(tree, actions, conditions)]
     out += _custom_nodes(tree, text, source, also)
     toml = "\n".join(out) + "\n"
@@ -405,11 +421,23 @@ def _custom_nodes(tree: Tree, text: str, source: str | None,
     return out
 
 
-def _blackboard(tree: Tree, source: str | None) -> list[str]:
+def _count_lines(found: list[Count]) -> list[str]:
+    """The ``[blackboard]`` declarations of the counts the tree reads, each after its comment
+    (:func:`.init_counts.count_note`); only the comment for one that is not declared."""
+    out: list[str] = []
+    for c in found:
+        out += _comment(count_note(c))
+        if c.declared:
+            out.append(c.declaration())
+    return out
+
+
+def _blackboard(tree: Tree, source: str | None, read_counts: list[Count] = ()) -> list[str]:
     """A ``[blackboard]`` for a tree with script nodes, where every variable its scripts use
     can be inferred (each listed in a comment with its domain; it starts unset); else a
     comment saying which cannot and what to declare, and no table (the scripts are then not
-    modelled, as without one)."""
+    modelled, as without one). The counts a Repeat or RetryUntilSuccessful reads from the
+    blackboard (``read_counts``) are declared in it, with a small domain."""
     if not has_scripts(tree):
         return []
     try:
@@ -427,7 +455,7 @@ def _blackboard(tree: Tree, source: str | None) -> list[str]:
                          "until a script's := creates it (reading it unset throws, as in "
                          "BT.CPP). Declare one here instead if the application writes it "
                          "before the first tick."),
-           "[blackboard]"]
+           "[blackboard]", *_count_lines(read_counts)]
     for d in found:
         shown = ", ".join(d.show(i) for i in range(len(d.values)))
         kind = f"{d.type} {d.values[0]}..{d.values[-1]}" if d.type == "int" else d.type

@@ -136,3 +136,52 @@ def test_an_undecided_check_says_why_in_words(capsys):
                     "names the attempts)")
     assert reason_text("time limit reached at bound 1") == (
         "time limit reached, with no counterexample of up to 1 event")
+
+
+# --- init declares the counts a tree reads from the blackboard ------------------------------
+
+COUNTS = """<root BTCPP_format="4"><BehaviorTree ID="M">
+  <Sequence>
+    <SetCount n="{{n}}"/>
+    <RetryUntilSuccessful num_attempts="{{n}}"><Try/></RetryUntilSuccessful>
+    <Repeat num_cycles="{{k}}"><Ping/></Repeat>{extra}
+  </Sequence>
+</BehaviorTree>{model}</root>
+"""
+OUTPUT = '<TreeNodesModel><Action ID="SetCount"><output_port name="n"/></Action></TreeNodesModel>'
+INPUT = '<TreeNodesModel><Action ID="SetCount"><input_port name="n"/></Action></TreeNodesModel>'
+
+
+def _declared(toml: str) -> dict:
+    import tomllib
+    return tomllib.loads(toml)
+
+
+@pytest.mark.parametrize("model,writes", [(OUTPUT, True), ("", True), (INPUT, False)])
+def test_init_declares_counts_read_from_the_blackboard_and_check_decides(capsys, tmp_path,
+                                                                         model, writes):
+    xml = tmp_path / "t.xml"
+    xml.write_text(COUNTS.format(extra="", model=model))
+    toml = skeleton_toml(xml.read_text(), str(xml))
+    data = _declared(toml)
+    assert data["blackboard"] == {"n": {"type": "int", "min": -1, "max": 3},
+                                  "k": {"type": "int", "min": -1, "max": 3}}
+    assert "-1 (forever), 0 (the node returns at once) and 1 to 3" in toml
+    # a port that may write the count writes any value of its domain when the action succeeds
+    assert data["actions"]["SetCount"].get("outputs") == ({"n": "*"} if writes else None)
+    mission = tmp_path / "m.toml"
+    mission.write_text(toml)
+    code, out, err = run(capsys, "check", str(mission), "--bt", f"@{xml}", "--engine",
+                         "explicit")
+    assert code in (0, 1) and "verdict:" in out, err
+
+
+def test_a_count_a_script_also_names_is_left_to_the_user(capsys, tmp_path):
+    """A script that assigns the count could leave the small domain: init declares nothing
+    and says what to declare (inference's own reason)."""
+    xml = tmp_path / "t.xml"
+    xml.write_text(COUNTS.format(extra='<Script code="k := 2"/>', model=""))
+    toml = skeleton_toml(xml.read_text(), str(xml))
+    assert "blackboard" not in _declared(toml)
+    assert "cannot infer the blackboard variable 'k': a Repeat reads its count from it" in \
+        " ".join(ln.lstrip("# ") for ln in toml.splitlines())
