@@ -28,12 +28,12 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .errors import MissionError, SmtbtError, SyntaxError_
+from .errors import MissionError, SmtbtError, SyntaxError_, did_you_mean
 from . import logic as L
 from .mission import EVENT_SUFFIXES, RESERVED, ROOT, Mission, node_name_problem
 from .mission_loader import load_mission, parse_mission
 from .compiler.inference import has_scripts, inferred_variables, set_blackboard
-from .nodes import lookup
+from .nodes import inner_names, lookup
 from .nodes.custom import use_mission_nodes
 from .nodes.old_names import old_name_hint
 from .init_counts import Count, count_note, count_writes, counts
@@ -413,9 +413,12 @@ def _custom_nodes(tree: Tree, text: str, source: str | None,
         why = (f"declared <{kind.capitalize()}>" if name in declared else
                "one child at every use" if kind == "decorator" else "several children")
         old = old_name_hint(name)
+        slip = did_you_mean(name, inner_names())      # a misspelt library node
+        hint = (f"{name} is {old}" if old else f"{name}{slip}: BT.CPP loads this tree only "
+                f"if the project registers a node {name}" if slip else "")
         out += ["", f"# {name} (line {first.line if first else '?'}, {len(nodes)} use"
                     f"{'s' if len(nodes) != 1 else ''}): a {kind}, {why}",
-                *(_comment(f"{name} is {old}") if old else ()),
+                *(_comment(hint) if hint else ()),
                 f"[nodes.{_key(name)}]", f"kind = {_q(kind)}",
                 "opaque = true                  # or: like = \"LibraryNode\""]
     return out

@@ -185,3 +185,10 @@ def test_a_count_a_script_also_names_is_left_to_the_user(capsys, tmp_path):
     assert "blackboard" not in _declared(toml)
     assert "cannot infer the blackboard variable 'k': a Repeat reads its count from it" in \
         " ".join(ln.lstrip("# ") for ln in toml.splitlines())
+
+
+def test_init_asks_did_you_mean_for_a_misspelt_library_node():
+    toml = skeleton_toml(XML.format(kind="Sequenc"), "t.xml")
+    said = " ".join(ln[2:] for ln in toml.splitlines() if ln.startswith("# "))
+    assert "Sequenc (did you mean Sequence?): BT.CPP loads this tree only if the project " \
+           "registers a node Sequenc" in said
