@@ -36,7 +36,7 @@ from .compiler.inference import has_scripts, inferred_variables, set_blackboard
 from .nodes import inner_names, lookup
 from .nodes.custom import use_mission_nodes
 from .nodes.old_names import old_name_hint
-from .init_counts import Count, count_note, count_writes, counts
+from .init_blackboard import Count, count_note, count_writes, counts, guess
 from .syntax.btcpp_xml import Declared, declared_kinds, parse_xml
 from .tree import Leaf, Node, Tree, located
 
@@ -426,7 +426,7 @@ def _custom_nodes(tree: Tree, text: str, source: str | None,
 
 def _count_lines(found: list[Count]) -> list[str]:
     """The ``[blackboard]`` declarations of the counts the tree reads, each after its comment
-    (:func:`.init_counts.count_note`); only the comment for one that is not declared."""
+    (:func:`.init_blackboard.count_note`); only the comment for one that is not declared."""
     out: list[str] = []
     for c in found:
         out += _comment(count_note(c))
@@ -447,7 +447,9 @@ def _blackboard(tree: Tree, source: str | None, read_counts: list[Count] = ()) -
         if set_blackboard(tree):
             raise SmtbtError(f"a SetBlackboard writes {set_blackboard(tree)[0]!r}, and "
                              f"only script variables are inferred")
-        found = inferred_variables(tree, (), source)
+        guesses, found, refused = guess(tree, source, read_counts)
+        if refused is not None:
+            raise refused
     except SmtbtError as e:
         return ["", *_comment(f"The tree's scripts are not modelled: {e.message}. Add a "
                               f"[blackboard] table declaring the variables to model them "
@@ -459,6 +461,8 @@ def _blackboard(tree: Tree, source: str | None, read_counts: list[Count] = ()) -
                          "BT.CPP). Declare one here instead if the application writes it "
                          "before the first tick."),
            "[blackboard]", *_count_lines(read_counts)]
+    for g in guesses:
+        out += [*_comment(g.why), f"{g.declared.name} = {g.toml}"]
     for d in found:
         shown = ", ".join(d.show(i) for i in range(len(d.values)))
         kind = f"{d.type} {d.values[0]}..{d.values[-1]}" if d.type == "int" else d.type

@@ -192,3 +192,43 @@ def test_init_asks_did_you_mean_for_a_misspelt_library_node():
     said = " ".join(ln[2:] for ln in toml.splitlines() if ln.startswith("# "))
     assert "Sequenc (did you mean Sequence?): BT.CPP loads this tree only if the project " \
            "registers a node Sequenc" in said
+
+
+# --- init declares script variables inference refuses, from the scripts' literals ----------
+
+SKILL = """<root BTCPP_format="4"><BehaviorTree ID="M">
+  <Sequence>
+    <ForceSuccess>
+      <HasParameter name="p" _onSuccess="msg := @msg" _onFailure="msg := 'none'"/>
+    </ForceSuccess>
+    <Say text="{msg}"/>
+    <Say text="again" _skipIf="msg == 'quiet'"/>
+  </Sequence>
+</BehaviorTree></root>
+"""
+
+
+def test_init_declares_a_variable_a_pre_or_post_script_copies(capsys, tmp_path):
+    """auto-apms' simple_skill_tree: ``msg := @msg`` (a copy) and a port that names msg made
+    inference refuse it, and the tree's _onSuccess, _onFailure and _skipIf were refused
+    without a [blackboard]."""
+    xml = tmp_path / "t.xml"
+    xml.write_text(SKILL)
+    toml = skeleton_toml(SKILL, str(xml))
+    assert _declared(toml)["blackboard"] == {
+        "msg": {"type": "string", "values": ["none", "quiet", "(another value)"]}}
+    assert "The application is assumed to write it before the first tick" in toml
+    mission = tmp_path / "m.toml"
+    mission.write_text(toml)
+    code, out, err = run(capsys, "check", str(mission), "--bt", f"@{xml}")
+    assert code in (0, 1) and "verdict:" in out, err
+
+
+def test_init_guesses_no_domain_an_expression_would_leave(capsys):
+    """``text := 'My name is ' + name`` (auto-apms' demo), ``n := n + 1``: no guess, and the
+    scripts stay unmodelled with inference's reason."""
+    for script in ("text := 'My name is ' + msg", "msg := msg + 1"):
+        toml = skeleton_toml(SKILL.replace("msg := 'none'", script), "t.xml")
+        assert "blackboard" not in _declared(toml)
+        assert "# The tree's scripts are not modelled: cannot infer the blackboard variable" \
+            in toml

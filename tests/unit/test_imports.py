@@ -29,7 +29,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("mission", "ltl"),
     ("syntax", "system"),
     ("spec", "compiler", "explore"),
-    ("mission_loader", "verify", "init_counts"),
+    ("mission_loader", "verify", "init_blackboard"),
     ("runs", "result_text", "init_mission"),
     ("export", "lint"),
     ("search",),

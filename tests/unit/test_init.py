@@ -35,12 +35,10 @@ TREES = [p for folder in ("real", "nav2", "lint") for p in sorted((CORPUS / fold
          if _loads_alone(p)]
 # what smtbt does not model, said at the node's line (BT.CPP loads these trees); t18's
 # LoopDouble, a control smtbt's library does not have, is an opaque [nodes.LoopDouble] now
-REFUSED = {
-    # its script variable is named by an action's output port (SetTask's), which smtbt does
-    # not model yet: init infers no [blackboard] for it. (t11's door_open, named by a
-    # SubTree's remapping, is inferred since the remapping is modelled: smtbt.compiler.scopes)
-    "ex03_sqlite_log.xml": ("scripts are modelled only with a [blackboard]", 9),
-}
+# (ex03_sqlite_log's script variable type, which SetTask's port names too, was refused: init
+# now declares it from the scripts' literals, 'A', 'B' and another value (init_blackboard.guess);
+# t11's door_open, named by a SubTree's remapping, is inferred since the remapping is modelled)
+REFUSED: dict[str, tuple[str, int]] = {}
 # trees whose check needs more than 2 s: t18's two opaque loops (LoopDouble, LoopPose) take
 # about 3 s to compile (docs/semantics.md, "Opaque custom nodes": their cost)
 TIME_LIMIT = {"t18_waypoints.xml": "20"}
