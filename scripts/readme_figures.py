@@ -65,16 +65,18 @@ def check_counterexample() -> list[str]:
     return ["```", f"$ {shlex.join(('smtbt',) + CHECK)}", *out.rstrip("\n").splitlines(), "```"]
 
 
+def synthesis_row(mission: str) -> str:
+    """A mission's row: the first line ``smtbt synth MISSION --seed 1`` prints (its tree) and
+    its picture."""
+    code, out = smtbt("synth", mission, "--seed", "1")
+    if code != 0:
+        raise SystemExit(f"readme_figures: smtbt synth {mission} --seed 1 found no tree")
+    return f"| {mission} | `{out.splitlines()[0]}` | ![{mission}](docs/img/{mission}-smtbt.svg) |"
+
+
 def synthesis_table() -> list[str]:
-    """The paper's missions, each with the first line ``smtbt synth MISSION --seed 1``
-    prints (its tree) and its picture."""
-    rows = ["| mission | tree | picture |", "|---|---|---|"]
-    for m in MISSIONS:
-        code, out = smtbt("synth", m, "--seed", "1")
-        if code != 0:
-            raise SystemExit(f"readme_figures: smtbt synth {m} --seed 1 found no tree")
-        rows.append(f"| {m} | `{out.splitlines()[0]}` | ![{m}](docs/img/{m}-smtbt.svg) |")
-    return rows
+    """The paper's missions, one row each (:func:`synthesis_row`)."""
+    return ["| mission | tree | picture |", "|---|---|---|", *map(synthesis_row, MISSIONS)]
 
 
 FIGURES = {f.name: f for f in (

@@ -3,8 +3,6 @@ are what their commands print now: ``scripts/readme_figures.py`` regenerates the
 
 from __future__ import annotations
 
-import pytest
-
 import bench_scripts
 
 figures = bench_scripts.load("readme_figures")
@@ -18,11 +16,11 @@ def test_the_quick_starts_counterexample_is_what_check_prints():
     assert figures.main(["--only", "check-counterexample", "--check"]) == 0
 
 
-@pytest.mark.slow
-def test_the_synthesis_table_is_what_synth_prints():
-    """Five searches, alarm's about 15 s (pickup, patrol1 and patrol2 are also checked
-    quickly by test_first_hour_fixes)."""
-    assert figures.main(["--only", "synthesis-table", "--check"]) == 0
+def test_the_synthesis_tables_charge_row_is_what_synth_prints():
+    """charge's search takes 0.1 s; pickup, patrol1 and patrol2 are checked by
+    test_first_hour_fixes, and alarm's (about 15 s) by the script itself (--check)."""
+    _, lines = figures.blocks(figures.README.read_text("utf-8"))["synthesis-table"]
+    assert figures.synthesis_row("charge") in lines
 
 
 def test_a_stale_block_is_found_and_rewritten(tmp_path, monkeypatch):
