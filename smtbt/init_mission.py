@@ -28,13 +28,15 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .errors import MissionError, SmtbtError, SyntaxError_
+from .errors import MissionError, SmtbtError, SyntaxError_, did_you_mean
 from . import logic as L
 from .mission import EVENT_SUFFIXES, RESERVED, ROOT, Mission, node_name_problem
 from .mission_loader import load_mission, parse_mission
 from .compiler.inference import has_scripts, inferred_variables, set_blackboard
-from .nodes import lookup
+from .nodes import inner_names, lookup
 from .nodes.custom import use_mission_nodes
+from .nodes.old_names import old_name_hint
+from .init_blackboard import Count, count_note, count_writes, counts, guess
 from .syntax.btcpp_xml import Declared, declared_kinds, parse_xml
 from .tree import Leaf, Node, Tree, located
 
@@ -334,7 +336,13 @@ def skeleton_toml(text: str, source: str | None = None, tree_id: str | None = No
                         "so the world may give each one either value before every tick: "
                         "volatile. Remove one from this list once an action's results set it.")
     out.append(f"volatile = [{', '.join(_q(g.name) for g in conditions)}]")
-    entries = blackboard_entries(tree)
+    found = counts(tree, source)
+    for c in found:         # a condition's port is no mission output: it is not modelled
+        c.others += [f"the condition {leaf}'s port {port}" for leaf, port in c.writers
+                     if leaf not in {g.name for g in actions}]
+    board = _blackboard(tree, source, found)
+    entries = [e for e in blackboard_entries(tree) if "[blackboard]" not in board
+               or not any(c.name == e and c.declared for c in found)]    # declared below
     if entries:
         out += _comment(f"Blackboard entries the tree's ports name: {', '.join(entries)}. smtbt "
                         f"keeps them but does not model them; a Boolean one that a condition "
@@ -345,7 +353,9 @@ def skeleton_toml(text: str, source: str | None = None, tree_id: str | None = No
                 "reading 11)", "root_events = true",
             "# the default spec: the tree keeps completing (it never runs forever)",
             'spec = "G F (root_s | root_f)"']
-    out += _blackboard(tree, source)
+    out += board
+    writes = count_writes(found, {g.name: g.ports for g in actions}) \
+        if "[blackboard]" in board else {}
     for g in conditions:
         out += ["", f"# condition {g.name} (line {g.line}): {g.why}"]
         out += _details(g)
@@ -360,6 +370,13 @@ def skeleton_toml(text: str, source: str | None = None, tree_id: str | None = No
                                                            "RUNNING"),
                 "# requires = []               # conditions it fails without",
                 "# results = []                # conditions its success sets (\"C\", \"!C\")"]
+        if g.name in writes:
+            out += _comment(f"its port{'s' if len(writes[g.name]) > 1 else ''} "
+                            f"{', '.join(writes[g.name])} name{'' if len(writes[g.name]) > 1 else 's'} "
+                            f"a count the blackboard declares: when it succeeds it may write "
+                            f"any value of that domain")
+            out.append("outputs = { " + ", ".join(f'{_key(p)} = "*"' for p in writes[g.name])
+                       + " }")
     out += ["", *_specs(tree, actions, conditions)]
     out += _custom_nodes(tree, text, source, also)
     toml = "\n".join(out) + "\n"
@@ -395,25 +412,44 @@ def _custom_nodes(tree: Tree, text: str, source: str | None,
         first = nodes[0].pos
         why = (f"declared <{kind.capitalize()}>" if name in declared else
                "one child at every use" if kind == "decorator" else "several children")
+        old = old_name_hint(name)
+        slip = did_you_mean(name, inner_names())      # a misspelt library node
+        hint = (f"{name} is {old}" if old else f"{name}{slip}: BT.CPP loads this tree only "
+                f"if the project registers a node {name}" if slip else "")
         out += ["", f"# {name} (line {first.line if first else '?'}, {len(nodes)} use"
                     f"{'s' if len(nodes) != 1 else ''}): a {kind}, {why}",
+                *(_comment(hint) if hint else ()),
                 f"[nodes.{_key(name)}]", f"kind = {_q(kind)}",
                 "opaque = true                  # or: like = \"LibraryNode\""]
     return out
 
 
-def _blackboard(tree: Tree, source: str | None) -> list[str]:
+def _count_lines(found: list[Count]) -> list[str]:
+    """The ``[blackboard]`` declarations of the counts the tree reads, each after its comment
+    (:func:`.init_blackboard.count_note`); only the comment for one that is not declared."""
+    out: list[str] = []
+    for c in found:
+        out += _comment(count_note(c))
+        if c.declared:
+            out.append(c.declaration())
+    return out
+
+
+def _blackboard(tree: Tree, source: str | None, read_counts: list[Count] = ()) -> list[str]:
     """A ``[blackboard]`` for a tree with script nodes, where every variable its scripts use
     can be inferred (each listed in a comment with its domain; it starts unset); else a
     comment saying which cannot and what to declare, and no table (the scripts are then not
-    modelled, as without one)."""
+    modelled, as without one). The counts a Repeat or RetryUntilSuccessful reads from the
+    blackboard (``read_counts``) are declared in it, with a small domain."""
     if not has_scripts(tree):
         return []
     try:
         if set_blackboard(tree):
             raise SmtbtError(f"a SetBlackboard writes {set_blackboard(tree)[0]!r}, and "
                              f"only script variables are inferred")
-        found = inferred_variables(tree, (), source)
+        guesses, found, refused = guess(tree, source, read_counts)
+        if refused is not None:
+            raise refused
     except SmtbtError as e:
         return ["", *_comment(f"The tree's scripts are not modelled: {e.message}. Add a "
                               f"[blackboard] table declaring the variables to model them "
@@ -424,7 +460,9 @@ def _blackboard(tree: Tree, source: str | None) -> list[str]:
                          "until a script's := creates it (reading it unset throws, as in "
                          "BT.CPP). Declare one here instead if the application writes it "
                          "before the first tick."),
-           "[blackboard]"]
+           "[blackboard]", *_count_lines(read_counts)]
+    for g in guesses:
+        out += [*_comment(g.why), f"{g.declared.name} = {g.toml}"]
     for d in found:
         shown = ", ".join(d.show(i) for i in range(len(d.values)))
         kind = f"{d.type} {d.values[0]}..{d.values[-1]}" if d.type == "int" else d.type

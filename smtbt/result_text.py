@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 from .explore import tick_end_values
 from .system import System
 from .verify.result import Lasso, Result, Step, Verdict
@@ -12,27 +14,53 @@ def count(n: int, noun: str, plural: str | None = None) -> str:
     return f"{n} {noun if n == 1 else plural or noun + 's'}"
 
 
-def ticks(lasso: Lasso) -> list[tuple[str, list[Step]]]:
-    """The lasso's steps as (label, steps) lines: one per tick, split where the loop starts.
+LOOP, AGAIN = "loop", "again"      # the markers among the lines of :func:`ticks`
 
-    A ``("loop", [])`` line marks the loop's start; a tick cut by it continues as "(cont.)".
-    """
+
+def _parts(lasso: Lasso) -> list[tuple[int, list[Step], bool, bool, bool]]:
+    """The lasso's steps cut at each tick's end and at the loop's start: (tick, steps, in the
+    loop, continues the tick before the loop's start, ends its tick)."""
     steps = lasso.prefix + lasso.loop
-    lines: list[tuple[str, list[Step]]] = []
+    parts: list[tuple[int, list[Step], bool, bool, bool]] = []
     current: list[Step] = []
     tick, cont = 1, False
     for i, step in enumerate(steps):
-        if i == len(lasso.prefix):
-            if current:
-                lines.append((f"tick {tick}", current))
-                current, cont = [], True
-            lines.append(("loop", []))
+        if i == len(lasso.prefix) and current:
+            parts.append((tick, current, False, False, False))
+            current, cont = [], True
         current.append(step)
         if step.ends_tick:
-            lines.append((f"tick {tick}" + (" (cont.)" if cont else ""), current))
+            parts.append((tick, current, i >= len(lasso.prefix), cont, True))
             current, tick, cont = [], tick + 1, False
     if current:
-        lines.append((f"tick {tick}" + (" (cont.)" if cont else ""), current))
+        parts.append((tick, current, True, cont, False))
+    return parts
+
+
+def ticks(lasso: Lasso) -> list[tuple[str, list[Step]]]:
+    """The lasso's steps as (label, steps) lines: one per tick, split where the loop starts.
+
+    A ``(LOOP, [])`` line marks the loop's start. Where the loop starts inside a tick, no line
+    claims a tick it is not: the tick's part before the loop is its "first part" and the part
+    in the loop its "rest"; the loop's last line, a tick the loop's start ends, is a "first
+    part" too, and an ``(AGAIN, [])`` line after it says that the tick ends at the loop's
+    start (rotating the lasso to start the loop at a tick would renumber the run's positions,
+    which the spec's explanation, ``--json`` and the replay test name, and tests pin).
+    """
+    lines: list[tuple[str, list[Step]]] = []
+    in_loop = False
+    for tick, steps, loop, cont, ends in _parts(lasso):
+        if loop and not in_loop:
+            lines.append((LOOP, []))
+            in_loop = True
+        label = f"tick {tick}"
+        if cont:
+            label += ", rest" if ends else ", rest (it never ends)"
+        elif not ends:
+            label += ", first part"
+        lines.append((label, steps))
+        if loop and not ends and not cont:
+            lines.append((AGAIN, []))
     return lines
 
 
@@ -73,18 +101,12 @@ def ticks_json(lasso: Lasso, system: System | None = None) -> list[dict[str, obj
     start cuts), with its events, the conditions true after it, ``loop`` (the part is in the
     loop) and ``continued`` (the part continues the tick before the loop's start)."""
     out: list[dict[str, object]] = []
-    tick, in_loop, at = 1, False, -1
-    ended = tick_board(system, lasso)
-    for label, steps in ticks(lasso):
-        if label == "loop":
-            in_loop = True
-            continue
+    ended, at = tick_board(system, lasso), -1
+    for tick, steps, loop, cont, _ in _parts(lasso):
         at += len(steps)
-        continued = label.endswith("(cont.)")
-        tick = int(label.split()[1])
         out.append({"tick": tick, "events": [s.event for s in steps],
-                    "conditions": sorted(steps[-1].conditions), "loop": in_loop,
-                    "continued": continued})
+                    "conditions": sorted(steps[-1].conditions), "loop": loop,
+                    "continued": cont})
         board = board_json(system, steps[-1], ended.get(at))
         if board is not None:
             out[-1]["blackboard"] = board
@@ -137,11 +159,16 @@ def format_counterexample(lasso: Lasso, system: System | None = None) -> str:
     out = []
     lines = ticks(lasso)
     width = max(len(label) for label, _ in lines)
+    last = ""
     ended, at = tick_board(system, lasso), -1
     for label, steps in lines:
-        if label == "loop":
+        if label == LOOP:
             out.append("  -- loop: from here on the run repeats forever --")
             continue
+        if label == AGAIN:
+            out.append(f"  -- back to the loop's start: its first line ends {last} --")
+            continue
+        last = label.split(",")[0]
         at += len(steps)
         events = " ".join(s.event for s in steps)
         conds = ", ".join(sorted(steps[-1].conditions)) or "-"
@@ -150,19 +177,75 @@ def format_counterexample(lasso: Lasso, system: System | None = None) -> str:
     return "\n".join(out)
 
 
-def format_result(result: Result, system: System | None = None) -> str:
+# what each method showed, in words (``--json`` and ``--verbose`` keep the method's name)
+_PROVED = {"kinduction": "proved by induction",
+           "scc-induction": "proved by induction: no run can stay in a violation forever",
+           "kliveness": "proved: no run can keep coming back to a violation forever"}
+_REASONS = (
+    (r"no counterexample up to bound (\d+) and no proof \((.*)\)",
+     lambda m: f"no counterexample of up to {count(int(m[1]), 'event')}, and no proof found "
+               f"(--verbose names the attempts)"),
+    (r"time limit reached at bound (\d+)",
+     lambda m: f"time limit reached, with no counterexample of up to "
+               f"{count(int(m[1]), 'event')}"),
+    (r"solver returned unknown at bound (\d+): (.*)",
+     lambda m: f"the solver gave up on runs of {count(int(m[1]), 'event')} ({m[2]})"),
+)
+
+
+def shown(result: Result) -> str:
+    """What the engine showed, in words a reader without model checking reads: "all 199
+    states checked", "proved by induction", "no counterexample of up to 12 events"."""
+    states = result.stats.get("states")
+    bound = result.bound
+    if result.verdict is Verdict.HOLDS:
+        if result.method == "product" and states is not None:
+            return f"all {count(states, 'state')} of the tree checked"
+        if result.method == "bmc-prefix" and bound is not None:
+            return (f"proved: no run's first {count(bound, 'event')} can begin a "
+                    f"counterexample")
+        return _PROVED.get(result.method, "proved")
+    if result.verdict is Verdict.VIOLATED:
+        if result.method == "bmc" and bound is not None:
+            return f"found by trying runs of up to {count(bound, 'event')}"
+        if states is not None:
+            return f"found among {count(states, 'state')}"
+        return "found"
+    if result.method == "bmc" and bound is not None:
+        return f"no counterexample of up to {count(bound, 'event')}"
+    if states is not None:
+        return f"stopped after {count(states, 'state')}"
+    return "stopped by a limit" if result.stats.get("limit") else "undecided"
+
+
+def reason_text(reason: str) -> str:
+    """An UNKNOWN's reason in words (the engines' own text stays in ``--json``)."""
+    for pattern, words in _REASONS:
+        m = re.fullmatch(pattern, reason)
+        if m:
+            return words(m)
+    return reason
+
+
+def format_result(result: Result, system: System | None = None, verbose: bool = False) -> str:
+    """The verdict line (what was shown, in words; ``verbose``: the engine's method, bound
+    and state count, as ``--json`` has them), an UNKNOWN's reason and the counterexample."""
     word = {Verdict.HOLDS: "HOLDS", Verdict.VIOLATED: "VIOLATED", Verdict.UNKNOWN: "UNKNOWN"}
-    details = [result.engine]
-    if result.method:
-        details.append(result.method)
-    if result.bound is not None:
-        details.append(f"bound {result.bound}")
-    details.append(f"{result.seconds * 1000:.1f} ms")
-    if "states" in result.stats:
-        details.append(f"{result.stats['states']} states")
-    line = f"verdict: {word[result.verdict]} ({', '.join(details)})"
+    ms = f"{result.seconds * 1000:.1f} ms"
+    if verbose:
+        details = [result.engine]
+        if result.method:
+            details.append(result.method)
+        if result.bound is not None:
+            details.append(f"bound {result.bound}")
+        details.append(ms)
+        if "states" in result.stats:
+            details.append(f"{result.stats['states']} states")
+        line = f"verdict: {word[result.verdict]} ({', '.join(details)})"
+    else:
+        line = f"verdict: {word[result.verdict]} ({result.engine}: {shown(result)}, {ms})"
     if result.verdict is Verdict.UNKNOWN and result.reason:
-        line += f"\nreason: {result.reason}"
+        line += f"\nreason: {result.reason if verbose else reason_text(result.reason)}"
     if result.counterexample is not None:
         n = len(result.counterexample)
         line += (f"\ncounterexample: {count(n, 'event')} ({len(result.counterexample.prefix)} before the "

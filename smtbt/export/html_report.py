@@ -34,7 +34,7 @@ from typing import Any, Mapping
 
 from .. import logic as L
 from ..errors import SmtbtError
-from ..result_text import count, tick_board, ticks
+from ..result_text import AGAIN, LOOP, count, reason_text, shown, tick_board, ticks
 from ..system import HALTED, System
 from ..tree import size as tree_size, to_text
 from ..verify.lasso import truth
@@ -147,12 +147,17 @@ def _board(system: System, step, values: tuple[int, ...] | None = None) -> dict[
 
 def _timeline(lasso: Lasso, data: dict[str, Any]) -> str:
     steps = data["steps"]
-    rows, i = [], 0
+    rows, i, last = [], 0, ""
     for label, group in ticks(lasso):
-        if label == "loop":
+        if label == LOOP:
             rows.append('<li class="loop-mark">\u27f2 loop: from here on the run repeats '
                         'forever</li>')
             continue
+        if label == AGAIN:
+            rows.append(f'<li class="loop-mark">\u27f2 back to the loop\'s start: its first '
+                        f'line ends {_e(last)}</li>')
+            continue
+        last = label.split(",")[0]
         buttons = []
         for _ in group:
             s = steps[i]
@@ -277,18 +282,15 @@ STAT_WORDS = {"states": "states of the tree", "automaton_states": "states of the
 
 
 def _result_rows(r: Result) -> list[tuple[str, str]]:
-    rows = [("verdict", _verdict(r.verdict.value)), ("engine", _e(r.engine))]
-    if r.method:
-        rows.append(("method", _e(r.method)))
-    if r.bound is not None:
-        rows.append(("bound", str(r.bound)))
+    rows = [("verdict", _verdict(r.verdict.value)), ("engine", _e(r.engine)),
+            ("how", _e(shown(r)))]           # the method's name and bound: check --json
     rows.append(("time", f"{r.seconds * 1000:.1f} ms"))
     stats = {k: v for k, v in r.stats.items() if isinstance(v, (int, float, str))}
     if stats:
         rows.append(("statistics", _e(", ".join(f"{v} {STAT_WORDS.get(k, k.replace('_', ' '))}"
                                                 for k, v in stats.items()))))
     if r.reason:
-        rows.append(("reason", _e(r.reason)))
+        rows.append(("reason", _e(reason_text(r.reason))))
     return rows
 
 
