@@ -249,7 +249,8 @@ def format_result(result: Result, system: System | None = None, verbose: bool = 
     if result.counterexample is not None:
         n = len(result.counterexample)
         line += (f"\ncounterexample: {count(n, 'event')} ({len(result.counterexample.prefix)} before the "
-                 f"loop); each line is one tick, [conditions true after it]"
+                 f"loop); each line is a tick (or its part before or after the loop's start), "
+                 f"[conditions true after it]"
                  + (" {the blackboard after it}" if board_text(system, result.counterexample.loop[0])
                     else "") + "\n"
                  + format_counterexample(result.counterexample, system))

@@ -114,15 +114,16 @@ def counterexample_flow(system: System, lasso: Lasso, source: str) -> tuple[Flow
     return tuple(out)
 
 
-def _ticks(lasso: Lasso) -> tuple[int, int]:
-    """(ticks in the run shown, the tick the repeating part starts in)."""
+def _ticks(lasso: Lasso) -> tuple[int, int, bool]:
+    """(ticks in the run shown, the tick the repeating part starts in, whether it starts
+    part-way through that tick)."""
     tick, start = 1, 1
     for i, step in enumerate(lasso.prefix + lasso.loop):
         if i == len(lasso.prefix):
             start = tick
         if step.ends_tick and i < len(lasso) - 1:
             tick += 1
-    return tick, start
+    return tick, start, bool(lasso.prefix) and not lasso.prefix[-1].ends_tick
 
 
 def verdict_line(spec_text: str, result: Result) -> str:
@@ -133,9 +134,10 @@ def verdict_line(spec_text: str, result: Result) -> str:
         return f"undecided: {spec_text}" + (f" ({result.reason})" if result.reason else "")
     line = f"violated: {spec_text}"
     if result.counterexample is not None:
-        n, start = _ticks(result.counterexample)
+        n, start, inside = _ticks(result.counterexample)
         line += (f"; counterexample over {n} tick{'s' if n != 1 else ''}, repeating "
-                 + (f"from tick {start}" if n > 1 else "forever"))
+                 + ((f"from part-way through tick {start}" if inside else f"from tick {start}")
+                    if n > 1 else "forever"))
     return line
 
 

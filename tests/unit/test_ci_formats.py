@@ -162,7 +162,7 @@ def test_several_trees_one_report_a_bad_one_reported_and_the_most_serious_status
         "2 trees: 1 clean, 1 with findings"]
     code, out, err = run(capsys, "check", str(trees["t04"]), str(trees["t04"]), "--spec", SAFETY)
     assert out.splitlines()[0] == f"{trees['t04']}:9:13: MoveBase-only-while-BatteryOK: " \
-        "violated: G (MoveBase_s -> BatteryOK); counterexample over 4 ticks, repeating from tick 2"
+        "violated: G (MoveBase_s -> BatteryOK); counterexample over 4 ticks, repeating from part-way through tick 2"
     assert out.splitlines()[-1] == "2 trees: 2 violated"
     code, out, _ = run(capsys, "check", *files, "--format", "sarif")
     log = json.loads(out)
