@@ -10,8 +10,8 @@ symbolic provers read this one construction.
 
 from __future__ import annotations
 
-import functools
 from dataclasses import dataclass
+from typing import Callable
 
 from .. import logic as L
 
@@ -97,14 +97,35 @@ def _children(g: L.Formula) -> tuple[L.Formula, ...]:
     return ()
 
 
-@functools.lru_cache(maxsize=4096)
-def translate(formula: L.Formula, exclusive: frozenset[str] = frozenset()) -> Buchi:
+CHECK_EVERY = 256          # tableau nodes between two calls of ``check`` (a clock read)
+_TRANSLATED: dict[tuple, Buchi] = {}
+CACHE_SIZE = 4096
+
+
+def translate(formula: L.Formula, exclusive: frozenset[str] = frozenset(),
+              check: Callable[[], None] | None = None) -> Buchi:
     """A generalised Büchi automaton accepting exactly the words that satisfy ``formula``.
 
     ``exclusive`` names atoms of which at most one holds at any position (the events: one per
     position). The tableau drops nodes that promise two of them, which keeps automata of
     specs over many events small; the language over words that respect exclusivity is unchanged.
+
+    The tableau may be exponential in the formula: ``check`` (a caller's time limit) is called
+    every :data:`CHECK_EVERY` tableau nodes and stops the construction by raising. Cached by
+    (formula, exclusive); a construction stopped so leaves nothing in the cache.
     """
+    key = (formula, exclusive)
+    got = _TRANSLATED.get(key)
+    if got is None:
+        got = _translate(formula, exclusive, check)
+        if len(_TRANSLATED) >= CACHE_SIZE:
+            _TRANSLATED.clear()
+        _TRANSLATED[key] = got
+    return got
+
+
+def _translate(formula: L.Formula, exclusive: frozenset[str],
+               check: Callable[[], None] | None) -> Buchi:
     t = _Table()
     root = t.intern(L.nnf(formula))
     kind, args, atom = t.kind, t.args, t.atom
@@ -114,7 +135,11 @@ def translate(formula: L.Formula, exclusive: frozenset[str] = frozenset()) -> Bu
     index: dict[tuple, int] = {}
     # A node under construction: (incoming, new, old, next).
     stack: list[tuple[set[int], set[int], set[int], set[int]]] = [({_INIT}, {root}, set(), set())]
+    steps = 0
     while stack:
+        steps += 1
+        if check is not None and steps % CHECK_EVERY == 0:
+            check()
         incoming, new, old, nxt = stack.pop()
         if not new:
             # Nodes with the same literals, the same obligations for the next position and the

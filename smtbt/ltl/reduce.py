@@ -22,16 +22,24 @@ Soundness: ``tests/reference/test_automata.py`` checks reduced against unreduced
 
 from __future__ import annotations
 
+from typing import Callable
+
 from .buchi import Buchi
 
 MAX_SIMULATION = 400      # states: simulation costs O(n^2) pairs; bigger automata are pruned only
 
 
-def reduce(aut: Buchi) -> Buchi:
-    """An automaton with the same language and at most as many states (see the module doc)."""
+def reduce(aut: Buchi, check: Callable[[], None] | None = None) -> Buchi:
+    """An automaton with the same language and at most as many states (see the module doc).
+    ``check`` (a caller's time limit) is called between the steps (each linear in the
+    automaton, or quadratic in at most :data:`MAX_SIMULATION` states) and stops by raising."""
     aut = prune(aut)
     if 1 < aut.size <= MAX_SIMULATION:
+        if check is not None:
+            check()
         aut = prune(_by_simulation(aut))
+    if check is not None:
+        check()
     return aut
 
 

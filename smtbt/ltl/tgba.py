@@ -13,13 +13,15 @@ state, and states with the same edges up to the classes of their targets are mer
 (bisimulation by signature refinement).
 
 :func:`automaton` is what the explicit engine uses: rewriting, GPVW, reduction
-(:func:`state_automaton`), then this conversion; cached by the spec.
+(:func:`state_automaton`), then this conversion; cached by the spec. Each step may be long on a
+spec whose tableau is exponential: ``check`` (the caller's time limit) is called in their loops
+and stops them by raising; a stopped construction leaves nothing in the caches.
 """
 
 from __future__ import annotations
 
-import functools
 from dataclasses import dataclass
+from typing import Callable
 
 from .. import logic as L
 from .buchi import Buchi, translate
@@ -40,7 +42,25 @@ class Tgba:
         return sum(len(e) for e in self.edges)
 
 
-def state_automaton(formula: L.Formula, exclusive: frozenset[str] = frozenset()) -> Buchi:
+Check = Callable[[], None]
+CHECK_EVERY = 256            # states between two calls of ``check``
+CACHE_SIZE = 4096
+_STATE_AUTOMATA: dict[tuple, Buchi] = {}
+_AUTOMATA: dict[tuple, "Tgba"] = {}
+
+
+def _cached(cache: dict, key: tuple, make: Callable[[], object]):
+    got = cache.get(key)
+    if got is None:
+        got = make()
+        if len(cache) >= CACHE_SIZE:
+            cache.clear()
+        cache[key] = got
+    return got
+
+
+def state_automaton(formula: L.Formula, exclusive: frozenset[str] = frozenset(),
+                    check: Check | None = None) -> Buchi:
     """A small state-labelled automaton for ``formula``: rewritten (:mod:`.rewrite`),
     translated (:mod:`.buchi`), reduced (:mod:`.reduce`). Same language as
     :func:`~smtbt.ltl.buchi.translate` on words that respect ``exclusive``.
@@ -50,26 +70,21 @@ def state_automaton(formula: L.Formula, exclusive: frozenset[str] = frozenset())
     automaton per spec.
     """
     names = frozenset(a.name for a in L.atoms(formula))
-    return _state_automaton(formula, exclusive & names)
+    exclusive = exclusive & names
+    return _cached(_STATE_AUTOMATA, (formula, exclusive), lambda: reduce(
+        normalize(translate(simplify(formula), exclusive, check), exclusive), check))
 
 
-@functools.lru_cache(maxsize=4096)
-def _state_automaton(formula: L.Formula, exclusive: frozenset[str]) -> Buchi:
-    return reduce(normalize(translate(simplify(formula), exclusive), exclusive))
-
-
-def automaton(formula: L.Formula, exclusive: frozenset[str] = frozenset()) -> Tgba:
+def automaton(formula: L.Formula, exclusive: frozenset[str] = frozenset(),
+              check: Check | None = None) -> Tgba:
     """A small TGBA for ``formula`` (exact on words that respect ``exclusive``)."""
     names = frozenset(a.name for a in L.atoms(formula))
-    return _automaton(formula, exclusive & names)
+    exclusive = exclusive & names
+    return _cached(_AUTOMATA, (formula, exclusive),
+                   lambda: from_buchi(state_automaton(formula, exclusive, check), check))
 
 
-@functools.lru_cache(maxsize=4096)
-def _automaton(formula: L.Formula, exclusive: frozenset[str]) -> Tgba:
-    return from_buchi(state_automaton(formula, exclusive))
-
-
-def from_buchi(aut: Buchi) -> Tgba:
+def from_buchi(aut: Buchi, check: Check | None = None) -> Tgba:
     """The TGBA whose states are the successor sets of ``aut`` (see the module doc)."""
     marks = [sum(1 << j for j, acc in enumerate(aut.acceptance) if q in acc)
              for q in range(aut.size)]
@@ -87,22 +102,26 @@ def from_buchi(aut: Buchi) -> Tgba:
     edges: list[tuple[Edge, ...]] = []
     k = 0
     while k < len(order):
+        if check is not None and k % CHECK_EVERY == 0:
+            check()
         edges.append(tuple(sorted(
             ((state(aut.succ[r]), aut.pos[r], aut.neg[r], marks[r]) for r in order[k]),
             key=_edge_key)))
         k += 1
-    return _merge(Tgba(len(order), initial, tuple(edges), len(aut.acceptance)))
+    return _merge(Tgba(len(order), initial, tuple(edges), len(aut.acceptance)), check)
 
 
 def _edge_key(e: Edge) -> tuple:
     return (e[0], sorted(e[1]), sorted(e[2]), e[3])
 
 
-def _merge(t: Tgba) -> Tgba:
+def _merge(t: Tgba, check: Check | None = None) -> Tgba:
     """Merge bisimilar states: same edges (label, marks, class of the target)."""
     cls = [0] * t.size
     n_classes = 1
     while True:
+        if check is not None:           # one refinement round: linear in the edges
+            check()
         sig: dict[tuple, int] = {}
         new = [sig.setdefault((cls[q], frozenset((cls[e[0]], e[1], e[2], e[3])
                                                  for e in t.edges[q])), len(sig))

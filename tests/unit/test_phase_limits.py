@@ -243,8 +243,6 @@ SLOW_PHASES = {
     "parse": (("check", "retries", "@big"), "reading the tree: ", "big.bt (660004 bytes)"),
     "compile": (("check", "par32", "@par84", "--engine", "explicit"), "compiling the tree: ",
                 "par84.xml:"),
-    "automaton": (("check", "gpvw", "(-> A)", "--engine", "explicit"),
-                  "checking with the explicit engine: ", "preparing the spec"),
     "lint": (("lint", "wide16", "(Sequence " + " ".join(f"(Fallback C{i} A{i})" for i in range(16))
               + ")"), "exploring the reachable states: ", "states explored"),
     "repair": (("repair", "par32", "@par84"), "compiling the tree: ",
@@ -263,6 +261,38 @@ def test_a_slow_phase_stops_at_the_time_limit(inputs, phase: str) -> None:
         line
     assert "Traceback" not in p.stderr
     assert wall < WALL, wall
+
+
+def test_the_automaton_stops_at_the_time_limit(inputs) -> None:
+    """GPVW's tableau checks the engine's deadline as it grows (the explicit engine: verdict
+    unknown, saying so); before, only the backstop stopped it, GRACE seconds late."""
+    p, wall = smtbt("check", inputs["gpvw"], "--bt", "(-> A)", "--engine", "explicit",
+                    "--time-limit", LIMIT)
+    assert p.returncode == 4, (p.returncode, p.stderr)
+    assert "reason: time limit reached while translating the spec into an automaton" in \
+        p.stdout, p.stdout
+    assert "Traceback" not in p.stderr and wall < WALL, wall
+
+
+def test_the_tableau_calls_check_and_caches_only_what_it_finished() -> None:
+    from smtbt import logic as L
+    from smtbt.ltl import buchi, tgba
+    from smtbt.syntax.ltl import parse_formula as parse_ltl
+    f = L.Not(parse_ltl(" | ".join(f"(G !p{i} & F !q{i})" for i in range(8))))
+    calls = []
+
+    def check() -> None:
+        calls.append(1)
+        if len(calls) == 3:
+            raise LimitReached("time", "1 s", "translating")
+    for build in (buchi.translate, tgba.state_automaton, tgba.automaton):
+        calls.clear()
+        with pytest.raises(LimitReached):
+            build(f, frozenset(), check)
+        assert len(calls) == 3
+    assert (f, frozenset()) not in buchi._TRANSLATED      # nothing half-built is cached
+    small = parse_ltl("G F a")
+    assert tgba.automaton(small, frozenset(), check) is tgba.automaton(small)
 
 
 def test_check_json_says_unknown_and_where(inputs) -> None:

@@ -93,10 +93,24 @@ def event_names(st) -> dict[int, str]:
     return {f.event: f.tr.event for row in st.table for f in row}
 
 
-def negated_automaton(system: System, formula: L.Formula) -> Tgba:
-    """The TGBA of ``!formula`` the product is made with (cached by spec)."""
+def negated_automaton(system: System, formula: L.Formula,
+                      deadline: float | None = None) -> Tgba:
+    """The TGBA of ``!formula`` the product is made with (cached by spec); past ``deadline``
+    (``time.perf_counter()``) the construction stops with :class:`LimitReached`."""
     spec_events = frozenset(a.name for a in L.atoms(formula)) - frozenset(system.conditions)
-    return automaton(L.Not(formula), spec_events)
+    return automaton(L.Not(formula), spec_events, _deadline_check(deadline))
+
+
+def _deadline_check(deadline: float | None) -> Callable[[], None] | None:
+    """What the automaton's construction calls in its loops: stop past ``deadline``."""
+    if deadline is None:
+        return None
+
+    def check() -> None:
+        if time.perf_counter() > deadline:
+            raise LimitReached("time limit reached while translating the spec into an "
+                               "automaton", "time")
+    return check
 
 
 def universal_states(aut: Tgba) -> frozenset[int]:
@@ -144,7 +158,7 @@ def labelled_graph(system: System, formula: L.Formula, avoid: frozenset[str],
     if progress is not None:      # GPVW may take long (exponential in the spec): say so
         progress(f"explicit: {len(states)} reachable states; translating the spec into an "
                  f"automaton")
-    aut = negated_automaton(system, formula)
+    aut = negated_automaton(system, formula, deadline)
     out = LabelledGraph(states, succ, first, aut, Labels(events, system.conditions, states, aut),
                         st, events)
     cache[key] = out

@@ -34,7 +34,7 @@ from .bmc import LassoBMC
 from .encode import encoding
 from .kinduction import is_invariant, k_induction
 from .kliveness import k_liveness
-from .proof import Proof, within
+from .proof import Late, Proof, within
 from .scripts import refusal
 from .scc_induction import SccInduction
 from .watchdog import interrupt_after
@@ -69,6 +69,8 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
         if deadline is None or time.perf_counter() < deadline:
             raise
         result = Result(Verdict.UNKNOWN, ENGINE, reason="time limit reached")  # interrupted
+    except Late as e:                  # in Python code between two solver calls
+        result = Result(Verdict.UNKNOWN, ENGINE, reason=str(e))
     result.seconds = time.perf_counter() - t0
     if result.verdict is not Verdict.UNKNOWN:    # an UNKNOWN may depend on the time limit
         cache[key] = result

@@ -28,7 +28,7 @@ from ... import logic as L
 from ...ltl.buchi import Buchi, translate
 from ...system import System
 from .encode import Encoding
-from .proof import Proof
+from .proof import Proof, deadline_check
 
 
 def _qvar(enc: Encoding, name: str, bits: int) -> z3.ExprRef:
@@ -101,7 +101,8 @@ def ticks_are_finite(system: System) -> bool:
 def k_liveness(enc: Encoding, formula: L.Formula, avoid: frozenset[str], max_k: int = 8,
                timeout: float | None = None, deadline: float | None = None) -> Proof:
     """Prove that no run (avoiding ``avoid``) satisfies ``!formula``: k-liveness + Spacer."""
-    aut = translate(L.Not(formula), frozenset(enc.events))
+    aut = translate(L.Not(formula), frozenset(enc.events),
+                    deadline_check(deadline, "translating the spec into an automaton"))
     if not aut.initial:
         return Proof(True, "kliveness", 0)
     inv, xa, xb, init, trans, cnt, extra = _product(enc, aut, avoid, ticks_are_finite(enc.system))

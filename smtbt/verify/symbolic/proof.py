@@ -12,8 +12,26 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
+from typing import Callable
 
 import z3
+
+
+class Late(Exception):
+    """The caller's deadline passed in Python code between two solver calls (the automaton's
+    tableau): the engine answers unknown, saying where."""
+
+
+def deadline_check(deadline: float | None, where: str) -> Callable[[], None] | None:
+    """A ``check`` for a long Python loop (:func:`smtbt.ltl.buchi.translate`): raises
+    :class:`Late` ("time limit reached while ``where``") once ``deadline`` has passed."""
+    if deadline is None:
+        return None
+
+    def check() -> None:
+        if time.perf_counter() > deadline:
+            raise Late(f"time limit reached while {where}")
+    return check
 
 
 @dataclass(frozen=True)

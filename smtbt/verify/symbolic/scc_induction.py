@@ -42,7 +42,7 @@ from ... import logic as L
 from ...ltl.buchi import Buchi, translate
 from .encode import Encoding
 from .invariants import holds_at, product_invariant
-from .proof import Proof
+from .proof import Proof, deadline_check
 from .unroll import Unrolling
 
 DENSE = 16        # query the solver at every depth up to this one ...
@@ -217,7 +217,8 @@ class SccInduction:
     def __init__(self, enc: Encoding, formula: L.Formula, avoid: frozenset[str],
                  strengthen: bool, timeout: float | None = None,
                  deadline: float | None = None) -> None:
-        aut = translate(L.Not(formula), frozenset(enc.events))
+        aut = translate(L.Not(formula), frozenset(enc.events),
+                        deadline_check(deadline, "translating the spec into an automaton"))
         fair = fair_sccs(aut)
         qbits = max(1, aut.size.bit_length())
         inv = (product_invariant(enc, aut, avoid, qbits, timeout=timeout, deadline=deadline)
