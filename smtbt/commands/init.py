@@ -10,8 +10,13 @@ from pathlib import Path
 
 from ..errors import SmtbtError
 from ..init_mission import skeleton_toml
-from .arguments import add_include_args, file_name
+from ..limits import Budget, LimitReached
+from .arguments import add_include_args, add_time_limit_arg, file_name
 from .inputs import read_tree_file, registered
+
+# seconds init spends compiling the tree under its skeleton to tell whether check refuses it
+# (nested opaque nodes can take minutes to reach the compiler's path bound); --time-limit
+TRIAL_SECONDS = 5.0
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -32,20 +37,32 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--tree", metavar="ID", default=None,
                    help="the <BehaviorTree ID> to model (default: main_tree_to_execute)")
     add_include_args(p)
+    add_time_limit_arg(p, what=f"stop compiling the tree to tell whether check refuses it "
+                               f"(the mission is written all the same; default "
+                               f"{TRIAL_SECONDS:g} s)")
     p.set_defaults(run=run)
 
 
 def refusal(toml: str, text: str, xml: str, tree_id: str | None,
-            also: tuple[tuple[str, str], ...] = (), source: str | None = None) -> str | None:
+            also: tuple[tuple[str, str], ...] = (), source: str | None = None,
+            seconds: float | None = None, start: float | None = None) -> str | None:
     """What ``smtbt check`` would refuse in this tree under its skeleton (a node or an
-    attribute smtbt does not model), as the located line check prints; None if nothing."""
+    attribute smtbt does not model), as the located line check prints; None if nothing.
+    ``seconds``: how long the command may take, counted from ``start`` (``time.monotonic()``;
+    default: now), the trial compilation included (None: no limit); past it, what the compiler
+    got to, as a note that check may refuse the tree or need time."""
     from ..compiler import compile_system
     from ..mission_loader import parse_mission
     from ..syntax.btcpp_xml import parse_xml
     # source: where the mission will live (its tree_files are relative to it)
     mission = parse_mission(toml, source or f"<skeleton of {xml}>")
+    tree = parse_xml(text, xml, mission, tree_id, also)
     try:
-        compile_system(mission, parse_xml(text, xml, mission, tree_id, also), xml)
+        compile_system(mission, tree, xml,
+                       None if seconds is None else Budget(seconds, start=start))
+    except LimitReached as e:
+        return (f"compiling the tree took more than {e.limit} ({e.how_far}): it may be too "
+                f"large for the btcpp compiler, or need a larger --time-limit")
     except SmtbtError as e:
         return str(e)
     return None
@@ -79,8 +96,14 @@ def run(args: argparse.Namespace) -> int:
     also = registered(args, None, args.xml)
     toml = with_registered(skeleton_toml(text, args.xml, args.tree, also), args)
     source = str(Path(args.output)) if args.output else "mission.toml"
-    refused = refusal(toml, text, args.xml, args.tree, also, source)
-    if refused is not None:
+    budget = getattr(args, "budget", None)
+    refused = refusal(toml, text, args.xml, args.tree, also, source,
+                      args.time_limit if args.time_limit is not None else TRIAL_SECONDS,
+                      budget.start if budget is not None else None)
+    if refused is not None and refused.startswith("compiling the tree took more than"):
+        print(f"smtbt: note: the mission is written; whether smtbt check accepts the tree is "
+              f"not known: {refused}", file=sys.stderr)
+    elif refused is not None:
         print(f"smtbt: note: the mission is written, but smtbt check will refuse the tree: "
               f"{refused}", file=sys.stderr)
     if args.output is None:

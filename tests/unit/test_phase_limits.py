@@ -363,3 +363,18 @@ def test_every_command_ends_within_the_limit(inputs, run: tuple[str, ...]) -> No
     if p.returncode == 4 and command in ("synth", "repair"):     # a phase stopped: one line
         assert re.search(r"smtbt: time limit \(1 s\) reached while \w", p.stderr), p.stderr
     assert wall < WALL, (wall, p.stderr[-300:])
+
+
+def test_init_stops_its_trial_compilation_at_the_limit(tmp_path) -> None:
+    """init compiles the tree under its skeleton to say whether check will refuse it; a tree
+    of opaque custom nodes (aerostack2's takeoff.xml: WaitForEvent over a SequenceStar) ran
+    7 s to the compiler's path bound. Past --time-limit (default 5 s) init writes the mission
+    all the same and says that it could not tell, and how far the compiler got."""
+    xml = CORPUS / "public/aerostack2__aerostack2/as2_behavior_tree/resource/takeoff.xml"
+    out = tmp_path / "takeoff.toml"
+    p, wall = smtbt("init", xml, "-o", out, "--time-limit", LIMIT)
+    assert p.returncode == 0, p.stderr
+    assert re.match(r"smtbt: note: the mission is written; whether smtbt check accepts the tree "
+                    r"is not known: compiling the tree took more than 1 s \(\d+ control paths",
+                    p.stderr), p.stderr
+    assert out.read_text().startswith("# Mission skeleton") and wall < WALL, wall
