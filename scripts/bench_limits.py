@@ -18,8 +18,9 @@ per command, the interpreter's start included in the wall time) over these group
                 RecoveryNode over 10^6 retries, an exponential spec, 16 volatile conditions,
                 a 660 kB tree): check (both engines), lint, repair, synth.
 
-Prints, per group and command, the runs, the median and the largest wall time and the
-overshoots (wall > SEC + 1), then each overshoot with its command line and last stderr line.
+Prints, per group and command, the runs, the median and the largest wall time, the largest
+CPU time and the overshoots (wall > SEC + 1; and CPU > SEC + 1, which a loaded machine does
+not cause), then each overshoot with its command line and last stderr line.
 
     nice -n 10 python scripts/bench_limits.py [--limit 5] [--groups real,nav2,...] [--json F]
 """
@@ -29,6 +30,7 @@ from __future__ import annotations
 import argparse
 import importlib.util
 import json
+import resource
 import statistics
 import subprocess
 import sys
@@ -175,7 +177,10 @@ def slow_runs(work: Path) -> list[tuple[str, list[str]]]:
     return out
 
 
-def run_one(argv: list[str], limit: float) -> tuple[float, int, str]:
+def run_one(argv: list[str], limit: float) -> tuple[float, float, int, str]:
+    """Wall and CPU seconds (the child's user + system time: on a loaded machine the wall
+    time also counts the waits for a core), exit status, last stderr line."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.monotonic()
     try:
         p = subprocess.run([sys.executable, "-m", "smtbt.cli", *argv, "--time-limit",
@@ -185,7 +190,10 @@ def run_one(argv: list[str], limit: float) -> tuple[float, int, str]:
     except subprocess.TimeoutExpired:
         code, err = -9, f"killed after {limit + 120:.0f} s"
     last = (err.strip().splitlines() or [""])[-1]
-    return time.monotonic() - t0, code, last
+    wall = time.monotonic() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, cpu, code, last
 
 
 def table(header: list[str], rows: list[list[object]]) -> str:
@@ -215,11 +223,12 @@ def main(argv: list[str] | None = None) -> int:
                   "slow": lambda: slow_runs(work)}
         for g in groups:
             for command, cmd in makers[g]():
-                wall, code, last = run_one(cmd, args.limit)
+                wall, cpu, code, last = run_one(cmd, args.limit)
                 runs.append({"group": g, "command": command, "argv": cmd, "wall": wall,
-                             "exit": code, "last": last})
+                             "cpu": cpu, "exit": code, "last": last})
                 if args.verbose:
-                    print(f"{wall:6.2f} s  exit {code}  {' '.join(cmd)[:150]}", flush=True)
+                    print(f"{wall:6.2f} s  cpu {cpu:6.2f} s  exit {code}  "
+                          f"{' '.join(cmd)[:150]}", flush=True)
     by: dict[tuple[str, str], list[dict]] = defaultdict(list)
     for r in runs:
         by[(r["group"], r["command"])].append(r)
@@ -230,18 +239,21 @@ def main(argv: list[str] | None = None) -> int:
         codes = defaultdict(int)
         for r in rs:
             codes[r["exit"]] += 1
+        cpus = [r["cpu"] for r in rs]
         rows.append([g, c, len(rs), f"{statistics.median(walls):.2f}", f"{max(walls):.2f}",
-                     sum(w > over for w in walls),
+                     f"{max(cpus):.2f}", sum(w > over for w in walls),
+                     sum(x > over for x in cpus),
                      " ".join(f"{k}:{v}" for k, v in sorted(codes.items()))])
     print(f"--time-limit {args.limit:g}: wall seconds per command, overshoot = over "
           f"{over:g} s")
-    print(table(["group", "command", "runs", "median s", "max s", "overshoots", "exit codes"],
-                rows))
+    print(table(["group", "command", "runs", "median s", "max s", "max cpu s", "over (wall)",
+                 "over (cpu)", "exit codes"], rows))
     bad_runs = sorted((r for r in runs if r["wall"] > over), key=lambda r: -r["wall"])
     if bad_runs:
         print("\novershoots:")
         for r in bad_runs:
-            print(f"  {r['wall']:.2f} s exit {r['exit']}: smtbt {' '.join(r['argv'])}\n"
+            print(f"  {r['wall']:.2f} s (cpu {r['cpu']:.2f} s) exit {r['exit']}: "
+                  f"smtbt {' '.join(r['argv'])}\n"
                   f"      {r['last'][:200]}")
     if args.json:
         Path(args.json).write_text(json.dumps(runs, indent=1))
