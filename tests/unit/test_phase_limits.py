@@ -378,3 +378,20 @@ def test_init_stops_its_trial_compilation_at_the_limit(tmp_path) -> None:
                     r"is not known: compiling the tree took more than 1 s \(\d+ control paths",
                     p.stderr), p.stderr
     assert out.read_text().startswith("# Mission skeleton") and wall < WALL, wall
+
+
+def test_the_symbolic_engine_stops_while_encoding_the_step() -> None:
+    """Building the step's Z3 terms is Python work that no solver interrupt reaches: a random
+    blackboard tree with 549 script transitions (tests/reference/test_data_specs_btcpp.py,
+    seed 37) took 17 s wall (6.5 s CPU) over a 5 s limit before the encoding checked it."""
+    from blackboard_gen import random_case
+    from smtbt import logic as L
+    from smtbt.verify import Verdict, check
+    from smtbt.verify.result import Options
+    _, mission, tree = random_case(37)
+    system = compile_system(mission, tree)
+    assert len(system.transitions) > 500
+    t0 = time.perf_counter()
+    r = check(system, L.Globally(L.Finally(L.Atom("A_s"))), "symbolic", Options(time_limit=0.2))
+    assert r.verdict is Verdict.UNKNOWN and r.reason.startswith("time limit reached"), r.reason
+    assert time.perf_counter() - t0 < 0.2 + 0.5

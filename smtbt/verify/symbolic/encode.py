@@ -18,6 +18,7 @@ starts a tick and some event has happened), and the guard of ``t`` reads those v
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
 
 import z3
 
@@ -133,6 +134,10 @@ class Encoding:
             groups.setdefault((t.source, t.event), []).append(i)
         self.shared = tuple(tuple(g) for g in groups.values() if len(g) > 1)
         self._templates: dict[object, Template] = {}
+        # the check under way's time limit (:func:`.proof.deadline_check`), called while the
+        # step is built: Z3's Python API costs tens of microseconds an operator, and a step
+        # over 549 transitions with scripts took 5.6 s, where no solver call can interrupt it
+        self.check: Callable[[], None] | None = None
 
     # -- variables -------------------------------------------------------------------------
     def state(self, tag: str) -> StateVars:
@@ -212,7 +217,10 @@ class Encoding:
         out: list[z3.BoolRef] = [z3.Or(*v.choice)] if v.choice else [z3.BoolVal(False, self.ctx)]
         setters: list[list[z3.BoolRef]] = [[] for _ in sysm.conditions]
         touchers: list[list[z3.BoolRef]] = [[] for _ in sysm.variables]
-        for x, tr in zip(v.choice, self.transitions):
+        check = self.check
+        for n, (x, tr) in enumerate(zip(v.choice, self.transitions)):
+            if check is not None and n % 16 == 0:
+                check()
             parts = [s.pc == self.pc_val(tr.source), t.pc == self.pc_val(tr.target),
                      t.ev == self.ev_val(self.event_index[tr.event])]
             lits = [eff[self.cond_index[c]] if val else z3.Not(eff[self.cond_index[c]])

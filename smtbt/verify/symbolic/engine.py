@@ -34,7 +34,7 @@ from .bmc import LassoBMC
 from .encode import encoding
 from .kinduction import is_invariant, k_induction
 from .kliveness import k_liveness
-from .proof import Late, Proof, within
+from .proof import Late, Proof, deadline_check, within
 from .scripts import refusal
 from .scc_induction import SccInduction
 from .watchdog import interrupt_after
@@ -58,11 +58,17 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
     cache = system.memo.table("symbolic")
     if key in cache:
         return replace(cache[key], seconds=time.perf_counter() - t0)
-    refused = refusal(system)
-    if refused is not None:
-        return Result(Verdict.UNKNOWN, ENGINE, reason=refused, seconds=time.perf_counter() - t0)
     deadline = t0 + options.time_limit if options.time_limit else None
     try:
+        refused = refusal(system, deadline_check(deadline, "reading the tree's scripts"))
+    except Late as e:
+        return Result(Verdict.UNKNOWN, ENGINE, reason=str(e), seconds=time.perf_counter() - t0)
+    if refused is not None:
+        return Result(Verdict.UNKNOWN, ENGINE, reason=refused, seconds=time.perf_counter() - t0)
+    enc = encoding(system)
+    try:
+        # building the step's terms is Python work no solver interrupt reaches
+        enc.check = deadline_check(deadline, "encoding the transition relation")
         with interrupt_after(deadline):
             result = _check(system, formula, options, t0)
     except z3.Z3Exception:
@@ -71,6 +77,8 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
         result = Result(Verdict.UNKNOWN, ENGINE, reason="time limit reached")  # interrupted
     except Late as e:                  # in Python code between two solver calls
         result = Result(Verdict.UNKNOWN, ENGINE, reason=str(e))
+    finally:
+        enc.check = None
     result.seconds = time.perf_counter() - t0
     if result.verdict is not Verdict.UNKNOWN:    # an UNKNOWN may depend on the time limit
         cache[key] = result

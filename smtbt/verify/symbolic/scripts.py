@@ -19,6 +19,7 @@ Refused, by name: strings (variables, literals, ``..``), doubles (``1.5``), ``/`
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
 
 import z3
 
@@ -48,8 +49,10 @@ class V:
     err: z3.BoolRef
 
 
-def refusal(system: System) -> str | None:
-    """Why the symbolic engine cannot encode the system's scripts, or None."""
+def refusal(system: System, check: Callable[[], None] | None = None) -> str | None:
+    """Why the symbolic engine cannot encode the system's scripts, or None. ``check`` (the
+    caller's time limit) is called before each distinct script: encoding them is Python work
+    (2.7 s on 549 script transitions) that stops only by raising."""
     effects = [(tr.script, "a script") for tr in system.transitions if tr.script is not None]
     effects += [(e, f"the data atom {name}") for name, e in system.derived]
     if not effects:                  # a Z3 context costs milliseconds: none without scripts
@@ -61,6 +64,8 @@ def refusal(system: System) -> str | None:
         if key in seen:
             continue
         seen.add(key)
+        if check is not None:
+            check()
         try:
             _Steps(effect, ctx, {i: z3.BitVec(f"v{i}", 32, ctx) for _, i, _ in effect.vars}).run()
         except Refused as e:
