@@ -30,6 +30,7 @@ from __future__ import annotations
 import argparse
 import importlib.util
 import json
+import os
 import resource
 import statistics
 import subprocess
@@ -225,7 +226,8 @@ def main(argv: list[str] | None = None) -> int:
             for command, cmd in makers[g]():
                 wall, cpu, code, last = run_one(cmd, args.limit)
                 runs.append({"group": g, "command": command, "argv": cmd, "wall": wall,
-                             "cpu": cpu, "exit": code, "last": last})
+                             "cpu": cpu, "exit": code, "last": last,
+                             "load": os.getloadavg()[0]})
                 if args.verbose:
                     print(f"{wall:6.2f} s  cpu {cpu:6.2f} s  exit {code}  "
                           f"{' '.join(cmd)[:150]}", flush=True)
@@ -244,8 +246,10 @@ def main(argv: list[str] | None = None) -> int:
                      f"{max(cpus):.2f}", sum(w > over for w in walls),
                      sum(x > over for x in cpus),
                      " ".join(f"{k}:{v}" for k, v in sorted(codes.items()))])
+    loads = [r["load"] for r in runs]
     print(f"--time-limit {args.limit:g}: wall seconds per command, overshoot = over "
-          f"{over:g} s")
+          f"{over:g} s; load average during the runs: median {statistics.median(loads):.1f}, "
+          f"max {max(loads):.1f} on {os.cpu_count()} cores")
     print(table(["group", "command", "runs", "median s", "max s", "max cpu s", "over (wall)",
                  "over (cpu)", "exit codes"], rows))
     bad_runs = sorted((r for r in runs if r["wall"] > over), key=lambda r: -r["wall"])
