@@ -59,15 +59,38 @@ class Stepper:
     lazy: int = 0                        # lazy steppers: the volatile bits chosen when read
     rel: tuple[tuple[int, ...], ...] = ()    # per location: the variables its guards test
     index: dict = field(default_factory=dict)  # (pc, their values) -> transitions they allow
+    masks: dict = field(default_factory=dict)  # (pc, variable, value) -> bit mask (_passing)
 
     def _enabled(self, pc: int, vals: tuple[int, ...]) -> tuple[_Fast, ...]:
-        """The transitions from ``pc`` whose variable tests ``vals`` pass (cached)."""
-        key = (pc, tuple(vals[i] for i in self.rel[pc]))
+        """The transitions from ``pc`` whose variable tests ``vals`` pass (cached).
+
+        A location of a big tree has hundreds of transitions whose tests read dozens of
+        variables, and nearly every state is a new key: filtering them one by one was the
+        explicit engine's hot spot (bt_ball_picker1: 786 transitions at one location, 33
+        variables tested, 5139 keys missed of 5139 in 10 s). Instead, per (location,
+        variable, value), the bit mask of the transitions whose tests on that variable pass
+        is computed once; a key's transitions are the AND of its variables' masks, in table
+        order as before."""
+        rel = self.rel[pc]
+        key = (pc, tuple(vals[i] for i in rel))
         got = self.index.get(key)
         if got is None:
-            got = self.index[key] = tuple(
-                f for f in self.table[pc]
-                if not f.tests or all(fn(vals[i], k) for i, fn, k in f.tests))
+            row = self.table[pc]
+            if len(row) < MASK_FROM:
+                got = tuple(f for f in row
+                            if not f.tests or all(fn(vals[i], k) for i, fn, k in f.tests))
+            else:
+                masks = self.masks
+                m = (1 << len(row)) - 1
+                for i in rel:
+                    mk = masks.get((pc, i, vals[i]))
+                    if mk is None:
+                        mk = masks[(pc, i, vals[i])] = _passing(masks, pc, row, i, vals[i])
+                    m &= mk
+                    if not m:
+                        break
+                got = tuple(row[j] for j in _bits(m))
+            self.index[key] = got
         return got
 
     def initial(self) -> Iterator[State]:
@@ -206,6 +229,47 @@ class Stepper:
         return out[:n]
 
 
+MASK_FROM = 16       # locations with this many transitions are filtered by bit masks
+
+
+def _passing(masks: dict, pc: int, row: tuple[_Fast, ...], var: int, value: int) -> int:
+    """The bit mask of the transitions of ``row`` whose tests on ``var`` pass at ``value``
+    (those without a test on it included), from ``row``'s transitions grouped by their
+    tests on ``var`` (:func:`_by_tests`, kept in ``masks`` under (pc, var))."""
+    split = masks.get((pc, var))
+    if split is None:
+        split = masks[(pc, var)] = _by_tests(row, var)
+    m, groups = split
+    for tests, mk in groups:
+        if all(fn(value, k) for fn, k in tests):
+            m |= mk
+    return m
+
+
+def _by_tests(row: tuple[_Fast, ...], var: int) -> tuple[int, tuple]:
+    """(mask of the transitions that do not test ``var``, ((their tests on it, mask), ...)
+    for the others): a location's transitions share few distinct tests on one variable."""
+    free = 0
+    groups: dict[tuple, int] = {}
+    for j, f in enumerate(row):
+        tests = tuple((fn, k) for i, fn, k in f.tests if i == var)
+        if tests:
+            groups[tests] = groups.get(tests, 0) | 1 << j
+        else:
+            free |= 1 << j
+    return free, tuple(groups.items())
+
+
+def _bits(m: int) -> list[int]:
+    """The positions of the set bits of ``m``, lowest first."""
+    out = []
+    while m:
+        low = m & -m
+        out.append(low.bit_length() - 1)
+        m ^= low
+    return out
+
+
 def stepper(system: System, observe: frozenset[str] | None = None) -> Stepper:
     """The (cached) stepper of a system; reduced for a checker that observes only ``observe``."""
     if observe is not None:
@@ -251,7 +315,7 @@ def _lazy(system: System, observe: frozenset[str]) -> Stepper:
         st = cache[observe] = Stepper(system, full.table, full.volatile_mask,
                                       full.volatile_bits, full.starts,
                                       tuple(b for b in full.volatile_bits if b & eager), lazy,
-                                      full.rel, full.index)
+                                      full.rel, full.index, full.masks)
         if not lazy:
             st = cache[observe] = full
     return st

@@ -10,8 +10,12 @@ Counts whose ranges multiply past :data:`WIDE_BUDGET` (``RecoveryNode number_of_
 two nested ones of 1000) make a state space the explicit engine can rarely finish but the
 symbolic one encodes in a few bits: the first explicit attempt then gets only
 :data:`WIDE_BUDGET` states, enough for a tree that never advances its counts far, and the
-symbolic engine gets the time. Only variables of more than :data:`COUNT` values are counted
-(not the flags and child indices, which the explicit engine handles well).
+symbolic engine gets half the time left, the explicit engine's second attempt the rest: trees
+whose many small counts multiply past the bound but whose reachable states are few for the
+explicit engine (elsabot's bt_ball_picker1: 143,845 states, 5 s) were unknown when the
+symbolic engine, unable to encode their 27,160 transitions in time, took all of it. Only
+variables of more than :data:`COUNT` values are counted (not the flags and child indices,
+which the explicit engine handles well).
 """
 
 from __future__ import annotations
@@ -55,7 +59,10 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
         return done(r)
     attempts.append(f"explicit: {r.reason}")
     from . import symbolic           # Z3 only when it is needed
-    r = symbolic.check(system, formula, replace(options, time_limit=left()))
+    share = left()
+    if wide and share is not None:   # the explicit engine may still finish: half the time
+        share /= 2
+    r = symbolic.check(system, formula, replace(options, time_limit=share))
     if r.verdict is not Verdict.UNKNOWN or left() == 0.0 or (
             limit == "states" and budget >= options.max_states):    # the same limit again
         return done(r)
