@@ -10,10 +10,11 @@ Counts whose ranges multiply past :data:`WIDE_BUDGET` (``RecoveryNode number_of_
 two nested ones of 1000) make a state space the explicit engine can rarely finish but the
 symbolic one encodes in a few bits: the first explicit attempt then gets only
 :data:`WIDE_BUDGET` states, enough for a tree that never advances its counts far, and the
-symbolic engine gets half the time left, the explicit engine's second attempt the rest: trees
-whose many small counts multiply past the bound but whose reachable states are few for the
-explicit engine (elsabot's bt_ball_picker1: 143,845 states, 5 s) were unknown when the
-symbolic engine, unable to encode their 27,160 transitions in time, took all of it. Only
+symbolic engine gets the time; on a system of more than :data:`BIG_ENCODING` transitions,
+whose Z3 encoding alone takes seconds, only half of it, the explicit engine's second attempt
+the rest: trees whose many small counts multiply past the bound but whose reachable states are
+few for the explicit engine (elsabot's bt_ball_picker1: 143,845 states, 5 s) were unknown when
+the symbolic engine, unable to encode their 27,160 transitions in time, took all of it. Only
 variables of more than :data:`COUNT` values are counted (not the flags and child indices,
 which the explicit engine handles well).
 """
@@ -34,6 +35,7 @@ BUDGET = 200_000         # reachable/product states the first explicit attempt m
 TRANSITIONS = 2_000_000  # ... and system transitions computed (5 s on sensors-12)
 WIDE_BUDGET = 10_000     # ... when the counts' ranges multiply past this
 COUNT = 8                # a variable of more values is a count (RecoveryNode's retries)
+BIG_ENCODING = 5_000     # transitions: past this the symbolic engine gets half the time
 
 
 def check(system: System, formula: L.Formula, options: Options = Options()) -> Result:
@@ -60,8 +62,8 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
     attempts.append(f"explicit: {r.reason}")
     from . import symbolic           # Z3 only when it is needed
     share = left()
-    if wide and share is not None:   # the explicit engine may still finish: half the time
-        share /= 2
+    if wide and share is not None and len(system.transitions) > BIG_ENCODING:
+        share /= 2                   # the symbolic engine's encoding is slow: keep half
     r = symbolic.check(system, formula, replace(options, time_limit=share))
     if r.verdict is not Verdict.UNKNOWN or left() == 0.0 or (
             limit == "states" and budget >= options.max_states):    # the same limit again

@@ -60,3 +60,25 @@ def test_many_volatile_choices_go_to_the_symbolic_engine(monkeypatch):
     r = check(system, m.spec, "auto")
     assert (r.engine, r.verdict, r.method) == ("symbolic", Verdict.HOLDS, "kliveness")
     assert r.stats["auto"][0] == "explicit: more than 1000 transitions"
+
+
+def test_past_the_wide_budget_a_big_system_keeps_half_the_time_for_explicit(monkeypatch):
+    """Many small counts multiply past WIDE_BUDGET: the symbolic engine gets the time left,
+    but only half of it when the system has more than BIG_ENCODING transitions (its Z3
+    encoding alone took elsabot's bt_ball_picker1, 27,160 transitions, past 20 s, where the
+    explicit engine decides it in 11 s)."""
+    m, system = compiled("pickup", "(-> GotoA Pickup GotoB Place)")
+    from smtbt.verify import symbolic
+    given = []
+    monkeypatch.setattr(auto, "WIDE_BUDGET", 1)
+    monkeypatch.setattr(auto, "COUNT", 1)           # every variable of 2 values is a count
+    monkeypatch.setattr(auto, "BUDGET", 5)
+    monkeypatch.setattr(symbolic, "check", lambda s, f, o=Options(): given.append(
+        o.time_limit) or replace(check(s, f, "explicit", Options(max_states=1)),
+                                 engine="symbolic"))
+    for big, share in ((len(system.transitions) + 1, 1.0), (0, 0.5)):
+        given.clear()
+        monkeypatch.setattr(auto, "BIG_ENCODING", big)
+        r = check(system, m.spec, "auto", Options(time_limit=30))
+        assert r.engine == "explicit" and r.verdict is Verdict.HOLDS, r.stats
+        assert 30 * share * 0.9 < given[0] <= 30 * share, (given, share)
