@@ -59,7 +59,8 @@ class Stepper:
     lazy: int = 0                        # lazy steppers: the volatile bits chosen when read
     rel: tuple[tuple[int, ...], ...] = ()    # per location: the variables its guards test
     index: dict = field(default_factory=dict)  # (pc, their values) -> transitions they allow
-    masks: dict = field(default_factory=dict)  # (pc, variable, value) -> bit mask (_passing)
+    # (pc, variable, value) -> bit mask (_passing); pc -> its transitions by tests (_by_tests)
+    masks: dict = field(default_factory=dict)
 
     def _enabled(self, pc: int, vals: tuple[int, ...]) -> tuple[_Fast, ...]:
         """The transitions from ``pc`` whose variable tests ``vals`` pass (cached).
@@ -235,29 +236,38 @@ MASK_FROM = 16       # locations with this many transitions are filtered by bit 
 def _passing(masks: dict, pc: int, row: tuple[_Fast, ...], var: int, value: int) -> int:
     """The bit mask of the transitions of ``row`` whose tests on ``var`` pass at ``value``
     (those without a test on it included), from ``row``'s transitions grouped by their
-    tests on ``var`` (:func:`_by_tests`, kept in ``masks`` under (pc, var))."""
-    split = masks.get((pc, var))
+    tests on each variable (:func:`_by_tests`, kept in ``masks`` under ``pc``)."""
+    split = masks.get(pc)
     if split is None:
-        split = masks[(pc, var)] = _by_tests(row, var)
-    m, groups = split
+        split = masks[pc] = _by_tests(row)
+    m, groups = split[var]
     for tests, mk in groups:
         if all(fn(value, k) for fn, k in tests):
             m |= mk
     return m
 
 
-def _by_tests(row: tuple[_Fast, ...], var: int) -> tuple[int, tuple]:
-    """(mask of the transitions that do not test ``var``, ((their tests on it, mask), ...)
-    for the others): a location's transitions share few distinct tests on one variable."""
-    free = 0
-    groups: dict[tuple, int] = {}
+def _by_tests(row: tuple[_Fast, ...]) -> dict[int, tuple[int, tuple]]:
+    """Per variable a location's transitions test: (mask of the transitions that do not
+    test it, ((their tests on it, mask), ...) for the others), in one pass over the row: the
+    transitions of a location share few distinct tests on one variable."""
+    by: dict[int, dict[tuple, int]] = {}
     for j, f in enumerate(row):
-        tests = tuple((fn, k) for i, fn, k in f.tests if i == var)
-        if tests:
-            groups[tests] = groups.get(tests, 0) | 1 << j
-        else:
-            free |= 1 << j
-    return free, tuple(groups.items())
+        mine: dict[int, list] = {}
+        for i, fn, k in f.tests:
+            mine.setdefault(i, []).append((fn, k))
+        for i, tests in mine.items():
+            groups = by.setdefault(i, {})
+            key = tuple(tests)
+            groups[key] = groups.get(key, 0) | 1 << j
+    every = (1 << len(row)) - 1
+    out = {}
+    for i, groups in by.items():
+        tested = 0
+        for mk in groups.values():
+            tested |= mk
+        out[i] = (every & ~tested, tuple(groups.items()))
+    return out
 
 
 def _bits(m: int) -> list[int]:
