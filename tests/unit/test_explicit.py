@@ -89,3 +89,30 @@ def _accepts(aut, word, k):
         if all(any(q in acc for q, _ in comp) for acc in aut.acceptance):
             return True
     return False
+
+
+def test_enabled_transitions_by_bit_masks_are_the_filtered_ones():
+    """A location with many transitions finds those a state's values allow by bit masks
+    (explore._by_tests); they must be exactly the transitions whose tests pass, in table
+    order, on every reachable state (random blackboard trees: a location of 183 and one of
+    331 transitions testing counters and variables)."""
+    from blackboard_gen import random_case
+    from smtbt.compiler import compile_system
+    from smtbt.explore import MASK_FROM, stepper
+    checked = 0
+    for seed in (14, 37):
+        _, mission, tree = random_case(seed)
+        st = stepper(compile_system(mission, tree))
+        assert max(len(row) for row in st.table) >= MASK_FROM
+        seen, todo = set(), list(st.initial())
+        while todo and len(seen) < 1500:
+            pc, _, vals, _ = s = todo.pop()
+            want = tuple(f for f in st.table[pc]
+                         if all(fn(vals[i], k) for i, fn, k in f.tests))
+            assert st._enabled(pc, vals) == want
+            checked += len(st.table[pc]) >= MASK_FROM
+            for _, t in st.successors(s):
+                if t not in seen:
+                    seen.add(t)
+                    todo.append(t)
+    assert checked > 100, checked
