@@ -416,10 +416,13 @@ def compile_library(mission: Mission, tree: Tree, source: str | None = None,
             initial = c.build()
     except TooManyPaths as e:
         # nested Parallel nodes multiply the control paths of one step: not yet scalable
-        opaque = any(is_opaque(c.insts[i].type) for i in range(len(c.insts)))
+        types = [c.insts[i].type for i in range(len(c.insts))]
+        opaque = any(is_opaque(t) for t in types)
+        parallel = any(t is not None and "Parallel" in t.name for t in types)
         why = ("opaque custom nodes ([nodes.*] opaque = true) may do anything at each step, "
                "and several of them multiply the paths: give one like = \"...\" or a "
-               "smaller ticks" if opaque else "nested Parallel nodes multiply them")
+               "smaller ticks" if opaque else "nested Parallel nodes multiply them"
+               if parallel else "the counts and child indices of its nodes multiply them")
         raise CompileError(f"the tree is too large for the btcpp compiler ({e}; {why})",
                            **where(tree, source)) from None
     init = tuple(mission.initial_value(x) for x in mission.conditions)

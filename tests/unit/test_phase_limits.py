@@ -395,3 +395,19 @@ def test_the_symbolic_engine_stops_while_encoding_the_step() -> None:
     r = check(system, L.Globally(L.Finally(L.Atom("A_s"))), "symbolic", Options(time_limit=0.2))
     assert r.verdict is Verdict.UNKNOWN and r.reason.startswith("time limit reached"), r.reason
     assert time.perf_counter() - t0 < 0.2 + 0.5
+
+
+def test_the_too_large_refusal_names_what_multiplies_the_transitions(monkeypatch) -> None:
+    """roscon24's problem4.xml (18 RetryUntilSuccessful, no Parallel node) passes the
+    transition bound: the refusal blamed "nested Parallel nodes"."""
+    import smtbt.compiler.library as library
+    from smtbt.errors import CompileError
+    from smtbt.syntax.bt import parse_tree
+    m = parse_mission(RETRIES, "retries.toml")
+    monkeypatch.setattr(library, "MAX_TRANSITIONS", 3)
+    for text, why in (("(Sequence (RetryUntilSuccessful num_attempts=3 A) B)",
+                       "the counts and child indices of its nodes multiply them"),
+                      ("(ParallelAll (Sequence A B) (Sequence B A))",
+                       "nested Parallel nodes multiply them")):
+        with pytest.raises(CompileError, match=re.escape(why)):
+            compile_system(m, parse_tree(text))
