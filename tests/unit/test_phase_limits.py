@@ -243,8 +243,6 @@ SLOW_PHASES = {
     "parse": (("check", "retries", "@big"), "reading the tree: ", "big.bt (660004 bytes)"),
     "compile": (("check", "par32", "@par84", "--engine", "explicit"), "compiling the tree: ",
                 "par84.xml:"),
-    "automaton": (("check", "gpvw", "(-> A)", "--engine", "explicit"),
-                  "checking with the explicit engine: ", "preparing the spec"),
     "lint": (("lint", "wide16", "(Sequence " + " ".join(f"(Fallback C{i} A{i})" for i in range(16))
               + ")"), "exploring the reachable states: ", "states explored"),
     "repair": (("repair", "par32", "@par84"), "compiling the tree: ",
@@ -263,6 +261,38 @@ def test_a_slow_phase_stops_at_the_time_limit(inputs, phase: str) -> None:
         line
     assert "Traceback" not in p.stderr
     assert wall < WALL, wall
+
+
+def test_the_automaton_stops_at_the_time_limit(inputs) -> None:
+    """GPVW's tableau checks the engine's deadline as it grows (the explicit engine: verdict
+    unknown, saying so); before, only the backstop stopped it, GRACE seconds late."""
+    p, wall = smtbt("check", inputs["gpvw"], "--bt", "(-> A)", "--engine", "explicit",
+                    "--time-limit", LIMIT)
+    assert p.returncode == 4, (p.returncode, p.stderr)
+    assert "reason: time limit reached while translating the spec into an automaton" in \
+        p.stdout, p.stdout
+    assert "Traceback" not in p.stderr and wall < WALL, wall
+
+
+def test_the_tableau_calls_check_and_caches_only_what_it_finished() -> None:
+    from smtbt import logic as L
+    from smtbt.ltl import buchi, tgba
+    from smtbt.syntax.ltl import parse_formula as parse_ltl
+    f = L.Not(parse_ltl(" | ".join(f"(G !p{i} & F !q{i})" for i in range(8))))
+    calls = []
+
+    def check() -> None:
+        calls.append(1)
+        if len(calls) == 3:
+            raise LimitReached("time", "1 s", "translating")
+    for build in (buchi.translate, tgba.state_automaton, tgba.automaton):
+        calls.clear()
+        with pytest.raises(LimitReached):
+            build(f, frozenset(), check)
+        assert len(calls) == 3
+    assert (f, frozenset()) not in buchi._TRANSLATED      # nothing half-built is cached
+    small = parse_ltl("G F a")
+    assert tgba.automaton(small, frozenset(), check) is tgba.automaton(small)
 
 
 def test_check_json_says_unknown_and_where(inputs) -> None:
@@ -333,3 +363,51 @@ def test_every_command_ends_within_the_limit(inputs, run: tuple[str, ...]) -> No
     if p.returncode == 4 and command in ("synth", "repair"):     # a phase stopped: one line
         assert re.search(r"smtbt: time limit \(1 s\) reached while \w", p.stderr), p.stderr
     assert wall < WALL, (wall, p.stderr[-300:])
+
+
+def test_init_stops_its_trial_compilation_at_the_limit(tmp_path) -> None:
+    """init compiles the tree under its skeleton to say whether check will refuse it; a tree
+    of opaque custom nodes (aerostack2's takeoff.xml: WaitForEvent over a SequenceStar) ran
+    7 s to the compiler's path bound. Past --time-limit (default 5 s) init writes the mission
+    all the same and says that it could not tell, and how far the compiler got."""
+    xml = CORPUS / "public/aerostack2__aerostack2/as2_behavior_tree/resource/takeoff.xml"
+    out = tmp_path / "takeoff.toml"
+    p, wall = smtbt("init", xml, "-o", out, "--time-limit", LIMIT)
+    assert p.returncode == 0, p.stderr
+    assert re.match(r"smtbt: note: the mission is written; whether smtbt check accepts the tree "
+                    r"is not known: compiling the tree took more than 1 s \(\d+ control paths",
+                    p.stderr), p.stderr
+    assert out.read_text().startswith("# Mission skeleton") and wall < WALL, wall
+
+
+def test_the_symbolic_engine_stops_while_encoding_the_step() -> None:
+    """Building the step's Z3 terms is Python work that no solver interrupt reaches: a random
+    blackboard tree with 549 script transitions (tests/reference/test_data_specs_btcpp.py,
+    seed 37) took 17 s wall (6.5 s CPU) over a 5 s limit before the encoding checked it."""
+    from blackboard_gen import random_case
+    from smtbt import logic as L
+    from smtbt.verify import Verdict, check
+    from smtbt.verify.result import Options
+    _, mission, tree = random_case(37)
+    system = compile_system(mission, tree)
+    assert len(system.transitions) > 500
+    t0 = time.perf_counter()
+    r = check(system, L.Globally(L.Finally(L.Atom("A_s"))), "symbolic", Options(time_limit=0.2))
+    assert r.verdict is Verdict.UNKNOWN and r.reason.startswith("time limit reached"), r.reason
+    assert time.perf_counter() - t0 < 0.2 + 0.5
+
+
+def test_the_too_large_refusal_names_what_multiplies_the_transitions(monkeypatch) -> None:
+    """roscon24's problem4.xml (18 RetryUntilSuccessful, no Parallel node) passes the
+    transition bound: the refusal blamed "nested Parallel nodes"."""
+    import smtbt.compiler.library as library
+    from smtbt.errors import CompileError
+    from smtbt.syntax.bt import parse_tree
+    m = parse_mission(RETRIES, "retries.toml")
+    monkeypatch.setattr(library, "MAX_TRANSITIONS", 3)
+    for text, why in (("(Sequence (RetryUntilSuccessful num_attempts=3 A) B)",
+                       "the counts and child indices of its nodes multiply them"),
+                      ("(ParallelAll (Sequence A B) (Sequence B A))",
+                       "nested Parallel nodes multiply them")):
+        with pytest.raises(CompileError, match=re.escape(why)):
+            compile_system(m, parse_tree(text))
