@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+import pytest
+
 import bench_scripts
 from catalog import compiled
 from smtbt.spec import parse_spec
@@ -18,6 +20,7 @@ def test_small_systems_are_decided_by_the_explicit_engine():
     assert r.stats["auto"] == ["explicit: holds"]
 
 
+@pytest.mark.slow
 def test_beyond_the_budget_the_symbolic_engine_decides(monkeypatch):
     m, system = compiled("pickup", "(? Place (-> GotoA (-> Pickup GotoB)))")
     monkeypatch.setattr(auto, "BUDGET", 5)          # every system is "large" now
@@ -47,6 +50,7 @@ def test_check_defaults_to_auto(capsys):
     assert "(explicit: all 199 states of the tree checked" in capsys.readouterr().out
 
 
+@pytest.mark.slow
 def test_many_volatile_choices_go_to_the_symbolic_engine(monkeypatch):
     """Few states but 2^K successors each (K volatile sensors, re-chosen every tick): the
     transition budget sends the check to the symbolic engine, which proves it."""

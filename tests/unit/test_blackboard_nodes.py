@@ -143,6 +143,7 @@ def test_a_count_from_a_variable_costs_the_same_whatever_its_range(tree):
     assert sizes[0] == sizes[1]
 
 
+@pytest.mark.slow
 def test_repeat_reads_its_count_at_every_tick():
     ints = BOARD.replace('target = { type = "string", values = ["kitchen", "door"] }\n', "")
     # n = 0 from the start: Repeat succeeds at once and never ticks Act

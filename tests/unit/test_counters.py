@@ -51,6 +51,7 @@ def test_the_specs_say_something():
                                                                   Verdict.VIOLATED)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("kind,n", LARGE)
 def test_symbolic_decides_large_counts_as_the_exact_model(kind, n):
     system = compile_system(MISSION, F.tree(kind, n, MISSION))

@@ -251,6 +251,7 @@ def test_the_soundness_property_can_fail():
         _implied("decorator", "PassThrough", range(40), 1)
 
 
+@pytest.mark.slow
 def test_init_writes_opaque_tables_for_unknown_inner_nodes():
     from smtbt.init_mission import skeleton_toml
     xml = ('<root BTCPP_format="4"><BehaviorTree ID="T">\n<Sequence>\n'

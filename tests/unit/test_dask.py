@@ -85,6 +85,7 @@ def test_dask_default_profile_and_worker_count(cluster) -> None:
     assert outcome(dask) == outcome(serial) and serial.found and serial.stats.expansions > 1
 
 
+@pytest.mark.slow
 def test_dask_cli(cluster) -> None:
     args = ["charge", "--seed", "1", "--width", "all", "--json"]
     run = lambda *extra: subprocess.run(  # noqa: E731
@@ -99,6 +100,7 @@ def test_dask_cli(cluster) -> None:
     assert (ja["tree"], ja["stats"]) == (jb["tree"], jb["stats"])
 
 
+@pytest.mark.slow
 def test_bad_scheduler_is_a_one_line_error(monkeypatch) -> None:
     p = subprocess.run([sys.executable, "-m", "smtbt.cli", "synth", "pickup", "--backend",
                         "dask"], capture_output=True, text=True, timeout=60)

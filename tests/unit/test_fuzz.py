@@ -68,6 +68,7 @@ def test_mission_loader_on_bytes(data):
 @example(tree="(-> GotoA)", spec="--")
 @settings(max_examples=300, deadline=None,
           suppress_health_check=[HealthCheck.function_scoped_fixture])
+@pytest.mark.slow
 def test_cli_check(capsys, tree, spec):
     code = main(["check", "pickup", f"--bt={tree or 'x'}", f"--spec={spec or 'x'}",
                  "--engine", "explicit"])

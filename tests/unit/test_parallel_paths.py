@@ -79,6 +79,7 @@ def test_nested_parallel_all_has_a_location_per_leaf() -> None:
     assert len(system.transitions) < 4000      # 8718 with the configurations no run reaches
 
 
+@pytest.mark.slow
 def test_nested_parallel_is_decided_by_both_engines() -> None:
     """3 x 2 nested ParallelAll (6 s and 37,242 transitions before): both engines agree."""
     m, system = _system("ParallelAll", 3, 2)

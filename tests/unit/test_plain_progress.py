@@ -51,6 +51,7 @@ def progress_lines(err: str) -> list[re.Match]:
     return [m for m in map(LINE.fullmatch, err.splitlines()) if m]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("command", ["check", "lint"])
 def test_a_long_run_into_a_pipe_prints_plain_lines_now_and_then(hard, command):
     mission, tree = hard

@@ -305,6 +305,7 @@ def test_cli_checkpoint_and_resume_give_the_uninterrupted_answer(tmp_path, capsy
     assert code == 2 and "another repair" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_ctrl_c_stops_the_search_and_saves_it(tmp_path):
     import signal
     import subprocess

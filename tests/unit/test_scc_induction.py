@@ -31,6 +31,7 @@ def _longest_run_without(system, event: str) -> int:
     return nx.dag_longest_path_length(g)
 
 
+@pytest.mark.slow
 def test_a_proof_deeper_than_any_multiple_of_the_bound():
     m = load_mission("pickup")
     system = compile_system(m, parse_tree(DEEP_TREE))
@@ -43,6 +44,7 @@ def test_a_proof_deeper_than_any_multiple_of_the_bound():
     assert check(system, m.spec, "explicit").verdict is Verdict.HOLDS
 
 
+@pytest.mark.slow
 def test_resuming_gives_the_proof_a_fresh_attempt_gives():
     m = load_mission("pickup")
     enc = encoding(compile_system(m, parse_tree(DEEP_TREE)))

@@ -64,6 +64,7 @@ def _small_violations(count: int):
             yield system, formula, result
 
 
+@pytest.mark.slow
 def test_counterexamples_are_shortest():
     """No lasso of the system with fewer positions violates the spec (exhaustive search)."""
     for system, formula, result in _small_violations(40):

@@ -83,6 +83,7 @@ def test_cli_bad_input_is_status_2(capsys):
     assert "no mission file" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_ctrl_c_reports_what_was_found_so_far(tmp_path):
     # A space without an answer, so the search is still running when SIGINT arrives (a spec
     # smtbt.search.impossible does not see through: F DoTaskA_s is, DoTaskA needing Alarm).
