@@ -69,8 +69,11 @@ def test_2_bad_input_is_one_line_with_file_line_and_column(capsys, tmp_path):
 
 
 def test_3_the_engines_disagree(capsys, monkeypatch):
+    # the symbolic engine's answer is made the opposite of the explicit one's, without
+    # running it: a proof it does not find in time (a loaded machine) would be UNKNOWN,
+    # which disagrees with nothing
     def opposite(system, formula, engine, options):
-        r = real_check(system, formula, engine, options)
+        r = real_check(system, formula, "explicit", options)
         if engine == "symbolic":
             return Result(Verdict.VIOLATED if r.verdict is Verdict.HOLDS else Verdict.HOLDS,
                           engine)
