@@ -31,7 +31,7 @@ import re
 from dataclasses import dataclass, field
 
 from .compiler.inference import inferred_variables
-from .compiler.scopes import ROOT, Scopes, resolve
+from .compiler.scopes import Scopes, resolve, scoped
 from .errors import SmtbtError
 from .nodes import lookup
 from .script.domains import Declared, declare
@@ -65,12 +65,7 @@ def counts(tree: Tree, source: str | None = None) -> list[Count]:
     it and anything else that names it."""
     found: dict[str, Count] = {}
     named: list[tuple[str, str, str, str | None]] = []   # (entry or word, how, node, port)
-    scopes = Scopes(source)
-    stack: list = [(tree, ROOT)]
-    while stack:
-        t, scope = stack.pop()
-        if not isinstance(t, (Leaf, Node)):
-            continue
+    for t, scope in scoped(tree, Scopes(source)):
         kind = t.name if isinstance(t, Leaf) else t.kind
         line = f" (line {t.pos.line})" if t.pos else ""
         mission_leaf = isinstance(t, Leaf) and lookup(t.name) is None
@@ -88,9 +83,6 @@ def counts(tree: Tree, source: str | None = None) -> list[Count]:
                 # a script, a library node's key (SetBlackboard output_key="n"): any word
                 for word in _WORD.findall(value):
                     named.append((resolve(scope, word), f"{kind}.{key}{line}", kind, None))
-        if isinstance(t, Node):
-            inner = scopes.enter(scope, t) if kind == "SubTree" else scope
-            stack.extend((c, inner) for c in reversed(t.children))
     for entry, how, kind, port in named:
         c = found.get(entry)
         if c is None:

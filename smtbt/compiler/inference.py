@@ -13,7 +13,7 @@ from ..script import parse_script
 from ..script.domains import enums
 from ..script.infer import infer
 from ..tree import Leaf, Node, located
-from .scopes import ROOT, Scopes, rename, resolve, through
+from .scopes import Scopes, rename, resolve, scoped, through
 from .scripts import ATTRS, KINDS, POST, PRE
 
 
@@ -69,11 +69,7 @@ def _scripts(tree, source: str | None, parse: bool = False, names_enum=frozenset
     why they are not inferred; the subtrees' literal variables, with where they are set)."""
     scripts, blocked, via = [], {}, {}
     scopes = Scopes(source)
-    stack: list = [(tree, ROOT)]
-    while stack:
-        t, scope = stack.pop()
-        if not isinstance(t, (Leaf, Node)):
-            continue
+    for t, scope in scoped(tree, scopes):
         name = t.name if isinstance(t, Leaf) else t.kind
         where = located(t.pos, source)
         codes = [t.attr(key) for key in PRE + POST if t.attr(key)]
@@ -101,9 +97,6 @@ def _scripts(tree, source: str | None, parse: bool = False, names_enum=frozenset
                                    + "; ".join(through(scope, n)))
         scripts += [(rename(sc, scope, names_enum), where) for sc in parsed] if parse else \
             [(c, where) for c in codes]
-        if isinstance(t, Node):
-            inner = scopes.enter(scope, t) if name == "SubTree" else scope
-            stack.extend((c, inner) for c in reversed(t.children))
     literals = {k: (v, scopes.where[k]) for k, v in scopes.literals.items()}
     return scripts, blocked, literals, via
 

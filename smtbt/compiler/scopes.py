@@ -28,11 +28,11 @@ A subtree's own variable is named by its path: ``Sub/x`` for ``x`` inside the fi
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Mapping
+from typing import Iterator, Mapping
 
 from ..errors import CompileError
 from ..script import ast as A
-from ..tree import Node, located
+from ..tree import Leaf, Node, Tree, located
 
 # convertFromString<bool> (src/basic_types.cpp): what _autoremap accepts
 BOOL_TEXT = _BOOL = {"true": True, "TRUE": True, "True": True, "1": True,
@@ -140,6 +140,20 @@ class Scopes:
             self.literals[prefix + key] = value
             self.where[prefix + key] = where
         return out
+
+
+def scoped(tree: Tree, scopes: Scopes) -> Iterator[tuple[Leaf | Node, Scope | None]]:
+    """Every node and leaf of ``tree`` in document order, with the blackboard scope it reads
+    (a ``<SubTree>``'s children in the one ``scopes`` makes for it)."""
+    stack: list = [(tree, ROOT)]
+    while stack:
+        t, scope = stack.pop()
+        if not isinstance(t, (Leaf, Node)):
+            continue
+        yield t, scope
+        if isinstance(t, Node):
+            inner = scopes.enter(scope, t) if t.kind == "SubTree" else scope
+            stack.extend((c, inner) for c in reversed(t.children))
 
 
 def _port(key: str) -> bool:
