@@ -50,3 +50,13 @@ def pytest_collection_finish(session):
     test_nav2_lockstep's CPU (measured with gc.callbacks)."""
     from smtbt import collector
     collector.for_one_run()
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_sessionfinish(session):
+    """Nothing the tests built is collected any more: pytest's unraisable-exception check ends
+    the session with five full collections (``gc_collect_harder``), over a heap a worker has
+    grown for ten minutes (16 s of test_nav2_lockstep's 166 s run alone, measured with py-spy).
+    Frozen objects are not scanned; garbage made during the tests is still reported by the
+    per-test checks, which do not collect."""
+    gc.freeze()

@@ -1491,13 +1491,12 @@ def admits(xml: str, models: dict[str, Any], conditions: list[str],
                                                                     repeat=len(volatile))]
             news = [False, True] if goal is not None and t > 0 else [False]
             for vol, new_goal in itertools.product(vol_choices, news):
-                base = copy.deepcopy(rt)
-                base.world.update(vol)
-                base.goal += new_goal
                 stack: list[list[bool]] = [[]]
                 while stack:
                     choices = stack.pop()
-                    trial = copy.deepcopy(base)
+                    trial = copy.deepcopy(rt)
+                    trial.world.update(vol)
+                    trial.goal += new_goal
                     replay = _Replay(want, choices)
                     trial.chooser = replay
                     try:
