@@ -27,6 +27,7 @@ is not guessed: its refusal stands, located, with inference's reason.
 
 from __future__ import annotations
 
+import json
 import re
 from dataclasses import dataclass, field
 
@@ -226,7 +227,7 @@ def guess(tree: Tree, source: str | None, found: list[Count] = ()
                                                          for g in guesses):
                 return (), (), e
             domain, raw = made
-            toml = raw if isinstance(raw, str) else _inline(raw)
+            toml = _inline(raw) if isinstance(raw, dict) else json.dumps(raw)
             guesses = [g for g in guesses if g.declared.name != name]
             guesses.append(Guess(declare(name, raw), toml,
                                  f"{name}: declared by init, as it cannot be inferred "
@@ -238,5 +239,4 @@ def guess(tree: Tree, source: str | None, found: list[Count] = ()
 
 def _inline(raw: dict) -> str:
     """A TOML inline table: ``{ type = "int", min = 0, max = 3 }``."""
-    import json
     return "{ " + ", ".join(f"{k} = {json.dumps(v)}" for k, v in raw.items()) + " }"

@@ -315,3 +315,19 @@ def test_the_blackboard_entries_are_named(capsys) -> None:
     code, toml, _ = _run(capsys, "init", CORPUS / "real" / "btcpp" / "t02_basic_ports.xml")
     assert code == 0 and "# Blackboard entries the tree's ports name: the_answer." in toml
     assert "conditions = []" in toml and "No action sets a condition" not in toml
+
+
+def test_a_script_variable_read_as_a_value_is_declared_as_toml_that_loads(capsys,
+                                                                          tmp_path) -> None:
+    """``ScriptCondition code="door_open"`` reads the variable as a value, so inference
+    refuses it and init declares it a Boolean: as a TOML string (``"bool"``; a bare ``bool``
+    was written, and init and the zero-config check refused their own skeleton)."""
+    xml = tmp_path / "door.xml"
+    xml.write_text('<root BTCPP_format="4" main_tree_to_execute="M"><BehaviorTree ID="M">'
+                   '<Sequence><Script code="door_open:=true"/><Action ID="Act"/>'
+                   '<ScriptCondition code="door_open"/></Sequence></BehaviorTree></root>')
+    code, toml, err = _run(capsys, "init", xml)
+    assert code == 0, err
+    assert tomllib.loads(toml)["blackboard"]["door_open"] == "bool"
+    code, out, err = _run(capsys, "check", xml)
+    assert code == 0 and "verdict: HOLDS" in out, err
