@@ -47,19 +47,23 @@ def positive_float(text: str) -> float:
     return v
 
 
-def add_mission_arg(p: argparse.ArgumentParser, infer: bool = False) -> None:
-    """The mission positional; ``infer``: it may be a BT.CPP XML tree instead (check, lint),
-    whose mission is then inferred (``smtbt init``'s skeleton) and which is then the tree."""
+def add_mission_arg(p: argparse.ArgumentParser, infer: bool = False,
+                    xml_alone: bool = False) -> None:
+    """The mission positional. ``xml_alone``: it may be a BT.CPP XML tree instead, whose
+    mission is then inferred (``smtbt init``'s skeleton) and which is then the tree (export,
+    compare, render, repair); ``infer``: so, and it may be left out for the project file's
+    trees (check, lint)."""
     from ..mission_loader import bundled_names
+    alone = infer or xml_alone
     p.add_argument("mission", nargs="?" if infer else None, default=None,
                    help="a mission file, or the name of a bundled mission "
                                    f"({', '.join(bundled_names())})"
-                                   + ("; or a BT.CPP tree FILE.xml with no --bt: checked under "
-                                      "the mission `smtbt init FILE.xml` would write; "
-                                      "none: every tree of the project file (smtbt.toml, "
-                                      "or [tool.smtbt] in pyproject.toml)"
-                                      if infer else ""))
-    p.set_defaults(infer_mission=infer)
+                                   + ("; or a BT.CPP tree FILE.xml with no --bt: read under "
+                                      "the mission `smtbt init FILE.xml` would write"
+                                      if alone else "")
+                                   + ("; none: every tree of the project file (smtbt.toml, "
+                                      "or [tool.smtbt] in pyproject.toml)" if infer else ""))
+    p.set_defaults(infer_mission=alone)
     p.add_argument("--semantics", choices=SEMANTICS, default=None,
                    help="btcpp (BehaviorTree.CPP 4.8.2's nodes, halts, memory) or paper (the "
                         "paper's memoryless trees); default: what the mission says (btcpp if "
@@ -98,11 +102,12 @@ SPEC_AT = ("@NAME: the mission's spec NAME (its [specs] table) if it has one, el
            "(both: an error; write ./NAME for the file)")
 
 
-def add_tree_args(p: argparse.ArgumentParser, infer: bool = False) -> None:
-    """The mission, the tree and an optional spec: what check, compare and export read
-    (``infer``: the mission may be the tree's XML file, as for check)."""
-    add_mission_arg(p, infer)
-    add_bt_arg(p, required=not infer)
+def add_tree_args(p: argparse.ArgumentParser, infer: bool = False,
+                  xml_alone: bool = True) -> None:
+    """The mission, the tree and an optional spec: what check, compare, export and repair
+    read (the mission may be the tree's XML file; ``infer``: or none, as for check)."""
+    add_mission_arg(p, infer, xml_alone)
+    add_bt_arg(p, required=not (infer or xml_alone))
     p.add_argument("--spec", metavar="LTL", help="check this formula instead of the mission's "
                                                  "spec; " + SPEC_AT)
 

@@ -87,7 +87,7 @@ def mission_of(args: argparse.Namespace) -> Mission:
         if getattr(args, "bt", None) is not None:
             raise SmtbtError(f"{args.mission} is a tree (XML) and --bt gives the tree: give "
                              f"a mission first (smtbt init {args.mission} writes one), or "
-                             f"drop --bt to check {args.mission} under an inferred mission")
+                             f"drop --bt to read {args.mission} under an inferred mission")
         if getattr(args, "semantics", None) not in (None, "btcpp"):
             raise SmtbtError(f"--semantics {args.semantics}: the mission inferred from "
                              f"{args.mission} is a btcpp one (root events, may_fail); write "

@@ -6,7 +6,7 @@ import argparse
 
 from ..export.files import PICTURE_FORMATS, format_of, write_tree
 from .arguments import add_bt_arg, add_mission_arg, file_name
-from .inputs import load_tree, mission_of
+from .inputs import load_tree, mission_of, tree_arg
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -14,8 +14,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                        description="Draw a tree as the paper does: Sequence (\u2192) and Fallback "
                                    "(?) boxes, actions as grey rectangles, conditions as "
                                    "ellipses. .svg and .png need Graphviz's dot program.")
-    add_mission_arg(p)
-    add_bt_arg(p)
+    add_mission_arg(p, xml_alone=True)
+    add_bt_arg(p, required=False)
     p.add_argument("-o", "--output", required=True, metavar="FILE", type=file_name,
                    help=f"the picture to write ({', '.join(PICTURE_FORMATS)})")
     p.set_defaults(run=run)
@@ -24,6 +24,6 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     mission = mission_of(args)
     format_of(args.output, PICTURE_FORMATS)   # refuse .xml etc. before any work
-    tree, source = load_tree(args.bt, mission, args.tree, args)
+    tree, source = load_tree(tree_arg(args, mission), mission, args.tree, args)
     write_tree(args.output, mission, tree, source=source)
     return 0

@@ -10,6 +10,7 @@ line naming what smtbt does not model.
 
 from __future__ import annotations
 
+import json
 import re
 import tomllib
 from pathlib import Path
@@ -232,7 +233,9 @@ def test_no_input_gets_another_meaning(tmp_path: Path, capsys) -> None:
         (("check", disguised), f"{disguised}:1:1: this looks like XML, not a mission"),
         (("lint", disguised), f"{disguised}:1:1: this looks like XML, not a mission"),
         (("check", xml, "--bt", f"@{xml}"), "is a tree (XML) and --bt gives the tree"),
-        (("export", xml, "--bt", f"@{xml}", "--format", "btcpp"), "is a tree (XML), not a mission"),
+        (("export", xml, "--bt", f"@{xml}", "--format", "btcpp"),
+         "is a tree (XML) and --bt gives the tree"),
+        (("synth", xml), "is a tree (XML), not a mission"),
         (("check", "pickup"), "--bt is required with a mission"),
         (("init", CORPUS.parents[1] / "missions" / "pickup.toml"), "this is a mission file"),
         (("init", tmp_path / "nosuch.xml"), "cannot read tree file"),
@@ -323,11 +326,42 @@ def test_a_script_variable_read_as_a_value_is_declared_as_toml_that_loads(capsys
     refuses it and init declares it a Boolean: as a TOML string (``"bool"``; a bare ``bool``
     was written, and init and the zero-config check refused their own skeleton)."""
     xml = tmp_path / "door.xml"
-    xml.write_text('<root BTCPP_format="4" main_tree_to_execute="M"><BehaviorTree ID="M">'
-                   '<Sequence><Script code="door_open:=true"/><Action ID="Act"/>'
-                   '<ScriptCondition code="door_open"/></Sequence></BehaviorTree></root>')
+    xml.write_text(DOOR)
     code, toml, err = _run(capsys, "init", xml)
     assert code == 0, err
     assert tomllib.loads(toml)["blackboard"]["door_open"] == "bool"
     code, out, err = _run(capsys, "check", xml)
     assert code == 0 and "verdict: HOLDS" in out, err
+
+
+DOOR = ('<root BTCPP_format="4" main_tree_to_execute="M"><BehaviorTree ID="M"><Sequence>'
+        '<Script code="door_open:=true"/><Action ID="Act"/><ScriptCondition code="door_open"/>'
+        '</Sequence></BehaviorTree></root>')
+
+
+def _verdicts(out: str):
+    """A command's output without what the clock and the solver's statistics say."""
+    if not out.startswith("{"):
+        return out
+    d = json.loads(out)
+    keep = ("mission", "semantics", "tree", "spec", "status", "repaired_tree", "edits")
+    return {k: d.get(k) for k in keep}, \
+        {e: r["verdict"] for e, r in d.get("engines", {}).items()}
+
+
+def test_export_compare_render_and_repair_read_a_tree_file_alone(capsys, tmp_path) -> None:
+    """Like check and lint, the other commands that read a tree take ``FILE.xml`` alone and
+    say that they infer its mission; the answers are those of the mission init writes."""
+    xml = tmp_path / "door.xml"
+    xml.write_text(DOOR)
+    mission = tmp_path / "m.toml"
+    assert _run(capsys, "init", xml, "-o", mission)[0] == 0
+    for argv in (["export", "--format", "btcpp"], ["export", "--format", "dot"],
+                 ["compare", "--json"], ["repair", "--spec", "G !root_f", "--json"]):
+        code, alone, err = _run(capsys, argv[0], xml, *argv[1:])
+        assert "no mission given: using one inferred from" in err, (argv, err)
+        given = _run(capsys, argv[0], mission, "--bt", f"@{xml}", *argv[1:])
+        assert (code, _verdicts(alone)) == (given[0], _verdicts(given[1])), argv
+    picture = tmp_path / "t.dot"
+    code, _, err = _run(capsys, "render", xml, "-o", picture)
+    assert code == 0 and "digraph" in picture.read_text(), err
