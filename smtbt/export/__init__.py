@@ -13,7 +13,7 @@ from ..errors import SmtbtError
 from ..spec import refuse_data
 from ..system import ACTION, CONDITION, HOLE, Location, System
 
-__all__ = ["EXPORTERS", "SCRIPTED", "export", "leaf_locations", "refuse_port_models",
+__all__ = ["EXPORTERS", "SCRIPTED", "TABULATED", "export", "leaf_locations", "refuse_port_models",
            "refuse_scripts"]
 
 EXPORTERS: dict[str, str] = {
@@ -25,6 +25,8 @@ EXPORTERS: dict[str, str] = {
 }
 # the formats that read the tree, not the transitions, and so carry script nodes as they are
 SCRIPTED: frozenset[str] = frozenset({"btcpp", "dot"})
+# the formats that write the transitions' script steps as tables of values (Effect.apply)
+TABULATED: frozenset[str] = frozenset({"promela"})
 
 
 def export(format: str, system: System, formula: L.Formula) -> str:
@@ -34,6 +36,7 @@ def export(format: str, system: System, formula: L.Formula) -> str:
                          f"(valid: {', '.join(sorted(EXPORTERS))})")
     if format not in SCRIPTED:
         refuse_data(formula, f"the {format} export")
+    if format not in SCRIPTED | TABULATED:
         refuse_scripts(system, f"the {format} export")
     if format == "pytrees":
         refuse_port_models(system, "the pytrees export")
@@ -49,7 +52,7 @@ def refuse_scripts(system: System, what: str) -> None:
                          f"(with a [blackboard]: Script, ScriptCondition, SetBlackboard, "
                          f"UnsetBlackboard, Precondition, Switch2..6, the _skipIf/_onSuccess... "
                          f"attributes, a count read from the blackboard): "
-                         f"export btcpp or dot, or check with --engine explicit")
+                         f"export btcpp, dot or promela, or check with --engine explicit")
 
 
 def refuse_port_models(system: System, what: str) -> None:

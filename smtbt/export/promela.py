@@ -19,6 +19,7 @@ state, before any event, so our position 0 is Spin's position 1.
 
 from __future__ import annotations
 
+import itertools
 import re
 
 from .. import logic as L
@@ -49,6 +50,7 @@ def _ident(name: str) -> str:
     out = re.sub(r"[^A-Za-z0-9_]", "_", name)
     return out if out[:1].isalpha() else "v" + out
 _MTYPE_LIMIT = 255
+MAX_SCRIPT_ROWS = 4096      # rows of one transition's script table (:func:`_script_table`)
 
 
 class Names:
@@ -107,7 +109,8 @@ def to_promela(system: System, claims: dict[str, L.Formula]) -> str:
         out.append(f"bool {names.conds[c]} = {'true' if init else 'false'};{note}")
     first_pc, first_vals = system.initial[0]
     for k, v in enumerate(system.variables):
-        out.append(f"byte {names.vars[k]} = {first_vals[k]};   /* {v.name}: 0..{v.size - 1} */")
+        out.append(f"{_int_type(v.size)} {names.vars[k]} = {first_vals[k]};   "
+                   f"/* {v.name}: 0..{v.size - 1} */")
     out.append(f"{pc_type} pc = {first_pc};")
     out.append(f"mtype ev = {NONE};")
     out += ["", "active proctype bt() {", "  do", "  :: atomic {"]
@@ -128,7 +131,7 @@ def to_promela(system: System, claims: dict[str, L.Formula]) -> str:
         out.append("       fi;")
     vol = [names.conds[c] for c in system.volatile]
     starts = [loc.index for loc in system.locations if loc.tick_start]
-    if vol:
+    if vol and starts:       # (a tree of script nodes alone may have no leaf a tick starts at)
         at = " || ".join(f"pc == {pc}" for pc in starts)
         out.append(f"       if :: ({at}) && ev != {NONE} ->   /* a tick starts */")
         out += [f"         {_choose(v)}" for v in vol]
@@ -136,8 +139,9 @@ def to_promela(system: System, claims: dict[str, L.Formula]) -> str:
         out.append("       fi;")
     out.append("       if")
     for t in system.transitions:
-        out.append(f"       :: {_guard(t, system, names)} ->")
-        out.append(f"          {_effect(t, names)}")
+        for tests, writes in _script_table(t, system):
+            out.append(f"       :: {_guard(t, system, names, tests)} ->")
+            out.append(f"          {_effect(t, names, writes)}")
     out.append("       :: else -> assert(false)   /* no event enabled: cannot happen */")
     out += ["       fi", "     }", "  od", "}", ""]
     out += ltl
@@ -153,7 +157,41 @@ def _choose(var: str) -> str:
     return f"if :: {var} = true :: {var} = false fi;"
 
 
-def _guard(t: Transition, system: System, names: Names) -> str:
+def _int_type(size: int) -> str:
+    """The smallest Promela integer type that holds ``0 .. size - 1``."""
+    return "byte" if size <= 256 else "short" if size <= 32768 else "int"
+
+
+def _script_table(t: Transition, system: System) -> list[tuple[tuple, tuple]]:
+    """The transition's script steps as a table: one (tests, writes) row per combination of
+    the start values of the variables they read where the guard holds, the writes those
+    values give (:meth:`~smtbt.script.effects.Effect.apply`, the one evaluator every engine
+    reads); one row with neither where the transition runs no script node. Promela has no
+    BT.CPP script language, and the table is what the explicit engine enumerates too."""
+    eff = t.script
+    if eff is None:
+        return [((), ())]
+    sizes = [system.variables[i].size for i in eff.indices]
+    rows = 1
+    for n in sizes:
+        rows *= n
+    if rows > MAX_SCRIPT_ROWS:
+        raise SmtbtError(f"the promela export writes a script node's effect as a table of its "
+                         f"variables' values, and one here has {rows} rows (more than "
+                         f"{MAX_SCRIPT_ROWS}): declare smaller domains, or check with "
+                         f"--engine explicit or symbolic")
+    vals = [0] * len(system.variables)
+    out = []
+    for combo in itertools.product(*(range(n) for n in sizes)):
+        for i, v in zip(eff.indices, combo):
+            vals[i] = v
+        writes = eff.apply(tuple(vals))
+        if writes is not None:
+            out.append((tuple((i, "==", v) for i, v in zip(eff.indices, combo)), writes))
+    return out
+
+
+def _guard(t: Transition, system: System, names: Names, script: tuple = ()) -> str:
     parts = [f"pc == {t.source}"]
     lits = [names.conds[c] if v else f"!{names.conds[c]}" for c, v in t.guard.literals]
     if t.guard.holds:
@@ -162,17 +200,18 @@ def _guard(t: Transition, system: System, names: Names) -> str:
         parts.append("!(" + " && ".join(lits) + ")")
     else:
         parts.append("false")  # the negation of an empty conjunction
-    for k, op, v in t.guard.tests:
+    for k, op, v in t.guard.tests + script:
         parts.append(f"{names.vars[k]} {op} {v}")
     return "(" + " && ".join(parts) + ")"
 
 
-def _effect(t: Transition, names: Names) -> str:
+def _effect(t: Transition, names: Names, script: tuple = ()) -> str:
     out = [f"ev = {names.events[t.event]}"]
     out += [f"{names.conds[c]} = {'true' if v else 'false'}" for c, v in t.sets]
     for k, op, v in t.updates:
         out.append(f"{names.vars[k]} = {names.vars[k]} + {v}" if op == "+" else
                    f"{names.vars[k]} = {v}")
+    out += [f"{names.vars[k]} = {v}" for k, v in script]    # after the updates, as in System
     out.append(f"pc = {t.target}")
     end = "   /* the tick ends */" if t.ends_tick else ""
     return "; ".join(out) + end

@@ -317,3 +317,41 @@ def test_pan_compiled_by_tcc_searches_as_pan_compiled_by_gcc(tmp_path: Path):
         assert runs["gcc"] == runs["tcc"], (seed, runs)
         assert all(found for _, found in runs["tcc"].values()), runs
     assert made == 4
+
+
+BLACKBOARD_SEEDS = 30
+
+
+@pytest.mark.spin
+def test_spin_agrees_on_trees_with_script_nodes():
+    """The Promela model of a tree with script nodes over the blackboard (each transition's
+    steps as a table of values) gives Spin's verdicts the explicit engine gives, on random
+    blackboard cases (blackboard_gen), three random specs each (events of the tree's leaves,
+    and "no script node ever stops"), all claims of a case in one model."""
+    from blackboard_gen import random_case
+    from btcpp_gen import random_spec
+    from smtbt.errors import CompileError
+    from smtbt.mission import ERROR_EVENTS
+    from smtbt.tree import to_text
+    from smtbt.verify import Verdict, check
+    compared = scripted = 0
+    for seed in range(BLACKBOARD_SEEDS):
+        _, mission, tree = random_case(seed)
+        try:
+            system = compile_system(mission, tree)
+        except CompileError:
+            continue
+        if len(system.transitions) > 400:
+            continue
+        rng = random.Random(seed)
+        specs = [random_spec(rng, tree) for _ in range(2)]
+        specs.append(L.Globally(L.Not(L.Atom(rng.choice(ERROR_EVENTS)))))
+        specs = [f for f in specs if not L.has_next(f)]
+        claims = {f"c{i}": f for i, f in enumerate(specs)}
+        spin = spin_verdicts(system, claims)
+        for name, f in claims.items():
+            ours = check(system, f, "explicit").verdict
+            assert spin[name] == (ours is Verdict.HOLDS), (seed, to_text(tree), L.to_text(f))
+            compared += 1
+        scripted += any(t.script is not None for t in system.transitions)
+    assert compared >= 40 and scripted >= 15, (compared, scripted)
