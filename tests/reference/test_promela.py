@@ -24,6 +24,8 @@ from smtbt.mission_loader import load_mission, parse_mission
 from smtbt.spec import parse_spec
 from smtbt.syntax.bt import parse_tree
 from smtbt.compiler import compile_system
+from smtbt.tree import to_text
+from smtbt.verify import Verdict, check
 from smtbt.verify.lasso import evaluate
 from smtbt.verify.result import Lasso, Step
 
@@ -332,9 +334,7 @@ def test_spin_agrees_on_trees_with_script_nodes():
     from btcpp_gen import random_spec
     from smtbt.errors import CompileError
     from smtbt.mission import ERROR_EVENTS
-    from smtbt.tree import to_text
-    from smtbt.verify import Verdict, check
-    compared = scripted = 0
+    compared = scripted = reached = 0
     for seed in range(BLACKBOARD_SEEDS):
         _, mission, tree = random_case(seed)
         try:
@@ -346,6 +346,8 @@ def test_spin_agrees_on_trees_with_script_nodes():
         rng = random.Random(seed)
         specs = [random_spec(rng, tree) for _ in range(2)]
         specs.append(L.Globally(L.Not(L.Atom(rng.choice(ERROR_EVENTS)))))
+        # and which events are ever emitted: what the script steps write decides that
+        specs += [L.Globally(L.Not(L.Atom(e))) for e in sorted(_emitted(system))]
         specs = [f for f in specs if not L.has_next(f)]
         claims = {f"c{i}": f for i, f in enumerate(specs)}
         spin = spin_verdicts(system, claims)
@@ -353,5 +355,40 @@ def test_spin_agrees_on_trees_with_script_nodes():
             ours = check(system, f, "explicit").verdict
             assert spin[name] == (ours is Verdict.HOLDS), (seed, to_text(tree), L.to_text(f))
             compared += 1
+            reached += ours is Verdict.VIOLATED
         scripted += any(t.script is not None for t in system.transitions)
-    assert compared >= 40 and scripted >= 15, (compared, scripted)
+    assert compared >= 100 and scripted >= 15 and reached >= 40, (compared, scripted, reached)
+
+
+DOOR = """
+name = "door"
+semantics = "btcpp"
+conditions = []
+root_events = true
+spec = "G !root_f"
+[blackboard]
+door_open = { type = "bool", init = false }
+[actions.Act]
+running_bound = 1
+"""
+
+
+@pytest.mark.spin
+def test_spin_sees_what_a_script_wrote():
+    """A variable written in one tick and read in the next: the Script opens the door after
+    the action, and the tick after, the ScriptCondition succeeds, so the root succeeds at
+    some tick (and the issue's false alarm, "the condition may fail at any tick", is gone);
+    Spin says so too, and finds the run that never succeeds once the Script writes false."""
+    m = parse_mission(DOOR, "door.toml")
+    spec = parse_spec("F root_s", m)
+    for value, holds in (("true", True), ("false", False)):
+        tree = parse_tree(f'(Fallback (ScriptCondition code="door_open") (Sequence Act '
+                          f'(Script code="door_open:={value}") AlwaysFailure))', m)
+        system = compile_system(m, tree)
+        assert spin_verdicts(system, {"spec": spec}) == {"spec": holds}
+        assert (check(system, spec, "explicit").verdict is Verdict.HOLDS) == holds
+
+
+def _emitted(system) -> set[str]:
+    """The events some transition of ``system`` emits (reachable or not)."""
+    return {t.event for t in system.transitions}
