@@ -34,9 +34,13 @@ BTCPP_RELEASES: tuple[str, ...] = (
     "4.9.0", "4.9.1", "4.10.0")
 
 # The releases whose node rules smtbt models (:class:`NodeFacts`): each is lockstep-tested
-# against its build from source (tests/reference/test_btcpp_versions.py). Another release is
-# checked with the rules of ``btcpp_version`` (4.8.2), and a command says so.
+# against its build from source (tests/reference/test_btcpp_versions.py). Another 4.x release
+# is checked with the rules of ``btcpp_version`` (4.8.2), another 3.x release with those of
+# the nearest modelled 3.8 release (:func:`rules_for`), and a command says so.
 MODELLED_RELEASES: tuple[str, ...] = ("4.3.5", "4.3.6", "4.8.2", "4.10.0")
+# the 3.x releases built from source (tests/btcpp_builds.py), whose facts check the others
+# of the branch
+V3_BUILT: tuple[str, ...] = ("3.8.5", "3.8.6", "3.8.7")
 
 
 def release_key(version: str) -> tuple[int, ...]:
@@ -75,14 +79,25 @@ class NodeFacts:
     # a halted SequenceWithMemory keeps its child index (f3a6c429, 4.4.1; 4.0.2-4.4.0 reset
     # it, 410e8885)
     sequence_with_memory_halt_keeps_index: bool
+    # the XML the release reads and writes: 3 (the 3.x branch: no BTCPP_format, 3.8's node
+    # names and ports, SubTree blackboards isolated unless __shared_blackboard, no scripting)
+    # or 4 (docs/semantics.md, "BT.CPP 3.8 (version-3 XML)")
+    xml_format: int = 4
+    # RetryUntilSuccessful / Repeat return RUNNING after an attempt that completed from IDLE
+    # and go on at the next root tick (4.0.1 on); 3.8 loops over the attempts inside one tick
+    retry_yields: bool = True
+    # WhileDoElse takes two or three children (74c7dd7d, 4.3.5); before, exactly three
+    while_do_else_two_children: bool = True
     # the release whose factory's names apply: the one the robot runs, even where its rules
-    # are not modelled (``release`` is then 4.8.2)
+    # are not modelled (``release`` is then 4.8.2, or a 3.8 release)
     names_of: str = ""
 
-    def registers(self, since: str | None) -> bool:
+    def registers(self, since: str | None, until: str | None = None) -> bool:
         """Does the factory of :attr:`names_of` register a node registered from ``since`` on
-        (None: from before every modelled release)?"""
-        return since is None or release_key(self.names_of or self.release) >= release_key(since)
+        (None: from before every modelled release) to ``until`` (None: to the newest)?"""
+        key = release_key(self.names_of or self.release)
+        return (since is None or key >= release_key(since)) and (
+            until is None or key <= release_key(until))
 
     @property
     def error_events(self) -> tuple[str, ...]:
@@ -95,12 +110,27 @@ class NodeFacts:
 
 @lru_cache(maxsize=None)
 def node_facts(release: str) -> NodeFacts:
-    """The :class:`NodeFacts` of a release of :data:`BTCPP_RELEASES` (4.x; the 3.x branch has
-    other rules and is not modelled)."""
+    """The :class:`NodeFacts` of a release of :data:`BTCPP_RELEASES`. The 3.x branch and 4.x
+    are separate lines of commits (a fix has one commit on each): a 3.x release's facts come
+    from 3.8's history (docs/semantics.md, "BT.CPP versions")."""
     key = release_key(release)
 
     def since(version: str) -> bool:
         return key >= release_key(version)
+
+    if key < (4,):
+        # ReactiveSequence / ReactiveFallback: a RUNNING child halts the children after it
+        # until 51f92c49 (3.8.6, before it), every other one from db25cfbd (3.8.7); 3.8 has
+        # no SKIPPED, so "resets on failure" is the 4.x value; no LogicError by default
+        # (db25cfbd adds throw_if_multiple_running = false). SequenceStar: #329 kept the index
+        # over a halt in 3.8.0-3.8.1, ac72e9aa (3.8.2) reverted it
+        halts = "other" if since("3.8.7") else "before" if since("3.8.6") else "after"
+        return NodeFacts(
+            release=release, reactive_sequence_halts=halts, reactive_fallback_halts=halts,
+            reactive_fallback_resets_on_failure=True, reactive_sequence_throws=False,
+            reactive_fallback_throws=False, reactive_running_child_sticky=False,
+            sequence_with_memory_halt_keeps_index=not since("3.8.2"), xml_format=3,
+            retry_yields=False, while_do_else_two_children=False)
 
     def halts(before_from: str) -> str:
         return "other" if since("4.3.8") else "before" if since(before_from) else "after"
@@ -113,7 +143,25 @@ def node_facts(release: str) -> NodeFacts:
         reactive_sequence_throws=since("4.2.0") and not since("4.6.0"),
         reactive_fallback_throws=since("4.3.8") and not since("4.6.0"),
         reactive_running_child_sticky=not since("4.3.8"),
-        sequence_with_memory_halt_keeps_index=since("4.4.1") or release == "4.0.1")
+        sequence_with_memory_halt_keeps_index=since("4.4.1") or release == "4.0.1",
+        while_do_else_two_children=since("4.3.5"))
+
+
+def rules_for(release: str, default: str) -> str:
+    """The release whose node rules check a robot running ``release``: itself if modelled;
+    else, for a 3.x release, the nearest modelled release of the 3.x branch (3.8.5 for
+    3.8.0-3.8.4, 3.8.7 for 3.8.8: 4.8.2's rules would not even read version-3 XML); else
+    ``default`` (``btcpp_version``, 4.8.2)."""
+    if release in MODELLED_RELEASES:
+        return release
+    key = release_key(release)
+    if key >= (4,):
+        return default
+    if release in V3_BUILT:
+        return release
+    branch = V3_BUILT
+    at = BTCPP_RELEASES.index(release)
+    return min(branch, key=lambda v: (abs(BTCPP_RELEASES.index(v) - at), -release_key(v)[2]))
 
 
 @dataclass(frozen=True, slots=True)
@@ -173,8 +221,11 @@ class Semantics:
     @property
     def rules_release(self) -> str | None:
         """The release whose node rules the tree is compiled with: :attr:`runs_release` if
-        modelled, else ``btcpp_version`` (None: not BT.CPP's semantics)."""
-        return self.runs_release if self.models_release else self.btcpp_version
+        modelled, else :func:`rules_for`'s (None: not BT.CPP's semantics)."""
+        if self.runs_release is None or self.btcpp_version is None:
+            return None
+        return self.runs_release if self.models_release else rules_for(self.runs_release,
+                                                                      self.btcpp_version)
 
     @property
     def node_facts(self) -> NodeFacts | None:

@@ -14,9 +14,14 @@ from typing import NoReturn
 from ..nodes.base import COMPLETED, RUNNING, SKIPPED, SUCCESS, FAILURE, Return, Tick
 from ..mission import LOOP_ERROR, POST_ERROR, PRE_ERROR
 from ..system import ACTION, CONDITION, HOLE, RESET
-from .instances import Builder, Inst
+from .instances import Builder, Inst, where
 from ..script.effects import CONDITION as CONDITION_STEP, DOMAIN, FALSE, STOPS, UPDATED
 from .paths import Infeasible, Path, Value
+from ..errors import CompileError
+
+# steps of one control path between two events past which it is taken to loop forever (a
+# path of a finite tree takes far fewer: every step ticks, resumes or returns one node)
+LOOP_LIMIT = 100_000
 
 
 class Stopped(Exception):
@@ -383,7 +388,11 @@ class Run:
         act = None
         if start is None:
             self.emitted_in_tick = False
+        steps = 0
         while True:
+            steps += 1
+            if steps > LOOP_LIMIT:
+                raise self._endless()
             if act is None and node is None:      # a tick begins at the root
                 got = self._pre(root) if "pre" in root.params else None
                 if got is not None:
@@ -422,6 +431,19 @@ class Run:
                 self._returned(node, x)
                 continue
             node, act = insts[k], x
+
+    def _endless(self) -> CompileError:
+        """A control flow that ticks no mission leaf and never ends: BT.CPP 3.8's Retry or
+        Repeat with -1 looping inside one tick over a child that completes without an event
+        (``<Repeat num_cycles="-1"><AlwaysSuccess/></Repeat>``: BT.CPP's tick hangs)."""
+        loops = [i.tree.kind for i in self.c.insts
+                 if i.type is not None and i.type.name in ("RetryUntilSuccessful", "Repeat")
+                 and not i.type.uses_prev_status]
+        why = (f" ({', '.join(sorted(set(loops)))} loops inside one tick in BT.CPP 3.8)"
+               if loops else "")
+        return CompileError(f"the tick never ends: its control flow goes round without "
+                            f"ticking a mission leaf{why}, so BT.CPP's tick would never "
+                            f"return", **where(self.c.insts[0].tree, self.c.source))
 
     def _root_returned(self, root: Inst, status: str) -> End | None:
         """The tick ends (Tree::tickRoot resets a root that completed); an idle tick ends the path."""

@@ -36,6 +36,8 @@ LOOPS = ("LoopInt", "LoopBool", "LoopDouble", "LoopString")
 PRE_POST = ("_skipIf", "_successIf", "_failureIf", "_while", "_onSuccess", "_onFailure",
             "_onHalted", "_post")
 LABELS = ("name", "_description", "_uid", "_fullpath", "_autoremap")
+# the attributes BT.CPP 3.8.7 does not read as ports (IsReservedPortname, basic_types.h)
+V3_RESERVED = ("ID", "name", "_description")
 
 
 @dataclass
@@ -106,6 +108,10 @@ class Builder:
     def __init__(self, mission: Mission, tree: Tree, source: str | None) -> None:
         self.mission = mission
         self.source = source
+        facts = mission.rules.node_facts
+        # the release reads version-3 XML (3.8's attributes and scripting)
+        self.v3 = facts is not None and facts.xml_format == 3
+        self.release = mission.rules.runs_release
         self.insts: list[Inst] = []
         self.vars: list[StateVar] = []
         self.kept: list[bool] = []          # per variable: kept by halt()
@@ -222,6 +228,11 @@ class Builder:
             attrs = t.attrs
             inst.name = dict(attrs).get("name")
             for key, value in attrs:
+                if key in PRE_POST and self.v3:
+                    raise self.fail(f"attribute {key}={value!r}: BT.CPP 3.8 has no scripting "
+                                    f"(pre- and post-condition scripts are 4.x's, from "
+                                    f"4.0.1); {self.release} reads {key} as a port the node "
+                                    f"does not declare and refuses the tree", t)
                 if key in PRE_POST and self.mission.blackboard is None:
                     raise self.fail(f"attribute {key}={value!r}: pre- and post-condition scripts "
                                     f"are modelled only with a [blackboard] in the mission "
@@ -235,6 +246,8 @@ class Builder:
                 ntype = lookup(t.kind)
                 if ntype is None or ntype.category == "leaf":
                     raise self.fail(self._unknown(t.kind), t)
+                if ntype.refused:
+                    raise self.fail(ntype.refused, t)
                 if self.mission.goal is not None and ntype.name == "GoalUpdatedController":
                     from ..nodes.nav2_readers import GOAL_UPDATED_CONTROLLER_READING
                     ntype = GOAL_UPDATED_CONTROLLER_READING    # reads the mission's goal
@@ -262,7 +275,7 @@ class Builder:
                                                         scope)
                 self._post(inst, t, scope)
                 inner = scope
-                if ntype.name == "SubTree":
+                if ntype.blackboard:
                     inner = scopes.enter(scope, t)     # the subtree's own blackboard
                 n = len(t.children)
                 if n < ntype.min_children or (ntype.max_children is not None
@@ -315,6 +328,10 @@ class Builder:
         given = dict(t.attrs)
         out: dict = {}
         known = {p.name for p in ntype.ports}
+        other = dict(ntype.other_ports)
+        for key in given:
+            if key in other and key not in known:     # the other BT.CPP version's port
+                raise self.fail(f"{ntype.name}: {key} is {other[key]}", t)
         for port in ntype.ports:
             if port.name in given:
                 try:
@@ -328,10 +345,16 @@ class Builder:
         label = t.kind if isinstance(t, Node) else t.name
         modelled = PRE_POST if self.mission.blackboard is not None else ()
         for key, value in t.attrs:
+            if ntype.blackboard:
+                continue          # its remappings: the scope of the names inside (scopes.py)
+            if self.v3 and key.startswith("_") and key not in V3_RESERVED and \
+                    not ntype.open_ports:
+                raise self.fail(f"{ntype.name}: attribute {key!r}: {self.release} refuses it "
+                                f"(BT.CPP 3.8 reserves only {', '.join(V3_RESERVED)}; any "
+                                f"other attribute is a port, and {ntype.name} has no port "
+                                f"{key})", t)
             if (key not in known and key not in LABELS and key not in modelled
                     and not btcpp_ignores(key)):      # an editor's _collapsed, _uid, ...
-                if ntype.name == "SubTree":
-                    continue      # its remappings: the scope of the names inside (scopes.py)
                 if ntype.category == "leaf" or isinstance(t, Leaf) or ntype.open_ports:
                     self.unmodelled.append(f"{label}.{key}={value}")
                 else:
@@ -354,6 +377,8 @@ class Builder:
             self.modelled_ports |= keys
         elif t.name in LIBRARY and LIBRARY[t.name].category == "leaf":
             inst.type = LIBRARY[t.name]
+            if inst.type.refused:
+                raise self.fail(inst.type.refused, t)
             modelled = m.blackboard is not None and t.name in KINDS
             before = len(self.unmodelled)
             inst.params = self._params(inst.type, t)

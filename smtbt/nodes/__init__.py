@@ -17,7 +17,7 @@ from typing import Iterator
 
 from ..tree import FALLBACK, SEQUENCE
 from .base import Generate, NodeType, Port, PyTrees, Without
-from .controls import CONTROLS
+from .controls import CONTROLS, SEQUENCE_STAR
 from .decorators import DECORATORS
 from .leaves import LEAVES
 from .nav2 import NAV2
@@ -25,6 +25,8 @@ from .loops import LOOPS
 from .manual import MANUAL_SELECTOR
 from .switch import SWITCHES
 from .updated import UPDATED_DECORATORS, UPDATED_LEAVES
+from .old_names import new_name_hint
+from .v3 import V3_ONLY
 
 __all__ = ["LIBRARY", "PAPER_KINDS", "lookup", "parse_port", "register", "registered", "NodeType",
            "PyTrees", "Generate", "Without", "use_release"]
@@ -36,26 +38,39 @@ PAPER_KINDS = {SEQUENCE: "ReactiveSequence", FALLBACK: "ReactiveFallback"}
 # the entries whose rules differ by BT.CPP release, as 4.8.2 has them
 _VERSIONED: dict[str, NodeType] = {n: t for n, t in LIBRARY.items()
                                    if t.at_release is not None or t.since is not None}
+# the entries only BT.CPP 3 registers: in the library while a 3.x release is used
+_UNTIL: dict[str, NodeType] = {t.name: t for t in (SEQUENCE_STAR,) + V3_ONLY}
 
 
 @lru_cache(maxsize=None)
-def _unregistered(entry: NodeType, release: str) -> NodeType:
-    """``entry`` under a release whose factory does not register it: every use is refused."""
-    message = (f"{entry.name} is registered from BT.CPP {entry.since} on; {release} does not "
-               f"have it (check with --btcpp-version {entry.since} or later)")
-    return replace(entry, check=lambda n, p, kids: message)
+def _unregistered(entry: NodeType, since: str, release: str, v3: bool) -> NodeType:
+    """``entry`` under a release whose factory does not register it: every use is refused
+    (``v3``: the release is a 3.x one, whose name for the node is said too)."""
+    instead = new_name_hint(entry.name) if v3 else ""
+    message = (f"{entry.name} is registered from BT.CPP {since} on"
+               f"{'; ' + instead if instead else ''}; "
+               f"{release} does not have it (check with --btcpp-version {since} or later)")
+    return replace(entry, check=lambda n, p, kids: message, refused=message)
 
 
 def use_release(facts: object | None) -> None:
     """Make the library's entries those of the release ``facts`` describes (a
     :class:`smtbt.semantics.NodeFacts`; None: ``btcpp_version``'s, 4.8.2), in place of the
     previous mission's: the compiler, the XML reader and the repair call it (through
-    :func:`smtbt.nodes.custom.use_mission_nodes`) for the mission they are given."""
+    :func:`smtbt.nodes.custom.use_mission_nodes`) for the mission they are given. A node the
+    release's factory does not register is refused (its ``since``); one only older releases
+    register (its ``until``: BT.CPP 3's names) is in the library only while one is used."""
+    release = None if facts is None else (facts.names_of or facts.release)
     for name, base in _VERSIONED.items():
         entry = base if facts is None or base.at_release is None else base.at_release(facts)
-        if facts is not None and not facts.registers(entry.since):
-            entry = _unregistered(entry, facts.names_of or facts.release)
+        if facts is not None and not facts.registers(base.since):
+            entry = _unregistered(entry, base.since, release, facts.xml_format == 3)
         LIBRARY[name] = entry
+    for name, base in _UNTIL.items():
+        if facts is not None and facts.registers(base.since, base.until):
+            LIBRARY[name] = base if base.at_release is None else base.at_release(facts)
+        elif LIBRARY.get(name) in (base, None) or LIBRARY[name].until is not None:
+            LIBRARY.pop(name, None)
 
 
 def lookup(kind: str) -> NodeType | None:

@@ -229,3 +229,16 @@ class NodeType:
     # in docs/semantics.md's "Names by release"); None: every modelled release. Under an
     # earlier release a tree that uses it is refused (:func:`smtbt.nodes.use_release`)
     since: str | None = None
+    # the last release whose factory registers it (BT.CPP 3's SequenceStar, BlackboardCheck*,
+    # SubTreePlus: 3.8.8); None: the newest. Such an entry is in the library only while such
+    # a release is used (:func:`smtbt.nodes.use_release`)
+    until: str | None = None
+    # set: the release in use does not register the node, and this says so (one line, the
+    # releases that have it); every use of the node is refused with it
+    refused: str = ""
+    # attributes that are ports of this node in another BT.CPP version -> what to say (the
+    # port this version has instead), for the refusal of an unknown attribute
+    other_ports: tuple[tuple[str, str], ...] = ()
+    # how a SubTree-like node gives its subtree a blackboard (:mod:`smtbt.compiler.scopes`):
+    # "4" (4.x's <SubTree>), "3" (3.8's <SubTree>), "3+" (3.8's <SubTreePlus>); "": not one
+    blackboard: str = ""

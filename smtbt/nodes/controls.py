@@ -10,6 +10,8 @@ in ``switch.py``.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from .base import (FAILURE, RUNNING, SKIPPED, SUCCESS, Action, Ctx, Generate, NodeType,
                    PyTrees, Return, Tick, Var, Without, all_may_skip)
 from .parallel import PARALLEL, PARALLEL_ALL, runtime_control
@@ -145,14 +147,14 @@ ASYNC_SEQUENCE = _memory_type(
     "AsyncSequence", "src/controls/sequence_node.cpp", SUCCESS, FAILURE, False, True,
     "like Sequence, but after a child that was IDLE succeeds it returns RUNNING (the root is "
     "ticked again) before the next child", synthesis=False, pytrees=_ASYNC_PY,
-    generate=_ASYNC_GEN)
+    generate=_ASYNC_GEN, since="4.2.0")        # 1e27f646, src/bt_factory.cpp
 ASYNC_FALLBACK = _memory_type(
     "AsyncFallback", "src/controls/fallback_node.cpp", FAILURE, SUCCESS, False, True,
     "like Fallback, but after a child that was IDLE fails it returns RUNNING (the root is "
     "ticked again) before the next child", synthesis=False, pytrees=_ASYNC_PY,
-    generate=_ASYNC_GEN)
+    generate=_ASYNC_GEN, since="4.2.0")
 _SWM_FACETS = dict(pytrees=runtime_control("SequenceWithMemory"), repair=(),
-                   generate=Generate())
+                   generate=Generate(), since="4.0.1")   # 3.8's SequenceStar
 _SWM_DESCRIPTION = ("like Sequence, but a failure keeps its place: the next tick resumes at "
                     "the child that failed")
 
@@ -167,6 +169,29 @@ def _swm_at_release(facts) -> NodeType:
 SEQUENCE_WITH_MEMORY = _memory_type(
     "SequenceWithMemory", "src/controls/sequence_with_memory_node.cpp", SUCCESS, FAILURE, True,
     True, _SWM_DESCRIPTION, at_release=_swm_at_release, **_SWM_FACETS)
+_STAR_FACETS = dict(
+    pytrees=Without("SequenceStar as BT.CPP 3.8 has it (a halt resets its index, no RUNNING "
+                    "after a synchronous success) is no class of the shipped py_trees "
+                    "runtime"), repair=None, generate=Generate(), synthesis=False,
+    until="3.8.8")
+
+
+def _star_at_release(facts) -> NodeType:
+    """SequenceStar as a 3.8 release has it: #329 kept the index over a halt (3.8.0-3.8.1),
+    ac72e9aa (3.8.2) resets it again (``sequence_star_node.cpp``, ``halt()``)."""
+    return SEQUENCE_STAR_KEEPS if facts.sequence_with_memory_halt_keeps_index else SEQUENCE_STAR
+
+
+_STAR_DESCRIPTION = ("BT.CPP 3's SequenceWithMemory: a failure keeps its place, a halt starts "
+                     "it over; no RUNNING after a synchronous success")
+# 3.8.7 sequence_star_node.cpp: the while loop goes on after a success (no wake-up signal),
+# a failure halts the children from the current one and keeps the index, halt() resets it
+SEQUENCE_STAR = _memory_type(
+    "SequenceStar", "src/controls/sequence_star_node.cpp (3.8)", SUCCESS, FAILURE, True,
+    False, _STAR_DESCRIPTION, halt_resets=True, at_release=_star_at_release, **_STAR_FACETS)
+SEQUENCE_STAR_KEEPS = _memory_type(
+    "SequenceStar", "src/controls/sequence_star_node.cpp (3.8.0-3.8.1)", SUCCESS, FAILURE,
+    True, False, _STAR_DESCRIPTION, at_release=_star_at_release, **_STAR_FACETS)
 _SWM_HALT_RESETS = _memory_type(
     "SequenceWithMemory", "src/controls/sequence_star_node.cpp (4.0.2-4.4.0)", SUCCESS,
     FAILURE, True, True, _SWM_DESCRIPTION, halt_resets=True, at_release=_swm_at_release,
@@ -364,6 +389,13 @@ def _wde_resume(c: Ctx, i: int, status: str) -> Action:
     return Return(status)
 
 
+def _exactly_three(n: int, p: dict, kids: list[bool]) -> str | None:
+    if n != 3:
+        return (f"WhileDoElse must have 3 children, not {n}, before BT.CPP 4.3.5 (74c7dd7d "
+                f"allows 2; 3.8's tick throws 'WhileDoElse must have 3 children')")
+    return _two_or_three("WhileDoElse")(n, p, kids)
+
+
 WHILE_DO_ELSE = NodeType(
     "WhileDoElse", "control", "src/controls/while_do_else_node.cpp", min_children=2,
     max_children=3, enter=_wde_enter, resume=_wde_resume,
@@ -371,7 +403,10 @@ WHILE_DO_ELSE = NodeType(
     check=_two_or_three("WhileDoElse"),
     description="ticks the first child at every tick; the second while it succeeds, else "
                 "the third, halting the other",
-    pytrees=runtime_control("WhileDoElse"), generate=Generate(branch=True))
+    pytrees=runtime_control("WhileDoElse"), generate=Generate(branch=True),
+    at_release=lambda facts: WHILE_DO_ELSE if facts.while_do_else_two_children
+    else WHILE_DO_ELSE_THREE)
+WHILE_DO_ELSE_THREE = replace(WHILE_DO_ELSE, check=_exactly_three)
 
 
 # in the order the lockstep generator and the repair vocabulary draw them

@@ -8,6 +8,8 @@ any tick; the environment chooses (``Ctx.choose``).
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from .base import (COMPLETED, FAILURE, RUNNING, SKIPPED, SUCCESS, Action, Ctx, Generate,
                    NodeType, Port, PyTrees, Return, Tick, Var, Without)
 
@@ -81,8 +83,13 @@ def _counted_vars(port: str):
     return variables
 
 
-def _counted(port: str, again: str):
+def _counted(port: str, again: str, yields: bool = True):
     """Retry (``again`` = FAILURE: try again after a failure) and Repeat (after a success).
+
+    ``yields``: 4.x's rule, which returns RUNNING after an attempt that completed from IDLE
+    (the next attempt is at the next root tick) and re-reads Retry's count after a failure;
+    False: 3.8's (``retry_node.cpp``, ``repeat_node.cpp`` at 3.8.7), a ``while`` loop over the
+    attempts inside one tick, the count read once at the top of ``tick()``.
 
     A count from the blackboard (``num_cycles="{n}"``) is read as BT.CPP reads it: at every
     tick (``getInput`` at the top of ``tick()``) and, for Retry, again after each failure
@@ -122,7 +129,7 @@ def _counted(port: str, again: str):
         # status == again: count it, and loop while attempts remain
         if read:
             c.script("count", "inc")
-            if again == FAILURE:
+            if again == FAILURE and yields:
                 c.script("count", "read")
             more = c.script("count", "more")
             if not more:
@@ -131,7 +138,7 @@ def _counted(port: str, again: str):
             more = m == -1 or c.test("count", "<", m - 1)
             if m > 0:
                 c.add("count", 1) if more else c.set("count", 0)
-        was_idle = c.child_was_idle(0)
+        was_idle = yields and c.child_was_idle(0)
         c.reset_children()
         if not more:
             return Return(final)
@@ -143,28 +150,39 @@ def _counted(port: str, again: str):
 
 
 def _counted_type(name: str, source: str, port: str, again: str, description: str,
-                  **facets) -> NodeType:
-    enter, resume = _counted(port, again)
-    return _decorator(name, source, resume, description, enter=enter,
+                  yields: bool = True, **facets) -> NodeType:
+    enter, resume = _counted(port, again, yields)
+    entry = _decorator(name, source, resume, description, enter=enter,
                       ports=(Port(port, "count", None, minimum=-1),),
-                      variables=_counted_vars(port), uses_prev_status=True,
-                      pytrees=PyTrees(f"{name}({{label!r}}, {{child}}, {{p[{port}]!r}})",
-                                      refuse=lambda p: _FROM_BOARD if isinstance(p[port], str)
-                                      else None),
-                      generate=_drawn(port, [-1, 1, 2, 3]), **facets)
+                      variables=_counted_vars(port), uses_prev_status=yields,
+                      pytrees=facets.pop("pytrees", PyTrees(
+                          f"{name}({{label!r}}, {{child}}, {{p[{port}]!r}})",
+                          refuse=lambda p: _FROM_BOARD if isinstance(p[port], str) else None)),
+                      generate=_drawn(port, [-1, 1, 2, 3]),
+                      at_release=lambda facts: _COUNTED[(name, facts.retry_yields)], **facets)
+    _COUNTED[(name, yields)] = entry
+    return entry
+
+
+# (name, yields) -> the entry: Retry and Repeat as each release has them
+_COUNTED: dict[tuple[str, bool], NodeType] = {}
 
 
 _FROM_BOARD = ("a count read from the blackboard cannot be exported to py_trees (it has no "
                "BT.CPP blackboard); use --format btcpp")
 
 
-RETRY = _counted_type("RetryUntilSuccessful", "src/decorators/retry_node.cpp", "num_attempts",
-                      FAILURE, "ticks its child again after each failure, up to num_attempts "
-                      "times (-1: forever)", search_facts=frozenset({FAILURE}),
-                      repair=(("num_attempts", "3"),))
-REPEAT = _counted_type("Repeat", "src/decorators/repeat_node.cpp", "num_cycles", SUCCESS,
-                       "ticks its child again after each success, num_cycles times "
-                       "(-1: forever)")
+_RETRY = ("RetryUntilSuccessful", "src/decorators/retry_node.cpp", "num_attempts", FAILURE,
+          "ticks its child again after each failure, up to num_attempts times (-1: forever)")
+_REPEAT = ("Repeat", "src/decorators/repeat_node.cpp", "num_cycles", SUCCESS,
+           "ticks its child again after each success, num_cycles times (-1: forever)")
+_RETRY_FACETS = dict(search_facts=frozenset({FAILURE}), repair=(("num_attempts", "3"),))
+_IN_ONE_TICK = Without("BT.CPP 3.8's loop over the attempts inside one tick is no class of the "
+                       "shipped py_trees runtime: export under --btcpp-version 4.8.2")
+RETRY = _counted_type(*_RETRY, **_RETRY_FACETS)
+REPEAT = _counted_type(*_REPEAT)
+RETRY_V3 = _counted_type(*_RETRY, yields=False, **{**_RETRY_FACETS, "pytrees": _IN_ONE_TICK})
+REPEAT_V3 = _counted_type(*_REPEAT, yields=False, pytrees=_IN_ONE_TICK)
 
 
 # -- RunOnce (run_once_node.h) -------------------------------------------------------------
@@ -199,6 +217,7 @@ RUN_ONCE = _decorator(
     pytrees=PyTrees("py_trees.decorators.OneShot(name={label!r}, child={child}, "
                     "policy=py_trees.common.OneShotPolicy.ON_COMPLETION)",
                     refuse=lambda p: _RUN_ONCE_SKIPS if p["then_skip"] else None),
+    since="4.2.0",                                  # 3efde1e7, src/bt_factory.cpp
     generate=Generate(attrs=lambda rng, n: (("then_skip", rng.choice(["true", "false"])),)))
 
 
@@ -282,7 +301,18 @@ SUBTREE = _decorator("SubTree", "src/decorators/subtree_node.cpp", _subtree,
                      ports=(Port("ID", "str", None),), open_ports=True,
                      pytrees=_builtin("PassThrough"), synthesis=False,
                      generate=Without("the root of another <BehaviorTree>: the generator "
-                                      "writes one tree"))
+                                      "writes one tree"), blackboard="4",
+                     at_release=lambda facts: SUBTREE if facts.xml_format == 4 else SUBTREE_V3,
+                     other_ports=(("__shared_blackboard", "BT.CPP 3.8's attribute; a 4.x "
+                                   "<SubTree> is always isolated: remap its ports "
+                                   "(goal=\"{goal}\") or _autoremap=\"true\""),))
+# 3.8's SubTree (xml_parsing.cpp 677-709 at 3.8.7): isolated unless __shared_blackboard,
+# remapping every other attribute to the caller's entry named by its value, braces not read
+SUBTREE_V3 = replace(SUBTREE, source="src/decorators/subtree_node.cpp (3.8)", blackboard="3",
+                     other_ports=(("_autoremap", "BT.CPP 4's attribute; 3.8's <SubTree> "
+                                   "shares the caller's blackboard with "
+                                   "__shared_blackboard=\"true\", its <SubTreePlus> reads "
+                                   "__autoremap"),))
 
 # -- Precondition (decorators/script_precondition.h 41-91) --------------------------------
 
@@ -324,7 +354,8 @@ PRECONDITION = _decorator(
     can_skip=lambda p, kids: p["else"] == "SKIPPED" or kids[0], check=_precondition_check,
     synthesis=False,
     pytrees=Without("py_trees has no script language; a Precondition reads the blackboard"),
-    generate=Without("its script reads the blackboard: drawn by tests/blackboard_gen.py"))
+    generate=Without("its script reads the blackboard: drawn by tests/blackboard_gen.py"),
+    since="4.0.1")
 
 DECORATORS = (INVERTER, FORCE_SUCCESS, FORCE_FAILURE, RETRY, REPEAT, KEEP_RUNNING, RUN_ONCE,
               TIMEOUT, DELAY, SUBTREE, PRECONDITION)

@@ -61,7 +61,7 @@ ALWAYS_FAILURE = _leaf("AlwaysFailure", _ACTIONS + "always_failure_node.h", _con
 SCRIPT = _leaf("Script", _ACTIONS + "script_node.h", _script,
                "runs a script: SUCCESS, or the tree stops with Script_error (without a "
                "[blackboard]: not modelled, it succeeds)", pytrees=SUCCEEDS,
-               generate=AS_ALWAYS_SUCCESS)
+               generate=AS_ALWAYS_SUCCESS, since="4.0.1")
 SET_BLACKBOARD = _leaf("SetBlackboard", _ACTIONS + "set_blackboard_node.h", _set_blackboard,
                        "writes value into output_key (without a [blackboard]: not modelled, "
                        "it succeeds)",
@@ -76,14 +76,15 @@ SCRIPT_CONDITION = _leaf("ScriptCondition", _ACTIONS + "script_condition.h", _sc
                          "SUCCESS / FAILURE by the script's cast to bool, or the tree stops "
                          "(without a [blackboard]: not modelled, either result)",
                          pytrees=PyTrees("ScriptCondition({label!r}, env)"),
-                         generate=Generate(attrs=lambda rng, n: (("code", "true"),)))
+                         generate=Generate(attrs=lambda rng, n: (("code", "true"),)),
+                         since="4.3.1")         # 4a0e337b
 SLEEP = _leaf("Sleep", "src/actions/sleep_node.cpp", _sleep,
               "RUNNING for msec milliseconds (here: any number of ticks), then succeeds",
               ports=(Port("msec", "int", None, minimum=0),),
               variables=lambda n, p, kids: [Var("running", 2)],
               pytrees=PyTrees("Sleep({label!r}, env, {p[msec]!r})"),
               generate=Without("time: BT.CPP sleeps in real time, which a lockstep run does "
-                               "not choose"))
+                               "not choose"), since="4.3.0")     # 1ec2b503
 
 LEAVES = (ALWAYS_SUCCESS, ALWAYS_FAILURE, SCRIPT, SET_BLACKBOARD, UNSET_BLACKBOARD,
           SCRIPT_CONDITION, SLEEP)

@@ -83,7 +83,12 @@ def _loop(name: str) -> NodeType:
         pytrees=Without("it pops a queue into a blackboard entry, which the py_trees export does "
                          "not model"),
         generate=Without("its value port writes the blackboard: drawn by "
-                         "tests/blackboard_gen.py"))
+                         "tests/blackboard_gen.py"),
+        since=SINCE[name])
+
+
+# the first release registering each (src/bt_factory.cpp): 8e9a77e2 (4.2.0), 2341397e (4.3.5)
+SINCE = {"LoopInt": "4.3.5", "LoopBool": "4.3.5", "LoopDouble": "4.2.0", "LoopString": "4.2.0"}
 
 
 LOOPS = tuple(_loop(n) for n in ELEMENT)

@@ -17,19 +17,27 @@ from typing import Iterable
 
 from ..errors import did_you_mean
 
-# BT.CPP 3 (or 2) name -> what BT.CPP 4.8.2 (and smtbt) has instead
+_CHECK = "check with --btcpp-version 3.8.7"
+# BT.CPP 3 (or 2) name -> what BT.CPP 4.x (and smtbt under 4.x) has instead. Under a 3.8
+# release the first, SubTreePlus and the BlackboardCheck nodes are library nodes
+# (:mod:`smtbt.nodes.v3`); the others no release from 3.8.0 on registers.
 OLD_NAMES: dict[str, str] = {
-    "SequenceStar": "BT.CPP 3's name; BT.CPP 4 calls it SequenceWithMemory (their halts "
-                    "differ: docs/semantics.md, 'BT.CPP versions')",
+    "SequenceStar": f"BT.CPP 3's name; in 4.x it is SequenceWithMemory (their halts differ: "
+                    f"docs/semantics.md, 'BT.CPP versions'); {_CHECK}",
     "FallbackStar": "BT.CPP 2's name; BT.CPP 3 and 4 call it Fallback",
     "RetryUntilSuccesful": "a misspelling no BT.CPP release registers since 3.6.1; the node "
                            "is RetryUntilSuccessful",
-    "SubTreePlus": "BT.CPP 3 only; in BT.CPP 4, SubTree remaps its ports itself (and "
-                   "_autoremap=\"true\")",
-    **{f"BlackboardCheck{t}": "BT.CPP 3 only (removed in 4.0); in BT.CPP 4, a <Precondition "
-                              "if=\"A == B\" else=\"FAILURE\"> around the child (else: "
-                              "its return_on_mismatch)"
+    "SubTreePlus": f"BT.CPP 3's node (removed in 4.0.1); in 4.x, SubTree remaps its ports "
+                   f"itself (and _autoremap=\"true\"); {_CHECK}",
+    **{f"BlackboardCheck{t}": f"BT.CPP 3's node (removed in 4.0.1); in 4.x, a <Precondition "
+                              f"if=\"A == B\" else=\"FAILURE\"> around the child; {_CHECK}"
        for t in ("Int", "Double", "String", "Bool")},
+}
+
+# BT.CPP 4 name -> what BT.CPP 3.8 has instead, for the refusal under a 3.8 release
+NEW_NAMES: dict[str, str] = {
+    "SequenceWithMemory": "in 3.8 it is SequenceStar",
+    "Precondition": "in 3.8, BlackboardCheckInt/Double/String/Bool compare two values",
 }
 
 WHERE = ("smtbt's nodes: docs/semantics.md, 'btcpp'; a node of your project: a "
@@ -41,13 +49,18 @@ def old_name_hint(kind: str) -> str:
     return OLD_NAMES.get(kind, "")
 
 
+def new_name_hint(kind: str) -> str:
+    """What BT.CPP 3.8 has instead of a 4.x node, or ``""``."""
+    return NEW_NAMES.get(kind, "")
+
+
 def unknown_kind(kind: str, known: Iterable[str]) -> str:
     """The message for an inner node ``kind`` that is none of ``known``: the BT.CPP 4 node
     for an older name; else the closest known names (one if it is clearly a slip, up to
     three if some are near), and where the library and custom nodes are documented."""
     old = old_name_hint(kind)
     if old:
-        return f"unknown node {kind!r}: {old}"
+        return f"{kind} is {old}"
     known = sorted(set(known))
     close = did_you_mean(kind, known)
     if not close:

@@ -7,7 +7,7 @@ from __future__ import annotations
 import random
 
 from .base import (FAILURE, RUNNING, SKIPPED, SUCCESS, Action, Ctx, Generate, NodeType, Port,
-                   PyTrees, Return, Tick, Var, all_may_skip)
+                   PyTrees, Return, Tick, Var, Without, all_may_skip)
 
 
 def runtime_control(name: str, ports: str = "") -> PyTrees:
@@ -123,9 +123,16 @@ def _parallel_attrs(rng: random.Random, n: int) -> tuple:
     return (("success_count", str(s)), ("failure_count", str(f)))
 
 
+_V4_PORTS = (("success_threshold", "BT.CPP 3.8's port; in 4.x it is "
+                                    "success_count (check with --btcpp-version 3.8.7)"),
+             ("failure_threshold", "BT.CPP 3.8's port; in 4.x it is "
+                                   "failure_count (check with --btcpp-version 3.8.7)"),
+             ("threshold", "BT.CPP 2's port; in 4.x it is success_count"))
 PARALLEL = NodeType(
     "Parallel", "control", "src/controls/parallel_node.cpp",
     ports=(Port("success_count", "int", -1), Port("failure_count", "int", 1)),
+    other_ports=_V4_PORTS,
+    at_release=lambda facts: PARALLEL if facts.xml_format == 4 else PARALLEL_V3,
     min_children=1, max_children=None, variables=_parallel_vars, enter=_parallel_enter,
     resume=_parallel_resume, can_skip=all_may_skip, check=_parallel_check,
     ticking=lambda n, i: ((f"done{i}", "==", 0),),
@@ -133,6 +140,105 @@ PARALLEL = NodeType(
                 "at failure_count failures (negative: counted from the number of children)",
     pytrees=runtime_control("Parallel", ", {p[success_count]!r}, {p[failure_count]!r}"),
     generate=Generate(attrs=_parallel_attrs))
+
+
+# -- Parallel as BT.CPP 3.8 has it (3.8.7 src/controls/parallel_node.cpp) -----------------
+#
+# A child that completed goes to ``skip_list_`` and is not ticked again; at each tick the
+# loop counts, child by child in order, the children that succeeded and failed (a skipped
+# child's ``status()``), and checks the thresholds right after counting one:
+# ``success == successThreshold()`` succeeds, ``failure > n - successThreshold()`` or
+# ``failure == failureThreshold()`` fails (both clear the list and resetChildren()). So a
+# child after one that completes the node is not ticked, and a RUNNING child before a
+# completed one is ticked again. ``done{i}``: 0 not in the list, 1 succeeded, 2 failed.
+
+def _parallel3_check(n: int, p: dict, kids: list[bool]) -> str | None:
+    s, f = p["success_threshold"], p["failure_threshold"]
+    # successThreshold(): n + s + 1 in size_t, so below -(n+1) it wraps to a huge value
+    for name, v, what in (("success_threshold", s, "succeed"), ("failure_threshold", f, "fail")):
+        t = n + v + 1 if v < 0 else v
+        if t < 0 or n < t:
+            return (f"{name}={v} needs more than the node's {n} children (BT.CPP 3.8: 'Number "
+                    f"of children is less than threshold. Can never {what}.')")
+    return None
+
+
+def _parallel3_vars(n: int, p: dict, kids: list[bool]) -> list[Var]:
+    return [Var(f"done{i}", 3) for i in range(n)] + [Var("successes", n + 1),
+                                                      Var("failures", n + 1)]
+
+
+def _parallel3_enter(c: Ctx) -> Action:
+    c.set("successes", 0)
+    c.set("failures", 0)
+    return _parallel3_visit(c, 0)
+
+
+def _parallel3_visit(c: Ctx, i: int) -> Action:
+    """Child ``i`` next: ticked unless in the skip list, where its status is counted."""
+    while i < c.children:
+        if c.test(f"done{i}", "==", 0):
+            return Tick(i)
+        status = SUCCESS if c.test(f"done{i}", "==", 1) else FAILURE
+        act = _parallel3_count(c, i, status)
+        if act is not None:
+            return act
+        i += 1
+    return Return(RUNNING)
+
+
+def _parallel3_count(c: Ctx, i: int, status: str) -> Action | None:
+    n = c.children
+    need = _threshold(c.param("success_threshold"), n)
+    fail_at = _threshold(c.param("failure_threshold"), n)
+    if status == SUCCESS:
+        c.add("successes", 1)
+        done = c.test("successes", "==", need)
+        failed = False
+    else:
+        c.add("failures", 1)
+        done = False
+        failed = c.test("failures", ">", n - need) or c.test("failures", "==", fail_at)
+    if done or failed:
+        for j in range(n):
+            c.set(f"done{j}", 0)
+        c.reset_children()
+        return Return(SUCCESS if done else FAILURE)
+    return None
+
+
+def _parallel3_resume(c: Ctx, i: int, status: str) -> Action:
+    if status == RUNNING:
+        return _parallel3_visit(c, i + 1)
+    c.set(f"done{i}", 1 if status == SUCCESS else 2)
+    act = _parallel3_count(c, i, status)
+    return act if act is not None else _parallel3_visit(c, i + 1)
+
+
+def _parallel3_attrs(rng: random.Random, n: int) -> tuple:
+    """Thresholds in -n-1 .. n (the ones BT.CPP 3.8 accepts)."""
+    return (("success_threshold", str(rng.randint(-n - 1, n))),
+            ("failure_threshold", str(rng.randint(-n - 1, n))))
+
+
+PARALLEL_V3 = NodeType(
+    "Parallel", "control", "src/controls/parallel_node.cpp (3.8)",
+    ports=(Port("success_threshold", "int", None), Port("failure_threshold", "int", 1)),
+    other_ports=(("success_count", "BT.CPP 4's port; in 3.8 it is "
+                                   "success_threshold"),
+                 ("failure_count", "BT.CPP 4's port; in 3.8 it is "
+                                   "failure_threshold"),
+                 ("threshold", "BT.CPP 2's port; in 3.8 it is success_threshold")),
+    at_release=PARALLEL.at_release,
+    min_children=1, max_children=None, variables=_parallel3_vars, enter=_parallel3_enter,
+    resume=_parallel3_resume, check=_parallel3_check,
+    ticking=lambda n, i: ((f"done{i}", "==", 0),),
+    description="ticks every child not yet done; succeeds when success_threshold of them "
+                "succeeded, fails at failure_threshold failures (counted child by child at "
+                "each tick)",
+    pytrees=Without("BT.CPP 3.8's Parallel counts its children in order at each tick, which "
+                    "the shipped runtime's Parallel does not"),
+    generate=Generate(attrs=_parallel3_attrs))
 
 
 # -- ParallelAll (parallel_all_node.cpp) ---------------------------------------------------
@@ -219,5 +325,5 @@ PARALLEL_ALL = NodeType(
     variables=_pall_vars, enter=_pall_enter, resume=_pall_resume, can_skip=all_may_skip,
     check=_pall_check, ticking=lambda n, i: ((f"done{i}", "==", 0),),
     description="ticks every child until all are done; fails if max_failures of them failed",
-    pytrees=runtime_control("ParallelAll", ", {p[max_failures]!r}"),
+    pytrees=runtime_control("ParallelAll", ", {p[max_failures]!r}"), since="4.3.2",  # b376a875
     generate=Generate(attrs=lambda rng, n: (("max_failures", str(rng.randint(0, n))),)))

@@ -10,6 +10,7 @@ import pytest
 
 from smtbt.cli import main
 from smtbt.init_mission import skeleton_toml
+from smtbt.nodes.old_names import OLD_NAMES
 
 
 def run(capsys, *argv: str) -> tuple[int, str, str]:
@@ -27,11 +28,11 @@ XML = ('<root BTCPP_format="4"><BehaviorTree ID="M">\n'
 @pytest.mark.parametrize("kind,says", [
     ("Sequenc", "unknown node 'Sequenc' (did you mean Sequence?)"),
     ("ReactivFallbak", "(did you mean ReactiveFallback?)"),
-    ("SequenceStar", "BT.CPP 3's name; BT.CPP 4 calls it SequenceWithMemory"),
-    ("FallbackStar", "BT.CPP 2's name; BT.CPP 3 and 4 call it Fallback"),
+    ("SequenceStar", "SequenceStar is BT.CPP 3's name; in 4.x it is SequenceWithMemory"),
+    ("FallbackStar", "FallbackStar is BT.CPP 2's name; BT.CPP 3 and 4 call it Fallback"),
     ("RetryUntilSuccesful", "since 3.6.1; the node is RetryUntilSuccessful"),
-    ("BlackboardCheckInt", "BT.CPP 3 only (removed in 4.0); in BT.CPP 4, a <Precondition"),
-    ("SubTreePlus", "in BT.CPP 4, SubTree remaps its ports itself"),
+    ("BlackboardCheckInt", "BT.CPP 3's node (removed in 4.0.1); in 4.x, a <Precondition"),
+    ("SubTreePlus", "in 4.x, SubTree remaps its ports itself"),
     ("Frobnicate", "unknown node 'Frobnicate'; smtbt's nodes: docs/semantics.md"),
 ])
 @pytest.mark.parametrize("form", ["sexpr", "xml"])
@@ -46,7 +47,8 @@ def test_an_unknown_kind_names_the_closest_or_the_bt_cpp_4_node(capsys, tmp_path
     code, out, err = run(capsys, "check", "pickup", "--semantics", "btcpp", "--bt", bt)
     assert code == 2 and out == ""
     line = err.strip()
-    assert "\n" not in line and where + "unknown node" in line, line
+    old = kind in OLD_NAMES           # an older BT.CPP's name: "X is BT.CPP 3's name; ..."
+    assert "\n" not in line and where + (f"{kind} is" if old else "unknown node") in line, line
     assert says in line, line
     assert "supported:" not in line and "AsyncFallback" not in line    # not the whole library
     assert len(line.split(where, 1)[1]) < 200, line     # one line a terminal shows
@@ -60,7 +62,7 @@ def test_a_childless_bt_cpp_3_node_gets_the_hint_too(capsys):
 def test_init_says_which_bt_cpp_4_node_an_old_name_is():
     toml = skeleton_toml(XML.format(kind="SequenceStar"), "t.xml")
     assert "[nodes.SequenceStar]" in toml
-    assert "# SequenceStar is BT.CPP 3's name; BT.CPP 4 calls it SequenceWithMemory" in toml
+    assert "# SequenceStar is BT.CPP 3's name; in 4.x it is SequenceWithMemory" in toml
 
 
 # --- the counterexample in ticks and events, not "positions 1-1" ----------------------------
