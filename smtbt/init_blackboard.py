@@ -31,7 +31,7 @@ import re
 from dataclasses import dataclass, field
 
 from .compiler.inference import inferred_variables
-from .compiler.scopes import Scopes, resolve, scoped
+from .compiler.scopes import Scopes, is_subtree, resolve, scoped
 from .errors import SmtbtError
 from .nodes import lookup
 from .script.domains import Declared, declare
@@ -76,7 +76,7 @@ def counts(tree: Tree, source: str | None = None) -> list[Count]:
                 if COUNT_PORTS.get(kind) == key and isinstance(t, Node):
                     found.setdefault(entry, Count(entry)).readers.append(
                         f"{kind} {key}{line}")
-                elif kind != "SubTree":          # a remapping is no use of the entry
+                elif not is_subtree(kind):       # a remapping is no use of the entry
                     named.append((entry, f"{kind}.{key}{line}", kind,
                                   key if mission_leaf else None))
             elif not (mission_leaf or key in ("name", "ID")):

@@ -13,7 +13,7 @@ from ..script import parse_script
 from ..script.domains import enums
 from ..script.infer import infer
 from ..tree import Leaf, Node, located
-from .scopes import Scopes, rename, resolve, scoped, through
+from .scopes import Scopes, is_subtree, rename, resolve, scoped, through
 from .scripts import ATTRS, KINDS, POST, PRE
 
 
@@ -83,7 +83,7 @@ def _scripts(tree, source: str | None, parse: bool = False, names_enum=frozenset
         # modelled yet, so such a name is declared, never inferred. A SubTree's remapping
         # creates no entry (recursivelyCreateSubtree, xml_parsing.cpp 980-995): modelled.
         script_attrs = set(PRE + POST) | set(ATTRS.get(name, ()) if name in KINDS else ())
-        if name != "SubTree":
+        if not is_subtree(name):
             for key, v in t.attrs:
                 if key not in script_attrs and v.startswith("{") and v.endswith("}"):
                     blocked.setdefault(resolve(scope, v.strip("{}")), _PORT)

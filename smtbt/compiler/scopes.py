@@ -31,6 +31,7 @@ from dataclasses import dataclass, field
 from typing import Iterator, Mapping
 
 from ..errors import CompileError
+from ..nodes import lookup
 from ..script import ast as A
 from ..tree import Leaf, Node, Tree, located
 
@@ -111,15 +112,27 @@ class Scopes:
         self.literals: dict[str, str] = {}       # variable -> the string the SubTree sets
         self.where: dict[str, dict] = {}         # variable -> where its SubTree is
 
-    def enter(self, scope: Scope | None, t: Node) -> Scope:
-        """The scope inside SubTree node ``t`` called from ``scope``."""
+    def enter(self, scope: Scope | None, t: Node) -> Scope | None:
+        """The scope inside SubTree node ``t`` called from ``scope`` (``scope`` itself for a
+        3.8 ``<SubTree __shared_blackboard="true">``)."""
         where = located(t.pos, self.source)
         tid = t.attr("ID") or ""
+        ntype = lookup(t.kind)
+        how = ntype.blackboard if ntype is not None else "4"
+        other = dict(ntype.other_ports) if ntype is not None else {}
+        for key, value in t.attrs:
+            if key in other:
+                raise CompileError(f"<{t.kind} ID={tid!r}> {key}={value!r}: {key} is "
+                                   f"{other[key]}", **where)
+        if how == "3" and _bool(t, "__shared_blackboard", where):
+            return scope
         outer = scope.prefix if scope is not None else ""
         n = self._count[(outer, tid)] = self._count.get((outer, tid), 0) + 1
         prefix = f"{outer}{tid}{'' if n == 1 else f'#{n}'}/"
         remaps, literals, auto = {}, {}, False
-        for key, value in t.attrs:
+        if how != "4":
+            remaps, literals, auto = _v3_blackboard(t, how, where)
+        for key, value in t.attrs if how == "4" else ():
             if value == "{=}":
                 value = "{" + key + "}"
             if key == "_autoremap":
@@ -142,6 +155,55 @@ class Scopes:
         return out
 
 
+def _bool(t: Node, key: str, where: dict) -> bool:
+    """A SubTree's bool attribute as 3.8's ``convertFromString<bool>`` reads it (absent:
+    False); a text it throws on is refused."""
+    value = t.attr(key)
+    if value is None:
+        return False
+    if value not in _BOOL:  # the same at 3.8.7 (src/basic_types.cpp 178-206)
+        raise CompileError(f"<{t.kind} ID={t.attr('ID')!r}> {key}={value!r}: not a bool (BT.CPP "
+                           f"3.8's convertFromString<bool> takes true, false, 1, 0, TRUE, "
+                           f"FALSE, True, False)", **where)
+    return _BOOL[value]
+
+
+def _v3_blackboard(t: Node, how: str, where: dict) -> tuple[dict, dict, bool]:
+    """(remaps, literals, autoremap) of a 3.8 ``<SubTree>`` (``how`` "3") or
+    ``<SubTreePlus>`` ("3+"): 3.8.7 ``src/xml_parsing.cpp`` 677-745. Every attribute but
+    ``ID``, ``name`` and ``_description`` (``IsReservedPortname``) is read: a SubTree's
+    ``addSubtreeRemapping(name, value)`` names the caller's entry by the value as written,
+    so ``goal="target"`` is the caller's ``target`` and ``goal="{target}"`` would be an entry
+    named ``{target}``, refused here; a SubTreePlus remaps ``{key}``, sets a literal as a
+    string entry of its own and reads ``__autoremap``."""
+    remaps, literals, auto = {}, {}, False
+    tid = t.attr("ID")
+    for key, value in t.attrs:
+        if key in ("ID", "name", "_description") or key == "__shared_blackboard":
+            continue
+        braces = len(value) >= 3 and value.startswith("{") and value.endswith("}")
+        if how == "3":
+            if braces:
+                raise CompileError(
+                    f"<SubTree ID={tid!r}> {key}={value!r}: BT.CPP 3.8's <SubTree> remaps "
+                    f"{key} to the caller's entry named by the value as written, braces "
+                    f"included; write {key}=\"{value[1:-1]}\" (or use <SubTreePlus>)", **where)
+            remaps[key] = value
+        elif key == "__autoremap":
+            auto = _bool(t, key, where)
+        elif braces:
+            remaps[key] = value[1:-1]
+        else:
+            literals[key] = value
+    return remaps, literals, auto
+
+
+def is_subtree(kind: str) -> bool:
+    """Is ``kind`` a node that gives its subtree a blackboard (SubTree, 3.8's SubTreePlus)?"""
+    ntype = lookup(kind)
+    return ntype is not None and bool(ntype.blackboard)
+
+
 def scoped(tree: Tree, scopes: Scopes) -> Iterator[tuple[Leaf | Node, Scope | None]]:
     """Every node and leaf of ``tree`` in document order, with the blackboard scope it reads
     (a ``<SubTree>``'s children in the one ``scopes`` makes for it)."""
@@ -152,7 +214,7 @@ def scoped(tree: Tree, scopes: Scopes) -> Iterator[tuple[Leaf | Node, Scope | No
             continue
         yield t, scope
         if isinstance(t, Node):
-            inner = scopes.enter(scope, t) if t.kind == "SubTree" else scope
+            inner = scopes.enter(scope, t) if is_subtree(t.kind) else scope
             stack.extend((c, inner) for c in reversed(t.children))
 
 

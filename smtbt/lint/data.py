@@ -15,7 +15,7 @@
 
 from __future__ import annotations
 
-from ..compiler.scopes import Scopes, resolve
+from ..compiler.scopes import Scopes, is_subtree, resolve
 from ..compiler.scripts import ATTRS, KINDS, POST, PRE
 from ..nodes.attributes import is_port_name
 from ..script import ast as A
@@ -85,7 +85,7 @@ def uses(system: System, nodes: list[NodeInfo]) -> dict[int, tuple[set[str], set
                 reads.add(resolve(scope, value[1:-1]))
         elif name == "UnsetBlackboard":
             writes.add(resolve(scope, (t.attr("key") or "").strip("{}")))
-        elif name != "SubTree":
+        elif not is_subtree(name):
             mission = system.mission
             action = mission.instance_action(t.name, t.attr("name")) \
                 if isinstance(t, Leaf) and mission.is_action(t.name) else None
@@ -109,7 +109,7 @@ def uses(system: System, nodes: list[NodeInfo]) -> dict[int, tuple[set[str], set
                         and value.startswith("{") and value.endswith("}"):
                     reads.add(resolve(scope, value[1:-1]))
         if isinstance(t, Node):
-            inner[n.id] = scopes.enter(scope, t) if name == "SubTree" else scope
+            inner[n.id] = scopes.enter(scope, t) if is_subtree(name) else scope
         out[n.id] = (reads, writes)
     return out
 

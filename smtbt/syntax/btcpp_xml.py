@@ -132,7 +132,7 @@ def _roots(ids: list[str], trees: dict[str, tuple[Element, str | None]]) -> list
     stack = [el for el, _ in trees.values()]
     while stack:
         el = stack.pop()
-        if el.tag == "SubTree" and "ID" in el.attrs:
+        if el.tag in ("SubTree", "SubTreePlus") and "ID" in el.attrs:
             used.add(el.attrs["ID"])
         stack.extend(el.children)
     return [k for k in ids if k not in used]
@@ -235,6 +235,9 @@ class _Reader:
         self.trees = trees
         self.main = main              # the tree's own file: positions elsewhere name theirs
         self.rules = rules            # the XML policy: node_library or the paper's -> and ?
+        facts = rules.node_facts
+        # a 3.x release: <SubTreePlus> calls a tree, as <SubTree> (BT.CPP 4 has no such node)
+        self.v3 = facts is not None and facts.xml_format == 3
         self.mission = mission
 
     def check_kind(self, name: str, kind: str | None, el: Element, source: str | None) -> None:
@@ -272,7 +275,7 @@ class _Reader:
                 and explicit not in ("control", "decorator")):
             raise _fail(f"leaf <{tag}> has child elements (it is a node of mission "
                         f"{self.mission.name!r})", el, source)
-        if explicit == "subtree":
+        if explicit == "subtree" or (tag == "SubTreePlus" and self.v3):
             return self.subtree(el, source, active)
         if not self.rules.node_library:
             if attrs and not all(k == "name" or btcpp_ignores(k) for k, _ in attrs):
@@ -298,21 +301,22 @@ class _Reader:
 
     def subtree(self, el: Element, source: str | None, active: tuple[str, ...]) -> Tree:
         tid = el.attrs.get("ID")
+        tag = el.tag
         if tid is None:
-            raise _fail("<SubTree> has no ID attribute", el, source)
+            raise _fail(f"<{tag}> has no ID attribute", el, source)
         if tid not in self.trees:
-            raise _fail(f"<SubTree ID={tid!r}>: no <BehaviorTree> has that ID (trees: "
+            raise _fail(f"<{tag} ID={tid!r}>: no <BehaviorTree> has that ID (trees: "
                         f"{', '.join(self.trees)})", el, source)
         if tid in active:
-            raise _fail(f"<SubTree ID={tid!r}>: recursive (through "
+            raise _fail(f"<{tag} ID={tid!r}>: recursive (through "
                         f"{' -> '.join(active + (tid,))}); BT.CPP cannot instantiate it",
                         el, source)
         if el.children:
-            raise _fail(f"<SubTree ID={tid!r}> has child elements", el, source)
+            raise _fail(f"<{tag} ID={tid!r}> has child elements", el, source)
         inner = self.tree(tid, active)
         if not self.rules.node_library:
             return inner     # the paper's trees have no SubTree node: inlined as it is
-        return Node("SubTree", (inner,), tuple(el.attrs.items()), self.pos(el, source))
+        return Node(tag, (inner,), tuple(el.attrs.items()), self.pos(el, source))
 
     def pos(self, el: Element, source: str | None) -> Pos:
         """Where ``el`` is: its file too when that is not the tree's own."""
