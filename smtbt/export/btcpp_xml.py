@@ -1,4 +1,6 @@
-"""Export a tree as BehaviorTree.CPP v4 XML (the format Groot2 edits).
+"""Export a tree as BehaviorTree.CPP v4 XML (the format Groot2 edits), or v3 XML under a 3.8
+release (``--btcpp-version 3.8.7``: no ``BTCPP_format``, 3.8's names and ports as the tree
+has them, ``<SubTreePlus>`` kept; docs/semantics.md, "BT.CPP 3.8 (version-3 XML)").
 
 The structure comes from the tree; which leaf is an action and which a condition, and the
 action models written in the header comment, come from the compiled
@@ -33,6 +35,7 @@ from ..tree import FALLBACK, SEQUENCE, Leaf, Node, Tree, leaves, to_text
 __all__ = ["CONTROL", "to_xml", "export", "async_warnings", "leaf_kinds"]
 
 CONTROL = {SEQUENCE: "ReactiveSequence", FALLBACK: "ReactiveFallback"}
+SUBTREES = ("SubTree", "SubTreePlus")   # written as the element that calls a <BehaviorTree>
 MAIN = "MainTree"
 
 
@@ -117,7 +120,7 @@ NOT_A_VERDICT = ("This export is not a verdict: `smtbt check` says whether the t
 
 
 def _btcpp_header(system: System) -> list[str]:
-    return [f"smtbt models BehaviorTree.CPP {system.rules.btcpp_version}'s own semantics here "
+    return [f"smtbt models BehaviorTree.CPP {system.mission.rules.runs_release}'s own semantics here "
             f"(semantics {system.semantics}):",
             "  memory Sequence/Fallback, reactive nodes that halt, an action instance that",
             "  loses its progress when halted. The actions must follow the mission's models.",
@@ -132,9 +135,9 @@ def to_xml(system: System, formula: L.Formula | None = None) -> str:
         if isinstance(leaf, Leaf) and leaf.name not in kinds:   # location; still declared
             if m.is_action(leaf.name) or m.is_condition(leaf.name):
                 kinds[leaf.name] = ACTION if m.is_action(leaf.name) else CONDITION
-    rules = system.rules
+    rules = system.mission.rules
     header = [f"Exported by smtbt for mission {system.mission.name!r}"
-              + (f"; semantics BehaviorTree.CPP {rules.btcpp_version}." if rules.is_btcpp else
+              + (f"; semantics BehaviorTree.CPP {rules.runs_release}." if rules.is_btcpp else
                  f"; semantics {rules.name}."),
               f"Tree: {to_text(system.tree)}"]
     if formula is not None:
@@ -166,9 +169,12 @@ def to_xml(system: System, formula: L.Formula | None = None) -> str:
 
 
 def _document(system: System, header: list[str], kinds: dict[str, str]) -> str:
+    facts = system.mission.rules.node_facts
+    # BT.CPP 3 reads no BTCPP_format (3.8.7 src/xml_parsing.cpp never looks for it)
+    fmt = "" if facts is not None and facts.xml_format == 3 else ' BTCPP_format="4"'
     out = ['<?xml version="1.0" encoding="UTF-8"?>',
            "<!--", *(_comment("  " + h) for h in header), "-->",
-           f'<root BTCPP_format="4" main_tree_to_execute="{MAIN}">',
+           f'<root{fmt} main_tree_to_execute="{MAIN}">',
            f'  <BehaviorTree ID="{MAIN}">']
     subtrees: dict[str, Tree] = {}
     _tree(system.tree, 2, out, subtrees, kinds)
@@ -203,11 +209,11 @@ def _tree(tree: Tree, indent: int, out: list[str], subtrees: dict[str, Tree],
     while stack:
         t, ind, closing = stack.pop()
         pad = "  " * ind
-        if isinstance(t, Node) and t.kind == "SubTree" and t.attr("ID") is not None:
+        if isinstance(t, Node) and t.kind in SUBTREES and t.attr("ID") is not None:
             sid = t.attr("ID")
             if subtrees.setdefault(sid, t.children[0]) != t.children[0]:
                 raise SmtbtError(f"two different trees named {sid!r} under SubTree nodes")
-            out.append(f"{pad}<SubTree{_attrs(t.attrs)}/>")
+            out.append(f"{pad}<{t.kind}{_attrs(t.attrs)}/>")
             continue
         if isinstance(t, Node):
             tag, attrs, note = _element(t)
