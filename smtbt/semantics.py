@@ -37,7 +37,8 @@ BTCPP_RELEASES: tuple[str, ...] = (
 # against its build from source (tests/reference/test_btcpp_versions.py). Another 4.x release
 # is checked with the rules of ``btcpp_version`` (4.8.2), another 3.x release with those of
 # the nearest modelled 3.8 release (:func:`rules_for`), and a command says so.
-MODELLED_RELEASES: tuple[str, ...] = ("4.3.5", "4.3.6", "4.8.2", "4.10.0")
+MODELLED_RELEASES: tuple[str, ...] = ("3.8.5", "3.8.6", "3.8.7", "4.3.5", "4.3.6", "4.8.2",
+                                      "4.10.0")
 # the 3.x releases built from source (tests/btcpp_builds.py), whose facts check the others
 # of the branch
 V3_BUILT: tuple[str, ...] = ("3.8.5", "3.8.6", "3.8.7")
@@ -157,8 +158,6 @@ def rules_for(release: str, default: str) -> str:
     key = release_key(release)
     if key >= (4,):
         return default
-    if release in V3_BUILT:
-        return release
     branch = V3_BUILT
     at = BTCPP_RELEASES.index(release)
     return min(branch, key=lambda v: (abs(BTCPP_RELEASES.index(v) - at), -release_key(v)[2]))

@@ -43,10 +43,12 @@ MISSION_LEAVES = ["A", "B", "D", "E", "C1", "C2"]
 
 def drawn(pool: str, category: str, branch: bool = False) -> list[str]:
     """The library's nodes of ``category`` the ``pool`` generator draws (their ``generate``
-    facet), in library order; read at every call, so a node registered later is drawn."""
+    facet), in library order; read at every call, so a node registered later is drawn, and
+    one the release in use does not register (``refused``: SequenceWithMemory under 3.8) is
+    not."""
     return [n for n, t in LIBRARY.items() if t.category == category
             and isinstance(t.generate, Generate) and pool in t.generate.pools
-            and t.generate.branch == branch]
+            and t.generate.branch == branch and not t.refused]
 
 
 def _attrs(kind: str, rng: random.Random, n: int) -> tuple:

@@ -25,13 +25,14 @@ import re
 from typing import Any
 
 from btcpp_gen import MISSION, random_tree, tick_events
-from btcpp_versions import (BTCPPError, RandomChooser, ScriptedChooser, models_from_mission,
-                            run_tree)
+from btcpp_versions import (ENDLESS, BTCPPError, RandomChooser, ScriptedChooser,
+                            models_from_mission, run_tree)
 from replay_script import script_and_error
 from smtbt.compiler import compile_system
 from smtbt.errors import CompileError
 from smtbt.export.btcpp_xml import to_xml
 from smtbt.mission import Mission
+from smtbt.nodes import LIBRARY, use_release
 from smtbt.runs import match_run, random_states
 from smtbt.system import System
 from smtbt.tree import Node, Tree, to_text
@@ -51,8 +52,14 @@ def mission_at(version: str) -> Mission:
 REPLAY_LEAVES = ["A", "B", "D", "E", "C1", "C2", "AlwaysSuccess", "AlwaysFailure"]
 
 
-# the kinds whose rules differ between the modelled releases (smtbt.semantics.NodeFacts)
-VERSIONED_KINDS = ("ReactiveSequence", "ReactiveFallback", "SequenceWithMemory")
+# the kinds whose rules differ between the modelled releases (smtbt.semantics.NodeFacts):
+# SequenceWithMemory under 4.x, SequenceStar (its 3.8 name) under 3.8
+VERSIONED_KINDS = ("ReactiveSequence", "ReactiveFallback", "SequenceWithMemory", "SequenceStar")
+
+
+def versioned_kinds() -> list[str]:
+    """:data:`VERSIONED_KINDS` the library in use registers."""
+    return [k for k in VERSIONED_KINDS if k in LIBRARY and not LIBRARY[k].refused]
 
 
 def versioned_tree(rng: random.Random, depth: int, leaves: list[str] | None = None) -> Tree:
@@ -63,7 +70,7 @@ def versioned_tree(rng: random.Random, depth: int, leaves: list[str] | None = No
         return random_tree(rng, 0, leaves)
     kids = tuple(versioned_tree(rng, depth - 1, leaves) if rng.random() < 0.6
                  else random_tree(rng, depth - 1, leaves) for _ in range(rng.randint(2, 3)))
-    return Node(rng.choice(VERSIONED_KINDS), kids)
+    return Node(rng.choice(versioned_kinds()), kids)
 
 
 def case(version: str, seed: int, leaves: list[str] | None = None, versioned: bool = False,
@@ -71,6 +78,7 @@ def case(version: str, seed: int, leaves: list[str] | None = None, versioned: bo
     """(tree, system at ``version``) of test_lockstep's seed (its replayed trees with
     ``leaves``; ``versioned``: :func:`versioned_tree`'s of ``depth`` levels), None if it does
     not compile."""
+    use_release(mission_at(version).rules.node_facts)    # draw over that release's library
     rng = random.Random(seed)
     draw = versioned_tree if versioned else random_tree
     tree = draw(rng, rng.randint(1, 4) if not versioned else depth,
@@ -98,14 +106,16 @@ def btcpp_mismatch(version: str, seed: int, tree: Tree, system: System
     events: list[Any]
     ends: list[Any]
     events, ends = map(list, tick_events(ticks)) if ticks else ([], [])
+    endless = ENDLESS in (run.error or "")
     if last is not None:                   # the tick BT.CPP's exception ended
         thrower = _THROWER.search(run.error or "")
         names = [e for _, e in last]
-        events += names + [f"{thrower.group(1)}_error" if thrower else f"raised {run.error}"]
-        ends += [False] * len(names) + [None]
+        events += names + ([] if endless else [f"{thrower.group(1)}_error" if thrower
+                                               else f"raised {run.error}"])
+        ends += [False] * len(names) + ([] if endless else [None])
     m = match_run(system, events, ends)
     if m.mismatch is None:
-        return None, last is not None
+        return None, last is not None and not endless
     return (f"seed {seed}: {to_text(tree)}: BT.CPP {version}'s run leaves the system at event "
             f"{m.mismatch}: {events[:m.mismatch + 1]}"), last is not None
 

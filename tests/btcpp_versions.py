@@ -18,6 +18,7 @@ Like :mod:`btcpp_harness`, this knows nothing of smtbt: no smtbt import.
 from __future__ import annotations
 
 import subprocess
+import threading
 from pathlib import Path
 from types import SimpleNamespace
 from typing import Any, Callable
@@ -31,6 +32,15 @@ BUNDLED = "4.8.2"                 # the release behaviortreepy 0.1.4 bundles
 VERSIONS = TAGS                   # the releases a lockstep test can run in
 
 _LETTER = {"SUCCESS": "S", "FAILURE": "F", "RUNNING": "R"}
+# leaf callbacks in one root tick past which the tick is taken not to end: BT.CPP 3.8's
+# Retry / Repeat loop inside the tick (``<Repeat num_cycles="-1"><C1/></Repeat>`` ticks C1
+# forever). The driver is then killed and the tick raises ENDLESS; no random tree of the
+# lockstep tests makes a tick this long otherwise
+TICK_CALLBACKS = 200
+ENDLESS = "the tick did not return"
+# seconds one root tick may take: a tick that loops without a leaf callback (3.8's
+# ``<Repeat num_cycles="-1"><AlwaysSuccess/></Repeat>``) is killed then, with ENDLESS
+TICK_SECONDS = 5.0
 
 
 def run_tree(xml: str, actions: Models, conditions: list[str], init: dict[str, bool],
@@ -125,6 +135,27 @@ class PipeFactory:
     def tick(self) -> SimpleNamespace:
         """One root tick, answering the leaf callbacks; the root's status (``.name``)."""
         self._send(b"T\n")
+        calls = 0
+        proc, fired = self._proc, []
+
+        def fire() -> None:
+            fired.append(True)
+            if proc is not None:
+                proc.kill()
+        watchdog = threading.Timer(TICK_SECONDS, fire)
+        watchdog.start()
+        try:
+            return self._answer(calls)
+        except RuntimeError:
+            if fired:
+                self._kill()
+                raise RuntimeError(f"{ENDLESS} in {TICK_SECONDS:g} s") from None
+            raise
+        finally:
+            watchdog.cancel()
+
+    def _answer(self, calls: int) -> SimpleNamespace:
+        """The leaf callbacks of one tick, until it ends."""
         while True:
             line = self._line()
             kind, _, rest = line.partition(" ")
@@ -133,8 +164,22 @@ class PipeFactory:
             if kind == "X":
                 raise RuntimeError(rest)
             uid, nid, name = rest.split(" ", 2)
+            calls += 1
+            if calls > TICK_CALLBACKS:
+                self._kill()
+                raise RuntimeError(f"{ENDLESS} after {TICK_CALLBACKS} leaf callbacks")
             status = self._callbacks[(kind, nid)](_Node(name, int(uid)))
             self._send(b".\n" if kind == "h" else f"{_LETTER[status.name]}\n".encode())
+
+    def _kill(self) -> None:
+        """End a driver that is inside a tick at once (it waits for a callback's answer)."""
+        proc, self._proc = self._proc, None
+        if proc is not None:
+            proc.kill()
+            proc.wait()
+            for pipe in (proc.stdin, proc.stdout):
+                if pipe is not None:
+                    pipe.close()
 
     def close(self) -> None:
         """End the driver without destroying the tree (its halts are not part of a run)."""

@@ -67,7 +67,8 @@ def add_mission_arg(p: argparse.ArgumentParser, infer: bool = False) -> None:
     p.add_argument("--btcpp-version", metavar="X.Y.Z", default=None,
                    help="the BehaviorTree.CPP release the robot runs (3.8.0 to 4.10.0; "
                         "default: the mission's btcpp_version, else 4.8.2); the node rules "
-                        f"are the release's for {', '.join(MODELLED_RELEASES)}, else 4.8.2's "
+                        f"are the release's for {', '.join(MODELLED_RELEASES)}, else the "
+                        "nearest 3.8 one's for 3.x, 4.8.2's for 4.x; 3.x reads version-3 XML "
                         "(docs/semantics.md, 'BT.CPP versions')")
 
 

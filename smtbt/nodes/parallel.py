@@ -224,10 +224,10 @@ def _parallel3_attrs(rng: random.Random, n: int) -> tuple:
 PARALLEL_V3 = NodeType(
     "Parallel", "control", "src/controls/parallel_node.cpp (3.8)",
     ports=(Port("success_threshold", "int", None), Port("failure_threshold", "int", 1)),
-    other_ports=(("success_count", "BT.CPP 4's port; in 3.8 it is "
-                                   "success_threshold"),
-                 ("failure_count", "BT.CPP 4's port; in 3.8 it is "
-                                   "failure_threshold"),
+    other_ports=(("success_count", "BT.CPP 4's port; in 3.8 it is success_threshold (check "
+                                   "with --btcpp-version 4.0.1 or later)"),
+                 ("failure_count", "BT.CPP 4's port; in 3.8 it is failure_threshold (check "
+                                   "with --btcpp-version 4.0.1 or later)"),
                  ("threshold", "BT.CPP 2's port; in 3.8 it is success_threshold")),
     at_release=PARALLEL.at_release,
     min_children=1, max_children=None, variables=_parallel3_vars, enter=_parallel3_enter,

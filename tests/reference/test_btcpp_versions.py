@@ -275,3 +275,50 @@ def test_release_runs_are_runs_of_the_system_at_that_release(version: str):
     assert min(checked) >= (RELEASE_TREES + VERSIONED_TREES) * 0.9, checked
     throws = mission_at(version).rules.node_facts.error_events
     assert (min(errors) > 0) == bool(throws), (errors, throws)
+
+
+# -- BT.CPP 3.8 (ROS 2 Humble): random trees over 3.8's library, in its version-3 XML -----
+
+V3_TREES = 500               # test_lockstep's seeds drawn over 3.8's library, per direction
+V3_VERSIONED = 100           # and versioned_tree's (ReactiveSequence/Fallback, SequenceStar)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("version", ["3.8.5", "3.8.6", "3.8.7"])
+def test_3_8_runs_are_runs_of_the_system_at_that_release(version: str):
+    """Seeded random trees over BT.CPP 3.8's node library (the generator draws what the
+    release registers: SequenceStar, BlackboardCheckInt/String, 3.8's Parallel with
+    success_threshold / failure_threshold, Retry and Repeat that loop inside one tick; no
+    SequenceWithMemory, RunOnce, ParallelAll, ScriptCondition), exported as version-3 XML
+    (no BTCPP_format) and run in the 3.8 build: every run is a run of the system compiled at
+    that release, and random runs of the system replay in it event for event, 0 differences.
+    A tick that never returns (``<Repeat num_cycles="-1"><C2/></Repeat>`` loops inside the
+    tick) is compared up to where the driver stops it. Across releases the same trees differ
+    (3.8.5's reactive nodes halt the children after the RUNNING one, 3.8.6's those before):
+    tests/btcpp_release_lockstep.py's functions with the system of one release and the build
+    of the other find differences (docs/semantics.md gives the counts)."""
+    from btcpp_release_lockstep import (REPLAY_LEAVES, btcpp_mismatch, case, replay_mismatch)
+    from smtbt.nodes import use_release
+    from smtbt.tree import to_text
+    bad, checked, kinds = [], [0, 0], set()
+    try:
+        for versioned, count in ((False, V3_TREES), (True, V3_VERSIONED)):
+            for seed in range(count):
+                for k, (differs, leaves) in enumerate(((btcpp_mismatch, None),
+                                                       (replay_mismatch, REPLAY_LEAVES))):
+                    got = case(version, seed, leaves, versioned)
+                    if got is None:
+                        continue
+                    checked[k] += 1
+                    text = to_text(got[0])
+                    kinds |= {w for w in ("SequenceStar", "BlackboardCheck", "success_threshold",
+                                          "RetryUntilSuccessful", "Repeat") if w in text}
+                    problem, _ = differs(version, seed, *got)
+                    if problem is not None:
+                        bad.append(problem)
+    finally:
+        use_release(None)
+    assert bad == [], bad[:3]
+    assert min(checked) >= (V3_TREES + V3_VERSIONED) * 0.85, checked
+    assert kinds == {"SequenceStar", "BlackboardCheck", "success_threshold",
+                     "RetryUntilSuccessful", "Repeat"}, kinds

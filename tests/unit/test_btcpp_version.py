@@ -115,8 +115,8 @@ def test_releases_compare_as_numbers():
 def test_the_facts_of_the_modelled_releases():
     """The rows of docs/semantics.md's table, per release."""
     from smtbt.semantics import MODELLED_RELEASES, node_facts
-    assert MODELLED_RELEASES == ("4.3.5", "4.3.6", "4.8.2", "4.10.0")
-    f = {v: node_facts(v) for v in MODELLED_RELEASES}
+    assert MODELLED_RELEASES == ("3.8.5", "3.8.6", "3.8.7", "4.3.5", "4.3.6", "4.8.2", "4.10.0")
+    f = {v: node_facts(v) for v in MODELLED_RELEASES[3:]}
     assert [(x.reactive_sequence_halts, x.reactive_fallback_halts) for x in f.values()] == [
         ("before", "after"), ("before", "before"), ("other", "other"), ("other", "other")]
     assert [x.reactive_fallback_resets_on_failure for x in f.values()] == [False, True, True,
