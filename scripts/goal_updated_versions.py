@@ -9,7 +9,8 @@ time (compile included) and, for a violation, the tick of the first ``GoalUpdate
 
     PYTHONPATH=$PWD python scripts/goal_updated_versions.py [--runs N] [RELEASE ...]
 
-(default releases: 4.3.5 4.3.6 4.8.2 4.10.0).
+(default releases: 4.3.5 4.3.6 4.8.2 4.10.0). A tree a release cannot read (a 4.x tree under
+3.8, at its first 4.x-only name) is a row "refused" with the reason.
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from smtbt.compiler import compile_system  # noqa: E402
+from smtbt.errors import SmtbtError  # noqa: E402
 from smtbt.mission_loader import load_mission  # noqa: E402
 from smtbt.spec import parse_spec  # noqa: E402
 from smtbt.syntax.btcpp_xml import parse_xml  # noqa: E402
@@ -56,6 +58,12 @@ def main(argv: list[str]) -> int:
             mission = load_mission("nav2").with_btcpp_version(release)
             formula = parse_spec(SPEC, mission)
             times, result = [], None
+            try:
+                system = compile_system(mission, parse_xml(path.read_text(), str(path),
+                                                           mission), str(path))
+            except SmtbtError as err:     # a 4.x tree under 3.8: its first 4.x-only name
+                print(f"{path.stem:<70} {release:<8} {'refused':<9} {'':>6}  {err}", flush=True)
+                continue
             for _ in range(args.runs):
                 start = time.perf_counter()
                 system = compile_system(mission, parse_xml(path.read_text(), str(path),
