@@ -172,7 +172,7 @@ SEQUENCE_WITH_MEMORY = _memory_type(
 _STAR_FACETS = dict(
     pytrees=Without("SequenceStar as BT.CPP 3.8 has it (a halt resets its index, no RUNNING "
                     "after a synchronous success) is no class of the shipped py_trees "
-                    "runtime"), repair=None, generate=Generate(), synthesis=False,
+                    "runtime"), repair=(), generate=Generate(), synthesis=False,
     until="3.8.8")
 
 

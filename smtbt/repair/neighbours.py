@@ -29,12 +29,20 @@ BTCPP_CONTROLS = ("Sequence", "Fallback", "ReactiveSequence", "ReactiveFallback"
                   "SequenceWithMemory")
 
 
+def btcpp_controls() -> tuple[str, ...]:
+    """The controls a repair offers by default: the library entries whose ``repair`` facet is
+    set and that the release in use registers, in library order (:data:`BTCPP_CONTROLS` under
+    4.x; under 3.8 SequenceStar in place of SequenceWithMemory)."""
+    return tuple(n for n, t in LIBRARY.items()
+                 if t.category == "control" and t.repair is not None and not t.refused)
+
+
 def btcpp_decorators() -> tuple[tuple[str, tuple], ...]:
     """The decorators a repair offers by default, with their attributes: the library entries
     whose ``repair`` facet is set, in library order (Inverter, ForceSuccess, ForceFailure,
     RetryUntilSuccessful num_attempts=3)."""
     return tuple((n, t.repair) for n, t in LIBRARY.items()
-                 if t.category == "decorator" and t.repair is not None)
+                 if t.category == "decorator" and t.repair is not None and not t.refused)
 
 
 SUBTREE = "SubTree"
@@ -87,7 +95,7 @@ def vocabulary(mission: Mission, tree: Tree) -> Vocabulary:
     used = list(_inner(tree))
     paper_kinds = any(n.kind in (SEQUENCE, FALLBACK) for n in used)
     controls: list[Node] = []
-    for kind in BTCPP_CONTROLS:
+    for kind in btcpp_controls():
         if paper_kinds and kind in ("ReactiveSequence", "ReactiveFallback"):
             kind = SEQUENCE if kind == "ReactiveSequence" else FALLBACK
         controls.append(_template(kind))

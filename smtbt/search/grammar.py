@@ -75,7 +75,8 @@ def grammar_kinds(semantics: str) -> frozenset[str]:
         return paper
     return paper | frozenset(n for n, t in LIBRARY.items()
                              if t.category != "leaf" and n not in NOT_IN_GRAMMARS
-                             and t.synthesis)       # not a mission's [nodes.*]
+                             and t.synthesis        # not a mission's [nodes.*]
+                             and not t.refused)     # nor one the release does not register
 
 
 def default_grammar(semantics: str) -> str:

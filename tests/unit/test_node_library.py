@@ -11,15 +11,23 @@ import pytest
 from smtbt import resources
 from smtbt.nodes import LIBRARY, Generate, PyTrees, Without
 from smtbt.nodes.base import FAILURE, RUNNING, SUCCESS
+from smtbt.nodes.controls import SEQUENCE_STAR, SEQUENCE_STAR_KEEPS, WHILE_DO_ELSE_THREE
 from smtbt.nodes.custom import is_custom
+from smtbt.nodes.decorators import REPEAT_V3, RETRY_V3, SUBTREE_V3
+from smtbt.nodes.parallel import PARALLEL_V3
+from smtbt.nodes.v3 import V3_ONLY
 from smtbt.nodes.nav2_readers import (GOAL_UPDATED_CONTROLLER_READING,
                                       PATH_LONGER_ON_APPROACH_READING)
 from smtbt.nodes.outcomes import may_return
 from smtbt.repair.neighbours import BTCPP_CONTROLS, btcpp_decorators
 from smtbt.search.grammar import NOT_IN_GRAMMARS, grammar_kinds
 
+# the entries as 4.8.2 has them, nav2's readings, and BT.CPP 3.8's (in the library only
+# under a 3.x release: smtbt.nodes.use_release)
 ENTRIES = list(LIBRARY.values()) + [GOAL_UPDATED_CONTROLLER_READING,
-                                    PATH_LONGER_ON_APPROACH_READING]
+                                    PATH_LONGER_ON_APPROACH_READING] + [
+    SEQUENCE_STAR, SEQUENCE_STAR_KEEPS, PARALLEL_V3, RETRY_V3, REPEAT_V3, SUBTREE_V3,
+    WHILE_DO_ELSE_THREE, *V3_ONLY]
 STATUSES = {SUCCESS, FAILURE, RUNNING}
 
 
