@@ -379,6 +379,11 @@ class Builder:
             inst.type = LIBRARY[t.name]
             if inst.type.refused:
                 raise self.fail(inst.type.refused, t)
+            if self.v3 and m.blackboard is not None and t.name == "SetBlackboard":
+                raise self.fail("SetBlackboard with a [blackboard] is not modelled under BT.CPP "
+                                "3.8 (3.8.6 writes through its output_key port, 3.8.7 into "
+                                "the entry that port's value names); check without "
+                                "[blackboard]", t)
             modelled = m.blackboard is not None and t.name in KINDS
             before = len(self.unmodelled)
             inst.params = self._params(inst.type, t)

@@ -120,8 +120,8 @@ NOT_A_VERDICT = ("This export is not a verdict: `smtbt check` says whether the t
 
 
 def _btcpp_header(system: System) -> list[str]:
-    return [f"smtbt models BehaviorTree.CPP {system.mission.rules.runs_release}'s own semantics here "
-            f"(semantics {system.semantics}):",
+    return [f"smtbt models BehaviorTree.CPP {system.mission.rules.runs_release}'s own "
+            f"semantics here (semantics {system.semantics}):",
             "  memory Sequence/Fallback, reactive nodes that halt, an action instance that",
             "  loses its progress when halted. The actions must follow the mission's models.",
             NOT_A_VERDICT]

@@ -191,3 +191,17 @@ def test_goal_updated_by_3_8_release_via_the_cli(capsys):
         assert got == code and f"verdict: {verdict}" in out and err == "", (version, out, err)
         if verdict == "VIOLATED":
             assert "GoalUpdated_s Spin_h" in out
+
+
+def test_set_blackboard_with_a_blackboard_is_not_read_under_3_8():
+    """3.8's SetBlackboard is not 4.x's (set_blackboard_node.h: 3.8.6 ``setOutput`` through
+    the output_key port, 3.8.7 ``blackboard->set`` of the key the port's value names), nor the
+    one step smtbt models with a [blackboard]: refused there."""
+    from smtbt.mission_loader import parse_mission
+    from btcpp_gen import MISSION_TEXT
+    board = '\n[blackboard]\nx = { type = "int", min = 0, max = 2, init = 0 }\n'
+    m = parse_mission(MISSION_TEXT + board, "m.toml")
+    tree = parse_tree('(Sequence (SetBlackboard value=1 output_key=x) A)')
+    compile_system(m, tree)
+    with pytest.raises(CompileError, match="not modelled under BT.CPP 3.8"):
+        compile_system(m.with_btcpp_version("3.8.7"), tree)
