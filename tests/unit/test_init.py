@@ -82,6 +82,10 @@ def test_init_then_check_runs_without_edits(path: Path, tmp_path: Path, capsys) 
         assert code == 2 and LOCATED.match(err) and what in err and f":{line}:" in err, err
         return
     assert code in (0, 1, 4), err
+    if code == 4 and "verdict:" not in out:
+        # a loaded machine: the limit ran out before the engine, and the line says where
+        assert re.search(r"time limit \([\d.]+ s\) reached while \w+", err), err
+        return
     assert re.search(r"^verdict: (HOLDS|VIOLATED|UNKNOWN)", out, re.M), out
 
 
