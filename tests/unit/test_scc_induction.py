@@ -37,7 +37,9 @@ def test_a_proof_deeper_than_any_multiple_of_the_bound():
     system = compile_system(m, parse_tree(DEEP_TREE))
     longest = _longest_run_without(system, "Place_s")
     assert longest >= 150                   # past 3 x the default bound, the old depth cap
-    r = check(system, m.spec, "symbolic", Options())
+    # a limit of its own: without one the deep attempt has 5 s of wall time, which a loaded
+    # machine ran out of; with one, half of what is left (engine.deep_attempt)
+    r = check(system, m.spec, "symbolic", Options(time_limit=120))
     assert (r.verdict, r.method) == (Verdict.HOLDS, "scc-induction"), r.reason
     # Reachable states satisfy every invariant, so no proof can be shallower than their paths.
     assert r.stats["proof_depth"] > longest
