@@ -31,8 +31,7 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests"))
 
 import smtbt.semantics as semantics  # noqa: E402
-from btcpp_release_lockstep import (REPLAY_LEAVES, btcpp_mismatch, case,  # noqa: E402
-                                    replay_mismatch)
+from btcpp_release_lockstep import both_directions  # noqa: E402
 from smtbt.nodes import use_release  # noqa: E402
 
 
@@ -47,19 +46,12 @@ def lockstep(build: str, rules: str, count: int, versioned: int, show: int
              ) -> tuple[list[int], list[int], list[str]]:
     """(trees per direction, differences per direction, the first ``show`` differences)."""
     checked, bad, shown = [0, 0], [0, 0], []
-    for nested, n in ((False, count), (True, versioned)):
-        for seed in range(n):
-            for k, (differs, leaves) in enumerate(((btcpp_mismatch, None),
-                                                   (replay_mismatch, REPLAY_LEAVES))):
-                got = case(rules, seed, leaves, nested)
-                if got is None:
-                    continue
-                checked[k] += 1
-                problem, _ = differs(build, seed, *got)
-                if problem is not None:
-                    bad[k] += 1
-                    if len(shown) < show:
-                        shown.append(problem[:400])
+    for k, _, problem, _ in both_directions(build, ((False, count), (True, versioned)), rules):
+        checked[k] += 1
+        if problem is not None:
+            bad[k] += 1
+            if len(shown) < show:
+                shown.append(problem[:400])
     use_release(None)
     return checked, bad, shown
 

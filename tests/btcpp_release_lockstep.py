@@ -141,3 +141,17 @@ def replay_mismatch(version: str, seed: int, tree: Tree, system: System
     return (f"seed {seed}: {to_text(tree)}: BT.CPP {version} replays {made} "
             f"(error {run.error}) for the system's {want} (error: {stops}); "
             f"{chooser.mismatch}"), stops
+
+
+def both_directions(build: str, plan: tuple[tuple[bool, int], ...], rules: str | None = None):
+    """The lockstep of ``build`` in both directions on each seed of ``plan`` ((versioned,
+    seeds), ...), the system compiled at ``rules`` (default: the build's own release): per
+    tree and direction (0: BT.CPP's runs are the system's, 1: the system's replay in BT.CPP),
+    ``(direction, (tree, system), problem or None, whether the run stopped on an error)``."""
+    for versioned, count in plan:
+        for seed in range(count):
+            for k, (differs, leaves) in enumerate(((btcpp_mismatch, None),
+                                                   (replay_mismatch, REPLAY_LEAVES))):
+                got = case(rules or build, seed, leaves, versioned)
+                if got is not None:
+                    yield (k, got, *differs(build, seed, *got))

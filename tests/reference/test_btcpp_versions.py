@@ -252,23 +252,16 @@ def test_release_runs_are_runs_of_the_system_at_that_release(version: str):
     ReactiveSequence_error, and some do. (4.8.2 is test_lockstep's, over 1000 trees; that the
     4.8.2 system is wrong for 4.3.5, test_4_3_5_leaves_the_system_only_under_reactive_nodes.
     4.10.0's rules are 4.8.2's: nothing in the history between them touches these nodes.)"""
-    from btcpp_release_lockstep import (REPLAY_LEAVES, btcpp_mismatch, case, mission_at,
-                                        replay_mismatch)
+    from btcpp_release_lockstep import both_directions, mission_at
     from smtbt.nodes import use_release
     bad, checked, errors = [], [0, 0], [0, 0]
     try:
-        for versioned, count in ((False, RELEASE_TREES), (True, VERSIONED_TREES)):
-            for seed in range(count):
-                for k, (differs, leaves) in enumerate(((btcpp_mismatch, None),
-                                                       (replay_mismatch, REPLAY_LEAVES))):
-                    got = case(version, seed, leaves, versioned)
-                    if got is None:
-                        continue
-                    checked[k] += 1
-                    problem, stopped = differs(version, seed, *got)
-                    errors[k] += stopped
-                    if problem is not None:
-                        bad.append(problem)
+        for k, _, problem, stopped in both_directions(
+                version, ((False, RELEASE_TREES), (True, VERSIONED_TREES))):
+            checked[k] += 1
+            errors[k] += stopped
+            if problem is not None:
+                bad.append(problem)
     finally:
         use_release(None)            # the library as 4.8.2 has it, for the tests after
     assert bad == [], bad[:3]
@@ -297,25 +290,19 @@ def test_3_8_runs_are_runs_of_the_system_at_that_release(version: str):
     (3.8.5's reactive nodes halt the children after the RUNNING one, 3.8.6's those before):
     tests/btcpp_release_lockstep.py's functions with the system of one release and the build
     of the other find differences (docs/semantics.md gives the counts)."""
-    from btcpp_release_lockstep import (REPLAY_LEAVES, btcpp_mismatch, case, replay_mismatch)
+    from btcpp_release_lockstep import both_directions
     from smtbt.nodes import use_release
     from smtbt.tree import to_text
     bad, checked, kinds = [], [0, 0], set()
     try:
-        for versioned, count in ((False, V3_TREES), (True, V3_VERSIONED)):
-            for seed in range(count):
-                for k, (differs, leaves) in enumerate(((btcpp_mismatch, None),
-                                                       (replay_mismatch, REPLAY_LEAVES))):
-                    got = case(version, seed, leaves, versioned)
-                    if got is None:
-                        continue
-                    checked[k] += 1
-                    text = to_text(got[0])
-                    kinds |= {w for w in ("SequenceStar", "BlackboardCheck", "success_threshold",
-                                          "RetryUntilSuccessful", "Repeat") if w in text}
-                    problem, _ = differs(version, seed, *got)
-                    if problem is not None:
-                        bad.append(problem)
+        for k, (tree, _), problem, _ in both_directions(
+                version, ((False, V3_TREES), (True, V3_VERSIONED))):
+            checked[k] += 1
+            text = to_text(tree)
+            kinds |= {w for w in ("SequenceStar", "BlackboardCheck", "success_threshold",
+                                  "RetryUntilSuccessful", "Repeat") if w in text}
+            if problem is not None:
+                bad.append(problem)
     finally:
         use_release(None)
     assert bad == [], bad[:3]
