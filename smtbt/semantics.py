@@ -92,6 +92,17 @@ class NodeFacts:
     # the release whose factory's names apply: the one the robot runs, even where its rules
     # are not modelled (``release`` is then 4.8.2, or a 3.8 release)
     names_of: str = ""
+    # -- the nav2 nodes (docs/nav2.md, "nav2 by distribution"): a 3.x release runs ROS 2
+    # Humble's nav2 (navigation2 branch ``humble``, built on behaviortree_cpp_v3), a 4.x one
+    # nav2's newest sources (``main``). The name is for messages; the rules read the flags
+    nav2: str = "main"
+    # RoundRobin has the port wrap_around, default false: a completion of its last child ends
+    # it (FAILURE, a SUCCESS too) and halt() restarts it at the first (10ad099d9, #5308, on
+    # main only); Humble's has no such port and always goes on from the last child to the first
+    round_robin_wrap_port: bool = True
+    # nav2 registers NonblockingSequence (fc8a642a8, #5325), PersistentSequence and
+    # PauseResumeController (8e3aee684, #5247): main only; Humble has none of them
+    nav2_newer_controls: bool = True
 
     def registers(self, since: str | None, until: str | None = None) -> bool:
         """Does the factory of :attr:`names_of` register a node registered from ``since`` on
@@ -131,7 +142,9 @@ def node_facts(release: str) -> NodeFacts:
             reactive_fallback_resets_on_failure=True, reactive_sequence_throws=False,
             reactive_fallback_throws=False, reactive_running_child_sticky=False,
             sequence_with_memory_halt_keeps_index=not since("3.8.2"), xml_format=3,
-            retry_yields=False, while_do_else_two_children=False)
+            retry_yields=False, while_do_else_two_children=False,
+            # ROS 2 Humble's nav2 (the one nav2 distribution built on BT.CPP 3)
+            nav2="humble", round_robin_wrap_port=False, nav2_newer_controls=False)
 
     def halts(before_from: str) -> str:
         return "other" if since("4.3.8") else "before" if since(before_from) else "after"

@@ -5,6 +5,9 @@ See :mod:`.nav2` for the conventions (BT.CPP 4's ``haltChild`` halts only a RUNN
 
 from __future__ import annotations
 
+from dataclasses import replace
+from functools import lru_cache
+
 from .base import RUNNING, Action, Ctx, NodeType, Return, Var, Without
 
 SRC = "nav2_behavior_tree/plugins/"
@@ -37,3 +40,15 @@ def returns(c: Ctx, status: str) -> Action:
     c.set("ran", running)
     c.set("alive", running)
     return Return(status)
+
+
+# -- nodes nav2 added after Humble ---------------------------------------------------------
+
+@lru_cache(maxsize=None)
+def not_in_humble(entry: NodeType, commit: str) -> NodeType:
+    """``entry`` under ROS 2 Humble's nav2 (a BT.CPP 3.x release), which has no such node
+    (navigation2 ``commit`` added it on main): every use is refused, saying so."""
+    message = (f"{entry.name} is a nav2 node from navigation2 {commit} on (main, not in "
+               f"ROS 2 Humble's nav2, which a BT.CPP 3.x release runs; check with a 4.x "
+               f"--btcpp-version)")
+    return replace(entry, check=lambda n, p, kids: message, refused=message, at_release=None)

@@ -7,9 +7,11 @@ PauseResumeController; the conventions are :mod:`.nav2`'s. Source files
 
 from __future__ import annotations
 
+from typing import Callable
+
 from .base import (FAILURE, RUNNING, SKIPPED, SUCCESS, Action, Ctx, Generate, Port, Return, Tick,
                    Var, all_may_skip)
-from .nav2_common import HALT_FLAGS, halted_while_running, nav2_type, returns
+from .nav2_common import HALT_FLAGS, halted_while_running, nav2_type, not_in_humble, returns
 
 NAV2 = ("nav2",)                     # drawn by the nav2 lockstep generator
 
@@ -199,46 +201,72 @@ def _rr_enter(c: Ctx) -> Action:
     return Tick(c.get("idx"))
 
 
-def _rr_resume(c: Ctx, i: int, status: str) -> Action:
-    n = c.children
-    nxt = i + 1
-    if status != RUNNING:
-        if nxt == n:
-            if c.param("wrap_around"):
-                nxt = 0
-            else:
-                if status == SKIPPED:
-                    c.add("skipped", 1)
-                elif status == FAILURE:
-                    c.add("failed", 1)
-                return _rr_end(c)                 # break (a SUCCESS here ends in FAILURE too)
-        c.set("idx", nxt)
-    if status == SUCCESS:
-        c.set("failed", 0)
-        c.reset_children()                        # haltChildren(); the index is kept
-        if c.child_can_skip_any:
-            c.set("skipped", 0)
-        return returns(c, SUCCESS)
-    if status == RUNNING:
-        if c.child_can_skip_any:
-            c.set("skipped", 0)
-        return returns(c, RUNNING)
-    c.add("failed" if status == FAILURE else "skipped", 1)
-    if _rr_more(c):
-        return Tick(nxt)
-    return _rr_end(c)
+def _rr_resume_rule(wraps: Callable[[Ctx], bool]) -> Callable[[Ctx, int, str], Action]:
+    """RoundRobin's rule after child ``i`` returned ``status``; ``wraps``: does it go on from
+    the last child to the first (main: its wrap_around port; Humble: always)."""
+    def resume(c: Ctx, i: int, status: str) -> Action:
+        n = c.children
+        nxt = i + 1
+        if status != RUNNING:
+            if nxt == n:
+                if wraps(c):
+                    nxt = 0
+                else:
+                    if status == SKIPPED:
+                        c.add("skipped", 1)
+                    elif status == FAILURE:
+                        c.add("failed", 1)
+                    return _rr_end(c)             # break (a SUCCESS here ends in FAILURE too)
+            c.set("idx", nxt)
+        if status == SUCCESS:
+            c.set("failed", 0)
+            c.reset_children()                    # haltChildren(); the index is kept
+            if c.child_can_skip_any:
+                c.set("skipped", 0)
+            return returns(c, SUCCESS)
+        if status == RUNNING:
+            if c.child_can_skip_any:
+                c.set("skipped", 0)
+            return returns(c, RUNNING)
+        c.add("failed" if status == FAILURE else "skipped", 1)
+        if _rr_more(c):
+            return Tick(nxt)
+        return _rr_end(c)
 
+    return resume
+
+
+_RR_FACETS = dict(
+    min_children=1, max_children=None, variables=_rr_vars, enter=_rr_enter,
+    can_skip=all_may_skip,
+    # a child that failed keeps FAILURE until the node halts its children: with wrap_around
+    # it may be ticked again first, and then returns FAILURE without running
+    keeps_child_status=lambda n, i: True)
+
+# Humble's (navigation2 humble, plugins/control/round_robin_node.cpp): no ports; a child's
+# completion moves the index on, from the last child to the first; FAILURE once every child
+# failed in turn. Its rule is main's with wrap_around true (3.8 has no SKIPPED). A
+# wrap_around attribute is refused, as BT.CPP 3.8's XML parser refuses a port the node does
+# not declare (xml_parsing.cpp: "the manifest of this node does not contain a port")
+ROUND_ROBIN_HUMBLE = nav2_type(
+    "RoundRobin", "control", "control/round_robin_node.cpp",
+    resume=_rr_resume_rule(lambda c: True),
+    other_ports=(("wrap_around", "a port of nav2's RoundRobin from navigation2 10ad099d9 "
+                                 "(#5308) on, not in Humble's, which always wraps around "
+                                 "(check with a 4.x --btcpp-version)"),),
+    description="ticks its children in turn, starting after the one that last succeeded and "
+                "cycling past the last; fails when they all failed in turn (Humble's nav2)",
+    generate=Generate(NAV2), **_RR_FACETS)
 
 ROUND_ROBIN = nav2_type(
     "RoundRobin", "control", "control/round_robin_node.cpp",
-    ports=(Port("wrap_around", "bool", False),), min_children=1, max_children=None,
-    variables=_rr_vars, enter=_rr_enter, resume=_rr_resume, can_skip=all_may_skip,
-    # a child that failed keeps FAILURE until the node halts its children: with wrap_around
-    # it may be ticked again first, and then returns FAILURE without running
-    keeps_child_status=lambda n, i: True,
+    ports=(Port("wrap_around", "bool", False),), resume=_rr_resume_rule(
+        lambda c: bool(c.param("wrap_around"))),
     description="ticks its children in turn, starting after the one that last succeeded; "
                 "fails when they all failed (wrap_around: cycling past the last)",
-    generate=Generate(NAV2, lambda rng, n: (("wrap_around", rng.choice(["true", "false"])),)))
+    at_release=lambda facts: ROUND_ROBIN if facts.round_robin_wrap_port else ROUND_ROBIN_HUMBLE,
+    generate=Generate(NAV2, lambda rng, n: (("wrap_around", rng.choice(["true", "false"])),)),
+    **_RR_FACETS)
 
 
 # -- NonblockingSequence (control/nonblocking_sequence.cpp) -----------------------------------
@@ -276,6 +304,8 @@ NONBLOCKING_SEQUENCE = nav2_type(
                               if any(kids) else None),
     description="ticks every child at every tick, even past a running one; FAILURE at the "
                 "first failure (halting all), SUCCESS when all succeeded, else RUNNING",
+    at_release=lambda facts: NONBLOCKING_SEQUENCE if facts.nav2_newer_controls
+    else not_in_humble(NONBLOCKING_SEQUENCE, "fc8a642a8 (#5325)"),
     generate=Generate(NAV2))
 
 
@@ -306,6 +336,8 @@ PERSISTENT_SEQUENCE = nav2_type(
     description="a Sequence whose place is a blackboard entry: it resumes at the child that "
                 "ran, also after a halt; a failure starts it over",
     # its own blackboard entry, 0 at the start
+    at_release=lambda facts: PERSISTENT_SEQUENCE if facts.nav2_newer_controls
+    else not_in_humble(PERSISTENT_SEQUENCE, "8e3aee684 (#5247)"),
     generate=Generate(NAV2, lambda rng, n: (("current_child_idx",
                                              "{ps%d}" % rng.randrange(10**6)),)))
 
@@ -372,4 +404,6 @@ PAUSE_RESUME_CONTROLLER = nav2_type(
     description="ticks its RESUMED child (SUCCESS ends it); a pause request (here: at any "
                 "tick) switches to ON_PAUSE then PAUSED, a resume to ON_RESUME then "
                 "RESUMED, resetting the children; optional children 2-4 for those states",
+    at_release=lambda facts: PAUSE_RESUME_CONTROLLER if facts.nav2_newer_controls
+    else not_in_humble(PAUSE_RESUME_CONTROLLER, "8e3aee684 (#5247)"),
     generate=Generate(NAV2))
