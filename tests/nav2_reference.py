@@ -749,6 +749,99 @@ class RoundRobin(ControlNode):
         self.failed = 0
 
 
+class HumbleRecoveryNode(RecoveryNode):
+    """ROS 2 Humble's nav2 (navigation2 branch ``humble``, on behaviortree_cpp_v3):
+    ``plugins/control/recovery_node.cpp``. ``number_of_retries`` is read once, in the
+    constructor (default 1); no SKIPPED cases (BT.CPP 3 has no SKIPPED); a first child's
+    SUCCESS calls ``halt()`` alone (main also calls ``haltChild(1)`` first)."""
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self.n_retries = self.port("number_of_retries", 1, int)
+
+    def tick(self) -> str:
+        if len(self.children) != 2:
+            raise TreeError(f"Recovery Node '{self.name}' must only have 2 children.")
+        self.set_status(RUNNING)
+        while self.idx < 2 and self.retry_count <= self.n_retries:
+            s = self.tick_child(self.idx)
+            if self.idx == 0:
+                if s == SUCCESS:
+                    self.halt()
+                    return SUCCESS
+                if s == FAILURE:
+                    if self.retry_count < self.n_retries:
+                        self.halt_child(0)
+                        self.idx += 1
+                    else:
+                        self.halt()
+                        return FAILURE
+                elif s == RUNNING:
+                    return RUNNING
+                else:
+                    raise TreeError("A child node must never return IDLE")
+            else:
+                if s == SUCCESS:
+                    self.halt_child(1)
+                    self.retry_count += 1
+                    self.idx -= 1
+                elif s == FAILURE:
+                    self.halt()
+                    return FAILURE
+                elif s == RUNNING:
+                    return RUNNING
+                else:
+                    raise TreeError("A child node must never return IDLE")
+        self.halt()
+        return FAILURE
+
+
+class HumbleRoundRobin(ControlNode):
+    """ROS 2 Humble's nav2: ``plugins/control/round_robin_node.cpp``. No ports (main's
+    ``wrap_around`` came with 10ad099d9): a child's SUCCESS or FAILURE moves the index on,
+    from the last child back to the first; SUCCESS halts the children and keeps the index;
+    FAILURE once every child failed in turn; ``halt()`` resets the index and the count."""
+
+    members = ("idx", "failed")
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        if "wrap_around" in self.ports:       # BT.CPP 3.8: a port not in providedPorts()
+            raise TreeError("RoundRobin has no port wrap_around")
+        self.idx = self.failed = 0
+
+    def tick(self) -> str:
+        n = len(self.children)
+        self.set_status(RUNNING)
+        while self.failed < n:
+            s = self.tick_child(self.idx)
+            if s == SUCCESS:
+                self.idx = 0 if self.idx + 1 >= n else self.idx + 1
+                self.failed = 0
+                self.halt_children()
+                return SUCCESS
+            if s == FAILURE:
+                self.idx = 0 if self.idx + 1 >= n else self.idx + 1
+                self.failed += 1
+            elif s == RUNNING:
+                return RUNNING
+            else:
+                raise TreeError("Invalid status return from BT node")
+        self.halt()
+        return FAILURE
+
+    def halt(self) -> None:
+        ControlNode.halt(self)
+        self.idx = 0
+        self.failed = 0
+
+
+# Humble's classes in place of main's (Runtime's ``classes``): where Humble's source differs
+# in more than the SKIPPED cases (PipelineSequence and the decorators differ only there)
+HUMBLE: dict[str, type[Node]] = {"RoundRobin": HumbleRoundRobin,
+                                 "RecoveryNode": HumbleRecoveryNode}
+
+
 class NonblockingSequence(ControlNode):
     """nav2_behavior_tree/plugins/control/nonblocking_sequence.cpp: every child at every tick;
     FAILURE halts all; all SUCCESS halts all and succeeds; otherwise RUNNING. A SKIPPED child
@@ -1469,7 +1562,8 @@ def admits(xml: str, models: dict[str, Any], conditions: list[str],
            blackboard: dict | None = None, limit: int = 5000,
            expect: list[dict | None] | None = None,
            sync: frozenset[str] | None = None, goal: dict[str, str] | None = None,
-           path_writers: tuple[str, ...] | None = None) -> int | None:
+           path_writers: tuple[str, ...] | None = None,
+           classes: dict[str, type[Node]] | None = None) -> int | None:
     """Is there a choice of the environment's decisions (and of the volatile values before
     each tick, and of the initial values ``init`` leaves as None) under which the reference
     makes exactly these ticks (lists of event names; ``[]`` or ``["idle"]``: no event), and
@@ -1479,7 +1573,7 @@ def admits(xml: str, models: dict[str, Any], conditions: list[str],
     index of the first tick no configuration could make. The configurations are the
     reference's whole states, merged at tick boundaries."""
     frontier = {rt.key(): rt for rt in initial_configurations(xml, models, conditions, init,
-                                                              blackboard, sync=sync,
+                                                              blackboard, classes, sync=sync,
                                                               goal=goal,
                                                               path_writers=path_writers)}
     for t, want in enumerate(ticks):
