@@ -254,3 +254,26 @@ def test_humble_lacks_the_newer_controls(node):
     with pytest.raises(CompileError, match="not in ROS 2 Humble"):
         compile_system(HUMBLE, parse_tree(f"({node}{port} A B)"))
     compile_system(MAIN, parse_tree(f"({node}{port} A B)"))
+
+
+def test_humble_recovery_tree_goes_on_after_a_successful_back_up():
+    # scripts/round_robin_versions.py on one of Humble's trees (tests/corpus/nav2_humble/):
+    # Humble's RoundRobin wraps, so BackUp's SUCCESS is a successful recovery and the
+    # navigation retries; under main's RoundRobin (4.8.2) it ends in FAILURE at once
+    from pathlib import Path
+
+    from smtbt.mission_loader import load_mission
+    from smtbt.spec import parse_spec
+    from smtbt.syntax.btcpp_xml import parse_xml
+    from smtbt.verify import Options, check
+
+    path = (Path(__file__).parents[1] / "corpus" / "nav2_humble"
+            / "navigate_to_pose_w_replanning_and_recovery.xml")
+    verdicts = {}
+    for release in ("3.8.7", "4.8.2"):
+        mission = load_mission("nav2").with_btcpp_version(release)
+        system = compile_system(mission, parse_xml(path.read_text(), str(path), mission))
+        result = check(system, parse_spec("G (BackUp_s -> X !root_f)", mission), "explicit",
+                       Options(time_limit=60))
+        verdicts[release] = result.verdict.name
+    assert verdicts == {"3.8.7": "HOLDS", "4.8.2": "VIOLATED"}
