@@ -45,10 +45,11 @@ def returns(c: Ctx, status: str) -> Action:
 # -- nodes nav2 added after Humble ---------------------------------------------------------
 
 @lru_cache(maxsize=None)
-def not_in_humble(entry: NodeType, commit: str) -> NodeType:
-    """``entry`` under ROS 2 Humble's nav2 (a BT.CPP 3.x release), which has no such node
-    (navigation2 ``commit`` added it on main): every use is refused, saying so."""
+def not_in_humble(entry: NodeType, commit: str, nav2: str) -> NodeType:
+    """``entry`` under the nav2 ``nav2`` (``NodeFacts.nav2``: "humble", which a BT.CPP 3.x
+    release runs), which has no such node (navigation2 ``commit`` added it on main): every
+    use is refused, saying so."""
     message = (f"{entry.name} is a nav2 node from navigation2 {commit} on (main, not in "
-               f"ROS 2 Humble's nav2, which a BT.CPP 3.x release runs; check with a 4.x "
-               f"--btcpp-version)")
+               f"ROS 2 {nav2.capitalize()}'s nav2, which a BT.CPP 3.x release runs; check "
+               f"with a 4.x --btcpp-version)")
     return replace(entry, check=lambda n, p, kids: message, refused=message, at_release=None)

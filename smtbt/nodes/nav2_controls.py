@@ -305,7 +305,8 @@ NONBLOCKING_SEQUENCE = nav2_type(
     description="ticks every child at every tick, even past a running one; FAILURE at the "
                 "first failure (halting all), SUCCESS when all succeeded, else RUNNING",
     at_release=lambda facts: NONBLOCKING_SEQUENCE if facts.nav2_newer_controls
-    else not_in_humble(NONBLOCKING_SEQUENCE, "fc8a642a8 (#5325)"),
+    else not_in_humble(NONBLOCKING_SEQUENCE, "fc8a642a8 (#5325)",
+                         facts.nav2),
     generate=Generate(NAV2))
 
 
@@ -337,7 +338,8 @@ PERSISTENT_SEQUENCE = nav2_type(
                 "ran, also after a halt; a failure starts it over",
     # its own blackboard entry, 0 at the start
     at_release=lambda facts: PERSISTENT_SEQUENCE if facts.nav2_newer_controls
-    else not_in_humble(PERSISTENT_SEQUENCE, "8e3aee684 (#5247)"),
+    else not_in_humble(PERSISTENT_SEQUENCE, "8e3aee684 (#5247)",
+                         facts.nav2),
     generate=Generate(NAV2, lambda rng, n: (("current_child_idx",
                                              "{ps%d}" % rng.randrange(10**6)),)))
 
@@ -405,5 +407,6 @@ PAUSE_RESUME_CONTROLLER = nav2_type(
                 "tick) switches to ON_PAUSE then PAUSED, a resume to ON_RESUME then "
                 "RESUMED, resetting the children; optional children 2-4 for those states",
     at_release=lambda facts: PAUSE_RESUME_CONTROLLER if facts.nav2_newer_controls
-    else not_in_humble(PAUSE_RESUME_CONTROLLER, "8e3aee684 (#5247)"),
+    else not_in_humble(PAUSE_RESUME_CONTROLLER, "8e3aee684 (#5247)",
+                         facts.nav2),
     generate=Generate(NAV2))
