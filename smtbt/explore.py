@@ -331,10 +331,17 @@ def _full(system: System) -> Stepper:
     for pc in range(len(system.locations)):
         row = []
         for t in system.outgoing(pc):
-            mask = sum(1 << idx[c] for c, _ in t.guard.literals)
-            want = sum(1 << idx[c] for c, v in t.guard.literals if v)
-            clear = sum(1 << idx[c] for c, _ in t.sets)
-            set_ = sum(1 << idx[c] for c, v in t.sets if v)
+            mask = want = clear = set_ = 0     # (loops, not sum(): a tenth of a lockstep test)
+            for c, v in t.guard.literals:
+                b = 1 << idx[c]
+                mask |= b
+                if v:
+                    want |= b
+            for c, v in t.sets:
+                b = 1 << idx[c]
+                clear |= b
+                if v:
+                    set_ |= b
             tests = tuple((i, TEST_OPS[op], k) for i, op, k in t.guard.tests)
             updates = tuple((i, op == "+", k) for i, op, k in t.updates)
             row.append(_Fast(t, mask, want, t.guard.holds, tests, updates, clear, set_,
