@@ -10,6 +10,8 @@ other, a SubTree's blackboard follows 3.8's rules, and the export writes what 3.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from btcpp_gen import MISSION
@@ -205,3 +207,23 @@ def test_set_blackboard_with_a_blackboard_is_not_read_under_3_8():
     compile_system(m, tree)
     with pytest.raises(CompileError, match="not modelled under BT.CPP 3.8"):
         compile_system(m.with_btcpp_version("3.8.7"), tree)
+
+
+HUMBLE = sorted((Path(__file__).parents[1] / "corpus" / "nav2_humble").glob("*.xml"))
+
+
+@pytest.mark.slow
+def test_humbles_twelve_trees_read_and_check_under_3_8_7(capsys):
+    """ROS 2 Humble's own nav2 trees (tests/corpus/nav2_humble, unchanged): each reads under
+    3.8.7 and a goal update never pre-empts a recovery there (docs/nav2.md's table); under
+    4.8.2 the one with SequenceStar is refused at its line, naming the 3.x release."""
+    assert len(HUMBLE) == 12
+    for path in HUMBLE:
+        got, out, err = run(capsys, "check", "nav2", "--btcpp-version", "3.8.7", "--bt",
+                            f"@{path}", "--spec", "G !GoalUpdated_s", "--engine", "explicit")
+        assert got == 0 and "verdict: HOLDS" in out, (path.name, out, err)
+    patience = next(p for p in HUMBLE if "goal_patience" in p.name)
+    got, out, err = run(capsys, "check", "nav2", "--bt", f"@{patience}", "--spec",
+                        "G !GoalUpdated_s")
+    assert got == 2 and f"{patience}:21:" in err and "SequenceStar is BT.CPP 3's name" in err \
+        and "--btcpp-version 3.8.7" in err, err
