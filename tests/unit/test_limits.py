@@ -113,8 +113,10 @@ def test_check_max_states(hard) -> None:
 
 def test_check_solver_timeout_is_unknown_not_a_verdict(hard) -> None:
     mission, tree = hard
+    # (a whole-check limit far above what the first query needs: at 5 s a loaded machine
+    # reached it before the solver's first answer, and the reason was the time limit)
     p, wall = smtbt("check", str(mission), "--bt", tree, "--engine", "symbolic",
-                    "--solver-timeout", "0.001", "--time-limit", "5", "--json")
+                    "--solver-timeout", "0.001", "--time-limit", "30", "--json")
     assert p.returncode == 4, p.stderr
     out = json.loads(p.stdout)
     assert out["verdict"] == "unknown" and "solver returned unknown" in out["reason"]

@@ -370,7 +370,11 @@ def test_init_stops_its_trial_compilation_at_the_limit(tmp_path) -> None:
     of opaque custom nodes (aerostack2's takeoff.xml: WaitForEvent over a SequenceStar) ran
     7 s to the compiler's path bound. Past --time-limit (default 5 s) init writes the mission
     all the same and says that it could not tell, and how far the compiler got."""
-    xml = CORPUS / "public/aerostack2__aerostack2/as2_behavior_tree/resource/takeoff.xml"
+    # (its <SubTree __shared_blackboard="true">, 3.8's attribute, is refused under 4.x since
+    # the 3.8 reader: the copy drops it, so that the compilation is what runs into the limit)
+    original = CORPUS / "public/aerostack2__aerostack2/as2_behavior_tree/resource/takeoff.xml"
+    xml = tmp_path / "takeoff.xml"
+    xml.write_text(original.read_text().replace(' __shared_blackboard="true"', ""))
     out = tmp_path / "takeoff.toml"
     p, wall = smtbt("init", xml, "-o", out, "--time-limit", LIMIT)
     assert p.returncode == 0, p.stderr
