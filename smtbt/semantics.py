@@ -148,6 +148,10 @@ class Semantics:
     # None: ``btcpp_version``. The node rules are that release's if it is one of
     # MODELLED_RELEASES (:attr:`node_facts`), else ``btcpp_version``'s
     release: str | None = None
+    # the search's cover rule splits on the conditions whose free initial value no run
+    # changes, and drops the events the constant conditions block (smtbt.search.constants;
+    # off under the paper semantics, so that its searches stay as published)
+    splits_constant_conditions: bool = False
 
     def at_release(self, version: str) -> "Semantics":
         """This semantics for a robot running BT.CPP ``version``, one of
@@ -197,7 +201,7 @@ class Semantics:
 BTCPP = Semantics("btcpp", compiler="library", grammar="btcpp.grammar", btcpp_version="4.8.2",
                   node_library=True, action_counters=False, mission_leaves_only=False,
                   backchains_disjunctions=True, resets_results=False,
-                  macro_kinds=("Sequence", "Fallback"))
+                  macro_kinds=("Sequence", "Fallback"), splits_constant_conditions=True)
 PAPER = Semantics("paper", compiler="paper", grammar="paper.grammar", btcpp_version=None,
                   node_library=False, action_counters=True, mission_leaves_only=True,
                   backchains_disjunctions=False, resets_results=True,

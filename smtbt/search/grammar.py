@@ -381,3 +381,30 @@ def inline(g: Grammar) -> Grammar:
                     out.append(q)
         rules.append((s, tuple(out)))
     return Grammar(g.start, tuple(rules), g.source + " (inlined)")
+
+
+# The paper's kinds and BT.CPP's reading of them (docs/semantics.md: under ``btcpp`` ``->``
+# and ``?`` are ReactiveSequence and ReactiveFallback)
+PAPER_SHAPED = frozenset({SEQUENCE, FALLBACK, "ReactiveSequence", "ReactiveFallback"})
+
+
+def paper_shaped(g: Grammar) -> Grammar | None:
+    """The sub-grammar of ``g`` whose productions use only the kinds of :data:`PAPER_SHAPED`,
+    without ports: the paper's search space as ``g`` writes it (btcpp.grammar: its reactive
+    productions and the leaves). None when that is all of ``g`` (the paper grammar: nothing
+    to search first) or leaves some symbol without a finite tree (``g`` has no such core).
+    Its language is a part of ``g``'s, so its answers are answers of ``g``."""
+
+    def shaped(t: Tree) -> bool:
+        if isinstance(t, Node):
+            return t.kind in PAPER_SHAPED and not t.attrs and all(map(shaped, t.children))
+        return True
+
+    rules = tuple((s, tuple(p for p in prods if shaped(p.rhs))) for s, prods in g.rules)
+    if all(len(a) == len(b) for (_, a), (_, b) in zip(rules, g.rules)):
+        return None
+    core = Grammar(g.start, rules, g.source + " (paper-shaped part)", g.symmetry)
+    if any(not prods for _, prods in rules) or \
+            any(n >= 10 ** 9 for n in core.min_leaves.values()):
+        return None
+    return core

@@ -130,18 +130,19 @@ def _all_sets(mission: Mission) -> dict[tuple[str, bool], list[str]]:
     return sets
 
 
-def _replace(f: L.Formula, values: dict[str, bool]) -> L.Formula:
+def replace_atoms(f: L.Formula, values: dict[str, bool]) -> L.Formula:
+    """``f`` with each atom named in ``values`` replaced by that constant."""
     if isinstance(f, L.Atom):
         return L.Const(values[f.name]) if f.name in values else f
     if isinstance(f, L.Const):
         return f
     if isinstance(f, L.Binary):
-        return L.Binary(f.op, _replace(f.left, values), _replace(f.right, values))
-    return type(f)(_replace(f.arg, values))
+        return L.Binary(f.op, replace_atoms(f.left, values), replace_atoms(f.right, values))
+    return type(f)(replace_atoms(f.arg, values))
 
 
 def _false(f: L.Formula, values: dict[str, bool]) -> bool:
-    return simplify(_replace(f, values)) == L.FALSE
+    return simplify(replace_atoms(f, values)) == L.FALSE
 
 
 def impossible_goal(mission: Mission, formula: L.Formula | None = None) -> Impossible | None:

@@ -112,7 +112,7 @@ class Outcome:
     best: Tree | None
     stats: Stats
     seconds: float
-    reason: str                        # "found" | "exhausted" | "time" | "interrupted" | "limit"
+    reason: str        # "found" | "exhausted" | "time" | "interrupted" | "limit" | "slice"
     bound: dict = field(default_factory=dict)
     history: tuple[tuple[float, float], ...] = ()   # (seconds, best value) when the best improved
 
@@ -149,12 +149,14 @@ class Search:
         self.root: SNode | None = None
         self.todo: list[SNode] = []    # expanded next, before any selection (last first)
         self.elapsed = 0.0             # seconds searched, over every resumed session
+        self.iterations = 0            # iterations run (selections and expansions)
         self.stop = stop               # set by another thread or a signal handler: stop
         self.history: list[tuple[float, float]] = []   # (seconds into run(), value) per new best
         self.origin = time.perf_counter()              # the clock of ``history``
 
     def run(self, checkpoint: Saver | None = None,
-            time_limit: float | None = None, evaluator: Evaluator | None = None) -> Outcome:
+            time_limit: float | None = None, evaluator: Evaluator | None = None,
+            iterations: int | None = None) -> Outcome:
         """Search until an answer, exhaustion or a limit; ``checkpoint`` (see
         :mod:`.mcts_checkpoint`) is saved at iteration boundaries and when the search stops.
 
@@ -163,12 +165,14 @@ class Search:
         of time) is not applied: its node goes back on the work stack, so a resumed search
         repeats it whole. ``time_limit`` (default ``options.time_limit``): this run's time;
         ``evaluator``: an open :class:`.parallel.Evaluator` to use (the deepening levels share
-        one, so its worker processes start once), else one is opened for this run."""
+        one, so its worker processes start once), else one is opened for this run.
+        ``iterations``: pause after that many iterations (reason ``slice``); a later call
+        continues the same search (``history`` keeps the clock of the first call)."""
         o = self.options
         t0 = time.perf_counter()
         self.deadline = t0 + (o.time_limit if time_limit is None else time_limit)
-        self.origin = t0
         if self.root is None:
+            self.origin = t0
             init = tuple((c, v) for c, v in self.mission.init)
             self.root = SNode(Hole(self.grammar.start), None, (0,), 0.0, 0.0, init)
             self.seen.add(canonical(self.root.tree, self.mission))
@@ -177,6 +181,7 @@ class Search:
         reason = "time"
         last_report = t0
         boundary = True                # the state is between two iterations
+        done = 0                       # iterations of this call
         try:
             with _evaluator(self, evaluator) as ev:
                 self.evaluator = ev
@@ -196,6 +201,11 @@ class Search:
                     if self.progress and now - last_report > 0.2:
                         self.progress(self, self.elapsed + now - t0)
                         last_report = now
+                    if iterations is not None and done >= iterations:
+                        reason = "slice"
+                        break
+                    done += 1
+                    self.iterations += 1
                     if self.todo:
                         node = self.todo.pop()
                     else:

@@ -33,6 +33,9 @@ class SearchOptions:
     inline: bool = True
     macros: bool = True                # add backchained subtrees as productions (macros.py)
     symmetry: bool = True              # one candidate per renaming of indices (symmetry.py)
+    phases: bool = True                # the grammar's paper-shaped part in turns (deepen.py)
+    slice: int = 64                    # iterations per turn of the whole grammar's deepening
+    part_slice: int = 512              # ... and of its paper-shaped part's (cheaper ones)
     jobs: int = 1
     progress: float = 1.0              # weight of simulate.fits in the children's prior
     width: int | None = 1              # children simulated per visit (None: all, the paper)

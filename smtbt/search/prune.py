@@ -40,6 +40,7 @@ from ..system import HOLE, System, Transition
 from ..tree import Leaf, Node, Tree, holes, leaves
 from ..nodes import lookup
 from ..tree import Hole
+from . import constants
 from .grammar import Grammar
 from .space import ASSOCIATIVE, flatten
 
@@ -147,6 +148,28 @@ def stutter_duplicate(tree: Tree, conditions: frozenset[str] | set[str]) -> bool
 def required_nodes(formula: L.Formula, mission: Mission,
                    mission_leaves: bool = False) -> tuple[frozenset[str], ...]:
     """Sets of node names, at least one of each must occur in every tree satisfying the spec.
+
+    Where the semantics says so (``Semantics.splits_constant_conditions``) and the tree's
+    leaves are the mission's, the spec is first specialised per case of the conditions no
+    run changes (:mod:`.constants`: the events they block are false) and the sets of every
+    case are required; see :func:`_required` for one case."""
+    if ((mission.rules.mission_leaves_only or mission_leaves) and
+            mission.rules.splits_constant_conditions and constants.applies(mission)):
+        out: list[frozenset[str]] = []
+        for case in constants.cases(mission):
+            f = constants.specialise(formula, case)
+            if f == L.FALSE:
+                continue        # no tree satisfies the spec (the impossible-goal analysis' job)
+            for s in _required(f, case, mission_leaves):
+                if s not in out:
+                    out.append(s)
+        return tuple(out)
+    return _required(formula, mission, mission_leaves)
+
+
+def _required(formula: L.Formula, mission: Mission,
+              mission_leaves: bool = False) -> tuple[frozenset[str], ...]:
+    """The required sets of :func:`required_nodes`, for one mission and spec.
 
     An event ``X_s``/``X_f``/``X_r`` can only be emitted by a leaf ``X``. Over the negation
     normal form, ``nec(f)`` is what must hold for ``f`` to be true somewhere: an event atom
