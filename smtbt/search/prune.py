@@ -145,15 +145,15 @@ def stutter_duplicate(tree: Tree, conditions: frozenset[str] | set[str]) -> bool
     return False
 
 
-def required_nodes(formula: L.Formula, mission: Mission,
-                   mission_leaves: bool = False) -> tuple[frozenset[str], ...]:
+def required_nodes(formula: L.Formula, mission: Mission, mission_leaves: bool = False,
+                   split: bool = True) -> tuple[frozenset[str], ...]:
     """Sets of node names, at least one of each must occur in every tree satisfying the spec.
 
     Where the semantics says so (``Semantics.splits_constant_conditions``) and the tree's
     leaves are the mission's, the spec is first specialised per case of the conditions no
     run changes (:mod:`.constants`: the events they block are false) and the sets of every
-    case are required; see :func:`_required` for one case."""
-    if ((mission.rules.mission_leaves_only or mission_leaves) and
+    case are required (``split=False``: not); see :func:`_required` for one case."""
+    if (split and (mission.rules.mission_leaves_only or mission_leaves) and
             mission.rules.splits_constant_conditions and constants.applies(mission)):
         out: list[frozenset[str]] = []
         for case in constants.cases(mission):

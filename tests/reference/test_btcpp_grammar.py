@@ -341,8 +341,43 @@ def test_cover_rule_under_btcpp_only_rejects_violating_trees(name):
             rejected += 1
             assert check(compile_system(m, t), m.spec).verdict is Verdict.VIOLATED, to_text(t)
     assert rejected > 30
-    if name == "alarm":          # the disjunction's achievers: GotoA or GotoB
-        assert frozenset({"GotoA", "GotoB"}) in required
+    if name == "alarm":          # the disjunction's achievers: GotoA or GotoB; with the split
+        assert frozenset({"GotoA", "GotoB"}) in required_nodes(m.spec, m, True, split=False)
+        assert {frozenset({n}) for n in ALARM_NEEDS} <= set(required)
+
+
+ALARM_NEEDS = ("DoTaskA", "GotoA", "DoTaskB", "GotoB", "Alarm")
+
+
+def test_split_on_a_constant_condition_only_rejects_trees_spin_refutes():
+    """alarm's Alarm starts free and nothing changes it: the cover rule splits on its value
+    (smtbt.search.constants; with Alarm true DoTaskB is blocked, with it false DoTaskA), so
+    every answer needs all five of ALARM_NEEDS. Trees of btcpp.grammar that the rule without
+    the split accepts and the split rejects violate the spec, for Spin."""
+    from smtbt.search.prune import missing_nodes, required_nodes
+    from spin_oracle import spin_available, spin_verdicts
+    if not spin_available():
+        pytest.skip("spin not installed")
+    m = load_mission("alarm").with_semantics("btcpp")
+    split = required_nodes(m.spec, m, mission_leaves=True)
+    plain = required_nodes(m.spec, m, mission_leaves=True, split=False)
+    g = inline(load_grammar(m))
+    rng = random.Random(7)
+    picked: list[Tree] = []
+    for _ in range(3000):
+        t = derive(rng, g, "Root", rng.randint(2, 4))
+        if missing_nodes(t, plain) == 0 and missing_nodes(t, split) > 0 and \
+                sum(1 for _ in leaves(t)) >= 4 and t not in picked:
+            picked.append(t)
+        if len(picked) == 6:
+            break
+    assert len(picked) == 6
+    for t in picked:
+        assert spin_verdicts(compile_system(m, t), {"p": m.spec}) == {"p": False}, to_text(t)
+    from smtbt.syntax.bt import parse_tree     # and an answer, which has the five, holds
+    answer = parse_tree("(? (-> (? DoTaskA (? Alarm DoTaskB)) GotoA) GotoB)")
+    assert missing_nodes(answer, split) == 0
+    assert spin_verdicts(compile_system(m, answer), {"p": m.spec}) == {"p": True}
 
 
 def test_reactive_form_keeps_the_btcpp_behaviour():
