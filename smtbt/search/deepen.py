@@ -58,7 +58,8 @@ def first_level(mission: Mission, formula: L.Formula, grammar: Grammar,
     tree, and (cover rule) the fewest nodes that meet every set the spec requires."""
     lo = grammar.min_leaves[grammar.start]
     if options.cover:
-        lo = max(lo, missing_nodes(Hole(grammar.start), required_nodes(formula, mission, mission_leaves=True)))
+        need = required_nodes(formula, mission, mission_leaves=True, split=options.split)
+        lo = max(lo, missing_nodes(Hole(grammar.start), need))
     return lo
 
 

@@ -132,7 +132,8 @@ class Search:
         self.grammar = grammar
         self.options = options
         self.progress = progress
-        required = required_nodes(formula, mission, mission_leaves=True) if options.cover else ()
+        required = required_nodes(formula, mission, mission_leaves=True,
+                                  split=options.split) if options.cover else ()
         self.settings = Settings(mission, formula, options.engine, options.values,
                                  options.weights, options.refute, options.static,
                                  options.seed, required, self.level,

@@ -33,6 +33,7 @@ class SearchOptions:
     inline: bool = True
     macros: bool = True                # add backchained subtrees as productions (macros.py)
     symmetry: bool = True              # one candidate per renaming of indices (symmetry.py)
+    split: bool = True                 # the cover rule's case split (constants.py)
     phases: bool = True                # the grammar's paper-shaped part in turns (deepen.py)
     slice: int = 64                    # iterations per turn of the whole grammar's deepening
     part_slice: int = 512              # ... and of its paper-shaped part's (cheaper ones)
