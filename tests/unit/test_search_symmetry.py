@@ -13,7 +13,7 @@ from smtbt.mission_loader import load_mission
 from smtbt.search.grammar import load_grammar
 from smtbt.search.macros import derives, goals, proposals, with_macros
 from smtbt.search.options import SearchOptions
-from smtbt.search.symmetry import find, split
+from smtbt.search.symmetry import find
 from smtbt.search.deepen import search_grammar
 from smtbt.search.synthesis import synthesize
 from smtbt.syntax.bt import parse_tree
@@ -26,14 +26,11 @@ from randgen import random_tree
 B = bench_scripts.load("bench_scale")
 
 
-def _rename(t: Tree, perm: dict[str, str]) -> Tree:
-    def name(n: str) -> str:
-        sp = split(n)
-        return sp[0] + perm[sp[1]] if sp and sp[1] in perm else n
+def _rename(t: Tree, names: dict[str, str]) -> Tree:
     if isinstance(t, Leaf):
-        return Leaf(name(t.name))
+        return Leaf(names.get(t.name, t.name))
     if isinstance(t, Node):
-        return Node(t.kind, tuple(_rename(c, perm) for c in t.children), t.attrs)
+        return Node(t.kind, tuple(_rename(c, names) for c in t.children), t.attrs)
     return t
 
 
@@ -74,12 +71,14 @@ def test_symmetries_keep_verdicts_by_spot(family, k):
     spot_oracle = pytest.importorskip("spot_oracle")
     m = B.mission(family, k)
     sym = find(m, m.spec, load_grammar(m))
-    assert sym.classes == (tuple(str(i) for i in range(1, k + 1)),)
+    assert [[n[-1] for n in unit] for unit in sym.classes[0]] == \
+        [[str(i)] * len(sym.classes[0][0]) for i in range(1, k + 1)]    # the i-th part's names
+    assert len(sym.classes) == 1
     rng = random.Random(f"sym:{family}")
-    idx = list(sym.classes[0])
+    idx = list(range(k))
     for _ in range(40):
         t = random_tree(rng, m, 6, holes=False)
-        perm = dict(zip(idx, rng.sample(idx, len(idx))))
+        perm = sym.renaming(0, tuple(rng.sample(idx, len(idx))))
         u = _rename(t, perm)
         v = spot_oracle.spot_holds(compile_system(m, t), m.spec)
         assert spot_oracle.spot_holds(compile_system(m, u), m.spec) == v, (to_text(t), perm)
@@ -87,7 +86,7 @@ def test_symmetries_keep_verdicts_by_spot(family, k):
     answer = parse_tree(ANSWERS[family])      # every renaming of an answer is one
     assert spot_oracle.spot_holds(compile_system(m, answer), m.spec)
     for p in itertools.permutations(idx):
-        u = _rename(answer, dict(zip(idx, p)))
+        u = _rename(answer, sym.renaming(0, p))
         assert spot_oracle.spot_holds(compile_system(m, u), m.spec), to_text(u)
         assert sym.canonical(to_text(u)) == sym.canonical(to_text(answer))
 
@@ -106,8 +105,10 @@ def test_no_symmetry_where_a_renaming_changes_the_question():
     m = B.mission("patrol", 3)                # a spec that names one position only
     from smtbt.syntax.ltl import parse_formula
     f = parse_formula("G F GotoP1_s & G F GotoP2_s")
-    assert find(m, f, load_grammar(m)).classes == (("1", "2"),)
-    assert not find(m, parse_formula("G F GotoP1_s"), load_grammar(m)).classes == (("1", "2", "3"),)
+    assert find(m, f, load_grammar(m)).classes == ((("AtP1", "GotoP1"), ("AtP2", "GotoP2")),)
+    # only P2 and P3 are interchangeable when the spec names P1 alone
+    assert find(m, parse_formula("G F GotoP1_s"), load_grammar(m)).classes == (
+        (("AtP2", "GotoP2"), ("AtP3", "GotoP3")),)
 
 
 def test_canonical_tells_different_trees_apart():
@@ -140,3 +141,31 @@ def test_the_same_sizes_are_proved_empty_and_answered(family, k, level, found):
         assert outs[0].stats.verified < outs[1].stats.verified
     g = search_grammar(m, SearchOptions(), None, m.spec)
     assert g.symmetry is not None and "macros" in g.source
+
+
+@pytest.mark.parametrize("family", ["charge-patrol", "objects"])
+def test_the_symmetry_and_the_search_do_not_depend_on_the_names(family):
+    """issue 21 item 5: the family with every name changed (scripts/bench_variants.py,
+    ``renamed``: positions and objects named by words, not indices) has the same classes,
+    whose renamings keep the verdict (Spot), and the same search: the same counters and an
+    answer of the same size."""
+    spot_oracle = pytest.importorskip("spot_oracle")
+    from smtbt.mission_loader import parse_mission
+    V = bench_scripts.load("bench_variants")
+    orig = parse_mission(V.VARIANTS[family]["original"](3), "<original>")
+    ren = parse_mission(V.VARIANTS[family]["renamed"](3), "<renamed>")
+    so, sr = (find(m, m.spec, load_grammar(m)) for m in (orig, ren))
+    assert [len(c) for c in sr.classes] == [len(c) for c in so.classes] == [3]
+    assert not any(n in orig.node_names for u in sr.classes[0] for n in u)
+    rng = random.Random(f"names:{family}")
+    for _ in range(15):
+        t = random_tree(rng, ren, 6, holes=False)
+        u = _rename(t, sr.renaming(0, tuple(rng.sample(range(3), 3))))
+        assert spot_oracle.spot_holds(compile_system(ren, t), ren.spec) == \
+            spot_oracle.spot_holds(compile_system(ren, u), ren.spec), to_text(t)
+        assert sr.canonical(to_text(t)) == sr.canonical(to_text(u))
+    a, b = (synthesize(m, SearchOptions(seed=1, time_limit=60), check_answer=False)
+            for m in (orig, ren))
+    assert a.found and b.found
+    assert (a.stats.generated, a.stats.verified) == (b.stats.generated, b.stats.verified)
+    assert len(list(leaves(a.tree))) == len(list(leaves(b.tree)))
