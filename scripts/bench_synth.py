@@ -271,6 +271,20 @@ def section_btcpp(args, base: dict | None) -> None:
             print(f"  {name} {sem} {gname}: {answer}", file=sys.stderr)
     print(table(["mission", "semantics", "grammar", "solved", "s", "cand.", "verified",
                  "calls", "leaves", "answer (first seed that found one)"], rows))
+    # issue 21 item 5: each of the two changes alone, on alarm (--baseline-seeds seeds)
+    rows = []
+    for label, kw in (("both (default)", {}), ("no split", dict(split=False)),
+                      ("no turns", dict(phases=False))):
+        rs = runs("alarm", args.baseline_seeds, args.time_limit, semantics="btcpp", **kw)
+        proved = min((r["bound"].get("proved_up_to") or 0) for r in rs)
+        phases = sorted({r["bound"].get("phase", "one deepening") for r in rs if r["found"]})
+        rows.append(["alarm", label, solved(rs), time_cell(rs, args.time_limit),
+                     int(med(rs, "candidates")), int(med(rs, "verified")), proved,
+                     ", ".join(phases) or "-"])
+    print("\nalarm over btcpp.grammar: the cover rule's split on constant conditions and the "
+          "paper-shaped part in turns, each alone\n")
+    print(table(["mission", "search", "solved", "s", "cand.", "verified", "proved <=",
+                 "answer from"], rows))
 
 
 def main() -> None:

@@ -231,6 +231,8 @@ def _turns(part: Deepening, full: Deepening, options: SearchOptions,
             if out is not None and out.answer is not None:
                 held, held_level = out, part.level
                 until = 2 * full.iterations + part.iterations
+            elif out is not None and out.reason == "interrupted":
+                break                   # Ctrl-C inside its run: the whole search stops
         if held is not None and (not options.deepen or full.proved >= held_level - 1):
             break
         if held is not None and full.iterations >= until:
@@ -243,9 +245,12 @@ def _turns(part: Deepening, full: Deepening, options: SearchOptions,
         answer, phase = held.answer, "paper-shaped"
     else:
         answer, phase = None, None
-    if full.outcome is not None and answer is None:
-        reason, best = full.outcome.reason, full.outcome.best
-        fb = full.outcome.bound
+    if answer is None:
+        ended = full.outcome or part.outcome
+        assert ended is not None
+        reason, best = ended.reason, full.outcome.best if full.outcome else None
+        fb = full.outcome.bound if full.outcome else full.bound(
+            {"max_depth_seen": shared.stats.max_depth})
         if best is None and part.outcome is not None:
             best = part.outcome.best
     else:
