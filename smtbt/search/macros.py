@@ -58,6 +58,8 @@ def groups(goal_names: list[str], mission: Mission) -> list[tuple[str | None, li
             by = {b.name for b in mission.actions if (c, v) in b.results and b.name not in gs}
             if by:
                 achievers |= by
+            elif c not in mission.volatile and mission.initial_value(c) == v:
+                continue              # holds at the start (``TodoI`` true), as ``!PickedI`` does
             elif not any((c, v) in b.results for b in mission.actions):
                 alone = True          # only the environment (a volatile condition) gives it
         if not alone:
