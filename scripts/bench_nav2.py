@@ -6,8 +6,11 @@ included, fresh system each run) and its verdict, and whether the two engines ag
 The spec is ``follow-needs-plan`` (the mission's default) unless ``--spec NAME`` names another
 of its ``[specs]``; ``--all-specs`` prints one block per named spec.
 
+``--engine symbolic`` (or ``explicit``) runs one engine only (the states column then needs the
+explicit engine and shows ``-``); a summary line per engine counts the decided pairs.
+
 Usage: ``python scripts/bench_nav2.py [--runs N] [--limit SEC] [--spec NAME | --all-specs]
-[--trees SUBSTRING]``
+[--trees SUBSTRING] [--engine both|explicit|symbolic]``
 """
 
 from __future__ import annotations
@@ -43,7 +46,10 @@ def run(path: Path, mission, formula, engine: str, limit: float):
     return time.perf_counter() - t0, result, tree, system
 
 
-def block(mission, name: str, text: str, args) -> None:
+ENGINES = ("explicit", "symbolic")
+
+
+def block(mission, name: str, text: str, args, tally: dict) -> None:
     formula = parse_spec(text, mission)
     print(f"\nspec {name}: {text}")
     print(f"{'tree':<70} {'nodes':>5} {'trans':>6} {'states':>8} "
@@ -52,7 +58,9 @@ def block(mission, name: str, text: str, args) -> None:
         if args.trees and args.trees not in path.stem:
             continue
         cells = {}
-        for engine in ("explicit", "symbolic"):
+        for engine in ENGINES:
+            if args.engine not in ("both", engine):
+                continue
             times, result = [], None
             for _ in range(args.runs):
                 sec, result, tree, system = run(path, mission, formula, engine, args.limit)
@@ -60,13 +68,26 @@ def block(mission, name: str, text: str, args) -> None:
                 if result.verdict.name == "UNKNOWN":
                     break                        # a time-out is not repeated
             cells[engine] = (statistics.median(times), result)
-        ex, sy = cells["explicit"][1], cells["symbolic"][1]
-        decided = {r.verdict.name for r in (ex, sy) if r.verdict.name != "UNKNOWN"}
+            done = result.verdict.name != "UNKNOWN"
+            t = tally.setdefault(engine, [0, 0, 0.0])
+            t[0] += done
+            t[1] += 1
+            t[2] = max(t[2], cells[engine][0]) if done else t[2]
+        decided = {r.verdict.name for _, r in cells.values() if r.verdict.name != "UNKNOWN"}
         agree = "yes" if len(decided) == 1 else ("-" if not decided else "NO")
+        if len(decided) > 1:
+            tally["disagree"] = tally.get("disagree", 0) + 1
+        ex = cells.get("explicit", (None, None))[1]
+        states = ex.stats.get("states", "?") if ex is not None else "-"
+
+        def cell(engine):
+            if engine not in cells:
+                return f"{'-':>9} {'-':<8}"
+            sec, r = cells[engine]
+            return f"{sec:>8.2f}s {r.verdict.name:<8}"
+
         print(f"{path.stem:<70} {nodes(tree):>5} {len(system.transitions):>6} "
-              f"{ex.stats.get('states', '?')!s:>8} {cells['explicit'][0]:>8.2f}s "
-              f"{ex.verdict.name:<8} {cells['symbolic'][0]:>8.2f}s {sy.verdict.name:<8} {agree}",
-              flush=True)
+              f"{states!s:>8} {cell('explicit')} {cell('symbolic')} {agree}", flush=True)
 
 
 def main() -> None:
@@ -76,6 +97,7 @@ def main() -> None:
     ap.add_argument("--spec", default=None, help="a named spec of missions/nav2.toml")
     ap.add_argument("--all-specs", action="store_true")
     ap.add_argument("--trees", default="", help="only trees whose name contains this")
+    ap.add_argument("--engine", default="both", choices=("both",) + ENGINES)
     args = ap.parse_args()
     mission = load_mission("nav2")
     specs = dict(mission.specs)
@@ -85,8 +107,16 @@ def main() -> None:
         chosen = [(args.spec, specs[args.spec])]
     else:
         chosen = [("follow-needs-plan", specs["follow-needs-plan"])]
+    tally: dict = {}
     for name, text in chosen:
-        block(mission, name, text, args)
+        block(mission, name, text, args, tally)
+    print()
+    for engine in ENGINES:
+        if engine in tally:
+            done, total, worst = tally[engine]
+            print(f"{engine}: {done} of {total} decided within {args.limit:g} s "
+                  f"(slowest decided {worst:.2f} s)")
+    print(f"disagreements: {tally.get('disagree', 0)}")
 
 
 if __name__ == "__main__":

@@ -31,7 +31,7 @@ z3.set_param("ctrl_c", False)
 
 from ...memo import Memo
 from ...system import System, Transition
-from . import scripts
+from . import scripts, terms
 
 NO_EVENT_NAME = "<none>"
 
@@ -121,6 +121,8 @@ class Encoding:
         self.ctx = ctx or z3.main_ctx()
         self.memo = Memo()     # invariants proved on this encoding (:mod:`.invariants`)
         self.events = system.events
+        self.emitted = system.emitted    # a property over every transition: read it once
+        self.emitted_sorted = tuple(sorted(self.emitted))
         self.event_index = {e: i for i, e in enumerate(self.events)}
         self.no_event = len(self.events)           # the event value of the initial state
         self.pc_bits = width(len(system.locations))
@@ -158,8 +160,9 @@ class Encoding:
 
     def step_vars(self, tag: str) -> StepVars:
         c = self.ctx
-        return StepVars(tuple(z3.Bool(f"x{i}@{tag}", c) for i in range(len(self.transitions))),
-                        tuple(z3.Bool(f"in_{v}@{tag}", c) for v in self.system.volatile))
+        return StepVars(tuple(terms.const_bool(c, f"x{i}@{tag}")
+                              for i in range(len(self.transitions))),
+                        tuple(terms.const_bool(c, f"in_{v}@{tag}") for v in self.system.volatile))
 
     # The constants are made once per encoding: a step's terms name the same few values
     # thousands of times, and each z3 constant is a call into Z3 and a Python object.
@@ -221,40 +224,63 @@ class Encoding:
 
         ``first`` is True when ``s`` is known to be the initial state (no volatile re-choice),
         False when it is known not to be, None when the step must decide it from ``s``.
+        The terms go through :mod:`.terms` (C calls, each distinct atom once): a nav2 tree's
+        step has 50,000 variable tests and updates over a few hundred distinct atoms.
         """
-        sysm = self.system
+        sysm, ctx = self.system, self.ctx
+        atoms = terms.Atoms()
         eff = list(s.conds)
         if self.volatile_index and first is not True:
-            rechoice = or_any(self.ctx, [s.pc == self.pc_val(pc) for pc in self.starts])
+            rechoice = or_any(ctx, [terms.eq(s.pc, self.pc_val(pc)) for pc in self.starts])
             if first is None:
-                rechoice = z3.And(rechoice, self.started(s))
+                rechoice = and_all(ctx, [rechoice, self.started(s)])
             for j, i in enumerate(self.volatile_index):
-                eff[i] = z3.If(rechoice, v.inputs[j], s.conds[i])
-        out: list[z3.BoolRef] = [z3.Or(*v.choice)] if v.choice else [z3.BoolVal(False, self.ctx)]
+                eff[i] = terms.ite(rechoice, v.inputs[j], s.conds[i])
+        out: list[z3.BoolRef] = [or_any(ctx, list(v.choice))]
         setters: list[list[z3.BoolRef]] = [[] for _ in sysm.conditions]
         touchers: list[list[z3.BoolRef]] = [[] for _ in sysm.variables]
         ended: list[tuple[z3.BoolRef, dict]] = []   # (choice, indices at its tick's end)
         check = self.check
+
+        def literal(i: int, val: bool) -> z3.BoolRef:
+            return eff[i] if val else atoms.get(("!", i), lambda: terms.neg(eff[i]))
+
+        def test(k: int, op: str, val: int) -> z3.BoolRef:
+            return atoms.get(("test", k, op, val),
+                             lambda: terms.compare(s.ctrs[k], op, self.var_val(k, val)))
+
+        def update(k: int, op: str, val: int) -> z3.BoolRef:
+            def make() -> z3.BoolRef:
+                new = terms.bvadd(s.ctrs[k], self.var_val(k, val)) if op == "+" \
+                    else self.var_val(k, val)
+                return terms.eq(t.ctrs[k], new)
+            return atoms.get(("upd", k, op, val), make)
+
+        def sets(i: int, val: bool) -> z3.BoolRef:
+            return t.conds[i] if val else atoms.get(("!t", i), lambda: terms.neg(t.conds[i]))
+
         for n, (x, tr) in enumerate(zip(v.choice, self.transitions)):
             if check is not None and n % 16 == 0:
                 check()
-            parts = [s.pc == self.pc_val(tr.source), t.pc == self.pc_val(tr.target),
-                     t.ev == self.ev_val(self.event_index[tr.event])]
-            lits = [eff[self.cond_index[c]] if val else z3.Not(eff[self.cond_index[c]])
-                    for c, val in tr.guard.literals]
-            g = and_all(self.ctx, lits)
-            parts.append(g if tr.guard.holds else z3.Not(g))
+            parts = [atoms.get(("src", tr.source),
+                               lambda: terms.eq(s.pc, self.pc_val(tr.source))),
+                     atoms.get(("tgt", tr.target),
+                               lambda: terms.eq(t.pc, self.pc_val(tr.target))),
+                     atoms.get(("ev", tr.event), lambda: terms.eq(
+                         t.ev, self.ev_val(self.event_index[tr.event])))]
+            lits = [literal(self.cond_index[c], val) for c, val in tr.guard.literals]
+            if tr.guard.holds:
+                parts += lits
+            else:
+                parts.append(terms.neg(and_all(ctx, lits)))
             for k, op, val in tr.guard.tests:
-                parts.append(self.compare(s.ctrs[k], op, self.var_val(k, val)))
+                parts.append(test(k, op, val))
             for k, op, val in tr.updates:
                 touchers[k].append(x)
-                if op == "+":
-                    parts.append(t.ctrs[k] == s.ctrs[k] + self.var_val(k, val))
-                else:
-                    parts.append(t.ctrs[k] == self.var_val(k, val))
+                parts.append(update(k, op, val))
             if tr.script is not None:
                 # guard and update expressions over the blackboard variables (.scripts)
-                g, new, end = scripts.encode_ended(tr.script, self.ctx, dict(enumerate(s.ctrs)),
+                g, new, end = scripts.encode_ended(tr.script, ctx, dict(enumerate(s.ctrs)),
                                                    dict(enumerate(self.var_bits)))
                 if end is not None and sysm.derived:
                     ended.append((x, end))
@@ -265,8 +291,8 @@ class Encoding:
             for c, val in tr.sets:
                 i = self.cond_index[c]
                 setters[i].append(x)
-                parts.append(t.conds[i] if val else z3.Not(t.conds[i]))
-            out.append(or_any(self.ctx, [z3.Not(x), and_all(self.ctx, parts)]))
+                parts.append(sets(i, val))
+            out.append(or_any(ctx, [terms.neg(x), and_all(ctx, parts)]))
         # data atoms: a function of the new values, or, where the event ended a tick and the
         # next one's scripts ran before its first event, of the values when the tick ended
         read = list(t.ctrs)
@@ -275,16 +301,16 @@ class Encoding:
                 read[k] = z3.If(x, term, read[k])
         for name, effect in sysm.derived:
             i = self.cond_index[name]
-            g, _ = scripts.encode(effect, self.ctx, dict(enumerate(read)),
+            g, _ = scripts.encode(effect, ctx, dict(enumerate(read)),
                                   dict(enumerate(self.var_bits)))
             out.append(t.conds[i] == g)
-            setters[i].append(z3.BoolVal(True, self.ctx))
+            setters[i].append(z3.BoolVal(True, ctx))
         for i, xs in enumerate(setters):        # frame: conditions no chosen event writes
-            out.append(or_any(self.ctx, [*xs, t.conds[i] == eff[i]]))
+            out.append(or_any(ctx, [*xs, terms.eq(t.conds[i], eff[i])]))
         for group in self.shared:     # transitions alike in source and event: one at a time
-            out.append(at_most_one(self.ctx, [v.choice[i] for i in group]))
+            out.append(at_most_one(ctx, [v.choice[i] for i in group]))
         for k, xs in enumerate(touchers):       # frame: variables no chosen event changes
-            out.append(or_any(self.ctx, [*xs, t.ctrs[k] == s.ctrs[k]]))
+            out.append(or_any(ctx, [*xs, terms.eq(t.ctrs[k], s.ctrs[k])]))
         return out
 
     # -- templates: build a constraint once, instantiate it per step by substitution --------
@@ -319,13 +345,13 @@ class Encoding:
         """An LTL atom at the position whose state is ``s``: the event, or a condition after it."""
         if name in self.cond_index:
             return s.conds[self.cond_index[name]]
-        if name in self.event_index and name in self.system.emitted:
+        if name in self.event_index and name in self.emitted:
             return s.ev == self.ev_val(self.event_index[name])
         return z3.BoolVal(False, self.ctx)   # an event no transition emits
 
     def avoid(self, s: StateVars, events: frozenset[str]) -> list[z3.BoolRef]:
         return [s.ev != self.ev_val(self.event_index[e]) for e in sorted(events)
-                if e in self.event_index and e in self.system.emitted]
+                if e in self.event_index and e in self.emitted]
 
 
 def encoding(system: System) -> Encoding:

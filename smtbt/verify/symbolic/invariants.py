@@ -40,7 +40,7 @@ def _atoms(enc: Encoding, s: StateVars) -> list[z3.BoolRef]:
     out += [s.pc == enc.pc_val(v) for v in range(len(sysm.locations))]
     for k, var in enumerate(sysm.variables):
         out += [s.ctrs[k] == enc.var_val(k, v) for v in atom_values(var.size)]
-    out += [s.ev == enc.ev_val(enc.event_index[e]) for e in sorted(sysm.emitted)]
+    out += [s.ev == enc.ev_val(enc.event_index[e]) for e in enc.emitted_sorted]
     return out
 
 
@@ -52,7 +52,7 @@ def _valuation(enc: Encoding, state: tuple) -> list[bool]:
     out += [pc == v for v in range(len(sysm.locations))]
     for k, var in enumerate(sysm.variables):
         out += [ctr[k] == v for v in atom_values(var.size)]
-    out += [ev == enc.event_index[e] for e in sorted(sysm.emitted)]
+    out += [ev == enc.event_index[e] for e in enc.emitted_sorted]
     return out
 
 
@@ -149,10 +149,10 @@ def invariant(enc: Encoding, runs: int = 60, length: int = 60, seed: int = 0,
     vals = [_valuation(enc, s) for s in samples]
     # Pairs over the conditions, pc and counters only: clauses that name the last event are
     # many, cost the most to refute, and are rarely what the induction is missing.
-    cands = _candidates(vals, len(vals[0]) - len(enc.system.emitted) if vals else 0)
+    cands = _candidates(vals, len(vals[0]) - len(enc.emitted) if vals else 0)
     s0, s1, s2 = enc.state("?h0"), enc.state("?h1"), enc.state("?h2")
-    init = [*enc.init(s0), *enc.step(s0, s1, enc.step_vars("?hx0"), True)]
-    step = [*enc.domain(s1), enc.started(s1), *enc.step(s1, s2, enc.step_vars("?hx1"), None)]
+    init = [*enc.init(s0), enc.step_at(s0, s1, enc.step_vars("?hx0"), True)]
+    step = [*enc.domain(s1), enc.started(s1), enc.step_at(s1, s2, enc.step_vars("?hx1"), None)]
     clauses = _houdini(enc.ctx, cands, _atoms(enc, s1), _atoms(enc, s2), init, step, timeout,
                        deadline)
     if clauses is None:
@@ -290,7 +290,7 @@ def product_invariant(enc: Encoding, aut: Buchi, avoid: frozenset[str], qbits: i
     n_sys = len(_valuation(enc, next(iter(st.initial()))))
     # Pairs among the state atoms, and of a state atom with an automaton atom: reorder the
     # automaton atoms to come right after the paired state atoms.
-    paired = n_sys - len(sysm.emitted)
+    paired = n_sys - len(enc.emitted)
     order = list(range(paired)) + list(range(n_sys, n_sys + aut.size)) + \
         list(range(paired, n_sys))
     cands = [tuple((order[i], p) for i, p in c)
@@ -312,13 +312,13 @@ def product_invariant(enc: Encoding, aut: Buchi, avoid: frozenset[str], qbits: i
 
     a1 = _atoms(enc, s1) + [q1 == qv(v) for v in range(aut.size)]
     a2 = _atoms(enc, s2) + [q2 == qv(v) for v in range(aut.size)]
-    init = [*enc.init(s0), *enc.step(s0, s1, enc.step_vars("?hx0"), True),
+    init = [*enc.init(s0), enc.step_at(s0, s1, enc.step_vars("?hx0"), True),
             *enc.avoid(s1, avoid),
             z3.Or(*[z3.And(q1 == qv(r), lab(r, s1)) for r in sorted(aut.initial)])]
     moves = [z3.And(q1 == qv(q), z3.Or(*[z3.And(q2 == qv(r), lab(r, s2))
                                           for r in sorted(aut.succ[q])]))
              for q in range(aut.size) if aut.succ[q]]
-    step = [*enc.domain(s1), enc.started(s1), *enc.step(s1, s2, enc.step_vars("?hx1"), None),
+    step = [*enc.domain(s1), enc.started(s1), enc.step_at(s1, s2, enc.step_vars("?hx1"), None),
             *enc.avoid(s2, avoid), z3.Or(*moves) if moves else z3.BoolVal(False, enc.ctx)]
     clauses = _houdini(enc.ctx, cands, a1, a2, init, step, timeout, deadline)
     if clauses is None:

@@ -71,7 +71,7 @@ def _product(enc: Encoding, aut: Buchi, avoid: frozenset[str], per_tick: bool):
         label = [enc.atom(x, b) for x in sorted(aut.pos[r])]
         label += [z3.Not(enc.atom(x, b)) for x in sorted(aut.neg[r])]
         moves.append(z3.And(qb == qv(r), z3.Or(*froms), *label))
-    trans = [*enc.step(a, b, v, None), z3.Or(*moves) if moves else z3.BoolVal(False, ctx),
+    trans = [enc.step_at(a, b, v, None), z3.Or(*moves) if moves else z3.BoolVal(False, ctx),
              *enc.avoid(b, avoid)]
     hit = [z3.Or(*[qb == qv(q) for q in sorted(acc)]) if acc else z3.BoolVal(False, ctx)
            for acc in aut.acceptance]
