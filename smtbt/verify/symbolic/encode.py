@@ -31,7 +31,7 @@ z3.set_param("ctrl_c", False)
 
 from ...memo import Memo
 from ...system import System, Transition
-from . import scripts, terms
+from . import relation, scripts, terms
 
 NO_EVENT_NAME = "<none>"
 
@@ -60,27 +60,7 @@ class Template:
         return z3.BoolRef(ast, self.ctx)
 
 
-def and_all(ctx: z3.Context, args: list[z3.BoolRef]) -> z3.BoolRef:
-    """``z3.And`` without the Python-side coercion of every argument (all are Booleans)."""
-    if not args:
-        return z3.BoolVal(True, ctx)
-    arr = (z3.Ast * len(args))(*[a.as_ast() for a in args])
-    return z3.BoolRef(z3.Z3_mk_and(ctx.ref(), len(args), arr), ctx)
-
-
-def or_any(ctx: z3.Context, args: list[z3.BoolRef]) -> z3.BoolRef:
-    """``z3.Or`` without the Python-side coercion of every argument (all are Booleans)."""
-    if not args:
-        return z3.BoolVal(False, ctx)
-    arr = (z3.Ast * len(args))(*[a.as_ast() for a in args])
-    return z3.BoolRef(z3.Z3_mk_or(ctx.ref(), len(args), arr), ctx)
-
-
-def at_most_one(ctx: z3.Context, xs: list[z3.BoolRef]) -> z3.BoolRef:
-    """At most one choice holds (transitions may share a source and an event)."""
-    if len(xs) <= 1:
-        return z3.BoolVal(True, ctx)
-    return z3.PbLe([(x, 1) for x in xs], 1)
+and_all, or_any, at_most_one = terms.and_all, terms.or_any, terms.at_most_one
 
 
 def width(values: int) -> int:
@@ -107,6 +87,10 @@ class StepVars:
 
     choice: tuple[z3.BoolRef, ...]     # per ``System.transitions``
     inputs: tuple[z3.BoolRef, ...]     # per ``System.volatile``
+    aux: tuple[z3.BoolRef, ...] = ()   # the step's indicators (:class:`.relation.Plan`)
+
+    def all(self) -> list[z3.BoolRef]:
+        return [*self.choice, *self.inputs, *self.aux]
 
 
 _COMPARE = {"==": lambda a, b: a == b, "!=": lambda a, b: a != b, "<": z3.ULT, "<=": z3.ULE,
@@ -162,7 +146,9 @@ class Encoding:
         c = self.ctx
         return StepVars(tuple(terms.const_bool(c, f"x{i}@{tag}")
                               for i in range(len(self.transitions))),
-                        tuple(terms.const_bool(c, f"in_{v}@{tag}") for v in self.system.volatile))
+                        tuple(terms.const_bool(c, f"in_{v}@{tag}") for v in self.system.volatile),
+                        tuple(terms.const_bool(c, f"a{i}@{tag}")
+                              for i in range(relation.plan(self).size)))
 
     # The constants are made once per encoding: a step's terms name the same few values
     # thousands of times, and each z3 constant is a call into Z3 and a Python object.
@@ -220,98 +206,12 @@ class Encoding:
 
     def step(self, s: StateVars, t: StateVars, v: StepVars,
              first: bool | None = None) -> list[z3.BoolRef]:
-        """Constraints for one step ``s -> t`` with choices ``v``.
+        """Constraints for one step ``s -> t`` with choices ``v`` (:func:`.relation.step`).
 
         ``first`` is True when ``s`` is known to be the initial state (no volatile re-choice),
         False when it is known not to be, None when the step must decide it from ``s``.
-        The terms go through :mod:`.terms` (C calls, each distinct atom once): a nav2 tree's
-        step has 50,000 variable tests and updates over a few hundred distinct atoms.
         """
-        sysm, ctx = self.system, self.ctx
-        atoms = terms.Atoms()
-        eff = list(s.conds)
-        if self.volatile_index and first is not True:
-            rechoice = or_any(ctx, [terms.eq(s.pc, self.pc_val(pc)) for pc in self.starts])
-            if first is None:
-                rechoice = and_all(ctx, [rechoice, self.started(s)])
-            for j, i in enumerate(self.volatile_index):
-                eff[i] = terms.ite(rechoice, v.inputs[j], s.conds[i])
-        out: list[z3.BoolRef] = [or_any(ctx, list(v.choice))]
-        setters: list[list[z3.BoolRef]] = [[] for _ in sysm.conditions]
-        touchers: list[list[z3.BoolRef]] = [[] for _ in sysm.variables]
-        ended: list[tuple[z3.BoolRef, dict]] = []   # (choice, indices at its tick's end)
-        check = self.check
-
-        def literal(i: int, val: bool) -> z3.BoolRef:
-            return eff[i] if val else atoms.get(("!", i), lambda: terms.neg(eff[i]))
-
-        def test(k: int, op: str, val: int) -> z3.BoolRef:
-            return atoms.get(("test", k, op, val),
-                             lambda: terms.compare(s.ctrs[k], op, self.var_val(k, val)))
-
-        def update(k: int, op: str, val: int) -> z3.BoolRef:
-            def make() -> z3.BoolRef:
-                new = terms.bvadd(s.ctrs[k], self.var_val(k, val)) if op == "+" \
-                    else self.var_val(k, val)
-                return terms.eq(t.ctrs[k], new)
-            return atoms.get(("upd", k, op, val), make)
-
-        def sets(i: int, val: bool) -> z3.BoolRef:
-            return t.conds[i] if val else atoms.get(("!t", i), lambda: terms.neg(t.conds[i]))
-
-        for n, (x, tr) in enumerate(zip(v.choice, self.transitions)):
-            if check is not None and n % 16 == 0:
-                check()
-            parts = [atoms.get(("src", tr.source),
-                               lambda: terms.eq(s.pc, self.pc_val(tr.source))),
-                     atoms.get(("tgt", tr.target),
-                               lambda: terms.eq(t.pc, self.pc_val(tr.target))),
-                     atoms.get(("ev", tr.event), lambda: terms.eq(
-                         t.ev, self.ev_val(self.event_index[tr.event])))]
-            lits = [literal(self.cond_index[c], val) for c, val in tr.guard.literals]
-            if tr.guard.holds:
-                parts += lits
-            else:
-                parts.append(terms.neg(and_all(ctx, lits)))
-            for k, op, val in tr.guard.tests:
-                parts.append(test(k, op, val))
-            for k, op, val in tr.updates:
-                touchers[k].append(x)
-                parts.append(update(k, op, val))
-            if tr.script is not None:
-                # guard and update expressions over the blackboard variables (.scripts)
-                g, new, end = scripts.encode_ended(tr.script, ctx, dict(enumerate(s.ctrs)),
-                                                   dict(enumerate(self.var_bits)))
-                if end is not None and sysm.derived:
-                    ended.append((x, end))
-                parts.append(g)
-                for k, term in new.items():
-                    touchers[k].append(x)
-                    parts.append(t.ctrs[k] == term)
-            for c, val in tr.sets:
-                i = self.cond_index[c]
-                setters[i].append(x)
-                parts.append(sets(i, val))
-            out.append(or_any(ctx, [terms.neg(x), and_all(ctx, parts)]))
-        # data atoms: a function of the new values, or, where the event ended a tick and the
-        # next one's scripts ran before its first event, of the values when the tick ended
-        read = list(t.ctrs)
-        for x, end in reversed(ended):
-            for k, term in end.items():
-                read[k] = z3.If(x, term, read[k])
-        for name, effect in sysm.derived:
-            i = self.cond_index[name]
-            g, _ = scripts.encode(effect, ctx, dict(enumerate(read)),
-                                  dict(enumerate(self.var_bits)))
-            out.append(t.conds[i] == g)
-            setters[i].append(z3.BoolVal(True, ctx))
-        for i, xs in enumerate(setters):        # frame: conditions no chosen event writes
-            out.append(or_any(ctx, [*xs, terms.eq(t.conds[i], eff[i])]))
-        for group in self.shared:     # transitions alike in source and event: one at a time
-            out.append(at_most_one(ctx, [v.choice[i] for i in group]))
-        for k, xs in enumerate(touchers):       # frame: variables no chosen event changes
-            out.append(or_any(ctx, [*xs, terms.eq(t.ctrs[k], s.ctrs[k])]))
-        return out
+        return relation.step(self, s, t, v, first)
 
     # -- templates: build a constraint once, instantiate it per step by substitution --------
     def step_at(self, s: StateVars, t: StateVars, v: StepVars,
@@ -326,9 +226,8 @@ class Encoding:
         if tpl is None:
             a, b, x = self.state("?a"), self.state("?b"), self.step_vars("?x")
             body = and_all(self.ctx, self.step(a, b, x, first))
-            tpl = self._templates[key] = Template(
-                a.all() + b.all() + list(x.choice) + list(x.inputs), body)
-        return tpl(s.all() + t.all() + list(v.choice) + list(v.inputs))
+            tpl = self._templates[key] = Template(a.all() + b.all() + x.all(), body)
+        return tpl(s.all() + t.all() + v.all())
 
     def equal(self, s: StateVars, t: StateVars) -> z3.BoolRef:
         return z3.And(*[a == b for a, b in zip(s.all(), t.all())])

@@ -20,10 +20,17 @@ import z3
 from ...explore import stepper
 from ...ltl.buchi import Buchi
 from ...system import System
+from . import terms
 from .encode import Encoding, StateVars, Template
+from .terms import eq, neg, or_any
 
 Literal = tuple[int, bool]          # (atom index, polarity)
 
+# Product samples: up to PRODUCT_RUNS runs of PRODUCT_LENGTH steps, until SATURATED runs in a row
+# meet no new (state, automaton state). A candidate false in a reachable state is in no
+# inductive invariant, so more samples leave Houdini's answer as it is and save it queries: on a
+# nav2 tree 60 x 60 samples left 2,957 candidates and 84 queries, 300 x 100 left 2,738 and 23.
+PRODUCT_RUNS, PRODUCT_LENGTH, SATURATED = 300, 100, 20
 ATOM_VALUES = 64   # a variable of more values (a counter's range) gets atoms for its bounds only
 
 
@@ -103,7 +110,7 @@ def _samples(system: System, runs: int, length: int, seed: int,
                 break
             s = rng.choice(nxt)
             out.append(concrete(s, rng))
-    return out
+    return list(dict.fromkeys(out))           # runs revisit states: each one once
 
 
 def _candidates(vals: list[list[bool]], paired: int) -> list[tuple[Literal, ...]]:
@@ -167,32 +174,17 @@ def _houdini(ctx: z3.Context, cands: list[tuple[Literal, ...]], a1: list[z3.Bool
     """The candidates (over atoms ``a1``) that survive initiation (``init`` constrains the
     state of ``a1``) and consecution (``step`` leads from ``a1``'s state to ``a2``'s).
 
+    One solver per phase, kept for the whole fixpoint: each candidate ``c`` gets a literal
+    ``p_c -> c(a1)`` (assumed while ``c`` is live) and ``n_c = c(a2)``; a query asks for a step
+    from the live candidates to a state where one of them is false, and a model drops every
+    candidate it falsifies. The step is internalized once (0.1-0.3 s on a nav2 tree, where
+    the fixpoint took ten rounds), and the learnt clauses carry over from query to query.
+    Candidate values come from the model's atom values, read once per model.
+
     A solver that gives up leaves no invariant (``[]``); running past ``deadline`` gives None.
     """
-    late = False
-
     def clause(atoms: list[z3.BoolRef], c: tuple[Literal, ...]) -> z3.BoolRef:
-        return z3.Or(*[atoms[i] if p else z3.Not(atoms[i]) for i, p in c])
-
-    def drop(solver: z3.Solver, atoms: list[z3.BoolRef], live: list) -> bool:
-        """Drop the candidates false in models of ``solver``; False if the solver gave up."""
-        lits = [z3.Bool(f"?cand{k}", ctx) for k in range(len(live))]
-        for lit, c in zip(lits, live):
-            solver.add(lit == clause(atoms, c))
-        nonlocal late
-        while live:
-            if deadline is not None and time.perf_counter() > deadline:
-                late = True
-                return False
-            r = solver.check(z3.Not(z3.And(*lits)))
-            if r != z3.sat:
-                return r == z3.unsat
-            m = solver.model()
-            keep = [k for k in range(len(live))
-                    if z3.is_true(m.eval(lits[k], model_completion=True))]
-            live[:] = [live[k] for k in keep]
-            lits = [lits[k] for k in keep]
-        return True
+        return or_any(ctx, [atoms[i] if p else neg(atoms[i]) for i, p in c])
 
     def fresh_solver() -> z3.Solver:
         s = z3.SolverFor("QF_FD", ctx=ctx)
@@ -200,20 +192,48 @@ def _houdini(ctx: z3.Context, cands: list[tuple[Literal, ...]], a1: list[z3.Bool
             s.set(timeout=max(1, int(timeout * 1000)))
         return s
 
-    live = list(cands)
+    def drop(solver: z3.Solver, atoms: list[z3.BoolRef], live: list[int],
+             assume: list[z3.BoolRef] | None) -> bool | None:
+        """Drop from ``live`` the candidates false at ``atoms`` in some model; False if the
+        solver gave up, None past the deadline."""
+        now = [terms.const_bool(ctx, f"?now{k}") for k in range(len(cands))]
+        for k in live:
+            solver.add(eq(now[k], clause(atoms, cands[k])))
+        used = sorted({i for k in live for i, _ in cands[k]})
+        nots = {k: neg(now[k]) for k in live}
+        rounds = 0
+        while live:
+            if deadline is not None and time.perf_counter() > deadline:
+                return None
+            rounds += 1
+            act = terms.const_bool(ctx, f"?query{rounds}")
+            solver.add(or_any(ctx, [neg(act), *[nots[k] for k in live]]))
+            r = terms.check(solver, [act, *([assume[k] for k in live] if assume else [])])
+            if r != z3.sat:
+                solver.add(neg(act))
+                return r == z3.unsat
+            m = solver.model()
+            solver.add(neg(act))
+            val = {i: z3.is_true(m.eval(atoms[i], model_completion=True)) for i in used}
+            live[:] = [k for k in live if any(val[i] == p for i, p in cands[k])]
+        return True
+
+    live = list(range(len(cands)))
     first = fresh_solver()                       # initiation: every first position
     first.add(*init)
-    if not drop(first, a1, live):
-        return None if late else []
-    while live:                                  # consecution, until a fixpoint
+    done = drop(first, a1, live, None)
+    if not done:
+        return None if done is None else []
+    if live:                                     # consecution, to the fixpoint
         solver = fresh_solver()
-        solver.add(*step, *[clause(a1, c) for c in live])
-        before = len(live)
-        if not drop(solver, a2, live):
-            return None if late else []
-        if len(live) == before:
-            break
-    return [clause(a1, c) for c in live]
+        solver.add(*step)
+        assume = [terms.const_bool(ctx, f"?live{k}") for k in range(len(cands))]
+        for k in live:
+            solver.add(or_any(ctx, [neg(assume[k]), clause(a1, cands[k])]))
+        done = drop(solver, a2, live, assume)
+        if not done:
+            return None if done is None else []
+    return [clause(a1, cands[k]) for k in live]
 
 
 def holds_at(enc: Encoding, clauses: list[z3.BoolRef], s: StateVars,
@@ -238,7 +258,7 @@ def holds_at(enc: Encoding, clauses: list[z3.BoolRef], s: StateVars,
 
 
 def product_invariant(enc: Encoding, aut: Buchi, avoid: frozenset[str], qbits: int,
-                      runs: int = 60, length: int = 60, seed: int = 0,
+                      runs: int = PRODUCT_RUNS, length: int = PRODUCT_LENGTH, seed: int = 0,
                       timeout: float | None = None,
                       deadline: float | None = None) -> list[z3.BoolRef]:
     """Inductive clauses over (state ``?h1``, automaton state ``?hq1``) of the product of the
@@ -260,6 +280,7 @@ def product_invariant(enc: Encoding, aut: Buchi, avoid: frozenset[str], qbits: i
         return all(atom(x) for x in aut.pos[q]) and not any(atom(x) for x in aut.neg[q])
 
     vals = []
+    seen_pairs: set[tuple] = set()
     st, concrete = _sampler(sysm)
     rng = random.Random(seed)
     banned = {names[e] for e in avoid if e in names}
@@ -267,9 +288,13 @@ def product_invariant(enc: Encoding, aut: Buchi, avoid: frozenset[str], qbits: i
         starts = _listed(st.initial(), deadline)
     except _Late:
         return []                                # out of time: nothing proved, not cached
+    idle = 0                                     # runs in a row that found nothing new
     for _ in range(runs):
         if deadline is not None and time.perf_counter() > deadline:
             return []                            # out of time: nothing proved, not cached
+        if idle >= SATURATED:
+            break
+        idle += 1
         s = rng.choice(starts)
         qs: set[int] | None = None
         for _ in range(length):
@@ -283,8 +308,14 @@ def product_invariant(enc: Encoding, aut: Buchi, avoid: frozenset[str], qbits: i
             c = concrete(s, rng)
             reach = aut.initial if qs is None else {r for q in qs for r in aut.succ[q]}
             qs = {r for r in reach if label(r, c)}
-            base = _valuation(enc, c)
-            vals += [base + [q == v for v in range(aut.size)] for q in qs]
+            # runs revisit states: each (lazy state, automaton state) once, with the first
+            # values drawn for its unchosen conditions
+            new = [q for q in qs if (s, q) not in seen_pairs]
+            if new:
+                idle = 0
+                seen_pairs.update((s, q) for q in new)
+                base = _valuation(enc, c)
+                vals += [base + [q == v for v in range(aut.size)] for q in new]
     if deadline is not None and time.perf_counter() > deadline:
         return []                                # out of time: nothing proved, not cached
     n_sys = len(_valuation(enc, next(iter(st.initial()))))

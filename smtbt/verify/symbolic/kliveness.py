@@ -85,7 +85,7 @@ def _product(enc: Encoding, aut: Buchi, avoid: frozenset[str], per_tick: bool):
                   cnt_b == z3.If(z3.And(done, ends), cnt_a + 1, cnt_a)]
     else:
         trans.append(cnt_b == z3.If(full, cnt_a + 1, cnt_a))
-    extra = [*b.all(), qb, *seen_b, pend_b, cnt_b, *v.choice, *v.inputs]
+    extra = [*b.all(), qb, *seen_b, pend_b, cnt_b, *v.all()]
     return inv, xa, xb, init, z3.And(*trans), cnt_a, extra
 
 

@@ -96,6 +96,17 @@ def fair_sccs(aut: Buchi) -> list[frozenset[int]]:
     return out
 
 
+def universal(aut: Buchi, comp: frozenset[int]) -> bool:
+    """Some state of ``comp`` reads every letter, loops on itself and is in every acceptance
+    set (the ``true`` sink after a safety violation): every system state with the automaton
+    there has a path that stays forever (a system always has a next event), so SCC induction
+    from arbitrary states cannot kill ``comp``; only an invariant that excludes those states
+    can. The plain attempt is then skipped (it found the cycle after 8 steps, 2 s of unrolling
+    on a nav2 tree)."""
+    return any(not aut.pos[q] and not aut.neg[q] and q in aut.succ[q]
+               and all(q in acc for acc in aut.acceptance) for q in comp)
+
+
 class _Kill:
     """One fair SCC: an incremental unrolling of paths that stay in it."""
 
@@ -221,9 +232,13 @@ class SccInduction:
                         deadline_check(deadline, "translating the spec into an automaton"))
         fair = fair_sccs(aut)
         qbits = max(1, aut.size.bit_length())
+        # without an invariant and without avoided events (which may leave a state no next
+        # event), a universal SCC cannot die: say so at once
+        self.hopeless = not strengthen and not avoid and any(universal(aut, c) for c in fair)
         inv = (product_invariant(enc, aut, avoid, qbits, timeout=timeout, deadline=deadline)
                if strengthen and fair else [])
-        self.kills = [_Kill(enc, aut, comp, avoid, inv, timeout) for comp in fair]
+        self.kills = [] if self.hopeless else [_Kill(enc, aut, comp, avoid, inv, timeout)
+                                               for comp in fair]
 
     @property
     def can_go_deeper(self) -> bool:
@@ -234,6 +249,9 @@ class SccInduction:
     def attempt(self, max_depth: int, deadline: float | None = None,
                 progress: Callable[[str], None] | None = None) -> Proof:
         """Proved when every fair SCC dies within ``max_depth`` steps; else why not (yet)."""
+        if self.hopeless:
+            return Proof(None, "scc-induction", 0, "a fair automaton SCC accepts every "
+                         "continuation: only an invariant can exclude it")
         for n, k in enumerate(self.kills):
             k.advance(max_depth, deadline, progress)
             if k.dead_at is None and k.failed is None and k.path.length >= max_depth \

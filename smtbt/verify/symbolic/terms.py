@@ -3,8 +3,9 @@
 The step of a nav2 tree names 2,000-4,000 transitions with about ten variable tests and ten
 updates each; through ``z3``'s Python operators (sort checks and coercions on every call) one
 step cost 1.7 s, paid five times per check (the BMC's templates, SCC induction's, the
-invariants'). The same terms through the C calls, each distinct atom made once (:class:`Atoms`),
-cost a tenth of that. Z3 hash-conses terms, so the result is the very same term either way.
+invariants'). The same terms through the C calls cost a fraction of that (and
+:mod:`.relation` names each distinct atom once). Z3 hash-conses terms, so a term is the same
+whichever way it was made.
 """
 
 from __future__ import annotations
@@ -57,16 +58,34 @@ def compare(a: z3.BitVecRef, op: str, b: z3.BitVecRef) -> z3.BoolRef:
     return z3.BoolRef(_BV_COMPARE[op](ctx.ref(), a.as_ast(), b.as_ast()), ctx)
 
 
-class Atoms:
-    """Each distinct atom of one step made once: keyed by what it says, built on first use."""
+def and_all(ctx: z3.Context, args: list[z3.BoolRef]) -> z3.BoolRef:
+    """``z3.And`` without the Python-side coercion of every argument (all are Booleans)."""
+    if not args:
+        return z3.BoolVal(True, ctx)
+    arr = (z3.Ast * len(args))(*[a.as_ast() for a in args])
+    return z3.BoolRef(z3.Z3_mk_and(ctx.ref(), len(args), arr), ctx)
 
-    __slots__ = ("_made", )
 
-    def __init__(self) -> None:
-        self._made: dict[tuple, z3.BoolRef] = {}
+def or_any(ctx: z3.Context, args: list[z3.BoolRef]) -> z3.BoolRef:
+    """``z3.Or`` without the Python-side coercion of every argument (all are Booleans)."""
+    if not args:
+        return z3.BoolVal(False, ctx)
+    arr = (z3.Ast * len(args))(*[a.as_ast() for a in args])
+    return z3.BoolRef(z3.Z3_mk_or(ctx.ref(), len(args), arr), ctx)
 
-    def get(self, key: tuple, make: Callable[[], z3.BoolRef]) -> z3.BoolRef:
-        got = self._made.get(key)
-        if got is None:
-            got = self._made[key] = make()
-        return got
+
+def at_most_one(ctx: z3.Context, xs: list[z3.BoolRef]) -> z3.BoolRef:
+    """At most one choice holds (transitions may share a source and an event)."""
+    if len(xs) <= 1:
+        return z3.BoolVal(True, ctx)
+    return z3.PbLe([(x, 1) for x in xs], 1)
+
+
+
+def check(solver: z3.Solver, assumptions: list[z3.BoolRef]) -> z3.CheckSatResult:
+    """``solver.check(*assumptions)`` without the Python cast of every assumption (Houdini
+    assumes 15,000 candidates a query on a nav2 tree: 30 us each through ``check``)."""
+    ctx = solver.ctx
+    arr = (z3.Ast * len(assumptions))(*[a.as_ast() for a in assumptions])
+    r = C.Z3_solver_check_assumptions(ctx.ref(), solver.solver, len(assumptions), arr)
+    return z3.CheckSatResult(r)
