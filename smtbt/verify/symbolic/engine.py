@@ -41,6 +41,8 @@ from .watchdog import interrupt_after
 
 ENGINE = "symbolic"
 PROBE = 12            # BMC depth explored before the first proof attempt
+CARTESIAN_DEPTH = 8   # SCC induction with the per-location invariant alone goes this deep
+#                       (the nav2 safety proofs die at depth 1; deeper costs 0.2 s a step)
 DEEP_SCC = 1024       # the last strengthened SCC induction goes this deep, within ...
 SCC_BUDGET = 5.0      # ... these seconds (half the time left when the caller sets a limit)
 LIVENESS_K = 12       # largest K tried by k-liveness (within LIVENESS_BUDGET)
@@ -176,12 +178,15 @@ class _Run:
         options, deadline = self.options, self.deadline
         inv = is_invariant(self.formula)
         depth = max(options.bound, PROBE)
-        # (strengthened?, SCC induction depth, BMC depth afterwards)
-        for strengthen, scc_depth, upto in ((False, 2 * PROBE, PROBE), (True, 64, 2 * PROBE)):
+        # (strengthened?, SCC induction depth, BMC depth afterwards); "cartesian": the
+        # per-location invariant alone (no solver to find it, no k-induction round)
+        for strengthen, scc_depth, upto in ((False, 2 * PROBE, PROBE),
+                                            ("cartesian", CARTESIAN_DEPTH, PROBE),
+                                            (True, 64, 2 * PROBE)):
             if self.late():
                 # before mining invariants for the strengthened attempt (seconds on wide trees)
                 return self.unknown(f"time limit reached at bound {self.bmc.k}")
-            if inv is not None:
+            if inv is not None and strengthen != "cartesian":
                 done = self.proved(k_induction(self.enc, inv, options.avoid, depth,
                                                options.solver_timeout, deadline, strengthen))
                 if done is not None:
@@ -192,7 +197,7 @@ class _Run:
                         f"{self.bmc.k}")
             attempt = SccInduction(self.enc, self.formula, options.avoid, strengthen,
                                    options.solver_timeout, deadline)
-            if strengthen:
+            if strengthen is True:
                 self.strong = attempt
             done = self.proved(attempt.attempt(scc_depth, deadline, self.say))
             if done is not None:

@@ -259,12 +259,14 @@ def holds_at(enc: Encoding, clauses: list[z3.BoolRef], s: StateVars,
 
 def product_invariant(enc: Encoding, aut: Buchi, avoid: frozenset[str], qbits: int,
                       runs: int = PRODUCT_RUNS, length: int = PRODUCT_LENGTH, seed: int = 0,
-                      timeout: float | None = None,
-                      deadline: float | None = None) -> list[z3.BoolRef]:
+                      timeout: float | None = None, deadline: float | None = None,
+                      assume: list[z3.BoolRef] = ()) -> list[z3.BoolRef]:
     """Inductive clauses over (state ``?h1``, automaton state ``?hq1``) of the product of the
     system (runs avoiding ``avoid``) with ``aut``: e.g. "while the automaton is still in its
-    ``G !a`` state, the effect of ``a`` has not happened"."""
-    key = ("product_invariant", aut, avoid, qbits)
+    ``G !a`` state, the effect of ``a`` has not happened". ``assume``: an inductive invariant
+    over the same names, taken as given in the consecution checks (the clauses are then
+    inductive together with it, which is how the caller uses them)."""
+    key = ("product_invariant", aut, avoid, qbits, tuple(a.get_id() for a in assume))
     cached = enc.memo.peek(key)
     if cached is not None:
         return cached
@@ -349,7 +351,8 @@ def product_invariant(enc: Encoding, aut: Buchi, avoid: frozenset[str], qbits: i
     moves = [z3.And(q1 == qv(q), z3.Or(*[z3.And(q2 == qv(r), lab(r, s2))
                                           for r in sorted(aut.succ[q])]))
              for q in range(aut.size) if aut.succ[q]]
-    step = [*enc.domain(s1), enc.started(s1), enc.step_at(s1, s2, enc.step_vars("?hx1"), None),
+    step = [*enc.domain(s1), enc.started(s1), *assume,
+            enc.step_at(s1, s2, enc.step_vars("?hx1"), None),
             *enc.avoid(s2, avoid), z3.Or(*moves) if moves else z3.BoolVal(False, enc.ctx)]
     clauses = _houdini(enc.ctx, cands, a1, a2, init, step, timeout, deadline)
     if clauses is None:

@@ -40,6 +40,7 @@ import z3
 
 from ... import logic as L
 from ...ltl.buchi import Buchi, translate
+from . import cartesian
 from .encode import Encoding
 from .invariants import holds_at, product_invariant
 from .proof import Proof, deadline_check
@@ -226,8 +227,10 @@ class SccInduction:
     """SCC induction for one (encoding, formula, avoid), resumable with more depth."""
 
     def __init__(self, enc: Encoding, formula: L.Formula, avoid: frozenset[str],
-                 strengthen: bool, timeout: float | None = None,
+                 strengthen: bool | str, timeout: float | None = None,
                  deadline: float | None = None) -> None:
+        """``strengthen``: False (no invariant), ``"cartesian"`` (the per-location invariant
+        of :mod:`.cartesian` alone), True (that and Houdini's clauses)."""
         aut = translate(L.Not(formula), frozenset(enc.events),
                         deadline_check(deadline, "translating the spec into an automaton"))
         fair = fair_sccs(aut)
@@ -235,10 +238,22 @@ class SccInduction:
         # without an invariant and without avoided events (which may leave a state no next
         # event), a universal SCC cannot die: say so at once
         self.hopeless = not strengthen and not avoid and any(universal(aut, c) for c in fair)
-        inv = (product_invariant(enc, aut, avoid, qbits, timeout=timeout, deadline=deadline)
-               if strengthen and fair else [])
-        self.kills = [] if self.hopeless else [_Kill(enc, aut, comp, avoid, inv, timeout)
-                                               for comp in fair]
+        inv: list[z3.BoolRef] = []
+        self.without = ""          # why this attempt has nothing to try
+        if self.hopeless:
+            self.without = "a fair automaton SCC accepts every continuation: only an " \
+                "invariant can exclude it"
+        if strengthen and fair:
+            got = cartesian.invariant(enc, aut, avoid, enc.state("?h1"),
+                                      z3.BitVec("?hq1", qbits, enc.ctx), deadline)
+            inv = got or []
+            if got is None and strengthen == "cartesian":
+                self.without = "no per-location invariant (scripts, data atoms or time)"
+            if strengthen is True:
+                inv = inv + product_invariant(enc, aut, avoid, qbits, timeout=timeout,
+                                              deadline=deadline, assume=inv)
+        self.kills = [] if self.without else [_Kill(enc, aut, comp, avoid, inv, timeout)
+                                              for comp in fair]
 
     @property
     def can_go_deeper(self) -> bool:
@@ -249,9 +264,8 @@ class SccInduction:
     def attempt(self, max_depth: int, deadline: float | None = None,
                 progress: Callable[[str], None] | None = None) -> Proof:
         """Proved when every fair SCC dies within ``max_depth`` steps; else why not (yet)."""
-        if self.hopeless:
-            return Proof(None, "scc-induction", 0, "a fair automaton SCC accepts every "
-                         "continuation: only an invariant can exclude it")
+        if self.without:
+            return Proof(None, "scc-induction", 0, self.without)
         for n, k in enumerate(self.kills):
             k.advance(max_depth, deadline, progress)
             if k.dead_at is None and k.failed is None and k.path.length >= max_depth \
