@@ -9,7 +9,8 @@ solver (``QF_FD``) bit-blasts the whole model to SAT.
 
 One step ``s -> s'`` chooses one transition ``t`` (a Boolean ``x_t`` per transition, exactly one
 true: transitions of different sources or events exclude each other by the values they fix,
-those sharing both by an explicit at-most-one). Exactly as in
+those sharing both by an explicit at-most-one); :mod:`.relation` writes it, each distinct atom,
+guard and effect once. Exactly as in
 :meth:`smtbt.explore.Stepper.successors`, the volatile conditions take
 fresh input values first when the step starts a tick that is not the first (the location
 starts a tick and some event has happened), and the guard of ``t`` reads those values.

@@ -10,7 +10,8 @@ halves that never mix:
   returned as a :class:`~smtbt.verify.result.Lasso` of full states (``lasso.replay`` accepts it);
 * proof — :mod:`.kinduction`: k-induction with simple paths for invariants ``G p``, then the
   product with the Büchi automaton of the negated spec, by "SCC induction"
-  (:mod:`.scc_induction`) and k-liveness (:mod:`.kliveness`; Claessen and Sörensson, FMCAD
+  (:mod:`.scc_induction`; strengthened by the per-location invariant of :mod:`.cartesian`, then
+  by Houdini's clauses of :mod:`.invariants`) and k-liveness (:mod:`.kliveness`; Claessen and Sörensson, FMCAD
   2012) discharged by Spacer. ``docs/engines.md`` says why this
   order, with measurements.
 
@@ -43,6 +44,8 @@ ENGINE = "symbolic"
 PROBE = 12            # BMC depth explored before the first proof attempt
 CARTESIAN_DEPTH = 8   # SCC induction with the per-location invariant alone goes this deep
 #                       (the nav2 safety proofs die at depth 1; deeper costs 0.2 s a step)
+EARLY_FROM = 1000     # on systems of this many transitions, first try it ...
+EARLY_DEPTH = 2       # ... to this depth, before any BMC
 DEEP_SCC = 1024       # the last strengthened SCC induction goes this deep, within ...
 SCC_BUDGET = 5.0      # ... these seconds (half the time left when the caller sets a limit)
 LIVENESS_K = 12       # largest K tried by k-liveness (within LIVENESS_BUDGET)
@@ -93,7 +96,8 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
     with a long shortest lasso pays little for proofs, and a true spec does not wait for the
     full BMC. Each step returns the verdict or None (go on)."""
     run = _Run(system, formula, options, t0)
-    steps = (lambda: run.search(min(options.bound, PROBE)), run.first_attempts,
+    steps = (run.early_cartesian, lambda: run.search(min(options.bound, PROBE)),
+             run.first_attempts,
              run.deep_attempt, run.early_liveness, lambda: run.search(options.bound),
              lambda: run.liveness(LIVENESS_BUDGET))
     for step in steps:
@@ -118,6 +122,7 @@ class _Run:
         self.say = options.progress or (lambda text: None)
         self.strong: SccInduction | None = None   # the strengthened attempt, resumed deeper
         self.stuck = False                         # an attempt found a pumpable cycle
+        self.cartesian: SccInduction | None = None  # the early per-location attempt
 
     def late(self) -> bool:
         return self.deadline is not None and time.perf_counter() > self.deadline
@@ -195,8 +200,11 @@ class _Run:
                     return self.search(options.bound) or self.unknown(
                         f"the invariant is violated by a path, but no lasso up to bound "
                         f"{self.bmc.k}")
-            attempt = SccInduction(self.enc, self.formula, options.avoid, strengthen,
-                                   options.solver_timeout, deadline)
+            if strengthen == "cartesian" and self.cartesian is not None:
+                attempt = self.cartesian          # the early attempt, resumed deeper
+            else:
+                attempt = SccInduction(self.enc, self.formula, options.avoid, strengthen,
+                                       options.solver_timeout, deadline)
             if strengthen is True:
                 self.strong = attempt
             done = self.proved(attempt.attempt(scc_depth, deadline, self.say))
@@ -207,6 +215,20 @@ class _Run:
             if found is not None:
                 return found
         return None
+
+    def early_cartesian(self) -> Result | None:
+        """On a large system, SCC induction with the per-location invariant to a small depth
+        before any BMC: the BMC to the probe depth costs 3-4 s on nav2's trees of 2,000-4,000
+        transitions (0.1-0.3 s for Z3 to take in each step), where this attempt proves their
+        safety specs at depth 1 in under a second. It only ever says HOLDS; a violated spec
+        pays for the (solver-free) invariant and two steps, and the BMC then finds the same
+        shortest lasso."""
+        if len(self.enc.transitions) < EARLY_FROM:
+            return None
+        self.cartesian = SccInduction(self.enc, self.formula, self.options.avoid, "cartesian",
+                                      self.options.solver_timeout, self.deadline)
+        return self.proved(self.cartesian.attempt(EARLY_DEPTH, self.deadline, self.say,
+                                                  freeze=False))
 
     def deep_attempt(self) -> Result | None:
         """The strengthened SCC induction resumed, deep.

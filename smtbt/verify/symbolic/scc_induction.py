@@ -202,6 +202,8 @@ def frozen_counters(kill: _Kill, deadline: float | None) -> frozenset[int]:
     enc = kill.enc
     frozen: frozenset[int] = frozenset()
     candidates = [k for k, v in enumerate(enc.system.variables) if v.size > FREEZE_ABOVE]
+    if not candidates:
+        return frozen                   # no probe to build (four steps of the product)
     while True:
         probe = _Kill(enc, kill.aut, kill.comp, kill.avoid, kill.inv, kill.timeout, frozen)
         probe.path.extend_to(1 + MONOTONE_AFTER)
@@ -262,14 +264,16 @@ class SccInduction:
         return not any(k.failed for k in self.kills)
 
     def attempt(self, max_depth: int, deadline: float | None = None,
-                progress: Callable[[str], None] | None = None) -> Proof:
-        """Proved when every fair SCC dies within ``max_depth`` steps; else why not (yet)."""
+                progress: Callable[[str], None] | None = None, freeze: bool = True) -> Proof:
+        """Proved when every fair SCC dies within ``max_depth`` steps; else why not (yet).
+        ``freeze``: at ``max_depth`` without a cycle, look for counters to freeze (not for a
+        shallow first look, which is not evidence of long paths)."""
         if self.without:
             return Proof(None, "scc-induction", 0, self.without)
         for n, k in enumerate(self.kills):
             k.advance(max_depth, deadline, progress)
-            if k.dead_at is None and k.failed is None and k.path.length >= max_depth \
-                    and not k.tried_freezing:
+            if freeze and k.dead_at is None and k.failed is None \
+                    and k.path.length >= max_depth and not k.tried_freezing:
                 # long paths, no cycle: a counter's range? run on with counters frozen
                 k.tried_freezing = True
                 frozen = frozen_counters(k, deadline)
