@@ -44,8 +44,8 @@ ENGINE = "symbolic"
 PROBE = 12            # BMC depth explored before the first proof attempt
 CARTESIAN_DEPTH = 8   # SCC induction with the per-location invariant alone goes this deep
 #                       (the nav2 safety proofs die at depth 1; deeper costs 0.2 s a step)
-EARLY_FROM = 1000     # on systems of this many transitions, first try it ...
-EARLY_DEPTH = 2       # ... to this depth, before any BMC
+EARLY_FROM = 1000     # on systems of this many transitions, first try it to that depth,
+#                       before any BMC (follow-failure-handled's second SCC dies at 8)
 DEEP_SCC = 1024       # the last strengthened SCC induction goes this deep, within ...
 SCC_BUDGET = 5.0      # ... these seconds (half the time left when the caller sets a limit)
 LIVENESS_K = 12       # largest K tried by k-liveness (within LIVENESS_BUDGET)
@@ -217,17 +217,17 @@ class _Run:
         return None
 
     def early_cartesian(self) -> Result | None:
-        """On a large system, SCC induction with the per-location invariant to a small depth
-        before any BMC: the BMC to the probe depth costs 3-4 s on nav2's trees of 2,000-4,000
-        transitions (0.1-0.3 s for Z3 to take in each step), where this attempt proves their
-        safety specs at depth 1 in under a second. It only ever says HOLDS; a violated spec
-        pays for the (solver-free) invariant and two steps, and the BMC then finds the same
-        shortest lasso."""
+        """On a large system, SCC induction with the per-location invariant before any BMC:
+        the BMC to the probe depth costs 3-4 s on nav2's trees of 2,000-4,000 transitions
+        (0.1-0.3 s for Z3 to take in each step), where this attempt proves their safety specs
+        at depth 1 in about a second (and follow-failure-handled at depth 8). It only ever says
+        HOLDS; a violated spec pays for the (solver-free) invariant and up to 8 steps (1.5-2.5
+        s there), and the BMC then finds the same shortest lasso."""
         if len(self.enc.transitions) < EARLY_FROM:
             return None
         self.cartesian = SccInduction(self.enc, self.formula, self.options.avoid, "cartesian",
                                       self.options.solver_timeout, self.deadline)
-        return self.proved(self.cartesian.attempt(EARLY_DEPTH, self.deadline, self.say,
+        return self.proved(self.cartesian.attempt(CARTESIAN_DEPTH, self.deadline, self.say,
                                                   freeze=False))
 
     def deep_attempt(self) -> Result | None:
