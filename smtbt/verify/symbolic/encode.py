@@ -9,7 +9,8 @@ solver (``QF_FD``) bit-blasts the whole model to SAT.
 
 One step ``s -> s'`` chooses one transition ``t`` (a Boolean ``x_t`` per transition, exactly one
 true: transitions of different sources or events exclude each other by the values they fix,
-those sharing both by an explicit at-most-one). Exactly as in
+those sharing both by an explicit at-most-one); :mod:`.relation` writes it, each distinct atom,
+guard and effect once. Exactly as in
 :meth:`smtbt.explore.Stepper.successors`, the volatile conditions take
 fresh input values first when the step starts a tick that is not the first (the location
 starts a tick and some event has happened), and the guard of ``t`` reads those values.
@@ -31,7 +32,7 @@ z3.set_param("ctrl_c", False)
 
 from ...memo import Memo
 from ...system import System, Transition
-from . import scripts
+from . import relation, scripts, terms
 
 NO_EVENT_NAME = "<none>"
 
@@ -60,27 +61,7 @@ class Template:
         return z3.BoolRef(ast, self.ctx)
 
 
-def and_all(ctx: z3.Context, args: list[z3.BoolRef]) -> z3.BoolRef:
-    """``z3.And`` without the Python-side coercion of every argument (all are Booleans)."""
-    if not args:
-        return z3.BoolVal(True, ctx)
-    arr = (z3.Ast * len(args))(*[a.as_ast() for a in args])
-    return z3.BoolRef(z3.Z3_mk_and(ctx.ref(), len(args), arr), ctx)
-
-
-def or_any(ctx: z3.Context, args: list[z3.BoolRef]) -> z3.BoolRef:
-    """``z3.Or`` without the Python-side coercion of every argument (all are Booleans)."""
-    if not args:
-        return z3.BoolVal(False, ctx)
-    arr = (z3.Ast * len(args))(*[a.as_ast() for a in args])
-    return z3.BoolRef(z3.Z3_mk_or(ctx.ref(), len(args), arr), ctx)
-
-
-def at_most_one(ctx: z3.Context, xs: list[z3.BoolRef]) -> z3.BoolRef:
-    """At most one choice holds (transitions may share a source and an event)."""
-    if len(xs) <= 1:
-        return z3.BoolVal(True, ctx)
-    return z3.PbLe([(x, 1) for x in xs], 1)
+and_all, or_any, at_most_one = terms.and_all, terms.or_any, terms.at_most_one
 
 
 def width(values: int) -> int:
@@ -107,6 +88,10 @@ class StepVars:
 
     choice: tuple[z3.BoolRef, ...]     # per ``System.transitions``
     inputs: tuple[z3.BoolRef, ...]     # per ``System.volatile``
+    aux: tuple[z3.BoolRef, ...] = ()   # the step's indicators (:class:`.relation.Plan`)
+
+    def all(self) -> list[z3.BoolRef]:
+        return [*self.choice, *self.inputs, *self.aux]
 
 
 _COMPARE = {"==": lambda a, b: a == b, "!=": lambda a, b: a != b, "<": z3.ULT, "<=": z3.ULE,
@@ -121,6 +106,8 @@ class Encoding:
         self.ctx = ctx or z3.main_ctx()
         self.memo = Memo()     # invariants proved on this encoding (:mod:`.invariants`)
         self.events = system.events
+        self.emitted = system.emitted    # a property over every transition: read it once
+        self.emitted_sorted = tuple(sorted(self.emitted))
         self.event_index = {e: i for i, e in enumerate(self.events)}
         self.no_event = len(self.events)           # the event value of the initial state
         self.pc_bits = width(len(system.locations))
@@ -158,8 +145,11 @@ class Encoding:
 
     def step_vars(self, tag: str) -> StepVars:
         c = self.ctx
-        return StepVars(tuple(z3.Bool(f"x{i}@{tag}", c) for i in range(len(self.transitions))),
-                        tuple(z3.Bool(f"in_{v}@{tag}", c) for v in self.system.volatile))
+        return StepVars(tuple(terms.const_bool(c, f"x{i}@{tag}")
+                              for i in range(len(self.transitions))),
+                        tuple(terms.const_bool(c, f"in_{v}@{tag}") for v in self.system.volatile),
+                        tuple(terms.const_bool(c, f"a{i}@{tag}")
+                              for i in range(relation.plan(self).size)))
 
     # The constants are made once per encoding: a step's terms name the same few values
     # thousands of times, and each z3 constant is a call into Z3 and a Python object.
@@ -217,75 +207,12 @@ class Encoding:
 
     def step(self, s: StateVars, t: StateVars, v: StepVars,
              first: bool | None = None) -> list[z3.BoolRef]:
-        """Constraints for one step ``s -> t`` with choices ``v``.
+        """Constraints for one step ``s -> t`` with choices ``v`` (:func:`.relation.step`).
 
         ``first`` is True when ``s`` is known to be the initial state (no volatile re-choice),
         False when it is known not to be, None when the step must decide it from ``s``.
         """
-        sysm = self.system
-        eff = list(s.conds)
-        if self.volatile_index and first is not True:
-            rechoice = or_any(self.ctx, [s.pc == self.pc_val(pc) for pc in self.starts])
-            if first is None:
-                rechoice = z3.And(rechoice, self.started(s))
-            for j, i in enumerate(self.volatile_index):
-                eff[i] = z3.If(rechoice, v.inputs[j], s.conds[i])
-        out: list[z3.BoolRef] = [z3.Or(*v.choice)] if v.choice else [z3.BoolVal(False, self.ctx)]
-        setters: list[list[z3.BoolRef]] = [[] for _ in sysm.conditions]
-        touchers: list[list[z3.BoolRef]] = [[] for _ in sysm.variables]
-        ended: list[tuple[z3.BoolRef, dict]] = []   # (choice, indices at its tick's end)
-        check = self.check
-        for n, (x, tr) in enumerate(zip(v.choice, self.transitions)):
-            if check is not None and n % 16 == 0:
-                check()
-            parts = [s.pc == self.pc_val(tr.source), t.pc == self.pc_val(tr.target),
-                     t.ev == self.ev_val(self.event_index[tr.event])]
-            lits = [eff[self.cond_index[c]] if val else z3.Not(eff[self.cond_index[c]])
-                    for c, val in tr.guard.literals]
-            g = and_all(self.ctx, lits)
-            parts.append(g if tr.guard.holds else z3.Not(g))
-            for k, op, val in tr.guard.tests:
-                parts.append(self.compare(s.ctrs[k], op, self.var_val(k, val)))
-            for k, op, val in tr.updates:
-                touchers[k].append(x)
-                if op == "+":
-                    parts.append(t.ctrs[k] == s.ctrs[k] + self.var_val(k, val))
-                else:
-                    parts.append(t.ctrs[k] == self.var_val(k, val))
-            if tr.script is not None:
-                # guard and update expressions over the blackboard variables (.scripts)
-                g, new, end = scripts.encode_ended(tr.script, self.ctx, dict(enumerate(s.ctrs)),
-                                                   dict(enumerate(self.var_bits)))
-                if end is not None and sysm.derived:
-                    ended.append((x, end))
-                parts.append(g)
-                for k, term in new.items():
-                    touchers[k].append(x)
-                    parts.append(t.ctrs[k] == term)
-            for c, val in tr.sets:
-                i = self.cond_index[c]
-                setters[i].append(x)
-                parts.append(t.conds[i] if val else z3.Not(t.conds[i]))
-            out.append(or_any(self.ctx, [z3.Not(x), and_all(self.ctx, parts)]))
-        # data atoms: a function of the new values, or, where the event ended a tick and the
-        # next one's scripts ran before its first event, of the values when the tick ended
-        read = list(t.ctrs)
-        for x, end in reversed(ended):
-            for k, term in end.items():
-                read[k] = z3.If(x, term, read[k])
-        for name, effect in sysm.derived:
-            i = self.cond_index[name]
-            g, _ = scripts.encode(effect, self.ctx, dict(enumerate(read)),
-                                  dict(enumerate(self.var_bits)))
-            out.append(t.conds[i] == g)
-            setters[i].append(z3.BoolVal(True, self.ctx))
-        for i, xs in enumerate(setters):        # frame: conditions no chosen event writes
-            out.append(or_any(self.ctx, [*xs, t.conds[i] == eff[i]]))
-        for group in self.shared:     # transitions alike in source and event: one at a time
-            out.append(at_most_one(self.ctx, [v.choice[i] for i in group]))
-        for k, xs in enumerate(touchers):       # frame: variables no chosen event changes
-            out.append(or_any(self.ctx, [*xs, t.ctrs[k] == s.ctrs[k]]))
-        return out
+        return relation.step(self, s, t, v, first)
 
     # -- templates: build a constraint once, instantiate it per step by substitution --------
     def step_at(self, s: StateVars, t: StateVars, v: StepVars,
@@ -300,9 +227,8 @@ class Encoding:
         if tpl is None:
             a, b, x = self.state("?a"), self.state("?b"), self.step_vars("?x")
             body = and_all(self.ctx, self.step(a, b, x, first))
-            tpl = self._templates[key] = Template(
-                a.all() + b.all() + list(x.choice) + list(x.inputs), body)
-        return tpl(s.all() + t.all() + list(v.choice) + list(v.inputs))
+            tpl = self._templates[key] = Template(a.all() + b.all() + x.all(), body)
+        return tpl(s.all() + t.all() + v.all())
 
     def equal(self, s: StateVars, t: StateVars) -> z3.BoolRef:
         return z3.And(*[a == b for a, b in zip(s.all(), t.all())])
@@ -319,13 +245,13 @@ class Encoding:
         """An LTL atom at the position whose state is ``s``: the event, or a condition after it."""
         if name in self.cond_index:
             return s.conds[self.cond_index[name]]
-        if name in self.event_index and name in self.system.emitted:
+        if name in self.event_index and name in self.emitted:
             return s.ev == self.ev_val(self.event_index[name])
         return z3.BoolVal(False, self.ctx)   # an event no transition emits
 
     def avoid(self, s: StateVars, events: frozenset[str]) -> list[z3.BoolRef]:
         return [s.ev != self.ev_val(self.event_index[e]) for e in sorted(events)
-                if e in self.event_index and e in self.system.emitted]
+                if e in self.event_index and e in self.emitted]
 
 
 def encoding(system: System) -> Encoding:

@@ -40,6 +40,7 @@ import z3
 
 from ... import logic as L
 from ...ltl.buchi import Buchi, translate
+from . import cartesian
 from .encode import Encoding
 from .invariants import holds_at, product_invariant
 from .proof import Proof, deadline_check
@@ -94,6 +95,17 @@ def fair_sccs(aut: Buchi) -> list[frozenset[int]]:
         if all(comp & acc for acc in aut.acceptance):
             out.append(comp)
     return out
+
+
+def universal(aut: Buchi, comp: frozenset[int]) -> bool:
+    """Some state of ``comp`` reads every letter, loops on itself and is in every acceptance
+    set (the ``true`` sink after a safety violation): every system state with the automaton
+    there has a path that stays forever (a system always has a next event), so SCC induction
+    from arbitrary states cannot kill ``comp``; only an invariant that excludes those states
+    can. The plain attempt is then skipped (it found the cycle after 8 steps, 2 s of unrolling
+    on a nav2 tree)."""
+    return any(not aut.pos[q] and not aut.neg[q] and q in aut.succ[q]
+               and all(q in acc for acc in aut.acceptance) for q in comp)
 
 
 class _Kill:
@@ -190,6 +202,8 @@ def frozen_counters(kill: _Kill, deadline: float | None) -> frozenset[int]:
     enc = kill.enc
     frozen: frozenset[int] = frozenset()
     candidates = [k for k, v in enumerate(enc.system.variables) if v.size > FREEZE_ABOVE]
+    if not candidates:
+        return frozen                   # no probe to build (four steps of the product)
     while True:
         probe = _Kill(enc, kill.aut, kill.comp, kill.avoid, kill.inv, kill.timeout, frozen)
         probe.path.extend_to(1 + MONOTONE_AFTER)
@@ -215,15 +229,33 @@ class SccInduction:
     """SCC induction for one (encoding, formula, avoid), resumable with more depth."""
 
     def __init__(self, enc: Encoding, formula: L.Formula, avoid: frozenset[str],
-                 strengthen: bool, timeout: float | None = None,
+                 strengthen: bool | str, timeout: float | None = None,
                  deadline: float | None = None) -> None:
+        """``strengthen``: False (no invariant), ``"cartesian"`` (the per-location invariant
+        of :mod:`.cartesian` alone), True (that and Houdini's clauses)."""
         aut = translate(L.Not(formula), frozenset(enc.events),
                         deadline_check(deadline, "translating the spec into an automaton"))
         fair = fair_sccs(aut)
         qbits = max(1, aut.size.bit_length())
-        inv = (product_invariant(enc, aut, avoid, qbits, timeout=timeout, deadline=deadline)
-               if strengthen and fair else [])
-        self.kills = [_Kill(enc, aut, comp, avoid, inv, timeout) for comp in fair]
+        # without an invariant and without avoided events (which may leave a state no next
+        # event), a universal SCC cannot die: say so at once
+        self.hopeless = not strengthen and not avoid and any(universal(aut, c) for c in fair)
+        inv: list[z3.BoolRef] = []
+        self.without = ""          # why this attempt has nothing to try
+        if self.hopeless:
+            self.without = "a fair automaton SCC accepts every continuation: only an " \
+                "invariant can exclude it"
+        if strengthen and fair:
+            got = cartesian.invariant(enc, aut, avoid, enc.state("?h1"),
+                                      z3.BitVec("?hq1", qbits, enc.ctx), deadline)
+            inv = got or []
+            if got is None and strengthen == "cartesian":
+                self.without = "no per-location invariant (scripts, data atoms or time)"
+            if strengthen is True:
+                inv = inv + product_invariant(enc, aut, avoid, qbits, timeout=timeout,
+                                              deadline=deadline, assume=inv)
+        self.kills = [] if self.without else [_Kill(enc, aut, comp, avoid, inv, timeout)
+                                              for comp in fair]
 
     @property
     def can_go_deeper(self) -> bool:
@@ -232,12 +264,16 @@ class SccInduction:
         return not any(k.failed for k in self.kills)
 
     def attempt(self, max_depth: int, deadline: float | None = None,
-                progress: Callable[[str], None] | None = None) -> Proof:
-        """Proved when every fair SCC dies within ``max_depth`` steps; else why not (yet)."""
+                progress: Callable[[str], None] | None = None, freeze: bool = True) -> Proof:
+        """Proved when every fair SCC dies within ``max_depth`` steps; else why not (yet).
+        ``freeze``: at ``max_depth`` without a cycle, look for counters to freeze (not for a
+        shallow first look, which is not evidence of long paths)."""
+        if self.without:
+            return Proof(None, "scc-induction", 0, self.without)
         for n, k in enumerate(self.kills):
             k.advance(max_depth, deadline, progress)
-            if k.dead_at is None and k.failed is None and k.path.length >= max_depth \
-                    and not k.tried_freezing:
+            if freeze and k.dead_at is None and k.failed is None \
+                    and k.path.length >= max_depth and not k.tried_freezing:
                 # long paths, no cycle: a counter's range? run on with counters frozen
                 k.tried_freezing = True
                 frozen = frozen_counters(k, deadline)
