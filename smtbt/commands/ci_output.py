@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import io
+import os
 import sys
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable
@@ -265,13 +266,15 @@ def _record(tree: str, code: int, found: "list[Case]", codes: list[int],
 
 
 def _job(one: TreeRun, values: dict[str, object], start: float, time_limit: float | None,
-         max_memory: int | None) -> "tuple[tuple, str, str]":
+         max_memory: int | None, cwd: str) -> "tuple[tuple, str, str]":
     """One run in a worker process (``--jobs``): the per-tree function under a budget of its
     own that ends when the command's does (the same start: the monotonic clock is the
     machine's), its stdout and stderr kept to be printed in the trees' order. Errors come
     back as values (a located :class:`SmtbtError`'s parts, a limit's), since the parent
-    prints them."""
+    prints them. ``cwd``: the caller's folder, which the paths are relative to (joblib
+    reuses its workers, which keep the folder of the call that started them)."""
     from ..limits import Budget
+    os.chdir(cwd)
     sub = argparse.Namespace(**values)
     sub.budget = budget = Budget(time_limit, max_memory, start=start)
     out, err = io.StringIO(), io.StringIO()
@@ -300,7 +303,7 @@ def _each_in_processes(args: argparse.Namespace, runs: "list[tuple[str, dict[str
     memory = budget.max_memory if budget is not None else None
     base = {k: v for k, v in vars(args).items() if k != "budget"}
     jobs = (delayed(_job)(one, vars(_sub(argparse.Namespace(**base), values, compact)),
-                          start, time_limit, memory) for _, values in runs)
+                          start, time_limit, memory, os.getcwd()) for _, values in runs)
     codes: list[int] = []
     cases: list["Case"] = []
     limit = None

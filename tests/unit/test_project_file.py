@@ -75,10 +75,17 @@ def test_sarif_and_junit_are_one_report_for_all_trees(capsys, project):
     assert len(suites.findall("testsuite")) == 2
 
 
-def test_jobs_2_prints_what_jobs_1_prints(capsys, project):
+def test_jobs_2_prints_what_jobs_1_prints(capsys, project, tmp_path_factory, monkeypatch):
     one = run(capsys, "check")
     two = run(capsys, "check", "--jobs", "2")
     assert two[:2] == one[:2]
+    # joblib keeps its worker processes for the next call, in the folder they started in:
+    # the same project from another folder, in the same process, reads its own trees
+    moved = tmp_path_factory.mktemp("moved")
+    shutil.copytree(project, moved / "repo")
+    shutil.rmtree(project / "trees")
+    monkeypatch.chdir(moved / "repo" / "src")
+    assert run(capsys, "check", "--jobs", "2")[:2] == one[:2]
 
 
 def test_lint_reads_tool_smtbt_of_pyproject_and_exits_with_the_worst_tree(capsys, project):
