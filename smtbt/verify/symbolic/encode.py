@@ -149,7 +149,8 @@ class Encoding:
                               for i in range(len(self.transitions))),
                         tuple(terms.const_bool(c, f"in_{v}@{tag}") for v in self.system.volatile),
                         tuple(terms.const_bool(c, f"a{i}@{tag}")
-                              for i in range(relation.plan(self).size)))
+                              for i in range(relation.plan(self).size))
+                        if len(self.transitions) >= relation.INDICATORS_FROM else ())
 
     # The constants are made once per encoding: a step's terms name the same few values
     # thousands of times, and each z3 constant is a call into Z3 and a Python object.

@@ -42,10 +42,11 @@ from .watchdog import interrupt_after
 
 ENGINE = "symbolic"
 PROBE = 12            # BMC depth explored before the first proof attempt
-CARTESIAN_DEPTH = 8   # SCC induction with the per-location invariant alone goes this deep
-#                       (the nav2 safety proofs die at depth 1; deeper costs 0.2 s a step)
-EARLY_FROM = 1000     # on systems of this many transitions, first try it to that depth,
-#                       before any BMC (follow-failure-handled's second SCC dies at 8)
+EARLY_FROM = 1000     # on systems of this many transitions, SCC induction with the
+CARTESIAN_DEPTH = 8   # per-location invariant alone, this deep, before any BMC (nav2's safety
+#                       proofs die at depth 1, follow-failure-handled's second SCC at 8; a
+#                       step costs 0.1-0.3 s there). Smaller systems have it only in the
+#                       strengthened round, with Houdini's clauses (cheap there)
 DEEP_SCC = 1024       # the last strengthened SCC induction goes this deep, within ...
 SCC_BUDGET = 5.0      # ... these seconds (half the time left when the caller sets a limit)
 LIVENESS_K = 12       # largest K tried by k-liveness (within LIVENESS_BUDGET)
@@ -122,7 +123,6 @@ class _Run:
         self.say = options.progress or (lambda text: None)
         self.strong: SccInduction | None = None   # the strengthened attempt, resumed deeper
         self.stuck = False                         # an attempt found a pumpable cycle
-        self.cartesian: SccInduction | None = None  # the early per-location attempt
 
     def late(self) -> bool:
         return self.deadline is not None and time.perf_counter() > self.deadline
@@ -183,15 +183,14 @@ class _Run:
         options, deadline = self.options, self.deadline
         inv = is_invariant(self.formula)
         depth = max(options.bound, PROBE)
-        # (strengthened?, SCC induction depth, BMC depth afterwards); "cartesian": the
-        # per-location invariant alone (no solver to find it, no k-induction round)
-        for strengthen, scc_depth, upto in ((False, 2 * PROBE, PROBE),
-                                            ("cartesian", CARTESIAN_DEPTH, PROBE),
-                                            (True, 64, 2 * PROBE)):
+        # (strengthened?, SCC induction depth, BMC depth afterwards); the strengthened round
+        # has the per-location invariant and Houdini's clauses (on a large system the first
+        # alone was tried before the BMC: early_cartesian)
+        for strengthen, scc_depth, upto in ((False, 2 * PROBE, PROBE), (True, 64, 2 * PROBE)):
             if self.late():
                 # before mining invariants for the strengthened attempt (seconds on wide trees)
                 return self.unknown(f"time limit reached at bound {self.bmc.k}")
-            if inv is not None and strengthen != "cartesian":
+            if inv is not None:
                 done = self.proved(k_induction(self.enc, inv, options.avoid, depth,
                                                options.solver_timeout, deadline, strengthen))
                 if done is not None:
@@ -200,11 +199,8 @@ class _Run:
                     return self.search(options.bound) or self.unknown(
                         f"the invariant is violated by a path, but no lasso up to bound "
                         f"{self.bmc.k}")
-            if strengthen == "cartesian" and self.cartesian is not None:
-                attempt = self.cartesian          # the early attempt, resumed deeper
-            else:
-                attempt = SccInduction(self.enc, self.formula, options.avoid, strengthen,
-                                       options.solver_timeout, deadline)
+            attempt = SccInduction(self.enc, self.formula, options.avoid, strengthen,
+                                   options.solver_timeout, deadline)
             if strengthen is True:
                 self.strong = attempt
             done = self.proved(attempt.attempt(scc_depth, deadline, self.say))
@@ -225,10 +221,10 @@ class _Run:
         s there), and the BMC then finds the same shortest lasso."""
         if len(self.enc.transitions) < EARLY_FROM:
             return None
-        self.cartesian = SccInduction(self.enc, self.formula, self.options.avoid, "cartesian",
-                                      self.options.solver_timeout, self.deadline)
-        return self.proved(self.cartesian.attempt(CARTESIAN_DEPTH, self.deadline, self.say,
-                                                  freeze=False))
+        attempt = SccInduction(self.enc, self.formula, self.options.avoid, "cartesian",
+                               self.options.solver_timeout, self.deadline)
+        return self.proved(attempt.attempt(CARTESIAN_DEPTH, self.deadline, self.say,
+                                           freeze=False))
 
     def deep_attempt(self) -> Result | None:
         """The strengthened SCC induction resumed, deep.

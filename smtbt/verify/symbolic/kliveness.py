@@ -27,7 +27,7 @@ import z3
 from ... import logic as L
 from ...ltl.buchi import Buchi, translate
 from ...system import System
-from .encode import Encoding
+from .encode import Encoding, StepVars
 from .proof import Proof, deadline_check
 
 
@@ -53,6 +53,7 @@ def _product(enc: Encoding, aut: Buchi, avoid: frozenset[str], per_tick: bool):
     a, qa, seen_a, pend_a, cnt_a, xa = vec("a")
     b, qb, seen_b, pend_b, cnt_b, xb = vec("b")
     v = enc.step_vars("x")
+    v = StepVars(v.choice, v.inputs)     # no indicators: Spacer is faster without them
     sorts = [e.sort() for e in xa] + [z3.BoolSort(ctx)]
     inv = z3.Function("Inv", *sorts)
     qv = lambda n: z3.BitVecVal(n, qbits, ctx)  # noqa: E731
@@ -71,7 +72,7 @@ def _product(enc: Encoding, aut: Buchi, avoid: frozenset[str], per_tick: bool):
         label = [enc.atom(x, b) for x in sorted(aut.pos[r])]
         label += [z3.Not(enc.atom(x, b)) for x in sorted(aut.neg[r])]
         moves.append(z3.And(qb == qv(r), z3.Or(*froms), *label))
-    trans = [enc.step_at(a, b, v, None), z3.Or(*moves) if moves else z3.BoolVal(False, ctx),
+    trans = [*enc.step(a, b, v, None), z3.Or(*moves) if moves else z3.BoolVal(False, ctx),
              *enc.avoid(b, avoid)]
     hit = [z3.Or(*[qb == qv(q) for q in sorted(acc)]) if acc else z3.BoolVal(False, ctx)
            for acc in aut.acceptance]

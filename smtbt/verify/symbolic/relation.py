@@ -37,6 +37,12 @@ from . import scripts, terms
 Encoding = StateVars = StepVars = Any
 
 
+# Below this many transitions the step has no indicators (each piece is its term, as in
+# :mod:`.kliveness`): the pieces are few and rarely shared, and the deep SCC induction on
+# pickup (156 steps of 21 transitions) took 2.7-3.3 s with them, 2.0-2.6 s without.
+INDICATORS_FROM = 200
+
+
 @dataclass(frozen=True)
 class Plan:
     """The distinct pieces of a system's transitions, each with its index among the step's
@@ -111,30 +117,46 @@ def step(enc: Encoding, s: StateVars, t: StateVars, v: StepVars,
         new = terms.bvadd(s.ctrs[k], enc.var_val(k, val)) if op == "+" else enc.var_val(k, val)
         return terms.eq(t.ctrs[k], new)
 
+    # Without indicators (``v.aux`` empty: :mod:`.kliveness`, whose Horn clauses Spacer solves
+    # slower with 4,000 more existential variables a step), each piece is its term.
+    flat = not aux
+    named: dict = {}
+
+    def piece(key) -> z3.BoolRef:
+        return named[key] if flat else aux[index[key]]
+
     for key in p.atoms:
-        out.append(imply(aux[index[key]], [atom_term(key)]))
+        if flat:
+            named[key] = atom_term(key)
+        else:
+            out.append(imply(aux[index[key]], [atom_term(key)]))
     for n, g in enumerate(p.guards):
         if check is not None and n % 64 == 0:
             check()
         lits = [eff[enc.cond_index[c]] if val else terms.neg(eff[enc.cond_index[c]])
                 for c, val in g.literals]
         parts = lits if g.holds else [terms.neg(and_all(ctx, lits))]
-        parts += [aux[index[("test", k, op, val)]] for k, op, val in g.tests]
-        out.append(imply(aux[index[("g", g)]], parts))
+        parts += [piece(("test", k, op, val)) for k, op, val in g.tests]
+        if flat:
+            named[("g", g)] = and_all(ctx, parts)
+        else:
+            out.append(imply(aux[index[("g", g)]], parts))
     for updates, sets in p.effects:
-        parts = [aux[index[("upd", k, op, val)]] for k, op, val in updates]
+        parts = [piece(("upd", k, op, val)) for k, op, val in updates]
         parts += [t.conds[enc.cond_index[c]] if val else terms.neg(t.conds[enc.cond_index[c]])
                   for c, val in sets]
-        out.append(imply(aux[index[("e", (updates, sets))]], parts))
+        if flat:
+            named[("e", (updates, sets))] = and_all(ctx, parts)
+        else:
+            out.append(imply(aux[index[("e", (updates, sets))]], parts))
     setters: list[list[z3.BoolRef]] = [[] for _ in sysm.conditions]
     touchers: list[list[z3.BoolRef]] = [[] for _ in sysm.variables]
     ended: list[tuple[z3.BoolRef, dict]] = []   # (choice, indices at its tick's end)
     for n, (x, tr) in enumerate(zip(v.choice, enc.transitions)):
         if check is not None and n % 64 == 0:
             check()
-        parts = [aux[index[("src", tr.source)]], aux[index[("tgt", tr.target)]],
-                 aux[index[("ev", tr.event)]], aux[index[("g", tr.guard)]],
-                 aux[index[("e", (tr.updates, tr.sets))]]]
+        parts = [piece(("src", tr.source)), piece(("tgt", tr.target)), piece(("ev", tr.event)),
+                 piece(("g", tr.guard)), piece(("e", (tr.updates, tr.sets)))]
         for k, _, _ in tr.updates:
             touchers[k].append(x)
         for c, _ in tr.sets:
