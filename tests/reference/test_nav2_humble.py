@@ -38,7 +38,6 @@ _MISSION = '''semantics = "btcpp"
 name = "t"
 conditions = []
 spec = "G F A_s"
-{release}
 [actions.A]
 running_bound = 3
 may_fail = true
@@ -52,8 +51,8 @@ may_fail = true
 running_bound = 1
 may_fail = true
 '''
-HUMBLE = parse_mission(_MISSION.format(release='btcpp_version = "3.8.7"'), "humble.toml")
-MAIN = parse_mission(_MISSION.format(release=""), "main.toml")
+MAIN = parse_mission(_MISSION, "main.toml")
+HUMBLE = MAIN.with_btcpp_version("3.8.7")
 MODELS = R.models_from_mission(HUMBLE)
 
 # -- layer 1: Humble's tests on the reference ---------------------------------------------------
@@ -113,35 +112,37 @@ REC_XML = '<RecoveryNode name="T" number_of_retries="1"><RecoveryDummy name="a"/
           '<RecoveryDummy name="b"/></RecoveryNode>'
 
 
+def _recovery() -> tuple[R.Runtime, R.Node, R.Node]:
+    """A fresh RecoveryNode fixture over dummies a and b, and the two."""
+    rt = fixture(REC_XML)
+    return rt, rt.node("a"), rt.node("b")
+
+
 def test_ref_humble_recovery():
     # test_recovery_node.cpp (humble): test_only_two_children, test_running,
     # test_failure_on_idle_child, test_success_one_retry, test_failure_one_retry
     rt = fixture('<RecoveryNode name="T"><Dummy/><Dummy/><Dummy/></RecoveryNode>')
     with pytest.raises(R.TreeError):
         rt.root.execute_tick()
-    rt = fixture(REC_XML)
-    a, b = rt.node("a"), rt.node("b")
+    rt, a, b = _recovery()
     a.change_status(RN)
     assert rt.root.execute_tick() == RN
     a.change_status(F), b.change_status(RN)
     assert rt.root.execute_tick() == RN
-    rt = fixture(REC_XML)
-    a, b = rt.node("a"), rt.node("b")
+    rt, a, b = _recovery()
     a.change_status(I)
     with pytest.raises(R.TreeError):
         rt.root.execute_tick()
     a.change_status(F), b.change_status(I)
     with pytest.raises(R.TreeError):
         rt.root.execute_tick()
-    rt = fixture(REC_XML)
-    a, b = rt.node("a"), rt.node("b")
+    rt, a, b = _recovery()
     a.change_status(S)
     assert rt.root.execute_tick() == S
     a.return_success_on(1), a.change_status(F), b.change_status(S)
     assert rt.root.execute_tick() == S
     assert rt.root.status == S and a.status == I and b.status == I
-    rt = fixture(REC_XML)
-    a, b = rt.node("a"), rt.node("b")
+    rt, a, b = _recovery()
     a.change_status(F), b.change_status(F)
     assert rt.root.execute_tick() == F
     assert rt.root.status == F and a.status == I and b.status == I
