@@ -22,7 +22,7 @@ from ..tree import to_text
 from ..verify import BASE_ENGINES
 from .arguments import (add_time_limit_arg, add_tree_args, file_name, positive_float,
                         positive_int)
-from .inputs import describe, load_inputs, read_arg_text, registered, tree_arg
+from .inputs import describe, load_inputs, read_arg_text, registered
 from .signals import PlainLines, stop_on_signals
 
 REVERIFY = ("both", *BASE_ENGINES, "none")
@@ -132,7 +132,7 @@ def run(args: argparse.Namespace) -> int:
                              f" ({verdicts}); please report it")
     xml_text = xml_new = None
     if out.status == "repaired" and inputs.tree_source.endswith(".xml"):
-        xml_text, _ = read_arg_text(tree_arg(args, inputs.mission), "tree")
+        xml_text, _ = read_arg_text("@" + inputs.tree_source, "tree")   # the file read
         also = registered(args, inputs.mission, inputs.tree_source)
         xml_new = repaired_xml(xml_text, inputs, out.tree, getattr(args, "tree", None), also)
     diff = None
