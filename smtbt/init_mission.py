@@ -36,6 +36,7 @@ from .compiler.inference import has_scripts, inferred_variables, set_blackboard
 from .nodes import inner_names, lookup
 from .nodes.custom import use_mission_nodes
 from .nodes.old_names import old_name_hint
+from .semantics import DEFAULT
 from .init_blackboard import Count, count_note, count_writes, counts, guess
 from .syntax.btcpp_xml import Declared, declared_kinds, parse_xml
 from .tree import Leaf, Node, Tree, located
@@ -148,16 +149,20 @@ def _check_name(leaf: Leaf, source: str | None) -> None:
 
 
 def infer_leaves(text: str, source: str | None = None, tree_id: str | None = None,
-                 also: tuple[tuple[str, str], ...] = ()) -> tuple[Tree, list[LeafGuess]]:
+                 also: tuple[tuple[str, str], ...] = (),
+                 btcpp_version: str | None = None) -> tuple[Tree, list[LeafGuess]]:
     """The tree of a BT.CPP XML text and its mission leaves in document order, each with its
     guessed kind; a located ``SmtbtError`` when the XML does not give one tree or a leaf
-    cannot be a mission leaf (two kinds, a name that is not an identifier)."""
-    use_mission_nodes(())          # no mission yet: only the library's own inner nodes
-    tree = parse_xml(text, source, None, tree_id, also)   # also: the files registered first
+    cannot be a mission leaf (two kinds, a name that is not an identifier).
+    ``btcpp_version``: the release whose XML and node library the text is read by (default
+    4.8.2)."""
+    rules = DEFAULT if btcpp_version is None else DEFAULT.at_release(btcpp_version)
+    nav2 = _nav2()       # loading it sets the library: before the release's is set below
+    use_mission_nodes((), rules.node_facts)   # no mission yet: the library's own inner nodes
+    tree = parse_xml(text, source, None, tree_id, also, rules)   # also: files registered first
     decls = declared_kinds(text, source, also)
     trees = {d.name: d for d in decls if d.kind == "tree"}
     declared = _declared([d for d in decls if d.kind != "tree"])
-    nav2 = _nav2()
     guesses: dict[str, LeafGuess] = {}
     inner = {n.kind: n for n in unmodelled_inner(tree)}
     for leaf in _leaves(tree):
@@ -304,12 +309,14 @@ def _comment(text: str, width: int = 96) -> list[str]:
 
 
 def skeleton_toml(text: str, source: str | None = None, tree_id: str | None = None,
-                  also: tuple[tuple[str, str], ...] = ()) -> str:
-    """The commented mission TOML for the tree of a BT.CPP XML text (``smtbt init``).
+                  also: tuple[tuple[str, str], ...] = (), btcpp_version: str | None = None) -> str:
+    """The commented mission TOML for the tree of a BT.CPP XML text (``smtbt init``), read
+    as BT.CPP ``btcpp_version`` reads it (then the mission says ``btcpp_version``; default
+    4.8.2, unsaid).
 
     The text is checked before it is returned: it loads as a mission and its specs parse.
     """
-    tree, leaves = infer_leaves(text, source, tree_id, also)
+    tree, leaves = infer_leaves(text, source, tree_id, also, btcpp_version)
     file = Path(source).name if source else "the XML"
     stem = Path(source).stem if source else "tree"
     actions = [g for g in leaves if g.kind == "action"]
@@ -326,6 +333,8 @@ def skeleton_toml(text: str, source: str | None = None, tree_id: str | None = No
            f"name = {_q(stem)}",
            f"description = {_q(f'inferred by smtbt init from {file}')}",
            'semantics = "btcpp"',
+           *([f"btcpp_version = {_q(btcpp_version)}   # the BehaviorTree.CPP release the robot "
+              f"runs"] if btcpp_version else []),
            "", "# The tree's leaves that smtbt's node library does not model:"]
     if not leaves:
         out.append("# none (every leaf is a BT.CPP node smtbt models), so no action and no "
@@ -519,9 +528,11 @@ def _specs(tree: Tree, actions: list[LeafGuess],
 
 
 def inferred_mission(path: str, tree_id: str | None = None,
-                     also: tuple[tuple[str, str], ...] = ()) -> Mission:
+                     also: tuple[tuple[str, str], ...] = (),
+                     btcpp_version: str | None = None) -> Mission:
     """The skeleton of the XML file ``path`` as a mission, in memory (``smtbt check tree.xml``
-    with no mission); a located ``SmtbtError`` when the file cannot be read or modelled."""
+    with no mission; ``btcpp_version``: its ``--btcpp-version``); a located ``SmtbtError``
+    when the file cannot be read or modelled."""
     try:
         data = Path(path).read_bytes()
     except OSError as e:
@@ -530,5 +541,5 @@ def inferred_mission(path: str, tree_id: str | None = None,
         text = data.decode("utf-8")
     except UnicodeDecodeError as e:
         raise SmtbtError(f"tree file is not UTF-8 text (byte {e.start})", source=path) from None
-    return parse_mission(skeleton_toml(text, path, tree_id, also),
+    return parse_mission(skeleton_toml(text, path, tree_id, also, btcpp_version),
                          f"<mission inferred from {path}>")

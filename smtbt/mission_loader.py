@@ -78,7 +78,7 @@ def parse_mission(data: bytes | str, source: str = "<mission>") -> Mission:
         raise MissionError("mission file is too long", source=source)
     raw = read_toml(text, source)
     mission = _Builder(text, source).build(raw)
-    use_mission_nodes(mission.custom_nodes)     # its <NAME> elements are library nodes now
+    use_mission_nodes(mission.custom_nodes, mission.rules.node_facts)  # its <NAME> elements, release
     return mission
 
 

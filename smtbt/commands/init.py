@@ -12,7 +12,7 @@ from ..errors import SmtbtError
 from ..init_mission import skeleton_toml
 from ..limits import Budget, LimitReached
 from .arguments import add_include_args, add_time_limit_arg, file_name
-from .inputs import read_tree_file, registered
+from .inputs import checked_version, read_tree_file, registered
 
 # seconds init spends compiling the tree under its skeleton to tell whether check refuses it
 # (nested opaque nodes can take minutes to reach the compiler's path bound); --time-limit
@@ -36,6 +36,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--force", action="store_true", help="overwrite FILE if it exists")
     p.add_argument("--tree", metavar="ID", default=None,
                    help="the <BehaviorTree ID> to model (default: main_tree_to_execute)")
+    p.add_argument("--btcpp-version", metavar="X.Y.Z", default=None,
+                   help="the BehaviorTree.CPP release the robot runs (3.8.0 to 4.10.0): the "
+                        "XML is read as that release reads it (3.x: version-3 XML and its "
+                        "nodes, ROS 2 Humble's nav2) and the mission says btcpp_version "
+                        "(default: 4.8.2, unsaid)")
     add_include_args(p)
     add_time_limit_arg(p, what=f"stop compiling the tree to tell whether check refuses it "
                                f"(the mission is written all the same; default "
@@ -92,9 +97,10 @@ def with_registered(toml: str, args: argparse.Namespace) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
+    version = checked_version(args.btcpp_version)
     text = read_tree_file(args.xml)
     also = registered(args, None, args.xml)
-    toml = with_registered(skeleton_toml(text, args.xml, args.tree, also), args)
+    toml = with_registered(skeleton_toml(text, args.xml, args.tree, also, version), args)
     source = str(Path(args.output)) if args.output else "mission.toml"
     budget = getattr(args, "budget", None)
     refused = refusal(toml, text, args.xml, args.tree, also, source,

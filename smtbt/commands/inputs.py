@@ -19,7 +19,7 @@ from ..mission_loader import load_mission
 from ..compiler.inference import with_inferred
 from ..spec import check_atoms, parse_spec
 from ..syntax.bt import parse_tree
-from ..semantics import MODELLED_RELEASES
+from ..semantics import DEFAULT, MODELLED_RELEASES
 from ..system import System
 from ..compiler import compile_system
 from ..tree import Tree, to_text
@@ -95,7 +95,8 @@ def mission_of(args: argparse.Namespace) -> Mission:
         from ..init_mission import inferred_mission
         with phase(budget, "reading the mission", lambda: f"inferred from {args.mission}"):
             mission = inferred_mission(args.mission, getattr(args, "tree", None),
-                                       registered(args, None, args.mission))
+                                       registered(args, None, args.mission),
+                                       checked_version(getattr(args, "btcpp_version", None)))
         if not getattr(args, "inferred_said", False):   # once per tree (check --all-specs)
             print(f"smtbt: no mission given: using one inferred from {args.mission} (smtbt "
                   f"init writes it)", file=sys.stderr)
@@ -118,6 +119,17 @@ def mission_of(args: argparse.Namespace) -> Mission:
               f"{', '.join(MODELLED_RELEASES)}'s are; docs/semantics.md, 'BT.CPP versions' "
               f"lists what differs)", file=sys.stderr)
     return mission
+
+
+def checked_version(version: str | None) -> str | None:
+    """``--btcpp-version``'s value if it names a BT.CPP release smtbt knows (None: not
+    given); else the one-line error, naming the flag."""
+    if version is not None:
+        try:
+            DEFAULT.at_release(version)
+        except SmtbtError as err:
+            raise SmtbtError(f"--btcpp-version: {err.message}") from None
+    return version
 
 
 def read_arg_text(value: str, what: str) -> tuple[str, str | None]:
@@ -211,6 +223,9 @@ def describe(inputs: Inputs) -> dict[str, object]:
     out: dict[str, object] = {"mission": inputs.mission.name,
                               "semantics": inputs.mission.semantics,
                               "tree": to_text(inputs.tree), "spec": L.to_text(inputs.formula)}
+    release = inputs.mission.rules.runs_release
+    if release is not None:         # the BT.CPP release checked for (btcpp_version)
+        out["btcpp_version"] = release
     unmodelled = list(inputs.system().unmodelled)
     if unmodelled:
         out["unmodelled"] = unmodelled
@@ -239,7 +254,8 @@ def folded_tree(inputs: Inputs, text: str) -> str:
 
 def print_header(inputs: Inputs) -> None:
     d = describe(inputs)
-    print(f"mission: {d['mission']} ({d['semantics']} semantics)")
+    release = f", BehaviorTree.CPP {d['btcpp_version']}" if "btcpp_version" in d else ""
+    print(f"mission: {d['mission']} ({d['semantics']} semantics{release})")
     print(f"tree:    {folded_tree(inputs, str(d['tree']))}")
     print(f"spec:    {d['spec']}")
     if "unmodelled" in d:

@@ -41,7 +41,8 @@ def outcome_text(out: Outcome, inputs, header: dict[str, object], verdicts: dict
                  diff: str | None, max_edits: int, written: str | None) -> str:
     """The report's text; ``header`` says what was repaired (the CLI's ``describe``)."""
     d = header
-    lines = [f"mission: {d['mission']} ({d['semantics']} semantics)",
+    release = f", BehaviorTree.CPP {d['btcpp_version']}" if "btcpp_version" in d else ""
+    lines = [f"mission: {d['mission']} ({d['semantics']} semantics{release})",
              f"tree:    {d['tree']}", f"spec:    {d['spec']}"]
     c = out.counters
     if out.status == "holds":

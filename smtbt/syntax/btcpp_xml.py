@@ -39,13 +39,15 @@ EXPLICIT = {"Action": "action", "Condition": "condition", "Control": "control",
 
 
 def parse_xml(text: str, source: str | None = None, mission: Mission | None = None,
-              tree_id: str | None = None, also: tuple[tuple[str, str], ...] = ()) -> Tree:
+              tree_id: str | None = None, also: tuple[tuple[str, str], ...] = (),
+              rules: Semantics | None = None) -> Tree:
     """The tree of a BT.CPP XML text; every failure is a located ``SyntaxError_``.
 
     ``tree_id`` picks the ``<BehaviorTree>`` to verify when the file has several and no
     ``main_tree_to_execute`` (or to override it), as a program passes it to BT.CPP's
     ``createTree``; without it that file is an error, as in BT.CPP (the message names the tree
-    no ``<SubTree>`` uses, when there is one).
+    no ``<SubTree>`` uses, when there is one). ``rules``: the semantics to read by when there
+    is no mission (``smtbt init --btcpp-version``; default 4.8.2's).
     """
     trees: dict[str, tuple[Element, str | None]] = {}
     models: list[tuple[Element, str | None]] = []
@@ -66,9 +68,11 @@ def parse_xml(text: str, source: str | None = None, mission: Mission | None = No
     if main not in trees:
         raise SyntaxError_(f"no <BehaviorTree ID={main!r}> (trees: {', '.join(trees)})",
                            source=source, **root.at())
-    rules = mission.rules if mission is not None else DEFAULT
+    rules = mission.rules if mission is not None else rules or DEFAULT
     if mission is not None:
         use_mission_nodes(mission.custom_nodes, rules.node_facts)   # its [nodes.*], release
+    elif rules is not DEFAULT:
+        use_mission_nodes((), rules.node_facts)      # no mission: the release's library
     reader = _Reader(trees, rules, mission, source)
     for model, src in models:         # declarations must agree with the mission
         for decl in model.children:

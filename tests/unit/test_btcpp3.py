@@ -227,3 +227,27 @@ def test_humbles_twelve_trees_read_and_check_under_3_8_7(capsys):
                         "G !GoalUpdated_s")
     assert got == 2 and f"{patience}:21:" in err and "SequenceStar is BT.CPP 3's name" in err \
         and "--btcpp-version 3.8.7" in err, err
+
+
+def test_init_and_the_inferred_mission_read_by_the_release(capsys, tmp_path):
+    """``smtbt init --btcpp-version 3.8.7`` reads Humble's SequenceStar tree as 3.8.7 reads it
+    (SequenceStar is a library node there, not an opaque custom node) and its mission says
+    btcpp_version; ``check TREE.xml --btcpp-version`` infers its mission the same way, and the
+    header names the release. A release smtbt does not know is one line, exit 2."""
+    patience = next(p for p in HUMBLE if "goal_patience" in p.name)
+    mission = tmp_path / "m.toml"
+    got, out, err = run(capsys, "init", str(patience), "--btcpp-version", "3.8.7", "-o",
+                        str(mission))
+    text = mission.read_text()
+    assert got == 0 and 'btcpp_version = "3.8.7"' in text and "[nodes.SequenceStar]" not in text
+    assert "will refuse" not in err, err
+    got, out, err = run(capsys, "check", str(mission), "--bt", f"@{patience}", "--spec",
+                        "F root_s", "--engine", "explicit")
+    assert got in (0, 1) and "(btcpp semantics, BehaviorTree.CPP 3.8.7)" in out, (out, err)
+    got, out, err = run(capsys, "check", str(patience), "--btcpp-version", "3.8.5", "--spec",
+                        "F root_s", "--engine", "explicit", "--json")
+    import json
+    assert got in (0, 1) and json.loads(out)["btcpp_version"] == "3.8.5", err
+    got, out, err = run(capsys, "init", str(patience), "--btcpp-version", "3.9.9")
+    assert got == 2 and out == "" and len(err.strip().splitlines()) == 1 \
+        and "--btcpp-version: unknown BehaviorTree.CPP version '3.9.9'" in err, err

@@ -179,7 +179,7 @@ def test_a_silent_engine_still_gets_a_progress_line_and_the_header_comes_first(
     monkeypatch.setenv("SMTBT_PROGRESS_EVERY", "0.1")
     code, out, err = run(capsys, "check", str(door), "--bt", "(Sequence GotoDoor GoThrough)")
     assert code == 1
-    assert seen["out"].startswith("mission: door (btcpp semantics)\ntree:")
+    assert seen["out"].startswith("mission: door (btcpp semantics, BehaviorTree.CPP 4.8.2)\ntree:")
     lines = [x for x in err.splitlines() if x.startswith("check (auto): ")]
     assert len(lines) >= 3 and all(x.endswith(": starting") for x in lines), err
     assert out.startswith("verdict: VIOLATED")

@@ -165,7 +165,7 @@ def test_zero_config_check_and_lint(tmp_path: Path, capsys) -> None:
     note = (f"smtbt: no mission given: using one inferred from {path} (smtbt init writes it)\n")
     code, out, err = _run(capsys, "check", path)
     assert (code, err) == (0, note)
-    assert "mission: t04_reactive_sequence_a (btcpp semantics)" in out
+    assert "mission: t04_reactive_sequence_a (btcpp semantics, BehaviorTree.CPP 4.8.2)" in out
     assert "verdict: HOLDS" in out
     code, out, err = _run(capsys, "check", path, "--spec", "@MoveBase-only-while-BatteryOK")
     assert code == 1 and err == note and "counterexample:" in out and "why:" in out
