@@ -30,6 +30,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("syntax", "system"),
     ("spec", "compiler", "explore"),
     ("mission_loader", "verify", "init_blackboard"),
+    ("init_leaves",),
     ("runs", "result_text", "init_mission"),
     ("export", "lint"),
     ("search",),
