@@ -28,7 +28,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("logic", "nodes", "script", "semantics"),
     ("mission", "ltl"),
     ("syntax", "system"),
-    ("spec", "compiler", "explore"),
+    ("spec", "compiler", "explore", "mission_tables"),
     ("mission_loader", "verify", "init_blackboard"),
     ("init_leaves",),
     ("runs", "result_text", "init_mission"),
