@@ -34,7 +34,7 @@ from .mission import Mission
 from .mission_loader import parse_mission
 from .compiler.inference import has_scripts, set_blackboard
 from .nodes import inner_names
-from .nodes.old_names import old_name_hint
+from .nodes.old_names import INIT_ADVICE, old_name_hint
 from .init_blackboard import Count, count_note, count_writes, counts, guess
 from .init_leaves import DEFAULT_BOUND, LeafGuess, infer_leaves, leaves_of, unmodelled_inner
 from .syntax.btcpp_xml import declared_kinds
@@ -239,6 +239,8 @@ def _custom_nodes(tree: Tree, text: str, source: str | None,
                "one child at every use" if kind == "decorator" else "several children")
         old = old_name_hint(name)
         slip = did_you_mean(name, inner_names())      # a misspelt library node
+        old = old.replace("check with --btcpp-version", "for a robot on BT.CPP 3.8, write "
+                          "the mission with smtbt init --btcpp-version")   # not this table
         hint = (f"{name} is {old}" if old else f"{name}{slip}: BT.CPP loads this tree only "
                 f"if the project registers a node {name}" if slip else "")
         out += ["", f"# {name} (line {first.line if first else '?'}, {len(nodes)} use"

@@ -88,6 +88,14 @@ class ConditionModel:
     holds: tuple[Lit, ...]
 
 
+def custom_node_clash(nodes: tuple, rules: Semantics) -> str | None:
+    """The first custom node (``[nodes.NAME]``) whose name the release of ``rules`` has in its
+    own library only as an older release's node (SequenceStar under 3.8), else None."""
+    from .nodes import only_older_release_registers
+    facts = rules.node_facts
+    return next((c.name for c in nodes if only_older_release_registers(c.name, facts)), None)
+
+
 @dataclass(frozen=True)
 class Mission:
     name: str
@@ -219,8 +227,16 @@ class Mission:
         return replace(self, semantics=semantics, _by_name={})
 
     def with_btcpp_version(self, version: str) -> "Mission":
-        """The mission for a robot running BT.CPP ``version`` (checked as at construction)."""
-        return replace(self, btcpp_version=version, _by_name={})
+        """The mission for a robot running BT.CPP ``version`` (checked as at construction;
+        a ``[nodes.NAME]`` that the release's own library has is an error, as BT.CPP's
+        factory refuses a second registration of a name)."""
+        mission = replace(self, btcpp_version=version, _by_name={})
+        clash = custom_node_clash(self.custom_nodes, mission.rules)
+        if clash is not None:
+            raise MissionError(f"[nodes.{clash}]: {clash} is a node of BehaviorTree.CPP "
+                               f"{version}'s own library: remove the table to check it as "
+                               f"that release's {clash}", source=self.source)
+        return mission
 
     def is_action(self, name: str) -> bool:
         return name in self._by_name

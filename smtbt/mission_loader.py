@@ -16,6 +16,7 @@ from . import logic as L
 from .errors import MissionError, SmtbtError, did_you_mean
 from .mission import (EVENT_SUFFIXES, MAX_RUNNING_BOUND, NAME_RE, RESERVED, ROOT, GOAL_READERS,
                       Action, Lit, Mission, node_name_problem)
+from .nodes import use_release
 from .nodes.custom import read_custom_nodes, use_mission_nodes
 from .resources import folder
 from .mission_tables import ACTION_KEYS, CONDITION_INSTANCE_KEYS, INSTANCE_KEYS, TableReader
@@ -152,6 +153,7 @@ class _Builder(TableReader):
         if isinstance(raw["nodes"], dict):
             for name in raw["nodes"]:
                 self.check_name(name, "node", name, "nodes")
+        use_release(self.rules.node_facts)   # the names the mission's release has already
         return read_custom_nodes(raw["nodes"], leaves,
                                  lambda msg, key, section: self.fail(msg, key, section))
 
@@ -411,7 +413,8 @@ def _locate(text: str, key: str | None, section: str | None) -> tuple[int | None
             col = eq + 2 + (len(rest) - len(rest.lstrip()))
             return i + 1, col
     # ``[key]``, ``[actions.key]``, or a table under it (``[action.OpenDoor]``: a misspelt key)
-    sec_re = re.compile(r"\s*\[\[?\s*" + r"(actions\s*\.\s*)?" + re.escape(key) + r"\s*[\].]")
+    sec_re = re.compile(r"\s*\[\[?\s*" + r"((actions|nodes|instances)\s*\.\s*)?" + re.escape(key)
+                        + r"\s*[\].]")
     for i, ln in enumerate(lines):
         if sec_re.match(ln):
             return i + 1, 1

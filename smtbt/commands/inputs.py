@@ -110,8 +110,8 @@ def mission_of(args: argparse.Namespace) -> Mission:
     if getattr(args, "btcpp_version", None):
         try:
             mission = mission.with_btcpp_version(args.btcpp_version)
-        except SmtbtError as err:
-            raise SmtbtError(f"--btcpp-version: {err.message}") from None
+        except SmtbtError as err:       # where the mission says what clashes, if it does
+            raise SmtbtError(f"--btcpp-version: {err}") from None
     rules = mission.rules
     if not rules.models_release:
         print(f"smtbt: checked for BehaviorTree.CPP {rules.runs_release} with the node rules of "

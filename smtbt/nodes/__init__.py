@@ -29,7 +29,8 @@ from .old_names import new_name_hint
 from .v3 import V3_ONLY
 
 __all__ = ["LIBRARY", "PAPER_KINDS", "lookup", "parse_port", "register", "registered", "NodeType",
-           "PyTrees", "Generate", "Without", "use_release"]
+           "PyTrees", "Generate", "Without", "use_release",
+           "only_older_release_registers"]
 
 LIBRARY: dict[str, NodeType] = {t.name: t for t in CONTROLS + (MANUAL_SELECTOR,) + SWITCHES
                                  + DECORATORS + UPDATED_DECORATORS + LOOPS + LEAVES
@@ -71,6 +72,14 @@ def use_release(facts: object | None) -> None:
             LIBRARY[name] = base if base.at_release is None else base.at_release(facts)
         elif LIBRARY.get(name) in (base, None) or LIBRARY[name].until is not None:
             LIBRARY.pop(name, None)
+
+
+def only_older_release_registers(name: str, facts: object | None) -> bool:
+    """Whether ``name`` is a node that the release ``facts`` describes registers and 4.8.2's
+    does not (BT.CPP 3's SequenceStar, BlackboardCheckInt, ...): a project's node of that name
+    would be a second registration under that release."""
+    base = _UNTIL.get(name)
+    return base is not None and facts is not None and facts.registers(base.since, base.until)
 
 
 def lookup(kind: str) -> NodeType | None:

@@ -161,7 +161,7 @@ def _opaque(c: CustomNode) -> NodeType:
                                 f"project's {c.name} and write <{c.name}> here"))
 
 
-_ACTIVE: list[str] = []
+_ACTIVE: dict[str, NodeType] = {}       # the current mission's custom nodes, by name
 
 
 def use_mission_nodes(nodes: tuple[CustomNode, ...], facts: object | None = None) -> None:
@@ -171,21 +171,24 @@ def use_mission_nodes(nodes: tuple[CustomNode, ...], facts: object | None = None
     from . import LIBRARY, use_release
     use_release(facts)
     types = [node_type(c) for c in nodes]
-    if [t.name for t in types] == _ACTIVE and all(LIBRARY.get(t.name) is t for t in types):
+    if [t.name for t in types] == list(_ACTIVE) and all(LIBRARY.get(t.name) is t for t in types):
         return
-    for name in _ACTIVE:
-        LIBRARY.pop(name, None)
+    for name, t in _ACTIVE.items():      # not a library entry the release put back in its place
+        if LIBRARY.get(name) is t:
+            del LIBRARY[name]
     _ACTIVE.clear()
     for t in types:
         if t.name in LIBRARY:
             raise ValueError(f"the node library already has {t.name!r}")
         LIBRARY[t.name] = t
-        _ACTIVE.append(t.name)
+        _ACTIVE[t.name] = t
 
 
 def is_custom(name: str) -> bool:
-    """Whether ``name`` is one of the current mission's custom nodes."""
-    return name in _ACTIVE
+    """Whether ``name`` is one of the current mission's custom nodes (and the library's entry
+    of that name is it)."""
+    from . import LIBRARY
+    return name in _ACTIVE and LIBRARY.get(name) is _ACTIVE[name]
 
 
 def is_opaque(ntype: NodeType | None) -> bool:

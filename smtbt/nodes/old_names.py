@@ -44,9 +44,15 @@ WHERE = ("smtbt's nodes: docs/semantics.md, 'btcpp'; a node of your project: a "
          "[nodes.{kind}] table (docs/missions.md)")
 
 
-def old_name_hint(kind: str) -> str:
-    """The one-line hint for an older BT.CPP's name of a node, or ``""``."""
-    return OLD_NAMES.get(kind, "")
+# what ``smtbt init`` says instead of _CHECK (its skeleton is read by the release it was
+# written for: the mission must be written again for 3.8)
+INIT_ADVICE = "for a robot on BT.CPP 3.8, write the mission with smtbt init --btcpp-version 3.8.7"
+
+
+def old_name_hint(kind: str, advice: str = _CHECK) -> str:
+    """The one-line hint for an older BT.CPP's name of a node, or ``""``; ``advice``: what to
+    do about a 3.8 node (default: check with --btcpp-version)."""
+    return OLD_NAMES.get(kind, "").replace(_CHECK, advice)
 
 
 def new_name_hint(kind: str) -> str:

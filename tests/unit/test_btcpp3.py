@@ -251,3 +251,26 @@ def test_init_and_the_inferred_mission_read_by_the_release(capsys, tmp_path):
     got, out, err = run(capsys, "init", str(patience), "--btcpp-version", "3.9.9")
     assert got == 2 and out == "" and len(err.strip().splitlines()) == 1 \
         and "--btcpp-version: unknown BehaviorTree.CPP version '3.9.9'" in err, err
+
+
+def test_a_custom_node_of_a_3_8_name_is_refused_under_3_8(capsys, tmp_path):
+    """A skeleton written under 4.8.2 models SequenceStar as an opaque custom node; under 3.8.7
+    that name is the library's own (BT.CPP's factory refuses a second registration), so the
+    mission's table is an error that names it, not a silent replacement of the library node;
+    and the skeleton's comment says to write the mission for 3.8 instead."""
+    patience = next(p for p in HUMBLE if "goal_patience" in p.name)
+    mission = tmp_path / "m.toml"
+    assert run(capsys, "init", str(patience), "-o", str(mission))[0] == 0
+    text = mission.read_text()
+    assert "[nodes.SequenceStar]" in text and "smtbt\n# init --btcpp-version 3.8.7" in text
+    got, out, err = run(capsys, "check", str(mission), "--bt", f"@{patience}",
+                        "--btcpp-version", "3.8.7")
+    assert got == 2 and f"--btcpp-version: {mission}: [nodes.SequenceStar]: SequenceStar is " \
+        f"a node of BehaviorTree.CPP 3.8.7's own library" in err, err
+    pinned = tmp_path / "pinned.toml"
+    pinned.write_text(text.replace('semantics = "btcpp"\n',
+                                   'semantics = "btcpp"\nbtcpp_version = "3.8.7"\n', 1))
+    line = pinned.read_text().splitlines().index("[nodes.SequenceStar]") + 1
+    got, out, err = run(capsys, "check", str(pinned), "--bt", f"@{patience}")
+    assert got == 2 and f"{pinned}:{line}:1: [nodes.SequenceStar]: 'SequenceStar' is a node " \
+        f"of the library already" in err, err
