@@ -466,9 +466,10 @@ class Builder:
                         or scripted and "running" not in inst.vars):
                     # its status (RUNNING or not): a parent's "was idle", a pre-condition's
                     # "only when IDLE", _onHalted's "only when halted while RUNNING"
-                    # (a rule's own member named "running", Precondition's, keeps its
-                    # variable; the status's has a name of its own: engines that name
-                    # variables, Z3, must not make the two one)
+                    # (where a rule has a member of its own named "running", the status's
+                    # variable has a name of its own: engines that name variables, Z3, must
+                    # not make the two one; Precondition's _children_running is not its
+                    # status and has its own key, "children_running")
                     own = "running" in inst.vars
                     inst.vars["running"] = self._var(
                         f"{inst.label}.{'status' if own else 'running'}", 2, status=True)

@@ -320,11 +320,14 @@ _ELSE = ("SUCCESS", "FAILURE", "SKIPPED")
 
 
 def _precondition_enter(c: Ctx) -> Action:
-    """The ``if`` script only while the child is not running (``_children_running``)."""
-    if c.test("running", "==", 1):
+    """The ``if`` script only while ``_children_running`` is false: set when the script holds,
+    cleared only when the child completes, so a SKIPPED child leaves it set (and the next
+    tick ticks the child without the script). Its own name: a parent that reads the previous
+    status gives the node a status variable ``running``, which a reset clears."""
+    if c.test("children_running", "==", 1):
         return Tick(0)
     if c.script("condition"):
-        c.set("running", 1)
+        c.set("children_running", 1)
         return Tick(0)
     return Return({"SUCCESS": SUCCESS, "FAILURE": FAILURE}.get(c.param("else"), SKIPPED))
 
@@ -332,7 +335,7 @@ def _precondition_enter(c: Ctx) -> Action:
 def _precondition_resume(c: Ctx, i: int, status: str) -> Action:
     if status in COMPLETED:
         c.reset_children()
-        c.set("running", 0)
+        c.set("children_running", 0)
     return Return(status)
 
 
@@ -350,7 +353,7 @@ PRECONDITION = _decorator(
     "else the environment's choice", enter=_precondition_enter,
     ports=(Port("if", "str"), Port("else", "str", "FAILURE")),
     # halt() (DecoratorNode's) does not clear _children_running
-    variables=lambda n, p, kids: [Var("running", 2, kept_on_halt=True)],
+    variables=lambda n, p, kids: [Var("children_running", 2, kept_on_halt=True)],
     can_skip=lambda p, kids: p["else"] == "SKIPPED" or kids[0], check=_precondition_check,
     synthesis=False,
     pytrees=Without("py_trees has no script language; a Precondition reads the blackboard"),

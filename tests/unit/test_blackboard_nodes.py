@@ -191,3 +191,18 @@ def test_a_precondition_under_a_memory_sequence_has_two_variables_with_two_names
     names = [v.name for v in system.variables]
     assert len(names) == len(set(names)), names
     assert set(_holds(tree, "G !Act_s", ints).values()) == {Verdict.VIOLATED}
+
+
+def test_a_precondition_whose_child_skips_ticks_it_again_without_its_script():
+    """BT.CPP's ``_children_running`` is set when the ``if`` script holds and cleared only
+    when the child completes (script_precondition.h 52-66): a SKIPPED child leaves it set,
+    and a parent's resetChildren (resetStatus) does not touch it, so the next tick ticks the
+    child without the script. Measured in behaviortreepy: the first tick skips Act and sets
+    n to 0; the second ticks Act although ``n == 1`` is false. The rule's member used to be
+    the status variable a parent that reads the previous status gives the node (the same
+    key), which the reset cleared: Act never ran (found by the mixed lockstep, seed 278)."""
+    ints = BOARD.replace('target = { type = "string", values = ["kitchen", "door"] }\n', "")
+    ints = ints.replace("init = 0", "init = 1")
+    tree = ('(SequenceWithMemory (Precondition if="n == 1" else=FAILURE (Act _skipIf="n == 1"))'
+            ' (Script code="n := 0"))')
+    assert set(_holds(tree, "G !Act_r", ints).values()) == {Verdict.VIOLATED}
