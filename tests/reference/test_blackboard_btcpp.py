@@ -1,21 +1,28 @@
-"""Lockstep with the real BehaviorTree.CPP, blackboard included: seeded random trees with
-``Script``, ``ScriptCondition`` and ``SetBlackboard`` over random declared blackboards with
-random start values (``tests/blackboard_gen.py``), run in BT.CPP 4.8.2 (``behaviortreepy``,
-which evaluates the scripts itself) and compared with the compiled system.
+"""Lockstep with the real BehaviorTree.CPP, blackboard included: seeded random trees that mix
+every data node kind (``tests/blackboard_mixed.py``: Script, ScriptCondition, SetBlackboard,
+UnsetBlackboard, Precondition, the pre/post attributes, Switch, counts from the blackboard,
+the entry-updated nodes, the Loops, the async Sequence / Fallback, SubTree remapping,
+``_autoremap``, ``@`` globals, action output ports) over random declared blackboards with
+random start values, run in BT.CPP 4.8.2 (``behaviortreepy``, which evaluates the scripts
+itself) and compared with the compiled system.
 
 * BT.CPP -> smtbt: every observed run is a run of the system, and at every event the
   blackboard BT.CPP holds (read in the leaf's callback, or after the tick for an idle tick and
   after the exception for an error) is the state's values. A tick that throws ends the run;
   the system must then emit one of the ``*_error`` events. Where BT.CPP's blackboard leaves a
   variable's declared domain, the system must have stopped there (its ``domain`` outcome).
+  A sample of them is asked of the symbolic engine's Z3 encoding, values included.
 * smtbt -> BT.CPP: random runs of the system replay in BT.CPP with scripted leaves: the same
   events tick by tick, the same blackboard values.
 
-BT.CPP's behaviour is read from BT.CPP (the harness imports nothing of smtbt).
+BT.CPP's behaviour is read from BT.CPP (the harness imports nothing of smtbt). Beside the
+mixed trees: Switch's string comparison against BT.CPP's own, and queue variables (which the
+random blackboards cannot hold: behaviortreepy can neither set nor read a SharedQueue).
 """
 
 from __future__ import annotations
 
+import collections
 import dataclasses
 import functools
 import os
@@ -24,8 +31,8 @@ import re
 
 import pytest
 
-from blackboard_gen import (random_case, random_output_case, random_subtree_case,
-                            random_subtree_entry_case, start_values)
+from blackboard_gen import start_values
+from blackboard_mixed import KINDS, random_mixed_case
 from btcpp_gen import MISSION
 from btcpp_harness import (OutputPort, RandomChooser, ScriptedChooser, ScriptTick,
                            models_from_mission, run_tree)
@@ -41,7 +48,6 @@ from smtbt.tree import to_text
 bt = pytest.importorskip("behaviortreepy")
 
 TICKS = 8
-COUNT = int(os.environ.get("SMTBT_BLACKBOARD_LOCKSTEP", "320"))
 
 
 def _board(board, values: dict):
@@ -122,29 +128,19 @@ def observed(run, snaps: Snapshots, bb, board):
     return events, ends, values
 
 
-MAX_TRANSITIONS = 10_000     # a larger random tree (1 in 320) costs more than the rest
+MAX_TRANSITIONS = 1500     # beyond: a skip, as a refusal
 
 
-def _case(seed: int, make=random_case):
-    if make in (random_subtree_case, random_subtree_entry_case):
-        return _subtree_case(seed, make)
-    return _compiled(seed, make, MAX_TRANSITIONS)
-
-
-@functools.cache
-def _compiled(seed: int, make, most: int):
-    """The seed's case and its system (None: refused); cached, since three tests (both
-    directions and the symbolic encoding) run the same seeds."""
-    board, mission, tree = make(seed)
+def _compiled_case(board, mission, tree):
+    """(board, mission, tree, system), or None where the compiler refuses the tree."""
     limit = library.MAX_TRANSITIONS
-    library.MAX_TRANSITIONS = most      # refused beyond: a skip, as a refusal
+    library.MAX_TRANSITIONS = MAX_TRANSITIONS
     try:
-        system = compile_system(mission, tree)
+        return board, mission, tree, compile_system(mission, tree)
     except CompileError:
         return None
     finally:
         library.MAX_TRANSITIONS = limit
-    return board, mission, tree, system
 
 
 def _stopped_outside(system, m, events, ends, values) -> bool:
@@ -169,13 +165,10 @@ def _stopped_outside(system, m, events, ends, values) -> bool:
     return False
 
 
-def check_btcpp_run(seed: int, make=random_case, case=None, prepare=None) -> str:
-    """'ok', 'domain' (the system stops where BT.CPP leaves the domain) or 'skip'. ``case``:
-    the compiled case (else ``make``'s, compiled); ``prepare(xml, models)``: what BT.CPP runs
-    instead of the system's XML and the mission's models."""
-    case = _case(seed, make) if case is None else case
-    if case is None:
-        return "skip"
+def check_btcpp_run(seed: int, case, prepare=None) -> str:
+    """'ok', 'error' (BT.CPP throws, the system stops with an error) or 'domain' (the system
+    stops where BT.CPP leaves the domain). ``case``: the compiled case; ``prepare(xml,
+    models)``: what BT.CPP runs instead of the system's XML and the mission's models."""
     board, mission, tree, system = case
     rng = random.Random(seed)
     start = start_values(rng, board)
@@ -211,17 +204,6 @@ def check_btcpp_run(seed: int, make=random_case, case=None, prepare=None) -> str
     return "error" if run.error else "ok"
 
 
-@pytest.mark.parametrize("chunk", range(4))
-def test_btcpp_runs_are_runs_of_the_system(chunk: int):
-    counts: dict[str, int] = {}
-    for seed in range(chunk, COUNT, 4):
-        what = check_btcpp_run(seed)
-        counts[what] = counts.get(what, 0) + 1
-    n = sum(counts.values())     # the chunk's seeds; most compile, some stop, some throw
-    assert counts.get("skip", 0) < n // 10, counts
-    assert counts.get("ok", 0) > n // 2 and counts.get("error", 0) >= n // 40, counts
-    assert counts.get("domain", 0) >= n // 40, counts
-
 
 def symbolic_admits(system, events, ends, values) -> bool:
     """Does the symbolic encoding (Z3) have a path with these events, tick ends and values?"""
@@ -246,43 +228,31 @@ def symbolic_admits(system, events, ends, values) -> bool:
     return solver.check() == z3.sat
 
 
-@pytest.mark.parametrize("chunk", range(2))
-def test_btcpp_runs_are_runs_of_the_symbolic_encoding(chunk: int):
-    """Every 8th case the symbolic engine encodes (no string variable), its BT.CPP run asked
-    of the Z3 encoding, values included; and a run with one value changed is not admitted."""
-    checked = sum(_symbolic_sample(seed) for seed in range(chunk * 4, COUNT, 8))
-    assert checked >= COUNT // 40
 
-
-def _symbolic_sample(seed: int, most: int | None = None) -> bool:
+def symbolic_sample(seed: int, case, prepare) -> bool:
     """The seed's BT.CPP run is a path of the Z3 encoding, and with one value changed it is
-    not (False: the symbolic engine refuses the case, BT.CPP left a domain, or the system
-    has more than ``most`` transitions)."""
+    not (False: the symbolic engine refuses the case, or BT.CPP left a domain)."""
     from smtbt.verify.symbolic.scripts import refusal
-    for _ in (0,):
-        case = _case(seed)
-        if case is None or refusal(case[3]) is not None or (
-                most is not None and len(case[3].transitions) > most):
-            return False
-        board, mission, tree, system = case
-        rng = random.Random(seed)
-        bb = _board(board, start_values(rng, board))
-        snaps = Snapshots(rng, bb, board)
-        run = run_tree(to_xml(system), models_from_mission(mission), list(mission.conditions),
-                       {"C1": rng.random() < 0.5, "C2": True}, list(mission.volatile), snaps,
-                       TICKS, blackboard=bb, stop_on_error=True)
-        events, ends, snapshots = observed(run, snaps, bb, board)
-        values = [_indices(system, board, snap) for snap in snapshots]
-        if any(v is None for v in values):
-            return False                      # left the domain: the explicit test's case
-        assert symbolic_admits(system, events, ends, values), (seed, to_text(tree), events)
-        k, v = next(iter(values[-1].items()))
-        size = system.variables[k].size
-        bad = values[:-1] + [{**values[-1], k: (v + 1) % size}]
-        if match_run(system, events, ends, bad).mismatch is not None:
-            assert not symbolic_admits(system, events, ends, bad), (seed, to_text(tree))
-        return True
-    return False
+    board, mission, tree, system = case
+    if refusal(system) is not None:
+        return False
+    rng = random.Random(seed)
+    bb = _board(board, start_values(rng, board))
+    snaps = Snapshots(rng, bb, board)
+    xml, models = prepare(to_xml(system), models_from_mission(mission))
+    run = run_tree(xml, models, list(mission.conditions), {"C1": rng.random() < 0.5,
+                   "C2": True}, list(mission.volatile), snaps, TICKS, blackboard=bb,
+                   stop_on_error=True)
+    events, ends, snapshots = observed(run, snaps, bb, board)
+    values = [_indices(system, board, snap) for snap in snapshots]
+    if any(v is None for v in values):
+        return False                      # left the domain: the explicit check's case
+    assert symbolic_admits(system, events, ends, values), (seed, to_text(tree), events)
+    k, v = next(iter(values[-1].items()))
+    bad = values[:-1] + [{**values[-1], k: (v + 1) % system.variables[k].size}]
+    if match_run(system, events, ends, bad).mismatch is not None:
+        assert not symbolic_admits(system, events, ends, bad), (seed, to_text(tree))
+    return True
 
 
 # -- smtbt -> BT.CPP -----------------------------------------------------------------------
@@ -385,30 +355,122 @@ def _same_values(system, board, observed, seen, text):
                 text, want, got)
 
 
-def _replay_counts(seeds, make=random_case) -> dict[str, int]:
-    """Per outcome of :func:`_replay`, how many of the seeds' systems (``make``'s cases; the
-    ones the compiler refuses passed over) replay a random 30-step run so in BT.CPP."""
-    counts: dict[str, int] = {}
-    for seed in seeds:
-        case = _case(seed, make)
-        if case is None:
+
+def _free_writes(system, states, outputs) -> list:
+    """The values the system run's free outputs write, in order: the first step of each
+    ``Put_s`` transition of a writer with ``"*"`` is ``entry := literal``."""
+    st = stepper(system)
+    out = []
+    for before, after in zip(states, states[1:]):
+        loc = system.locations[before[0]]
+        spec = outputs.get(loc.instance or "")
+        if system.events[after[3]] != "Put_s" or spec is None or len(spec[2]) < 2:
             continue
-        board, _, _, system = case
-        what = _replay(system, board, random_states(system, 30, random.Random(seed)))
-        counts[what] = counts.get(what, 0) + 1
-    return counts
+        tr = next(tr for tr, succ in st.successors(before) if succ == after)
+        literal = tr.script.steps[0][1].text.partition(":=")[2].strip()
+        out.append(literal.strip("'") if literal.startswith("'") else
+                   literal == "true" if literal in ("true", "false") else int(literal))
+    return out
 
 
-@pytest.mark.parametrize("chunk", range(2))
-def test_system_runs_replay_in_btcpp(chunk: int):
-    counts = _replay_counts(range(chunk, COUNT // 2, 2))
-    n = sum(counts.values())
-    assert counts.get("ok", 0) > n // 2 and counts.get("error", 0) >= n // 40, counts
+
+
+# -- the mixed trees --------------------------------------------------------------------------
+
+MIXED_COUNT = int(os.environ.get("SMTBT_BLACKBOARD_LOCKSTEP", "528"))
+CHUNKS = 8
+SYMBOLIC_PER_CHUNK = 4      # BT.CPP runs per chunk also asked of the Z3 encoding
+SYMBOLIC_MOST = 300         # of systems up to this many transitions (Z3 over 8 ticks)
+_PORT_O = re.compile(r'(<Put\b[^>]*?)\s+o="[^"]*"')
+
+
+def writers(outputs):
+    """``prepare(xml, models)`` for a case's output-port writers: each ``Put`` writes its
+    port as ``setOutput`` does (the harness's ``OutputPort``: ``Blackboard::set<T>`` on the
+    node's own blackboard, through a SubTree's remapping; a free output's value the chooser's).
+    behaviortreepy's simple actions declare no ports, so the attribute goes to the model."""
+    def prepare(xml: str, models):
+        per = models["Put"]
+        for inst, (text, kind, values) in outputs.items():
+            per[inst] = dataclasses.replace(per.get(inst, per.get("*")),
+                                            outputs=[OutputPort("o", text, kind, values)])
+        return _PORT_O.sub(r"\1", xml), models
+    return prepare
+
+
+def mixed_lockstep(seed: int, ask_z3: bool) -> tuple[str, str | None, bool]:
+    """One mixed seed in both directions: (what BT.CPP's run was, what the replay of a random
+    30-step run of the system was, whether the Z3 encoding was asked: if ``ask_z3`` and the
+    symbolic engine encodes the system, of at most SYMBOLIC_MOST transitions);
+    ('skip', None, False) where the compiler refuses the tree. The case is compiled once."""
+    board, mission, tree, outputs = random_mixed_case(seed)
+    case = _compiled_case(board, mission, tree)
+    if case is None:
+        return "skip", None, False
+    prepare = writers(outputs)
+    seen = check_btcpp_run(seed, case, prepare)
+    system = case[3]
+    states = random_states(system, 30, random.Random(seed))
+    replayed = _replay(system, board, states, prepare, _free_writes(system, states, outputs))
+    asked = ask_z3 and seen != "domain" and len(system.transitions) <= SYMBOLIC_MOST and \
+        symbolic_sample(seed, case, prepare)
+    return seen, replayed, asked
+
+
+@pytest.mark.parametrize("chunk", range(CHUNKS))
+def test_mixed_trees_are_btcpps_both_ways(chunk: int):
+    """The chunk's seeds (every CHUNKS-th of MIXED_COUNT): every BT.CPP run is a run of the
+    system, blackboard values at every event included; every random run of the system
+    replays in BT.CPP with the same events and values; the first SYMBOLIC_PER_CHUNK BT.CPP
+    runs the symbolic engine encodes are paths of its Z3 encoding. One test per chunk does
+    all three, so a seed compiles once even when pytest-xdist spreads the tests over
+    workers."""
+    seen: collections.Counter = collections.Counter()
+    replayed: collections.Counter = collections.Counter()
+    asked = 0
+    for seed in range(chunk, MIXED_COUNT, CHUNKS):
+        what, again, z3 = mixed_lockstep(seed, asked < SYMBOLIC_PER_CHUNK)
+        seen[what] += 1
+        replayed[again] += again is not None
+        asked += z3
+    n = sum(seen.values())      # 66 seeds: ~38 run through, ~20 throw, ~5 leave a domain
+    assert seen["skip"] <= n // 8, seen
+    assert seen["ok"] > n // 3 and seen["error"] >= n // 20 and seen["domain"] >= n // 40, seen
+    assert replayed["ok"] > n // 3 and replayed["error"] >= n // 20, replayed
+    assert replayed["ok"] + replayed["error"] >= n * 2 // 3, replayed
+    assert asked >= SYMBOLIC_PER_CHUNK // 2, asked
+
+
+# seeds on which the mixed lockstep found a difference (each fixed in the node rules, with a
+# unit test), checked whatever their size: 278, a Precondition whose child was SKIPPED ticks
+# it again at the next tick without its script (tests/unit/test_blackboard_nodes.py)
+FOUND = [278]
+
+
+@pytest.mark.parametrize("seed", FOUND)
+def test_mixed_trees_that_found_a_difference(seed: int):
+    board, mission, tree, outputs = random_mixed_case(seed)
+    case = (board, mission, tree, compile_system(mission, tree))
+    assert check_btcpp_run(seed, case, writers(outputs)) in ("ok", "error")
+
+
+def test_mixed_trees_mix_every_kind():
+    """Of the MIXED_COUNT trees, each data node kind (blackboard_mixed.KINDS: a node, an
+    attribute or a port form) is in at least 1 in 40, and most trees hold 5 kinds or more."""
+    held: collections.Counter = collections.Counter()
+    per_tree = []
+    for seed in range(MIXED_COUNT):
+        text = to_text(random_mixed_case(seed)[2])
+        kinds = [k for k in KINDS if re.search(k, text)]
+        held.update(kinds)
+        per_tree.append(len(kinds))
+    assert all(held[k] >= MIXED_COUNT // 40 for k in KINDS), held
+    assert sorted(per_tree)[MIXED_COUNT // 2] >= 5, sorted(per_tree)
 
 
 def test_mission_is_the_lockstep_mission():
-    _, mission, _ = random_case(0)
-    assert mission.actions == MISSION.actions and mission.blackboard
+    _, mission, _, _ = random_mixed_case(0)
+    assert set(MISSION.actions) <= set(mission.actions) and mission.blackboard
 
 
 # -- Switch's comparison, against BT.CPP's own ------------------------------------------------
@@ -444,89 +506,6 @@ def test_switch_compares_as_btcpp_does():
 
 # -- SubTree blackboards: remapping, literals, _autoremap, @ ----------------------------------
 
-SUBTREE_COUNT = int(os.environ.get("SMTBT_SUBTREE_LOCKSTEP", "100"))
-
-
-@functools.lru_cache(maxsize=None)
-def _subtree_case(seed: int, make=random_subtree_case):
-    """A SubTree case compiled once for both directions (beyond 2000 transitions: a skip; 1
-    in 16 is, and those cost half the compile time)."""
-    return _compiled(seed, make, 2000)
-
-
-def test_subtree_runs_are_runs_of_the_system():
-    """Random trees with ``<SubTree>`` nodes (``blackboard_gen.random_subtree_case``: remapped
-    ports ``p="{v}"`` and ``v="{=}"``, literal ports, ``_autoremap``, ``@v``, a subtree's own
-    entries, a SubTree inside a SubTree, scripts and pre/post attributes inside and on the
-    SubTree node) run in BT.CPP; every run is a run of the system, the root blackboard's
-    values (read from BT.CPP) included."""
-    counts: dict[str, int] = {}
-    for seed in range(SUBTREE_COUNT):
-        what = check_btcpp_run(seed, random_subtree_case)
-        counts[what] = counts.get(what, 0) + 1
-    n = sum(counts.values())     # 100 seeds: 61 ok, 20 throw, 9 domain, 10 refused
-    assert counts.get("skip", 0) <= n // 8, counts
-    assert counts.get("ok", 0) > n // 2 and counts.get("error", 0) >= n // 20, counts
-
-
-def test_subtree_system_runs_replay_in_btcpp():
-    """Random runs of those systems replay in BT.CPP: the same events, the same values."""
-    counts = _replay_counts(range(0, SUBTREE_COUNT, 2), random_subtree_case)
-    n = sum(counts.values())
-    assert counts.get("ok", 0) > n // 2 and counts.get("error", 0) >= n // 40, counts
-
-
-SUBTREE_ENTRY_COUNT = int(os.environ.get("SMTBT_SUBTREE_ENTRY_LOCKSTEP", "30"))
-
-
-def test_subtree_entry_nodes_are_btcpps():
-    """Inside ``<SubTree>`` nodes (``blackboard_gen.random_subtree_entry_case``), the
-    entry-updated nodes and the Loops name their ``entry``, ``queue`` and ``value`` as the
-    subtree sees them (remapped, autoremapped, ``@``, its own): BT.CPP's runs are runs of the
-    system, the root blackboard's values included, and random runs of the system replay in
-    BT.CPP with the same events and values."""
-    counts: dict[str, int] = {}
-    for seed in range(SUBTREE_ENTRY_COUNT):
-        what = check_btcpp_run(seed, random_subtree_entry_case)
-        counts[what] = counts.get(what, 0) + 1
-    n = sum(counts.values())     # 40 seeds: 19 run through, 13 throw, 1 domain, 7 refused
-    assert counts.get("skip", 0) <= n // 4, counts
-    assert counts.get("ok", 0) + counts.get("error", 0) > n // 2, counts
-    replayed = _replay_counts(range(0, SUBTREE_ENTRY_COUNT, 3), random_subtree_entry_case)
-    assert replayed.get("ok", 0) > sum(replayed.values()) // 2, replayed
-
-
-# -- the fourth slice: WasEntryUpdated, SkipUnlessUpdated, WaitValueUpdate, LoopInt, LoopBool
-
-ENTRY_COUNT = int(os.environ.get("SMTBT_ENTRY_LOCKSTEP", "24"))
-
-
-def test_entry_nodes_btcpp_runs_are_runs_of_the_system():
-    """Seeds from ENTRY_SEEDS draw the updated-nodes, the Loops and the async Sequence /
-    Fallback (tests/blackboard_gen.py); BT.CPP's runs, blackboard included, are runs of the
-    system (SMTBT_ENTRY_LOCKSTEP=100: 68 run through, 13 throw, 10 leave a domain, 9 are
-    refused, none differs)."""
-    from blackboard_gen import ENTRY_SEEDS
-    counts: dict[str, int] = {}
-    for seed in range(ENTRY_SEEDS, ENTRY_SEEDS + ENTRY_COUNT):
-        what = check_btcpp_run(seed)
-        counts[what] = counts.get(what, 0) + 1
-    n = sum(counts.values())
-    assert counts.get("skip", 0) < n // 5 and counts.get("ok", 0) > n // 2, counts
-
-
-def test_entry_nodes_btcpp_runs_are_runs_of_the_symbolic_encoding():
-    from blackboard_gen import ENTRY_SEEDS
-    # (a system beyond 500 transitions costs Z3 20 s: seed 100030, with SMTBT_ENTRY_LOCKSTEP=36)
-    checked = sum(_symbolic_sample(seed, 500) for seed in range(ENTRY_SEEDS,
-                                                                ENTRY_SEEDS + ENTRY_COUNT, 2))
-    assert checked >= 6, checked
-
-
-def test_entry_nodes_system_runs_replay_in_btcpp():
-    from blackboard_gen import ENTRY_SEEDS
-    counts = _replay_counts(range(ENTRY_SEEDS, ENTRY_SEEDS + ENTRY_COUNT // 2))
-    assert counts.get("ok", 0) > sum(counts.values()) // 2, counts
 
 
 # A queue variable (q = { type = "queue", ... }) cannot be set nor read from Python
@@ -566,129 +545,5 @@ def test_queue_loops_are_btcpps(text):
              ("b", "bool", {"type": "bool", "init": False})]
     tree = parse_tree(text)
     for seed in range(3):
-        what = check_btcpp_run(seed, case=(board, mission, tree, compile_system(mission, tree)))
+        what = check_btcpp_run(seed, (board, mission, tree, compile_system(mission, tree)))
         assert what in ("ok", "error"), (text, what)
-
-
-# -- Action output ports: setOutput of a literal or of any value of the domain ----------------
-
-OUTPUT_COUNT = int(os.environ.get("SMTBT_OUTPUT_LOCKSTEP", "100"))
-_PORT_O = re.compile(r'(<Put\b[^>]*?)\s+o="[^"]*"')
-
-
-def check_output_run(seed: int) -> str:
-    """One ``random_output_case`` run in BT.CPP: each ``Put`` writes its output port as
-    ``setOutput`` does (the harness's ``OutputPort``: ``Blackboard::set<T>`` on the node's own
-    blackboard, through a SubTree's remapping; a free output's value the random chooser's);
-    the run, the root blackboard after every event included, is a run of the system."""
-    case, prepare = _output_case(seed)
-    if case is None:
-        return "skip"
-    return check_btcpp_run(seed, case=case, prepare=prepare)
-
-
-@functools.lru_cache(maxsize=None)
-def _output_case(seed: int):
-    """(the compiled case or None, what BT.CPP runs: ``prepare(xml, models)``)."""
-    board, mission, tree, outputs = random_output_case(seed)
-    case = _compiled_case(seed, board, mission, tree)
-
-    def prepare(xml: str, models):
-        # behaviortreepy's simple actions declare no ports: the attribute goes to the model
-        per = models["Put"]
-        for inst, (text, kind, values) in outputs.items():
-            per[inst] = dataclasses.replace(per.get(inst, per.get("*")),
-                                            outputs=[OutputPort("o", text, kind, values)])
-        return _PORT_O.sub(r"\1", xml), models
-    return case, prepare
-
-
-def _compiled_case(seed: int, board, mission, tree):
-    limit = library.MAX_TRANSITIONS
-    library.MAX_TRANSITIONS = 2000
-    try:
-        return board, mission, tree, compile_system(mission, tree)
-    except CompileError:
-        return None
-    finally:
-        library.MAX_TRANSITIONS = limit
-
-
-def test_output_port_runs_are_runs_of_the_system():
-    """Random trees whose ``Put`` actions write output ports (a literal of the variable's
-    type, sometimes outside its domain, or ``"*"``, any value; some inside a SubTree that
-    remaps the entry) run in BT.CPP 4.8.2; every run is a run of the system, the root
-    blackboard (read from BT.CPP at every event) included."""
-    counts: dict[str, int] = {}
-    for seed in range(OUTPUT_COUNT):
-        what = check_output_run(seed)
-        counts[what] = counts.get(what, 0) + 1
-    n = sum(counts.values())
-    assert counts.get("skip", 0) <= n // 8, counts
-    assert counts.get("ok", 0) > n // 2 and counts.get("domain", 0) >= n // 40, counts
-
-
-def test_output_port_runs_are_runs_of_the_symbolic_encoding():
-    """The output cases the symbolic engine encodes (no string variable): each BT.CPP run is
-    a path of the Z3 encoding, values included; one value changed at the end is not."""
-    from smtbt.verify.symbolic.scripts import refusal
-    checked = 0
-    for seed in range(0, OUTPUT_COUNT, 2):
-        if checked == OUTPUT_COUNT // 10:     # Z3 over 8 ticks: ~0.3 s a case
-            break
-        case, prepare = _output_case(seed)
-        if case is None or refusal(case[3]) is not None:
-            continue
-        board, mission, tree, system = case
-        rng = random.Random(seed)
-        bb = _board(board, start_values(rng, board))
-        snaps = Snapshots(rng, bb, board)
-        xml, models = prepare(to_xml(system), models_from_mission(mission))
-        run = run_tree(xml, models, list(mission.conditions), {"C1": rng.random() < 0.5,
-                       "C2": True}, list(mission.volatile), snaps, TICKS, blackboard=bb,
-                       stop_on_error=True)
-        events, ends, snapshots = observed(run, snaps, bb, board)
-        values = [_indices(system, board, snap) for snap in snapshots]
-        if any(v is None for v in values):
-            continue                          # left the domain: the explicit test's case
-        assert symbolic_admits(system, events, ends, values), (seed, to_text(tree), events)
-        k, v = next(iter(values[-1].items()))
-        bad = values[:-1] + [{**values[-1], k: (v + 1) % system.variables[k].size}]
-        if match_run(system, events, ends, bad).mismatch is not None:
-            assert not symbolic_admits(system, events, ends, bad), (seed, to_text(tree))
-        checked += 1
-    assert checked >= OUTPUT_COUNT // 10, checked
-
-
-def _free_writes(system, states, outputs) -> list:
-    """The values the system run's free outputs write, in order: the first step of each
-    ``Put_s`` transition of a writer with ``"*"`` is ``entry := literal``."""
-    st = stepper(system)
-    out = []
-    for before, after in zip(states, states[1:]):
-        loc = system.locations[before[0]]
-        spec = outputs.get(loc.instance or "")
-        if system.events[after[3]] != "Put_s" or spec is None or len(spec[2]) < 2:
-            continue
-        tr = next(tr for tr, succ in st.successors(before) if succ == after)
-        literal = tr.script.steps[0][1].text.partition(":=")[2].strip()
-        out.append(literal.strip("'") if literal.startswith("'") else
-                   literal == "true" if literal in ("true", "false") else int(literal))
-    return out
-
-
-def test_output_port_system_runs_replay_in_btcpp():
-    """Random runs of the output cases' systems replay in BT.CPP, each free output writing
-    the value the run chose: the same events, the same values at every event."""
-    counts: dict[str, int] = {}
-    for seed in range(0, OUTPUT_COUNT, 2):
-        case, prepare = _output_case(seed)
-        if case is None:
-            continue
-        board, _, _, system = case
-        states = random_states(system, 30, random.Random(seed))
-        outputs = random_output_case(seed)[3]
-        what = _replay(system, board, states, prepare, _free_writes(system, states, outputs))
-        counts[what] = counts.get(what, 0) + 1
-    n = sum(counts.values())
-    assert counts.get("ok", 0) > n // 2, counts
