@@ -141,13 +141,15 @@ class Run:
             raise Stopped(event, outcome == DOMAIN)
         return outcome != FALSE
 
-    def _post(self, inst: Inst, status: str) -> None:
+    def _post(self, inst: Inst, status: str, ticked: bool = True) -> None:
         """The node's post-condition scripts after it returned (TreeNode::executeTick,
-        checkPostConditions): ``_onSuccess`` / ``_onFailure``, then ``_post``."""
+        checkPostConditions): ``_onSuccess`` / ``_onFailure``, then ``_post``; before them,
+        an action's output ports, only where its ``tick()`` ran (``ticked``: not where a
+        pre-condition gave the status, tree_node.cpp 84-117, nor a kept status)."""
         post = inst.params.get("post") or {}
         if status not in COMPLETED or not post and inst.id not in self.leaf_output:
             return
-        if status == SUCCESS:
+        if status == SUCCESS and ticked:
             # an action's output ports (a mission's outputs) are written inside its tick: the
             # expressions, then each free one, a choice among the values of its domain
             step, free = self.leaf_output.get(inst.id) or (post.get("_output"),
@@ -319,7 +321,9 @@ class Run:
         """Bookkeeping of a node's own status after it returned (TreeNode::executeTick)."""
         if status == SKIPPED and not inst.can_skip:
             raise Infeasible     # only from a start state no run reaches
-        self._post(inst, status)
+        # (a mission leaf's own event ran its post-conditions in run(): a status here is a
+        # pre-condition's or a kept one, without its tick)
+        self._post(inst, status, ticked=not inst.kind)
         self.flow.append((inst.id, status))
         if "running" in inst.vars and status != SKIPPED:
             self.path.set(inst.vars["running"], 1 if status == RUNNING else 0)

@@ -179,6 +179,22 @@ def test_a_free_output_writes_any_value_of_the_domain(tmp_path, capsys, engine):
     assert got == 1 and "held=PLATE" in out, out
 
 
+@pytest.mark.parametrize("engine", ["explicit", "symbolic"])
+def test_an_output_is_not_written_when_a_pre_condition_gives_the_status(tmp_path, capsys,
+                                                                          engine):
+    """``_successIf`` returns SUCCESS instead of the tick (TreeNode::executeTick,
+    tree_node.cpp 84-117): Pick's tick, and the setOutput inside it, never run, so held
+    stays NONE and Done runs (``G !Done_s`` fails). smtbt used to write the outputs on every
+    SUCCESS of the action (found by the mixed lockstep, seed 951)."""
+    free = FREE.replace('outputs = { obj = "*" }', 'outputs = { obj = "CUP" }')
+    pick = PICK.replace('<Pick obj="{held}"/>', '<Pick obj="{held}" _successIf="true"/>')
+    pick = pick.replace('held == CUP', 'held == NONE')
+    mission, tree = _files(tmp_path, free, pick)
+    got, out, _ = _check(capsys, mission, "--bt", tree, "--engine", engine, "--spec",
+                         "G !Done_s")
+    assert got == 1 and "Done" in out, out
+
+
 @pytest.mark.parametrize("edit, what, line", [
     # mission errors: located in the TOML
     (('when = { goal = "KITCHEN" }', 'when = { goal = 1.5 }'), "when.goal must be a string",
