@@ -152,7 +152,8 @@ class Builder:
                     continue
                 resets += [(var, self.vars[var].init, gate) for var in inst.vars.values()
                            if not self.kept[var]]
-                detaches = inst.type is not None and inst.type.detaches
+                detaches = inst.type is not None and inst.type.detaches and \
+                    "running" in inst.vars
                 below = gate + (inst.vars["running"],) if detaches else gate
                 if inst.type is None or inst.type.halts_child:
                     stack.extend((c, below) for c in reversed(inst.children))
@@ -197,7 +198,8 @@ class Builder:
                 if inst.kind == ACTION:
                     out.append((inst, gate))
                     return
-                detaches = inst.type is not None and inst.type.detaches
+                detaches = inst.type is not None and inst.type.detaches and \
+                    "running" in inst.vars
                 below = gate + (inst.vars["running"],) if detaches else gate
                 for c in inst.children if inst.type is None or inst.type.halts_child else ():
                     walk(c, below)
@@ -399,6 +401,14 @@ class Builder:
             raise self.fail(f"{t.name} is a custom {kind} of the mission ([nodes.{t.name}]) "
                             f"and needs {'one child' if kind == 'decorator' else 'children'}, "
                             f"not none", t)
+        elif t.name in LIBRARY and LIBRARY[t.name].category in ("control", "decorator"):
+            # (a childless <ManualSelector/>: its selectStatus() is never reached from XML)
+            one = LIBRARY[t.name].category == "decorator"
+            raise self.fail(f"{t.name} is a {LIBRARY[t.name].category} node and needs "
+                            f"{'one child' if one else 'at least one child'}, not none (BT.CPP "
+                            f"refuses it when it loads the XML: \"The node '{t.name}' must "
+                            f"have {'exactly 1 child' if one else '1 or more children'}\", "
+                            f"src/xml_parsing.cpp 497-511)", t)
         elif old_name_hint(t.name):     # <SequenceStar/> without children
             raise self.fail(unknown_kind(t.name, ()), t)
         else:

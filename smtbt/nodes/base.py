@@ -198,9 +198,11 @@ class NodeType:
     # attributes beyond the ports are kept, not modelled (SubTree's port remappings)
     open_ports: bool = False
     # may complete while its child is still RUNNING, without halting it (nav2's
-    # PathLongerOnApproach). Its own status then is not RUNNING, and BT.CPP's haltChild /
-    # resetChildren halt only RUNNING nodes: a halt reaches the child only while the node is
-    # RUNNING. Such a node declares a ``running`` status variable.
+    # PathLongerOnApproach; Repeat and RetryUntilSuccessful whose count, read at every tick
+    # from the blackboard, dropped). Its own status then is not RUNNING, and BT.CPP's
+    # haltChild / resetChildren halt only RUNNING nodes: a halt reaches the child only while
+    # the node is RUNNING. Such a node declares a ``running`` status variable (an instance
+    # without one, a literal count, never completes so and is not gated).
     detaches: bool = False
     # its halt() halts its child (DecoratorNode::halt's resetChild); False: its halt() leaves
     # the child as it is, RUNNING too (EntryUpdatedDecorator::halt, updated_decorator.cpp

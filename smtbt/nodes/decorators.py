@@ -78,8 +78,12 @@ def _subtree(c: Ctx, i: int, status: str) -> Action:
 def _counted_vars(port: str):
     def variables(n: int, p: dict, kids: list[bool]) -> list[Var]:
         m = p[port]
-        # a count read from the blackboard keeps its counter beside the variables
-        return [Var("count", m + 1)] if isinstance(m, int) and m > 0 else []
+        if isinstance(m, str):
+            # a count read from the blackboard keeps its counter beside the variables; it is
+            # read at every tick, so the node may complete while its child is RUNNING (the
+            # count dropped): its status, which gates the halts below (``detaches``)
+            return [Var("running", 2, status=True)]
+        return [Var("count", m + 1)] if m > 0 else []
     return variables
 
 
@@ -154,7 +158,7 @@ def _counted_type(name: str, source: str, port: str, again: str, description: st
     enter, resume = _counted(port, again, yields)
     entry = _decorator(name, source, resume, description, enter=enter,
                       ports=(Port(port, "count", None, minimum=-1),),
-                      variables=_counted_vars(port), uses_prev_status=yields,
+                      variables=_counted_vars(port), uses_prev_status=yields, detaches=True,
                       pytrees=facets.pop("pytrees", PyTrees(
                           f"{name}({{label!r}}, {{child}}, {{p[{port}]!r}})",
                           refuse=lambda p: _FROM_BOARD if isinstance(p[port], str) else None)),

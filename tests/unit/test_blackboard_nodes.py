@@ -193,6 +193,21 @@ def test_a_precondition_under_a_memory_sequence_has_two_variables_with_two_names
     assert set(_holds(tree, "G !Act_s", ints).values()) == {Verdict.VIOLATED}
 
 
+def test_a_count_that_drops_leaves_the_running_child_unhalted():
+    """Repeat reads num_cycles at every tick (repeat_node.cpp 35-45): when the count drops to
+    what was done while its child is RUNNING, it returns SUCCESS without ticking or halting
+    the child, and its parent's resetChild halts only a RUNNING child (the Repeat is not), so
+    Act stays RUNNING and is never halted; the next tick from IDLE ticks it on (onRunning).
+    Measured in behaviortreepy. smtbt used to halt the whole subtree there (found by the
+    mixed lockstep, seed 674)."""
+    ints = BOARD.replace('target = { type = "string", values = ["kitchen", "door"] }\n', "")
+    tree = ('(LoopInt queue="2;0" value="{n}" (Repeat num_cycles="{n}" (Sequence '
+            '(Script code="n := 0") Act)))')
+    assert set(_holds(tree, "G !Act_h", ints).values()) == {Verdict.HOLDS}
+    # the running Act ticked on after the LoopInt wrote 2: the Script before it not run again
+    assert set(_holds(tree, "G !(Act_r && {n == 2})", ints).values()) == {Verdict.VIOLATED}
+
+
 def test_a_precondition_whose_child_skips_ticks_it_again_without_its_script():
     """BT.CPP's ``_children_running`` is set when the ``if`` script holds and cleared only
     when the child completes (script_precondition.h 52-66): a SKIPPED child leaves it set,
