@@ -9,8 +9,11 @@ children's names and SUCCESS, FAILURE, RUNNING): here the environment's choice. 
 picked is ticked and its status returned, as it is: the node never resets a completed child
 (it is ticked again from its SUCCESS or FAILURE: ``keeps_child_status``) and never halts a
 RUNNING child when another is picked; its ``halt()`` halts the running children
-(``ControlNode::halt``). With no children BT.CPP asks for a status (``selectStatus``); smtbt's
-readers refuse a childless control.
+(``ControlNode::halt``). With no children its ``tick()`` would ask for a status
+(``selectStatus``, 40-45), but no tree reaches it: ``VerifyXML`` refuses any control node
+without children when the XML is loaded ("The node 'ManualSelector' must have 1 or more
+children", ``src/xml_parsing.cpp`` 505-511), so smtbt refuses it at its line too
+(``min_children=1``; behaviortreepy: ``tests/reference/test_childless_btcpp.py``).
 
 ``repeat_last_selection="true"`` ticks the child picked last without asking, and after a
 status was picked indexes ``children_nodes_[253]`` (``NUM_SUCCESS``): undefined behaviour, a
@@ -47,7 +50,7 @@ def _check(n: int, p: dict, kids: list[bool]) -> str | None:
 
 MANUAL_SELECTOR = NodeType(
     "ManualSelector", "control", "src/controls/manual_node.cpp",
-    ports=(Port("repeat_last_selection", "bool", False),), min_children=0, max_children=None,
+    ports=(Port("repeat_last_selection", "bool", False),), min_children=1, max_children=None,
     enter=_enter, resume=_resume, check=_check, keeps_child_status=lambda n, i: True,
     can_skip=lambda p, kids: any(kids), synthesis=False,
     description="ticks the child an operator picks at each tick (or returns the status they "

@@ -296,7 +296,9 @@ class _Reader:
             kids = tuple(self.node(c, source, active) for c in el.children)
             return Node(tag, kids, attrs, pos)
         if explicit in ("control", "decorator") or _is_inner(tag):
-            raise _fail(f"<{tag}> has no children", el, source)
+            # BT.CPP's VerifyXML refuses it too, before any tick (src/xml_parsing.cpp 497-511)
+            raise _fail(f"<{tag}> has no children (BT.CPP refuses a control or decorator "
+                        f"without children when it loads the XML)", el, source)
         return Leaf(tag, attrs, pos)
 
     def subtree(self, el: Element, source: str | None, active: tuple[str, ...]) -> Tree:

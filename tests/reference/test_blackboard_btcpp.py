@@ -152,7 +152,7 @@ def _stopped_outside(system, m, events, ends, values) -> bool:
     names = {want} if isinstance(want, str) else set(want)
     st = stepper(system)
     i = m.mismatch
-    before = match_run(system, events[:i], ends[:i], values[:i]).frontier if i else m.frontier
+    before = match_run(system, events[:i], ends[:i], values[:i]).frontier
     for state in before:
         if system.locations[state[0]].kind == DOMAIN:
             return True
