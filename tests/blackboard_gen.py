@@ -167,6 +167,8 @@ def _queue(rng: random.Random, t: str, table: dict | None) -> str:
     for _ in range(rng.choice([0, 1, 2, 2, 3, 3])):
         if t == "string":
             out.append(rng.choice(STRINGS + ["zz"]))
+        elif t == "double":
+            out.append(rng.choice(["1", "2.5", "-0", "1e2", "0.25"]))
         elif t == "bool":
             out.append(rng.choice(["true", "false", "1", "0"]))
         elif table is None:
@@ -178,16 +180,21 @@ def _queue(rng: random.Random, t: str, table: dict | None) -> str:
 
 def _entry_nodes(rng: random.Random, out: Tree, board) -> Tree:
     """The fourth slice's nodes: a Sequence or Fallback made asynchronous, and decorators
-    around ``out``: SkipUnlessUpdated, WaitValueUpdate, a LoopInt / LoopBool / LoopString
-    writing a variable of its type (or none)."""
+    around ``out``: SkipUnlessUpdated, WaitValueUpdate, a LoopInt / LoopBool / LoopString /
+    LoopDouble writing a variable of its type, a string variable, or none."""
     r = rng.random()
     if r < 0.16:
         kind = rng.choice(["SkipUnlessUpdated", "WaitValueUpdate"])
         return Node(kind, (out,), (("entry", _entry(rng, board)),))
     if r < 0.26:
-        kind = rng.choice(["LoopInt", "LoopBool", "LoopString"])
-        t = {"LoopInt": "int", "LoopBool": "bool", "LoopString": "string"}[kind]
+        kind = rng.choice(["LoopInt", "LoopBool", "LoopString", "LoopDouble"])
+        t = {"LoopInt": "int", "LoopBool": "bool", "LoopString": "string",
+             "LoopDouble": "double"}[kind]
         typed = [(name, table) for name, ty, table in board if ty == t]
+        if t != "string" and (not typed or rng.random() < 0.2):
+            # a number or bool into a string variable (an untyped entry): it leaves the
+            # domain (a LoopDouble has no other target: no variable holds a double)
+            typed = [(name, None) for name, ty, _ in board if ty == "string"]
         attrs = []
         if typed and rng.random() < 0.8:
             name, table = rng.choice(typed)

@@ -55,11 +55,26 @@ def random_mixed_case(seed: int):
     rng = random.Random(f"mixed-{seed}")
     board = random_board(rng)
     while True:
-        tree, outputs, tables = _draw(rng, board)
+        tree, outputs, put = _draw(rng, board)
         if _size(tree) <= MAX_SIZE and not _has(tree, "Parallel"):
             break
-    text = mission_text(board).replace("[blackboard]", WRITER + "".join(tables) + "[blackboard]")
-    return board, parse_mission(text, "mixed.toml"), tree, outputs
+    return board, mixed_mission(board, put), tree, outputs
+
+
+def mixed_mission(board, put: dict[str, str]):
+    """The lockstep mission with the board and a ``Put`` instance per writer (``put``:
+    instance -> what its port writes, ``outputs = { o = TEXT }``)."""
+    tables = "".join(f'[instances.{inst}]\naction = "Put"\noutputs = {{ o = "{text}" }}\n'
+                     for inst, text in put.items())
+    text = mission_text(board).replace("[blackboard]", WRITER + tables + "[blackboard]")
+    return parse_mission(text, "mixed.toml")
+
+
+def literal_case(board, tree: str, outputs: dict, put: dict[str, str]):
+    """A case written out (a tree the lockstep once found a difference on, kept as text so
+    that later changes to the generator leave it as it was): as :func:`random_mixed_case`."""
+    from smtbt.syntax.bt import parse_tree
+    return board, mixed_mission(board, put), parse_tree(tree), outputs
 
 
 def _has(t: Tree, kind: str) -> bool:
@@ -69,14 +84,14 @@ def _has(t: Tree, kind: str) -> bool:
 
 def _draw(rng: random.Random, board):
     outputs: dict[str, tuple[str, str, list]] = {}
-    tables: list[str] = []
+    put: dict[str, str] = {}
     ids: list[str] = []       # the SubTree IDs: S<n> (random subtrees), O<n> (a writer's)
 
     def writer(attrs: tuple = ()) -> Tree:
         name, typ, table = rng.choice(board)
         text, values = _output(rng, typ, table)
         inst = f"w{len(outputs)}"
-        tables.append(f'[instances.{inst}]\naction = "Put"\noutputs = {{ o = "{text}" }}\n')
+        put[inst] = text
         if rng.random() < 0.3:        # inside a SubTree that remaps its entry
             ids.append(f"O{len(ids)}")
             outputs[inst] = ("{p}", typ, values)
@@ -101,7 +116,7 @@ def _draw(rng: random.Random, board):
         tree = _beside(rng, tree, _subtree(rng, board, 0, ids, entries=True))
     if not outputs:
         tree = _beside(rng, tree, writer())
-    return tree, outputs, tables
+    return tree, outputs, put
 
 
 def _beside(rng: random.Random, tree: Tree, extra: Tree) -> Tree:

@@ -19,7 +19,7 @@ from ..errors import CompileError
 from ..mission import Mission
 from ..script import parse_script
 from ..script.domains import Declared, declare
-from ..script.effects import DOMAIN, FALSE, OK, POP, SCRIPT, TRUE, UPDATED
+from ..script.effects import DOMAIN, FALSE, OK, POP, SCRIPT, TRUE, UNSET, UPDATED
 from ..script.values import Fault, from_string, split_queue
 from ..tree import Leaf, Node, located
 from .scopes import ROOT, Scope, resolve, substitute
@@ -120,14 +120,25 @@ def loop_steps(mission: Mission, t: Node, params: dict, source: str | None,
                                f"entry, value=\"{{name}}\"", **where)
         key = resolve(scope, value[1:-1])
         d = mission.variable(key)
-        want = {"int": "int", "bool": "bool", "string": "string"}.get(element)
-        if d is None or want is None or d.type != want:
+        typed = None if d is None or d.unset else d.cpp_type
+        if typed is not None and typed != element:
+            # the port's type is T and the entry the application set is another: BT.CPP
+            # refuses to create the tree (xml_parsing.cpp 800-822); measured in behaviortreepy
+            raise CompileError(f"{t.kind} value={value!r}: {key!r} is a {d.type} variable (an "
+                               f"entry of type {typed}) and the port's type is {element}: "
+                               f"BT.CPP refuses to create the tree (\"The creation of the "
+                               f"tree failed because the port [{key.rsplit('/', 1)[-1]}] was "
+                               f"initially created with type [{typed}] and, later type "
+                               f"[{element}] was used somewhere else\")", **where)
+        into_string = d is not None and d.type == "string" and not d.unset
+        if d is None or d.type != element and not into_string:
             what = "not a variable the mission's [blackboard] declares" if d is None else \
                 f"a {d.type} variable"
             raise CompileError(f"{t.kind} value={value!r}: {key!r} is {what}; smtbt models a "
-                               f"LoopInt writing an int variable, a LoopBool a bool one and a "
-                               f"LoopString a string one (Blackboard::set<T> into another "
-                               f"type is not modelled yet)", **where)
+                               f"LoopInt writing an int variable, a LoopBool a bool one, a "
+                               f"LoopString a string one, and any Loop writing a string "
+                               f"variable (an untyped entry: a number or bool leaves its "
+                               f"domain); no declared type holds a double yet", **where)
         if element == "string" and (key in set_keys or value[1:-1] in set_keys):
             raise CompileError(f"{t.kind} value={value!r}: a SetBlackboard also writes {key!r}; "
                                f"the Loop's set<std::string> makes the entry typed, which "
@@ -140,6 +151,11 @@ def loop_steps(mission: Mission, t: Node, params: dict, source: str | None,
                 (TRUE, FALSE, DOMAIN) if outside else (TRUE, FALSE))
     if key is None:
         return None
+    if element != d.type:
+        # a number or bool into a string variable: set<T> on the untyped entry stores it
+        # (Blackboard::set, measured), outside the declared strings: every pop stops the
+        # run there, as UnsetBlackboard's step does (its one outcome: the domain is left)
+        return [(UNSET, key, (key,), (DOMAIN,)) for _ in values]
     steps = []
     for v in values:
         outcome = (OK,) if d.index(v) is not None else (DOMAIN,)

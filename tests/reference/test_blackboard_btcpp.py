@@ -32,7 +32,7 @@ import re
 import pytest
 
 from blackboard_gen import start_values
-from blackboard_mixed import KINDS, random_mixed_case
+from blackboard_mixed import KINDS, literal_case, random_mixed_case
 from btcpp_gen import MISSION
 from btcpp_harness import (OutputPort, RandomChooser, ScriptedChooser, ScriptTick,
                            models_from_mission, run_tree)
@@ -441,17 +441,54 @@ def test_mixed_trees_are_btcpps_both_ways(chunk: int):
     assert asked >= SYMBOLIC_PER_CHUNK // 2, asked
 
 
-# seeds on which the mixed lockstep found a difference (each fixed in the node rules, with a
-# unit test), checked whatever their size: 278, a Precondition whose child was SKIPPED ticks
-# it again at the next tick without its script (tests/unit/test_blackboard_nodes.py)
-FOUND = [278]
+# trees on which the mixed lockstep found a difference (SMTBT_BLACKBOARD_LOCKSTEP=1400; the
+# seed, as the generator drew it then), each fixed in the node rules with a unit test, kept
+# as text and checked in both directions whatever their size: (board, tree, outputs, what
+# each Put writes in the mission)
+FOUND = {
+    # a Precondition whose child was SKIPPED ticks it again without its script
+    # (tests/unit/test_blackboard_nodes.py)
+    278: ([("s0", "string", {"type": "string", "values": ["b", "a", "kitchen"], "init": "b"})],
+          '(AsyncFallback (Precondition if="s0 != \'a\'" else=SUCCESS (SequenceWithMemory '
+          '_while="s0 != \'kitchen\'" (SubTree ID=O0 p={s0} (Put name=w0 o={p})))) (SubTree '
+          'ID=S1 s0="{=}" c0=a (Sequence (WasEntryUpdated entry={s0}) (ScriptCondition '
+          'code="c0 != \'zz\'") (Script code="s0 := c0"))))',
+          {"w0": ("{p}", "string", ["b", "a", "kitchen"])}, {"w0": "*"}),
+    # a Repeat whose count dropped leaves its RUNNING child unhalted (the same file)
+    674: ([("i0", "int", {"type": "int", "min": -1, "max": 3, "init": 0})],
+          '(Fallback (LoopInt queue="2;0" value={i0} (Repeat num_cycles={i0} (Put name=w0 '
+          'o={i0}))) (SubTree ID=S0 (Fallback C2 (Script code="l := 1") (ScriptCondition '
+          'code="l == 1"))))', {"w0": ("{i0}", "int", [0])}, {"w0": "0"}),
+    # a domain stop at the first event (the test's own comparison)
+    943: ([("s0", "string", {"type": "string", "values": ["a", "kitchen"], "init": "kitchen"}),
+           ("i1", "int", {"type": "int", "min": 0, "max": 3, "init": 0}),
+           ("s2", "string", {"type": "string", "values": ["a", "b"]})],
+          '(AsyncFallback (ReactiveFallback (LoopBool queue=1 (SubTree ID=S0 p0s0={s0} '
+          'p0i1={i1} c0=kitchen (Fallback (Precondition if="@s2 != \'b\'" else=SKIPPED '
+          '(Script code="p0s0 := \'kitchen\'; p0i1 = p0i1 - 1" _post="p0i1 := 3")) (Script '
+          'code="l := 2") (ScriptCondition code="l != 1")))) (Put name=w0 o={i1} '
+          '_onHalted="i1 := 1")))', {"w0": ("{i1}", "int", [0, 1, 2, 3])}, {"w0": "*"}),
+    # an output port is not written where _successIf gives SUCCESS
+    # (tests/unit/test_port_values.py)
+    951: ([("b0", "bool", {"type": "bool", "init": False}),
+           ("b1", "bool", {"type": "bool", "init": True})],
+          '(Fallback (SubTree ID=S0 p0b0={b0} p0b1={b1} (Sequence A (ScriptCondition code="l '
+          '!= 1") (ScriptCondition code="b0 == 1"))) (SkipUnlessUpdated entry=b1 '
+          '(SequenceWithMemory _onFailure="b1 = true" (Put name=w0 o={b1} _successIf=b1))))',
+          {"w0": ("{b1}", "bool", [False])}, {"w0": "false"}),
+}
 
 
-@pytest.mark.parametrize("seed", FOUND)
+@pytest.mark.parametrize("seed", sorted(FOUND))
 def test_mixed_trees_that_found_a_difference(seed: int):
-    board, mission, tree, outputs = random_mixed_case(seed)
-    case = (board, mission, tree, compile_system(mission, tree))
-    assert check_btcpp_run(seed, case, writers(outputs)) in ("ok", "error")
+    board, mission, tree, outputs = literal_case(*FOUND[seed])
+    system = compile_system(mission, tree)
+    prepare = writers(outputs)
+    assert check_btcpp_run(seed, (board, mission, tree, system), prepare) in (
+        "ok", "error", "domain")
+    states = random_states(system, 30, random.Random(seed))
+    assert _replay(system, board, states, prepare, _free_writes(system, states, outputs)) in (
+        "ok", "error", "domain")
 
 
 def test_mixed_trees_mix_every_kind():
