@@ -1,5 +1,7 @@
-"""Seeded random blackboards, script nodes and trees for the blackboard lockstep test
-(``tests/reference/test_blackboard_btcpp.py``).
+"""Seeded random blackboards, script nodes and trees: the pieces of the blackboard lockstep's
+mixed generator (``tests/blackboard_mixed.py``, run by ``tests/reference/
+test_blackboard_btcpp.py``) and the cases of the other data tests (Spin, the engines, data
+specs: :func:`random_case`, :func:`random_leading_case`).
 
 A case is a random ``[blackboard]`` (1 to 3 variables: bool, a small int range, a string set;
 each with an ``init`` or free), the lockstep mission (``btcpp_gen.MISSION_TEXT``) with it, and a
@@ -19,13 +21,13 @@ import random
 
 from btcpp_gen import MISSION_LEAVES, MISSION_TEXT, random_tree
 from smtbt.mission_loader import parse_mission
-from smtbt.tree import Leaf, Node, Tree, to_text
+from smtbt.tree import Leaf, Node, Tree
 
 STRINGS = ["a", "b", "kitchen"]
 PLACEHOLDERS = {"_S": "Script", "_C": "ScriptCondition", "_B": "SetBlackboard",
                 "_U": "UnsetBlackboard", "_W": "WasEntryUpdated"}
 # seeds from here on also draw the fourth slice's nodes: WasEntryUpdated, SkipUnlessUpdated,
-# WaitValueUpdate, LoopInt and LoopBool (the seeds below keep the trees they always had)
+# WaitValueUpdate, the Loops (the seeds below keep the trees they always had)
 ENTRY_SEEDS = 100_000
 COUNTED = {"Repeat": "num_cycles", "RetryUntilSuccessful": "num_attempts"}
 # a Switch's cases: values of the string variables, and strings that match none of them
@@ -401,44 +403,8 @@ def _subtree(rng: random.Random, board, depth: int, ids: list, entries: bool = F
     return Node("SubTree", (root,), (("ID", sid),) + tuple(attrs))
 
 
-def random_subtree_case(seed: int, entries: bool = False):
-    """(board, mission, tree) of one seed: a :func:`random_case`-like tree in which some
-    leaves' places hold ``<SubTree>`` nodes (:func:`_subtree`). A stream of its own: the draws
-    of :func:`random_case` are unchanged. ``entries``: the subtrees hold the entry-updated
-    nodes and the Loops too (a stream of its own again)."""
-    rng = random.Random(f"subtree-{seed}" + ("-entries" if entries else ""))
-    board = random_board(rng)
-    mission = parse_mission(mission_text(board), "blackboard.toml")
-    while True:      # small trees without Parallel nodes: their control paths stay cheap
-        tree = _subtree_tree(rng, board, entries)
-        if _size(tree) <= 14 and "Parallel" not in to_text(tree):
-            return board, mission, tree
-
-
 def _size(t: Tree) -> int:
     return 1 + sum(_size(c) for c in t.children) if isinstance(t, Node) else 1
-
-
-def random_subtree_entry_case(seed: int):
-    """:func:`random_subtree_case` whose subtrees hold the entry-updated nodes and Loops."""
-    return random_subtree_case(seed, entries=True)
-
-
-def _subtree_tree(rng: random.Random, board, entries: bool = False) -> Tree:
-    pool = MISSION_LEAVES + ["_S", "_C", "_T"]
-    ids: list[str] = []
-
-    def place(t: Tree) -> Tree:
-        if isinstance(t, Leaf):
-            if t.name != "_T":
-                return t
-            sub = _subtree(rng, board, 0, ids, entries)  # its pre/post attributes: the caller's
-            return Node(sub.kind, sub.children, sub.attrs + t.attrs)
-        return Node(t.kind, tuple(place(c) for c in t.children), t.attrs)
-    tree = place(_fill(random_tree(rng, 1, pool[:-1]), rng, board))
-    if not ids:
-        tree = Node("Sequence", (tree, _subtree(rng, board, 0, ids, entries)))
-    return tree
 
 
 # -- Action output ports (issue 18, item 4): setOutput of a literal or of any value -----------
@@ -464,41 +430,3 @@ def _output(rng: random.Random, t: str, table: dict) -> tuple[str, list]:
         return str(v), [v]
     v = rng.choice(table["values"] + (["zz"] if rng.random() < 0.15 else []))
     return f"'{v}'", [v]
-
-
-def random_output_case(seed: int):
-    """(board, mission, tree, outputs) of one seed: a random tree of mission leaves, Script
-    and ScriptCondition nodes and writers ``<Put name="wI" o="{v}"/>`` (an action whose output
-    port ``o`` writes a random literal or any value, ``[instances.wI] outputs``), some inside
-    a ``<SubTree>`` that remaps the port's entry (``p="{v}"`` over ``o="{p}"``). ``outputs``:
-    instance name -> (the port's XML text, the variable's type, the values it may write). A
-    random stream of its own."""
-    rng = random.Random(f"outputs-{seed}")
-    board = random_board(rng)
-    pool = MISSION_LEAVES + ["Put"] * 3 + ["_S", "_C"]
-    tree = _fill(random_tree(rng, rng.randint(1, 3), pool), rng, board)
-    outputs: dict[str, tuple[str, str, list]] = {}
-    tables: list[str] = []
-    subs: list[str] = []
-
-    def place(t: Tree) -> Tree:
-        if isinstance(t, Node):
-            return Node(t.kind, tuple(place(c) for c in t.children), t.attrs)
-        if t.name != "Put":
-            return t
-        name, typ, table = rng.choice(board)
-        text, values = _output(rng, typ, table)
-        inst = f"w{len(outputs)}"
-        tables.append(f'[instances.{inst}]\naction = "Put"\noutputs = {{ o = "{text}" }}\n')
-        if rng.random() < 0.3:        # inside a SubTree that remaps its entry
-            subs.append(f"O{len(subs)}")
-            outputs[inst] = ("{p}", typ, values)
-            leaf = Leaf("Put", (("name", inst), ("o", "{p}")))
-            return Node("SubTree", (leaf,), (("ID", subs[-1]), ("p", "{" + name + "}")))
-        outputs[inst] = ("{" + name + "}", typ, values)
-        return Leaf("Put", (("name", inst), ("o", "{" + name + "}")))
-    tree = place(tree)
-    if not outputs:
-        tree = place(Node("Sequence", (Leaf("Put"), tree)))
-    text = mission_text(board).replace("[blackboard]", WRITER + "".join(tables) + "[blackboard]")
-    return board, parse_mission(text, "outputs.toml"), tree, outputs

@@ -50,15 +50,20 @@ KINDS = (r"\(Script ", r"\(ScriptCondition ", r"\(SetBlackboard ", r"\(UnsetBlac
 
 def random_mixed_case(seed: int):
     """(board, mission, tree, outputs) of one seed; ``outputs``: writer instance -> (the
-    port's XML text, the variable's type, the values BT.CPP may write), as
-    ``blackboard_gen.random_output_case``'s."""
+    port's XML text, the variable's type, the values BT.CPP may write)."""
+    board, tree, outputs, put = mixed_tree(seed)
+    return board, mixed_mission(board, put), tree, outputs
+
+
+def mixed_tree(seed: int):
+    """(board, tree, outputs, what each writer writes) of one seed, without parsing the
+    mission (the cheap part: a test that only counts node kinds)."""
     rng = random.Random(f"mixed-{seed}")
     board = random_board(rng)
     while True:
         tree, outputs, put = _draw(rng, board)
         if _size(tree) <= MAX_SIZE and not _has(tree, "Parallel"):
-            break
-    return board, mixed_mission(board, put), tree, outputs
+            return board, tree, outputs, put
 
 
 def mixed_mission(board, put: dict[str, str]):

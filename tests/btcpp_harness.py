@@ -465,7 +465,13 @@ class _Leaves:
             for out in inst.model.outputs:
                 value = out.values[0] if len(out.values) == 1 else \
                     self.chooser.value(inst.name, out.port, list(out.values))
-                getattr(inst.node.config().blackboard, f"set_{out.kind}")(out.key(), value)
+                try:
+                    getattr(inst.node.config().blackboard, f"set_{out.kind}")(out.key(), value)
+                except (RuntimeError, ValueError) as err:
+                    # Blackboard::set throws (the entry now holds another type, which cannot
+                    # parse the value): so does setOutput, and the action's tick with it
+                    raise BTCPPError(f"BT.CPP raised during root tick {self.tick}: "
+                                     f"setOutput({out.port!r}): {err}") from err
         return {"s": bt.NodeStatus.SUCCESS, "r": bt.NodeStatus.RUNNING,
                 "f": bt.NodeStatus.FAILURE}[x]
 

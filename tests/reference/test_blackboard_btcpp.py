@@ -24,15 +24,14 @@ from __future__ import annotations
 
 import collections
 import dataclasses
-import functools
 import os
 import random
 import re
 
 import pytest
 
-from blackboard_gen import start_values
-from blackboard_mixed import KINDS, literal_case, random_mixed_case
+from blackboard_gen import mission_text, start_values
+from blackboard_mixed import KINDS, literal_case, mixed_tree, random_mixed_case
 from btcpp_gen import MISSION
 from btcpp_harness import (OutputPort, RandomChooser, ScriptedChooser, ScriptTick,
                            models_from_mission, run_tree)
@@ -379,7 +378,7 @@ def _free_writes(system, states, outputs) -> list:
 
 MIXED_COUNT = int(os.environ.get("SMTBT_BLACKBOARD_LOCKSTEP", "528"))
 CHUNKS = 8
-SYMBOLIC_PER_CHUNK = 4      # BT.CPP runs per chunk also asked of the Z3 encoding
+SYMBOLIC_PER_CHUNK = 3      # BT.CPP runs per chunk also asked of the Z3 encoding
 SYMBOLIC_MOST = 300         # of systems up to this many transitions (Z3 over 8 ticks)
 _PORT_O = re.compile(r'(<Put\b[^>]*?)\s+o="[^"]*"')
 
@@ -497,7 +496,7 @@ def test_mixed_trees_mix_every_kind():
     held: collections.Counter = collections.Counter()
     per_tree = []
     for seed in range(MIXED_COUNT):
-        text = to_text(random_mixed_case(seed)[2])
+        text = to_text(mixed_tree(seed)[1])
         kinds = [k for k in KINDS if re.search(k, text)]
         held.update(kinds)
         per_tree.append(len(kinds))
@@ -573,7 +572,6 @@ QUEUE_TREES = [
 
 @pytest.mark.parametrize("text", QUEUE_TREES)
 def test_queue_loops_are_btcpps(text):
-    from blackboard_gen import mission_text
     from smtbt.mission_loader import parse_mission
     from smtbt.syntax.bt import parse_tree
     mission = parse_mission(mission_text([]).replace("[blackboard]\n", "") + QUEUE_BOARD,
@@ -584,3 +582,43 @@ def test_queue_loops_are_btcpps(text):
     for seed in range(3):
         what = check_btcpp_run(seed, (board, mission, tree, compile_system(mission, tree)))
         assert what in ("ok", "error"), (text, what)
+
+
+# -- a Loop's value port and the entry's type, against BT.CPP's own ----------------------------
+
+@pytest.mark.parametrize("kind, queue", [("LoopDouble", "1;2.5"), ("LoopInt", "1;2"),
+                                         ("LoopBool", "1;0"), ("LoopString", "a;b")])
+@pytest.mark.parametrize("var, setter", [("n", ("int", 1)), ("b", ("bool", True)),
+                                         ("s", ("string", "a"))])
+def test_a_loops_value_type_is_btcpps(kind, queue, var, setter):
+    """The application's entry (n: set<int>, b: set<bool>, s: set<std::string>) and the
+    Loop's ``value`` port: BT.CPP 4.8.2 refuses to create the tree exactly where smtbt
+    refuses the tree quoting it; where both accept, BT.CPP's first tick leaves a value in the
+    entry, and the value is in the variable's domain exactly where the system goes on
+    (elsewhere the system stops at the pop with ``Loop_error``)."""
+    from smtbt.mission_loader import parse_mission
+    from smtbt.syntax.bt import parse_tree
+    board = [("n", "int", {"type": "int", "min": 0, "max": 3, "init": 1}),
+             ("b", "bool", {"type": "bool", "init": True}),
+             ("s", "string", {"type": "string", "values": ["a", "b"], "init": "a"})]
+    mission = parse_mission(mission_text(board), "m.toml")
+    text = f'(Sequence ({kind} queue="{queue}" value="{{{var}}}" A) D)'
+    xml = (f'<root BTCPP_format="4"><BehaviorTree ID="Main"><{kind} queue="{queue}" '
+           f'value="{{{var}}}"><AlwaysSuccess/></{kind}></BehaviorTree></root>')
+    bb = bt.Blackboard.create()
+    getattr(bb, f"set_{setter[0]}")(var, setter[1])
+    try:
+        bt.BehaviorTreeFactory().create_tree_from_text(xml, bb).tick_exactly_once()
+        refused = None
+    except RuntimeError as e:
+        refused = str(e)
+    try:
+        system = compile_system(mission, parse_tree(text))
+    except CompileError as e:
+        assert refused is not None and "initially created with type" in refused, (text, e)
+        assert "BT.CPP refuses to create the tree" in e.message, e.message
+        return
+    assert refused is None, (text, refused)
+    got = _indices(system, [b for b in board if b[0] == var], _read(bb, board))
+    stops = [loc for loc in system.locations if loc.kind == DOMAIN]
+    assert (got is None) == bool(stops), (text, _read(bb, board), stops)

@@ -76,6 +76,19 @@ def test_loop_string_writes_a_string_variable():
         {Verdict.VIOLATED}
 
 
+def test_a_number_a_loop_writes_into_a_string_variable_leaves_the_domain():
+    """LoopDouble (or LoopInt) into a string variable, an untyped entry: BT.CPP stores the
+    number (measured), outside the declared strings, so the run stops at the pop; an empty
+    queue pops nothing and never stops."""
+    both = ("explicit", "auto")
+    tree = '(Sequence (LoopDouble queue="1;2.5" value="{s}" Act) Alarm)'
+    assert _verdicts(tree, "G !Loop_error", BOARD, both) == {Verdict.VIOLATED}
+    assert _verdicts(tree.replace("1;2.5", ""), "G !Loop_error && F Alarm_s", BOARD,
+                     both) == {Verdict.HOLDS}
+    assert _verdicts(tree.replace("LoopDouble", "LoopInt").replace("2.5", "2"),
+                     "G !Loop_error", BOARD, both) == {Verdict.VIOLATED}
+
+
 def test_manual_selector_is_the_operators_choice():
     assert _verdicts('(Sequence (ManualSelector Act Go) Alarm)', "G !Alarm_s", "") == \
         {Verdict.VIOLATED}
@@ -112,6 +125,10 @@ def test_cli_check_decided_by_skip_unless_updated(capsys, tmp_path):
     ('(LoopInt queue="1;;3" Act)', "element 2 ''"),
     ('(LoopInt queue="{q}" value="{n}" Act)', "declare it a queue of int"),
     ('(LoopInt queue="1" value="{b}" Act)', "a bool variable"),
+    ('(LoopDouble queue="1;2.5" value="{n}" Act)', "BT.CPP refuses to create the tree"),
+    ('(LoopDouble queue="1" value="{b}" Act)', "initially created with type [bool]"),
+    ('(LoopDouble queue="1" value="{d}" Act)', "no declared type holds a double"),
+    ('(ManualSelector)', "must have 1 or more children"),
     ('(LoopInt queue="1" if_empty="RUNNING" Act)', "if_empty='RUNNING'"),
     ('(ManualSelector repeat_last_selection="true" Act Go)', "undefined behaviour"),
     ('(Sequence (SetBlackboard value="a" output_key="s") (LoopString queue="b" value="{s}" Act))',
