@@ -152,8 +152,7 @@ class Builder:
                     continue
                 resets += [(var, self.vars[var].init, gate) for var in inst.vars.values()
                            if not self.kept[var]]
-                detaches = inst.type is not None and inst.type.detaches and \
-                    "running" in inst.vars
+                detaches = _detaches(inst)
                 below = gate + (inst.vars["running"],) if detaches else gate
                 if inst.type is None or inst.type.halts_child:
                     stack.extend((c, below) for c in reversed(inst.children))
@@ -198,8 +197,7 @@ class Builder:
                 if inst.kind == ACTION:
                     out.append((inst, gate))
                     return
-                detaches = inst.type is not None and inst.type.detaches and \
-                    "running" in inst.vars
+                detaches = _detaches(inst)
                 below = gate + (inst.vars["running"],) if detaches else gate
                 for c in inst.children if inst.type is None or inst.type.halts_child else ():
                     walk(c, below)
@@ -504,3 +502,10 @@ def pre_skips(inst: Inst) -> bool:
     """May the node's pre-conditions make it return SKIPPED (``_skipIf``, ``_while``)?"""
     pre = inst.params.get("pre", {})
     return "_skipIf" in pre or "_while" in pre
+
+
+def _detaches(inst: Inst) -> bool:
+    """Does the instance detach (``NodeType.detaches``, for its parameters), with the status
+    variable that gates the halts below it?"""
+    d = inst.type.detaches if inst.type is not None else False
+    return bool(d(inst.params) if callable(d) else d) and "running" in inst.vars

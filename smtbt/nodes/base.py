@@ -201,9 +201,10 @@ class NodeType:
     # PathLongerOnApproach; Repeat and RetryUntilSuccessful whose count, read at every tick
     # from the blackboard, dropped). Its own status then is not RUNNING, and BT.CPP's
     # haltChild / resetChildren halt only RUNNING nodes: a halt reaches the child only while
-    # the node is RUNNING. Such a node declares a ``running`` status variable (an instance
-    # without one, a literal count, never completes so and is not gated).
-    detaches: bool = False
+    # the node is RUNNING. Such a node declares a ``running`` status variable. A function of
+    # the instance's parameters where only some instances may (a count from the blackboard,
+    # not a literal one: its halts need no gate, which would only split transitions).
+    detaches: bool | Callable[[dict], bool] = False
     # its halt() halts its child (DecoratorNode::halt's resetChild); False: its halt() leaves
     # the child as it is, RUNNING too (EntryUpdatedDecorator::halt, updated_decorator.cpp
     # 73-76), and only resets the node's own members

@@ -158,7 +158,8 @@ def _counted_type(name: str, source: str, port: str, again: str, description: st
     enter, resume = _counted(port, again, yields)
     entry = _decorator(name, source, resume, description, enter=enter,
                       ports=(Port(port, "count", None, minimum=-1),),
-                      variables=_counted_vars(port), uses_prev_status=yields, detaches=True,
+                      variables=_counted_vars(port), uses_prev_status=yields,
+                      detaches=lambda p: isinstance(p[port], str),
                       pytrees=facets.pop("pytrees", PyTrees(
                           f"{name}({{label!r}}, {{child}}, {{p[{port}]!r}})",
                           refuse=lambda p: _FROM_BOARD if isinstance(p[port], str) else None)),
