@@ -2,7 +2,8 @@
 for actions and conditions (``condition = "C"``, ``holds``), and ``outputs = { port = "*" }``
 (any value of the entry's domain). ``smtbt.compiler.port_values``; docs/blackboard.md,
 "Models by port value". The lockstep with the real BT.CPP of an action's output port is
-``tests/reference/test_blackboard_btcpp.py::test_output_port_*``."""
+``tests/reference/test_blackboard_btcpp.py::test_mixed_trees_are_btcpps_both_ways``
+(every mixed tree holds output-port writers)."""
 
 from __future__ import annotations
 

@@ -2,7 +2,8 @@
 (``smtbt.compiler.scopes``, BT.CPP 4.8.2's ``recursivelyCreateSubtree`` and
 ``Blackboard::getEntry``), a leaf model chosen by its ports (``[instances.NAME] ports``), and
 the located errors. The lockstep with the real BT.CPP is
-``tests/reference/test_blackboard_btcpp.py::test_subtree_*``."""
+``tests/reference/test_blackboard_btcpp.py::test_mixed_trees_are_btcpps_both_ways``
+(every mixed tree holds SubTrees)."""
 
 from __future__ import annotations
 
