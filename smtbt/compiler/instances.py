@@ -152,7 +152,7 @@ class Builder:
                     continue
                 resets += [(var, self.vars[var].init, gate) for var in inst.vars.values()
                            if not self.kept[var]]
-                detaches = inst.type is not None and inst.type.detaches
+                detaches = _detaches(inst)
                 below = gate + (inst.vars["running"],) if detaches else gate
                 if inst.type is None or inst.type.halts_child:
                     stack.extend((c, below) for c in reversed(inst.children))
@@ -197,7 +197,7 @@ class Builder:
                 if inst.kind == ACTION:
                     out.append((inst, gate))
                     return
-                detaches = inst.type is not None and inst.type.detaches
+                detaches = _detaches(inst)
                 below = gate + (inst.vars["running"],) if detaches else gate
                 for c in inst.children if inst.type is None or inst.type.halts_child else ():
                     walk(c, below)
@@ -399,6 +399,14 @@ class Builder:
             raise self.fail(f"{t.name} is a custom {kind} of the mission ([nodes.{t.name}]) "
                             f"and needs {'one child' if kind == 'decorator' else 'children'}, "
                             f"not none", t)
+        elif t.name in LIBRARY and LIBRARY[t.name].category in ("control", "decorator"):
+            # (a childless <ManualSelector/>: its selectStatus() is never reached from XML)
+            one = LIBRARY[t.name].category == "decorator"
+            raise self.fail(f"{t.name} is a {LIBRARY[t.name].category} node and needs "
+                            f"{'one child' if one else 'at least one child'}, not none (BT.CPP "
+                            f"refuses it when it loads the XML: \"The node '{t.name}' must "
+                            f"have {'exactly 1 child' if one else '1 or more children'}\", "
+                            f"src/xml_parsing.cpp 497-511)", t)
         elif old_name_hint(t.name):     # <SequenceStar/> without children
             raise self.fail(unknown_kind(t.name, ()), t)
         else:
@@ -466,9 +474,10 @@ class Builder:
                         or scripted and "running" not in inst.vars):
                     # its status (RUNNING or not): a parent's "was idle", a pre-condition's
                     # "only when IDLE", _onHalted's "only when halted while RUNNING"
-                    # (a rule's own member named "running", Precondition's, keeps its
-                    # variable; the status's has a name of its own: engines that name
-                    # variables, Z3, must not make the two one)
+                    # (where a rule has a member of its own named "running", the status's
+                    # variable has a name of its own: engines that name variables, Z3, must
+                    # not make the two one; Precondition's _children_running is not its
+                    # status and has its own key, "children_running")
                     own = "running" in inst.vars
                     inst.vars["running"] = self._var(
                         f"{inst.label}.{'status' if own else 'running'}", 2, status=True)
@@ -493,3 +502,10 @@ def pre_skips(inst: Inst) -> bool:
     """May the node's pre-conditions make it return SKIPPED (``_skipIf``, ``_while``)?"""
     pre = inst.params.get("pre", {})
     return "_skipIf" in pre or "_while" in pre
+
+
+def _detaches(inst: Inst) -> bool:
+    """Does the instance detach (``NodeType.detaches``, for its parameters), with the status
+    variable that gates the halts below it?"""
+    d = inst.type.detaches if inst.type is not None else False
+    return bool(d(inst.params) if callable(d) else d) and "running" in inst.vars

@@ -198,10 +198,13 @@ class NodeType:
     # attributes beyond the ports are kept, not modelled (SubTree's port remappings)
     open_ports: bool = False
     # may complete while its child is still RUNNING, without halting it (nav2's
-    # PathLongerOnApproach). Its own status then is not RUNNING, and BT.CPP's haltChild /
-    # resetChildren halt only RUNNING nodes: a halt reaches the child only while the node is
-    # RUNNING. Such a node declares a ``running`` status variable.
-    detaches: bool = False
+    # PathLongerOnApproach; Repeat and RetryUntilSuccessful whose count, read at every tick
+    # from the blackboard, dropped). Its own status then is not RUNNING, and BT.CPP's
+    # haltChild / resetChildren halt only RUNNING nodes: a halt reaches the child only while
+    # the node is RUNNING. Such a node declares a ``running`` status variable. A function of
+    # the instance's parameters where only some instances may (a count from the blackboard,
+    # not a literal one: its halts need no gate, which would only split transitions).
+    detaches: bool | Callable[[dict], bool] = False
     # its halt() halts its child (DecoratorNode::halt's resetChild); False: its halt() leaves
     # the child as it is, RUNNING too (EntryUpdatedDecorator::halt, updated_decorator.cpp
     # 73-76), and only resets the node's own members

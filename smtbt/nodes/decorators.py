@@ -78,8 +78,12 @@ def _subtree(c: Ctx, i: int, status: str) -> Action:
 def _counted_vars(port: str):
     def variables(n: int, p: dict, kids: list[bool]) -> list[Var]:
         m = p[port]
-        # a count read from the blackboard keeps its counter beside the variables
-        return [Var("count", m + 1)] if isinstance(m, int) and m > 0 else []
+        if isinstance(m, str):
+            # a count read from the blackboard keeps its counter beside the variables; it is
+            # read at every tick, so the node may complete while its child is RUNNING (the
+            # count dropped): its status, which gates the halts below (``detaches``)
+            return [Var("running", 2, status=True)]
+        return [Var("count", m + 1)] if m > 0 else []
     return variables
 
 
@@ -155,6 +159,7 @@ def _counted_type(name: str, source: str, port: str, again: str, description: st
     entry = _decorator(name, source, resume, description, enter=enter,
                       ports=(Port(port, "count", None, minimum=-1),),
                       variables=_counted_vars(port), uses_prev_status=yields,
+                      detaches=lambda p: isinstance(p[port], str),
                       pytrees=facets.pop("pytrees", PyTrees(
                           f"{name}({{label!r}}, {{child}}, {{p[{port}]!r}})",
                           refuse=lambda p: _FROM_BOARD if isinstance(p[port], str) else None)),
@@ -320,11 +325,14 @@ _ELSE = ("SUCCESS", "FAILURE", "SKIPPED")
 
 
 def _precondition_enter(c: Ctx) -> Action:
-    """The ``if`` script only while the child is not running (``_children_running``)."""
-    if c.test("running", "==", 1):
+    """The ``if`` script only while ``_children_running`` is false: set when the script holds,
+    cleared only when the child completes, so a SKIPPED child leaves it set (and the next
+    tick ticks the child without the script). Its own name: a parent that reads the previous
+    status gives the node a status variable ``running``, which a reset clears."""
+    if c.test("children_running", "==", 1):
         return Tick(0)
     if c.script("condition"):
-        c.set("running", 1)
+        c.set("children_running", 1)
         return Tick(0)
     return Return({"SUCCESS": SUCCESS, "FAILURE": FAILURE}.get(c.param("else"), SKIPPED))
 
@@ -332,7 +340,7 @@ def _precondition_enter(c: Ctx) -> Action:
 def _precondition_resume(c: Ctx, i: int, status: str) -> Action:
     if status in COMPLETED:
         c.reset_children()
-        c.set("running", 0)
+        c.set("children_running", 0)
     return Return(status)
 
 
@@ -350,7 +358,7 @@ PRECONDITION = _decorator(
     "else the environment's choice", enter=_precondition_enter,
     ports=(Port("if", "str"), Port("else", "str", "FAILURE")),
     # halt() (DecoratorNode's) does not clear _children_running
-    variables=lambda n, p, kids: [Var("running", 2, kept_on_halt=True)],
+    variables=lambda n, p, kids: [Var("children_running", 2, kept_on_halt=True)],
     can_skip=lambda p, kids: p["else"] == "SKIPPED" or kids[0], check=_precondition_check,
     synthesis=False,
     pytrees=Without("py_trees has no script language; a Precondition reads the blackboard"),
