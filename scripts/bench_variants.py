@@ -23,7 +23,9 @@ btcpp`` searches the same missions under BT.CPP's (over btcpp.grammar).
 
     python scripts/bench_variants.py [--families objects,charge-patrol] [--variants ...]
                                      [--kmin N] [--kmax N] [--seeds N] [--limit SEC]
-                                     [--semantics paper|btcpp]
+                                     [--semantics paper|btcpp] [--max-leaves N]
+
+``--max-leaves`` is the search's bound (default 12, ``smtbt synth``'s): objects K = 6 needs 14.
 """
 
 from __future__ import annotations
@@ -125,13 +127,15 @@ VARIANTS = {
 }
 
 
-def run(text: str, seeds: list[int], limit: float, semantics: str) -> list[dict]:
+def run(text: str, seeds: list[int], limit: float, semantics: str,
+        max_leaves: int = SearchOptions.max_leaves) -> list[dict]:
     m = parse_mission(text, "<variant>")
     if semantics != m.semantics:
         m = m.with_semantics(semantics)
     out = []
     for s in seeds:
-        r = synthesize(m, SearchOptions(seed=s, time_limit=limit), check_answer=False)
+        r = synthesize(m, SearchOptions(seed=s, time_limit=limit, max_leaves=max_leaves),
+                       check_answer=False)
         out.append({"found": r.found, "s": r.search_seconds,
                     "leaves": len(list(leaves(r.tree))) if r.tree is not None else None,
                     "proved": r.bound.get("proved_up_to")})
@@ -147,11 +151,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seeds", type=int, default=3)
     ap.add_argument("--limit", type=float, default=60.0)
     ap.add_argument("--semantics", default="paper")
+    ap.add_argument("--max-leaves", type=int, default=SearchOptions.max_leaves)
     args = ap.parse_args(argv)
     seeds = list(range(1, args.seeds + 1))
     t0 = time.perf_counter()
     print(f"# bench_variants: seeds {seeds}, {args.limit:g} s per run, {args.semantics} "
-          "semantics; cells: median s (solved/seeds, answer leaves) per K")
+          f"semantics, at most {args.max_leaves} leaves; cells: median s (solved/seeds, answer "
+          "leaves) per K")
     for fam in args.families.split(","):
         kmax = args.kmax or bench_scale.FAMILIES[fam].target
         ks = list(range(args.kmin, kmax + 1))
@@ -165,7 +171,8 @@ def main(argv: list[str] | None = None) -> int:
                 if failed:
                     cells.append("-")
                     continue
-                rows = run(VARIANTS[fam][name](k), seeds, args.limit, args.semantics)
+                rows = run(VARIANTS[fam][name](k), seeds, args.limit, args.semantics,
+                           args.max_leaves)
                 found = [r for r in rows if r["found"]]
                 times = sorted(r["s"] if r["found"] else float("inf") for r in rows)
                 med = times[len(times) // 2]

@@ -50,11 +50,12 @@ def applies(mission: Mission) -> bool:
     return not (mission.instances or mission.condition_instances or mission.blackboard)
 
 
-def _changed_by_world(mission: Mission) -> set[str]:
+def changed_by_world(mission: Mission) -> set[str]:
+    """The conditions the world changes between ticks (volatile ones, ``[goal]``'s)."""
     return set(mission.volatile) | {c for c, _ in (mission.goal or ())}
 
 
-def _applied(mission: Mission, blocked: set[str]) -> set[tuple[str, bool]]:
+def applied(mission: Mission, blocked: set[str]) -> set[tuple[str, bool]]:
     """The literals some run may apply, when the ``blocked`` actions never succeed nor run."""
     out: set[tuple[str, bool]] = set()
     resets = mission.rules.resets_results
@@ -71,10 +72,10 @@ def _applied(mission: Mission, blocked: set[str]) -> set[tuple[str, bool]]:
 def constants(mission: Mission) -> tuple[dict[str, bool], frozenset[str]]:
     """The conditions constant in every run (name -> value) and the blocked actions, to the
     least fixpoint (see the module doc)."""
-    world = _changed_by_world(mission)
+    world = changed_by_world(mission)
     blocked: set[str] = set()
     while True:
-        sets = _applied(mission, blocked)
+        sets = applied(mission, blocked)
         const: dict[str, bool] = {}
         for c in mission.conditions:
             v = mission.initial_value(c)
@@ -106,7 +107,7 @@ def specialise(formula: L.Formula, mission: Mission) -> L.Formula:
 def split_conditions(mission: Mission) -> tuple[str, ...]:
     """The conditions whose initial value is free and that nothing changes: each run keeps
     the value it starts with (empty when more than :data:`MAX_SPLIT`)."""
-    world = _changed_by_world(mission)
+    world = changed_by_world(mission)
     written = {c for a in mission.actions for c, _ in a.results + a.on_running + a.on_failure}
     free = tuple(c for c in mission.conditions
                  if mission.initial_value(c) is None and c not in world and c not in written)

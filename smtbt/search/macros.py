@@ -22,6 +22,17 @@ the grammar already derives are added (:func:`derives`), so the language, hence 
 exhaustion proof of iterative deepening and the minimality of answers, is unchanged: a macro
 is a shortcut that the search can take in one step and that the priors (V3 counts the spec's
 names) rank high. Every answer is still verified.
+
+When every goal of a group can succeed only once (:func:`once_only`: objects written with
+``TodoI``/``HasI``, whose ``PickupI`` requires and clears ``TodoI``, which nothing sets again),
+the two sequences are dropped and ``(-> achiever (? g1 (? g2 ...)))`` takes the place of the
+achiever's: make the requirement true, then do whichever goal can still be done. A sequence re-ticked from its first child (the
+paper's ``->``) never gets past a goal done in an earlier tick, so once a later goal has run
+for a tick, it is never ticked again: those sequences are traps, ranked as high as the answer's
+piece (the MCTS, refuted there, left the right prefix for other regions and did not come back:
+``todo-has`` K = 3 solved on 1 seed of 3 in 60 s). Without the replacement that piece was three
+steps of the search away, none ranked high, where the original family's ``(-> GotoA (-> Pickup1
+...))`` is one step. The fallback chain is right for a memory Sequence too (BT.CPP's).
 """
 
 from __future__ import annotations
@@ -29,8 +40,10 @@ from __future__ import annotations
 from .. import logic as L
 from ..mission import Mission
 from ..tree import Hole, Leaf, Node, Tree
+from .constants import applied, changed_by_world
 from .grammar import Grammar, Production
 from .prune import required_nodes
+
 
 def goals(formula: L.Formula, mission: Mission) -> list[str]:
     """The actions every answer must contain, in the order the spec first names them."""
@@ -67,6 +80,21 @@ def groups(goal_names: list[str], mission: Mission) -> list[tuple[str | None, li
     return [(key[0] if len(key) == 1 else None, names) for key, names in out.items()]
 
 
+def once_only(name: str, mission: Mission) -> bool:
+    """Whether action ``name`` can succeed at most once in any run: its results falsify a
+    literal it requires, of a condition the world does not change, that no action can make
+    true again (:func:`.constants.applied`: results, running, failure, and the paper's
+    clearing of positive results). After its first success its requirement is false for
+    good, so it never succeeds nor runs again (the requirement guard)."""
+    a = mission.action(name)
+    if a is None:
+        return False
+    world = changed_by_world(mission)
+    sets = applied(mission, set())
+    return any((c, not v) in a.results and c not in world and (c, v) not in sets
+               for c, v in a.requires)
+
+
 def _chain(kind: str, items: list[Tree]) -> Tree:
     t = items[-1]
     for x in reversed(items[:-1]):
@@ -81,10 +109,12 @@ def proposals(formula: L.Formula, mission: Mission, symbol: str = "Root") -> lis
     out: list[Tree] = []
     for achiever, names in groups(goals(formula, mission), mission):
         leaves = [Leaf(n) for n in names]
+        once = len(leaves) > 1 and all(once_only(n, mission) for n in names)
         if len(leaves) > 1:
-            out += [_chain(seq, leaves), _chain(fb, leaves)]
+            out += [_chain(fb, leaves)] if once else [_chain(seq, leaves), _chain(fb, leaves)]
         if achiever is not None:
-            out.append(_chain(seq, [Leaf(achiever)] + leaves))
+            out.append(Node(seq, (Leaf(achiever), _chain(fb, leaves))) if once
+                       else _chain(seq, [Leaf(achiever)] + leaves))
             out.append(Node(seq, (Leaf(achiever), _chain(fb, leaves + [Hole(symbol)]))))
     return list(dict.fromkeys(out))
 
