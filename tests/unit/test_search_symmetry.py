@@ -52,7 +52,9 @@ def test_macros_change_no_language():
     """Every tree of up to 4 leaves the base grammar derives is derived with the macros, and
     every macro is a tree of the base grammar (checked by the derivation, and by its size
     being one the base's smallest trees allow)."""
-    for m in (B.mission("objects", 2), load_mission("patrol1"), load_mission("pickup")):
+    from smtbt.mission_loader import parse_mission
+    todo = parse_mission(bench_scripts.load("bench_variants").objects_todo_has(2), "<todo>")
+    for m in (B.mission("objects", 2), load_mission("patrol1"), load_mission("pickup"), todo):
         base = load_grammar(m)
         g = with_macros(base, m.spec, m)
         assert g.rules != base.rules
@@ -169,3 +171,63 @@ def test_the_symmetry_and_the_search_do_not_depend_on_the_names(family):
     assert a.found and b.found
     assert (a.stats.generated, a.stats.verified) == (b.stats.generated, b.stats.verified)
     assert len(list(leaves(a.tree))) == len(list(leaves(b.tree)))
+
+
+TODO_HAS_TWICE = """semantics = "paper"
+running_bound = 2
+name = "mark"
+conditions = ["Done"]
+spec = ["F Mark_s"]
+[init]
+Done = false
+
+[actions.Mark]
+requires = ["!Done"]
+results = ["Done"]
+"""
+
+
+def test_goals_that_succeed_once_get_the_fallback_chain():
+    """issue 21 item 5: ``PickupI`` of todo-has requires and clears ``TodoI``, which nothing
+    sets again, so it succeeds at most once (``once_only``); its group's macros are the
+    fallback chains, not the sequences (a reactive ``->`` is a trap for them: Spot refutes the
+    sequence where the chain holds). ``PlaceI`` (``HasI`` is given back by the pickup) and the
+    original family's pickups (``PlaceI`` sets ``!PickedI``) keep the sequences."""
+    from smtbt.mission_loader import parse_mission
+    from smtbt.search.macros import once_only
+    V = bench_scripts.load("bench_variants")
+    m = parse_mission(V.objects_todo_has(2), "<todo-has>")
+    assert once_only("Pickup1", m) and not once_only("Place1", m)
+    got = {to_text(t) for t in proposals(m.spec, m)}
+    assert "(-> GotoA (? Pickup1 Pickup2))" in got and "(? Pickup1 Pickup2)" in got
+    assert "(-> GotoA (-> Pickup1 Pickup2))" not in got and "(-> Pickup1 Pickup2)" not in got
+    assert "(-> GotoB (-> Place1 Place2))" in got
+    o = B.mission("objects", 2)
+    assert not once_only("Pickup1", o)
+    assert "(-> GotoA (-> Pickup1 Pickup2))" in {to_text(t) for t in proposals(o.spec, o)}
+    # the paper's rule clears a failed action's positive results: ``Done`` falls back to
+    # false when ``Mark`` fails, so ``Mark`` may succeed again; under btcpp (written so, not
+    # converted: ``with_semantics`` writes the clearing as on_failure) it may not
+    mark = parse_mission(TODO_HAS_TWICE, "<mark>")
+    assert not once_only("Mark", mark)
+    assert once_only("Mark", parse_mission(TODO_HAS_TWICE.replace("paper", "btcpp"), "<b>"))
+    spot_oracle = pytest.importorskip("spot_oracle")
+    place = "(-> GotoB (? Place1 (? Place2 {})))"
+    for piece, holds in (("(-> GotoA (-> Pickup1 Pickup2))", False),
+                         ("(-> GotoA (? Pickup1 Pickup2))", True)):
+        t = parse_tree(place.format(piece))
+        assert spot_oracle.spot_holds(compile_system(m, t), m.spec) == holds, piece
+
+
+def test_todo_has_is_searched_like_the_original():
+    """Before the fallback chain, todo-has K = 3 was solved on seed 1 only (seeds 2 and 3
+    searched the 8-leaf level for 60 s, 10^5 candidates); now each seed finds an 8-leaf answer
+    (the original's size) within a few hundred candidates, after proving 7 leaves empty."""
+    from smtbt.mission_loader import parse_mission
+    V = bench_scripts.load("bench_variants")
+    m = parse_mission(V.objects_todo_has(3), "<todo-has>")
+    for seed in (1, 2, 3):
+        r = synthesize(m, SearchOptions(seed=seed, time_limit=60, max_candidates=2000),
+                       reverify_with="explicit")
+        assert r.found, (seed, r.reason)
+        assert len(list(leaves(r.tree))) == 8 and r.bound["proved_up_to"] == 7
