@@ -25,14 +25,15 @@ names) rank high. Every answer is still verified.
 
 When every goal of a group can succeed only once (:func:`once_only`: objects written with
 ``TodoI``/``HasI``, whose ``PickupI`` requires and clears ``TodoI``, which nothing sets again),
-the two sequences are dropped and ``(-> achiever (? g1 (? g2 ...)))`` takes the place of the
-achiever's: make the requirement true, then do whichever goal can still be done. A sequence re-ticked from its first child (the
-paper's ``->``) never gets past a goal done in an earlier tick, so once a later goal has run
-for a tick, it is never ticked again: those sequences are traps, ranked as high as the answer's
-piece (the MCTS, refuted there, left the right prefix for other regions and did not come back:
-``todo-has`` K = 3 solved on 1 seed of 3 in 60 s). Without the replacement that piece was three
-steps of the search away, none ranked high, where the original family's ``(-> GotoA (-> Pickup1
-...))`` is one step. The fallback chain is right for a memory Sequence too (BT.CPP's).
+the two sequences are dropped and ``(-> achiever (? g1 (? g2 ...)))`` takes the achiever's
+one's place: make the requirement true, then do whichever goal can still be done. A sequence
+re-ticked from its first child (the paper's ``->``) never gets past a goal done in an earlier
+tick, so once a later goal has run for a tick it is never ticked again: those sequences are
+traps, ranked as high as the answer's piece (the MCTS, refuted there, left the right prefix
+and did not come back: ``todo-has`` K = 3 was solved on 1 seed of 3 in 60 s). Without the
+fallback macro that piece was three steps of the search away, none ranked high, where the
+original family's ``(-> GotoA (-> Pickup1 ...))`` is one step. The fallback chain does for a
+memory Sequence too (BT.CPP's ``Sequence``).
 """
 
 from __future__ import annotations
