@@ -11,8 +11,7 @@ import sys
 from pathlib import Path
 
 from ..errors import SmtbtError
-from ..export import EXPORTERS, SCRIPTED, export
-from ..spec import refuse_data
+from ..export import EXPORTERS, export
 from .arguments import add_tree_args, file_name
 from .inputs import load_inputs
 
@@ -32,9 +31,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     inputs = load_inputs(args)
-    if args.format not in SCRIPTED:       # a data atom of --spec: refused at its column
-        refuse_data(inputs.formula, f"the {args.format} export", inputs.spec_source)
-    text = export(args.format, inputs.system(), inputs.formula)
+    # a data atom of --spec that the format cannot write: refused at its column
+    text = export(args.format, inputs.system(), inputs.formula, inputs.spec_source)
     if args.output:
         try:
             Path(args.output).write_text(text, encoding="utf-8")

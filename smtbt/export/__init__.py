@@ -13,7 +13,7 @@ from ..errors import SmtbtError
 from ..spec import refuse_data
 from ..system import ACTION, CONDITION, HOLE, Location, System
 
-__all__ = ["EXPORTERS", "SCRIPTED", "TABULATED", "export", "leaf_locations", "refuse_port_models",
+__all__ = ["DATA", "EXPORTERS", "SCRIPTED", "TABULATED", "export", "leaf_locations", "refuse_port_models",
            "refuse_scripts"]
 
 EXPORTERS: dict[str, str] = {
@@ -27,15 +27,22 @@ EXPORTERS: dict[str, str] = {
 SCRIPTED: frozenset[str] = frozenset({"btcpp", "dot"})
 # the formats that write the transitions' script steps as tables of values (Effect.apply)
 TABULATED: frozenset[str] = frozenset({"promela"})
+# the formats that write a spec's data atoms ({battery} < 20); their ``export`` takes the spec's
+# source name, for a located refusal of an atom they cannot write
+DATA: frozenset[str] = frozenset({"promela"})
 
 
-def export(format: str, system: System, formula: L.Formula) -> str:
-    """The text of ``system`` (with ``formula`` where the format carries a spec) in ``format``."""
+def export(format: str, system: System, formula: L.Formula,
+           spec_source: str | None = None) -> str:
+    """The text of ``system`` (with ``formula`` where the format carries a spec) in ``format``
+    (``spec_source``: the spec's file name, or ``--spec``, for located errors)."""
     if format not in EXPORTERS:
         raise SmtbtError(f"unknown export format {format!r} "
                          f"(valid: {', '.join(sorted(EXPORTERS))})")
+    if format in DATA:
+        return importlib.import_module(EXPORTERS[format]).export(system, formula, spec_source)
     if format not in SCRIPTED:
-        refuse_data(formula, f"the {format} export")
+        refuse_data(formula, f"the {format} export", spec_source)
     if format not in SCRIPTED | TABULATED:
         refuse_scripts(system, f"the {format} export")
     if format == "pytrees":

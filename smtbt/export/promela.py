@@ -19,12 +19,13 @@ state, before any event, so our position 0 is Spin's position 1.
 
 from __future__ import annotations
 
-import itertools
 import re
 
 from .. import logic as L
-from ..errors import SmtbtError
+from ..errors import CompileError, SmtbtError
+from ..spec import with_data_atoms
 from ..system import System, Transition
+from .script_tables import MAX_ATOM_ROWS, atom_cases, atom_size, ended_values, script_table
 
 NONE = "none"
 # Promela keywords and predefined names, Spin's LTL operator words, names pan.c takes for
@@ -50,7 +51,6 @@ def _ident(name: str) -> str:
     out = re.sub(r"[^A-Za-z0-9_]", "_", name)
     return out if out[:1].isalpha() else "v" + out
 _MTYPE_LIMIT = 255
-MAX_SCRIPT_ROWS = 4096      # rows of one transition's script table (:func:`_script_table`)
 
 
 class Names:
@@ -70,7 +70,10 @@ class Names:
             return out
 
         self.events = {e: fresh(e) for e in system.events}
-        self.conds = {c: fresh(c) for c in system.conditions}
+        derived = {c for c, _ in system.derived}
+        self.conds = {}
+        for c in system.conditions:      # a data atom ({battery} < 20) is a bool data<k>
+            self.conds[c] = fresh(f"data{len(self.conds)}" if c in derived else c)
         self.vars = [fresh(_ident(v.name)) for v in system.variables]
 
     def atom(self, name: str) -> str:
@@ -82,12 +85,42 @@ class Names:
         raise SmtbtError(f"atom {name!r} is neither an event nor a condition of the mission")
 
 
-def to_promela(system: System, claims: dict[str, L.Formula]) -> str:
+def data_system(system: System, claims: dict[str, L.Formula],
+                spec_source: str | None = None) -> System:
+    """``system`` with the claims' data atoms as derived conditions
+    (:func:`smtbt.spec.with_data_atoms`), each refused at its position where its table of
+    values would exceed :data:`MAX_ATOM_ROWS`."""
+    formulas = list(claims.values())
+    if not any(L.is_data(a.name) for f in formulas for a in L.atoms(f)):
+        return system
+    both = formulas[0]
+    for f in formulas[1:]:
+        both = L.And(both, f)
+    out = with_data_atoms(system, both)
+    wide = {c for c, e in out.derived if atom_size(e, out) > MAX_ATOM_ROWS}
+    for a in (a for f in formulas for a in L.atoms(f) if a.name in wide):
+        at = a.pos if spec_source else None
+        raise CompileError(f"the promela export writes the data atom {a.name} as a table of "
+                           f"the values of its variables, and they have "
+                           f"{atom_size(dict(out.derived)[a.name], out)} valuations (more "
+                           f"than {MAX_ATOM_ROWS}): declare smaller domains, or check the "
+                           f"spec with smtbt check", source=spec_source,
+                           line=at.line if at else None, column=at.column if at else None)
+    return out
+
+
+def to_promela(system: System, claims: dict[str, L.Formula],
+               spec_source: str | None = None) -> str:
     """The Promela model of ``system`` with one ``ltl NAME { ... }`` claim per entry of ``claims``.
 
     Pure and deterministic. Raises :class:`SmtbtError` for a claim that uses ``X`` (Debian's
-    Spin rejects it) or a claim name that is not an identifier.
+    Spin rejects it), a claim name that is not an identifier, or a data atom over more than
+    :data:`MAX_ATOM_ROWS` valuations (at the atom's line and column in ``spec_source``).
+
+    A data atom of a claim (``{battery} < 20``) is a ``bool`` of the model, assigned in every
+    event's atomic step from the variables, as the engines recompute it (:func:`_atoms`).
     """
+    system = data_system(system, claims, spec_source)
     names = Names(system)
     ltl = []
     for cname, formula in claims.items():
@@ -104,8 +137,11 @@ def to_promela(system: System, claims: dict[str, L.Formula]) -> str:
            f"/* one atomic step per event; ev == {NONE} only in the initial state */", ""]
     out.append("mtype = { " + ", ".join([NONE] + [names.events[e] for e in system.events])
                + " };")
+    derived = dict(system.derived)
     for c, init in zip(system.conditions, system.init):
         note = "  /* chosen before the first event */" if init is None else ""
+        if c in derived:
+            note = f"  /* the data atom {c.replace('*/', '* /')}, after each event */"
         out.append(f"bool {names.conds[c]} = {'true' if init else 'false'};{note}")
     first_pc, first_vals = system.initial[0]
     for k, v in enumerate(system.variables):
@@ -138,10 +174,12 @@ def to_promela(system: System, claims: dict[str, L.Formula]) -> str:
         out.append("       :: else -> skip")
         out.append("       fi;")
     out.append("       if")
+    cache: dict = {}
     for t in system.transitions:
-        for tests, writes in _script_table(t, system):
+        for row in script_table(t, system, "the promela export"):
+            tests, writes = row
             out.append(f"       :: {_guard(t, system, names, tests)} ->")
-            out.append(f"          {_effect(t, names, writes)}")
+            out.append(f"          {_effect(t, names, writes, _atoms(t, system, names, row, cache))}")
     out.append("       :: else -> assert(false)   /* no event enabled: cannot happen */")
     out += ["       fi", "     }", "  od", "}", ""]
     out += ltl
@@ -162,35 +200,6 @@ def _int_type(size: int) -> str:
     return "byte" if size <= 256 else "short" if size <= 32768 else "int"
 
 
-def _script_table(t: Transition, system: System) -> list[tuple[tuple, tuple]]:
-    """The transition's script steps as a table: one (tests, writes) row per combination of
-    the start values of the variables they read where the guard holds, the writes those
-    values give (:meth:`~smtbt.script.effects.Effect.apply`, the one evaluator every engine
-    reads); one row with neither where the transition runs no script node. Promela has no
-    BT.CPP script language, and the table is what the explicit engine enumerates too."""
-    eff = t.script
-    if eff is None:
-        return [((), ())]
-    sizes = [system.variables[i].size for i in eff.indices]
-    rows = 1
-    for n in sizes:
-        rows *= n
-    if rows > MAX_SCRIPT_ROWS:
-        raise SmtbtError(f"the promela export writes a script node's effect as a table of its "
-                         f"variables' values, and one here has {rows} rows (more than "
-                         f"{MAX_SCRIPT_ROWS}): declare smaller domains, or check with "
-                         f"--engine explicit or symbolic")
-    vals = [0] * len(system.variables)
-    out = []
-    for combo in itertools.product(*(range(n) for n in sizes)):
-        for i, v in zip(eff.indices, combo):
-            vals[i] = v
-        writes = eff.apply(tuple(vals))
-        if writes is not None:
-            out.append((tuple((i, "==", v) for i, v in zip(eff.indices, combo)), writes))
-    return out
-
-
 def _guard(t: Transition, system: System, names: Names, script: tuple = ()) -> str:
     parts = [f"pc == {t.source}"]
     lits = [names.conds[c] if v else f"!{names.conds[c]}" for c, v in t.guard.literals]
@@ -205,13 +214,40 @@ def _guard(t: Transition, system: System, names: Names, script: tuple = ()) -> s
     return "(" + " && ".join(parts) + ")"
 
 
-def _effect(t: Transition, names: Names, script: tuple = ()) -> str:
+def _atoms(t: Transition, system: System, names: Names, row,
+           cache: dict) -> tuple[list[str], bool]:
+    """The assignments of the data atoms after ``t`` (one table row), and whether they come
+    before the event's updates. As :meth:`smtbt.explore.Stepper.fire`: an atom reads the
+    values after the event; where ``t`` ended a tick whose steps go on into the next
+    (``Effect.tick_end``), the values when the tick returned: the ending tick's writes (known
+    in the row, so fixed in the expression) over the start values (so assigned before the
+    updates). ``cache``: the expressions made so far, by atom and fixed values."""
+    if not system.derived:
+        return [], False
+    fixed = ended_values(t, system, row)
+    sets = []
+    for c, e in system.derived:
+        at = {i: v for i, v in (fixed or {}).items() if i in e.indices}
+        key = (c, tuple(sorted(at.items())))
+        if key not in cache:
+            cache[key] = atom_cases(e, system, at, names.vars.__getitem__)
+        sets.append(f"{names.conds[c]} = ({cache[key]})")
+    return sets, fixed is not None
+
+
+def _effect(t: Transition, names: Names, script: tuple = (),
+            atoms: tuple[list[str], bool] = ([], False)) -> str:
     out = [f"ev = {names.events[t.event]}"]
     out += [f"{names.conds[c]} = {'true' if v else 'false'}" for c, v in t.sets]
+    sets, before = atoms
+    if before:
+        out += sets
     for k, op, v in t.updates:
         out.append(f"{names.vars[k]} = {names.vars[k]} + {v}" if op == "+" else
                    f"{names.vars[k]} = {v}")
     out += [f"{names.vars[k]} = {v}" for k, v in script]    # after the updates, as in System
+    if not before:
+        out += sets
     out.append(f"pc = {t.target}")
     end = "   /* the tick ends */" if t.ends_tick else ""
     return "; ".join(out) + end
@@ -293,6 +329,6 @@ def spin_text(f: L.Formula, names: Names) -> str:
     raise SmtbtError(f"internal: not an NNF formula: {f!r}")
 
 
-def export(system: System, formula: L.Formula) -> str:
+def export(system: System, formula: L.Formula, spec_source: str | None = None) -> str:
     """The registry's entry point: the model with ``formula`` as the claim ``spec``."""
-    return to_promela(system, {"spec": formula})
+    return to_promela(system, {"spec": formula}, spec_source)

@@ -329,14 +329,15 @@ def test_spin_agrees_on_trees_with_script_nodes():
     """The Promela model of a tree with script nodes over the blackboard (each transition's
     steps as a table of values) gives Spin's verdicts the explicit engine gives, on random
     blackboard cases (blackboard_gen), three random specs each (events of the tree's leaves,
-    and "no script node ever stops"), all claims of a case in one model."""
+    and "no script node ever stops") and two random specs over data atoms (``_data_spec``;
+    test_spin_agrees_on_specs_over_data has more), all claims of a case in one model."""
     from blackboard_gen import random_case
     from btcpp_gen import random_spec
     from smtbt.errors import CompileError
     from smtbt.mission import ERROR_EVENTS
-    compared = scripted = reached = 0
+    compared = scripted = reached = data = data_violated = 0
     for seed in range(BLACKBOARD_SEEDS):
-        _, mission, tree = random_case(seed)
+        board, mission, tree = random_case(seed)
         try:
             system = compile_system(mission, tree)
         except CompileError:
@@ -349,16 +350,21 @@ def test_spin_agrees_on_trees_with_script_nodes():
         # and which events are ever emitted: what the script steps write decides that
         specs += [L.Globally(L.Not(L.Atom(e))) for e in sorted(_emitted(system))]
         specs = [f for f in specs if not L.has_next(f)]
-        claims = {f"c{i}": f for i, f in enumerate(specs)}
+        over_data = [_data_spec(rng, mission, board, tree) for _ in range(2)]
+        claims = {f"c{i}": f for i, f in enumerate(specs + over_data)}
         spin = spin_verdicts(system, claims)
         for name, f in claims.items():
             ours = check(system, f, "explicit").verdict
             assert spin[name] == (ours is Verdict.HOLDS), (seed, to_text(tree), L.to_text(f))
             compared += 1
             reached += ours is Verdict.VIOLATED
+            if f in over_data:
+                data += 1
+                data_violated += ours is Verdict.VIOLATED
         scripted += any(t.script is not None for t in system.transitions)
     assert compared >= 100 and scripted >= 15 and reached >= 40, (compared, scripted, reached)
-
+    print(data, data_violated)
+    assert data >= 40 and 10 <= data_violated <= data - 10, (data, data_violated)
 
 DOOR = """
 name = "door"
@@ -392,3 +398,91 @@ def test_spin_sees_what_a_script_wrote():
 def _emitted(system) -> set[str]:
     """The events some transition of ``system`` emits (reachable or not)."""
     return {t.event for t in system.transitions}
+
+
+
+LEADING_SEEDS = 15
+
+
+def _data_spec(rng: random.Random, mission, board, tree) -> L.Formula:
+    """A random spec over two random data atoms of ``board`` (the ScriptCondition codes of
+    blackboard_gen, checked against the mission as a parsed spec's are) and an event of the
+    tree's leaves."""
+    from blackboard_gen import random_condition
+    from btcpp_gen import random_atom
+    from smtbt.spec import check_atoms
+    a, b = (L.Atom("{" + random_condition(rng, board) + "}") for _ in range(2))
+    e = random_atom(rng, tree)
+    f = rng.choice([L.Globally(a), L.Finally(a), L.Globally(L.Finally(a)),
+                    L.Finally(L.Globally(a)), L.Globally(L.Implies(e, a)),
+                    L.Globally(L.Implies(a, L.Finally(e))), L.Until(a, e), L.Until(e, a),
+                    L.Globally(L.Or(a, b)), L.Release(a, b), L.Globally(L.Implies(a, b))])
+    check_atoms(f, mission)
+    return f
+
+
+@pytest.mark.spin
+def test_spin_agrees_on_specs_over_data():
+    """Specs with data atoms ({battery} < 20), written into the model as one bool per atom
+    that every event's atomic step assigns from the variables, on cases whose ticks start
+    with scripts (blackboard_gen.random_leading_case), where an atom after a tick-ending
+    event reads the values the tick ended with, not the next tick's (Effect.tick_end): Spin's
+    verdict is the explicit engine's, four random specs over two random atoms each, all
+    claims of a case in one model. (Reading the values after the event instead fails here.)"""
+    from blackboard_gen import random_leading_case
+    from smtbt.errors import CompileError
+    compared = violated = ended = 0
+    for seed in range(LEADING_SEEDS):
+        board, mission, tree = random_leading_case(seed)
+        try:
+            system = compile_system(mission, tree)
+        except CompileError:
+            continue
+        if len(system.transitions) > 400:
+            continue
+        rng = random.Random(seed)
+        claims = {f"c{i}": _data_spec(rng, mission, board, tree) for i in range(4)}
+        spin = spin_verdicts(system, claims)
+        for name, f in claims.items():
+            ours = check(system, f, "explicit").verdict
+            assert spin[name] == (ours is Verdict.HOLDS), (seed, to_text(tree), L.to_text(f))
+            compared += 1
+            violated += ours is Verdict.VIOLATED
+        ended += any(t.script is not None and t.script.tick_end is not None
+                     for t in system.transitions)
+    print(compared, violated, ended)
+    assert compared >= 40 and 10 <= violated <= compared - 10 and ended >= 8, (
+        compared, violated, ended)
+
+
+WIDE = """
+name = "wide"
+spec = "G !Act_f"
+semantics = "btcpp"
+conditions = []
+[blackboard]
+a = { type = "int", min = 0, max = 99, init = 0 }
+b = { type = "int", min = 0, max = 99, init = 0 }
+[actions.Act]
+"""
+
+
+def test_cli_exports_a_data_spec_and_refuses_a_wide_atom_at_its_column(tmp_path: Path,
+                                                                        capsys):
+    """``export --format promela`` writes a spec's data atom as a bool of the model that each
+    event assigns (a range for a run of values), the claim reading the bool; an atom over
+    more valuations than its table may have (100 x 100) is one located line, exit 2."""
+    m = tmp_path / "wide.toml"
+    m.write_text(WIDE)
+    tree = '(Sequence (Script code="a += 1") Act)'
+    assert main(["export", str(m), "--bt", tree, "--format", "promela", "--spec",
+                 "G (Act_s -> {a} < 20)"]) == 0
+    out = capsys.readouterr().out
+    assert "bool data0 = false;" in out and "data0 = (a <= 19)" in out
+    assert "ltl spec { ([] ((ev == none) || (!(ev == Act_s) || data0))) }" in out
+    assert main(["export", str(m), "--bt", tree, "--format", "promela", "--spec",
+                 "G (Act_s -> {a < b})"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("smtbt: error: --spec:1:13: the promela export writes the data "
+                          "atom {a < b}")
+    assert "10000 valuations" in err and len(err.splitlines()) == 1

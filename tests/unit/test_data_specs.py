@@ -213,8 +213,8 @@ def test_cli_bad_data_atom_is_one_located_line_exit_2(capsys, files, spec, words
 
 def test_consumers_that_cannot_read_data_atoms_refuse_them(capsys, files, tmp_path):
     m, t = files()
-    code, _, err = run(capsys, "export", m, "--bt", t, "--format", "promela")
-    assert code == 2 and "promela export does not read data atoms" in err
+    code, out, _ = run(capsys, "export", m, "--bt", t, "--format", "promela")
+    assert code == 0 and "ltl spec" in out      # promela writes them (tests/reference/test_promela)
     code, _, err = run(capsys, "export", m, "--bt", t, "--format", "csp", "--spec",
                        "G (Move_s -> {battery} < 3)")
     assert code == 2 and "--spec:1:14: the csp export does not read data atoms" in err
