@@ -26,7 +26,7 @@ EXPORTERS: dict[str, str] = {
 # the formats that read the tree, not the transitions, and so carry script nodes as they are
 SCRIPTED: frozenset[str] = frozenset({"btcpp", "dot"})
 # the formats that write the transitions' script steps as tables of values (Effect.apply)
-TABULATED: frozenset[str] = frozenset({"promela"})
+TABULATED: frozenset[str] = frozenset({"promela", "csp"})
 # the formats that write a spec's data atoms ({battery} < 20); their ``export`` takes the spec's
 # source name, for a located refusal of an atom they cannot write
 DATA: frozenset[str] = frozenset({"promela"})
@@ -59,7 +59,7 @@ def refuse_scripts(system: System, what: str) -> None:
                          f"(with a [blackboard]: Script, ScriptCondition, SetBlackboard, "
                          f"UnsetBlackboard, Precondition, Switch2..6, the _skipIf/_onSuccess... "
                          f"attributes, a count read from the blackboard): "
-                         f"export btcpp, dot or promela, or check with --engine explicit")
+                         f"export btcpp, dot, promela or csp, or check with --engine explicit")
 
 
 def refuse_port_models(system: System, what: str) -> None:

@@ -24,6 +24,15 @@ single location). The run starts, after the free conditions' choice, in one of
 ``System.initial`` (process ``Start``, when there are several; the ``var`` values are the first's).
 Halts (``A_h``) and ``idle`` are events like any other; nothing of the system is left out.
 
+With a ``[blackboard]``, the blackboard variables are ``var`` declarations like the nodes'
+(PAT's global variables rather than process parameters: every process reads and writes them,
+as every node counter; a variable's value is the index of its value in the declared domain),
+and a transition's script steps, which CSP# has no language for, are a table of values
+(:func:`.script_tables.script_table`, the one evaluator the engines read): one alternative per
+row, the row's start values joining the guard (``[... && battery == 3]``) and its writes the
+program, after the updates. A spec's data atom is refused (an atom after a tick-ending event
+reads the values the tick ended with, which a ``#define`` over the state cannot say).
+
 PAT was not available to test this output; the tests interpret it with a small CSP# reader and
 compare its traces with the system's.
 """
@@ -36,6 +45,7 @@ from .. import logic as L
 from ..errors import SmtbtError
 from ..system import System, Transition
 from ..tree import to_text
+from .script_tables import script_table
 
 __all__ = ["to_csp", "export", "Names"]
 
@@ -74,7 +84,7 @@ def _bound(system: System) -> int:
     return system.mission.running_bound
 
 
-def _guard(t: Transition, system: System, names: Names) -> str:
+def _guard(t: Transition, system: System, names: Names, script: tuple = ()) -> str:
     lits = [f"{names.conds[c]} == {1 if v else 0}" for c, v in t.guard.literals]
     parts = []
     if t.guard.holds:
@@ -87,14 +97,16 @@ def _guard(t: Transition, system: System, names: Names) -> str:
     tests = [f"{names.counters[k]} < {names.bound}" if paper and op == "<" and
              v == _bound(system) else f"{names.counters[k]} {op} {v}"
              for k, op, v in t.guard.tests]
+    tests += [f"{names.counters[k]} {op} {v}" for k, op, v in script]
     return " && ".join(tests + parts) or "true"
 
 
-def _program(t: Transition, names: Names) -> str:
+def _program(t: Transition, names: Names, script: tuple = ()) -> str:
     out = [f"{names.conds[c]} = {1 if v else 0};" for c, v in t.sets]
     for k, op, v in t.updates:
         n = names.counters[k]
         out.append(f"{n} = {n} + {v};" if op == "+" else f"{n} = {v};")
+    out += [f"{names.counters[k]} = {v};" for k, v in script]   # after the updates
     return "{" + " ".join(out) + "}" if out else ""
 
 
@@ -103,10 +115,11 @@ def to_csp(system: System, formula: L.Formula | None = None) -> str:
     names = Names(system)
     paper = system.rules.action_counters
     starts = [loc.index for loc in system.locations if loc.tick_start]
+    rows = {id(t): script_table(t, system, "the csp export") for t in system.transitions}
     incoming = [0] * len(system.locations)
     for t in system.transitions:
         if not system.locations[t.target].tick_start:
-            incoming[t.target] += 1
+            incoming[t.target] += len(rows[id(t)])
     share_all = len(system.locations) > _INLINE_LIMIT
     own = {pc for pc, _ in system.initial} | set(starts)   # processes of their own
     shared = {pc for pc in range(1, len(system.locations))
@@ -125,16 +138,19 @@ def to_csp(system: System, formula: L.Formula | None = None) -> str:
         pad = " " * indent
         alts = []
         for t in system.outgoing(pc):
+            if not rows[id(t)]:      # script steps no start values satisfy: never fires
+                continue
             if system.locations[t.target].tick_start:
                 nxt = enter(t.target)
-            elif t.target in shared:
+            elif t.target in shared or t.target == 0:    # (0: BT, a stop at the root)
                 nxt = proc(t.target)
             else:
                 inner = indent + 4
                 nxt = "\n" + " " * inner + "(" + body(t.target, inner + 1) + ")"
             arrow = "->" if nxt.startswith("\n") else "-> "
-            alts.append(f"([{_guard(t, system, names)}] {names.events[t.event]}"
-                        f"{_program(t, names)} {arrow}{nxt})")
+            for tests, writes in rows[id(t)]:
+                alts.append(f"([{_guard(t, system, names, tests)}] {names.events[t.event]}"
+                            f"{_program(t, names, writes)} {arrow}{nxt})")
         return f"\n{pad}[] ".join(alts)
 
     m = system.mission
@@ -158,8 +174,11 @@ def to_csp(system: System, formula: L.Formula | None = None) -> str:
             note += "; volatile: may change before every tick"
         out.append(f"var {names.conds[c]} = {1 if init else 0}; // {note}")
     first = system.initial[0][1]
+    board = {d.name for d in m.blackboard or ()}
     for k, v in enumerate(system.variables):
         note = f"ticks {v.name[2:]} has been running" if paper else f"{v.name}: 0..{v.size - 1}"
+        if v.name in board:
+            note += " (a blackboard variable: the index of its value)"
         out.append(f"var {names.counters[k]} = {first[k]}; // {note}")
     if paper:
         out.append(f"#define {names.bound} {_bound(system)}; // an action runs at most "

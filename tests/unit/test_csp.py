@@ -346,3 +346,70 @@ def test_reader_notices_a_wrong_btcpp_model(tree, old, new):
     broken = model.replace(old, new)
     assert broken != model
     assert Reader(broken).traces(DEPTH) != system_traces(system, DEPTH)
+
+
+# --- the blackboard -----------------------------------------------------------------------
+
+BLACKBOARD_SEEDS = 25
+
+
+def _valued_traces(system, model: str, depth: int):
+    """(the model's, the system's) traces whose events carry the blackboard's values after
+    them (as domain indices)."""
+    ks = [k for k, v in enumerate(system.variables)
+          if v.name in {d.name for d in system.mission.blackboard}]
+    names = ex.Names(system)
+    reader = Reader(model)
+    order = list(reader.vars)
+    idx = [order.index(names.counters[k]) for k in ks]
+    reader._code, reader._terms = {}, {}
+
+    def csp(state):
+        for ev, succ in reader.steps(state):
+            yield (None if ev is None else (ev, tuple(succ[1][i] for i in idx))), succ
+
+    st = stepper(system)
+    ours = bfs_traces(st.initial(), lambda s: (((system.events[n[3]], tuple(n[2][k] for k in ks)),
+                                                n) for _, n in st.successors(s)), depth)
+    theirs = bfs_traces([(reader._term("P"), tuple(reader.vars.values()))], csp, depth)
+    return theirs, ours
+
+
+def test_blackboard_trees_traces_equal_the_system():
+    """Script steps over the blackboard (random blackboard_gen cases: Script, ScriptCondition,
+    SetBlackboard, Precondition, the pre/post attributes, Switch, counts from the blackboard)
+    written as tables of values: the variables are vars, each row an alternative; the traces,
+    with the blackboard's values after every event, are the system's."""
+    from blackboard_gen import random_case
+    compared = scripted = 0
+    for seed in range(BLACKBOARD_SEEDS):
+        _, mission, tree = random_case(seed)
+        try:
+            system = compile_system(mission, tree)
+        except CompileError:
+            continue
+        if len(system.transitions) > 400:
+            continue
+        theirs, ours = _valued_traces(system, ex.to_csp(system, mission.spec), DEPTH)
+        assert theirs == ours, (seed, tree)
+        compared += 1
+        scripted += any(t.script is not None for t in system.transitions)
+    assert compared >= 15 and scripted >= 12, (compared, scripted)
+
+
+def test_blackboard_shape_and_a_reader_that_notices_a_wrong_row():
+    """A Script that counts: one alternative per start value, the write after the updates;
+    a row with the wrong write changes the traces."""
+    from smtbt.mission_loader import parse_mission
+    m = parse_mission('name = "n"\nsemantics = "btcpp"\nconditions = []\nspec = "G !A_f"\n'
+                      '[blackboard]\nn = { type = "int", min = 0, max = 2, init = 0 }\n'
+                      '[actions.A]\n', "n.toml")
+    system = compile_system(m, parse_tree('(Sequence (ScriptCondition code="n < 2") '
+                                          '(Script code="n += 1") A)', m))
+    model = ex.to_csp(system, m.spec)
+    assert "var n = 1; // n: 0..2 (a blackboard variable: the index of its value)" in model
+    assert "n == 1] A_r{" in model and "n = 2;} ->" in model
+    broken = model.replace("n = 2;}", "n = 0;}")
+    assert broken != model
+    assert Reader(model).traces(DEPTH) == system_traces(system, DEPTH)
+    assert Reader(broken).traces(DEPTH + 3) != system_traces(system, DEPTH + 3)
