@@ -32,7 +32,14 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     inputs = load_inputs(args)
     # a data atom of --spec that the format cannot write: refused at its column
-    text = export(args.format, inputs.system(), inputs.formula, inputs.spec_source)
+    system = inputs.system()
+    try:
+        text = export(args.format, system, inputs.formula, inputs.spec_source)
+    except SmtbtError as e:     # a refusal at a node of the tree: in the tree's file
+        if e.source is None and e.line is not None:
+            raise SmtbtError(e.message, source=inputs.tree_source, line=e.line,
+                             column=e.column) from None
+        raise
     if args.output:
         try:
             Path(args.output).write_text(text, encoding="utf-8")

@@ -43,8 +43,8 @@ def export(format: str, system: System, formula: L.Formula,
         return importlib.import_module(EXPORTERS[format]).export(system, formula, spec_source)
     if format not in SCRIPTED:
         refuse_data(formula, f"the {format} export", spec_source)
-    if format not in SCRIPTED | TABULATED:
-        refuse_scripts(system, f"the {format} export")
+    if format not in SCRIPTED | TABULATED | {"pytrees"}:   # (pytrees: its btcpp export
+        refuse_scripts(system, f"the {format} export")     # writes them, the paper's refuses)
     if format == "pytrees":
         refuse_port_models(system, "the pytrees export")
     return importlib.import_module(EXPORTERS[format]).export(system, formula)

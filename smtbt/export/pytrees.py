@@ -25,7 +25,7 @@ from .. import logic as L
 from ..errors import SmtbtError
 from ..system import ACTION, CONDITION, FAILURE, RUNNING, SUCCESS, System
 from ..tree import FALLBACK, Node, Tree, to_text
-from . import leaf_locations
+from . import leaf_locations, refuse_scripts
 from .pytrees_btcpp import btcpp_module
 from .pytrees_common import Lits, lits, runtime
 
@@ -71,6 +71,7 @@ def to_module(system: System, formula: L.Formula | None = None) -> str:
         return btcpp_module(system, formula)
     if system.rules.node_library:
         raise SmtbtError(f"the py_trees export knows no semantics {system.semantics!r}")
+    refuse_scripts(system, "the py_trees export of the paper's semantics")
     models = leaf_models(system)
     m = system.mission
     order = [a.name for a in m.actions]

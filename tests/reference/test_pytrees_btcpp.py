@@ -387,3 +387,155 @@ def test_holes_are_refused():
     system = compile_system(m, parse_tree("(Sequence A <X>)"))
     with pytest.raises(SmtbtError, match="holes"):
         ex.to_module(system)
+
+
+# -- the blackboard -------------------------------------------------------------------------
+
+BOARD_SEEDS = 60
+
+
+def _board_case(seed: int):
+    """(mission, tree): a random blackboard (blackboard_gen) and a random library tree whose
+    leaves are the mission's and Script, ScriptCondition, SetBlackboard, UnsetBlackboard nodes
+    with random code over it (no pre/post attributes, Precondition, Switch or counts from the
+    blackboard: the export refuses them, test_blackboard_refusals); odd seeds have the root's
+    events (root_events = true)."""
+    from blackboard_gen import PLACEHOLDERS, mission_text, random_board, random_node
+    rng = random.Random(f"pytrees-board-{seed}")
+    board = random_board(rng)
+    text = mission_text(board)
+    if seed % 2:
+        text = text.replace('semantics = "btcpp"', 'semantics = "btcpp"\nroot_events = true')
+    mission = parse_mission(text, "blackboard.toml")
+    pool = ["A", "B", "C1", "C2"] + ["_S", "_C", "_B"] * 2 + ["_U"]
+
+    def fill(t):
+        if isinstance(t, Leaf):
+            return random_node(rng, PLACEHOLDERS[t.name], board) if t.name in PLACEHOLDERS \
+                else t
+        return Node(t.kind, tuple(fill(c) for c in t.children), t.attrs)
+    return mission, fill(random_tree(rng, rng.randint(1, 3), pool))
+
+
+def _board_run(module, env, ticks: int = TICKS):
+    """Tick until ``ticks`` ticks or the tree stops at a script node; whether it stopped."""
+    py_trees.blackboard.Blackboard.clear()
+    tree = module.create_tree(env)
+    try:
+        for _ in range(ticks):
+            tree.tick()
+    except module.Stopped:
+        return True
+    return False
+
+
+def valued_mismatch(system, module, env) -> int | None:
+    """The first event of ``env``'s run that no run of ``system`` has there with the same tick
+    end and the same blackboard values when it happens (a state's values are those the
+    event sees: the steps up to it ran), or None."""
+    from smtbt.explore import stepper
+    st = stepper(system)
+    names = list(module.BOARD)
+    ks = [system.var_names.index(n) for n in names]
+
+    def index(name, v):     # from the mission's declaration, not the module's BOARD
+        d = system.mission.variable(name)
+        if v is None:
+            return d.unset_index
+        if d.type == "bool":
+            assert isinstance(v, bool), (name, v)
+            return int(v)
+        return next(k for k, x in enumerate(d.values) if x == v and type(x) is type(v))
+    want_event = {e: i for i, e in enumerate(system.events)}
+    frontier = set(st.initial())
+    for i, (event, end, values) in enumerate(zip(env.events, env.ends, env.values)):
+        want = tuple(index(n, values[n]) for n in names)
+        frontier = {s for s in frontier if tuple(s[2][k] for k in ks) == want}
+        nxt = {succ for s in frontier for tr, succ in st.successors(s)
+               if succ[3] == want_event.get(event) and tr.ends_tick == end}
+        if not nxt:
+            return i
+        frontier = nxt
+    return None
+
+
+def test_lockstep_blackboard_trees():
+    """Random blackboard trees (``_board_case``), exported, imported and ticked in py_trees
+    with a seeded environment (random start values where the mission leaves them open): every
+    run, with the blackboard's values at every event, is a run of the system, a script node's
+    stop (a throw, a value outside its domain) included."""
+    checked = runs = stopped = scripted = refused = rooted = 0
+    for seed in range(BOARD_SEEDS):
+        mission, tree = _board_case(seed)
+        try:
+            system = compile_system(mission, tree)
+        except CompileError:
+            continue
+        if len(system.transitions) > 2000:
+            continue
+        try:
+            source = ex.to_module(system)
+        except SmtbtError as e:
+            assert "RunOnce with then_skip=true" in str(e), e
+            refused += 1
+            continue
+        module = load(source)
+        scripted += bool(getattr(module, "SCRIPTS", None))
+        for r in range(2):
+            env = module.Environment(rng=random.Random(seed * 100 + r))
+            stopped += _board_run(module, env)
+            rooted += "root_s" in env.events or "root_f" in env.events
+            bad = valued_mismatch(system, module, env)
+            assert bad is None, (f"seed {seed}.{r}: {to_text(tree)}: the py_trees run leaves "
+                                 f"the system at event {bad}: "
+                                 f"{list(zip(env.events, env.values))[:bad + 1]}")
+            runs += 1
+        checked += 1
+    print(f"pytrees blackboard lockstep: {checked} trees, {runs} runs, {stopped} stopped, "
+          f"{refused} refused, {rooted} with root events")
+    assert checked >= 45 and scripted >= 40 and 10 <= stopped <= runs - 30 and rooted >= 20, (
+        checked, scripted, runs, stopped, rooted)
+
+
+COUNTER = parse_mission(MISSION_TEXT.replace('name = "lockstep"', 'name = "counter"')
+                        + '[blackboard]\nn = { type = "int", min = 0, max = 2, init = 0 }\n',
+                        "counter.toml")
+
+
+def test_a_counting_script_runs_and_stops_as_the_system():
+    """``n += 1`` before ``n < 2`` and A, n in 0..2: the first tick succeeds with n = 1 on
+    the py_trees blackboard, the second fails at the ScriptCondition (n = 2: idle), in the
+    third the script leaves the domain and the tree stops with Script_error (n keeps 2, the
+    system's state)."""
+    system = compile_system(COUNTER, parse_tree(
+        '(Sequence (Script code="n += 1") (ScriptCondition code="n < 2") A)', COUNTER))
+    module = load(ex.to_module(system))
+
+    class Succeeds(module.Environment):
+        def outcome(self, action, allowed):
+            return "s"
+    env = Succeeds(0)
+    assert _board_run(module, env, 5)
+    assert env.events == ["A_s", "idle", "Script_error"] and env.ends == [True, True, False]
+    assert [v["n"] for v in env.values] == [1, 2, 2]
+    assert valued_mismatch(system, module, env) is None
+    env.values[1] = {"n": 1}
+    assert valued_mismatch(system, module, env) == 1       # the check sees a wrong value
+
+
+@pytest.mark.parametrize("tree, words", [
+    ('(Sequence (Script code="n := 1" _skipIf="n == 2") A)', "1:11: the py_trees export does "
+     "not write the pre/post-condition attribute _skipIf"),
+    ('(Sequence A (Precondition if="n == 1" else="FAILURE" B))', "1:13: py_trees has no "
+     "script language; a Precondition"),
+    ('(Repeat num_cycles="{n}" A)', "1:1: a count read from the blackboard"),
+])
+def test_blackboard_refusals(tree, words, tmp_path, capsys):
+    """What the export does not write is one line at the node, exit 2."""
+    from smtbt.cli import main
+    mission = tmp_path / "counter.toml"
+    mission.write_text(MISSION_TEXT.replace('name = "lockstep"', 'name = "counter"')
+                       + '[blackboard]\nn = { type = "int", min = 0, max = 2, init = 0 }\n')
+    assert main(["export", str(mission), "--bt", tree, "--format", "pytrees"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and words in err, err
