@@ -44,6 +44,9 @@ Time (a Timeout firing, a Delay or Sleep ending) and ScriptCondition's script ar
 them are faithful, not refused. A tick in which no mission leaf was ticked or halted records
 ``idle``. RunOnce with then_skip=true returns SKIPPED, which py_trees 2.x has no status for: it is
 refused with an :class:`~smtbt.errors.SmtbtError` (use then_skip=false, or ``--format btcpp``).
+
+With a ``[blackboard]`` the script nodes run on the py_trees blackboard by tables of values
+(:mod:`.pytrees_board`), and what it does not write is refused at the node.
 """
 
 from __future__ import annotations
@@ -78,7 +81,12 @@ Semantics btcpp: BehaviorTree.CPP 4.8.2, one `tree.tick()` is one root tick. Nod
 Actions are instances with their own progress; stop(INVALID) while RUNNING is BT.CPP's halt and
 records Name_h. Time (Timeout firing, Delay or Sleep ending) and ScriptCondition are the
 Environment's choices, as in the verified semantics; a tick with no leaf event records idle.
-RunOnce then_skip=true is not exported: its SKIPPED has no py_trees status. Draw it with `py-trees-render <module>.create_root`; tick it with
+RunOnce then_skip=true is not exported: its SKIPPED has no py_trees status. With a
+[blackboard]: the variables are /bb/<name> on the py_trees blackboard; Script, ScriptCondition,
+SetBlackboard, UnsetBlackboard -> ScriptNode, a table of values (SCRIPTS) smtbt computed with
+its engines' evaluator; a throw or a value outside its domain records <Node>_error and raises
+Stopped (the verified system stops there). With root_events: root_s / root_f when the root
+completes. Draw it with `py-trees-render <module>.create_root`; tick it with
 `create_tree(Environment(seed)).tick()`."""
 
 def _port_values(ntype: NodeType, t: Tree) -> dict:
