@@ -11,11 +11,18 @@ compiler's :func:`smtbt.compiler.scripts.prepare`), so the module embeds no scri
 of its own and runs each script exactly as the verified system does; beyond
 :data:`MAX_TABLE` rows it is refused at the node.
 
+``Precondition`` is the runtime's class of that name (its ``if`` a table too), and the
+pre/post-condition attributes ``_failureIf``, ``_successIf``, ``_onSuccess``, ``_onFailure``,
+``_post``, ``_onHalted`` an ``Attributes`` wrapper around the node (``TreeNode::executeTick``:
+the pre-conditions while the node is not RUNNING, the post-conditions after it completed;
+``haltNode``: ``_onHalted`` after a halt while RUNNING).
+
 What py_trees has no equivalent for, or this export does not write yet, is refused with the
-node's line and column: ``Precondition``, ``Switch2``..``Switch6``, the ``Loop*`` nodes, the
+node's line and column: ``_skipIf``, ``_while`` and ``Precondition else="SKIPPED"`` (SKIPPED
+is no py_trees status), ``Switch2``..``Switch6``, the ``Loop*`` nodes, the
 updated-entry nodes and counts read from the blackboard (their library entries' refusals),
-the pre/post-condition attributes (``_skipIf`` ... ``_post``), a ``<SubTree>`` (its own
-blackboard and remapping), and an action whose model writes output ports.
+a ``<SubTree>`` (its own blackboard and remapping), and an action whose model writes output
+ports.
 """
 
 from __future__ import annotations
@@ -23,12 +30,12 @@ from __future__ import annotations
 import itertools
 
 from ..compiler.instances import PRE_POST
-from ..compiler.scripts import prepare
+from ..compiler.scripts import prepare, prepare_post, prepare_pre
 from ..errors import SmtbtError
-from ..mission import SCRIPT_NODES
+from ..mission import POST_ERROR, PRE_ERROR, SCRIPT_NODES
 from ..nodes import lookup
 from ..script.domains import Declared, enums
-from ..script.effects import OUTCOMES, Effect
+from ..script.effects import DOMAIN, OUTCOMES, Effect, outcome_of
 from ..system import System
 from ..tree import Leaf, Node, Tree, located
 
@@ -62,17 +69,28 @@ def board(system: System) -> dict[str, tuple[tuple, int | None]]:
     return out
 
 
+# the pre/post-condition attributes the export writes (an ``Attributes`` wrapper of the
+# runtime); ``_skipIf`` and ``_while`` are refused: they return SKIPPED, which py_trees has
+# no status for
+PRE_WRITTEN = (("_failureIf", "FAILURE"), ("_successIf", "SUCCESS"))
+POST_WRITTEN = ("_onSuccess", "_onFailure", "_post", "_onHalted")
+
+
 def check_node(system: System, t: Tree) -> None:
     """Refuse what the export does not write for a blackboard tree, at the node."""
+    written = {k for k, _ in PRE_WRITTEN} | set(POST_WRITTEN)
     for key, _ in t.attrs:
-        if key in PRE_POST:
-            raise refuse(f"the py_trees export does not write the pre/post-condition "
-                         f"attribute {key} (py_trees has no script language): export btcpp "
+        if key in PRE_POST and key not in written:
+            raise refuse(f"the py_trees export does not write the attribute {key} (it may "
+                         f"return SKIPPED, which py_trees has no status for): export btcpp "
                          f"or promela", t)
     ntype = lookup(t.kind) if isinstance(t, Node) else None
     if ntype is not None and ntype.blackboard:
         raise refuse("the py_trees export does not write a SubTree's blackboard (its "
                      "remapping) yet: export btcpp or promela", t)
+    if isinstance(t, Node) and t.kind in SCRIPT_NODES and t.attr("else") == "SKIPPED":
+        raise refuse("the py_trees export does not write Precondition else=\"SKIPPED\" "
+                     "(py_trees has no SKIPPED status): export btcpp or promela", t)
     if isinstance(t, Leaf) and system.mission.is_action(t.name):
         a = system.mission.instance_action(t.name, t.attr("name"))
         if a is not None and a.outputs:
@@ -81,15 +99,34 @@ def check_node(system: System, t: Tree) -> None:
 
 
 def is_script_node(t: Tree) -> bool:
-    """A leaf the mission's [blackboard] turns into script steps (``mission.SCRIPT_NODES``)."""
-    return isinstance(t, Leaf) and t.name in SCRIPT_NODES
+    """A node the mission's [blackboard] turns into a script step (``mission.SCRIPT_NODES``:
+    the script leaves, and Precondition)."""
+    return (t.name if isinstance(t, Leaf) else t.kind) in SCRIPT_NODES   # type: ignore
 
 
-def script_entry(system: System, t: Leaf) -> tuple[str, tuple[str, ...], dict]:
-    """``SCRIPTS[...]`` of one script node: (its stop event, the variables it reads, its table
-    of values read -> (outcome, values written))."""
+def script_entry(system: System, t: Leaf | Node) -> tuple[str, tuple[str, ...], dict]:
+    """``SCRIPTS[...]`` of one script node (a leaf, or Precondition's ``if``): (its stop
+    event, the variables it reads, its table of values read -> (outcome, values written))."""
+    kind, payload, names, _ = prepare(system.mission, t, None)
+    name = t.name if isinstance(t, Leaf) else t.kind
+    return table(system, t, kind, payload, names, name + "_error")
+
+
+def attribute_entries(system: System, t: Tree) -> tuple[dict, dict]:
+    """The steps of the node's written pre/post-condition attributes, as ``SCRIPTS`` entries
+    by attribute: (pre, post)."""
     m = system.mission
-    kind, payload, names, _ = prepare(m, t, None)
+    pre = {k: table(system, t, *step[:3], PRE_ERROR)
+           for k, step in prepare_pre(m, t, None).items()}
+    post = {k: table(system, t, *step[:3], POST_ERROR)
+            for k, step in prepare_post(m, t, None).items()}
+    return pre, post
+
+
+def table(system: System, t: Tree, kind: str, payload, names, event: str
+          ) -> tuple[str, tuple[str, ...], dict]:
+    """(event, names, the step's table) by :meth:`Effect.apply` on every valuation."""
+    m = system.mission
     decl = {d.name: d for d in m.blackboard or ()}
     index = {v.name: i for i, v in enumerate(system.variables)}
     names = tuple(dict.fromkeys(names))
@@ -98,22 +135,39 @@ def script_entry(system: System, t: Leaf) -> tuple[str, tuple[str, ...], dict]:
     for n in names:
         rows *= decl[n].size
     if rows > MAX_TABLE:
-        raise refuse(f"the py_trees export writes {t.name}'s script as a table of the values "
+        what = t.name if isinstance(t, Leaf) else t.kind      # type: ignore[union-attr]
+        raise refuse(f"the py_trees export writes {what}'s script as a table of the values "
                      f"of its variables, and it would have {rows} rows (more than "
                      f"{MAX_TABLE}): declare smaller domains, or export btcpp", t)
     names_enum = tuple(sorted(enums(m.blackboard or ()).items()))
     effects = [(want, Effect(((kind, payload, want),), vars_, names_enum))
                for want in OUTCOMES[kind]]
+    by_index = {i: (n, d) for n, i, d in vars_}
     vals = [0] * len(system.variables)
-    table = {}
+    out = {}
     for combo in itertools.product(*(range(decl[n].size) for n in names)):
         for (_, i, _), v in zip(vars_, combo):
             vals[i] = v
         got = [(want, w) for want, e in effects if (w := e.apply(tuple(vals))) is not None]
         if len(got) != 1:
-            raise SmtbtError(f"internal: {t.name} has {len(got)} outcomes on {combo}")
+            raise SmtbtError(f"internal: a script step has {len(got)} outcomes on {combo}")
         want, writes = got[0]
-        by_index = {i: (n, d) for n, i, d in vars_}
-        table[tuple(value(decl[n], v) for n, v in zip(names, combo))] = (
-            want, tuple((by_index[i][0], value(by_index[i][1], k)) for i, k in writes))
-    return t.name + "_error", names, table
+        row = (want, tuple((by_index[i][0], value(by_index[i][1], k)) for i, k in writes))
+        if want == DOMAIN:
+            row += (_outside(kind, payload, vars_, combo, names_enum),)
+        out[tuple(value(decl[n], v) for n, v in zip(names, combo))] = row
+    return event, names, out
+
+
+def _outside(kind: str, payload, vars_, combo, names_enum) -> tuple[str, ...]:
+    """The variables a step that left its domain leaves outside it. The system keeps, for
+    each, the value it had when its path began (the last event: ``Effect`` compares with the
+    path's start values and drops a value outside the domain), which the runtime restores."""
+    bb = {}
+    for (n, _, d), v in zip(vars_, combo):
+        e = d.entry(v)
+        if e is not None:
+            bb[n] = e
+    _, after, _ = outcome_of(kind, payload, bb, dict(names_enum))
+    return tuple(n for n, _, d in vars_
+                 if (d.unset_index if after.get(n) is None else d.index(after[n].value)) is None)

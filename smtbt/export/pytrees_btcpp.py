@@ -57,7 +57,8 @@ from ..nodes import LIBRARY, NodeType, PyTrees, lookup, parse_port
 from ..system import System
 from ..tree import Leaf, Node, Tree, to_text
 from . import leaf_locations
-from .pytrees_board import board, check_node, is_script_node, script_entry
+from .pytrees_board import (POST_WRITTEN, PRE_WRITTEN, attribute_entries, board, check_node, is_script_node,
+                            script_entry)
 from .pytrees_board import refuse as _refuse
 from .pytrees_common import lits, runtime
 
@@ -168,6 +169,13 @@ def _btcpp_build(system: System, models: dict[str, tuple], codes: dict[str, str]
             key = f"s{len(scripts)}"
             scripts[key] = script_entry(system, t)
             expr = f"ScriptNode({label!r}, env, {key!r})"
+        elif isinstance(t, Node) and done and m.blackboard is not None and is_script_node(t):
+            kids = names[len(names) - 1:]            # Precondition: one child
+            del names[len(names) - 1:]
+            key = f"s{len(scripts)}"
+            scripts[key] = script_entry(system, t)
+            otherwise = "SUCCESS" if t.attr("else") == "SUCCESS" else "FAILURE"
+            expr = f"Precondition({label!r}, {kids[0]}, env, {key!r}, {otherwise})"
         elif isinstance(t, Node):
             ntype = lookup(t.kind)
             assert ntype is not None, t.kind     # the system compiled
@@ -195,11 +203,29 @@ def _btcpp_build(system: System, models: dict[str, tuple], codes: dict[str, str]
                 expr = _node_expr(ntype, _port_values(ntype, t), label, [], t, codes)
         else:   # pragma: no cover - leaf_locations refused holes
             raise SmtbtError("a tree with holes cannot be exported: fill them first")
+        if m.blackboard is not None and any(k in dict(PRE_WRITTEN) or k in POST_WRITTEN
+                                            for k, _ in t.attrs):
+            expr = _attributes(system, t, label, expr, scripts)
         lines.append(f"    {var} = {expr}")
         counter += 1
         names.append(var)
     lines.append(f"    return {names[-1]}")
     return lines
+
+
+def _attributes(system: System, t: Tree, label: str, expr: str,
+                scripts: dict[str, tuple]) -> str:
+    """``expr`` inside an ``Attributes`` wrapper running the node's pre/post-condition
+    attributes (:mod:`.pytrees_board`; the refused ones were refused by ``check_node``)."""
+    pre, post = attribute_entries(system, t)
+    keys = {}
+    for attribute, entry in list(pre.items()) + list(post.items()):
+        keys[attribute] = f"s{len(scripts)}"
+        scripts[keys[attribute]] = entry
+    pre_steps = ", ".join(f"({keys[a]!r}, {status})" for a, status in PRE_WRITTEN if a in pre)
+    post_steps = ", ".join(f"{a!r}: {keys[a]!r}" for a in post)
+    return (f"Attributes({label!r}, {expr}, env, ({pre_steps}{',' if pre_steps else ''}), "
+            f"{{{post_steps}}})")
 
 
 def _node_expr(ntype: NodeType, p: dict, label: str, kids: list[str], t: Tree,

@@ -397,10 +397,13 @@ BOARD_SEEDS = 60
 def _board_case(seed: int):
     """(mission, tree): a random blackboard (blackboard_gen) and a random library tree whose
     leaves are the mission's and Script, ScriptCondition, SetBlackboard, UnsetBlackboard nodes
-    with random code over it (no pre/post attributes, Precondition, Switch or counts from the
-    blackboard: the export refuses them, test_blackboard_refusals); odd seeds have the root's
-    events (root_events = true)."""
-    from blackboard_gen import PLACEHOLDERS, mission_text, random_board, random_node
+    with random code over it, and on some nodes the attributes the export writes
+    (``_failureIf``, ``_successIf``, ``_onSuccess``, ``_onFailure``, ``_post``, ``_onHalted``)
+    or a Precondition (else SUCCESS or FAILURE) around them; no ``_skipIf``, ``_while``,
+    Switch or counts from the blackboard (refused, test_blackboard_refusals). Odd seeds have
+    the root's events (root_events = true)."""
+    from blackboard_gen import (PLACEHOLDERS, _assignment, _truth, mission_text, random_board,
+                                random_node)
     rng = random.Random(f"pytrees-board-{seed}")
     board = random_board(rng)
     text = mission_text(board)
@@ -411,9 +414,23 @@ def _board_case(seed: int):
 
     def fill(t):
         if isinstance(t, Leaf):
-            return random_node(rng, PLACEHOLDERS[t.name], board) if t.name in PLACEHOLDERS \
+            out = random_node(rng, PLACEHOLDERS[t.name], board) if t.name in PLACEHOLDERS \
                 else t
-        return Node(t.kind, tuple(fill(c) for c in t.children), t.attrs)
+        else:
+            out = Node(t.kind, tuple(fill(c) for c in t.children), t.attrs)
+        extra = []
+        if rng.random() < 0.15:
+            extra.append((rng.choice(["_failureIf", "_successIf"]), _truth(rng, board)))
+        if rng.random() < 0.2:
+            extra.append((rng.choice(["_onSuccess", "_onFailure", "_post", "_onHalted",
+                                      "_onHalted"]), _assignment(rng, board)))
+        if extra:
+            out = Leaf(out.name, out.attrs + tuple(extra)) if isinstance(out, Leaf) else \
+                Node(out.kind, out.children, out.attrs + tuple(extra))
+        if rng.random() < 0.1:
+            out = Node("Precondition", (out,), (("if", _truth(rng, board)),
+                                                ("else", rng.choice(["SUCCESS", "FAILURE"]))))
+        return out
     return mission, fill(random_tree(rng, rng.randint(1, 3), pool))
 
 
@@ -464,7 +481,7 @@ def test_lockstep_blackboard_trees():
     with a seeded environment (random start values where the mission leaves them open): every
     run, with the blackboard's values at every event, is a run of the system, a script node's
     stop (a throw, a value outside its domain) included."""
-    checked = runs = stopped = scripted = refused = rooted = 0
+    checked = runs = stopped = scripted = refused = rooted = attributed = 0
     for seed in range(BOARD_SEEDS):
         mission, tree = _board_case(seed)
         try:
@@ -481,6 +498,7 @@ def test_lockstep_blackboard_trees():
             continue
         module = load(source)
         scripted += bool(getattr(module, "SCRIPTS", None))
+        attributed += "Attributes('" in source or "Precondition('" in source
         for r in range(2):
             env = module.Environment(rng=random.Random(seed * 100 + r))
             stopped += _board_run(module, env)
@@ -492,9 +510,10 @@ def test_lockstep_blackboard_trees():
             runs += 1
         checked += 1
     print(f"pytrees blackboard lockstep: {checked} trees, {runs} runs, {stopped} stopped, "
-          f"{refused} refused, {rooted} with root events")
-    assert checked >= 45 and scripted >= 40 and 10 <= stopped <= runs - 30 and rooted >= 20, (
-        checked, scripted, runs, stopped, rooted)
+          f"{refused} refused, {rooted} with root events, {attributed} trees with attributes or "
+          f"a Precondition")
+    assert checked >= 45 and scripted >= 40 and 10 <= stopped <= runs - 30 and rooted >= 20 \
+        and attributed >= 20, (checked, scripted, runs, stopped, rooted, attributed)
 
 
 COUNTER = parse_mission(MISSION_TEXT.replace('name = "lockstep"', 'name = "counter"')
@@ -523,12 +542,45 @@ def test_a_counting_script_runs_and_stops_as_the_system():
     assert valued_mismatch(system, module, env) == 1       # the check sees a wrong value
 
 
+ATTRIBUTE_TREES = [
+    # _onHalted after the halt of A (C1 fails while A runs): the next events see n = 2
+    ('(ReactiveSequence C1 (A _onHalted="n := 2"))', ("A_h", 0), ("C1_s", 2)),
+    # a pre-condition's status, then the post-conditions: the first tick is idle with n = 2
+    ('(Sequence (A _successIf="n == 0" _onSuccess="n := 1") (B _failureIf="n == 1" '
+     '_onFailure="n := 2" _post="n := n"))', ("idle", 2), ("A_s", 2)),
+    # halts deepest first: A's _onHalted, then the Sequence's
+    ('(ReactiveFallback (Inverter C1) (Sequence _onHalted="n := 2" (A _onHalted="n := 1") B))',
+     ("A_h", 0), ("C1_f", 2)),
+    # Precondition: the if only while the child is not running
+    ('(Precondition if="n == 0" else="FAILURE" (Sequence A (Script code="n := 1") B))',
+     ("B_r", 1), ("idle", 1)),
+]
+
+
+@pytest.mark.parametrize("text, first, second", ATTRIBUTE_TREES)
+def test_attributes_and_precondition_run_as_the_system(text, first, second):
+    """The pre/post-condition attributes (an Attributes wrapper) and Precondition, on trees
+    that reach each case: 30 seeded runs of 8 ticks, each with its values a run of the
+    system, and the (event, n) pairs that show the case happened."""
+    system = compile_system(COUNTER, parse_tree(text))
+    module = load(ex.to_module(system))
+    seen = set()
+    for seed in range(30):
+        env = module.Environment(rng=random.Random(seed))
+        _board_run(module, env, 8)
+        assert valued_mismatch(system, module, env) is None, (seed, env.events)
+        seen |= {(e, v["n"]) for e, v in zip(env.events, env.values)}
+    assert first in seen and second in seen, sorted(seen)
+
+
 @pytest.mark.parametrize("tree, words", [
-    ('(Sequence (Script code="n := 1" _skipIf="n == 2") A)', "1:11: the py_trees export does "
-     "not write the pre/post-condition attribute _skipIf"),
-    ('(Sequence A (Precondition if="n == 1" else="FAILURE" B))', "1:13: py_trees has no "
-     "script language; a Precondition"),
-    ('(Repeat num_cycles="{n}" A)', "1:1: a count read from the blackboard"),
+    ('(Sequence (Script code="n := 1" _skipIf="n == 2") A)', "--bt:1:11: the py_trees export "
+     "does not write the attribute _skipIf"),
+    ('(Sequence A (Precondition if="n == 1" else="SKIPPED" B))', "--bt:1:13: the py_trees "
+     "export does not write Precondition else=\"SKIPPED\""),
+    ('(Sequence A (Switch2 variable="1" case_1="1" case_2="2" B A C1))', "--bt:1:13: py_trees has no "
+     "script language; a Switch"),
+    ('(Repeat num_cycles="{n}" A)', "--bt:1:1: a count read from the blackboard"),
 ])
 def test_blackboard_refusals(tree, words, tmp_path, capsys):
     """What the export does not write is one line at the node, exit 2."""
