@@ -11,7 +11,8 @@ compiler's :func:`smtbt.compiler.scripts.prepare`), so the module embeds no scri
 of its own and runs each script exactly as the verified system does; beyond
 :data:`MAX_TABLE` rows it is refused at the node.
 
-``Precondition`` is the runtime's class of that name (its ``if`` a table too), and the
+``Precondition`` is the runtime's class of that name (its ``if`` a table too), so is
+``Switch2``..``Switch6`` (a case's match a table, where the compiler did not decide it), and the
 pre/post-condition attributes ``_failureIf``, ``_successIf``, ``_onSuccess``, ``_onFailure``,
 ``_post``, ``_onHalted`` an ``Attributes`` wrapper around the node (``TreeNode::executeTick``:
 the pre-conditions while the node is not RUNNING, the post-conditions after it completed;
@@ -19,7 +20,7 @@ the pre-conditions while the node is not RUNNING, the post-conditions after it c
 
 What py_trees has no equivalent for, or this export does not write yet, is refused with the
 node's line and column: ``_skipIf``, ``_while`` and ``Precondition else="SKIPPED"`` (SKIPPED
-is no py_trees status), ``Switch2``..``Switch6``, the ``Loop*`` nodes, the
+is no py_trees status), the ``Loop*`` nodes, the
 updated-entry nodes and counts read from the blackboard (their library entries' refusals),
 a ``<SubTree>`` (its own blackboard and remapping), and an action whose model writes output
 ports.
@@ -30,7 +31,7 @@ from __future__ import annotations
 import itertools
 
 from ..compiler.instances import PRE_POST
-from ..compiler.scripts import prepare, prepare_post, prepare_pre
+from ..compiler.scripts import prepare, prepare_post, prepare_pre, switch_cases
 from ..errors import SmtbtError
 from ..mission import POST_ERROR, PRE_ERROR, SCRIPT_NODES
 from ..nodes import lookup
@@ -123,9 +124,23 @@ def attribute_entries(system: System, t: Tree) -> tuple[dict, dict]:
     return pre, post
 
 
-def table(system: System, t: Tree, kind: str, payload, names, event: str
-          ) -> tuple[str, tuple[str, ...], dict]:
-    """(event, names, the step's table) by :meth:`Effect.apply` on every valuation."""
+def switch_entries(system: System, t: Node, params: dict, cases: int) -> list:
+    """Per case of a ``SwitchN`` (the compiler's :func:`~smtbt.compiler.scripts.switch_cases`):
+    True / False where decided when compiling, else the ``SCRIPTS`` entry of its match step."""
+    out = []
+    for case in switch_cases(system.mission, t, params, cases, None):
+        if isinstance(case, bool):
+            out.append(case)
+        else:
+            kind, payload, names, outcomes = case
+            out.append(table(system, t, kind, payload, names, "Switch_error", outcomes))
+    return out
+
+
+def table(system: System, t: Tree, kind: str, payload, names, event: str,
+          outcomes: tuple[str, ...] | None = None) -> tuple[str, tuple[str, ...], dict]:
+    """(event, names, the step's table) by :meth:`Effect.apply` on every valuation (the
+    outcomes tried: ``outcomes``, else every outcome of ``kind``)."""
     m = system.mission
     decl = {d.name: d for d in m.blackboard or ()}
     index = {v.name: i for i, v in enumerate(system.variables)}
@@ -141,7 +156,7 @@ def table(system: System, t: Tree, kind: str, payload, names, event: str
                      f"{MAX_TABLE}): declare smaller domains, or export btcpp", t)
     names_enum = tuple(sorted(enums(m.blackboard or ()).items()))
     effects = [(want, Effect(((kind, payload, want),), vars_, names_enum))
-               for want in OUTCOMES[kind]]
+               for want in (outcomes or OUTCOMES[kind])]
     by_index = {i: (n, d) for n, i, d in vars_}
     vals = [0] * len(system.variables)
     out = {}

@@ -53,12 +53,13 @@ from __future__ import annotations
 
 from .. import logic as L
 from ..errors import SmtbtError
+from ..compiler.instances import SWITCHES
 from ..nodes import LIBRARY, NodeType, PyTrees, lookup, parse_port
 from ..system import System
 from ..tree import Leaf, Node, Tree, to_text
 from . import leaf_locations
-from .pytrees_board import (POST_WRITTEN, PRE_WRITTEN, attribute_entries, board, check_node, is_script_node,
-                            script_entry)
+from .pytrees_board import (POST_WRITTEN, PRE_WRITTEN, attribute_entries, board, check_node,
+                            is_script_node, script_entry, switch_entries)
 from .pytrees_board import refuse as _refuse
 from .pytrees_common import lits, runtime
 
@@ -176,6 +177,18 @@ def _btcpp_build(system: System, models: dict[str, tuple], codes: dict[str, str]
             scripts[key] = script_entry(system, t)
             otherwise = "SUCCESS" if t.attr("else") == "SUCCESS" else "FAILURE"
             expr = f"Precondition({label!r}, {kids[0]}, env, {key!r}, {otherwise})"
+        elif isinstance(t, Node) and done and m.blackboard is not None and t.kind in SWITCHES:
+            kids = names[len(names) - len(t.children):]
+            del names[len(names) - len(t.children):]
+            ntype = lookup(t.kind)
+            cases = []
+            for entry in switch_entries(system, t, _port_values(ntype, t), SWITCHES[t.kind]):
+                if isinstance(entry, bool):
+                    cases.append(repr(entry))
+                else:
+                    cases.append(repr(f"s{len(scripts)}"))
+                    scripts[f"s{len(scripts)}"] = entry
+            expr = (f"Switch({label!r}, [{', '.join(kids)}], env, [{', '.join(cases)}])")
         elif isinstance(t, Node):
             ntype = lookup(t.kind)
             assert ntype is not None, t.kind     # the system compiled

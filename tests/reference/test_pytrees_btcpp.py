@@ -399,11 +399,12 @@ def _board_case(seed: int):
     leaves are the mission's and Script, ScriptCondition, SetBlackboard, UnsetBlackboard nodes
     with random code over it, and on some nodes the attributes the export writes
     (``_failureIf``, ``_successIf``, ``_onSuccess``, ``_onFailure``, ``_post``, ``_onHalted``)
-    or a Precondition (else SUCCESS or FAILURE) around them; no ``_skipIf``, ``_while``,
-    Switch or counts from the blackboard (refused, test_blackboard_refusals). Odd seeds have
-    the root's events (root_events = true)."""
-    from blackboard_gen import (PLACEHOLDERS, _assignment, _truth, mission_text, random_board,
-                                random_node)
+    or a Precondition (else SUCCESS or FAILURE) around them, and Switch2..Switch6 controls
+    (blackboard_gen's: a string variable, cases that match, near misses, absent ones); no
+    ``_skipIf``, ``_while`` or counts from the blackboard (refused, test_blackboard_refusals).
+    Odd seeds have the root's events (root_events = true)."""
+    from blackboard_gen import (PLACEHOLDERS, _assignment, _switch, _truth, mission_text,
+                                random_board, random_node)
     rng = random.Random(f"pytrees-board-{seed}")
     board = random_board(rng)
     text = mission_text(board)
@@ -417,7 +418,9 @@ def _board_case(seed: int):
             out = random_node(rng, PLACEHOLDERS[t.name], board) if t.name in PLACEHOLDERS \
                 else t
         else:
-            out = Node(t.kind, tuple(fill(c) for c in t.children), t.attrs)
+            kids = tuple(fill(c) for c in t.children)
+            out = _switch(rng, kids, board) if rng.random() < 0.25 and len(kids) < 7 and \
+                t.kind not in ("IfThenElse", "WhileDoElse") else Node(t.kind, kids, t.attrs)
         extra = []
         if rng.random() < 0.15:
             extra.append((rng.choice(["_failureIf", "_successIf"]), _truth(rng, board)))
@@ -481,14 +484,15 @@ def test_lockstep_blackboard_trees():
     with a seeded environment (random start values where the mission leaves them open): every
     run, with the blackboard's values at every event, is a run of the system, a script node's
     stop (a throw, a value outside its domain) included."""
-    checked = runs = stopped = scripted = refused = rooted = attributed = 0
+    checked = runs = stopped = scripted = refused = rooted = attributed = switched = 0
+    from blackboard_gen import _size
     for seed in range(BOARD_SEEDS):
         mission, tree = _board_case(seed)
+        if _size(tree) > 15:        # (seed 59: 35 000 transitions, 7 s to compile)
+            continue
         try:
             system = compile_system(mission, tree)
         except CompileError:
-            continue
-        if len(system.transitions) > 2000:
             continue
         try:
             source = ex.to_module(system)
@@ -499,6 +503,7 @@ def test_lockstep_blackboard_trees():
         module = load(source)
         scripted += bool(getattr(module, "SCRIPTS", None))
         attributed += "Attributes('" in source or "Precondition('" in source
+        switched += "Switch('" in source
         for r in range(2):
             env = module.Environment(rng=random.Random(seed * 100 + r))
             stopped += _board_run(module, env)
@@ -511,9 +516,10 @@ def test_lockstep_blackboard_trees():
         checked += 1
     print(f"pytrees blackboard lockstep: {checked} trees, {runs} runs, {stopped} stopped, "
           f"{refused} refused, {rooted} with root events, {attributed} trees with attributes or "
-          f"a Precondition")
+          f"a Precondition, {switched} with a Switch")
     assert checked >= 45 and scripted >= 40 and 10 <= stopped <= runs - 30 and rooted >= 20 \
-        and attributed >= 20, (checked, scripted, runs, stopped, rooted, attributed)
+        and attributed >= 20 and switched >= 10, (checked, scripted, runs, stopped, rooted,
+                                                  attributed, switched)
 
 
 COUNTER = parse_mission(MISSION_TEXT.replace('name = "lockstep"', 'name = "counter"')
@@ -578,8 +584,8 @@ def test_attributes_and_precondition_run_as_the_system(text, first, second):
      "does not write the attribute _skipIf"),
     ('(Sequence A (Precondition if="n == 1" else="SKIPPED" B))', "--bt:1:13: the py_trees "
      "export does not write Precondition else=\"SKIPPED\""),
-    ('(Sequence A (Switch2 variable="1" case_1="1" case_2="2" B A C1))', "--bt:1:13: py_trees has no "
-     "script language; a Switch"),
+    ('(Sequence A (B _while="n == 1"))', "--bt:1:13: the py_trees export does not write the "
+     "attribute _while"),
     ('(Repeat num_cycles="{n}" A)', "--bt:1:1: a count read from the blackboard"),
 ])
 def test_blackboard_refusals(tree, words, tmp_path, capsys):
