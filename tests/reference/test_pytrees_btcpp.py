@@ -391,7 +391,7 @@ def test_holes_are_refused():
 
 # -- the blackboard -------------------------------------------------------------------------
 
-BOARD_SEEDS = 60
+BOARD_SEEDS = int(os.environ.get("SMTBT_PYTREES_BOARD_SEEDS", "60"))   # more: set it
 
 
 def _board_case(seed: int):
