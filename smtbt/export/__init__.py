@@ -13,8 +13,8 @@ from ..errors import SmtbtError
 from ..spec import refuse_data
 from ..system import ACTION, CONDITION, HOLE, Location, System
 
-__all__ = ["DATA", "EXPORTERS", "SCRIPTED", "TABULATED", "export", "leaf_locations", "refuse_port_models",
-           "refuse_scripts"]
+__all__ = ["DATA", "EXPORTERS", "SCRIPTED", "TABULATED", "export", "leaf_locations",
+           "refuse_port_models", "refuse_scripts"]
 
 EXPORTERS: dict[str, str] = {
     "promela": "smtbt.export.promela",

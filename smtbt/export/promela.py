@@ -179,7 +179,8 @@ def to_promela(system: System, claims: dict[str, L.Formula],
         for row in script_table(t, system, "the promela export"):
             tests, writes = row
             out.append(f"       :: {_guard(t, system, names, tests)} ->")
-            out.append(f"          {_effect(t, names, writes, _atoms(t, system, names, row, cache))}")
+            atoms = _atoms(t, system, names, row, cache)
+            out.append(f"          {_effect(t, names, writes, atoms)}")
     out.append("       :: else -> assert(false)   /* no event enabled: cannot happen */")
     out += ["       fi", "     }", "  od", "}", ""]
     out += ltl
