@@ -12,7 +12,8 @@ of its own and runs each script exactly as the verified system does; beyond
 :data:`MAX_TABLE` rows it is refused at the node.
 
 ``Precondition`` is the runtime's class of that name (its ``if`` a table too), so is
-``Switch2``..``Switch6`` (a case's match a table, where the compiler did not decide it), and the
+``Switch2``..``Switch6`` (a case's match a table, where the compiler did not decide it) and a
+Repeat / Retry whose count is read from the blackboard (the compiler's count steps), and the
 pre/post-condition attributes ``_failureIf``, ``_successIf``, ``_onSuccess``, ``_onFailure``,
 ``_post``, ``_onHalted`` an ``Attributes`` wrapper around the node (``TreeNode::executeTick``:
 the pre-conditions while the node is not RUNNING, the post-conditions after it completed;
@@ -20,8 +21,8 @@ the pre-conditions while the node is not RUNNING, the post-conditions after it c
 
 What py_trees has no equivalent for, or this export does not write yet, is refused with the
 node's line and column: ``_skipIf``, ``_while`` and ``Precondition else="SKIPPED"`` (SKIPPED
-is no py_trees status), the ``Loop*`` nodes, the
-updated-entry nodes and counts read from the blackboard (their library entries' refusals),
+is no py_trees status), the ``Loop*`` nodes and the updated-entry nodes (their library
+entries' refusals),
 a ``<SubTree>`` (its own blackboard and remapping), and an action whose model writes output
 ports.
 """
@@ -31,7 +32,7 @@ from __future__ import annotations
 import itertools
 
 from ..compiler.instances import PRE_POST
-from ..compiler.scripts import prepare, prepare_post, prepare_pre, switch_cases
+from ..compiler.scripts import count_steps, prepare, prepare_post, prepare_pre, switch_cases
 from ..errors import SmtbtError
 from ..mission import POST_ERROR, PRE_ERROR, SCRIPT_NODES
 from ..nodes import lookup
@@ -124,6 +125,17 @@ def attribute_entries(system: System, t: Tree) -> tuple[dict, dict]:
     return pre, post
 
 
+def count_entries(system: System, t: Node, port: str, text: str) -> dict:
+    """A Repeat's or Retry's count read from the blackboard (``num_cycles="{n}"``): the
+    ``SCRIPTS`` entries of the compiler's steps (:func:`~smtbt.compiler.scripts.count_steps`:
+    ``read``, ``more``, ``inc``, ``reset``), over the variable and two of the node's own, the
+    value read and the counter (``own``: their names, which the runtime keeps as members)."""
+    decls, steps = count_steps(system.mission, t, port, text, 0, None)
+    out = {op: table(system, t, kind, payload, names, POST_ERROR, outcomes, decls)
+           for op, (kind, payload, names, outcomes) in steps.items()}
+    return {"steps": out, "own": {n: value(d, d.init) for n, d in decls.items()}}
+
+
 def switch_entries(system: System, t: Node, params: dict, cases: int) -> list:
     """Per case of a ``SwitchN`` (the compiler's :func:`~smtbt.compiler.scripts.switch_cases`):
     True / False where decided when compiling, else the ``SCRIPTS`` entry of its match step."""
@@ -138,14 +150,16 @@ def switch_entries(system: System, t: Node, params: dict, cases: int) -> list:
 
 
 def table(system: System, t: Tree, kind: str, payload, names, event: str,
-          outcomes: tuple[str, ...] | None = None) -> tuple[str, tuple[str, ...], dict]:
+          outcomes: tuple[str, ...] | None = None,
+          extra: dict[str, Declared] | None = None) -> tuple[str, tuple[str, ...], dict]:
     """(event, names, the step's table) by :meth:`Effect.apply` on every valuation (the
-    outcomes tried: ``outcomes``, else every outcome of ``kind``)."""
+    outcomes tried: ``outcomes``, else every outcome of ``kind``; ``extra``: variables of the
+    compiler's own beside the declared ones, a count's)."""
     m = system.mission
     decl = {d.name: d for d in m.blackboard or ()}
-    index = {v.name: i for i, v in enumerate(system.variables)}
+    decl.update(extra or {})
     names = tuple(dict.fromkeys(names))
-    vars_ = tuple((n, index[n], decl[n]) for n in names)
+    vars_ = tuple((n, j, decl[n]) for j, n in enumerate(names))     # the step's own indices
     rows = 1
     for n in names:
         rows *= decl[n].size
@@ -158,12 +172,9 @@ def table(system: System, t: Tree, kind: str, payload, names, event: str,
     effects = [(want, Effect(((kind, payload, want),), vars_, names_enum))
                for want in (outcomes or OUTCOMES[kind])]
     by_index = {i: (n, d) for n, i, d in vars_}
-    vals = [0] * len(system.variables)
     out = {}
     for combo in itertools.product(*(range(decl[n].size) for n in names)):
-        for (_, i, _), v in zip(vars_, combo):
-            vals[i] = v
-        got = [(want, w) for want, e in effects if (w := e.apply(tuple(vals))) is not None]
+        got = [(want, w) for want, e in effects if (w := e.apply(combo)) is not None]
         if len(got) != 1:
             raise SmtbtError(f"internal: a script step has {len(got)} outcomes on {combo}")
         want, writes = got[0]

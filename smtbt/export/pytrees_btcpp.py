@@ -59,7 +59,7 @@ from ..system import System
 from ..tree import Leaf, Node, Tree, to_text
 from . import leaf_locations
 from .pytrees_board import (POST_WRITTEN, PRE_WRITTEN, attribute_entries, board, check_node,
-                            is_script_node, script_entry, switch_entries)
+                            count_entries, is_script_node, script_entry, switch_entries)
 from .pytrees_board import refuse as _refuse
 from .pytrees_common import lits, runtime
 
@@ -177,6 +177,16 @@ def _btcpp_build(system: System, models: dict[str, tuple], codes: dict[str, str]
             scripts[key] = script_entry(system, t)
             otherwise = "SUCCESS" if t.attr("else") == "SUCCESS" else "FAILURE"
             expr = f"Precondition({label!r}, {kids[0]}, env, {key!r}, {otherwise})"
+        elif isinstance(t, Node) and done and m.blackboard is not None \
+                and (count := _board_count(t)) is not None:
+            kids = names[len(names) - 1:]
+            del names[len(names) - 1:]
+            entry = count_entries(system, t, *count)
+            ops = {}
+            for op, step in entry["steps"].items():
+                ops[op] = f"s{len(scripts)}"
+                scripts[ops[op]] = step
+            expr = (f"Board{t.kind}({label!r}, {kids[0]}, env, {ops!r}, {entry['own']!r})")
         elif isinstance(t, Node) and done and m.blackboard is not None and t.kind in SWITCHES:
             kids = names[len(names) - len(t.children):]
             del names[len(names) - len(t.children):]
@@ -224,6 +234,19 @@ def _btcpp_build(system: System, models: dict[str, tuple], codes: dict[str, str]
         names.append(var)
     lines.append(f"    return {names[-1]}")
     return lines
+
+
+def _board_count(t: Node) -> tuple[str, str] | None:
+    """(port, text) of a count the node reads from the blackboard, where the shipped runtime
+    has the node's class for it (BT.CPP 4's Retry and Repeat, which yield); else None."""
+    ntype = lookup(t.kind)
+    if ntype is None or not ntype.uses_prev_status:
+        return None
+    p = _port_values(ntype, t)
+    for port in ntype.ports:
+        if port.type == "count" and isinstance(p.get(port.name), str):
+            return port.name, p[port.name]
+    return None
 
 
 def _attributes(system: System, t: Tree, label: str, expr: str,

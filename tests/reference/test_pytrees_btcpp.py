@@ -399,12 +399,13 @@ def _board_case(seed: int):
     leaves are the mission's and Script, ScriptCondition, SetBlackboard, UnsetBlackboard nodes
     with random code over it, and on some nodes the attributes the export writes
     (``_failureIf``, ``_successIf``, ``_onSuccess``, ``_onFailure``, ``_post``, ``_onHalted``)
-    or a Precondition (else SUCCESS or FAILURE) around them, and Switch2..Switch6 controls
-    (blackboard_gen's: a string variable, cases that match, near misses, absent ones); no
-    ``_skipIf``, ``_while`` or counts from the blackboard (refused, test_blackboard_refusals).
+    or a Precondition (else SUCCESS or FAILURE) around them, Switch2..Switch6 controls
+    (blackboard_gen's: a string variable, cases that match, near misses, absent ones), and
+    Repeat / Retry counts read from an int variable; no ``_skipIf`` or ``_while`` (refused,
+    test_blackboard_refusals).
     Odd seeds have the root's events (root_events = true)."""
-    from blackboard_gen import (PLACEHOLDERS, _assignment, _switch, _truth, mission_text,
-                                random_board, random_node)
+    from blackboard_gen import (COUNTED, PLACEHOLDERS, _assignment, _switch, _truth,
+                                mission_text, random_board, random_node)
     rng = random.Random(f"pytrees-board-{seed}")
     board = random_board(rng)
     text = mission_text(board)
@@ -412,6 +413,7 @@ def _board_case(seed: int):
         text = text.replace('semantics = "btcpp"', 'semantics = "btcpp"\nroot_events = true')
     mission = parse_mission(text, "blackboard.toml")
     pool = ["A", "B", "C1", "C2"] + ["_S", "_C", "_B"] * 2 + ["_U"]
+    ints = [name for name, ty, _ in board if ty == "int"]
 
     def fill(t):
         if isinstance(t, Leaf):
@@ -419,8 +421,11 @@ def _board_case(seed: int):
                 else t
         else:
             kids = tuple(fill(c) for c in t.children)
+            attrs = t.attrs
+            if t.kind in COUNTED and ints and rng.random() < 0.6:    # a count from the board
+                attrs = ((COUNTED[t.kind], "{" + rng.choice(ints) + "}"),)
             out = _switch(rng, kids, board) if rng.random() < 0.25 and len(kids) < 7 and \
-                t.kind not in ("IfThenElse", "WhileDoElse") else Node(t.kind, kids, t.attrs)
+                t.kind not in ("IfThenElse", "WhileDoElse") else Node(t.kind, kids, attrs)
         extra = []
         if rng.random() < 0.15:
             extra.append((rng.choice(["_failureIf", "_successIf"]), _truth(rng, board)))
@@ -430,6 +435,9 @@ def _board_case(seed: int):
         if extra:
             out = Leaf(out.name, out.attrs + tuple(extra)) if isinstance(out, Leaf) else \
                 Node(out.kind, out.children, out.attrs + tuple(extra))
+        if ints and rng.random() < 0.08:
+            kind = rng.choice(sorted(COUNTED))
+            out = Node(kind, (out,), ((COUNTED[kind], "{" + rng.choice(ints) + "}"),))
         if rng.random() < 0.1:
             out = Node("Precondition", (out,), (("if", _truth(rng, board)),
                                                 ("else", rng.choice(["SUCCESS", "FAILURE"]))))
@@ -484,7 +492,7 @@ def test_lockstep_blackboard_trees():
     with a seeded environment (random start values where the mission leaves them open): every
     run, with the blackboard's values at every event, is a run of the system, a script node's
     stop (a throw, a value outside its domain) included."""
-    checked = runs = stopped = scripted = refused = rooted = attributed = switched = 0
+    checked = runs = stopped = scripted = refused = rooted = attributed = switched = counted = 0
     from blackboard_gen import _size
     for seed in range(BOARD_SEEDS):
         mission, tree = _board_case(seed)
@@ -504,6 +512,7 @@ def test_lockstep_blackboard_trees():
         scripted += bool(getattr(module, "SCRIPTS", None))
         attributed += "Attributes('" in source or "Precondition('" in source
         switched += "Switch('" in source
+        counted += "BoardRepeat('" in source or "BoardRetryUntilSuccessful('" in source
         for r in range(2):
             env = module.Environment(rng=random.Random(seed * 100 + r))
             stopped += _board_run(module, env)
@@ -516,10 +525,10 @@ def test_lockstep_blackboard_trees():
         checked += 1
     print(f"pytrees blackboard lockstep: {checked} trees, {runs} runs, {stopped} stopped, "
           f"{refused} refused, {rooted} with root events, {attributed} trees with attributes or "
-          f"a Precondition, {switched} with a Switch")
+          f"a Precondition, {switched} with a Switch, {counted} with a count from the blackboard")
     assert checked >= 45 and scripted >= 40 and 10 <= stopped <= runs - 30 and rooted >= 20 \
-        and attributed >= 20 and switched >= 10, (checked, scripted, runs, stopped, rooted,
-                                                  attributed, switched)
+        and attributed >= 20 and switched >= 10 and counted >= 5, (
+            checked, scripted, runs, stopped, rooted, attributed, switched, counted)
 
 
 COUNTER = parse_mission(MISSION_TEXT.replace('name = "lockstep"', 'name = "counter"')
@@ -586,7 +595,7 @@ def test_attributes_and_precondition_run_as_the_system(text, first, second):
      "export does not write Precondition else=\"SKIPPED\""),
     ('(Sequence A (B _while="n == 1"))', "--bt:1:13: the py_trees export does not write the "
      "attribute _while"),
-    ('(Repeat num_cycles="{n}" A)', "--bt:1:1: a count read from the blackboard"),
+    ('(Sequence A (LoopInt queue="1;2" value="{n}" B))', "--bt:1:13: it pops a queue"),
 ])
 def test_blackboard_refusals(tree, words, tmp_path, capsys):
     """What the export does not write is one line at the node, exit 2."""
