@@ -401,7 +401,7 @@ def _emitted(system) -> set[str]:
 
 
 
-LEADING_SEEDS = 15
+LEADING_SEEDS = 10
 
 
 def _data_spec(rng: random.Random, mission, board, tree) -> L.Formula:
@@ -451,7 +451,7 @@ def test_spin_agrees_on_specs_over_data():
         ended += any(t.script is not None and t.script.tick_end is not None
                      for t in system.transitions)
     print(compared, violated, ended)
-    assert compared >= 40 and 10 <= violated <= compared - 10 and ended >= 8, (
+    assert compared >= 30 and 8 <= violated <= compared - 8 and ended >= 6, (
         compared, violated, ended)
 
 

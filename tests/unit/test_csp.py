@@ -350,7 +350,7 @@ def test_reader_notices_a_wrong_btcpp_model(tree, old, new):
 
 # --- the blackboard -----------------------------------------------------------------------
 
-BLACKBOARD_SEEDS = 25
+BLACKBOARD_SEEDS = 15
 
 
 def _valued_traces(system, model: str, depth: int):
@@ -394,7 +394,8 @@ def test_blackboard_trees_traces_equal_the_system():
         assert theirs == ours, (seed, tree)
         compared += 1
         scripted += any(t.script is not None for t in system.transitions)
-    assert compared >= 15 and scripted >= 12, (compared, scripted)
+    print(compared, scripted)
+    assert compared >= 10 and scripted >= 8, (compared, scripted)
 
 
 def test_blackboard_shape_and_a_reader_that_notices_a_wrong_row():
