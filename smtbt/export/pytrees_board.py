@@ -13,7 +13,8 @@ of its own and runs each script exactly as the verified system does; beyond
 
 ``Precondition`` is the runtime's class of that name (its ``if`` a table too), so is
 ``Switch2``..``Switch6`` (a case's match a table, where the compiler did not decide it) and a
-Repeat / Retry whose count is read from the blackboard (the compiler's count steps), and the
+Repeat / Retry whose count is read from the blackboard (the compiler's count steps) and a
+``Loop*`` over a literal queue (each element's write a table), and the
 pre/post-condition attributes ``_failureIf``, ``_successIf``, ``_onSuccess``, ``_onFailure``,
 ``_post``, ``_onHalted`` an ``Attributes`` wrapper around the node (``TreeNode::executeTick``:
 the pre-conditions while the node is not RUNNING, the post-conditions after it completed;
@@ -21,8 +22,8 @@ the pre-conditions while the node is not RUNNING, the post-conditions after it c
 
 What py_trees has no equivalent for, or this export does not write yet, is refused with the
 node's line and column: ``_skipIf``, ``_while`` and ``Precondition else="SKIPPED"`` (SKIPPED
-is no py_trees status), the ``Loop*`` nodes and the updated-entry nodes (their library
-entries' refusals),
+is no py_trees status, nor ``if_empty="SKIPPED"``), a ``Loop*`` over a queue from the
+blackboard, the updated-entry nodes (their library entries' refusals),
 a ``<SubTree>`` (its own blackboard and remapping), and an action whose model writes output
 ports.
 """
@@ -31,10 +32,12 @@ from __future__ import annotations
 
 import itertools
 
-from ..compiler.instances import PRE_POST
+from ..compiler.instances import LOOPS, PRE_POST
+from ..compiler.entries import loop_steps
+from ..compiler.inference import set_blackboard
 from ..compiler.scripts import count_steps, prepare, prepare_post, prepare_pre, switch_cases
 from ..errors import SmtbtError
-from ..mission import POST_ERROR, PRE_ERROR, SCRIPT_NODES
+from ..mission import LOOP_ERROR, POST_ERROR, PRE_ERROR, SCRIPT_NODES
 from ..nodes import lookup
 from ..script.domains import Declared, enums
 from ..script.effects import DOMAIN, OUTCOMES, Effect, outcome_of
@@ -90,6 +93,12 @@ def check_node(system: System, t: Tree) -> None:
     if ntype is not None and ntype.blackboard:
         raise refuse("the py_trees export does not write a SubTree's blackboard (its "
                      "remapping) yet: export btcpp or promela", t)
+    if isinstance(t, Node) and t.kind in LOOPS and (t.attr("queue") or "").startswith("{"):
+        raise refuse(f"the py_trees export does not write {t.kind}'s queue from the blackboard "
+                     f"(a queue variable) yet: export btcpp or promela", t)
+    if isinstance(t, Node) and t.kind in LOOPS and t.attr("if_empty") == "SKIPPED":
+        raise refuse(f"the py_trees export does not write {t.kind} if_empty=\"SKIPPED\" (py_trees "
+                     f"has no SKIPPED status): export btcpp or promela", t)
     if isinstance(t, Node) and t.kind in SCRIPT_NODES and t.attr("else") == "SKIPPED":
         raise refuse("the py_trees export does not write Precondition else=\"SKIPPED\" "
                      "(py_trees has no SKIPPED status): export btcpp or promela", t)
@@ -134,6 +143,17 @@ def count_entries(system: System, t: Node, port: str, text: str) -> dict:
     out = {op: table(system, t, kind, payload, names, POST_ERROR, outcomes, decls)
            for op, (kind, payload, names, outcomes) in steps.items()}
     return {"steps": out, "own": {n: value(d, d.init) for n, d in decls.items()}}
+
+
+def loop_entries(system: System, t: Node, params: dict) -> list | None:
+    """A ``Loop*`` over a literal queue (``queue="1;2;3"``): per element the ``SCRIPTS`` entry
+    of the step writing it into the ``value`` port's variable (the compiler's
+    :func:`~smtbt.compiler.entries.loop_steps`), or None where nothing is written."""
+    steps = loop_steps(system.mission, t, params, None, frozenset(set_blackboard(system.tree)))
+    if steps is None:
+        return None
+    return [table(system, t, kind, payload, names, LOOP_ERROR, outcomes)
+            for kind, payload, names, outcomes in steps]
 
 
 def switch_entries(system: System, t: Node, params: dict, cases: int) -> list:

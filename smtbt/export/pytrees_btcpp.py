@@ -53,13 +53,15 @@ from __future__ import annotations
 
 from .. import logic as L
 from ..errors import SmtbtError
-from ..compiler.instances import SWITCHES
+from ..compiler.instances import LOOPS, SWITCHES
 from ..nodes import LIBRARY, NodeType, PyTrees, lookup, parse_port
+from ..script.values import split_queue
 from ..system import System
 from ..tree import Leaf, Node, Tree, to_text
 from . import leaf_locations
 from .pytrees_board import (POST_WRITTEN, PRE_WRITTEN, attribute_entries, board, check_node,
-                            count_entries, is_script_node, script_entry, switch_entries)
+                            count_entries, is_script_node, loop_entries, script_entry,
+                            switch_entries)
 from .pytrees_board import refuse as _refuse
 from .pytrees_common import lits, runtime
 
@@ -187,6 +189,20 @@ def _btcpp_build(system: System, models: dict[str, tuple], codes: dict[str, str]
                 ops[op] = f"s{len(scripts)}"
                 scripts[ops[op]] = step
             expr = (f"Board{t.kind}({label!r}, {kids[0]}, env, {ops!r}, {entry['own']!r})")
+        elif isinstance(t, Node) and done and m.blackboard is not None and t.kind in LOOPS:
+            kids = names[len(names) - 1:]
+            del names[len(names) - 1:]
+            p = _port_values(lookup(t.kind), t)
+            entries = loop_entries(system, t, p)
+            keys = None
+            if entries is not None:
+                keys = []
+                for entry in entries:
+                    keys.append(f"s{len(scripts)}")
+                    scripts[keys[-1]] = entry
+            size = len(split_queue(p["queue"]))
+            expr = (f"QueueLoop({label!r}, {kids[0]}, env, {size}, {keys!r}, "
+                    f"{'FAILURE' if p['if_empty'] == 'FAILURE' else 'SUCCESS'})")
         elif isinstance(t, Node) and done and m.blackboard is not None and t.kind in SWITCHES:
             kids = names[len(names) - len(t.children):]
             del names[len(names) - len(t.children):]

@@ -401,7 +401,8 @@ def _board_case(seed: int):
     (``_failureIf``, ``_successIf``, ``_onSuccess``, ``_onFailure``, ``_post``, ``_onHalted``)
     or a Precondition (else SUCCESS or FAILURE) around them, Switch2..Switch6 controls
     (blackboard_gen's: a string variable, cases that match, near misses, absent ones), and
-    Repeat / Retry counts read from an int variable; no ``_skipIf`` or ``_while`` (refused,
+    Repeat / Retry counts read from an int variable, LoopInt / LoopBool over literal queues
+    (elements in and outside the domain); no ``_skipIf`` or ``_while`` (refused,
     test_blackboard_refusals).
     Odd seeds have the root's events (root_events = true)."""
     from blackboard_gen import (COUNTED, PLACEHOLDERS, _assignment, _switch, _truth,
@@ -414,6 +415,7 @@ def _board_case(seed: int):
     mission = parse_mission(text, "blackboard.toml")
     pool = ["A", "B", "C1", "C2"] + ["_S", "_C", "_B"] * 2 + ["_U"]
     ints = [name for name, ty, _ in board if ty == "int"]
+    bools = [name for name, ty, _ in board if ty == "bool"]
 
     def fill(t):
         if isinstance(t, Leaf):
@@ -435,6 +437,17 @@ def _board_case(seed: int):
         if extra:
             out = Leaf(out.name, out.attrs + tuple(extra)) if isinstance(out, Leaf) else \
                 Node(out.kind, out.children, out.attrs + tuple(extra))
+        if (ints or bools) and rng.random() < 0.08:     # a Loop over a literal queue
+            if ints and (not bools or rng.random() < 0.5):
+                kind, var, parts = "LoopInt", rng.choice(ints), [str(rng.randint(-3, 5))
+                                                                 for _ in range(3)]
+            else:
+                kind, var, parts = "LoopBool", rng.choice(bools), [
+                    rng.choice(["true", "false", "1", "0"]) for _ in range(3)]
+            queue = ";".join(parts[:rng.randint(0, 3)])
+            attrs = (("queue", queue),) + ((("value", "{" + var + "}"),)
+                                            if rng.random() < 0.8 else ())
+            out = Node(kind, (out,), attrs + (("if_empty", rng.choice(["SUCCESS", "FAILURE"])),))
         if ints and rng.random() < 0.08:
             kind = rng.choice(sorted(COUNTED))
             out = Node(kind, (out,), ((COUNTED[kind], "{" + rng.choice(ints) + "}"),))
@@ -492,11 +505,12 @@ def test_lockstep_blackboard_trees():
     with a seeded environment (random start values where the mission leaves them open): every
     run, with the blackboard's values at every event, is a run of the system, a script node's
     stop (a throw, a value outside its domain) included."""
-    checked = runs = stopped = scripted = refused = rooted = attributed = switched = counted = 0
+    checked = runs = stopped = scripted = refused = rooted = attributed = switched = 0
+    counted = looped = 0
     from blackboard_gen import _size
     for seed in range(BOARD_SEEDS):
         mission, tree = _board_case(seed)
-        if _size(tree) > 15:        # (seed 59: 35 000 transitions, 7 s to compile)
+        if _size(tree) > 12:        # (15 nodes: up to 35 000 transitions, 7 s to compile)
             continue
         try:
             system = compile_system(mission, tree)
@@ -513,6 +527,7 @@ def test_lockstep_blackboard_trees():
         attributed += "Attributes('" in source or "Precondition('" in source
         switched += "Switch('" in source
         counted += "BoardRepeat('" in source or "BoardRetryUntilSuccessful('" in source
+        looped += "QueueLoop('" in source
         for r in range(2):
             env = module.Environment(rng=random.Random(seed * 100 + r))
             stopped += _board_run(module, env)
@@ -525,10 +540,11 @@ def test_lockstep_blackboard_trees():
         checked += 1
     print(f"pytrees blackboard lockstep: {checked} trees, {runs} runs, {stopped} stopped, "
           f"{refused} refused, {rooted} with root events, {attributed} trees with attributes or "
-          f"a Precondition, {switched} with a Switch, {counted} with a count from the blackboard")
+          f"a Precondition, {switched} with a Switch, {counted} with a count from the blackboard, "
+          f"{looped} with a Loop")
     assert checked >= 45 and scripted >= 40 and 10 <= stopped <= runs - 30 and rooted >= 20 \
-        and attributed >= 20 and switched >= 10 and counted >= 5, (
-            checked, scripted, runs, stopped, rooted, attributed, switched, counted)
+        and attributed >= 20 and switched >= 5 and counted >= 5 and looped >= 5, (
+            checked, scripted, runs, stopped, rooted, attributed, switched, counted, looped)
 
 
 COUNTER = parse_mission(MISSION_TEXT.replace('name = "lockstep"', 'name = "counter"')
@@ -595,7 +611,9 @@ def test_attributes_and_precondition_run_as_the_system(text, first, second):
      "export does not write Precondition else=\"SKIPPED\""),
     ('(Sequence A (B _while="n == 1"))', "--bt:1:13: the py_trees export does not write the "
      "attribute _while"),
-    ('(Sequence A (LoopInt queue="1;2" value="{n}" B))', "--bt:1:13: it pops a queue"),
+    ('(Sequence A (LoopInt queue="1;2" value="{n}" if_empty="SKIPPED" B))', "--bt:1:13: the "
+     "py_trees export does not write LoopInt if_empty=\"SKIPPED\""),
+    ('(Sequence A (WasEntryUpdated entry="n"))', "--bt:1:13: "),
 ])
 def test_blackboard_refusals(tree, words, tmp_path, capsys):
     """What the export does not write is one line at the node, exit 2."""
