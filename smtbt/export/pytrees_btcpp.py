@@ -172,49 +172,6 @@ def _btcpp_build(system: System, models: dict[str, tuple], codes: dict[str, str]
             key = f"s{len(scripts)}"
             scripts[key] = script_entry(system, t)
             expr = f"ScriptNode({label!r}, env, {key!r})"
-        elif isinstance(t, Node) and done and m.blackboard is not None and is_script_node(t):
-            kids = names[len(names) - 1:]            # Precondition: one child
-            del names[len(names) - 1:]
-            key = f"s{len(scripts)}"
-            scripts[key] = script_entry(system, t)
-            otherwise = "SUCCESS" if t.attr("else") == "SUCCESS" else "FAILURE"
-            expr = f"Precondition({label!r}, {kids[0]}, env, {key!r}, {otherwise})"
-        elif isinstance(t, Node) and done and m.blackboard is not None \
-                and (count := _board_count(t)) is not None:
-            kids = names[len(names) - 1:]
-            del names[len(names) - 1:]
-            entry = count_entries(system, t, *count)
-            ops = {}
-            for op, step in entry["steps"].items():
-                ops[op] = f"s{len(scripts)}"
-                scripts[ops[op]] = step
-            expr = (f"Board{t.kind}({label!r}, {kids[0]}, env, {ops!r}, {entry['own']!r})")
-        elif isinstance(t, Node) and done and m.blackboard is not None and t.kind in LOOPS:
-            kids = names[len(names) - 1:]
-            del names[len(names) - 1:]
-            p = _port_values(lookup(t.kind), t)
-            entries = loop_entries(system, t, p)
-            keys = None
-            if entries is not None:
-                keys = []
-                for entry in entries:
-                    keys.append(f"s{len(scripts)}")
-                    scripts[keys[-1]] = entry
-            size = len(split_queue(p["queue"]))
-            expr = (f"QueueLoop({label!r}, {kids[0]}, env, {size}, {keys!r}, "
-                    f"{'FAILURE' if p['if_empty'] == 'FAILURE' else 'SUCCESS'})")
-        elif isinstance(t, Node) and done and m.blackboard is not None and t.kind in SWITCHES:
-            kids = names[len(names) - len(t.children):]
-            del names[len(names) - len(t.children):]
-            ntype = lookup(t.kind)
-            cases = []
-            for entry in switch_entries(system, t, _port_values(ntype, t), SWITCHES[t.kind]):
-                if isinstance(entry, bool):
-                    cases.append(repr(entry))
-                else:
-                    cases.append(repr(f"s{len(scripts)}"))
-                    scripts[f"s{len(scripts)}"] = entry
-            expr = (f"Switch({label!r}, [{', '.join(kids)}], env, [{', '.join(cases)}])")
         elif isinstance(t, Node):
             ntype = lookup(t.kind)
             assert ntype is not None, t.kind     # the system compiled
@@ -227,7 +184,11 @@ def _btcpp_build(system: System, models: dict[str, tuple], codes: dict[str, str]
                 continue
             kids = names[len(names) - len(t.children):]
             del names[len(names) - len(t.children):]
-            expr = _node_expr(ntype, _port_values(ntype, t), label, kids, t, codes)
+            board_expr = None if m.blackboard is None else _board_control(
+                system, t, ntype, label, kids, scripts)
+            expr = board_expr if board_expr is not None else ""
+            if board_expr is None:
+                expr = _node_expr(ntype, _port_values(ntype, t), label, kids, t, codes)
         elif isinstance(t, Leaf):
             if m.is_condition(t.name):
                 expr = f"Condition({label!r}, env, {t.name!r})"
@@ -252,13 +213,45 @@ def _btcpp_build(system: System, models: dict[str, tuple], codes: dict[str, str]
     return lines
 
 
-def _board_count(t: Node) -> tuple[str, str] | None:
-    """(port, text) of a count the node reads from the blackboard, where the shipped runtime
-    has the node's class for it (BT.CPP 4's Retry and Repeat, which yield); else None."""
-    ntype = lookup(t.kind)
-    if ntype is None or not ntype.uses_prev_status:
-        return None
+def _board_control(system: System, t: Node, ntype: NodeType, label: str, kids: list[str],
+                   scripts: dict[str, tuple]) -> str | None:
+    """With a ``[blackboard]``: the expression of a control or decorator whose scripts the
+    runtime's blackboard classes run (:mod:`.pytrees_board` makes their tables, added to
+    ``scripts``), or None where the library entry's own facet writes (or refuses) it."""
+    def add(entry: tuple) -> str:
+        key = f"s{len(scripts)}"
+        scripts[key] = entry
+        return key
     p = _port_values(ntype, t)
+    if is_script_node(t):                                  # Precondition
+        otherwise = "SUCCESS" if p["else"] == "SUCCESS" else "FAILURE"
+        return (f"Precondition({label!r}, {kids[0]}, env, {add(script_entry(system, t))!r}, "
+                f"{otherwise})")
+    count = _board_count(ntype, p)
+    if count is not None:
+        entry = count_entries(system, t, *count)
+        ops = {op: add(step) for op, step in entry["steps"].items()}
+        return f"Board{t.kind}({label!r}, {kids[0]}, env, {ops!r}, {entry['own']!r})"
+    if t.kind in LOOPS:
+        entries = loop_entries(system, t, p)
+        keys = None if entries is None else [add(e) for e in entries]
+        size = len(split_queue(p["queue"]))
+        return (f"QueueLoop({label!r}, {kids[0]}, env, {size}, {keys!r}, "
+                f"{'FAILURE' if p['if_empty'] == 'FAILURE' else 'SUCCESS'})")
+    if t.kind in SWITCHES:
+        cases = [repr(e) if isinstance(e, bool) else repr(add(e))
+                 for e in switch_entries(system, t, p, SWITCHES[t.kind])]
+        return f"Switch({label!r}, [{', '.join(kids)}], env, [{', '.join(cases)}])"
+    return None
+
+
+def _board_count(ntype: NodeType, p: dict) -> tuple[str, str] | None:
+    """(port, text) of a count the node reads from the blackboard, where the shipped runtime
+    has the node's class for it (BT.CPP 4's Retry and Repeat, whose rule yields after an
+    attempt from IDLE: ``uses_prev_status``; 3.8's loop within one tick has none); else
+    None."""
+    if not ntype.uses_prev_status:
+        return None
     for port in ntype.ports:
         if port.type == "count" and isinstance(p.get(port.name), str):
             return port.name, p[port.name]
