@@ -17,7 +17,8 @@ from pathlib import Path
 import pytest
 
 from smtbt import logic as L
-from smtbt.export.promela import NONE_ATOM, Names, data_system, shift, to_promela
+from smtbt.export.promela import NONE_ATOM, Names, shift, to_promela
+from smtbt.export.script_tables import data_system
 from smtbt.system import System
 
 # -DNOREDUCE: the model is one process, so partial-order reduction buys nothing; turning it
@@ -144,7 +145,8 @@ def spin_verdicts(system: System, claims: dict[str, L.Formula], timeout: float =
     than by Spin's ``ltl`` translation; the model and pan's search are the same.
     """
     require_spin()
-    system = data_system(system, claims)     # a data atom is a bool of the model, both ways
+    # a data atom is a bool of the model, for Spin's translation and for Spot's
+    system = data_system(system, claims, "the promela export")
     if translator == "spin":
         model = to_promela(system, claims)
     elif translator == "spot":

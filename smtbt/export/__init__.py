@@ -29,7 +29,7 @@ SCRIPTED: frozenset[str] = frozenset({"btcpp", "dot"})
 TABULATED: frozenset[str] = frozenset({"promela", "csp"})
 # the formats that write a spec's data atoms ({battery} < 20); their ``export`` takes the spec's
 # source name, for a located refusal of an atom they cannot write
-DATA: frozenset[str] = frozenset({"promela"})
+DATA: frozenset[str] = frozenset({"promela", "csp"})
 
 
 def export(format: str, system: System, formula: L.Formula,

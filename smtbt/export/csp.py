@@ -30,8 +30,12 @@ as every node counter; a variable's value is the index of its value in the decla
 and a transition's script steps, which CSP# has no language for, are a table of values
 (:func:`.script_tables.script_table`, the one evaluator the engines read): one alternative per
 row, the row's start values joining the guard (``[... && battery == 3]``) and its writes the
-program, after the updates. A spec's data atom is refused (an atom after a tick-ending event
-reads the values the tick ended with, which a ``#define`` over the state cannot say).
+program, after the updates. A spec's data atom (``{battery} < 20``) is a ``var data<k>``
+(1: holds) that every event's program assigns, as Promela's bool: each alternative is split
+on the atom's value after the event, a test over the state before it (the row fixes the values
+its steps leave, or at a tick's end the values the ending tick left, ``Effect.tick_end``; no
+step writes the atom's other variables), so ``[... && (battery <= 19)] e{...; data0 = 1;}``
+and ``[... && !(battery <= 19)] e{...; data0 = 0;}``; at most :data:`MAX_SPLIT` atoms.
 
 PAT was not available to test this output; the tests interpret it with a small CSP# reader and
 compare its traces with the system's.
@@ -45,7 +49,7 @@ from .. import logic as L
 from ..errors import SmtbtError
 from ..system import System, Transition
 from ..tree import to_text
-from .script_tables import script_table
+from .script_tables import after_values, atom_cases, data_system, script_table
 
 __all__ = ["to_csp", "export", "Names"]
 
@@ -55,6 +59,7 @@ _RESERVED = frozenset("""
     deadlockfree nonterminating divergencefree deterministic reaches refines with
 """.split())
 _INLINE_LIMIT = 300     # more locations than this: one process per location, no inlining
+MAX_SPLIT = 4           # data atoms of one spec (each doubles an event's alternatives)
 
 
 class Names:
@@ -72,10 +77,14 @@ class Names:
             taken.add(out)
             return out
 
-        self.conds = {c: fresh(c) for c in system.conditions}
+        derived = {c for c, _ in system.derived}
+        self.conds = {}
+        for c in system.conditions:      # a data atom ({battery} < 20) is a var data<k>
+            self.conds[c] = fresh(f"data{len(self.conds)}" if c in derived else c)
         self.counters = [fresh(v.name) for v in system.variables]
         self.events = {e: fresh(e) for e in system.events}
-        self.props = {c: fresh(c + "_holds") for c in system.conditions}
+        self.props = {c: fresh((self.conds[c] if c in derived else c) + "_holds")
+                      for c in system.conditions}
         self.bound = fresh("N")
 
 
@@ -101,21 +110,52 @@ def _guard(t: Transition, system: System, names: Names, script: tuple = ()) -> s
     return " && ".join(tests + parts) or "true"
 
 
-def _program(t: Transition, names: Names, script: tuple = ()) -> str:
+def _program(t: Transition, names: Names, script: tuple = (), atoms: str = "") -> str:
     out = [f"{names.conds[c]} = {1 if v else 0};" for c, v in t.sets]
     for k, op, v in t.updates:
         n = names.counters[k]
         out.append(f"{n} = {n} + {v};" if op == "+" else f"{n} = {v};")
     out += [f"{names.counters[k]} = {v};" for k, v in script]   # after the updates
+    if atoms:
+        out.append(atoms.strip())                               # the data atoms after it
     return "{" + " ".join(out) + "}" if out else ""
 
 
-def to_csp(system: System, formula: L.Formula | None = None) -> str:
-    """The CSP# text of ``system`` (with ``#assert P |= formula;``); pure, deterministic."""
+def _atom_splits(t: Transition, system: System, names: Names, row, cache: dict
+                 ) -> list[tuple[str, str]]:
+    """Per combination of the data atoms' values after ``t`` (one row): the guard that
+    selects it (over the state before the event) and the program that writes it."""
+    splits = [("", "")]
+    fixed = after_values(t, system, row) if system.derived else {}
+    for c, e in system.derived:
+        at = {i: v for i, v in fixed.items() if i in e.indices}
+        key = (c, tuple(sorted(at.items())))
+        if key not in cache:
+            cache[key] = atom_cases(e, system, at, names.counters.__getitem__)
+        expr = cache[key]
+        var = names.conds[c]
+        ways = [("", 1)] if expr == "true" else [("", 0)] if expr == "false" else \
+            [(f" && ({expr})", 1), (f" && !({expr})", 0)]
+        splits = [(g + w, p + f" {var} = {v};") for g, p in splits for w, v in ways]
+    return splits
+
+
+def to_csp(system: System, formula: L.Formula | None = None,
+           spec_source: str | None = None) -> str:
+    """The CSP# text of ``system`` (with ``#assert P |= formula;``); pure, deterministic.
+    A data atom of ``formula`` over too many valuations is refused at its position in
+    ``spec_source``."""
+    if formula is not None:
+        system = data_system(system, {"spec": formula}, "the csp export", spec_source)
+        if len(system.derived) > MAX_SPLIT:
+            raise SmtbtError(f"the csp export splits every event on the value of each data "
+                             f"atom, and the spec has {len(system.derived)} (more than "
+                             f"{MAX_SPLIT}): use --format promela")
     names = Names(system)
     paper = system.rules.action_counters
     starts = [loc.index for loc in system.locations if loc.tick_start]
     rows = {id(t): script_table(t, system, "the csp export") for t in system.transitions}
+    cache: dict = {}
     incoming = [0] * len(system.locations)
     for t in system.transitions:
         if not system.locations[t.target].tick_start:
@@ -148,9 +188,12 @@ def to_csp(system: System, formula: L.Formula | None = None) -> str:
                 inner = indent + 4
                 nxt = "\n" + " " * inner + "(" + body(t.target, inner + 1) + ")"
             arrow = "->" if nxt.startswith("\n") else "-> "
-            for tests, writes in rows[id(t)]:
-                alts.append(f"([{_guard(t, system, names, tests)}] {names.events[t.event]}"
-                            f"{_program(t, names, writes)} {arrow}{nxt})")
+            for row in rows[id(t)]:
+                tests, writes = row
+                for guard, sets in _atom_splits(t, system, names, row, cache):
+                    alts.append(f"([{_guard(t, system, names, tests)}{guard}] "
+                                f"{names.events[t.event]}{_program(t, names, writes, sets)} "
+                                f"{arrow}{nxt})")
         return f"\n{pad}[] ".join(alts)
 
     m = system.mission
@@ -168,8 +211,11 @@ def to_csp(system: System, formula: L.Formula | None = None) -> str:
         if system.unmodelled:
             out.append("// Not modelled: " + ", ".join(system.unmodelled))
         out.append("")
+    derived = dict(system.derived)
     for c, init in zip(system.conditions, system.init):
         note = "any initial value, chosen in P" if init is None else "condition"
+        if c in derived:
+            note = f"the data atom {c}, after each event"
         if c in system.volatile:
             note += "; volatile: may change before every tick"
         out.append(f"var {names.conds[c]} = {1 if init else 0}; // {note}")
@@ -264,6 +310,6 @@ def pat_ltl(f: L.Formula, names: Names) -> str:
     raise SmtbtError(f"internal: not a formula: {f!r}")
 
 
-def export(system: System, formula: L.Formula) -> str:
+def export(system: System, formula: L.Formula, spec_source: str | None = None) -> str:
     """The registry's entry point: the model with ``#assert P |= formula;``."""
-    return to_csp(system, formula)
+    return to_csp(system, formula, spec_source)

@@ -22,10 +22,9 @@ from __future__ import annotations
 import re
 
 from .. import logic as L
-from ..errors import CompileError, SmtbtError
-from ..spec import with_data_atoms
+from ..errors import SmtbtError
 from ..system import System, Transition
-from .script_tables import MAX_ATOM_ROWS, atom_cases, atom_size, ended_values, script_table
+from .script_tables import atom_cases, data_system, ended_values, script_table
 
 NONE = "none"
 # Promela keywords and predefined names, Spin's LTL operator words, names pan.c takes for
@@ -85,42 +84,18 @@ class Names:
         raise SmtbtError(f"atom {name!r} is neither an event nor a condition of the mission")
 
 
-def data_system(system: System, claims: dict[str, L.Formula],
-                spec_source: str | None = None) -> System:
-    """``system`` with the claims' data atoms as derived conditions
-    (:func:`smtbt.spec.with_data_atoms`), each refused at its position where its table of
-    values would exceed :data:`MAX_ATOM_ROWS`."""
-    formulas = list(claims.values())
-    if not any(L.is_data(a.name) for f in formulas for a in L.atoms(f)):
-        return system
-    both = formulas[0]
-    for f in formulas[1:]:
-        both = L.And(both, f)
-    out = with_data_atoms(system, both)
-    wide = {c for c, e in out.derived if atom_size(e, out) > MAX_ATOM_ROWS}
-    for a in (a for f in formulas for a in L.atoms(f) if a.name in wide):
-        at = a.pos if spec_source else None
-        raise CompileError(f"the promela export writes the data atom {a.name} as a table of "
-                           f"the values of its variables, and they have "
-                           f"{atom_size(dict(out.derived)[a.name], out)} valuations (more "
-                           f"than {MAX_ATOM_ROWS}): declare smaller domains, or check the "
-                           f"spec with smtbt check", source=spec_source,
-                           line=at.line if at else None, column=at.column if at else None)
-    return out
-
-
 def to_promela(system: System, claims: dict[str, L.Formula],
                spec_source: str | None = None) -> str:
     """The Promela model of ``system`` with one ``ltl NAME { ... }`` claim per entry of ``claims``.
 
     Pure and deterministic. Raises :class:`SmtbtError` for a claim that uses ``X`` (Debian's
     Spin rejects it), a claim name that is not an identifier, or a data atom over more than
-    :data:`MAX_ATOM_ROWS` valuations (at the atom's line and column in ``spec_source``).
+    :data:`.script_tables.MAX_ATOM_ROWS` valuations (at the atom's line and column in ``spec_source``).
 
     A data atom of a claim (``{battery} < 20``) is a ``bool`` of the model, assigned in every
     event's atomic step from the variables, as the engines recompute it (:func:`_atoms`).
     """
-    system = data_system(system, claims, spec_source)
+    system = data_system(system, claims, "the promela export", spec_source)
     names = Names(system)
     ltl = []
     for cname, formula in claims.items():

@@ -18,8 +18,10 @@ from __future__ import annotations
 import itertools
 from typing import Callable
 
-from ..errors import SmtbtError
+from .. import logic as L
+from ..errors import CompileError, SmtbtError
 from ..script.effects import Effect
+from ..spec import with_data_atoms
 from ..system import System, Transition
 
 MAX_SCRIPT_ROWS = 4096      # rows of one transition's script table
@@ -137,3 +139,40 @@ def _ranges(name: str, values: list[int], size: int, and_: str, or_: str, eq: st
         else:
             parts.append(f"({name} >= {lo} {and_} {name} <= {hi})")
     return parts[0] if len(parts) == 1 else "(" + f" {or_} ".join(parts) + ")"
+
+
+def data_system(system: System, claims: dict[str, L.Formula], what: str,
+                spec_source: str | None = None) -> System:
+    """``system`` with the claims' data atoms as derived conditions
+    (:func:`smtbt.spec.with_data_atoms`), each refused at its position in the spec where its
+    table of values would exceed :data:`MAX_ATOM_ROWS` (``what``: the exporter)."""
+    formulas = list(claims.values())
+    if not any(L.is_data(a.name) for f in formulas for a in L.atoms(f)):
+        return system
+    both = formulas[0]
+    for f in formulas[1:]:
+        both = L.And(both, f)
+    out = with_data_atoms(system, both)
+    wide = {c for c, e in out.derived if atom_size(e, out) > MAX_ATOM_ROWS}
+    for a in (a for f in formulas for a in L.atoms(f) if a.name in wide):
+        at = a.pos if spec_source else None
+        raise CompileError(f"{what} writes the data atom {a.name} as a table of the values of "
+                           f"its variables, and they have "
+                           f"{atom_size(dict(out.derived)[a.name], out)} valuations (more "
+                           f"than {MAX_ATOM_ROWS}): declare smaller domains, or check the "
+                           f"spec with smtbt check", source=spec_source,
+                           line=at.line if at else None, column=at.column if at else None)
+    return out
+
+
+def after_values(t: Transition, system: System, row: Row) -> dict[int, int]:
+    """The values a data atom reads after ``t`` (one row of its table) that the row fixes: at
+    a tick's end whose steps go on (``Effect.tick_end``) the ending tick's
+    (:func:`ended_values`), else the steps' variables after the writes; the other variables
+    the atom reads keep their values before the event (no step writes them)."""
+    ended = ended_values(t, system, row)
+    if ended is not None:
+        return ended
+    out = {i: v for i, _, v in row[0]}
+    out.update(dict(row[1]))
+    return out

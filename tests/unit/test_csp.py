@@ -351,51 +351,72 @@ def test_reader_notices_a_wrong_btcpp_model(tree, old, new):
 # --- the blackboard -----------------------------------------------------------------------
 
 BLACKBOARD_SEEDS = 15
+LEADING_SEEDS = 5       # blackboard_gen.random_leading_case: ticks that start with scripts
 
 
 def _valued_traces(system, model: str, depth: int):
-    """(the model's, the system's) traces whose events carry the blackboard's values after
-    them (as domain indices)."""
+    """(the model's, the system's) traces whose events carry the blackboard's values and the
+    data atoms' truth after them (as domain indices and 0 / 1)."""
     ks = [k for k, v in enumerate(system.variables)
           if v.name in {d.name for d in system.mission.blackboard}]
+    atoms = [system.conditions.index(c) for c, _ in system.derived]
     names = ex.Names(system)
     reader = Reader(model)
     order = list(reader.vars)
     idx = [order.index(names.counters[k]) for k in ks]
+    idx += [order.index(names.conds[system.conditions[b]]) for b in atoms]
     reader._code, reader._terms = {}, {}
 
     def csp(state):
         for ev, succ in reader.steps(state):
             yield (None if ev is None else (ev, tuple(succ[1][i] for i in idx))), succ
 
+    def ours(s):
+        for _, n in st.successors(s):
+            yield (system.events[n[3]], tuple(n[2][k] for k in ks)
+                   + tuple(n[1] >> b & 1 for b in atoms)), n
     st = stepper(system)
-    ours = bfs_traces(st.initial(), lambda s: (((system.events[n[3]], tuple(n[2][k] for k in ks)),
-                                                n) for _, n in st.successors(s)), depth)
+    mine = bfs_traces(st.initial(), ours, depth)
     theirs = bfs_traces([(reader._term("P"), tuple(reader.vars.values()))], csp, depth)
-    return theirs, ours
+    return theirs, mine
 
 
 def test_blackboard_trees_traces_equal_the_system():
     """Script steps over the blackboard (random blackboard_gen cases: Script, ScriptCondition,
     SetBlackboard, Precondition, the pre/post attributes, Switch, counts from the blackboard)
-    written as tables of values: the variables are vars, each row an alternative; the traces,
-    with the blackboard's values after every event, are the system's."""
-    from blackboard_gen import random_case
-    compared = scripted = 0
-    for seed in range(BLACKBOARD_SEEDS):
-        _, mission, tree = random_case(seed)
+    written as tables of values: the variables are vars, each row an alternative; and a spec
+    over two random data atoms, each a var every event's program assigns (on trees whose
+    ticks start with scripts too, where an atom after a tick's end reads the values the tick
+    ended with). The traces, with the blackboard's values and the atoms' truth after every
+    event, are the system's."""
+    from blackboard_gen import random_case, random_condition, random_leading_case
+    from smtbt import logic as L
+    from smtbt.spec import check_atoms, with_data_atoms
+    compared = scripted = atoms = ended = 0
+    cases = [random_case(seed) for seed in range(BLACKBOARD_SEEDS)]
+    cases += [random_leading_case(seed) for seed in range(LEADING_SEEDS)]
+    for seed, (board, mission, tree) in enumerate(cases):
         try:
             system = compile_system(mission, tree)
         except CompileError:
             continue
         if len(system.transitions) > 400:
             continue
-        theirs, ours = _valued_traces(system, ex.to_csp(system, mission.spec), DEPTH)
-        assert theirs == ours, (seed, tree)
+        rng = random.Random(seed)
+        a, b = (L.Atom("{" + random_condition(rng, board) + "}") for _ in range(2))
+        f = L.Globally(L.Implies(a, L.Finally(b)))
+        check_atoms(f, mission)
+        aug = with_data_atoms(system, f)
+        theirs, ours = _valued_traces(aug, ex.to_csp(system, f), DEPTH)
+        assert theirs == ours, (seed, tree, L.to_text(f))
         compared += 1
         scripted += any(t.script is not None for t in system.transitions)
-    print(compared, scripted)
-    assert compared >= 10 and scripted >= 8, (compared, scripted)
+        atoms += len({x[1][-2:] for trace in ours for x in trace}) > 1   # the atoms change
+        ended += any(t.script is not None and t.script.tick_end is not None
+                     for t in system.transitions)
+    print(compared, scripted, atoms, ended)
+    assert compared >= 14 and scripted >= 12 and atoms >= 5 and ended >= 3, (
+        compared, scripted, atoms, ended)
 
 
 def test_blackboard_shape_and_a_reader_that_notices_a_wrong_row():
@@ -414,3 +435,27 @@ def test_blackboard_shape_and_a_reader_that_notices_a_wrong_row():
     assert broken != model
     assert Reader(model).traces(DEPTH) == system_traces(system, DEPTH)
     assert Reader(broken).traces(DEPTH + 3) != system_traces(system, DEPTH + 3)
+
+
+def test_cli_data_atoms_and_their_refusals(tmp_path, capsys):
+    """``export --format csp`` writes a data atom as a var and a proposition; an atom over more
+    than 4096 valuations is refused at its column, more than MAX_SPLIT atoms by name."""
+    from smtbt.cli import main
+    m = tmp_path / "wide.toml"
+    m.write_text('name = "wide"\nsemantics = "btcpp"\nconditions = []\nspec = "G !A_f"\n'
+                 '[blackboard]\na = { type = "int", min = 0, max = 99, init = 0 }\n'
+                 'b = { type = "int", min = 0, max = 99, init = 0 }\n[actions.A]\n')
+    tree = '(Sequence (Script code="a := a < 99 ? a + 1 : 0") A)'
+    assert main(["export", str(m), "--bt", tree, "--format", "csp", "--spec",
+                 "G (A_s -> {a} < 20)"]) == 0
+    out = capsys.readouterr().out
+    assert "var data0 = 0; // the data atom {a} < 20, after each event" in out
+    assert "#define data0_holds (data0 == 1);" in out and "[] (A_s -> data0_holds)" in out
+    assert main(["export", str(m), "--bt", tree, "--format", "csp", "--spec",
+                 "G (A_s -> {a < b})"]) == 2
+    err = capsys.readouterr().err
+    assert "--spec:1:11: the csp export writes the data atom {a < b}" in err
+    assert err.count("\n") == 1
+    spec = " & ".join(f"G {{a}} != {k}" for k in range(ex.MAX_SPLIT + 1))
+    assert main(["export", str(m), "--bt", tree, "--format", "csp", "--spec", spec]) == 2
+    assert "splits every event on the value of each data atom" in capsys.readouterr().err

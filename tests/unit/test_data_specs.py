@@ -215,9 +215,12 @@ def test_consumers_that_cannot_read_data_atoms_refuse_them(capsys, files, tmp_pa
     m, t = files()
     code, out, _ = run(capsys, "export", m, "--bt", t, "--format", "promela")
     assert code == 0 and "ltl spec" in out      # promela writes them (tests/reference/test_promela)
-    code, _, err = run(capsys, "export", m, "--bt", t, "--format", "csp", "--spec",
+    code, out, _ = run(capsys, "export", m, "--bt", t, "--format", "csp", "--spec",
                        "G (Move_s -> {battery} < 3)")
-    assert code == 2 and "--spec:1:14: the csp export does not read data atoms" in err
+    assert code == 0 and "#define data0_holds" in out     # csp too (tests/unit/test_csp.py)
+    code, _, err = run(capsys, "export", m, "--bt", t, "--format", "pytrees", "--spec",
+                       "G (Move_s -> {battery} < 3)")
+    assert code == 2 and "--spec:1:14: the pytrees export does not read data atoms" in err
     code, out, _ = run(capsys, "export", m, "--bt", t, "--format", "btcpp")
     assert code == 0 and "<BehaviorTree" in out       # the tree formats carry no spec
     code, _, err = run(capsys, "monitor", m, "--spec", "G {door_open}", "-o",
