@@ -90,7 +90,7 @@ RunOnce then_skip=true is not exported: its SKIPPED has no py_trees status. With
 SetBlackboard, UnsetBlackboard -> ScriptNode, a table of values (SCRIPTS) smtbt computed with
 its engines' evaluator; a throw or a value outside its domain records <Node>_error and raises
 Stopped (the verified system stops there). With root_events: root_s / root_f when the root
-completes. Draw it with `py-trees-render <module>.create_root`; tick it with
+completes (and with stop_on_completion, Stopped: the run ends there). Draw it with `py-trees-render <module>.create_root`; tick it with
 `create_tree(Environment(seed)).tick()`."""
 
 def _port_values(ntype: NodeType, t: Tree) -> dict:
@@ -103,9 +103,6 @@ def _port_values(ntype: NodeType, t: Tree) -> dict:
 def btcpp_module(system: System, formula: L.Formula | None) -> str:
     leaf_locations(system)               # a tree with holes is refused
     m = system.mission
-    if m.stop_on_completion:
-        raise SmtbtError("the py_trees export does not stop the run when the root completes "
-                         "(stop_on_completion = true): export promela or btcpp")
     models: dict[str, tuple] = {}
     codes: dict[str, str] = {}
     scripts: dict[str, tuple] = {}
@@ -121,6 +118,7 @@ def btcpp_module(system: System, formula: L.Formula | None) -> str:
                  f"VOLATILE = {tuple(system.volatile)!r}  # may change before every tick",
                  f"KEYS = {tuple('/' + c for c in system.conditions)!r}",
                  f"ROOT_EVENTS = {m.root_events!r}  # root_s / root_f when the root completes",
+                 f"STOP_ON_COMPLETION = {m.stop_on_completion!r}  # then the run stops",
                  "# blackboard variable: (values in index order, initial index or None: any)",
                  f"BOARD = {board(system)!r}",
                  "# action instance: (requires, results, on_running, on_failure, running bound, "

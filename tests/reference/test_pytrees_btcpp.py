@@ -624,3 +624,23 @@ def test_blackboard_refusals(tree, words, tmp_path, capsys):
     assert main(["export", str(mission), "--bt", tree, "--format", "pytrees"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and words in err, err
+
+
+def test_root_events_and_stop_on_completion():
+    """root_events: root_s / root_f when the root completes (no idle then); with
+    stop_on_completion the run stops at the first completion, as the system's does (the
+    event repeats, no tick ends)."""
+    text = MISSION_TEXT.replace('name = "lockstep"', 'name = "rooted"').replace(
+        'semantics = "btcpp"', 'semantics = "btcpp"\nroot_events = true')
+    for stop in (False, True):
+        m = parse_mission(text.replace("root_events = true", "root_events = true\n"
+                                       "stop_on_completion = true") if stop else text, "r.toml")
+        system = compile_system(m, parse_tree("(Sequence C1 A)"))
+        module = load(ex.to_module(system))
+        for seed in range(10):
+            env = module.Environment(rng=random.Random(seed))
+            stopped = _board_run(module, env, 6)
+            assert first_mismatch(system, env.events, env.ends) is None, env.events
+            assert stopped == stop and ("root_s" in env.events or "root_f" in env.events)
+            if stop:
+                assert env.events[-1] in ("root_s", "root_f") and not env.ends[-1]
