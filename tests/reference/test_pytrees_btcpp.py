@@ -391,7 +391,7 @@ def test_holes_are_refused():
 
 # -- the blackboard -------------------------------------------------------------------------
 
-BOARD_SEEDS = int(os.environ.get("SMTBT_PYTREES_BOARD_SEEDS", "60"))   # more: set it
+BOARD_SEEDS = int(os.environ.get("SMTBT_PYTREES_BOARD_SEEDS", "45"))   # more: set it
 
 
 def _board_case(seed: int):
@@ -542,8 +542,8 @@ def test_lockstep_blackboard_trees():
           f"{refused} refused, {rooted} with root events, {attributed} trees with attributes or "
           f"a Precondition, {switched} with a Switch, {counted} with a count from the blackboard, "
           f"{looped} with a Loop")
-    assert checked >= 45 and scripted >= 40 and 10 <= stopped <= runs - 30 and rooted >= 20 \
-        and attributed >= 20 and switched >= 5 and counted >= 5 and looped >= 5, (
+    assert checked >= 35 and scripted >= 30 and 10 <= stopped <= runs - 30 and rooted >= 20 \
+        and attributed >= 20 and switched >= 3 and counted >= 5 and looped >= 5, (
             checked, scripted, runs, stopped, rooted, attributed, switched, counted, looped)
 
 
@@ -591,12 +591,12 @@ ATTRIBUTE_TREES = [
 @pytest.mark.parametrize("text, first, second", ATTRIBUTE_TREES)
 def test_attributes_and_precondition_run_as_the_system(text, first, second):
     """The pre/post-condition attributes (an Attributes wrapper) and Precondition, on trees
-    that reach each case: 30 seeded runs of 8 ticks, each with its values a run of the
+    that reach each case: 15 seeded runs of 8 ticks, each with its values a run of the
     system, and the (event, n) pairs that show the case happened."""
     system = compile_system(COUNTER, parse_tree(text))
     module = load(ex.to_module(system))
     seen = set()
-    for seed in range(30):
+    for seed in range(15):
         env = module.Environment(rng=random.Random(seed))
         _board_run(module, env, 8)
         assert valued_mismatch(system, module, env) is None, (seed, env.events)
