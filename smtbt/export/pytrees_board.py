@@ -24,8 +24,9 @@ What py_trees has no equivalent for, or this export does not write yet, is refus
 node's line and column: ``_skipIf``, ``_while`` and ``Precondition else="SKIPPED"`` (SKIPPED
 is no py_trees status, nor ``if_empty="SKIPPED"``), a ``Loop*`` over a queue from the
 blackboard, the updated-entry nodes (their library entries' refusals),
-a ``<SubTree>`` (its own blackboard and remapping), and an action whose model writes output
-ports.
+and a ``<SubTree>`` (its own blackboard and remapping). An action's output ports (the
+mission's ``outputs``) run in the same wrapper, after its SUCCESS and before ``_onSuccess``; a
+free output (``"*"``) is the ``Environment``'s ``choose_output``.
 """
 
 from __future__ import annotations
@@ -35,7 +36,8 @@ import itertools
 from ..compiler.instances import LOOPS, PRE_POST
 from ..compiler.entries import loop_steps
 from ..compiler.inference import set_blackboard
-from ..compiler.scripts import count_steps, prepare, prepare_post, prepare_pre, switch_cases
+from ..compiler.scripts import (count_steps, prepare, prepare_outputs, prepare_post,
+                                prepare_pre, switch_cases)
 from ..errors import SmtbtError
 from ..mission import LOOP_ERROR, POST_ERROR, PRE_ERROR, SCRIPT_NODES
 from ..nodes import lookup
@@ -102,11 +104,6 @@ def check_node(system: System, t: Tree) -> None:
     if isinstance(t, Node) and t.kind in SCRIPT_NODES and t.attr("else") == "SKIPPED":
         raise refuse("the py_trees export does not write Precondition else=\"SKIPPED\" "
                      "(py_trees has no SKIPPED status): export btcpp or promela", t)
-    if isinstance(t, Leaf) and system.mission.is_action(t.name):
-        a = system.mission.instance_action(t.name, t.attr("name"))
-        if a is not None and a.outputs:
-            raise refuse(f"the py_trees export does not write the output ports of {t.name} "
-                         f"(outputs = {{...}}) yet: export btcpp or promela", t)
 
 
 def is_script_node(t: Tree) -> bool:
@@ -123,15 +120,35 @@ def script_entry(system: System, t: Leaf | Node) -> tuple[str, tuple[str, ...], 
     return table(system, t, kind, payload, names, name + "_error")
 
 
-def attribute_entries(system: System, t: Tree) -> tuple[dict, dict]:
+def attribute_entries(system: System, t: Tree) -> tuple[dict, dict, tuple]:
     """The steps of the node's written pre/post-condition attributes, as ``SCRIPTS`` entries
-    by attribute: (pre, post)."""
+    by attribute, and of an action's output ports (:func:`outputs_of`): (pre, post,
+    outputs)."""
     m = system.mission
     pre = {k: table(system, t, *step[:3], PRE_ERROR)
            for k, step in prepare_pre(m, t, None).items()}
     post = {k: table(system, t, *step[:3], POST_ERROR)
             for k, step in prepare_post(m, t, None).items()}
-    return pre, post
+    return pre, post, outputs_of(system, t)
+
+
+def outputs_of(system: System, t: Tree) -> tuple:
+    """An action's output ports (the mission's ``outputs``; the compiler's
+    :func:`~smtbt.compiler.scripts.prepare_outputs`), run after it returned SUCCESS, before
+    its ``_onSuccess``: (the entry of the expressions' step or None, per free output ``"*"``
+    the entries of its steps, one per value: the environment chooses), or ``()``."""
+    m = system.mission
+    if not isinstance(t, Leaf) or not m.is_action(t.name):
+        return ()
+    a = m.instance_action(t.name, t.attr("name"))
+    if a is None or not a.outputs:
+        return ()
+    step, free = prepare_outputs(m, t, a.outputs, None)
+    if step is None and not free:
+        return ()
+    return (None if step is None else table(system, t, *step[:3], POST_ERROR),
+            tuple(tuple(table(system, t, *s[:3], POST_ERROR) for s in steps)
+                  for steps in free))
 
 
 def count_entries(system: System, t: Node, port: str, text: str) -> dict:

@@ -60,8 +60,8 @@ from ..system import System
 from ..tree import Leaf, Node, Tree, to_text
 from . import leaf_locations
 from .pytrees_board import (POST_WRITTEN, PRE_WRITTEN, attribute_entries, board, check_node,
-                            count_entries, is_script_node, loop_entries, script_entry,
-                            switch_entries)
+                            count_entries, is_script_node, loop_entries, outputs_of,
+                            script_entry, switch_entries)
 from .pytrees_board import refuse as _refuse
 from .pytrees_common import lits, runtime
 
@@ -201,8 +201,8 @@ def _btcpp_build(system: System, models: dict[str, tuple], codes: dict[str, str]
                 expr = _node_expr(ntype, _port_values(ntype, t), label, [], t, codes)
         else:   # pragma: no cover - leaf_locations refused holes
             raise SmtbtError("a tree with holes cannot be exported: fill them first")
-        if m.blackboard is not None and any(k in dict(PRE_WRITTEN) or k in POST_WRITTEN
-                                            for k, _ in t.attrs):
+        if m.blackboard is not None and (any(k in dict(PRE_WRITTEN) or k in POST_WRITTEN
+                                             for k, _ in t.attrs) or outputs_of(system, t)):
             expr = _attributes(system, t, label, expr, scripts)
         lines.append(f"    {var} = {expr}")
         counter += 1
@@ -260,15 +260,22 @@ def _attributes(system: System, t: Tree, label: str, expr: str,
                 scripts: dict[str, tuple]) -> str:
     """``expr`` inside an ``Attributes`` wrapper running the node's pre/post-condition
     attributes (:mod:`.pytrees_board`; the refused ones were refused by ``check_node``)."""
-    pre, post = attribute_entries(system, t)
-    keys = {}
-    for attribute, entry in list(pre.items()) + list(post.items()):
-        keys[attribute] = f"s{len(scripts)}"
-        scripts[keys[attribute]] = entry
+    pre, post, outputs = attribute_entries(system, t)
+
+    def add(entry: tuple) -> str:
+        key = f"s{len(scripts)}"
+        scripts[key] = entry
+        return key
+    keys = {attribute: add(entry) for attribute, entry in list(pre.items()) + list(post.items())}
     pre_steps = ", ".join(f"({keys[a]!r}, {status})" for a, status in PRE_WRITTEN if a in pre)
     post_steps = ", ".join(f"{a!r}: {keys[a]!r}" for a in post)
+    out = ()
+    if outputs:
+        step, free = outputs
+        out = (None if step is None else add(step), tuple(tuple(add(e) for e in steps)
+                                                          for steps in free))
     return (f"Attributes({label!r}, {expr}, env, ({pre_steps}{',' if pre_steps else ''}), "
-            f"{{{post_steps}}})")
+            f"{{{post_steps}}}, {out!r})")
 
 
 def _node_expr(ntype: NodeType, p: dict, label: str, kids: list[str], t: Tree,

@@ -644,3 +644,28 @@ def test_root_events_and_stop_on_completion():
             assert stopped == stop and ("root_s" in env.events or "root_f" in env.events)
             if stop:
                 assert env.events[-1] in ("root_s", "root_f") and not env.ends[-1]
+
+
+def test_action_outputs_run_as_the_system():
+    """An action's output ports (the mission's outputs): a free one (``"*"``, the
+    Environment's choose_output) and an expression, after its SUCCESS and before its
+    _onSuccess; every run, values included, is a run of the system, and both writes show."""
+    text = MISSION_TEXT.replace('name = "lockstep"', 'name = "outputs"') + (
+        '[actions.Put]\nrunning_bound = 1\noutputs = { o = "*" }\n'
+        '[actions.Inc]\nrunning_bound = 0\noutputs = { o = "n < 2 ? n + 1 : 0" }\n'
+        '[blackboard]\nn = { type = "int", min = 0, max = 2, init = 0 }\n'
+        'm = { type = "int", min = 0, max = 2, init = 0 }\n')
+    mission = parse_mission(text, "outputs.toml")
+    system = compile_system(mission, parse_tree(
+        '(Sequence (Put o="{n}") (Inc o="{m}" _onSuccess="m := m") '
+        '(ScriptCondition code="n == 2") A)'))
+    module = load(ex.to_module(system))
+    seen = set()
+    for seed in range(15):
+        env = module.Environment(rng=random.Random(seed))
+        _board_run(module, env, 8)
+        assert valued_mismatch(system, module, env) is None, (seed, env.events, env.values)
+        seen |= {(e, v["n"], v["m"]) for e, v in zip(env.events, env.values)}
+    assert {n for e, n, _ in seen if e == "Inc_s"} == {0, 1, 2}       # Put's free choice
+    # Inc's expression: m := 2 after n = 1 (seen at the next event), m := 0 when n = 2 (at A)
+    assert 2 in {m for _, _, m in seen} and {m for e, _, m in seen if e.startswith("A_")} == {0}
