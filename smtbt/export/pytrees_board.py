@@ -36,6 +36,7 @@ import itertools
 from ..compiler.instances import LOOPS, PRE_POST
 from ..compiler.entries import loop_steps
 from ..compiler.inference import set_blackboard
+from ..compiler.scopes import Scope, Scopes, scoped
 from ..compiler.scripts import (count_steps, prepare, prepare_outputs, prepare_post,
                                 prepare_pre, switch_cases)
 from ..errors import SmtbtError
@@ -91,10 +92,6 @@ def check_node(system: System, t: Tree) -> None:
             raise refuse(f"the py_trees export does not write the attribute {key} (it may "
                          f"return SKIPPED, which py_trees has no status for): export btcpp "
                          f"or promela", t)
-    ntype = lookup(t.kind) if isinstance(t, Node) else None
-    if ntype is not None and ntype.blackboard:
-        raise refuse("the py_trees export does not write a SubTree's blackboard (its "
-                     "remapping) yet: export btcpp or promela", t)
     if isinstance(t, Node) and t.kind in LOOPS and (t.attr("queue") or "").startswith("{"):
         raise refuse(f"the py_trees export does not write {t.kind}'s queue from the blackboard "
                      f"(a queue variable) yet: export btcpp or promela", t)
@@ -106,6 +103,15 @@ def check_node(system: System, t: Tree) -> None:
                      "(py_trees has no SKIPPED status): export btcpp or promela", t)
 
 
+def scope_of(system: System, t: Tree) -> Scope | None:
+    """The blackboard scope node ``t`` of ``system.tree`` reads (:func:`~smtbt.compiler.scopes.
+    scoped`: a ``<SubTree>``'s remappings, ``_autoremap``, its own entries), so that its
+    scripts name the variables the compiler resolved them to."""
+    table = system.memo.get("pytrees_scopes", lambda: {
+        id(node): scope for node, scope in scoped(system.tree, Scopes())})
+    return table.get(id(t))
+
+
 def is_script_node(t: Tree) -> bool:
     """A node the mission's [blackboard] turns into a script step (``mission.SCRIPT_NODES``:
     the script leaves, and Precondition)."""
@@ -115,7 +121,7 @@ def is_script_node(t: Tree) -> bool:
 def script_entry(system: System, t: Leaf | Node) -> tuple[str, tuple[str, ...], dict]:
     """``SCRIPTS[...]`` of one script node (a leaf, or Precondition's ``if``): (its stop
     event, the variables it reads, its table of values read -> (outcome, values written))."""
-    kind, payload, names, _ = prepare(system.mission, t, None)
+    kind, payload, names, _ = prepare(system.mission, t, None, scope_of(system, t))
     name = t.name if isinstance(t, Leaf) else t.kind
     return table(system, t, kind, payload, names, name + "_error")
 
@@ -126,9 +132,9 @@ def attribute_entries(system: System, t: Tree) -> tuple[dict, dict, tuple]:
     outputs)."""
     m = system.mission
     pre = {k: table(system, t, *step[:3], PRE_ERROR)
-           for k, step in prepare_pre(m, t, None).items()}
+           for k, step in prepare_pre(m, t, None, scope_of(system, t)).items()}
     post = {k: table(system, t, *step[:3], POST_ERROR)
-            for k, step in prepare_post(m, t, None).items()}
+            for k, step in prepare_post(m, t, None, scope_of(system, t)).items()}
     return pre, post, outputs_of(system, t)
 
 
@@ -143,7 +149,7 @@ def outputs_of(system: System, t: Tree) -> tuple:
     a = m.instance_action(t.name, t.attr("name"))
     if a is None or not a.outputs:
         return ()
-    step, free = prepare_outputs(m, t, a.outputs, None)
+    step, free = prepare_outputs(m, t, a.outputs, None, scope_of(system, t))
     if step is None and not free:
         return ()
     return (None if step is None else table(system, t, *step[:3], POST_ERROR),
@@ -156,7 +162,7 @@ def count_entries(system: System, t: Node, port: str, text: str) -> dict:
     ``SCRIPTS`` entries of the compiler's steps (:func:`~smtbt.compiler.scripts.count_steps`:
     ``read``, ``more``, ``inc``, ``reset``), over the variable and two of the node's own, the
     value read and the counter (``own``: their names, which the runtime keeps as members)."""
-    decls, steps = count_steps(system.mission, t, port, text, 0, None)
+    decls, steps = count_steps(system.mission, t, port, text, 0, None, scope_of(system, t))
     out = {op: table(system, t, kind, payload, names, POST_ERROR, outcomes, decls)
            for op, (kind, payload, names, outcomes) in steps.items()}
     return {"steps": out, "own": {n: value(d, d.init) for n, d in decls.items()}}
@@ -166,7 +172,8 @@ def loop_entries(system: System, t: Node, params: dict) -> list | None:
     """A ``Loop*`` over a literal queue (``queue="1;2;3"``): per element the ``SCRIPTS`` entry
     of the step writing it into the ``value`` port's variable (the compiler's
     :func:`~smtbt.compiler.entries.loop_steps`), or None where nothing is written."""
-    steps = loop_steps(system.mission, t, params, None, frozenset(set_blackboard(system.tree)))
+    steps = loop_steps(system.mission, t, params, None, frozenset(set_blackboard(system.tree)),
+                       scope_of(system, t))
     if steps is None:
         return None
     return [table(system, t, kind, payload, names, LOOP_ERROR, outcomes)
@@ -177,7 +184,7 @@ def switch_entries(system: System, t: Node, params: dict, cases: int) -> list:
     """Per case of a ``SwitchN`` (the compiler's :func:`~smtbt.compiler.scripts.switch_cases`):
     True / False where decided when compiling, else the ``SCRIPTS`` entry of its match step."""
     out = []
-    for case in switch_cases(system.mission, t, params, cases, None):
+    for case in switch_cases(system.mission, t, params, cases, None, scope_of(system, t)):
         if isinstance(case, bool):
             out.append(case)
         else:

@@ -669,3 +669,44 @@ def test_action_outputs_run_as_the_system():
     assert {n for e, n, _ in seen if e == "Inc_s"} == {0, 1, 2}       # Put's free choice
     # Inc's expression: m := 2 after n = 1 (seen at the next event), m := 0 when n = 2 (at A)
     assert 2 in {m for _, _, m in seen} and {m for e, _, m in seen if e.startswith("A_")} == {0}
+
+
+SUBTREE_SEEDS = 40
+
+
+def test_lockstep_subtree_blackboards_and_outputs():
+    """``<SubTree>`` blackboards (remapping, ``_autoremap``, literals, the subtree's own
+    entries: blackboard_gen.random_subtree_case) and actions writing output ports (some inside
+    a SubTree that remaps them: random_output_case): the scripts name the variables the
+    compiler resolved them to (its scopes), and every py_trees run, values included, is a run
+    of the system."""
+    from blackboard_gen import _size, random_output_case, random_subtree_case
+    checked = subtrees = outputs = 0
+    cases = [random_subtree_case(seed)[:3] for seed in range(SUBTREE_SEEDS)]
+    cases += [random_output_case(seed)[:3] for seed in range(SUBTREE_SEEDS)]
+    for n, (_, mission, tree) in enumerate(cases):
+        if _size(tree) > 9:       # (at 11 to 13 nodes: up to 6 000 transitions, 2 s each)
+            continue
+        try:
+            system = compile_system(mission, tree)
+        except CompileError:
+            continue
+        if len(system.transitions) > 2000:
+            continue
+        try:
+            source = ex.to_module(system)
+        except SmtbtError as e:    # _skipIf, _while, SKIPPED; RunOnce's SKIPPED
+            assert "SKIPPED" in str(e), e
+            continue
+        module = load(source)
+        for r in range(2):
+            env = module.Environment(rng=random.Random(n * 100 + r))
+            _board_run(module, env)
+            bad = valued_mismatch(system, module, env)
+            assert bad is None, (n, r, to_text(tree), list(zip(env.events, env.values))[:bad + 1])
+        checked += 1
+        subtrees += "SubTree" in to_text(tree)
+        outputs += n >= SUBTREE_SEEDS and "Attributes(" in source.split("def create_root")[-1]
+    print(f"pytrees subtrees and outputs: {checked} trees, {subtrees} with a SubTree, "
+          f"{outputs} with outputs")
+    assert checked >= 25 and subtrees >= 10 and outputs >= 10, (checked, subtrees, outputs)
