@@ -11,8 +11,7 @@ import sys
 from pathlib import Path
 
 from ..errors import SmtbtError
-from ..export import EXPORTERS, SCRIPTED, export
-from ..spec import refuse_data
+from ..export import EXPORTERS, export
 from .arguments import add_tree_args, file_name
 from .inputs import load_inputs
 
@@ -32,9 +31,15 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     inputs = load_inputs(args)
-    if args.format not in SCRIPTED:       # a data atom of --spec: refused at its column
-        refuse_data(inputs.formula, f"the {args.format} export", inputs.spec_source)
-    text = export(args.format, inputs.system(), inputs.formula)
+    # a data atom of --spec that the format cannot write: refused at its column
+    system = inputs.system()
+    try:
+        text = export(args.format, system, inputs.formula, inputs.spec_source)
+    except SmtbtError as e:     # a refusal at a node of the tree: in the tree's file
+        if e.source is None and e.line is not None:
+            raise SmtbtError(e.message, source=inputs.tree_source, line=e.line,
+                             column=e.column) from None
+        raise
     if args.output:
         try:
             Path(args.output).write_text(text, encoding="utf-8")

@@ -387,3 +387,326 @@ def test_holes_are_refused():
     system = compile_system(m, parse_tree("(Sequence A <X>)"))
     with pytest.raises(SmtbtError, match="holes"):
         ex.to_module(system)
+
+
+# -- the blackboard -------------------------------------------------------------------------
+
+BOARD_SEEDS = int(os.environ.get("SMTBT_PYTREES_BOARD_SEEDS", "45"))   # more: set it
+
+
+def _board_case(seed: int):
+    """(mission, tree): a random blackboard (blackboard_gen) and a random library tree whose
+    leaves are the mission's and Script, ScriptCondition, SetBlackboard, UnsetBlackboard nodes
+    with random code over it, and on some nodes the attributes the export writes
+    (``_failureIf``, ``_successIf``, ``_onSuccess``, ``_onFailure``, ``_post``, ``_onHalted``)
+    or a Precondition (else SUCCESS or FAILURE) around them, Switch2..Switch6 controls
+    (blackboard_gen's: a string variable, cases that match, near misses, absent ones), and
+    Repeat / Retry counts read from an int variable, LoopInt / LoopBool over literal queues
+    (elements in and outside the domain); no ``_skipIf`` or ``_while`` (refused,
+    test_blackboard_refusals).
+    Odd seeds have the root's events (root_events = true)."""
+    from blackboard_gen import (COUNTED, PLACEHOLDERS, _assignment, _switch, _truth,
+                                mission_text, random_board, random_node)
+    rng = random.Random(f"pytrees-board-{seed}")
+    board = random_board(rng)
+    text = mission_text(board)
+    if seed % 2:
+        text = text.replace('semantics = "btcpp"', 'semantics = "btcpp"\nroot_events = true')
+    mission = parse_mission(text, "blackboard.toml")
+    pool = ["A", "B", "C1", "C2"] + ["_S", "_C", "_B"] * 2 + ["_U"]
+    ints = [name for name, ty, _ in board if ty == "int"]
+    bools = [name for name, ty, _ in board if ty == "bool"]
+
+    def fill(t):
+        if isinstance(t, Leaf):
+            out = random_node(rng, PLACEHOLDERS[t.name], board) if t.name in PLACEHOLDERS \
+                else t
+        else:
+            kids = tuple(fill(c) for c in t.children)
+            attrs = t.attrs
+            if t.kind in COUNTED and ints and rng.random() < 0.6:    # a count from the board
+                attrs = ((COUNTED[t.kind], "{" + rng.choice(ints) + "}"),)
+            out = _switch(rng, kids, board) if rng.random() < 0.25 and len(kids) < 7 and \
+                t.kind not in ("IfThenElse", "WhileDoElse") else Node(t.kind, kids, attrs)
+        extra = []
+        if rng.random() < 0.15:
+            extra.append((rng.choice(["_failureIf", "_successIf"]), _truth(rng, board)))
+        if rng.random() < 0.2:
+            extra.append((rng.choice(["_onSuccess", "_onFailure", "_post", "_onHalted",
+                                      "_onHalted"]), _assignment(rng, board)))
+        if extra:
+            out = Leaf(out.name, out.attrs + tuple(extra)) if isinstance(out, Leaf) else \
+                Node(out.kind, out.children, out.attrs + tuple(extra))
+        if (ints or bools) and rng.random() < 0.08:     # a Loop over a literal queue
+            if ints and (not bools or rng.random() < 0.5):
+                kind, var, parts = "LoopInt", rng.choice(ints), [str(rng.randint(-3, 5))
+                                                                 for _ in range(3)]
+            else:
+                kind, var, parts = "LoopBool", rng.choice(bools), [
+                    rng.choice(["true", "false", "1", "0"]) for _ in range(3)]
+            queue = ";".join(parts[:rng.randint(0, 3)])
+            attrs = (("queue", queue),) + ((("value", "{" + var + "}"),)
+                                            if rng.random() < 0.8 else ())
+            out = Node(kind, (out,), attrs + (("if_empty", rng.choice(["SUCCESS", "FAILURE"])),))
+        if ints and rng.random() < 0.08:
+            kind = rng.choice(sorted(COUNTED))
+            out = Node(kind, (out,), ((COUNTED[kind], "{" + rng.choice(ints) + "}"),))
+        if rng.random() < 0.1:
+            out = Node("Precondition", (out,), (("if", _truth(rng, board)),
+                                                ("else", rng.choice(["SUCCESS", "FAILURE"]))))
+        return out
+    return mission, fill(random_tree(rng, rng.randint(1, 3), pool))
+
+
+def _board_run(module, env, ticks: int = TICKS):
+    """Tick until ``ticks`` ticks or the tree stops at a script node; whether it stopped."""
+    py_trees.blackboard.Blackboard.clear()
+    tree = module.create_tree(env)
+    try:
+        for _ in range(ticks):
+            tree.tick()
+    except module.Stopped:
+        return True
+    return False
+
+
+def valued_mismatch(system, module, env) -> int | None:
+    """The first event of ``env``'s run that no run of ``system`` has there with the same tick
+    end and the same blackboard values when it happens (a state's values are those the
+    event sees: the steps up to it ran), or None."""
+    from smtbt.explore import stepper
+    st = stepper(system)
+    names = list(module.BOARD)
+    ks = [system.var_names.index(n) for n in names]
+
+    def index(name, v):     # from the mission's declaration, not the module's BOARD
+        d = system.mission.variable(name)
+        if v is None:
+            return d.unset_index
+        if d.type == "bool":
+            assert isinstance(v, bool), (name, v)
+            return int(v)
+        return next(k for k, x in enumerate(d.values) if x == v and type(x) is type(v))
+    want_event = {e: i for i, e in enumerate(system.events)}
+    frontier = set(st.initial())
+    for i, (event, end, values) in enumerate(zip(env.events, env.ends, env.values)):
+        want = tuple(index(n, values[n]) for n in names)
+        frontier = {s for s in frontier if tuple(s[2][k] for k in ks) == want}
+        nxt = {succ for s in frontier for tr, succ in st.successors(s)
+               if succ[3] == want_event.get(event) and tr.ends_tick == end}
+        if not nxt:
+            return i
+        frontier = nxt
+    return None
+
+
+def test_lockstep_blackboard_trees():
+    """Random blackboard trees (``_board_case``), exported, imported and ticked in py_trees
+    with a seeded environment (random start values where the mission leaves them open): every
+    run, with the blackboard's values at every event, is a run of the system, a script node's
+    stop (a throw, a value outside its domain) included."""
+    checked = runs = stopped = scripted = refused = rooted = attributed = switched = 0
+    counted = looped = 0
+    from blackboard_gen import _size
+    for seed in range(BOARD_SEEDS):
+        mission, tree = _board_case(seed)
+        if _size(tree) > 12:        # (15 nodes: up to 35 000 transitions, 7 s to compile)
+            continue
+        try:
+            system = compile_system(mission, tree)
+        except CompileError:
+            continue
+        try:
+            source = ex.to_module(system)
+        except SmtbtError as e:
+            assert "RunOnce with then_skip=true" in str(e), e
+            refused += 1
+            continue
+        module = load(source)
+        scripted += bool(getattr(module, "SCRIPTS", None))
+        attributed += "Attributes('" in source or "Precondition('" in source
+        switched += "Switch('" in source
+        counted += "BoardRepeat('" in source or "BoardRetryUntilSuccessful('" in source
+        looped += "QueueLoop('" in source
+        for r in range(2):
+            env = module.Environment(rng=random.Random(seed * 100 + r))
+            stopped += _board_run(module, env)
+            rooted += "root_s" in env.events or "root_f" in env.events
+            bad = valued_mismatch(system, module, env)
+            assert bad is None, (f"seed {seed}.{r}: {to_text(tree)}: the py_trees run leaves "
+                                 f"the system at event {bad}: "
+                                 f"{list(zip(env.events, env.values))[:bad + 1]}")
+            runs += 1
+        checked += 1
+    print(f"pytrees blackboard lockstep: {checked} trees, {runs} runs, {stopped} stopped, "
+          f"{refused} refused, {rooted} with root events, {attributed} trees with attributes or "
+          f"a Precondition, {switched} with a Switch, {counted} with a count from the blackboard, "
+          f"{looped} with a Loop")
+    assert checked >= 35 and scripted >= 30 and 10 <= stopped <= runs - 30 and rooted >= 20 \
+        and attributed >= 20 and switched >= 3 and counted >= 5 and looped >= 5, (
+            checked, scripted, runs, stopped, rooted, attributed, switched, counted, looped)
+
+
+COUNTER = parse_mission(MISSION_TEXT.replace('name = "lockstep"', 'name = "counter"')
+                        + '[blackboard]\nn = { type = "int", min = 0, max = 2, init = 0 }\n',
+                        "counter.toml")
+
+
+def test_a_counting_script_runs_and_stops_as_the_system():
+    """``n += 1`` before ``n < 2`` and A, n in 0..2: the first tick succeeds with n = 1 on
+    the py_trees blackboard, the second fails at the ScriptCondition (n = 2: idle), in the
+    third the script leaves the domain and the tree stops with Script_error (n keeps 2, the
+    system's state)."""
+    system = compile_system(COUNTER, parse_tree(
+        '(Sequence (Script code="n += 1") (ScriptCondition code="n < 2") A)', COUNTER))
+    module = load(ex.to_module(system))
+
+    class Succeeds(module.Environment):
+        def outcome(self, action, allowed):
+            return "s"
+    env = Succeeds(0)
+    assert _board_run(module, env, 5)
+    assert env.events == ["A_s", "idle", "Script_error"] and env.ends == [True, True, False]
+    assert [v["n"] for v in env.values] == [1, 2, 2]
+    assert valued_mismatch(system, module, env) is None
+    env.values[1] = {"n": 1}
+    assert valued_mismatch(system, module, env) == 1       # the check sees a wrong value
+
+
+ATTRIBUTE_TREES = [
+    # _onHalted after the halt of A (C1 fails while A runs): the next events see n = 2
+    ('(ReactiveSequence C1 (A _onHalted="n := 2"))', ("A_h", 0), ("C1_s", 2)),
+    # a pre-condition's status, then the post-conditions: the first tick is idle with n = 2
+    ('(Sequence (A _successIf="n == 0" _onSuccess="n := 1") (B _failureIf="n == 1" '
+     '_onFailure="n := 2" _post="n := n"))', ("idle", 2), ("A_s", 2)),
+    # halts deepest first: A's _onHalted, then the Sequence's
+    ('(ReactiveFallback (Inverter C1) (Sequence _onHalted="n := 2" (A _onHalted="n := 1") B))',
+     ("A_h", 0), ("C1_f", 2)),
+    # Precondition: the if only while the child is not running
+    ('(Precondition if="n == 0" else="FAILURE" (Sequence A (Script code="n := 1") B))',
+     ("B_r", 1), ("idle", 1)),
+]
+
+
+@pytest.mark.parametrize("text, first, second", ATTRIBUTE_TREES)
+def test_attributes_and_precondition_run_as_the_system(text, first, second):
+    """The pre/post-condition attributes (an Attributes wrapper) and Precondition, on trees
+    that reach each case: 15 seeded runs of 8 ticks, each with its values a run of the
+    system, and the (event, n) pairs that show the case happened."""
+    system = compile_system(COUNTER, parse_tree(text))
+    module = load(ex.to_module(system))
+    seen = set()
+    for seed in range(15):
+        env = module.Environment(rng=random.Random(seed))
+        _board_run(module, env, 8)
+        assert valued_mismatch(system, module, env) is None, (seed, env.events)
+        seen |= {(e, v["n"]) for e, v in zip(env.events, env.values)}
+    assert first in seen and second in seen, sorted(seen)
+
+
+@pytest.mark.parametrize("tree, words", [
+    ('(Sequence (Script code="n := 1" _skipIf="n == 2") A)', "--bt:1:11: the py_trees export "
+     "does not write the attribute _skipIf"),
+    ('(Sequence A (Precondition if="n == 1" else="SKIPPED" B))', "--bt:1:13: the py_trees "
+     "export does not write Precondition else=\"SKIPPED\""),
+    ('(Sequence A (B _while="n == 1"))', "--bt:1:13: the py_trees export does not write the "
+     "attribute _while"),
+    ('(Sequence A (LoopInt queue="1;2" value="{n}" if_empty="SKIPPED" B))', "--bt:1:13: the "
+     "py_trees export does not write LoopInt if_empty=\"SKIPPED\""),
+    ('(Sequence A (WasEntryUpdated entry="n"))', "--bt:1:13: "),
+])
+def test_blackboard_refusals(tree, words, tmp_path, capsys):
+    """What the export does not write is one line at the node, exit 2."""
+    from smtbt.cli import main
+    mission = tmp_path / "counter.toml"
+    mission.write_text(MISSION_TEXT.replace('name = "lockstep"', 'name = "counter"')
+                       + '[blackboard]\nn = { type = "int", min = 0, max = 2, init = 0 }\n')
+    assert main(["export", str(mission), "--bt", tree, "--format", "pytrees"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and words in err, err
+
+
+def test_root_events_and_stop_on_completion():
+    """root_events: root_s / root_f when the root completes (no idle then); with
+    stop_on_completion the run stops at the first completion, as the system's does (the
+    event repeats, no tick ends)."""
+    text = MISSION_TEXT.replace('name = "lockstep"', 'name = "rooted"').replace(
+        'semantics = "btcpp"', 'semantics = "btcpp"\nroot_events = true')
+    for stop in (False, True):
+        m = parse_mission(text.replace("root_events = true", "root_events = true\n"
+                                       "stop_on_completion = true") if stop else text, "r.toml")
+        system = compile_system(m, parse_tree("(Sequence C1 A)"))
+        module = load(ex.to_module(system))
+        for seed in range(10):
+            env = module.Environment(rng=random.Random(seed))
+            stopped = _board_run(module, env, 6)
+            assert first_mismatch(system, env.events, env.ends) is None, env.events
+            assert stopped == stop and ("root_s" in env.events or "root_f" in env.events)
+            if stop:
+                assert env.events[-1] in ("root_s", "root_f") and not env.ends[-1]
+
+
+def test_action_outputs_run_as_the_system():
+    """An action's output ports (the mission's outputs): a free one (``"*"``, the
+    Environment's choose_output) and an expression, after its SUCCESS and before its
+    _onSuccess; every run, values included, is a run of the system, and both writes show."""
+    text = MISSION_TEXT.replace('name = "lockstep"', 'name = "outputs"') + (
+        '[actions.Put]\nrunning_bound = 1\noutputs = { o = "*" }\n'
+        '[actions.Inc]\nrunning_bound = 0\noutputs = { o = "n < 2 ? n + 1 : 0" }\n'
+        '[blackboard]\nn = { type = "int", min = 0, max = 2, init = 0 }\n'
+        'm = { type = "int", min = 0, max = 2, init = 0 }\n')
+    mission = parse_mission(text, "outputs.toml")
+    system = compile_system(mission, parse_tree(
+        '(Sequence (Put o="{n}") (Inc o="{m}" _onSuccess="m := m") '
+        '(ScriptCondition code="n == 2") A)'))
+    module = load(ex.to_module(system))
+    seen = set()
+    for seed in range(15):
+        env = module.Environment(rng=random.Random(seed))
+        _board_run(module, env, 8)
+        assert valued_mismatch(system, module, env) is None, (seed, env.events, env.values)
+        seen |= {(e, v["n"], v["m"]) for e, v in zip(env.events, env.values)}
+    assert {n for e, n, _ in seen if e == "Inc_s"} == {0, 1, 2}       # Put's free choice
+    # Inc's expression: m := 2 after n = 1 (seen at the next event), m := 0 when n = 2 (at A)
+    assert 2 in {m for _, _, m in seen} and {m for e, _, m in seen if e.startswith("A_")} == {0}
+
+
+SUBTREE_SEEDS = 40
+
+
+def test_lockstep_subtree_blackboards_and_outputs():
+    """``<SubTree>`` blackboards (remapping, ``_autoremap``, literals, the subtree's own
+    entries: blackboard_gen.random_subtree_case) and actions writing output ports (some inside
+    a SubTree that remaps them: random_output_case): the scripts name the variables the
+    compiler resolved them to (its scopes), and every py_trees run, values included, is a run
+    of the system."""
+    from blackboard_gen import _size, random_output_case, random_subtree_case
+    checked = subtrees = outputs = 0
+    cases = [random_subtree_case(seed)[:3] for seed in range(SUBTREE_SEEDS)]
+    cases += [random_output_case(seed)[:3] for seed in range(SUBTREE_SEEDS)]
+    for n, (_, mission, tree) in enumerate(cases):
+        if _size(tree) > 9:       # (at 11 to 13 nodes: up to 6 000 transitions, 2 s each)
+            continue
+        try:
+            system = compile_system(mission, tree)
+        except CompileError:
+            continue
+        if len(system.transitions) > 2000:
+            continue
+        try:
+            source = ex.to_module(system)
+        except SmtbtError as e:    # _skipIf, _while, SKIPPED; RunOnce's SKIPPED
+            assert "SKIPPED" in str(e), e
+            continue
+        module = load(source)
+        for r in range(2):
+            env = module.Environment(rng=random.Random(n * 100 + r))
+            _board_run(module, env)
+            bad = valued_mismatch(system, module, env)
+            assert bad is None, (n, r, to_text(tree), list(zip(env.events, env.values))[:bad + 1])
+        checked += 1
+        subtrees += "SubTree" in to_text(tree)
+        outputs += n >= SUBTREE_SEEDS and "Attributes(" in source.split("def create_root")[-1]
+    print(f"pytrees subtrees and outputs: {checked} trees, {subtrees} with a SubTree, "
+          f"{outputs} with outputs")
+    assert checked >= 25 and subtrees >= 10 and outputs >= 10, (checked, subtrees, outputs)
