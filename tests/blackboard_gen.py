@@ -21,7 +21,7 @@ import random
 
 from btcpp_gen import MISSION_LEAVES, MISSION_TEXT, random_tree
 from smtbt.mission_loader import parse_mission
-from smtbt.tree import Leaf, Node, Tree
+from smtbt.tree import Leaf, Node, Tree, to_text
 
 STRINGS = ["a", "b", "kitchen"]
 PLACEHOLDERS = {"_S": "Script", "_C": "ScriptCondition", "_B": "SetBlackboard",
@@ -430,3 +430,74 @@ def _output(rng: random.Random, t: str, table: dict) -> tuple[str, list]:
         return str(v), [v]
     v = rng.choice(table["values"] + (["zz"] if rng.random() < 0.15 else []))
     return f"'{v}'", [v]
+
+
+# -- cases of the py_trees export's lockstep (tests/reference/test_pytrees_btcpp.py) ----------
+
+def random_subtree_case(seed: int, entries: bool = False):
+    """(board, mission, tree) of one seed: a :func:`random_case`-like tree in which some
+    leaves' places hold ``<SubTree>`` nodes (:func:`_subtree`). A stream of its own: the draws
+    of :func:`random_case` are unchanged. ``entries``: the subtrees hold the entry-updated
+    nodes and the Loops too (a stream of its own again)."""
+    rng = random.Random(f"subtree-{seed}" + ("-entries" if entries else ""))
+    board = random_board(rng)
+    mission = parse_mission(mission_text(board), "blackboard.toml")
+    while True:      # small trees without Parallel nodes: their control paths stay cheap
+        tree = _subtree_tree(rng, board, entries)
+        if _size(tree) <= 14 and "Parallel" not in to_text(tree):
+            return board, mission, tree
+
+
+def _subtree_tree(rng: random.Random, board, entries: bool = False) -> Tree:
+    pool = MISSION_LEAVES + ["_S", "_C", "_T"]
+    ids: list[str] = []
+
+    def place(t: Tree) -> Tree:
+        if isinstance(t, Leaf):
+            if t.name != "_T":
+                return t
+            sub = _subtree(rng, board, 0, ids, entries)  # its pre/post attributes: the caller's
+            return Node(sub.kind, sub.children, sub.attrs + t.attrs)
+        return Node(t.kind, tuple(place(c) for c in t.children), t.attrs)
+    tree = place(_fill(random_tree(rng, 1, pool[:-1]), rng, board))
+    if not ids:
+        tree = Node("Sequence", (tree, _subtree(rng, board, 0, ids, entries)))
+    return tree
+
+
+def random_output_case(seed: int):
+    """(board, mission, tree, outputs) of one seed: a random tree of mission leaves, Script
+    and ScriptCondition nodes and writers ``<Put name="wI" o="{v}"/>`` (an action whose output
+    port ``o`` writes a random literal or any value, ``[instances.wI] outputs``), some inside
+    a ``<SubTree>`` that remaps the port's entry (``p="{v}"`` over ``o="{p}"``). ``outputs``:
+    instance name -> (the port's XML text, the variable's type, the values it may write). A
+    random stream of its own."""
+    rng = random.Random(f"outputs-{seed}")
+    board = random_board(rng)
+    pool = MISSION_LEAVES + ["Put"] * 3 + ["_S", "_C"]
+    tree = _fill(random_tree(rng, rng.randint(1, 3), pool), rng, board)
+    outputs: dict[str, tuple[str, str, list]] = {}
+    tables: list[str] = []
+    subs: list[str] = []
+
+    def place(t: Tree) -> Tree:
+        if isinstance(t, Node):
+            return Node(t.kind, tuple(place(c) for c in t.children), t.attrs)
+        if t.name != "Put":
+            return t
+        name, typ, table = rng.choice(board)
+        text, values = _output(rng, typ, table)
+        inst = f"w{len(outputs)}"
+        tables.append(f'[instances.{inst}]\naction = "Put"\noutputs = {{ o = "{text}" }}\n')
+        if rng.random() < 0.3:        # inside a SubTree that remaps its entry
+            subs.append(f"O{len(subs)}")
+            outputs[inst] = ("{p}", typ, values)
+            leaf = Leaf("Put", (("name", inst), ("o", "{p}")))
+            return Node("SubTree", (leaf,), (("ID", subs[-1]), ("p", "{" + name + "}")))
+        outputs[inst] = ("{" + name + "}", typ, values)
+        return Leaf("Put", (("name", inst), ("o", "{" + name + "}")))
+    tree = place(tree)
+    if not outputs:
+        tree = place(Node("Sequence", (Leaf("Put"), tree)))
+    text = mission_text(board).replace("[blackboard]", WRITER + "".join(tables) + "[blackboard]")
+    return board, parse_mission(text, "outputs.toml"), tree, outputs
