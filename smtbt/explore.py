@@ -243,6 +243,8 @@ def tick_end_values(system: System, before: tuple[int, tuple[int, ...]] | None, 
     run's first event, from an initial state) that emits ``event`` into ``target`` with the
     values ``after``, read up to its tick's end. ``after`` where that transition runs no
     script step after the tick's end (or none is found)."""
+    if before is None and not system.listed:    # the start values are not listed: the
+        return tuple(after)                        # display shows the values after the event
     starts = [before] if before is not None else list(system.initial)
     for pc, vals in starts:
         for tr in system.outgoing(pc):

@@ -24,6 +24,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Iterator
 
+from .errors import MissionError
 from .memo import Memo
 from .mission import Lit, Mission
 from .script.effects import Effect
@@ -101,6 +102,45 @@ class Transition:
     script: Effect | None = None
 
 
+@dataclass(frozen=True, slots=True)
+class StartPath:
+    """One control path before the first event (btcpp with a [blackboard]): into
+    ``location``, with the node variables' ``updates`` and the blackboard's script steps
+    (``script``, run on the start values; None: no script node ran)."""
+
+    location: int
+    updates: tuple[Update, ...]
+    script: Effect | None
+
+
+@dataclass(frozen=True, slots=True)
+class Start:
+    """The initial states as a predicate, for the symbolic engine (issue 18): a start
+    valuation is ``base`` with each ``free`` variable (index, size) at any value of
+    ``0 .. size-1``; an initial state is a start path's location with the values its updates
+    and script leave on a start valuation where the script's guard holds. ``System.initial``
+    lists the same states (when they are few enough to list)."""
+
+    base: tuple[int, ...]
+    free: tuple[tuple[int, int], ...]
+    paths: tuple[StartPath, ...]
+
+
+class Unlisted:
+    """``System.initial`` where the start valuations are too many to list: any read of it
+    raises the :class:`~smtbt.errors.MissionError` that says so (the explicit engine, the
+    exporters, lint and replay enumerate initial states); the symbolic engine reads
+    ``System.start`` instead."""
+
+    def __init__(self, message: str, source: str | None) -> None:
+        self.message, self.source = message, source
+
+    def _refuse(self, *_):
+        raise MissionError(self.message, source=self.source)
+
+    __iter__ = __len__ = __getitem__ = __bool__ = __contains__ = _refuse
+
+
 @dataclass(frozen=True)
 class System:
     """Guarded events over conditions, finite-domain variables and a program counter."""
@@ -113,7 +153,8 @@ class System:
     variables: tuple[StateVar, ...]
     locations: tuple[Location, ...]
     transitions: tuple[Transition, ...]
-    initial: tuple[tuple[int, tuple[int, ...]], ...]   # (location, variable values) to start in
+    # (location, variable values) to start in; :class:`Unlisted` where they are too many
+    initial: tuple[tuple[int, tuple[int, ...]], ...]
     semantics: str = "paper"               # its name; :attr:`rules` is its record
     unmodelled: tuple[str, ...] = ()       # ports and attributes kept but not modelled
     # the ``flow`` (see Transition) before the first event, per path into an initial state:
@@ -132,6 +173,9 @@ class System:
     # not a position); every engine recomputes them from the values after each event (where
     # the transition's Effect has a ``tick_end``, from the values at its tick's end)
     derived: tuple[tuple[str, Effect], ...] = ()
+    # with a [blackboard]: the initial states as a predicate (:class:`Start`); the symbolic
+    # engine reads it, so a free variable of 2^32 values is not listed
+    start: Start | None = field(default=None, compare=False, repr=False)
     # what engines derive from the system and keep (see :mod:`smtbt.memo`)
     memo: Memo = field(default_factory=Memo, init=False, compare=False, repr=False)
 
@@ -149,6 +193,19 @@ class System:
     def emitted(self) -> frozenset[str]:
         """The events some transition can emit."""
         return frozenset(t.event for t in self.transitions)
+
+    @property
+    def listed(self) -> bool:
+        """Whether :attr:`initial` lists the initial states (not :class:`Unlisted`)."""
+        return not isinstance(self.initial, Unlisted)
+
+    @property
+    def start_locations(self) -> tuple[int, ...]:
+        """The locations a run may start at (of :attr:`initial`, or of :attr:`start` where
+        the initial states are not listed), in order, each once."""
+        if self.listed or self.start is None:
+            return tuple(dict.fromkeys(pc for pc, _ in self.initial))
+        return tuple(dict.fromkeys(p.location for p in self.start.paths))
 
     @property
     def var_names(self) -> tuple[str, ...]:

@@ -23,7 +23,8 @@ from ..mission import IDLE, ROOT, Lit, Mission
 from ..nodes.base import RUNNING, SUCCESS
 from ..nodes.custom import is_opaque
 from ..system import (ACTION, DOMAIN, ERROR, HALT, HALTED, IDLE_TICK, ROOT_DONE,
-                      TEST_OPS, Guard, Location, System, Transition)
+                      TEST_OPS, Guard, Location, Start, StartPath, System, Transition,
+                      Unlisted)
 from ..tree import Hole, Node, Tree
 from .flow import End, Run
 from .instances import Builder, Inst, where
@@ -31,7 +32,7 @@ from .paths import Infeasible, Path, TooManyPaths, Value, all_paths, chain_tests
 from .inference import with_inferred
 from .leaves import leaf_outcomes
 from .scripts import effect, halt_tail
-from .starts import initial_states
+from .starts import free_variables, initial_states, too_many
 
 MAX_TRANSITIONS = 100_000     # beyond this the tree is refused (docs/semantics.md)
 BIG_RANGE = 10_000            # a limit's report names the largest counter from this size
@@ -66,6 +67,8 @@ class Compiler:
         self.todo: list[tuple] = []
         self.initial_flows: list[tuple[int, tuple]] = []   # System.initial_flows
         self.initial_starts: list[tuple[int, tuple]] = []  # System.initial_starts
+        self.start_paths: list[StartPath] = []             # System.start's paths
+        self.start: Start | None = None                    # System.start
 
     def progress(self) -> str:
         """How far the compilation got, and the node whose rule it was running."""
@@ -124,9 +127,10 @@ class Compiler:
         parent = self.insts[inst.parent] if inst.parent is not None else None
         return leaf_outcomes(inst, parent, self.instances.blackboard)
 
-    def build(self) -> list[tuple[int, tuple[int, ...]]]:
+    def build(self) -> list[tuple[int, tuple[int, ...]]] | Unlisted:
         """Every location and transition reachable from the start; returns the initial
-        (location, variable values) pairs (``System.initial``)."""
+        (location, variable values) pairs (``System.initial``; :class:`Unlisted` where the
+        start valuations are too many to list: :attr:`start` has them as a predicate)."""
         initial: list[tuple[int, tuple[int, ...]]] = []
         seen: dict[tuple[int, tuple[int, ...]], int] = {}     # entry -> its index in initial
         init_vals = [v.init for v in self.vars]
@@ -144,7 +148,8 @@ class Compiler:
                 ("idle", True)
             eff = self.effect_of(path, run)
             updates = path.updates()
-            for start in starts:
+            taken = starts is None        # unlisted: the path's location is a start
+            for start in starts or ():
                 vals = list(start)
                 for var, op, k in updates:
                     vals[var] = k if op == "=" else vals[var] + k
@@ -155,6 +160,7 @@ class Compiler:
                     for var, k in got:
                         vals[var] = k
                 entry = (self.location(key), tuple(vals))
+                taken = True
                 at = seen.get(entry)
                 if at is None:      # a dict: a free variable of 4096 values has as many
                     at = seen[entry] = len(initial)
@@ -162,9 +168,17 @@ class Compiler:
                 self.initial_flows.append((at, tuple(run.flow)))
                 if self.instances.blackboard:
                     self.initial_starts.append((at, tuple(start)))
+            if taken and self.instances.blackboard:   # (a location no start reaches: none)
+                self.start_paths.append(StartPath(self.location(key), tuple(updates), eff))
         while self.todo:
             key = self.todo.pop()
             self.events_of(key)
+        if self.instances.blackboard:
+            self.start = Start(tuple(init_vals), tuple(free_variables(
+                self.mission, self.instances.blackboard)), tuple(self.start_paths))
+        if starts is None:
+            return Unlisted(too_many(self.mission, self.instances.blackboard),
+                            self.mission.source)
         return initial
 
     def paths(self, start: Inst | None, status: str | None, prior: tuple,
@@ -451,5 +465,7 @@ def compile_library(mission: Mission, tree: Tree, source: str | None = None,
                            **where(tree, source)) from None
     init = tuple(mission.initial_value(x) for x in mission.conditions)
     return System(mission, tree, mission.conditions, init, mission.volatile, tuple(c.vars),
-                  tuple(c.locations), tuple(c.transitions), tuple(initial), mission.semantics,
-                  tuple(c.unmodelled), tuple(c.initial_flows), tuple(c.initial_starts))
+                  tuple(c.locations), tuple(c.transitions),
+                  initial if isinstance(initial, Unlisted) else tuple(initial),
+                  mission.semantics, tuple(c.unmodelled), tuple(c.initial_flows),
+                  tuple(c.initial_starts), start=c.start)

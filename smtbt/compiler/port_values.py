@@ -99,7 +99,8 @@ def value_cases(mission: Mission, t: Leaf, ports: dict[str, str], base: object,
                                    f"values = [{_text(want)!r}] }})", **where)
             k = value_index(d, want)
             if k is None:
-                shown = ", ".join(d.show(i) for i in range(len(d.values)))
+                shown = (f"{d.values[0]} .. {d.values[-1]}" if d.type == "int" else
+                         ", ".join(d.show(i) for i in range(len(d.values))))
                 raise CompileError(f"{t.name} {port}={text!r}: [instances.{iname}] when.{port} "
                                    f"= {want!r} is not a value of the {d.type} variable {var!r} "
                                    f"(its values: {shown})", **where)

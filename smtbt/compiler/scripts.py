@@ -223,9 +223,9 @@ def prepare_outputs(mission: Mission, t: Leaf, outputs: tuple[tuple[str, str], .
                                f"of {key!r}, which the mission's [blackboard] does not declare "
                                f"(declare its domain, e.g. {key} = {{ type = \"string\", "
                                f"values = [...] }})", **where)
-        texts = [_literal(d, i) for i in range(len(d.values))]
+        texts = [_literal(d, i) for i in range(min(d.size, MAX_FREE + 1))]
         if len(texts) > MAX_FREE or None in texts:
-            why = (f"{len(texts)} values (at most {MAX_FREE}: one transition each)"
+            why = (f"{d.size} values (at most {MAX_FREE}: one transition each)"
                    if len(texts) > MAX_FREE else "a value with a quote")
             raise CompileError(f"{t.name} {port}={v!r}: outputs.{port} = \"*\" over {key!r}: "
                                f"{why}; give an expression instead", **where)

@@ -158,9 +158,9 @@ def step_sources(system: System, lasso: Lasso) -> list[int]:
     """The location each step was taken from: the previous step's ``pc`` (first: the initial
     location that emits the first event)."""
     steps = lasso.prefix + lasso.loop
-    first = next((pc for pc, _ in system.initial
-                  if any(t.event == steps[0].event for t in system.outgoing(pc))),
-                 system.initial[0][0])
+    starts = system.start_locations
+    first = next((pc for pc in starts
+                  if any(t.event == steps[0].event for t in system.outgoing(pc))), starts[0])
     return [first] + [s.pc for s in steps[:-1]]
 
 

@@ -28,7 +28,7 @@ TYPES = ("bool", "int", "enum", "string", "queue")
 KEYS = {"bool": {"type", "init"}, "int": {"type", "min", "max", "init"},
         "enum": {"type", "values", "init"}, "string": {"type", "values", "init"},
         "queue": {"type", "of", "min", "max", "max_length", "init"}}
-MAX_DOMAIN = 1 << 16       # values of one variable (the explicit engine enumerates starts)
+MAX_DOMAIN = 1 << 16       # values of one listed variable (enum, string, queue, inferred)
 
 
 class DeclarationError(ValueError):
@@ -43,7 +43,8 @@ class DeclarationError(ValueError):
 @dataclass(frozen=True)
 class Declared:
     """One blackboard variable: ``values`` in index order (bool: 0, 1; int: min .. max as
-    ints; enum: the names; string: the strings), ``init`` an index or None (any value)."""
+    ints, a ``range``; enum: the names; string: the strings), ``init`` an index or None (any
+    value)."""
 
     name: str
     type: str
@@ -184,10 +185,9 @@ def declare(name: str, raw: Any) -> Declared:
         if lo < INT32_MIN or hi > INT32_MAX:
             raise DeclarationError(f"blackboard: {name!r}: an int is BT.CPP's int (32 bits): "
                                    f"min and max within {INT32_MIN} .. {INT32_MAX}", name)
-        if hi - lo + 1 > MAX_DOMAIN:
-            raise DeclarationError(f"blackboard: {name!r}: {hi - lo + 1} values is more than "
-                                   f"the {MAX_DOMAIN} smtbt enumerates (narrow min .. max)", name)
-        values = tuple(range(lo, hi + 1))
+        # a range, not a tuple: an int of BT.CPP's whole int32 range is 2^32 values, which
+        # the symbolic engine checks without listing them (docs/blackboard.md, "Initial states")
+        values = range(lo, hi + 1)
     elif t == "queue":
         return _queue(name, table)
     else:

@@ -52,6 +52,9 @@ def check(system: System, formula: L.Formula, options: Options = Options()) -> R
         r.seconds = time.perf_counter() - t0
         return r
 
+    if not system.listed:            # too many start valuations to list: symbolic only
+        from . import symbolic
+        return done(symbolic.check(system, formula, replace(options, time_limit=left())))
     wide = math.prod(v.size for v in system.variables if v.size > COUNT) > WIDE_BUDGET
     budget = min(WIDE_BUDGET if wide else BUDGET, options.max_states)
     r = explicit.check(system, formula, replace(options, max_states=budget,

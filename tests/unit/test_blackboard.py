@@ -144,7 +144,6 @@ def test_cli_bad_script_exit_2(capsys, tmp_path):
     ('x = { type = "int", min = 3, max = 1 }', "above 'max'"),
     ('x = { type = "int", min = 0 }', "needs 'min' and 'max'"),
     ('x = { type = "int", min = 0, max = 4294967296 }', "32 bits"),
-    ('x = { type = "int", min = 0, max = 2000000 }', "narrow min .. max"),
     ('x = { type = "enum", values = [] }', "non-empty list"),
     ('x = { type = "string", values = ["a", "a"] }', "listed twice"),
     ('x = { type = "bool", init = 1 }', "true or false"),

@@ -32,7 +32,7 @@ z3.set_param("ctrl_c", False)
 
 from ...memo import Memo
 from ...system import System, Transition
-from . import relation, scripts, terms
+from . import relation, scripts, starts, terms
 
 NO_EVENT_NAME = "<none>"
 
@@ -183,12 +183,30 @@ class Encoding:
 
     # -- constraints -----------------------------------------------------------------------
     def init(self, s: StateVars) -> list[z3.BoolRef]:
-        """The initial states: a start location and values, no event, conditions as ``init``."""
+        """The initial states: a start location and values, no event, conditions as ``init``.
+
+        With a blackboard they are the predicate of :mod:`.starts` (``System.start``) where the
+        list ``System.initial`` is not made (too many start valuations) or where the predicate
+        is closed (over the state alone, as Spacer needs); else the list's disjunction."""
         out = [s.ev == self.ev_val(self.no_event)]
-        options = [and_all(self.ctx, [s.pc == self.pc_val(pc)]
-                        + [x == self.var_val(k, v) for k, (x, v) in enumerate(zip(s.ctrs, vals))])
-                   for pc, vals in self.system.initial]
-        out.append(or_any(self.ctx, options))
+        pred = None
+        if self.system.start is not None:
+            tag = str(s.pc).partition("@")[2]
+            try:
+                pred = starts.initial(self.system.start, self.ctx, s.pc, s.ctrs, self.pc_val,
+                                      self.var_bits, tag)
+            except scripts.Refused:         # (only where listed: :func:`.scripts.refusal`)
+                pred = None
+            if pred is not None and self.system.listed and not pred.closed:
+                pred = None
+        if pred is not None:
+            out += pred.constraints
+        else:
+            options = [and_all(self.ctx, [s.pc == self.pc_val(pc)]
+                               + [x == self.var_val(k, v)
+                                  for k, (x, v) in enumerate(zip(s.ctrs, vals))])
+                       for pc, vals in self.system.initial]
+            out.append(or_any(self.ctx, options))
         for var, value in zip(s.conds, self.system.init):
             if value is not None:
                 out.append(var if value else z3.Not(var))

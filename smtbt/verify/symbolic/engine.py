@@ -186,7 +186,10 @@ class _Run:
         # (strengthened?, SCC induction depth, BMC depth afterwards); the strengthened round
         # has the per-location invariant and Houdini's clauses (on a large system the first
         # alone was tried before the BMC: early_cartesian)
-        for strengthen, scc_depth, upto in ((False, 2 * PROBE, PROBE), (True, 64, 2 * PROBE)):
+        # the strengthened round samples runs from the listed initial states: none where
+        # they are too many to list (System.listed)
+        rounds = ((False, 2 * PROBE, PROBE), (True, 64, 2 * PROBE))
+        for strengthen, scc_depth, upto in rounds[:2 if self.enc.system.listed else 1]:
             if self.late():
                 # before mining invariants for the strengthened attempt (seconds on wide trees)
                 return self.unknown(f"time limit reached at bound {self.bmc.k}")
@@ -219,7 +222,7 @@ class _Run:
         at depth 1 in about a second (and follow-failure-handled at depth 8). It only ever says
         HOLDS; a violated spec pays for the (solver-free) invariant and up to 8 steps (1.5-2.5
         s there), and the BMC then finds the same shortest lasso."""
-        if len(self.enc.transitions) < EARLY_FROM:
+        if len(self.enc.transitions) < EARLY_FROM or not self.enc.system.listed:
             return None
         attempt = SccInduction(self.enc, self.formula, self.options.avoid, "cartesian",
                                self.options.solver_timeout, self.deadline)

@@ -55,6 +55,9 @@ def refusal(system: System, check: Callable[[], None] | None = None) -> str | No
     (2.7 s on 549 script transitions) that stops only by raising."""
     effects = [(tr.script, "a script") for tr in system.transitions if tr.script is not None]
     effects += [(e, f"the data atom {name}") for name, e in system.derived]
+    if system.start is not None and not system.listed:   # the initial states' predicate
+        effects += [(p.script, "a script before the first event") for p in system.start.paths
+                    if p.script is not None]
     if not effects:                  # a Z3 context costs milliseconds: none without scripts
         return None
     ctx = z3.Context()
