@@ -61,16 +61,19 @@ def test_the_false_alarm_is_gone(capsys, tmp_path):
     assert code == 1 and "VIOLATED" in out and "root_f" in out
 
 
-def test_symbolic_decides_int_and_bool_scripts_and_refuses_strings_by_name(capsys, tmp_path):
+def test_symbolic_decides_scripts_and_refuses_the_rest_by_name(capsys, tmp_path):
     m, t = _files(tmp_path, DOOR, FALSE_ALARM)
     code, out, _ = run(capsys, "check", m, "--bt", t, "--engine", "symbolic")
     assert code == 0 and "HOLDS" in out, out
     mission = DOOR + 'goal = { type = "string", values = ["a", "b"] }\n'
     m, t = _files(tmp_path, mission, '(Sequence (Script code="goal := \'b\'") Act)')
     code, out, _ = run(capsys, "check", m, "--bt", t, "--engine", "symbolic")
-    assert "UNKNOWN" in out and "string variable 'goal'" in out and "--engine explicit" in out
+    assert code == 0 and "HOLDS" in out, out
+    m, t = _files(tmp_path, mission, '(Sequence Act (Script code="goal := goal .. 1"))')
+    code, out, _ = run(capsys, "check", m, "--bt", t, "--engine", "symbolic")
+    assert "UNKNOWN" in out and "'..' with a number side" in out and "--engine explicit" in out
     code, out, _ = run(capsys, "check", m, "--bt", t, "--engine", "auto")
-    assert code == 0 and "HOLDS" in out
+    assert code == 0 and "HOLDS (explicit" in out, out
 
 
 def test_a_value_outside_the_domain_is_a_reachable_error(capsys, tmp_path):

@@ -254,12 +254,12 @@ def test_the_symbolic_engine_names_a_data_atom_it_does_not_encode():
     mission = parse_mission(MISSION + 'goal = { type = "string", values = ["a", "b"], '
                                       'init = "a" }\n')
     system = compile_system(mission, parse_tree(TREE))
-    f = parse_spec("G {goal == 'a'}", mission)
+    f = parse_spec("G {goal == 'a'}", mission)      # a string atom is encoded (exactly)
+    assert check(system, f, "symbolic").verdict is Verdict.HOLDS
+    f = parse_spec("G {battery / 2 >= 0}", mission)      # '/': explicit only
     r = check(system, f, "symbolic")
     assert r.verdict is Verdict.UNKNOWN
-    assert "string variable 'goal' in the data atom {goal == 'a'}" in r.reason
-    assert check(system, f, "auto").verdict is Verdict.HOLDS
-    f = parse_spec("G {battery / 2 >= 0}", mission)      # '/': explicit only
+    assert "'/' in the data atom {battery / 2 >= 0}" in r.reason, r.reason
     assert check(system, f, "auto").verdict is Verdict.HOLDS
 
 

@@ -2,18 +2,22 @@
 terms, where that is exact, and a clear refusal naming the construct where it is not (the
 engine then answers UNKNOWN with it; ``auto`` decides with the explicit engine).
 
-Exact here: variables of type ``bool``, ``int`` and ``enum``; integer and ``true``/``false``
+Exact here: variables of type ``bool``, ``int``, ``enum`` and ``string`` (a declared set of
+strings: :mod:`.strings`, a table of concrete cases); integer, ``true``/``false`` and string
 literals, enum names; ``+ - *``, prefix ``-`` and ``!``, comparisons (chains too), ``&& ||``,
-``?:``; statements ``name := e``, ``name = e``, ``name += e`` ``-=`` ``*=``; SetBlackboard with
-a literal or a copy. BT.CPP computes every operator in double; on integers whose magnitude
-stays below 2^53 double arithmetic is integer arithmetic and ``==`` within float's epsilon is
-``==``, so 64-bit integer terms are exact once every subterm's interval is within 2^53 (else
-refused). The kinds (an int entry's int64, an operator's double) are static, so BT.CPP's casts
-become side conditions: ``cast<bool>`` of an int is an error unless 0 or 1, of a double an
-error when negative; copying a value into an int entry is exact (it is integral).
+``?:``, ``+`` and ``..`` of two strings; statements ``name := e``, ``name = e``, ``name += e``
+``-=`` ``*=``; SetBlackboard with a literal or a copy; a Switch's case. BT.CPP computes every
+operator in double; on integers whose magnitude stays below 2^53 double arithmetic is integer
+arithmetic and ``==`` within float's epsilon is ``==``, so 64-bit integer terms are exact once
+every subterm's interval is within 2^53 (else refused). The kinds (an int entry's int64, an
+operator's double, a string) are static, so BT.CPP's casts and throws become side conditions:
+``cast<bool>`` of an int is an error unless 0 or 1, of a double an error when negative, of a
+string always; an operator other than ``+``/``..`` on a string throws; copying a value into an
+int entry is exact (it is integral).
 
-Refused, by name: strings (variables, literals, ``..``), doubles (``1.5``), ``/`` and
-``/=``, ``& | ^ ~``, an assignment inside an expression, ``code=""``.
+Refused, by name: doubles (``1.5``), ``/`` and ``/=``, ``& | ^ ~``, ``..`` with a number
+side, an assignment inside an expression, ``code=""``, queues, inferred (maybe unset)
+variables.
 """
 
 from __future__ import annotations
@@ -27,15 +31,14 @@ from ...script import ast as A
 from ...script.domains import Declared
 from ...script.effects import (CONDITION, DOMAIN, ERROR, FALSE, MATCH, SET, TRUE, UNSET, UPDATED,
                                Effect)
-from ...script.values import Fault, from_string
+from ...script.evaluate import _holds
+from ...script.values import Fault, from_enum_or_string, from_string, stod
 from ...system import System
+from . import strings as T
+from .strings import Refused, S
 
 W = 64
 LIMIT = 2 ** 53 - 1
-
-
-class Refused(Exception):
-    """A construct the symbolic engine does not encode exactly."""
 
 
 @dataclass(frozen=True)
@@ -114,26 +117,31 @@ class _Steps:
         self.effect, self.ctx = effect, ctx
         self.enums = dict(effect.enums)
         self.decl: dict[str, Declared] = {n: d for n, _, d in effect.vars}
-        # the variables' values (not indices), and their intervals
-        self.env: dict[str, z3.BitVecRef] = {}
+        # the variables' values (not indices): a term (numbers) or a case table (strings)
+        self.env: dict[str, z3.BitVecRef | S] = {}
         self.start_index: dict[str, z3.BitVecRef] = {}
-        self.strings: set[str] = set()   # encoded by index: a Switch's match reads them
+        self.strings: set[str] = set()
         for name, i, d in effect.vars:
-            if d.type == "string":
-                self.strings.add(name)
             if d.unset:
                 raise Refused(f"the inferred variable {name!r} (it may be unset)")
             if d.type == "queue":
                 raise Refused(f"the queue variable {name!r}")
             idx = z3.ZeroExt(W - start[i].size(), start[i])
             self.start_index[name] = idx
-            self.env[name] = idx + self.c(self._lo(d))
+            if d.type == "string":
+                self.strings.add(name)
+                self.env[name] = T.of_index(start[i], d.values, ctx)
+            else:
+                self.env[name] = idx + self.c(self._lo(d))
 
     def c(self, n: int) -> z3.BitVecRef:
         return z3.BitVecVal(n, W, self.ctx)
 
     def f(self) -> z3.BoolRef:
         return z3.BoolVal(False, self.ctx)
+
+    def t(self) -> z3.BoolRef:
+        return z3.BoolVal(True, self.ctx)
 
     @staticmethod
     def _lo(d: Declared) -> int:
@@ -163,12 +171,11 @@ class _Steps:
             if kind == UNSET:          # always leaves the domain: the step's one outcome
                 guard.append(z3.BoolVal(want == DOMAIN, self.ctx))
                 break
-            if kind == MATCH:
+            if kind == MATCH:          # the Switch's variable is a string variable
                 key, values = payload
-                d = self.decl[key]
                 err = self.f()
-                truth = z3.Or([self.env[key] == self.c(self._lo(d) + d.index(v))
-                               for v in values] or [self.f()])
+                truth = z3.Or([c for c, v in self.env[key].cases if v in values]
+                              or [self.f()])
             elif kind == UPDATED:          # the node's bit, which it clears
                 bit, _ = payload
                 err, truth = self.f(), self.env[bit] == self.c(1)
@@ -180,11 +187,11 @@ class _Steps:
             for bit, key in self.effect.watch:   # a write bumps the entry's sequence_id
                 if key in self.wrote and bit in self.env:
                     self.env[bit] = z3.If(self.wrote[key], self.c(1), self.env[bit])
-            written = [n for n in self.env if not z3.eq(self.env[n], before[n])]
-            out_of = z3.Or([self._outside(n) for n in written] or [self.f()])
-            for n in written:
-                lo, _ = self._range(self.decl[n])
-                index[n] = z3.If(self._outside(n), index[n], self.env[n] - self.c(lo))
+            written = [n for n in self.env if not _same(self.env[n], before[n])]
+            outside = {n: self._index(n) for n in written}
+            out_of = z3.Or([o for _, o in outside.values()] or [self.f()])
+            for n, (new, o) in outside.items():
+                index[n] = z3.If(o, index[n], new)
             if want == ERROR:
                 guard.append(err)
             elif want == DOMAIN:
@@ -198,10 +205,13 @@ class _Steps:
                 break
         return z3.And(guard), kept if kept is not None else index
 
-    def _outside(self, name: str) -> z3.BoolRef:
-        lo, hi = self._range(self.decl[name])
-        v = self.env[name]
-        return z3.Or(v < self.c(lo), v > self.c(hi))
+    def _index(self, name: str) -> tuple[z3.BitVecRef, z3.BoolRef]:
+        """(the domain index of the variable's value, whether it is outside the domain)."""
+        d, v = self.decl[name], self.env[name]
+        if isinstance(v, S):
+            return T.index_of(v, d.values, W, self.ctx)
+        lo, hi = self._range(d)
+        return v - self.c(lo), z3.Or(v < self.c(lo), v > self.c(hi))
 
     def _script(self, script: A.Script, condition: bool):
         err = self.f()
@@ -210,15 +220,17 @@ class _Steps:
             before = dict(self.env)
             if isinstance(st, A.Assign):
                 new, e = self._assign(st)
-                # the value of an assignment is the entry's: an int (every entry here is)
-                last = V("int", new.term, new.lo, new.hi, e)
+                if isinstance(new, S):
+                    last = S(new.cases, e)
+                else:   # the value of an assignment is the entry's: an int (every one here)
+                    last = V("int", new.term, new.lo, new.hi, e)
             else:
                 last = self.value(st)
                 new, e = None, last.err
             stop = z3.Or(err, e)
             if new is not None:     # a throwing statement leaves the entry as it was
                 name = st.target.name.lstrip("@")
-                self.env[name] = z3.If(stop, before[name], new.term)
+                self.env[name] = _pick(stop, before[name], new)
                 self.wrote[name] = z3.Or(self.wrote.get(name, self.f()), z3.Not(stop))
             err = stop
         truth = None
@@ -227,50 +239,81 @@ class _Steps:
             err = z3.Or(err, e)
         return err, truth
 
-    def _assign(self, st: A.Assign) -> tuple[V, z3.BoolRef]:
+    def _assign(self, st: A.Assign) -> tuple[V | S, z3.BoolRef]:
+        """(the entry's new value, when the statement throws): ``ExprAssignment::evaluate``
+        as :meth:`smtbt.script.evaluate._Run._assigned` and ``_updated`` do it, on entries
+        that exist and hold a value of their declared kind."""
         if not isinstance(st.target, A.Name):
             raise Refused("an assignment to an expression")
         name = st.target.name.lstrip("@")
         if name not in self.decl:
             raise Refused(f"the variable {name!r}")
-        if name in self.strings:
-            raise Refused(f"the string variable {name!r}")
+        d = self.decl[name]
         value = self.value(st.value)
+        cur = self.env[name]
+        if name in self.strings:            # an untyped entry holding a string
+            if not isinstance(value, S):    # copyInto of a number into a string, or +=
+                return cur, self.t()        # of a number to a string: both throw
+            if st.op in (":=", "="):
+                return value, value.err
+            if st.op == "+=":               # to_string(dst) + value
+                return T.concat(cur, value), value.err
+            return cur, self.t()            # "Operator not supported for strings"
+        if isinstance(value, S):            # into a typed entry (int, bool, enum)
+            if st.op not in (":=", "="):    # += concatenates and cannot copy back; the
+                return self._number(name), self.t()       # rest are not for strings
+            cases, bad = T.per_case(value, lambda x: from_string(d.cpp_type, x), self.ctx)
+            term, lo, hi = T.integer_term(cases, W, self.ctx)
+            return V("int", term, lo, hi, self.f()), bad
         if st.op in (":=", "="):
             return value, value.err
         if st.op == "/=":
             raise Refused("'/='")
+        return self._arith(st.op[0], self._number(name), value), value.err
+
+    def _number(self, name: str) -> V:
         lo, hi = self._range(self.decl[name])
-        cur = V("int", self.env[name], lo, hi, self.f())
-        return self._arith(st.op[0], cur, value), value.err
+        return V("int", self.env[name], lo, hi, self.f())
 
     def _set(self, payload: tuple[str, str]) -> z3.BoolRef:
+        """SetBlackboard (:func:`smtbt.script.effects._set`): when it throws."""
         value, key = payload
         dst = self.decl[key]
-        if key in self.strings or value.strip("{}@") in self.strings:
-            raise Refused(f"the string variable {key if key in self.strings else value!r}")
+        self.wrote[key] = self.t()
         if value.startswith("{") and value.endswith("}"):
             src = value[1:-1].lstrip("@")
+            if key in self.strings:     # an untyped entry: a string empties it (AnyTypeAllowed's
+                # converter), a number is stored as it is; either way outside the domain
+                self.env[key] = T.make([], self.f())
+                return self.f()
+            if src in self.strings:     # a string into a typed entry: its converter
+                cases, bad = T.per_case(self.env[src], lambda x: from_string(dst.cpp_type, x),
+                                        self.ctx)
+                self.env[key] = z3.If(bad, self.env[key], T.integer_term(cases, W, self.ctx)[0])
+                return bad
             if self.decl[src].cpp_type != dst.cpp_type:
-                return z3.BoolVal(True, self.ctx)
+                del self.wrote[key]
+                return self.t()
             self.env[key] = self.env[src]
-            self.wrote[key] = z3.BoolVal(True, self.ctx)
+            return self.f()
+        if key in self.strings:
+            self.env[key] = T.make([], self.f())
             return self.f()
         try:
             new = from_string(dst.cpp_type, value)
         except Fault:
-            return z3.BoolVal(True, self.ctx)
+            del self.wrote[key]
+            return self.t()
         if abs(int(new)) > LIMIT:
             raise Refused("a value beyond 2^53")
         self.env[key] = self.c(int(new))
-        self.wrote[key] = z3.BoolVal(True, self.ctx)
         return self.f()
 
     # -- expressions --------------------------------------------------------------------------
-    def value(self, e: A.Expr) -> V:
+    def value(self, e: A.Expr) -> V | S:
         if isinstance(e, A.Literal):
             if isinstance(e.value, str):
-                raise Refused(f"the string literal {e.value!r}")
+                return T.literal(e.value, self.ctx)
             if isinstance(e.value, float):
                 raise Refused(f"the double {e.value!r}")
             if abs(e.value) > LIMIT:
@@ -284,11 +327,12 @@ class _Steps:
             if name not in self.decl:
                 raise Refused(f"the variable {name!r}")
             if name in self.strings:
-                raise Refused(f"the string variable {name!r}")
-            lo, hi = self._range(self.decl[name])
-            return V("int", self.env[name], lo, hi, self.f())
+                return self.env[name]
+            return self._number(name)
         if isinstance(e, A.Unary):
             v = self.value(e.operand)
+            if isinstance(v, S):         # "Invalid operator for std::string"
+                return V("double", self.c(0), 0, 0, self.t())
             if e.op == "-":
                 return self._checked(V("double", -v.term, -v.hi, -v.lo, v.err))
             if e.op == "!":
@@ -297,6 +341,8 @@ class _Steps:
             raise Refused(f"'{e.op}'")
         if isinstance(e, A.Binary):
             a, b = self.value(e.left), self.value(e.right)
+            if isinstance(a, S) or isinstance(b, S):
+                return self._string_binary(e.op, a, b)
             if e.op in ("+", "-", "*"):
                 return self._arith(e.op, a, b)
             if e.op in ("&&", "||"):
@@ -311,13 +357,31 @@ class _Steps:
         if isinstance(e, A.Conditional):
             cond = self.value(e.cond)
             then, other = self.value(e.then), self.value(e.else_)
-            if then.kind != other.kind:
+            if isinstance(cond, S):      # cast<double>: std::stod of the string
+                cases, bad = T.per_case(cond, stod, self.ctx)
+                pick = z3.Or([c for c, x in cases if x != 0.0] or [self.f()])
+                cerr = bad
+            else:
+                pick, cerr = cond.term != self.c(0), cond.err
+            if isinstance(then, S) and isinstance(other, S):
+                got = T.select(pick, then, other)
+                return S(got.cases, z3.Or(cerr, got.err))
+            if isinstance(then, S) or isinstance(other, S) or then.kind != other.kind:
                 raise Refused("'?:' with branches of two kinds")
-            pick = cond.term != self.c(0)
             return V(then.kind, z3.If(pick, then.term, other.term), min(then.lo, other.lo),
                      max(then.hi, other.hi),
-                     z3.Or(cond.err, z3.If(pick, then.err, other.err)))
+                     z3.Or(cerr, z3.If(pick, then.err, other.err)))
         raise Refused("an assignment inside an expression")
+
+    def _string_binary(self, op: str, a: V | S, b: V | S) -> V | S:
+        """``ExprBinaryArithmetic`` with a string side: ``+`` of two strings and ``..``
+        concatenate; ``..`` with a number side is refused (``std::to_string`` of a term);
+        anything else throws "Operation not permitted"."""
+        if isinstance(a, S) and isinstance(b, S) and op in ("+", ".."):
+            return T.concat(a, b)
+        if op == "..":
+            raise Refused("'..' with a number side")
+        return V("double", self.c(0), 0, 0, self.t())
 
     def _arith(self, op: str, a: V, b: V) -> V:
         if op == "+":
@@ -342,16 +406,49 @@ class _Steps:
         ops = {"==": lambda a, b: a == b, "!=": lambda a, b: a != b,
                "<": lambda a, b: a < b, "<=": lambda a, b: a <= b,
                ">": lambda a, b: a > b, ">=": lambda a, b: a >= b}
-        err, holds = vals[0].err, z3.BoolVal(True, self.ctx)
+        err, holds = vals[0].err, self.t()
         for op, (a, b) in zip(e.ops, zip(vals, vals[1:])):
             err = z3.Or(err, z3.And(holds, b.err))
-            holds = z3.And(holds, ops[op](a.term, b.term))
+            if isinstance(a, V) and isinstance(b, V):
+                pair, bad = ops[op](a.term, b.term), self.f()
+            else:
+                pair, bad = self._compare_string(op, a, b)
+            err = z3.Or(err, z3.And(holds, bad))
+            holds = z3.And(holds, pair)
         return V("double", z3.If(holds, self.c(1), self.c(0)), 0, 1, err)
 
-    def _to_bool(self, v: V) -> tuple[z3.BoolRef, z3.BoolRef]:
-        """``cast<bool>``: (truth, error) of an int (0 / 1, else it throws) or a double
-        (negative throws)."""
+    def _compare_string(self, op: str, a: V | S, b: V | S) -> tuple[z3.BoolRef, z3.BoolRef]:
+        """(holds, throws) of a pair with a string side (``ExprComparison``): two strings
+        compared as strings, a string and a number by ``StringToDouble`` of the string."""
+        if isinstance(a, S) and isinstance(b, S):
+            return z3.Or([z3.And(ca, cb) for ca, x in a.cases for cb, y in b.cases
+                          if _holds(op, x, y)] or [self.f()]), self.f()
+        text, num = (a, b) if isinstance(a, S) else (b, a)
+        cases, bad = T.per_case(text, lambda x: from_enum_or_string(x, self.enums), self.ctx)
+        holds = z3.Or([z3.And(c, T.compare_number(op, x, num.term, text is a))
+                       for c, x in cases] or [self.f()])
+        return holds, bad
+
+    def _to_bool(self, v: V | S) -> tuple[z3.BoolRef, z3.BoolRef]:
+        """``cast<bool>``: (truth, error) of an int (0 / 1, else it throws), a double
+        (negative throws) or a string (always throws)."""
+        if isinstance(v, S):
+            return self.f(), self.t()
         if v.kind == "int":
             bad = z3.And(v.term != self.c(0), v.term != self.c(1))
             return v.term == self.c(1), z3.Or(v.err, bad)
         return v.term != self.c(0), z3.Or(v.err, v.term < self.c(0))
+
+
+def _same(a, b) -> bool:
+    """Whether a step left a value as it was (the same term, or the same case table)."""
+    if isinstance(a, S) or isinstance(b, S):
+        return a is b
+    return z3.eq(a, b)
+
+
+def _pick(cond: z3.BoolRef, a, b):
+    """``If(cond, a, b)`` of two values of one variable (terms, or case tables)."""
+    if isinstance(a, S):
+        return T.select(cond, a, b)
+    return z3.If(cond, a, b.term)

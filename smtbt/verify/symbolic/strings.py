@@ -1,0 +1,143 @@
+"""String values in the symbolic engine's script terms (:mod:`.scripts`): exact, because every
+string a script can hold here is one of finitely many concrete strings.
+
+A string variable has declared ``values``, so its value is one of them, chosen by its index;
+a literal is one string; ``+`` and ``..`` of two string values concatenate each pair. A
+string value is therefore a *case table* :class:`S`: concrete strings, each under a Z3
+condition (the conditions exclude each other). Every operation on it is the evaluator's own
+(:mod:`smtbt.script.evaluate`, :mod:`smtbt.script.values`) applied to each concrete case,
+never a rule written again here: string comparisons by ``evaluate._holds``, a string against a
+number by ``from_enum_or_string`` then the double comparison (exact against an integer term,
+:func:`compare_number`), a string into a typed entry by ``from_string``, ``?:`` by
+``to_double``. A case whose conversion throws is an error under its condition.
+
+Refused (:class:`Refused`, by name): a table of more than :data:`MAX_CASES` strings, and a
+string converted to a number that is not an integer within 2^53 where a number term is needed
+(assigned to an int entry it is always an integer; ``?:``'s test only compares with zero).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable
+
+import z3
+
+from ...script.values import EPS, Fault
+
+MAX_CASES = 64
+LIMIT = 2 ** 53 - 1
+_FAR = 2 ** 60          # an integer bound beyond every term's interval (|term| <= LIMIT)
+
+
+class Refused(Exception):
+    """A construct the symbolic engine does not encode exactly."""
+
+
+@dataclass(frozen=True)
+class S:
+    """A string value: ``cases`` (condition, string), exclusive; no case holds where the
+    entry is empty (SetBlackboard into an untyped entry) or where ``err`` does."""
+
+    cases: tuple[tuple[z3.BoolRef, str], ...]
+    err: z3.BoolRef
+
+
+def make(cases: list[tuple[z3.BoolRef, str]], err: z3.BoolRef) -> S:
+    """A case table, each string once (its conditions joined), false conditions dropped."""
+    by: dict[str, list[z3.BoolRef]] = {}
+    for cond, s in cases:
+        if not z3.is_false(cond):
+            by.setdefault(s, []).append(cond)
+    if len(by) > MAX_CASES:
+        raise Refused(f"a string expression of more than {MAX_CASES} values")
+    return S(tuple((c[0] if len(c) == 1 else z3.Or(c), s) for s, c in by.items()), err)
+
+
+def of_index(index: z3.BitVecRef, values, ctx: z3.Context) -> S:
+    """A string variable's value from its domain index (``values`` in index order)."""
+    w = index.size()
+    if len(values) == 1:
+        return S(((z3.BoolVal(True, ctx), values[0]),), z3.BoolVal(False, ctx))
+    return make([(index == z3.BitVecVal(k, w, ctx), v) for k, v in enumerate(values)],
+                z3.BoolVal(False, ctx))
+
+
+def literal(s: str, ctx: z3.Context) -> S:
+    return S(((z3.BoolVal(True, ctx), s),), z3.BoolVal(False, ctx))
+
+
+def select(cond: z3.BoolRef, a: S, b: S) -> S:
+    """``If(cond, a, b)``."""
+    return make([(z3.And(cond, c), s) for c, s in a.cases]
+                + [(z3.And(z3.Not(cond), c), s) for c, s in b.cases],
+                z3.If(cond, a.err, b.err))
+
+
+def concat(a: S, b: S) -> S:
+    """``a + b`` of two strings (and ``..``): each pair of cases."""
+    return make([(z3.And(ca, cb), x + y) for ca, x in a.cases for cb, y in b.cases],
+                z3.Or(a.err, b.err))
+
+
+def index_of(s: S, values, width: int, ctx: z3.Context) -> tuple[z3.BitVecRef, z3.BoolRef]:
+    """(the domain index of ``s``'s string, where it is a value of ``values``; whether it is
+    not: outside the domain, or empty)."""
+    inside = [(c, values.index(v)) for c, v in s.cases if v in values]
+    term = z3.BitVecVal(0, width, ctx)
+    for c, k in inside:
+        term = z3.If(c, z3.BitVecVal(k, width, ctx), term)
+    return term, z3.Not(z3.Or([c for c, _ in inside] or [z3.BoolVal(False, ctx)]))
+
+
+def per_case(s: S, convert: Callable[[str], float | int],
+             ctx: z3.Context) -> tuple[list[tuple[z3.BoolRef, float | int]], z3.BoolRef]:
+    """(the converted value of each case, the condition under which a conversion throws)."""
+    out, bad = [], [s.err]
+    for c, text in s.cases:
+        try:
+            out.append((c, convert(text)))
+        except Fault:
+            bad.append(c)
+    return out, z3.Or(bad)
+
+
+def integer_term(values: list[tuple[z3.BoolRef, float | int]], width: int,
+                 ctx: z3.Context) -> tuple[z3.BitVecRef, int, int]:
+    """(the term, least, greatest) of converted cases that must be integers within 2^53."""
+    term, ints = z3.BitVecVal(0, width, ctx), []
+    for c, v in values:
+        if isinstance(v, float) and not (math.isfinite(v) and v == int(v)):
+            raise Refused(f"the string value {v!r} as a number")
+        if abs(int(v)) > LIMIT:
+            raise Refused("a value beyond 2^53")
+        ints.append(int(v))
+        term = z3.If(c, z3.BitVecVal(int(v), width, ctx), term)
+    return term, min(ints, default=0), max(ints, default=0)
+
+
+def compare_number(op: str, c: float, t: z3.BitVecRef, const_left: bool) -> z3.BoolRef:
+    """``evaluate._holds(op, a, b)`` of the double ``c`` and the integer term ``t`` (whose
+    magnitude is within 2^53, so ``float(t)`` is ``t``), ``c`` on the left when
+    ``const_left``: ``==`` within float's epsilon, an ordering written as "not the opposite"
+    (so with a NaN every ordering holds)."""
+    ctx = t.ctx
+    w = t.size()
+    if math.isnan(c):
+        return z3.BoolVal(op != "==", ctx)
+    if op in ("==", "!="):
+        near = [k for k in ({math.floor(c), math.ceil(c)} if math.isfinite(c) else ())
+                if abs(k) <= LIMIT and abs(float(k) - c) <= EPS]
+        same = z3.Or([t == z3.BitVecVal(k, w, ctx) for k in near] or [z3.BoolVal(False, ctx)])
+        return same if op == "==" else z3.Not(same)
+    if const_left:       # c < t is t > c, c <= t is t >= c, ...
+        op = {"<": ">", ">": "<", "<=": ">=", ">=": "<="}[op]
+
+    def k(n: float) -> z3.BitVecRef:
+        return z3.BitVecVal(int(max(-_FAR, min(_FAR, n))), w, ctx)
+    if math.isinf(c):
+        above = c > 0             # c = +inf: every t is below it
+        return z3.BoolVal(op in ("<", "<=") if above else op in (">", ">="), ctx)
+    return {">": lambda: t >= k(math.floor(c) + 1), ">=": lambda: t >= k(math.ceil(c)),
+            "<": lambda: t <= k(math.ceil(c) - 1), "<=": lambda: t <= k(math.floor(c))}[op]()

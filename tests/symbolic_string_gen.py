@@ -1,0 +1,118 @@
+"""Seeded random scripts over string variables, for the symbolic engine's string terms
+(``smtbt/verify/symbolic/strings.py``): concatenation, ``..``, every comparison of two strings
+and of a string with a number (strings that ``StringToDouble`` reads as numbers, partly, or
+not at all), ``?:`` on a string, a string into an int or bool entry, ``+=`` and ``-=`` on a
+string, operators that throw on a string. Shared by ``tests/unit/test_symbolic_strings.py``
+(the Z3 terms against the evaluator) and ``tests/reference/test_symbolic_strings_btcpp.py``
+(BT.CPP's runs against the Z3 terms)."""
+
+from __future__ import annotations
+
+import random
+
+# strings BT.CPP's StringToDouble reads as 5, 5, 1000, 1, NaN, 16, 2.5, inf; or not at all
+NUMERIC = ["5", " 5", "1e3", "true", "nan", "0x10", "2.5", "inf", "5abc"]
+WORDS = ["a", "b", "ab", "kitchen"]
+OPS = ["==", "!=", "<", "<=", ">", ">="]
+
+BOARD = '''[blackboard]
+s0 = {{ type = "string", values = {s0} }}
+s1 = {{ type = "string", values = {s1}{s1_init} }}
+i2 = {{ type = "int", min = -2, max = 6{i2_init} }}
+b3 = {{ type = "bool"{b3_init} }}
+'''
+
+
+def _q(xs: list[str]) -> str:
+    return "[" + ", ".join(f'"{x}"' for x in xs) + "]"
+
+
+def random_board(rng: random.Random) -> tuple[str, dict[str, list]]:
+    """(the [blackboard] table's text, the string variables' values)."""
+    pool = NUMERIC + WORDS
+    s0 = rng.sample(pool, rng.randint(2, 4))
+    s1 = rng.sample(pool, rng.randint(1, 3))
+    text = BOARD.format(s0=_q(s0), s1=_q(s1),
+                        s1_init=f', init = "{s1[0]}"' if rng.random() < 0.3 else "",
+                        i2_init=f", init = {rng.randint(-2, 6)}" if rng.random() < 0.3 else "",
+                        b3_init=", init = true" if rng.random() < 0.3 else "")
+    return text, {"s0": s0, "s1": s1}
+
+
+def _string(rng: random.Random, strings: dict, depth: int) -> str:
+    r = rng.random()
+    if depth > 0 and r < 0.2:
+        return f"({_string(rng, strings, depth - 1)} {rng.choice(['+', '..'])} " \
+               f"{_string(rng, strings, depth - 1)})"
+    if depth > 0 and r < 0.3:
+        return f"({_number(rng, strings, depth - 1)} ? {_string(rng, strings, depth - 1)} : " \
+               f"{_string(rng, strings, depth - 1)})"
+    if r < 0.65:
+        return rng.choice(["s0", "s1"])
+    var = rng.choice(["s0", "s1"])
+    return "'" + rng.choice(strings[var] + WORDS[:2] + ["5"]) + "'"
+
+
+def _number(rng: random.Random, strings: dict, depth: int) -> str:
+    r = rng.random()
+    if depth > 0 and r < 0.45:
+        a = _string(rng, strings, depth - 1)
+        b = _string(rng, strings, depth - 1) if rng.random() < 0.5 else \
+            rng.choice(["i2", "b3", str(rng.randint(-1, 6)), "i2 + 1"])
+        if rng.random() < 0.5:
+            a, b = b, a
+        return f"({a} {rng.choice(OPS)} {b})"
+    if depth > 0 and r < 0.55:     # throws: no arithmetic on a string but +
+        return f"({_string(rng, strings, depth - 1)} {rng.choice(['-', '*', '&&'])} 1)"
+    if depth > 0 and r < 0.6:
+        return f"{rng.choice(['-', '!'])}{_string(rng, strings, 0)}"
+    if depth > 0 and r < 0.7:      # a string as ?:'s test (std::stod of it)
+        return f"({_string(rng, strings, depth - 1)} ? 1 : 0)"
+    return rng.choice(["i2", "b3", "i2 == 3", str(rng.randint(0, 1))])
+
+
+def random_statement(rng: random.Random, strings: dict) -> str:
+    target = rng.choice(["s0", "s0", "s1", "i2", "b3"])
+    r = rng.random()
+    if target.startswith("s"):
+        if r < 0.15:
+            return f"{target} += {_string(rng, strings, 1)}"
+        if r < 0.2:
+            return f"{target} {rng.choice(['-=', ':='])} {_number(rng, strings, 0)}"
+        return f"{target} {rng.choice([':=', '='])} {_string(rng, strings, 2)}"
+    if r < 0.5:          # a string into a typed entry: its converter
+        return f"{target} := {_string(rng, strings, 0)}"
+    return f"{target} := {_number(rng, strings, 2)}"
+
+
+def random_condition(rng: random.Random, strings: dict) -> str:
+    return _number(rng, strings, 2)
+
+
+def random_tree(rng: random.Random, strings: dict) -> str:
+    """A tree of the bundled lockstep mission's leaves with Script, ScriptCondition,
+    SetBlackboard and a Switch over a string variable."""
+    def script() -> str:
+        code = "; ".join(random_statement(rng, strings) for _ in range(rng.randint(1, 2)))
+        return f'(Script code="{code}")'
+
+    def cond() -> str:
+        return f'(ScriptCondition code="{random_condition(rng, strings)}")'
+
+    def setbb() -> str:
+        key = rng.choice(["s0", "s1", "i2", "b3"])
+        value = rng.choice(["{s0}", "{s1}", "{i2}", "5", "a", "true"])
+        return f'(SetBlackboard value="{value}" output_key="{key}")'
+
+    def switch() -> str:
+        var = rng.choice(["s0", "s1"])
+        cases = rng.sample(strings[var] + ["5", "zz"], 2)
+        return (f'(Switch2 variable="{{{var}}}" case_1="{cases[0]}" case_2="{cases[1]}" A '
+                f'(Sequence {script()} B) AlwaysFailure)')
+
+    parts = [rng.choice([script, cond, script])() for _ in range(rng.randint(1, 2))]
+    parts.append(rng.choice(["A", "B", switch()]))
+    if rng.random() < 0.5:
+        parts.append(rng.choice([script, cond, setbb])())
+    root = rng.choice(["Sequence", "Fallback", "ReactiveSequence", "SequenceWithMemory"])
+    return f"({root} {' '.join(parts)})"
