@@ -15,28 +15,27 @@ NUMERIC = ["5", " 5", "1e3", "true", "nan", "0x10", "2.5", "inf", "5abc"]
 WORDS = ["a", "b", "ab", "kitchen"]
 OPS = ["==", "!=", "<", "<=", ">", ">="]
 
-BOARD = '''[blackboard]
-s0 = {{ type = "string", values = {s0} }}
-s1 = {{ type = "string", values = {s1}{s1_init} }}
-i2 = {{ type = "int", min = -2, max = 6{i2_init} }}
-b3 = {{ type = "bool"{b3_init} }}
-'''
-
-
-def _q(xs: list[str]) -> str:
-    return "[" + ", ".join(f'"{x}"' for x in xs) + "]"
-
-
-def random_board(rng: random.Random) -> tuple[str, dict[str, list]]:
-    """(the [blackboard] table's text, the string variables' values)."""
+def random_board(rng: random.Random, queue: bool = False
+                 ) -> tuple[list[tuple[str, str, dict]], dict[str, list]]:
+    """(the board as ``blackboard_gen`` writes it, ``mission_text(board)`` its mission; the
+    string variables' values): two string variables over strings of ``NUMERIC`` and
+    ``WORDS``, an int and a bool, each maybe with an ``init``."""
     pool = NUMERIC + WORDS
     s0 = rng.sample(pool, rng.randint(2, 4))
     s1 = rng.sample(pool, rng.randint(1, 3))
-    text = BOARD.format(s0=_q(s0), s1=_q(s1),
-                        s1_init=f', init = "{s1[0]}"' if rng.random() < 0.3 else "",
-                        i2_init=f", init = {rng.randint(-2, 6)}" if rng.random() < 0.3 else "",
-                        b3_init=", init = true" if rng.random() < 0.3 else "")
-    return text, {"s0": s0, "s1": s1}
+    board = [("s0", "string", {"type": "string", "values": s0}),
+             ("s1", "string", {"type": "string", "values": s1}),
+             ("i2", "int", {"type": "int", "min": -2, "max": 6}),
+             ("b3", "bool", {"type": "bool"})]
+    for _, t, table in board[1:]:
+        if rng.random() < 0.3:
+            table["init"] = {"string": s1[0], "int": rng.randint(-2, 6), "bool": True}[t]
+    strings = {"s0": s0, "s1": s1}
+    if queue:         # a queue the Loops pop (13 values), given new values by scripts
+        board.append(("q", "queue", {"type": "queue", "of": "int", "min": 0, "max": 2,
+                                     "max_length": 2}))
+        strings["q"] = []
+    return board, strings
 
 
 def _string(rng: random.Random, strings: dict, depth: int) -> str:
@@ -91,7 +90,8 @@ def random_condition(rng: random.Random, strings: dict) -> str:
 
 def random_tree(rng: random.Random, strings: dict) -> str:
     """A tree of the bundled lockstep mission's leaves with Script, ScriptCondition,
-    SetBlackboard and a Switch over a string variable."""
+    SetBlackboard, a Switch over a string variable, and where the board has the queue ``q``,
+    a LoopInt popping it."""
     def script() -> str:
         code = "; ".join(random_statement(rng, strings) for _ in range(rng.randint(1, 2)))
         return f'(Script code="{code}")'
@@ -110,8 +110,14 @@ def random_tree(rng: random.Random, strings: dict) -> str:
         return (f'(Switch2 variable="{{{var}}}" case_1="{cases[0]}" case_2="{cases[1]}" A '
                 f'(Sequence {script()} B) AlwaysFailure)')
 
+    def loop() -> str:      # the queue popped in place into i2; a script refills it
+        refill = rng.choice(["'1;2'", "'0'", "''", "'7'", "'2;x'", "'0;1;2'"])
+        empty = rng.choice(["SUCCESS", "FAILURE", "SKIPPED"])
+        return (f'(Sequence (LoopInt queue="{{q}}" value="{{i2}}" if_empty="{empty}" '
+                f'{rng.choice([script(), cond(), "A"])}) (Script code="q := {refill}"))')
+
     parts = [rng.choice([script, cond, script])() for _ in range(rng.randint(1, 2))]
-    parts.append(rng.choice(["A", "B", switch()]))
+    parts.append(rng.choice(["A", "B", switch()] + ([loop()] * 2 if "q" in strings else [])))
     if rng.random() < 0.5:
         parts.append(rng.choice([script, cond, setbb])())
     root = rng.choice(["Sequence", "Fallback", "ReactiveSequence", "SequenceWithMemory"])

@@ -134,8 +134,8 @@ def test_a_queue_from_the_blackboard_is_consumed_in_place():
     with what is left (no copy, unlike a literal queue), so the Alarm always comes."""
     tree = ('(Sequence (LoopInt queue="{q}" value="{n}" (ScriptCondition code="n > 0")) '
             'Alarm)')
-    # (the symbolic engine refuses a queue variable by name: auto decides explicitly)
-    both = ("explicit", "auto")
+    # (the symbolic engine encodes the queue as a bounded sequence: the same verdicts)
+    both = ("explicit", "auto", "symbolic")
     assert _verdicts(tree, "F Alarm_s", BOARD + QUEUE, both) == {Verdict.HOLDS}
     literal = tree.replace('"{q}"', '"0"')
     assert _verdicts(literal, "F Alarm_s", BOARD + QUEUE, both) == {Verdict.VIOLATED}

@@ -1,7 +1,7 @@
 """The symbolic engine's script terms on string variables (``smtbt/verify/symbolic/strings.py``)
 against the exact evaluator (``smtbt/script/``, itself held to BT.CPP by the lockstep tests):
 for every script effect of random trees over string, int and bool variables
-(``tests/symbolic_string_gen.py``) and every start valuation of its variables, the Z3 guard
+(``tests/symbolic_string_gen.py``; a third with a queue variable that LoopInt pops) and every start valuation of its variables, the Z3 guard
 holds exactly where ``Effect.apply`` runs through, and the Z3 updates (and the values at the
 tick's end) are the evaluator's. Plus the refusals that remain, by name."""
 
@@ -12,11 +12,13 @@ import random
 
 import z3
 
+from blackboard_gen import mission_text
 from symbolic_string_gen import random_board, random_tree
 from btcpp_gen import MISSION_TEXT
 from smtbt.compiler import compile_system
 from smtbt.errors import SmtbtError
 from smtbt.mission_loader import parse_mission
+from smtbt.script.effects import POP
 from smtbt.syntax.bt import parse_tree
 from smtbt.verify.symbolic import scripts
 
@@ -74,13 +76,13 @@ def _compare(effect, sizes: list[int], ctx: z3.Context, rng: random.Random) -> i
 
 
 def test_string_terms_are_the_evaluators():
-    compared = valuations = refused = 0
+    compared = valuations = refused = pops = 0
     ctx = z3.Context()
     for seed in range(SEEDS):
         rng = random.Random(f"symstr-{seed}")
-        board, strings = random_board(rng)
+        board, strings = random_board(rng, queue=seed % 3 == 0)
         try:
-            mission = parse_mission(MISSION_TEXT + board, "s.toml")
+            mission = parse_mission(mission_text(board), "s.toml")
             system = compile_system(mission, parse_tree(random_tree(rng, strings)))
         except SmtbtError:
             continue
@@ -92,8 +94,11 @@ def test_string_terms_are_the_evaluators():
                 refused += 1
                 continue
             compared += 1
-    print(f"{compared} effects on {valuations} start valuations, {refused} refused")
-    assert compared >= 2 * SEEDS and refused <= compared // 10, (compared, refused)
+            pops += any(step[0] == POP for step in effect.steps)
+    print(f"{compared} effects ({pops} with a pop) on {valuations} start valuations, "
+          f"{refused} refused")
+    assert compared >= 2 * SEEDS and refused <= compared // 10 and pops >= 10, (
+        compared, refused, pops)
 
 
 def _refusal(board: str, tree: str) -> str | None:
@@ -106,7 +111,7 @@ def test_what_stays_refused_is_named():
             'n = { type = "int", min = 0, max = 3 }\n'
     assert "'..' with a number side" in _refusal(board, '(Sequence A (Script code="s := s .. n"))')
     assert "two kinds" in _refusal(board, '(Sequence A (Script code="s := n ? s : 1"))')
-    assert "more than 64 values" in _refusal(board, '(Sequence A (Script code="s := s + s + s + '
-                                                    's + s + s + s"))')
+    assert "more than 256 values" in _refusal(board, '(Sequence A (Script code="s := s + s + s + '
+                                                     's + s + s + s + s + s"))')
     assert _refusal(board, '(Sequence A (ScriptCondition code="s == n") (Script code="s += s") '
                            '(Script code="n := s"))') is None

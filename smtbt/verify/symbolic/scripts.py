@@ -29,8 +29,8 @@ import z3
 
 from ...script import ast as A
 from ...script.domains import Declared
-from ...script.effects import (CONDITION, DOMAIN, ERROR, FALSE, MATCH, SET, TRUE, UNSET, UPDATED,
-                               Effect)
+from ...script.effects import (CONDITION, DOMAIN, ERROR, FALSE, MATCH, POP, SET, TRUE, UNSET,
+                               UPDATED, Effect)
 from ...script.evaluate import _holds
 from ...script.values import Fault, from_enum_or_string, from_string, stod
 from ...system import System
@@ -124,11 +124,9 @@ class _Steps:
         for name, i, d in effect.vars:
             if d.unset:
                 raise Refused(f"the inferred variable {name!r} (it may be unset)")
-            if d.type == "queue":
-                raise Refused(f"the queue variable {name!r}")
             idx = z3.ZeroExt(W - start[i].size(), start[i])
             self.start_index[name] = idx
-            if d.type == "string":
+            if d.type in ("string", "queue"):    # a queue's cases are tuples
                 self.strings.add(name)
                 self.env[name] = T.of_index(start[i], d.values, ctx)
             else:
@@ -176,6 +174,8 @@ class _Steps:
                 err = self.f()
                 truth = z3.Or([c for c, v in self.env[key].cases if v in values]
                               or [self.f()])
+            elif kind == POP:
+                err, truth = self.f(), self._pop(*payload)
             elif kind == UPDATED:          # the node's bit, which it clears
                 bit, _ = payload
                 err, truth = self.f(), self.env[bit] == self.c(1)
@@ -251,7 +251,9 @@ class _Steps:
         d = self.decl[name]
         value = self.value(st.value)
         cur = self.env[name]
-        if name in self.strings:            # an untyped entry holding a string
+        if d.type == "queue" and not isinstance(value, S):    # (the compiler refuses it)
+            raise Refused(f"the queue variable {name!r} assigned a number")
+        if d.type == "string":              # an untyped entry holding a string
             if not isinstance(value, S):    # copyInto of a number into a string, or +=
                 return cur, self.t()        # of a number to a string: both throw
             if st.op in (":=", "="):
@@ -263,6 +265,8 @@ class _Steps:
             if st.op not in (":=", "="):    # += concatenates and cannot copy back; the
                 return self._number(name), self.t()       # rest are not for strings
             cases, bad = T.per_case(value, lambda x: from_string(d.cpp_type, x), self.ctx)
+            if d.type == "queue":           # SharedQueue<T>'s converter: a tuple
+                return T.make(cases, self.f()), bad
             term, lo, hi = T.integer_term(cases, W, self.ctx)
             return V("int", term, lo, hi, self.f()), bad
         if st.op in (":=", "="):
@@ -270,6 +274,23 @@ class _Steps:
         if st.op == "/=":
             raise Refused("'/='")
         return self._arith(st.op[0], self._number(name), value), value.err
+
+    def _pop(self, queue: str, value_key: str | None) -> z3.BoolRef:
+        """A Loop's pop of a ``{q}`` queue (:func:`smtbt.script.effects.outcome_of`'s POP):
+        whether the queue had an element; the queue loses its front in place (no write), and
+        the element is written to ``value_key``."""
+        q = self.env[queue]
+        full = [(c, v) for c, v in q.cases if v]
+        popped = z3.Or([c for c, _ in full] or [self.f()])
+        self.env[queue] = T.make([(c, v[1:]) for c, v in full]
+                                 + [(c, v) for c, v in q.cases if not v], q.err)
+        if value_key is not None:
+            term = self.env[value_key]
+            for c, v in full:
+                term = z3.If(c, self.c(int(v[0])), term)
+            self.env[value_key] = term
+            self.wrote[value_key] = popped
+        return popped
 
     def _number(self, name: str) -> V:
         lo, hi = self._range(self.decl[name])
@@ -326,6 +347,8 @@ class _Steps:
             name = e.name.lstrip("@")
             if name not in self.decl:
                 raise Refused(f"the variable {name!r}")
+            if self.decl[name].type == "queue":      # (the compiler refuses it)
+                raise Refused(f"the queue variable {name!r} in an expression")
             if name in self.strings:
                 return self.env[name]
             return self._number(name)

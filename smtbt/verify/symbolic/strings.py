@@ -26,7 +26,7 @@ import z3
 
 from ...script.values import EPS, Fault
 
-MAX_CASES = 64
+MAX_CASES = 256
 LIMIT = 2 ** 53 - 1
 _FAR = 2 ** 60          # an integer bound beyond every term's interval (|term| <= LIMIT)
 
