@@ -2,7 +2,8 @@
 ``test_blackboard_btcpp.py``) and the symbolic engine's Z3 terms for the same guard and update
 expressions, on the random blackboard cases it encodes, two random specs each (events of the
 tree's leaves, and "no script node ever stops"); and on trees whose ticks begin with scripts,
-specs over data atoms, which after a tick's last event read the tick's end (reading 14)."""
+specs over data atoms, which after a tick's last event read the tick's end (reading 14); and on
+trees over string variables and a queue variable (``tests/symbolic_string_gen.py``)."""
 
 from __future__ import annotations
 
@@ -54,6 +55,46 @@ def test_explicit_and_symbolic_agree(chunk: int):
             same += 1
     assert same >= SEEDS // 2
 
+
+
+STRING_SEEDS = 16
+
+
+def test_explicit_and_symbolic_agree_on_strings_and_queues():
+    """The same on trees of ``symbolic_string_gen`` (string expressions of every kind, a
+    Switch, and a queue variable that LoopInt pops and scripts refill), where the symbolic
+    engine's string terms and queue pops decide (``smtbt/verify/symbolic/strings.py``)."""
+    from blackboard_gen import mission_text
+    from smtbt.errors import SmtbtError
+    from smtbt.mission_loader import parse_mission
+    from smtbt.syntax.bt import parse_tree
+    from symbolic_string_gen import random_board, random_tree
+    same = queues = 0
+    for seed in range(STRING_SEEDS):
+        rng = random.Random(f"engines-strings-{seed}")
+        board, strings = random_board(rng, queue=seed % 2 == 0)
+        limit, library.MAX_TRANSITIONS = library.MAX_TRANSITIONS, 300
+        try:
+            tree = parse_tree(random_tree(rng, strings))
+            system = compile_system(parse_mission(mission_text(board), "s.toml"), tree)
+        except SmtbtError:
+            continue
+        finally:
+            library.MAX_TRANSITIONS = limit
+        if refusal(system) is not None:
+            continue
+        f = random_spec(rng, tree)
+        if rng.random() < 0.3:
+            f = L.Globally(L.Not(L.Atom(rng.choice(ERROR_EVENTS))))
+        a = check(system, f, "explicit")
+        b = check(system, f, "symbolic", Options(time_limit=5))
+        if b.verdict is Verdict.UNKNOWN:
+            continue
+        assert a.verdict is b.verdict, (seed, to_text(tree), L.to_text(f))
+        same += 1
+        queues += "LoopInt" in to_text(tree)
+    print(f"strings and queues: {same} agree, {queues} with a LoopInt")
+    assert same >= STRING_SEEDS // 2 and queues >= 2, (same, queues)
 
 
 LEADING_SEEDS = 40

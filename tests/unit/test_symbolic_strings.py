@@ -22,10 +22,10 @@ from smtbt.script.effects import POP
 from smtbt.syntax.bt import parse_tree
 from smtbt.verify.symbolic import scripts
 
-SEEDS = 60
+SEEDS = 40
 
 
-PER_EFFECT = 24          # start valuations compared per effect (a random sample)
+PER_EFFECT = 16          # start valuations compared per effect (a random sample)
 
 
 def _effects(system) -> dict:

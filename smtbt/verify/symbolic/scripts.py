@@ -103,13 +103,31 @@ def encode_ended(effect: Effect, ctx: z3.Context, start: dict[int, z3.BitVecRef]
                  widths: dict[int, int]) -> tuple[z3.BoolRef, dict[int, z3.BitVecRef],
                                                   dict[int, z3.BitVecRef] | None]:
     """:func:`encode`, and the index per variable at the end of the event's tick (what a
-    spec's data atoms read, ``Effect.tick_end``; None where it is the new one)."""
-    steps = _Steps(effect, ctx, start)
-    guard, env = steps.run()
+    spec's data atoms read, ``Effect.tick_end``; None where it is the new one).
 
-    def cut(index):
-        return {i: z3.Extract(widths[i] - 1, 0, index[name]) for name, i, _ in effect.vars}
-    return guard, cut(env), None if steps.ended is None else cut(steps.ended)
+    Cached per start terms, in a table shared by equal effects: the step is built twice (the
+    first step's and the others'), and many transitions share one path's steps; a string or
+    queue variable's case tables make building them cost (2 s for 160 transitions over a
+    queue of 85 values, built once now)."""
+    key = (effect, id(ctx), tuple((i, start[i].get_id()) for i in effect.indices),
+           tuple(widths[i] for i in effect.indices))
+    got = _ENCODED.get(key)
+    if got is None:
+        steps = _Steps(effect, ctx, start)
+        guard, env = steps.run()
+
+        def cut(index):
+            return {i: z3.Extract(widths[i] - 1, 0, index[name]) for name, i, _ in effect.vars}
+        got = guard, cut(env), None if steps.ended is None else cut(steps.ended)
+        if len(_ENCODED) >= _ENCODED_MAX:
+            _ENCODED.clear()
+        _ENCODED[key] = (got, ctx)      # (the context kept alive with its terms)
+        return got
+    return got[0]
+
+
+_ENCODED: dict = {}
+_ENCODED_MAX = 20_000
 
 
 class _Steps:
@@ -287,7 +305,7 @@ class _Steps:
         if value_key is not None:
             term = self.env[value_key]
             for c, v in full:
-                term = z3.If(c, self.c(int(v[0])), term)
+                term = T.ite(c, self.c(int(v[0])), term)
             self.env[value_key] = term
             self.wrote[value_key] = popped
         return popped

@@ -23,12 +23,20 @@ from dataclasses import dataclass
 from typing import Callable
 
 import z3
+from z3 import z3core as C
 
 from ...script.values import EPS, Fault
+from .terms import and_all, eq, neg, or_any
 
 MAX_CASES = 256
 LIMIT = 2 ** 53 - 1
 _FAR = 2 ** 60          # an integer bound beyond every term's interval (|term| <= LIMIT)
+
+
+def ite(c: z3.BoolRef, a: z3.ExprRef, b: z3.ExprRef) -> z3.ExprRef:
+    """``z3.If`` through the C API (a case table builds one per case: thousands a step)."""
+    ctx = c.ctx
+    return z3.BitVecRef(C.Z3_mk_ite(ctx.ref(), c.as_ast(), a.as_ast(), b.as_ast()), ctx)
 
 
 class Refused(Exception):
@@ -52,7 +60,8 @@ def make(cases: list[tuple[z3.BoolRef, str]], err: z3.BoolRef) -> S:
             by.setdefault(s, []).append(cond)
     if len(by) > MAX_CASES:
         raise Refused(f"a string expression of more than {MAX_CASES} values")
-    return S(tuple((c[0] if len(c) == 1 else z3.Or(c), s) for s, c in by.items()), err)
+    ctx = err.ctx
+    return S(tuple((c[0] if len(c) == 1 else or_any(ctx, c), s) for s, c in by.items()), err)
 
 
 def of_index(index: z3.BitVecRef, values, ctx: z3.Context) -> S:
@@ -60,7 +69,7 @@ def of_index(index: z3.BitVecRef, values, ctx: z3.Context) -> S:
     w = index.size()
     if len(values) == 1:
         return S(((z3.BoolVal(True, ctx), values[0]),), z3.BoolVal(False, ctx))
-    return make([(index == z3.BitVecVal(k, w, ctx), v) for k, v in enumerate(values)],
+    return make([(eq(index, z3.BitVecVal(k, w, ctx)), v) for k, v in enumerate(values)],
                 z3.BoolVal(False, ctx))
 
 
@@ -70,25 +79,32 @@ def literal(s: str, ctx: z3.Context) -> S:
 
 def select(cond: z3.BoolRef, a: S, b: S) -> S:
     """``If(cond, a, b)``."""
-    return make([(z3.And(cond, c), s) for c, s in a.cases]
-                + [(z3.And(z3.Not(cond), c), s) for c, s in b.cases],
+    ctx, other = cond.ctx, neg(cond)
+    return make([(and_all(ctx, [cond, c]), s) for c, s in a.cases]
+                + [(and_all(ctx, [other, c]), s) for c, s in b.cases],
                 z3.If(cond, a.err, b.err))
 
 
 def concat(a: S, b: S) -> S:
     """``a + b`` of two strings (and ``..``): each pair of cases."""
-    return make([(z3.And(ca, cb), x + y) for ca, x in a.cases for cb, y in b.cases],
-                z3.Or(a.err, b.err))
+    ctx = a.err.ctx
+    return make([(and_all(ctx, [ca, cb]), x + y) for ca, x in a.cases for cb, y in b.cases],
+                or_any(ctx, [a.err, b.err]))
 
 
 def index_of(s: S, values, width: int, ctx: z3.Context) -> tuple[z3.BitVecRef, z3.BoolRef]:
     """(the domain index of ``s``'s string, where it is a value of ``values``; whether it is
     not: outside the domain, or empty)."""
-    inside = [(c, values.index(v)) for c, v in s.cases if v in values]
+    where = {v: k for k, v in enumerate(values)} if len(values) > 8 else None
+    inside = []
+    for c, v in s.cases:
+        k = where.get(v) if where is not None else (values.index(v) if v in values else None)
+        if k is not None:
+            inside.append((c, k))
     term = z3.BitVecVal(0, width, ctx)
     for c, k in inside:
-        term = z3.If(c, z3.BitVecVal(k, width, ctx), term)
-    return term, z3.Not(z3.Or([c for c, _ in inside] or [z3.BoolVal(False, ctx)]))
+        term = ite(c, z3.BitVecVal(k, width, ctx), term)
+    return term, neg(or_any(ctx, [c for c, _ in inside]))
 
 
 def per_case(s: S, convert: Callable[[str], float | int],
@@ -100,7 +116,7 @@ def per_case(s: S, convert: Callable[[str], float | int],
             out.append((c, convert(text)))
         except Fault:
             bad.append(c)
-    return out, z3.Or(bad)
+    return out, or_any(ctx, bad)
 
 
 def integer_term(values: list[tuple[z3.BoolRef, float | int]], width: int,
@@ -113,7 +129,7 @@ def integer_term(values: list[tuple[z3.BoolRef, float | int]], width: int,
         if abs(int(v)) > LIMIT:
             raise Refused("a value beyond 2^53")
         ints.append(int(v))
-        term = z3.If(c, z3.BitVecVal(int(v), width, ctx), term)
+        term = ite(c, z3.BitVecVal(int(v), width, ctx), term)
     return term, min(ints, default=0), max(ints, default=0)
 
 
