@@ -159,7 +159,7 @@ class _Run:
             else:
                 a = to_double(lv)
                 b = from_enum_or_string(rv, self.enums)
-            if not _holds(op, a, b):
+            if not holds(op, a, b):
                 return 0.0
             lv = rv
         return 1.0
@@ -233,7 +233,7 @@ class _Run:
         return copy_into(temp, dst)
 
 
-def _holds(op: str, a, b) -> bool:
+def holds(op: str, a, b) -> bool:
     """operators.hpp 353-382: == and != within epsilon for doubles; the orderings written as
     'not the opposite' (lv >= rv fails <), so with a NaN every ordering holds."""
     if op == "==":

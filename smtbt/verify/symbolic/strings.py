@@ -6,7 +6,7 @@ a literal is one string; ``+`` and ``..`` of two string values concatenate each 
 string value is therefore a *case table* :class:`S`: concrete strings, each under a Z3
 condition (the conditions exclude each other). Every operation on it is the evaluator's own
 (:mod:`smtbt.script.evaluate`, :mod:`smtbt.script.values`) applied to each concrete case,
-never a rule written again here: string comparisons by ``evaluate._holds``, a string against a
+never a rule written again here: string comparisons by ``evaluate.holds``, a string against a
 number by ``from_enum_or_string`` then the double comparison (exact against an integer term,
 :func:`compare_number`), a string into a typed entry by ``from_string``, ``?:`` by
 ``to_double``. A case whose conversion throws is an error under its condition.
@@ -134,7 +134,7 @@ def integer_term(values: list[tuple[z3.BoolRef, float | int]], width: int,
 
 
 def compare_number(op: str, c: float, t: z3.BitVecRef, const_left: bool) -> z3.BoolRef:
-    """``evaluate._holds(op, a, b)`` of the double ``c`` and the integer term ``t`` (whose
+    """``evaluate.holds(op, a, b)`` of the double ``c`` and the integer term ``t`` (whose
     magnitude is within 2^53, so ``float(t)`` is ``t``), ``c`` on the left when
     ``const_left``: ``==`` within float's epsilon, an ordering written as "not the opposite"
     (so with a NaN every ordering holds)."""
