@@ -35,6 +35,9 @@ from ...system import System, Transition
 from . import relation, scripts, starts, terms
 
 NO_EVENT_NAME = "<none>"
+# listed initial states beyond which their disjunction costs more than the predicate's fresh
+# constants (65,536 of them: 21 s where the predicate takes 0.5 s, scripts/bench_blackboard.py)
+LISTED_INIT = 256
 
 
 class Template:
@@ -185,9 +188,11 @@ class Encoding:
     def init(self, s: StateVars) -> list[z3.BoolRef]:
         """The initial states: a start location and values, no event, conditions as ``init``.
 
-        With a blackboard they are the predicate of :mod:`.starts` (``System.start``) where the
-        list ``System.initial`` is not made (too many start valuations) or where the predicate
-        is closed (over the state alone, as Spacer needs); else the list's disjunction."""
+        With a blackboard they are the predicate of :mod:`.starts` (``System.start``) where
+        it is closed (over the state alone, as Spacer needs), where the list
+        ``System.initial`` is not made (too many start valuations) or is longer than
+        :data:`LISTED_INIT`; else the list's disjunction (a predicate with fresh start
+        constants leaves k-liveness out: Spacer refuses them)."""
         out = [s.ev == self.ev_val(self.no_event)]
         pred = None
         if self.system.start is not None:
@@ -197,7 +202,8 @@ class Encoding:
                                       self.var_bits, tag)
             except scripts.Refused:         # (only where listed: :func:`.scripts.refusal`)
                 pred = None
-            if pred is not None and self.system.listed and not pred.closed:
+            if pred is not None and self.system.listed and not pred.closed and \
+                    len(self.system.initial) <= LISTED_INIT:
                 pred = None
         if pred is not None:
             out += pred.constraints
