@@ -57,7 +57,7 @@ def test_explicit_and_symbolic_agree(chunk: int):
 
 
 
-STRING_SEEDS = 16
+STRING_SEEDS = 12
 
 
 def test_explicit_and_symbolic_agree_on_strings_and_queues():

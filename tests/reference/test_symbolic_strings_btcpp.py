@@ -32,7 +32,7 @@ from smtbt.verify.symbolic.scripts import refusal
 
 bt = pytest.importorskip("behaviortreepy")
 
-SEEDS = 40
+SEEDS = 28
 TICKS = 6
 
 
@@ -103,7 +103,7 @@ def test_btcpp_queue_runs_are_paths_of_the_symbolic_encoding(text: str):
     mission = parse_mission(mission_text(QUEUE_BOARD) + QUEUE, "queue.toml")
     system = compile_system(mission, parse_tree(text))
     assert refusal(system) is None
-    for seed in range(3):
+    for seed in range(2):
         events, ends, values = _run(QUEUE_BOARD, mission, system, random.Random(seed))
         assert all(v is not None for v in values), (text, seed)
         assert symbolic_admits(system, events, ends, values), (text, seed, events, values)

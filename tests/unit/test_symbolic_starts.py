@@ -106,6 +106,6 @@ def test_a_small_time_limit_ends_a_symbolic_only_check(capsys, tmp_path):
     over 100): the check ends at its time limit, UNKNOWN (exit 4), never a hang."""
     t0 = time.perf_counter()
     code, out, _ = _run(capsys, tmp_path, '(Sequence Act (Script code="n += 1"))',
-                        "--spec", "F {n > 100}", "--time-limit", "1")
+                        "--spec", "F {n > 100}", "--time-limit", "0.3")
     assert time.perf_counter() - t0 < 6, out
     assert code == 4 and "UNKNOWN (symbolic" in out and "time limit reached" in out, out

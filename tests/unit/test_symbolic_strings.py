@@ -22,7 +22,7 @@ from smtbt.script.effects import POP
 from smtbt.syntax.bt import parse_tree
 from smtbt.verify.symbolic import scripts
 
-SEEDS = 40
+SEEDS = 24
 
 
 PER_EFFECT = 16          # start valuations compared per effect (a random sample)

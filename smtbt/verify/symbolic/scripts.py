@@ -31,7 +31,7 @@ from ...script import ast as A
 from ...script.domains import Declared
 from ...script.effects import (CONDITION, DOMAIN, ERROR, FALSE, MATCH, POP, SET, TRUE, UNSET,
                                UPDATED, Effect)
-from ...script.evaluate import holds
+from ...script.evaluate import holds as evaluate_holds
 from ...script.values import Fault, from_enum_or_string, from_string, stod
 from ...system import System
 from . import strings as T
@@ -463,7 +463,7 @@ class _Steps:
         compared as strings, a string and a number by ``StringToDouble`` of the string."""
         if isinstance(a, S) and isinstance(b, S):
             return z3.Or([z3.And(ca, cb) for ca, x in a.cases for cb, y in b.cases
-                          if holds(op, x, y)] or [self.f()]), self.f()
+                          if evaluate_holds(op, x, y)] or [self.f()]), self.f()
         text, num = (a, b) if isinstance(a, S) else (b, a)
         cases, bad = T.per_case(text, lambda x: from_enum_or_string(x, self.enums), self.ctx)
         holds = z3.Or([z3.And(c, T.compare_number(op, x, num.term, text is a))
