@@ -135,6 +135,9 @@ class Encoding:
         # step is built: Z3's Python API costs tens of microseconds an operator, and a step
         # over 549 transitions with scripts took 5.6 s, where no solver call can interrupt it
         self.check: Callable[[], None] | None = None
+        # whether :meth:`init` has fresh start constants (an existential initial condition,
+        # which Spacer refuses: k-liveness is then not tried); known once init was built
+        self.open_init = False
 
     # -- variables -------------------------------------------------------------------------
     def state(self, tag: str) -> StateVars:
@@ -205,6 +208,7 @@ class Encoding:
             if pred is not None and self.system.listed and not pred.closed and \
                     len(self.system.initial) <= LISTED_INIT:
                 pred = None
+        self.open_init = pred is not None and not pred.closed
         if pred is not None:
             out += pred.constraints
         else:

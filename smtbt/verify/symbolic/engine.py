@@ -172,6 +172,10 @@ class _Run:
         end = now + budget if deadline is None else min(deadline, now + budget)
         if now >= end:
             return None
+        if self.enc.open_init:         # (the BMC built init before any liveness attempt)
+            return self.proved(Proof(None, "kliveness", 0, "the initial states have start "
+                                     "values no listed state fixes (Spacer takes no "
+                                     "existential initial condition)"))
         self.say(f"kliveness: K up to {max_k}")
         spacer = end - now if timeout is None else min(timeout, end - now)
         return self.proved(k_liveness(self.enc, self.formula, self.options.avoid, max_k,
