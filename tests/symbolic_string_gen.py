@@ -15,7 +15,7 @@ NUMERIC = ["5", " 5", "1e3", "true", "nan", "0x10", "2.5", "inf", "5abc"]
 WORDS = ["a", "b", "ab", "kitchen"]
 OPS = ["==", "!=", "<", "<=", ">", ">="]
 
-def random_board(rng: random.Random, queue: bool = False
+def random_board(rng: random.Random, queue: bool = False, inferred: bool = False
                  ) -> tuple[list[tuple[str, str, dict]], dict[str, list]]:
     """(the board as ``blackboard_gen`` writes it, ``mission_text(board)`` its mission; the
     string variables' values): two string variables over strings of ``NUMERIC`` and
@@ -35,6 +35,8 @@ def random_board(rng: random.Random, queue: bool = False
         board.append(("q", "queue", {"type": "queue", "of": "int", "min": 0, "max": 2,
                                      "max_length": 2}))
         strings["q"] = []
+    if inferred:      # m: not declared, so inferred (its literals, and unset at the start)
+        strings["m"] = rng.choice(["int", "string"])
     return board, strings
 
 
@@ -90,8 +92,9 @@ def random_condition(rng: random.Random, strings: dict) -> str:
 
 def random_tree(rng: random.Random, strings: dict) -> str:
     """A tree of the bundled lockstep mission's leaves with Script, ScriptCondition,
-    SetBlackboard, a Switch over a string variable, and where the board has the queue ``q``,
-    a LoopInt popping it."""
+    SetBlackboard, a Switch over a string variable, where the board has the queue ``q`` a
+    LoopInt popping it, and where ``m`` is inferred, scripts assigning it literals and
+    conditions comparing it."""
     def script() -> str:
         code = "; ".join(random_statement(rng, strings) for _ in range(rng.randint(1, 2)))
         return f'(Script code="{code}")'
@@ -116,9 +119,17 @@ def random_tree(rng: random.Random, strings: dict) -> str:
         return (f'(Sequence (LoopInt queue="{{q}}" value="{{i2}}" if_empty="{empty}" '
                 f'{rng.choice([script(), cond(), "A"])}) (Script code="q := {refill}"))')
 
-    parts = [rng.choice([script, cond, script])() for _ in range(rng.randint(1, 2))]
+    def inferred() -> str:  # m, not declared: assigned literals and compared (inferred)
+        lits = {"int": ["0", "1", "3"], "string": ["'a'", "'5'"]}[strings["m"]]
+        if rng.random() < 0.5:
+            return f'(Script code="m {rng.choice([":=", ":=", "="])} {rng.choice(lits)}")'
+        other = rng.choice(lits + ["s0", "i2"])
+        return f'(ScriptCondition code="m {rng.choice(OPS)} {other}")'
+
+    pool = [script, cond, script] + ([inferred] * 3 if "m" in strings else [])
+    parts = [rng.choice(pool)() for _ in range(rng.randint(1, 2))]
     parts.append(rng.choice(["A", "B", switch()] + ([loop()] * 2 if "q" in strings else [])))
     if rng.random() < 0.5:
-        parts.append(rng.choice([script, cond, setbb])())
+        parts.append(rng.choice(pool + [setbb])())
     root = rng.choice(["Sequence", "Fallback", "ReactiveSequence", "SequenceWithMemory"])
     return f"({root} {' '.join(parts)})"

@@ -107,3 +107,45 @@ def test_btcpp_queue_runs_are_paths_of_the_symbolic_encoding(text: str):
         events, ends, values = _run(QUEUE_BOARD, mission, system, random.Random(seed))
         assert all(v is not None for v in values), (text, seed)
         assert symbolic_admits(system, events, ends, values), (text, seed, events, values)
+
+
+UNSET_RANDOM = 12
+
+
+def test_btcpp_runs_over_inferred_variables_are_paths_of_the_symbolic_encoding():
+    """``test_unset_btcpp.py``'s trees (variables the mission does not declare, inferred,
+    starting with no entry) and random ones of its generator: BT.CPP's ticks on an empty
+    blackboard, each tick's root event or throw with the entries after it, are a path of the
+    Z3 encoding (no entry: the unset case); the same with one value changed at the last tick
+    is not (the system has one run)."""
+    from smtbt.mission import ERROR_EVENTS
+    from smtbt.syntax.btcpp_xml import parse_xml
+    from test_unset_btcpp import MISSION, TREES, _btcpp, _node, _xml
+    bodies = TREES + [_node(random.Random(seed), 3) for seed in range(UNSET_RANDOM)]
+    admitted = rejected = 0
+    for body in bodies:
+        system = compile_system(MISSION, parse_xml(_xml(body), "t.xml", MISSION))
+        if refusal(system) is not None:
+            continue
+        names = system.var_names
+        events, ends, values = [], [], []
+        for status, entries in _btcpp(body):
+            events.append(frozenset(ERROR_EVENTS) if status == "throw" else
+                          {"SUCCESS": "root_s", "FAILURE": "root_f", "RUNNING": "idle"}[status])
+            ends.append(status != "throw")
+            snap = {}
+            for d in system.mission.blackboard:
+                v = entries.get(d.name)
+                snap[names.index(d.name)] = d.unset_index if v is None else d.index(v)
+            values.append(snap)
+        assert symbolic_admits(system, events, ends, values), (body, events, values)
+        admitted += 1
+        changed = [(k, v) for k, v in values[-1].items() if system.variables[k].size > 1]
+        if changed:
+            k, v = changed[0]
+            bad = values[:-1] + [{**values[-1], k: (v + 1) % system.variables[k].size}]
+            assert not symbolic_admits(system, events, ends, bad), body
+            rejected += 1
+    print(f"inferred: {admitted} BT.CPP runs admitted, {rejected} changed runs rejected")
+    assert admitted >= (len(bodies) * 3) // 4 and rejected >= len(bodies) // 2, (
+        admitted, rejected, len(bodies))

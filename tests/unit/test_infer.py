@@ -79,15 +79,15 @@ def test_reading_an_unset_entry_throws_a_reachable_stop():
     s = _system('(Fallback (ScriptCondition code="mode == 1") '
                 '(Sequence Act (Script code="mode := 1")))')
     m = s.mission
-    r = check(s, parse_spec("G !ScriptCondition_error", m), "explicit")
-    assert r.verdict is Verdict.VIOLATED
-    assert [st.event for st in r.counterexample.loop] == ["ScriptCondition_error"]
-    # written before read: no throw; the auto engine decides (the symbolic one refuses by name)
+    for engine in ("explicit", "symbolic"):    # (the symbolic engine: no entry, a case)
+        r = check(s, parse_spec("G !ScriptCondition_error", m), engine)
+        assert r.verdict is Verdict.VIOLATED
+        assert [st.event for st in r.counterexample.loop] == ["ScriptCondition_error"]
+    # written before read: no throw
     s = _system('(Sequence (Script code="mode := 1") (ScriptCondition code="mode == 1") Act)')
     f = parse_spec("G !ScriptCondition_error", s.mission)
-    assert check(s, f, "auto").verdict is Verdict.HOLDS
-    r = check(s, f, "symbolic")
-    assert r.verdict is Verdict.UNKNOWN and "inferred variable 'mode'" in r.reason
+    for engine in ("auto", "symbolic"):
+        assert check(s, f, engine).verdict is Verdict.HOLDS
 
 
 def test_without_a_blackboard_nothing_is_inferred():

@@ -1,7 +1,8 @@
 """The symbolic engine's script terms on string variables (``smtbt/verify/symbolic/strings.py``)
 against the exact evaluator (``smtbt/script/``, itself held to BT.CPP by the lockstep tests):
 for every script effect of random trees over string, int and bool variables
-(``tests/symbolic_string_gen.py``; a third with a queue variable that LoopInt pops) and every start valuation of its variables, the Z3 guard
+(``tests/symbolic_string_gen.py``; a third with a queue variable that LoopInt pops, a third
+with an inferred variable, which may have no entry yet) and every start valuation of its variables, the Z3 guard
 holds exactly where ``Effect.apply`` runs through, and the Z3 updates (and the values at the
 tick's end) are the evaluator's. Plus the refusals that remain, by name."""
 
@@ -76,11 +77,11 @@ def _compare(effect, sizes: list[int], ctx: z3.Context, rng: random.Random) -> i
 
 
 def test_string_terms_are_the_evaluators():
-    compared = valuations = refused = pops = 0
+    compared = valuations = refused = pops = unset = 0
     ctx = z3.Context()
     for seed in range(SEEDS):
         rng = random.Random(f"symstr-{seed}")
-        board, strings = random_board(rng, queue=seed % 3 == 0)
+        board, strings = random_board(rng, queue=seed % 3 == 0, inferred=seed % 3 == 1)
         try:
             mission = parse_mission(mission_text(board), "s.toml")
             system = compile_system(mission, parse_tree(random_tree(rng, strings)))
@@ -95,10 +96,11 @@ def test_string_terms_are_the_evaluators():
                 continue
             compared += 1
             pops += any(step[0] == POP for step in effect.steps)
-    print(f"{compared} effects ({pops} with a pop) on {valuations} start valuations, "
-          f"{refused} refused")
-    assert compared >= 2 * SEEDS and refused <= compared // 10 and pops >= 10, (
-        compared, refused, pops)
+            unset += any(d.unset for _, _, d in effect.vars)
+    print(f"{compared} effects ({pops} with a pop, {unset} over an inferred variable) on "
+          f"{valuations} start valuations, {refused} refused")
+    assert compared >= 2 * SEEDS and refused <= compared // 10 and pops >= 10 and \
+        unset >= 10, (compared, refused, pops, unset)
 
 
 def _refusal(board: str, tree: str) -> str | None:

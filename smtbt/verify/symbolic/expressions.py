@@ -12,8 +12,7 @@ import z3
 
 from ...script import ast as A
 from ...script.domains import Declared
-from ...script.evaluate import holds as evaluate_holds
-from ...script.values import from_enum_or_string, stod
+from ...script.values import Fault, from_enum_or_string, to_bool, to_double
 from . import strings as T
 from .strings import Refused, S
 
@@ -83,12 +82,13 @@ class Expressions:
                 raise Refused(f"the variable {name!r}")
             if self.decl[name].type == "queue":      # (the compiler refuses it)
                 raise Refused(f"the queue variable {name!r} in an expression")
-            if name in self.strings:
-                return self.env[name]
+            if name in self.strings:         # (an inferred one may have no entry)
+                return T.present(self.env[name])
             return self._number(name)
         if isinstance(e, A.Unary):
             v = self.value(e.operand)
             if isinstance(v, S):         # "Invalid operator for std::string"
+                self._strings_only(v, f"prefix '{e.op}'")
                 return V("double", self.c(0), 0, 0, self.t())
             if e.op == "-":
                 return self._checked(V("double", -v.term, -v.hi, -v.lo, v.err))
@@ -114,8 +114,8 @@ class Expressions:
         if isinstance(e, A.Conditional):
             cond = self.value(e.cond)
             then, other = self.value(e.then), self.value(e.else_)
-            if isinstance(cond, S):      # cast<double>: std::stod of the string
-                cases, bad = T.per_case(cond, stod, self.ctx)
+            if isinstance(cond, S):      # cast<double>: std::stod of a string
+                cases, bad = T.per_case(cond, to_double, self.ctx)
                 pick = z3.Or([c for c, x in cases if x != 0.0] or [self.f()])
                 cerr = bad
             else:
@@ -134,6 +134,9 @@ class Expressions:
         """``ExprBinaryArithmetic`` with a string side: ``+`` of two strings and ``..``
         concatenate; ``..`` with a number side is refused (``std::to_string`` of a term);
         anything else throws "Operation not permitted"."""
+        for v in (a, b):
+            if isinstance(v, S):
+                self._strings_only(v, f"'{op}'")
         if isinstance(a, S) and isinstance(b, S) and op in ("+", ".."):
             return T.concat(a, b)
         if op == "..":
@@ -175,23 +178,46 @@ class Expressions:
         return V("double", z3.If(holds, self.c(1), self.c(0)), 0, 1, err)
 
     def _compare_string(self, op: str, a: V | S, b: V | S) -> tuple[z3.BoolRef, z3.BoolRef]:
-        """(holds, throws) of a pair with a string side (``ExprComparison``): two strings
-        compared as strings, a string and a number by ``StringToDouble`` of the string."""
+        """(holds, throws) of a pair with a case table (``ExprComparison``): two tables pair
+        by pair by the evaluator itself; a table and a number term by the table's value as a
+        double (``StringToDouble`` of a string) against the term."""
         if isinstance(a, S) and isinstance(b, S):
-            return z3.Or([z3.And(ca, cb) for ca, x in a.cases for cb, y in b.cases
-                          if evaluate_holds(op, x, y)] or [self.f()]), self.f()
+            holds, bad = [], [a.err, b.err]
+            for ca, x in a.cases:
+                for cb, y in b.cases:
+                    try:
+                        if T.compare(op, x, y, self.enums):
+                            holds.append(z3.And(ca, cb))
+                    except Fault:
+                        bad.append(z3.And(ca, cb))
+            return z3.Or(holds or [self.f()]), z3.Or(bad)
         text, num = (a, b) if isinstance(a, S) else (b, a)
-        cases, bad = T.per_case(text, lambda x: from_enum_or_string(x, self.enums), self.ctx)
+        cases, bad = T.per_case(text, lambda x: from_enum_or_string(x, self.enums)
+                                if isinstance(x, str) else to_double(x), self.ctx)
         holds = z3.Or([z3.And(c, T.compare_number(op, x, num.term, text is a))
                        for c, x in cases] or [self.f()])
         return holds, bad
 
     def _to_bool(self, v: V | S) -> tuple[z3.BoolRef, z3.BoolRef]:
         """``cast<bool>``: (truth, error) of an int (0 / 1, else it throws), a double
-        (negative throws) or a string (always throws)."""
+        (negative throws), a string (always throws) or a table (each case's ``to_bool``)."""
         if isinstance(v, S):
-            return self.f(), self.t()
+            truth, bad = [], [v.err]
+            for c, x in v.cases:
+                try:
+                    if to_bool(x):
+                        truth.append(c)
+                except Fault:
+                    bad.append(c)
+            return z3.Or(truth or [self.f()]), z3.Or(bad)
         if v.kind == "int":
             bad = z3.And(v.term != self.c(0), v.term != self.c(1))
             return v.term == self.c(1), z3.Or(v.err, bad)
         return v.term != self.c(0), z3.Or(v.err, v.term < self.c(0))
+
+    @staticmethod
+    def _strings_only(v: S, what: str) -> None:
+        """An operator on a table is the string rule; on an inferred number it is refused
+        (inference admits no arithmetic on one; not encoded)."""
+        if not all(isinstance(x, str) for _, x in v.cases):
+            raise Refused(f"{what} on an inferred variable")

@@ -128,12 +128,15 @@ class _Steps(Expressions):
         self.env: dict[str, z3.BitVecRef | S] = {}
         self.start_index: dict[str, z3.BitVecRef] = {}
         self.strings: set[str] = set()
+        self.inferred: set[str] = set()   # maybe no entry: a table with ABSENT, untyped
         for name, i, d in effect.vars:
-            if d.unset:
-                raise Refused(f"the inferred variable {name!r} (it may be unset)")
             idx = z3.ZeroExt(W - start[i].size(), start[i])
             self.start_index[name] = idx
-            if d.type in ("string", "queue"):    # a queue's cases are tuples
+            if d.unset:                          # index len(values): no entry yet
+                self.strings.add(name)
+                self.inferred.add(name)
+                self.env[name] = T.of_index(start[i], tuple(d.values) + (T.ABSENT,), ctx)
+            elif d.type in ("string", "queue"):  # a queue's cases are tuples
                 self.strings.add(name)
                 self.env[name] = T.of_index(start[i], d.values, ctx)
             else:
@@ -161,6 +164,7 @@ class _Steps(Expressions):
                 break
             if kind == MATCH:          # the Switch's variable is a string variable
                 key, values = payload
+                self._declared(key)
                 err = self.f()
                 truth = z3.Or([c for c, v in self.env[key].cases if v in values]
                               or [self.f()])
@@ -199,7 +203,8 @@ class _Steps(Expressions):
         """(the domain index of the variable's value, whether it is outside the domain)."""
         d, v = self.decl[name], self.env[name]
         if isinstance(v, S):
-            return T.index_of(v, d.values, W, self.ctx)
+            return T.index_of(v, lambda x: d.unset_index if x is T.ABSENT else d.index(x), W,
+                              self.ctx)
         lo, hi = self._range(d)
         return v - self.c(lo), z3.Or(v < self.c(lo), v > self.c(hi))
 
@@ -241,6 +246,8 @@ class _Steps(Expressions):
         d = self.decl[name]
         value = self.value(st.value)
         cur = self.env[name]
+        if name in self.inferred:
+            return self._assign_inferred(st.op, cur, value)
         if d.type == "queue" and not isinstance(value, S):    # (the compiler refuses it)
             raise Refused(f"the queue variable {name!r} assigned a number")
         if d.type == "string":              # an untyped entry holding a string
@@ -265,10 +272,36 @@ class _Steps(Expressions):
             raise Refused("'/='")
         return self._arith(st.op[0], self._number(name), value), value.err
 
+    def _declared(self, name: str | None) -> None:
+        if name in self.inferred:      # (inference admits scripts' literals and comparisons)
+            raise Refused(f"the inferred variable {name!r} outside a script")
+
+    def _assign_inferred(self, op: str, cur: S, value: V | S) -> tuple[S, z3.BoolRef]:
+        """An assignment to an inferred variable (an untyped entry, maybe none yet) of a
+        literal: each (entry, literal) pair by the evaluator itself (``:=`` creates the
+        entry, ``=`` on none throws, a second kind converts or throws)."""
+        if isinstance(value, S):
+            literals = list(value.cases)
+        else:
+            term = z3.simplify(value.term)
+            if not z3.is_bv_value(term):
+                raise Refused("an inferred variable assigned an expression")
+            literals = [(self.t(), term.as_signed_long())]
+        out, bad = [], [value.err]
+        for cc, dst in cur.cases:
+            for vc, v in literals:
+                both = z3.And(cc, vc)
+                try:
+                    out.append((both, T.assign(op, dst, v, self.enums)))
+                except Fault:
+                    bad.append(both)
+        return T.make(out, self.f()), z3.Or(bad)
+
     def _pop(self, queue: str, value_key: str | None) -> z3.BoolRef:
         """A Loop's pop of a ``{q}`` queue (:func:`smtbt.script.effects.outcome_of`'s POP):
         whether the queue had an element; the queue loses its front in place (no write), and
         the element is written to ``value_key``."""
+        self._declared(value_key)
         q = self.env[queue]
         full = [(c, v) for c, v in q.cases if v]
         popped = z3.Or([c for c, _ in full] or [self.f()])
@@ -286,6 +319,9 @@ class _Steps(Expressions):
         """SetBlackboard (:func:`smtbt.script.effects._set`): when it throws."""
         value, key = payload
         dst = self.decl[key]
+        self._declared(key)
+        if value.startswith("{") and value.endswith("}"):
+            self._declared(value[1:-1].lstrip("@"))
         self.wrote[key] = self.t()
         if value.startswith("{") and value.endswith("}"):
             src = value[1:-1].lstrip("@")

@@ -25,10 +25,13 @@ from typing import Callable
 import z3
 from z3 import z3core as C
 
+from ...script import ast as A
+from ...script.evaluate import Entry, run
 from ...script.values import EPS, Fault
 from .terms import and_all, eq, neg, or_any
 
 MAX_CASES = 256
+ABSENT = ("<no entry>",)    # the case of an inferred variable before a script creates it
 LIMIT = 2 ** 53 - 1
 _FAR = 2 ** 60          # an integer bound beyond every term's interval (|term| <= LIMIT)
 
@@ -54,14 +57,15 @@ class S:
 
 def make(cases: list[tuple[z3.BoolRef, str]], err: z3.BoolRef) -> S:
     """A case table, each string once (its conditions joined), false conditions dropped."""
-    by: dict[str, list[z3.BoolRef]] = {}
+    by: dict[tuple, list[z3.BoolRef]] = {}
     for cond, s in cases:
-        if not z3.is_false(cond):
-            by.setdefault(s, []).append(cond)
+        if not z3.is_false(cond):       # (1 and 1.0 are two values: keyed by type too)
+            by.setdefault((type(s), s), []).append(cond)
     if len(by) > MAX_CASES:
         raise Refused(f"a string expression of more than {MAX_CASES} values")
     ctx = err.ctx
-    return S(tuple((c[0] if len(c) == 1 else or_any(ctx, c), s) for s, c in by.items()), err)
+    return S(tuple((c[0] if len(c) == 1 else or_any(ctx, c), s) for (_, s), c in by.items()),
+             err)
 
 
 def of_index(index: z3.BitVecRef, values, ctx: z3.Context) -> S:
@@ -92,19 +96,46 @@ def concat(a: S, b: S) -> S:
                 or_any(ctx, [a.err, b.err]))
 
 
-def index_of(s: S, values, width: int, ctx: z3.Context) -> tuple[z3.BitVecRef, z3.BoolRef]:
-    """(the domain index of ``s``'s string, where it is a value of ``values``; whether it is
-    not: outside the domain, or empty)."""
-    where = {v: k for k, v in enumerate(values)} if len(values) > 8 else None
-    inside = []
-    for c, v in s.cases:
-        k = where.get(v) if where is not None else (values.index(v) if v in values else None)
-        if k is not None:
-            inside.append((c, k))
+def index_of(s: S, index: Callable, width: int,
+             ctx: z3.Context) -> tuple[z3.BitVecRef, z3.BoolRef]:
+    """(the domain index of ``s``'s value by the declaration's own rule ``index``
+    (``Declared.index``: None outside the domain), whether it is outside, or empty)."""
+    inside = [(c, k) for c, k in ((c, index(v)) for c, v in s.cases) if k is not None]
     term = z3.BitVecVal(0, width, ctx)
     for c, k in inside:
         term = ite(c, z3.BitVecVal(k, width, ctx), term)
     return term, neg(or_any(ctx, [c for c, _ in inside]))
+
+
+def present(s: S) -> S:
+    """An inferred variable read: its value where the entry exists; reading no entry throws
+    ("Variable not found", ``ExprName::evaluate``)."""
+    absent = [c for c, v in s.cases if v is ABSENT]
+    if not absent:
+        return s
+    return S(tuple((c, v) for c, v in s.cases if v is not ABSENT), or_any(s.err.ctx,
+                                                                          [s.err, *absent]))
+
+
+def compare(op: str, lv, rv, enums: dict[str, int]) -> bool:
+    """``lv op rv`` of two concrete values by the evaluator itself (``ExprComparison``); a
+    :class:`Fault` where it throws."""
+    e = A.Compare((op,), (A.Literal(lv, 0), A.Literal(rv, 0)), 0)
+    out = run(A.Script((e,), ""), {}, enums)
+    if out.error is not None:
+        raise Fault(out.error)
+    return out.value == 1.0
+
+
+def assign(op: str, dst, value, enums: dict[str, int]):
+    """The value an untyped entry holding ``dst`` (:data:`ABSENT`: none) has after ``x op
+    value``, by the evaluator itself (``ExprAssignment``); a :class:`Fault` where it throws."""
+    bb = {} if dst is ABSENT else {"x": Entry(dst)}
+    e = A.Assign(op, A.Name("x", 0), A.Literal(value, 0), 0)
+    out = run(A.Script((e,), ""), bb, enums)
+    if out.error is not None:
+        raise Fault(out.error)
+    return out.blackboard["x"].value
 
 
 def per_case(s: S, convert: Callable[[str], float | int],
