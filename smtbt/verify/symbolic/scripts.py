@@ -2,8 +2,9 @@
 terms, where that is exact, and a clear refusal naming the construct where it is not (the
 engine then answers UNKNOWN with it; ``auto`` decides with the explicit engine).
 
-Exact here: variables of type ``bool``, ``int``, ``enum`` and ``string`` (a declared set of
-strings: :mod:`.strings`, a table of concrete cases); integer, ``true``/``false`` and string
+Exact here: variables of type ``bool``, ``int``, ``enum``, ``string`` (a declared set of
+strings: :mod:`.strings`, a table of concrete cases) and ``queue`` (a table of sequences; a
+Loop's pop); integer, ``true``/``false`` and string
 literals, enum names; ``+ - *``, prefix ``-`` and ``!``, comparisons (chains too), ``&& ||``,
 ``?:``, ``+`` and ``..`` of two strings; statements ``name := e``, ``name = e``, ``name += e``
 ``-=`` ``*=``; SetBlackboard with a literal or a copy; a Switch's case. BT.CPP computes every
@@ -16,8 +17,9 @@ string always; an operator other than ``+``/``..`` on a string throws; copying a
 int entry is exact (it is integral).
 
 Refused, by name: doubles (``1.5``), ``/`` and ``/=``, ``& | ^ ~``, ``..`` with a number
-side, an assignment inside an expression, ``code=""``, queues, inferred (maybe unset)
-variables.
+side, an assignment inside an expression, ``code=""``, arithmetic on an inferred number.
+An inferred variable (maybe no entry yet) is a case table with the no-entry case
+(:data:`.strings.ABSENT`).
 """
 
 from __future__ import annotations

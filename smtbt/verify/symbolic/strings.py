@@ -11,6 +11,10 @@ number by ``from_enum_or_string`` then the double comparison (exact against an i
 :func:`compare_number`), a string into a typed entry by ``from_string``, ``?:`` by
 ``to_double``. A case whose conversion throws is an error under its condition.
 
+The same tables hold a queue variable's sequences (tuples) and an inferred variable's
+literals with the case :data:`ABSENT` (no entry yet); for those, :func:`compare` and
+:func:`assign` run the evaluator itself on each pair of concrete values.
+
 Refused (:class:`Refused`, by name): a table of more than :data:`MAX_CASES` strings, and a
 string converted to a number that is not an integer within 2^53 where a number term is needed
 (assigned to an int entry it is always an integer; ``?:``'s test only compares with zero).
