@@ -6,14 +6,16 @@ a literal is one string; ``+`` and ``..`` of two string values concatenate each 
 string value is therefore a *case table* :class:`S`: concrete strings, each under a Z3
 condition (the conditions exclude each other). Every operation on it is the evaluator's own
 (:mod:`smtbt.script.evaluate`, :mod:`smtbt.script.values`) applied to each concrete case,
-never a rule written again here: string comparisons by ``evaluate.holds``, a string against a
-number by ``from_enum_or_string`` then the double comparison (exact against an integer term,
+never a rule written again here: two tables compare pair by pair by the evaluator itself
+(:func:`compare` runs it on the two concrete values), a string against a number term by
+``from_enum_or_string`` then the double comparison (exact against an integer term,
 :func:`compare_number`), a string into a typed entry by ``from_string``, ``?:`` by
-``to_double``. A case whose conversion throws is an error under its condition.
+``to_double``, ``cast<bool>`` by ``to_bool``. A case whose conversion throws is an error under
+its condition.
 
 The same tables hold a queue variable's sequences (tuples) and an inferred variable's
-literals with the case :data:`ABSENT` (no entry yet); for those, :func:`compare` and
-:func:`assign` run the evaluator itself on each pair of concrete values.
+literals with the case :data:`ABSENT` (no entry yet); an assignment to an inferred variable
+is, per (entry, literal) pair, the evaluator's run of it (:func:`assign`).
 
 Refused (:class:`Refused`, by name): a table of more than :data:`MAX_CASES` strings, and a
 string converted to a number that is not an integer within 2^53 where a number term is needed
@@ -35,7 +37,14 @@ from ...script.values import EPS, Fault
 from .terms import and_all, eq, neg, or_any
 
 MAX_CASES = 256
-ABSENT = ("<no entry>",)    # the case of an inferred variable before a script creates it
+class _Absent:
+    """The case of an inferred variable before a script creates its entry."""
+
+    def __repr__(self) -> str:
+        return "<no entry>"
+
+
+ABSENT = _Absent()
 LIMIT = 2 ** 53 - 1
 _FAR = 2 ** 60          # an integer bound beyond every term's interval (|term| <= LIMIT)
 
