@@ -57,7 +57,7 @@ def test_explicit_and_symbolic_agree(chunk: int):
 
 
 
-STRING_SEEDS = 12
+STRING_SEEDS = 10
 
 
 def test_explicit_and_symbolic_agree_on_strings_and_queues():

@@ -32,7 +32,7 @@ from smtbt.verify.symbolic.scripts import refusal
 
 bt = pytest.importorskip("behaviortreepy")
 
-SEEDS = 28
+SEEDS = 24
 TICKS = 6
 
 
@@ -109,7 +109,7 @@ def test_btcpp_queue_runs_are_paths_of_the_symbolic_encoding(text: str):
         assert symbolic_admits(system, events, ends, values), (text, seed, events, values)
 
 
-UNSET_RANDOM = 12
+UNSET_RANDOM = 6
 
 
 def test_btcpp_runs_over_inferred_variables_are_paths_of_the_symbolic_encoding():

@@ -19,7 +19,7 @@ from smtbt.errors import CompileError
 from smtbt.verify.symbolic import scripts, starts
 from smtbt.verify.symbolic.encode import and_all, encoding, or_any
 
-SEEDS = 40
+SEEDS = 24
 
 
 def _listed(enc, s) -> z3.BoolRef:

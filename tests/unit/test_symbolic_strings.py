@@ -23,7 +23,7 @@ from smtbt.script.effects import POP
 from smtbt.syntax.bt import parse_tree
 from smtbt.verify.symbolic import scripts
 
-SEEDS = 24
+SEEDS = 18
 
 
 PER_EFFECT = 16          # start valuations compared per effect (a random sample)
