@@ -32,9 +32,12 @@ z3.set_param("ctrl_c", False)
 
 from ...memo import Memo
 from ...system import System, Transition
-from . import relation, scripts, terms
+from . import relation, scripts, starts, terms
 
 NO_EVENT_NAME = "<none>"
+# listed initial states beyond which their disjunction costs more than the predicate's fresh
+# constants (65,536 of them: 21 s where the predicate takes 0.5 s, scripts/bench_blackboard.py)
+LISTED_INIT = 256
 
 
 class Template:
@@ -132,6 +135,9 @@ class Encoding:
         # step is built: Z3's Python API costs tens of microseconds an operator, and a step
         # over 549 transitions with scripts took 5.6 s, where no solver call can interrupt it
         self.check: Callable[[], None] | None = None
+        # whether :meth:`init` has fresh start constants (an existential initial condition,
+        # which Spacer refuses: k-liveness is then not tried); known once init was built
+        self.open_init = False
 
     # -- variables -------------------------------------------------------------------------
     def state(self, tag: str) -> StateVars:
@@ -183,12 +189,34 @@ class Encoding:
 
     # -- constraints -----------------------------------------------------------------------
     def init(self, s: StateVars) -> list[z3.BoolRef]:
-        """The initial states: a start location and values, no event, conditions as ``init``."""
+        """The initial states: a start location and values, no event, conditions as ``init``.
+
+        With a blackboard they are the predicate of :mod:`.starts` (``System.start``) where
+        it is closed (over the state alone, as Spacer needs), where the list
+        ``System.initial`` is not made (too many start valuations) or is longer than
+        :data:`LISTED_INIT`; else the list's disjunction (a predicate with fresh start
+        constants leaves k-liveness out: Spacer refuses them)."""
         out = [s.ev == self.ev_val(self.no_event)]
-        options = [and_all(self.ctx, [s.pc == self.pc_val(pc)]
-                        + [x == self.var_val(k, v) for k, (x, v) in enumerate(zip(s.ctrs, vals))])
-                   for pc, vals in self.system.initial]
-        out.append(or_any(self.ctx, options))
+        pred = None
+        if self.system.start is not None:
+            tag = str(s.pc).partition("@")[2]
+            try:
+                pred = starts.initial(self.system.start, self.ctx, s.pc, s.ctrs, self.pc_val,
+                                      self.var_bits, tag)
+            except scripts.Refused:         # (only where listed: :func:`.scripts.refusal`)
+                pred = None
+            if pred is not None and self.system.listed and not pred.closed and \
+                    len(self.system.initial) <= LISTED_INIT:
+                pred = None
+        self.open_init = pred is not None and not pred.closed
+        if pred is not None:
+            out += pred.constraints
+        else:
+            options = [and_all(self.ctx, [s.pc == self.pc_val(pc)]
+                               + [x == self.var_val(k, v)
+                                  for k, (x, v) in enumerate(zip(s.ctrs, vals))])
+                       for pc, vals in self.system.initial]
+            out.append(or_any(self.ctx, options))
         for var, value in zip(s.conds, self.system.init):
             if value is not None:
                 out.append(var if value else z3.Not(var))
