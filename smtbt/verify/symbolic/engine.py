@@ -36,6 +36,7 @@ from .encode import encoding
 from .kinduction import is_invariant, k_induction
 from .kliveness import k_liveness
 from .proof import Late, Proof, deadline_check, within
+from . import relational
 from .scripts import refusal
 from .scc_induction import SccInduction
 from .watchdog import interrupt_after
@@ -53,6 +54,8 @@ LIVENESS_K = 12       # largest K tried by k-liveness (within LIVENESS_BUDGET)
 LIVENESS_BUDGET = 3.0  # seconds for k-liveness (within the caller's time limit) ...
 EARLY_K = 4            # ... and, up to this K, when SCC induction cannot work:
 STUCK_BUDGET = 60.0    # it is the last hope then (sensors-14 takes Spacer 37 s)
+RELATIONAL_BUDGET = 6.0   # seconds for the abstract product's graph (half the time left at
+#                           most): 0.2-3.6 s on nav2's large trees, milliseconds on small ones
 
 
 def check(system: System, formula: L.Formula, options: Options = Options()) -> Result:
@@ -97,10 +100,9 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
     with a long shortest lasso pays little for proofs, and a true spec does not wait for the
     full BMC. Each step returns the verdict or None (go on)."""
     run = _Run(system, formula, options, t0)
-    steps = (run.early_cartesian, lambda: run.search(min(options.bound, PROBE)),
-             run.first_attempts,
-             run.deep_attempt, run.early_liveness, lambda: run.search(options.bound),
-             lambda: run.liveness(LIVENESS_BUDGET))
+    steps = (run.early, lambda: run.search(min(options.bound, PROBE)), run.first_attempts,
+             run.deep_attempt, run.relational, run.early_liveness,
+             lambda: run.search(options.bound), lambda: run.liveness(LIVENESS_BUDGET))
     for step in steps:
         done = step()
         if done is not None:
@@ -123,6 +125,7 @@ class _Run:
         self.say = options.progress or (lambda text: None)
         self.strong: SccInduction | None = None   # the strengthened attempt, resumed deeper
         self.stuck = False                         # an attempt found a pumpable cycle
+        self.tried_relational = False
 
     def late(self) -> bool:
         return self.deadline is not None and time.perf_counter() > self.deadline
@@ -225,6 +228,36 @@ class _Run:
                                self.options.solver_timeout, self.deadline)
         return self.proved(attempt.attempt(CARTESIAN_DEPTH, self.deadline, self.say,
                                            freeze=False))
+
+    def early(self) -> Result | None:
+        """On a large system, the two solver-light proofs before any BMC: the per-location
+        SCC induction first for a safety spec (it proves nav2's in about a second), the
+        abstract product first for a spec with a liveness part (where that SCC induction
+        spends up to 7 s finding a cycle through unreachable states)."""
+        if len(self.enc.transitions) < EARLY_FROM:
+            return None
+        order = (self.early_cartesian, self.relational)
+        if relational.has_liveness(self.enc, self.formula, self.deadline):
+            order = order[::-1]
+        for step in order:
+            done = step()
+            if done is not None:
+                return done
+        return None
+
+    def relational(self) -> Result | None:
+        """The abstract product without a fair cycle (:mod:`.relational`), once: on a large
+        system right after the per-location attempt (the liveness specs of nav2's trees, which
+        no SCC induction depth and no affordable k-liveness proves), on a smaller one after the
+        deep SCC induction (which proves the usual trees as before). A violated safety spec
+        pays little: the graph stops at the first position past the violation."""
+        if self.tried_relational:
+            return None
+        self.tried_relational = True
+        now = time.perf_counter()
+        end = now + (RELATIONAL_BUDGET if self.deadline is None else
+                     min(RELATIONAL_BUDGET, max(0.0, self.deadline - now) / 2))
+        return self.proved(relational.attempt(self.enc, self.formula, self.options.avoid, end))
 
     def deep_attempt(self) -> Result | None:
         """The strengthened SCC induction resumed, deep.
