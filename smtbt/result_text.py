@@ -180,7 +180,9 @@ def format_counterexample(lasso: Lasso, system: System | None = None) -> str:
 # what each method showed, in words (``--json`` and ``--verbose`` keep the method's name)
 _PROVED = {"kinduction": "proved by induction",
            "scc-induction": "proved by induction: no run can stay in a violation forever",
-           "kliveness": "proved: no run can keep coming back to a violation forever"}
+           "kliveness": "proved: no run can keep coming back to a violation forever",
+           "relational": "proved: no run can keep coming back to a violation forever "
+                         "(the abstract product has no such cycle)"}
 _REASONS = (
     (r"no counterexample up to bound (\d+) and no proof \((.*)\)",
      lambda m: f"no counterexample of up to {count(int(m[1]), 'event')}, and no proof found "

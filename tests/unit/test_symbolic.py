@@ -99,7 +99,10 @@ def test_a_bound_alone_never_proves():
 def test_proofs_name_their_method():
     for tree, spec, method in [("Pickup", "G Pickup_f", "kinduction"),
                                ("GotoA", "G F GotoA_s", "scc-induction"),
-                               ("(? AtA GotoA)", "F G AtA_s", "kliveness")]:
+                               # no SCC induction depth kills the F G part's SCC; the
+                               # abstract product (relational.py) has no fair cycle (k-liveness
+                               # proved it before; test_kliveness names that method)
+                               ("(? AtA GotoA)", "F G AtA_s", "relational")]:
         m, system = _system("pickup", tree)
         result = symbolic.check(system, parse_spec(spec, m))
         assert (result.verdict, result.method) == (Verdict.HOLDS, method), result.reason

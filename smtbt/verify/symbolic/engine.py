@@ -54,8 +54,11 @@ LIVENESS_K = 12       # largest K tried by k-liveness (within LIVENESS_BUDGET)
 LIVENESS_BUDGET = 3.0  # seconds for k-liveness (within the caller's time limit) ...
 EARLY_K = 4            # ... and, up to this K, when SCC induction cannot work:
 STUCK_BUDGET = 60.0    # it is the last hope then (sensors-14 takes Spacer 37 s)
+RELATIONAL_FROM = 200   # on systems of this many transitions, the abstract product before
+#                         the BMC; smaller ones have it after the deep SCC induction
 RELATIONAL_BUDGET = 6.0   # seconds for the abstract product's graph (half the time left at
 #                           most): 0.2-3.6 s on nav2's large trees, milliseconds on small ones
+EARLY_SHARE = 0.4         # before the BMC, this share of the time left at most
 
 
 def check(system: System, formula: L.Formula, options: Options = Options()) -> Result:
@@ -230,33 +233,33 @@ class _Run:
                                            freeze=False))
 
     def early(self) -> Result | None:
-        """On a large system, the two solver-light proofs before any BMC: the per-location
-        SCC induction first for a safety spec (it proves nav2's in about a second), the
-        abstract product first for a spec with a liveness part (where that SCC induction
-        spends up to 7 s finding a cycle through unreachable states)."""
-        if len(self.enc.transitions) < EARLY_FROM:
+        """On a system of RELATIONAL_FROM transitions or more, the solver-light proofs before
+        any BMC (whose bounds 10-12 cost 1-3 s each on odometry_calibration's 480 transitions):
+        the abstract product (nav2's liveness specs, which no SCC induction depth and no
+        affordable k-liveness proves; its safety specs in 0.1-2.3 s), then, on EARLY_FROM
+        transitions or more and only when the abstract product could not be built in time,
+        the per-location SCC induction. When the abstract product has a fair cycle, the
+        per-location invariant (coarser: every abstract position is in it) would admit it too:
+        that attempt would only cost a violated spec 1.5-2.5 s before its BMC."""
+        if len(self.enc.transitions) < RELATIONAL_FROM:
             return None
-        order = (self.early_cartesian, self.relational)
-        if relational.has_liveness(self.enc, self.formula, self.deadline):
-            order = order[::-1]
-        for step in order:
-            done = step()
-            if done is not None:
-                return done
-        return None
+        done = self.relational(EARLY_SHARE)
+        if done is not None or self.attempts[-1].reason == relational.CYCLE:
+            return done
+        return self.early_cartesian()
 
-    def relational(self) -> Result | None:
-        """The abstract product without a fair cycle (:mod:`.relational`), once: on a large
-        system right after the per-location attempt (the liveness specs of nav2's trees, which
-        no SCC induction depth and no affordable k-liveness proves), on a smaller one after the
-        deep SCC induction (which proves the usual trees as before). A violated safety spec
-        pays little: the graph stops at the first position past the violation."""
+    def relational(self, share: float = 0.5) -> Result | None:
+        """The abstract product without a fair cycle (:mod:`.relational`), once: on a system of
+        RELATIONAL_FROM transitions or more before the BMC (:meth:`early`), on a smaller one
+        after the deep SCC induction (which proves the usual trees as before), within
+        RELATIONAL_BUDGET seconds and ``share`` of the time left. A violated safety spec pays
+        little: the graph stops at the first position past the violation."""
         if self.tried_relational:
             return None
         self.tried_relational = True
         now = time.perf_counter()
         end = now + (RELATIONAL_BUDGET if self.deadline is None else
-                     min(RELATIONAL_BUDGET, max(0.0, self.deadline - now) / 2))
+                     min(RELATIONAL_BUDGET, max(0.0, self.deadline - now) * share))
         return self.proved(relational.attempt(self.enc, self.formula, self.options.avoid, end))
 
     def deep_attempt(self) -> Result | None:

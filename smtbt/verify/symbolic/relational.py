@@ -42,6 +42,7 @@ from .proof import Proof, deadline_check
 from .scc_induction import fair_sccs, universal
 
 METHOD = "relational"
+CYCLE = "the abstract product has a fair cycle"
 
 TRACKED = 64          # a variable of more values is not kept (any value), as in .cartesian
 MAX_KEYS = 200_000    # more abstract positions than this: give up (memory and time)
@@ -293,13 +294,6 @@ def attempt(enc: Encoding, formula: L.Formula, avoid: frozenset[str],
         return Proof(None, METHOD, 0, "no abstract product (scripts, data atoms, more than "
                      f"{MAX_KEYS} positions or time)")
     if not got:
-        return Proof(None, METHOD, 0, "the abstract product has a fair cycle")
+        return Proof(None, METHOD, 0, CYCLE)
     return Proof(True, METHOD, 0)
 
-
-def has_liveness(enc: Encoding, formula: L.Formula, deadline: float | None = None) -> bool:
-    """Has the negated spec's automaton a fair SCC other than a safety violation's ``true``
-    sink (the spec is not a safety property's usual shape)?"""
-    aut = translate(L.Not(formula), frozenset(enc.events),
-                    deadline_check(deadline, "translating the spec into an automaton"))
-    return any(not universal(aut, c) for c in fair_sccs(aut))
