@@ -12,8 +12,9 @@ halves that never mix:
   product with the Büchi automaton of the negated spec, by "SCC induction"
   (:mod:`.scc_induction`; strengthened by the per-location invariant of :mod:`.cartesian`, then
   by Houdini's clauses of :mod:`.invariants`) and k-liveness (:mod:`.kliveness`; Claessen and Sörensson, FMCAD
-  2012) discharged by Spacer. ``docs/engines.md`` says why this
-  order, with measurements.
+  2012) discharged by Spacer; and, solver-free, the abstract product of :mod:`.relational`
+  (node variables exact, conditions Cartesian) without a fair cycle. ``docs/engines.md`` says
+  why this order, with measurements.
 
 A bound without a proof is UNKNOWN, never HOLDS; so is a solver ``unknown`` (time-out). With
 ``options.avoid`` the engine looks for a violating lasso that never emits those events, and
