@@ -2,7 +2,8 @@
 
 Prints one table, per tree: its nodes, the compiled transitions, the reachable states the
 explicit engine explores, then, per engine, the median wall time of ``check`` (compile
-included, fresh system each run) and its verdict, and whether the two engines agree.
+included, fresh system each run), its verdict and the method that decided it, and whether the
+two engines agree.
 The spec is ``follow-needs-plan`` (the mission's default) unless ``--spec NAME`` names another
 of its ``[specs]``; ``--all-specs`` prints one block per named spec.
 
@@ -53,7 +54,8 @@ def block(mission, name: str, text: str, args, tally: dict) -> None:
     formula = parse_spec(text, mission)
     print(f"\nspec {name}: {text}")
     print(f"{'tree':<70} {'nodes':>5} {'trans':>6} {'states':>8} "
-          f"{'explicit':>9} {'verdict':<8} {'symbolic':>9} {'verdict':<8} agree")
+          f"{'explicit':>9} {'verdict':<8} {'method':<13} {'symbolic':>9} {'verdict':<8} "
+          f"{'method':<13} agree")
     for path in sorted(CORPUS.glob("*.xml")):
         if args.trees and args.trees not in path.stem:
             continue
@@ -82,9 +84,9 @@ def block(mission, name: str, text: str, args, tally: dict) -> None:
 
         def cell(engine):
             if engine not in cells:
-                return f"{'-':>9} {'-':<8}"
+                return f"{'-':>9} {'-':<8} {'-':<13}"
             sec, r = cells[engine]
-            return f"{sec:>8.2f}s {r.verdict.name:<8}"
+            return f"{sec:>8.2f}s {r.verdict.name:<8} {r.method or '-':<13}"
 
         print(f"{path.stem:<70} {nodes(tree):>5} {len(system.transitions):>6} "
               f"{states!s:>8} {cell('explicit')} {cell('symbolic')} {agree}", flush=True)

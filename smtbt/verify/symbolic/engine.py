@@ -237,13 +237,17 @@ class _Run:
         """On a system of RELATIONAL_FROM transitions or more, the solver-light proofs before
         any BMC (whose bounds 10-12 cost 1-3 s each on odometry_calibration's 480 transitions):
         the abstract product (nav2's liveness specs, which no SCC induction depth and no
-        affordable k-liveness proves; its safety specs in 0.1-2.3 s), then, on EARLY_FROM
+        affordable k-liveness proves; its safety specs in 0.1-2.3 s; not for an invariant
+        ``G p``, which k-induction proves where the product has millions of positions, as 4 x
+        3 nested ParallelAll nodes do: the graph spent its 6 s there first), then, on EARLY_FROM
         transitions or more and only when the abstract product could not be built in time,
         the per-location SCC induction. When the abstract product has a fair cycle, the
         per-location invariant (coarser: every abstract position is in it) would admit it too:
         that attempt would only cost a violated spec 1.5-2.5 s before its BMC."""
         if len(self.enc.transitions) < RELATIONAL_FROM:
             return None
+        if is_invariant(self.formula) is not None:
+            return self.early_cartesian()      # as before: the abstract product comes later
         done = self.relational(EARLY_SHARE)
         if done is not None or self.attempts[-1].reason == relational.CYCLE:
             return done
