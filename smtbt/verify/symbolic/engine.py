@@ -59,7 +59,7 @@ RELATIONAL_FROM = 200   # on systems of this many transitions, the abstract prod
 #                         the BMC; smaller ones have it after the deep SCC induction
 RELATIONAL_BUDGET = 6.0   # seconds for the abstract product's graph (half the time left at
 #                           most): 0.2-3.6 s on nav2's large trees, milliseconds on small ones
-EARLY_SHARE = 0.4         # before the BMC, this share of the time left at most
+EARLY_SHARE = 0.6         # before the BMC, this share of the time left at most
 
 
 def check(system: System, formula: L.Formula, options: Options = Options()) -> Result:
