@@ -181,8 +181,8 @@ def format_counterexample(lasso: Lasso, system: System | None = None) -> str:
 _PROVED = {"kinduction": "proved by induction",
            "scc-induction": "proved by induction: no run can stay in a violation forever",
            "kliveness": "proved: no run can keep coming back to a violation forever",
-           "relational": "proved: no run can keep coming back to a violation forever "
-                         "(the abstract product has no such cycle)"}
+           "relational": "proved: following every reachable combination of the nodes' "
+                         "states, no run keeps coming back to a violation"}
 _REASONS = (
     (r"no counterexample up to bound (\d+) and no proof \((.*)\)",
      lambda m: f"no counterexample of up to {count(int(m[1]), 'event')}, and no proof found "
