@@ -105,7 +105,7 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
     full BMC. Each step returns the verdict or None (go on)."""
     run = _Run(system, formula, options, t0)
     steps = (run.early, lambda: run.search(min(options.bound, PROBE)), run.first_attempts,
-             run.deep_attempt, run.relational, run.early_liveness,
+             run.deep_attempt, run.early_liveness,
              lambda: run.search(options.bound), lambda: run.liveness(LIVENESS_BUDGET))
     for step in steps:
         done = step()
@@ -197,6 +197,10 @@ class _Run:
             if self.late():
                 # before mining invariants for the strengthened attempt (seconds on wide trees)
                 return self.unknown(f"time limit reached at bound {self.bmc.k}")
+            if strengthen:
+                done = self.relational()     # once; on a large system it ran before the BMC
+                if done is not None:
+                    return done
             if inv is not None:
                 done = self.proved(k_induction(self.enc, inv, options.avoid, depth,
                                                options.solver_timeout, deadline, strengthen))
@@ -256,7 +260,10 @@ class _Run:
     def relational(self, share: float = 0.5) -> Result | None:
         """The abstract product without a fair cycle (:mod:`.relational`), once: on a system of
         RELATIONAL_FROM transitions or more before the BMC (:meth:`early`), on a smaller one
-        after the deep SCC induction (which proves the usual trees as before), within
+        after the plain SCC induction round (which proves the usual trees as before) and
+        before the strengthened ones (Houdini's mining, the deep attempt: on patrol over 4-8
+        positions the graph takes 0.01-4 s, where those spent the whole time and failed),
+        within
         RELATIONAL_BUDGET seconds and ``share`` of the time left. A violated safety spec pays
         little: the graph stops at the first position past the violation."""
         if self.tried_relational:
