@@ -38,7 +38,7 @@ def _outside(system, formula: L.Formula) -> tuple[int, int, int]:
     assert hit is None
     st = stepper(system, frozenset())           # lazy: unchosen conditions may be either
     sh, pre = len(system.conditions), aut.size
-    wide = [v.size > relational.TRACKED for v in system.variables]
+    pack, _ = relational.packer(system)
 
     def label(r: int, s: tuple) -> bool:
         ev = system.events[s[3]] if s[3] < len(system.events) else None
@@ -52,7 +52,7 @@ def _outside(system, formula: L.Formula) -> tuple[int, int, int]:
         return True
 
     def key(s: tuple, q: int) -> tuple:
-        return (s[0], q, tuple(-1 if w else v for w, v in zip(wide, s[2])))
+        return (s[0], q, pack(s[2]))
 
     def covered(s: tuple, q: int) -> bool:
         m = masks.get(key(s, q))

@@ -34,6 +34,7 @@ atoms (their updates are expressions), and not past :data:`MAX_KEYS` keys or the
 from __future__ import annotations
 
 import time
+from typing import Callable
 
 from ... import logic as L
 from ...ltl.buchi import Buchi, translate
@@ -47,7 +48,24 @@ CYCLE = "the abstract product has a fair cycle"
 TRACKED = 64          # a variable of more values is not kept (any value), as in .cartesian
 MAX_KEYS = 200_000    # more abstract positions than this: give up (memory and time)
 
-_Key = tuple[int, int, tuple[int, ...]]     # (location, automaton state, variable values)
+_Key = tuple[int, int, int]     # (location, automaton state, the variable values packed)
+
+
+def packer(system) -> tuple[Callable[[tuple[int, ...]], int], list[tuple[int, int]]]:
+    """The node variables' values as one int (each tracked variable its bits, a wide one
+    none: any value), for hashing keys fast; and per variable (offset, value mask)."""
+    fields, off = [], 0
+    for v in system.variables:
+        if v.size > TRACKED:
+            fields.append((0, 0))
+            continue
+        width = max(1, (v.size - 1).bit_length())
+        fields.append((off, (1 << width) - 1))
+        off += width
+
+    def pack(vals: tuple[int, ...]) -> int:
+        return sum(x << o for (o, m), x in zip(fields, vals) if m)
+    return pack, fields
 
 
 def _transfer_tables(enc: Encoding, aut: Buchi, avoid: frozenset[str]):
@@ -83,6 +101,7 @@ def key_graph(enc: Encoding, aut: Buchi, avoid: frozenset[str],
         return None
     sizes = [v.size for v in sysm.variables]
     wide = [s > TRACKED for s in sizes]
+    pack, fields = packer(sysm)
     vol = sum(1 << i for i in enc.volatile_index)
     pre = aut.size                                  # the automaton before the first event
     t0 = f0 = 0
@@ -103,19 +122,27 @@ def key_graph(enc: Encoding, aut: Buchi, avoid: frozenset[str],
     moves: dict[tuple, list] = {}      # (pc, values, masks) -> the system's steps: the
     #                                    automaton state does not change them (shared by all)
 
-    tested = {pc: sorted({k for row in rows for k, _, _ in row[0].guard.tests
-                          if not wide[k]}) for pc, rows in out_of.items()}
+    tmask = {pc: sum(fields[k][1] << fields[k][0] for k in {
+        k for row in rows for k, _, _ in row[0].guard.tests if not wide[k]})
+        for pc, rows in out_of.items()}        # the bits of the variables its tests read
     passing: dict[tuple, list] = {}    # (pc, the values its tests read) -> transitions
+    # per transition, its updates on the packed values: (offset, field mask, value mask,
+    # value, size, adds?)
+    bits = {id(row[0]): [(fields[k][0], fields[k][1] << fields[k][0], fields[k][1], val,
+                          sizes[k], op == "+")
+                         for k, op, val in row[0].updates if not wide[k]] for row in trans}
 
-    def system_steps(pc: int, vals: tuple[int, ...], T: int, F: int) -> list:
+    def passes(t, vals: int) -> bool:
+        return all(wide[k] or ops[op](vals >> fields[k][0] & fields[k][1], val)
+                   for k, op, val in t.guard.tests)
+
+    def system_steps(pc: int, vals: int, T: int, F: int) -> list:
         """(target, values, masks, event) after each transition out of ``pc``."""
         got = []
-        pk = (pc, tuple([vals[k] for k in tested.get(pc, ())]))
+        pk = (pc, vals & tmask.get(pc, 0))
         rows = passing.get(pk)
         if rows is None:
-            rows = passing[pk] = [
-                row for row in out_of.get(pc, ())
-                if all(wide[k] or ops[op](vals[k], val) for k, op, val in row[0].guard.tests)]
+            rows = passing[pk] = [row for row in out_of.get(pc, ()) if passes(row[0], vals)]
         for t, pos, neg, st, sf in rows:
             g = t.guard
             tt, ff = T, F
@@ -126,29 +153,22 @@ def key_graph(enc: Encoding, aut: Buchi, avoid: frozenset[str],
                 ff &= ~pos
             elif (pos or neg) and (pos & tt & ~ff) == pos and (neg & ff & ~tt) == neg:
                 continue                             # every literal surely true: no failure
-            if t.updates:
-                nv, ok = list(vals), True
-                for k, op, val in t.updates:
-                    if wide[k]:
-                        continue
-                    if op == "+":
-                        nv[k] += val
-                        if nv[k] >= sizes[k]:
-                            ok = False
-                            break
-                    else:
-                        nv[k] = val
-                if not ok:
-                    continue
-                nvals = tuple(nv)
+            nv = vals
+            for off, fmask, vmask, val, size, adds in bits[id(t)]:
+                if adds:
+                    x = (nv >> off & vmask) + val
+                    if x >= size:
+                        break
+                else:
+                    x = val
+                nv = nv & ~fmask | x << off
             else:
-                nvals = vals
-            got.append((t.target, nvals, (tt | st) & ~sf, (ff | sf) & ~st, t.event))
+                got.append((t.target, nv, (tt | st) & ~sf, (ff | sf) & ~st, t.event))
         return got
 
     aut_moves: dict[tuple[int, str], list] = {}   # (q, event) -> the states it may move to
 
-    def fire(pc: int, q: int, vals: tuple[int, ...], T: int, F: int):
+    def fire(pc: int, q: int, vals: int, T: int, F: int):
         """The (key, masks) after each transition out of ``pc`` and automaton move."""
         if starts[pc] and q != pre:                  # a new tick re-chooses the inputs
             T |= vol
@@ -172,7 +192,7 @@ def key_graph(enc: Encoding, aut: Buchi, avoid: frozenset[str],
     edges: dict[_Key, set[_Key]] = {}
     work: list[_Key] = []
     for pc, vals in sysm.initial:
-        key = (pc, pre, tuple(-1 if w else x for w, x in zip(wide, vals)))
+        key = (pc, pre, pack(vals))
         if key not in masks:
             masks[key] = (t0, f0)
             work.append(key)
@@ -189,7 +209,7 @@ def key_graph(enc: Encoding, aut: Buchi, avoid: frozenset[str],
         out = edges[key] = set()
         for nkey, nt, nf in fire(key[0], key[1], key[2], T, F):
             out.add(nkey)
-            if nkey[1] in stop:
+            if stop and nkey[1] in stop:
                 return masks, edges, nkey
             old = masks.get(nkey)
             if old is None:
