@@ -12,8 +12,9 @@ halves that never mix:
   product with the Büchi automaton of the negated spec, by "SCC induction"
   (:mod:`.scc_induction`; strengthened by the per-location invariant of :mod:`.cartesian`, then
   by Houdini's clauses of :mod:`.invariants`) and k-liveness (:mod:`.kliveness`; Claessen and Sörensson, FMCAD
-  2012) discharged by Spacer. ``docs/engines.md`` says why this
-  order, with measurements.
+  2012) discharged by Spacer; and, solver-free, the abstract product of :mod:`.relational`
+  (node variables exact, conditions Cartesian) without a fair cycle. ``docs/engines.md`` says
+  why this order, with measurements.
 
 A bound without a proof is UNKNOWN, never HOLDS; so is a solver ``unknown`` (time-out). With
 ``options.avoid`` the engine looks for a violating lasso that never emits those events, and
@@ -36,6 +37,7 @@ from .encode import encoding
 from .kinduction import is_invariant, k_induction
 from .kliveness import k_liveness
 from .proof import Late, Proof, deadline_check, within
+from . import relational
 from .scripts import refusal
 from .scc_induction import SccInduction
 from .watchdog import interrupt_after
@@ -53,6 +55,11 @@ LIVENESS_K = 12       # largest K tried by k-liveness (within LIVENESS_BUDGET)
 LIVENESS_BUDGET = 3.0  # seconds for k-liveness (within the caller's time limit) ...
 EARLY_K = 4            # ... and, up to this K, when SCC induction cannot work:
 STUCK_BUDGET = 60.0    # it is the last hope then (sensors-14 takes Spacer 37 s)
+RELATIONAL_FROM = 200   # on systems of this many transitions, the abstract product before
+#                         the BMC; smaller ones have it after the deep SCC induction
+RELATIONAL_BUDGET = 6.0   # seconds for the abstract product's graph (half the time left at
+#                           most): 0.2-3.6 s on nav2's large trees, milliseconds on small ones
+EARLY_SHARE = 0.6         # before the BMC, this share of the time left at most
 
 
 def check(system: System, formula: L.Formula, options: Options = Options()) -> Result:
@@ -97,10 +104,9 @@ def _check(system: System, formula: L.Formula, options: Options, t0: float) -> R
     with a long shortest lasso pays little for proofs, and a true spec does not wait for the
     full BMC. Each step returns the verdict or None (go on)."""
     run = _Run(system, formula, options, t0)
-    steps = (run.early_cartesian, lambda: run.search(min(options.bound, PROBE)),
-             run.first_attempts,
-             run.deep_attempt, run.early_liveness, lambda: run.search(options.bound),
-             lambda: run.liveness(LIVENESS_BUDGET))
+    steps = (run.early, lambda: run.search(min(options.bound, PROBE)), run.first_attempts,
+             run.deep_attempt, run.early_liveness,
+             lambda: run.search(options.bound), lambda: run.liveness(LIVENESS_BUDGET))
     for step in steps:
         done = step()
         if done is not None:
@@ -123,6 +129,7 @@ class _Run:
         self.say = options.progress or (lambda text: None)
         self.strong: SccInduction | None = None   # the strengthened attempt, resumed deeper
         self.stuck = False                         # an attempt found a pumpable cycle
+        self.tried_relational = False
 
     def late(self) -> bool:
         return self.deadline is not None and time.perf_counter() > self.deadline
@@ -197,6 +204,10 @@ class _Run:
             if self.late():
                 # before mining invariants for the strengthened attempt (seconds on wide trees)
                 return self.unknown(f"time limit reached at bound {self.bmc.k}")
+            if strengthen:
+                done = self.relational()     # once; on a large system it ran before the BMC
+                if done is not None:
+                    return done
             if inv is not None:
                 done = self.proved(k_induction(self.enc, inv, options.avoid, depth,
                                                options.solver_timeout, deadline, strengthen))
@@ -232,6 +243,43 @@ class _Run:
                                self.options.solver_timeout, self.deadline)
         return self.proved(attempt.attempt(CARTESIAN_DEPTH, self.deadline, self.say,
                                            freeze=False))
+
+    def early(self) -> Result | None:
+        """On a system of RELATIONAL_FROM transitions or more, the solver-light proofs before
+        any BMC (whose bounds 10-12 cost 1-3 s each on odometry_calibration's 480 transitions):
+        the abstract product (nav2's liveness specs, which no SCC induction depth and no
+        affordable k-liveness proves; its safety specs in 0.1-2.3 s; not for an invariant
+        ``G p``, which k-induction proves where the product has millions of positions, as 4 x
+        3 nested ParallelAll nodes do: the graph spent its 6 s there first), then, on EARLY_FROM
+        transitions or more and only when the abstract product could not be built in time,
+        the per-location SCC induction. When the abstract product has a fair cycle, the
+        per-location invariant (coarser: every abstract position is in it) would admit it too:
+        that attempt would only cost a violated spec 1.5-2.5 s before its BMC."""
+        if len(self.enc.transitions) < RELATIONAL_FROM:
+            return None
+        if is_invariant(self.formula) is not None:
+            return self.early_cartesian()      # as before: the abstract product comes later
+        done = self.relational(EARLY_SHARE)
+        if done is not None or self.attempts[-1].reason == relational.CYCLE:
+            return done
+        return self.early_cartesian()
+
+    def relational(self, share: float = 0.5) -> Result | None:
+        """The abstract product without a fair cycle (:mod:`.relational`), once: on a system of
+        RELATIONAL_FROM transitions or more before the BMC (:meth:`early`), on a smaller one
+        after the plain SCC induction round (which proves the usual trees as before) and
+        before the strengthened ones (Houdini's mining, the deep attempt: on patrol over 4-8
+        positions the graph takes 0.01-4 s, where those spent the whole time and failed),
+        within
+        RELATIONAL_BUDGET seconds and ``share`` of the time left. A violated safety spec pays
+        little: the graph stops at the first position past the violation."""
+        if self.tried_relational:
+            return None
+        self.tried_relational = True
+        now = time.perf_counter()
+        end = now + (RELATIONAL_BUDGET if self.deadline is None else
+                     min(RELATIONAL_BUDGET, max(0.0, self.deadline - now) * share))
+        return self.proved(relational.attempt(self.enc, self.formula, self.options.avoid, end))
 
     def deep_attempt(self) -> Result | None:
         """The strengthened SCC induction resumed, deep.
