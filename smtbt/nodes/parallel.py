@@ -62,6 +62,37 @@ def _parallel_clear(c: Ctx) -> None:
     c.set("failures", 0)
 
 
+def _parallel_reset(c: Ctx) -> None:
+    """``clear(); resetChildren();``. resetChildren() halts only a RUNNING child and resets
+    every child's status (``control_node.cpp``). Where the counts say every child is done
+    (``successes + failures == n``: a child joins ``completed_list_`` exactly when one of
+    the counts grows), every child returned SUCCESS or FAILURE and was not ticked since, so
+    nothing is halted: only their status is reset (docs/semantics.md, "Paths no run
+    takes"). Otherwise the children are halted as before (the ones not done may run)."""
+    n = c.children
+    every = _counts_say_all_done(c)
+    if every:
+        for i in range(n):
+            if c.test(f"done{i}", "==", 0):
+                c.unreachable("Parallel's counts say every child is done, a done bit not")
+    _parallel_clear(c)
+    for i in range(n):
+        if every:
+            c.reset_child_status(i)
+        else:
+            c.halt_child(i)
+
+
+def _counts_say_all_done(c: Ctx) -> bool:
+    n = c.children
+    for f in range(n + 1):
+        if c.test("failures", "==", f):
+            if c.test("successes", ">", n - f):
+                c.unreachable("Parallel with more children done than it has")
+            return c.test("successes", "==", n - f)
+    return False
+
+
 def _parallel_after(c: Ctx, i: int, fresh: bool = False) -> Action:
     n = c.children
     raw_s = c.param("success_count")
@@ -77,14 +108,9 @@ def _parallel_after(c: Ctx, i: int, fresh: bool = False) -> Action:
     failed = not done and (c.test("failures", ">", n - need) or c.test("failures", "==", fail_at))
     if (done or failed) and fresh:
         _fresh_completion(c)
-    if done:
-        _parallel_clear(c)
-        c.reset_children()
-        return Return(SUCCESS)
-    if failed:
-        _parallel_clear(c)
-        c.reset_children()
-        return Return(FAILURE)
+    if done or failed:
+        _parallel_reset(c)
+        return Return(SUCCESS if done else FAILURE)
     if i + 1 < n:
         return _parallel_visit(c, i + 1, fresh)
     if fresh:
@@ -102,7 +128,41 @@ def _fresh_completion(c: Ctx) -> None:
         c.unreachable("Parallel entered with counts that completed it at its last tick")
 
 
+def _parallel_decides(c: Ctx) -> bool:
+    """Do the counts complete the node (the tests of :func:`_parallel_after`, read only)?"""
+    n = c.children
+    raw_s = c.param("success_count")
+    need = _threshold(raw_s, n)
+    if c.test("successes", ">=", need):
+        return True
+    if raw_s < 0 and c.child_can_skip_any:
+        for k in range(n + 1):
+            if c.test("skipped", "==", k):
+                if c.test("successes", ">=", need - k):
+                    return True
+                break
+    return c.test("failures", ">", n - need) or \
+        c.test("failures", "==", _threshold(c.param("failure_count"), n))
+
+
+def _kept_counts(c: Ctx, i: int) -> None:
+    """When child ``i`` returns, the counts are the ones the tests after child ``i - 1``
+    found deciding nothing (else the node completed there and ticked no further child);
+    for child 0 they are the counts kept at the node's last return, which decided nothing
+    either, or the cleared counts 0 (``success_count="0"``: child 0 is ticked before the
+    first test)."""
+    n = c.children
+    cleared_decide = _threshold(c.param("success_count"), n) == 0 or \
+        _threshold(c.param("failure_count"), n) == 0
+    if i == 0 and cleared_decide and c.test("successes", "==", 0) and \
+            c.test("failures", "==", 0):
+        return
+    if _parallel_decides(c):
+        c.unreachable("Parallel's child returned while the counts had completed the node")
+
+
 def _parallel_resume(c: Ctx, i: int, status: str) -> Action:
+    _kept_counts(c, i)
     if status == SUCCESS:
         c.set(f"done{i}", 1)
         c.add("successes", 1)
