@@ -97,6 +97,9 @@ class Run:
     def get(self, var: str) -> int:
         return self.path.get(self._v(var))
 
+    def known(self, var: str) -> int | None:
+        return self.path.known(self._v(var))
+
     def set(self, var: str, value: int) -> None:
         self.path.set(self._v(var), value)
 

@@ -101,6 +101,14 @@ class Path:
         self.possible[var] = I.point(x)
         return x + k
 
+    def known(self, var: int) -> int | None:
+        """The value of ``var`` now if the path has decided it (no fork), else None."""
+        kind, k = self.now.get(var, _UNCHANGED)
+        if kind == "=":
+            return k
+        starts = self.start_values(var)
+        return starts[0][0] + k if I.count(starts) == 1 else None
+
     def set(self, var: int, value: int) -> None:
         self.now[var] = ("=", value)
 

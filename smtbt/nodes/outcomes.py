@@ -50,6 +50,9 @@ class _Abstract:
     def get(self, var: str) -> int:
         return self.state[var]
 
+    def known(self, var: str) -> int | None:
+        return self.state[var]
+
     def set(self, var: str, value: int) -> None:
         self.state[var] = value
 

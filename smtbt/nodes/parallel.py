@@ -51,8 +51,24 @@ def _parallel_enter(c: Ctx) -> Action:
 def _parallel_visit(c: Ctx, i: int, fresh: bool = False) -> Action:
     """Child ``i`` next; ``fresh``: no child was ticked since the node's tick began."""
     if c.test(f"done{i}", "==", 0):
+        _done_counted(c)
         return Tick(i)
     return _parallel_after(c, i, fresh)
+
+
+def _done_counted(c: Ctx) -> None:
+    """The done children are the ones counted: a child joins ``completed_list_`` exactly
+    when ``success_count_`` or ``failure_count_`` grows by one, and clear() empties all
+    three, so the number of done bits is ``successes + failures``. Tested with the done bits
+    and the failure count the path has decided already (:meth:`Ctx.known`: no fork)."""
+    bits = [c.known(f"done{i}") for i in range(c.children)]
+    failures = c.known("failures")
+    ones, zeros = bits.count(1), bits.count(0)
+    if failures is None or ones + zeros == 0:
+        return
+    if c.test("successes", "<", ones - failures) or \
+            c.test("successes", ">", c.children - zeros - failures):
+        c.unreachable("Parallel's done bits are not its counts")
 
 
 def _parallel_clear(c: Ctx) -> None:
@@ -115,6 +131,7 @@ def _parallel_after(c: Ctx, i: int, fresh: bool = False) -> Action:
         return _parallel_visit(c, i + 1, fresh)
     if fresh:
         c.unreachable("Parallel ticked with every child done")
+    _done_counted(c)
     if c.child_can_skip_any and c.test("skipped", "==", n):
         return Return(SKIPPED)
     return Return(RUNNING)
