@@ -99,3 +99,37 @@ def test_a_tree_once_too_large_is_decided() -> None:
     assert time.perf_counter() - t0 < 30 and len(system.transitions) < 15_000
     r = check(system, parse_spec("G (A0_s -> C0)", m), "symbolic")
     assert r.verdict is Verdict.HOLDS, r.reason
+
+
+def test_a_wrong_count_claim_fails_the_analysis(monkeypatch) -> None:
+    """The kept-counts claim without its one exception (``success_count="0"``: child 0 is
+    ticked before the first test, so it returns while the cleared counts decide) is found."""
+    from smtbt.nodes import outcomes, parallel
+
+    def wrong(c, i):
+        if parallel._parallel_decides(c):
+            c.unreachable("Parallel's child returned while the counts had completed the node")
+    kids = (frozenset({SUCCESS, RUNNING}),) * 2
+    ports = {"success_count": 0, "failure_count": 1}
+    outcomes._may_return.cache_clear()
+    monkeypatch.setattr(parallel, "_kept_counts", wrong)
+    try:
+        with pytest.raises(AssertionError, match="declared unreachable: Parallel's child"):
+            may_return(LIBRARY["Parallel"], ports, kids)
+    finally:
+        outcomes._may_return.cache_clear()
+    monkeypatch.undo()
+    assert may_return(LIBRARY["Parallel"], ports, kids) == {SUCCESS}
+
+
+def test_a_completed_parallel_with_every_child_done_halts_nothing() -> None:
+    """3 x 3 nested Parallel (default thresholds): a success completes a Parallel only with
+    every child done, so no condition's success leads to a halt, and the system is a third
+    of what it was (6,760 transitions when every completion halted every child)."""
+    _, system = _system("Parallel", 3, 3)
+    halts = {loc.index for loc in system.locations if loc.kind == "halt"}
+    assert halts, "a failure still halts the running siblings"
+    into = [t for t in system.transitions if t.target in halts]
+    assert into and all(t.event.endswith(("_f", "_h")) for t in into), \
+        sorted({t.event for t in into})
+    assert len(system.transitions) < 2500
