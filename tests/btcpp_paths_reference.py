@@ -84,6 +84,14 @@ class Path:
         self.possible[var] = frozenset(by[x])
         return x
 
+    def known(self, var: int) -> int | None:
+        """The value now if the path has decided it (one value for every start it allows)."""
+        kind, k = self.now.get(var, ("+", 0))
+        if kind == "=":
+            return k
+        values = {self.value_of(var, v) for v in self.start_values(var)}
+        return values.pop() if len(values) == 1 else None
+
     def set(self, var: int, value: int) -> None:
         self.now[var] = ("=", value)
 

@@ -42,9 +42,17 @@ def _decorator(name: str, source: str, resume, description: str, **kw) -> NodeTy
                     description=description, **kw)
 
 
+def _reset_done(c: Ctx) -> None:
+    """``resetChild()`` after the child returned SUCCESS or FAILURE: ``DecoratorNode::
+    resetChild`` (``decorator_node.cpp``, 3.8.7 and 4.x) halts only a RUNNING child, so it
+    is the child's ``resetStatus()``, and nothing below it is halted (docs/semantics.md,
+    "Paths no run takes")."""
+    c.reset_child_status(0)
+
+
 def _inverter(c: Ctx, i: int, status: str) -> Action:
     if status in COMPLETED:
-        c.reset_children()
+        _reset_done(c)
         return Return(FAILURE if status == SUCCESS else SUCCESS)
     return Return(status)
 
@@ -52,7 +60,7 @@ def _inverter(c: Ctx, i: int, status: str) -> Action:
 def _force(to: str):
     def resume(c: Ctx, i: int, status: str) -> Action:
         if status in COMPLETED:
-            c.reset_children()
+            _reset_done(c)
             return Return(to)
         return Return(status)
     return resume
@@ -60,16 +68,16 @@ def _force(to: str):
 
 def _keep_running(c: Ctx, i: int, status: str) -> Action:
     if status == FAILURE:
-        c.reset_children()
+        _reset_done(c)
         return Return(FAILURE)
     if status == SUCCESS:
-        c.reset_children()
+        _reset_done(c)
     return Return(RUNNING)          # RUNNING, and SKIPPED's "return status()" (RUNNING)
 
 
 def _subtree(c: Ctx, i: int, status: str) -> Action:
     if status in COMPLETED:
-        c.reset_children()
+        _reset_done(c)
     return Return(status)
 
 
@@ -119,7 +127,7 @@ def _counted(port: str, again: str, yields: bool = True):
                 c.script("count", "reset")
             elif m > 0:
                 c.set("count", 0)
-            c.reset_children()
+            _reset_done(c)
             return Return(stop)
         if status == RUNNING:
             return Return(RUNNING)
@@ -139,7 +147,7 @@ def _counted(port: str, again: str, yields: bool = True):
             if m > 0:
                 c.add("count", 1) if more else c.set("count", 0)
         was_idle = yields and c.child_was_idle(0)
-        c.reset_children()
+        _reset_done(c)
         if not more:
             return Return(final)
         if was_idle:
@@ -199,7 +207,7 @@ def _run_once_resume(c: Ctx, i: int, status: str) -> Action:
     if status in COMPLETED:
         c.set("done", 1)
         c.set("result", 1 if status == SUCCESS else 0)
-        c.reset_children()
+        _reset_done(c)
     return Return(status)
 
 
@@ -238,7 +246,7 @@ def _timeout_enter(c: Ctx) -> Action:
 def _timeout_resume(c: Ctx, i: int, status: str) -> Action:
     if status in COMPLETED:
         c.set("started", 0)
-        c.reset_children()
+        _reset_done(c)
     return Return(status)
 
 
@@ -266,7 +274,7 @@ def _delay_resume(c: Ctx, i: int, status: str) -> Action:
     if status in COMPLETED:
         c.set("started", 0)
         c.set("complete", 0)
-        c.reset_children()
+        _reset_done(c)
     return Return(status)
 
 
@@ -331,7 +339,7 @@ def _precondition_enter(c: Ctx) -> Action:
 
 def _precondition_resume(c: Ctx, i: int, status: str) -> Action:
     if status in COMPLETED:
-        c.reset_children()
+        _reset_done(c)
         c.set("running", 0)
     return Return(status)
 
