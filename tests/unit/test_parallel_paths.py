@@ -133,3 +133,20 @@ def test_a_completed_parallel_with_every_child_done_halts_nothing() -> None:
     assert into and all(t.event.endswith(("_f", "_h")) for t in into), \
         sorted({t.event for t in into})
     assert len(system.transitions) < 2500
+
+
+def test_a_decorator_does_not_halt_a_completed_child() -> None:
+    """DecoratorNode::resetChild halts only a RUNNING child: after the Sequence under a
+    Repeat (or ForceSuccess) completed, nothing below it is halted, so no completion of the
+    Sequence leads to a halt location; only the Repeat's own halt from above could (none
+    here), and the running actions are halted by nobody else."""
+    m = parse_mission(B.mission(3), "decorated.toml")
+    for wrap in ('<Repeat num_cycles="5">{}</Repeat>', "<ForceSuccess>{}</ForceSuccess>",
+                 '<RetryUntilSuccessful num_attempts="4">{}</RetryUntilSuccessful>'):
+        body = wrap.format("<Sequence>" + "".join(f'<Action ID="A{i}"/>' for i in range(3))
+                           + "</Sequence>")
+        xml = (f'<root BTCPP_format="4" main_tree_to_execute="M"><BehaviorTree ID="M">{body}'
+               f'</BehaviorTree></root>')
+        system = compile_system(m, parse_xml(xml, "decorated.xml", m))
+        kinds = {loc.kind for loc in system.locations}
+        assert "halt" not in kinds, (wrap, len(system.transitions))
