@@ -51,8 +51,24 @@ def _parallel_enter(c: Ctx) -> Action:
 def _parallel_visit(c: Ctx, i: int, fresh: bool = False) -> Action:
     """Child ``i`` next; ``fresh``: no child was ticked since the node's tick began."""
     if c.test(f"done{i}", "==", 0):
+        _done_counted(c)
         return Tick(i)
     return _parallel_after(c, i, fresh)
+
+
+def _done_counted(c: Ctx) -> None:
+    """The done children are the ones counted: a child joins ``completed_list_`` exactly
+    when ``success_count_`` or ``failure_count_`` grows by one, and clear() empties all
+    three, so the number of done bits is ``successes + failures``. Tested with the done bits
+    and the failure count the path has decided already (:meth:`Ctx.known`: no fork)."""
+    bits = [c.known(f"done{i}") for i in range(c.children)]
+    failures = c.known("failures")
+    ones, zeros = bits.count(1), bits.count(0)
+    if failures is None or ones + zeros == 0:
+        return
+    if c.test("successes", "<", ones - failures) or \
+            c.test("successes", ">", c.children - zeros - failures):
+        c.unreachable("Parallel's done bits are not its counts")
 
 
 def _parallel_clear(c: Ctx) -> None:
@@ -60,6 +76,37 @@ def _parallel_clear(c: Ctx) -> None:
         c.set(f"done{i}", 0)
     c.set("successes", 0)
     c.set("failures", 0)
+
+
+def _parallel_reset(c: Ctx) -> None:
+    """``clear(); resetChildren();``. resetChildren() halts only a RUNNING child and resets
+    every child's status (``control_node.cpp``). Where the counts say every child is done
+    (``successes + failures == n``: a child joins ``completed_list_`` exactly when one of
+    the counts grows), every child returned SUCCESS or FAILURE and was not ticked since, so
+    nothing is halted: only their status is reset (docs/semantics.md, "Paths no run
+    takes"). Otherwise the children are halted as before (the ones not done may run)."""
+    n = c.children
+    every = _counts_say_all_done(c)
+    if every:
+        for i in range(n):
+            if c.test(f"done{i}", "==", 0):
+                c.unreachable("Parallel's counts say every child is done, a done bit not")
+    _parallel_clear(c)
+    for i in range(n):
+        if every:
+            c.reset_child_status(i)
+        else:
+            c.halt_child(i)
+
+
+def _counts_say_all_done(c: Ctx) -> bool:
+    n = c.children
+    for f in range(n + 1):
+        if c.test("failures", "==", f):
+            if c.test("successes", ">", n - f):
+                c.unreachable("Parallel with more children done than it has")
+            return c.test("successes", "==", n - f)
+    return False
 
 
 def _parallel_after(c: Ctx, i: int, fresh: bool = False) -> Action:
@@ -77,18 +124,14 @@ def _parallel_after(c: Ctx, i: int, fresh: bool = False) -> Action:
     failed = not done and (c.test("failures", ">", n - need) or c.test("failures", "==", fail_at))
     if (done or failed) and fresh:
         _fresh_completion(c)
-    if done:
-        _parallel_clear(c)
-        c.reset_children()
-        return Return(SUCCESS)
-    if failed:
-        _parallel_clear(c)
-        c.reset_children()
-        return Return(FAILURE)
+    if done or failed:
+        _parallel_reset(c)
+        return Return(SUCCESS if done else FAILURE)
     if i + 1 < n:
         return _parallel_visit(c, i + 1, fresh)
     if fresh:
         c.unreachable("Parallel ticked with every child done")
+    _done_counted(c)
     if c.child_can_skip_any and c.test("skipped", "==", n):
         return Return(SKIPPED)
     return Return(RUNNING)
@@ -102,7 +145,41 @@ def _fresh_completion(c: Ctx) -> None:
         c.unreachable("Parallel entered with counts that completed it at its last tick")
 
 
+def _parallel_decides(c: Ctx) -> bool:
+    """Do the counts complete the node (the tests of :func:`_parallel_after`, read only)?"""
+    n = c.children
+    raw_s = c.param("success_count")
+    need = _threshold(raw_s, n)
+    if c.test("successes", ">=", need):
+        return True
+    if raw_s < 0 and c.child_can_skip_any:
+        for k in range(n + 1):
+            if c.test("skipped", "==", k):
+                if c.test("successes", ">=", need - k):
+                    return True
+                break
+    return c.test("failures", ">", n - need) or \
+        c.test("failures", "==", _threshold(c.param("failure_count"), n))
+
+
+def _kept_counts(c: Ctx, i: int) -> None:
+    """When child ``i`` returns, the counts are the ones the tests after child ``i - 1``
+    found deciding nothing (else the node completed there and ticked no further child);
+    for child 0 they are the counts kept at the node's last return, which decided nothing
+    either, or the cleared counts 0 (``success_count="0"``: child 0 is ticked before the
+    first test)."""
+    n = c.children
+    cleared_decide = _threshold(c.param("success_count"), n) == 0 or \
+        _threshold(c.param("failure_count"), n) == 0
+    if i == 0 and cleared_decide and c.test("successes", "==", 0) and \
+            c.test("failures", "==", 0):
+        return
+    if _parallel_decides(c):
+        c.unreachable("Parallel's child returned while the counts had completed the node")
+
+
 def _parallel_resume(c: Ctx, i: int, status: str) -> Action:
+    _kept_counts(c, i)
     if status == SUCCESS:
         c.set(f"done{i}", 1)
         c.add("successes", 1)
