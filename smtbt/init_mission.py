@@ -293,11 +293,10 @@ def _blackboard(tree: Tree, source: str | None, read_counts: list[Count] = ()) -
     for d in found:
         shown = ", ".join(d.show(i) for i in range(len(d.values)))
         kind = f"{d.type} {d.values[0]}..{d.values[-1]}" if d.type == "int" else d.type
-        if d.type == "double":      # a mission declares no double type (yet)
-            out += _comment(f"{d.name}: inferred, double ({shown}) or unset")
-            continue
         decl = (f'{{ type = "int", min = {d.values[0]}, max = {d.values[-1]} }}'
                 if d.type == "int" else
+                f'{{ type = "double", values = [{", ".join(str(v) for v in d.values)}] }}'
+                if d.type == "double" else
                 f'{{ type = "string", values = [{", ".join(_q(str(v)) for v in d.values)}] }}')
         out += _comment(f"{d.name}: inferred, {kind} ({shown}) or unset; to declare it: "
                         f"{d.name} = {decl}")

@@ -78,6 +78,8 @@ def mission_text(board) -> str:
 
 
 def _literal(rng: random.Random, t: str, table: dict) -> str:
+    if t == "double":       # a declared value, a near miss, or an int (1 into a double: 1.0)
+        return rng.choice([str(rng.choice(table["values"]))] * 4 + ["0.25", "4.0", "1", "2"])
     if t == "bool":
         return rng.choice(["true", "false", "1", "0"])
     if t == "int":
@@ -89,7 +91,11 @@ def _literal(rng: random.Random, t: str, table: dict) -> str:
 def _truth(rng: random.Random, board) -> str:
     """A condition over one or two variables (mostly castable to bool)."""
     name, t, table = rng.choice(board)
-    if t == "bool":
+    if t == "double":       # a bare double: cast<bool> (non-zero; a negative one throws)
+        op = rng.choice(["<", "<=", "==", "!=", ">", ">="])
+        atom = rng.choice([f"{name} {op} {_literal(rng, t, table)}",
+                           f"{name} + 0.5 {op} {_literal(rng, t, table)}", name])
+    elif t == "bool":
         atom = rng.choice([name, f"{name} == true", f"{name} != 0", f"!{name}"])
     elif t == "int":
         op = rng.choice(["<", "<=", "==", "!=", ">", ">="])
@@ -114,6 +120,10 @@ def random_condition(rng: random.Random, board) -> str:
 def _assignment(rng: random.Random, board) -> str:
     name, t, table = rng.choice(board)
     r = rng.random()
+    if t == "double" and r < 0.4:    # arithmetic in double; a string through stod
+        return rng.choice([f"{name} += 0.5", f"{name} -= 1", f"{name} := {name} * 2",
+                           f"{name} = '{rng.choice(table['values'])}'",
+                           f"{name} = '{rng.choice(table['values'])}x'", f"{name} = 'x'"])
     if t == "int" and r < 0.35:
         return rng.choice([f"{name} += 1", f"{name} -= 1", f"{name} := {name} + 1",
                            f"{name} := {name} * 2", f"{name} = {name} - 1"])
@@ -314,7 +324,9 @@ def start_values(rng: random.Random, board) -> dict:
     out = {}
     for name, t, table in board:
         if "init" in table:
-            out[name] = table["init"]
+            out[name] = float(table["init"]) if t == "double" else table["init"]
+        elif t == "double":
+            out[name] = float(rng.choice(table["values"]))
         elif t == "bool":
             out[name] = rng.random() < 0.5
         elif t == "int":
@@ -501,3 +513,27 @@ def random_output_case(seed: int):
         tree = place(Node("Sequence", (Leaf("Put"), tree)))
     text = mission_text(board).replace("[blackboard]", WRITER + "".join(tables) + "[blackboard]")
     return board, parse_mission(text, "outputs.toml"), tree, outputs
+
+
+# -- declared doubles (issue 18: a double with a declared finite set of values) --------------
+
+DOUBLES = [-1.5, -0.5, 0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0]
+
+
+def random_double_case(seed: int):
+    """(board, mission, tree) of one seed: a ``double`` variable ``d0`` (3 to 6 values of
+    DOUBLES, an init or free) beside 0 or 1 variables of :func:`random_board`, and a random
+    tree of mission leaves, Script, ScriptCondition and SetBlackboard nodes (with pre/post
+    attributes and Preconditions) over them. A random stream of its own."""
+    rng = random.Random(f"double-{seed}")
+    values = sorted(rng.sample(DOUBLES, rng.randint(3, 6)))
+    table: dict = {"type": "double", "values": values}
+    if rng.random() < 0.5:
+        table["init"] = rng.choice(values)
+    board = [("d0", "double", table)] + random_board(rng)[:rng.randint(0, 1)]
+    mission = parse_mission(mission_text(board), "double.toml")
+    pool = MISSION_LEAVES + ["_S", "_S", "_C", "_C", "_B", "_B"]
+    while True:
+        tree = _fill(random_tree(rng, rng.randint(1, 3), pool), rng, board)
+        if _size(tree) <= 12 and "Parallel" not in to_text(tree):
+            return board, mission, tree

@@ -641,7 +641,7 @@ def _root_tick(tree: Any, t: int, leaves: _Leaves, chooser: Chooser, volatile: l
     leaves.tick, leaves.events = t, []
     try:
         status = tree.tick_exactly_once()
-    except RuntimeError as err:
+    except (RuntimeError, ValueError) as err:   # ValueError: a std::invalid_argument (stod)
         if leaves.error is not None:
             raise leaves.error from err
         raise BTCPPError(f"BT.CPP raised during root tick {t}: {err}") from err

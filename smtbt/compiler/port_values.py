@@ -66,6 +66,8 @@ def value_index(d: Declared, value: object) -> int | None:
         return d.values.index(value) if isinstance(value, str) and value in d.values else None
     if isinstance(value, bool):
         return None
+    if d.type == "double" and isinstance(value, int):     # getInput<double> of "1": 1.0
+        return d.index(float(value))
     return d.index(value)
 
 

@@ -12,6 +12,7 @@ and :meth:`Declared.index` encodes a script's result back (None: outside the dom
 | ``int`` {min, max} | min .. max | v - min | ``set<int>``: int64, converter ``int`` |
 | ``enum`` {values} | the names | position | ``set<int>`` of the position; each name a scripting enum |
 | ``string`` {values} | the strings | position | ``set<std::string>``: a string in an *untyped* entry (BT.CPP's ``AnyTypeAllowed``) |
+| ``double`` {values} | the numbers, as doubles | position | ``set<double>``: a double, converter ``double`` (``std::stod``) |
 
 ``docs/blackboard.md`` ("Variables") is the description.
 """
@@ -24,9 +25,10 @@ from typing import Any, Mapping, Optional
 from .evaluate import Entry
 from .values import INT32_MAX, INT32_MIN, Value
 
-TYPES = ("bool", "int", "enum", "string", "queue")
+TYPES = ("bool", "int", "enum", "string", "double", "queue")
 KEYS = {"bool": {"type", "init"}, "int": {"type", "min", "max", "init"},
         "enum": {"type", "values", "init"}, "string": {"type", "values", "init"},
+        "double": {"type", "values", "init"},
         "queue": {"type", "of", "min", "max", "max_length", "init"}}
 MAX_DOMAIN = 1 << 16       # values of one listed variable (enum, string, queue, inferred)
 
@@ -72,7 +74,8 @@ class Declared:
         if self.type == "queue":   # SharedQueue<T>: its converter parses "1;2;3"
             return "queue:" + self.of
         # set<std::string> creates an AnyTypeAllowed entry (blackboard.h, Blackboard::set)
-        return {"bool": "bool", "int": "int", "enum": "int", "string": None}[self.type]
+        return {"bool": "bool", "int": "int", "enum": "int", "string": None,
+                "double": "double"}[self.type]
 
 
     def entry(self, index: int) -> Entry:
@@ -98,7 +101,7 @@ class Declared:
             if isinstance(value, str) and value in self.values:
                 return self.values.index(value)
             return None
-        if self.type == "double":      # inferred only (script.infer): its literals
+        if self.type == "double":      # declared, or inferred (script.infer): its literals
             if isinstance(value, float) and value in self.values:
                 return self.values.index(value)
             return None
@@ -190,6 +193,8 @@ def declare(name: str, raw: Any) -> Declared:
         values = range(lo, hi + 1)
     elif t == "queue":
         return _queue(name, table)
+    elif t == "double":
+        values = _doubles(name, table.get("values"))
     else:
         vs = table.get("values")
         if not isinstance(vs, list) or not vs or not all(isinstance(x, str) for x in vs):
@@ -263,6 +268,24 @@ def _queue(name: str, table: Mapping[str, Any]) -> Declared:
     return Declared(name, "queue", tuple(values), init, of=of)
 
 
+def _doubles(name: str, vs: Any) -> tuple[float, ...]:
+    """A double's declared values (issue 18: a double is allowed where its values are a
+    declared finite set): numbers, each once; the value is the double, so 1 and 1.0 are one."""
+    if not isinstance(vs, list) or not vs or not all(
+            isinstance(x, (int, float)) and not isinstance(x, bool) for x in vs):
+        raise DeclarationError(f"blackboard: {name!r}: a double needs 'values', a non-empty "
+                               f"list of numbers (its finite domain)", name)
+    values = tuple(float(x) for x in vs)
+    if any(x != x or x in (float("inf"), float("-inf")) for x in values):
+        raise DeclarationError(f"blackboard: {name!r}: a double's values are finite numbers "
+                               f"(NaN equals nothing; no script literal writes inf)", name)
+    if len(set(values)) != len(values):
+        raise DeclarationError(f"blackboard: {name!r}: a value is listed twice", name)
+    if len(values) > MAX_DOMAIN:
+        raise DeclarationError(f"blackboard: {name!r}: more than {MAX_DOMAIN} values", name)
+    return values
+
+
 def _init(name: str, t: str, values: tuple[Value, ...], v: Any) -> int:
     bad = DeclarationError(f"blackboard: {name!r}: 'init' must be one of its values", name)
     if t == "bool":
@@ -273,6 +296,10 @@ def _init(name: str, t: str, values: tuple[Value, ...], v: Any) -> int:
         if isinstance(v, bool) or not isinstance(v, int) or v not in values:
             raise bad
         return v - int(values[0])
+    if t == "double":
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or float(v) not in values:
+            raise bad
+        return values.index(float(v))
     if not isinstance(v, str) or v not in values:
         raise bad
     return values.index(v)

@@ -54,11 +54,15 @@ class _Env:
     def __init__(self, decl: dict[str, Declared], enums: dict[str, int]) -> None:
         self.decl, self.enums = decl, enums
         self.vals: dict[str, _V] = {n: self.start(d) for n, d in decl.items()}
+        self.initial = dict(self.vals)       # a variable no step wrote keeps its domain
 
     @staticmethod
     def start(d: Declared) -> _V:
         if d.type == "string":
             return _V("string", strings=frozenset(d.values))
+        if d.type == "double":       # its values, not its indices
+            return _V("double", min(d.values), max(d.values),
+                      all(float(x).is_integer() for x in d.values))
         lo = int(d.values[0]) if d.type == "int" else 0
         return _V("int", lo, lo + d.size - 1, True)
 
@@ -140,6 +144,9 @@ class _Env:
             v = _ANY
         if d.type == "string":
             new = v if v.kind == "string" else _ANY
+        elif d.type == "double":     # copyInto keeps the entry a double; a string: stod
+            new = _V("double", v.lo, v.hi, v.integral, None, v.throws) \
+                if v.kind in ("int", "double") else _V("double", None, None, False, None, True)
         elif v.kind in ("int", "double") and v.integral and v.lo is not None:
             new = _V("int", v.lo, v.hi, True, None, v.throws)
         else:
@@ -166,6 +173,8 @@ def _nested(st: A.Expr) -> bool:
 def _inside(d: Declared, v: _V) -> bool:
     if d.type == "string":
         return v.strings is not None and v.strings <= set(d.values)
+    if d.type == "double":           # surely inside: one value, and a declared one
+        return v.lo is not None and v.lo == v.hi and float(v.lo) in d.values
     lo = int(d.values[0]) if d.type == "int" else 0
     return v.lo is not None and lo <= v.lo and v.hi <= lo + d.size - 1
 
@@ -199,6 +208,7 @@ def possible(kind: str, payload, decl: dict[str, Declared], enums: dict[str, int
         throws = throws or last.throws
     if kind == CONDITION and not _castable(last):
         throws = True
-    leaves = any(not _inside(d, env.vals[n]) for n, d in decl.items())
+    leaves = any(env.vals[n] is not env.initial[n] and not _inside(d, env.vals[n])
+                 for n, d in decl.items())
     keep = {ERROR: throws, DOMAIN: leaves, OK: True, TRUE: True, FALSE: True}
     return tuple(o for o in outcomes if keep[o])

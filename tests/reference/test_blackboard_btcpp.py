@@ -59,9 +59,9 @@ def _board(board, values: dict):
 def _read(bb, board) -> dict[str, str | None]:
     """Every variable's value as text; None: the entry is empty (SetBlackboard of a string)."""
     out = {}
-    for name, _, _ in board:
-        try:
-            out[name] = bb.get_string(name)
+    for name, t, _ in board:
+        try:      # a double exactly (its text has 6 decimals: 0.1 + 0.2 would read 0.300000)
+            out[name] = repr(bb.get_double(name)) if t == "double" else bb.get_string(name)
         except RuntimeError:
             out[name] = None
     return out
@@ -77,7 +77,8 @@ def _indices(system, board, snapshot: dict[str, str]) -> dict[int, int] | None:
         if text is None:
             return None
         try:
-            value = text if d.type == "string" else int(text)
+            value = text if d.type == "string" else float(text) if d.type == "double" \
+                else int(text)
         except ValueError:
             return None
         i = d.index(value)
@@ -350,8 +351,9 @@ def _same_values(system, board, observed, seen, text):
         want = {name: system.mission.variable(name).values[vals[names.index(name)]]
                 for name, _, _ in board}
         for name, t, _ in board:
-            assert str(int(want[name]) if t != "string" else want[name]) == got[name], (
-                text, want, got)
+            shown = want[name] if t == "string" else repr(float(want[name])) \
+                if t == "double" else str(int(want[name]))
+            assert shown == got[name], (text, want, got)
 
 
 
@@ -622,3 +624,34 @@ def test_a_loops_value_type_is_btcpps(kind, queue, var, setter):
     got = _indices(system, [b for b in board if b[0] == var], _read(bb, board))
     stops = [loc for loc in system.locations if loc.kind == DOMAIN]
     assert (got is None) == bool(stops), (text, _read(bb, board), stops)
+
+
+# -- declared doubles (issue 18: "double is allowed where its values are a declared finite
+# set"): the application's set<double> entry, read back exactly with get_double ---------------
+
+DOUBLE_COUNT = 80
+
+
+def test_declared_double_runs_are_btcpps_both_ways():
+    """A ``double`` variable with a declared set of values (``blackboard_gen.
+    random_double_case``: arithmetic in double, ``=`` of a string through the entry's stod
+    converter, an int literal copied into the double, SetBlackboard of a literal or another
+    entry, bare doubles cast to bool) beside the other kinds: every BT.CPP run, the double's
+    exact value at every event included, is a run of the system (a value off the declared set,
+    as 0.5 + 0.5 where 1.0 is not declared, is the system's domain stop); every random run of
+    the system replays in BT.CPP."""
+    from blackboard_gen import random_double_case
+    seen: collections.Counter = collections.Counter()
+    replayed: collections.Counter = collections.Counter()
+    for seed in range(DOUBLE_COUNT):
+        board, mission, tree = random_double_case(seed)
+        case = _compiled_case(board, mission, tree)
+        if case is None:
+            seen["skip"] += 1
+            continue
+        seen[check_btcpp_run(seed, case)] += 1
+        system = case[3]
+        replayed[_replay(system, board, random_states(system, 30, random.Random(seed)))] += 1
+    print(dict(seen), dict(replayed))
+    assert seen["ok"] >= DOUBLE_COUNT // 4 and seen["domain"] >= 3 and seen["error"] >= 3, seen
+    assert replayed["ok"] >= DOUBLE_COUNT // 4, replayed

@@ -215,3 +215,46 @@ def test_static_outcomes_cover_every_concrete_outcome():
                 got = DOMAIN
             assert got in outcomes, (node, start, got, outcomes)
     assert pruned > 200
+
+
+SPEED = DOOR.replace('door_open = "bool"', 'speed = { type = "double", values = [0.5, 1, 1.5] }')
+
+
+def test_a_declared_double_is_its_values(capsys, tmp_path):
+    """Issue 18: a double is allowed where its values are a declared finite set. The run
+    holds its values (``speed += 0.5`` from 1.5 gives 2.0, off the set: the domain stop; 0.5 +
+    0.5 is 1.0, the declared 1); the explicit engine decides, the symbolic one refuses it by
+    name and ``auto`` decides with the explicit engine."""
+    tree = ('(Sequence (ScriptCondition code="speed < 1.5") (Script code="speed += 0.5") Act '
+            '(ScriptCondition code="speed <= 1.5"))')
+    m, t = _files(tmp_path, SPEED.replace("1.5] }", "1.5], init = 0.5 }"), tree)
+    code, out, _ = run(capsys, "check", m, "--bt", t, "--spec", "G !Script_error & F root_s",
+                       "--engine", "explicit")
+    assert code == 0 and "HOLDS" in out, out
+    spec = ("--spec", "G !Script_error & F root_s")
+    code, out, _ = run(capsys, "check", m, "--bt", t, *spec, "--engine", "symbolic")
+    assert code == 4 and "does not encode the double variable 'speed'" in out, out
+    code, out, _ = run(capsys, "check", m, "--bt", t, *spec, "--engine", "auto")
+    assert code == 0 and "HOLDS (explicit" in out, out
+    m, t = _files(tmp_path, SPEED, '(Sequence (Script code="speed += 0.5") Act)')
+    code, out, _ = run(capsys, "check", m, "--bt", t, "--spec", "G !Script_error", "--json")
+    assert code == 1 and '"speed": 1.5' in out, out      # 1.5 + 0.5: the stop, from 1.5
+    m, t = _files(tmp_path, SPEED, '(Sequence (SetBlackboard value="3" output_key="speed") Act)')
+    code, out, _ = run(capsys, "check", m, "--bt", t, "--spec", "G !SetBlackboard_error")
+    assert code == 1 and "VIOLATED" in out, out          # 3.0 is no declared value
+
+
+@pytest.mark.parametrize("table, says", [
+    ('{ type = "double" }', "a double needs 'values', a non-empty list of numbers"),
+    ('{ type = "double", values = [true, 1] }', "a double needs 'values'"),
+    ('{ type = "double", values = [1, 1.0] }', "a value is listed twice"),
+    ('{ type = "double", values = [1, inf] }', "a double's values are finite numbers"),
+    ('{ type = "double", values = [1, nan] }', "a double's values are finite numbers"),
+    ('{ type = "double", values = [0.5, 1], init = 2 }', "'init' must be one of its values"),
+    ('{ type = "double", values = [0.5], min = 0 }', "unknown key 'min' for type double"),
+])
+def test_a_bad_double_is_a_located_error(table, says):
+    text = DOOR.replace('door_open = "bool"', f"speed = {table}")
+    with pytest.raises(MissionError, match=re.escape(says)) as e:
+        parse_mission(text, "m.toml")
+    assert e.value.line == text.splitlines().index(f"speed = {table}") + 1

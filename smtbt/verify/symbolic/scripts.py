@@ -138,6 +138,8 @@ class _Steps(Expressions):
                 self.strings.add(name)
                 self.inferred.add(name)
                 self.env[name] = T.of_index(start[i], tuple(d.values) + (T.ABSENT,), ctx)
+            elif d.type == "double":             # declared doubles: not encoded (yet)
+                raise Refused(f"the double variable {name!r}")
             elif d.type in ("string", "queue"):  # a queue's cases are tuples
                 self.strings.add(name)
                 self.env[name] = T.of_index(start[i], d.values, ctx)
