@@ -14,7 +14,8 @@ from typing import NoReturn
 from ..nodes.base import COMPLETED, RUNNING, SKIPPED, SUCCESS, FAILURE, Return, Tick
 from ..mission import LOOP_ERROR, POST_ERROR, PRE_ERROR
 from ..system import ACTION, CONDITION, HOLE, RESET
-from .instances import Builder, Inst, where
+from .inst import Inst
+from .instances import Builder, where
 from ..script.effects import CONDITION as CONDITION_STEP, DOMAIN, FALSE, STOPS, UPDATED
 from .paths import Infeasible, Path, Value
 from ..errors import CompileError

@@ -9,11 +9,8 @@ fail here, located at the node.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from typing import NamedTuple
-
 from ..errors import CompileError
-from ..mission import Action, Mission
+from ..mission import Mission
 from ..nodes.custom import is_custom
 from ..nodes import LIBRARY, lookup, parse_port
 from ..nodes.attributes import btcpp_ignores, is_port_name
@@ -21,6 +18,8 @@ from ..nodes.old_names import old_name_hint, unknown_kind
 from ..nodes.base import NodeType
 from ..system import ACTION, CONDITION, HOLE, StateVar
 from ..tree import Hole, Leaf, Node, Tree, located
+from .halts import HaltPlan, HaltPlans
+from .inst import Inst
 from .entries import UPDATED_NODES, loop_steps, updated_step
 from .paper import unknown_leaf
 from .inference import set_blackboard
@@ -38,34 +37,6 @@ PRE_POST = ("_skipIf", "_successIf", "_failureIf", "_while", "_onSuccess", "_onF
 LABELS = ("name", "_description", "_uid", "_fullpath", "_autoremap")
 # the attributes BT.CPP 3.8.7 does not read as ports (IsReservedPortname, basic_types.h)
 V3_RESERVED = ("ID", "name", "_description")
-
-
-@dataclass
-class Inst:
-    """One node instance of the tree."""
-
-    id: int
-    tree: Tree
-    parent: int | None
-    index: int                               # among the parent's children
-    leaf_no: int = -1                        # leaf occurrence, left to right
-    children: list[int] = field(default_factory=list)
-    type: NodeType | None = None             # library node (None: a mission leaf)
-    kind: str = ""                           # ACTION | CONDITION for mission leaves
-    action: Action | None = None
-    bound: int = 0
-    keeps_status: bool = False               # an action whose parent re-ticks it when done
-    params: dict = field(default_factory=dict)
-    vars: dict[str, int] = field(default_factory=dict)   # local name -> variable index
-    can_skip: bool = False
-    child_can_skip: bool = False             # can any child return SKIPPED
-    name: str | None = None                  # the XML instance name
-    goal: str | None = None                  # a condition reading the mission's [goal]
-
-    @property
-    def label(self) -> str:
-        head = self.tree.kind if isinstance(self.tree, Node) else self.tree.name
-        return f"{head}@{self.id}" if self.name is None else f"{head}[{self.name}]@{self.id}"
 
 
 def _ports(t: Leaf, scope: Scope | None) -> dict[str, str]:
@@ -88,20 +59,7 @@ def where(t: Tree, source: str | None) -> dict:
     return located(getattr(t, "pos", None), source)
 
 
-class HaltPlan(NamedTuple):
-    """What halting an instance touches (:meth:`Builder.halt_plan`): the actions below and
-    the (variable, initial value, gate) resets; ``gates``, the gate variables in the order
-    the halt tests them; ``plain_actions`` and ``plain_resets`` (variable -> its value after
-    the halt, as :attr:`.paths.Path.now` keeps it), the same without gates (what the halt
-    does when no node below detaches)."""
-    actions: list[tuple[Inst, tuple[int, ...]]]
-    resets: list[tuple[int, int, tuple[int, ...]]]
-    gates: tuple[int, ...]
-    plain_actions: list[Inst]
-    plain_resets: dict[int, tuple[str, int]]
-
-
-class Builder:
+class Builder(HaltPlans):
     """Instances and variables of a tree (the static part of the compilation), and what
     halting an instance touches (:meth:`halt_plan`, which a :class:`~.flow.Run` asks)."""
 
@@ -132,80 +90,6 @@ class Builder:
             self.blackboard[d.name] = self._var(d.name, d.size, d.init or 0, kept=True)
         for name, d in self.synthetic.items():
             self.blackboard[name] = self._var(name, d.size, d.init or 0, kept=True)
-
-    def halt_plan(self, k: int) -> HaltPlan:
-        """What halting instance ``k`` touches, worked out once: the action instances below it
-        (depth first, left to right: BT.CPP's halting order) and the (variable, initial value)
-        pairs its halt() resets (all but the members BT.CPP keeps). Each comes with its gate:
-        the ``running`` variables of the nodes above it (``k`` included) that
-        :attr:`~smtbt.nodes.base.NodeType.detaches`; the halt reaches it only if all are 1."""
-        plan = self._plans.get(k)
-        if plan is None:
-            actions: list[tuple[Inst, tuple[int, ...]]] = []
-            resets: list[tuple[int, int, tuple[int, ...]]] = []
-            stack: list[tuple[int, tuple[int, ...]]] = [(k, ())]
-            while stack:
-                i, gate = stack.pop()
-                inst = self.insts[i]
-                if inst.kind == ACTION:
-                    actions.append((inst, gate))
-                    continue
-                resets += [(var, self.vars[var].init, gate) for var in inst.vars.values()
-                           if not self.kept[var]]
-                detaches = _detaches(inst)
-                below = gate + (inst.vars["running"],) if detaches else gate
-                if inst.type is None or inst.type.halts_child:
-                    stack.extend((c, below) for c in reversed(inst.children))
-            gates = tuple(dict.fromkeys([g for _, _, gate in resets for g in gate]
-                                        + [g for _, gate in actions for g in gate]))
-            plan = self._plans[k] = HaltPlan(actions, resets, gates,
-                                             [inst for inst, _ in actions],
-                                             {var: ("=", init) for var, init, _ in resets})
-        return plan
-
-    def ticking_facts(self, inst: Inst) -> tuple:
-        """Tests that hold whenever leaf ``inst`` is ticked: each ancestor's
-        :attr:`~smtbt.nodes.base.NodeType.ticking` facts for the child the leaf is under (a
-        Parallel ticks only a child that is not done). Assumed at the start of the leaf's
-        control paths, they drop the paths of configurations no run reaches."""
-        out: list = []
-        child = inst
-        while child.parent is not None:
-            parent = self.insts[child.parent]
-            for name, op, k in parent.type.ticking(len(parent.children), child.index):
-                out.append((parent.vars[name], op, k))
-            child = parent
-        return tuple(out)
-
-    def halt_scripts(self, k: int) -> list[tuple[Inst, tuple[int, ...]]] | None:
-        """Where the subtree of ``k`` has ``_onHalted`` scripts (or a count read from the
-        blackboard, whose halt() resets it): its action instances and the other nodes with
-        them, in the order BT.CPP's halt reaches them (post-order:
-        ``haltNode`` halts the children before it runs the node's script), with their gates
-        (as :meth:`halt_plan`'s); None where it has none."""
-        got = self._scripts.get(k, 0)
-        if got == 0:
-            out: list[tuple[Inst, tuple[int, ...]]] = []
-            any_script = False
-
-            def walk(i: int, gate: tuple[int, ...]) -> None:
-                nonlocal any_script
-                inst = self.insts[i]
-                halted = "_onHalted" in inst.params.get("post", {}) or \
-                    "count_steps" in inst.params      # halt() resets a count read
-                any_script = any_script or halted
-                if inst.kind == ACTION:
-                    out.append((inst, gate))
-                    return
-                detaches = _detaches(inst)
-                below = gate + (inst.vars["running"],) if detaches else gate
-                for c in inst.children if inst.type is None or inst.type.halts_child else ():
-                    walk(c, below)
-                if halted:
-                    out.append((inst, gate))
-            walk(k, ())
-            got = self._scripts[k] = out if any_script else None
-        return got
 
     def fail(self, message: str, t: Tree) -> CompileError:
         return CompileError(message, **where(t, self.source))
@@ -502,10 +386,3 @@ def pre_skips(inst: Inst) -> bool:
     """May the node's pre-conditions make it return SKIPPED (``_skipIf``, ``_while``)?"""
     pre = inst.params.get("pre", {})
     return "_skipIf" in pre or "_while" in pre
-
-
-def _detaches(inst: Inst) -> bool:
-    """Does the instance detach (``NodeType.detaches``, for its parameters), with the status
-    variable that gates the halts below it?"""
-    d = inst.type.detaches if inst.type is not None else False
-    return bool(d(inst.params) if callable(d) else d) and "running" in inst.vars

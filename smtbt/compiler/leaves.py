@@ -11,7 +11,7 @@ from __future__ import annotations
 from ..mission import UNKNOWN, Action, Lit
 from ..nodes.base import FAILURE, RUNNING, SUCCESS
 from ..system import CONDITION, HOLE, Guard
-from .instances import Inst
+from .inst import Inst
 from .paths import Value
 
 # (event, status, condition guard, sets, progress value after, was idle, tests, outputs)

@@ -27,7 +27,8 @@ from ..system import (ACTION, DOMAIN, ERROR, HALT, HALTED, IDLE_TICK, ROOT_DONE,
                       Unlisted)
 from ..tree import Hole, Node, Tree
 from .flow import End, Run
-from .instances import Builder, Inst, where
+from .inst import Inst
+from .instances import Builder, where
 from .paths import Infeasible, Path, TooManyPaths, Value, all_paths, chain_tests, simplify
 from .inference import with_inferred
 from .leaves import leaf_outcomes
