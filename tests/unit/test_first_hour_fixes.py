@@ -73,7 +73,8 @@ def test_a_misspelt_table_is_located(capsys, tmp_path):
                           f"actions?)")
 
 
-def test_a_mission_given_as_the_tree_says_so(capsys):
+def test_a_mission_given_as_the_tree_says_so(capsys, monkeypatch):
+    monkeypatch.chdir(Path(__file__).resolve().parents[2])   # the path as a user writes it
     code, _, err = run(capsys, "check", "pickup", "--bt", "@missions/pickup.toml")
     assert code == 2
     assert err == ("smtbt: error: missions/pickup.toml:1:1: this is a mission file (.toml), "
