@@ -216,3 +216,98 @@ def test_precondition_attributes_share_the_truth(attr):
             bad.append(f"{code!r} {init}: BT.CPP {got} ({real.error}), ours {want} ({error})")
     assert not bad, "\n".join(bad[:10])
 
+
+
+# -- a declared variable's entry is the one the application's Blackboard::set<T> makes -------
+
+# (declaration, the setter docs/blackboard.md says the application used, a value) per type
+DECLARED = [
+    ({"type": "bool"}, "bool", True),
+    ({"type": "int", "min": -2, "max": 9}, "int", 3),
+    ({"type": "string", "values": ["a", "kitchen"]}, "string", "kitchen"),
+    ({"type": "double", "values": [0.5, 1, 2.5]}, "double", 2.5),
+]
+# scripts whose outcome depends on the entry's C++ type and converter (operators.hpp 558-663)
+PROBES = ["x = '5'", "x = '1.5x'", "x = 'abc'", "x = ''", "x := 1", "x := 2.5", "x += 1",
+          "x += 'a'", "x := 'kitchen'", "x = true", "x == 1", "x == '2.5'", "x"]
+
+
+@pytest.mark.parametrize("table, setter, value", DECLARED)
+def test_a_declared_variables_entry_is_the_applications(table, setter, value):
+    """``Declared.entry`` (smtbt/script/domains.py) is what the application's
+    ``Blackboard::set<T>`` creates: on probes that depend on the entry's C++ type and string
+    converter, our evaluator on that entry does what BT.CPP does on a blackboard filled with
+    the ``set_<T>`` the docs name (a Script and a ScriptCondition each)."""
+    from smtbt.script.domains import declare
+    d = declare("x", table)
+    entry = d.entry(d.index(int(value) if setter == "bool" else
+                            float(value) if setter == "double" else value))
+    bad = []
+    for code in PROBES:
+        for node in ("Script", "ScriptCondition"):
+            real = run_btcpp(code, {"x": (setter, value)}, node)
+            try:
+                script = parse_script(code, "test.xml", 1, 1)
+            except ScriptSyntaxError:
+                continue
+            outcome = run(script, {"x": entry})
+            ok = outcome.ok if node == "Script" else condition(outcome)
+            status = (("SUCCESS" if ok else None) if node == "Script" else
+                      None if isinstance(ok, str) else "SUCCESS" if ok else "FAILURE")
+            board = {k: (kind(e.value), e.value) for k, e in outcome.blackboard.items()}
+            if status != real.status or not same_read(board["x"], real.blackboard["x"]):
+                bad.append((code, node, status, board["x"], real.status, real.blackboard["x"]))
+    assert not bad, bad
+
+
+SET_VALUES = ["2.5", "1", "5", "abc", "kitchen", "true", "1.5x"]
+
+
+@pytest.mark.parametrize("table, setter, value", DECLARED)
+def test_set_blackboard_into_a_declared_variable_is_btcpps(table, setter, value):
+    """``<SetBlackboard value=V output_key="x"/>`` on the entry ``set_<T>`` made: the compiled
+    system's one step from ``x``'s start value ends where BT.CPP's tick does: the value
+    BT.CPP holds then (a declared value), a stop outside the domain where BT.CPP's value is
+    no declared value (or the entry is emptied), an error stop where BT.CPP throws."""
+    import behaviortreepy as bt
+    from btcpp_script import _probe
+    from blackboard_gen import mission_text
+    from smtbt.compiler import compile_system
+    from smtbt.explore import stepper
+    from smtbt.mission_loader import parse_mission
+    from smtbt.syntax.bt import parse_tree
+    from smtbt.system import DOMAIN, ERROR
+    decl = dict(table, init=value)
+    mission = parse_mission(mission_text([("x", table["type"], decl)]), "m.toml")
+    bad = []
+    for v in SET_VALUES:
+        board = bt.Blackboard.create()
+        getattr(board, f"set_{setter}")("x", value)
+        xml = (f'<root BTCPP_format="4"><BehaviorTree ID="M"><SetBlackboard value="{v}" '
+               f'output_key="x"/></BehaviorTree></root>')
+        try:
+            bt.BehaviorTreeFactory().create_tree_from_text(xml, board).tick_exactly_once()
+            thrown = False
+        except Exception:  # noqa: BLE001 - whatever BT.CPP threw is the observation
+            thrown = True
+        real = _probe(board)["x"]
+        system = compile_system(mission, parse_tree(f'(SetBlackboard value="{v}" '
+                                                    f'output_key=x)'))
+        st = stepper(system)
+        start = next(iter(st.initial()))       # x's init: one start state
+        (_, (nloc, _, nvals, _)), *_ = st.successors(start)
+        kind_ = system.locations[nloc].kind
+        d = mission.variable("x")
+        if thrown:
+            ok = kind_ == ERROR
+        elif kind_ == DOMAIN:       # BT.CPP's value must be off the declared set
+            ok = real[0] == "empty" or d.index(real[1] if d.type != "bool" else
+                                                 int(real[1])) is None
+        else:
+            ours = d.values[nvals[system.var_names.index("x")]]
+            want = (("string", ours) if d.type == "string" else ("double", float(ours))
+                    if d.type == "double" else ("int", int(ours)))
+            ok = kind_ not in (ERROR, DOMAIN) and same_read(want, real)
+        if not ok:
+            bad.append((v, kind_, thrown, real))
+    assert not bad, bad
