@@ -25,6 +25,7 @@ from __future__ import annotations
 from typing import Callable
 
 from .buchi import Buchi
+from .sccs import sccs
 
 MAX_SIMULATION = 400      # states: simulation costs O(n^2) pairs; bigger automata are pruned only
 
@@ -56,7 +57,7 @@ def prune(aut: Buchi) -> Buchi:
     n = aut.size
     reach = _closure(sorted(aut.initial), aut.succ)
     fair: set[int] = set()
-    for comp in _sccs(n, aut.succ):
+    for comp in map(set, sccs(range(n), lambda q: sorted(aut.succ[q]))):
         if len(comp) == 1:
             (q,) = comp
             if q not in aut.succ[q]:
@@ -81,47 +82,6 @@ def _closure(starts: list[int], succ) -> set[int]:
                 seen.add(r)
                 stack.append(r)
     return seen
-
-
-def _sccs(n: int, succ) -> list[set[int]]:
-    """Tarjan's SCCs, iteratively."""
-    index: dict[int, int] = {}
-    low: dict[int, int] = {}
-    on: set[int] = set()
-    stack: list[int] = []
-    out: list[set[int]] = []
-    for root in range(n):
-        if root in index:
-            continue
-        work = [(root, iter(sorted(succ[root])))]
-        index[root] = low[root] = len(index)
-        stack.append(root)
-        on.add(root)
-        while work:
-            v, it = work[-1]
-            for w in it:
-                if w not in index:
-                    index[w] = low[w] = len(index)
-                    stack.append(w)
-                    on.add(w)
-                    work.append((w, iter(sorted(succ[w]))))
-                    break
-                if w in on:
-                    low[v] = min(low[v], index[w])
-            else:
-                work.pop()
-                if work:
-                    low[work[-1][0]] = min(low[work[-1][0]], low[v])
-                if low[v] == index[v]:
-                    comp = set()
-                    while True:
-                        w = stack.pop()
-                        on.discard(w)
-                        comp.add(w)
-                        if w == v:
-                            break
-                    out.append(comp)
-    return out
 
 
 def _restrict(aut: Buchi, keep: list[int]) -> Buchi:

@@ -180,11 +180,8 @@ def accepts(aut: Buchi, word: list[frozenset[str]], k: int) -> bool:
                 stack.append((r, nxt(i)))
     succ = {v: [(r, nxt(v[1])) for r in aut.succ[v[0]] if (r, nxt(v[1])) in nodes]
             for v in nodes}
-    from smtbt.ltl.reduce import _sccs
-    order = sorted(nodes)
-    num = {v: i for i, v in enumerate(order)}
-    for comp in _sccs(len(order), [[num[w] for w in succ[v]] for v in order]):
-        vs = [order[i] for i in comp]
+    from smtbt.ltl.sccs import sccs
+    for vs in sccs(sorted(nodes), lambda v: succ[v]):
         if len(vs) == 1 and vs[0] not in succ[vs[0]]:
             continue
         if all(any(q in acc for q, _ in vs) for acc in aut.acceptance):
@@ -210,11 +207,9 @@ def tgba_accepts(aut: Tgba, word: list[frozenset[str]], k: int) -> bool:
             if w not in nodes:
                 nodes.add(w)
                 stack.append(w)
-    from smtbt.ltl.reduce import _sccs
-    order = sorted(nodes)
-    num = {v: x for x, v in enumerate(order)}
-    for comp in _sccs(len(order), [[num[w] for w, _ in edges[v]] for v in order]):
-        inner = {order[x] for x in comp}
+    from smtbt.ltl.sccs import sccs
+    for comp in sccs(sorted(nodes), lambda v: [w for w, _ in edges[v]]):
+        inner = set(comp)
         marks = 0
         loop = False
         for v in inner:

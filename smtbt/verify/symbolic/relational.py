@@ -38,6 +38,7 @@ from typing import Callable
 
 from ... import logic as L
 from ...ltl.buchi import Buchi, translate
+from ...ltl.sccs import sccs
 from .encode import Encoding
 from .proof import Proof, deadline_check
 from .scc_induction import fair_sccs, universal
@@ -221,51 +222,6 @@ def key_graph(enc: Encoding, aut: Buchi, avoid: frozenset[str],
     return masks, edges, None
 
 
-def _sccs(nodes: list[_Key], succ) -> list[list[_Key]]:
-    """Tarjan's SCCs, iterative (key graphs have 10^4-10^5 nodes)."""
-    index: dict[_Key, int] = {}
-    low: dict[_Key, int] = {}
-    on: set[_Key] = set()
-    stack: list[_Key] = []
-    out: list[list[_Key]] = []
-    for root in nodes:
-        if root in index:
-            continue
-        index[root] = low[root] = len(index)
-        stack.append(root)
-        on.add(root)
-        frames = [(root, iter(succ(root)))]
-        while frames:
-            v, it = frames[-1]
-            pushed = False
-            for w in it:
-                if w not in index:
-                    index[w] = low[w] = len(index)
-                    stack.append(w)
-                    on.add(w)
-                    frames.append((w, iter(succ(w))))
-                    pushed = True
-                    break
-                if w in on:
-                    low[v] = min(low[v], index[w])
-            if pushed:
-                continue
-            frames.pop()
-            if frames:
-                u = frames[-1][0]
-                low[u] = min(low[u], low[v])
-            if low[v] == index[v]:
-                comp = []
-                while True:
-                    w = stack.pop()
-                    on.discard(w)
-                    comp.append(w)
-                    if w == v:
-                        break
-                out.append(comp)
-    return out
-
-
 def fair_cycle_free(enc: Encoding, aut: Buchi, fair: list[frozenset[int]],
                     avoid: frozenset[str], deadline: float | None = None) -> bool | None:
     """True when the key graph has no cycle inside a fair automaton SCC ``C`` whose automaton
@@ -289,7 +245,7 @@ def fair_cycle_free(enc: Encoding, aut: Buchi, fair: list[frozenset[int]],
         def succ(v: _Key, inside=inside) -> list[_Key]:
             return [w for w in edges[v] if w in inside]
 
-        for scc in _sccs(nodes, succ):
+        for scc in sccs(nodes, succ):
             if len(scc) == 1 and scc[0] not in edges[scc[0]]:
                 continue                             # no cycle through it
             qs = {k[1] for k in scc}

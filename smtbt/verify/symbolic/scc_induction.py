@@ -40,6 +40,7 @@ import z3
 
 from ... import logic as L
 from ...ltl.buchi import Buchi, translate
+from ...ltl.sccs import sccs
 from . import cartesian
 from .encode import Encoding
 from .invariants import holds_at, product_invariant
@@ -54,42 +55,10 @@ FREEZE_ABOVE = 8     # only variables of a larger range are frozen: a child inde
 #                      progress leave paths short enough for the deep attempt, as before
 
 
-def _sccs(aut: Buchi) -> list[frozenset[int]]:
-    """Strongly connected components of the automaton graph (Tarjan, recursive: automata are
-    small)."""
-    index: dict[int, int] = {}
-    low: dict[int, int] = {}
-    stack: list[int] = []
-    out: list[frozenset[int]] = []
-
-    def visit(v: int) -> None:
-        index[v] = low[v] = len(index)
-        stack.append(v)
-        for w in aut.succ[v]:
-            if w not in index:
-                visit(w)
-                low[v] = min(low[v], low[w])
-            elif w in stack:
-                low[v] = min(low[v], index[w])
-        if low[v] == index[v]:
-            comp = set()
-            while True:
-                w = stack.pop()
-                comp.add(w)
-                if w == v:
-                    break
-            out.append(frozenset(comp))
-
-    for v in range(aut.size):
-        if v not in index:
-            visit(v)
-    return out
-
-
 def fair_sccs(aut: Buchi) -> list[frozenset[int]]:
     """The automaton SCCs an accepting run can end in: a cycle that meets every acceptance set."""
     out = []
-    for comp in _sccs(aut):
+    for comp in map(frozenset, sccs(range(aut.size), lambda q: aut.succ[q])):
         if not any(w in comp for v in comp for w in aut.succ[v]):
             continue
         if all(comp & acc for acc in aut.acceptance):
