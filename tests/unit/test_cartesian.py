@@ -7,23 +7,19 @@ from __future__ import annotations
 
 import dataclasses
 import random
-from pathlib import Path
 
 import pytest
 
+from product_walk import nav2_system, product_steps
 from randgen import random_spec, random_tree
 from smtbt import logic as L
 from smtbt.compiler import compile_system
-from smtbt.explore import stepper
 from smtbt.ltl.buchi import translate
 from smtbt.mission_loader import load_mission
 from smtbt.spec import parse_spec
-from smtbt.syntax.btcpp_xml import parse_xml
 from smtbt.verify import Options, Verdict, check
 from smtbt.verify.symbolic import cartesian
 from smtbt.verify.symbolic.encode import encoding
-
-NAV2 = Path(__file__).resolve().parents[1] / "corpus" / "nav2"
 
 
 def _outside(system, formula: L.Formula) -> tuple[int, int]:
@@ -32,51 +28,32 @@ def _outside(system, formula: L.Formula) -> tuple[int, int]:
     aut = translate(L.Not(formula), frozenset(enc.events))
     abstract = cartesian.reachable(enc, aut, frozenset())
     assert abstract is not None
-    st = stepper(system, frozenset())           # lazy: unchosen conditions may be either
-    sh, pre = len(system.conditions), aut.size
-
-    def label(r: int, s: tuple) -> bool:
-        ev = system.events[s[3]] if s[3] < len(system.events) else None
-        for x, want in [(x, True) for x in aut.pos[r]] + [(x, False) for x in aut.neg[r]]:
-            if x in enc.cond_index:
-                i = enc.cond_index[x]
-                if not (s[1] >> sh) >> i & 1 and bool(s[1] >> i & 1) != want:
-                    return False
-            elif (x == ev) != want:
-                return False
-        return True
-
-    work = [(s, pre) for s in st.initial()]
-    seen, missed = set(work), 0
-    while work:
-        s, q = work.pop()
-        for _, t in st.successors(s):
-            for r in (aut.initial if q == pre else aut.succ[q]):
-                if not label(r, t) or (t, r) in seen:
-                    continue
-                seen.add((t, r))
-                work.append((t, r))
-                got = abstract.get((t[0], r))
-                unknown = t[1] >> sh
-                if got is None or not (
-                        all(unknown >> i & 1 or got[0][i] & (2 if t[1] >> i & 1 else 1)
-                            for i in range(sh))
-                        and all(m == -1 or m >> v & 1 for m, v in zip(got[1], t[2]))
-                        and got[2] >> t[3] & 1):
-                    missed += 1
-    return len(seen) - len(work), missed
-
+    sh = len(system.conditions)
+    walked = missed = 0
+    for before, (t, r), new in product_steps(system, enc, aut):
+        if not new:
+            continue
+        walked += 1
+        if before is None:
+            continue
+        got = abstract.get((t[0], r))
+        unknown = t[1] >> sh
+        if got is None or not (
+                all(unknown >> i & 1 or got[0][i] & (2 if t[1] >> i & 1 else 1)
+                    for i in range(sh))
+                and all(m == -1 or m >> v & 1 for m, v in zip(got[1], t[2]))
+                and got[2] >> t[3] & 1):
+            missed += 1
+    return walked, missed
 
 @pytest.mark.parametrize("tree", ["navigate_w_replanning_only_if_path_becomes_invalid",
                                   "odometry_calibration"])
 def test_nav2_positions_are_inside(tree):
     mission = load_mission("nav2")
-    path = NAV2 / f"{tree}.xml"
-    system = compile_system(mission, parse_xml(path.read_text(), str(path), mission), str(path))
+    system = nav2_system(mission, tree)
     for name, text in mission.specs:
         walked, missed = _outside(system, parse_spec(text, mission))
         assert walked > 0 and missed == 0, name
-
 
 def test_volatile_inputs_are_chosen_again_each_tick():
     """A volatile condition with a fixed first value (IsWithinPathTrackingBounds, which this
@@ -84,12 +61,10 @@ def test_volatile_inputs_are_chosen_again_each_tick():
     keep the first one."""
     nav2 = load_mission("nav2")
     mission = dataclasses.replace(nav2, init=(*nav2.init, ("IsWithinPathTrackingBounds", True)))
-    path = NAV2 / "navigate_to_pose_w_bounds_check.xml"
-    system = compile_system(mission, parse_xml(path.read_text(), str(path), mission), str(path))
+    system = nav2_system(mission, "navigate_to_pose_w_bounds_check")
     for name, text in mission.specs:
         walked, missed = _outside(system, parse_spec(text, mission))
         assert walked > 0 and missed == 0, name
-
 
 def test_random_paper_positions_are_inside_and_proofs_agree():
     rng = random.Random(21)

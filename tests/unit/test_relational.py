@@ -8,24 +8,20 @@ from __future__ import annotations
 
 import dataclasses
 import random
-from pathlib import Path
 
 import pytest
 
+from product_walk import nav2_system, product_steps
 from randgen import random_spec, random_tree
 from smtbt import logic as L
 from smtbt.compiler import compile_system
-from smtbt.explore import stepper
 from smtbt.ltl.buchi import translate
 from smtbt.mission_loader import load_mission
 from smtbt.spec import parse_spec
-from smtbt.syntax.btcpp_xml import parse_xml
 from smtbt.verify import Verdict, check
 from smtbt.verify.symbolic import relational
 from smtbt.verify.symbolic.encode import encoding
 from smtbt.verify.symbolic.scc_induction import fair_sccs
-
-NAV2 = Path(__file__).resolve().parents[1] / "corpus" / "nav2"
 
 
 def _outside(system, formula: L.Formula) -> tuple[int, int, int]:
@@ -36,20 +32,7 @@ def _outside(system, formula: L.Formula) -> tuple[int, int, int]:
     assert got is not None
     masks, edges, hit = got
     assert hit is None
-    st = stepper(system, frozenset())           # lazy: unchosen conditions may be either
-    sh, pre = len(system.conditions), aut.size
-    pack, _ = relational.packer(system)
-
-    def label(r: int, s: tuple) -> bool:
-        ev = system.events[s[3]] if s[3] < len(system.events) else None
-        for x, want in [(x, True) for x in aut.pos[r]] + [(x, False) for x in aut.neg[r]]:
-            if x in enc.cond_index:
-                i = enc.cond_index[x]
-                if not (s[1] >> sh) >> i & 1 and bool(s[1] >> i & 1) != want:
-                    return False
-            elif (x == ev) != want:
-                return False
-        return True
+    sh, pack = len(system.conditions), relational.packer(system)[0]
 
     def key(s: tuple, q: int) -> tuple:
         return (s[0], q, pack(s[2]))
@@ -60,33 +43,23 @@ def _outside(system, formula: L.Formula) -> tuple[int, int, int]:
         return m is not None and all(
             unknown >> i & 1 or (m[0] if s[1] >> i & 1 else m[1]) >> i & 1 for i in range(sh))
 
-    work = [(s, pre) for s in st.initial()]
-    seen, missed, lost = set(work), sum(not covered(s, q) for s, q in work), 0
-    while work:
-        s, q = work.pop()
-        for _, t in st.successors(s):
-            for r in (aut.initial if q == pre else aut.succ[q]):
-                if not label(r, t):
-                    continue
-                lost += key(t, r) not in edges.get(key(s, q), ())
-                if (t, r) in seen:
-                    continue
-                seen.add((t, r))
-                work.append((t, r))
-                missed += not covered(t, r)
-    return len(seen), missed, lost
-
+    walked = missed = lost = 0
+    for before, after, new in product_steps(system, enc, aut):
+        if before is not None:
+            lost += key(*after) not in edges.get(key(*before), ())
+        if new:
+            walked += 1
+            missed += not covered(*after)
+    return walked, missed, lost
 
 @pytest.mark.parametrize("tree", ["navigate_w_replanning_only_if_path_becomes_invalid",
                                   "odometry_calibration"])
 def test_nav2_positions_and_steps_are_inside(tree):
     mission = load_mission("nav2")
-    path = NAV2 / f"{tree}.xml"
-    system = compile_system(mission, parse_xml(path.read_text(), str(path), mission), str(path))
+    system = nav2_system(mission, tree)
     for name, text in mission.specs:
         walked, missed, lost = _outside(system, parse_spec(text, mission))
         assert walked > 0 and missed == 0 and lost == 0, name
-
 
 @pytest.mark.parametrize("first", [True, False])
 def test_volatile_inputs_are_chosen_again_each_tick(first):
@@ -94,18 +67,15 @@ def test_volatile_inputs_are_chosen_again_each_tick(first):
     on (as in test_cartesian)."""
     nav2 = load_mission("nav2")
     mission = dataclasses.replace(nav2, init=(*nav2.init, ("IsWithinPathTrackingBounds", first)))
-    path = NAV2 / "navigate_to_pose_w_bounds_check.xml"
-    system = compile_system(mission, parse_xml(path.read_text(), str(path), mission), str(path))
+    system = nav2_system(mission, "navigate_to_pose_w_bounds_check")
     for name, text in mission.specs:
         walked, missed, lost = _outside(system, parse_spec(text, mission))
         assert walked > 0 and missed == 0 and lost == 0, name
-
 
 def _proves(system, formula) -> bool | None:
     enc = encoding(system)
     aut = translate(L.Not(formula), frozenset(enc.events))
     return relational.fair_cycle_free(enc, aut, fair_sccs(aut), frozenset())
-
 
 def test_nav2_proofs_agree_with_the_explicit_engine():
     """On the small nav2 trees, every spec the abstract product proves holds for the explicit
@@ -115,9 +85,7 @@ def test_nav2_proofs_agree_with_the_explicit_engine():
     proved = 0
     for tree in ("navigate_w_replanning_distance", "follow_point",
                  "navigate_w_replanning_only_if_path_becomes_invalid"):
-        path = NAV2 / f"{tree}.xml"
-        system = compile_system(mission, parse_xml(path.read_text(), str(path), mission),
-                                str(path))
+        system = nav2_system(mission, tree)
         for name, text in mission.specs:
             formula = parse_spec(text, mission)
             exp = check(system, formula, "explicit")
@@ -125,7 +93,6 @@ def test_nav2_proofs_agree_with_the_explicit_engine():
                 proved += 1
                 assert exp.verdict is Verdict.HOLDS, (tree, name)
     assert proved >= 20
-
 
 def test_random_paper_positions_are_inside_and_proofs_agree():
     rng = random.Random(21)
