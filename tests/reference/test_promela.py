@@ -321,6 +321,20 @@ def test_pan_compiled_by_tcc_searches_as_pan_compiled_by_gcc(tmp_path: Path):
     assert made == 4
 
 
+def _small_systems(case, seeds: int):
+    """(seed, board, mission, tree, system) of each seed's blackboard case (``case(seed)``:
+    blackboard_gen's) that compiles, to at most 400 transitions (Spin's models stay small)."""
+    from smtbt.errors import CompileError
+    for seed in range(seeds):
+        board, mission, tree = case(seed)
+        try:
+            system = compile_system(mission, tree)
+        except CompileError:
+            continue
+        if len(system.transitions) <= 400:
+            yield seed, board, mission, tree, system
+
+
 BLACKBOARD_SEEDS = 30
 
 
@@ -333,17 +347,9 @@ def test_spin_agrees_on_trees_with_script_nodes():
     test_spin_agrees_on_specs_over_data has more), all claims of a case in one model."""
     from blackboard_gen import random_case
     from btcpp_gen import random_spec
-    from smtbt.errors import CompileError
     from smtbt.mission import ERROR_EVENTS
     compared = scripted = reached = data = data_violated = 0
-    for seed in range(BLACKBOARD_SEEDS):
-        board, mission, tree = random_case(seed)
-        try:
-            system = compile_system(mission, tree)
-        except CompileError:
-            continue
-        if len(system.transitions) > 400:
-            continue
+    for seed, board, mission, tree, system in _small_systems(random_case, BLACKBOARD_SEEDS):
         rng = random.Random(seed)
         specs = [random_spec(rng, tree) for _ in range(2)]
         specs.append(L.Globally(L.Not(L.Atom(rng.choice(ERROR_EVENTS)))))
@@ -400,7 +406,6 @@ def _emitted(system) -> set[str]:
     return {t.event for t in system.transitions}
 
 
-
 LEADING_SEEDS = 10
 
 
@@ -430,16 +435,9 @@ def test_spin_agrees_on_specs_over_data():
     verdict is the explicit engine's, four random specs over two random atoms each, all
     claims of a case in one model. (Reading the values after the event instead fails here.)"""
     from blackboard_gen import random_leading_case
-    from smtbt.errors import CompileError
     compared = violated = ended = 0
-    for seed in range(LEADING_SEEDS):
-        board, mission, tree = random_leading_case(seed)
-        try:
-            system = compile_system(mission, tree)
-        except CompileError:
-            continue
-        if len(system.transitions) > 400:
-            continue
+    for seed, board, mission, tree, system in _small_systems(random_leading_case,
+                                                             LEADING_SEEDS):
         rng = random.Random(seed)
         claims = {f"c{i}": _data_spec(rng, mission, board, tree) for i in range(4)}
         spin = spin_verdicts(system, claims)
