@@ -31,6 +31,21 @@ SEEDS = 60
 MAX_TRANSITIONS = 500
 
 
+def _engines_agree(system, tree, rng: random.Random, time_limit: float, seed) -> bool:
+    """Check a random spec (over the tree's leaves' events, or "no script node ever stops")
+    with both engines: they give the same verdict (asserted), or the symbolic one gives none
+    within ``time_limit`` s (False)."""
+    f = random_spec(rng, tree)
+    if rng.random() < 0.3:
+        f = L.Globally(L.Not(L.Atom(rng.choice(ERROR_EVENTS))))
+    a = check(system, f, "explicit")
+    b = check(system, f, "symbolic", Options(time_limit=time_limit))
+    if b.verdict is Verdict.UNKNOWN:
+        return False
+    assert a.verdict is b.verdict, (seed, to_text(tree), L.to_text(f))
+    return True
+
+
 @pytest.mark.parametrize("chunk", range(2))
 def test_explicit_and_symbolic_agree(chunk: int):
     same = 0
@@ -44,17 +59,8 @@ def test_explicit_and_symbolic_agree(chunk: int):
             continue
         rng = random.Random(seed)
         for _ in range(2):
-            f = random_spec(rng, tree)
-            if rng.random() < 0.3:
-                f = L.Globally(L.Not(L.Atom(rng.choice(ERROR_EVENTS))))
-            a = check(system, f, "explicit")
-            b = check(system, f, "symbolic", Options(time_limit=10))
-            if b.verdict is Verdict.UNKNOWN:
-                continue
-            assert a.verdict is b.verdict, (seed, to_text(tree), L.to_text(f))
-            same += 1
+            same += _engines_agree(system, tree, rng, 10, seed)
     assert same >= SEEDS // 2
-
 
 
 STRING_SEEDS = 10
@@ -83,14 +89,8 @@ def test_explicit_and_symbolic_agree_on_strings_and_queues():
             library.MAX_TRANSITIONS = limit
         if refusal(system) is not None:
             continue
-        f = random_spec(rng, tree)
-        if rng.random() < 0.3:
-            f = L.Globally(L.Not(L.Atom(rng.choice(ERROR_EVENTS))))
-        a = check(system, f, "explicit")
-        b = check(system, f, "symbolic", Options(time_limit=5))
-        if b.verdict is Verdict.UNKNOWN:
+        if not _engines_agree(system, tree, rng, 5, seed):
             continue
-        assert a.verdict is b.verdict, (seed, to_text(tree), L.to_text(f))
         same += 1
         queues += "LoopInt" in to_text(tree)
     print(f"strings and queues: {same} agree, {queues} with a LoopInt")
