@@ -28,30 +28,12 @@ import nav2_reference as R
 from smtbt.compiler import compile_system
 from smtbt.errors import CompileError
 from smtbt.export.btcpp_xml import to_xml
-from smtbt.mission_loader import parse_mission
 from smtbt.runs import first_mismatch
 from smtbt.syntax.bt import parse_tree
+from test_nav2_nodes import MISSION as MAIN   # A, B, C run up to 3 ticks, D 1
 
 S, F, RN, I = R.SUCCESS, R.FAILURE, R.RUNNING, R.IDLE
 
-_MISSION = '''semantics = "btcpp"
-name = "t"
-conditions = []
-spec = "G F A_s"
-[actions.A]
-running_bound = 3
-may_fail = true
-[actions.B]
-running_bound = 3
-may_fail = true
-[actions.C]
-running_bound = 3
-may_fail = true
-[actions.D]
-running_bound = 1
-may_fail = true
-'''
-MAIN = parse_mission(_MISSION, "main.toml")
 HUMBLE = MAIN.with_btcpp_version("3.8.7")
 MODELS = R.models_from_mission(HUMBLE)
 
